@@ -1,0 +1,218 @@
+"""The two kinds of numbers a topic computes with: exact (sympy) and error-bounded floats.
+
+A topic's code is written once. Run exactly, its numbers are sympy objects. Run in
+floats, they are :class:`BoundedFloat`: a float with a rigorous bound on its distance
+from the exact value (running error analysis, u = 2^-53 per operation, input
+rounding included, so coordinates beyond 2^53 are covered). A comparison that the
+bound cannot settle raises :class:`Uncertain`; the derivation then takes that step
+from an exact run of the same problem (a filtered predicate, as in Shewchuk's robust
+predicates). So every decision of the float path equals the exact decision.
+
+>>> a = BoundedFloat.of(sp.Integer(2) ** 60 + 1)
+>>> b = BoundedFloat.of(sp.Integer(2) ** 60)
+>>> (a - b) > 0
+Traceback (most recent call last):
+...
+solver.arith.Uncertain: float error bound too wide to decide
+"""
+
+from __future__ import annotations
+
+import math
+
+import sympy as sp
+
+U = 2.0 ** -53                 # unit roundoff of binary64
+_TINY = 2.0 ** -1022 * U * 4   # covers underflow of one product
+_EXACT_INT = 2.0 ** 53
+
+
+class Uncertain(Exception):
+    """A float comparison too close to call: decide it with exact arithmetic."""
+
+
+def _lift(x) -> "BoundedFloat":
+    if isinstance(x, BoundedFloat):
+        return x
+    if isinstance(x, int):
+        return BoundedFloat(float(x), 0.0 if abs(x) < _EXACT_INT else abs(float(x)) * U)
+    if isinstance(x, float):
+        return BoundedFloat(x, 0.0)
+    return BoundedFloat.of(x)
+
+
+class BoundedFloat:
+    """A float ``v`` with ``|v - exact| <= e``."""
+
+    __slots__ = ("v", "e")
+
+    def __init__(self, v: float, e: float):
+        self.v, self.e = v, e
+
+    @classmethod
+    def of(cls, x) -> "BoundedFloat":
+        """The float nearest an exact sympy number, with its rounding bound."""
+        if isinstance(x, sp.Integer):
+            return _lift(int(x))
+        v = float(x)
+        if isinstance(x, sp.Rational) and x.q & (x.q - 1) == 0 and abs(v) < _EXACT_INT and x == sp.Rational(v):
+            return cls(v, 0.0)        # dyadic, so exactly representable (0.25, 1.5)
+        return cls(v, abs(v) * U * 2)
+
+    def __repr__(self) -> str:
+        return f"BoundedFloat({self.v!r}, ±{self.e:.3g})"
+
+    def __float__(self) -> float:
+        return self.v
+
+    # arithmetic ---------------------------------------------------------------
+    def __add__(self, o):
+        o = _lift(o)
+        v = self.v + o.v
+        if self.e == 0.0 and o.e == 0.0 and (v == 0.0 or (v.is_integer() and abs(v) < _EXACT_INT and self.v.is_integer() and o.v.is_integer())):
+            return BoundedFloat(v, 0.0)
+        return BoundedFloat(v, self.e + o.e + abs(v) * U)
+
+    __radd__ = __add__
+
+    def __neg__(self):
+        return BoundedFloat(-self.v, self.e)
+
+    def __pos__(self):
+        return self
+
+    def __sub__(self, o):
+        return self + (-_lift(o))
+
+    def __rsub__(self, o):
+        return _lift(o) + (-self)
+
+    def __mul__(self, o):
+        o = _lift(o)
+        v = self.v * o.v
+        if self.e == 0.0 and o.e == 0.0:
+            if (self.v == 0.0 or o.v == 0.0) or (v.is_integer() and abs(v) < _EXACT_INT and self.v.is_integer() and o.v.is_integer()):
+                return BoundedFloat(v, 0.0)
+        e = abs(self.v) * o.e + abs(o.v) * self.e + self.e * o.e + abs(v) * U
+        if self.v != 0.0 and o.v != 0.0 and abs(v) < 2.0 ** -1021:
+            e += _TINY
+        return BoundedFloat(v, e)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, o):
+        o = _lift(o)
+        if abs(o.v) <= 2 * o.e or o.v == 0.0:
+            raise Uncertain("divisor too close to zero")
+        v = self.v / o.v
+        if o.e == 0.0 and self.e == 0.0 and v * o.v == self.v and (v == 0.0 or abs(v) > 2.0 ** -1000):
+            return BoundedFloat(v, 0.0) if math.isfinite(v) else BoundedFloat(v, math.inf)
+        e = (abs(self.v) * o.e + abs(o.v) * self.e) / (abs(o.v) * (abs(o.v) - o.e)) + abs(v) * U + _TINY
+        return BoundedFloat(v, e * (1 + 4 * U))
+
+    def __rtruediv__(self, o):
+        return _lift(o) / self
+
+    def __pow__(self, n):
+        if not isinstance(n, int) or n < 0:
+            n = int(n)
+        r = BoundedFloat(1.0, 0.0)
+        for _ in range(n):
+            r = r * self
+        return r
+
+    def sqrt(self) -> "BoundedFloat":
+        if self.v == 0.0 and self.e == 0.0:
+            return BoundedFloat(0.0, 0.0)
+        if self.v <= 2 * self.e:
+            raise Uncertain("square root of a value too close to zero")
+        v = math.sqrt(self.v)
+        return BoundedFloat(v, self.e / v + abs(v) * U * 2)
+
+    def __abs__(self):
+        return BoundedFloat(abs(self.v), self.e)
+
+    # comparisons: settled by the bound, or Uncertain --------------------------
+    def _sign_of_diff(self, o) -> int:
+        d = self - o
+        if d.v == 0.0 and d.e == 0.0:
+            return 0
+        if abs(d.v) > 2 * d.e * (1 + 8 * U):
+            return 1 if d.v > 0 else -1
+        raise Uncertain("float error bound too wide to decide")
+
+    def __lt__(self, o):
+        return self._sign_of_diff(o) < 0
+
+    def __le__(self, o):
+        return self._sign_of_diff(o) <= 0
+
+    def __gt__(self, o):
+        return self._sign_of_diff(o) > 0
+
+    def __ge__(self, o):
+        return self._sign_of_diff(o) >= 0
+
+    def __eq__(self, o):
+        return self._sign_of_diff(o) == 0
+
+    def __ne__(self, o):
+        return self._sign_of_diff(o) != 0
+
+    __hash__ = None
+
+
+class Exact:
+    """Exact arithmetic: numbers stay sympy objects."""
+
+    exact = True
+
+    @staticmethod
+    def num(x):
+        return x
+
+    @staticmethod
+    def acos(x):
+        return sp.acos(x)
+
+    @staticmethod
+    def degrees(rad):
+        return rad * 180 / sp.pi
+
+    @staticmethod
+    def rational(p: int, q: int = 1):
+        return sp.Rational(p, q)
+
+
+class Float:
+    """Float arithmetic with error bounds; comparisons too close to call raise Uncertain."""
+
+    exact = False
+
+    @staticmethod
+    def num(x):
+        return BoundedFloat.of(x)
+
+    @staticmethod
+    def acos(x):
+        v = min(1.0, max(-1.0, float(x)))
+        r = math.acos(v)
+        slope = 1 / math.sqrt(max(1e-300, 1 - min(1.0, abs(v) + x.e) ** 2)) if abs(v) + x.e < 1 else math.inf
+        return BoundedFloat(r, x.e * slope + r * U)
+
+    @staticmethod
+    def degrees(rad):
+        return rad * (180 / math.pi)
+
+    @staticmethod
+    def rational(p: int, q: int = 1):
+        return BoundedFloat.of(sp.Rational(p, q))
+
+
+def to_plain(x):
+    """A step value with BoundedFloats replaced by plain floats (for output)."""
+    if isinstance(x, BoundedFloat):
+        return x.v
+    if isinstance(x, tuple):
+        return tuple(to_plain(c) for c in x)
+    return x

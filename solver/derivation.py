@@ -1,0 +1,147 @@
+"""The spine of every solution: a derivation of named steps.
+
+Each quantity a student could be asked for (N, V·N, cos θ, I4, N_M, I …) is a
+:class:`Step` with a rule, its inputs, and its value. Steps are computed lazily and
+memoized by name, so a topic asks for the parts it must answer and only their
+dependencies are computed. The same structure gives the worked solution (render
+the steps in order), the answers (a part is a step), error-carried-forward grading
+(``substitute`` replaces a named step's value) and misconception checks (the same
+topic run with a wrong-rule convention).
+
+A degenerate quantity is an :class:`Undefined` value with a reason; a step whose
+input is undefined is itself undefined, with a reason that says which input.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping
+
+from .arith import BoundedFloat, Uncertain
+from .errors import DegenerateGeometry
+
+
+@dataclass(frozen=True)
+class Undefined:
+    """A quantity with no value; ``code`` keys the vi/en wording, ``params`` fill it."""
+
+    code: str
+    params: tuple = ()
+
+    @property
+    def reason(self) -> str:
+        from .report.wording import reason_text
+        return reason_text(self, "en")
+
+
+@dataclass(frozen=True)
+class Noted:
+    """A value returned by a step's compute together with a remark about it."""
+
+    value: Any
+    note: str
+    params: tuple = ()
+
+
+@dataclass(frozen=True)
+class Step:
+    name: str
+    rule: str
+    inputs: Mapping[str, Any]
+    value: Any
+    params: Mapping[str, Any] = field(default_factory=dict)
+    note: str | None = None
+    note_params: tuple = ()
+    substituted: bool = False
+
+
+def is_undefined(x) -> bool:
+    return isinstance(x, Undefined)
+
+
+def _to_float_kind(x):
+    """An exact twin's value, carried into the float path."""
+    if isinstance(x, tuple):
+        return tuple(_to_float_kind(c) for c in x)
+    if hasattr(x, "is_number") and getattr(x, "is_number", False):
+        return BoundedFloat.of(x)
+    return x
+
+
+class Derivation:
+    """Named, memoized steps, computed in one arithmetic (exact or bounded float)."""
+
+    def __init__(self, arith, substitute: Mapping[str, Any] | None = None,
+                 exact_twin: Callable[[], "Derivation"] | None = None):
+        self.arith = arith
+        self.substitute = dict(substitute or {})
+        self._exact_twin_factory = exact_twin
+        self._twin: Derivation | None = None
+        self.steps: dict[str, Step] = {}
+        self.warnings: list[tuple[str, tuple]] = []
+
+    # values -------------------------------------------------------------------
+    def has(self, name: str) -> bool:
+        return name in self.steps
+
+    def value(self, name: str):
+        return self.steps[name].value
+
+    def step(self, name: str, rule: str, compute: Callable[[], Any], *,
+             inputs: Mapping[str, Any] | None = None, params: Mapping[str, Any] | None = None,
+             allow_undefined: bool = False):
+        """Compute (once) and record the step ``name``; return its value.
+
+        An undefined input makes the step undefined without calling ``compute``,
+        unless ``allow_undefined`` (a verdict such as "degenerate" is still a value).
+        """
+        if name in self.steps:
+            return self.steps[name].value
+        inputs = dict(inputs or {})
+        note, note_params, substituted = None, (), False
+        if name in self.substitute:
+            value, substituted = self._given(self.substitute[name]), True
+        else:
+            bad = None if allow_undefined else next(
+                (k for k, v in inputs.items() if isinstance(v, Undefined)), None)
+            if bad is not None:
+                value = Undefined("depends_on_undefined", (bad, inputs[bad]))
+            else:
+                value = self._compute(name, compute)
+        if isinstance(value, Noted):
+            value, note, note_params = value.value, value.note, value.params
+        self.steps[name] = Step(name, rule, inputs, value, dict(params or {}), note, note_params, substituted)
+        return value
+
+    def _given(self, v):
+        if isinstance(v, tuple):
+            return tuple(self._given(c) for c in v)
+        if hasattr(v, "is_number") and v.is_number:
+            return self.arith.num(v)
+        return v
+
+    def _compute(self, name: str, compute: Callable[[], Any]):
+        try:
+            return compute()
+        except DegenerateGeometry as err:
+            return Undefined(err.code, err.params)
+        except Uncertain:
+            return self._from_exact_twin(name)
+
+    def _from_exact_twin(self, name: str):
+        """A float decision too close to call: take this step from the exact run."""
+        if self._exact_twin_factory is None:
+            raise RuntimeError(f"step {name}: exact arithmetic cannot be uncertain")
+        if self._twin is None:
+            self._twin = self._exact_twin_factory()
+        twin_step = self._twin.steps.get(name)
+        if twin_step is None:
+            raise RuntimeError(f"step {name} is missing from the exact run")
+        value = _to_float_kind(twin_step.value)
+        if twin_step.note:
+            return Noted(value, twin_step.note, twin_step.note_params)
+        return value
+
+    def warn(self, code: str, *params) -> None:
+        if (code, params) not in self.warnings:
+            self.warnings.append((code, params))

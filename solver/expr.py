@@ -1,0 +1,354 @@
+"""The one safe expression parser: text in, an exact sympy number out.
+
+Used for the numbers in problem files and for students' answers. Nothing here
+evaluates the text as Python: it is tokenized, rewritten into a small Python
+expression whose only names are our own placeholders, parsed with :mod:`ast`,
+checked against a whitelist, and walked to build sympy objects directly. Every
+refusal is an :class:`~solver.errors.ExpressionError` whose offset points at the
+offending character of the original text.
+
+Accepted syntax
+    numbers        ``2``, ``2.1036``, ``2,1036`` (decimal comma), ``.5``, ``1e-10``
+                   (read exactly from their decimal text: 0.25 is 1/4)
+    operators      ``+ - * / ** ^``, unary minus, parentheses, ``×`` ``·`` ``÷`` ``−``,
+                   ``²`` ``³``, postfix ``%`` (÷100) and ``°`` (degrees → radians)
+    implicit ×     ``2sqrt(3)``, ``2pi``, ``3(1+2)``, ``(1+2)(3+4)``, ``2√3``
+    functions      ``sqrt`` ``√`` ``cbrt`` ``∛`` ``abs``; ``sin cos tan`` take radians,
+                   ``sind cosd tand`` take degrees; ``asin acos atan`` (also ``arcsin`` …)
+                   return radians, ``asind acosd atand`` return degrees
+    constants      ``pi`` ``π`` ``e``
+
+Bounds (each refusal says which): text length, token count, parenthesis depth,
+syntax-tree size, exponent size, and the digits of any exact intermediate.
+
+>>> parse("(7+sqrt(2))/4")
+sqrt(2)/4 + 7/4
+>>> parse("2,5")
+5/2
+>>> parse("2sqrt(3)")
+2*sqrt(3)
+>>> parse("sind(30)")
+1/2
+"""
+
+from __future__ import annotations
+
+import ast
+import math
+import re
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .errors import ExpressionError
+
+MAX_LENGTH = 1000
+MAX_TOKENS = 400
+MAX_PAREN_DEPTH = 40
+MAX_NODES = 400
+MAX_BITS = 4000          # about 1200 decimal digits in a numerator or denominator
+MAX_LOG10 = 300          # refuse a power whose magnitude passes 10^300
+MAX_TRIG_ARG = 1e6       # refuse sin(10^300): no meaning, and costly to reduce
+
+_DEG = sp.pi / 180
+
+_CONSTANTS = {"pi": sp.pi, "e": sp.E}
+
+
+def _cbrt(x):
+    return sp.sign(x) * sp.cbrt(sp.Abs(x))
+
+
+_FUNCTIONS = {
+    "sqrt": sp.sqrt,
+    "cbrt": _cbrt,
+    "abs": sp.Abs,
+    "sin": sp.sin, "cos": sp.cos, "tan": sp.tan,
+    "sind": lambda x: sp.sin(x * _DEG), "cosd": lambda x: sp.cos(x * _DEG),
+    "tand": lambda x: sp.tan(x * _DEG),
+    "asin": sp.asin, "acos": sp.acos, "atan": sp.atan,
+    "arcsin": sp.asin, "arccos": sp.acos, "arctan": sp.atan,
+    "asind": lambda x: sp.asin(x) / _DEG, "acosd": lambda x: sp.acos(x) / _DEG,
+    "atand": lambda x: sp.atan(x) / _DEG,
+}
+_TRIG = {"sin", "cos", "tan", "sind", "cosd", "tand"}
+
+# Characters rewritten before tokenizing: (replacement, is-a-prefix-function)
+_UNICODE = {
+    "×": "*", "·": "*", "⋅": "*", "∙": "*", "÷": "/", "−": "-", "–": "-", "—": "-",
+    "π": "pi", "²": "^2", "³": "^3", "％": "%",
+}
+
+_TOKEN = re.compile(r"""
+    (?P<num>(?:\d+(?:[.,]\d*)?|[.]\d+)(?:[eE][+-]?\d+)?)
+  | (?P<name>[A-Za-z_][A-Za-z_0-9]*)
+  | (?P<op>\*\*|[-+*/^()%°√∛])
+  | (?P<space>[ \t\r\n]+)
+""", re.VERBOSE)
+
+
+@dataclass(frozen=True)
+class _Tok:
+    kind: str      # num | name | op
+    text: str
+    pos: int       # offset in the original text
+
+
+def _tokenize(text: str) -> list[_Tok]:
+    toks: list[_Tok] = []
+    i = 0
+    while i < len(text):
+        ch = text[i]
+        if ch in _UNICODE:
+            rep = _UNICODE[ch]
+            for sub in _TOKEN.finditer(rep):
+                kind = sub.lastgroup
+                toks.append(_Tok(kind, sub.group(), i))
+            i += 1
+            continue
+        m = _TOKEN.match(text, i)
+        if not m:
+            raise ExpressionError(text, i, _describe_bad_char(ch))
+        if m.lastgroup != "space":
+            toks.append(_Tok(m.lastgroup, m.group(), i))
+        i = m.end()
+        if len(toks) > MAX_TOKENS:
+            raise ExpressionError(text, i, f"too long: more than {MAX_TOKENS} symbols")
+    return toks
+
+
+def _describe_bad_char(ch: str) -> str:
+    if ch == "\x00":
+        return "NUL character is not allowed"
+    if not ch.isprintable() or ch in "\u200b\u200c\u200d\u200e\u200f\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069\ufeff":
+        return f"invisible or control character U+{ord(ch):04X} is not allowed"
+    return f"unexpected character {ch!r}"
+
+
+def _is_value_end(t: _Tok) -> bool:
+    return t.kind == "num" or (t.kind == "name" and t.text not in _FUNCTIONS) or t.text in (")", "%", "°")
+
+
+def _is_value_start(t: _Tok) -> bool:
+    return t.kind in ("num", "name") or t.text == "("
+
+
+class _Rewriter:
+    """Turns tokens into Python source with placeholder names, keeping a position map."""
+
+    def __init__(self, text: str, toks: list[_Tok]):
+        self.text, self.toks = text, toks
+        self.out: list[str] = []
+        self.posmap: list[int] = []          # source column -> original offset
+        self.numbers: dict[str, sp.Rational] = {}
+
+    def emit(self, s: str, pos: int) -> None:
+        self.out.append(s)
+        self.posmap.extend([pos] * len(s))
+
+    def run(self) -> str:
+        toks, depth = self.toks, 0
+        for k, t in enumerate(toks):
+            prev = toks[k - 1] if k else None
+            if prev is not None and _is_value_end(prev) and _is_value_start(t):
+                if prev.kind == "num" and t.kind == "num":
+                    raise ExpressionError(self.text, t.pos, "two numbers in a row: missing operator?")
+                self.emit("*", t.pos)
+            if t.text == "(":
+                depth += 1
+                if depth > MAX_PAREN_DEPTH:
+                    raise ExpressionError(self.text, t.pos, f"parentheses nested deeper than {MAX_PAREN_DEPTH}")
+            elif t.text == ")":
+                depth -= 1
+            self._emit_token(k, t)
+        self.emit(" ", len(self.text))
+        return "".join(self.out)
+
+    def _emit_token(self, k: int, t: _Tok) -> None:
+        if t.kind == "num":
+            name = f"_n{len(self.numbers)}"
+            self.numbers[name] = _decimal(self.text, t)
+            self.emit(name, t.pos)
+        elif t.kind == "name":
+            if t.text not in _FUNCTIONS and t.text not in _CONSTANTS:
+                raise ExpressionError(self.text, t.pos, f"unknown name {t.text!r}")
+            nxt = self.toks[k + 1] if k + 1 < len(self.toks) else None
+            if t.text in _FUNCTIONS and (nxt is None or nxt.text != "("):
+                raise ExpressionError(self.text, t.pos, f"{t.text} needs parentheses: {t.text}(...)")
+            self.emit(t.text, t.pos)
+        elif t.text == "^":
+            self.emit("**", t.pos)
+        elif t.text == "%":
+            self.emit("*_pct", t.pos)
+        elif t.text == "°":
+            self.emit("*_deg", t.pos)
+        else:
+            self.emit(t.text, t.pos)
+
+
+def _expand_radicals(text: str, toks: list[_Tok]) -> list[_Tok]:
+    """√2 binds to the one number or constant after it (√2/4 is sqrt(2)/4); √(…) is a call."""
+    out: list[_Tok] = []
+    k = 0
+    while k < len(toks):
+        t = toks[k]
+        if t.text not in ("√", "∛"):
+            out.append(t)
+            k += 1
+            continue
+        fn = _Tok("name", "sqrt" if t.text == "√" else "cbrt", t.pos)
+        nxt = toks[k + 1] if k + 1 < len(toks) else None
+        if nxt is not None and nxt.text == "(":
+            out.append(fn)
+            k += 1
+        elif nxt is not None and (nxt.kind == "num" or nxt.text in _CONSTANTS):
+            out += [fn, _Tok("op", "(", t.pos), nxt, _Tok("op", ")", nxt.pos)]
+            k += 2
+        else:
+            raise ExpressionError(text, t.pos, f"{t.text} must be followed by a number or (…)")
+    return out
+
+
+def _decimal(text: str, t: _Tok) -> sp.Rational:
+    s = t.text.replace(",", ".")
+    mant, _, exp = s.lower().partition("e")
+    if exp and abs(int(exp)) > MAX_LOG10:
+        raise ExpressionError(text, t.pos, f"exponent {exp} is too large")
+    if len(mant) > 300:
+        raise ExpressionError(text, t.pos, "number has too many digits")
+    if mant.endswith("."):
+        mant += "0"
+    if mant.startswith("."):
+        mant = "0" + mant
+    return sp.Rational(mant) * sp.Integer(10) ** int(exp or 0)
+
+
+def parse(text: str, *, max_length: int = MAX_LENGTH) -> sp.Expr:
+    """Parse ``text`` into an exact real sympy number, or raise ExpressionError."""
+    if not isinstance(text, str):
+        raise ExpressionError(str(text), 0, "not text")
+    if len(text) > max_length:
+        raise ExpressionError(text[:200], 0, f"too long: {len(text)} characters (limit {max_length})")
+    if not text.strip():
+        raise ExpressionError(text, 0, "empty expression")
+    toks = _expand_radicals(text, _tokenize(text))
+    rw = _Rewriter(text, toks)
+    source = rw.run()
+    try:
+        tree = ast.parse(source.strip() or "0", mode="eval")
+    except SyntaxError as exc:
+        col = (exc.offset or 1) - 1
+        pos = rw.posmap[min(col, len(rw.posmap) - 1)] if rw.posmap else 0
+        raise ExpressionError(text, min(pos, len(text)), "syntax error") from None
+    except (RecursionError, MemoryError):
+        raise ExpressionError(text, 0, "expression nested too deeply") from None
+    builder = _Builder(text, rw)
+    value = builder.build(tree.body, 0)
+    return value
+
+
+class _Builder:
+    """Walks a whitelisted syntax tree and builds sympy numbers, bounding their cost."""
+
+    def __init__(self, text: str, rw: _Rewriter):
+        self.text, self.rw, self.nodes = text, rw, 0
+
+    def pos(self, node: ast.AST) -> int:
+        col = getattr(node, "col_offset", 0)
+        return self.rw.posmap[col] if col < len(self.rw.posmap) else 0
+
+    def fail(self, node: ast.AST, reason: str):
+        raise ExpressionError(self.text, self.pos(node), reason)
+
+    def build(self, node: ast.AST, depth: int) -> sp.Expr:
+        self.nodes += 1
+        if self.nodes > MAX_NODES:
+            self.fail(node, f"expression too large (more than {MAX_NODES} parts)")
+        if depth > MAX_PAREN_DEPTH * 2:
+            self.fail(node, "expression nested too deeply")
+        if isinstance(node, ast.Name):
+            return self.name(node)
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+            v = self.build(node.operand, depth + 1)
+            return -v if isinstance(node.op, ast.USub) else v
+        if isinstance(node, ast.BinOp):
+            return self.binop(node, depth)
+        if isinstance(node, ast.Call):
+            return self.call(node, depth)
+        return self.fail(node, "not allowed here")
+
+    def name(self, node: ast.Name) -> sp.Expr:
+        if node.id in self.rw.numbers:
+            return self.rw.numbers[node.id]
+        if node.id in _CONSTANTS:
+            return _CONSTANTS[node.id]
+        if node.id == "_pct":
+            return sp.Rational(1, 100)
+        if node.id == "_deg":
+            return _DEG
+        return self.fail(node, f"{node.id} is a function, not a number")
+
+    def binop(self, node: ast.BinOp, depth: int) -> sp.Expr:
+        a = self.build(node.left, depth + 1)
+        b = self.build(node.right, depth + 1)
+        op = node.op
+        if isinstance(op, ast.Add):
+            r = a + b
+        elif isinstance(op, ast.Sub):
+            r = a - b
+        elif isinstance(op, ast.Mult):
+            r = a * b
+        elif isinstance(op, ast.Div):
+            if b.is_zero:
+                self.fail(node.right, "division by zero")
+            r = a / b
+        elif isinstance(op, ast.Pow):
+            r = self.power(node, a, b)
+        else:
+            return self.fail(node, "operator not allowed")
+        return self.checked(node, r)
+
+    def power(self, node: ast.BinOp, a: sp.Expr, b: sp.Expr) -> sp.Expr:
+        if not b.is_number or not a.is_number:
+            self.fail(node, "power of a non-number")
+        if a.is_zero and (b.is_negative or b.is_zero):
+            self.fail(node, "0 to a power that is not positive")
+        try:
+            fb = float(b)
+            fa = abs(float(a))
+        except (TypeError, ValueError, OverflowError):
+            return self.fail(node, "power too large")
+        if abs(fb) > 10_000 or (fa > 0 and abs(fb * math.log10(fa)) > MAX_LOG10):
+            self.fail(node, "power too large")
+        if b.is_Rational and not b.is_Integer and b.q > 12:
+            self.fail(node, "fractional exponent with a large denominator")
+        return a ** b
+
+    def call(self, node: ast.Call, depth: int) -> sp.Expr:
+        if not isinstance(node.func, ast.Name) or node.func.id not in _FUNCTIONS:
+            self.fail(node, "call not allowed")
+        if node.keywords or len(node.args) != 1:
+            self.fail(node, f"{node.func.id} takes exactly one argument")
+        arg = self.build(node.args[0], depth + 1)
+        name = node.func.id
+        if name in _TRIG:
+            try:
+                big = abs(float(arg)) > MAX_TRIG_ARG
+            except (TypeError, ValueError, OverflowError):
+                big = True
+            if big:
+                self.fail(node.args[0], "angle too large")
+        if name == "sqrt" and arg.is_negative:
+            self.fail(node.args[0], "square root of a negative number")
+        if name in ("asin", "acos", "arcsin", "arccos", "asind", "acosd") and abs(float(arg)) > 1:
+            self.fail(node.args[0], f"{name} needs an argument between -1 and 1")
+        return self.checked(node, _FUNCTIONS[name](arg))
+
+    def checked(self, node: ast.AST, r: sp.Expr) -> sp.Expr:
+        if r.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+            self.fail(node, "undefined value (division by zero or infinity)")
+        if r.has(sp.I):
+            self.fail(node, "not a real number")
+        if r.is_Rational and max(abs(r.p).bit_length(), r.q.bit_length()) > MAX_BITS:
+            self.fail(node, "number too large")
+        return r

@@ -1,0 +1,234 @@
+"""Problem files: TOML in, a validated, exact, frozen :class:`Problem` out.
+
+Every malformed file gives one :class:`~solver.errors.ProblemError` naming the
+file, the field and the reason. Numbers are exact: TOML integers become sympy
+Integers, TOML floats are read from their decimal text (0.25 is 1/4), and strings
+go through the safe parser (:mod:`solver.expr`).
+"""
+
+from __future__ import annotations
+
+import fnmatch
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import sympy as sp
+
+from . import conventions as conv
+from .errors import ExpressionError, ProblemError
+from .expr import parse
+
+TOPICS = ("vectors", "backface", "zbuffer", "depthsort", "lambert", "gouraud", "phong")
+
+
+@dataclass(frozen=True)
+class Problem:
+    id: str
+    topic: str
+    title: Mapping[str, str]
+    given: Mapping[str, Any]
+    conventions: Mapping[str, Any]
+    source: str = ""
+    ask: tuple[str, ...] = ()
+    path: str = "<string>"
+    raw: Mapping[str, Any] = field(default_factory=dict, repr=False, compare=False)
+
+    def parts(self) -> list[str]:
+        """Every answer part of this problem, in the order a solution gives them."""
+        from .topics import topic_module
+        return topic_module(self.topic).parts(self)
+
+    def wanted_parts(self) -> list[str]:
+        """The parts ``ask`` selects (all of them when ``ask`` is empty)."""
+        return select_parts(self.parts(), self.ask)
+
+
+def select_parts(parts: list[str], ask) -> list[str]:
+    """Parts matching ``ask``: an exact name, a prefix (``faces.AED``) or a glob (``faces.*.N``)."""
+    if not ask:
+        return list(parts)
+    return [p for p in parts if any(_matches(p, a) for a in ask)]
+
+
+def _matches(part: str, pattern: str) -> bool:
+    return part == pattern or part.startswith(pattern + ".") or fnmatch.fnmatchcase(part, pattern)
+
+
+def _exact_float(text: str) -> sp.Rational:
+    """TOML float → exact rational from its decimal text (inf and nan refused)."""
+    clean = text.replace("_", "")
+    if clean.lstrip("+-") in ("inf", "nan"):
+        raise ValueError(f"{text} is not a finite number")
+    return sp.Rational(clean)
+
+
+class Fields:
+    """Typed access to one table of a problem file; each failure names file and field."""
+
+    def __init__(self, file: str, prefix: str, table: Mapping[str, Any]):
+        self.file, self.prefix, self.table = file, prefix, table
+
+    def where(self, key: str) -> str:
+        return f"{self.prefix}.{key}" if self.prefix else key
+
+    def fail(self, key: str, reason: str):
+        raise ProblemError(self.file, self.where(key), reason)
+
+    def has(self, key: str) -> bool:
+        return key in self.table
+
+    def raw(self, key: str, default=...):
+        if key not in self.table:
+            if default is ...:
+                self.fail(key, "missing")
+            return default
+        return self.table[key]
+
+    def sub(self, key: str) -> "Fields":
+        value = self.raw(key)
+        if not isinstance(value, dict):
+            self.fail(key, f"expected a table, got {_kind(value)}")
+        return Fields(self.file, self.where(key), value)
+
+    def number(self, key: str, default=...):
+        value = self.raw(key, default)
+        if value is default and default is not ...:
+            return default
+        return number(value, self.file, self.where(key))
+
+    def vector(self, key: str, dims=(3,)):
+        return vector(self.raw(key), self.file, self.where(key), dims)
+
+    def string(self, key: str, default=...):
+        value = self.raw(key, default)
+        if value is default and default is not ...:
+            return default
+        if not isinstance(value, str):
+            self.fail(key, f"expected text, got {_kind(value)}")
+        return value
+
+    def points(self, key: str, dims=(3,)) -> dict[str, tuple]:
+        table = self.raw(key)
+        if not isinstance(table, dict) or not table:
+            self.fail(key, "expected a table of named points, e.g. { A = [0, 0, 1] }")
+        return {str(name): vector(v, self.file, f"{self.where(key)}.{name}", dims) for name, v in table.items()}
+
+
+def _kind(value) -> str:
+    return {bool: "a boolean", int: "an integer", str: "text", list: "a list", dict: "a table"}.get(
+        type(value), type(value).__name__)
+
+
+def number(value, file: str, where: str) -> sp.Expr:
+    """One exact number from an int, an exact TOML float, or a safe-syntax string."""
+    if isinstance(value, bool):
+        raise ProblemError(file, where, "expected a number, got a boolean")
+    if isinstance(value, int):
+        return sp.Integer(value)
+    if isinstance(value, sp.Rational):
+        return value
+    if isinstance(value, str):
+        try:
+            return parse(value)
+        except ExpressionError as err:
+            raise ProblemError(file, where, f"cannot read {value!r} as a number: {err}") from None
+    raise ProblemError(file, where, f"expected a number, got {_kind(value)}")
+
+
+def vector(value, file: str, where: str, dims=(3,)) -> tuple:
+    if not isinstance(value, list):
+        raise ProblemError(file, where, f"expected a list of {'/'.join(map(str, dims))} numbers, got {_kind(value)}")
+    if len(value) not in dims:
+        raise ProblemError(file, where, f"expected {' or '.join(map(str, dims))} numbers, got {len(value)}")
+    return tuple(number(c, file, f"{where}[{i}]") for i, c in enumerate(value))
+
+
+def split_names(spec, names: Mapping[str, Any], file: str, where: str) -> list[str]:
+    """Point names of a face: ``"AED"`` (longest known names first), or a list of names."""
+    if isinstance(spec, list):
+        out = [str(n) for n in spec]
+    elif isinstance(spec, str):
+        out = _split_string(spec, names, file, where)
+    else:
+        raise ProblemError(file, where, f"expected point names like \"ABC\" or [\"A\", \"B\", \"C\"], got {_kind(spec)}")
+    for n in out:
+        if n not in names:
+            raise ProblemError(file, where, f"unknown point name {n!r}")
+    return out
+
+
+def _split_string(spec: str, names: Mapping[str, Any], file: str, where: str) -> list[str]:
+    text = "".join(c for c in spec if c not in " ,-")
+    by_length = sorted(names, key=len, reverse=True)
+    out, i = [], 0
+    while i < len(text):
+        hit = next((n for n in by_length if text.startswith(n, i)), None)
+        if hit is None:
+            raise ProblemError(file, where, f"unknown point name at {text[i:]!r} in {spec!r}")
+        out.append(hit)
+        i += len(hit)
+    return out
+
+
+def load_problem(path: str | Path) -> Problem:
+    """Read and validate one problem file."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as err:
+        raise ProblemError(str(path), "", f"cannot read: {err.strerror}") from None
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as err:
+        raise ProblemError(str(path), "", f"not UTF-8 text (byte {err.start})") from None
+    return parse_problem(text, str(path))
+
+
+def parse_problem(text: str, file: str = "<string>") -> Problem:
+    """Validate problem-file text (TOML); ``file`` names it in errors."""
+    try:
+        raw = tomllib.loads(text, parse_float=_exact_float)
+    except (tomllib.TOMLDecodeError, ValueError) as err:
+        raise ProblemError(file, "", f"bad TOML: {err}") from None
+    top = Fields(file, "", raw)
+    pid = top.string("id")
+    topic = top.string("topic")
+    if topic not in TOPICS:
+        top.fail("topic", f"unknown topic {topic!r}; expected one of {', '.join(TOPICS)}")
+    title = _title(top)
+    ask = top.raw("ask", [])
+    if not isinstance(ask, list) or not all(isinstance(a, str) for a in ask):
+        top.fail("ask", "expected a list of part names")
+    from .topics import topic_module
+    module = topic_module(topic)
+    given = module.read_given(top.sub("given"))
+    conventions = _conventions(top, topic)
+    problem = Problem(pid, topic, title, given, conventions, top.string("source", ""), tuple(ask), file, raw)
+    parts = module.parts(problem)
+    for a in ask:
+        if not select_parts(parts, [a]):
+            top.fail("ask", f"unknown part {a!r}; this problem has: {', '.join(parts)}")
+    return problem
+
+
+def _title(top: Fields) -> dict[str, str]:
+    t = top.sub("title")
+    return {lang: t.string(lang) for lang in ("vi", "en")}
+
+
+def _conventions(top: Fields, topic: str) -> dict:
+    overrides = top.raw("conventions", {})
+    if not isinstance(overrides, dict):
+        top.fail("conventions", "expected a table")
+    try:
+        return conv.resolve(topic, overrides)
+    except KeyError as err:
+        name = err.args[0]
+        known = ", ".join(conv.TOPIC_CONVENTIONS[topic]) or "none"
+        raise ProblemError(top.file, f"conventions.{name}", f"unknown convention for {topic} (known: {known})") from None
+    except ValueError as err:
+        name = err.args[0]
+        choices = ", ".join(repr(c) for c in conv.CONVENTIONS[name].choices)
+        raise ProblemError(top.file, f"conventions.{name}", f"expected one of {choices}") from None

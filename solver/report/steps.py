@@ -1,0 +1,95 @@
+"""A step as the lines of a model answer: what is computed, the formula, the numbers, the result."""
+
+from __future__ import annotations
+
+import re
+
+from ..derivation import Step, Undefined
+from . import format as fmt
+from .wording import RULES, formula_text, note_text, rule_text, status_text
+
+
+def _p(x, lang) -> str:
+    """A component as a factor: negatives and sums in parentheses."""
+    s = fmt.exact(x, lang)
+    return f"({s})" if s.startswith("-") or " " in s else s
+
+
+def _dot_expansion(a, b, lang) -> str:
+    return " + ".join(f"{_p(x, lang)}·{_p(y, lang)}" for x, y in zip(a, b))
+
+
+def _cross_expansion(a, b, lang) -> str:
+    (a1, a2, a3), (b1, b2, b3) = a, b
+    q = lambda x: _p(x, lang)  # noqa: E731
+    sep = "; " if lang == "vi" else ", "
+    return (f"({q(a2)}·{q(b3)} − {q(a3)}·{q(b2)}{sep}−({q(a1)}·{q(b3)} − {q(a3)}·{q(b1)}){sep}"
+            f"{q(a1)}·{q(b2)} − {q(a2)}·{q(b1)})")
+
+
+def substitution(step: Step, lang: str) -> str | None:
+    """The formula with the step's numbers put in, or None when nothing is worth showing."""
+    ins = list(step.inputs.values())
+    rule = step.rule
+    if rule in ("dot", "view_dot_normal") and len(ins) == 2:
+        return _dot_expansion(ins[0], ins[1], lang)
+    if rule in ("cross", "face_normal_cross") and len(ins) == 2:
+        return _cross_expansion(ins[0], ins[1], lang)
+    if rule == "length":
+        return "√(" + " + ".join(f"{_p(c, lang)}²" for c in ins[0]) + ")"
+    if rule.startswith("backface_test") and fmt.is_number(ins[0]):
+        return f"{fmt.exact(ins[0], lang)} {_sign_symbol(ins[0])} 0"
+    template = RULES.get(rule, {}).get("subst")
+    if template:
+        values = {k: fmt.exact(v, lang) for k, v in step.inputs.items()}
+        values.update({f"_{i}": fmt.exact(v, lang) for i, v in enumerate(ins)})
+        values.update({k: str(v) for k, v in step.params.items() if k not in values})
+        return re.sub(r"\{(\d+)\}", r"{_\1}", template).format_map(_Missing(values))
+    return None
+
+
+def _sign_symbol(x) -> str:
+    return ">" if x > 0 else ("<" if x < 0 else "=")
+
+
+class _Missing(dict):
+    def __missing__(self, key):
+        return "{" + key + "}"
+
+
+def result(step: Step, lang: str) -> str:
+    v = step.value
+    if isinstance(v, Undefined):
+        return ("không xác định: " if lang == "vi" else "undefined: ") + fmt.exact(v, lang)
+    if isinstance(v, str):
+        return status_text(v, lang)
+    if isinstance(v, list):
+        return fmt.exact(v, lang)
+    text = fmt.exact(v, lang)
+    if fmt.needs_decimal(v):
+        text += " ≈ " + fmt.approx(v, lang)
+    return text
+
+
+def step_view(step: Step, lang: str) -> dict:
+    """What a template needs to print one step."""
+    params = dict(step.params)
+    if "which" in params:
+        params["which"] = status_text(params["which"], lang)
+    formula = formula_text(step.rule, params, lang)
+    return {
+        "name": step.name,
+        "title": rule_text(step.rule, lang, params),
+        "formula": formula,
+        "substitution": None if step.substituted else substitution(step, lang),
+        "result": result(step, lang),
+        "note": note_text(step.note, lang, step.note_params) if step.note else None,
+        "substituted": step.substituted,
+        "symbol": _symbol(formula),
+    }
+
+
+def _symbol(formula: str) -> str:
+    """The quantity a formula defines ("N" in "N = AE × AD"), if it defines one."""
+    head, eq, _ = formula.partition(" = ")
+    return head if eq and len(head) <= 8 else ""

@@ -1,0 +1,20 @@
+"""Words shared by all topics (see solver.report.wording)."""
+
+STATUS = {
+    "visible": {"en": "visible", "vi": "nhìn thấy"},
+    "hidden": {"en": "hidden", "vi": "bị khuất"},
+    "edge_on": {"en": "edge-on", "vi": "nhìn thấy theo cạnh (V·N = 0)"},
+    "degenerate": {"en": "degenerate", "vi": "suy biến"},
+}
+
+REASONS: dict[str, dict[str, str]] = {
+    "zero_vector": {"en": "the zero vector has no direction", "vi": "véc tơ không không có hướng"},
+    "zero_vector_named": {"en": "{0} is the zero vector: the angle is undefined",
+                          "vi": "{0} là véc tơ không: góc không xác định"},
+    "collinear": {"en": "the points are collinear: they span no plane",
+                  "vi": "các điểm thẳng hàng: không xác định mặt phẳng"},
+    "collinear_face": {"en": "all vertices of face {0} are collinear: it has no normal",
+                       "vi": "mọi đỉnh của mặt {0} thẳng hàng: mặt không có véc tơ pháp tuyến"},
+    "depends_on_undefined": {"en": "{0} is undefined ({1})", "vi": "{0} không xác định ({1})"},
+}
+

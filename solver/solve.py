@@ -1,0 +1,63 @@
+"""Run a topic's solver on a problem: exactly (worked solutions) or in floats (speed)."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+from .arith import Exact, Float, to_plain
+from .derivation import Derivation, Step
+from .problem import Problem, select_parts
+from .topics import topic_module
+
+
+@dataclass(frozen=True)
+class Solution:
+    problem: Problem
+    exact: bool
+    parts: tuple[str, ...]
+    steps: tuple[Step, ...]
+    answers: Mapping[str, Any]
+    warnings: tuple[tuple[str, tuple], ...]
+
+    @property
+    def conventions(self) -> Mapping[str, Any]:
+        return self.problem.conventions
+
+    def value(self, part: str):
+        """The answer to ``part`` (floats are plain floats in the float path)."""
+        return self.answers[part]
+
+    def step(self, name: str) -> Step:
+        return next(s for s in self.steps if s.name == name)
+
+
+def solve(problem: Problem, *, exact: bool = True, ask=None,
+          substitute: Mapping[str, Any] | None = None,
+          conventions: Mapping[str, Any] | None = None) -> Solution:
+    """Solve ``problem``.
+
+    exact       sympy numbers (worked solutions) or bounded floats (fast; same decisions)
+    ask         part names or patterns limiting the work (default: the problem's ``ask``)
+    substitute  step name -> exact value, used instead of computing that step
+                (error-carried-forward grading re-runs with a student's value)
+    conventions overrides of the problem's conventions (misconception checks)
+    """
+    if conventions:
+        problem = dataclasses.replace(problem, conventions={**problem.conventions, **conventions})
+    module = topic_module(problem.topic)
+    parts = select_parts(module.parts(problem), ask if ask is not None else problem.ask)
+
+    def run(arith, twin=None) -> Derivation:
+        d = Derivation(arith, substitute, twin)
+        module.solve_parts(problem, d, parts)
+        return d
+
+    d = run(Exact) if exact else run(Float, lambda: run(Exact))
+    answers = {p: to_plain(d.value(p)) for p in parts if d.has(p)}
+    steps = tuple(d.steps.values())
+    if not exact:
+        steps = tuple(dataclasses.replace(s, value=to_plain(s.value),
+                                          inputs={k: to_plain(v) for k, v in s.inputs.items()}) for s in steps)
+    return Solution(problem, exact, tuple(parts), steps, answers, tuple(d.warnings))

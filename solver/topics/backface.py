@@ -1,0 +1,232 @@
+"""Back-face removal: face normals from vertex order, the view vector, the sign of V·N.
+
+Default (the slides): N = (v2 − v1) × (v3 − v1) for vertices in listed order,
+V = P − v1 from the face toward the eye P (parallel view: V = −direction),
+visible iff V·N ≥ 0, with V·N = 0 reported as edge-on.
+
+The interior reference point of the solid is the centroid of all its vertices
+(exact for convex solids, which the course uses): a normal pointing toward it
+points inward, and an eye on the inner side of every face is inside the solid.
+"""
+
+from __future__ import annotations
+
+from .. import geometry as g
+from ..arith import Uncertain
+from ..derivation import Noted, Undefined
+from ..errors import DegenerateGeometry
+from ..problem import split_names
+
+FACE_PARTS = ("N", "V", "VdotN", "status")
+SET_PARTS = ("visible", "hidden", "edge_on", "degenerate")
+
+
+def read_given(f) -> dict:
+    points = f.points("points")
+    faces = _read_faces(f, points)
+    has_eye, has_dir = f.has("eye"), f.has("view_direction")
+    if has_eye == has_dir:
+        f.fail("eye", "give exactly one of eye (a point) or view_direction (parallel view)")
+    given = {"points": points, "faces": faces}
+    if has_eye:
+        given["eye"] = f.vector("eye")
+    else:
+        given["view_direction"] = f.vector("view_direction")
+        if g.is_zero_vector(given["view_direction"]):
+            f.fail("view_direction", "the zero vector is not a direction")
+    return given
+
+
+def _read_faces(f, points) -> dict[str, list[str]]:
+    spec = f.raw("faces")
+    where = f.where("faces")
+    if isinstance(spec, dict):
+        items = [(str(k), v, f"{where}.{k}") for k, v in spec.items()]
+    elif isinstance(spec, list):
+        items = [(_face_name(v), v, f"{where}[{i}]") for i, v in enumerate(spec)]
+    else:
+        f.fail("faces", "expected a list of faces (\"AED\" or [\"A\", \"E\", \"D\"]) or a table name → points")
+    faces: dict[str, list[str]] = {}
+    for name, v, at in items:
+        names = split_names(v, points, f.file, at)
+        if len(names) < 3:
+            f.fail(at.removeprefix(f.prefix + "."), f"a face needs at least 3 points, got {len(names)}")
+        if name in faces:
+            f.fail(at.removeprefix(f.prefix + "."), f"face {name!r} is listed twice")
+        faces[name] = names
+    if not faces:
+        f.fail("faces", "no faces")
+    return faces
+
+
+def _face_name(v) -> str:
+    if isinstance(v, str):
+        return "".join(c for c in v if c not in " ,-")
+    if isinstance(v, list):
+        names = [str(n) for n in v]
+        return "".join(names) if all(len(n) == 1 for n in names) else "-".join(names)
+    return str(v)
+
+
+def parts(problem) -> list[str]:
+    out = [f"faces.{F}.{p}" for F in problem.given["faces"] for p in FACE_PARTS]
+    out += list(SET_PARTS)
+    if problem.conventions["orientation"] == "outward":
+        out.append("flipped")
+    return out
+
+
+class _Backface:
+    def __init__(self, problem, d):
+        self.p, self.d, self.ar = problem, d, d.arith
+        self.conv = problem.conventions
+        gv = problem.given
+        self.points = {k: tuple(self.ar.num(c) for c in v) for k, v in gv["points"].items()}
+        self.faces = gv["faces"]
+        self.eye = tuple(self.ar.num(c) for c in gv["eye"]) if "eye" in gv else None
+        self.direction = tuple(self.ar.num(c) for c in gv["view_direction"]) if self.eye is None else None
+
+    def verts(self, F):
+        return [self.points[n] for n in self.faces[F]]
+
+    # normals ----------------------------------------------------------------------
+    def listed_normal(self, F):
+        """N from the first three vertices (or the first non-collinear triple)."""
+        name = f"faces.{F}.N_listed" if self.conv["orientation"] == "outward" else f"faces.{F}.N"
+        if self.d.has(name):
+            return self.d.value(name)
+        vs = self.verts(F)
+        tri = g.first_noncollinear(vs)
+        if tri is None:
+            return self.d.step(name, "face_normal", lambda: _raise("collinear_face", F),
+                               inputs={"v1": vs[0], "v2": vs[1], "v3": vs[2]}, params={"face": F})
+        i, j, k = tri
+        names = self.faces[F]
+        e1 = self.d.step(f"faces.{F}.e1", "edge_vector", lambda: g.sub(vs[j], vs[i]),
+                         inputs={names[j]: vs[j], names[i]: vs[i]}, params={"from": names[i], "to": names[j]})
+        e2 = self.d.step(f"faces.{F}.e2", "edge_vector", lambda: g.sub(vs[k], vs[i]),
+                         inputs={names[k]: vs[k], names[i]: vs[i]}, params={"from": names[i], "to": names[k]})
+        skipped = (j, k) != (1, 2)
+        return self.d.step(name, "face_normal_cross",
+                           lambda: Noted(g.cross(e1, e2), "skipped_collinear") if skipped else g.cross(e1, e2),
+                           inputs={"a": e1, "b": e2},
+                           params={"face": F, "a": f"{names[i]}{names[j]}", "b": f"{names[i]}{names[k]}"})
+
+    def interior(self):
+        used = sorted({n for vs in self.faces.values() for n in vs}, key=list(self.p.given["points"]).index)
+        return self.d.step("interior", "interior_point", lambda: g.centroid([self.points[n] for n in used]),
+                           inputs={n: self.points[n] for n in used})
+
+    def outward_side(self, F, N):
+        """+1 if N points away from the interior reference point, −1 toward it, 0 unknown."""
+        if self.conv["orientation"] == "outward":
+            c = self.interior()
+        else:   # only for warnings: not a step of the solution
+            c = g.centroid(list(self.points.values()))
+        s = g.dot(N, g.sub(self.verts(F)[0], c))
+        return 1 if s > 0 else (-1 if s < 0 else 0)
+
+    def normal(self, F):
+        N0 = self.listed_normal(F)
+        if self.conv["orientation"] != "outward":
+            if not isinstance(N0, Undefined):
+                self._check_inward(F, N0)
+            return N0
+
+        def compute():
+            side = self.outward_side(F, N0)
+            if side < 0:
+                return Noted(g.scale(-1, N0), "flipped_outward")
+            if side == 0:
+                self.d.warn("orientation_unknown", F)
+            return N0
+        return self.d.step(f"faces.{F}.N", "orient_outward", compute,
+                           inputs={"N": N0, "c": self.interior()}, params={"face": F})
+
+    def _check_inward(self, F, N0):
+        try:
+            side = self.outward_side(F, N0)
+        except Uncertain:   # a warning is not worth an exact re-run
+            return
+        if side < 0:
+            self.d.warn("normal_inward", F)
+
+    # view and test ----------------------------------------------------------------
+    def view(self, F):
+        v1 = self.verts(F)[0]
+        to_eye = self.conv["view_vector"] == "to_eye"
+        if self.eye is not None:
+            rule = "view_vector_to_eye" if to_eye else "view_vector_from_eye"
+            compute = (lambda: g.sub(self.eye, v1)) if to_eye else (lambda: g.sub(v1, self.eye))
+            inputs = {"P": self.eye, "v1": v1}
+        else:
+            rule = "view_vector_parallel_to_eye" if to_eye else "view_vector_parallel_from_eye"
+            compute = (lambda: g.scale(-1, self.direction)) if to_eye else (lambda: self.direction)
+            inputs = {"d": self.direction}
+        return self.d.step(f"faces.{F}.V", rule, compute, inputs=inputs,
+                           params={"face": F, "v1": self.faces[F][0]})
+
+    def vdotn(self, F):
+        V, N = self.view(F), self.normal(F)
+        return self.d.step(f"faces.{F}.VdotN", "view_dot_normal", lambda: g.dot(V, N), inputs={"V": V, "N": N},
+                           params={"face": F})
+
+    def status(self, F):
+        vn = self.vdotn(F)
+        sign = 1 if self.conv["view_vector"] == "to_eye" else -1
+
+        def compute():
+            if isinstance(vn, Undefined):
+                return Noted("degenerate", "degenerate_face", (F,))
+            if vn == 0:
+                verdict = self.conv["edge_on"]
+                return Noted("edge_on" if verdict == "edge_on" else verdict, "edge_on_face", (F, verdict))
+            return "visible" if sign * vn > 0 else "hidden"
+        rule = f"backface_test.{self.conv['view_vector']}.{self.conv['edge_on']}"
+        return self.d.step(f"faces.{F}.status", rule, compute, inputs={"V·N": vn},
+                           params={"face": F}, allow_undefined=True)
+
+    def collect(self, which):
+        statuses = {F: self.status(F) for F in self.faces}
+        return self.d.step(which, "collect_faces", lambda: [F for F, s in statuses.items() if s == which],
+                           inputs={}, params={"which": which})
+
+    def flipped(self):
+        for F in self.faces:
+            self.normal(F)
+        return self.d.step("flipped", "collect_flipped",
+                           lambda: [F for F in self.faces if self.d.steps[f"faces.{F}.N"].note == "flipped_outward"],
+                           inputs={})
+
+    def eye_inside_check(self):
+        """Warn when the eye is on the inner side of every face (inside a convex solid)."""
+        if self.eye is None:
+            return
+        try:
+            for F in self.faces:
+                N = self.normal(F)
+                if isinstance(N, Undefined):
+                    continue
+                outward = N if self.outward_side(F, N) >= 0 else g.scale(-1, N)
+                if not g.dot(g.sub(self.eye, self.verts(F)[0]), outward) < 0:
+                    return
+        except Uncertain:   # too close to call in floats: the exact run gives the warning
+            return
+        self.d.warn("eye_inside")
+
+
+def _raise(code, *params):
+    raise DegenerateGeometry(code, *params)
+
+
+def solve_parts(problem, d, wanted) -> None:
+    s = _Backface(problem, d)
+    for part in wanted:
+        if part.startswith("faces."):
+            F, what = part[len("faces."):].rsplit(".", 1)
+            {"N": s.normal, "V": s.view, "VdotN": s.vdotn, "status": s.status}[what](F)
+        elif part == "flipped":
+            s.flipped()
+        else:
+            s.collect(part)
+    s.eye_inside_check()
