@@ -33,14 +33,16 @@ def cmd_solve(args) -> int:
     for f in files:
         try:
             solution = solve(load_problem(f), exact=not args.float)
+            if args.format == "json":
+                outputs.append(to_json(solution, args.lang))
+            else:
+                sys.stdout.write(render_text(solution, args.lang) + "\n")
         except SolverError as err:
             print(user_message(err), file=sys.stderr)
             status = EXIT_USAGE
-            continue
-        if args.format == "json":
-            outputs.append(to_json(solution, args.lang))
-        else:
-            sys.stdout.write(render_text(solution, args.lang) + "\n")
+        except Exception as err:  # a bug must not stop the other files
+            print(f"{f}: {user_message(err)}", file=sys.stderr)
+            status = max(status, 1)
     if args.format == "json":
         doc = outputs[0] if len(outputs) == 1 and len(files) == 1 else outputs
         json.dump(doc, sys.stdout, ensure_ascii=False, indent=2)

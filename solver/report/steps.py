@@ -6,13 +6,13 @@ import re
 
 from ..derivation import Step, Undefined
 from . import format as fmt
-from .wording import RULES, formula_text, note_text, rule_text, status_text
+from .wording import RULES, SIDES, formula_text, note_text, rule_text, status_text
 
 
 def _p(x, lang) -> str:
-    """A component as a factor: negatives and sums in parentheses."""
+    """A component as a factor: negatives, sums, fractions and products in parentheses."""
     s = fmt.exact(x, lang)
-    return f"({s})" if s.startswith("-") or " " in s else s
+    return f"({s})" if s.startswith("-") or any(c in s for c in " ·/") and not s.startswith("(") else s
 
 
 def _dot_expansion(a, b, lang) -> str:
@@ -31,11 +31,13 @@ def substitution(step: Step, lang: str) -> str | None:
     """The formula with the step's numbers put in, or None when nothing is worth showing."""
     ins = list(step.inputs.values())
     rule = step.rule
-    if rule in ("dot", "view_dot_normal") and len(ins) == 2:
+    if rule in ("dot", "view_dot_normal", "cos_incidence") and len(ins) == 2:
         return _dot_expansion(ins[0], ins[1], lang)
     if rule in ("cross", "face_normal_cross") and len(ins) == 2:
         return _cross_expansion(ins[0], ins[1], lang)
-    if rule == "length":
+    if rule == "intensity_sum":
+        return " + ".join(fmt.exact(v, lang) for v in ins) if len(ins) > 1 else None
+    if rule in ("length", "normal_length", "light_distance"):
         return "√(" + " + ".join(f"{_p(c, lang)}²" for c in ins[0]) + ")"
     if rule.startswith("backface_test") and fmt.is_number(ins[0]):
         return f"{fmt.exact(ins[0], lang)} {_sign_symbol(ins[0])} 0"
@@ -76,6 +78,8 @@ def step_view(step: Step, lang: str) -> dict:
     params = dict(step.params)
     if "which" in params:
         params["which"] = status_text(params["which"], lang)
+    if "side" in params:
+        params["side"] = SIDES[params["side"]][lang]
     formula = formula_text(step.rule, params, lang)
     return {
         "name": step.name,

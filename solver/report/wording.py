@@ -36,9 +36,16 @@ for _name in _TOPIC_WORDS:
         globals()[_table].update(getattr(_mod, _table, {}))
 
 
+class _Keep(dict):
+    """Leaves an unknown {placeholder} as it is rather than failing."""
+
+    def __missing__(self, key):
+        return "{" + key + "}"
+
+
 def _fill(template: str, params) -> str:
     if isinstance(params, dict):
-        return template.format(**{k: str(v) for k, v in params.items()})
+        return template.format_map(_Keep({k: str(v) for k, v in params.items()}))
     return template.format(*[str(p) for p in params])
 
 
@@ -69,6 +76,9 @@ def warning_text(code: str, lang: str, params) -> str:
 
 def convention_text(name: str, value, lang: str) -> str:
     return CONVENTION[(name, value)][lang]
+
+
+SIDES = {"left": {"en": "left", "vi": "trái"}, "right": {"en": "right", "vi": "phải"}}
 
 
 def status_text(status: str, lang: str) -> str:

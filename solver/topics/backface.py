@@ -14,8 +14,8 @@ from __future__ import annotations
 from .. import geometry as g
 from ..arith import Uncertain
 from ..derivation import Noted, Undefined
-from ..errors import DegenerateGeometry
 from ..problem import split_names
+from ._common import face_normal
 
 FACE_PARTS = ("N", "V", "VdotN", "status")
 SET_PARTS = ("visible", "hidden", "edge_on", "degenerate")
@@ -93,24 +93,7 @@ class _Backface:
     def listed_normal(self, F):
         """N from the first three vertices (or the first non-collinear triple)."""
         name = f"faces.{F}.N_listed" if self.conv["orientation"] == "outward" else f"faces.{F}.N"
-        if self.d.has(name):
-            return self.d.value(name)
-        vs = self.verts(F)
-        tri = g.first_noncollinear(vs)
-        if tri is None:
-            return self.d.step(name, "face_normal", lambda: _raise("collinear_face", F),
-                               inputs={"v1": vs[0], "v2": vs[1], "v3": vs[2]}, params={"face": F})
-        i, j, k = tri
-        names = self.faces[F]
-        e1 = self.d.step(f"faces.{F}.e1", "edge_vector", lambda: g.sub(vs[j], vs[i]),
-                         inputs={names[j]: vs[j], names[i]: vs[i]}, params={"from": names[i], "to": names[j]})
-        e2 = self.d.step(f"faces.{F}.e2", "edge_vector", lambda: g.sub(vs[k], vs[i]),
-                         inputs={names[k]: vs[k], names[i]: vs[i]}, params={"from": names[i], "to": names[k]})
-        skipped = (j, k) != (1, 2)
-        return self.d.step(name, "face_normal_cross",
-                           lambda: Noted(g.cross(e1, e2), "skipped_collinear") if skipped else g.cross(e1, e2),
-                           inputs={"a": e1, "b": e2},
-                           params={"face": F, "a": f"{names[i]}{names[j]}", "b": f"{names[i]}{names[k]}"})
+        return face_normal(self.d, f"faces.{F}.", name, F, self.faces[F], self.verts(F))
 
     def interior(self):
         used = sorted({n for vs in self.faces.values() for n in vs}, key=list(self.p.given["points"]).index)
@@ -213,10 +196,6 @@ class _Backface:
         except Uncertain:   # too close to call in floats: the exact run gives the warning
             return
         self.d.warn("eye_inside")
-
-
-def _raise(code, *params):
-    raise DegenerateGeometry(code, *params)
 
 
 def solve_parts(problem, d, wanted) -> None:

@@ -16,5 +16,6 @@ REASONS: dict[str, dict[str, str]] = {
     "collinear_face": {"en": "all vertices of face {0} are collinear: it has no normal",
                        "vi": "mọi đỉnh của mặt {0} thẳng hàng: mặt không có véc tơ pháp tuyến"},
     "depends_on_undefined": {"en": "{0} is undefined ({1})", "vi": "{0} không xác định ({1})"},
+    "zero_normal": {"en": "the normal is the zero vector: it has no direction",
+                    "vi": "véc tơ pháp tuyến là véc tơ không: không có hướng"},
 }
-

@@ -1,0 +1,66 @@
+"""Words of the Gouraud topic (see solver.report.wording)."""
+
+RULES = {
+    "vertex_normal_sum": {"en": "Normal at vertex {v}: normalized sum of the unit normals of its {k} faces",
+                          "vi": "Pháp tuyến tại đỉnh {v}: chuẩn hoá tổng các pháp tuyến đơn vị của {k} mặt chung đỉnh",
+                          "formula": "n_{v} = (n₁ + … + n_k) / |n₁ + … + n_k|"},
+    "vertex_normal_mean": {"en": "Normal at vertex {v}: the slides' average of the unit normals of its {k} faces (not renormalized)",
+                           "vi": "Pháp tuyến tại đỉnh {v}: trung bình các pháp tuyến đơn vị của {k} mặt (theo bài giảng, không chuẩn hoá lại)",
+                           "formula": "n_{v} = (n₁ + … + n_k) / k"},
+    "scanline_span": {"en": "Scan line through {P}: the edges it crosses (left | right)",
+                      "vi": "Dòng quét qua {P}: các cạnh bị cắt (trái | phải)", "formula": ""},
+    "edge_crossing_x": {"en": "Where the scan line crosses edge {edge}", "vi": "Giao điểm của dòng quét với cạnh {edge}",
+                        "formula": "x = x_{U} + (x_{W} − x_{U}) (y − y_{U}) / (y_{W} − y_{U})"},
+    "on_horizontal_edge": {"en": "The point lies on the horizontal edge {edge}", "vi": "Điểm nằm trên cạnh nằm ngang {edge}",
+                           "formula": "x = x_P"},
+    "edge_interp_y": {"en": "Intensity on edge {edge} at the scan line ({side} end)",
+                      "vi": "Cường độ trên cạnh {edge} tại dòng quét (đầu {side})",
+                      "formula": "I = I_{U} (y − y_{W})/(y_{U} − y_{W}) + I_{W} (y_{U} − y)/(y_{U} − y_{W})",
+                      "subst": "{0} · ({4} − {3})/({2} − {3}) + {1} · ({2} − {4})/({2} − {3})"},
+    "edge_interp_x": {"en": "Intensity along the horizontal edge {edge} (y₁ = y₂: interpolate by x)",
+                      "vi": "Cường độ dọc cạnh nằm ngang {edge} (y₁ = y₂: nội suy theo x)",
+                      "formula": "I = I_{U} (x − x_{W})/(x_{U} − x_{W}) + I_{W} (x_{U} − x)/(x_{U} − x_{W})",
+                      "subst": "{0} · ({4} − {3})/({2} − {3}) + {1} · ({2} − {4})/({2} − {3})"},
+    "span_interp": {"en": "Intensity at the point, along the span (the slides' I6)",
+                    "vi": "Cường độ tại điểm, nội suy dọc đoạn quét (I6 trong bài giảng)",
+                    "formula": "I6 = I4 (x5 − x6)/(x5 − x4) + I5 (x6 − x4)/(x5 − x4)",
+                    "subst": "{0} · ({3} − {4})/({3} − {2}) + {1} · ({4} − {2})/({3} − {2})"},
+    "gouraud_at_vertex": {"en": "The point is a vertex: its intensity is the vertex's",
+                          "vi": "Điểm trùng với một đỉnh: cường độ bằng cường độ tại đỉnh", "formula": ""},
+    "gouraud_on_edge": {"en": "The point lies on an edge: its intensity is the edge's",
+                        "vi": "Điểm nằm trên một cạnh: cường độ bằng cường độ nội suy trên cạnh", "formula": ""},
+    "gouraud_point": {"en": "Intensity at the point", "vi": "Cường độ tại điểm", "formula": ""},
+    "degenerate_span_x": {"en": "The span shrinks to the point", "vi": "Đoạn quét thu về chính điểm đó", "formula": ""},
+    "degenerate_span_I": {"en": "The span shrinks to the point", "vi": "Đoạn quét thu về chính điểm đó", "formula": ""},
+    "bilinear": {"en": "Bilinear interpolation in the axis-aligned rectangle",
+                 "vi": "Nội suy song tuyến trong hình chữ nhật song song trục",
+                 "formula": "I = (1−u)(1−v) I₀₀ + u(1−v) I₁₀ + (1−u)v I₀₁ + uv I₁₁"},
+}
+
+NOTES = {
+    "on_vertex": {"en": "{0} coincides with vertex {1}", "vi": "{0} trùng với đỉnh {1}"},
+    "on_edge": {"en": "{0} lies on an edge: no span is needed", "vi": "{0} nằm trên cạnh: không cần đoạn quét"},
+}
+
+REASONS = {
+    "point_outside": {"en": "{0} lies outside the polygon", "vi": "{0} nằm ngoài đa giác"},
+    "vertex_normal_zero": {"en": "the face normals at vertex {0} cancel out: the sum is the zero vector",
+                           "vi": "các pháp tuyến tại đỉnh {0} triệt tiêu nhau: tổng là véc tơ không"},
+    "bilinear_needs_rectangle": {"en": "bilinear interpolation needs an axis-aligned rectangle",
+                                 "vi": "nội suy song tuyến cần hình chữ nhật song song với trục toạ độ"},
+}
+
+CONVENTION = {
+    ("vertex_normal", "normalized_sum"): {
+        "en": "Vertex normal = normalize(Σ unit face normals) (the slides' Σ/k is not a unit vector).",
+        "vi": "Pháp tuyến đỉnh = chuẩn hoá(Σ pháp tuyến đơn vị các mặt) (Σ/k trong bài giảng không phải véc tơ đơn vị)."},
+    ("vertex_normal", "mean"): {
+        "en": "Vertex normal = (Σ unit face normals)/k as in the slides, used without renormalizing.",
+        "vi": "Pháp tuyến đỉnh = (Σ pháp tuyến đơn vị)/k như bài giảng, không chuẩn hoá lại."},
+    ("interpolation", "scanline"): {
+        "en": "Interpolation by the slides' scan-line formulas: I4, I5 on the two edges crossed, then I6 along the span.",
+        "vi": "Nội suy theo dòng quét như bài giảng: I4, I5 trên hai cạnh bị cắt, rồi I6 dọc đoạn quét."},
+    ("interpolation", "bilinear"): {
+        "en": "Bilinear interpolation (axis-aligned rectangles only).",
+        "vi": "Nội suy song tuyến (chỉ cho hình chữ nhật song song trục)."},
+}

@@ -1,0 +1,80 @@
+"""Words of the Lambert topic, shared by Gouraud and Phong (see solver.report.wording)."""
+
+RULES = {
+    "given_normal": {"en": "Normal given by the problem", "vi": "Véc tơ pháp tuyến cho trước", "formula": ""},
+    "face_centroid": {"en": "Surface point where the point lights are evaluated: the face's centroid",
+                      "vi": "Điểm trên mặt để tính nguồn sáng điểm: trọng tâm của mặt",
+                      "formula": "P = (Σ vᵢ) / k"},
+    "normal_length": {"en": "Length of the normal{of}", "vi": "Độ dài véc tơ pháp tuyến{of}",
+                      "formula": "|N| = √(Nₓ² + N_y² + N_z²)"},
+    "unit_normal": {"en": "Unit normal{of}", "vi": "Véc tơ pháp tuyến đơn vị{of}",
+                    "formula": "n = N / |N|", "subst": "{0} / {1}"},
+    "light_unit_direction": {"en": "Unit vector toward light {j} (far light: its direction)",
+                             "vi": "Véc tơ đơn vị hướng tới nguồn sáng {j} (nguồn ở xa: theo hướng đã cho)",
+                             "formula": "L = ℓ / |ℓ|", "subst": "{0} / |{0}|"},
+    "light_unit_along_rays": {"en": "Unit vector toward light {j}: opposite to the rays' direction",
+                              "vi": "Véc tơ đơn vị hướng tới nguồn sáng {j}: ngược hướng tia sáng",
+                              "formula": "L = −ℓ / |ℓ|", "subst": "−{0} / |{0}|"},
+    "to_point_light": {"en": "Vector from the surface point to point light {j}",
+                       "vi": "Véc tơ từ điểm trên mặt tới nguồn sáng điểm {j}",
+                       "formula": "SP = S − P", "subst": "{0} − {1}"},
+    "light_distance": {"en": "Distance to light {j}", "vi": "Khoảng cách tới nguồn sáng {j}",
+                       "formula": "d = |S − P|"},
+    "light_unit_point": {"en": "Unit vector toward light {j}", "vi": "Véc tơ đơn vị hướng tới nguồn sáng {j}",
+                         "formula": "L = (S − P) / d", "subst": "{0} / {1}"},
+    "cos_incidence": {"en": "Cosine of the angle of incidence of light {j}",
+                      "vi": "Cosin góc tới của nguồn sáng {j}",
+                      "formula": "cos θ = n · L = N · L / (|N| |L|)"},
+    "diffuse_directional_clamped": {"en": "Diffuse term of light {j}", "vi": "Thành phần khuếch tán của nguồn sáng {j}",
+                                    "formula": "I_j k_d max(0, cos θ)", "subst": "{0} · {1} · max(0, {2})"},
+    "diffuse_directional": {"en": "Diffuse term of light {j} (not clamped)",
+                            "vi": "Thành phần khuếch tán của nguồn sáng {j} (không chặn dưới)",
+                            "formula": "I_j k_d cos θ", "subst": "{0} · {1} · {2}"},
+    "diffuse_point_clamped": {"en": "Diffuse term of light {j}, attenuated by 1/d²",
+                              "vi": "Thành phần khuếch tán của nguồn sáng {j}, suy giảm theo 1/d²",
+                              "formula": "I_j k_d max(0, cos θ) / d²", "subst": "{0} · {1} · max(0, {2}) / ({3})²"},
+    "diffuse_point": {"en": "Diffuse term of light {j}, attenuated by 1/d² (not clamped)",
+                      "vi": "Thành phần khuếch tán của nguồn sáng {j}, suy giảm theo 1/d² (không chặn dưới)",
+                      "formula": "I_j k_d cos θ / d²", "subst": "{0} · {1} · {2} / ({3})²"},
+    "ambient_term": {"en": "Ambient term", "vi": "Thành phần ánh sáng môi trường",
+                     "formula": "I_a k_a", "subst": "{0} · {1}"},
+    "intensity_sum": {"en": "Intensity", "vi": "Cường độ sáng",
+                      "formula": "I = I_a k_a + Σ_j I_j k_d cos θ_j / d_j²"},
+}
+
+NOTES = {
+    "light_perpendicular": {"en": "cos θ = 0: light {0} grazes the surface and adds nothing",
+                            "vi": "cos θ = 0: nguồn sáng {0} chiếu song song với mặt, không đóng góp"},
+    "light_behind_clamped": {"en": "cos θ < 0: light {0} is behind the surface; clamped to 0 by convention",
+                             "vi": "cos θ < 0: nguồn sáng {0} ở phía sau mặt; lấy bằng 0 theo quy ước"},
+    "light_behind_unclamped": {"en": "cos θ < 0: light {0} is behind the surface; kept negative (clamp = false)",
+                               "vi": "cos θ < 0: nguồn sáng {0} ở phía sau mặt; giữ giá trị âm (clamp = false)"},
+}
+
+REASONS = {
+    "zero_light_direction": {"en": "light {0} has the zero vector as its direction",
+                             "vi": "hướng của nguồn sáng {0} là véc tơ không"},
+    "light_at_surface": {"en": "point light {0} lies on the surface point: the distance is 0",
+                         "vi": "nguồn sáng điểm {0} trùng với điểm trên mặt: khoảng cách bằng 0"},
+}
+
+CONVENTION = {
+    ("light_vector", "toward_light"): {
+        "en": "L is the unit vector from the surface toward the light (the slides' \"reflected ray\" corrected); a far light's direction points toward it.",
+        "vi": "L là véc tơ đơn vị từ mặt hướng tới nguồn sáng (sửa \"tia phản xạ\" trong bài giảng); hướng của nguồn ở xa chỉ về phía nguồn."},
+    ("light_vector", "along_rays"): {
+        "en": "A far light's direction is the direction its rays travel: L = −direction / |direction|.",
+        "vi": "Hướng của nguồn ở xa là hướng truyền của tia sáng: L = −hướng / |hướng|."},
+    ("clamp", True): {
+        "en": "A negative cosine (light behind the surface) contributes 0: max(0, cos θ).",
+        "vi": "Cosin âm (nguồn sáng phía sau mặt) không đóng góp: max(0, cos θ)."},
+    ("clamp", False): {
+        "en": "Negative cosines are kept (not clamped).",
+        "vi": "Giữ nguyên cosin âm (không chặn dưới)."},
+    ("attenuation", "inverse_square"): {
+        "en": "Point lights are attenuated by 1/d²; far (directional) lights are not.",
+        "vi": "Nguồn sáng điểm suy giảm theo 1/d²; nguồn ở xa (định hướng) không suy giảm."},
+    ("attenuation", "none"): {
+        "en": "No distance attenuation.",
+        "vi": "Không suy giảm theo khoảng cách."},
+}

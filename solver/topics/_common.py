@@ -1,0 +1,48 @@
+"""Pieces shared by several topics: a face's normal from its vertex order, reading a face."""
+
+from __future__ import annotations
+
+from .. import geometry as g
+from ..derivation import Noted
+from ..errors import DegenerateGeometry
+from ..problem import split_names
+
+
+def face_normal(d, prefix: str, name: str, face: str, names: list[str], verts: list[tuple]):
+    """N = (v_j − v_1) × (v_k − v_1) for the first non-collinear triple (the slides' 12 × 13).
+
+    Records the two edge vectors as ``{prefix}e1``, ``{prefix}e2`` and N as ``name``.
+    """
+    if d.has(name):
+        return d.value(name)
+    tri = g.first_noncollinear(verts)
+    if tri is None:
+        return d.step(name, "face_normal", lambda: _raise("collinear_face", face),
+                      inputs={"v1": verts[0], "v2": verts[1], "v3": verts[2]}, params={"face": face})
+    i, j, k = tri
+    e1 = d.step(f"{prefix}e1", "edge_vector", lambda: g.sub(verts[j], verts[i]),
+                inputs={names[j]: verts[j], names[i]: verts[i]}, params={"from": names[i], "to": names[j]})
+    e2 = d.step(f"{prefix}e2", "edge_vector", lambda: g.sub(verts[k], verts[i]),
+                inputs={names[k]: verts[k], names[i]: verts[i]}, params={"from": names[i], "to": names[k]})
+    skipped = (j, k) != (1, 2)
+    return d.step(name, "face_normal_cross",
+                  lambda: Noted(g.cross(e1, e2), "skipped_collinear") if skipped else g.cross(e1, e2),
+                  inputs={"a": e1, "b": e2},
+                  params={"face": face, "a": f"{names[i]}{names[j]}", "b": f"{names[i]}{names[k]}"})
+
+
+def _raise(code, *params):
+    raise DegenerateGeometry(code, *params)
+
+
+def read_face(f) -> dict:
+    """Either ``points`` + ``face`` (normal from the vertex order) or a given ``normal``."""
+    if f.has("face") == f.has("normal"):
+        f.fail("face", "give exactly one of face (with points) or normal")
+    if f.has("normal"):
+        return {"points": None, "face": None, "normal": f.vector("normal")}
+    points = f.points("points")
+    names = split_names(f.raw("face"), points, f.file, f.where("face"))
+    if len(names) < 3:
+        f.fail("face", f"a face needs at least 3 points, got {len(names)}")
+    return {"points": points, "face": names, "normal": None}

@@ -1,0 +1,240 @@
+"""Gouraud shading: vertex intensities, then the slides' scan-line interpolation I4, I5, I6.
+
+Three ways to give the vertex intensities:
+  intensities   given directly;
+  normals       vertex normals given: each vertex is shaded by Lambert (shared Shader);
+  mesh          points + faces: each vertex normal is normalize(Σ unit normals of the faces
+                that share it) (convention ``vertex_normal = "mean"``: the slides' Σ/k,
+                used as it is), then Lambert.
+The polygon is interpolated in screen coordinates (x, y): the points' first two
+coordinates (orthographic view along z).
+"""
+
+from __future__ import annotations
+
+from .. import geometry as g
+from ..derivation import Noted
+from ..errors import DegenerateGeometry
+from ..problem import split_names
+from . import _span
+from ._common import face_normal
+from .lambert import Shader, read_shading
+
+
+def read_given(f) -> dict:
+    given: dict = {"normals": None, "intensities": None, "mesh": None}
+    if f.has("faces"):
+        points = f.points("points")
+        from .backface import _read_faces
+        faces = _read_faces(f, points)
+        shaded = split_names(f.raw("face"), points, f.file, f.where("face"))
+        given["mesh"] = faces
+        polygon = {n: points[n] for n in shaded}
+        given["points3d"] = polygon
+        given.update(read_shading(f))
+        given["all_points"] = points
+    else:
+        polygon = f.points("polygon", dims=(2, 3))
+        given["points3d"] = polygon if all(len(v) == 3 for v in polygon.values()) else None
+        if f.has("intensities"):
+            table = f.sub("intensities")
+            given["intensities"] = {n: table.number(n) for n in polygon}
+        elif f.has("normals"):
+            given["normals"] = f.points("normals")
+            for n in polygon:
+                if n not in given["normals"]:
+                    f.fail("normals", f"no normal for vertex {n}")
+            given.update(read_shading(f))
+        else:
+            f.fail("intensities", "give the vertex intensities, or normals with lights and kd, or a mesh (points, faces, face)")
+    if len(polygon) < 3:
+        f.fail("polygon", "a polygon needs at least 3 vertices")
+    given["polygon"] = {n: tuple(v[:2]) for n, v in polygon.items()}
+    given["points"] = read_points(f)
+    if given.get("lights") and given["points3d"] is None and any(l.position is not None for l in given["lights"]):
+        f.fail("lights", "point lights need 3D vertex positions: give the polygon as [x, y, z]")
+    return given
+
+
+def read_points(f) -> dict:
+    """``point = [x, y]`` (parts I, left.x …) or ``points = {P = [x, y]}`` (parts I.P …)."""
+    if f.has("point") == f.has("points") and not f.has("faces"):
+        f.fail("point", "give exactly one of point = [x, y] or points = { P = [x, y], … }")
+    if f.has("point"):
+        return {"": f.vector("point", dims=(2,))}
+    key = "shade_points" if f.has("faces") else "points"
+    return f.points(key, dims=(2,))
+
+
+def _suffix(name: str) -> str:
+    return f".{name}" if name else ""
+
+
+def parts(problem) -> list[str]:
+    gv = problem.given
+    out = []
+    if gv["mesh"] is not None:
+        out += [f"vertex_normal.{v}" for v in gv["polygon"]]
+    if gv["intensities"] is None:
+        out += [f"vertex_I.{v}" for v in gv["polygon"]]
+    for name in gv["points"]:
+        s = _suffix(name)
+        out += [f"left.x{s}", f"left.I{s}", f"right.x{s}", f"right.I{s}", f"I{s}"]
+    return out
+
+
+class _Gouraud:
+    def __init__(self, problem, d):
+        self.p, self.d, self.ar, self.gv = problem, d, d.arith, problem.given
+        self.names = list(self.gv["polygon"])
+        self.exact_pts = [self.gv["polygon"][n] for n in self.names]
+        self.pts = [tuple(self.ar.num(c) for c in v) for v in self.exact_pts]
+        self.shader = Shader(d, problem.conventions, self.gv) if self.gv["intensities"] is None else None
+
+    # vertex intensities ---------------------------------------------------------------
+    def face_unit_normal(self, F):
+        pts = self.gv["all_points"]
+        names = self.gv["mesh"][F]
+        verts = [tuple(self.ar.num(c) for c in pts[n]) for n in names]
+        N = face_normal(self.d, f"faces.{F}.", f"faces.{F}.N", F, names, verts)
+        return self.shader.unit_normal(f"faces.{F}.n", N, f"N_{F}")
+
+    def vertex_normal(self, v):
+        if self.gv["mesh"] is None:
+            N = tuple(self.ar.num(c) for c in self.gv["normals"][v])
+            return self.shader.unit_normal(f"vertex.{v}.n", N, f"N_{v}")
+        adjacent = [F for F, names in self.gv["mesh"].items() if v in names]
+        units = {f"n_{F}": self.face_unit_normal(F) for F in adjacent}
+        mean = self.p.conventions["vertex_normal"] == "mean"
+
+        def compute():
+            total = tuple(self.ar.num(0) for _ in range(3))
+            for u in units.values():
+                total = g.add(total, u)
+            if mean:
+                return tuple(c / len(units) for c in total)
+            if g.is_zero_vector(total):
+                raise DegenerateGeometry("vertex_normal_zero", v)
+            return g.normalize(total)
+        rule = "vertex_normal_mean" if mean else "vertex_normal_sum"
+        return self.d.step(f"vertex_normal.{v}", rule, compute, inputs=units, params={"v": v, "k": len(units)})
+
+    def vertex_intensity(self, v):
+        if self.gv["intensities"] is not None:
+            return self.ar.num(self.gv["intensities"][v])
+        n = self.vertex_normal(v)
+        at = tuple(self.ar.num(c) for c in self.gv["points3d"][v]) if self.gv["points3d"] else None
+        return self.shader.intensity(f"vertex.{v}.", n, at, result=f"vertex_I.{v}")
+
+    # interpolation --------------------------------------------------------------------
+    def end(self, side, name, end: _span.End, p):
+        """One end of the span: its x on the scan line and its intensity (the slides' I4 / I5)."""
+        s = _suffix(name)
+        U, W = self.names[end.u], self.names[end.w]
+        a, b = self.pts[end.u], self.pts[end.w]
+        y = self.ar.num(p[1])
+        if end.horizontal:
+            x = self.d.step(f"{side}.x{s}", "on_horizontal_edge", lambda: self.ar.num(p[0]),
+                            inputs={"x_P": self.ar.num(p[0])}, params={"edge": U + W})
+        else:
+            x = self.d.step(f"{side}.x{s}", "edge_crossing_x", lambda: _span.x_at(a, b, y),
+                            inputs={U: a, W: b, "y": y}, params={"edge": U + W, "U": U, "W": W})
+        IU, IW = self.vertex_intensity(U), self.vertex_intensity(W)
+        rule = "edge_interp_x" if end.horizontal else "edge_interp_y"
+        k = 0 if end.horizontal else 1
+        t = x if end.horizontal else y
+        return x, self.d.step(f"{side}.I{s}", rule,
+                              lambda: IU * (t - b[k]) / (a[k] - b[k]) + IW * (a[k] - t) / (a[k] - b[k]),
+                              inputs={f"I_{U}": IU, f"I_{W}": IW, f"{'x' if k == 0 else 'y'}_{U}": a[k],
+                                      f"{'x' if k == 0 else 'y'}_{W}": b[k], "t": t},
+                              params={"edge": U + W, "U": U, "W": W, "side": side})
+
+    def point(self, name):
+        s = _suffix(name)
+        p_exact = self.gv["points"][name]
+        p = tuple(self.ar.num(c) for c in p_exact)
+        if self.p.conventions["interpolation"] == "bilinear":
+            return self.bilinear(name, p_exact, p)
+        span = _span.find_span(self.exact_pts, p_exact)
+        self.d.step(f"span{s}", "scanline_span", lambda: _describe(span, self.names),
+                    inputs={"P": p}, params={"P": name or "P"})
+        if span.kind == "outside":
+            return self.d.step(f"I{s}", "gouraud_point", lambda: _raise("point_outside", name or "P"),
+                               inputs={"P": p})
+        if span.kind == "vertex":
+            v = self.names[span.vertex]
+            I = self.vertex_intensity(v)
+            self.point_span(name, p[0], I)
+            return self.d.step(f"I{s}", "gouraud_at_vertex", lambda: Noted(I, "on_vertex", (name or "P", v)),
+                               inputs={f"I_{v}": I})
+        x4, I4 = self.end("left", name, span.left, p)
+        if span.kind == "edge":
+            self.point_span(name, x4, I4, sides=("right",))
+            return self.d.step(f"I{s}", "gouraud_on_edge", lambda: Noted(I4, "on_edge", (name or "P",)),
+                               inputs={"I_edge": I4})
+        x5, I5 = self.end("right", name, span.right, p)
+        x6 = p[0]
+        return self.d.step(f"I{s}", "span_interp", lambda: I4 * (x5 - x6) / (x5 - x4) + I5 * (x6 - x4) / (x5 - x4),
+                           inputs={"I4": I4, "I5": I5, "x4": x4, "x5": x5, "x6": x6})
+
+    def point_span(self, name, x, I, sides=("left", "right")):
+        """The span shrinks to the point itself (on a vertex or an edge): both ends are the point."""
+        s = _suffix(name)
+        for side in sides:
+            self.d.step(f"{side}.x{s}", "degenerate_span_x", lambda: x, inputs={"x_P": x})
+            self.d.step(f"{side}.I{s}", "degenerate_span_I", lambda: I, inputs={"I_P": I})
+
+    def bilinear(self, name, p_exact, p):
+        s = _suffix(name)
+        box = _axis_rectangle(self.exact_pts)
+        if box is None:
+            return self.d.step(f"I{s}", "bilinear", lambda: _raise("bilinear_needs_rectangle"), inputs={})
+        (x0, y0, x1, y1) = box
+        corner = {}
+        for i, v in enumerate(self.exact_pts):
+            corner[(v[0] == x1, v[1] == y1)] = self.vertex_intensity(self.names[i])
+        u = (p[0] - self.ar.num(x0)) / self.ar.num(x1 - x0)
+        w = (p[1] - self.ar.num(y0)) / self.ar.num(y1 - y0)
+        I00, I10, I01, I11 = corner[(False, False)], corner[(True, False)], corner[(False, True)], corner[(True, True)]
+        return self.d.step(f"I{s}", "bilinear",
+                           lambda: (1 - u) * (1 - w) * I00 + u * (1 - w) * I10 + (1 - u) * w * I01 + u * w * I11,
+                           inputs={"u": u, "v": w, "I00": I00, "I10": I10, "I01": I01, "I11": I11})
+
+
+def _axis_rectangle(pts):
+    xs, ys = sorted({v[0] for v in pts}), sorted({v[1] for v in pts})
+    if len(pts) != 4 or len(xs) != 2 or len(ys) != 2:
+        return None
+    if {(v[0], v[1]) for v in pts} != {(x, y) for x in xs for y in ys}:
+        return None
+    return xs[0], ys[0], xs[1], ys[1]
+
+
+def _describe(span: _span.Span, names) -> str:
+    if span.kind == "vertex":
+        return f"vertex {names[span.vertex]}"
+    if span.kind == "outside":
+        return "outside"
+    if span.kind == "edge":
+        return f"edge {names[span.left.u]}{names[span.left.w]}"
+    return f"{names[span.left.u]}{names[span.left.w]} | {names[span.right.u]}{names[span.right.w]}"
+
+
+def _raise(code, *params):
+    raise DegenerateGeometry(code, *params)
+
+
+def solve_parts(problem, d, wanted) -> None:
+    s = _Gouraud(problem, d)
+    done = set()
+    for part in wanted:
+        kind, _, rest = part.partition(".")
+        if kind == "vertex_normal":
+            s.vertex_normal(rest)
+        elif kind == "vertex_I":
+            s.vertex_intensity(rest)
+        else:
+            name = rest.split(".", 1)[1] if kind in ("left", "right") and "." in rest else (rest if kind == "I" else "")
+            if name not in done:
+                done.add(name)
+                s.point(name)

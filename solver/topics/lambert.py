@@ -1,0 +1,225 @@
+"""Lambert (constant) shading: I = Ia ka + Σ_j Ij kd cos θ_j / d_j².
+
+The light vector L points from the surface toward the light (the slides say "the
+reflected ray": see the errata), cos θ = N·L / (|N| |L|), a negative cosine is clamped
+to 0 (a stated convention), and d_j is used for point lights only.
+
+:func:`shade` is the one implementation of this formula: Gouraud (vertex intensities)
+and Phong (intensity at the interpolated normal) call it with their own step names.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .. import geometry as g
+from ..derivation import Noted, Undefined
+from ..errors import DegenerateGeometry
+from ._common import face_normal, read_face
+
+
+@dataclass(frozen=True)
+class Light:
+    intensity: object
+    direction: tuple | None = None      # toward the light (or along the rays, by convention)
+    position: tuple | None = None
+
+
+def read_lights(f) -> list[Light]:
+    spec = f.raw("lights")
+    if isinstance(spec, dict):
+        spec = [spec]
+    if not isinstance(spec, list) or not spec:
+        f.fail("lights", "expected a list of lights: { intensity = 9, direction = [x, y, z] } or { intensity, position }")
+    lights = []
+    for j, item in enumerate(spec, start=1):
+        if not isinstance(item, dict):
+            f.fail(f"lights[{j - 1}]", "expected a table { intensity, direction } or { intensity, position }")
+        lf = type(f)(f.file, f"{f.where('lights')}[{j - 1}]", item)
+        if lf.has("direction") == lf.has("position"):
+            lf.fail("direction", "give exactly one of direction (far light) or position (point light)")
+        lights.append(Light(lf.number("intensity"),
+                            lf.vector("direction") if lf.has("direction") else None,
+                            lf.vector("position") if lf.has("position") else None))
+    return lights
+
+
+def read_shading(f) -> dict:
+    """kd, optional ambient {Ia, ka} and specular {ks, shininess, viewer}, and the lights."""
+    out = {"kd": f.number("kd"), "lights": read_lights(f), "ambient": None, "specular": None}
+    if f.has("ambient"):
+        a = f.sub("ambient")
+        out["ambient"] = (a.number("Ia"), a.number("ka"))
+    return out
+
+
+def read_given(f) -> dict:
+    given = read_shading(f)
+    given.update(read_face(f))
+    given["at"] = f.vector("at") if f.has("at") else None
+    if given["at"] is None and given["face"] is None and any(l.position is not None for l in given["lights"]):
+        f.fail("at", "a point light needs the surface point: give `at` (or a face, whose centroid is used)")
+    return given
+
+
+def parts(problem) -> list[str]:
+    gv = problem.given
+    out = ["N", "n"] if gv["face"] is not None else ["n"]
+    for j, light in enumerate(gv["lights"], start=1):
+        out.append(f"L.{j}")
+        if light.position is not None:
+            out.append(f"d.{j}")
+        out.append(f"cos.{j}")
+    if gv["ambient"] is not None:
+        out.append("ambient")
+    out += [f"diffuse.{j}" for j in range(1, len(gv["lights"]) + 1)]
+    out.append("I")
+    return out
+
+
+def solve_parts(problem, d, wanted) -> None:
+    gv, ar = problem.given, d.arith
+    if gv["face"] is not None:
+        verts = [tuple(ar.num(c) for c in gv["points"][n]) for n in gv["face"]]
+        N = face_normal(d, "", "N", "".join(gv["face"]), gv["face"], verts)
+    else:
+        verts = None
+        N = d.step("N", "given_normal", lambda: tuple(ar.num(c) for c in gv["normal"]))
+    surface_point = None
+    if any(l.position is not None for l in gv["lights"]):
+        if gv["at"] is not None:
+            surface_point = tuple(ar.num(c) for c in gv["at"])
+        else:
+            surface_point = d.step("at", "face_centroid", lambda: g.centroid(verts),
+                                   inputs={n: v for n, v in zip(gv["face"], verts)})
+    sh = Shader(d, problem.conventions, gv)
+    n = sh.unit_normal("n", N)
+    for part in wanted:
+        kind, _, j = part.partition(".")
+        if part in ("N", "n"):
+            continue
+        if kind == "I":
+            sh.intensity("", n, surface_point, result="I")
+        elif kind in ("L", "d"):
+            sh.light_vector("", int(j), surface_point)
+        elif kind == "cos":
+            sh.cos("", int(j), n, surface_point)
+        elif kind == "diffuse":
+            sh.diffuse("", int(j), n, surface_point)
+        elif kind == "ambient":
+            sh.ambient("")
+
+
+class Shader:
+    """The Lambert formula as steps, shared by the three shading topics."""
+
+    def __init__(self, d, conventions, given):
+        self.d, self.ar, self.conv = d, d.arith, conventions
+        self.kd = self.ar.num(given["kd"])
+        self.lights = given["lights"]
+        self.amb = given.get("ambient")
+        self.spec = given.get("specular")
+
+    def unit_normal(self, name, N, label=""):
+        """n = N / |N|, with |N| as a step of its own; ``label`` says whose normal it is."""
+        params = {"of": f" {label}" if label else ""}
+        length = self.d.step(f"{name}_len", "normal_length", lambda: g.norm(N), inputs={"N": N}, params=params)
+        return self.d.step(name, "unit_normal", lambda: _unit(N, "zero_normal"),
+                           inputs={"N": N, "|N|": length}, params=params)
+
+    def light_vector(self, prefix, j, at):
+        """L_j (unit, toward the light) and, for a point light, its distance d_j."""
+        light = self.lights[j - 1]
+        if light.position is None:
+            direction = tuple(self.ar.num(c) for c in light.direction)
+            along = self.conv["light_vector"] == "along_rays"
+            rule = "light_unit_along_rays" if along else "light_unit_direction"
+            return self.d.step(f"{prefix}L.{j}", rule,
+                               lambda: _unit(g.scale(-1, direction) if along else direction,
+                                             "zero_light_direction", j),
+                               inputs={"ℓ": direction}, params={"j": j}), None
+        pos = tuple(self.ar.num(c) for c in light.position)
+        to_light = self.d.step(f"{prefix}toL.{j}", "to_point_light", lambda: g.sub(pos, at),
+                               inputs={"S": pos, "P": at}, params={"j": j})
+        dist = self.d.step(f"{prefix}d.{j}", "light_distance", lambda: _distance(to_light, j),
+                           inputs={"SP": to_light}, params={"j": j})
+        L = self.d.step(f"{prefix}L.{j}", "light_unit_point", lambda: tuple(c / dist for c in to_light),
+                        inputs={"SP": to_light, "d": dist}, params={"j": j})
+        return L, dist
+
+    def cos(self, prefix, j, n, at, name=None):
+        L, _ = self.light_vector(prefix, j, at)
+        return self.d.step(name or f"{prefix}cos.{j}", "cos_incidence", lambda: g.dot(n, L),
+                           inputs={"n": n, "L": L}, params={"j": j})
+
+    def attenuation(self, prefix, j, at):
+        """d_j² for a point light under the inverse-square convention, else None."""
+        _, dist = self.light_vector(prefix, j, at)
+        if dist is None or self.conv["attenuation"] == "none":
+            return None
+        return dist
+
+    def diffuse(self, prefix, j, n, at, cos_name=None):
+        c = self.cos(prefix, j, n, at, cos_name)
+        dist = self.attenuation(prefix, j, at)
+        Ij = self.ar.num(self.lights[j - 1].intensity)
+        clamp = self.conv["clamp"]
+
+        def compute():
+            value = Ij * self.kd * c
+            remark = None
+            if c == 0:
+                remark = ("light_perpendicular", (j,))
+            elif c < 0:
+                if clamp:
+                    value, remark = value * 0, ("light_behind_clamped", (j,))
+                else:
+                    remark = ("light_behind_unclamped", (j,))
+            if dist is not None:
+                value = value / (dist * dist)
+            return Noted(value, *remark) if remark else value
+
+        inputs = {"I_j": Ij, "kd": self.kd, "cos θ": c}
+        rule = "diffuse_directional"
+        if dist is not None:
+            inputs["d"] = dist
+            rule = "diffuse_point"
+        return self.d.step(f"{prefix}diffuse.{j}", rule + ("_clamped" if clamp else ""), compute,
+                           inputs=inputs, params={"j": j})
+
+    def ambient(self, prefix):
+        Ia, ka = (self.ar.num(x) for x in self.amb)
+        return self.d.step(f"{prefix}ambient", "ambient_term", lambda: Ia * ka, inputs={"Ia": Ia, "ka": ka})
+
+    def intensity(self, prefix, n, at, result, cos_name=None, extra_terms=()):
+        """I = Ia ka + Σ diffuse_j (+ any extra terms, e.g. specular), recorded as step ``result``."""
+        terms = {}
+        if self.amb is not None:
+            terms["Ia·ka"] = self.ambient(prefix)
+        for j in range(1, len(self.lights) + 1):
+            terms[f"diffuse_{j}"] = self.diffuse(prefix, j, n, at, cos_name(j) if cos_name else None)
+        for label, term in extra_terms:
+            terms[label] = term(self)
+        values = list(terms.values())
+
+        def compute():
+            total = values[0]
+            for v in values[1:]:
+                total = total + v
+            return total
+        return self.d.step(result, "intensity_sum", compute, inputs=terms)
+
+
+def _unit(v, code, *params):
+    if g.is_zero_vector(v):
+        raise DegenerateGeometry(code, *params)
+    return g.normalize(v)
+
+
+def _distance(v, j):
+    if g.is_zero_vector(v):
+        raise DegenerateGeometry("light_at_surface", j)
+    return g.norm(v)
+
+
+__all__ = ["Light", "Shader", "read_lights", "read_shading", "Undefined"]

@@ -1,0 +1,274 @@
+"""Phong shading: interpolate the normal, renormalize it, then apply Lambert (+ specular).
+
+N_P = m N_A + (1 − m) N_D,  N_Q = n N_B + (1 − n) N_C,  N_M = x N_P + (1 − x) N_Q.
+The ratios are *weights* (see the errata): m is the weight of A, m = PD/AD; the slides'
+"AP/PD = m" gives the weight 1/(1 + m) (convention ``phong_ratios = "segment_ratios"``).
+Given a point M instead of ratios, P and Q are the ends of the scan line through M
+(left and right), and m, n, x are the weights the scan line gives.
+Vertex normals are normalized before interpolation.
+"""
+
+from __future__ import annotations
+
+from .. import geometry as g
+from ..derivation import Noted
+from ..errors import DegenerateGeometry
+from . import _span
+from .gouraud import _describe as _describe_span
+from .lambert import Shader, read_shading
+
+
+def read_given(f) -> dict:
+    polygon = f.points("polygon", dims=(2, 3))
+    names = list(polygon)
+    normals = f.points("normals")
+    for n in names:
+        if n not in normals:
+            f.fail("normals", f"no normal for vertex {n}")
+    given = read_shading(f)
+    given.update({"polygon": polygon, "names": names, "normals": normals, "ratios": None, "point": None})
+    three_d = all(len(v) == 3 for v in polygon.values())
+    if f.has("ratios") == f.has("point"):
+        f.fail("point", "give exactly one of point = [x, y] or ratios = { m, n, x }")
+    if f.has("ratios"):
+        if len(names) != 4:
+            f.fail("ratios", "ratios m, n, x need a quadrilateral ABCD (P on AD, Q on BC)")
+        r = f.sub("ratios")
+        given["ratios"] = {k: r.number(k) for k in ("m", "n", "x")}
+    else:
+        given["point"] = f.vector("point", dims=(2,))
+    if f.has("specular"):
+        sp_ = f.sub("specular")
+        given["specular"] = {"ks": sp_.number("ks"), "shininess": sp_.number("shininess"),
+                             "viewer": sp_.vector("viewer") if sp_.has("viewer") else None,
+                             "viewer_position": sp_.vector("viewer_position") if sp_.has("viewer_position") else None}
+        if (given["specular"]["viewer"] is None) == (given["specular"]["viewer_position"] is None):
+            sp_.fail("viewer", "give exactly one of viewer (direction toward the viewer) or viewer_position")
+        s = given["specular"]["shininess"]
+        if not (s.is_Integer and 0 <= s <= 1000):
+            sp_.fail("shininess", "expected a whole number from 0 to 1000")
+    needs_3d = any(l.position is not None for l in given["lights"]) or (
+        given["specular"] is not None and given["specular"]["viewer_position"] is not None)
+    if needs_3d and not three_d:
+        f.fail("polygon", "point lights and a viewer position need 3D vertex positions [x, y, z]")
+    given["three_d"] = three_d
+    return given
+
+
+def _cos_name(problem):
+    single = len(problem.given["lights"]) == 1
+    return lambda j: "cos" if single else f"cos.{j}"
+
+
+def parts(problem) -> list[str]:
+    gv = problem.given
+    out = ["m", "n", "x", "N_P", "N_Q", "N_M", "n_M"]
+    out += ["cos"] if len(gv["lights"]) == 1 else [f"cos.{j}" for j in range(1, len(gv["lights"]) + 1)]
+    if gv["specular"] is not None:
+        out += [f"specular.{j}" for j in range(1, len(gv["lights"]) + 1)]
+    return out + ["I", "I_gouraud"]
+
+
+class _Phong:
+    def __init__(self, problem, d):
+        self.p, self.d, self.ar, self.gv = problem, d, d.arith, problem.given
+        self.names = self.gv["names"]
+        self.shader = Shader(d, problem.conventions, self.gv)
+        self._ends = None
+
+    def num(self, v):
+        return tuple(self.ar.num(c) for c in v)
+
+    def unit_vertex_normal(self, v):
+        return self.shader.unit_normal(f"vertex.{v}.n", self.num(self.gv["normals"][v]), f"N_{v}")
+
+    # the three weights and the edges they lie on -------------------------------------
+    def ends(self):
+        """((U, W) of P, (U, W) of Q): the edges carrying P and Q (vertex names)."""
+        if self._ends is None:
+            if self.gv["ratios"] is not None:
+                A, B, C, D = self.names
+                self._ends = ((A, D), (B, C))
+            else:
+                self._ends = self._span_ends()
+        return self._ends
+
+    def _span_ends(self):
+        pts = [tuple(self.gv["polygon"][n][:2]) for n in self.names]
+        self.span = _span.find_span(pts, tuple(self.gv["point"]))
+        sp_ = self.span
+        self.d.step("span", "scanline_span", lambda: _describe_span(sp_, self.names),
+                    inputs={"M": self.num(self.gv["point"])}, params={"P": "M"})
+        if sp_.kind == "outside":
+            return None
+        if sp_.kind == "vertex":
+            v = self.names[sp_.vertex]
+            return ((v, v), (v, v))
+        left = (self.names[sp_.left.u], self.names[sp_.left.w])
+        right = (self.names[sp_.right.u], self.names[sp_.right.w])
+        return (left, right)
+
+    def weight(self, which):
+        """m (P on its edge), n (Q on its edge) or x (M between P and Q)."""
+        if self.gv["ratios"] is not None:
+            r = self.ar.num(self.gv["ratios"][which])
+            if self.p.conventions["phong_ratios"] == "segment_ratios":
+                return self.d.step(which, "weight_from_segment_ratio", lambda: 1 / (1 + r), inputs={"r": r},
+                                   params={"w": which})
+            return self.d.step(which, "given_weight", lambda: r, inputs={which: r}, params={"w": which})
+        ends = self.ends()
+        if ends is None:
+            return self.d.step(which, "weight_on_scanline", lambda: _raise("point_outside", "M"), inputs={})
+        if ends[0][0] == ends[0][1]:
+            return self.d.step(which, "weight_on_scanline", lambda: Noted(self.ar.num(1), "m_on_vertex"), inputs={})
+        M = self.num(self.gv["point"])
+        if which in ("m", "n"):
+            end = self.span.left if which == "m" else self.span.right
+            a, b = self.num(self.gv["polygon"][self.names[end.u]][:2]), self.num(self.gv["polygon"][self.names[end.w]][:2])
+            return self.d.step(which, "weight_on_edge_x" if end.horizontal else "weight_on_edge_y",
+                               lambda: _span.weight(a, b, M, end.horizontal),
+                               inputs={"M": M, self.names[end.u]: a, self.names[end.w]: b},
+                               params={"w": which, "U": self.names[end.u], "W": self.names[end.w]})
+        if self.span.kind == "edge":
+            return self.d.step("x", "weight_on_scanline", lambda: Noted(self.ar.num(1), "m_on_edge"), inputs={})
+        xP, xQ = self.end_x("P"), self.end_x("Q")
+        return self.d.step("x", "weight_between", lambda: (xQ - M[0]) / (xQ - xP),
+                           inputs={"x_Q": xQ, "x_M": M[0], "x_P": xP})
+
+    def end_x(self, label):
+        end = self.span.left if label == "P" else self.span.right
+        a = self.num(self.gv["polygon"][self.names[end.u]][:2])
+        b = self.num(self.gv["polygon"][self.names[end.w]][:2])
+        y = self.ar.num(self.gv["point"][1])
+        if end.horizontal:
+            return self.ar.num(self.gv["point"][0])
+        return self.d.step(f"x_{label}", "edge_crossing_x", lambda: _span.x_at(a, b, y),
+                           inputs={self.names[end.u]: a, self.names[end.w]: b, "y": y},
+                           params={"edge": self.names[end.u] + self.names[end.w], "U": self.names[end.u],
+                                   "W": self.names[end.w]})
+
+    # normals -------------------------------------------------------------------------
+    def N_end(self, label):
+        ends = self.ends()
+        w = self.weight("m" if label == "P" else "n")
+        if ends is None:
+            return self.d.step(f"N_{label}", "normal_interp", lambda: _raise("point_outside", "M"), inputs={"w": w})
+        U, W = ends[0] if label == "P" else ends[1]
+        NU, NW = self.unit_vertex_normal(U), self.unit_vertex_normal(W)
+        return self.d.step(f"N_{label}", "normal_interp", lambda: _lerp(w, NU, NW),
+                           inputs={"w": w, f"n_{U}": NU, f"n_{W}": NW}, params={"X": label, "U": U, "W": W})
+
+    def N_M(self):
+        NP, NQ = self.N_end("P"), self.N_end("Q")
+        x = self.weight("x")
+        return self.d.step("N_M", "normal_interp", lambda: _lerp(x, NP, NQ),
+                           inputs={"x": x, "N_P": NP, "N_Q": NQ}, params={"X": "M", "U": "P", "W": "Q"})
+
+    def n_M(self):
+        N = self.N_M()
+        return self.d.step("n_M", "unit_interpolated_normal",
+                           lambda: _unit(N), inputs={"N_M": N})
+
+    # the point M in 3D (point lights, viewer position) -----------------------------
+    def position(self, label):
+        if not self.gv["three_d"]:
+            return None
+        if label == "M":
+            P, Q, x = self.position("P"), self.position("Q"), self.weight("x")
+            return self.d.step("M3", "position_interp", lambda: _lerp(x, P, Q), inputs={"x": x, "P": P, "Q": Q})
+        U, W = self.ends()[0] if label == "P" else self.ends()[1]
+        w = self.weight("m" if label == "P" else "n")
+        a, b = self.num(self.gv["polygon"][U]), self.num(self.gv["polygon"][W])
+        return self.d.step(f"{label}3", "position_interp", lambda: _lerp(w, a, b), inputs={"w": w, U: a, W: b})
+
+    # intensities ---------------------------------------------------------------------
+    def intensity(self):
+        n = self.n_M()
+        at = self.position("M") if self.gv["three_d"] else None
+        extra = ()
+        if self.gv["specular"] is not None:
+            extra = tuple((f"specular_{j}", lambda sh, j=j: self.specular(j, n, at))
+                          for j in range(1, len(self.gv["lights"]) + 1))
+        return self.shader.intensity("", n, at, result="I", cos_name=_cos_name(self.p), extra_terms=extra)
+
+    def viewer(self, at):
+        spec = self.gv["specular"]
+        if spec["viewer"] is not None:
+            v = self.num(spec["viewer"])
+            return self.d.step("V", "viewer_unit", lambda: _unit(v, "zero_viewer"), inputs={"v": v})
+        pos = self.num(spec["viewer_position"])
+        return self.d.step("V", "viewer_unit_position", lambda: _unit(g.sub(pos, at), "zero_viewer"), inputs={"E": pos, "M": at})
+
+    def specular(self, j, n, at):
+        spec = self.gv["specular"]
+        ks, s = self.ar.num(spec["ks"]), int(spec["shininess"])
+        c = self.shader.cos("", j, n, at, _cos_name(self.p)(j))
+        L, _ = self.shader.light_vector("", j, at)
+        V = self.viewer(at)
+        R = self.d.step(f"R.{j}", "reflect", lambda: g.sub(g.scale(2 * c, n), L), inputs={"cos θ": c, "n": n, "L": L},
+                        params={"j": j})
+        rv = self.d.step(f"RdotV.{j}", "dot", lambda: g.dot(R, V), inputs={"R": R, "V": V})
+        dist = self.shader.attenuation("", j, at)
+        Ij = self.ar.num(self.gv["lights"][j - 1].intensity)
+
+        def compute():
+            if not c > 0:
+                return Noted(rv * 0, "specular_light_behind", (j,))
+            if not rv > 0:
+                return Noted(rv * 0, "specular_away", (j,))
+            value = ks * Ij * rv ** s
+            return value / (dist * dist) if dist is not None else value
+        inputs = {"ks": ks, "I_j": Ij, "R·V": rv, "s": self.ar.num(s)}
+        if dist is not None:
+            inputs["d"] = dist
+        return self.d.step(f"specular.{j}", "specular_term", compute, inputs=inputs, params={"j": j})
+
+    def gouraud(self):
+        """For comparison: interpolate vertex intensities with the same weights."""
+        ends = self.ends()
+        vals = {}
+        for label, (U, W) in zip("PQ", ends or ()):
+            w = self.weight("m" if label == "P" else "n")
+            IU, IW = self.vertex_intensity(U), self.vertex_intensity(W)
+            vals[label] = self.d.step(f"gouraud.I_{label}", "intensity_interp", lambda w=w, IU=IU, IW=IW: w * IU + (1 - w) * IW,
+                                      inputs={"w": w, f"I_{U}": IU, f"I_{W}": IW}, params={"X": label})
+        if ends is None:
+            return self.d.step("I_gouraud", "intensity_interp", lambda: _raise("point_outside", "M"), inputs={})
+        x = self.weight("x")
+        return self.d.step("I_gouraud", "intensity_interp", lambda: x * vals["P"] + (1 - x) * vals["Q"],
+                           inputs={"x": x, "I_P": vals["P"], "I_Q": vals["Q"]}, params={"X": "M"})
+
+    def vertex_intensity(self, v):
+        at = self.num(self.gv["polygon"][v]) if self.gv["three_d"] else None
+        return self.shader.intensity(f"vertex.{v}.", self.unit_vertex_normal(v), at, result=f"vertex_I.{v}")
+
+
+def _lerp(w, a, b):
+    return tuple(w * x + (1 - w) * y for x, y in zip(a, b))
+
+
+def _unit(v, code="interpolated_normal_zero"):
+    if g.is_zero_vector(v):
+        raise DegenerateGeometry(code)
+    return g.normalize(v)
+
+
+def _raise(code, *params):
+    raise DegenerateGeometry(code, *params)
+
+
+def solve_parts(problem, d, wanted) -> None:
+    s = _Phong(problem, d)
+    for part in wanted:
+        if part in ("m", "n", "x"):
+            s.weight(part)
+        elif part in ("N_P", "N_Q"):
+            s.N_end(part[-1])
+        elif part == "N_M":
+            s.N_M()
+        elif part == "n_M":
+            s.n_M()
+        elif part == "I_gouraud":
+            s.gouraud()
+        else:   # cos, cos.j, specular.j, I: all come with the intensity at M
+            s.intensity()
