@@ -19,6 +19,7 @@ solver.arith.Uncertain: float error bound too wide to decide
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import sympy as sp
 
@@ -54,9 +55,13 @@ class BoundedFloat:
         """The float nearest an exact sympy number, with its rounding bound."""
         if isinstance(x, sp.Integer):
             return _lift(int(x))
+        if isinstance(x, sp.Rational):
+            p, q = int(x.p), int(x.q)
+            v = p / q                 # correctly rounded
+            if q & (q - 1) == 0 and abs(p) < _EXACT_INT:
+                return cls(v, 0.0)    # dyadic with a short numerator: exact (0.25, 1.5)
+            return cls(v, abs(v) * U)
         v = float(x)
-        if isinstance(x, sp.Rational) and x.q & (x.q - 1) == 0 and abs(v) < _EXACT_INT and x == sp.Rational(v):
-            return cls(v, 0.0)        # dyadic, so exactly representable (0.25, 1.5)
         return cls(v, abs(v) * U * 2)
 
     def __repr__(self) -> str:
@@ -184,6 +189,11 @@ class Exact:
         return sp.Rational(p, q)
 
 
+@lru_cache(maxsize=8192)
+def _bounded(x) -> BoundedFloat:
+    return BoundedFloat.of(x)
+
+
 class Float:
     """Float arithmetic with error bounds; comparisons too close to call raise Uncertain."""
 
@@ -191,7 +201,8 @@ class Float:
 
     @staticmethod
     def num(x):
-        return BoundedFloat.of(x)
+        """An exact given number as a BoundedFloat (cached: BoundedFloats are never mutated)."""
+        return _bounded(x)
 
     @staticmethod
     def acos(x):

@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
 
-from .arith import BoundedFloat, Uncertain
+from .arith import BoundedFloat, Uncertain, to_plain
 from .errors import DegenerateGeometry
 
 
@@ -77,15 +77,16 @@ class Derivation:
         self.substitute = dict(substitute or {})
         self._exact_twin_factory = exact_twin
         self._twin: Derivation | None = None
-        self.steps: dict[str, Step] = {}
+        self.steps: dict[str, Step] = {}      # as recorded: plain floats in the float path
+        self._live: dict[str, Any] = {}       # as computed: BoundedFloats keep their error bounds
         self.warnings: list[tuple[str, tuple]] = []
 
     # values -------------------------------------------------------------------
     def has(self, name: str) -> bool:
-        return name in self.steps
+        return name in self._live
 
     def value(self, name: str):
-        return self.steps[name].value
+        return self._live[name]
 
     def step(self, name: str, rule: str, compute: Callable[[], Any], *,
              inputs: Mapping[str, Any] | None = None, params: Mapping[str, Any] | None = None,
@@ -95,8 +96,8 @@ class Derivation:
         An undefined input makes the step undefined without calling ``compute``,
         unless ``allow_undefined`` (a verdict such as "degenerate" is still a value).
         """
-        if name in self.steps:
-            return self.steps[name].value
+        if name in self._live:
+            return self._live[name]
         inputs = dict(inputs or {})
         note, note_params, substituted = None, (), False
         if name in self.substitute:
@@ -110,7 +111,10 @@ class Derivation:
                 value = self._compute(name, compute)
         if isinstance(value, Noted):
             value, note, note_params = value.value, value.note, value.params
-        self.steps[name] = Step(name, rule, inputs, value, dict(params or {}), note, note_params, substituted)
+        self._live[name] = value
+        if not self.arith.exact:
+            inputs = {k: to_plain(v) for k, v in inputs.items()}
+        self.steps[name] = Step(name, rule, inputs, to_plain(value), dict(params or {}), note, note_params, substituted)
         return value
 
     def _given(self, v):

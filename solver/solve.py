@@ -6,7 +6,7 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from .arith import Exact, Float, to_plain
+from .arith import Exact, Float
 from .derivation import Derivation, Step
 from .problem import Problem, select_parts
 from .topics import topic_module
@@ -55,9 +55,6 @@ def solve(problem: Problem, *, exact: bool = True, ask=None,
         return d
 
     d = run(Exact) if exact else run(Float, lambda: run(Exact))
-    answers = {p: to_plain(d.value(p)) for p in parts if d.has(p)}
+    answers = {p: d.steps[p].value for p in parts if p in d.steps}
     steps = tuple(d.steps.values())
-    if not exact:
-        steps = tuple(dataclasses.replace(s, value=to_plain(s.value),
-                                          inputs={k: to_plain(v) for k, v in s.inputs.items()}) for s in steps)
     return Solution(problem, exact, tuple(parts), steps, answers, tuple(d.warnings))

@@ -15,6 +15,8 @@ def face_normal(d, prefix: str, name: str, face: str, names: list[str], verts: l
     """
     if d.has(name):
         return d.value(name)
+    if name in d.substitute:   # a given N needs no edge vectors
+        return d.step(name, "face_normal", lambda: None, params={"face": face})
     tri = g.first_noncollinear(verts)
     if tri is None:
         return d.step(name, "face_normal", lambda: _raise("collinear_face", face),

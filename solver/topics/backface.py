@@ -85,6 +85,7 @@ class _Backface:
         self.faces = gv["faces"]
         self.eye = tuple(self.ar.num(c) for c in gv["eye"]) if "eye" in gv else None
         self.direction = tuple(self.ar.num(c) for c in gv["view_direction"]) if self.eye is None else None
+        self._centroid = None
 
     def verts(self, F):
         return [self.points[n] for n in self.faces[F]]
@@ -105,7 +106,9 @@ class _Backface:
         if self.conv["orientation"] == "outward":
             c = self.interior()
         else:   # only for warnings: not a step of the solution
-            c = g.centroid(list(self.points.values()))
+            if self._centroid is None:
+                self._centroid = g.centroid(list(self.points.values()))
+            c = self._centroid
         s = g.dot(N, g.sub(self.verts(F)[0], c))
         return 1 if s > 0 else (-1 if s < 0 else 0)
 

@@ -132,10 +132,10 @@ class _Gouraud:
         s = _suffix(name)
         U, W = self.names[end.u], self.names[end.w]
         a, b = self.pts[end.u], self.pts[end.w]
-        y = self.ar.num(p[1])
+        y = p[1]
         if end.horizontal:
-            x = self.d.step(f"{side}.x{s}", "on_horizontal_edge", lambda: self.ar.num(p[0]),
-                            inputs={"x_P": self.ar.num(p[0])}, params={"edge": U + W})
+            x = self.d.step(f"{side}.x{s}", "on_horizontal_edge", lambda: p[0],
+                            inputs={"x_P": p[0]}, params={"edge": U + W})
         else:
             x = self.d.step(f"{side}.x{s}", "edge_crossing_x", lambda: _span.x_at(a, b, y),
                             inputs={U: a, W: b, "y": y}, params={"edge": U + W, "U": U, "W": W})
