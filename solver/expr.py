@@ -141,6 +141,9 @@ class _Rewriter:
         self.out: list[str] = []
         self.posmap: list[int] = []          # source column -> original offset
         self.numbers: dict[str, sp.Rational] = {}
+        self.is_decimal: dict[str, bool] = {}   # written with a decimal point or exponent
+        self.literals: list[str] = []
+        self.names_used = False               # pi, e, functions: not a lone decimal
 
     def emit(self, s: str, pos: int) -> None:
         self.out.append(s)
@@ -168,6 +171,8 @@ class _Rewriter:
         if t.kind == "num":
             name = f"_n{len(self.numbers)}"
             self.numbers[name] = _decimal(self.text, t)
+            self.is_decimal[name] = any(c in t.text for c in ".,eE")
+            self.literals.append(t.text)
             self.emit(name, t.pos)
         elif t.kind == "name":
             if t.text not in _FUNCTIONS and t.text not in _CONSTANTS:
@@ -175,12 +180,15 @@ class _Rewriter:
             nxt = self.toks[k + 1] if k + 1 < len(self.toks) else None
             if t.text in _FUNCTIONS and (nxt is None or nxt.text != "("):
                 raise ExpressionError(self.text, t.pos, f"{t.text} needs parentheses: {t.text}(...)")
+            self.names_used = True
             self.emit(t.text, t.pos)
         elif t.text == "^":
             self.emit("**", t.pos)
         elif t.text == "%":
+            self.names_used = True
             self.emit("*_pct", t.pos)
         elif t.text == "°":
+            self.names_used = True
             self.emit("*_deg", t.pos)
         else:
             self.emit(t.text, t.pos)
@@ -223,8 +231,8 @@ def _decimal(text: str, t: _Tok) -> sp.Rational:
     return sp.Rational(mant) * sp.Integer(10) ** int(exp or 0)
 
 
-def parse(text: str, *, max_length: int = MAX_LENGTH) -> sp.Expr:
-    """Parse ``text`` into an exact real sympy number, or raise ExpressionError."""
+def _syntax_tree(text: str, max_length: int) -> tuple[ast.expr, "_Rewriter"]:
+    """Tokenize, rewrite and parse ``text``; nothing is evaluated yet."""
     if not isinstance(text, str):
         raise ExpressionError(str(text), 0, "not text")
     if len(text) > max_length:
@@ -235,16 +243,149 @@ def parse(text: str, *, max_length: int = MAX_LENGTH) -> sp.Expr:
     rw = _Rewriter(text, toks)
     source = rw.run()
     try:
-        tree = ast.parse(source.strip() or "0", mode="eval")
+        tree = ast.parse(source, mode="eval")
     except SyntaxError as exc:
         col = (exc.offset or 1) - 1
         pos = rw.posmap[min(col, len(rw.posmap) - 1)] if rw.posmap else 0
         raise ExpressionError(text, min(pos, len(text)), "syntax error") from None
     except (RecursionError, MemoryError):
         raise ExpressionError(text, 0, "expression nested too deeply") from None
-    builder = _Builder(text, rw)
-    value = builder.build(tree.body, 0)
-    return value
+    return tree.body, rw
+
+
+def parse(text: str, *, max_length: int = MAX_LENGTH) -> sp.Expr:
+    """Parse ``text`` into an exact real sympy number, or raise ExpressionError."""
+    tree, rw = _syntax_tree(text, max_length)
+    return _Builder(text, rw).build(tree, 0)
+
+
+@dataclass(frozen=True)
+class Evaluated:
+    """A float reading of an expression, for fast grading.
+
+    ``exact_form``: written without decimal literals (fractions, radicals, π);
+    ``half_ulp``: for a lone decimal literal, half a unit in its last written place.
+    """
+
+    value: float
+    exact_form: bool
+    half_ulp: float | None
+
+
+def evaluate(text: str, *, max_length: int = MAX_LENGTH) -> Evaluated:
+    """Parse ``text`` and evaluate it in floats (same syntax and bounds as :func:`parse`).
+
+    >>> evaluate("2,1036").half_ulp
+    5e-05
+    >>> evaluate("(7+sqrt(2))/4").exact_form
+    True
+    """
+    tree, rw = _syntax_tree(text, max_length)
+    fb = _FloatBuilder(text, rw)
+    value = fb.build(tree, 0)
+    lone = len(rw.numbers) == 1 and isinstance(tree, (ast.Name, ast.UnaryOp)) and not rw.names_used
+    return Evaluated(value, not fb.decimals, _half_ulp(rw.literals[0]) if lone and fb.decimals else None)
+
+
+def _half_ulp(literal: str) -> float:
+    mant, _, exp = literal.replace(",", ".").lower().partition("e")
+    frac = mant.partition(".")[2]
+    return 0.5 * 10.0 ** (int(exp or 0) - len(frac))
+
+
+_MATH = {
+    "sqrt": math.sqrt, "cbrt": lambda x: math.copysign(abs(x) ** (1 / 3), x), "abs": abs,
+    "sin": math.sin, "cos": math.cos, "tan": math.tan,
+    "sind": lambda x: math.sin(math.radians(x)), "cosd": lambda x: math.cos(math.radians(x)),
+    "tand": lambda x: math.tan(math.radians(x)),
+    "asin": math.asin, "acos": math.acos, "atan": math.atan,
+    "arcsin": math.asin, "arccos": math.acos, "arctan": math.atan,
+    "asind": lambda x: math.degrees(math.asin(x)), "acosd": lambda x: math.degrees(math.acos(x)),
+    "atand": lambda x: math.degrees(math.atan(x)),
+}
+
+
+class _FloatBuilder:
+    """The same whitelisted walk as _Builder, in floats (no sympy objects: fast)."""
+
+    def __init__(self, text: str, rw: "_Rewriter"):
+        self.text, self.rw, self.nodes, self.decimals = text, rw, 0, False
+
+    def fail(self, node, reason: str):
+        col = getattr(node, "col_offset", 0)
+        pos = self.rw.posmap[col] if col < len(self.rw.posmap) else 0
+        raise ExpressionError(self.text, pos, reason)
+
+    def build(self, node, depth: int) -> float:
+        self.nodes += 1
+        if self.nodes > MAX_NODES:
+            self.fail(node, f"expression too large (more than {MAX_NODES} parts)")
+        if depth > MAX_PAREN_DEPTH * 2:
+            self.fail(node, "expression nested too deeply")
+        try:
+            v = self._node(node, depth)
+        except (OverflowError, ZeroDivisionError, ValueError) as err:
+            return self.fail(node, _float_reason(err))
+        if not math.isfinite(v):
+            self.fail(node, "number too large")
+        return v
+
+    def _node(self, node, depth: int) -> float:
+        if isinstance(node, ast.Name):
+            return self.name(node)
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+            v = self.build(node.operand, depth + 1)
+            return -v if isinstance(node.op, ast.USub) else v
+        if isinstance(node, ast.BinOp):
+            a, b = self.build(node.left, depth + 1), self.build(node.right, depth + 1)
+            op = node.op
+            if isinstance(op, ast.Add):
+                return a + b
+            if isinstance(op, ast.Sub):
+                return a - b
+            if isinstance(op, ast.Mult):
+                return a * b
+            if isinstance(op, ast.Div):
+                if b == 0:
+                    self.fail(node.right, "division by zero")
+                return a / b
+            if isinstance(op, ast.Pow):
+                if abs(b) > 10_000 or (a != 0 and abs(b * math.log10(abs(a))) > MAX_LOG10):
+                    self.fail(node, "power too large")
+                if a == 0 and b <= 0:
+                    self.fail(node, "0 to a power that is not positive")
+                if a < 0 and not float(b).is_integer():
+                    self.fail(node, "not a real number")
+                return a ** b
+            return self.fail(node, "operator not allowed")
+        if isinstance(node, ast.Call):
+            if not isinstance(node.func, ast.Name) or node.func.id not in _MATH or node.keywords or len(node.args) != 1:
+                self.fail(node, "call not allowed")
+            x = self.build(node.args[0], depth + 1)
+            name = node.func.id
+            if name in _TRIG and abs(x) > MAX_TRIG_ARG:
+                self.fail(node.args[0], "angle too large")
+            if name == "sqrt" and x < 0:
+                self.fail(node.args[0], "square root of a negative number")
+            return _MATH[name](x)
+        return self.fail(node, "not allowed here")
+
+    def name(self, node) -> float:
+        if node.id in self.rw.numbers:
+            r = self.rw.numbers[node.id]
+            if self.rw.is_decimal[node.id]:
+                self.decimals = True
+            return int(r.p) / int(r.q)
+        return {"pi": math.pi, "e": math.e, "_pct": 0.01, "_deg": math.pi / 180}.get(node.id) or self.fail(
+            node, f"{node.id} is a function, not a number")
+
+
+def _float_reason(err: Exception) -> str:
+    if isinstance(err, ZeroDivisionError):
+        return "division by zero"
+    if isinstance(err, OverflowError):
+        return "number too large"
+    return "outside the function's domain"
 
 
 class _Builder:

@@ -8,10 +8,12 @@ from ..errors import DegenerateGeometry
 from ..problem import split_names
 
 
-def face_normal(d, prefix: str, name: str, face: str, names: list[str], verts: list[tuple]):
+def face_normal(d, prefix: str, name: str, face: str, names: list[str], verts: list[tuple],
+                reverse: bool = False):
     """N = (v_j − v_1) × (v_k − v_1) for the first non-collinear triple (the slides' 12 × 13).
 
     Records the two edge vectors as ``{prefix}e1``, ``{prefix}e2`` and N as ``name``.
+    ``reverse`` computes 13 × 12 instead: the "reversed vertex order" misconception.
     """
     if d.has(name):
         return d.value(name)
@@ -27,10 +29,13 @@ def face_normal(d, prefix: str, name: str, face: str, names: list[str], verts: l
     e2 = d.step(f"{prefix}e2", "edge_vector", lambda: g.sub(verts[k], verts[i]),
                 inputs={names[k]: verts[k], names[i]: verts[i]}, params={"from": names[i], "to": names[k]})
     skipped = (j, k) != (1, 2)
+    a, b = (e2, e1) if reverse else (e1, e2)
+    la, lb = f"{names[i]}{names[j]}", f"{names[i]}{names[k]}"
+    if reverse:
+        la, lb = lb, la
     return d.step(name, "face_normal_cross",
-                  lambda: Noted(g.cross(e1, e2), "skipped_collinear") if skipped else g.cross(e1, e2),
-                  inputs={"a": e1, "b": e2},
-                  params={"face": face, "a": f"{names[i]}{names[j]}", "b": f"{names[i]}{names[k]}"})
+                  lambda: Noted(g.cross(a, b), "skipped_collinear") if skipped else g.cross(a, b),
+                  inputs={"a": a, "b": b}, params={"face": face, "a": la, "b": lb})
 
 
 def _raise(code, *params):

@@ -94,7 +94,8 @@ class _Backface:
     def listed_normal(self, F):
         """N from the first three vertices (or the first non-collinear triple)."""
         name = f"faces.{F}.N_listed" if self.conv["orientation"] == "outward" else f"faces.{F}.N"
-        return face_normal(self.d, f"faces.{F}.", name, F, self.faces[F], self.verts(F))
+        return face_normal(self.d, f"faces.{F}.", name, F, self.faces[F], self.verts(F),
+                           reverse=self.conv.get("mistake") == "reversed_order")
 
     def interior(self):
         used = sorted({n for vs in self.faces.values() for n in vs}, key=list(self.p.given["points"]).index)
@@ -141,6 +142,12 @@ class _Backface:
     def view(self, F):
         v1 = self.verts(F)[0]
         to_eye = self.conv["view_vector"] == "to_eye"
+        mistake = self.conv.get("mistake")
+        if mistake == "eye_as_view" and self.eye is not None:
+            return self.d.step(f"faces.{F}.V", "view_vector_to_eye", lambda: self.eye, inputs={"P": self.eye},
+                               params={"face": F, "v1": self.faces[F][0]})
+        if mistake == "from_eye_with_ge":
+            to_eye = not to_eye        # V from the eye to the face, but the test kept for V toward the eye
         if self.eye is not None:
             rule = "view_vector_to_eye" if to_eye else "view_vector_from_eye"
             compute = (lambda: g.sub(self.eye, v1)) if to_eye else (lambda: g.sub(v1, self.eye))

@@ -143,6 +143,8 @@ class _Gouraud:
         rule = "edge_interp_x" if end.horizontal else "edge_interp_y"
         k = 0 if end.horizontal else 1
         t = x if end.horizontal else y
+        if self.p.conventions.get("mistake") == "swapped_weights":
+            IU, IW = IW, IU        # each end weighted by the other end's distance
         return x, self.d.step(f"{side}.I{s}", rule,
                               lambda: IU * (t - b[k]) / (a[k] - b[k]) + IW * (a[k] - t) / (a[k] - b[k]),
                               inputs={f"I_{U}": IU, f"I_{W}": IW, f"{'x' if k == 0 else 'y'}_{U}": a[k],

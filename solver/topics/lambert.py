@@ -81,7 +81,8 @@ def solve_parts(problem, d, wanted) -> None:
     gv, ar = problem.given, d.arith
     if gv["face"] is not None:
         verts = [tuple(ar.num(c) for c in gv["points"][n]) for n in gv["face"]]
-        N = face_normal(d, "", "N", "".join(gv["face"]), gv["face"], verts)
+        N = face_normal(d, "", "N", "".join(gv["face"]), gv["face"], verts,
+                        reverse=problem.conventions.get("mistake") == "reversed_order")
     else:
         verts = None
         N = d.step("N", "given_normal", lambda: tuple(ar.num(c) for c in gv["normal"]))
@@ -123,6 +124,8 @@ class Shader:
     def unit_normal(self, name, N, label=""):
         """n = N / |N|, with |N| as a step of its own; ``label`` says whose normal it is."""
         params = {"of": f" {label}" if label else ""}
+        if self.conv.get("mistake") == "unnormalized_normal":
+            return self.d.step(name, "unit_normal", lambda: N, inputs={"N": N}, params=params)
         length = self.d.step(f"{name}_len", "normal_length", lambda: g.norm(N), inputs={"N": N}, params=params)
         return self.d.step(name, "unit_normal", lambda: _unit(N, "zero_normal"),
                            inputs={"N": N, "|N|": length}, params=params)

@@ -11,7 +11,7 @@ Vertex normals are normalized before interpolation.
 from __future__ import annotations
 
 from .. import geometry as g
-from ..derivation import Noted
+from ..derivation import Noted, Undefined
 from ..errors import DegenerateGeometry
 from . import _span
 from .gouraud import _describe as _describe_span
@@ -110,6 +110,14 @@ class _Phong:
 
     def weight(self, which):
         """m (P on its edge), n (Q on its edge) or x (M between P and Q)."""
+        w = self._weight(which)
+        if self.p.conventions.get("mistake") != "ratio_as_weight" or isinstance(w, Undefined):
+            return w
+        # the misconception: the segment ratio (AP/PD = (1 − w)/w) used as the weight
+        return self.d.step(f"{which}.ratio", "weight_from_segment_ratio",
+                           lambda: _raise("zero_weight") if w == 0 else (1 - w) / w, inputs={"w": w})
+
+    def _weight(self, which):
         if self.gv["ratios"] is not None:
             r = self.ar.num(self.gv["ratios"][which])
             if self.p.conventions["phong_ratios"] == "segment_ratios":
@@ -161,11 +169,24 @@ class _Phong:
     def N_M(self):
         NP, NQ = self.N_end("P"), self.N_end("Q")
         x = self.weight("x")
+        if self.p.conventions.get("mistake") == "slides_typo" and self.ends() is not None:
+            return self._N_M_typo(x)
         return self.d.step("N_M", "normal_interp", lambda: _lerp(x, NP, NQ),
                            inputs={"x": x, "N_P": NP, "N_Q": NQ}, params={"X": "M", "U": "P", "W": "Q"})
 
+    def _N_M_typo(self, x):
+        """The slides' expansion with its typo: x n N_A in place of x m N_A."""
+        (A, D), (B, C) = self.ends()
+        m, n = self.weight("m"), self.weight("n")
+        nA, nD, nB, nC = (self.unit_vertex_normal(v) for v in (A, D, B, C))
+        return self.d.step("N_M", "normal_interp", lambda: g.add(
+            g.add(g.scale(x * n, nA), g.scale(x * (1 - m), nD)),
+            g.add(g.scale(n * (1 - x), nB), g.scale((1 - x) * (1 - n), nC))), inputs={"x": x})
+
     def n_M(self):
         N = self.N_M()
+        if self.p.conventions.get("mistake") == "no_renormalize":
+            return self.d.step("n_M", "unit_interpolated_normal", lambda: N, inputs={"N_M": N})
         return self.d.step("n_M", "unit_interpolated_normal",
                            lambda: _unit(N), inputs={"N_M": N})
 

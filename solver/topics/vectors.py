@@ -26,7 +26,11 @@ def solve_parts(problem, d, wanted) -> None:
     a = tuple(ar.num(c) for c in problem.given["a"])
     b = tuple(ar.num(c) for c in problem.given["b"])
 
+    mistake = problem.conventions.get("mistake")
+
     def length(name, v, label):
+        if mistake == "length_squared":
+            return d.step(name, "length", lambda: g.dot(v, v), inputs={label: v}, params={"v": label})
         return d.step(name, "length", lambda: g.norm(v), inputs={label: v}, params={"v": label})
 
     def cos():
@@ -37,10 +41,12 @@ def solve_parts(problem, d, wanted) -> None:
             for label, n in (("a", la), ("b", lb)):
                 if n == 0:
                     raise DegenerateGeometry("zero_vector_named", label)
-            return dot_ab / (la * lb)
+            return dot_ab if mistake == "cos_unnormalized" else dot_ab / (la * lb)
         return d.step("cos", "cos_angle", compute, inputs={"a·b": dot_ab, "|a|": la, "|b|": lb})
 
     def angle(c):
+        if mistake == "degrees_as_radians":
+            return d.step("angle_deg", "angle_from_cos", lambda: ar.acos(c), inputs={"cos": c})
         return d.step("angle_deg", "angle_from_cos", lambda: ar.degrees(ar.acos(c)), inputs={"cos": c})
 
     compute = {

@@ -45,6 +45,7 @@ NOTES = {
 REASONS = {
     "interpolated_normal_zero": {"en": "the interpolated normal is the zero vector (the vertex normals cancel): no direction to shade with",
                                  "vi": "véc tơ pháp tuyến nội suy là véc tơ không (các pháp tuyến đỉnh triệt tiêu): không tô bóng được"},
+    "zero_weight": {"en": "the weight is 0: the segment ratio is undefined", "vi": "trọng số bằng 0: tỉ số đoạn không xác định"},
     "zero_viewer": {"en": "the viewer direction is the zero vector", "vi": "hướng nhìn là véc tơ không"},
 }
 

@@ -1,0 +1,88 @@
+"""Named wrong rules: each is the solver run with one wrong step (a convention flipped,
+or a ``mistake`` the topic code knows). An answer that equals what a wrong rule gives
+earns that rule's feedback: the student sees which step went wrong, not just "wrong".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Mistake:
+    name: str
+    conventions: tuple          # (name, value) pairs passed to solve(conventions=...)
+    vi: str
+    en: str
+
+    def applies_to(self, problem) -> bool:
+        """A convention-flip mistake is no mistake when the problem already uses that convention."""
+        return any(problem.conventions.get(k) != v for k, v in self.conventions)
+
+
+def _m(name, vi, en, **conv):
+    conv = conv or {"mistake": name}
+    return Mistake(name, tuple(conv.items()), vi, en)
+
+
+MISTAKES: dict[str, tuple[Mistake, ...]] = {
+    "vectors": (
+        _m("length_squared", "Quên lấy căn bậc hai: |v| = √(x² + y² + z²), không phải x² + y² + z².",
+           "You forgot the square root: |v| = √(x² + y² + z²), not x² + y² + z²."),
+        _m("cos_unnormalized", "Quên chia cho |a||b|: cos θ = a·b / (|a| |b|).",
+           "You forgot to divide by |a||b|: cos θ = a·b / (|a| |b|)."),
+        _m("degrees_as_radians", "Góc đang tính bằng radian; câu hỏi cần độ (nhân 180/π).",
+           "That angle is in radians; the question asks for degrees (multiply by 180/π)."),
+    ),
+    "backface": (
+        _m("reversed_order", "Thứ tự đỉnh bị đảo: N = 12 × 13 theo thứ tự đỉnh đã cho (bạn đã tính 13 × 12).",
+           "Reversed vertex order: N = 12 × 13 in the listed order (you computed 13 × 12)."),
+        _m("from_eye_with_ge", "V lấy từ mắt tới mặt nhưng vẫn dùng V·N ≥ 0: với V = v₁ − P phép thử đổi chiều (V·N ≤ 0).",
+           "V taken from the eye to the face with the V·N ≥ 0 test: with V = v₁ − P the test flips (V·N ≤ 0)."),
+        _m("eye_as_view", "V phải là P − v₁ (từ mặt tới mắt), không phải toạ độ của P.",
+           "V must be P − v₁ (from the face to the eye), not P's coordinates."),
+    ),
+    "lambert": (
+        _m("unnormalized_normal", "Pháp tuyến chưa chuẩn hoá: cos θ = N·L / (|N| |L|).",
+           "Unnormalized normal: cos θ = N·L / (|N| |L|)."),
+        _m("reversed_order", "Thứ tự đỉnh bị đảo: N = AB × AC (bạn đã tính AC × AB).",
+           "Reversed vertex order: N = AB × AC (you computed AC × AB)."),
+        _m("missing_attenuation", "Thiếu hệ số 1/d² cho nguồn sáng điểm.",
+           "Missing the 1/d² attenuation of the point light.", attenuation="none"),
+        _m("unclamped", "cos θ < 0 (nguồn sáng phía sau mặt) phải lấy bằng 0: max(0, cos θ).",
+           "A negative cos θ (light behind the surface) contributes 0: max(0, cos θ).", clamp=False),
+        _m("light_reversed", "L phải hướng từ mặt tới nguồn sáng, không theo chiều tia sáng.",
+           "L points from the surface toward the light, not along the rays.", light_vector="along_rays"),
+    ),
+    "gouraud": (
+        _m("mean_normal", "Σ/k của các pháp tuyến đơn vị không phải véc tơ đơn vị: cần chuẩn hoá lại.",
+           "The average Σ/k of unit normals is not a unit vector: renormalize it.", vertex_normal="mean"),
+        _m("swapped_weights", "Trọng số bị đảo: đỉnh gần hơn phải có trọng số lớn hơn (I4 = I1 (y4 − y2)/(y1 − y2) + …).",
+           "Swapped weights: the nearer vertex gets the larger weight (I4 = I1 (y4 − y2)/(y1 − y2) + …)."),
+        _m("unnormalized_normal", "Pháp tuyến đỉnh chưa chuẩn hoá khi tính cos θ.",
+           "The vertex normal was not normalized when computing cos θ."),
+        _m("unclamped", "cos θ < 0 phải lấy bằng 0.", "A negative cos θ contributes 0.", clamp=False),
+    ),
+    "phong": (
+        _m("ratio_as_weight", "Tỉ số AP/PD được dùng làm trọng số: trọng số của A là PD/AD = 1/(1 + AP/PD).",
+           "The ratio AP/PD was used as the weight: the weight of A is PD/AD = 1/(1 + AP/PD)."),
+        _m("slides_typo", "Theo lỗi in trong bài giảng (x n N_A): số hạng đầu phải là x m N_A.",
+           "You followed the slides' typo (x n N_A): the first term is x m N_A."),
+        _m("no_renormalize", "Pháp tuyến nội suy N_M chưa được chuẩn hoá lại trước khi tính cos θ.",
+           "The interpolated normal N_M was not renormalized before computing cos θ."),
+        _m("unnormalized_normal", "Pháp tuyến đỉnh chưa chuẩn hoá trước khi nội suy.",
+           "The vertex normals were not normalized before interpolating."),
+    ),
+    "zbuffer": (
+        _m("larger_z_nearer", "Quy ước: z nhỏ hơn là gần hơn (vùng đệm sâu khởi tạo bằng max, thay khi z < depth).",
+           "Convention: smaller z is nearer (the depth buffer starts at max; replace when z < depth)."),
+    ),
+    "depthsort": (
+        _m("key_order_only", "Chỉ sắp theo z trung bình là chưa đủ: cần các phép kiểm tra chồng lấp (và chia cắt).",
+           "Sorting by average z alone is not enough: the overlap tests (and splits) are needed."),
+    ),
+}
+
+
+def mistakes_for(problem) -> tuple[Mistake, ...]:
+    return tuple(m for m in MISTAKES.get(problem.topic, ()) if m.applies_to(problem))
