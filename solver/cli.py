@@ -50,6 +50,54 @@ def cmd_solve(args) -> int:
     return status
 
 
+def cmd_check(args) -> int:
+    from .grading import Grader
+
+    problem = _load_problem_or_variant(args.problem)
+    result = Grader(args.lang).grade_part(problem, args.part, args.answer)
+    if args.format == "json":
+        json.dump(result.__dict__, sys.stdout, ensure_ascii=False, indent=2)
+        sys.stdout.write("\n")
+    else:
+        print(f"{result.verdict}: {result.score:g}/{result.max_score:g} — {result.feedback}")
+        if result.expected:
+            print(("đáp số: " if args.lang == "vi" else "expected: ") + result.expected)
+    return 0
+
+
+def _load_problem_or_variant(spec: str):
+    """A problem file, or FILE@SEED for one of its seeded variants."""
+    from .grading.variants import make_variant, split_variant_id
+    from .problem import load_problem
+
+    split = split_variant_id(spec)
+    if split and not Path(spec).exists():
+        return make_variant(load_problem(split[0]), split[1])
+    return load_problem(spec)
+
+
+def cmd_grade(args) -> int:
+    from .grading.batch import grade_file
+
+    summary = grade_file(args.answers, args.problems, args.output, args.lang)
+    print(summary.text())
+    return 0
+
+
+def cmd_variants(args) -> int:
+    from .grading.variants import variant_text
+    from .problem import load_problem
+
+    problem = load_problem(args.problem)
+    out = Path(args.output)
+    out.mkdir(parents=True, exist_ok=True)
+    for seed in range(args.seed, args.seed + args.count):
+        path = out / f"{problem.id}@{seed}.toml"
+        path.write_text(variant_text(problem, seed), encoding="utf-8")
+        print(path)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="cgsolve", description="Exact solver and worked solutions for the "
                                  "hidden-surface and shading exercises of the course.")
@@ -60,6 +108,28 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--format", choices=("text", "json"), default="text")
     s.add_argument("--float", action="store_true", help="float path (fast; same decisions as exact)")
     s.set_defaults(func=cmd_solve)
+
+    c = sub.add_parser("check", help="grade one answer to one part of a problem")
+    c.add_argument("problem", metavar="PROBLEM", help="a problem file (or FILE@SEED for a variant)")
+    c.add_argument("part")
+    c.add_argument("answer")
+    c.add_argument("--lang", choices=("vi", "en"), default="vi")
+    c.add_argument("--format", choices=("text", "json"), default="text")
+    c.set_defaults(func=cmd_check)
+
+    g = sub.add_parser("grade", help="grade a class CSV (student,problem,part,answer)")
+    g.add_argument("answers", metavar="ANSWERS.csv")
+    g.add_argument("--problems", required=True, metavar="DIR")
+    g.add_argument("-o", "--output", required=True, metavar="GRADED.csv")
+    g.add_argument("--lang", choices=("vi", "en"), default="vi")
+    g.set_defaults(func=cmd_grade)
+
+    v = sub.add_parser("variants", help="write N seeded variants of a problem")
+    v.add_argument("problem", metavar="PROBLEM")
+    v.add_argument("--count", type=int, required=True)
+    v.add_argument("--seed", type=int, required=True)
+    v.add_argument("-o", "--output", required=True, metavar="DIR")
+    v.set_defaults(func=cmd_variants)
     return ap
 
 

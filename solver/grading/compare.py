@@ -25,9 +25,10 @@ def close(a: float, e: float, tol: Tolerance, scale: float | None = None) -> boo
     return abs(a - e) <= max(tol.rtol * ref, tol.atol)
 
 
-def _judge(within: bool, precise: bool, exact_ok: bool, tol: Tolerance) -> tuple[float, str, dict]:
-    """Within tolerance AND as precise as the digits written; partial for form or digits."""
-    if within and precise:
+def _judge(within: bool, precise: bool | None, exact_ok: bool, tol: Tolerance) -> tuple[float, str, dict]:
+    """Within tolerance AND as precise as the digits written (``precise`` is None when the
+    answer is no lone decimal); partial credit for the wrong form or too few digits."""
+    if within and precise is not False:
         return (1.0, "correct", {}) if exact_ok else (tol.partial, "exact_required", {})
     if precise:
         return tol.partial, "too_few_digits", {"rtol": tol.rtol}
@@ -36,9 +37,11 @@ def _judge(within: bool, precise: bool, exact_ok: bool, tol: Tolerance) -> tuple
     return 0.0, "wrong_value", {}
 
 
-def _precise(ans: Number, expected: float) -> bool:
-    """Within half a unit in the last place the student wrote (for a lone decimal)."""
-    return ans.half_ulp is None or abs(ans.value - expected) <= ans.half_ulp * (1 + 1e-9) + 4e-16 * abs(expected)
+def _precise(ans: Number, expected: float) -> bool | None:
+    """Within half a unit in the last place the student wrote (None: not a lone decimal)."""
+    if ans.half_ulp is None:
+        return None
+    return abs(ans.value - expected) <= ans.half_ulp * (1 + 1e-9) + 4e-16 * abs(expected)
 
 
 def number(ans: Number, expected: float, tol: Tolerance, exact_required: bool = False) -> tuple[float, str, dict]:
@@ -56,9 +59,11 @@ def vector(ans: Vector, expected: tuple, tol: Tolerance, direction_only: bool = 
     scale = math.sqrt(sum(x * x for x in expected)) or 1.0
     within = [close(x, e, tol, scale) for x, e in zip(a, expected)]
     precise = [_precise(c, e) for c, e in zip(ans.components, expected)]
-    result = _judge(all(within), all(precise), all(c.exact_form for c in ans.components) or not exact_required, tol)
+    known = [p for p in precise if p is not None]
+    result = _judge(all(within), all(known) if known else None,
+                    all(c.exact_form for c in ans.components) or not exact_required, tol)
     if result[0] == 0.0:
-        bad = next(i for i, (w, p) in enumerate(zip(within, precise), start=1) if not (w and p))
+        bad = next(i for i, (w, p) in enumerate(zip(within, precise), start=1) if not w or p is False)
         return 0.0, "component_wrong", {"i": bad}
     return result
 
