@@ -140,7 +140,7 @@ class _Rewriter:
         self.text, self.toks = text, toks
         self.out: list[str] = []
         self.posmap: list[int] = []          # source column -> original offset
-        self.numbers: dict[str, sp.Rational] = {}
+        self.numbers: dict[str, tuple[str, int]] = {}
         self.is_decimal: dict[str, bool] = {}   # written with a decimal point or exponent
         self.literals: list[str] = []
         self.names_used = False               # pi, e, functions: not a lone decimal
@@ -217,7 +217,8 @@ def _expand_radicals(text: str, toks: list[_Tok]) -> list[_Tok]:
     return out
 
 
-def _decimal(text: str, t: _Tok) -> sp.Rational:
+def _decimal(text: str, t: _Tok) -> tuple[str, int]:
+    """A checked numeric literal as (mantissa with a decimal point, power of ten)."""
     s = t.text.replace(",", ".")
     mant, _, exp = s.lower().partition("e")
     if exp and abs(int(exp)) > MAX_LOG10:
@@ -228,7 +229,12 @@ def _decimal(text: str, t: _Tok) -> sp.Rational:
         mant += "0"
     if mant.startswith("."):
         mant = "0" + mant
-    return sp.Rational(mant) * sp.Integer(10) ** int(exp or 0)
+    return mant, int(exp or 0)
+
+
+def _exact_literal(lit: tuple[str, int]) -> sp.Rational:
+    mant, exp = lit
+    return sp.Rational(mant) * sp.Integer(10) ** exp
 
 
 def _syntax_tree(text: str, max_length: int) -> tuple[ast.expr, "_Rewriter"]:
@@ -280,11 +286,21 @@ def evaluate(text: str, *, max_length: int = MAX_LENGTH) -> Evaluated:
     >>> evaluate("(7+sqrt(2))/4").exact_form
     True
     """
+    plain = _PLAIN_DECIMAL.match(text) if len(text) <= 64 else None
+    if plain and abs(int(plain.group(2) or 0)) <= MAX_LOG10:
+        # a lone decimal number, the commonest answer: no syntax tree needed
+        lit = plain.group(1)
+        value = float(lit.replace(",", "."))
+        decimal = any(c in lit for c in ".,eE")
+        return Evaluated(value, not decimal, _half_ulp(lit.lstrip("+-")) if decimal else None)
     tree, rw = _syntax_tree(text, max_length)
     fb = _FloatBuilder(text, rw)
     value = fb.build(tree, 0)
     lone = len(rw.numbers) == 1 and isinstance(tree, (ast.Name, ast.UnaryOp)) and not rw.names_used
     return Evaluated(value, not fb.decimals, _half_ulp(rw.literals[0]) if lone and fb.decimals else None)
+
+
+_PLAIN_DECIMAL = re.compile(r"\s*([+-]?(?:\d{1,30}(?:[.,]\d{1,30})?|[.,]\d{1,30})(?:[eE]([+-]?\d{1,3}))?)\s*\Z")
 
 
 def _half_ulp(literal: str) -> float:
@@ -372,10 +388,10 @@ class _FloatBuilder:
 
     def name(self, node) -> float:
         if node.id in self.rw.numbers:
-            r = self.rw.numbers[node.id]
+            mant, exp = self.rw.numbers[node.id]
             if self.rw.is_decimal[node.id]:
                 self.decimals = True
-            return int(r.p) / int(r.q)
+            return float(f"{mant}e{exp}")   # correctly rounded, like the exact value's float
         return {"pi": math.pi, "e": math.e, "_pct": 0.01, "_deg": math.pi / 180}.get(node.id) or self.fail(
             node, f"{node.id} is a function, not a number")
 
@@ -420,7 +436,7 @@ class _Builder:
 
     def name(self, node: ast.Name) -> sp.Expr:
         if node.id in self.rw.numbers:
-            return self.rw.numbers[node.id]
+            return _exact_literal(self.rw.numbers[node.id])
         if node.id in _CONSTANTS:
             return _CONSTANTS[node.id]
         if node.id == "_pct":

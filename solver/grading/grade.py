@@ -16,7 +16,7 @@ from typing import Mapping
 import sympy as sp
 
 from ..derivation import Undefined
-from ..errors import AnswerParseError, DegenerateGeometry
+from ..errors import AnswerParseError, DegenerateGeometry, SolverError
 from ..expr import parse
 from ..problem import Problem, split_names
 from ..report import format as fmt
@@ -104,16 +104,38 @@ class Grader:
     def __init__(self, lang: str = "en"):
         self.lang = lang
         self._solutions: dict = {}
+        self._deps: dict = {}
+        self._expected: dict = {}
+        self._floats: dict = {}
+        self._memo: dict = {}
+        self._default_cfg: dict = {}
 
     # solutions ----------------------------------------------------------------------
-    def solution(self, problem: Problem, substitute: tuple = (), mistake: tuple = ()) -> Solution:
-        key = (problem.id, id(problem), substitute, mistake)
+    def solution(self, problem: Problem, substitute: tuple = (), mistake: tuple = (), ask: tuple = ()) -> Solution:
+        """The exact solution, or a float re-run with substitutions / a wrong rule (cached)."""
+        key = (problem.id, id(problem), substitute, mistake, ask)
         sol = self._solutions.get(key)
         if sol is None:
             sol = solve(problem, exact=not (substitute or mistake), substitute=dict(substitute) or None,
-                        conventions=dict(mistake) or None)
+                        conventions=dict(mistake) or None, ask=list(ask) or None)
             self._solutions[key] = sol
         return sol
+
+    def depends_on(self, problem: Problem, part: str) -> frozenset:
+        """The steps ``part`` is computed from: exactly those a lazy run for it records."""
+        key = (problem.id, id(problem), part)
+        deps = self._deps.get(key)
+        if deps is None:
+            deps = frozenset(s.name for s in solve(problem, exact=False, ask=[part]).steps)
+            self._deps[key] = deps
+        return deps
+
+    def expected_text(self, problem: Problem, part: str, value) -> str:
+        key = (problem.id, id(problem), part)
+        text = self._expected.get(key)
+        if text is None:
+            text = self._expected[key] = fmt.exact(value, self.lang)
+        return text
 
     # one part -----------------------------------------------------------------------
     def grade_part(self, problem: Problem, part: str, text, *, cfg: GradingConfig | None = None) -> GradeResult:
@@ -122,7 +144,10 @@ class Grader:
     def grade(self, problem: Problem, answers: Mapping[str, object], *,
               cfg: GradingConfig | None = None) -> dict[str, GradeResult]:
         """Grade a student's answers to one problem, in solution order, with ECF."""
-        cfg = cfg or GradingConfig.of(problem)
+        if cfg is None:
+            cfg = self._default_cfg.get(problem.id)
+            if cfg is None:
+                cfg = self._default_cfg[problem.id] = GradingConfig.of(problem)
         exact = self.solution(problem)
         results: dict[str, GradeResult] = {}
         subs: dict[str, object] = {}
@@ -132,39 +157,56 @@ class Grader:
         return results
 
     def _grade_one(self, problem, part, text, exact: Solution, cfg: GradingConfig, subs: dict) -> GradeResult:
+        """Grade one answer; the same answer in the same ECF context is graded once (a class
+        repeats answers a lot), and a wrong value joins ``subs`` for the parts after it."""
+        if part in exact.answers and subs:
+            deps = self.depends_on(problem, part)
+            relevant = tuple(sorted((k, v) for k, v in subs.items() if k in deps))
+        else:
+            relevant = ()
+        key = (problem.id, id(problem), id(cfg) if cfg is not self._default_cfg.get(problem.id) else 0,
+               part, text if isinstance(text, str) else repr(text), relevant)
+        hit = self._memo.get(key)
+        if hit is None:
+            if len(self._memo) > 500_000:   # bound the memory a huge, varied class can take
+                self._memo.clear()
+            hit = self._memo[key] = self._grade_fresh(problem, part, text, exact, cfg, dict(relevant))
+        result, sub = hit
+        if sub is not None:
+            subs[part] = sub
+        return result
+
+    def _grade_fresh(self, problem, part, text, exact, cfg, relevant) -> tuple[GradeResult, object]:
         lang, max_score = self.lang, cfg.max_score(part)
         if part not in exact.answers:
             return GradeResult(part, 0.0, max_score, "invalid",
-                               feedback("unknown_part", lang, problem=problem.id, part=part), "")
+                               feedback("unknown_part", lang, problem=problem.id, part=part), ""), None
         value = exact.answers[part]
-        expected_text = fmt.exact(value, lang)
+        expected_text = self.expected_text(problem, part, value)
         if text is None or (isinstance(text, str) and not text.strip()):
-            return GradeResult(part, 0.0, max_score, "missing", feedback("missing", lang), expected_text)
+            return GradeResult(part, 0.0, max_score, "missing", feedback("missing", lang), expected_text), None
         kind = part_kind(part, value)
         try:
             ans = self._parse(kind, text, value, problem)
         except AnswerParseError as err:
             msg = feedback("invalid", lang, reason=err.reason, pos=err.offset + 1, pointer=_pointer(err))
-            return GradeResult(part, 0.0, max_score, "invalid", msg, expected_text)
+            return GradeResult(part, 0.0, max_score, "invalid", msg, expected_text), None
         score, code, params = self._compare(kind, ans, value, problem, cfg, exact, part)
-        if score < 1.0 and subs:
-            ecf = self._ecf(problem, part, kind, ans, cfg, subs)
+        if score < 1.0 and relevant:
+            ecf = self._ecf(problem, part, kind, ans, cfg, relevant)
             if ecf is not None:
-                score, code, params = max(score, cfg.ecf_credit), "ecf", {"part": ", ".join(subs)}
+                score, code, params = max(score, cfg.ecf_credit), "ecf", {"part": ", ".join(ecf)}
         if score == 0.0:
             mist = self._misconception(problem, part, kind, ans, cfg)
             if mist is not None:
                 code, params = "misconception", {"message": mist}
-        if score < 1.0:
-            sub = _substitutable(kind, ans, text)
-            if sub is not None:
-                subs[part] = sub
         params.setdefault("expected", expected_text)
         if isinstance(value, Undefined):
             params.setdefault("reason", reason_text(value, lang))
         verdict = "correct" if score >= 1.0 else ("partial" if score > 0 else "incorrect")
-        return GradeResult(part, round(score * max_score, 6), max_score, verdict,
-                           feedback(code, lang, **params), expected_text)
+        result = GradeResult(part, round(score * max_score, 6), max_score, verdict,
+                             feedback(code, lang, **params), expected_text)
+        return result, (_substitutable(kind, ans, text) if score < 1.0 else None)
 
     # parsing and comparing -------------------------------------------------------------
     def _parse(self, kind: str, text, value, problem):
@@ -180,6 +222,15 @@ class Grader:
             return A.table(text)
         return A.word(text)
 
+    def _float(self, sol, part, value):
+        """The solver's value in floats, converted once per solution and part."""
+        key = (id(sol), part)
+        f = self._floats.get(key)
+        if f is None:
+            f = tuple(float(c) for c in value) if isinstance(value, tuple) else float(value)
+            self._floats[key] = f
+        return f
+
     def _compare(self, kind, ans, value, problem, cfg, sol, part):
         tol = cfg.tolerance
         exact_required = part in cfg.exact_parts
@@ -190,9 +241,10 @@ class Grader:
         if C.undefined(ans):
             return 0.0, "undefined_given", {}
         if kind in ("number", "angle"):
-            return C.number(ans, float(value), tol, exact_required) if _finite(value) else (0.0, "wrong", {})
+            f = self._float(sol, part, value)
+            return C.number(ans, f, tol, exact_required) if math.isfinite(f) else (0.0, "wrong", {})
         if kind in ("vector", "normal"):
-            return C.vector(ans, tuple(float(c) for c in value), tol, kind == "normal", exact_required)
+            return C.vector(ans, self._float(sol, part, value), tol, kind == "normal", exact_required)
         if kind == "faces":
             return C.face_set(ans, list(value), _face_canon(problem))
         if kind == "order":
@@ -216,13 +268,16 @@ class Grader:
         return score >= 1.0
 
     def _ecf(self, problem, part, kind, ans, cfg, subs):
-        """Does the answer follow from the student's own earlier values?"""
+        """Does the answer follow from the student's own earlier values (those it depends on)?"""
         try:
-            rerun = self.solution(problem, substitute=tuple(sorted(subs.items(), key=lambda kv: kv[0])))
-        except (DegenerateGeometry, ArithmeticError, ValueError, TypeError):
+            relevant = tuple(sorted((k, _exact_sub(v)) for k, v in subs.items()))
+            rerun = self.solution(problem, substitute=relevant, ask=(part,))
+        except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError):
             return None
         value = rerun.answers.get(part)
-        return True if value is not None and self._matches(kind, ans, value, problem, cfg, rerun, part) else None
+        if value is not None and self._matches(kind, ans, value, problem, cfg, rerun, part):
+            return [k for k, _ in relevant]
+        return None
 
     def _misconception(self, problem, part, kind, ans, cfg):
         for m in mistakes_for(problem):
@@ -236,13 +291,6 @@ class Grader:
         return None
 
 
-def _finite(value) -> bool:
-    try:
-        return math.isfinite(float(value))
-    except (TypeError, ValueError):
-        return False
-
-
 def _pointer(err: AnswerParseError) -> str:
     start = max(0, err.offset - 10)
     shown = "".join(c if c.isprintable() else "?" for c in err.text[start:err.offset + 10])
@@ -250,15 +298,20 @@ def _pointer(err: AnswerParseError) -> str:
 
 
 def _substitutable(kind, ans, text):
-    """The student's value as an exact number (or vector) to substitute for ECF, if any."""
+    """The student's value, to substitute for ECF: kept as text or floats (cheap, hashable)
+    and made exact only when a later part needs it (:func:`_exact_sub`)."""
     if kind in ("number", "angle") and isinstance(ans, A.Number):
-        try:
-            return parse(ans.text)
-        except Exception:   # graded in floats but too costly to rebuild exactly: no ECF
-            return None
+        return ("number", ans.text)
     if kind in ("vector", "normal") and isinstance(ans, A.Vector):
-        return tuple(sp.Rational(repr(c.value)) for c in ans.components)
+        return ("vector", tuple(c.value for c in ans.components))
     return None
+
+
+def _exact_sub(desc):
+    kind, data = desc
+    if kind == "number":
+        return parse(data)
+    return tuple(sp.Rational(repr(c)) for c in data)
 
 
 def _face_canon(problem: Problem):

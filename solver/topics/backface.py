@@ -218,4 +218,5 @@ def solve_parts(problem, d, wanted) -> None:
             s.flipped()
         else:
             s.collect(part)
-    s.eye_inside_check()
+    if len(wanted) == len(parts(problem)) or any(p in SET_PARTS for p in wanted):
+        s.eye_inside_check()   # a whole-solid warning: only when the whole solid is asked about
