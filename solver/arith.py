@@ -24,7 +24,7 @@ from functools import lru_cache
 import sympy as sp
 
 U = 2.0 ** -53                 # unit roundoff of binary64
-_TINY = 2.0 ** -1022 * U * 4   # covers underflow of one product
+_TINY = 2.0 ** -1073            # covers the underflow of one product (half a subnormal step is 2^-1075)
 _EXACT_INT = 2.0 ** 53
 
 
@@ -110,8 +110,8 @@ class BoundedFloat:
         if abs(o.v) <= 2 * o.e or o.v == 0.0:
             raise Uncertain("divisor too close to zero")
         v = self.v / o.v
-        if o.e == 0.0 and self.e == 0.0 and v * o.v == self.v and (v == 0.0 or abs(v) > 2.0 ** -1000):
-            return BoundedFloat(v, 0.0) if math.isfinite(v) else BoundedFloat(v, math.inf)
+        if o.e == 0.0 and self.e == 0.0 and abs(math.frexp(o.v)[0]) == 0.5 and (v == 0.0 or abs(v) > 2.0 ** -1000):
+            return BoundedFloat(v, 0.0)   # division by a power of two is exact (no underflow here)
         e = (abs(self.v) * o.e + abs(o.v) * self.e) / (abs(o.v) * (abs(o.v) - o.e)) + abs(v) * U + _TINY
         return BoundedFloat(v, e * (1 + 4 * U))
 
@@ -206,10 +206,15 @@ class Float:
 
     @staticmethod
     def acos(x):
+        """arccos with a rigorous bound: |acos a − acos b| ≤ (π/√2)·√|a − b| everywhere,
+        and the slope bound where it is finite (tighter away from ±1)."""
         v = min(1.0, max(-1.0, float(x)))
         r = math.acos(v)
-        slope = 1 / math.sqrt(max(1e-300, 1 - min(1.0, abs(v) + x.e) ** 2)) if abs(v) + x.e < 1 else math.inf
-        return BoundedFloat(r, x.e * slope + r * U)
+        bound = min(math.pi, math.pi / math.sqrt(2) * math.sqrt(x.e))
+        edge = abs(v) + x.e
+        if edge < 1:
+            bound = min(bound, x.e / math.sqrt(1 - edge * edge))
+        return BoundedFloat(r, bound + r * U * 2)
 
     @staticmethod
     def degrees(rad):

@@ -53,6 +53,7 @@ class Step:
     note: str | None = None
     note_params: tuple = ()
     substituted: bool = False
+    internal: bool = False      # a decision the solution does not print (which vertices, which edges)
 
 
 def is_undefined(x) -> bool:
@@ -115,6 +116,15 @@ class Derivation:
         if not self.arith.exact:
             inputs = {k: to_plain(v) for k, v in inputs.items()}
         self.steps[name] = Step(name, rule, inputs, to_plain(value), dict(params or {}), note, note_params, substituted)
+        return value
+
+    def decide(self, name: str, compute: Callable[[], Any]):
+        """A decision made with comparisons (so exact in both paths), not printed as a step."""
+        if name in self._live:
+            return self._live[name]
+        value = self._compute(name, compute)
+        self._live[name] = value
+        self.steps[name] = Step(name, "decision", {}, value, internal=True)
         return value
 
     def _given(self, v):

@@ -251,9 +251,12 @@ def _syntax_tree(text: str, max_length: int) -> tuple[ast.expr, "_Rewriter"]:
     try:
         tree = ast.parse(source, mode="eval")
     except SyntaxError as exc:
-        col = (exc.offset or 1) - 1
-        pos = rw.posmap[min(col, len(rw.posmap) - 1)] if rw.posmap else 0
-        raise ExpressionError(text, min(pos, len(text)), "syntax error") from None
+        col = (exc.offset or 0) - 1
+        if col < 0 or col >= len(source.rstrip()):   # the error is at the end: point at the last symbol
+            pos = len(text.rstrip()) - 1
+        else:
+            pos = rw.posmap[col]
+        raise ExpressionError(text, max(0, min(pos, len(text) - 1)), "syntax error") from None
     except (RecursionError, MemoryError):
         raise ExpressionError(text, 0, "expression nested too deeply") from None
     return tree.body, rw
@@ -479,6 +482,8 @@ class _Builder:
             self.fail(node, "power too large")
         if b.is_Rational and not b.is_Integer and b.q > 12:
             self.fail(node, "fractional exponent with a large denominator")
+        if a.is_negative and not b.is_Integer:
+            self.fail(node, "not a real number (a negative number to a fractional power)")
         return a ** b
 
     def call(self, node: ast.Call, depth: int) -> sp.Expr:

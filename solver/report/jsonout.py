@@ -34,7 +34,8 @@ def to_json(solution: Solution, lang: str = "en") -> dict:
                    "inputs": {k: json_leaf(v) for k, v in s.inputs.items()},
                    **json_leaf(s.value),
                    **({"note": s.note} if s.note else {}),
-                   **({"substituted": True} if s.substituted else {})} for s in solution.steps],
+                   **({"substituted": True} if s.substituted else {})} for s in solution.steps
+                  if not s.internal],
         "warnings": [{"code": code, "message": warning_text(code, lang, params)}
                      for code, params in solution.warnings],
     }

@@ -30,6 +30,8 @@ def _cross_expansion(a, b, lang) -> str:
 def substitution(step: Step, lang: str) -> str | None:
     """The formula with the step's numbers put in, or None when nothing is worth showing."""
     ins = list(step.inputs.values())
+    if any(isinstance(v, Undefined) for v in ins):
+        return None   # nothing to put in: the result line says why the step is undefined
     rule = step.rule
     if rule in ("dot", "view_dot_normal", "cos_incidence") and len(ins) == 2:
         return _dot_expansion(ins[0], ins[1], lang)

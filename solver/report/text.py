@@ -35,7 +35,7 @@ def context(solution: Solution, lang: str) -> dict:
     return {
         "t": LABELS[lang], "lang": lang, "id": p.id, "title": p.title[lang], "source": p.source,
         "conventions": [convention_text(k, v, lang) for k, v in p.conventions.items()],
-        "steps": [step_view(s, lang) for s in solution.steps],
+        "steps": [step_view(s, lang) for s in solution.steps if not s.internal],
         "warnings": [warning_text(code, lang, params) for code, params in solution.warnings],
         "answers": answers,
     }

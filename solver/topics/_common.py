@@ -19,7 +19,7 @@ def face_normal(d, prefix: str, name: str, face: str, names: list[str], verts: l
         return d.value(name)
     if name in d.substitute:   # a given N needs no edge vectors
         return d.step(name, "face_normal", lambda: None, params={"face": face})
-    tri = g.first_noncollinear(verts)
+    tri = d.decide(f"{prefix}triple", lambda: g.first_noncollinear(verts))
     if tri is None:
         return d.step(name, "face_normal", lambda: _raise("collinear_face", face),
                       inputs={"v1": verts[0], "v2": verts[1], "v3": verts[2]}, params={"face": face})
