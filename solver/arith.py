@@ -230,5 +230,8 @@ def to_plain(x):
     if isinstance(x, BoundedFloat):
         return x.v
     if isinstance(x, tuple):
-        return tuple(to_plain(c) for c in x)
+        plain = tuple(to_plain(c) for c in x)
+        if hasattr(x, "x0"):          # a Table keeps its origin
+            return type(x)(plain, x.x0, x.y0)
+        return plain
     return x

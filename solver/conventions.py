@@ -17,6 +17,7 @@ class Convention:
 
 
 CONVENTIONS: dict[str, Convention] = {
+    "cross": Convention("right_handed", ("right_handed",)),
     "orientation": Convention("as_listed", ("as_listed", "outward")),
     "view_vector": Convention("to_eye", ("to_eye", "from_eye")),
     "edge_on": Convention("edge_on", ("edge_on", "hidden", "visible")),
@@ -33,8 +34,8 @@ CONVENTIONS: dict[str, Convention] = {
 _SHADING = ("light_vector", "clamp", "attenuation")
 
 TOPIC_CONVENTIONS: dict[str, tuple[str, ...]] = {
-    "vectors": (),
-    "backface": ("orientation", "view_vector", "edge_on"),
+    "vectors": ("cross",),
+    "backface": ("cross", "orientation", "view_vector", "edge_on"),
     "lambert": _SHADING,
     "gouraud": _SHADING + ("vertex_normal", "interpolation"),
     "phong": _SHADING + ("phong_ratios",),

@@ -34,6 +34,18 @@ class Undefined:
         return reason_text(self, "en")
 
 
+class Table(tuple):
+    """A raster table (depth or frame buffer): rows by y, row 0 at y = y0, column 0 at x = x0.
+
+    Cells are numbers or names ("max", a surface). Printed as a grid, not as a vector.
+    """
+
+    def __new__(cls, rows, x0: int = 0, y0: int = 0):
+        table = super().__new__(cls, tuple(tuple(r) for r in rows))
+        table.x0, table.y0 = x0, y0
+        return table
+
+
 @dataclass(frozen=True)
 class Noted:
     """A value returned by a step's compute together with a remark about it."""
@@ -62,6 +74,8 @@ def is_undefined(x) -> bool:
 
 def _to_float_kind(x):
     """An exact twin's value, carried into the float path."""
+    if isinstance(x, Table):
+        return Table((tuple(_to_float_kind(c) for c in row) for row in x), x.x0, x.y0)
     if isinstance(x, tuple):
         return tuple(_to_float_kind(c) for c in x)
     if hasattr(x, "is_number") and getattr(x, "is_number", False):

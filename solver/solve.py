@@ -33,6 +33,13 @@ class Solution:
         return next(s for s in self.steps if s.name == name)
 
 
+def used_conventions(problem: Problem) -> dict:
+    """The conventions this problem's solution depends on (a topic may narrow the list)."""
+    module = topic_module(problem.topic)
+    names = module.used_conventions(problem) if hasattr(module, "used_conventions") else problem.conventions
+    return {k: problem.conventions[k] for k in names if k in problem.conventions}
+
+
 def solve(problem: Problem, *, exact: bool = True, ask=None,
           substitute: Mapping[str, Any] | None = None,
           conventions: Mapping[str, Any] | None = None) -> Solution:

@@ -218,15 +218,16 @@ def names(text: str) -> Names:
 
 @lru_cache(maxsize=4096)
 def table(text: str) -> Table:
-    """Rows by y: rows separated by newlines or ``/`` or ``|``, cells by spaces or commas."""
+    """Rows by y, separated by newlines, ``/``, ``|`` or ``;``; cells by spaces (then a comma
+    is a decimal comma) or, in a row without spaces, by commas."""
     t = clean(text)
-    rows = [r for r in re.split(r"[\n/|]+", t) if r.strip()]
+    rows = [r.strip() for r in re.split(r"[\n/|;]+", t) if r.strip()]
     if not rows:
         _fail(text, 0, "empty table")
     out = []
     for r in rows:
-        cells = [c for c in re.split(r"[\s,;]+", r.strip()) if c]
-        out.append(tuple(cells))
+        cells = r.split() if re.search(r"\s", r) else r.split(",")
+        out.append(tuple(c.strip(",") for c in cells if c.strip(",")))
     return Table(t, tuple(out))
 
 

@@ -130,8 +130,9 @@ def table(ans: Table, expected, cell_equal) -> tuple[float, str, dict]:
     if not wrong:
         return 1.0, "correct", {}
     j, i = wrong[0]
-    return 1 - len(wrong) / total, "table_partial", {"wrong": len(wrong), "total": total, "x": i, "y": j,
-                                                     "expected": rows[j][i]}
+    x0, y0 = getattr(expected, "x0", 0), getattr(expected, "y0", 0)
+    return 1 - len(wrong) / total, "table_partial", {"wrong": len(wrong), "total": total, "x": x0 + i,
+                                                     "y": y0 + j, "expected": rows[j][i]}
 
 
 def undefined(ans) -> bool:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from ..derivation import Step, Undefined
+from ..derivation import Step, Table, Undefined
 from . import format as fmt
 from .wording import RULES, SIDES, formula_text, note_text, rule_text, status_text
 
@@ -69,6 +69,8 @@ def result(step: Step, lang: str) -> str:
         return status_text(v, lang)
     if isinstance(v, list):
         return fmt.exact(v, lang)
+    if isinstance(v, Table):
+        return "\n" + fmt.grid(v, lang, indent=" " * 7)
     text = fmt.exact(v, lang)
     if fmt.needs_decimal(v):
         text += " ≈ " + fmt.approx(v, lang)

@@ -6,7 +6,7 @@ from functools import lru_cache
 
 import jinja2
 
-from ..solve import Solution
+from ..solve import Solution, used_conventions
 from . import format as fmt
 from .steps import result, step_view
 from .wording import convention_text, warning_text
@@ -34,7 +34,7 @@ def context(solution: Solution, lang: str) -> dict:
                for part in solution.parts if part in solution.answers]
     return {
         "t": LABELS[lang], "lang": lang, "id": p.id, "title": p.title[lang], "source": p.source,
-        "conventions": [convention_text(k, v, lang) for k, v in p.conventions.items()],
+        "conventions": [convention_text(k, v, lang) for k, v in used_conventions(p).items()],
         "steps": [step_view(s, lang) for s in solution.steps if not s.internal],
         "warnings": [warning_text(code, lang, params) for code, params in solution.warnings],
         "answers": answers,

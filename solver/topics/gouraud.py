@@ -66,6 +66,24 @@ def read_points(f) -> dict:
     return f.points(key, dims=(2,))
 
 
+def used_conventions(problem) -> list[str]:
+    gv = problem.given
+    names = ["interpolation"]
+    if gv["intensities"] is None:
+        names = _lambert_conventions(gv) + names
+    if gv["mesh"] is not None:
+        names.insert(-1, "vertex_normal")
+    return names
+
+
+def _lambert_conventions(gv) -> list[str]:
+    """clamp and the light vector always matter; attenuation only with a point light."""
+    names = ["light_vector", "clamp"]
+    if any(l.position is not None for l in gv["lights"]):
+        names.append("attenuation")
+    return names
+
+
 def _suffix(name: str) -> str:
     return f".{name}" if name else ""
 
@@ -149,7 +167,8 @@ class _Gouraud:
                               lambda: IU * (t - b[k]) / (a[k] - b[k]) + IW * (a[k] - t) / (a[k] - b[k]),
                               inputs={f"I_{U}": IU, f"I_{W}": IW, f"{'x' if k == 0 else 'y'}_{U}": a[k],
                                       f"{'x' if k == 0 else 'y'}_{W}": b[k], "t": t},
-                              params={"edge": U + W, "U": U, "W": W, "side": side})
+                              params={"edge": U + W, "U": U, "W": W, "side": side,
+                                      "label": "I4" if side == "left" else "I5"})
 
     def point(self, name):
         s = _suffix(name)

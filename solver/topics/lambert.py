@@ -62,6 +62,13 @@ def read_given(f) -> dict:
     return given
 
 
+def used_conventions(problem) -> list[str]:
+    names = ["light_vector", "clamp"]
+    if any(l.position is not None for l in problem.given["lights"]):
+        names.append("attenuation")
+    return names
+
+
 def parts(problem) -> list[str]:
     gv = problem.given
     out = ["N", "n"] if gv["face"] is not None else ["n"]

@@ -55,6 +55,12 @@ def read_given(f) -> dict:
     return given
 
 
+def used_conventions(problem) -> list[str]:
+    from .lambert import used_conventions as lambert_conventions
+    names = lambert_conventions(problem)
+    return names + ["phong_ratios"] if problem.given["ratios"] is not None else names
+
+
 def _cos_name(problem):
     single = len(problem.given["lights"]) == 1
     return lambda j: "cos" if single else f"cos.{j}"
