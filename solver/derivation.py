@@ -17,8 +17,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
 
+import sympy as sp
+
 from .arith import BoundedFloat, Uncertain, to_plain
 from .errors import DegenerateGeometry
+from .geometry import is_zero
 
 
 @dataclass(frozen=True)
@@ -66,6 +69,24 @@ class Step:
     note_params: tuple = ()
     substituted: bool = False
     internal: bool = False      # a decision the solution does not print (which vertices, which edges)
+
+
+def _tidy(x):
+    """An exact value that is zero in disguise (radicals that cancel) becomes 0.
+
+    Only values numerically near 0 pay for the exact zero test."""
+    if isinstance(x, Table):
+        return x
+    if isinstance(x, tuple):
+        return tuple(_tidy(c) for c in x)
+    if isinstance(x, sp.Basic) and x.is_number and not x.is_Rational:
+        try:
+            near = abs(complex(x.evalf(20))) < 1e-12
+        except (TypeError, ValueError):
+            return x
+        if near and is_zero(x):
+            return sp.Integer(0)
+    return x
 
 
 def is_undefined(x) -> bool:
@@ -150,7 +171,10 @@ class Derivation:
 
     def _compute(self, name: str, compute: Callable[[], Any]):
         try:
-            return compute()
+            value = compute()
+            if self.arith.exact:
+                value = Noted(_tidy(value.value), value.note, value.params) if isinstance(value, Noted) else _tidy(value)
+            return value
         except DegenerateGeometry as err:
             return Undefined(err.code, err.params)
         except Uncertain:

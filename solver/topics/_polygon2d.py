@@ -48,17 +48,6 @@ def same_point(p, q) -> bool:
     return sign(p[0] - q[0]) == 0 and sign(p[1] - q[1]) == 0
 
 
-def dedupe(poly) -> list:
-    """Drop repeated consecutive points (the last may repeat the first)."""
-    out = []
-    for p in poly:
-        if not out or not same_point(out[-1], p):
-            out.append(p)
-    while len(out) > 1 and same_point(out[0], out[-1]):
-        out.pop()
-    return out
-
-
 def ccw(poly) -> list:
     """The polygon counter-clockwise ([] if it has no area); its vertices must be distinct."""
     pts = list(poly)

@@ -186,10 +186,6 @@ def _plane_factor(raw):
     return sp.Integer(sgn)
 
 
-def _raise(code, *params):
-    raise DegenerateGeometry(code, *params)
-
-
 _YES, _NO = "ds.yes", "ds.no"
 
 
@@ -234,7 +230,7 @@ class _DepthSort:
         zs = [v[2] for v in self.verts[S]]
         k = len(zs)
         if self.kind == "max":
-            compute = lambda: max(zs)  # noqa: E731
+            compute = lambda: _greatest(zs)  # noqa: E731
         else:
             compute = lambda: sum(zs[1:], zs[0]) / k  # noqa: E731
         rule = f"ds_key.{self.kind}" + (f".{k}" if k <= LISTED_MAX else "")
@@ -328,30 +324,33 @@ class _DepthSort:
                            inputs={"min_P": eP[axis][0], "max_P": eP[axis][1], "min_Q": eQ[axis][0], "max_Q": eQ[axis][1]},
                            params={"P": P, "Q": Q})
 
-    def _plane_test(self, name, rule, U, V, want: int, settled):
-        """Every vertex of U on the side ``want`` (+1 behind, −1 in front) of V's plane, or on it."""
+    def _plane_test(self, P, Q, number: str, U, V, want: int):
+        """Test ``number`` of the pair (P, Q): every vertex of U on the side ``want`` of V's plane
+        (+1 behind, −1 in front) or on it. Tests 3 and 4 show P cannot hide Q; 3′ and 4′ that Q cannot hide P."""
         s = self.side(U, V)
         pl = self.plane(V)
+        note = "ds_reverse" if number.endswith("′") else "ds_settled"
 
         def compute():
             if g.is_zero(pl[2]):
                 return Noted(_NO, "ds_plane_vertical", (self.root[V],))
             if all(p2.sign(x) * want >= 0 for x in s):
-                return Noted(_YES, *settled)
+                return Noted(_YES, note, (number, P, Q))
             return _NO
-        return self.d.step(name, rule, compute, inputs={"s": s}, params={"P": settled[1][1], "Q": settled[1][2]})
+        tag = {"3": "3", "4": "4", "3′": "3r", "4′": "4r"}[number]
+        return self.d.step(f"t{tag}.{P}|{Q}", f"ds_test{tag}", compute, inputs={"s": s}, params={"P": P, "Q": Q})
 
     def test3(self, P, Q):
-        return self._plane_test(f"t3.{P}|{Q}", "ds_test3", P, Q, +1, ("ds_settled", ("3", P, Q)))
+        return self._plane_test(P, Q, "3", P, Q, +1)      # P wholly behind Q's plane
 
     def test4(self, P, Q):
-        return self._plane_test(f"t4.{P}|{Q}", "ds_test4", Q, P, -1, ("ds_settled", ("4", P, Q)))
+        return self._plane_test(P, Q, "4", Q, P, -1)      # Q wholly in front of P's plane
 
     def test3r(self, P, Q):
-        return self._plane_test(f"t3r.{P}|{Q}", "ds_test3r", Q, P, +1, ("ds_reverse", ("3′", P, Q)))
+        return self._plane_test(P, Q, "3′", Q, P, +1)     # Q wholly behind P's plane
 
     def test4r(self, P, Q):
-        return self._plane_test(f"t4r.{P}|{Q}", "ds_test4r", P, Q, -1, ("ds_reverse", ("4′", P, Q)))
+        return self._plane_test(P, Q, "4′", P, Q, -1)     # P wholly in front of Q's plane
 
     def test5(self, P, Q):
         a, b = self.proj(P), self.proj(Q)
@@ -544,7 +543,7 @@ class _DepthSort:
                 order[i:i + 1] = pieces
                 marked.clear()
                 self.d.step(f"order.{self._n()}", "ds_order", lambda o=list(order): o, params={"U": U, "V": V})
-        else:
+        if order and not self.failure:
             self.failure = ("ds_loop_limit",)
         self.drawn = drawn
 

@@ -29,6 +29,9 @@ def read_given(f) -> dict:
         faces = _read_faces(f, points)
         shaded = split_names(f.raw("face"), points, f.file, f.where("face"))
         given["mesh"] = faces
+        for n in shaded:
+            if not any(n in names for names in faces.values()):
+                f.fail("face", f"vertex {n} of the shaded face belongs to no face of the mesh: it has no normal")
         polygon = {n: points[n] for n in shaded}
         given["points3d"] = polygon
         given.update(read_shading(f))
@@ -129,10 +132,10 @@ class _Gouraud:
             total = tuple(self.ar.num(0) for _ in range(3))
             for u in units.values():
                 total = g.add(total, u)
-            if mean:
-                return tuple(c / len(units) for c in total)
             if g.is_zero_vector(total):
                 raise DegenerateGeometry("vertex_normal_zero", v)
+            if mean:
+                return tuple(c / len(units) for c in total)
             return g.normalize(total)
         rule = "vertex_normal_mean" if mean else "vertex_normal_sum"
         return self.d.step(f"vertex_normal.{v}", rule, compute, inputs=units, params={"v": v, "k": len(units)})
@@ -211,6 +214,8 @@ class _Gouraud:
         if box is None:
             return self.d.step(f"I{s}", "bilinear", lambda: _raise("bilinear_needs_rectangle"), inputs={})
         (x0, y0, x1, y1) = box
+        if not (x0 <= p_exact[0] <= x1 and y0 <= p_exact[1] <= y1):
+            return self.d.step(f"I{s}", "bilinear", lambda: _raise("point_outside", name or "P"), inputs={})
         corner = {}
         for i, v in enumerate(self.exact_pts):
             corner[(v[0] == x1, v[1] == y1)] = self.vertex_intensity(self.names[i])

@@ -12,7 +12,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import sympy as sp
+
 from .. import geometry as g
+from ..arith import BoundedFloat
 from ..derivation import Noted, Undefined
 from ..errors import DegenerateGeometry
 from ._common import face_normal, read_face
@@ -178,8 +181,8 @@ class Shader:
         def compute():
             value = Ij * self.kd * c
             remark = None
-            if c == 0:
-                remark = ("light_perpendicular", (j,))
+            if g.is_zero(c):
+                value, remark = c * 0 if isinstance(c, BoundedFloat) else sp.Integer(0), ("light_perpendicular", (j,))
             elif c < 0:
                 if clamp:
                     value, remark = value * 0, ("light_behind_clamped", (j,))

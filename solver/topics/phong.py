@@ -127,8 +127,11 @@ class _Phong:
         if self.gv["ratios"] is not None:
             r = self.ar.num(self.gv["ratios"][which])
             if self.p.conventions["phong_ratios"] == "segment_ratios":
-                return self.d.step(which, "weight_from_segment_ratio", lambda: 1 / (1 + r), inputs={"r": r},
-                                   params={"w": which})
+                return self.d.step(which, "weight_from_segment_ratio",
+                                   lambda: _raise("ratio_minus_one", which) if g.is_zero(1 + r) else 1 / (1 + r),
+                                   inputs={"r": r}, params={"w": which})
+            if r < 0 or r > 1:
+                self.d.warn("weight_outside", which)
             return self.d.step(which, "given_weight", lambda: r, inputs={which: r}, params={"w": which})
         ends = self.ends()
         if ends is None:

@@ -46,7 +46,14 @@ REASONS = {
     "interpolated_normal_zero": {"en": "the interpolated normal is the zero vector (the vertex normals cancel): no direction to shade with",
                                  "vi": "véc tơ pháp tuyến nội suy là véc tơ không (các pháp tuyến đỉnh triệt tiêu): không tô bóng được"},
     "zero_weight": {"en": "the weight is 0: the segment ratio is undefined", "vi": "trọng số bằng 0: tỉ số đoạn không xác định"},
+    "ratio_minus_one": {"en": "the segment ratio {0} = −1 puts the point at infinity: 1/(1 + r) is undefined",
+                        "vi": "tỉ số đoạn {0} = −1 đưa điểm ra vô cùng: 1/(1 + r) không xác định"},
     "zero_viewer": {"en": "the viewer direction is the zero vector", "vi": "hướng nhìn là véc tơ không"},
+}
+
+WARNINGS = {
+    "weight_outside": {"en": "weight {0} is outside [0, 1]: the point lies outside its segment (extrapolation)",
+                       "vi": "trọng số {0} nằm ngoài [0, 1]: điểm nằm ngoài đoạn thẳng (ngoại suy)"},
 }
 
 CONVENTION = {
