@@ -249,7 +249,7 @@ class Grader:
             return C.face_set(ans, list(value), _face_canon(problem))
         if kind == "order":
             module = topic_module(problem.topic)
-            check = getattr(module, "is_acceptable", None)
+            check = getattr(module, "is_acceptable", None) if part == "draw_order" else None
             return C.order(ans, list(value), (lambda o: check(o, sol)) if check else None)
         if kind == "table":
             return C.table(ans, value, lambda a, e: _cell_equal(a, e, tol))
