@@ -17,6 +17,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .. import formulas
+
 
 @dataclass(frozen=True)
 class End:
@@ -48,9 +50,7 @@ def _on_segment(a, b, p) -> bool:
     return min(a[0], b[0]) <= p[0] <= max(a[0], b[0]) and min(a[1], b[1]) <= p[1] <= max(a[1], b[1])
 
 
-def x_at(a, b, y):
-    """x where edge a–b (not horizontal) meets the scan line y."""
-    return a[0] + (b[0] - a[0]) * (y - a[1]) / (b[1] - a[1])
+x_at = formulas.edge_x
 
 
 def find_span(pts: list[tuple], p: tuple) -> Span:
@@ -90,4 +90,4 @@ def find_span(pts: list[tuple], p: tuple) -> Span:
 def weight(a, b, p, horizontal: bool):
     """Weight of endpoint a for point p on edge a–b: by y (the slides), or by x on a horizontal edge."""
     k = 0 if horizontal else 1
-    return (p[k] - b[k]) / (a[k] - b[k])
+    return formulas.edge_weight(p[k], a[k], b[k])

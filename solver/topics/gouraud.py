@@ -12,7 +12,7 @@ coordinates (orthographic view along z).
 
 from __future__ import annotations
 
-from .. import geometry as g
+from .. import formulas, geometry as g
 from ..derivation import Noted
 from ..errors import DegenerateGeometry
 from ..problem import split_names
@@ -167,7 +167,7 @@ class _Gouraud:
         if self.p.conventions.get("mistake") == "swapped_weights":
             IU, IW = IW, IU        # each end weighted by the other end's distance
         return x, self.d.step(f"{side}.I{s}", rule,
-                              lambda: IU * (t - b[k]) / (a[k] - b[k]) + IW * (a[k] - t) / (a[k] - b[k]),
+                              lambda: formulas.lerp(formulas.edge_weight(t, a[k], b[k]), IU, IW),
                               inputs={f"I_{U}": IU, f"I_{W}": IW, f"{'x' if k == 0 else 'y'}_{U}": a[k],
                                       f"{'x' if k == 0 else 'y'}_{W}": b[k], "t": t},
                               params={"edge": U + W, "U": U, "W": W, "side": side,
@@ -198,7 +198,7 @@ class _Gouraud:
                                inputs={"I_edge": I4})
         x5, I5 = self.end("right", name, span.right, p)
         x6 = p[0]
-        return self.d.step(f"I{s}", "span_interp", lambda: I4 * (x5 - x6) / (x5 - x4) + I5 * (x6 - x4) / (x5 - x4),
+        return self.d.step(f"I{s}", "span_interp", lambda: formulas.lerp(formulas.span_weight(x6, x4, x5), I4, I5),
                            inputs={"I4": I4, "I5": I5, "x4": x4, "x5": x5, "x6": x6})
 
     def point_span(self, name, x, I, sides=("left", "right")):

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .. import geometry as g
+from .. import formulas, geometry as g
 from ..arith import BoundedFloat
 from ..derivation import Noted, Undefined
 from ..errors import DegenerateGeometry
@@ -179,17 +179,16 @@ class Shader:
         clamp = self.conv["clamp"]
 
         def compute():
-            value = Ij * self.kd * c
-            remark = None
+            # the decision (zero, behind, clamped) first, exactly; then the one formula
+            cos, remark = c, None
             if g.is_zero(c):
-                value, remark = c * 0 if isinstance(c, BoundedFloat) else sp.Integer(0), ("light_perpendicular", (j,))
+                cos, remark = (c * 0 if isinstance(c, BoundedFloat) else sp.Integer(0)), ("light_perpendicular", (j,))
             elif c < 0:
                 if clamp:
-                    value, remark = value * 0, ("light_behind_clamped", (j,))
+                    cos, remark = c * 0, ("light_behind_clamped", (j,))
                 else:
                     remark = ("light_behind_unclamped", (j,))
-            if dist is not None:
-                value = value / (dist * dist)
+            value = formulas.lambert_term(Ij, self.kd, cos, dist)
             return Noted(value, *remark) if remark else value
 
         inputs = {"I_j": Ij, "kd": self.kd, "cos θ": c}

@@ -10,7 +10,7 @@ Vertex normals are normalized before interpolation.
 
 from __future__ import annotations
 
-from .. import geometry as g
+from .. import formulas, geometry as g
 from ..derivation import Noted, Undefined
 from ..errors import DegenerateGeometry
 from . import _span
@@ -149,7 +149,7 @@ class _Phong:
         if self.span.kind == "edge":
             return self.d.step("x", "weight_on_scanline", lambda: Noted(self.ar.num(1), "m_on_edge"), inputs={})
         xP, xQ = self.end_x("P"), self.end_x("Q")
-        return self.d.step("x", "weight_between", lambda: (xQ - M[0]) / (xQ - xP),
+        return self.d.step("x", "weight_between", lambda: formulas.span_weight(M[0], xP, xQ),
                            inputs={"x_Q": xQ, "x_M": M[0], "x_P": xP})
 
     def end_x(self, label):
@@ -235,7 +235,7 @@ class _Phong:
         c = self.shader.cos("", j, n, at, _cos_name(self.p)(j))
         L, _ = self.shader.light_vector("", j, at)
         V = self.viewer(at)
-        R = self.d.step(f"R.{j}", "reflect", lambda: g.sub(g.scale(2 * c, n), L), inputs={"cos θ": c, "n": n, "L": L},
+        R = self.d.step(f"R.{j}", "reflect", lambda: formulas.reflect(n, L, c), inputs={"cos θ": c, "n": n, "L": L},
                         params={"j": j})
         rv = self.d.step(f"RdotV.{j}", "dot", lambda: g.dot(R, V), inputs={"R": R, "V": V})
         dist = self.shader.attenuation("", j, at)
@@ -246,8 +246,7 @@ class _Phong:
                 return Noted(rv * 0, "specular_light_behind", (j,))
             if not rv > 0:
                 return Noted(rv * 0, "specular_away", (j,))
-            value = ks * Ij * rv ** s
-            return value / (dist * dist) if dist is not None else value
+            return formulas.specular_term(ks, Ij, rv, s, dist)
         inputs = {"ks": ks, "I_j": Ij, "R·V": rv, "s": self.ar.num(s)}
         if dist is not None:
             inputs["d"] = dist
@@ -260,12 +259,12 @@ class _Phong:
         for label, (U, W) in zip("PQ", ends or ()):
             w = self.weight("m" if label == "P" else "n")
             IU, IW = self.vertex_intensity(U), self.vertex_intensity(W)
-            vals[label] = self.d.step(f"gouraud.I_{label}", "intensity_interp", lambda w=w, IU=IU, IW=IW: w * IU + (1 - w) * IW,
+            vals[label] = self.d.step(f"gouraud.I_{label}", "intensity_interp", lambda w=w, IU=IU, IW=IW: formulas.lerp(w, IU, IW),
                                       inputs={"w": w, f"I_{U}": IU, f"I_{W}": IW}, params={"X": label})
         if ends is None:
             return self.d.step("I_gouraud", "intensity_interp", lambda: _raise("point_outside", "M"), inputs={})
         x = self.weight("x")
-        return self.d.step("I_gouraud", "intensity_interp", lambda: x * vals["P"] + (1 - x) * vals["Q"],
+        return self.d.step("I_gouraud", "intensity_interp", lambda: formulas.lerp(x, vals["P"], vals["Q"]),
                            inputs={"x": x, "I_P": vals["P"], "I_Q": vals["Q"]}, params={"X": "M"})
 
     def vertex_intensity(self, v):
@@ -273,8 +272,7 @@ class _Phong:
         return self.shader.intensity(f"vertex.{v}.", self.unit_vertex_normal(v), at, result=f"vertex_I.{v}")
 
 
-def _lerp(w, a, b):
-    return tuple(w * x + (1 - w) * y for x, y in zip(a, b))
+_lerp = formulas.lerp
 
 
 def _unit(v, code="interpolated_normal_zero"):

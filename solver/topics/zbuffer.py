@@ -36,7 +36,7 @@ from functools import cmp_to_key
 
 import sympy as sp
 
-from .. import geometry as g
+from .. import formulas, geometry as g
 from ..arith import BoundedFloat
 from ..derivation import Noted, Table, Undefined
 from ..errors import DegenerateGeometry
@@ -463,7 +463,7 @@ class _ZBuffer:
         def compute():
             if _sign(C) == 0:
                 raise DegenerateGeometry("zb.edge_on_plane", S)
-            return -top / C
+            return formulas.depth_steps((A, B, C, D))[0 if axis == "x" else 1]
         label = "A" if axis == "x" else "B"
         v = self.d.step(f"dzd{axis}.{S}", f"zb.dzd{axis}", compute, inputs={label: top, "C": C},
                         params={"surface": S, "sub": _Lazy(lambda: f"−{_factor(top)}/{_factor(C)}")})
@@ -533,7 +533,7 @@ class _ZBuffer:
                 raise DegenerateGeometry("zb.edge_on_plane", S)
             if not inside:
                 raise DegenerateGeometry("zb.outside_surface", S, _txt(xe), _txt(ye))
-            z = -(A * x + B * y + D) / C
+            z = formulas.plane_depth((A, B, C, D), x, y)
             return self._incremental_check(S, xe, ye, z)
         sub = _Lazy(lambda: f"−({_factor(A)}·{_factor(x)} + {_factor(B)}·{_factor(y)} + {_factor(D)})/{_factor(C)}")
         v = self.d.step(name, "zb.depth_at_pixel" if inside else "zb.depth_outside", compute,
@@ -605,7 +605,7 @@ class _ZBuffer:
         A, B, C, D = P
         out = []
         for a, b in ivs:
-            z0 = -(A * a + B * y + D) / C
+            z0 = formulas.plane_depth((A, B, C, D), a, y)
             out.append(z0)
             if self.ar.exact:
                 z = z0
@@ -746,7 +746,7 @@ class _ZBuffer:
             for i, owner in enumerate(row):
                 if owner in planes:
                     A, B, C, D = planes[owner]
-                    cells.append(-(A * (x0 + i) + B * y + D) / C)
+                    cells.append(formulas.plane_depth((A, B, C, D), x0 + i, y))
                 else:
                     cells.append(MAX)
             depth[y] = cells
