@@ -79,7 +79,11 @@ def _load_problem_or_variant(spec: str):
 def cmd_grade(args) -> int:
     from .grading.batch import grade_file
 
-    summary = grade_file(args.answers, args.problems, args.output, args.lang)
+    try:
+        summary = grade_file(args.answers, args.problems, args.output, args.lang)
+    except OSError as err:
+        print(f"error: {err.filename or ''}: {err.strerror or err}", file=sys.stderr)
+        return EXIT_USAGE
     print(summary.text())
     return 0
 

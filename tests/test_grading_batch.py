@@ -293,9 +293,6 @@ def test_unwritable_output_leaves_nothing(tmp_path, problems):
     assert blocker.read_text() == "x"
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: an output path that cannot be written (missing or non-directory "
-                   "parent) makes `cgsolve grade` die with a Python traceback (FileNotFoundError / "
-                   "NotADirectoryError from tempfile.mkstemp) and exit status 1, instead of one error line")
 def test_cli_unwritable_output_is_a_clear_error(tmp_path, problems):
     src = write_csv(tmp_path / "in.csv", [HEADER] + ROWS)
     r = run_cli("grade", str(src), "--problems", str(problems), "-o", str(tmp_path / "no" / "such" / "out.csv"))
@@ -303,8 +300,6 @@ def test_cli_unwritable_output_is_a_clear_error(tmp_path, problems):
     assert "Traceback" not in r.stderr and "error" in r.stderr
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: a missing answers file makes `cgsolve grade` die with a traceback "
-                   "(FileNotFoundError from Path.read_bytes) and exit status 1")
 def test_cli_missing_answers_file_is_a_clear_error(tmp_path, problems):
     r = run_cli("grade", str(tmp_path / "nope.csv"), "--problems", str(problems), "-o", str(tmp_path / "o.csv"))
     assert r.returncode == 2

@@ -310,9 +310,6 @@ def test_vector_parts_component_wise(en, part, text, verdict, component):
         assert f"component {component}" in r.feedback, r.feedback
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: compare.vector judges precision only on the components written "
-                   "as decimals; an integer component that is plainly wrong is ignored, so '(5, 1, 4.0)' for "
-                   "(3, 1, 4) gets partial 0.5 'right value, but give more significant figures'")
 @pytest.mark.parametrize("text,component", [("(5, 1, 4.0)", 1), ("(3.0, 1, 5)", 3)])
 def test_wrong_integer_component_next_to_a_decimal_one(en, text, component):
     r = en.grade_part(VECTORS, "sum", text)
@@ -413,12 +410,13 @@ def test_draw_order_partial(en):
     assert r.verdict == "partial" and "1" in r.feedback
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: Grader._compare applies the topic's is_acceptable (a valid *painting* "
-                   "order) to the 'sorted' part too; 'P, Q' for sorted by average z (far to near: Q 4, P 7/2) is "
-                   "graded 'correct: an acceptable order'")
 def test_sorted_by_key_is_not_a_painting_order(en):
+    # 'sorted' is the order by average z (far to near: Q 4, P 7/2), not a painting order:
+    # the painting order P, Q is acceptable for draw_order only (half credit: LCS 1 of 2)
     r = en.grade_part(DEPTHSORT, "sorted", "P, Q")
-    assert r.verdict != "correct", r
+    assert (r.verdict, r.score) == ("partial", 0.5), r
+    assert "Q" in r.feedback
+    assert en.grade_part(DEPTHSORT, "draw_order", "P, Q").verdict == "correct"
 
 
 # --- error carried forward -------------------------------------------------------------------
@@ -552,7 +550,8 @@ MISCONCEPTIONS = [
 def test_misconception_feedback(lang, problem, part, text, rule):
     r = Grader(lang).grade_part(problem, part, text)
     assert (r.verdict, r.score) == ("incorrect", 0.0), r
-    assert r.feedback == message(problem.topic, rule, lang), r.feedback
+    # the rule's message, then (for sets and orders) what is missing or misplaced
+    assert r.feedback.startswith(message(problem.topic, rule, lang)), r.feedback
 
 
 def test_misconceptions_cover_every_topic_rule():
@@ -570,9 +569,6 @@ def test_misconception_messages_differ_by_language():
             assert m.vi and m.en and m.vi != m.en
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: the ratio_as_weight re-run keeps step 'm' at the true weight (3/4) and "
-                   "puts the wrong weight in a hidden step 'm.ratio', so m = AP/PD = 1/3 gets 'incorrect: expected "
-                   "3/4' instead of the ratio_as_weight message")
 @pytest.mark.parametrize("lang", ["en", "vi"])
 def test_ratio_used_as_the_weight_on_the_weight_itself(lang):
     # P = (0, 1) on AD from A(0,0) to D(0,4): AP/PD = 1/3 (the weight of A is PD/AD = 3/4)
@@ -582,16 +578,11 @@ def test_ratio_used_as_the_weight_on_the_weight_itself(lang):
 
 # --- the phong weight n is a number, not a vector --------------------------------------------
 
-@pytest.mark.xfail(strict=True, reason="BUG: part_kind treats every part named 'n' as a vector (_VECTOR_NAMES), so "
-                   "Phong's weight n = 3/4 answered '3/4' is invalid ('a vector is written in brackets')")
 @pytest.mark.parametrize("text", ["3/4", "0.75"])
 def test_phong_weight_n_is_a_number(en, text):
     assert en.grade_part(PHONG, "n", text).verdict == "correct"
 
 
-@pytest.mark.xfail(strict=True, raises=TypeError,
-                   reason="BUG: a bracketed answer to Phong's weight n reaches compare.vector with a float "
-                   "expected value: TypeError: object of type 'float' has no len() escapes grade_part")
 def test_phong_weight_n_with_a_vector_answer_does_not_raise(en):
     r = en.grade_part(PHONG, "n", "(1; 2; 3)")
     assert r.verdict in VERDICTS

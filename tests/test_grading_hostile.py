@@ -97,19 +97,13 @@ def _cases():
         if key in _EXPRESSION_LIMITS:     # aimed at the expression parser's depth and length bounds
             continue
         for problem, part in SET_PARTS:
-            marks = [pytest.mark.xfail(strict=True, reason="BUG: a face-set answer made of identifier-like "
-                                       "tokens (dunder names, '().__class__.__bases__') is graded 'incorrect' "
-                                       "('extra: __class__'), not 'invalid'")] if key in _SET_NOT_INVALID else []
+            marks = []
             out.append(pytest.param(problem, part, text, id=f"{part}-{key}", marks=marks))
         for problem, part in STATUS_PARTS:
-            marks = [pytest.mark.xfail(strict=True, reason="BUG: a status part accepts any text as a word and "
-                                       "grades code like 'lambda: 1' 'incorrect: expected visible' instead of "
-                                       "'invalid' (not a status word)")] if key in _STATUS_NOT_INVALID else []
+            marks = []
             out.append(pytest.param(problem, part, text, id=f"{part}-{key}", marks=marks))
         for problem, part in TABLE_PARTS:
-            marks = [pytest.mark.xfail(strict=True, reason="BUG: a table answer of one unparseable cell is "
-                                       "graded 'incorrect' (table shape) instead of 'invalid'")] \
-                if key in _TABLE_NOT_INVALID else []
+            marks = []
             out.append(pytest.param(problem, part, text, id=f"{part}-{key}", marks=marks))
     return out
 

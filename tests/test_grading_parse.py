@@ -198,9 +198,6 @@ def test_ambiguous_commas_are_invalid_and_explain_the_semicolon(g):
     assert position(r.feedback) == 2
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: parse-error reasons (answers.py / expr.py) are English only; "
-                   "the Vietnamese feedback reads 'không đọc được đáp số: ambiguous commas: cannot tell decimal "
-                   "commas from separators; separate the 3 components with ';' … tại ký tự 2'")
 def test_ambiguous_commas_explained_in_vietnamese():
     r = Grader("vi").grade_part(LAMBERT, "N", "(0,58, 0,58, 0,58)")
     assert "ambiguous" not in r.feedback and "separate" not in r.feedback
@@ -261,9 +258,6 @@ def test_orders_graded(en, part, text):
     assert r.verdict == "correct", r
 
 
-@pytest.mark.xfail(strict=True, reason="BUG (inconsistency): orders compare names case-sensitively, while "
-                   "face sets and one-name parts (visible.<x>,<y>: 'q' for Q) ignore case; 'q, p' for sorted "
-                   "= Q, P gets 'incorrect: the order must list exactly: Q, P'")
 def test_orders_ignore_case_like_sets(en):
     assert en.grade_part(DEPTHSORT, "sorted", "q, p").verdict == "correct"
 
@@ -341,7 +335,7 @@ FAILURES = [
     (LAMBERT, "N", "(1, 2)", 2),               # 2 components: points at the components
     (LAMBERT, "N", "(1, 2, 3", 1),             # unclosed bracket
     (LAMBERT, "N", "(1,2,3) + 1", 9),          # only /k or *k may follow a vector
-    (LAMBERT, "N", "(1,1,1)/0", 8),            # a zero scale
+    (LAMBERT, "N", "(1,1,1)/0", 9),            # a zero scale: the divisor 0, as in expr (1/0 points at 0)
     (LAMBERT, "N", "1, 2, 3", 1),              # no brackets
     (PYRAMID, "visible", "ABE, A$D", 7),       # '$' in a face name
     (PYRAMID, "visible", "  ABE, A$D", 9),
@@ -369,8 +363,6 @@ POSITION_BUGS = [
 ]
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: vector parse errors report offsets relative to the component "
-                   "(or to the stripped text), not to the answer as typed")
 @pytest.mark.parametrize("problem,part,text,pos", POSITION_BUGS, ids=[r[2] for r in POSITION_BUGS])
 def test_vector_component_error_position(en, problem, part, text, pos):
     r = en.grade_part(problem, part, text)

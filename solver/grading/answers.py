@@ -105,28 +105,38 @@ def vector(text: str, dims: int) -> Vector | UndefinedAnswer:
 
     Components are separated by ``;`` when the answer has one (then a comma is a decimal
     comma), otherwise by commas; an answer whose commas could be read both ways is refused
-    with an explanation rather than guessed.
+    with an explanation rather than guessed. Error offsets count in the answer as typed.
     """
     t = clean(text)
     if is_undefined_word(t):
         return UndefinedAnswer(t)
-    start, end = _bracket_span(text, t)
+    base = len(text) - len(text.lstrip())          # where t starts in the text as typed
+    start, end = _bracket_span(text, t, base)
     inner = t[start + 1:end]
-    prefix, suffix = t[:start].strip(), t[end + 1:].strip()
-    parts = _split_components(text, inner, dims, start + 1)
-    comps = [number(p) for p in parts]
-    if any(isinstance(c, UndefinedAnswer) for c in comps):
-        _fail(text, start, "a component cannot be 'undefined'")
-    scale = _scale(text, prefix, suffix)
+    comps = [_number_at(text, piece, base + start + 1 + at)
+             for piece, at in _split_components(text, inner, dims, base + start + 1)]
+    scale = _scale(text, t, start, end, base)
     if scale is not None:
         comps = [Number(c.text, c.value * scale.value, c.exact_form and scale.exact_form, None) for c in comps]
     return Vector(t, tuple(comps))
 
 
-def _bracket_span(original: str, t: str) -> tuple[int, int]:
+def _number_at(original: str, piece: str, offset: int) -> Number:
+    """A component or scale parsed on its own, its errors placed in the whole answer."""
+    lead = len(piece) - len(piece.lstrip())
+    try:
+        n = number(piece.strip())
+    except AnswerParseError as err:
+        raise AnswerParseError(original, offset + lead + err.offset, err.reason) from None
+    if isinstance(n, UndefinedAnswer):
+        _fail(original, offset + lead, "a component cannot be 'undefined'")
+    return n
+
+
+def _bracket_span(original: str, t: str, base: int) -> tuple[int, int]:
     start = next((i for i, c in enumerate(t) if c in _BRACKETS), None)
     if start is None:
-        _fail(original, 0, "a vector is written in brackets, e.g. (1; 2; 3)")
+        _fail(original, base, "a vector is written in brackets, e.g. (1; 2; 3)")
     close = _BRACKETS[t[start]]
     depth = 0
     for i in range(start, len(t)):
@@ -136,64 +146,64 @@ def _bracket_span(original: str, t: str) -> tuple[int, int]:
             depth -= 1
             if depth == 0:
                 return start, i
-    return _fail(original, start, "unclosed bracket")
+    return _fail(original, base + start, "unclosed bracket")
 
 
-def _split_components(original: str, inner: str, dims: int, offset: int) -> list[str]:
+def _split_components(original: str, inner: str, dims: int, offset: int) -> list[tuple[str, int]]:
+    """The components with their offsets in ``inner``."""
     if ";" in inner:
-        parts = inner.split(";")
+        parts = _split_at(inner, ";", top_level=False)
     else:
-        parts = _split_top_level(inner, ",")
+        parts = _split_at(inner, ",", top_level=True)
         if len(parts) != dims:
-            decimal_commas = re.findall(r"\d,\d", inner)
-            if decimal_commas:
+            if re.search(r"\d,\d", inner):
                 _fail(original, offset, f"ambiguous commas: cannot tell decimal commas from separators; "
                       f"separate the {dims} components with ';', e.g. (0,58; 0,58; 0,58)")
             if len(parts) == 1 and len(inner.split()) == dims:
-                parts = inner.split()
-    parts = [p.strip() for p in parts]
+                parts = [(m.group(), m.start()) for m in re.finditer(r"\S+", inner)]
     if len(parts) != dims:
         _fail(original, offset, f"expected {dims} components, found {len(parts)}")
-    if any(not p for p in parts):
-        _fail(original, offset, "empty component")
+    for piece, at in parts:
+        if not piece.strip():
+            _fail(original, offset + at, "empty component")
     return parts
 
 
-def _split_top_level(s: str, sep: str) -> list[str]:
-    out, depth, cur = [], 0, []
-    for ch in s:
+def _split_at(s: str, sep: str, top_level: bool) -> list[tuple[str, int]]:
+    out, depth, start = [], 0, 0
+    for i, ch in enumerate(s):
         if ch in "([{":
             depth += 1
         elif ch in ")]}":
             depth -= 1
-        if ch == sep and depth == 0:
-            out.append("".join(cur))
-            cur = []
-        else:
-            cur.append(ch)
-    out.append("".join(cur))
+        if ch == sep and (depth == 0 or not top_level):
+            out.append((s[start:i], start))
+            start = i + 1
+    out.append((s[start:], start))
     return out
 
 
-def _scale(original: str, prefix: str, suffix: str) -> Number | None:
+def _scale(original: str, t: str, start: int, end: int, base: int) -> Number | None:
     """The scalar around a bracketed vector: ``k(…)``, ``k*(…)``, ``(…)/k``, ``(…)*k``."""
-    if not prefix and not suffix:
+    prefix, suffix = t[:start], t[end + 1:]
+    if not prefix.strip() and not suffix.strip():
         return None
     value, exact = 1.0, True
-    if prefix:
-        p = prefix[:-1].strip() if prefix.endswith(("*", "·", "×")) else prefix
-        n = number(p)
-        if isinstance(n, UndefinedAnswer):
-            _fail(original, 0, "unexpected word before the vector")
+    if prefix.strip():
+        p = prefix.rstrip()
+        p = p[:-1] if p.endswith(("*", "·", "×")) else p
+        n = _number_at(original, p, base)
         value, exact = n.value, n.exact_form
-    if suffix:
-        op, rest = suffix[0], suffix[1:].strip()
-        if op not in "/*·×" or not rest:
-            _fail(original, original.rfind(suffix), "after a vector only /k or *k may follow")
-        n = number(rest)
-        if isinstance(n, UndefinedAnswer) or n.value == 0:
-            _fail(original, original.rfind(suffix), "invalid scale after the vector")
-        value = value / n.value if op == "/" else value * n.value
+    if suffix.strip():
+        lead = len(suffix) - len(suffix.lstrip())
+        s = suffix.strip()
+        at = base + end + 1 + lead
+        if s[0] not in "/*·×" or not s[1:].strip():
+            _fail(original, at, "after a vector only /k or *k may follow")
+        n = _number_at(original, s[1:], at + 1)
+        if n.value == 0:
+            _fail(original, at + 1, "division of a vector by zero" if s[0] == "/" else "a zero scale")
+        value = value / n.value if s[0] == "/" else value * n.value
         exact = exact and n.exact_form
     return Number(prefix + suffix, value, exact, None)
 

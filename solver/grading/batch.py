@@ -134,7 +134,7 @@ def write_rows_atomic(path: str | Path, header: list[str], rows: list[dict], res
     out_header = header + [c for c in ADDED if c not in header]
     fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent or ".")
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="", errors="surrogateescape") as fh:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="", errors="replace") as fh:   # undecodable input bytes become U+FFFD
             w = csv.DictWriter(fh, fieldnames=out_header, extrasaction="ignore")
             w.writeheader()
             for row, r in zip(rows, results):

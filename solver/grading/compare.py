@@ -37,15 +37,16 @@ def _judge(within: bool, precise: bool | None, exact_ok: bool, tol: Tolerance) -
     return 0.0, "wrong_value", {}
 
 
-def _precise(ans: Number, expected: float) -> bool | None:
-    """Within half a unit in the last place the student wrote (None: not a lone decimal)."""
-    if ans.half_ulp is None:
+def _precise(ans: Number, expected: float, tol: Tolerance | None = None) -> bool | None:
+    """Within half a unit in the last place the student wrote (None: not a lone decimal, or an
+    expected value below the absolute floor, where only the floor counts)."""
+    if ans.half_ulp is None or (tol is not None and abs(expected) < tol.atol):
         return None
     return abs(ans.value - expected) <= ans.half_ulp * (1 + 1e-9) + 4e-16 * abs(expected)
 
 
 def number(ans: Number, expected: float, tol: Tolerance, exact_required: bool = False) -> tuple[float, str, dict]:
-    return _judge(close(ans.value, expected, tol), _precise(ans, expected),
+    return _judge(close(ans.value, expected, tol), _precise(ans, expected, tol),
                   ans.exact_form or not exact_required, tol)
 
 
@@ -57,15 +58,17 @@ def vector(ans: Vector, expected: tuple, tol: Tolerance, direction_only: bool = 
     if direction_only:
         return _direction(a, expected, tol)
     scale = math.sqrt(sum(x * x for x in expected)) or 1.0
-    within = [close(x, e, tol, scale) for x, e in zip(a, expected)]
-    precise = [_precise(c, e) for c, e in zip(ans.components, expected)]
-    known = [p for p in precise if p is not None]
-    result = _judge(all(within), all(known) if known else None,
-                    all(c.exact_form for c in ans.components) or not exact_required, tol)
-    if result[0] == 0.0:
-        bad = next(i for i, (w, p) in enumerate(zip(within, precise), start=1) if not w or p is False)
-        return 0.0, "component_wrong", {"i": bad}
-    return result
+    worst = (1.0, "correct", {})
+    for i, (c, e) in enumerate(zip(ans.components, expected), start=1):
+        within = close(c.value, e, tol, scale)
+        score, code, params = _judge(within, _precise(c, e, tol), True, tol)
+        if score == 0.0:                   # a wrong component decides, whatever the others
+            return 0.0, "component_wrong", {"i": i}
+        if score < worst[0]:
+            worst = (score, code, params)
+    if worst[0] == 1.0 and exact_required and not all(c.exact_form for c in ans.components):
+        return tol.partial, "exact_required", {}
+    return worst
 
 
 def _direction(a: list[float], e: tuple, tol: Tolerance) -> tuple[float, str, dict]:
@@ -97,7 +100,8 @@ def face_set(ans: Names, expected: list[str], canon) -> tuple[float, str, dict]:
 
 def order(ans: Names, expected: list[str], acceptable) -> tuple[float, str, dict]:
     """An order: right if acceptable; else credit by the longest correctly ordered subsequence."""
-    got = list(ans.items)
+    by_lower = {e.lower(): e for e in expected}
+    got = [by_lower.get(x.lower(), x) for x in ans.items]
     if got == list(expected):
         return 1.0, "correct", {}
     if sorted(got) == sorted(expected) and acceptable is not None and acceptable(got):

@@ -26,7 +26,7 @@ from ..topics import topic_module
 from . import answers as A
 from . import compare as C
 from .misconceptions import mistakes_for
-from .words import feedback
+from .words import feedback, reason
 
 VERDICTS = ("correct", "partial", "incorrect", "invalid", "missing")
 _VECTOR_NAMES = {"N", "n", "V", "L", "sum", "cross", "N_P", "N_Q", "N_M", "n_M", "vertex_normal", "plane", "R"}
@@ -89,12 +89,14 @@ def part_kind(part: str, value) -> str:
         return "normal"
     if part == "angle_deg":
         return "angle"
-    if isinstance(value, tuple) or head in _VECTOR_NAMES or last in _VECTOR_NAMES:
+    if isinstance(value, tuple):
         return "vector"
     if isinstance(value, str):
         return "label"
     if isinstance(value, list):
         return "unsupported"
+    if isinstance(value, Undefined):   # no value to tell by: the part's name says (N, L.1, N_M …)
+        return "vector" if head in _VECTOR_NAMES or (last in _VECTOR_NAMES and head != last) else "number"
     return "number"
 
 
@@ -189,16 +191,20 @@ class Grader:
         try:
             ans = self._parse(kind, text, value, problem)
         except AnswerParseError as err:
-            msg = feedback("invalid", lang, reason=err.reason, pos=err.offset + 1, pointer=_pointer(err))
+            msg = feedback("invalid", lang, reason=reason(err.reason, lang), pos=err.offset + 1, pointer=_pointer(err))
             return GradeResult(part, 0.0, max_score, "invalid", msg, expected_text), None
         score, code, params = self._compare(kind, ans, value, problem, cfg, exact, part)
         if score < 1.0 and relevant:
             ecf = self._ecf(problem, part, kind, ans, cfg, relevant)
             if ecf is not None:
                 score, code, params = max(score, cfg.ecf_credit), "ecf", {"part": ", ".join(ecf)}
-        if score == 0.0:
+        if score < 1.0 and code != "ecf":
             mist = self._misconception(problem, part, kind, ans, cfg)
-            if mist is not None:
+            if mist is not None:   # a value from a wrong rule earns nothing; a partly right order keeps its share
+                if kind in ("faces", "order", "table"):
+                    mist = f"{mist} ({feedback(code, self.lang, **{'expected': expected_text, **params})})"
+                else:
+                    score = 0.0
                 code, params = "misconception", {"message": mist}
         params.setdefault("expected", expected_text)
         if isinstance(value, Undefined):
@@ -210,17 +216,41 @@ class Grader:
 
     # parsing and comparing -------------------------------------------------------------
     def _parse(self, kind: str, text, value, problem):
+        """Read the answer as the part's kind; a name or word the problem does not know is
+        *invalid* (not merely wrong), pointing at it."""
         text = text if isinstance(text, str) else str(text)
         if kind in ("number", "angle"):
             return A.number(text, angle=kind == "angle")
         if kind in ("vector", "normal"):
             dims = len(value) if isinstance(value, tuple) else 3
             return A.vector(text, dims)
-        if kind in ("faces", "order"):
-            return A.names(text)
+        if kind == "faces":
+            ans = A.names(text)
+            canon, faces = _face_canon(problem), set(problem.given.get("faces") or ())
+            _known(text, ans.items, lambda x: canon(x) in faces, "unknown face")
+            return ans
+        if kind == "order":
+            ans = A.names(text)
+            known = {n.lower() for n in _labels(problem, value)}
+            _known(text, ans.items, lambda x: x.lower() in known, "unknown name in the order")
+            return ans
         if kind == "table":
-            return A.table(text)
-        return A.word(text)
+            ans = A.table(text)
+            labels = {n.lower() for n in _labels(problem, ())}
+            for row in ans.rows:
+                for cell in row:
+                    if cell.lower() not in labels and cell.lower() not in _INF_WORDS:
+                        try:
+                            A.number(cell)
+                        except AnswerParseError as err:
+                            raise AnswerParseError(text, max(0, text.find(cell)) + err.offset, err.reason) from None
+            return ans
+        word = A.word(text)
+        if kind == "status" and not any(word in words for words in _STATUS_WORDS.values()):
+            raise AnswerParseError(text, 0, "not a verdict: expected visible, hidden, edge-on or degenerate")
+        if kind == "label" and word not in {n.lower() for n in _labels(problem, (value,))}:
+            raise AnswerParseError(text, 0, f"unknown surface {text.strip()[:40]!r}")
+        return word
 
     def _float(self, sol, part, value):
         """The solver's value in floats, converted once per solution and part."""
@@ -334,6 +364,22 @@ def _face_canon(problem: Problem):
             return token
         return by_key.get(_cyclic_key(verts), token)
     return canon
+
+
+def _labels(problem: Problem, extra) -> set[str]:
+    """Every name an answer may use: faces, surfaces, polygons and pieces, the background."""
+    gv = problem.given
+    names = set(extra) | {str(gv.get("background", "background"))}
+    for key in ("faces", "surfaces", "planes", "polygons"):
+        if isinstance(gv.get(key), dict):
+            names |= set(gv[key])
+    return names
+
+
+def _known(text: str, items, ok, reason_text: str) -> None:
+    for x in items:
+        if not ok(x):
+            raise AnswerParseError(text, max(0, text.find(x)), f"{reason_text} {x[:40]!r}")
 
 
 def _cyclic_key(verts: list[str]) -> tuple:

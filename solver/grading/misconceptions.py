@@ -76,10 +76,20 @@ MISTAKES: dict[str, tuple[Mistake, ...]] = {
     "zbuffer": (
         _m("larger_z_nearer", "Quy ước: z nhỏ hơn là gần hơn (vùng đệm sâu khởi tạo bằng max, thay khi z < depth).",
            "Convention: smaller z is nearer (the depth buffer starts at max; replace when z < depth)."),
+        _m("increment_sign", "Sai dấu số gia: z(x + 1, y) = z − A/C và z(x, y + 1) = z − B/C.",
+           "Wrong sign of the increment: z(x + 1, y) = z − A/C and z(x, y + 1) = z − B/C."),
+        _m("no_depth_test", "Thiếu phép so sánh độ sâu: mặt vẽ sau không phải lúc nào cũng che mặt vẽ trước.",
+           "The depth test is missing: the surface drawn last does not always hide the earlier ones."),
     ),
     "depthsort": (
-        _m("key_order_only", "Chỉ sắp theo z trung bình là chưa đủ: cần các phép kiểm tra chồng lấp (và chia cắt).",
-           "Sorting by average z alone is not enough: the overlap tests (and splits) are needed."),
+        _m("key_order_only", "Chỉ sắp theo khoá độ sâu là chưa đủ: cần các phép kiểm tra chồng lấp (và chia cắt).",
+           "Sorting by the depth key alone is not enough: the overlap tests (and splits) are needed."),
+        _m("nearest_first", "Thứ tự vẽ của thuật toán người thợ sơn là từ xa đến gần (z giảm dần), không phải từ gần đến xa.",
+           "The painter's order is far to near (decreasing z), not near to far."),
+        _m("max_key", "Khoá độ sâu của bài là z trung bình (bài giảng), không phải z lớn nhất.",
+           "This problem's depth key is the average z (the slides), not the largest z.", sort_key="max"),
+        _m("average_key", "Khoá độ sâu của bài là z lớn nhất (Newell), không phải z trung bình.",
+           "This problem's depth key is the largest z (Newell), not the average z.", sort_key="average"),
     ),
 }
 

@@ -22,7 +22,7 @@ from ..errors import SolverError
 from ..problem import Problem, parse_problem
 from ..solve import solve
 
-MAX_TRIES = 200
+MAX_TRIES = 60
 
 # The [given] keys perturbed per topic: numbers whose change keeps the figure valid
 # (a pyramid's vertices moved one by one would no longer have planar faces).
@@ -32,7 +32,7 @@ PERTURBED = {
     "lambert": ("points", "kd", "lights", "ambient", "at", "normal"),
     "gouraud": ("intensities", "point", "points", "kd", "lights", "ambient", "normals"),
     "phong": ("normals", "kd", "lights", "ambient", "point", "ratios", "specular"),
-    "zbuffer": ("pixels",),
+    "zbuffer": (),             # moved vertices break coplanarity, moved pixels leave the raster
     "depthsort": (),
 }
 _VARIANT = re.compile(r"^(?P<id>.+)@(?P<seed>\d+)$")

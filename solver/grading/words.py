@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 FEEDBACK: dict[str, dict[str, str]] = {
     "correct": {"en": "correct", "vi": "đúng"},
     "correct_exact": {"en": "correct (exact)", "vi": "đúng (chính xác)"},
@@ -41,6 +43,59 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "not_graded": {"en": "this part is not graded automatically", "vi": "câu này không được chấm tự động"},
     "misconception": {"en": "{message}", "vi": "{message}"},
 }
+
+
+# The parser's reasons (English, from solver.expr and grading.answers) in Vietnamese.
+_REASONS_VI = [
+    (r"unexpected character (.+) in a name", r"ký tự không hợp lệ \1 trong tên"),
+    (r"unexpected character (.+)", r"ký tự không hợp lệ \1"),
+    (r"unknown name (.+)", r"tên không xác định \1"),
+    (r"unknown face (.+)", r"không có mặt \1"),
+    (r"unknown name in the order (.+)", r"tên không có trong bài \1"),
+    (r"not a verdict: expected .+", "không phải kết luận: cần nhìn thấy, khuất, theo cạnh hoặc suy biến"),
+    (r"unknown surface (.+)", r"không có mặt \1"),
+    (r"syntax error", "lỗi cú pháp"),
+    (r"division by zero", "chia cho 0"),
+    (r"division of a vector by zero", "chia véc tơ cho 0"),
+    (r"power too large", "luỹ thừa quá lớn"),
+    (r"(?:answer )?too long: (\d+) characters \(limit (\d+)\)", r"quá dài: \1 ký tự (giới hạn \2)"),
+    (r"too long: more than (\d+) symbols", r"quá dài: hơn \1 ký hiệu"),
+    (r"invisible or control character (U\+[0-9A-F]+) is not allowed", r"không cho phép ký tự ẩn hoặc ký tự điều khiển \1"),
+    (r"NUL character is not allowed", "không cho phép ký tự NUL"),
+    (r"two numbers in a row: missing operator\?", "hai số liền nhau: thiếu phép toán?"),
+    (r"(\w+) needs parentheses: (.+)", r"\1 cần dấu ngoặc: \2"),
+    (r"(\w+) takes exactly one argument", r"\1 nhận đúng một đối số"),
+    (r"ambiguous commas: .*separate the (\d+) components with ';', e\.g\. (.+)",
+     r"dấu phẩy không rõ nghĩa: không phân biệt được dấu phẩy thập phân với dấu phân cách; hãy ngăn cách \1 thành phần bằng ';', ví dụ \2"),
+    (r"expected (\d+) components, found (\d+)", r"cần \1 thành phần, có \2"),
+    (r"a vector is written in brackets, e\.g\. (.+)", r"véc tơ phải viết trong ngoặc, ví dụ \1"),
+    (r"square root of a negative number", "căn bậc hai của số âm"),
+    (r"not a real number.*", "không phải số thực"),
+    (r"parentheses nested deeper than (\d+)", r"dấu ngoặc lồng quá sâu (hơn \1 mức)"),
+    (r"expression nested too deeply", "biểu thức lồng quá sâu"),
+    (r"expression too large.*", "biểu thức quá lớn"),
+    (r"empty (?:expression|answer|table|component)", "đáp số trống"),
+    (r"number too large|number has too many digits", "số quá lớn"),
+    (r"exponent (.+) is too large", r"số mũ \1 quá lớn"),
+    (r"angle too large", "góc quá lớn"),
+    (r"unclosed bracket", "thiếu dấu đóng ngoặc"),
+    (r"a component cannot be 'undefined'", "một thành phần không thể là 'không xác định'"),
+    (r"after a vector only /k or \*k may follow", "sau véc tơ chỉ được viết /k hoặc *k"),
+    (r"(\w+) needs an argument between -1 and 1", r"\1 cần đối số trong khoảng [-1; 1]"),
+    (r"outside the function's domain", "ngoài miền xác định của hàm"),
+    (r"not text", "không phải văn bản"),
+]
+
+
+def reason(text: str, lang: str) -> str:
+    """A parse error's reason in the grader's language."""
+    if lang != "vi":
+        return text
+    for pattern, vi in _REASONS_VI:
+        m = re.fullmatch(pattern, text)
+        if m:
+            return m.expand(vi)
+    return text
 
 
 def feedback(code: str, lang: str, **params) -> str:

@@ -551,7 +551,13 @@ class _DepthSort:
     def draw_order(self):
         self.run()
 
+        mistake = self.p.conventions.get("mistake")
+
         def compute():
+            if mistake == "key_order_only":      # misconception: the key order, no tests
+                return list(self.start)
+            if mistake == "nearest_first":       # misconception: painted near to far
+                return list(reversed(self.drawn))
             if self.failure:
                 raise DegenerateGeometry(*self.failure)
             if self.drawn == self.start:
@@ -656,6 +662,8 @@ class _DepthSort:
                 for j in range(i + 1, n):
                     nearer, farther = self._depth_gap(drawn[i], drawn[j])
                     if nearer is not None:
+                        if self.p.conventions.get("mistake"):   # a wrong rule's order may be wrong
+                            raise DegenerateGeometry("ds_wrong_rule_order")
                         raise RuntimeError(f"depth sort: {drawn[i]} is drawn before {drawn[j]} but hides it")
                     before[i][j] = farther is not None
             for k in range(n):                     # transitive closure (Warshall)

@@ -116,40 +116,41 @@ class _Phong:
 
     def weight(self, which):
         """m (P on its edge), n (Q on its edge) or x (M between P and Q)."""
-        w = self._weight(which)
-        if self.p.conventions.get("mistake") != "ratio_as_weight" or isinstance(w, Undefined):
-            return w
-        # the misconception: the segment ratio (AP/PD = (1 − w)/w) used as the weight
-        return self.d.step(f"{which}.ratio", "weight_from_segment_ratio",
-                           lambda: _raise("zero_weight") if w == 0 else (1 - w) / w, inputs={"w": w})
+        if self.p.conventions.get("mistake") != "ratio_as_weight":
+            return self._weight(which, which)
+        # the misconception: the segment ratio (AP/PD = (1 − w)/w) used as the weight itself
+        w = self._weight(which, f"{which}.true")
+        return self.d.step(which, "weight_from_segment_ratio",
+                           lambda: _raise("zero_weight") if w == 0 else (1 - w) / w, inputs={"w": w},
+                           params={"w": which})
 
-    def _weight(self, which):
+    def _weight(self, which, name):
         if self.gv["ratios"] is not None:
             r = self.ar.num(self.gv["ratios"][which])
             if self.p.conventions["phong_ratios"] == "segment_ratios":
-                return self.d.step(which, "weight_from_segment_ratio",
+                return self.d.step(name, "weight_from_segment_ratio",
                                    lambda: _raise("ratio_minus_one", which) if g.is_zero(1 + r) else 1 / (1 + r),
                                    inputs={"r": r}, params={"w": which})
             if r < 0 or r > 1:
                 self.d.warn("weight_outside", which)
-            return self.d.step(which, "given_weight", lambda: r, inputs={which: r}, params={"w": which})
+            return self.d.step(name, "given_weight", lambda: r, inputs={which: r}, params={"w": which})
         ends = self.ends()
         if ends is None:
-            return self.d.step(which, "weight_on_scanline", lambda: _raise("point_outside", "M"), inputs={})
+            return self.d.step(name, "weight_on_scanline", lambda: _raise("point_outside", "M"), inputs={})
         if ends[0][0] == ends[0][1]:
-            return self.d.step(which, "weight_on_scanline", lambda: Noted(self.ar.num(1), "m_on_vertex"), inputs={})
+            return self.d.step(name, "weight_on_scanline", lambda: Noted(self.ar.num(1), "m_on_vertex"), inputs={})
         M = self.num(self.gv["point"])
         if which in ("m", "n"):
             end = self.span.left if which == "m" else self.span.right
             a, b = self.num(self.gv["polygon"][self.names[end.u]][:2]), self.num(self.gv["polygon"][self.names[end.w]][:2])
-            return self.d.step(which, "weight_on_edge_x" if end.horizontal else "weight_on_edge_y",
+            return self.d.step(name, "weight_on_edge_x" if end.horizontal else "weight_on_edge_y",
                                lambda: _span.weight(a, b, M, end.horizontal),
                                inputs={"M": M, self.names[end.u]: a, self.names[end.w]: b},
                                params={"w": which, "U": self.names[end.u], "W": self.names[end.w]})
         if self.span.kind == "edge":
-            return self.d.step("x", "weight_on_scanline", lambda: Noted(self.ar.num(1), "m_on_edge"), inputs={})
+            return self.d.step(name, "weight_on_scanline", lambda: Noted(self.ar.num(1), "m_on_edge"), inputs={})
         xP, xQ = self.end_x("P"), self.end_x("Q")
-        return self.d.step("x", "weight_between", lambda: formulas.span_weight(M[0], xP, xQ),
+        return self.d.step(name, "weight_between", lambda: formulas.span_weight(M[0], xP, xQ),
                            inputs={"x_Q": xQ, "x_M": M[0], "x_P": xP})
 
     def end_x(self, label):

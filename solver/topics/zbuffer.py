@@ -463,7 +463,8 @@ class _ZBuffer:
         def compute():
             if _sign(C) == 0:
                 raise DegenerateGeometry("zb.edge_on_plane", S)
-            return formulas.depth_steps((A, B, C, D))[0 if axis == "x" else 1]
+            step = formulas.depth_steps((A, B, C, D))[0 if axis == "x" else 1]
+            return -step if self.p.conventions.get("mistake") == "increment_sign" else step
         label = "A" if axis == "x" else "B"
         v = self.d.step(f"dzd{axis}.{S}", f"zb.dzd{axis}", compute, inputs={label: top, "C": C},
                         params={"surface": S, "sub": _Lazy(lambda: f"−{_factor(top)}/{_factor(C)}")})
@@ -589,7 +590,12 @@ class _ZBuffer:
         """(does z replace the stored depth, the relation shown): the slides' test."""
         if isinstance(depth, _Max):
             return True, "<"
+        mistake = self.p.conventions.get("mistake")
+        if mistake == "no_depth_test":           # misconception: the last surface drawn wins
+            return True, "<"
         s = _sign(z - depth)
+        if mistake == "larger_z_nearer":         # misconception: larger z taken as nearer
+            s = -s
         if s == 0:
             return self.le, "="
         return s < 0, "<" if s < 0 else ">"

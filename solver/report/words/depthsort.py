@@ -153,6 +153,8 @@ NOTES: dict[str, dict[str, str]] = {
 }
 
 REASONS: dict[str, dict[str, str]] = {
+    "ds_wrong_rule_order": {"en": "this order, from a wrong rule, hides a nearer polygon behind a farther one",
+                            "vi": "thứ tự này (theo quy tắc sai) để đa giác xa che đa giác gần"},
     "ds_split_nonconvex": {"en": "splitting the non-convex polygon {0} is not supported",
                            "vi": "chưa hỗ trợ chia cắt đa giác không lồi {0}"},
     "ds_no_straddle": {"en": "{0} does not straddle the plane of {1}: there is nothing to split",
