@@ -324,23 +324,36 @@ _MATH = {
 }
 
 
-class _FloatBuilder:
-    """The same whitelisted walk as _Builder, in floats (no sympy objects: fast)."""
+class _Walk:
+    """What both walks share: the text, the position map, and the size and depth bounds."""
 
     def __init__(self, text: str, rw: "_Rewriter"):
-        self.text, self.rw, self.nodes, self.decimals = text, rw, 0, False
+        self.text, self.rw, self.nodes = text, rw, 0
 
-    def fail(self, node, reason: str):
+    def pos(self, node: ast.AST) -> int:
         col = getattr(node, "col_offset", 0)
-        pos = self.rw.posmap[col] if col < len(self.rw.posmap) else 0
-        raise ExpressionError(self.text, pos, reason)
+        return self.rw.posmap[col] if col < len(self.rw.posmap) else 0
 
-    def build(self, node, depth: int) -> float:
+    def fail(self, node: ast.AST, reason: str):
+        raise ExpressionError(self.text, self.pos(node), reason)
+
+    def guard(self, node: ast.AST, depth: int) -> None:
         self.nodes += 1
         if self.nodes > MAX_NODES:
             self.fail(node, f"expression too large (more than {MAX_NODES} parts)")
         if depth > MAX_PAREN_DEPTH * 2:
             self.fail(node, "expression nested too deeply")
+
+
+class _FloatBuilder(_Walk):
+    """The same whitelisted walk as _Builder, in floats (no sympy objects: fast)."""
+
+    def __init__(self, text: str, rw: "_Rewriter"):
+        super().__init__(text, rw)
+        self.decimals = False
+
+    def build(self, node, depth: int) -> float:
+        self.guard(node, depth)
         try:
             v = self._node(node, depth)
         except (OverflowError, ZeroDivisionError, ValueError) as err:
@@ -407,25 +420,11 @@ def _float_reason(err: Exception) -> str:
     return "outside the function's domain"
 
 
-class _Builder:
+class _Builder(_Walk):
     """Walks a whitelisted syntax tree and builds sympy numbers, bounding their cost."""
 
-    def __init__(self, text: str, rw: _Rewriter):
-        self.text, self.rw, self.nodes = text, rw, 0
-
-    def pos(self, node: ast.AST) -> int:
-        col = getattr(node, "col_offset", 0)
-        return self.rw.posmap[col] if col < len(self.rw.posmap) else 0
-
-    def fail(self, node: ast.AST, reason: str):
-        raise ExpressionError(self.text, self.pos(node), reason)
-
     def build(self, node: ast.AST, depth: int) -> sp.Expr:
-        self.nodes += 1
-        if self.nodes > MAX_NODES:
-            self.fail(node, f"expression too large (more than {MAX_NODES} parts)")
-        if depth > MAX_PAREN_DEPTH * 2:
-            self.fail(node, "expression nested too deeply")
+        self.guard(node, depth)
         if isinstance(node, ast.Name):
             return self.name(node)
         if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
