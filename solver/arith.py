@@ -72,11 +72,14 @@ class BoundedFloat:
 
     # arithmetic ---------------------------------------------------------------
     def __add__(self, o):
-        o = _lift(o)
-        v = self.v + o.v
-        if self.e == 0.0 and o.e == 0.0 and (v == 0.0 or (v.is_integer() and abs(v) < _EXACT_INT and self.v.is_integer() and o.v.is_integer())):
+        if o.__class__ is not BoundedFloat:
+            o = _lift(o)
+        a, b = self.v, o.v
+        v = a + b
+        e = self.e + o.e
+        if e == 0.0 and (v == 0.0 or (v.is_integer() and abs(v) < _EXACT_INT and a.is_integer() and b.is_integer())):
             return BoundedFloat(v, 0.0)
-        return BoundedFloat(v, self.e + o.e + abs(v) * U)
+        return BoundedFloat(v, e + abs(v) * U)
 
     __radd__ = __add__
 
@@ -87,13 +90,16 @@ class BoundedFloat:
         return self
 
     def __sub__(self, o):
-        return self + (-_lift(o))
+        if o.__class__ is not BoundedFloat:
+            o = _lift(o)
+        return self + BoundedFloat(-o.v, o.e)
 
     def __rsub__(self, o):
         return _lift(o) + (-self)
 
     def __mul__(self, o):
-        o = _lift(o)
+        if o.__class__ is not BoundedFloat:
+            o = _lift(o)
         v = self.v * o.v
         if self.e == 0.0 and o.e == 0.0:
             if (self.v == 0.0 or o.v == 0.0) or (v.is_integer() and abs(v) < _EXACT_INT and self.v.is_integer() and o.v.is_integer()):

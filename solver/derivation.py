@@ -108,8 +108,9 @@ class Derivation:
     """Named, memoized steps, computed in one arithmetic (exact or bounded float)."""
 
     def __init__(self, arith, substitute: Mapping[str, Any] | None = None,
-                 exact_twin: Callable[[], "Derivation"] | None = None):
+                 exact_twin: Callable[[], "Derivation"] | None = None, trace: bool = True):
         self.arith = arith
+        self.trace = trace          # record each step's inputs (the worked solution needs them)
         self.substitute = dict(substitute or {})
         self._exact_twin_factory = exact_twin
         self._twin: Derivation | None = None
@@ -148,7 +149,9 @@ class Derivation:
         if isinstance(value, Noted):
             value, note, note_params = value.value, value.note, value.params
         self._live[name] = value
-        if not self.arith.exact:
+        if not self.trace:
+            inputs = {}
+        elif not self.arith.exact:
             inputs = {k: to_plain(v) for k, v in inputs.items()}
         self.steps[name] = Step(name, rule, inputs, to_plain(value), dict(params or {}), note, note_params, substituted)
         return value

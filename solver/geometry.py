@@ -14,10 +14,12 @@ error-bounded floats of :mod:`solver.arith`.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from typing import Sequence
 
 import sympy as sp
 
+from .arith import Uncertain
 from .errors import DegenerateGeometry
 
 Vec = tuple
@@ -35,12 +37,38 @@ def sqrt(x):
 def is_zero(x) -> bool:
     """x == 0, deciding exactly for sympy numbers with radicals (structural == is not enough)."""
     if isinstance(x, sp.Basic) and not x.is_Rational:
-        return x.is_zero is True or sp.expand(x).is_zero is True or x.equals(0) is True
+        return _sympy_is_zero(x)
     return x == 0
 
 
+@lru_cache(maxsize=4096)
+def _sympy_is_zero(x: sp.Basic) -> bool:
+    """Cheap answers first (assumptions, 30 digits); simplification only for a value that
+    looks like 0. Cached: re-runs of one problem meet the same expressions again."""
+    known = x.is_zero
+    if known is not None:
+        return known
+    try:
+        if abs(complex(x.evalf(30))) > 1e-20:
+            return False
+    except (TypeError, ValueError):
+        pass
+    return sp.expand(x).is_zero is True or x.equals(0) is True
+
+
 def is_zero_vector(v: Sequence) -> bool:
-    return all(is_zero(c) for c in v)
+    """All components zero. One component surely nonzero settles it, even when another is
+    too close to zero for a float to tell (that would only force an exact re-run)."""
+    undecided = False
+    for c in v:
+        try:
+            if not is_zero(c):
+                return False
+        except Uncertain:
+            undecided = True
+    if undecided:
+        raise Uncertain("a vector too close to zero to tell in floats")
+    return True
 
 
 def add(a: Sequence, b: Sequence) -> Vec:

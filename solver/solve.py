@@ -42,7 +42,7 @@ def used_conventions(problem: Problem) -> dict:
 
 def solve(problem: Problem, *, exact: bool = True, ask=None,
           substitute: Mapping[str, Any] | None = None,
-          conventions: Mapping[str, Any] | None = None) -> Solution:
+          conventions: Mapping[str, Any] | None = None, trace: bool = True) -> Solution:
     """Solve ``problem``.
 
     exact       sympy numbers (worked solutions) or bounded floats (fast; same decisions)
@@ -50,6 +50,7 @@ def solve(problem: Problem, *, exact: bool = True, ask=None,
     substitute  step name -> exact value, used instead of computing that step
                 (error-carried-forward grading re-runs with a student's value)
     conventions overrides of the problem's conventions (misconception checks)
+    trace       record every step's inputs (False: answers only, for fast re-runs)
     """
     if conventions:
         problem = dataclasses.replace(problem, conventions={**problem.conventions, **conventions})
@@ -57,7 +58,7 @@ def solve(problem: Problem, *, exact: bool = True, ask=None,
     parts = select_parts(module.parts(problem), ask if ask is not None else problem.ask)
 
     def run(arith, twin=None) -> Derivation:
-        d = Derivation(arith, substitute, twin)
+        d = Derivation(arith, substitute, twin, trace)
         module.solve_parts(problem, d, parts)
         return d
 

@@ -118,8 +118,9 @@ class Grader:
         key = (problem.id, id(problem), substitute, mistake, ask)
         sol = self._solutions.get(key)
         if sol is None:
-            sol = solve(problem, exact=not (substitute or mistake), substitute=dict(substitute) or None,
-                        conventions=dict(mistake) or None, ask=list(ask) or None)
+            rerun = bool(substitute or mistake)
+            sol = solve(problem, exact=not rerun, substitute=dict(substitute) or None,
+                        conventions=dict(mistake) or None, ask=list(ask) or None, trace=not rerun)
             self._solutions[key] = sol
         return sol
 
@@ -128,7 +129,7 @@ class Grader:
         key = (problem.id, id(problem), part)
         deps = self._deps.get(key)
         if deps is None:
-            deps = frozenset(s.name for s in solve(problem, exact=False, ask=[part]).steps)
+            deps = frozenset(s.name for s in solve(problem, exact=False, ask=[part], trace=False).steps)
             self._deps[key] = deps
         return deps
 
