@@ -53,6 +53,8 @@ class BoundedFloat:
     @classmethod
     def of(cls, x) -> "BoundedFloat":
         """The float nearest an exact sympy number, with its rounding bound."""
+        if isinstance(x, (int, float)):
+            return _lift(x)
         if isinstance(x, sp.Integer):
             return _lift(int(x))
         if isinstance(x, sp.Rational):
@@ -61,7 +63,12 @@ class BoundedFloat:
             if q & (q - 1) == 0 and abs(p) < _EXACT_INT:
                 return cls(v, 0.0)    # dyadic with a short numerator: exact (0.25, 1.5)
             return cls(v, abs(v) * U)
-        v = float(x)
+        # an irrational given (√2, sin(π/7)): 30 digits, and a zero in disguise found exactly
+        v = float(x.evalf(30))
+        if abs(v) < 1e-20:
+            from .geometry import is_zero
+            if is_zero(x):
+                return cls(0.0, 0.0)
         return cls(v, abs(v) * U * 2)
 
     def __repr__(self) -> str:
@@ -79,6 +86,8 @@ class BoundedFloat:
         e = self.e + o.e
         if e == 0.0 and (v == 0.0 or (v.is_integer() and abs(v) < _EXACT_INT and a.is_integer() and b.is_integer())):
             return BoundedFloat(v, 0.0)
+        if abs(v) == math.inf:
+            raise Uncertain("float overflow")
         return BoundedFloat(v, e + abs(v) * U)
 
     __radd__ = __add__
@@ -107,6 +116,8 @@ class BoundedFloat:
         e = abs(self.v) * o.e + abs(o.v) * self.e + self.e * o.e + abs(v) * U
         if self.v != 0.0 and o.v != 0.0 and abs(v) < 2.0 ** -1021:
             e += _TINY
+        if abs(v) == math.inf or e == math.inf:
+            raise Uncertain("float overflow")
         return BoundedFloat(v, e)
 
     __rmul__ = __mul__
@@ -126,7 +137,7 @@ class BoundedFloat:
 
     def __pow__(self, n):
         if not isinstance(n, int) or n < 0:
-            n = int(n)
+            raise TypeError("BoundedFloat powers are whole numbers ≥ 0 (a shininess)")
         r = BoundedFloat(1.0, 0.0)
         for _ in range(n):
             r = r * self
@@ -171,6 +182,20 @@ class BoundedFloat:
         return self._sign_of_diff(o) != 0
 
     __hash__ = None
+
+
+_DEG_PER_RAD = BoundedFloat(180 / math.pi, 180 / math.pi * U)   # the constant's own rounding
+
+
+def loose(x) -> bool:
+    """A float value whose error bound is not small next to it (cancellation, huge inputs):
+    the derivation then takes that step from the exact run, so float values stay within
+    about 1e-9 relative (absolute below 1) of the exact ones."""
+    if isinstance(x, BoundedFloat):
+        return x.e > 1e-9 * max(abs(x.v), 1.0)
+    if isinstance(x, tuple):
+        return any(loose(c) for c in x)
+    return False
 
 
 class Exact:
@@ -224,7 +249,7 @@ class Float:
 
     @staticmethod
     def degrees(rad):
-        return rad * (180 / math.pi)
+        return rad * _DEG_PER_RAD
 
     @staticmethod
     def rational(p: int, q: int = 1):

@@ -19,7 +19,7 @@ from typing import Any, Callable, Mapping
 
 import sympy as sp
 
-from .arith import BoundedFloat, Uncertain, to_plain
+from .arith import BoundedFloat, Uncertain, loose, to_plain
 from .errors import DegenerateGeometry
 from .geometry import is_zero
 
@@ -177,6 +177,8 @@ class Derivation:
             value = compute()
             if self.arith.exact:
                 value = Noted(_tidy(value.value), value.note, value.params) if isinstance(value, Noted) else _tidy(value)
+            elif loose(value.value if isinstance(value, Noted) else value) and self._exact_twin_factory:
+                return self._from_exact_twin(name)
             return value
         except DegenerateGeometry as err:
             return Undefined(err.code, err.params)
@@ -196,6 +198,16 @@ class Derivation:
         if twin_step.note:
             return Noted(value, twin_step.note, twin_step.note_params)
         return value
+
+    def warnings_from_exact(self, *codes: str) -> None:
+        """A warning check too close to call in floats: copy the exact run's verdict."""
+        if self.arith.exact or self._exact_twin_factory is None:
+            return
+        if self._twin is None:
+            self._twin = self._exact_twin_factory()
+        for code, params in self._twin.warnings:
+            if code in codes:
+                self.warn(code, *params)
 
     def warn(self, code: str, *params) -> None:
         if (code, params) not in self.warnings:

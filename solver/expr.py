@@ -299,6 +299,10 @@ def evaluate(text: str, *, max_length: int = MAX_LENGTH) -> Evaluated:
     tree, rw = _syntax_tree(text, max_length)
     fb = _FloatBuilder(text, rw)
     value = fb.build(tree, 0)
+    if fb.suspicious or abs(value) > 1e12:
+        # a divisor within rounding of 0, tan near a pole, a huge value: floats cannot tell
+        # an undefined expression from a large one, so the exact walk decides (and refuses)
+        value = float(_Builder(text, rw).build(tree, 0))
     lone = len(rw.numbers) == 1 and isinstance(tree, (ast.Name, ast.UnaryOp)) and not rw.names_used
     return Evaluated(value, not fb.decimals, _half_ulp(rw.literals[0]) if lone and fb.decimals else None)
 
@@ -351,6 +355,7 @@ class _FloatBuilder(_Walk):
     def __init__(self, text: str, rw: "_Rewriter"):
         super().__init__(text, rw)
         self.decimals = False
+        self.suspicious = False   # a step floats cannot be trusted with
 
     def build(self, node, depth: int) -> float:
         self.guard(node, depth)
@@ -380,6 +385,8 @@ class _FloatBuilder(_Walk):
             if isinstance(op, ast.Div):
                 if b == 0:
                     self.fail(node.right, "division by zero")
+                if abs(b) < 1e-9 * max(1.0, abs(a)):
+                    self.suspicious = True
                 return a / b
             if isinstance(op, ast.Pow):
                 if abs(b) > 10_000 or (a != 0 and abs(b * math.log10(abs(a))) > MAX_LOG10):
@@ -399,6 +406,10 @@ class _FloatBuilder(_Walk):
                 self.fail(node.args[0], "angle too large")
             if name == "sqrt" and x < 0:
                 self.fail(node.args[0], "square root of a negative number")
+            if name in ("tan", "tand"):
+                c = math.cos(math.radians(x) if name == "tand" else x)
+                if abs(c) < 1e-9:
+                    self.suspicious = True
             return _MATH[name](x)
         return self.fail(node, "not allowed here")
 

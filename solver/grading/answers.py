@@ -228,10 +228,11 @@ def names(text: str) -> Names:
 
 @lru_cache(maxsize=4096)
 def table(text: str) -> Table:
-    """Rows by y, separated by newlines, ``/``, ``|`` or ``;``; cells by spaces (then a comma
-    is a decimal comma) or, in a row without spaces, by commas."""
+    """Rows by y, separated by newlines, ``;``, ``|`` or a `` / `` with spaces around it (a bare
+    ``/`` is a fraction: ``9/2``); cells by spaces (then a comma is a decimal comma) or, in a
+    row without spaces, by commas."""
     t = clean(text)
-    rows = [r.strip() for r in re.split(r"[\n/|;]+", t) if r.strip()]
+    rows = [r.strip() for r in re.split(r"[\n|;]+|\s+/\s+", t) if r.strip()]
     if not rows:
         _fail(text, 0, "empty table")
     out = []

@@ -24,6 +24,7 @@ from .variants import make_variant, split_variant_id
 from .words import feedback
 
 REQUIRED = ("student", "problem", "part", "answer")
+VERDICT_COLUMNS = ("correct", "partial", "incorrect", "invalid", "missing")
 ADDED = ("score", "max_score", "verdict", "feedback", "expected")
 
 
@@ -78,13 +79,15 @@ class Summary:
         self.parts[(row.get("problem") or "?", row.get("part") or "?")][r.verdict] += 1
 
     def text(self) -> str:
-        lines = ["student,score,max_score"]
-        lines += [f"{name},{sc:g},{mx:g}" for name, (sc, mx) in self.students.items()]
-        lines.append("")
-        lines.append("problem,part,correct,partial,incorrect,invalid,missing")
-        for (prob, part), c in self.parts.items():
-            lines.append(f"{prob},{part}," + ",".join(str(c[v]) for v in ("correct", "partial", "incorrect", "invalid", "missing")))
-        return "\n".join(lines)
+        """Two CSV tables: per student, then per part (names quoted where they need it)."""
+        out = io.StringIO()
+        w = csv.writer(out, lineterminator="\n")
+        w.writerow(["student", "score", "max_score"])
+        w.writerows([name, f"{sc:g}", f"{mx:g}"] for name, (sc, mx) in self.students.items())
+        out.write("\n")
+        w.writerow(["problem", "part", *VERDICT_COLUMNS])
+        w.writerows([prob, part, *(c[v] for v in VERDICT_COLUMNS)] for (prob, part), c in self.parts.items())
+        return out.getvalue().rstrip("\n")
 
 
 def grade_rows(rows: list[dict], problems: ProblemSet, grader: Grader, progress=None) -> list[GradeResult]:
@@ -141,6 +144,9 @@ def write_rows_atomic(path: str | Path, header: list[str], rows: list[dict], res
                 w.writerow({**{k: v for k, v in row.items() if k is not None}, "score": f"{r.score:g}",
                             "max_score": f"{r.max_score:g}", "verdict": r.verdict, "feedback": r.feedback,
                             "expected": r.expected})
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)   # mkstemp makes it private; give it a normal file's mode
         os.replace(tmp, path)
     except BaseException:
         os.unlink(tmp)

@@ -56,7 +56,10 @@ def vector(ans: Vector, expected: tuple, tol: Tolerance, direction_only: bool = 
     if len(a) != len(expected):
         return 0.0, "wrong_dims", {"n": len(expected)}
     if direction_only:
-        return _direction(a, expected, tol)
+        result = _direction(a, expected, tol, allow_negative=direction_only == "any_multiple")
+        if result[0] == 1.0 and exact_required and not all(c.exact_form for c in ans.components):
+            return tol.partial, "exact_required", {}
+        return result
     scale = math.sqrt(sum(x * x for x in expected)) or 1.0
     worst = (1.0, "correct", {})
     for i, (c, e) in enumerate(zip(ans.components, expected), start=1):
@@ -71,16 +74,19 @@ def vector(ans: Vector, expected: tuple, tol: Tolerance, direction_only: bool = 
     return worst
 
 
-def _direction(a: list[float], e: tuple, tol: Tolerance) -> tuple[float, str, dict]:
-    """A normal: any positive multiple is right, a negative one has the opposite orientation."""
+def _direction(a: list[float], e: tuple, tol: Tolerance, allow_negative: bool = False) -> tuple[float, str, dict]:
+    """A normal: any positive multiple is right, a negative one has the opposite orientation
+    (``allow_negative``: a plane's coefficients, where any nonzero multiple is the same plane)."""
     ee = sum(x * x for x in e)
     k = sum(x * y for x, y in zip(a, e)) / ee if ee else 0.0
     na = math.sqrt(sum(x * x for x in a))
     if k == 0 or na == 0:
         return 0.0, "wrong_value", {}
     if all(abs(x - k * y) <= max(tol.rtol * na, tol.atol) for x, y in zip(a, e)):
-        if k > 0:
-            return 1.0, ("correct" if abs(k - 1) <= tol.rtol else "correct_multiple"), {}
+        if k > 0 or allow_negative:
+            if abs(k - 1) <= tol.rtol:
+                return 1.0, "correct", {}
+            return 1.0, "correct_plane_multiple" if allow_negative else "correct_multiple", {}
         return 0.0, "opposite_orientation", {}
     return 0.0, "wrong_value", {}
 

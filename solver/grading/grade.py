@@ -15,6 +15,7 @@ from typing import Mapping
 
 import sympy as sp
 
+from ..arith import Uncertain
 from ..derivation import Undefined
 from ..errors import AnswerParseError, DegenerateGeometry, SolverError
 from ..expr import parse
@@ -87,6 +88,8 @@ def part_kind(part: str, value) -> str:
         return "status"
     if part == "N" or (head == "faces" and last == "N"):
         return "normal"
+    if head == "plane":
+        return "plane"
     if part == "angle_deg":
         return "angle"
     if isinstance(value, tuple):
@@ -118,6 +121,9 @@ class Grader:
         key = (problem.id, id(problem), substitute, mistake, ask)
         sol = self._solutions.get(key)
         if sol is None:
+            if len(self._solutions) > 50_000:   # re-runs of a huge class: keep memory bounded
+                self._solutions.clear()
+                self._floats.clear()
             rerun = bool(substitute or mistake)
             sol = solve(problem, exact=not rerun, substitute=dict(substitute) or None,
                         conventions=dict(mistake) or None, ask=list(ask) or None, trace=not rerun)
@@ -189,6 +195,8 @@ class Grader:
         if text is None or (isinstance(text, str) and not text.strip()):
             return GradeResult(part, 0.0, max_score, "missing", feedback("missing", lang), expected_text), None
         kind = part_kind(part, value)
+        if kind == "unsupported":   # a record (tests, splits): shown, not graded, not counted
+            return GradeResult(part, 0.0, 0.0, "invalid", feedback("not_graded", lang), expected_text), None
         try:
             ans = self._parse(kind, text, value, problem)
         except AnswerParseError as err:
@@ -222,9 +230,11 @@ class Grader:
         text = text if isinstance(text, str) else str(text)
         if kind in ("number", "angle"):
             return A.number(text, angle=kind == "angle")
-        if kind in ("vector", "normal"):
-            dims = len(value) if isinstance(value, tuple) else 3
+        if kind in ("vector", "normal", "plane"):
+            dims = len(value) if isinstance(value, tuple) else (4 if kind == "plane" else 3)
             return A.vector(text, dims)
+        if kind == "unsupported":
+            return None
         if kind == "faces":
             ans = A.names(text)
             canon, faces = _face_canon(problem), set(problem.given.get("faces") or ())
@@ -276,12 +286,12 @@ class Grader:
             return C.number(ans, f, tol, exact_required) if math.isfinite(f) else (0.0, "wrong", {})
         if kind in ("vector", "normal"):
             return C.vector(ans, self._float(sol, part, value), tol, kind == "normal", exact_required)
+        if kind == "plane":   # Ax + By + Cz + D = 0 is the same plane for any nonzero multiple
+            return C.vector(ans, self._float(sol, part, value), tol, "any_multiple", exact_required)
         if kind == "faces":
             return C.face_set(ans, list(value), _face_canon(problem))
         if kind == "order":
-            module = topic_module(problem.topic)
-            check = getattr(module, "is_acceptable", None) if part == "draw_order" else None
-            return C.order(ans, list(value), (lambda o: check(o, sol)) if check else None)
+            return C.order(ans, list(value), self._acceptable_order(problem, part, sol))
         if kind == "table":
             return C.table(ans, value, lambda a, e: _cell_equal(a, e, tol))
         if kind == "status":
@@ -291,6 +301,19 @@ class Grader:
             ok = ans == str(value).lower()
             return (1.0, "correct", {}) if ok else (0.0, "label_wrong", {})
         return 0.0, "not_graded", {}
+
+    def _acceptable_order(self, problem, part, sol):
+        """Which other orders are right: the topic's painting orders for draw_order; for the
+        key order, any order with non-increasing keys (ties in any order)."""
+        if part == "draw_order":
+            check = getattr(topic_module(problem.topic), "is_acceptable", None)
+            return (lambda o: check(o, sol)) if check else None
+        if part == "sorted":
+            keys = {n: self._float(sol, f"key.{n}", sol.answers[f"key.{n}"])
+                    for n in sol.answers["sorted"] if f"key.{n}" in sol.answers}
+            if len(keys) == len(sol.answers["sorted"]):
+                return lambda o: all(keys[a] >= keys[b] for a, b in zip(o, o[1:]))
+        return None
 
     def _matches(self, kind, ans, value, problem, cfg, sol, part) -> bool:
         if isinstance(value, Undefined) or part is None:
@@ -303,7 +326,7 @@ class Grader:
         try:
             relevant = tuple(sorted((k, _exact_sub(v)) for k, v in subs.items()))
             rerun = self.solution(problem, substitute=relevant, ask=(part,))
-        except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError):
+        except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
             return None
         value = rerun.answers.get(part)
         if value is not None and self._matches(kind, ans, value, problem, cfg, rerun, part):
@@ -314,7 +337,7 @@ class Grader:
         for m in mistakes_for(problem):
             try:
                 wrong = self.solution(problem, mistake=m.conventions)
-            except (DegenerateGeometry, ArithmeticError, ValueError, TypeError):
+            except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
                 continue
             value = wrong.answers.get(part)
             if value is not None and self._matches(kind, ans, value, problem, cfg, wrong, part):

@@ -59,8 +59,8 @@ MISTAKES: dict[str, tuple[Mistake, ...]] = {
            "The average Σ/k of unit normals is not a unit vector: renormalize it.", vertex_normal="mean"),
         _m("swapped_weights", "Trọng số bị đảo: đỉnh gần hơn phải có trọng số lớn hơn (I4 = I1 (y4 − y2)/(y1 − y2) + …).",
            "Swapped weights: the nearer vertex gets the larger weight (I4 = I1 (y4 − y2)/(y1 − y2) + …)."),
-        _m("unnormalized_normal", "Pháp tuyến đỉnh chưa chuẩn hoá khi tính cos θ.",
-           "The vertex normal was not normalized when computing cos θ."),
+        _m("unnormalized_normal", "Pháp tuyến chưa chuẩn hoá: cần pháp tuyến đơn vị của các mặt trước khi cộng, và pháp tuyến đỉnh đơn vị khi tính cos θ.",
+           "Unnormalized normals: use unit face normals before summing, and a unit vertex normal in cos θ."),
         _m("unclamped", "cos θ < 0 phải lấy bằng 0.", "A negative cos θ contributes 0.", clamp=False),
     ),
     "phong": (

@@ -43,14 +43,22 @@ def split_variant_id(name: str) -> tuple[str, int] | None:
     return (m["id"], int(m["seed"])) if m else None
 
 
+def _keeps_kind(old, new) -> bool:
+    """A coefficient stays in [0, 1] and an intensity stays positive: same sign, same range."""
+    if (old > 0) != (new > 0) or (old < 0) != (new < 0):
+        return False
+    return not (0 <= old <= 1) or 0 <= new <= 1
+
+
 def _perturb(value, rng: random.Random):
     if isinstance(value, bool):
         return value
     if isinstance(value, int):
-        return value + rng.randint(-2, 2)
+        new = value + rng.randint(-2, 2)
+        return new if _keeps_kind(value, new) else value
     if isinstance(value, sp.Rational):
-        step = _last_place(value)
-        return value + step * rng.randint(-2, 2)
+        new = value + _last_place(value) * rng.randint(-2, 2)
+        return new if _keeps_kind(value, new) else value
     if isinstance(value, list):
         return [_perturb(v, rng) for v in value]
     if isinstance(value, dict):
@@ -85,20 +93,21 @@ def _plain(value):
     return value
 
 
-def _profile(sol) -> tuple[set, set, set]:
-    """What makes a solution special: its warnings, its steps' notes, its zero answers."""
+def _profile(sol) -> tuple[set, ...]:
+    """What makes a solution special: its warnings, its steps' notes, its zero, undefined
+    and degenerate or edge-on answers."""
     zeros = {p for p, v in sol.answers.items() if hasattr(v, "is_zero") and v.is_zero}
-    return ({c for c, _ in sol.warnings}, {s.note for s in sol.steps if s.note}, zeros)
+    odd = {p for p, v in sol.answers.items() if isinstance(v, Undefined) or v in ("degenerate", "edge_on")}
+    return ({c for c, _ in sol.warnings}, {s.note for s in sol.steps if s.note}, zeros, odd)
 
 
-def _acceptable(problem: Problem, baseline: tuple[set, set, set]) -> bool:
-    """No undefined answer, no degenerate or edge-on face, and nothing special (a clamped
-    light, a warning, a zero answer) that the original problem does not have."""
+def _acceptable(problem: Problem, baseline: tuple[set, ...]) -> bool:
+    """Nothing special (an undefined answer, a degenerate or edge-on face, a clamped light,
+    a warning, a zero answer) that the original problem does not have too: a problem built
+    around a point outside its polygon keeps that point outside, and no other."""
     try:
         sol = solve(problem)
     except SolverError:
-        return False
-    if any(isinstance(v, Undefined) or v in ("degenerate", "edge_on") for v in sol.answers.values()):
         return False
     return all(new <= old for new, old in zip(_profile(sol), baseline))
 

@@ -9,6 +9,8 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "correct_exact": {"en": "correct (exact)", "vi": "đúng (chính xác)"},
     "correct_multiple": {"en": "correct: any positive multiple of the normal is a normal",
                          "vi": "đúng: mọi bội dương của véc tơ pháp tuyến đều là véc tơ pháp tuyến"},
+    "correct_plane_multiple": {"en": "correct: any nonzero multiple of (A, B, C, D) is the same plane",
+                               "vi": "đúng: mọi bội khác 0 của (A, B, C, D) đều là cùng một mặt phẳng"},
     "opposite_orientation": {"en": "opposite orientation: this normal points the other way (check the vertex order)",
                              "vi": "ngược hướng: véc tơ pháp tuyến này hướng ngược lại (kiểm tra thứ tự đỉnh)"},
     "wrong": {"en": "incorrect", "vi": "sai"},

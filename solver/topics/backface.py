@@ -133,7 +133,8 @@ class _Backface:
     def _check_inward(self, F, N0):
         try:
             side = self.outward_side(F, N0)
-        except Uncertain:   # a warning is not worth an exact re-run
+        except Uncertain:   # too close to call in floats: the exact run decides
+            self.d.warnings_from_exact("normal_inward")
             return
         if side < 0:
             self.d.warn("normal_inward", F)
@@ -203,7 +204,8 @@ class _Backface:
                 outward = N if self.outward_side(F, N) >= 0 else g.scale(-1, N)
                 if not g.dot(g.sub(self.eye, self.verts(F)[0]), outward) < 0:
                     return
-        except Uncertain:   # too close to call in floats: the exact run gives the warning
+        except Uncertain:   # too close to call in floats: the exact run decides
+            self.d.warnings_from_exact("eye_inside")
             return
         self.d.warn("eye_inside")
 

@@ -131,7 +131,8 @@ class _Phong:
                 return self.d.step(name, "weight_from_segment_ratio",
                                    lambda: _raise("ratio_minus_one", which) if g.is_zero(1 + r) else 1 / (1 + r),
                                    inputs={"r": r}, params={"w": which})
-            if r < 0 or r > 1:
+            exact_r = self.gv["ratios"][which]          # decided on the exact given number
+            if exact_r < 0 or exact_r > 1:
                 self.d.warn("weight_outside", which)
             return self.d.step(name, "given_weight", lambda: r, inputs={which: r}, params={"w": which})
         ends = self.ends()

@@ -265,7 +265,7 @@ def _spans(poly, y, cmp, sort) -> list[tuple]:
         lo, hi = (ya, yb) if dy > 0 else (yb, ya)
         if cmp(y, lo) < 0 or cmp(y, hi) > 0:
             continue
-        x = xa + (xb - xa) * (y - ya) / (yb - ya)
+        x = formulas.edge_x((xa, ya), (xb, yb), y)
         pieces.append((x, x))
         if cmp(y, hi) < 0:
             crossings.append(x)
