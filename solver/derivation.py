@@ -118,7 +118,23 @@ class Derivation:
         self._live: dict[str, Any] = {}       # as computed: BoundedFloats keep their error bounds
         self.warnings: list[tuple[str, tuple]] = []
 
+    def seed(self, base: "Derivation", names) -> None:
+        """Take these steps, as computed, from another float run of the same problem."""
+        for name in names:
+            if name in base._live and name not in self.substitute:
+                self._live[name] = base._live[name]
+                self.steps[name] = base.steps[name]
+
     # values -------------------------------------------------------------------
+    def known(self, name: str) -> tuple[bool, Any]:
+        """(True, value) for a step that needs no work: computed already, or substituted
+        (then recorded as such); composite steps check this before computing their inputs."""
+        if name in self._live:
+            return True, self._live[name]
+        if name in self.substitute:
+            return True, self.step(name, "substituted", lambda: None, params={"name": name})
+        return False, None
+
     def has(self, name: str) -> bool:
         return name in self._live
 

@@ -42,7 +42,8 @@ def used_conventions(problem: Problem) -> dict:
 
 def solve(problem: Problem, *, exact: bool = True, ask=None,
           substitute: Mapping[str, Any] | None = None,
-          conventions: Mapping[str, Any] | None = None, trace: bool = True) -> Solution:
+          conventions: Mapping[str, Any] | None = None, trace: bool = True,
+          reuse: tuple["Derivation", frozenset] | None = None) -> Solution:
     """Solve ``problem``.
 
     exact       sympy numbers (worked solutions) or bounded floats (fast; same decisions)
@@ -51,18 +52,41 @@ def solve(problem: Problem, *, exact: bool = True, ask=None,
                 (error-carried-forward grading re-runs with a student's value)
     conventions overrides of the problem's conventions (misconception checks)
     trace       record every step's inputs (False: answers only, for fast re-runs)
+    reuse       (float derivation, step names): steps known to be unaffected by
+                ``substitute``, taken from an earlier float run instead of recomputed
     """
     if conventions:
         problem = dataclasses.replace(problem, conventions={**problem.conventions, **conventions})
     module = topic_module(problem.topic)
     parts = select_parts(module.parts(problem), ask if ask is not None else problem.ask)
 
-    def run(arith, twin=None) -> Derivation:
+    def run(arith, twin=None, seed=None) -> Derivation:
         d = Derivation(arith, substitute, twin, trace)
+        if seed is not None:
+            d.seed(*seed)
         module.solve_parts(problem, d, parts)
         return d
 
-    d = run(Exact) if exact else run(Float, lambda: run(Exact))
+    d = run(Exact) if exact else run(Float, lambda: run(Exact), reuse)
+    return solution_of(problem, exact, parts, d)
+
+
+def derive(problem: Problem, *, ask=None) -> Derivation:
+    """A whole float run, kept as a derivation (its values keep their error bounds), for
+    re-runs that reuse the steps a substitution does not reach."""
+    module = topic_module(problem.topic)
+    parts = select_parts(module.parts(problem), ask if ask is not None else problem.ask)
+    d = Derivation(Float, None, lambda: _exact_run(problem, parts), trace=False)
+    module.solve_parts(problem, d, parts)
+    return d
+
+
+def _exact_run(problem: Problem, parts) -> Derivation:
+    d = Derivation(Exact)
+    topic_module(problem.topic).solve_parts(problem, d, parts)
+    return d
+
+
+def solution_of(problem: Problem, exact: bool, parts, d: Derivation) -> Solution:
     answers = {p: d.steps[p].value for p in parts if p in d.steps}
-    steps = tuple(d.steps.values())
-    return Solution(problem, exact, tuple(parts), steps, answers, tuple(d.warnings))
+    return Solution(problem, exact, tuple(parts), tuple(d.steps.values()), answers, tuple(d.warnings))

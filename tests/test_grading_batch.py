@@ -267,15 +267,21 @@ def test_failure_while_writing_leaves_no_partial_file(tmp_path, problems, monkey
     outdir.mkdir()
     out = outdir / "out.csv"
     calls = {"n": 0}
-    real = csv.DictWriter.writerow
+    real_writer = csv.writer
 
-    def flaky(self, row):
-        calls["n"] += 1
-        if calls["n"] > 3:
-            raise RuntimeError("interrupted")
-        return real(self, row)
+    class Flaky:
+        """A CSV writer that breaks after three rows, whatever writer the batch uses."""
 
-    monkeypatch.setattr(csv.DictWriter, "writerow", flaky)
+        def __init__(self, fh, *args, **kwargs):
+            self.w = real_writer(fh, *args, **kwargs)
+
+        def writerow(self, row):
+            calls["n"] += 1
+            if calls["n"] > 3:
+                raise RuntimeError("interrupted")
+            return self.w.writerow(row)
+
+    monkeypatch.setattr(batch.csv, "writer", Flaky)
     with pytest.raises(RuntimeError):
         batch.grade_file(str(src), str(problems), str(out), lang="en", show_progress=False)
     assert not out.exists()

@@ -134,16 +134,16 @@ def _safe_grade(grader: Grader, problem: Problem, answers: dict) -> dict:
 
 def write_rows_atomic(path: str | Path, header: list[str], rows: list[dict], results: list[GradeResult]) -> None:
     path = Path(path)
-    out_header = header + [c for c in ADDED if c not in header]
+    out_header = [c for c in header if c not in ADDED] + list(ADDED)
     fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent or ".")
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="", errors="replace") as fh:   # undecodable input bytes become U+FFFD
-            w = csv.DictWriter(fh, fieldnames=out_header, extrasaction="ignore")
-            w.writeheader()
+            w = csv.writer(fh)
+            w.writerow(out_header)
+            kept = [c for c in header if c not in ADDED]
             for row, r in zip(rows, results):
-                w.writerow({**{k: v for k, v in row.items() if k is not None}, "score": f"{r.score:g}",
-                            "max_score": f"{r.max_score:g}", "verdict": r.verdict, "feedback": r.feedback,
-                            "expected": r.expected})
+                w.writerow([row.get(c) or "" for c in kept] + [f"{r.score:g}", f"{r.max_score:g}", r.verdict,
+                                                                r.feedback, r.expected])
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)   # mkstemp makes it private; give it a normal file's mode

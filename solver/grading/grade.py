@@ -22,7 +22,7 @@ from ..expr import parse
 from ..problem import Problem, split_names
 from ..report import format as fmt
 from ..report.wording import reason_text
-from ..solve import Solution, solve
+from ..solve import Solution, derive, solve
 from ..topics import topic_module
 from . import answers as A
 from . import compare as C
@@ -113,11 +113,17 @@ class Grader:
         self._expected: dict = {}
         self._floats: dict = {}
         self._memo: dict = {}
+        self._bases: dict = {}
+        self._parts: dict = {}
         self._default_cfg: dict = {}
 
     # solutions ----------------------------------------------------------------------
     def solution(self, problem: Problem, substitute: tuple = (), mistake: tuple = (), ask: tuple = ()) -> Solution:
-        """The exact solution, or a float re-run with substitutions / a wrong rule (cached)."""
+        """The exact solution, or a float re-run with substitutions / a wrong rule (cached).
+
+        A re-run with substitutions reuses every step of a plain float run that none of the
+        substituted steps reaches (known from each part's dependencies), so it recomputes
+        only what the student's values change."""
         key = (problem.id, id(problem), substitute, mistake, ask)
         sol = self._solutions.get(key)
         if sol is None:
@@ -125,10 +131,39 @@ class Grader:
                 self._solutions.clear()
                 self._floats.clear()
             rerun = bool(substitute or mistake)
+            reuse = None
+            if substitute and not mistake and len(ask) == 1:
+                reuse = (self._base_run(problem), self._unaffected(problem, ask[0], {k for k, _ in substitute}))
             sol = solve(problem, exact=not rerun, substitute=dict(substitute) or None,
-                        conventions=dict(mistake) or None, ask=list(ask) or None, trace=not rerun)
+                        conventions=dict(mistake) or None, ask=list(ask) or None, trace=not rerun, reuse=reuse)
             self._solutions[key] = sol
         return sol
+
+    def _base_run(self, problem: Problem):
+        key = (problem.id, id(problem))
+        base = self._bases.get(key)
+        if base is None:
+            base = self._bases[key] = derive(problem)
+        return base
+
+    def _unaffected(self, problem: Problem, part: str, substituted: set) -> frozenset:
+        """Steps ``part`` needs that no substituted step reaches: the other parts it uses
+        whose own dependencies avoid every substitution, with all they depend on."""
+        keep: set = set()
+        for q in self.depends_on(problem, part):
+            if q == part or q in substituted or q not in self._part_names(problem):
+                continue
+            deps = self.depends_on(problem, q)
+            if not deps & substituted:
+                keep |= deps
+        return frozenset(keep - substituted)
+
+    def _part_names(self, problem: Problem) -> frozenset:
+        key = (problem.id, id(problem))
+        names = self._parts.get(key)
+        if names is None:
+            names = self._parts[key] = frozenset(problem.parts())
+        return names
 
     def depends_on(self, problem: Problem, part: str) -> frozenset:
         """The steps ``part`` is computed from: exactly those a lazy run for it records."""

@@ -16,6 +16,7 @@ so the float path takes the same span by construction.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 from .. import formulas
 
@@ -53,8 +54,13 @@ def _on_segment(a, b, p) -> bool:
 x_at = formulas.edge_x
 
 
-def find_span(pts: list[tuple], p: tuple) -> Span:
+def find_span(pts, p: tuple) -> Span:
     """The span of the scan line through p in polygon pts (2D, exact coordinates)."""
+    return _find_span(tuple(tuple(v) for v in pts), tuple(p))
+
+
+@lru_cache(maxsize=1024)
+def _find_span(pts: tuple, p: tuple) -> Span:   # cached: re-runs of a problem ask again
     n = len(pts)
     for i, v in enumerate(pts):
         if v[0] == p[0] and v[1] == p[1]:

@@ -124,6 +124,9 @@ class _Gouraud:
         if self.gv["mesh"] is None:
             N = tuple(self.ar.num(c) for c in self.gv["normals"][v])
             return self.shader.unit_normal(f"vertex.{v}.n", N, f"N_{v}")
+        done, value = self.d.known(f"vertex_normal.{v}")
+        if done:
+            return value
         adjacent = [F for F, names in self.gv["mesh"].items() if v in names]
         units = {f"n_{F}": self.face_unit_normal(F) for F in adjacent}
         mean = self.p.conventions["vertex_normal"] == "mean"
@@ -143,6 +146,9 @@ class _Gouraud:
     def vertex_intensity(self, v):
         if self.gv["intensities"] is not None:
             return self.ar.num(self.gv["intensities"][v])
+        done, value = self.d.known(f"vertex_I.{v}")
+        if done:
+            return value
         n = self.vertex_normal(v)
         at = tuple(self.ar.num(c) for c in self.gv["points3d"][v]) if self.gv["points3d"] else None
         return self.shader.intensity(f"vertex.{v}.", n, at, result=f"vertex_I.{v}")
@@ -160,6 +166,9 @@ class _Gouraud:
         else:
             x = self.d.step(f"{side}.x{s}", "edge_crossing_x", lambda: _span.x_at(a, b, y),
                             inputs={U: a, W: b, "y": y}, params={"edge": U + W, "U": U, "W": W})
+        done, value = self.d.known(f"{side}.I{s}")
+        if done:
+            return x, value
         IU, IW = self.vertex_intensity(U), self.vertex_intensity(W)
         rule = "edge_interp_x" if end.horizontal else "edge_interp_y"
         k = 0 if end.horizontal else 1

@@ -161,6 +161,9 @@ class Shader:
         return L, dist
 
     def cos(self, prefix, j, n, at, name=None):
+        done, value = self.d.known(name or f"{prefix}cos.{j}")
+        if done:
+            return value
         L, _ = self.light_vector(prefix, j, at)
         return self.d.step(name or f"{prefix}cos.{j}", "cos_incidence", lambda: g.dot(n, L),
                            inputs={"n": n, "L": L}, params={"j": j})
@@ -173,6 +176,9 @@ class Shader:
         return dist
 
     def diffuse(self, prefix, j, n, at, cos_name=None):
+        done, value = self.d.known(f"{prefix}diffuse.{j}")
+        if done:
+            return value
         c = self.cos(prefix, j, n, at, cos_name)
         dist = self.attenuation(prefix, j, at)
         Ij = self.ar.num(self.lights[j - 1].intensity)
@@ -205,6 +211,9 @@ class Shader:
 
     def intensity(self, prefix, n, at, result, cos_name=None, extra_terms=()):
         """I = Ia ka + Σ diffuse_j (+ any extra terms, e.g. specular), recorded as step ``result``."""
+        done, value = self.d.known(result)
+        if done:
+            return value
         terms = {}
         if self.amb is not None:
             terms["Ia·ka"] = self.ambient(prefix)

@@ -168,6 +168,9 @@ class _Phong:
 
     # normals -------------------------------------------------------------------------
     def N_end(self, label):
+        done, value = self.d.known(f"N_{label}")
+        if done:
+            return value
         ends = self.ends()
         w = self.weight("m" if label == "P" else "n")
         if ends is None:
@@ -178,6 +181,9 @@ class _Phong:
                            inputs={"w": w, f"n_{U}": NU, f"n_{W}": NW}, params={"X": label, "U": U, "W": W})
 
     def N_M(self):
+        done, value = self.d.known("N_M")
+        if done:
+            return value
         NP, NQ = self.N_end("P"), self.N_end("Q")
         x = self.weight("x")
         if self.p.conventions.get("mistake") == "slides_typo" and self.ends() is not None:
@@ -195,6 +201,9 @@ class _Phong:
             g.add(g.scale(n * (1 - x), nB), g.scale((1 - x) * (1 - n), nC))), inputs={"x": x})
 
     def n_M(self):
+        done, value = self.d.known("n_M")
+        if done:
+            return value
         N = self.N_M()
         if self.p.conventions.get("mistake") == "no_renormalize":
             return self.d.step("n_M", "unit_interpolated_normal", lambda: N, inputs={"N_M": N})

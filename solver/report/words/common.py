@@ -1,5 +1,9 @@
 """Words shared by all topics (see solver.report.wording)."""
 
+RULES = {
+    "substituted": {"en": "{name}, as given", "vi": "{name}, theo giá trị cho trước", "formula": ""},
+}
+
 STATUS = {
     "visible": {"en": "visible", "vi": "nhìn thấy"},
     "hidden": {"en": "hidden", "vi": "bị khuất"},
