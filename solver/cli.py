@@ -102,6 +102,32 @@ def cmd_variants(args) -> int:
     return 0
 
 
+def cmd_render(args) -> int:
+    """Draw a problem's figure or a mesh to PNG (and its depth buffer as a grey PNG)."""
+    from .raster import RenderError, render
+    from .raster.image import write_depth_png, write_png
+    from .raster.meshview import scene_for
+
+    size = tuple(args.size) if args.size else None
+    try:
+        scene = scene_for(args.source, size)
+        hidden = args.hidden or scene.hidden
+        if args.depth_out and hidden != "zbuffer":
+            raise RenderError(f"--depth-out needs the depth buffer, not {hidden!r} (use --hidden zbuffer)")
+        frame = render(scene, size=size or scene.size, shading=args.shading, hidden=hidden, cull_faces=args.cull)
+        write_png(args.output, frame, scene.mesh.colors)
+        if args.depth_out:
+            write_depth_png(args.depth_out, frame)
+    except RenderError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_USAGE
+    st = frame.stats
+    print(f"{args.output}: {frame.image.shape[1]} x {frame.image.shape[0]}, {st['faces']} faces "
+          f"({st['culled']} culled), {st['visible_pixels']} pixels drawn"
+          + (f", {int(frame.undefined.sum())} undefined" if frame.undefined.any() else ""))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="cgsolve", description="Exact solver and worked solutions for the "
                                  "hidden-surface and shading exercises of the course.")
@@ -134,6 +160,18 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--seed", type=int, required=True)
     v.add_argument("-o", "--output", required=True, metavar="DIR")
     v.set_defaults(func=cmd_variants)
+
+    r = sub.add_parser("render", help="draw a problem's figure or a mesh (OBJ, sphere, cube, torus) to PNG")
+    r.add_argument("source", metavar="PROBLEM_OR_MESH",
+                   help="a problem file, a Wavefront .obj file, or sphere[:SxR], cube, torus[:SxR]")
+    r.add_argument("-o", "--output", required=True, metavar="OUT.png")
+    r.add_argument("--size", nargs=2, type=int, metavar=("W", "H"))
+    r.add_argument("--shading", choices=("flat", "gouraud", "phong"))
+    r.add_argument("--hidden", choices=("zbuffer", "painter", "none"))
+    r.add_argument("--cull", action=argparse.BooleanOptionalAction, default=None,
+                   help="back-face culling by the solver's rule (default: the scene's)")
+    r.add_argument("--depth-out", metavar="DEPTH.png", help="also write the depth buffer as a grey image")
+    r.set_defaults(func=cmd_render)
     return ap
 
 

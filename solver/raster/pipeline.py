@@ -1,0 +1,580 @@
+"""The rasterizer, as a list of stages (tinyrenderer's ``our_gl.cpp``, vectorized with numpy).
+
+    cull        → drop back faces by the solver's rule (V·N, in world space, before any pixel work)
+    project     → world points to homogeneous window coordinates (one 4 × 4 matrix)
+    clip        → polygons against the near and far planes and the viewport's sides
+    setup       → polygons to triangles (a fan when convex, ear clipping when not)
+    cover       → OpenGL's coverage rules: vertices snapped to 1/256 pixel (ties to even),
+                  samples at pixel centres, a top-left fill rule; exact spans, one per triangle
+                  and row (pixel for pixel what Mesa's llvmpipe covers: tests/test_raster_llvmpipe.py)
+    depth/order → hidden surfaces: depth buffer (one ``np.minimum.at``), painter's order
+                  (later wins, no depths at all) or none (listed order)
+    interpolate → the shader's varyings at each *visible* pixel by the course's scan line over the
+                  whole polygon (``formulas.edge_weight``, ``span_weight``, ``lerp``)
+    shade       → the shader (a swappable part: it knows the lights, the rasterizer does not)
+    write       → a :class:`Frame`: intensity, owner face, depth
+
+Window coordinates: x right, y down, pixel (i, j) covers [i, i+1) × [j, j+1) with its sample
+at the centre (i + ½, j + ½); depth z in [0, 1], smaller is nearer (the course's convention).
+Shading is deferred: only the pixel that survives the hidden-surface stage is interpolated and
+shaded, and a flat shader computes one intensity per face.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import formulas, geometry as g
+from .scene import RenderError, Scene
+
+SUB = 256                 # subpixel steps per pixel (8 bits, as in llvmpipe and most GPUs)
+GUARD = 0                 # pixels kept beyond the viewport's sides before clipping: none, as llvmpipe
+HIDDEN = ("zbuffer", "painter", "none")
+
+
+@dataclass(frozen=True, eq=False)
+class Frame:
+    """A rendered picture. ``image``: intensity per pixel (0 where nothing is drawn);
+    ``owner``: face index per pixel (−1: background); ``depth``: window depth (inf: background),
+    None without a depth buffer; ``undefined``: pixels whose intensity is undefined (a zero
+    interpolated normal, a degenerate face); ``stats``: what each stage did."""
+
+    image: np.ndarray
+    owner: np.ndarray
+    depth: np.ndarray | None
+    undefined: np.ndarray
+    names: tuple = ()
+    stats: dict = field(default_factory=dict)
+
+    def pixel_of(self, window_xy) -> tuple[int, int]:
+        """(column, row) of the pixel containing a window point."""
+        return int(np.floor(window_xy[0])), int(np.floor(window_xy[1]))
+
+
+@dataclass(frozen=True, eq=False)
+class Polygons:
+    """Window-space polygons after clipping: vertex positions (V × 3: x, y, z), the shader's
+    varyings (V × C), faces padded with −1 (P × K), vertex counts, and the mesh face of each."""
+
+    xyz: np.ndarray
+    var: np.ndarray
+    faces: np.ndarray
+    counts: np.ndarray
+    face: np.ndarray
+
+
+# --- cull -----------------------------------------------------------------------------------
+
+def face_normals(points: np.ndarray, faces: np.ndarray, counts: np.ndarray) -> np.ndarray:
+    """N = (v_j − v_1) × (v_k − v_1) for the first non-collinear triple (the solver's rule).
+
+    Why here and not after projection: the course decides visibility in world space, and a
+    face dropped now costs no projection, clipping or covering.
+    """
+    def corner(k):
+        return tuple(points[faces[:, k], c] for c in range(3))
+    v1 = corner(0)
+    N = np.stack(g.face_normal(v1, corner(1), corner(2)), axis=-1)
+    K = faces.shape[1]
+    if K > 3:   # a polygon whose first three vertices are collinear: the next triple, in order
+        for j in range(1, K):
+            for k in range(j + 1, K):
+                if (j, k) == (1, 2):
+                    continue
+                zero = ~N.any(axis=1) & (counts > k)
+                if not zero.any():
+                    break
+                vj, vk = corner(j), corner(k)
+                Nk = np.stack(g.face_normal(v1, vj, vk), axis=-1)
+                N[zero] = Nk[zero]
+    return N
+
+
+def cull(scene: Scene, points: np.ndarray, faces: np.ndarray, counts: np.ndarray, N: np.ndarray) -> np.ndarray:
+    """Visible faces by the solver's back-face rule: V = P − v1 toward the eye (parallel view:
+    V = −direction), visible iff V·N ≥ 0; ``view_vector = from_eye`` flips V and the test, and
+    ``edge_on = hidden`` makes V·N = 0 hidden. A degenerate face (N = 0) is dropped."""
+    cam = scene.camera
+    v1 = points[faces[:, 0]]
+    to_eye = scene.convention("view_vector") == "to_eye"
+    if cam.parallel:
+        V = np.broadcast_to(-cam.direction if to_eye else cam.direction, v1.shape)
+    else:
+        eye = np.asarray(cam.eye, dtype=np.float64)
+        V = eye - v1 if to_eye else v1 - eye
+    vn = g.dot(tuple(V.T), tuple(N.T))
+    if not to_eye:
+        vn = -vn                       # V = v1 − P: visible iff V·N ≤ 0 (the solver's sign · V·N)
+    keep_edge_on = scene.convention("edge_on") != "hidden"
+    return ((vn > 0) | ((vn == 0) & keep_edge_on)) & N.any(axis=1)
+
+
+# --- project --------------------------------------------------------------------------------
+
+def project(points: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """Homogeneous window coordinates (x·w, y·w, z·w, w): one matrix product for every vertex.
+    The divide by w waits until after clipping (a point behind the eye has w ≤ 0)."""
+    return _affine(points, matrix)
+
+
+def _affine(points: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """[points, 1] @ matrix.T, row by row as plain array arithmetic: a product with an inner
+    size of 4 gains nothing from BLAS, and BLAS threads fight the renderer for the cores."""
+    out = np.empty((len(points), matrix.shape[0]))
+    for r, (a, b, c, d) in enumerate(matrix):
+        out[:, r] = points[:, 0] * a + points[:, 1] * b + points[:, 2] * c + d
+    return out
+
+
+# --- clip -----------------------------------------------------------------------------------
+
+def _planes(W: int, H: int) -> list:
+    """Clip planes as (a, b, c, d): inside iff a x + b y + c z + d w ≥ 0 (homogeneous window
+    coordinates): near (z ≥ 0), far (z ≤ w), and the viewport's four sides."""
+    return [(0, 0, 1, 0), (0, 0, -1, 1),
+            (1, 0, 0, GUARD), (-1, 0, 0, W + GUARD), (0, 1, 0, GUARD), (0, -1, 0, H + GUARD)]
+
+
+def clip(hom: np.ndarray, var: np.ndarray, faces: np.ndarray, counts: np.ndarray,
+         face_ids: np.ndarray, W: int, H: int) -> Polygons:
+    """Sutherland–Hodgman in homogeneous coordinates, for the few polygons that cross a plane.
+
+    Why: a vertex behind the eye has no window position, and edge functions must stay within
+    int64. A polygon inside the view is left exactly as projected (no new vertices); one that
+    crosses a side is cut at that side, as llvmpipe cuts it (measured: its coverage of such
+    triangles then matches pixel for pixel), so the new vertices snap to the same subpixels.
+    """
+    planes = np.array(_planes(W, H), dtype=np.float64)
+    code = np.zeros(len(hom), dtype=np.uint8)                         # outcode: a bit per plane
+    for bit, (a, b, c, d) in enumerate(planes):
+        code |= ((hom[:, 0] * a + hom[:, 1] * b + hom[:, 2] * c + hom[:, 3] * d) < 0).astype(np.uint8) << bit
+    K = faces.shape[1]
+    fidx = np.where(faces < 0, faces[:, :1], faces)                    # padding repeats vertex 0
+    c = code[fidx]
+    any_out = np.bitwise_or.reduce(c, axis=1)
+    all_out = np.bitwise_and.reduce(c, axis=1) != 0                    # all beyond one plane: gone
+    some_out = (any_out != 0) & ~all_out
+    inside = any_out == 0
+    xyz_parts, var_parts = [hom], [var]
+    new_faces, new_counts, new_ids = [faces[inside]], [counts[inside]], [face_ids[inside]]
+    n_vert = len(hom)
+    for f in np.nonzero(some_out)[0]:
+        poly = [(hom[v], var[v]) for v in faces[f, :counts[f]]]
+        for p in planes:
+            poly = _clip_polygon(poly, p)
+            if len(poly) < 3:
+                break
+        if len(poly) < 3:
+            continue
+        xyz_parts.append(np.array([h for h, _ in poly]))
+        var_parts.append(np.array([a for _, a in poly]).reshape(len(poly), var.shape[1]))
+        idx = np.full((1, max(K, len(poly))), -1, dtype=np.int64)
+        idx[0, :len(poly)] = np.arange(n_vert, n_vert + len(poly))
+        n_vert += len(poly)
+        new_faces.append(idx)
+        new_counts.append(np.array([len(poly)]))
+        new_ids.append(face_ids[f:f + 1])
+    Kmax = max(a.shape[1] for a in new_faces)
+    faces_out = np.vstack([np.pad(a, ((0, 0), (0, Kmax - a.shape[1])), constant_values=-1) for a in new_faces])
+    H4 = np.vstack(xyz_parts)
+    w = H4[:, 3:4]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xyz = H4[:, :3] / w                                # the perspective divide, after clipping
+    return Polygons(xyz, np.vstack(var_parts), faces_out, np.concatenate(new_counts), np.concatenate(new_ids))
+
+
+def _clip_polygon(poly, plane):
+    out = []
+    n = len(poly)
+    for i in range(n):
+        (a, va), (b, vb) = poly[i], poly[(i + 1) % n]
+        da, db = a @ plane, b @ plane
+        if da >= 0:
+            out.append((a, va))
+        if (da >= 0) != (db >= 0):
+            t = da / (da - db)
+            out.append((a + t * (b - a), va + t * (vb - va)))
+    return out
+
+
+# --- setup ----------------------------------------------------------------------------------
+
+def triangulate(polys: Polygons) -> tuple[np.ndarray, np.ndarray]:
+    """Triangles (T × 3 vertex indices) and the polygon each belongs to.
+
+    A convex polygon is a fan from its first vertex (the top-left rule then draws a pixel on a
+    diagonal once, so the union is the polygon); a non-convex one is ear-clipped (the solver's
+    exact 2D code). Zero-area pieces are dropped later by the cover stage.
+    """
+    faces, counts = polys.faces, polys.counts
+    P, K = faces.shape
+    if K == 3:                                   # a mesh of triangles: nothing to do
+        return faces.copy(), np.arange(P)
+    tris, owner = [], []
+    convex = _convex(polys)
+    for k in range(1, K - 1):
+        sel = (counts > k + 1) & convex
+        tris.append(np.stack([faces[sel, 0], faces[sel, k], faces[sel, k + 1]], axis=1))
+        owner.append(np.nonzero(sel)[0])
+    for p in np.nonzero(~convex)[0]:
+        from ..topics._polygon2d import triangulate as ear_clip
+        ids = faces[p, :counts[p]]
+        pts = [tuple(polys.xyz[v, :2]) for v in ids]
+        where = {pt: v for pt, v in zip(pts, ids)}
+        try:
+            pieces = ear_clip(pts)
+        except ValueError:           # not simple after projection: draw nothing rather than guess
+            continue
+        for t in pieces:
+            tris.append(np.array([[where[t[0]], where[t[1]], where[t[2]]]]))
+            owner.append(np.array([p]))
+    if not tris:
+        return np.zeros((0, 3), dtype=np.int64), np.zeros(0, dtype=np.int64)
+    tri = np.vstack(tris).astype(np.int64)
+    own = np.concatenate(owner).astype(np.int64)
+    order = np.argsort(own, kind="stable")      # keep the listed (drawing) order of the faces
+    return tri[order], own[order]
+
+
+def _convex(polys: Polygons) -> np.ndarray:
+    """Whether each polygon turns one way only in window space (triangles always do)."""
+    faces, counts = polys.faces, polys.counts
+    P, K = faces.shape
+    if K == 3:
+        return np.ones(P, dtype=bool)
+    xy = polys.xyz[:, :2]
+    pos = np.zeros(P, dtype=bool)
+    neg = np.zeros(P, dtype=bool)
+    for i in range(K):
+        n = np.maximum(counts, 1)
+        a = faces[np.arange(P), (i - 1) % n]
+        b = faces[np.arange(P), i % n]
+        c = faces[np.arange(P), (i + 1) % n]
+        A, B, C = xy[np.where(a < 0, 0, a)], xy[np.where(b < 0, 0, b)], xy[np.where(c < 0, 0, c)]
+        turn = (B[:, 0] - A[:, 0]) * (C[:, 1] - A[:, 1]) - (B[:, 1] - A[:, 1]) * (C[:, 0] - A[:, 0])
+        live = i < counts
+        pos |= live & (turn > 0)
+        neg |= live & (turn < 0)
+    return ~(pos & neg)
+
+
+# --- cover ----------------------------------------------------------------------------------
+
+def snap(xy: np.ndarray) -> np.ndarray:
+    """Window x or y to integer subpixel units measured from the pixel-centre lattice
+    (sample of pixel i at i·256): round(256·x) − 128, ties to even (as llvmpipe's lrintf)."""
+    return (np.rint(xy * SUB) - SUB // 2).astype(np.int64)
+
+
+@dataclass(frozen=True, eq=False)
+class Spans:
+    """Covered samples as row spans: triangle, row j, first column ``lo``, ``count`` pixels, and
+    the window depth at the span's first pixel and its step per pixel (when depth is wanted)."""
+
+    tri: np.ndarray
+    j: np.ndarray
+    lo: np.ndarray
+    count: np.ndarray
+    z_lo: np.ndarray | None = None
+    z_dx: np.ndarray | None = None
+
+    @property
+    def fragments(self) -> int:
+        return int(self.count.sum())
+
+    def expand(self, W: int):
+        """Per fragment: pixel index (row·W + column), triangle, column offset in its span, and
+        the span it belongs to (a running count of span starts: cheaper than ``np.repeat``)."""
+        n = self.fragments                       # int32 throughout: half the memory traffic
+        start = (np.cumsum(self.count) - self.count).astype(np.int32)
+        mark = np.zeros(n, dtype=np.int32)
+        mark[start[1:]] = 1
+        span = np.cumsum(mark, dtype=np.int32) if n else mark
+        k = np.arange(n, dtype=np.int32) - start[span]
+        pix = (self.j * W + self.lo).astype(np.int32)[span] + k
+        return pix, self.tri.astype(np.int32)[span], k, span
+
+
+def setup_edges(X: np.ndarray, Y: np.ndarray):
+    """Orient each snapped triangle so its signed area is positive and give the edge constants.
+
+    Returns (X, Y, area, bias): ``bias`` is 0 for a top or left edge and 1 otherwise, so that
+    an integer edge value E − bias ≥ 0 reads "inside, or on a top/left edge" (the fill rule:
+    a pixel whose centre lies on an edge shared by two triangles is drawn exactly once).
+    In window space with y down a positive area runs clockwise on screen, the interior lies
+    to the right of each edge: an edge going up (dy < 0) is a left edge, a horizontal edge
+    going right (dy = 0, dx > 0) is a top edge.
+    """
+    area = (X[:, 1] - X[:, 0]) * (Y[:, 2] - Y[:, 0]) - (X[:, 2] - X[:, 0]) * (Y[:, 1] - Y[:, 0])
+    flip = area < 0
+    X[flip] = X[flip][:, [0, 2, 1]]
+    Y[flip] = Y[flip][:, [0, 2, 1]]
+    dx = np.roll(X, -1, axis=1) - X
+    dy = np.roll(Y, -1, axis=1) - Y
+    top_left = (dy < 0) | ((dy == 0) & (dx > 0))
+    return X, Y, np.abs(area), np.where(top_left, 0, 1)
+
+
+_FREE = 1e18          # a bound that bounds nothing
+
+
+def cover(X: np.ndarray, Y: np.ndarray, W: int, H: int, planes=None) -> Spans:
+    """Every (triangle, pixel) whose sample is inside, as exact spans row by row.
+
+    Edge e keeps the samples with A·i + B·j + C ≥ 0 (integers: 1/256-pixel units, the fill
+    rule's bias in C). On row j that is i ≥ q or i ≤ q with q = −(B·j + C)/A: one division,
+    exact in float64 here (|A·i|, |B·j|, |C| < 2^53, and a non-integer quotient is at least
+    1/|A| from an integer). A horizontal edge (A = 0) only limits the rows. Why spans: no
+    sample outside a triangle is ever looked at, small and large triangles take one path.
+    The rows are walked by offset from each triangle's top (the tallest triangles first), so
+    each step works on a prefix of per-triangle arrays: no gathers.
+    ``planes`` (from :func:`depth_planes`) adds each span's depth at its first pixel.
+    """
+    X, Y, area, bias = setup_edges(X.copy(), Y.copy())
+    live = np.nonzero(area > 0)[0]                   # zero-area (after snapping) draws nothing
+    X, Y, bias = X[live].astype(np.float64), Y[live].astype(np.float64), bias[live]
+    dx = np.roll(X, -1, axis=1) - X
+    dy = np.roll(Y, -1, axis=1) - Y
+    A = -SUB * dy
+    B = SUB * dx
+    C = dy * X - dx * Y - bias
+    x_lo = np.maximum(np.ceil(X.min(axis=1) / SUB), 0)
+    x_hi = np.minimum(np.floor(X.max(axis=1) / SUB), W - 1)
+    y_lo = np.maximum(np.ceil(Y.min(axis=1) / SUB), 0)
+    y_hi = np.minimum(np.floor(Y.max(axis=1) / SUB), H - 1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        flat = A == 0                                 # B·j + C ≥ 0 with B = 256·dx ≠ 0
+        qj = -C / B
+        y_lo = np.max(np.where(flat & (B > 0), np.ceil(qj), y_lo[:, None]), axis=1, initial=-_FREE)
+        y_hi = np.min(np.where(flat & (B < 0), np.floor(qj), y_hi[:, None]), axis=1, initial=_FREE)
+    # each edge bounds the row from below (A > 0) or from above (A < 0): three slots of each
+    # kind, the other kind's edges replaced by a bound that bounds nothing
+    low, up = A > 0, A < 0
+    SA = np.concatenate([np.where(low, A, 1.0), np.where(up, A, 1.0)], axis=1).T
+    SB = np.concatenate([np.where(low, -B, 0.0), np.where(up, -B, 0.0)], axis=1).T
+    SC = np.concatenate([np.where(low, -C, -_FREE), np.where(up, -C, _FREE)], axis=1).T
+    nrows = np.where(x_lo <= x_hi, np.maximum(y_hi - y_lo + 1, 0), 0).astype(np.int64)
+    tall = np.argsort(-np.minimum(nrows, 32767).astype(np.int16), kind="stable")   # radix sort
+    tall = tall[np.argsort(-nrows[tall], kind="stable")] if nrows.max(initial=0) > 32767 else tall
+    nrows = nrows[tall]
+    SA, SB, SC = SA[:, tall], SB[:, tall], SC[:, tall]
+    x_lo, x_hi, y_lo = x_lo[tall], x_hi[tall], y_lo[tall]
+    tri_ids = live[tall]
+    if planes is not None:
+        px0, py0, pz0, gx, gy = (a[tri_ids] for a in planes)
+    out_t, out_j, out_lo, out_n, out_z, out_g = [], [], [], [], [], []
+    steps = int(nrows[0]) if len(nrows) else 0
+    active = np.searchsorted(-nrows, -np.arange(steps), side="left")    # triangles with more than k rows
+    for k in range(steps):
+        n = int(active[k])
+        j = y_lo[:n] + k
+        q = (SB[:, :n] * j + SC[:, :n]) / SA[:, :n]
+        lo = np.maximum(np.ceil(q[:3].max(axis=0)), x_lo[:n])
+        hi = np.minimum(np.floor(q[3:].min(axis=0)), x_hi[:n])
+        out_t.append(tri_ids[:n])
+        out_j.append(j)
+        out_lo.append(lo)
+        out_n.append(hi - lo + 1)
+        if planes is not None:
+            out_z.append(pz0[:n] + gx[:n] * (lo - px0[:n]) + gy[:n] * (j - py0[:n]))
+            out_g.append(gx[:n])
+    if not out_t:
+        e = np.zeros(0, dtype=np.int64)
+        return Spans(e, e, e, e, np.zeros(0), np.zeros(0))
+    count = np.concatenate(out_n)
+    keep = count > 0
+    z_lo = np.concatenate(out_z)[keep] if planes is not None else None
+    z_dx = np.concatenate(out_g)[keep] if planes is not None else None
+    return Spans(np.concatenate(out_t)[keep], np.concatenate(out_j)[keep].astype(np.int64),
+                 np.concatenate(out_lo)[keep].astype(np.int64), count[keep].astype(np.int64), z_lo, z_dx)
+
+
+# --- depth ----------------------------------------------------------------------------------
+
+def depth_planes(x: np.ndarray, y: np.ndarray, Z: np.ndarray):
+    """z = z0 + gx·(i − x0) + gy·(j − y0) per triangle, i, j on the sample lattice (pixel i's
+    centre at i), from the vertices' window positions as projected (not snapped): depth is
+    linear in window space, as OpenGL interpolates it (llvmpipe sets up the plane the same way).
+    """
+    x, y = x - 0.5, y - 0.5
+    ex1, ey1, ez1 = x[:, 1] - x[:, 0], y[:, 1] - y[:, 0], Z[:, 1] - Z[:, 0]
+    ex2, ey2, ez2 = x[:, 2] - x[:, 0], y[:, 2] - y[:, 0], Z[:, 2] - Z[:, 0]
+    area = ex1 * ey2 - ex2 * ey1
+    with np.errstate(divide="ignore", invalid="ignore"):
+        gx = (ez1 * ey2 - ez2 * ey1) / area
+        gy = (ex1 * ez2 - ex2 * ez1) / area
+    return x[:, 0], y[:, 0], Z[:, 0], gx, gy
+
+
+def fragment_depths(spans: Spans, k: np.ndarray, span: np.ndarray, dtype) -> np.ndarray:
+    """Depth of each fragment: the plane at its span's first pixel, then a step per pixel."""
+    z_lo, z_dx = spans.z_lo.astype(dtype), spans.z_dx.astype(dtype)
+    return z_lo[span] + z_dx[span] * k.astype(dtype)
+
+
+def depth_test(pix: np.ndarray, tri: np.ndarray, z: np.ndarray, n_pix: int, later_wins: bool, dtype):
+    """The depth buffer, resolved at once: the nearest depth per pixel by one ``np.minimum.at``,
+    then among the fragments at that depth the first drawn (test z < Depth) or the last drawn
+    (z ≤ Depth) — exactly what the sequential loop of the slides leaves in the buffers."""
+    depth = np.full(n_pix, np.inf, dtype=dtype)
+    np.minimum.at(depth, pix, z)
+    win = z == depth[pix]
+    owner = np.full(n_pix, -1 if later_wins else np.iinfo(np.int32).max, dtype=np.int32)
+    (np.maximum if later_wins else np.minimum).at(owner, pix[win], tri[win])
+    owner[owner == np.iinfo(np.int32).max] = -1
+    return owner, depth
+
+
+def paint(pix: np.ndarray, tri: np.ndarray, n_pix: int) -> np.ndarray:
+    """Painter's algorithm (and "none"): triangles come in drawing order, the last one wins.
+    No depth is computed at all."""
+    owner = np.full(n_pix, -1, dtype=np.int32)
+    np.maximum.at(owner, pix, tri)
+    return owner
+
+
+# --- interpolate ----------------------------------------------------------------------------
+
+def scanline_interpolate(polys: Polygons, pid: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:
+    """The varyings at points (px, py) of polygons ``pid``, by the course's scan line:
+    on the line y = py, the nearest edge crossing on each side (the slides' I4 and I5: a
+    weight along the edge by y), then along the span by x (I6). Horizontal edges are skipped
+    (0/0), as the solver skips them; a point on an edge or a vertex takes that edge's value.
+
+    Why the whole polygon and not its triangles: the Gouraud rectangle reads 23/4 at its
+    centre, as in the solver, and not 5 or 6.5 (which diagonal would it be?).
+    """
+    n, C = len(pid), polys.var.shape[1]
+    faces, counts = polys.faces[pid], polys.counts[pid]
+    xy = polys.xyz
+    K = faces.shape[1]
+    live_k = [k < counts for k in range(K)]
+    ys = np.where(np.stack(live_k, 1), xy[np.where(faces < 0, 0, faces), 1], np.nan)
+    py = np.clip(py, np.nanmin(ys, axis=1), np.nanmax(ys, axis=1))   # a sample just off a snapped edge
+    best_l, best_r = np.full(n, -np.inf), np.full(n, np.inf)
+    any_x = np.full(n, np.nan)
+    val_l, val_r = np.zeros((n, C)), np.zeros((n, C))
+    any_v = np.zeros((n, C))
+    far_l, far_r = np.full(n, np.inf), np.full(n, -np.inf)
+    vfar_l, vfar_r = np.zeros((n, C)), np.zeros((n, C))
+    rows = np.arange(n)
+    for k in range(K):
+        live = live_k[k]
+        nxt = np.where(k + 1 < counts, (k + 1) % K, 0)
+        a = np.where(live, faces[:, k], faces[:, 0])
+        b = faces[rows, nxt]
+        xa, ya, xb, yb = xy[a, 0], xy[a, 1], xy[b, 0], xy[b, 1]
+        cross = live & (ya != yb) & (np.minimum(ya, yb) <= py) & (py <= np.maximum(ya, yb))
+        with np.errstate(all="ignore"):                          # 0/0 on horizontal edges, not used
+            w = formulas.edge_weight(py, ya, yb)                 # weight of a, the slides' (y4 − y2)/(y1 − y2)
+            x = formulas.edge_x((xa, ya), (xb, yb), py)
+            v = formulas.lerp(w[:, None], polys.var[a], polys.var[b])
+        left = cross & (x <= px) & (x > best_l)
+        right = cross & (x >= px) & (x < best_r)
+        best_l, val_l = np.where(left, x, best_l), np.where(left[:, None], v, val_l)
+        best_r, val_r = np.where(right, x, best_r), np.where(right[:, None], v, val_r)
+        lo = cross & (x < far_l)
+        hi = cross & (x > far_r)
+        far_l, vfar_l = np.where(lo, x, far_l), np.where(lo[:, None], v, vfar_l)
+        far_r, vfar_r = np.where(hi, x, far_r), np.where(hi[:, None], v, vfar_r)
+        first = cross & np.isnan(any_x)
+        any_x, any_v = np.where(first, x, any_x), np.where(first[:, None], v, any_v)
+    no_l, no_r = np.isinf(best_l), np.isinf(best_r)       # a sample just outside: the nearest end
+    best_l, val_l = np.where(no_l, far_l, best_l), np.where(no_l[:, None], vfar_l, val_l)
+    best_r, val_r = np.where(no_r, far_r, best_r), np.where(no_r[:, None], vfar_r, val_r)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = formulas.span_weight(px, best_l, best_r)           # weight of the left end, (x5 − x6)/(x5 − x4)
+    s = np.where(best_r > best_l, np.clip(s, 0.0, 1.0), 1.0)
+    with np.errstate(all="ignore"):
+        out = formulas.lerp(s[:, None], val_l, val_r)
+    none = np.isinf(best_l) | np.isinf(best_r)
+    if none.any():                                         # no crossing at all: a vertex's value
+        out[none] = polys.var[faces[none, 0]]
+    return out
+
+
+# --- the pipeline ---------------------------------------------------------------------------
+
+def render(scene: Scene, size: tuple | None = None, shading=None, hidden: str | None = None,
+           cull_faces: bool | None = None, dtype=np.float64) -> Frame:
+    """Draw ``scene``. ``shading``: "flat", "gouraud", "phong" or a shader object (see
+    :mod:`solver.raster.shaders`); ``hidden``: "zbuffer", "painter" or "none"; ``cull_faces``:
+    back-face culling (default: the scene's); ``dtype``: float64 or float32 buffers."""
+    from .shaders import make_shader
+
+    W, H = size or scene.size
+    if not (1 <= W <= 16384 and 1 <= H <= 16384):
+        raise RenderError(f"image size {W} x {H}: each side must be 1 to 16384 pixels")
+    hidden = hidden or scene.hidden
+    if hidden not in HIDDEN:
+        raise RenderError(f"hidden-surface method {hidden!r}: expected one of {', '.join(HIDDEN)}")
+    dtype = np.dtype(dtype)
+    shader = make_shader(shading or scene.shading, scene)
+    mesh = scene.mesh
+    pts = mesh.points
+    if not np.isfinite(pts).all():
+        raise RenderError("the mesh has a coordinate that is not a finite number (NaN or inf)")
+    stats = {"faces": mesh.face_count}
+    n_pix = W * H
+    faces, counts = mesh.faces, mesh.counts
+    ids = np.arange(mesh.face_count)
+    # cull
+    N = face_normals(pts, faces, counts) if len(ids) else np.zeros((0, 3))
+    keep = N.any(axis=1)
+    if cull_faces if cull_faces is not None else scene.cull:
+        keep = cull(scene, pts, faces, counts, N)
+    stats["culled"] = int(len(ids) - keep.sum())
+    # vertex stage of the shader (per vertex or per face, only for faces kept)
+    var = shader.vertex(scene, N, keep)
+    # project + clip
+    hom = project(pts, scene.camera.matrix(W, H))
+    polys = clip(hom, var, faces[keep], counts[keep], ids[keep], W, H)
+    stats["polygons"] = len(polys.counts)
+    # setup + cover + hidden surfaces
+    depth = None
+    if hidden == "painter" and scene.painter is None:
+        from .painter import painter_polygons
+        draw, draw_pid = painter_polygons(polys)
+    elif hidden == "painter":
+        from .painter import scene_pieces
+        draw, draw_pid = scene_pieces(scene, polys, W, H)
+    else:
+        draw, draw_pid = polys, np.arange(len(polys.counts))
+    tri, tri_poly = triangulate(draw)
+    tri_pid = draw_pid[tri_poly]
+    corners = draw.xyz[tri] if len(tri) else np.zeros((0, 3, 3))
+    x, y = corners[:, :, 0], corners[:, :, 1]
+    zbuffer = hidden == "zbuffer"
+    spans = cover(snap(x), snap(y), W, H, depth_planes(x, y, corners[:, :, 2]) if zbuffer else None)
+    pix, frag_tri, k, span = spans.expand(W)
+    stats["triangles"], stats["fragments"] = len(tri), len(pix)
+    if zbuffer:
+        z = fragment_depths(spans, k, span, dtype)
+        later = scene.convention("depth_test") == "<="
+        owner_tri, depth = depth_test(pix, frag_tri, z, n_pix, later, dtype)
+    else:
+        owner_tri = paint(pix, frag_tri, n_pix)
+    # interpolate + shade, only where a face survived
+    vis = np.nonzero(owner_tri >= 0)[0]
+    pid = tri_pid[owner_tri[vis]]
+    face = polys.face[pid]
+    if getattr(shader, "per_face", False):      # flat: no pixel positions needed
+        values = shader.fragment(polys, pid, face, None, None)
+    else:
+        values = shader.fragment(polys, pid, face, (vis % W) + 0.5, (vis // W) + 0.5)
+    values = np.asarray(values, dtype=dtype)
+    image = np.zeros(n_pix, dtype=dtype)
+    undefined = np.zeros(n_pix, dtype=bool)
+    bad = ~np.isfinite(values)
+    if bad.any():
+        values = np.where(bad, 0.0, values).astype(dtype)
+        undefined[vis] = bad
+    image[vis] = values
+    owner = np.full(n_pix, -1, dtype=np.int32)
+    owner[vis] = face
+    stats["visible_pixels"] = len(vis)
+    return Frame(image.reshape(H, W), owner.reshape(H, W),
+                 None if depth is None else depth.reshape(H, W), undefined.reshape(H, W),
+                 tuple(mesh.names), stats)
