@@ -33,10 +33,11 @@ def cmd_solve(args) -> int:
     for f in files:
         try:
             solution = solve(load_problem(f), exact=not args.float)
+            figure = _figure(solution.problem, args.figures) if args.figures else None
             if args.format == "json":
-                outputs.append(to_json(solution, args.lang))
+                outputs.append({**to_json(solution, args.lang), **({"figure": figure} if figure else {})})
             else:
-                sys.stdout.write(render_text(solution, args.lang) + "\n")
+                sys.stdout.write(render_text(solution, args.lang, figure=figure) + "\n")
         except SolverError as err:
             print(user_message(err), file=sys.stderr)
             status = EXIT_USAGE
@@ -128,6 +129,23 @@ def cmd_render(args) -> int:
     return 0
 
 
+def _figure(problem, folder: str) -> str | None:
+    """Draw the problem's figure into ``folder`` as <id>.png; None for a problem with no picture."""
+    from .raster import RenderError, render
+    from .raster.image import write_png
+    from .raster.problems import scene_from_problem
+
+    try:
+        scene = scene_from_problem(problem)
+    except RenderError:
+        return None
+    out = Path(folder)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / f"{problem.id}.png"
+    write_png(path, render(scene), scene.mesh.colors)
+    return str(path)
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="cgsolve", description="Exact solver and worked solutions for the "
                                  "hidden-surface and shading exercises of the course.")
@@ -137,6 +155,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--lang", choices=("vi", "en"), default="vi")
     s.add_argument("--format", choices=("text", "json"), default="text")
     s.add_argument("--float", action="store_true", help="float path (fast; same decisions as exact)")
+    s.add_argument("--figures", metavar="DIR", help="also draw each problem's figure into DIR/<id>.png")
     s.set_defaults(func=cmd_solve)
 
     c = sub.add_parser("check", help="grade one answer to one part of a problem")

@@ -406,3 +406,18 @@ def test_cli_render_problem_and_mesh(tmp_path, capsys):
     assert "no picture" in capsys.readouterr().err
     assert main(["render", str(PROBLEMS / "depthsort-piercing.toml"), "-o", str(out), "--hidden", "painter",
                  "--depth-out", str(depth)]) == 2
+
+
+def test_worked_solutions_can_include_their_figures(tmp_path):
+    """`cgsolve solve --figures DIR` draws each problem's figure and names it in the text."""
+    import subprocess
+    import sys
+    root = Path(__file__).resolve().parents[1]
+    out = subprocess.run([sys.executable, "-m", "solver", "solve", str(root / "problems/gouraud-rectangle.toml"),
+                          str(root / "problems/vectors-zero-vector.toml"), "--figures", str(tmp_path), "--lang", "en"],
+                         capture_output=True, text=True, cwd=root)
+    assert out.returncode == 0, out.stderr
+    png = tmp_path / "gouraud-rectangle.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert f"Figure: {png}" in out.stdout
+    assert not (tmp_path / "vectors-zero-vector.png").exists()    # vector algebra has no picture

@@ -14,10 +14,10 @@ from .wording import convention_text, warning_text
 LABELS = {
     "en": {"problem": "Problem", "source": "Source", "conventions": "Conventions used",
            "solution": "Worked solution", "warnings": "Warnings", "answers": "Answers",
-           "substituted": "value given, not computed"},
+           "substituted": "value given, not computed", "figure": "Figure"},
     "vi": {"problem": "Bài toán", "source": "Nguồn", "conventions": "Quy ước sử dụng",
            "solution": "Lời giải", "warnings": "Cảnh báo", "answers": "Đáp số",
-           "substituted": "giá trị cho trước, không tính"},
+           "substituted": "giá trị cho trước, không tính", "figure": "Hình vẽ"},
 }
 
 
@@ -41,8 +41,8 @@ def context(solution: Solution, lang: str) -> dict:
     }
 
 
-def render_text(solution: Solution, lang: str = "en") -> str:
-    return _env().get_template("solution.txt.j2").render(**context(solution, lang))
+def render_text(solution: Solution, lang: str = "en", figure: str | None = None) -> str:
+    return _env().get_template("solution.txt.j2").render(**context(solution, lang), figure=figure)
 
 
 __all__ = ["render_text", "context", "fmt"]
