@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import builtins
 import io
-import math
 import re
 import time
 import tokenize

@@ -9,15 +9,14 @@ I5 (x6 − x4)/(x5 − x4). Vertex normals of a mesh: normalize(Σ unit face nor
 from __future__ import annotations
 
 import math
-import re
 from pathlib import Path
 
 import pytest
 import sympy as sp
 
-from support import UND, _floats, _key, _toml, same  # noqa: F401
+from support import UND, _floats, same
 import support
-from solver import ProblemError, Undefined, load_problem, parse_problem, solve
+from solver import ProblemError, Undefined, load_problem, solve
 
 R = sp.Rational
 s10 = sp.sqrt(10)

@@ -10,7 +10,6 @@ for point lights), I = Ia ka + Σ diffuse_j.
 from __future__ import annotations
 
 import math
-import re
 import subprocess
 import sys
 from pathlib import Path
@@ -18,9 +17,9 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from support import UND, _floats, _key, _toml, same  # noqa: F401
+from support import UND, _floats, same
 import support
-from solver import Undefined, load_problem, parse_problem, solve
+from solver import Undefined, load_problem, solve
 
 R = sp.Rational
 s2, s3 = sp.sqrt(2), sp.sqrt(3)

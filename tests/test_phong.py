@@ -10,7 +10,6 @@ with the same weights. Each row's comment is the hand computation.
 from __future__ import annotations
 
 import math
-import re
 import subprocess
 import sys
 from pathlib import Path
@@ -18,9 +17,9 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from support import UND, _floats, _key, _toml, same  # noqa: F401
+from support import UND, _floats, same
 import support
-from solver import ProblemError, Undefined, load_problem, parse_problem, solve
+from solver import ProblemError, Undefined, load_problem, solve
 
 R = sp.Rational
 sqrt = sp.sqrt

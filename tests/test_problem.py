@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from solver import ProblemError, Undefined, load_problem, parse_problem, solve
+from solver import ProblemError, load_problem, parse_problem, solve
 
 ROOT = Path(__file__).resolve().parents[1]
 R = sp.Rational

@@ -53,3 +53,35 @@ def read_face(f) -> dict:
     if len(names) < 3:
         f.fail("face", f"a face needs at least 3 points, got {len(names)}")
     return {"points": points, "face": names, "normal": None}
+
+
+def read_faces(f, points) -> dict[str, list[str]]:
+    """``faces``: a list ("AED" or ["A", "E", "D"]) or a table name → point names."""
+    spec = f.raw("faces")
+    where = f.where("faces")
+    if isinstance(spec, dict):
+        items = [(str(k), v, f"{where}.{k}") for k, v in spec.items()]
+    elif isinstance(spec, list):
+        items = [(_face_name(v), v, f"{where}[{i}]") for i, v in enumerate(spec)]
+    else:
+        f.fail("faces", "expected a list of faces (\"AED\" or [\"A\", \"E\", \"D\"]) or a table name → points")
+    faces: dict[str, list[str]] = {}
+    for name, v, at in items:
+        names = split_names(v, points, f.file, at)
+        if len(names) < 3:
+            f.fail(at.removeprefix(f.prefix + "."), f"a face needs at least 3 points, got {len(names)}")
+        if name in faces:
+            f.fail(at.removeprefix(f.prefix + "."), f"face {name!r} is listed twice")
+        faces[name] = names
+    if not faces:
+        f.fail("faces", "no faces")
+    return faces
+
+
+def _face_name(v) -> str:
+    if isinstance(v, str):
+        return "".join(c for c in v if c not in " ,-")
+    if isinstance(v, list):
+        names = [str(n) for n in v]
+        return "".join(names) if all(len(n) == 1 for n in names) else "-".join(names)
+    return str(v)

@@ -14,8 +14,7 @@ from __future__ import annotations
 from .. import geometry as g
 from ..arith import Uncertain
 from ..derivation import Noted, Undefined
-from ..problem import split_names
-from ._common import face_normal
+from ._common import face_normal, read_faces
 
 FACE_PARTS = ("N", "V", "VdotN", "status")
 SET_PARTS = ("visible", "hidden", "edge_on", "degenerate")
@@ -23,7 +22,7 @@ SET_PARTS = ("visible", "hidden", "edge_on", "degenerate")
 
 def read_given(f) -> dict:
     points = f.points("points")
-    faces = _read_faces(f, points)
+    faces = read_faces(f, points)
     has_eye, has_dir = f.has("eye"), f.has("view_direction")
     if has_eye == has_dir:
         f.fail("eye", "give exactly one of eye (a point) or view_direction (parallel view)")
@@ -35,37 +34,6 @@ def read_given(f) -> dict:
         if g.is_zero_vector(given["view_direction"]):
             f.fail("view_direction", "the zero vector is not a direction")
     return given
-
-
-def _read_faces(f, points) -> dict[str, list[str]]:
-    spec = f.raw("faces")
-    where = f.where("faces")
-    if isinstance(spec, dict):
-        items = [(str(k), v, f"{where}.{k}") for k, v in spec.items()]
-    elif isinstance(spec, list):
-        items = [(_face_name(v), v, f"{where}[{i}]") for i, v in enumerate(spec)]
-    else:
-        f.fail("faces", "expected a list of faces (\"AED\" or [\"A\", \"E\", \"D\"]) or a table name → points")
-    faces: dict[str, list[str]] = {}
-    for name, v, at in items:
-        names = split_names(v, points, f.file, at)
-        if len(names) < 3:
-            f.fail(at.removeprefix(f.prefix + "."), f"a face needs at least 3 points, got {len(names)}")
-        if name in faces:
-            f.fail(at.removeprefix(f.prefix + "."), f"face {name!r} is listed twice")
-        faces[name] = names
-    if not faces:
-        f.fail("faces", "no faces")
-    return faces
-
-
-def _face_name(v) -> str:
-    if isinstance(v, str):
-        return "".join(c for c in v if c not in " ,-")
-    if isinstance(v, list):
-        names = [str(n) for n in v]
-        return "".join(names) if all(len(n) == 1 for n in names) else "-".join(names)
-    return str(v)
 
 
 def parts(problem) -> list[str]:

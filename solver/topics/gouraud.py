@@ -17,7 +17,7 @@ from ..derivation import Noted
 from ..errors import DegenerateGeometry
 from ..problem import split_names
 from . import _span
-from ._common import face_normal
+from ._common import face_normal, read_faces
 from .lambert import Shader, read_shading
 
 
@@ -25,8 +25,7 @@ def read_given(f) -> dict:
     given: dict = {"normals": None, "intensities": None, "mesh": None}
     if f.has("faces"):
         points = f.points("points")
-        from .backface import _read_faces
-        faces = _read_faces(f, points)
+        faces = read_faces(f, points)
         shaded = split_names(f.raw("face"), points, f.file, f.where("face"))
         given["mesh"] = faces
         for n in shaded:

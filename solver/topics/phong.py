@@ -11,7 +11,7 @@ Vertex normals are normalized before interpolation.
 from __future__ import annotations
 
 from .. import formulas, geometry as g
-from ..derivation import Noted, Undefined
+from ..derivation import Noted
 from ..errors import DegenerateGeometry
 from . import _span
 from .gouraud import _describe as _describe_span
