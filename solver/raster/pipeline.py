@@ -1,4 +1,5 @@
-"""The rasterizer, as a list of stages (tinyrenderer's ``our_gl.cpp``, vectorized with numpy).
+"""The rasterizer, as a list of stages (tinyrenderer's ``our_gl.cpp``): numpy per vertex and
+per face, compiled loops (numba, :mod:`solver.raster.kernels`) per row span and per fragment.
 
     cull        → drop back faces by the solver's rule (V·N, in world space, before any pixel work)
     project     → world points to homogeneous window coordinates (one 4 × 4 matrix)
@@ -7,8 +8,14 @@
     cover       → OpenGL's coverage rules: vertices snapped to 1/256 pixel (ties to even),
                   samples at pixel centres, a top-left fill rule; exact spans, one per triangle
                   and row (pixel for pixel what Mesa's llvmpipe covers: tests/test_raster_llvmpipe.py)
-    depth/order → hidden surfaces: depth buffer (one ``np.minimum.at``), painter's order
-                  (later wins, no depths at all) or none (listed order)
+    depth/order → hidden surfaces: depth buffer (nearest wins, ties by the ``depth_test``
+                  convention), painter's order (later wins, no depths at all) or none (listed order)
+
+cover and depth/order are compiled loops (numba, :mod:`solver.raster.kernels`: numpy reached
+4–8x llvmpipe's frame time, the loops 1.5–2.5x, bench/render_speed.py), and the renderer runs them
+as one pass (:func:`cover_and_resolve`: each span goes straight into the buffers). :func:`cover`,
+:meth:`Spans.expand`, :func:`fragment_depths` and :func:`depth_test` give the same stages one by
+one, as spans and fragments, from the same compiled setup, span and depth-test code.
     interpolate → the shader's varyings at each *visible* pixel by the course's scan line over the
                   whole polygon (``formulas.edge_weight``, ``span_weight``, ``lerp``)
     shade       → the shader (a swappable part: it knows the lights, the rasterizer does not)
@@ -27,9 +34,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import formulas, geometry as g
+from . import kernels
 from .scene import RenderError, Scene
 
-SUB = 256                 # subpixel steps per pixel (8 bits, as in llvmpipe and most GPUs)
+SUB = kernels.SUB         # subpixel steps per pixel: 256 (8 bits, as in llvmpipe and most GPUs)
 GUARD = 0                 # pixels kept beyond the viewport's sides before clipping: none, as llvmpipe
 HIDDEN = ("zbuffer", "painter", "none")
 
@@ -286,109 +294,37 @@ class Spans:
 
     def expand(self, W: int):
         """Per fragment: pixel index (row·W + column), triangle, column offset in its span, and
-        the span it belongs to (a running count of span starts: cheaper than ``np.repeat``)."""
-        n = self.fragments                       # int32 throughout: half the memory traffic
-        start = (np.cumsum(self.count) - self.count).astype(np.int32)
-        mark = np.zeros(n, dtype=np.int32)
-        mark[start[1:]] = 1
-        span = np.cumsum(mark, dtype=np.int32) if n else mark
-        k = np.arange(n, dtype=np.int32) - start[span]
-        pix = (self.j * W + self.lo).astype(np.int32)[span] + k
-        return pix, self.tri.astype(np.int32)[span], k, span
-
-
-def setup_edges(X: np.ndarray, Y: np.ndarray):
-    """Orient each snapped triangle so its signed area is positive and give the edge constants.
-
-    Returns (X, Y, area, bias): ``bias`` is 0 for a top or left edge and 1 otherwise, so that
-    an integer edge value E − bias ≥ 0 reads "inside, or on a top/left edge" (the fill rule:
-    a pixel whose centre lies on an edge shared by two triangles is drawn exactly once).
-    In window space with y down a positive area runs clockwise on screen, the interior lies
-    to the right of each edge: an edge going up (dy < 0) is a left edge, a horizontal edge
-    going right (dy = 0, dx > 0) is a top edge.
-    """
-    area = (X[:, 1] - X[:, 0]) * (Y[:, 2] - Y[:, 0]) - (X[:, 2] - X[:, 0]) * (Y[:, 1] - Y[:, 0])
-    flip = area < 0
-    X[flip] = X[flip][:, [0, 2, 1]]
-    Y[flip] = Y[flip][:, [0, 2, 1]]
-    dx = np.roll(X, -1, axis=1) - X
-    dy = np.roll(Y, -1, axis=1) - Y
-    top_left = (dy < 0) | ((dy == 0) & (dx > 0))
-    return X, Y, np.abs(area), np.where(top_left, 0, 1)
-
-
-_FREE = 1e18          # a bound that bounds nothing
+        the span it belongs to (int32 throughout: half the memory traffic)."""
+        return kernels.expand_spans(self.tri, self.j, self.lo, self.count, W)
 
 
 def cover(X: np.ndarray, Y: np.ndarray, W: int, H: int, planes=None) -> Spans:
     """Every (triangle, pixel) whose sample is inside, as exact spans row by row.
+
+    Setup: each snapped triangle is oriented so its signed area is positive (zero area after
+    snapping draws nothing), and each edge gets a bias: 0 for a top or left edge, 1 otherwise,
+    so that an integer edge value E − bias ≥ 0 reads "inside, or on a top/left edge" (the fill
+    rule: a pixel whose centre lies on an edge shared by two triangles is drawn exactly once).
+    In window space with y down a positive area runs clockwise on screen, the interior lies
+    to the right of each edge: an edge going up (dy < 0) is a left edge, a horizontal edge
+    going right (dy = 0, dx > 0) is a top edge.
 
     Edge e keeps the samples with A·i + B·j + C ≥ 0 (integers: 1/256-pixel units, the fill
     rule's bias in C). On row j that is i ≥ q or i ≤ q with q = −(B·j + C)/A: one division,
     exact in float64 here (|A·i|, |B·j|, |C| < 2^53, and a non-integer quotient is at least
     1/|A| from an integer). A horizontal edge (A = 0) only limits the rows. Why spans: no
     sample outside a triangle is ever looked at, small and large triangles take one path.
-    The rows are walked by offset from each triangle's top (the tallest triangles first), so
-    each step works on a prefix of per-triangle arrays: no gathers.
+    The spans come triangle by triangle, row by row (:func:`kernels.cover_spans`).
     ``planes`` (from :func:`depth_planes`) adds each span's depth at its first pixel.
     """
-    X, Y, area, bias = setup_edges(X.copy(), Y.copy())
-    live = np.nonzero(area > 0)[0]                   # zero-area (after snapping) draws nothing
-    X, Y, bias = X[live].astype(np.float64), Y[live].astype(np.float64), bias[live]
-    dx = np.roll(X, -1, axis=1) - X
-    dy = np.roll(Y, -1, axis=1) - Y
-    A = -SUB * dy
-    B = SUB * dx
-    C = dy * X - dx * Y - bias
-    x_lo = np.maximum(np.ceil(X.min(axis=1) / SUB), 0)
-    x_hi = np.minimum(np.floor(X.max(axis=1) / SUB), W - 1)
-    y_lo = np.maximum(np.ceil(Y.min(axis=1) / SUB), 0)
-    y_hi = np.minimum(np.floor(Y.max(axis=1) / SUB), H - 1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        flat = A == 0                                 # B·j + C ≥ 0 with B = 256·dx ≠ 0
-        qj = -C / B
-        y_lo = np.max(np.where(flat & (B > 0), np.ceil(qj), y_lo[:, None]), axis=1, initial=-_FREE)
-        y_hi = np.min(np.where(flat & (B < 0), np.floor(qj), y_hi[:, None]), axis=1, initial=_FREE)
-    # each edge bounds the row from below (A > 0) or from above (A < 0): three slots of each
-    # kind, the other kind's edges replaced by a bound that bounds nothing
-    low, up = A > 0, A < 0
-    SA = np.concatenate([np.where(low, A, 1.0), np.where(up, A, 1.0)], axis=1).T
-    SB = np.concatenate([np.where(low, -B, 0.0), np.where(up, -B, 0.0)], axis=1).T
-    SC = np.concatenate([np.where(low, -C, -_FREE), np.where(up, -C, _FREE)], axis=1).T
-    nrows = np.where(x_lo <= x_hi, np.maximum(y_hi - y_lo + 1, 0), 0).astype(np.int64)
-    tall = np.argsort(-np.minimum(nrows, 32767).astype(np.int16), kind="stable")   # radix sort
-    tall = tall[np.argsort(-nrows[tall], kind="stable")] if nrows.max(initial=0) > 32767 else tall
-    nrows = nrows[tall]
-    SA, SB, SC = SA[:, tall], SB[:, tall], SC[:, tall]
-    x_lo, x_hi, y_lo = x_lo[tall], x_hi[tall], y_lo[tall]
-    tri_ids = live[tall]
-    if planes is not None:
-        px0, py0, pz0, gx, gy = (a[tri_ids] for a in planes)
-    out_t, out_j, out_lo, out_n, out_z, out_g = [], [], [], [], [], []
-    steps = int(nrows[0]) if len(nrows) else 0
-    active = np.searchsorted(-nrows, -np.arange(steps), side="left")    # triangles with more than k rows
-    for k in range(steps):
-        n = int(active[k])
-        j = y_lo[:n] + k
-        q = (SB[:, :n] * j + SC[:, :n]) / SA[:, :n]
-        lo = np.maximum(np.ceil(q[:3].max(axis=0)), x_lo[:n])
-        hi = np.minimum(np.floor(q[3:].min(axis=0)), x_hi[:n])
-        out_t.append(tri_ids[:n])
-        out_j.append(j)
-        out_lo.append(lo)
-        out_n.append(hi - lo + 1)
-        if planes is not None:
-            out_z.append(pz0[:n] + gx[:n] * (lo - px0[:n]) + gy[:n] * (j - py0[:n]))
-            out_g.append(gx[:n])
-    if not out_t:
-        e = np.zeros(0, dtype=np.int64)
-        return Spans(e, e, e, e, np.zeros(0), np.zeros(0))
-    count = np.concatenate(out_n)
-    keep = count > 0
-    z_lo = np.concatenate(out_z)[keep] if planes is not None else None
-    z_dx = np.concatenate(out_g)[keep] if planes is not None else None
-    return Spans(np.concatenate(out_t)[keep], np.concatenate(out_j)[keep].astype(np.int64),
-                 np.concatenate(out_lo)[keep].astype(np.int64), count[keep].astype(np.int64), z_lo, z_dx)
+    X = np.ascontiguousarray(X, dtype=np.int64).reshape(-1, 3)
+    Y = np.ascontiguousarray(Y, dtype=np.int64).reshape(-1, 3)
+    if planes is None:
+        none = np.zeros(0)
+        tri, j, lo, count, _, _ = kernels.cover_spans(X, Y, W, H, False, none, none, none, none, none)
+        return Spans(tri, j, lo, count)
+    px0, py0, pz0, gx, gy = (np.ascontiguousarray(a, dtype=np.float64) for a in planes)
+    return Spans(*kernels.cover_spans(X, Y, W, H, True, px0, py0, pz0, gx, gy))
 
 
 # --- depth ----------------------------------------------------------------------------------
@@ -409,30 +345,46 @@ def depth_planes(x: np.ndarray, y: np.ndarray, Z: np.ndarray):
 
 
 def fragment_depths(spans: Spans, k: np.ndarray, span: np.ndarray, dtype) -> np.ndarray:
-    """Depth of each fragment: the plane at its span's first pixel, then a step per pixel."""
+    """Depth of each fragment: the plane at its span's first pixel, then a step per pixel
+    (in the buffers' precision)."""
+    dtype = np.dtype(dtype)
     z_lo, z_dx = spans.z_lo.astype(dtype), spans.z_dx.astype(dtype)
-    return z_lo[span] + z_dx[span] * k.astype(dtype)
+    return kernels.fragment_depths(z_lo, z_dx, k, span, np.empty(len(k), dtype=dtype))
 
 
 def depth_test(pix: np.ndarray, tri: np.ndarray, z: np.ndarray, n_pix: int, later_wins: bool, dtype):
-    """The depth buffer, resolved at once: the nearest depth per pixel by one ``np.minimum.at``,
-    then among the fragments at that depth the first drawn (test z < Depth) or the last drawn
+    """The depth buffer, resolved in one pass over the fragments: the nearest depth per pixel,
+    and among the fragments at that depth the first drawn (test z < Depth) or the last drawn
     (z ≤ Depth) — exactly what the sequential loop of the slides leaves in the buffers."""
     depth = np.full(n_pix, np.inf, dtype=dtype)
-    np.minimum.at(depth, pix, z)
-    win = z == depth[pix]
-    owner = np.full(n_pix, -1 if later_wins else np.iinfo(np.int32).max, dtype=np.int32)
-    (np.maximum if later_wins else np.minimum).at(owner, pix[win], tri[win])
-    owner[owner == np.iinfo(np.int32).max] = -1
+    owner = np.full(n_pix, -1, dtype=np.int32)
+    kernels.depth_resolve(pix, tri.astype(np.int32, copy=False), np.asarray(z, dtype=dtype),
+                          depth, owner, bool(later_wins))
     return owner, depth
 
 
-def paint(pix: np.ndarray, tri: np.ndarray, n_pix: int) -> np.ndarray:
-    """Painter's algorithm (and "none"): triangles come in drawing order, the last one wins.
-    No depth is computed at all."""
-    owner = np.full(n_pix, -1, dtype=np.int32)
-    np.maximum.at(owner, pix, tri)
-    return owner
+def cover_and_resolve(X: np.ndarray, Y: np.ndarray, W: int, H: int, planes, later_wins: bool, dtype):
+    """cover → depth/order in one pass, as the renderer runs them: each span of :func:`cover`
+    goes straight into the buffers, with the depth of :func:`fragment_depths` and the test of
+    :func:`depth_test` (``planes`` given), or the painter's order (``planes`` None: triangles come
+    in drawing order, the last one wins, no depth is computed at all).
+
+    Why one pass: the list of fragments (two per pixel at depth complexity 2) cost more to
+    write and read back than covering and testing them (measured: bench/render_speed.py).
+    Returns (owner triangle per pixel, −1: none; depth buffer or None; fragment count).
+    """
+    X = np.ascontiguousarray(X, dtype=np.int64).reshape(-1, 3)
+    Y = np.ascontiguousarray(Y, dtype=np.int64).reshape(-1, 3)
+    owner = np.full(W * H, -1, dtype=np.int32)
+    if planes is None:
+        none = np.zeros(0)
+        n = kernels.cover_resolve(X, Y, W, H, False, False, none, none, none, none, none,
+                                  np.zeros(3, dtype=dtype), owner)
+        return owner, None, n
+    depth = np.full(W * H, np.inf, dtype=dtype)
+    px0, py0, pz0, gx, gy = (np.ascontiguousarray(a, dtype=np.float64) for a in planes)
+    n = kernels.cover_resolve(X, Y, W, H, True, bool(later_wins), px0, py0, pz0, gx, gy, depth, owner)
+    return owner, depth, n
 
 
 # --- interpolate ----------------------------------------------------------------------------
@@ -547,19 +499,12 @@ def render(scene: Scene, size: tuple | None = None, shading=None, hidden: str | 
     corners = draw.xyz[tri] if len(tri) else np.zeros((0, 3, 3))
     x, y = corners[:, :, 0], corners[:, :, 1]
     zbuffer = hidden == "zbuffer"
-    spans = cover(snap(x), snap(y), W, H, depth_planes(x, y, corners[:, :, 2]) if zbuffer else None)
-    pix, frag_tri, k, span = spans.expand(W)
-    stats["triangles"], stats["fragments"] = len(tri), len(pix)
-    if zbuffer:
-        z = fragment_depths(spans, k, span, dtype)
-        later = scene.convention("depth_test") == "<="
-        owner_tri, depth = depth_test(pix, frag_tri, z, n_pix, later, dtype)
-    else:
-        owner_tri = paint(pix, frag_tri, n_pix)
+    later = scene.convention("depth_test") == "<="
+    planes = depth_planes(x, y, corners[:, :, 2]) if zbuffer else None
+    owner_tri, depth, n_frag = cover_and_resolve(snap(x), snap(y), W, H, planes, later, dtype)
+    stats["triangles"], stats["fragments"] = len(tri), n_frag
     # interpolate + shade, only where a face survived
-    vis = np.nonzero(owner_tri >= 0)[0]
-    pid = tri_pid[owner_tri[vis]]
-    face = polys.face[pid]
+    vis, pid, face = kernels.visible(owner_tri, tri_pid, polys.face)
     if getattr(shader, "per_face", False):      # flat: no pixel positions needed
         values = shader.fragment(polys, pid, face, None, None)
     else:

@@ -1,0 +1,268 @@
+"""The rasterizer's hot loops, compiled with numba: cover (edge setup and the exact row spans)
+and the hidden-surface resolve (depth test or painter's order), fused for the renderer
+(:func:`cover_resolve`) and one stage at a time (:func:`cover_spans`, :func:`expand_spans`,
+:func:`fragment_depths`, :func:`depth_resolve`), all from the same inlined pieces: the setup
+(:func:`_setup`), the span of a row (:func:`_span`), the depth plane (:func:`_plane_at`) and the
+depth test (:func:`_wins`). Then the visible pixels for the shader (:func:`visible`).
+
+Why numba and not numpy (measured, bench/render_speed.py, against Mesa's llvmpipe in the same
+run): the numpy version walked the rows of all triangles as arrays, built a dozen temporaries
+per step, materialized every fragment and resolved depth with ``np.minimum.at``: 3.4–6.8x
+llvmpipe's frame time. These loops visit each triangle's rows and each fragment once, with no
+list of fragments at all: about 1.5–2.5x. Compiled once (``cache=True``: the machine code is kept
+in ``__pycache__`` next to this file; a cold compile takes a few seconds). One thread: bands of
+rows across two threads measured no faster here, and cost seconds more to compile.
+There is one code path: the stages in :mod:`solver.raster.pipeline` call these kernels, and
+nothing else covers a pixel.
+
+Every kernel does exactly the arithmetic the stage's documentation states, in the same order and
+in the same precision (float64 for the edge quotients, as the numpy version did: the coverage is
+bit-identical, tests/test_raster_llvmpipe.py checks it pixel for pixel against llvmpipe).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+from numba.extending import overload
+
+SUB = 256             # subpixel steps per pixel (pipeline.SUB)
+_FREE = 1e18          # a bound that bounds nothing
+
+
+def _like(x, arr):
+    """x cast to the dtype of ``arr`` (in compiled code: float32 arithmetic for float32 buffers)."""
+    return arr.dtype.type(x)
+
+
+@overload(_like, inline="always")
+def _like_impl(x, arr):
+    ty = arr.dtype
+    return lambda x, arr: ty(x)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _setup(X, Y, t, W, H, E):
+    """Setup of snapped triangle t: orient it so its signed area is positive (interior to the
+    right of each edge, y down), give each edge its constants A, B, C as float64 in E (3 × 3,
+    the fill rule's bias in C) and return the pixel bounds (x_lo, x_hi, y_lo, y_hi); an empty
+    range (y_hi < y_lo) when the snapped area is zero or no sample can be inside."""
+    x0, x1, x2 = X[t, 0], X[t, 1], X[t, 2]
+    y0, y1, y2 = Y[t, 0], Y[t, 1], Y[t, 2]
+    area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+    if area == 0:                            # zero area after snapping draws nothing
+        return 0.0, -1.0, 0.0, -1.0
+    if area < 0:
+        x1, x2 = x2, x1
+        y1, y2 = y2, y1
+    x_lo = max(np.ceil(min(x0, x1, x2) / SUB), 0.0)
+    x_hi = min(np.floor(max(x0, x1, x2) / SUB), W - 1.0)
+    y_lo = max(np.ceil(min(y0, y1, y2) / SUB), 0.0)
+    y_hi = min(np.floor(max(y0, y1, y2) / SUB), H - 1.0)
+    for e in range(3):
+        if e == 0:
+            xa, ya, xb, yb = x0, y0, x1, y1
+        elif e == 1:
+            xa, ya, xb, yb = x1, y1, x2, y2
+        else:
+            xa, ya, xb, yb = x2, y2, x0, y0
+        idx = xb - xa
+        idy = yb - ya
+        # the fill rule: bias 0 on a top edge (dy = 0, dx > 0) or a left edge (dy < 0)
+        bias = 0.0 if (idy < 0 or (idy == 0 and idx > 0)) else 1.0
+        dx = float(idx)
+        dy = float(idy)
+        A = -SUB * dy
+        B = SUB * dx
+        C = dy * float(xa) - dx * float(ya) - bias
+        E[e, 0] = A
+        E[e, 1] = B
+        E[e, 2] = C
+        if A == 0:                           # a horizontal edge only limits the rows
+            qj = -C / B
+            if B > 0:
+                y_lo = max(y_lo, np.ceil(qj))
+            elif B < 0:
+                y_hi = min(y_hi, np.floor(qj))
+    if x_lo > x_hi:
+        return x_lo, x_hi, 0.0, -1.0
+    return x_lo, x_hi, y_lo, y_hi
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _span(E, j, x_lo, x_hi):
+    """The covered columns [lo, hi] of row j (float64; empty when hi < lo): edge e keeps
+    i ≥ q (A > 0) or i ≤ q (A < 0), q = (−B·j − C)/A."""
+    qlo = -_FREE
+    qhi = _FREE
+    for e in range(3):
+        A = E[e, 0]
+        if A > 0:
+            q = (-E[e, 1] * j + -E[e, 2]) / A
+            if q > qlo:
+                qlo = q
+        elif A < 0:
+            q = (-E[e, 1] * j + -E[e, 2]) / A
+            if q < qhi:
+                qhi = q
+    return max(np.ceil(qlo), x_lo), min(np.floor(qhi), x_hi)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _wins(z, d, t, o, later_wins):
+    """Whether fragment (depth z, triangle t) takes a pixel holding depth d, owner o: the nearest
+    depth wins; at equal depth the first drawn triangle (test z < Depth) or the last drawn
+    (z ≤ Depth); owners start at −1 (no owner yet). The outcome does not depend on the order
+    the fragments come in, so it is the sequential loop of the slides in drawing order.
+    A fragment whose depth is NaN never passes. No branches: a span's loop vectorizes."""
+    return (z < d) | ((z == d) & ((t > o) if later_wins else ((t < o) | (o < 0))))
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _plane_at(px0, py0, pz0, gx, gy, t, lo, j):
+    """Triangle t's window depth at the sample (lo, j), in float64."""
+    return pz0[t] + gx[t] * (lo - px0[t]) + gy[t] * (j - py0[t])
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def cover_spans(X, Y, W, H, with_depth, px0, py0, pz0, gx, gy):
+    """Exact spans of snapped triangles (X, Y: T × 3 int64, 1/256-pixel units from the
+    pixel-centre lattice). Returns (tri, j, lo, count, z_lo, z_dx), non-empty spans only,
+    triangle by triangle and row by row. See :func:`solver.raster.pipeline.cover`."""
+    T = X.shape[0]
+    E = np.empty((3, 3))
+    total = 0
+    for t in range(T):
+        x_lo, x_hi, y_lo, y_hi = _setup(X, Y, t, W, H, E)
+        if y_hi >= y_lo:
+            total += int(y_hi - y_lo + 1)
+    tri = np.empty(total, dtype=np.int64)
+    jj = np.empty(total, dtype=np.int64)
+    lo_out = np.empty(total, dtype=np.int64)
+    cnt = np.empty(total, dtype=np.int64)
+    z_lo = np.empty(total if with_depth else 0)
+    z_dx = np.empty(total if with_depth else 0)
+    m = 0
+    for t in range(T):
+        x_lo, x_hi, y_lo, y_hi = _setup(X, Y, t, W, H, E)
+        for r in range(int(y_hi - y_lo + 1) if y_hi >= y_lo else 0):
+            j = y_lo + r
+            lo, hi = _span(E, j, x_lo, x_hi)
+            if hi >= lo:
+                tri[m] = t
+                jj[m] = int(j)
+                lo_out[m] = int(lo)
+                cnt[m] = int(hi - lo + 1)
+                if with_depth:
+                    z_lo[m] = _plane_at(px0, py0, pz0, gx, gy, t, lo, j)
+                    z_dx[m] = gx[t]
+                m += 1
+    if with_depth:
+        return tri[:m], jj[:m], lo_out[:m], cnt[:m], z_lo[:m], z_dx[:m]
+    return tri[:m], jj[:m], lo_out[:m], cnt[:m], z_lo, z_dx
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def cover_resolve(X, Y, W, H, zbuffer, later_wins, px0, py0, pz0, gx, gy, depth, owner):
+    """Cover and resolve at once: each span of :func:`cover_spans` goes straight into the
+    buffers (no list of spans or fragments is ever made). ``zbuffer``: the depth test of
+    :func:`_wins` with the depth of :func:`fragment_depths` (the span's first pixel
+    in float64, then z_lo + z_dx·k in the buffer's dtype); otherwise the painter's order (the
+    last drawn triangle, the highest index, wins). Returns the number of fragments."""
+    T = X.shape[0]
+    E = np.empty((3, 3))
+    n_frag = 0
+    for t in range(T):
+        x_lo, x_hi, y_lo, y_hi = _setup(X, Y, t, W, H, E)
+        for r in range(int(y_hi - y_lo + 1) if y_hi >= y_lo else 0):
+            j = y_lo + r
+            lo, hi = _span(E, j, x_lo, x_hi)
+            if hi < lo:
+                continue
+            n = int(hi - lo + 1)
+            p0 = int(j) * W + int(lo)
+            n_frag += n
+            ds = depth[p0:p0 + n]               # the span's pixels: contiguous, the loop vectorizes
+            os = owner[p0:p0 + n]
+            t32 = np.int32(t)
+            if zbuffer:
+                zl = _like(_plane_at(px0, py0, pz0, gx, gy, t, lo, j), depth)
+                zd = _like(gx[t], depth)
+                for k in range(n):
+                    z = zl + zd * _like(k, depth)
+                    d = ds[k]
+                    o = os[k]
+                    win = _wins(z, d, t32, o, later_wins)
+                    ds[k] = z if win else d
+                    os[k] = t32 if win else o
+            else:
+                for k in range(n):
+                    o = os[k]
+                    os[k] = t32 if t32 > o else o
+    return n_frag
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def expand_spans(tri, j, lo, count, W):
+    """Per fragment (int32): pixel index (row·W + column), triangle, column offset in its span,
+    and the span it belongs to."""
+    n = 0
+    for s in range(len(count)):
+        n += count[s]
+    pix = np.empty(n, dtype=np.int32)
+    ftri = np.empty(n, dtype=np.int32)
+    k = np.empty(n, dtype=np.int32)
+    span = np.empty(n, dtype=np.int32)
+    f = 0
+    for s in range(len(count)):
+        p0 = j[s] * W + lo[s]
+        t = tri[s]
+        for i in range(count[s]):
+            pix[f] = p0 + i
+            ftri[f] = t
+            k[f] = i
+            span[f] = s
+            f += 1
+    return pix, ftri, k, span
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def fragment_depths(z_lo, z_dx, k, span, out):
+    """out[f] = z_lo[span] + z_dx[span]·k in the buffers' precision (z_lo, z_dx and ``out`` of
+    one dtype: float32 arithmetic for float32 buffers, as the numpy version)."""
+    for f in range(len(k)):
+        s = span[f]
+        out[f] = z_lo[s] + z_dx[s] * _like(k[f], out)
+    return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def depth_resolve(pix, tri, z, depth, owner, later_wins):
+    """The depth test of :func:`_wins` over a list of fragments, in any order."""
+    for f in range(len(pix)):
+        p = pix[f]
+        if _wins(z[f], depth[p], tri[f], owner[p], later_wins):
+            depth[p] = z[f]
+            owner[p] = tri[f]
+    return owner, depth
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def visible(owner_tri, tri_pid, poly_face):
+    """The pixels a triangle owns (owner ≥ 0), the polygon and the mesh face each shows."""
+    n = 0
+    for p in range(len(owner_tri)):
+        n += owner_tri[p] >= 0
+    vis = np.empty(n, dtype=np.int32)          # int32: half the memory to fault in and write
+    pid = np.empty(n, dtype=np.int32)
+    face = np.empty(n, dtype=np.int32)
+    m = 0
+    for p in range(len(owner_tri)):
+        o = owner_tri[p]
+        if o >= 0:
+            vis[m] = p
+            q = tri_pid[o]
+            pid[m] = q
+            face[m] = poly_face[q]
+            m += 1
+    return vis, pid, face
