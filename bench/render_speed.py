@@ -143,9 +143,11 @@ def main(argv=None) -> int:
     print("\nsavings (ours):")
     sphere = Scene(uv_sphere(256, 128), Camera((0.0, 0.0, 3.0), (0, 0, 0), fov=45.0), size=(512, 512),
                    lights=(Light(1.0, direction=(1.0, 1.0, 2.0)),))
-    on = best(lambda: render(sphere, cull_faces=True), args.repeat)
-    off = best(lambda: render(sphere, cull_faces=False), args.repeat)
-    print(f"  back-face culling, closed sphere of {sphere.mesh.face_count} triangles at 512x512: "
+    # flat shading, so the comparison isolates what culling saves (covering and depth work);
+    # per-pixel shading costs the same either way, since the same pixels end up visible
+    on = best(lambda: render(sphere, cull_faces=True, shading="flat"), args.repeat)
+    off = best(lambda: render(sphere, cull_faces=False, shading="flat"), args.repeat)
+    print(f"  back-face culling, closed sphere of {sphere.mesh.face_count} triangles at 512x512 (flat): "
           f"on {on * 1e3:.1f} ms, off {off * 1e3:.1f} ms: {off / on:.2f}x faster")
     for shading in ("flat", "gouraud", "phong"):
         t = best(lambda: render(sphere, shading=shading), args.repeat)

@@ -81,8 +81,11 @@ def face_normals(points: np.ndarray, faces: np.ndarray, counts: np.ndarray) -> n
     Why here and not after projection: the course decides visibility in world space, and a
     face dropped now costs no projection, clipping or covering.
     """
+    corners = points[faces[:, :3]]            # one gather: (faces, 3 corners, xyz)
+
     def corner(k):
-        return tuple(points[faces[:, k], c] for c in range(3))
+        c = corners[:, k] if k < 3 else points[faces[:, k]]
+        return c[:, 0], c[:, 1], c[:, 2]
     v1 = corner(0)
     N = np.stack(g.face_normal(v1, corner(1), corner(2)), axis=-1)
     K = faces.shape[1]
