@@ -55,6 +55,17 @@ def solve(problem: Problem, *, exact: bool = True, ask=None,
     reuse       (float derivation, step names): steps known to be unaffected by
                 ``substitute``, taken from an earlier float run instead of recomputed
     """
+    problem, parts, d = _derive(problem, exact, ask, substitute, conventions, trace, reuse)
+    return solution_of(problem, exact, parts, d)
+
+
+def derive(problem: Problem, *, ask=None) -> Derivation:
+    """A whole float run kept as a derivation (its values keep their error bounds), for
+    re-runs that reuse the steps a substitution does not reach."""
+    return _derive(problem, False, ask, None, None, False, None)[2]
+
+
+def _derive(problem, exact, ask, substitute, conventions, trace, reuse):
     if conventions:
         problem = dataclasses.replace(problem, conventions={**problem.conventions, **conventions})
     module = topic_module(problem.topic)
@@ -68,23 +79,7 @@ def solve(problem: Problem, *, exact: bool = True, ask=None,
         return d
 
     d = run(Exact) if exact else run(Float, lambda: run(Exact), reuse)
-    return solution_of(problem, exact, parts, d)
-
-
-def derive(problem: Problem, *, ask=None) -> Derivation:
-    """A whole float run, kept as a derivation (its values keep their error bounds), for
-    re-runs that reuse the steps a substitution does not reach."""
-    module = topic_module(problem.topic)
-    parts = select_parts(module.parts(problem), ask if ask is not None else problem.ask)
-    d = Derivation(Float, None, lambda: _exact_run(problem, parts), trace=False)
-    module.solve_parts(problem, d, parts)
-    return d
-
-
-def _exact_run(problem: Problem, parts) -> Derivation:
-    d = Derivation(Exact)
-    topic_module(problem.topic).solve_parts(problem, d, parts)
-    return d
+    return problem, parts, d
 
 
 def solution_of(problem: Problem, exact: bool, parts, d: Derivation) -> Solution:
