@@ -3,7 +3,12 @@ and the hidden-surface resolve (depth test or painter's order), fused for the re
 (:func:`cover_resolve`) and one stage at a time (:func:`cover_spans`, :func:`expand_spans`,
 :func:`fragment_depths`, :func:`depth_resolve`), all from the same inlined pieces: the setup
 (:func:`_setup`), the span of a row (:func:`_span`), the depth plane (:func:`_plane_at`) and the
-depth test (:func:`_wins`). Then the visible pixels for the shader (:func:`visible`).
+depth test (:func:`_wins`). Then the visible pixels for the shader (:func:`visible`) and the
+frame's buffers (:func:`write_per_polygon`, :func:`write_values`); before covering, the
+per-face and per-vertex stages: normals and the back-face test (:func:`normals_cull`), the
+projection (:func:`affine`) and clip's outcodes and divide (:func:`clip_classify`), with the
+arithmetic of :mod:`solver.geometry` and of the numpy stages they replaced, in the same order
+(bit-identical results).
 
 Why numba and not numpy (measured, bench/render_speed.py, against Mesa's llvmpipe in the same
 run): the numpy version walked the rows of all triangles as arrays, built a dozen temporaries
@@ -25,6 +30,13 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 from numba.extending import overload
+
+from .. import geometry as g
+
+# The solver's own vector formulas, compiled: one source for the slides' cross product and
+# the dot product, in the solver's steps and in these kernels alike.
+_cross = njit(cache=True, nogil=True)(g.cross)
+_dot = njit(cache=True, nogil=True)(g.dot)
 
 SUB = 256             # subpixel steps per pixel (pipeline.SUB)
 _FREE = 1e18          # a bound that bounds nothing
@@ -266,3 +278,161 @@ def visible(owner_tri, tri_pid, poly_face):
             face[m] = poly_face[q]
             m += 1
     return vis, pid, face
+
+
+# --- the per-face and per-vertex stages: cull, project, clip's outcodes ------------------------
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _normal(points, a, b, c):
+    """N = (v_b − v_a) × (v_c − v_a), as :func:`solver.geometry.face_normal` computes it."""
+    ax = points[b, 0] - points[a, 0]
+    ay = points[b, 1] - points[a, 1]
+    az = points[b, 2] - points[a, 2]
+    bx = points[c, 0] - points[a, 0]
+    by = points[c, 1] - points[a, 1]
+    bz = points[c, 2] - points[a, 2]
+    return _cross((ax, ay, az), (bx, by, bz))
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def normals_cull(points, faces, counts, N, with_normals, mode, vec, to_eye, keep_edge_on, keep):
+    """Face normals and the back-face decision in one pass over the faces.
+
+    ``with_normals``: compute N (the first non-collinear triple (1, j, k), j < k in order, as
+    :func:`solver.raster.pipeline.face_normals`) into ``N``, else read it. ``mode`` 0: keep the
+    faces with N ≠ 0; 1: a perspective view from the eye ``vec`` (V = P − v1, or v1 − P when not
+    ``to_eye``); 2: a parallel view with the constant V = ``vec``. Visible iff σ·V·N > 0 (σ = −1
+    when not ``to_eye``), or = 0 with ``keep_edge_on``; a face with N = 0 is never kept."""
+    F = faces.shape[0]
+    K = faces.shape[1]
+    for f in range(F):
+        a = faces[f, 0]
+        if with_normals:
+            nx, ny, nz = _normal(points, a, faces[f, 1], faces[f, 2])
+            if K > 3 and nx == 0 and ny == 0 and nz == 0:
+                cnt = counts[f]
+                done = False
+                for j in range(1, K):
+                    for k in range(j + 1, K):
+                        if j == 1 and k == 2:
+                            continue
+                        if cnt <= k:
+                            break
+                        nx, ny, nz = _normal(points, a, faces[f, j], faces[f, k])
+                        if nx != 0 or ny != 0 or nz != 0:
+                            done = True
+                            break
+                    if done:
+                        break
+            N[f, 0] = nx
+            N[f, 1] = ny
+            N[f, 2] = nz
+        else:
+            nx, ny, nz = N[f, 0], N[f, 1], N[f, 2]
+        nonzero = nx != 0 or ny != 0 or nz != 0
+        if mode == 0:
+            keep[f] = nonzero
+            continue
+        if mode == 1:
+            if to_eye:
+                vx = vec[0] - points[a, 0]
+                vy = vec[1] - points[a, 1]
+                vz = vec[2] - points[a, 2]
+            else:
+                vx = points[a, 0] - vec[0]
+                vy = points[a, 1] - vec[1]
+                vz = points[a, 2] - vec[2]
+        else:
+            vx, vy, vz = vec[0], vec[1], vec[2]
+        vn = _dot((vx, vy, vz), (nx, ny, nz))
+        if not to_eye:
+            vn = -vn
+        keep[f] = ((vn > 0) or (vn == 0 and keep_edge_on)) and nonzero
+    return N, keep
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def affine(points, matrix, out):
+    """out = [points, 1] @ matrix.T, each entry as ((x·a + y·b) + z·c) + d."""
+    R = matrix.shape[0]
+    for v in range(points.shape[0]):
+        x = points[v, 0]
+        y = points[v, 1]
+        z = points[v, 2]
+        for r in range(R):
+            out[v, r] = x * matrix[r, 0] + y * matrix[r, 1] + z * matrix[r, 2] + matrix[r, 3]
+    return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def clip_classify(hom, faces, planes, xyz):
+    """Outcodes (a bit per plane: a·x + b·y + c·z + d·w < 0) of every vertex, then per face
+    0: all its vertices inside, 1: crossing a plane, 2: all beyond one plane (padding −1
+    repeats vertex 0); and the perspective divide xyz = (x, y, z) / w of every vertex."""
+    V = hom.shape[0]
+    P = planes.shape[0]
+    code = np.empty(V, dtype=np.uint8)
+    for v in range(V):
+        x = hom[v, 0]
+        y = hom[v, 1]
+        z = hom[v, 2]
+        w = hom[v, 3]
+        c = np.uint8(0)
+        for b in range(P):
+            if x * planes[b, 0] + y * planes[b, 1] + z * planes[b, 2] + w * planes[b, 3] < 0:
+                c |= np.uint8(1 << b)
+        code[v] = c
+        xyz[v, 0] = x / w
+        xyz[v, 1] = y / w
+        xyz[v, 2] = z / w
+    F = faces.shape[0]
+    K = faces.shape[1]
+    status = np.empty(F, dtype=np.uint8)
+    for f in range(F):
+        c0 = code[faces[f, 0]]
+        c_or = c0
+        c_and = c0
+        for k in range(1, K):
+            v = faces[f, k]
+            c = code[v] if v >= 0 else c0
+            c_or |= c
+            c_and &= c
+        status[f] = 0 if c_or == 0 else (2 if c_and != 0 else 1)
+    return status
+
+
+# --- write ---------------------------------------------------------------------------------------
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def write_per_polygon(owner_tri, tri_pid, poly_face, poly_value, image, owner, undefined):
+    """The frame from one value per polygon (a flat shader): every pixel a triangle owns gets
+    its polygon's value (0 and ``undefined`` when not finite) and mesh face; the others 0, −1
+    and defined. Returns the number of visible pixels."""
+    n = 0
+    for p in range(len(owner_tri)):
+        o = owner_tri[p]
+        if o >= 0:
+            q = tri_pid[o]
+            v = poly_value[q]
+            ok = np.isfinite(v)
+            image[p] = v if ok else 0
+            undefined[p] = not ok
+            owner[p] = poly_face[q]
+            n += 1
+        else:
+            image[p] = 0
+            undefined[p] = False
+            owner[p] = -1
+    return n
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def write_values(vis, values, face, image, owner, undefined):
+    """image[vis] = values (0 and ``undefined`` where not finite), owner[vis] = face."""
+    for m in range(len(vis)):
+        p = vis[m]
+        v = values[m]
+        ok = np.isfinite(v)
+        image[p] = v if ok else 0
+        undefined[p] = not ok
+        owner[p] = face[m]

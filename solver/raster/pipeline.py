@@ -1,5 +1,9 @@
-"""The rasterizer, as a list of stages (tinyrenderer's ``our_gl.cpp``): numpy per vertex and
-per face, compiled loops (numba, :mod:`solver.raster.kernels`) per row span and per fragment.
+"""The rasterizer, as a list of stages (tinyrenderer's ``our_gl.cpp``): compiled loops (numba,
+:mod:`solver.raster.kernels`) per face (normals and the back-face test in one pass), per vertex
+(projection, clip outcodes, the divide), per row span, per fragment and per pixel written;
+numpy around them. Why the per-face and per-vertex stages compiled too: once culling halves
+the covering, a dozen numpy temporaries per face and vertex were most of a culled frame
+(bench/render_speed.py).
 
     cull        → drop back faces by the solver's rule (V·N, in world space, before any pixel work)
     project     → world points to homogeneous window coordinates (one 4 × 4 matrix)
@@ -19,7 +23,8 @@ one, as spans and fragments, from the same compiled setup, span and depth-test c
     interpolate → the shader's varyings at each *visible* pixel by the course's scan line over the
                   whole polygon (``formulas.edge_weight``, ``span_weight``, ``lerp``)
     shade       → the shader (a swappable part: it knows the lights, the rasterizer does not)
-    write       → a :class:`Frame`: intensity, owner face, depth
+    write       → a :class:`Frame`: intensity, owner face, depth (a flat shader: one value per
+                  polygon, written straight from the owner buffer, no per-pixel list at all)
 
 Window coordinates: x right, y down, pixel (i, j) covers [i, i+1) × [j, j+1) with its sample
 at the centre (i + ½, j + ½); depth z in [0, 1], smaller is nearer (the course's convention).
@@ -33,7 +38,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .. import formulas, geometry as g
+from .. import formulas
 from . import kernels
 from .scene import RenderError, Scene
 
@@ -76,30 +81,14 @@ class Polygons:
 # --- cull -----------------------------------------------------------------------------------
 
 def face_normals(points: np.ndarray, faces: np.ndarray, counts: np.ndarray) -> np.ndarray:
-    """N = (v_j − v_1) × (v_k − v_1) for the first non-collinear triple (the solver's rule).
+    """N = (v_j − v_1) × (v_k − v_1) for the first non-collinear triple (the solver's rule:
+    (v1, v2, v3), else the next (1, j, k) in order, j < k < the face's vertex count).
 
     Why here and not after projection: the course decides visibility in world space, and a
-    face dropped now costs no projection, clipping or covering.
+    face dropped now costs no projection, clipping or covering. One compiled pass over the
+    faces (:func:`kernels.normals_cull`), with :func:`solver.geometry.face_normal`'s arithmetic.
     """
-    corners = points[faces[:, :3]]            # one gather: (faces, 3 corners, xyz)
-
-    def corner(k):
-        c = corners[:, k] if k < 3 else points[faces[:, k]]
-        return c[:, 0], c[:, 1], c[:, 2]
-    v1 = corner(0)
-    N = np.stack(g.face_normal(v1, corner(1), corner(2)), axis=-1)
-    K = faces.shape[1]
-    if K > 3:   # a polygon whose first three vertices are collinear: the next triple, in order
-        for j in range(1, K):
-            for k in range(j + 1, K):
-                if (j, k) == (1, 2):
-                    continue
-                zero = ~N.any(axis=1) & (counts > k)
-                if not zero.any():
-                    break
-                vj, vk = corner(j), corner(k)
-                Nk = np.stack(g.face_normal(v1, vj, vk), axis=-1)
-                N[zero] = Nk[zero]
+    N, _ = _normals_cull(None, points, faces, counts, None)
     return N
 
 
@@ -107,19 +96,33 @@ def cull(scene: Scene, points: np.ndarray, faces: np.ndarray, counts: np.ndarray
     """Visible faces by the solver's back-face rule: V = P − v1 toward the eye (parallel view:
     V = −direction), visible iff V·N ≥ 0; ``view_vector = from_eye`` flips V and the test, and
     ``edge_on = hidden`` makes V·N = 0 hidden. A degenerate face (N = 0) is dropped."""
-    cam = scene.camera
-    v1 = points[faces[:, 0]]
-    to_eye = scene.convention("view_vector") == "to_eye"
-    if cam.parallel:
-        V = np.broadcast_to(-cam.direction if to_eye else cam.direction, v1.shape)
-    else:
-        eye = np.asarray(cam.eye, dtype=np.float64)
-        V = eye - v1 if to_eye else v1 - eye
-    vn = g.dot(tuple(V.T), tuple(N.T))
-    if not to_eye:
-        vn = -vn                       # V = v1 − P: visible iff V·N ≤ 0 (the solver's sign · V·N)
-    keep_edge_on = scene.convention("edge_on") != "hidden"
-    return ((vn > 0) | ((vn == 0) & keep_edge_on)) & N.any(axis=1)
+    return _normals_cull(scene, points, faces, counts, N)[1]
+
+
+def _normals_cull(scene, points, faces, counts, N):
+    """(N, keep) in one pass (:func:`kernels.normals_cull`): N computed when None is given;
+    keep by the back-face rule of :func:`cull` when a scene is given, else N ≠ 0."""
+    points = np.ascontiguousarray(points, dtype=np.float64)
+    faces = np.ascontiguousarray(faces, dtype=np.int64)
+    counts = np.ascontiguousarray(counts, dtype=np.int64)
+    F = len(faces)
+    with_normals = N is None
+    N = np.empty((F, 3)) if with_normals else np.ascontiguousarray(N, dtype=np.float64).reshape(F, 3)
+    keep = np.empty(F, dtype=bool)
+    if F == 0:
+        return N, keep
+    mode, vec, to_eye, keep_edge_on = 0, np.zeros(3), True, True
+    if scene is not None:
+        cam = scene.camera
+        to_eye = scene.convention("view_vector") == "to_eye"
+        keep_edge_on = scene.convention("edge_on") != "hidden"
+        if cam.parallel:
+            d = np.asarray(cam.direction, dtype=np.float64)
+            mode, vec = 2, np.ascontiguousarray(-d if to_eye else d)
+        else:
+            mode, vec = 1, np.ascontiguousarray(np.asarray(cam.eye, dtype=np.float64).reshape(3))
+    kernels.normals_cull(points, faces, counts, N, with_normals, mode, vec, to_eye, keep_edge_on, keep)
+    return N, keep
 
 
 # --- project --------------------------------------------------------------------------------
@@ -131,12 +134,11 @@ def project(points: np.ndarray, matrix: np.ndarray) -> np.ndarray:
 
 
 def _affine(points: np.ndarray, matrix: np.ndarray) -> np.ndarray:
-    """[points, 1] @ matrix.T, row by row as plain array arithmetic: a product with an inner
+    """[points, 1] @ matrix.T, entry by entry (:func:`kernels.affine`): a product with an inner
     size of 4 gains nothing from BLAS, and BLAS threads fight the renderer for the cores."""
-    out = np.empty((len(points), matrix.shape[0]))
-    for r, (a, b, c, d) in enumerate(matrix):
-        out[:, r] = points[:, 0] * a + points[:, 1] * b + points[:, 2] * c + d
-    return out
+    points = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 3)
+    matrix = np.ascontiguousarray(matrix, dtype=np.float64)
+    return kernels.affine(points, matrix, np.empty((len(points), matrix.shape[0])))
 
 
 # --- clip -----------------------------------------------------------------------------------
@@ -158,16 +160,12 @@ def clip(hom: np.ndarray, var: np.ndarray, faces: np.ndarray, counts: np.ndarray
     triangles then matches pixel for pixel), so the new vertices snap to the same subpixels.
     """
     planes = np.array(_planes(W, H), dtype=np.float64)
-    code = np.zeros(len(hom), dtype=np.uint8)                         # outcode: a bit per plane
-    for bit, (a, b, c, d) in enumerate(planes):
-        code |= ((hom[:, 0] * a + hom[:, 1] * b + hom[:, 2] * c + hom[:, 3] * d) < 0).astype(np.uint8) << bit
+    hom = np.ascontiguousarray(hom, dtype=np.float64)
     K = faces.shape[1]
-    fidx = np.where(faces < 0, faces[:, :1], faces)                    # padding repeats vertex 0
-    c = code[fidx]
-    any_out = np.bitwise_or.reduce(c, axis=1)
-    all_out = np.bitwise_and.reduce(c, axis=1) != 0                    # all beyond one plane: gone
-    some_out = (any_out != 0) & ~all_out
-    inside = any_out == 0
+    xyz0 = np.empty((len(hom), 3))
+    status = kernels.clip_classify(hom, np.ascontiguousarray(faces, dtype=np.int64), planes, xyz0)
+    some_out = status == 1          # crossing a plane (a face with all vertices beyond one is gone)
+    inside = status == 0
     xyz_parts, var_parts = [hom], [var]
     new_faces, new_counts, new_ids = [faces[inside]], [counts[inside]], [face_ids[inside]]
     n_vert = len(hom)
@@ -188,12 +186,15 @@ def clip(hom: np.ndarray, var: np.ndarray, faces: np.ndarray, counts: np.ndarray
         new_counts.append(np.array([len(poly)]))
         new_ids.append(face_ids[f:f + 1])
     Kmax = max(a.shape[1] for a in new_faces)
+    if len(new_faces) == 1:                  # nothing crosses a plane: no new vertices
+        return Polygons(xyz0, var, faces[inside], counts[inside], face_ids[inside])
     faces_out = np.vstack([np.pad(a, ((0, 0), (0, Kmax - a.shape[1])), constant_values=-1) for a in new_faces])
-    H4 = np.vstack(xyz_parts)
+    H4 = np.vstack(xyz_parts[1:])
     w = H4[:, 3:4]
     with np.errstate(divide="ignore", invalid="ignore"):
         xyz = H4[:, :3] / w                                # the perspective divide, after clipping
-    return Polygons(xyz, np.vstack(var_parts), faces_out, np.concatenate(new_counts), np.concatenate(new_ids))
+    return Polygons(np.vstack([xyz0, xyz]), np.vstack(var_parts), faces_out, np.concatenate(new_counts),
+                    np.concatenate(new_ids))
 
 
 def _clip_polygon(poly, plane):
@@ -476,10 +477,8 @@ def render(scene: Scene, size: tuple | None = None, shading=None, hidden: str | 
     faces, counts = mesh.faces, mesh.counts
     ids = np.arange(mesh.face_count)
     # cull
-    N = face_normals(pts, faces, counts) if len(ids) else np.zeros((0, 3))
-    keep = N.any(axis=1)
-    if cull_faces if cull_faces is not None else scene.cull:
-        keep = cull(scene, pts, faces, counts, N)
+    do_cull = cull_faces if cull_faces is not None else scene.cull
+    N, keep = _normals_cull(scene if do_cull else None, pts, faces, counts, None)
     stats["culled"] = int(len(ids) - keep.sum())
     # vertex stage of the shader (per vertex or per face, only for faces kept)
     var = shader.vertex(scene, N, keep)
@@ -507,22 +506,24 @@ def render(scene: Scene, size: tuple | None = None, shading=None, hidden: str | 
     owner_tri, depth, n_frag = cover_and_resolve(snap(x), snap(y), W, H, planes, later, dtype)
     stats["triangles"], stats["fragments"] = len(tri), n_frag
     # interpolate + shade, only where a face survived
-    vis, pid, face = kernels.visible(owner_tri, tri_pid, polys.face)
-    if getattr(shader, "per_face", False):      # flat: no pixel positions needed
-        values = shader.fragment(polys, pid, face, None, None)
+    image = np.empty(n_pix, dtype=dtype)
+    undefined = np.empty(n_pix, dtype=bool)
+    owner = np.empty(n_pix, dtype=np.int32)
+    if getattr(shader, "per_face", False):      # flat: one value per polygon, no pixel positions
+        P = len(polys.counts)
+        values = shader.fragment(polys, np.arange(P), polys.face, None, None)
+        values = np.ascontiguousarray(np.broadcast_to(np.asarray(values, dtype=dtype), (P,)))
+        n_vis = kernels.write_per_polygon(owner_tri, tri_pid, polys.face, values, image, owner, undefined)
     else:
+        vis, pid, face = kernels.visible(owner_tri, tri_pid, polys.face)
         values = shader.fragment(polys, pid, face, (vis % W) + 0.5, (vis // W) + 0.5)
-    values = np.asarray(values, dtype=dtype)
-    image = np.zeros(n_pix, dtype=dtype)
-    undefined = np.zeros(n_pix, dtype=bool)
-    bad = ~np.isfinite(values)
-    if bad.any():
-        values = np.where(bad, 0.0, values).astype(dtype)
-        undefined[vis] = bad
-    image[vis] = values
-    owner = np.full(n_pix, -1, dtype=np.int32)
-    owner[vis] = face
-    stats["visible_pixels"] = len(vis)
+        values = np.ascontiguousarray(np.broadcast_to(np.asarray(values, dtype=dtype), vis.shape))
+        image[:] = 0
+        undefined[:] = False
+        owner[:] = -1
+        kernels.write_values(vis, values, face, image, owner, undefined)
+        n_vis = len(vis)
+    stats["visible_pixels"] = int(n_vis)
     return Frame(image.reshape(H, W), owner.reshape(H, W),
                  None if depth is None else depth.reshape(H, W), undefined.reshape(H, W),
                  tuple(mesh.names), stats)
