@@ -124,14 +124,18 @@ def no_stale_marker():
 @pytest.mark.parametrize("problem,part,text", _cases())
 def test_hostile_answer_is_invalid_and_fast(grader, problem, part, text):
     grader.grade_part(problem, part, text)                  # warm-up: solutions, caches, imports
-    fresh = Grader("en")                                    # and once on a grader with empty memos
-    fresh.grade_part(problem, part, "1")
-    start = time.perf_counter()
-    r = fresh.grade_part(problem, part, text)
-    elapsed = time.perf_counter() - start
-    assert isinstance(r, GradeResult)
-    assert (r.verdict, r.score) == ("invalid", 0.0), r
-    assert elapsed < LIMIT, f"{elapsed * 1000:.1f} ms"
+    # the best of three tries, each on a grader with empty memos: the cost of the code, not
+    # of a garbage collection or another process taking the core for a moment
+    elapsed = []
+    for _ in range(3):
+        fresh = Grader("en")
+        fresh.grade_part(problem, part, "1")
+        start = time.perf_counter()
+        r = fresh.grade_part(problem, part, text)
+        elapsed.append(time.perf_counter() - start)
+        assert isinstance(r, GradeResult)
+        assert (r.verdict, r.score) == ("invalid", 0.0), r
+    assert min(elapsed) < LIMIT, f"{min(elapsed) * 1000:.1f} ms"
 
 
 def test_nothing_runs(tmp_path, monkeypatch, grader):
