@@ -1,10 +1,12 @@
 """Helpers shared by the test tables: TOML problems from Python values, exact comparison."""
 
+import math
 import re
+from fractions import Fraction
 
 import sympy as sp
 
-from solver import Undefined, parse_problem
+from solver import Undefined, parse_problem, solve
 
 
 def _toml(v) -> str:
@@ -15,6 +17,8 @@ def _toml(v) -> str:
         return str(v)
     if isinstance(v, float):
         return repr(v)          # a TOML float: the solver reads its decimal text exactly (0.1 = 1/10)
+    if isinstance(v, Fraction):  # exact: an integer, or the string "p/q" in the safe syntax
+        return str(v.numerator) if v.denominator == 1 else f'"{v.numerator}/{v.denominator}"'
     if isinstance(v, str):
         return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
     if isinstance(v, (list, tuple)):
@@ -67,3 +71,21 @@ def _floats(v):
             yield from _floats(c)
     elif isinstance(v, (int, float)):
         yield float(v)
+
+
+def assert_exact(problem, expected: dict) -> None:
+    """Every expected part (a hand-worked exact value, or UND) equals the exact solution's."""
+    sol = solve(problem)
+    for part, want in expected.items():
+        got = sol.value(part)
+        assert same(got, want), f"{part}: got {got!r}, expected {want!r}"
+
+
+def assert_float_path_like_exact(problem) -> None:
+    """The float path has the same parts, the same undefined ones, and no NaN or inf."""
+    exact, flo = solve(problem), solve(problem, exact=False)
+    assert set(exact.answers) == set(flo.answers)
+    for part, v in flo.answers.items():
+        assert isinstance(v, Undefined) == isinstance(exact.value(part), Undefined), part
+        assert all(math.isfinite(x) for x in _floats(v)), (part, v)
+

@@ -14,7 +14,6 @@ s = A x + B y + C z + D > 0 means behind the plane. Part shapes:
 
 from __future__ import annotations
 
-import re
 from fractions import Fraction
 
 import pytest
@@ -22,6 +21,7 @@ import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from support import _toml
 from solver import ProblemError, parse_problem, solve
 from solver.topics import depthsort as ds
 
@@ -29,24 +29,6 @@ R = sp.Rational
 
 
 # --- helpers -------------------------------------------------------------------------------
-
-def _toml(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(v, (list, tuple)):
-        return "[" + ", ".join(_toml(x) for x in v) + "]"
-    if isinstance(v, dict):
-        return "{ " + ", ".join(f"{_key(k)} = {_toml(x)}" for k, x in v.items()) + " }"
-    raise TypeError(type(v))
-
-
-def _key(k: str) -> str:
-    return k if re.fullmatch(r"[A-Za-z0-9_-]+", k) else _toml(k)
-
 
 def make(polygons: dict, conventions: dict | None = None):
     lines = ['id = "t"', 'topic = "depthsort"', 'title = { vi = "t", en = "t" }', "[given]",

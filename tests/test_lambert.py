@@ -17,9 +17,9 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from support import UND, _floats, same
+from support import UND, same
 import support
-from solver import Undefined, load_problem, solve
+from solver import load_problem, solve
 
 R = sp.Rational
 s2, s3 = sp.sqrt(2), sp.sqrt(3)
@@ -129,21 +129,13 @@ CASES = [
 
 @pytest.mark.parametrize("given,conventions,expected", [c[1:] for c in CASES], ids=[c[0] for c in CASES])
 def test_exact(given, conventions, expected):
-    sol = solve(make_problem(given, conventions))
-    for part, want in expected.items():
-        got = sol.value(part)
-        assert same(got, want), f"{part}: got {got!r}, expected {want!r}"
+    support.assert_exact(make_problem(given, conventions), expected)
 
 
 @pytest.mark.parametrize("given,conventions,expected", [c[1:] for c in CASES], ids=[c[0] for c in CASES])
 def test_float_path_never_nan(given, conventions, expected):
     """The float path has the same undefined parts and no NaN/inf anywhere."""
-    p = make_problem(given, conventions)
-    exact, flo = solve(p), solve(p, exact=False)
-    assert set(exact.answers) == set(flo.answers)
-    for part, v in flo.answers.items():
-        assert isinstance(v, Undefined) == isinstance(exact.value(part), Undefined), part
-        assert all(math.isfinite(x) for x in _floats(v)), (part, v)
+    support.assert_float_path_like_exact(make_problem(given, conventions))
 
 
 def test_parts_listed():

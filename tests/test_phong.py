@@ -9,7 +9,6 @@ with the same weights. Each row's comment is the hand computation.
 
 from __future__ import annotations
 
-import math
 import subprocess
 import sys
 from pathlib import Path
@@ -17,7 +16,7 @@ from pathlib import Path
 import pytest
 import sympy as sp
 
-from support import UND, _floats, same
+from support import UND, same
 import support
 from solver import ProblemError, Undefined, load_problem, solve
 
@@ -189,20 +188,13 @@ CASES = [
 
 @pytest.mark.parametrize("given,conventions,expected", [c[1:] for c in CASES], ids=[c[0] for c in CASES])
 def test_exact(given, conventions, expected):
-    sol = solve(make_problem(given, conventions))
-    for part, want in expected.items():
-        got = sol.value(part)
-        assert same(got, want), f"{part}: got {got!r}, expected {want!r}"
+    support.assert_exact(make_problem(given, conventions), expected)
 
 
 @pytest.mark.parametrize("given,conventions,expected", [c[1:] for c in CASES], ids=[c[0] for c in CASES])
 def test_float_path_never_nan(given, conventions, expected):
-    p = make_problem(given, conventions)
-    exact, flo = solve(p), solve(p, exact=False)
-    assert set(exact.answers) == set(flo.answers)
-    for part, v in flo.answers.items():
-        assert isinstance(v, Undefined) == isinstance(exact.value(part), Undefined), part
-        assert all(math.isfinite(x) for x in _floats(v)), (part, v)
+    """The float path has the same undefined parts and no NaN/inf anywhere."""
+    support.assert_float_path_like_exact(make_problem(given, conventions))
 
 
 def test_zero_normal_has_reason():

@@ -13,7 +13,6 @@ is bounded away from 0, so the floats are well conditioned.
 from __future__ import annotations
 
 import math
-import re
 from fractions import Fraction as Fr
 
 import pytest
@@ -21,6 +20,7 @@ import sympy as sp
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
+from support import _key, _toml
 from solver import Undefined, parse_problem, solve
 
 REL, ABS = 1e-9, 1e-12
@@ -34,26 +34,6 @@ def num(x) -> str | int:
     """An int stays an int; a Fraction becomes "p/q" (the solver reads it exactly)."""
     x = Fr(x)
     return int(x) if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
-
-
-def _toml(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, Fr):
-        return _toml(num(v))
-    if isinstance(v, str):
-        return '"' + v + '"'
-    if isinstance(v, (list, tuple)):
-        return "[" + ", ".join(_toml(x) for x in v) + "]"
-    if isinstance(v, dict):
-        return "{ " + ", ".join(f"{_key(k)} = {_toml(x)}" for k, x in v.items()) + " }"
-    raise TypeError(type(v))
-
-
-def _key(k: str) -> str:
-    return k if re.fullmatch(r"[A-Za-z0-9_-]+", k) else '"' + k + '"'
 
 
 def make_problem(topic: str, given: dict, conventions: dict | None = None):
