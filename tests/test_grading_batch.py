@@ -218,13 +218,13 @@ def test_cli_grade_with_the_bundled_problems(tmp_path):
     assert "Nguyễn Thị Ánh,2.66667,3" in lines
     assert "Trần Văn Bình,1.5,5" in lines
     assert "Lê C,1,2" in lines
-    # per problem and part: correct, partial, incorrect, invalid, missing
-    assert "lambert-abc,I,1,1,0,0,0" in lines
-    assert "lambert-abc,N,1,0,0,1,0" in lines
-    assert "lambert-abc,Q,0,0,0,1,0" in lines
-    assert "gouraud-rectangle,I,1,0,0,0,1" in lines
-    assert "backface-pyramid-p555,visible,0,1,0,0,0" in lines
-    assert "no-such-problem,I,0,0,0,1,0" in lines
+    # per problem and part: correct, partial, incorrect, invalid, missing, error
+    assert "lambert-abc,I,1,1,0,0,0,0" in lines
+    assert "lambert-abc,N,1,0,0,1,0,0" in lines
+    assert "lambert-abc,Q,0,0,0,1,0,0" in lines
+    assert "gouraud-rectangle,I,1,0,0,0,1,0" in lines
+    assert "backface-pyramid-p555,visible,0,1,0,0,0,0" in lines
+    assert "no-such-problem,I,0,0,0,1,0,0" in lines
 
 
 def test_summary_lines(tmp_path, problems):
@@ -233,7 +233,7 @@ def test_summary_lines(tmp_path, problems):
                                show_progress=False)
     lines = summary.text().splitlines()
     assert lines[0] == "student,score,max_score"
-    assert "problem,part,correct,partial,incorrect,invalid,missing" in lines
+    assert "problem,part,correct,partial,incorrect,invalid,missing,error" in lines
     students = lines[1:lines.index("")]
     assert [line.split(",")[0] for line in students] == ["Nguyễn Thị Ánh", "Trần Văn Bình", "Lê C"]
 

@@ -392,7 +392,7 @@ def test_status_words(en, text):
 
 
 def test_verdicts_are_the_five_of_the_contract():
-    assert tuple(VERDICTS) == ("correct", "partial", "incorrect", "invalid", "missing")
+    assert tuple(VERDICTS) == ("correct", "partial", "incorrect", "invalid", "missing", "error")
 
 
 @pytest.mark.parametrize("text", [None, "", "   ", "\t\n"])

@@ -24,7 +24,7 @@ from .variants import make_variant, split_variant_id
 from .words import feedback
 
 REQUIRED = ("student", "problem", "part", "answer")
-VERDICT_COLUMNS = ("correct", "partial", "incorrect", "invalid", "missing")
+VERDICT_COLUMNS = ("correct", "partial", "incorrect", "invalid", "missing", "error")
 ADDED = ("score", "max_score", "verdict", "feedback", "expected")
 
 
@@ -115,7 +115,8 @@ def grade_rows(rows: list[dict], problems: ProblemSet, grader: Grader, progress=
                 results[i] = _safe_grade(grader, problem, {part: rows[i].get("answer")}).get(part)
         if progress is not None:
             progress.update(len(idx))
-    return [r if r is not None else GradeResult("", 0.0, 1.0, "invalid", "internal error", "") for r in results]
+    return [r if r is not None else GradeResult("", 0.0, 1.0, "error", feedback("internal_error", grader.lang, name="?"), "")
+            for r in results]
 
 
 def _safe_grade(grader: Grader, problem: Problem, answers: dict) -> dict:
@@ -128,7 +129,8 @@ def _safe_grade(grader: Grader, problem: Problem, answers: dict) -> dict:
             try:
                 out[part] = grader.grade(problem, {part: text})[part]
             except Exception as err:  # noqa: BLE001
-                out[part] = GradeResult(part, 0.0, 1.0, "invalid", f"cannot grade: {type(err).__name__}", "")
+                out[part] = GradeResult(part, 0.0, 1.0, "error",
+                                        feedback("internal_error", grader.lang, name=type(err).__name__), "")
         return out
 
 

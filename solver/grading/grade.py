@@ -29,7 +29,7 @@ from . import compare as C
 from .misconceptions import mistakes_for
 from .words import feedback, reason
 
-VERDICTS = ("correct", "partial", "incorrect", "invalid", "missing")
+VERDICTS = ("correct", "partial", "incorrect", "invalid", "missing", "error")
 _VECTOR_NAMES = {"N", "n", "V", "L", "sum", "cross", "N_P", "N_Q", "N_M", "n_M", "vertex_normal", "plane", "R"}
 _ORDER_PARTS = {"sorted", "draw_order"}
 _SET_PARTS = {"visible", "hidden", "edge_on", "degenerate", "flipped"}
@@ -214,7 +214,11 @@ class Grader:
         if hit is None:
             if len(self._memo) > 500_000:   # bound the memory a huge, varied class can take
                 self._memo.clear()
-            hit = self._memo[key] = self._grade_fresh(problem, part, text, exact, cfg, dict(relevant))
+            try:
+                hit = self._grade_fresh(problem, part, text, exact, cfg, dict(relevant))
+            except Exception as err:  # noqa: BLE001 - an internal fault is this row's verdict, not the class's
+                hit = (self._error_result(part, cfg, err), None)
+            self._memo[key] = hit
         result, sub = hit
         if sub is not None:
             subs[part] = sub
@@ -257,6 +261,10 @@ class Grader:
         result = GradeResult(part, round(score * max_score, 6), max_score, verdict,
                              feedback(code, lang, **params), expected_text)
         return result, (_substitutable(kind, ans, text) if score < 1.0 else None)
+
+    def _error_result(self, part, cfg: GradingConfig, err: Exception) -> GradeResult:
+        return GradeResult(part, 0.0, cfg.max_score(part), "error",
+                           feedback("internal_error", self.lang, name=type(err).__name__), "")
 
     # parsing and comparing -------------------------------------------------------------
     def _parse(self, kind: str, text, value, problem):
@@ -341,6 +349,8 @@ class Grader:
         """Which other orders are right: the topic's painting orders for draw_order; for the
         key order, any order with non-increasing keys (ties in any order)."""
         if part == "draw_order":
+            if sol is not self.solution(problem):
+                return None   # a wrong rule's or a re-run's order is matched as it stands
             check = getattr(topic_module(problem.topic), "is_acceptable", None)
             return (lambda o: check(o, sol)) if check else None
         if part == "sorted":

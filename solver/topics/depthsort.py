@@ -764,7 +764,7 @@ def constraints(solution) -> list[tuple[str, str]]:
     An empty list means that any order of ``draw_order``'s names is correct.
     """
     drawn, pairs = _answers(solution)
-    if isinstance(drawn, Undefined):
+    if isinstance(drawn, Undefined) or isinstance(pairs, Undefined):
         return []
     return _parse_pairs(pairs)
 
@@ -775,9 +775,9 @@ def is_acceptable(order, solution) -> bool:
     It must hold exactly the names of the solution's ``draw_order`` (the polygons and the
     pieces of any split), each once, in an order respecting every constraint.
     """
-    drawn, _ = _answers(solution)
-    if isinstance(drawn, Undefined):
-        return False
+    drawn, pairs = _answers(solution)
+    if isinstance(drawn, Undefined) or isinstance(pairs, Undefined):
+        return False   # no constraints known (a wrong rule's run): only its own order is its answer
     order = [str(x) for x in order]
     if sorted(order) != sorted(drawn):
         return False
