@@ -146,8 +146,9 @@ EDGE_VDOTN = {"AED": 0, "CDE": -10, "ABE": 18, "BCE": 8, "ADCB": -10}
 
 @pytest.mark.parametrize("exact", [True, False])
 @pytest.mark.parametrize("edge_on, aed_status, visible, hidden, edge", [
-    (None, "edge_on", ["ABE", "BCE"], ["CDE", "ADCB"], ["AED"]),
-    ("edge_on", "edge_on", ["ABE", "BCE"], ["CDE", "ADCB"], ["AED"]),
+    # the slides' rule V·N ≥ 0: AED (V·N = 0) is visible, and also listed as edge-on
+    (None, "edge_on", ["AED", "ABE", "BCE"], ["CDE", "ADCB"], ["AED"]),
+    ("edge_on", "edge_on", ["AED", "ABE", "BCE"], ["CDE", "ADCB"], ["AED"]),
     ("hidden", "hidden", ["ABE", "BCE"], ["AED", "CDE", "ADCB"], []),      # strict test (Hearn & Baker)
     ("visible", "visible", ["AED", "ABE", "BCE"], ["CDE", "ADCB"], []),    # the slides' ≥
 ])
@@ -175,7 +176,7 @@ def test_view_vector_from_eye_edge_on():
     s = solve(make(eye=EDGE_EYE, conventions={"view_vector": "from_eye"}))
     assert {F: val(s, f"faces.{F}.VdotN") for F in EDGE_VDOTN} == {F: -v for F, v in EDGE_VDOTN.items()}
     assert val(s, "edge_on") == ["AED"]
-    assert val(s, "visible") == ["ABE", "BCE"] and val(s, "hidden") == ["CDE", "ADCB"]
+    assert val(s, "visible") == ["AED", "ABE", "BCE"] and val(s, "hidden") == ["CDE", "ADCB"]
 
 
 # --------------------------------------------------------------------------- parallel view
@@ -202,7 +203,7 @@ def test_parallel_view_from_above(exact):
     # direction (0,0,−1): V = (0,0,1); V·N = N_z: AED 1, CDE 1, ABE −1, BCE −1, ADCB 0 (edge-on)
     s = solve(make(view_direction=(0, 0, -1)), exact=exact)
     assert [val(s, f"faces.{F}.VdotN") for F in PYRAMID_FACES] == [1, 1, -1, -1, 0]
-    assert val(s, "visible") == ["AED", "CDE"] and val(s, "hidden") == ["ABE", "BCE"]
+    assert val(s, "visible") == ["AED", "CDE", "ADCB"] and val(s, "hidden") == ["ABE", "BCE"]
     assert val(s, "edge_on") == ["ADCB"]
     assert all(val(s, f"faces.{F}.V") == (0, 0, 1) for F in PYRAMID_FACES)
 
@@ -360,7 +361,7 @@ def test_cube_face_table_edge_on():
     # x=0 −3; y=0 (3,1,1/2)·(0,−1,0) = −1; z=1 (3,1,−1/2)·(0,0,1) = −1/2; z=0 −1/2
     s = solve(make(points=CUBE, faces=CUBE_FACES, eye=(3, 1, Fraction(1, 2))))
     assert [val(s, f"faces.{F}.VdotN") for F in CUBE_FACES] == [2, -3, 0, -1, R(-1, 2), R(-1, 2)]
-    assert val(s, "edge_on") == ["y=1"] and val(s, "visible") == ["x=1"]
+    assert val(s, "edge_on") == ["y=1"] and val(s, "visible") == ["x=1", "y=1"]
 
 
 def test_cube_problem_file_matches():

@@ -211,14 +211,19 @@ def _scale(original: str, t: str, start: int, end: int, base: int) -> Number | N
 _NAME_SEP = re.compile(r"[\s,;/|>→←<&+]+|\bvà\b|\band\b|->|=>", re.IGNORECASE)
 
 
+# Words students put around names: "mặt AED, CDE", "face P2", "các mặt …", "polygons S, T"
+_NAME_FILLERS = {"mặt", "các", "những", "là", "gồm", "face", "faces", "polygon", "polygons", "đa", "giác",
+                 "surface", "surfaces", "the", "are", "is", "thứ", "tự", "vẽ", "order", "plane", "mặt phẳng"}
+
+
 @lru_cache(maxsize=65536)
 def names(text: str) -> Names:
     """Face or surface names in any separator: ``ABE, AED``, ``S2 > S1``, ``S1 → S2``."""
     t = clean(text)
     if t.lower() in ("", "∅", "{}", "none", "không có", "khong co", "empty", "rỗng"):
         return Names(t, ())
-    t2 = t.strip("{}[]()")
-    items = tuple(x for x in _NAME_SEP.split(t2) if x)
+    t2 = t.strip("{}[]()").rstrip(".")
+    items = tuple(x.rstrip(".") for x in _NAME_SEP.split(t2) if x and x.lower() not in _NAME_FILLERS)
     for x in items:
         bad = next((i for i, c in enumerate(x) if not (c.isalnum() or c in "_.=-'")), None)
         if bad is not None:

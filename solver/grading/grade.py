@@ -36,7 +36,9 @@ _SET_PARTS = {"visible", "hidden", "edge_on", "degenerate", "flipped"}
 _STATUS_WORDS = {
     "visible": {"visible", "nhìn thấy", "thấy", "nhin thay", "thay", "seen", "front"},
     "hidden": {"hidden", "khuất", "bị khuất", "khuat", "bi khuat", "invisible", "không thấy", "back"},
-    "edge_on": {"edge_on", "edge-on", "edge on", "theo cạnh", "nhìn theo cạnh", "nhìn thấy theo cạnh"},
+    # by the slides' V·N ≥ 0 a face seen edge-on is visible: "visible" is right for it
+    "edge_on": {"edge_on", "edge-on", "edge on", "theo cạnh", "nhìn theo cạnh", "nhìn thấy theo cạnh",
+                "visible", "nhìn thấy", "thấy", "nhin thay", "thay", "seen", "front"},
     "degenerate": {"degenerate", "suy biến", "suy bien"},
 }
 
@@ -242,6 +244,9 @@ class Grader:
             msg = feedback("invalid", lang, reason=reason(err.reason, lang), pos=err.offset + 1, pointer=_pointer(err))
             return GradeResult(part, 0.0, max_score, "invalid", msg, expected_text), None
         score, code, params = self._compare(kind, ans, value, problem, cfg, exact, part)
+        reading = self._reading(problem, part, kind, ans, cfg, value, score)
+        if reading is not None:   # another reading of the lecture, right unless the problem fixes it
+            score, code, params = reading
         if score < 1.0 and relevant:
             ecf = self._ecf(problem, part, kind, ans, cfg, relevant)
             if ecf is not None:
@@ -378,6 +383,37 @@ class Grader:
             return [k for k, _ in relevant]
         return None
 
+    def _readings(self, problem):
+        key = (problem.id, id(problem), "readings")
+        found = self._parts.get(key)
+        if found is None:
+            declared = getattr(topic_module(problem.topic), "READINGS", ())
+            found = self._parts[key] = tuple(r for r in declared if r.applies_to(problem))
+        return found
+
+    def _reading(self, problem, part, kind, ans, cfg, value, score: float):
+        """(score, code, params) by an accepted reading that gives this part another value:
+        a right answer hears that both readings are accepted, a wrong one gets the better
+        score of the two (None when no reading concerns the part or none does better)."""
+        for r in self._readings(problem):
+            if not r.concerns(part):
+                continue
+            try:
+                other = self.solution(problem, mistake=tuple(r.conventions.items()))
+            except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
+                continue
+            alt = other.answers.get(part)
+            if alt is None or _same_value(alt, value):
+                continue
+            if score >= 1.0:
+                return 1.0, "reading", {"message": getattr(r, self.lang)}
+            found = self._compare(kind, ans, alt, problem, cfg, other, part)
+            if found[0] >= 1.0:
+                return 1.0, "reading", {"message": getattr(r, self.lang)}
+            if found[0] > score:
+                return found
+        return None
+
     def _misconception(self, problem, part, kind, ans, cfg):
         for m in mistakes_for(problem):
             try:
@@ -388,6 +424,13 @@ class Grader:
             if value is not None and self._matches(kind, ans, value, problem, cfg, wrong, part):
                 return getattr(m, self.lang)
         return None
+
+
+def _same_value(a, b) -> bool:
+    """Equal as answers (floats of a re-run against the exact values: names and lists only)."""
+    if isinstance(a, (str, list)) or isinstance(b, (str, list)):
+        return a == b
+    return True   # numbers and vectors: readings differ in decisions, not in values
 
 
 def _pointer(err: AnswerParseError) -> str:

@@ -44,6 +44,7 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "unknown_part": {"en": "problem {problem} has no part {part}", "vi": "bài toán {problem} không có câu {part}"},
     "not_graded": {"en": "this part is not graded automatically", "vi": "câu này không được chấm tự động"},
     "misconception": {"en": "{message}", "vi": "{message}"},
+    "reading": {"en": "correct: {message}", "vi": "đúng: {message}"},
     "internal_error": {"en": "this answer could not be graded (internal error {name}); please report it",
                        "vi": "không chấm được câu trả lời này (lỗi nội bộ {name}); xin hãy báo lại"},
 }

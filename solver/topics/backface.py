@@ -2,7 +2,7 @@
 
 Default (the slides): N = (v2 − v1) × (v3 − v1) for vertices in listed order,
 V = P − v1 from the face toward the eye P (parallel view: V = −direction),
-visible iff V·N ≥ 0, with V·N = 0 reported as edge-on.
+visible iff V·N ≥ 0: a face with V·N = 0 is in ``visible`` and also listed in ``edge_on``.
 
 The interior reference point of the solid is the centroid of all its vertices
 (exact for convex solids, which the course uses): a normal pointing toward it
@@ -14,9 +14,21 @@ from __future__ import annotations
 from .. import geometry as g
 from ..arith import Uncertain
 from ..derivation import Noted, Undefined
+from ..parts import Reading
 from ._common import face_normal, read_faces
 
 FACE_PARTS = ("N", "V", "VdotN", "status")
+
+# A face seen exactly edge-on (V·N = 0) is visible by the slides' V·N ≥ 0 and hidden by the
+# strict textbook test: both are right unless the problem fixes ``edge_on``.
+READINGS = (
+    Reading({"edge_on": "hidden"},
+            vi="V·N = 0: mặt được nhìn đúng theo cạnh; theo bài giảng (V·N ≥ 0) mặt nhìn thấy, "
+               "theo kiểm tra chặt (V·N > 0) mặt khuất — cả hai cách hiểu đều được chấp nhận",
+            en="V·N = 0: the face is seen exactly edge-on; by the slides' V·N ≥ 0 it is visible, "
+               "by the strict test V·N > 0 it is hidden — both readings are accepted",
+            parts=("visible", "hidden", "faces.*.status")),
+)
 SET_PARTS = ("visible", "hidden", "edge_on", "degenerate")
 
 
@@ -142,7 +154,7 @@ class _Backface:
                 return Noted("degenerate", "degenerate_face", (F,))
             if vn == 0:
                 verdict = self.conv["edge_on"]
-                return Noted("edge_on" if verdict == "edge_on" else verdict, "edge_on_face", (F, verdict))
+                return Noted(verdict, f"edge_on_face.{verdict}", (F,))
             return "visible" if sign * vn > 0 else "hidden"
         rule = f"backface_test.{self.conv['view_vector']}.{self.conv['edge_on']}"
         return self.d.step(f"faces.{F}.status", rule, compute, inputs={"V·N": vn},
@@ -150,7 +162,9 @@ class _Backface:
 
     def collect(self, which):
         statuses = {F: self.status(F) for F in self.faces}
-        return self.d.step(which, "collect_faces", lambda: [F for F, s in statuses.items() if s == which],
+        # the slides' test is V·N ≥ 0: by default an edge-on face is visible and also listed as edge-on
+        members = {which} | ({"edge_on"} if which == "visible" and self.conv["edge_on"] == "edge_on" else set())
+        return self.d.step(which, "collect_faces", lambda: [F for F, s in statuses.items() if s in members],
                            inputs={}, params={"which": which})
 
     def flipped(self):

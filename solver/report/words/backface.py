@@ -28,13 +28,13 @@ RULES: dict[str, dict[str, str]] = {
                                       "vi": "Véc tơ hướng nhìn (chiếu song song), theo hướng nhìn",
                                       "formula": "V = d"},
     "backface_test.to_eye.edge_on": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
-                      "formula": "visible if V · N > 0, edge-on if V · N = 0, hidden if V · N < 0", "formula_vi": "nhìn thấy nếu V · N > 0, theo cạnh nếu V · N = 0, khuất nếu V · N < 0"},
+                      "formula": "visible iff V · N ≥ 0 (the slides); V · N = 0: seen edge-on, still visible", "formula_vi": "nhìn thấy khi và chỉ khi V · N ≥ 0 (bài giảng); V · N = 0: nhìn theo cạnh, vẫn nhìn thấy"},
     "backface_test.to_eye.hidden": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
                       "formula": "visible iff V · N > 0 (strict test)", "formula_vi": "nhìn thấy khi và chỉ khi V · N > 0 (kiểm tra chặt)"},
     "backface_test.to_eye.visible": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
                       "formula": "visible iff V · N ≥ 0", "formula_vi": "nhìn thấy khi và chỉ khi V · N ≥ 0"},
     "backface_test.from_eye.edge_on": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
-                      "formula": "visible if V · N < 0, edge-on if V · N = 0, hidden if V · N > 0", "formula_vi": "nhìn thấy nếu V · N < 0, theo cạnh nếu V · N = 0, khuất nếu V · N > 0"},
+                      "formula": "visible iff V · N ≤ 0; V · N = 0: seen edge-on, still visible", "formula_vi": "nhìn thấy khi và chỉ khi V · N ≤ 0; V · N = 0: nhìn theo cạnh, vẫn nhìn thấy"},
     "backface_test.from_eye.hidden": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
                       "formula": "visible iff V · N < 0 (strict test)", "formula_vi": "nhìn thấy khi và chỉ khi V · N < 0 (kiểm tra chặt)"},
     "backface_test.from_eye.visible": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
@@ -53,8 +53,12 @@ NOTES: dict[str, dict[str, str]] = {
                         "vi": "N hướng vào trong vật thể: đã đảo chiều (mặt được liệt kê theo chiều kim đồng hồ nhìn từ ngoài)"},
     "degenerate_face": {"en": "face {0} has no normal: it is degenerate and cannot be tested",
                         "vi": "mặt {0} không có véc tơ pháp tuyến: mặt suy biến, không kiểm tra được"},
-    "edge_on_face": {"en": "V · N = 0: face {0} is seen exactly edge-on (reported as {1})",
-                     "vi": "V · N = 0: mặt {0} được nhìn đúng theo cạnh (kết luận: {1})"},
+    "edge_on_face.edge_on": {"en": "V · N = 0: face {0} is seen exactly edge-on; by the slides' V · N ≥ 0 it counts as visible",
+                             "vi": "V · N = 0: mặt {0} được nhìn đúng theo cạnh; theo điều kiện V · N ≥ 0 của bài giảng, mặt được coi là nhìn thấy"},
+    "edge_on_face.hidden": {"en": "V · N = 0: face {0} is seen exactly edge-on; the strict test counts it as hidden",
+                            "vi": "V · N = 0: mặt {0} được nhìn đúng theo cạnh; theo kiểm tra chặt, mặt bị coi là khuất"},
+    "edge_on_face.visible": {"en": "V · N = 0: face {0} is seen exactly edge-on; it counts as visible",
+                             "vi": "V · N = 0: mặt {0} được nhìn đúng theo cạnh; mặt được coi là nhìn thấy"},
 }
 
 WARNINGS: dict[str, dict[str, str]] = {
@@ -80,8 +84,8 @@ CONVENTION: dict[tuple[str, object], dict[str, str]] = {
         "en": "View vector V = v₁ − P, from the eye toward the face: visible iff V · N ≤ 0.",
         "vi": "Véc tơ hướng nhìn V = v₁ − P, từ điểm nhìn tới mặt: nhìn thấy khi V · N ≤ 0."},
     ("edge_on", "edge_on"): {
-        "en": "Visible iff V · N ≥ 0 (the slides' cos θ ≥ 0); V · N = 0 is reported as edge-on.",
-        "vi": "Nhìn thấy khi V · N ≥ 0 (cos θ ≥ 0 trong bài giảng); V · N = 0 được báo là nhìn theo cạnh."},
+        "en": "Visible iff V · N ≥ 0 (the slides' cos θ ≥ 0); a face with V · N = 0 is visible and is also listed as seen edge-on.",
+        "vi": "Nhìn thấy khi V · N ≥ 0 (cos θ ≥ 0 trong bài giảng); mặt có V · N = 0 vẫn nhìn thấy và được liệt kê thêm là nhìn theo cạnh."},
     ("edge_on", "hidden"): {
         "en": "Strict test (Hearn & Baker): a face with V · N = 0 is hidden.",
         "vi": "Kiểm tra chặt (Hearn & Baker): mặt có V · N = 0 bị coi là khuất."},
