@@ -336,7 +336,7 @@ FAILURES = [
     (LAMBERT, "N", "(1, 2, 3", 1),             # unclosed bracket
     (LAMBERT, "N", "(1,2,3) + 1", 9),          # only /k or *k may follow a vector
     (LAMBERT, "N", "(1,1,1)/0", 9),            # a zero scale: the divisor 0, as in expr (1/0 points at 0)
-    (LAMBERT, "N", "1, 2, 3", 1),              # no brackets
+    (LAMBERT, "N", "1 2 3", 1),                # no brackets, no separators (issue 9 reads "1, 2, 3")
     (PYRAMID, "visible", "ABE, A$D", 7),       # '$' in a face name
     (PYRAMID, "visible", "  ABE, A$D", 9),
     (PYRAMID, "visible", "ABE, AED, (CDE", 11),   # '(' inside the list

@@ -74,6 +74,20 @@ def is_undefined_word(text: str) -> bool:
     return text.strip().lower().rstrip(".") in _UNDEFINED_WORDS
 
 
+_VULGAR = {"½": "1/2", "⅓": "1/3", "⅔": "2/3", "¼": "1/4", "¾": "3/4", "⅕": "1/5", "⅖": "2/5", "⅗": "3/5",
+           "⅘": "4/5", "⅙": "1/6", "⅚": "5/6", "⅐": "1/7", "⅛": "1/8", "⅜": "3/8", "⅝": "5/8", "⅞": "7/8",
+           "⅑": "1/9", "⅒": "1/10"}
+_VULGAR_RE = re.compile(r"(\d*)([" + "".join(_VULGAR) + "])")
+
+
+def _unicode_fractions(t: str) -> str:
+    """``−½`` is −(1/2) and ``1½`` is (1 + 1/2), as a reader takes them; ``⁄`` is a fraction bar."""
+    t = t.replace("⁄", "/")
+    if not any(ch in _VULGAR for ch in t):
+        return t
+    return _VULGAR_RE.sub(lambda m: f"({m[1]} + {_VULGAR[m[2]]})" if m[1] else f"({_VULGAR[m[2]]})", t)
+
+
 @lru_cache(maxsize=65536)
 def number(text: str, angle: bool = False) -> Number | UndefinedAnswer:
     """A scalar answer; ``angle`` lets a trailing ° mean degrees as written (60° is 60)."""
@@ -82,7 +96,7 @@ def number(text: str, angle: bool = False) -> Number | UndefinedAnswer:
         return UndefinedAnswer(t)
     if angle and t.endswith("°"):
         t = t[:-1].rstrip()
-    ev = _evaluate(text, t)
+    ev = _evaluate(text, _unicode_fractions(t))
     return Number(t, ev.value, ev.exact_form, ev.half_ulp)
 
 
@@ -111,6 +125,8 @@ def vector(text: str, dims: int) -> Vector | UndefinedAnswer:
     if is_undefined_word(t):
         return UndefinedAnswer(t)
     base = len(text) - len(text.lstrip())          # where t starts in the text as typed
+    if not any(c in _BRACKETS for c in t):          # 6i + 2j − 5k, or 1, 1, 1 when the count tells
+        return _unbracketed(text, t, base, dims)
     start, end = _bracket_span(text, t, base)
     inner = t[start + 1:end]
     comps = [_number_at(text, piece, base + start + 1 + at)
@@ -119,6 +135,32 @@ def vector(text: str, dims: int) -> Vector | UndefinedAnswer:
     if scale is not None:
         comps = [Number(c.text, c.value * scale.value, c.exact_form and scale.exact_form, None) for c in comps]
     return Vector(t, tuple(comps))
+
+
+_IJK_TERM = re.compile(r"\s*([+\-−]?)\s*([^ijk+\-−]*?)\s*([ijk])\b")
+
+
+def _unbracketed(original: str, t: str, base: int, dims: int) -> Vector:
+    """A vector without brackets: ``6i + 2j − 5k`` (3D), or its components alone when their
+    count is the part's (``1, 1, 1``; ``0,5; 0,5; 0``)."""
+    if dims == 3 and re.fullmatch(r"[\d\s.,/√()+\-−*·ijk]+", t) and re.search(r"[ijk]", t):
+        comps = {"i": None, "j": None, "k": None}
+        pos = 0
+        for m in _IJK_TERM.finditer(t):
+            if m.start() != pos or comps[m[3]] is not None:
+                break
+            coef = m[2].strip().rstrip("*·").strip() or "1"
+            n = _number_at(original, coef, base + m.start(2))
+            comps[m[3]] = Number(m[0].strip(), -n.value if m[1] in "-−" and m[1] else n.value, n.exact_form, n.half_ulp)
+            pos = m.end()
+        if pos == len(t) and any(c is not None for c in comps.values()):
+            zero = Number("0", 0.0, True, None)
+            return Vector(t, tuple(comps[a] or zero for a in "ijk"))
+        _fail(original, base + pos, "cannot read the vector: write it as (x; y; z) or xi + yj + zk")
+    parts = _split_at(t, ";", top_level=False) if ";" in t else _split_at(t, ",", top_level=True)
+    if len(parts) == dims and all(p.strip() for p, _ in parts) and not (";" not in t and re.search(r"\d,\d", t)):
+        return Vector(t, tuple(_number_at(original, p, base + at) for p, at in parts))
+    return _fail(original, base, "a vector is written in brackets, e.g. (1; 2; 3)")
 
 
 def _number_at(original: str, piece: str, offset: int) -> Number:
@@ -213,7 +255,7 @@ _NAME_SEP = re.compile(r"[\s,;/|>→←<&+]+|\bvà\b|\band\b|->|=>", re.IGNORECA
 
 # Words students put around names: "mặt AED, CDE", "face P2", "các mặt …", "polygons S, T"
 _NAME_FILLERS = {"mặt", "các", "những", "là", "gồm", "face", "faces", "polygon", "polygons", "đa", "giác",
-                 "surface", "surfaces", "the", "are", "is", "thứ", "tự", "vẽ", "order", "plane", "mặt phẳng"}
+                 "surface", "surfaces", "the", "are", "is", "thứ", "tự", "vẽ", "order", "plane", "phẳng", "planes"}
 
 
 @lru_cache(maxsize=65536)

@@ -26,6 +26,7 @@ from ..solve import Solution, derive, solve
 from ..topics import topic_module
 from . import answers as A
 from . import compare as C
+from . import working
 from .misconceptions import mistakes_for
 from .words import feedback, reason
 
@@ -33,12 +34,17 @@ VERDICTS = ("correct", "partial", "incorrect", "invalid", "missing", "error")
 _VECTOR_NAMES = {"N", "n", "V", "L", "sum", "cross", "N_P", "N_Q", "N_M", "n_M", "vertex_normal", "plane", "R"}
 _ORDER_PARTS = {"sorted", "draw_order"}
 _SET_PARTS = {"visible", "hidden", "edge_on", "degenerate", "flipped"}
+_VISIBLE_WORDS = {"visible", "nhìn thấy", "thấy", "nhin thay", "thay", "seen", "front", "thấy được", "nhìn thấy được",
+                  "mặt trước", "front face", "is visible", "được nhìn thấy", "hiện", "hiển thị"}
 _STATUS_WORDS = {
-    "visible": {"visible", "nhìn thấy", "thấy", "nhin thay", "thay", "seen", "front"},
-    "hidden": {"hidden", "khuất", "bị khuất", "khuat", "bi khuat", "invisible", "không thấy", "back"},
+    "visible": _VISIBLE_WORDS,
+    "hidden": {"hidden", "khuất", "bị khuất", "khuat", "bi khuat", "invisible", "không thấy", "back", "bị che",
+               "bị che khuất", "che khuất", "không nhìn thấy", "không thấy được", "mặt sau", "back face", "back-face",
+               "is hidden", "culled", "bị loại", "ẩn", "bị ẩn"},
     # by the slides' V·N ≥ 0 a face seen edge-on is visible: "visible" is right for it
     "edge_on": {"edge_on", "edge-on", "edge on", "theo cạnh", "nhìn theo cạnh", "nhìn thấy theo cạnh",
-                "visible", "nhìn thấy", "thấy", "nhin thay", "thay", "seen", "front"},
+                "song song với hướng nhìn", "song song hướng nhìn", "nhìn đúng theo cạnh", "parallel to the view",
+                "seen edge-on", "v·n = 0", "v.n = 0"} | _VISIBLE_WORDS,
     "degenerate": {"degenerate", "suy biến", "suy bien"},
 }
 
@@ -227,7 +233,7 @@ class Grader:
         return result
 
     def _grade_fresh(self, problem, part, text, exact, cfg, relevant) -> tuple[GradeResult, object]:
-        lang, max_score = self.lang, cfg.max_score(part)
+        lang, max_score, work = self.lang, cfg.max_score(part), None
         if part not in exact.answers:
             return GradeResult(part, 0.0, max_score, "invalid",
                                feedback("unknown_part", lang, problem=problem.id, part=part), ""), None
@@ -238,12 +244,18 @@ class Grader:
         kind = part_kind(part, value)
         if kind == "unsupported":   # a record (tests, splits): shown, not graded, not counted
             return GradeResult(part, 0.0, 0.0, "invalid", feedback("not_graded", lang), expected_text), None
+        typed = text if isinstance(text, str) else str(text)
         try:
-            ans = self._parse(kind, text, value, problem)
+            work = working.read(A.clean(typed), chain=kind in _CHAIN_KINDS) if kind != "table" else None
+            ans = self._parse(kind, work.answer if work else typed, value, problem)
         except AnswerParseError as err:
+            if work is not None:   # place the error in the answer as typed
+                err = AnswerParseError(typed, err.offset + work.offset + _lead_spaces(typed), err.reason)
             msg = feedback("invalid", lang, reason=reason(err.reason, lang), pos=err.offset + 1, pointer=_pointer(err))
             return GradeResult(part, 0.0, max_score, "invalid", msg, expected_text), None
         score, code, params = self._compare(kind, ans, value, problem, cfg, exact, part)
+        if work is not None and work.members:
+            score, code, params = self._check_working(kind, work, ans, value, (score, code, params), cfg, exact, part)
         reading = self._reading(problem, part, kind, ans, cfg, value, score)
         if reading is not None:   # another reading of the lecture, right unless the problem fixes it
             score, code, params = reading
@@ -251,8 +263,8 @@ class Grader:
             ecf = self._ecf(problem, part, kind, ans, cfg, relevant)
             if ecf is not None:
                 score, code, params = max(score, cfg.ecf_credit), "ecf", {"part": ", ".join(ecf)}
-        if score < 1.0 and code != "ecf":
-            mist = self._misconception(problem, part, kind, ans, cfg)
+        if score < 1.0 and code not in ("ecf", "working_slip"):
+            mist = self._misconception(problem, part, kind, ans, cfg, exact)
             if mist is not None:   # a value from a wrong rule earns nothing; a partly right order keeps its share
                 if kind in ("faces", "order", "table"):
                     mist = f"{mist} ({feedback(code, self.lang, **{'expected': expected_text, **params})})"
@@ -290,9 +302,9 @@ class Grader:
             return ans
         if kind == "order":
             ans = A.names(text)
-            known = {n.lower() for n in _labels(problem, value)}
-            _known(text, ans.items, lambda x: x.lower() in known, "unknown name in the order")
-            return ans
+            known = {_name_key(n): n for n in _labels(problem, value)}
+            _known(text, ans.items, lambda x: _name_key(x) in known, "unknown name in the order")
+            return A.Names(ans.text, tuple(known[_name_key(x)] for x in ans.items))
         if kind == "table":
             ans = A.table(text)
             labels = {n.lower() for n in _labels(problem, ())}
@@ -305,11 +317,39 @@ class Grader:
                             raise AnswerParseError(text, max(0, text.find(cell)) + err.offset, err.reason) from None
             return ans
         word = A.word(text)
-        if kind == "status" and not any(word in words for words in _STATUS_WORDS.values()):
-            raise AnswerParseError(text, 0, "not a verdict: expected visible, hidden, edge-on or degenerate")
-        if kind == "label" and word not in {n.lower() for n in _labels(problem, (value,))}:
-            raise AnswerParseError(text, 0, f"unknown surface {text.strip()[:40]!r}")
+        if kind == "status":
+            word = word.rstrip(".!")
+            if not any(word in words for words in _STATUS_WORDS.values()):
+                raise AnswerParseError(text, 0, "not a verdict: expected visible, hidden, edge-on or degenerate")
+        if kind == "label":
+            known = {_name_key(n): n.lower() for n in _labels(problem, (value,))}
+            named = A.names(text).items     # "mặt P2", "face P_2", "P2."
+            if len(named) != 1 or _name_key(named[0]) not in known:
+                raise AnswerParseError(text, 0, f"unknown surface {text.strip()[:40]!r}")
+            return known[_name_key(named[0])]
         return word
+
+    def _check_working(self, kind, work, ans, value, judged, cfg, sol, part):
+        """Members of the chain that can be evaluated must agree with the answer: a slip in
+        the working costs the credit of a right final value (partial) and is named; a right
+        working before a wrong final value is named too."""
+        score, code, params = judged
+        for member, _ in work.members:
+            try:
+                m = self._parse(kind, member, value, None)
+            except (AnswerParseError, TypeError, AttributeError):
+                continue   # a formula with names (Ia·ka): nothing to check
+            if isinstance(m, A.UndefinedAnswer) or isinstance(ans, A.UndefinedAnswer):
+                continue
+            if _agrees(m, ans, cfg.tolerance):
+                continue
+            if score >= 1.0:
+                return cfg.tolerance.partial, "working_slip", {"member": member, "answer": work.answer}
+            if isinstance(value, Undefined):
+                break
+            right = self._compare(kind, m, value, None, cfg, sol, part)[0] >= 1.0
+            return 0.0, "last_step_wrong" if right else "working_disagrees", {"member": member, "answer": work.answer}
+        return score, code, params
 
     def _float(self, sol, part, value):
         """The solver's value in floats, converted once per solution and part."""
@@ -371,6 +411,24 @@ class Grader:
         score, _, _ = self._compare(kind, ans, value, problem, cfg, sol, part)
         return score >= 1.0
 
+    def _same_as_right(self, kind, value, problem, cfg, wrong, exact, part) -> bool:
+        """Does a wrong rule give the right value for ``part`` (a directional light has no 1/d²)?"""
+        key = (id(wrong), part, "same")
+        same = self._floats.get(key)
+        if same is None:
+            right = exact.answers.get(part)
+            if isinstance(value, Undefined) or isinstance(right, Undefined):
+                same = isinstance(value, Undefined) and isinstance(right, Undefined)
+            elif kind not in ("number", "angle", "vector", "normal", "plane"):
+                same = value == right
+            else:
+                a, b = self._float(wrong, part, value), self._float(exact, part, right)
+                a, b = (a if isinstance(a, tuple) else (a,)), (b if isinstance(b, tuple) else (b,))
+                scale = max(1e-300, max(abs(x) for x in b))
+                same = len(a) == len(b) and all(abs(x - y) <= 1e-9 * scale for x, y in zip(a, b))
+            self._floats[key] = same
+        return same
+
     def _ecf(self, problem, part, kind, ans, cfg, subs):
         """Does the answer follow from the student's own earlier values (those it depends on)?"""
         try:
@@ -414,16 +472,38 @@ class Grader:
                 return found
         return None
 
-    def _misconception(self, problem, part, kind, ans, cfg):
+    def _misconception(self, problem, part, kind, ans, cfg, exact):
         for m in mistakes_for(problem):
             try:
                 wrong = self.solution(problem, mistake=m.conventions)
             except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
                 continue
             value = wrong.answers.get(part)
-            if value is not None and self._matches(kind, ans, value, problem, cfg, wrong, part):
+            if value is None or self._same_as_right(kind, value, problem, cfg, wrong, exact, part):
+                continue   # this wrong rule changes nothing here: it explains no wrong answer
+            if self._matches(kind, ans, value, problem, cfg, wrong, part):
                 return getattr(m, self.lang)
         return None
+
+
+_CHAIN_KINDS = {"number", "angle", "vector", "normal"}
+
+
+def _lead_spaces(text: str) -> int:
+    return len(text) - len(text.lstrip())
+
+
+def _agrees(member, ans, tol: C.Tolerance) -> bool:
+    """A member equals the answer it leads to: within tolerance, or the answer is the member
+    rounded to the digits written (2,1036 after 9·0,25·0,9349 = 2,103525)."""
+    if isinstance(member, A.Number) and isinstance(ans, A.Number):
+        pair = [(member, ans)]
+    elif isinstance(member, A.Vector) and isinstance(ans, A.Vector) and len(member.components) == len(ans.components):
+        pair = list(zip(member.components, ans.components))
+    else:
+        return False
+    return all(C.close(m.value, a.value, tol) or (a.half_ulp is not None and abs(m.value - a.value) <= a.half_ulp * 1.000001)
+               for m, a in pair)
 
 
 def _same_value(a, b) -> bool:
@@ -476,6 +556,11 @@ def _face_canon(problem: Problem):
             return token
         return by_key.get(_cyclic_key(verts), token)
     return canon
+
+
+def _name_key(name: str) -> str:
+    """P2, p2 and P_2 are one name (and P.1, P_1 one piece)."""
+    return name.lower().replace("_", "").replace(".", "")
 
 
 def _labels(problem: Problem, extra) -> set[str]:

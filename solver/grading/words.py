@@ -44,6 +44,12 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "unknown_part": {"en": "problem {problem} has no part {part}", "vi": "bài toán {problem} không có câu {part}"},
     "not_graded": {"en": "this part is not graded automatically", "vi": "câu này không được chấm tự động"},
     "misconception": {"en": "{message}", "vi": "{message}"},
+    "working_slip": {"en": "the final value {answer} is right, but a step of your working is not: {member} does not equal it",
+                     "vi": "giá trị cuối {answer} đúng, nhưng một bước trong lời giải chưa đúng: {member} không bằng giá trị đó"},
+    "last_step_wrong": {"en": "your working {member} is right, but the value you concluded, {answer}, does not equal it: expected {expected}",
+                        "vi": "phần tính {member} đúng, nhưng kết quả {answer} không bằng nó: đáp số là {expected}"},
+    "working_disagrees": {"en": "the members of your chain disagree: {member} does not equal {answer}; expected {expected}",
+                          "vi": "các vế trong chuỗi bằng nhau không khớp: {member} không bằng {answer}; đáp số là {expected}"},
     "reading": {"en": "correct: {message}", "vi": "đúng: {message}"},
     "internal_error": {"en": "this answer could not be graded (internal error {name}); please report it",
                        "vi": "không chấm được câu trả lời này (lỗi nội bộ {name}); xin hãy báo lại"},
@@ -54,9 +60,9 @@ FEEDBACK: dict[str, dict[str, str]] = {
 _REASONS_VI = [
     (r"unexpected character (.+) in a name", r"ký tự không hợp lệ \1 trong tên"),
     (r"unexpected character (.+)", r"ký tự không hợp lệ \1"),
+    (r"unknown name in the order (.+)", r"tên không có trong bài \1"),
     (r"unknown name (.+)", r"tên không xác định \1"),
     (r"unknown face (.+)", r"không có mặt \1"),
-    (r"unknown name in the order (.+)", r"tên không có trong bài \1"),
     (r"not a verdict: expected .+", "không phải kết luận: cần nhìn thấy, khuất, theo cạnh hoặc suy biến"),
     (r"unknown surface (.+)", r"không có mặt \1"),
     (r"syntax error", "lỗi cú pháp"),
@@ -89,6 +95,8 @@ _REASONS_VI = [
     (r"(\w+) needs an argument between -1 and 1", r"\1 cần đối số trong khoảng [-1; 1]"),
     (r"outside the function's domain", "ngoài miền xác định của hàm"),
     (r"not text", "không phải văn bản"),
+    (r"cannot read the vector: write it as \(x; y; z\) or xi \+ yj \+ zk",
+     "không đọc được véc tơ: hãy viết (x; y; z) hoặc xi + yj + zk"),
 ]
 
 
@@ -103,5 +111,12 @@ def reason(text: str, lang: str) -> str:
     return text
 
 
+def _shown(v, lang: str) -> str:
+    """A parameter as the reader's language writes it (0,001 in Vietnamese)."""
+    if isinstance(v, float) and lang == "vi":
+        return f"{v:g}".replace(".", ",")
+    return f"{v:g}" if isinstance(v, float) else str(v)
+
+
 def feedback(code: str, lang: str, **params) -> str:
-    return FEEDBACK[code][lang].format(**{k: str(v) for k, v in params.items()})
+    return FEEDBACK[code][lang].format(**{k: _shown(v, lang) for k, v in params.items()})
