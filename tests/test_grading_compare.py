@@ -187,10 +187,11 @@ PRECISION = [
     ("2.10355", "correct", 1.0),
     ("2.104", "correct", 1.0),        # 2.1035533 rounds to 2.104
     ("2,1036", "correct", 1.0),
-    ("2.1", "partial", 0.5),          # right, but 2 significant figures only (0.16 % off > 0.1 %)
-    ("2.10", "partial", 0.5),
-    ("2.1030", "incorrect", 0.0),     # within 0.1 %, but the 4th decimal is wrong (…36)
-    ("2.103", "incorrect", 0.0),      # 2.1035533 rounds to 2.104, not 2.103
+    ("2.1", "partial", 0.5),          # the value rounded to 1 decimal only (exam rounding: 2 decimals)
+    ("2.10", "correct", 1.0),         # rounded to 2 decimals: the exam's rounding (issue 9)
+    ("2.1030", "correct", 1.0),       # within 0.1 %: never below the coarser 2.10 (issue 9)
+    ("2.103", "correct", 1.0),        # truncated to 3 decimals, and within 0.1 %
+    ("2.11", "incorrect", 0.0),       # neither rounding nor truncation of 2.1035533, 0.3 % off
     ("2.2", "incorrect", 0.0),
     ("2", "incorrect", 0.0),
     ("-2.1036", "incorrect", 0.0),
@@ -206,10 +207,10 @@ def test_precision_of_the_lambert_intensity(en, text, verdict, score):
 
 
 def test_too_few_digits_says_so(en, vi):
-    assert "more significant figures" in en.grade_part(LAMBERT, "I", "2.1").feedback
-    assert "chữ số có nghĩa" in vi.grade_part(LAMBERT, "I", "2.1").feedback
-    wrong = en.grade_part(LAMBERT, "I", "2.1030")
-    assert "digits" in wrong.feedback and "(7 + √2)/4" in wrong.feedback
+    assert "2 decimals or 3 significant figures" in en.grade_part(LAMBERT, "I", "2.1").feedback
+    assert "2 chữ số thập phân hoặc 3 chữ số có nghĩa" in vi.grade_part(LAMBERT, "I", "2.1").feedback
+    wrong = en.grade_part(LAMBERT, "I", "2.11")
+    assert wrong.verdict == "incorrect" and "(7 + √2)/4" in wrong.feedback
 
 
 def test_gouraud_seed_example(en):
@@ -322,7 +323,9 @@ def test_unit_vector_part(en):
     assert en.grade_part(LAMBERT, "n", "(0.577; 0.577; 0.577)").verdict == "correct"
     assert en.grade_part(LAMBERT, "n", "(0,5774; 0,5774; 0,5774)").verdict == "correct"
     assert en.grade_part(LAMBERT, "n", "(1,1,1)/sqrt(3)").verdict == "correct"
-    r = en.grade_part(LAMBERT, "n", "(0,58; 0,58; 0,58)")       # right to 2 places only
+    r = en.grade_part(LAMBERT, "n", "(0,58; 0,58; 0,58)")       # rounded to 2 decimals: the exam's rounding
+    assert (r.verdict, r.score) == ("correct", 1.0)
+    r = en.grade_part(LAMBERT, "n", "(0,6; 0,6; 0,6)")          # 1 decimal only
     assert (r.verdict, r.score) == ("partial", 0.5)
 
 
@@ -405,9 +408,22 @@ def test_face_statuses(en):
 
 # --- orders ----------------------------------------------------------------------------------
 
-def test_draw_order_partial(en):
+def test_wrong_painting_order_scores_zero_and_names_the_pair(en):
+    # P has z = 1 + x/2: over Q's x in [8, 10] z_P is 5 to 6 > 4 = z_Q, so P lies behind Q there and
+    # must be drawn first; Q, P paints P over Q (issue 9: a wrong picture scores 0)
     r = en.grade_part(DEPTHSORT, "draw_order", "Q, P")
-    assert r.verdict == "partial" and "1" in r.feedback
+    assert (r.verdict, r.score) == ("incorrect", 0.0) and "Q is drawn before P" in r.feedback
+
+
+def test_subsequence_credit_for_painting_orders_is_an_option(en):
+    p = inline("ds-lcs", "depthsort", """
+[grading]
+order_credit = "subsequence"
+[given]
+polygons = { P = [[0, 0, 1], [10, 0, 6], [10, 2, 6], [0, 2, 1]], Q = [[8, 0, 4], [10, 0, 4], [10, 2, 4], [8, 2, 4]] }
+""")
+    r = en.grade_part(p, "draw_order", "Q, P")
+    assert r.verdict == "partial" and r.score == pytest.approx(0.5)
 
 
 def test_sorted_by_key_is_not_a_painting_order(en):
@@ -603,3 +619,14 @@ def test_expected_is_always_given(en):
     for problem, part in [(LAMBERT, "I"), (PYRAMID, "visible"), (GOURAUD, "I"), (VECTORS, "cross")]:
         for text in ("", "zzz", "1"):
             assert en.grade_part(problem, part, text).expected
+
+
+def test_the_slides_formula_gets_the_credit_the_problem_gives(en):
+    # gouraud-mesh-two-faces with Σ/k not renormalized: N_B = ((0,0,1) + (−3/5,0,4/5))/2 = (−3/10, 0, 9/10),
+    # cos = 9/10, I_B = 10 · 1/2 · 9/10 = 4.5; I at P(1, 1) = (5 + 4.5)/2 = 4.75 (right: 5/2 + 3√10/4 ≈ 4.872)
+    body = (ROOT / "problems" / "gouraud-mesh-two-faces.toml").read_text(encoding="utf-8")
+    plain = parse_problem(body, "<mesh>")
+    given = parse_problem(body.replace("[given]", "[grading]\nrule_credit = { mean_normal = 0.5 }\n[given]"), "<mesh2>")
+    r0, r1 = en.grade_part(plain, "I", "4.75"), en.grade_part(given, "I", "4.75")
+    assert (r0.verdict, r0.score) == ("incorrect", 0.0) and "renormalize" in r0.feedback
+    assert (r1.verdict, r1.score) == ("partial", 0.5) and "renormalize" in r1.feedback

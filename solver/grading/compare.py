@@ -18,6 +18,8 @@ class Tolerance:
     rtol: float = 1e-3          # relative tolerance
     atol: float = 1e-6          # absolute floor, for answers near zero
     partial: float = 0.5        # credit for a right value in the wrong form / too few digits
+    decimals: int = 2           # exam rounding: 2 decimals …
+    sig_figs: int = 3           # … or 3 significant figures is a right answer
 
 
 def close(a: float, e: float, tol: Tolerance, scale: float | None = None) -> bool:
@@ -25,29 +27,49 @@ def close(a: float, e: float, tol: Tolerance, scale: float | None = None) -> boo
     return abs(a - e) <= max(tol.rtol * ref, tol.atol)
 
 
-def _judge(within: bool, precise: bool | None, exact_ok: bool, tol: Tolerance) -> tuple[float, str, dict]:
-    """Within tolerance AND as precise as the digits written (``precise`` is None when the
-    answer is no lone decimal); partial credit for the wrong form or too few digits."""
-    if within and precise is not False:
+def _digits(ans: Number) -> tuple[int, int]:
+    """(decimals, significant figures) of a lone decimal as written (0,012: 3 and 2)."""
+    d = max(0, round(-math.log10(2 * ans.half_ulp)))
+    lead = math.floor(math.log10(abs(ans.value))) + 1 if ans.value else 1 - d
+    return d, d + lead
+
+
+def _rounding(ans: Number, expected: float) -> bool:
+    """The expected value rounded, or truncated, to the places the student wrote."""
+    gap = abs(ans.value - expected)
+    tiny = 1e-9 * ans.half_ulp + 4e-16 * abs(expected)
+    truncated = abs(ans.value) <= abs(expected) + tiny and (ans.value >= 0) == (expected >= 0)
+    return gap <= ans.half_ulp + tiny or (truncated and gap < 2 * ans.half_ulp + tiny)
+
+
+def _precision(ans: Number, expected: float, tol: Tolerance) -> str | None:
+    """For a lone decimal outside the tolerance: "enough" when it is the exam rounding (or
+    truncation) of the value to 2 decimals or 3 significant figures, "coarse" one digit
+    short of that, None otherwise (a wrong value, or not a lone decimal)."""
+    if ans.half_ulp is None or not _rounding(ans, expected):
+        return None
+    d, sf = _digits(ans)
+    if sf >= tol.sig_figs or (d >= tol.decimals and sf >= tol.sig_figs - 1):
+        return "enough"
+    if sf >= tol.sig_figs - 1 or d >= tol.decimals - 1:
+        return "coarse"
+    return None
+
+
+def _judge_number(ans: Number, expected: float, tol: Tolerance, exact_ok: bool,
+                  scale: float | None = None) -> tuple[float, str, dict]:
+    """Within the tolerance, or the exam rounding of the value: right (an answer within the
+    tolerance is never worth less than a coarser one); one digit short: partial, with the
+    reason; else wrong."""
+    if close(ans.value, expected, tol, scale) or (abs(expected) >= tol.atol and _precision(ans, expected, tol) == "enough"):
         return (1.0, "correct", {}) if exact_ok else (tol.partial, "exact_required", {})
-    if precise:
-        return tol.partial, "too_few_digits", {"rtol": tol.rtol}
-    if within:
-        return 0.0, "digits_wrong", {}
+    if abs(expected) >= tol.atol and _precision(ans, expected, tol) == "coarse":
+        return tol.partial, "too_few_digits", {"decimals": tol.decimals, "sig_figs": tol.sig_figs}
     return 0.0, "wrong_value", {}
 
 
-def _precise(ans: Number, expected: float, tol: Tolerance | None = None) -> bool | None:
-    """Within half a unit in the last place the student wrote (None: not a lone decimal, or an
-    expected value below the absolute floor, where only the floor counts)."""
-    if ans.half_ulp is None or (tol is not None and abs(expected) < tol.atol):
-        return None
-    return abs(ans.value - expected) <= ans.half_ulp * (1 + 1e-9) + 4e-16 * abs(expected)
-
-
 def number(ans: Number, expected: float, tol: Tolerance, exact_required: bool = False) -> tuple[float, str, dict]:
-    return _judge(close(ans.value, expected, tol), _precise(ans, expected, tol),
-                  ans.exact_form or not exact_required, tol)
+    return _judge_number(ans, expected, tol, ans.exact_form or not exact_required)
 
 
 def vector(ans: Vector, expected: tuple, tol: Tolerance, direction_only: bool = False,
@@ -63,8 +85,7 @@ def vector(ans: Vector, expected: tuple, tol: Tolerance, direction_only: bool = 
     scale = math.sqrt(sum(x * x for x in expected)) or 1.0
     worst = (1.0, "correct", {})
     for i, (c, e) in enumerate(zip(ans.components, expected), start=1):
-        within = close(c.value, e, tol, scale)
-        score, code, params = _judge(within, _precise(c, e, tol), True, tol)
+        score, code, params = _judge_number(c, e, tol, True, scale)
         if score == 0.0:                   # a wrong component decides, whatever the others
             return 0.0, "component_wrong", {"i": i}
         if score < worst[0]:
@@ -104,14 +125,26 @@ def face_set(ans: Names, expected: list[str], canon) -> tuple[float, str, dict]:
     return score, "set_partial", {"missing": ", ".join(missing) or "—", "extra": ", ".join(sorted(extra)) or "—"}
 
 
-def order(ans: Names, expected: list[str], acceptable) -> tuple[float, str, dict]:
-    """An order: right if acceptable; else credit by the longest correctly ordered subsequence."""
+def order(ans: Names, expected: list[str], acceptable, must_precede=None,
+          credit: str = "picture") -> tuple[float, str, dict]:
+    """An order: right if acceptable. A painting order (``must_precede``: the pairs (a, b), a
+    drawn before b) that is not acceptable draws a wrong picture: 0, naming the first pair
+    drawn the wrong way round, unless ``credit`` is "subsequence"; other orders get credit
+    by the longest correctly ordered subsequence."""
     by_lower = {e.lower(): e for e in expected}
     got = [by_lower.get(x.lower(), x) for x in ans.items]
     if got == list(expected):
         return 1.0, "correct", {}
     if sorted(got) == sorted(expected) and acceptable is not None and acceptable(got):
         return 1.0, "order_acceptable", {}
+    if must_precede is not None and credit != "subsequence":
+        if sorted(got) != sorted(expected):
+            return 0.0, "order_items", {"expected": ", ".join(expected)}
+        pos = {n: i for i, n in enumerate(got)}
+        wrong = [(pos[b], pos[a], a, b) for a, b in must_precede if a in pos and b in pos and pos[b] < pos[a]]
+        if wrong:
+            _, _, behind, front = min(wrong)
+            return 0.0, "order_wrong_pair", {"behind": behind, "front": front}
     if sorted(got) != sorted(expected):
         lcs = _lcs(got, expected)
         return lcs / max(len(expected), len(got)) * 0.5, "order_items", {"expected": ", ".join(expected)}

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Mapping
 
 import sympy as sp
@@ -66,17 +66,23 @@ class GradingConfig:
     ecf_credit: float = 0.8
     points: Mapping[str, float] | None = None
     exact_parts: frozenset = frozenset()
+    order_credit: str = "picture"      # or "subsequence": partial credit for a wrong painting order
+    rule_credit: Mapping[str, float] = field(default_factory=dict)   # credit for a named rule (the slides' Σ/k …)
 
     @classmethod
     def of(cls, problem: Problem) -> "GradingConfig":
         g = problem.raw.get("grading", {}) if isinstance(problem.raw, dict) else {}
         if not isinstance(g, dict):
             return cls()
-        tol = C.Tolerance(float(g.get("rtol", 1e-3)), float(g.get("atol", 1e-6)), float(g.get("partial", 0.5)))
+        tol = C.Tolerance(float(g.get("rtol", 1e-3)), float(g.get("atol", 1e-6)), float(g.get("partial", 0.5)),
+                          int(g.get("decimals", 2)), int(g.get("sig_figs", 3)))
         form = g.get("form", {})
         exact = frozenset(k for k, v in form.items() if v == "exact") if isinstance(form, dict) else frozenset()
         points = g.get("points") if isinstance(g.get("points"), dict) else None
-        return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact)
+        credit = "subsequence" if g.get("order_credit") == "subsequence" else "picture"
+        rules = g.get("rule_credit") if isinstance(g.get("rule_credit"), dict) else {}
+        rules = {str(k): min(1.0, max(0.0, _credit(v))) for k, v in rules.items()}
+        return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact, credit, rules)
 
     def max_score(self, part: str) -> float:
         return float(self.points.get(part, 1)) if self.points else 1.0
@@ -197,9 +203,9 @@ class Grader:
               cfg: GradingConfig | None = None) -> dict[str, GradeResult]:
         """Grade a student's answers to one problem, in solution order, with ECF."""
         if cfg is None:
-            cfg = self._default_cfg.get(problem.id)
+            cfg = self._default_cfg.get((problem.id, id(problem)))
             if cfg is None:
-                cfg = self._default_cfg[problem.id] = GradingConfig.of(problem)
+                cfg = self._default_cfg[(problem.id, id(problem))] = GradingConfig.of(problem)
         exact = self.solution(problem)
         results: dict[str, GradeResult] = {}
         subs: dict[str, object] = {}
@@ -216,7 +222,7 @@ class Grader:
             relevant = tuple(sorted((k, v) for k, v in subs.items() if k in deps))
         else:
             relevant = ()
-        key = (problem.id, id(problem), id(cfg) if cfg is not self._default_cfg.get(problem.id) else 0,
+        key = (problem.id, id(problem), id(cfg) if cfg is not self._default_cfg.get((problem.id, id(problem))) else 0,
                part, text if isinstance(text, str) else repr(text), relevant)
         hit = self._memo.get(key)
         if hit is None:
@@ -264,12 +270,14 @@ class Grader:
             if ecf is not None:
                 score, code, params = max(score, cfg.ecf_credit), "ecf", {"part": ", ".join(ecf)}
         if score < 1.0 and code not in ("ecf", "working_slip"):
-            mist = self._misconception(problem, part, kind, ans, cfg, exact)
-            if mist is not None:   # a value from a wrong rule earns nothing; a partly right order keeps its share
+            rule = self._misconception(problem, part, kind, ans, cfg, exact)
+            if rule is not None:   # a value from a wrong rule earns what the problem gives that rule (0 by default)
+                mist = getattr(rule, self.lang)
                 if kind in ("faces", "order", "table"):
                     mist = f"{mist} ({feedback(code, self.lang, **{'expected': expected_text, **params})})"
+                    score = max(score, cfg.rule_credit.get(rule.name, 0.0))
                 else:
-                    score = 0.0
+                    score = cfg.rule_credit.get(rule.name, 0.0)
                 code, params = "misconception", {"message": mist}
         params.setdefault("expected", expected_text)
         if isinstance(value, Undefined):
@@ -379,7 +387,8 @@ class Grader:
         if kind == "faces":
             return C.face_set(ans, list(value), _face_canon(problem))
         if kind == "order":
-            return C.order(ans, list(value), self._acceptable_order(problem, part, sol))
+            return C.order(ans, list(value), self._acceptable_order(problem, part, sol),
+                           self._painting_pairs(problem, part, sol), cfg.order_credit)
         if kind == "table":
             return C.table(ans, value, lambda a, e: _cell_equal(a, e, tol))
         if kind == "status":
@@ -404,6 +413,18 @@ class Grader:
             if len(keys) == len(sol.answers["sorted"]):
                 return lambda o: all(keys[a] >= keys[b] for a, b in zip(o, o[1:]))
         return None
+
+    def _painting_pairs(self, problem, part, sol):
+        """For a painting order of the exact solution: the pairs (a, b) where a must be drawn
+        before b (a lies behind b where they overlap), from the topic; else None."""
+        if part != "draw_order" or sol is not self.solution(problem):
+            return None
+        key = (problem.id, id(problem), part, "pairs")
+        pairs = self._floats.get(key)
+        if pairs is None:
+            find = getattr(topic_module(problem.topic), "constraints", None)
+            pairs = self._floats[key] = tuple(find(sol)) if find else ()
+        return pairs
 
     def _matches(self, kind, ans, value, problem, cfg, sol, part) -> bool:
         if isinstance(value, Undefined) or part is None:
@@ -473,6 +494,8 @@ class Grader:
         return None
 
     def _misconception(self, problem, part, kind, ans, cfg, exact):
+        """The wrong rule whose value the answer matches; of several, the nearest value."""
+        found = []
         for m in mistakes_for(problem):
             try:
                 wrong = self.solution(problem, mistake=m.conventions)
@@ -482,11 +505,30 @@ class Grader:
             if value is None or self._same_as_right(kind, value, problem, cfg, wrong, exact, part):
                 continue   # this wrong rule changes nothing here: it explains no wrong answer
             if self._matches(kind, ans, value, problem, cfg, wrong, part):
-                return getattr(m, self.lang)
-        return None
+                found.append((_distance(ans, self._float(wrong, part, value) if kind in _CHAIN_KINDS else None), len(found), m))
+        return min(found)[2] if found else None
 
 
 _CHAIN_KINDS = {"number", "angle", "vector", "normal"}
+
+
+def _credit(v) -> float:
+    """A credit from the problem file (a TOML number, read exactly); anything else is no credit."""
+    try:
+        return 0.0 if isinstance(v, (bool, str)) else float(v)
+    except (TypeError, ValueError):
+        return 0.0
+
+
+def _distance(ans, value) -> float:
+    """How far a numeric answer is from a value (0 for names, orders and verdicts)."""
+    if value is None:
+        return 0.0
+    if isinstance(ans, A.Number) and not isinstance(value, tuple):
+        return abs(ans.value - value)
+    if isinstance(ans, A.Vector) and isinstance(value, tuple):
+        return sum(abs(c.value - v) for c, v in zip(ans.components, value))
+    return 0.0
 
 
 def _lead_spaces(text: str) -> int:

@@ -15,8 +15,8 @@ FEEDBACK: dict[str, dict[str, str]] = {
                              "vi": "ngược hướng: véc tơ pháp tuyến này hướng ngược lại (kiểm tra thứ tự đỉnh)"},
     "wrong": {"en": "incorrect", "vi": "sai"},
     "wrong_value": {"en": "incorrect: expected {expected}", "vi": "sai: đáp số là {expected}"},
-    "too_few_digits": {"en": "right value, but give more significant figures (relative tolerance {rtol})",
-                       "vi": "giá trị đúng nhưng cần thêm chữ số có nghĩa (sai số tương đối {rtol})"},
+    "too_few_digits": {"en": "right value, but rounded too coarsely: give {decimals} decimals or {sig_figs} significant figures",
+                       "vi": "giá trị đúng nhưng làm tròn quá thô: cần {decimals} chữ số thập phân hoặc {sig_figs} chữ số có nghĩa"},
     "digits_wrong": {"en": "the digits you wrote are not all right: expected {expected}",
                      "vi": "các chữ số đã viết chưa đúng hết: đáp số là {expected}"},
     "exact_required": {"en": "right value, but this part asks for the exact form, e.g. {expected}",
@@ -29,6 +29,10 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "order_acceptable": {"en": "correct: an acceptable order", "vi": "đúng: một thứ tự chấp nhận được"},
     "order_partial": {"en": "first wrong position: {pos} (expected {expected})",
                       "vi": "vị trí sai đầu tiên: {pos} (đáp số {expected})"},
+    "order_wrong_pair": {"en": "this order paints a wrong picture: {front} is drawn before {behind}, but {behind} lies behind {front} "
+                                "where they overlap, so {behind} would cover it; {behind} must be drawn first",
+                         "vi": "thứ tự này vẽ sai hình: {front} được vẽ trước {behind}, nhưng {behind} nằm sau {front} ở phần chồng lên nhau, "
+                               "nên {behind} sẽ vẽ đè lên {front}; phải vẽ {behind} trước"},
     "order_items": {"en": "the order must list exactly: {expected}", "vi": "thứ tự phải gồm đúng: {expected}"},
     "table_partial": {"en": "{wrong} of {total} cells wrong; first at x = {x}, y = {y} (expected {expected})",
                       "vi": "{wrong}/{total} ô sai; ô đầu tiên tại x = {x}, y = {y} (đáp số {expected})"},

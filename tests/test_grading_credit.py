@@ -1,0 +1,52 @@
+"""Issue 9, credit a teacher would sign: more correct digits never score less; the exam's
+rounding (2 decimals or 3 significant figures, rounded or truncated) is right by default."""
+
+from __future__ import annotations
+
+import math
+
+from hypothesis import given, settings, strategies as st
+
+from solver.grading import answers as A
+from solver.grading import compare as C
+
+TOL = C.Tolerance()
+
+
+def _score(text: str, expected: float) -> float:
+    return C.number(A.number(text), expected, TOL)[0]
+
+
+def _rounded(x: float, d: int) -> str:
+    return f"{x:.{d}f}"
+
+
+def _truncated(x: float, d: int) -> str:
+    q = math.trunc(x * 10 ** d) / 10 ** d
+    return f"{q:.{d}f}"
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.floats(min_value=0.05, max_value=500, allow_nan=False), st.integers(0, 5))
+def test_more_digits_never_score_less(x, d):
+    for cut in (_rounded, _truncated):
+        assert _score(cut(x, d + 1), x) >= _score(cut(x, d), x), (cut.__name__, x, d)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.floats(min_value=0.1, max_value=1000, allow_nan=False))
+def test_two_decimals_is_the_exam_rounding(x):
+    assert _score(_rounded(x, 2), x) == 1.0
+    assert _score(_truncated(x, 2), x) == 1.0
+
+
+def test_the_issue_cases():
+    e = (7 + math.sqrt(2)) / 4          # 2.1035533…
+    assert _score("2.103", e) == 1.0     # truncated to 3 decimals (today 0)
+    assert _score("2.10", e) == 1.0      # rounded to 2 decimals
+    assert _score("2.1", e) == 0.5       # one decimal: partial, with the reason
+    assert C.number(A.number("2.1"), e, TOL)[1] == "too_few_digits"
+    assert _score("2.11", e) == 0.0
+    # configurable per problem: 3 decimals demanded
+    strict = C.Tolerance(decimals=3, sig_figs=4)
+    assert C.number(A.number("2.10"), e, strict)[0] == 0.5
