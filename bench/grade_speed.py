@@ -42,7 +42,7 @@ def numeric_parts(folder: Path):
         except Exception:   # noqa: BLE001 - the benchmark skips problems it cannot use
             continue
         for part, v in sol.answers.items():
-            if part_kind(part, v) == "number" and getattr(v, "is_number", False):
+            if part_kind(part, v, p) == "number" and getattr(v, "is_number", False):
                 out.append((p.id, part, v, float(v)))
     return out
 

@@ -8,6 +8,7 @@ the grader reads these declarations and never names a topic's part itself.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import Enum
 from fnmatch import fnmatchcase
 
 
@@ -31,3 +32,53 @@ class Reading:
         fixed = fixed if isinstance(fixed, dict) else {}
         return not any(k in fixed for k in self.conventions) and \
             any(problem.conventions.get(k) != v for k, v in self.conventions.items())
+
+
+class Kind(Enum):
+    """How an answer to a part is read and compared (one grading class per kind)."""
+    NUMBER = "number"
+    ANGLE = "angle"            # a number in degrees; a trailing ° is read as written
+    VECTOR = "vector"
+    NORMAL = "normal"          # a vector up to a positive multiple
+    PLANE = "plane"            # (A, B, C, D) up to a nonzero multiple
+    FACES = "faces"            # a set of face names
+    ORDER = "order"            # a sequence of names
+    TABLE = "table"            # rows by y of numbers or names
+    STATUS = "status"          # a verdict word: visible, hidden, edge-on, degenerate
+    LABEL = "label"            # one name (the surface seen at a pixel)
+    RECORD = "record"          # shown in the worked solution, not graded
+
+
+@dataclass(frozen=True)
+class Part:
+    """One answer part of a topic: ``pattern`` matches the part's path (``*`` one segment),
+    ``vi`` / ``en`` name it with the lecture's symbols (``{0}`` the first ``*`` …)."""
+    pattern: str
+    kind: Kind
+    vi: str
+    en: str
+    range: tuple | None = None       # (low, high) outside which a value is impossible (None: open end)
+    painting: bool = False           # an order that paints a picture: a wrong one draws it wrong
+
+    def match(self, part: str) -> tuple[str, ...] | None:
+        want, got = self.pattern.split("."), part.split(".", len(self.pattern.split(".")) - 1)
+        if len(want) != len(got):
+            return None
+        fields = []
+        for w, g in zip(want, got):
+            if w == "*":
+                fields.append(g)
+            elif w != g:
+                return None
+        return tuple(fields)
+
+    def name(self, part: str, lang: str) -> str:
+        return (self.vi if lang == "vi" else self.en).format(*(self.match(part) or ()))
+
+
+def find_part(table, part: str) -> Part | None:
+    """The first declaration in a topic's table that matches ``part``."""
+    for p in table:
+        if p.match(part) is not None:
+            return p
+    return None

@@ -8,8 +8,6 @@ answered; misconceptions re-run it with one wrong rule (see misconceptions.py).
 
 from __future__ import annotations
 
-import math
-import re
 from dataclasses import dataclass, field
 from typing import Mapping
 
@@ -18,37 +16,22 @@ import sympy as sp
 from ..arith import Uncertain
 from ..derivation import Undefined
 from ..errors import AnswerParseError, DegenerateGeometry, SolverError
+from ..parts import Kind, find_part
 from ..expr import parse
-from ..problem import Problem, split_names
+from ..problem import Problem
 from ..report import format as fmt
 from ..report.wording import reason_text
 from ..solve import Solution, derive, solve
 from ..topics import topic_module
 from . import answers as A
 from . import compare as C
+from . import kinds as K
 from . import working
+from .kinds import kind_of
 from .misconceptions import mistakes_for
 from .words import feedback, reason
 
 VERDICTS = ("correct", "partial", "incorrect", "invalid", "missing", "error")
-_VECTOR_NAMES = {"N", "n", "V", "L", "sum", "cross", "N_P", "N_Q", "N_M", "n_M", "vertex_normal", "plane", "R"}
-_ORDER_PARTS = {"sorted", "draw_order"}
-_SET_PARTS = {"visible", "hidden", "edge_on", "degenerate", "flipped"}
-_VISIBLE_WORDS = {"visible", "nhìn thấy", "thấy", "nhin thay", "thay", "seen", "front", "thấy được", "nhìn thấy được",
-                  "mặt trước", "front face", "is visible", "được nhìn thấy", "hiện", "hiển thị"}
-_STATUS_WORDS = {
-    "visible": _VISIBLE_WORDS,
-    "hidden": {"hidden", "khuất", "bị khuất", "khuat", "bi khuat", "invisible", "không thấy", "back", "bị che",
-               "bị che khuất", "che khuất", "không nhìn thấy", "không thấy được", "mặt sau", "back face", "back-face",
-               "is hidden", "culled", "bị loại", "ẩn", "bị ẩn"},
-    # by the slides' V·N ≥ 0 a face seen edge-on is visible: "visible" is right for it
-    "edge_on": {"edge_on", "edge-on", "edge on", "theo cạnh", "nhìn theo cạnh", "nhìn thấy theo cạnh",
-                "song song với hướng nhìn", "song song hướng nhìn", "nhìn đúng theo cạnh", "parallel to the view",
-                "seen edge-on", "v·n = 0", "v.n = 0"} | _VISIBLE_WORDS,
-    "degenerate": {"degenerate", "suy biến", "suy bien"},
-}
-
-
 @dataclass(frozen=True)
 class GradeResult:
     part: str
@@ -88,33 +71,17 @@ class GradingConfig:
         return float(self.points.get(part, 1)) if self.points else 1.0
 
 
-def part_kind(part: str, value) -> str:
-    """How an answer to ``part`` is read: number, angle, vector, normal, faces, order, status, label, table."""
-    head, _, _ = part.partition(".")
-    last = part.rsplit(".", 1)[-1]
-    if part in _ORDER_PARTS:
-        return "order"
-    if part in _SET_PARTS:
-        return "faces"
-    if part in ("depth", "frame"):
-        return "table"
-    if last == "status":
-        return "status"
-    if part == "N" or (head == "faces" and last == "N"):
-        return "normal"
-    if head == "plane":
-        return "plane"
-    if part == "angle_deg":
-        return "angle"
-    if isinstance(value, tuple):
-        return "vector"
-    if isinstance(value, str):
-        return "label"
-    if isinstance(value, list):
-        return "unsupported"
-    if isinstance(value, Undefined):   # no value to tell by: the part's name says (N, L.1, N_M …)
-        return "vector" if head in _VECTOR_NAMES or (last in _VECTOR_NAMES and head != last) else "number"
-    return "number"
+def part_kind(part: str, value=None, problem=None) -> str:
+    """The answer kind a topic declares for ``part`` (number, vector, faces, order …); without
+    a problem, the kind of a part of that name in any topic (for tools and benchmarks)."""
+    if problem is not None:
+        return kind_of(problem, part)[0].kind.value
+    from ..problem import TOPICS
+    for topic in TOPICS:
+        found = find_part(getattr(topic_module(topic), "ANSWER_PARTS", ()), part)
+        if found is not None and (found.kind is not Kind.NUMBER or not isinstance(value, tuple)):
+            return found.kind.value
+    return "vector" if isinstance(value, tuple) else "number"
 
 
 class Grader:
@@ -217,11 +184,13 @@ class Grader:
     def _grade_one(self, problem, part, text, exact: Solution, cfg: GradingConfig, subs: dict) -> GradeResult:
         """Grade one answer; the same answer in the same ECF context is graded once (a class
         repeats answers a lot), and a wrong value joins ``subs`` for the parts after it."""
-        if part in exact.answers and subs:
+        relevant = ()
+        if part in exact.answers and any(wrong for _, wrong in subs.values()):
             deps = self.depends_on(problem, part)
-            relevant = tuple(sorted((k, v) for k, v in subs.items() if k in deps))
-        else:
-            relevant = ()
+            # every value the student gave that this part uses, right ones too (a right L stays the
+            # student's L when a wrong d is substituted), once one of them is wrong
+            if any(wrong for k, (_, wrong) in subs.items() if k in deps):
+                relevant = tuple(sorted((k, v) for k, (v, _) in subs.items() if k in deps))
         key = (problem.id, id(problem), id(cfg) if cfg is not self._default_cfg.get((problem.id, id(problem))) else 0,
                part, text if isinstance(text, str) else repr(text), relevant)
         hit = self._memo.get(key)
@@ -235,7 +204,7 @@ class Grader:
             self._memo[key] = hit
         result, sub = hit
         if sub is not None:
-            subs[part] = sub
+            subs[part] = (sub, result.score < result.max_score)
         return result
 
     def _grade_fresh(self, problem, part, text, exact, cfg, relevant) -> tuple[GradeResult, object]:
@@ -247,13 +216,13 @@ class Grader:
         expected_text = self.expected_text(problem, part, value)
         if text is None or (isinstance(text, str) and not text.strip()):
             return GradeResult(part, 0.0, max_score, "missing", feedback("missing", lang), expected_text), None
-        kind = part_kind(part, value)
-        if kind == "unsupported":   # a record (tests, splits): shown, not graded, not counted
+        kind, declared = kind_of(problem, part)
+        if kind.kind is Kind.RECORD:   # a record (tests, splits): shown, not graded, not counted
             return GradeResult(part, 0.0, 0.0, "invalid", feedback("not_graded", lang), expected_text), None
         typed = text if isinstance(text, str) else str(text)
         try:
-            work = working.read(A.clean(typed), chain=kind in _CHAIN_KINDS) if kind != "table" else None
-            ans = self._parse(kind, work.answer if work else typed, value, problem)
+            work = working.read(A.clean(typed), chain=kind.chain) if kind.kind is not Kind.TABLE else None
+            ans = kind.parse(work.answer if work else typed, value, problem)
         except AnswerParseError as err:
             if work is not None:   # place the error in the answer as typed
                 err = AnswerParseError(typed, err.offset + work.offset + _lead_spaces(typed), err.reason)
@@ -273,7 +242,7 @@ class Grader:
             rule = self._misconception(problem, part, kind, ans, cfg, exact)
             if rule is not None:   # a value from a wrong rule earns what the problem gives that rule (0 by default)
                 mist = getattr(rule, self.lang)
-                if kind in ("faces", "order", "table"):
+                if kind.shares:
                     mist = f"{mist} ({feedback(code, self.lang, **{'expected': expected_text, **params})})"
                     score = max(score, cfg.rule_credit.get(rule.name, 0.0))
                 else:
@@ -285,57 +254,15 @@ class Grader:
         verdict = "correct" if score >= 1.0 else ("partial" if score > 0 else "incorrect")
         result = GradeResult(part, round(score * max_score, 6), max_score, verdict,
                              feedback(code, lang, **params), expected_text)
-        return result, (_substitutable(kind, ans, text) if score < 1.0 else None)
+        return result, kind.substitutable(ans)
 
     def _error_result(self, part, cfg: GradingConfig, err: Exception) -> GradeResult:
         return GradeResult(part, 0.0, cfg.max_score(part), "error",
                            feedback("internal_error", self.lang, name=type(err).__name__), "")
 
     # parsing and comparing -------------------------------------------------------------
-    def _parse(self, kind: str, text, value, problem):
-        """Read the answer as the part's kind; a name or word the problem does not know is
-        *invalid* (not merely wrong), pointing at it."""
-        text = text if isinstance(text, str) else str(text)
-        if kind in ("number", "angle"):
-            return A.number(text, angle=kind == "angle")
-        if kind in ("vector", "normal", "plane"):
-            dims = len(value) if isinstance(value, tuple) else (4 if kind == "plane" else 3)
-            return A.vector(text, dims)
-        if kind == "unsupported":
-            return None
-        if kind == "faces":
-            ans = A.names(text)
-            canon, faces = _face_canon(problem), set(problem.given.get("faces") or ())
-            _known(text, ans.items, lambda x: canon(x) in faces, "unknown face")
-            return ans
-        if kind == "order":
-            ans = A.names(text)
-            known = {_name_key(n): n for n in _labels(problem, value)}
-            _known(text, ans.items, lambda x: _name_key(x) in known, "unknown name in the order")
-            return A.Names(ans.text, tuple(known[_name_key(x)] for x in ans.items))
-        if kind == "table":
-            ans = A.table(text)
-            labels = {n.lower() for n in _labels(problem, ())}
-            for row in ans.rows:
-                for cell in row:
-                    if cell.lower() not in labels and cell.lower() not in _INF_WORDS:
-                        try:
-                            A.number(cell)
-                        except AnswerParseError as err:
-                            raise AnswerParseError(text, max(0, text.find(cell)) + err.offset, err.reason) from None
-            return ans
-        word = A.word(text)
-        if kind == "status":
-            word = word.rstrip(".!")
-            if not any(word in words for words in _STATUS_WORDS.values()):
-                raise AnswerParseError(text, 0, "not a verdict: expected visible, hidden, edge-on or degenerate")
-        if kind == "label":
-            known = {_name_key(n): n.lower() for n in _labels(problem, (value,))}
-            named = A.names(text).items     # "mặt P2", "face P_2", "P2."
-            if len(named) != 1 or _name_key(named[0]) not in known:
-                raise AnswerParseError(text, 0, f"unknown surface {text.strip()[:40]!r}")
-            return known[_name_key(named[0])]
-        return word
+    def _context(self, problem, sol, part, cfg, declared=None) -> K.Context:
+        return K.Context(problem, sol, part, cfg, self, declared)
 
     def _check_working(self, kind, work, ans, value, judged, cfg, sol, part):
         """Members of the chain that can be evaluated must agree with the answer: a slip in
@@ -344,7 +271,7 @@ class Grader:
         score, code, params = judged
         for member, _ in work.members:
             try:
-                m = self._parse(kind, member, value, None)
+                m = kind.parse(member, value, None)
             except (AnswerParseError, TypeError, AttributeError):
                 continue   # a formula with names (Ia·ka): nothing to check
             if isinstance(m, A.UndefinedAnswer) or isinstance(ans, A.UndefinedAnswer):
@@ -369,62 +296,23 @@ class Grader:
         return f
 
     def _compare(self, kind, ans, value, problem, cfg, sol, part):
-        tol = cfg.tolerance
-        exact_required = part in cfg.exact_parts
-        if isinstance(value, Undefined):
-            if C.undefined(ans):
-                return 1.0, "correct", {}
-            return 0.0, "undefined_expected", {}
-        if C.undefined(ans):
-            return 0.0, "undefined_given", {}
-        if kind in ("number", "angle"):
-            f = self._float(sol, part, value)
-            return C.number(ans, f, tol, exact_required) if math.isfinite(f) else (0.0, "wrong", {})
-        if kind in ("vector", "normal"):
-            return C.vector(ans, self._float(sol, part, value), tol, kind == "normal", exact_required)
-        if kind == "plane":   # Ax + By + Cz + D = 0 is the same plane for any nonzero multiple
-            return C.vector(ans, self._float(sol, part, value), tol, "any_multiple", exact_required)
-        if kind == "faces":
-            return C.face_set(ans, list(value), _face_canon(problem))
-        if kind == "order":
-            return C.order(ans, list(value), self._acceptable_order(problem, part, sol),
-                           self._painting_pairs(problem, part, sol), cfg.order_credit)
-        if kind == "table":
-            return C.table(ans, value, lambda a, e: _cell_equal(a, e, tol))
-        if kind == "status":
-            ok = ans in _STATUS_WORDS.get(value, {value})
-            return (1.0, "correct", {}) if ok else (0.0, "label_wrong", {})
-        if kind == "label":
-            ok = ans == str(value).lower()
-            return (1.0, "correct", {}) if ok else (0.0, "label_wrong", {})
-        return 0.0, "not_graded", {}
+        return kind.compare(ans, value, self._context(problem, sol, part, cfg))
 
-    def _acceptable_order(self, problem, part, sol):
-        """Which other orders are right: the topic's painting orders for draw_order; for the
-        key order, any order with non-increasing keys (ties in any order)."""
-        if part == "draw_order":
-            if sol is not self.solution(problem):
-                return None   # a wrong rule's or a re-run's order is matched as it stands
-            check = getattr(topic_module(problem.topic), "is_acceptable", None)
-            return (lambda o: check(o, sol)) if check else None
-        if part == "sorted":
-            keys = {n: self._float(sol, f"key.{n}", sol.answers[f"key.{n}"])
-                    for n in sol.answers["sorted"] if f"key.{n}" in sol.answers}
-            if len(keys) == len(sol.answers["sorted"]):
-                return lambda o: all(keys[a] >= keys[b] for a, b in zip(o, o[1:]))
-        return None
-
-    def _painting_pairs(self, problem, part, sol):
-        """For a painting order of the exact solution: the pairs (a, b) where a must be drawn
-        before b (a lies behind b where they overlap), from the topic; else None."""
-        if part != "draw_order" or sol is not self.solution(problem):
-            return None
-        key = (problem.id, id(problem), part, "pairs")
-        pairs = self._floats.get(key)
-        if pairs is None:
-            find = getattr(topic_module(problem.topic), "constraints", None)
-            pairs = self._floats[key] = tuple(find(sol)) if find else ()
-        return pairs
+    def _order_rules(self, ctx: K.Context):
+        """(acceptable, must_precede) for an order part, from the topic: only for the exact
+        solution (a wrong rule's or a re-run's order is matched as it stands), and the pairs
+        only for a painting order."""
+        if ctx.sol is not self.solution(ctx.problem):
+            return None, None
+        key = (ctx.problem.id, id(ctx.problem), ctx.part, "order_rules")
+        rules = self._floats.get(key)
+        if rules is None:
+            find = getattr(topic_module(ctx.problem.topic), "order_rules", None)
+            acceptable, pairs = find(ctx.part, ctx.sol) if find else (None, None)
+            _, declared = kind_of(ctx.problem, ctx.part)
+            painting = declared is not None and declared.painting
+            rules = self._floats[key] = (acceptable, pairs if painting else None)
+        return rules
 
     def _matches(self, kind, ans, value, problem, cfg, sol, part) -> bool:
         if isinstance(value, Undefined) or part is None:
@@ -505,11 +393,8 @@ class Grader:
             if value is None or self._same_as_right(kind, value, problem, cfg, wrong, exact, part):
                 continue   # this wrong rule changes nothing here: it explains no wrong answer
             if self._matches(kind, ans, value, problem, cfg, wrong, part):
-                found.append((_distance(ans, self._float(wrong, part, value) if kind in _CHAIN_KINDS else None), len(found), m))
+                found.append((_distance(ans, self._float(wrong, part, value) if kind.chain else None), len(found), m))
         return min(found)[2] if found else None
-
-
-_CHAIN_KINDS = {"number", "angle", "vector", "normal"}
 
 
 def _credit(v) -> float:
@@ -561,16 +446,6 @@ def _pointer(err: AnswerParseError) -> str:
     return f"«{shown}»"
 
 
-def _substitutable(kind, ans, text):
-    """The student's value, to substitute for ECF: kept as text or floats (cheap, hashable)
-    and made exact only when a later part needs it (:func:`_exact_sub`)."""
-    if kind in ("number", "angle") and isinstance(ans, A.Number):
-        return ("number", ans.text)
-    if kind in ("vector", "normal") and isinstance(ans, A.Vector):
-        return ("vector", tuple(c.value for c in ans.components))
-    return None
-
-
 def _exact_sub(desc):
     kind, data = desc
     if kind == "number":
@@ -578,70 +453,4 @@ def _exact_sub(desc):
     return tuple(sp.Rational(repr(c)) for c in data)
 
 
-def _face_canon(problem: Problem):
-    """A face named by any rotation or reversal of its vertices is the same face."""
-    faces = problem.given.get("faces") or {}
-    points = problem.given.get("points") or {}
-    by_key = {}
-    for name, verts in faces.items():
-        by_key[name.upper()] = name
-        by_key[_cyclic_key([v.upper() for v in verts])] = name
-    upper_points = {k.upper(): k for k in points}
-
-    def canon(token: str) -> str:
-        t = token.upper()
-        if t in by_key:
-            return by_key[t]
-        try:
-            verts = split_names(t, upper_points, "", "")
-        except Exception:
-            return token
-        return by_key.get(_cyclic_key(verts), token)
-    return canon
-
-
-def _name_key(name: str) -> str:
-    """P2, p2 and P_2 are one name (and P.1, P_1 one piece)."""
-    return name.lower().replace("_", "").replace(".", "")
-
-
-def _labels(problem: Problem, extra) -> set[str]:
-    """Every name an answer may use: faces, surfaces, polygons and pieces, the background."""
-    gv = problem.given
-    names = set(extra) | {str(gv.get("background", "background"))}
-    for key in ("faces", "surfaces", "planes", "polygons"):
-        if isinstance(gv.get(key), dict):
-            names |= set(gv[key])
-    return names
-
-
-def _known(text: str, items, ok, reason_text: str) -> None:
-    for x in items:
-        if not ok(x):
-            raise AnswerParseError(text, max(0, text.find(x)), f"{reason_text} {x[:40]!r}")
-
-
-def _cyclic_key(verts: list[str]) -> tuple:
-    rots = [tuple(verts[i:] + verts[:i]) for i in range(len(verts))]
-    rev = list(reversed(verts))
-    rots += [tuple(rev[i:] + rev[:i]) for i in range(len(rev))]
-    return min(rots)
-
-
-_INF_WORDS = {"max", "inf", "∞", "+inf", "+∞", "infinity", "vô cùng"}
-
-
-def _cell_equal(a: str, e, tol: C.Tolerance) -> bool:
-    a_l = a.lower()
-    if isinstance(e, str):
-        if e.lower() in _INF_WORDS:
-            return a_l in _INF_WORDS
-        return a_l == e.lower()
-    try:
-        n = A.number(a)
-    except AnswerParseError:
-        return False
-    return isinstance(n, A.Number) and C.close(n.value, float(e), tol)
-
-
-__all__ = ["Grader", "GradeResult", "GradingConfig", "VERDICTS", "part_kind", "re"]
+__all__ = ["Grader", "GradeResult", "GradingConfig", "VERDICTS", "part_kind"]

@@ -14,8 +14,21 @@ from __future__ import annotations
 from .. import geometry as g
 from ..arith import Uncertain
 from ..derivation import Noted, Undefined
-from ..parts import Reading
+from ..parts import Kind, Part, Reading
 from ._common import face_normal, read_faces
+
+# How an answer to each part is read and named (the grader reads this; see solver/parts.py).
+ANSWER_PARTS = (
+    Part("faces.*.N", Kind.NORMAL, "N của mặt {0}", "N of face {0}"),
+    Part("faces.*.V", Kind.VECTOR, "V của mặt {0}", "V of face {0}"),
+    Part("faces.*.VdotN", Kind.NUMBER, "V·N của mặt {0}", "V·N of face {0}"),
+    Part("faces.*.status", Kind.STATUS, "kết luận cho mặt {0}", "the verdict for face {0}"),
+    Part("visible", Kind.FACES, "các mặt nhìn thấy", "the visible faces"),
+    Part("hidden", Kind.FACES, "các mặt khuất", "the hidden faces"),
+    Part("edge_on", Kind.FACES, "các mặt nhìn theo cạnh", "the faces seen edge-on"),
+    Part("degenerate", Kind.FACES, "các mặt suy biến", "the degenerate faces"),
+    Part("flipped", Kind.FACES, "các mặt đã đảo thứ tự đỉnh", "the faces whose vertex order was reversed"),
+)
 
 FACE_PARTS = ("N", "V", "VdotN", "status")
 

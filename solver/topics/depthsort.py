@@ -46,6 +46,17 @@ from ..derivation import Noted, Undefined
 from ..errors import DegenerateGeometry
 from ..problem import split_names, vector
 from . import _polygon2d as p2
+from ..parts import Kind, Part
+
+# How an answer to each part is read and named (the grader reads this; see solver/parts.py).
+ANSWER_PARTS = (
+    Part("key.*", Kind.NUMBER, "khoá độ sâu của {0}", "the depth key of {0}"),
+    Part("sorted", Kind.ORDER, "thứ tự theo khoá (xa đến gần)", "the order by key (far to near)"),
+    Part("draw_order", Kind.ORDER, "thứ tự vẽ", "the painting order", painting=True),
+    Part("tests", Kind.RECORD, "các phép kiểm tra", "the tests"),
+    Part("splits", Kind.RECORD, "các lần chia cắt", "the splits"),
+    Part("acceptable", Kind.RECORD, "các thứ tự chấp nhận được", "the acceptable orders"),
+)
 
 LISTED_MAX = 24          # wording rules are spelled out for polygons of up to this many vertices
 LOOP_LIMIT = 5000        # list operations (draw, move, split) before giving up
@@ -783,6 +794,23 @@ def is_acceptable(order, solution) -> bool:
         return False
     pos = {n: i for i, n in enumerate(order)}
     return all(pos[a] < pos[b] for a, b in constraints(solution))
+
+
+def order_rules(part: str, solution):
+    """For graders: (is this order right?, the pairs (a, b) a must be painted before b) for an
+    order part of the exact ``solution``; None where a part has no such rule.
+
+    ``draw_order``: the painting orders; ``sorted``: any order of non-increasing keys (ties in
+    any order)."""
+    if part == "draw_order":
+        return (lambda order: is_acceptable(order, solution)), tuple(constraints(solution))
+    if part == "sorted":
+        names = solution.answers["sorted"]
+        keys = {n: solution.answers[f"key.{n}"] for n in names if f"key.{n}" in solution.answers}
+        keys = {n: float(k) for n, k in keys.items() if not isinstance(k, Undefined)}
+        if len(keys) == len(names):
+            return (lambda order: all(keys[a] >= keys[b] for a, b in zip(order, order[1:]))), None
+    return None, None
 
 
 def acceptable_orders(solution, limit: int | None = None) -> Iterator[list[str]]:

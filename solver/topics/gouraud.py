@@ -19,6 +19,23 @@ from ..problem import split_names
 from . import _span
 from ._common import face_normal, read_faces
 from .lambert import Shader, read_shading
+from ..parts import Kind, Part
+
+# How an answer to each part is read and named (the grader reads this; see solver/parts.py).
+ANSWER_PARTS = (
+    Part("vertex_normal.*", Kind.VECTOR, "pháp tuyến đỉnh {0}", "the vertex normal at {0}"),
+    Part("vertex_I.*", Kind.NUMBER, "I tại đỉnh {0}", "I at vertex {0}", range=(0, None)),
+    Part("left.x", Kind.NUMBER, "x₄ (đầu trái đoạn quét)", "x₄ (left end of the span)"),
+    Part("left.I", Kind.NUMBER, "I₄ (đầu trái đoạn quét)", "I₄ (left end of the span)", range=(0, None)),
+    Part("right.x", Kind.NUMBER, "x₅ (đầu phải đoạn quét)", "x₅ (right end of the span)"),
+    Part("right.I", Kind.NUMBER, "I₅ (đầu phải đoạn quét)", "I₅ (right end of the span)", range=(0, None)),
+    Part("left.x.*", Kind.NUMBER, "x₄ cho điểm {0}", "x₄ for point {0}"),
+    Part("left.I.*", Kind.NUMBER, "I₄ cho điểm {0}", "I₄ for point {0}", range=(0, None)),
+    Part("right.x.*", Kind.NUMBER, "x₅ cho điểm {0}", "x₅ for point {0}"),
+    Part("right.I.*", Kind.NUMBER, "I₅ cho điểm {0}", "I₅ for point {0}", range=(0, None)),
+    Part("I", Kind.NUMBER, "I tại điểm", "I at the point", range=(0, None)),
+    Part("I.*", Kind.NUMBER, "I tại {0}", "I at {0}", range=(0, None)),
+)
 
 
 def read_given(f) -> dict:

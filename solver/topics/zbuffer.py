@@ -41,6 +41,18 @@ from ..arith import BoundedFloat
 from ..derivation import Noted, Table, Undefined
 from ..errors import DegenerateGeometry
 from ..problem import split_names, vector
+from ..parts import Kind, Part
+
+# How an answer to each part is read and named (the grader reads this; see solver/parts.py).
+ANSWER_PARTS = (
+    Part("plane.*", Kind.PLANE, "mặt phẳng (A; B; C; D) của {0}", "the plane (A, B, C, D) of {0}"),
+    Part("dzdx.*", Kind.NUMBER, "số gia −A/C của {0}", "the increment −A/C of {0}"),
+    Part("dzdy.*", Kind.NUMBER, "số gia −B/C của {0}", "the increment −B/C of {0}"),
+    Part("z.*.*", Kind.NUMBER, "z của {0} tại ({1})", "z of {0} at ({1})"),
+    Part("visible.*", Kind.LABEL, "mặt nhìn thấy tại ({0})", "the surface seen at ({0})"),
+    Part("depth", Kind.TABLE, "bộ đệm độ sâu", "the depth buffer"),
+    Part("frame", Kind.TABLE, "bộ đệm khung", "the frame buffer"),
+)
 
 SMALL = 16                  # rasters up to SMALL x SMALL get per-scan-line steps and full grids
 MAX_PIXELS = 1_000_000      # refuse larger rasters (the exact run would take minutes)
