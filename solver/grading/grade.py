@@ -203,8 +203,9 @@ class Grader:
                 hit = (self._error_result(part, cfg, err), None)
             self._memo[key] = hit
         result, sub = hit
-        if sub is not None:
-            subs[part] = (sub, result.score < result.max_score)
+        if sub is not None:   # a right value is kept as the solver's own (one memo key for every student)
+            wrong = result.score < result.max_score
+            subs[part] = (sub if wrong else ("exact", part), wrong)
         return result
 
     def _grade_fresh(self, problem, part, text, exact, cfg, relevant) -> tuple[GradeResult, object]:
@@ -341,7 +342,8 @@ class Grader:
     def _ecf(self, problem, part, kind, ans, cfg, subs):
         """Does the answer follow from the student's own earlier values (those it depends on)?"""
         try:
-            relevant = tuple(sorted((k, _exact_sub(v)) for k, v in subs.items()))
+            exact = self.solution(problem)
+            relevant = tuple(sorted((k, exact.answers[k] if v[0] == "exact" else _exact_sub(v)) for k, v in subs.items()))
             rerun = self.solution(problem, substitute=relevant, ask=(part,))
         except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
             return None

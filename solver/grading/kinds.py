@@ -11,10 +11,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 from ..derivation import Undefined
 from ..errors import AnswerParseError
-from ..parts import Kind
+from ..parts import Kind, find_part
 from ..problem import split_names
 from ..topics import topic_module
 from . import answers as A
@@ -234,10 +235,14 @@ KINDS: dict[Kind, AnswerKind] = {k.kind: k for k in (
     TableKind(), StatusKind(), LabelKind(), RecordKind())}
 
 
+@lru_cache(maxsize=65536)
+def _declared(topic: str, part: str):
+    return find_part(getattr(topic_module(topic), "ANSWER_PARTS", ()), part)
+
+
 def kind_of(problem, part: str) -> tuple[AnswerKind, object]:
     """The answer kind the problem's topic declares for ``part`` (and the declaration)."""
-    from ..parts import find_part
-    declared = find_part(getattr(topic_module(problem.topic), "ANSWER_PARTS", ()), part)
+    declared = _declared(problem.topic, part)
     return (KINDS[declared.kind] if declared else KINDS[Kind.NUMBER]), declared
 
 
