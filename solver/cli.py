@@ -29,10 +29,16 @@ def cmd_solve(args) -> int:
     if not files:
         print("error: no problem files found", file=sys.stderr)
         return EXIT_USAGE
-    status, outputs = 0, []
+    if args.format in DOCUMENT_FORMATS and not args.output:
+        print(f"error: --format {args.format} needs -o FILE", file=sys.stderr)
+        return EXIT_USAGE
+    status, outputs, solutions = 0, [], []
     for f in files:
         try:
             solution = solve(load_problem(f), exact=not args.float)
+            if args.format in DOCUMENT_FORMATS:
+                solutions.append(solution)
+                continue
             figure = _figure(solution.problem, args.figures) if args.figures else None
             if args.format == "json":
                 outputs.append({**to_json(solution, args.lang), **({"figure": figure} if figure else {})})
@@ -48,7 +54,61 @@ def cmd_solve(args) -> int:
         doc = outputs[0] if len(outputs) == 1 and len(files) == 1 else outputs
         json.dump(doc, sys.stdout, ensure_ascii=False, indent=2)
         sys.stdout.write("\n")
+    elif args.format in DOCUMENT_FORMATS:
+        status = max(status, _write_document(args.format, solutions, args.lang, args.output))
     return status
+
+
+DOCUMENT_FORMATS = ("html", "latex", "pdf")
+
+
+def _write_document(fmt: str, solutions, lang: str, output: str) -> int:
+    """The solution book of ``solutions`` as one HTML, LaTeX or PDF file."""
+    from .report import publish
+    from .report.render_latex import TexFailed, TexMissing
+
+    write = {"html": publish.write_html, "latex": publish.write_latex, "pdf": publish.write_pdf}[fmt]
+    try:
+        path = write(solutions, lang, Path(output))
+    except TexMissing as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_USAGE
+    except TexFailed as err:
+        print(f"error: {output}: {err}", file=sys.stderr)
+        return 1
+    except OSError as err:
+        print(f"error: {output}: {err.strerror or err}", file=sys.stderr)
+        return EXIT_USAGE
+    print(path)
+    return 0
+
+
+def cmd_book(args) -> int:
+    """The solution book of a problem folder in vi and en (HTML, LaTeX and PDF) into a folder."""
+    from .problem import load_problem
+    from .report import publish
+    from .report.render_latex import TexFailed, TexMissing
+    from .solve import solve
+
+    files = _problem_files(args.paths)
+    if not files:
+        print("error: no problem files found", file=sys.stderr)
+        return EXIT_USAGE
+    solutions = [solve(load_problem(f)) for f in files]
+    try:
+        written = publish.write_book(solutions, Path(args.output), pdf=not args.no_pdf)
+    except TexMissing as err:
+        print(f"error: {err} (or use --no-pdf)", file=sys.stderr)
+        return EXIT_USAGE
+    except TexFailed as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 1
+    except OSError as err:
+        print(f"error: {args.output}: {err.strerror or err}", file=sys.stderr)
+        return EXIT_USAGE
+    for path in written:
+        print(path)
+    return 0
 
 
 def cmd_check(args) -> int:
@@ -153,10 +213,18 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("solve", help="solve problem files and print worked solutions")
     s.add_argument("paths", nargs="+", metavar="FILE_OR_DIR")
     s.add_argument("--lang", choices=("vi", "en"), default="vi")
-    s.add_argument("--format", choices=("text", "json"), default="text")
+    s.add_argument("--format", choices=("text", "json") + DOCUMENT_FORMATS, default="text",
+                   help="text or json on stdout; html, latex or pdf: one solution book into -o FILE")
+    s.add_argument("-o", "--output", metavar="FILE", help="the book's file (html, latex, pdf)")
     s.add_argument("--float", action="store_true", help="float path (fast; same decisions as exact)")
     s.add_argument("--figures", metavar="DIR", help="also draw each problem's figure into DIR/<id>.png")
     s.set_defaults(func=cmd_solve)
+
+    b = sub.add_parser("book", help="write the solution book (vi and en; HTML, LaTeX, PDF) into a folder")
+    b.add_argument("paths", nargs="+", metavar="FILE_OR_DIR")
+    b.add_argument("-o", "--output", required=True, metavar="DIR")
+    b.add_argument("--no-pdf", action="store_true", help="HTML and LaTeX only (no TeX needed)")
+    b.set_defaults(func=cmd_book)
 
     c = sub.add_parser("check", help="grade one answer to one part of a problem")
     c.add_argument("problem", metavar="PROBLEM", help="a problem file (or FILE@SEED for a variant)")

@@ -32,6 +32,12 @@ class Solution:
     def step(self, name: str) -> Step:
         return next(s for s in self.steps if s.name == name)
 
+    def _repr_html_(self) -> str:
+        """The worked solution in Jupyter (English; ``solver.report`` for Vietnamese)."""
+        from .report.build import build
+        from .report.render_html import document_html
+        return document_html(build(self, "en"))
+
 
 def used_conventions(problem: Problem) -> dict:
     """The conventions this problem's solution depends on (a topic may narrow the list)."""

@@ -1,0 +1,138 @@
+"""From a solution to its document: the one place that reads the words and the steps.
+
+Every format (text, HTML, LaTeX) renders what :func:`build` returns and decides nothing.
+A topic's own layout — its statement, its answers as a student writes them, the tables the
+lecture uses — lives in :mod:`solver.report.layout`; this module holds what all topics share.
+"""
+
+from __future__ import annotations
+
+from ..derivation import Table as RasterTable, Undefined
+from ..solve import Solution, used_conventions
+from . import format as fmt
+from . import layout
+from .document import Book, Document, Math, Para, Section, StepBlock, Table, Text
+from .steps import step_view
+from .wording import convention_text, reason_text, warning_text
+
+LABELS = {
+    "en": {"problem": "Problem", "statement": "Statement", "source": "Source",
+           "conventions": "Conventions used", "solution": "Worked solution", "warnings": "Warnings",
+           "answers": "Answers", "substituted": "value given, not computed", "figure": "Figure",
+           "contents": "Contents", "book": "Worked solutions", "undefined": "undefined"},
+    "vi": {"problem": "Bài toán", "statement": "Đề bài", "source": "Nguồn",
+           "conventions": "Quy ước sử dụng", "solution": "Lời giải", "warnings": "Cảnh báo",
+           "answers": "Đáp số", "substituted": "giá trị cho trước, không tính", "figure": "Hình vẽ",
+           "contents": "Mục lục", "book": "Lời giải các bài tập", "undefined": "không xác định"},
+}
+
+TOPIC_TITLES = {
+    "vectors": {"vi": "Véc tơ", "en": "Vectors"},
+    "backface": {"vi": "Loại bỏ mặt sau (back-face)", "en": "Back-face removal"},
+    "zbuffer": {"vi": "Vùng đệm độ sâu (z-buffer)", "en": "Depth buffer (z-buffer)"},
+    "depthsort": {"vi": "Sắp xếp theo độ sâu", "en": "Depth sorting"},
+    "lambert": {"vi": "Tô bóng Lambert", "en": "Lambert shading"},
+    "gouraud": {"vi": "Tô bóng Gouraud", "en": "Gouraud shading"},
+    "phong": {"vi": "Tô bóng Phong", "en": "Phong shading"},
+}
+TOPIC_ORDER = tuple(TOPIC_TITLES)
+
+
+def build(solution: Solution, lang: str = "en", figures: bool = False) -> Document:
+    """The document of one worked solution, in ``lang`` ("vi" or "en").
+
+    ``figures`` draws the topic's figures (the raster renderer and its overlay); the text
+    format leaves them out."""
+    p = solution.problem
+    return Document(
+        id=p.id, topic=p.topic, lang=lang, title=p.title[lang], source=p.source,
+        statement=tuple(layout.statement(p, lang)),
+        conventions=tuple(convention_text(k, v, lang) for k, v in used_conventions(p).items()),
+        sections=tuple(layout.sections(solution, lang)),
+        warnings=tuple(warning_text(code, lang, params) for code, params in solution.warnings),
+        answers=tuple(layout.answers(solution, lang)),
+        figures=_figures(solution, lang) if figures else (),
+        labels=LABELS[lang],
+    )
+
+
+def build_book(solutions, lang: str = "en", figures: bool = True) -> Book:
+    """The solution book: documents ordered by the lecture's topics, then by file order."""
+    rank = {t: i for i, t in enumerate(TOPIC_ORDER)}
+    docs = [build(s, lang, figures) for s in solutions]
+    docs.sort(key=lambda d: rank.get(d.topic, len(rank)))
+    return Book(lang, LABELS[lang]["book"], tuple(docs), LABELS[lang])
+
+
+def _figures(solution: Solution, lang: str) -> tuple:
+    from .figures import figures
+    return tuple(figures(solution, lang))
+
+
+# --- steps as blocks (shared by every topic's layout) --------------------------------
+
+def step_block(step, lang: str) -> list:
+    """A step as its block (title, formula, numbers put in, result), and its table if the
+    value is a raster table."""
+    view = step_view(step, lang)
+    lines = []
+    if view["formula"]:
+        lines.append(Math(view["formula"]))
+    if view["substitution"]:
+        lines.append(Math("= " + view["substitution"]))
+    value = step.value
+    symbol = f"{view['symbol']} " if view["symbol"] else ""
+    if isinstance(value, RasterTable):
+        return [StepBlock(view["title"], tuple(lines), view["note"], view["substituted"]),
+                raster_table(value, lang)]
+    if isinstance(value, Undefined):
+        lines.append(Math(f"{symbol}{LABELS[lang]['undefined']}: " + root_reason(value, lang)))
+    else:
+        lines.append(Math(f"{symbol}= {view['result']}"))
+    return [StepBlock(view["title"], tuple(lines), view["note"], view["substituted"])]
+
+
+def root_reason(value: Undefined, lang: str) -> str:
+    """The root cause of an undefined value, said once (not 'x undefined: y undefined: …')."""
+    while value.code == "depends_on_undefined" and isinstance(value.params[1], Undefined):
+        value = value.params[1]
+    return reason_text(value, lang)
+
+
+def raster_table(t: RasterTable, lang: str, caption: str | None = None) -> Table:
+    """A depth or frame buffer as a table: rows by y, columns by x, as the lecture draws it."""
+    width = len(t[0]) if len(t) else 0
+    header = ((Math("y \\ x"),),) + tuple((Math(str(t.x0 + i)),) for i in range(width))
+    rows = tuple(((Math(str(t.y0 + j)),),) + tuple((_cell(c, lang),) for c in row)
+                 for j, row in enumerate(t))
+    return Table(header, rows, caption)
+
+
+def _cell(c, lang: str):
+    if isinstance(c, str):
+        return Text(fmt.exact(c, lang) if c == "max" else c)
+    return Math(fmt.exact(c, lang))
+
+
+def value_text(value, lang: str) -> str:
+    """A value as the answer line shows it: exact, then its decimal when that adds something."""
+    if isinstance(value, Undefined):
+        return f"{LABELS[lang]['undefined']} ({root_reason(value, lang)})"
+    text = fmt.exact(value, lang)
+    if fmt.needs_decimal(value):
+        text += " ≈ " + fmt.approx(value, lang)
+    return text
+
+
+def answer_line(label: str, value, lang: str, unit: str = "") -> Para:
+    if isinstance(value, (list, str)) and not isinstance(value, RasterTable):
+        return Para((Math(label), Text(": " + fmt.exact(value, lang))))
+    text = value_text(value, lang)
+    if unit and not isinstance(value, Undefined):
+        exact, sep, approx = text.partition(" ≈ ")
+        text = f"{exact}{unit}" + (f" ≈ {approx}{unit}" if sep else "")
+    return Para((Math(f"{label} = {text}"),))
+
+
+__all__ = ["build", "build_book", "step_block", "raster_table", "answer_line", "value_text",
+           "root_reason", "LABELS", "TOPIC_TITLES", "Section", "Para", "Text", "Math"]

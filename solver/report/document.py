@@ -1,0 +1,103 @@
+"""A worked solution as a document: the one structure every format renders.
+
+:func:`solver.report.build.build` makes a :class:`Document` from a solution (words resolved in
+one language, values printed once as Unicode math text); the text, HTML and LaTeX renderers
+(``render_text``, ``render_html``, ``render_latex``) only lay it out. A renderer has one
+method per node class (``_render_Table`` …), found along the class's MRO, as sympy's printers
+do, so a new format is one subclass and a new node one method per renderer.
+
+Nodes::
+
+    Book(lang, title, documents)
+    Document(id, topic, lang, title, source, statement, conventions, sections, warnings,
+             answers, figures)
+      Section(title, blocks)          blocks: Para | StepBlock | Table | Figure (figures.Figure)
+      Para(parts)                     parts: Text | Math (inline)
+      StepBlock(title, lines, note, given)   lines: Math, shown one per line
+      Table(header, rows, caption)    cells: tuples of Text | Math
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Union
+
+
+@dataclass(frozen=True)
+class Text:
+    """Plain words: escaped for the format, never interpreted."""
+    text: str
+
+
+@dataclass(frozen=True)
+class Math:
+    """Unicode math text (``V · N = 14 > 0``), typeset by each renderer (MathML, LaTeX)."""
+    text: str
+
+
+Inline = Union[Text, Math]
+Cell = tuple  # of Inline
+
+
+@dataclass(frozen=True)
+class Para:
+    parts: tuple
+
+
+@dataclass(frozen=True)
+class StepBlock:
+    title: str
+    lines: tuple            # of Math
+    note: str | None = None
+    given: bool = False     # the value was given (error carried forward), not computed
+
+
+@dataclass(frozen=True)
+class Table:
+    header: tuple           # of Cell
+    rows: tuple             # of tuples of Cell
+    caption: str | None = None
+
+
+@dataclass(frozen=True)
+class Section:
+    title: str
+    blocks: tuple
+
+
+@dataclass(frozen=True)
+class Document:
+    id: str
+    topic: str
+    lang: str
+    title: str
+    source: str
+    statement: tuple        # of blocks
+    conventions: tuple      # of str
+    sections: tuple         # of Section
+    warnings: tuple         # of str
+    answers: tuple          # of blocks
+    figures: tuple = ()     # of figures.Figure
+    labels: Any = None      # the section words of the language (Problem, Answers …)
+
+
+@dataclass(frozen=True)
+class Book:
+    lang: str
+    title: str
+    documents: tuple        # of Document
+    labels: Any = None
+
+
+class Renderer:
+    """Walks a document; a subclass supplies ``_render_<Node>`` methods."""
+
+    def render(self, node) -> str:
+        for cls in type(node).__mro__:
+            method = getattr(self, f"_render_{cls.__name__}", None)
+            if method is not None:
+                return method(node)
+        raise TypeError(f"{type(self).__name__}: no _render_{type(node).__name__}")
+
+    def inline(self, parts) -> str:
+        return "".join(self.render(p) for p in parts)

@@ -1,0 +1,530 @@
+"""Each topic's page: its statement, its sections of steps, its answers as a student writes them.
+
+The lecture's names and symbols are used throughout (I₄, N_M, z(x, y), Frame(x, y)); part
+paths (``faces.AED.VdotN``) never reach a reader. Topics without an entry here get the
+shared defaults: the problem's given data, one section of steps, one line per answer.
+"""
+
+from __future__ import annotations
+
+import re
+
+import sympy as sp
+
+from ..derivation import Table as RasterTable
+from . import format as fmt
+from .document import Math, Para, Section, Table, Text
+
+_WORDS = {
+    "given": {"vi": "Cho", "en": "Given"},
+    "find": {"vi": "Tính", "en": "Find"},
+    "eye": {"vi": "điểm nhìn", "en": "the eye at"},
+    "view_direction": {"vi": "hướng nhìn (chiếu song song)", "en": "the viewing direction (parallel view)"},
+    "backface_ask": {"vi": "Dùng thuật toán loại bỏ mặt sau, tính V · N cho từng mặt và cho biết các mặt nhìn thấy.",
+                     "en": "Using back-face removal, compute V · N for each face and say which faces are visible."},
+    "vertices": {"vi": "các đỉnh", "en": "vertices"},
+    "faces": {"vi": "các mặt", "en": "faces"},
+    "face": {"vi": "Mặt", "en": "Face"},
+    "conclusion": {"vi": "Kết luận", "en": "Verdict"},
+    "visible_faces": {"vi": "Các mặt nhìn thấy", "en": "Visible faces"},
+    "hidden_faces": {"vi": "Các mặt bị khuất", "en": "Hidden faces"},
+    "edge_on_faces": {"vi": "Các mặt song song với tia nhìn (V · N = 0, vẫn tính là nhìn thấy theo bài giảng)",
+                      "en": "Faces seen edge-on (V · N = 0; visible by the lecture's rule)"},
+    "flipped_faces": {"vi": "Các mặt đã đảo thứ tự đỉnh", "en": "Faces whose vertex order was reversed"},
+    "first_face": {"vi": "Tính chi tiết cho mặt {0}", "en": "Worked in full for face {0}"},
+    "other_faces": {"vi": "Các mặt còn lại tính tương tự; kết quả của mọi mặt ở bảng trong phần Đáp số.",
+                    "en": "The other faces are computed the same way; the table under Answers gives every face."},
+    "none": {"vi": "không có", "en": "none"},
+    "light_far": {"vi": "nguồn sáng ở xa cường độ {I} theo hướng {d} (hướng tới nguồn)",
+                  "en": "a far light of intensity {I} in direction {d} (toward the light)"},
+    "light_point": {"vi": "nguồn sáng điểm cường độ {I} đặt tại {p}",
+                    "en": "a point light of intensity {I} at {p}"},
+    "triangle": {"vi": "mặt {0} với", "en": "face {0} with"},
+    "normal_given": {"vi": "một mặt có véc tơ pháp tuyến", "en": "a face with normal"},
+    "at_point": {"vi": "xét tại điểm", "en": "taken at the point"},
+    "lambert_ask": {"vi": "Tính cường độ sáng I của mặt theo mô hình Lambert.",
+                    "en": "Find the intensity I of the face by Lambert's model."},
+    "ambient": {"vi": "ánh sáng môi trường", "en": "ambient light"},
+    "lights": {"vi": "nguồn sáng", "en": "lights"},
+    "polygon_screen": {"vi": "đa giác {0} trên màn hình với", "en": "the polygon {0} on the screen with"},
+    "intensities": {"vi": "cường độ tại các đỉnh", "en": "vertex intensities"},
+    "vertex_normals": {"vi": "pháp tuyến tại các đỉnh", "en": "vertex normals"},
+    "mesh": {"vi": "lưới gồm các mặt {0} với các đỉnh", "en": "a mesh of faces {0} with vertices"},
+    "shaded_face": {"vi": "mặt cần tô: {0}, chiếu lên màn hình theo (x, y)", "en": "the face shaded: {0}, projected to the screen as (x, y)"},
+    "gouraud_ask": {"vi": "Tính cường độ sáng tại {0} bằng kỹ thuật tô bóng Gouraud.",
+                    "en": "Find the intensity at {0} by Gouraud shading."},
+    "phong_ask": {"vi": "Tính cường độ sáng tại M bằng kỹ thuật tô bóng Phong.",
+                  "en": "Find the intensity at M by Phong shading."},
+    "phong_point": {"vi": "điểm", "en": "the point"},
+    "phong_ratios": {"vi": "M xác định bởi các trọng số", "en": "M given by the weights"},
+    "specular": {"vi": "thành phần phản xạ gương", "en": "a specular term"},
+    "viewer": {"vi": "hướng nhìn", "en": "viewer direction"},
+    "zb_surfaces": {"vi": "các mặt", "en": "the surfaces"},
+    "zb_planes": {"vi": "các mặt phẳng", "en": "the planes"},
+    "zb_pixels": {"vi": "Tính độ sâu z tại các điểm ảnh {0} và cho biết mặt nhìn thấy tại mỗi điểm ảnh (z nhỏ hơn là gần hơn).",
+                  "en": "Find the depth z at pixels {0} and the surface seen at each (smaller z is nearer)."},
+    "zb_raster": {"vi": "Dùng thuật toán vùng đệm độ sâu trên lưới điểm ảnh x = {0}…{1}, y = {2}…{3} (z nhỏ hơn là gần hơn), vẽ theo thứ tự {4}: lập bảng Depth(x, y) và Frame(x, y).",
+                  "en": "Run the depth-buffer algorithm on pixels x = {0}…{1}, y = {2}…{3} (smaller z is nearer), drawing in the order {4}: give the tables Depth(x, y) and Frame(x, y)."},
+    "zb_planes_only": {"vi": "Viết phương trình mặt phẳng của mỗi mặt và các số gia độ sâu theo x và y.",
+                       "en": "Give each surface's plane equation and the depth increments along x and y."},
+    "ds_polygons": {"vi": "các đa giác", "en": "the polygons"},
+    "ds_ask": {"vi": "Dùng thuật toán sắp xếp theo độ sâu (khóa: {0}), cho biết thứ tự theo khóa và thứ tự vẽ cuối cùng (xa trước, gần sau; tách đa giác nếu cần).",
+               "en": "Using depth sorting (key: {0}), give the order by key and the final drawing order (far first; split polygons where needed)."},
+    "ds_key_average": {"vi": "z trung bình", "en": "average z"},
+    "ds_key_max": {"vi": "z lớn nhất", "en": "maximum z"},
+    "vectors_ask": {"vi": "Tính {0}.", "en": "Find {0}."},
+    "angle": {"vi": "góc θ giữa a và b (độ)", "en": "the angle θ between a and b (degrees)"},
+    "and": {"vi": "và", "en": "and"},
+    "asked": {"vi": "Chỉ cần tính: {0}.", "en": "Only these are asked: {0}."},
+    "sorted": {"vi": "Thứ tự theo khóa (xa → gần)", "en": "Order by key (far → near)"},
+    "draw_order": {"vi": "Thứ tự vẽ", "en": "Drawing order"},
+    "first_line": {"vi": "Dòng quét đầu tiên của mỗi mặt được trình bày đầy đủ; các dòng còn lại tính tương tự, kết quả ở bảng cuối.",
+                   "en": "The first scan line of each surface is shown in full; the others are computed the same way and their results are in the final tables."},
+    "depth_table": {"vi": "Bảng độ sâu Depth(x, y)", "en": "Depth buffer Depth(x, y)"},
+    "frame_table": {"vi": "Vùng đệm khung Frame(x, y)", "en": "Frame buffer Frame(x, y)"},
+}
+
+
+def w(key: str, lang: str, *args, **kw) -> str:
+    return _WORDS[key][lang].format(*args, **kw)
+
+
+# --- numbers and points as the problem gives them ---------------------------------------
+
+def given_number(x, lang: str) -> str:
+    """A given number as a teacher writes it: 0,25 rather than 1/4 when it is a finite decimal."""
+    if isinstance(x, sp.Rational) and not isinstance(x, sp.Integer):
+        den = int(x.q)
+        for prime in (2, 5):
+            while den % prime == 0:
+                den //= prime
+        if den == 1:
+            text = _decimal_of(x)
+            return text.replace(".", ",") if lang == "vi" else text
+    return fmt.exact(x, lang)
+
+
+def _decimal_of(q: sp.Rational) -> str:
+    sign = "−" if q < 0 else ""
+    q = abs(q)
+    digits = 0
+    while (q * 10 ** digits).q != 1:
+        digits += 1
+    n = int(q * 10 ** digits)
+    whole, frac = divmod(n, 10 ** digits)
+    return f"{sign}{whole}." + str(frac).rjust(digits, "0") if digits else f"{sign}{whole}"
+
+
+def coords(v, lang: str) -> str:
+    sep = "; " if lang == "vi" else ", "
+    return "(" + sep.join(given_number(c, lang) for c in v) + ")"
+
+
+def points_text(points: dict, lang: str) -> str:
+    return ", ".join(f"{name}{coords(p, lang)}" for name, p in points.items())
+
+
+def _lights(lights, lang: str) -> str:
+    out = []
+    for light in lights:
+        if light.position is not None:
+            out.append(w("light_point", lang, I=given_number(light.intensity, lang), p=coords(light.position, lang)))
+        else:
+            out.append(w("light_far", lang, I=given_number(light.intensity, lang), d=coords(light.direction, lang)))
+    return "; ".join(out)
+
+
+def _shading_data(g: dict, lang: str) -> list[str]:
+    parts = []
+    if g.get("lights"):
+        parts.append(_lights(g["lights"], lang))
+    if g.get("kd") is not None:
+        parts.append(f"k_d = {given_number(g['kd'], lang)}")
+    if g.get("ambient"):
+        Ia, ka = g["ambient"]
+        parts.append(f"{w('ambient', lang)} I_a = {given_number(Ia, lang)}, k_a = {given_number(ka, lang)}")
+    spec = g.get("specular")
+    if spec:
+        viewer = spec.get("viewer") or spec.get("viewer_position")
+        parts.append(f"{w('specular', lang)} k_s = {given_number(spec['ks'], lang)}, "
+                     f"n_s = {given_number(spec['shininess'], lang)}, {w('viewer', lang)} {coords(viewer, lang)}")
+    return parts
+
+
+# --- statements ----------------------------------------------------------------------
+
+def statement(problem, lang: str) -> list:
+    """The problem restated from its data (or the file's own ``statement``)."""
+    own = problem.raw.get("statement") if isinstance(problem.raw, dict) else None
+    if isinstance(own, dict) and isinstance(own.get(lang), str):
+        return [Para((Text(own[lang]),))]
+    maker = _STATEMENTS.get(problem.topic)
+    out = [Para((Text(s),)) for s in maker(problem, lang)] if maker else []
+    if problem.ask and problem.topic != "vectors":
+        n_lights = len(problem.given.get("lights") or ()) or 1
+        asked = [_word_label(part, lang) or part_label(problem, part, n_lights) for part in problem.wanted_parts()]
+        out.append(Para((Text(w("asked", lang, "; ".join(asked))),)))
+    return out
+
+
+def _word_label(part: str, lang: str) -> str | None:
+    """Parts named in words rather than symbols (lists of faces or polygons)."""
+    key = {"visible": "visible_faces", "hidden": "hidden_faces", "edge_on": "edge_on_faces",
+           "flipped": "flipped_faces", "sorted": "sorted", "draw_order": "draw_order"}.get(part)
+    return w(key, lang) if key else None
+
+
+def _sentence(lang: str, items: list[str]) -> str:
+    return w("given", lang) + " " + "; ".join(i for i in items if i) + "."
+
+
+def _st_vectors(p, lang):
+    g = p.given
+    names = [w("angle", lang) if part == "angle_deg" else part_label(p, part) for part in p.parts()]
+    listed = ", ".join(names[:-1]) + f" {w('and', lang)} {names[-1]}" if len(names) > 1 else names[0]
+    return [_sentence(lang, [f"a = {coords(g['a'], lang)}, b = {coords(g['b'], lang)}"]), w("vectors_ask", lang, listed)]
+
+
+def _st_backface(p, lang):
+    g = p.given
+    faces = ", ".join(g["faces"])
+    view = (f"{w('eye', lang)} P{coords(g['eye'], lang)}" if g.get("eye") is not None
+            else f"{w('view_direction', lang)} d = {coords(g['view_direction'], lang)}")
+    return [_sentence(lang, [f"{w('vertices', lang)} {points_text(g['points'], lang)}",
+                             f"{w('faces', lang)} {faces}", view]), w("backface_ask", lang)]
+
+
+def _st_lambert(p, lang):
+    g = p.given
+    if g.get("points"):
+        face = g.get("face") or ""
+        names = face if isinstance(face, str) else "".join(face)
+        shown = {n: g["points"][n] for n in g["points"]}
+        items = [f"{w('triangle', lang, names)} {points_text(shown, lang)}"]
+    else:
+        items = [f"{w('normal_given', lang)} N = {coords(g['normal'], lang)}"]
+    if g.get("at") is not None:
+        items.append(f"{w('at_point', lang)} {coords(g['at'], lang)}")
+    return [_sentence(lang, items + _shading_data(g, lang)), w("lambert_ask", lang)]
+
+
+def _gouraud_points(g, lang) -> str:
+    pts = g["points"]
+    if list(pts) == [""]:
+        return f"P{coords(pts[''], lang)}"
+    return points_text(pts, lang)
+
+
+def _st_gouraud(p, lang):
+    g = p.given
+    items = []
+    if g.get("mesh"):
+        items.append(f"{w('mesh', lang, ', '.join(g['mesh']))} {points_text(g['all_points'], lang)}")
+        shaded = "".join(g["polygon"])
+        items.append(w("shaded_face", lang, shaded))
+    else:
+        items.append(f"{w('polygon_screen', lang, ''.join(g['polygon']))} {points_text(g['polygon'], lang)}")
+    if g.get("intensities"):
+        items.append(w("intensities", lang) + " " + ", ".join(
+            f"I_{n} = {given_number(v, lang)}" for n, v in g["intensities"].items()))
+    if g.get("normals"):
+        items.append(w("vertex_normals", lang) + " " + ", ".join(
+            f"N_{n} = {coords(v, lang)}" for n, v in g["normals"].items()))
+    return [_sentence(lang, items + _shading_data(g, lang)), w("gouraud_ask", lang, _gouraud_points(g, lang))]
+
+
+def _st_phong(p, lang):
+    g = p.given
+    items = [f"{w('polygon_screen', lang, ''.join(g['polygon']))} {points_text(g['polygon'], lang)}",
+             w("vertex_normals", lang) + " " + ", ".join(f"N_{n} = {coords(v, lang)}" for n, v in g["normals"].items())]
+    items += _shading_data(g, lang)
+    if g.get("point") is not None:
+        items.append(f"{w('phong_point', lang)} M{coords(g['point'], lang)}")
+    elif g.get("ratios"):
+        r = g["ratios"]
+        items.append(w("phong_ratios", lang) + " " + ", ".join(f"{k} = {given_number(r[k], lang)}" for k in ("m", "n", "x")))
+    return [_sentence(lang, items), w("phong_ask", lang)]
+
+
+def _plane_text(plane, lang: str) -> str:
+    """A plane as the lecture writes it: 2x + y + 3z − 12 = 0."""
+    terms = []
+    for c, var in zip(plane, ("x", "y", "z", "")):
+        if c == 0:
+            continue
+        mag = fmt.exact(abs(c), lang)
+        if var:
+            mag = var if mag == "1" else (f"({mag})" if any(ch in mag for ch in " /") else mag) + var
+        terms.append(("−" if c < 0 else "+", mag))
+    if not terms:
+        return "0 = 0"
+    head = ("−" if terms[0][0] == "−" else "") + terms[0][1]
+    return " ".join([head] + [f"{sign} {t}" for sign, t in terms[1:]]) + " = 0"
+
+
+def _st_zbuffer(p, lang):
+    g = p.given
+    surfaces = []
+    for name, s in g["surfaces"].items():
+        if s.get("labels"):
+            pts = dict(zip(s["labels"], s["verts"]))
+            surfaces.append(f"{name} = {''.join(s['labels'])}: {points_text(pts, lang)}")
+        elif s.get("verts"):
+            surfaces.append(f"{name}: " + ", ".join(coords(v, lang) for v in s["verts"]))
+        else:
+            surfaces.append(f"{name}: {_plane_text(s['plane'], lang)}")
+    kind = "zb_planes" if all(not s.get("verts") for s in g["surfaces"].values()) else "zb_surfaces"
+    out = [_sentence(lang, [w(kind, lang) + " " + "; ".join(surfaces)])]
+    if g.get("raster"):
+        (x0, x1), (y0, y1) = g["raster"]
+        out.append(w("zb_raster", lang, x0, x1, y0, y1, ", ".join(g["order"])))
+    elif g.get("pixels"):
+        out.append(w("zb_pixels", lang, ", ".join(coords(v, lang) for v in g["pixels"].values())))
+    else:
+        out.append(w("zb_planes_only", lang))
+    return out
+
+
+def _st_depthsort(p, lang):
+    g = p.given
+    polys = "; ".join(f"{n}: " + ", ".join(coords(v, lang) for v in verts) for n, verts in g["polygons"].items())
+    key = w("ds_key_max" if p.conventions.get("sort_key") == "max" else "ds_key_average", lang)
+    return [_sentence(lang, [w("ds_polygons", lang) + " " + polys]), w("ds_ask", lang, key)]
+
+
+_STATEMENTS = {"vectors": _st_vectors, "backface": _st_backface, "lambert": _st_lambert,
+               "gouraud": _st_gouraud, "phong": _st_phong, "zbuffer": _st_zbuffer,
+               "depthsort": _st_depthsort}
+
+
+# --- labels: a part as the lecture names it ------------------------------------------
+
+_SUBSCRIPT = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+
+
+def _sub(name: str) -> str:
+    """A subscript: digits as Unicode subscripts, names after an underscore."""
+    return name.translate(_SUBSCRIPT) if name.isdigit() else "_" + (name if len(name) == 1 else "{" + name + "}")
+
+
+def part_label(problem, part: str, n_lights: int = 1) -> str:
+    """The lecture's symbol for an answer part (``L.1`` → L, or L₁ with several lights)."""
+    topic = problem.topic
+    head, _, rest = part.partition(".")
+    light = (lambda s: s if n_lights == 1 else s + _sub(rest))
+    if topic == "vectors":
+        return {"len_a": "|a|", "len_b": "|b|", "sum": "a + b", "dot": "a · b", "cross": "a × b",
+                "cos": "cos(a, b)", "angle_deg": "θ"}.get(part, part)
+    if topic == "lambert":
+        table = {"N": "N", "n": "n", "L": light("L"), "d": light("d"), "cos": light("cos θ"),
+                 "ambient": "I_a k_a", "diffuse": (f"I{_sub(rest)} k_d cos θ{_sub(rest)}" if rest else "I k_d cos θ"),
+                 "I": "I"}
+        return table.get(head, part)
+    if topic == "gouraud":
+        return _gouraud_label(part)
+    if topic == "phong":
+        return {"m": "m", "n": "n", "x": "x", "N_P": "N_P", "N_Q": "N_Q", "N_M": "N_M", "n_M": "n̂_M",
+                "cos": "cos θ", "I": "I_M", "I_gouraud": "I_M (Gouraud)"}.get(part, part)
+    if topic == "zbuffer":
+        return _zbuffer_label(part)
+    if topic == "depthsort":
+        key = "z_max" if problem.conventions.get("sort_key") == "max" else "z̄"
+        return f"{key}({rest})" if head == "key" else part
+    return part
+
+
+def _gouraud_label(part: str) -> str:
+    bits = part.split(".")
+    head = bits[0]
+    if head in ("vertex_normal", "vertex_I"):
+        return ("N" if head == "vertex_normal" else "I") + _sub(bits[1])
+    point = bits[-1] if head in ("left", "right") and len(bits) == 3 else (bits[1] if head == "I" and len(bits) == 2 else "P")
+    at = "" if point == "P" else f" ({point})"
+    if head in ("left", "right"):
+        index = "₄" if head == "left" else "₅"
+        return ("x" if bits[1] == "x" else "I") + index + at
+    if head == "I":
+        return "I" + _sub(point)
+    return part
+
+
+def _zbuffer_label(part: str) -> str:
+    head, _, rest = part.partition(".")
+    if head == "plane":
+        return rest
+    if head == "dzdx":
+        return f"−A/C ({rest})"
+    if head == "dzdy":
+        return f"−B/C ({rest})"
+    if head == "z":
+        surface, _, pixel = rest.rpartition(".")
+        return f"z{_sub(surface)}({pixel.replace(',', ', ')})"
+    if head == "visible":
+        return f"Frame({rest.replace(',', ', ')})"
+    return {"depth": "Depth(x, y)", "frame": "Frame(x, y)"}.get(part, part)
+
+
+# --- sections of steps --------------------------------------------------------------
+
+def sections(solution, lang: str) -> list[Section]:
+    maker = _SECTIONS.get(solution.problem.topic, _sections_default)
+    return maker(solution, lang)
+
+
+def _blocks(steps, lang) -> list:
+    from .build import step_block
+    out: list = []
+    for s in steps:
+        out.extend(step_block(s, lang))
+    return out
+
+
+def _visible(solution):
+    return [s for s in solution.steps if not s.internal]
+
+
+def _sections_default(solution, lang):
+    from .build import LABELS
+    return [Section(LABELS[lang]["solution"], tuple(_blocks(_visible(solution), lang)))]
+
+
+_FACE_STEP = re.compile(r"^faces\.(.+)\.(e\d|N|V|VdotN|status|n_len|n|orient|ref)$")
+
+
+def _face_of(step) -> str | None:
+    if not step.name.startswith("faces."):
+        return None
+    return step.params.get("face") or step.name.split(".")[1]
+
+
+def _sections_backface(solution, lang):
+    steps = _visible(solution)
+    faces = list(solution.problem.given["faces"])
+    first = next((f for f in faces if f"faces.{f}.N" in solution.answers or any(_face_of(s) == f for s in steps)), None)
+    shared = [s for s in steps if _face_of(s) is None and not s.rule.startswith("collect")]
+    out = []
+    if shared:
+        from .build import LABELS
+        out.append(Section(LABELS[lang]["solution"], tuple(_blocks(shared, lang))))
+    if first is not None:
+        out.append(Section(w("first_face", lang, first), tuple(_blocks([s for s in steps if _face_of(s) == first], lang))))
+    if len(faces) > 1 and out:
+        blocks = out[-1].blocks + (Para((Text(w("other_faces", lang)),)),)
+        out[-1] = Section(out[-1].title, blocks)
+    return out
+
+
+def _face_value(solution, face: str, what: str):
+    try:
+        return solution.step(f"faces.{face}.{what}").value
+    except StopIteration:
+        return None
+
+
+def _backface_table(solution, lang) -> Table | None:
+    from .build import value_text
+    faces = [f for f in solution.problem.given["faces"] if _face_value(solution, f, "VdotN") is not None
+             or _face_value(solution, f, "status") is not None]
+    if not faces:
+        return None
+    parallel = solution.problem.given.get("eye") is None
+    from_eye = solution.problem.conventions.get("view_vector") == "from_eye"
+    v_head = ("V = d" if from_eye else "V = −d") if parallel else ("V = v₁ − P" if from_eye else "V = P − v₁")
+    header = ((Text(w("face", lang)),), (Math("N"),), (Math(v_head),), (Math("V · N"),), (Text(w("conclusion", lang)),))
+    rows = []
+    for f in faces:
+        cells = []
+        for what in ("N", "V", "VdotN"):
+            v = _face_value(solution, f, what)
+            cells.append((Math(value_text(v, lang)),) if v is not None else (Text("—"),))
+        status = _face_value(solution, f, "status")
+        verdict = fmt.exact(status, lang) if isinstance(status, str) else (value_text(status, lang) if status is not None else "—")
+        rows.append(((Text(f),),) + tuple(cells) + ((Text(verdict),),))
+    return Table(header, tuple(rows))
+
+
+_SCAN = re.compile(r"^(scan|test)\.(.+)\.(\d+)$")
+
+
+def _sections_zbuffer(solution, lang):
+    from .build import LABELS
+    steps = _visible(solution)
+    first_row: dict[str, str] = {}
+    kept, skipped = [], False
+    for s in steps:
+        m = _SCAN.match(s.name)
+        if m:
+            surface, row = m.group(2), m.group(3)
+            first_row.setdefault(surface, row)
+            if first_row[surface] != row:
+                skipped = True
+                continue
+        kept.append(s)
+    blocks = _blocks(kept, lang)
+    if skipped:
+        blocks.insert(_index_after_last_scan(blocks), Para((Text(w("first_line", lang)),)))
+    return [Section(LABELS[lang]["solution"], tuple(blocks))]
+
+
+def _index_after_last_scan(blocks) -> int:
+    for i in range(len(blocks) - 1, -1, -1):
+        if isinstance(blocks[i], Table):
+            continue
+        title = getattr(blocks[i], "title", "")
+        if title and ("quét" in title or "scan" in title.lower()):
+            return i + 1
+    return len(blocks)
+
+
+_SECTIONS = {"backface": _sections_backface, "zbuffer": _sections_zbuffer}
+
+
+# --- answers ------------------------------------------------------------------------
+
+_NOT_ANSWERS = {"tests", "splits", "acceptable"}
+
+
+def answers(solution, lang: str) -> list:
+    maker = _ANSWERS.get(solution.problem.topic, _answers_default)
+    return maker(solution, lang)
+
+
+def _answers_default(solution, lang):
+    from .build import answer_line, raster_table
+    p = solution.problem
+    n_lights = len(p.given.get("lights") or ()) or 1
+    out = []
+    for part in solution.parts:
+        if part not in solution.answers or part in _NOT_ANSWERS:
+            continue
+        value = solution.answers[part]
+        label = part_label(p, part, n_lights)
+        if _word_label(part, lang) and isinstance(value, list):
+            out.append(Para((Text(f"{_word_label(part, lang)}: {', '.join(value) if value else w('none', lang)}."),)))
+        elif isinstance(value, RasterTable):
+            out.append(raster_table(value, lang, caption=w("depth_table" if part == "depth" else "frame_table", lang)))
+        elif p.topic == "zbuffer" and part.startswith("plane.") and isinstance(value, tuple):
+            out.append(Para((Math(f"{label}: {_plane_text(value, lang)}"),)))
+        else:
+            out.append(answer_line(label, value, lang, _UNITS.get((p.topic, part), "")))
+    return out
+
+
+_UNITS = {("vectors", "angle_deg"): "°"}
+
+
+def _answers_backface(solution, lang):
+    out: list = []
+    table = _backface_table(solution, lang)
+    if table is not None:
+        out.append(table)
+    for part, key in (("visible", "visible_faces"), ("hidden", "hidden_faces"),
+                      ("edge_on", "edge_on_faces"), ("flipped", "flipped_faces")):
+        faces = solution.answers.get(part)
+        if faces is None or (part in ("edge_on", "flipped") and not faces):
+            continue
+        out.append(Para((Text(f"{w(key, lang)}: {', '.join(faces) if faces else w('none', lang)}."),)))
+    return out
+
+
+_ANSWERS = {"backface": _answers_backface}

@@ -1,0 +1,271 @@
+"""Typesetting the solver's Unicode math text as MathML or LaTeX.
+
+Formulas, substitutions and values reach the document as the Unicode text a person reads
+(``V · N = 4·1 + 5·1 + 5·(−1)``, ``(7 + √2)/4 ≈ 2,10355``, ``nhìn thấy nếu V · N > 0``):
+written once by the wording tables and ``format.py``. This module reads that text into a
+few tokens — identifiers, numbers, operators, words, sub- and superscripts, square roots —
+and prints them as presentation MathML (browsers render it natively) or as LaTeX math
+(lualatex with unicode-math). Text from problem files (face and point names) passes through
+here too, so every character is escaped for the target; nothing in the text is markup.
+
+>>> to_latex("√3 ≈ 1,73205")
+'\\\\sqrt{3} \\\\approx 1{,}73205'
+>>> to_mathml("I₄ = 6")
+'<math><msub><mi>I</mi><mn>4</mn></msub><mo>=</mo><mn>6</mn></math>'
+"""
+
+from __future__ import annotations
+
+import html
+import re
+import unicodedata
+from dataclasses import dataclass
+
+_SUB = str.maketrans("₀₁₂₃₄₅₆₇₈₉ₐₑₒₓₔₕₖₗₘₙₚₛₜᵢⱼᵣᵤᵥ₊₋", "0123456789aeoxəhklmnpstijruv+-")
+_SUP = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻ⁿ", "0123456789+-n")
+SUBSCRIPTS = "₀₁₂₃₄₅₆₇₈₉ₐₑₒₓₔₕₖₗₘₙₚₛₜᵢⱼᵣᵤᵥ₊₋"
+SUPERSCRIPTS = "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻ⁿ"
+FUNCTIONS = {"cos", "sin", "tan", "arccos", "acos", "max", "min", "sign", "sgn", "log", "ln", "exp"}
+
+_TOKEN = re.compile(r"""
+    (?P<num>\d+(?:[.,]\d+)*(?:e[+−-]?\d+)?)
+  | (?P<word>[^\W\d_""" + SUBSCRIPTS + SUPERSCRIPTS + r"""]+)
+  | (?P<sub>[""" + SUBSCRIPTS + r"""]+)
+  | (?P<sup>[""" + SUPERSCRIPTS + r"""]+)
+  | (?P<usub>_(?:\{[^{}]*\}|[a-z0-9]+|[^\W_]))
+  | (?P<sqrt>√)
+  | (?P<space>\s+)
+  | (?P<op>.)
+""", re.VERBOSE | re.DOTALL)
+
+
+@dataclass
+class Tok:
+    kind: str        # num | ident | func | text | op | sqrt
+    text: str
+    sub: str = ""
+    sup: str = ""
+    hat: bool = False     # a combining circumflex: n̂, the unit normal
+
+
+def _is_word(w: str) -> bool:
+    """A run of letters read as words, not as a product of symbols: lowercase words of two or
+    more letters (Vietnamese or English) and any letter outside ASCII and Greek."""
+    if w.lower() in FUNCTIONS:
+        return False
+    if any(ord(c) > 0x24F and not ("\u0370" <= c <= "\u03ff") for c in w):
+        return True       # Vietnamese letters with stacked accents (ệ, ở …)
+    if any(unicodedata.combining(c) for c in unicodedata.normalize("NFD", w)) and len(w) > 1:
+        return True
+    return len(w) > 1 and any(c.islower() for c in w) and w not in ("dx", "dy")
+
+
+def tokens(text: str) -> list[Tok]:
+    out: list[Tok] = []
+    for m in _TOKEN.finditer(text):
+        kind, s = m.lastgroup, m.group()
+        if kind == "num":
+            out.append(Tok("num", s))
+        elif kind == "word":
+            out.append(Tok("func" if s.lower() in FUNCTIONS else "text" if _is_word(s) else "ident", s))
+        elif kind in ("sub", "usub", "sup"):
+            base = s.translate(_SUB) if kind == "sub" else s.translate(_SUP) if kind == "sup" else s[1:].strip("{}")
+            if out and out[-1].kind != "space":
+                setattr(out[-1], "sup" if kind == "sup" else "sub",
+                        getattr(out[-1], "sup" if kind == "sup" else "sub") + base)
+            else:
+                out.append(Tok("op", s))
+        elif kind == "space":
+            out.append(Tok("space", " "))
+        elif s == "\u0302" and out and out[-1].kind == "ident":
+            out[-1].hat = True
+        else:
+            out.append(Tok(kind, s))
+    return _merge_words(out)
+
+
+def _merge_words(toks: list[Tok]) -> list[Tok]:
+    """Words separated by spaces (and their punctuation) become one text run."""
+    merged: list[Tok] = []
+    for t in toks:
+        if (t.kind == "text" and merged and merged[-1].kind == "space" and len(merged) > 1
+                and merged[-2].kind == "text" and not merged[-2].sub and not merged[-2].sup):
+            merged.pop()
+            merged[-1].text += " " + t.text
+        else:
+            merged.append(t)
+    return merged
+
+
+def _groups(toks: list[Tok]) -> list:
+    """Tokens with parentheses matched, so that √(…) can take its whole argument."""
+    stack: list[list] = [[]]
+    for t in toks:
+        if t.kind == "op" and t.text == "(":
+            stack.append([t])
+        elif t.kind == "op" and t.text == ")" and len(stack) > 1:
+            group = stack.pop()
+            group.append(t)
+            stack[-1].append(group)
+        else:
+            stack[-1].append(t)
+    while len(stack) > 1:            # an unclosed "(": keep its tokens as they are
+        group = stack.pop()
+        stack[-1].extend(group)
+    return stack[0]
+
+
+# --- MathML ------------------------------------------------------------------------
+_MO_WORDS = {"−": "−", "-": "−"}
+
+
+def _ml_script(base: str, t) -> str:
+    if isinstance(t, Tok) and t.sub:
+        base = f"<msub>{base}{_ml_sub(t.sub)}</msub>"
+    if isinstance(t, Tok) and t.sup:
+        base = f"<msup>{base}<mn>{html.escape(t.sup)}</mn></msup>"
+    return base
+
+
+def _ml_sub(s: str) -> str:
+    kind = "mn" if s.isdigit() else "mi"
+    return f"<{kind}>{html.escape(s)}</{kind}>"
+
+
+def _ml(items: list) -> str:
+    out: list[str] = []
+    i = 0
+    while i < len(items):
+        t = items[i]
+        if isinstance(t, list):
+            out.append(_ml_group(t))
+        elif t.kind == "sqrt":
+            arg = items[i + 1] if i + 1 < len(items) else None
+            if isinstance(arg, list):
+                out.append(f"<msqrt>{_ml(arg[1:-1])}</msqrt>")
+                i += 1
+            elif isinstance(arg, Tok) and arg.kind in ("num", "ident"):
+                out.append(_ml_script(f"<msqrt>{_ml_atom(Tok(arg.kind, arg.text))}</msqrt>", arg))
+                i += 1
+            else:
+                out.append("<mo>√</mo>")
+        elif t.kind != "space" or (out and out[-1].startswith("<mtext>")):
+            out.append(_ml_script(_ml_atom(t), t))
+        i += 1
+    return "".join(o for o in out if o)
+
+
+def _ml_group(g: list) -> str:
+    inner = _ml(g[1:-1]) if len(g) > 1 and isinstance(g[-1], Tok) and g[-1].text == ")" else _ml(g[1:])
+    close = "<mo>)</mo>" if len(g) > 1 and isinstance(g[-1], Tok) and g[-1].text == ")" else ""
+    row = f"<mrow><mo>(</mo>{inner}{close}</mrow>"
+    last = g[-1] if isinstance(g[-1], Tok) else None
+    return _ml_script(row, last) if last is not None and (last.sub or last.sup) else row
+
+
+def _ml_atom(t: Tok) -> str:
+    e = html.escape(t.text)
+    if t.kind == "num":
+        return f"<mn>{e}</mn>"
+    if t.kind == "ident":
+        return f"<mover><mi>{e}</mi><mo>^</mo></mover>" if t.hat else f"<mi>{e}</mi>"
+    if t.kind == "func":
+        return f'<mi mathvariant="normal">{e}</mi>'
+    if t.kind == "text":
+        return f"<mtext>{e}</mtext>"
+    if t.kind == "space":
+        return "<mspace width=\"0.3em\"/>"
+    if t.text == ")":
+        return "<mo>)</mo>"
+    return f"<mo>{html.escape(_MO_WORDS.get(t.text, t.text))}</mo>"
+
+
+def to_mathml(text: str, display: bool = False) -> str:
+    """One ``<math>`` element for a line of Unicode math text."""
+    attr = ' display="block"' if display else ""
+    return f"<math{attr}>{_ml(_groups(tokens(text)))}</math>"
+
+
+# --- LaTeX -------------------------------------------------------------------------
+_TEX_OPS = {
+    "·": r"\cdot ", "×": r"\times ", "≈": r"\approx ", "⇒": r"\Rightarrow ", "⇔": r"\Leftrightarrow ",
+    "→": r"\to ", "−": "-", "≥": r"\geq ", "≤": r"\leq ", "≠": r"\neq ", "∅": r"\emptyset ",
+    "Σ": r"\Sigma ", "∞": r"\infty ", "°": r"^{\circ}", "|": r"\vert ", "∈": r"\in ", "…": r"\ldots ",
+    "{": r"\{", "}": r"\}", "#": r"\#", "$": r"\$", "%": r"\%", "&": r"\&", "_": r"\_",
+    "~": r"\text{\textasciitilde}", "^": r"\text{\textasciicircum}", "\\": r"\text{\textbackslash}",
+    '"': r"\text{\textquotedbl}", "'": r"\text{'}",
+    "∂": r"\partial ", "′": "'", "∧": r"\wedge ", "±": r"\pm ",
+}
+_TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "#": r"\#", "$": r"\$",
+                  "%": r"\%", "&": r"\&", "_": r"\_", "~": r"\textasciitilde{}",
+                  "^": r"\textasciicircum{}", '"': r"\textquotedbl{}"}
+
+
+def escape_tex(text: str) -> str:
+    """Text for a LaTeX paragraph: every special character printed as itself."""
+    return "".join(_TEXT_SPECIALS.get(c, c) for c in text)
+
+
+def _tex_script(base: str, t) -> str:
+    if isinstance(t, Tok) and t.sub:
+        base = f"{{{base}}}_{{{_tex_plain(t.sub)}}}"
+    if isinstance(t, Tok) and t.sup:
+        base = f"{{{base}}}^{{{_tex_plain(t.sup)}}}"
+    return base
+
+
+def _tex_plain(s: str) -> str:
+    if re.fullmatch(r"[A-Za-z0-9]+", s):
+        return s
+    return r"\text{" + escape_tex(s) + "}"
+
+
+def _tex(items: list) -> str:
+    out: list[str] = []
+    i = 0
+    while i < len(items):
+        t = items[i]
+        if isinstance(t, list):
+            out.append(_tex_group(t))
+        elif t.kind == "sqrt":
+            arg = items[i + 1] if i + 1 < len(items) else None
+            if isinstance(arg, list):
+                out.append(r"\sqrt{" + _tex(arg[1:-1]) + "}")
+                i += 1
+            elif isinstance(arg, Tok) and arg.kind in ("num", "ident"):
+                out.append(_tex_script(r"\sqrt{" + _tex_atom(Tok(arg.kind, arg.text)) + "}", arg))
+                i += 1
+            else:
+                out.append(r"\surd ")
+        elif t.kind == "space":
+            if out and out[-1].startswith(r"\text{"):
+                out.append(r"\ ")
+        else:
+            out.append(_tex_script(_tex_atom(t), t))
+        i += 1
+    return " ".join(o for o in out if o).replace("  ", " ").strip()
+
+
+def _tex_group(g: list) -> str:
+    closed = len(g) > 1 and isinstance(g[-1], Tok) and g[-1].text == ")"
+    body = "(" + _tex(g[1:-1] if closed else g[1:]) + (")" if closed else "")
+    last = g[-1] if closed else None
+    return _tex_script(body, last) if last is not None and (last.sub or last.sup) else body
+
+
+def _tex_atom(t: Tok) -> str:
+    if t.kind == "num":
+        return t.text.replace(",", "{,}").replace("−", "-")
+    if t.kind == "ident":
+        name = t.text if re.fullmatch(r"[A-Za-z\u0370-\u03ff]+", t.text) else r"\text{" + escape_tex(t.text) + "}"
+        return r"\hat{" + name + "}" if t.hat else name
+    if t.kind == "func":
+        return r"\operatorname{" + t.text + "}"
+    if t.kind == "text":
+        return r"\text{" + escape_tex(t.text) + "}"
+    return _TEX_OPS.get(t.text, t.text if t.text.isascii() and t.text not in "\\" else t.text)
+
+
+def to_latex(text: str) -> str:
+    """LaTeX math (without the surrounding $) for a line of Unicode math text."""
+    return _tex(_groups(tokens(text)))

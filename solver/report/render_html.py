@@ -1,0 +1,121 @@
+"""The document as one self-contained HTML page: MathML for every formula and value, figures
+inline as SVG, CSS inline with a print (A4) stylesheet, no script and nothing from the network.
+
+Every text from a problem file (titles, statements, names) is escaped: it is shown, never run.
+"""
+
+from __future__ import annotations
+
+import html
+from functools import lru_cache
+
+import jinja2
+from markupsafe import Markup
+
+from .build import TOPIC_TITLES
+from .document import Book, Document, Math, Para, Renderer, Section, StepBlock, Table, Text
+from .mathtext import to_mathml
+
+esc = html.escape
+
+
+class HtmlRenderer(Renderer):
+    def _render_Text(self, t: Text) -> str:
+        return esc(t.text)
+
+    def _render_Math(self, m: Math) -> str:
+        return to_mathml(m.text)
+
+    def _render_Para(self, p: Para) -> str:
+        return f"<p>{self.inline(p.parts)}</p>"
+
+    def _render_StepBlock(self, s: StepBlock) -> str:
+        lines = "".join(f'<div class="line">{to_mathml(x.text)}</div>' for x in s.lines)
+        given = f' <span class="given">({esc(self.labels["substituted"])})</span>' if s.given else ""
+        note = f'<p class="note">{esc(s.note)}</p>' if s.note else ""
+        return f'<li><p class="step-title">{esc(s.title)}{given}</p>{lines}{note}</li>'
+
+    def _render_Table(self, t: Table) -> str:
+        head = "".join(f"<th>{self.inline(c)}</th>" for c in t.header)
+        body = "".join("<tr>" + "".join(f"<td>{self.inline(c)}</td>" for c in r) + "</tr>" for r in t.rows)
+        caption = f"<caption>{esc(t.caption)}</caption>" if t.caption else ""
+        return f'<table>{caption}<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+
+    def _render_Section(self, s: Section) -> str:
+        out, items = [f"<section><h3>{esc(s.title)}</h3>"], []
+
+        def flush():
+            if items:
+                out.append(f'<ol class="steps" start="{self._n - len(items) + 1}">{"".join(items)}</ol>')
+                items.clear()
+        for b in s.blocks:
+            if isinstance(b, StepBlock):
+                self._n += 1
+                items.append(self.render(b))
+            else:
+                flush()
+                out.append(self.render(b))
+        flush()
+        out.append("</section>")
+        return "".join(out)
+
+    def _render_Figure(self, f) -> str:
+        from .figures import to_svg
+        return (f'<figure role="img" aria-label="{esc(f.alt)}">{to_svg(f)}'
+                f"<figcaption>{esc(f.caption)}</figcaption></figure>")
+
+    def _render_Document(self, d: Document) -> str:
+        self.labels, self._n = d.labels, 0
+        t = d.labels
+        out = [f'<article id="{esc(d.id)}"><h2>{esc(d.title)}</h2>']
+        if d.source:
+            out.append(f'<p class="source">{esc(t["source"])}: {esc(d.source)}</p>')
+        if d.statement:
+            out.append(f'<section class="statement"><h3>{esc(t["statement"])}</h3>'
+                       + "".join(self.render(b) for b in d.statement) + "</section>")
+        if d.figures:
+            out.append('<div class="figures">' + "".join(self.render(f) for f in d.figures) + "</div>")
+        out.append(f'<section class="conventions"><h3>{esc(t["conventions"])}</h3><ul>'
+                   + "".join(f"<li>{esc(c)}</li>" for c in d.conventions) + "</ul></section>")
+        out += [self.render(s) for s in d.sections]
+        if d.warnings:
+            out.append(f'<section class="warnings"><h3>{esc(t["warnings"])}</h3><ul>'
+                       + "".join(f"<li>{esc(x)}</li>" for x in d.warnings) + "</ul></section>")
+        out.append(f'<section class="answers"><h3>{esc(t["answers"])}</h3>'
+                   + "".join(self.render(b) for b in d.answers) + "</section></article>")
+        return "".join(out)
+
+    def _render_Book(self, b: Book) -> str:
+        toc, current = [], None
+        for d in b.documents:
+            if d.topic != current:
+                if current is not None:
+                    toc.append("</ol></li>")
+                current = d.topic
+                toc.append(f"<li>{esc(TOPIC_TITLES.get(d.topic, {}).get(b.lang, d.topic))}<ol>")
+            toc.append(f'<li><a href="#{esc(d.id)}">{esc(d.title)}</a></li>')
+        if current is not None:
+            toc.append("</ol></li>")
+        return _page(b.lang, b.title, b.labels["contents"], Markup("".join(toc)),
+                     Markup("".join(self.render(d) for d in b.documents)))
+
+
+@lru_cache(maxsize=1)
+def _env() -> jinja2.Environment:
+    return jinja2.Environment(loader=jinja2.PackageLoader("solver.report", "templates"),
+                              autoescape=True, keep_trailing_newline=True)
+
+
+def _page(lang: str, title: str, contents: str, toc, body) -> str:
+    return _env().get_template("book.html.j2").render(lang=lang, title=title, contents=contents,
+                                                       toc=toc, body=body)
+
+
+def render_html(book: Book) -> str:
+    """A solution book (one or more documents) as one HTML file."""
+    return HtmlRenderer().render(book)
+
+
+def document_html(doc: Document) -> str:
+    """One document as an HTML fragment (Jupyter's ``_repr_html_``)."""
+    return f'<div class="cgsolve" lang="{esc(doc.lang)}">{HtmlRenderer().render(doc)}</div>'

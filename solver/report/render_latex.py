@@ -1,0 +1,180 @@
+"""The document as LaTeX for lualatex, and the PDF compiled from it.
+
+Why lualatex (fontspec + unicode-math) and not pdflatex with T5: the words and formulas are
+Unicode (Vietnamese letters with stacked accents, √ · ≈ ⇒ ₁ …), which lualatex typesets as
+written, and its PDF carries a Unicode text layer, so a reader can search and copy "Đáp số".
+
+Every text from a problem file is escaped (:func:`mathtext.escape_tex`); TeX always runs
+with ``-no-shell-escape`` and with file access restricted to its working folder.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from functools import lru_cache
+from pathlib import Path
+
+import jinja2
+
+from .build import TOPIC_TITLES
+from .document import Book, Document, Math, Para, Renderer, Section, StepBlock, Table, Text
+from .mathtext import escape_tex, to_latex
+
+TEX_PACKAGES = ("texlive-luatex", "texlive-latex-recommended", "texlive-fonts-recommended",
+                "texlive-lang-other", "texlive-pictures", "fonts-lmodern")
+FIGURE_WIDTH_CM = 8.0
+
+
+class TexMissing(RuntimeError):
+    """No lualatex on this machine."""
+
+
+class TexFailed(RuntimeError):
+    """lualatex ran and failed; the message holds the end of its log."""
+
+
+class LatexRenderer(Renderer):
+    def __init__(self, figure_dir: str = "figures"):
+        self.figure_dir = figure_dir      # PNG layers are referred to as figure_dir/<name>.png
+        self.files: dict[str, bytes] = {}  # what must be written beside the .tex
+
+    def _render_Text(self, t: Text) -> str:
+        return escape_tex(t.text)
+
+    def _render_Math(self, m: Math) -> str:
+        return "$" + to_latex(m.text) + "$"
+
+    def _render_Para(self, p: Para) -> str:
+        return self.inline(p.parts) + "\n\n"
+
+    def _render_StepBlock(self, s: StepBlock) -> str:
+        given = f" ({escape_tex(self.labels['substituted'])})" if s.given else ""
+        lines = "".join(f"\\solline{{{to_latex(x.text)}}}\n" for x in s.lines)
+        note = f"\\solnote{{{escape_tex(s.note)}}}\n" if s.note else ""
+        return f"\\item \\soltitle{{{escape_tex(s.title)}{given}}}\n{lines}{note}"
+
+    def _render_Table(self, t: Table) -> str:
+        cols = "|" + "c|" * len(t.header)
+        head = " & ".join(self.inline(c) for c in t.header) + r" \\ \hline"
+        body = "\n".join(" & ".join(self.inline(c) for c in r) + r" \\ \hline" for r in t.rows)
+        caption = f"\\textbf{{{escape_tex(t.caption)}}}\\\\[2pt]\n" if t.caption else ""
+        return (f"\\begin{{center}}\\small {caption}\\begin{{tabular}}{{{cols}}}\\hline\n{head}\n{body}\n"
+                f"\\end{{tabular}}\\end{{center}}\n")
+
+    def _render_Section(self, s: Section) -> str:
+        out, items = [f"\\solsection{{{escape_tex(s.title)}}}\n"], []
+
+        def flush():
+            if items:
+                out.append(f"\\begin{{enumerate}}\\setcounter{{enumi}}{{{self._n - len(items)}}}\n"
+                           + "".join(items) + "\\end{enumerate}\n")
+                items.clear()
+        for b in s.blocks:
+            if isinstance(b, StepBlock):
+                self._n += 1
+                items.append(self.render(b))
+            else:
+                flush()
+                out.append(self.render(b))
+        flush()
+        return "".join(out)
+
+    def _render_Figure(self, f) -> str:
+        from .figures import to_tikz
+        name = f"{self._doc_id}-{self._fig_index}.png"
+        self._fig_index += 1
+        path = f"{self.figure_dir}/{name}"
+        if f.png is not None:
+            self.files[path] = f.png
+        return ("\\begin{center}\n" + to_tikz(f, path, FIGURE_WIDTH_CM)
+                + f"\n\n{{\\small {escape_tex(f.caption)}}}\n\\end{{center}}\n")
+
+    def _render_Document(self, d: Document) -> str:
+        self.labels, self._n, self._doc_id, self._fig_index = d.labels, 0, _safe(d.id), 1
+        t = d.labels
+        out = [f"\\subsection{{{escape_tex(d.title)}}}\n"]
+        if d.source:
+            out.append(f"{{\\small\\itshape {escape_tex(t['source'])}: {escape_tex(d.source)}}}\n\n")
+        if d.statement:
+            out.append(f"\\solsection{{{escape_tex(t['statement'])}}}\n" + "".join(self.render(b) for b in d.statement))
+        out += [self.render(f) for f in d.figures]
+        out.append(f"\\solsection{{{escape_tex(t['conventions'])}}}\n\\begin{{itemize}}\n"
+                   + "".join(f"\\item {escape_tex(c)}\n" for c in d.conventions) + "\\end{itemize}\n")
+        out += [self.render(s) for s in d.sections]
+        if d.warnings:
+            out.append(f"\\solsection{{{escape_tex(t['warnings'])}}}\n\\begin{{itemize}}\n"
+                       + "".join(f"\\item {escape_tex(x)}\n" for x in d.warnings) + "\\end{itemize}\n")
+        out.append(f"\\solsection{{{escape_tex(t['answers'])}}}\n" + "".join(self.render(b) for b in d.answers))
+        return "".join(out) + "\\clearpage\n"
+
+    def _render_Book(self, b: Book) -> str:
+        parts, current = [], None
+        for d in b.documents:
+            if d.topic != current:
+                current = d.topic
+                parts.append(f"\\section{{{escape_tex(TOPIC_TITLES.get(d.topic, {}).get(b.lang, d.topic))}}}\n")
+            parts.append(self.render(d))
+        return _env().get_template("book.tex.j2").render(
+            babel="vietnamese" if b.lang == "vi" else "english", title=escape_tex(b.title),
+            body="".join(parts))
+
+
+def _safe(name: str) -> str:
+    return "".join(c if c.isascii() and (c.isalnum() or c in "-_") else "_" for c in name) or "figure"
+
+
+@lru_cache(maxsize=1)
+def _env() -> jinja2.Environment:
+    return jinja2.Environment(loader=jinja2.PackageLoader("solver.report", "templates"),
+                              autoescape=False, keep_trailing_newline=True,
+                              block_start_string="<%", block_end_string="%>",
+                              variable_start_string="<<", variable_end_string=">>",
+                              comment_start_string="<#", comment_end_string="#>")
+
+
+def render_latex(book: Book, figure_dir: str = "figures") -> tuple[str, dict[str, bytes]]:
+    """The book as LaTeX source, and the figure files it includes (path → bytes)."""
+    r = LatexRenderer(figure_dir)
+    return r.render(book), r.files
+
+
+def lualatex() -> str:
+    exe = shutil.which("lualatex")
+    if exe is None:
+        raise TexMissing("lualatex is not installed; on Debian: apt-get install " + " ".join(TEX_PACKAGES))
+    return exe
+
+
+def compile_pdf(tex: str, files: dict[str, bytes], runs: int = 2) -> bytes:
+    """Compile ``tex`` (with its figure files) in a private folder; return the PDF's bytes.
+
+    Shell escape is off and TeX may read and write only inside that folder (openin_any and
+    openout_any "p"aranoid). Dates are fixed so that the same source gives the same PDF."""
+    exe = lualatex()
+    digest = hashlib.sha256(tex.encode()).hexdigest()
+    with tempfile.TemporaryDirectory(prefix="cgsolve-tex-") as tmp:
+        work = Path(tmp)
+        (work / "book.tex").write_text(tex.replace("@@SOURCE-SHA256@@", digest), encoding="utf-8")
+        for rel, data in files.items():
+            target = work / rel
+            target.parent.mkdir(parents=True, exist_ok=True)
+            target.write_bytes(data)
+        env = {**os.environ, "openin_any": "p", "openout_any": "p", "shell_escape": "f",
+               "SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1", "TEXMFOUTPUT": str(work)}
+        for _ in range(runs):
+            proc = subprocess.run([exe, "-no-shell-escape", "-interaction=nonstopmode", "-halt-on-error",
+                                   "book.tex"], cwd=work, env=env, stdin=subprocess.DEVNULL,
+                                  capture_output=True, timeout=600)
+            if proc.returncode != 0:
+                log = (work / "book.log").read_text(errors="replace") if (work / "book.log").exists() else ""
+                raise TexFailed("lualatex failed:\n" + "\n".join(log.splitlines()[-25:]))
+        return (work / "book.pdf").read_bytes()
+
+
+def source_digest(tex: str) -> str:
+    """The digest a compiled PDF records of its source (so a stale PDF can be told)."""
+    return hashlib.sha256(tex.encode()).hexdigest()
