@@ -34,6 +34,7 @@ class Problem:
     ask: tuple[str, ...] = ()
     path: str = "<string>"
     raw: Mapping[str, Any] = field(default_factory=dict, repr=False, compare=False)
+    statement: Mapping[str, str] | None = None   # the file's own wording of the question
 
     def parts(self) -> list[str]:
         """Every answer part of this problem, in the order a solution gives them."""
@@ -205,12 +206,21 @@ def parse_problem(text: str, file: str = "<string>") -> Problem:
     module = topic_module(topic)
     given = module.read_given(top.sub("given"))
     conventions = _conventions(top, topic)
-    problem = Problem(pid, topic, title, given, conventions, top.string("source", ""), tuple(ask), file, raw)
+    problem = Problem(pid, topic, title, given, conventions, top.string("source", ""), tuple(ask), file, raw,
+                      _statement(top))
     parts = module.parts(problem)
     for a in ask:
         if not select_parts(parts, [a]):
             top.fail("ask", f"unknown part {a!r}; this problem has: {', '.join(parts)}")
     return problem
+
+
+def _statement(top: Fields) -> dict[str, str] | None:
+    """The optional ``statement = { vi = "…", en = "…" }`` that replaces the generated one."""
+    if not top.has("statement"):
+        return None
+    t = top.sub("statement")
+    return {lang: t.string(lang) for lang in ("vi", "en")}
 
 
 def _title(top: Fields) -> dict[str, str]:

@@ -125,6 +125,7 @@ def variant_text(problem: Problem, seed: int) -> str:
         raw["id"] = f"{problem.id}@{seed}"
         raw["title"] = {"vi": f"{problem.title['vi']} (biến thể {seed})", "en": f"{problem.title['en']} (variant {seed})"}
         raw["source"] = f"variant {seed} of {problem.id}"
+        raw.pop("statement", None)      # its numbers are the original's: the variant's is generated
         text = tomli_w.dumps(_plain(raw))
         try:
             candidate = parse_problem(text, f"{problem.id}@{seed}")

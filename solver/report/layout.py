@@ -155,9 +155,8 @@ def _shading_data(g: dict, lang: str) -> list[str]:
 
 def statement(problem, lang: str) -> list:
     """The problem restated from its data (or the file's own ``statement``)."""
-    own = problem.raw.get("statement") if isinstance(problem.raw, dict) else None
-    if isinstance(own, dict) and isinstance(own.get(lang), str):
-        return [Para((Text(own[lang]),))]
+    if problem.statement:
+        return [Para((Text(problem.statement[lang]),))]
     maker = _STATEMENTS.get(problem.topic)
     out = [Para((Text(s),)) for s in maker(problem, lang)] if maker else []
     if problem.ask and problem.topic != "vectors":

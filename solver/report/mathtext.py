@@ -48,6 +48,15 @@ class Tok:
     hat: bool = False     # a combining circumflex: n̂, the unit normal
 
 
+_CONTROL = dict.fromkeys([c for c in range(32) if c not in (9, 10)] + [127] + list(range(0xD800, 0xE000))
+                         + [0xFFFE, 0xFFFF], "\ufffd")
+
+
+def clean(text: str) -> str:
+    """Text with control characters (which no XML or TeX document may hold) shown as �."""
+    return text.translate(_CONTROL)
+
+
 def _is_word(w: str) -> bool:
     """A run of letters read as words, not as a product of symbols: lowercase words of two or
     more letters (Vietnamese or English) and any letter outside ASCII and Greek."""
@@ -62,7 +71,7 @@ def _is_word(w: str) -> bool:
 
 def tokens(text: str) -> list[Tok]:
     out: list[Tok] = []
-    for m in _TOKEN.finditer(text):
+    for m in _TOKEN.finditer(clean(text)):
         kind, s = m.lastgroup, m.group()
         if kind == "num":
             out.append(Tok("num", s))
@@ -203,7 +212,7 @@ _TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "#": r"\#",
 
 def escape_tex(text: str) -> str:
     """Text for a LaTeX paragraph: every special character printed as itself."""
-    return "".join(_TEXT_SPECIALS.get(c, c) for c in text)
+    return "".join(_TEXT_SPECIALS.get(c, c) for c in clean(text))
 
 
 def _tex_script(base: str, t) -> str:

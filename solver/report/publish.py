@@ -13,7 +13,7 @@ from pathlib import Path
 
 from .build import build_book
 from .render_html import render_html
-from .render_latex import compile_pdf, render_latex
+from .render_latex import compile_pdf, lualatex, render_latex
 
 LANGS = ("vi", "en")
 
@@ -51,6 +51,7 @@ def write_latex(solutions, lang: str, out: Path, figures: bool = True) -> Path:
 
 def write_pdf(solutions, lang: str, out: Path, figures: bool = True) -> Path:
     out = Path(out)
+    lualatex()                     # no TeX: say so before any work
     tex, files = latex_source(solutions, lang, "figures", figures)
     write_atomic(out, compile_pdf(tex, files))
     return out
@@ -60,6 +61,8 @@ def write_book(solutions, folder: Path, figures: bool = True, pdf: bool = True) 
     """The book in every language: ``book-<lang>.html``, ``.tex`` (figures in ``figures/``)
     and ``.pdf``, in ``folder``."""
     folder = Path(folder)
+    if pdf:
+        lualatex()
     folder.mkdir(parents=True, exist_ok=True)
     written = []
     for lang in LANGS:

@@ -14,9 +14,11 @@ from markupsafe import Markup
 
 from .build import TOPIC_TITLES
 from .document import Book, Document, Math, Para, Renderer, Section, StepBlock, Table, Text
-from .mathtext import to_mathml
+from .mathtext import clean, to_mathml
 
-esc = html.escape
+
+def esc(text: str) -> str:
+    return html.escape(clean(text))
 
 
 class HtmlRenderer(Renderer):
