@@ -48,12 +48,18 @@ def needs_picture(problem: Problem) -> bool:
     return True
 
 
-def scene_from_problem(problem: Problem, size: tuple | None = None) -> Scene:
-    """The figure of ``problem`` (a scene to hand to :func:`solver.raster.render`)."""
+def scene_from_problem(problem: Problem, size: tuple | None = None, solution=None) -> Scene:
+    """The figure of ``problem`` (a scene to hand to :func:`solver.raster.render`).
+
+    ``solution``: the problem's exact solution when the caller has it already (the solution
+    book): the scenes that need the solver's decisions (re-oriented faces, the depth-sort
+    order, Phong's point M) take them from it instead of solving again."""
     builder = {"backface": _backface, "lambert": _lambert, "gouraud": _gouraud, "phong": _phong,
                "zbuffer": _zbuffer, "depthsort": _depthsort}.get(problem.topic)
     if builder is None or not needs_picture(problem):
         raise RenderError(f"{problem.path}: a {problem.topic} problem has no picture to draw")
+    if builder in (_backface, _phong, _depthsort):
+        return builder(problem, size, solution)
     return builder(problem, size)
 
 
@@ -139,8 +145,7 @@ def _normalized(points: dict, extra: list):
     return {k: f(v) for k, v in points.items()}, [f(e) for e in extra], r
 
 
-def _backface(problem: Problem, size) -> Scene:
-    from ..solve import solve
+def _backface(problem: Problem, size, solution=None) -> Scene:
     gv = problem.given
     eye_exact = [gv["eye"]] if "eye" in gv else []
     pts, extra, r = _normalized(gv["points"], eye_exact)
@@ -149,7 +154,7 @@ def _backface(problem: Problem, size) -> Scene:
     faces = []
     flipped = set()
     if problem.conventions.get("orientation") == "outward":
-        flipped = set(solve(problem, exact=False, ask=["flipped"]).answers["flipped"])
+        flipped = set(_answer(problem, solution, "flipped", exact=False))
     for F, vs in gv["faces"].items():
         ids = [index[v] for v in vs]
         faces.append(ids[::-1] if F in flipped else ids)
@@ -180,6 +185,13 @@ def _up_for(d) -> tuple:
     d = np.asarray(d, dtype=np.float64)
     d = d / np.linalg.norm(d)
     return (0.0, 1.0, 0.0) if abs(d[1]) < 0.95 else (0.0, 0.0, -1.0 if d[1] < 0 else 1.0)
+
+
+def look_from(eye, target, points, aspect: float) -> Camera:
+    """A perspective camera at ``eye`` looking at ``target`` with every one of ``points`` in view
+    (the figures' oblique views use it too)."""
+    return _look_from(np.asarray(eye, dtype=np.float64), np.asarray(target, dtype=np.float64),
+                      np.asarray(points, dtype=np.float64), aspect)
 
 
 def _look_from(eye, target, P, aspect) -> Camera:
@@ -265,28 +277,64 @@ def _gouraud(problem: Problem, size) -> Scene:
                  probes=probes, title=problem.title.get("en", ""), **shading)
 
 
-def phong_point(problem: Problem):
+def phong_point(problem: Problem, solution=None):
     """The point M a Phong problem asks about: ``point``, or the one its ratios name
     (P on AD, Q on BC, M on PQ, with the problem's weights), exactly; and whether that point is
     on the scan line through P and Q (the renderer interpolates along scan lines)."""
-    from ..solve import solve
     gv = problem.given
     if gv["point"] is not None:
         return tuple(gv["point"]), True
-    A, B, C, D = (tuple(gv["polygon"][n][:2]) for n in gv["names"])
-    sol = solve(problem, ask=["m", "n", "x"])
-    m, n, x = (sol.answers[k] for k in ("m", "n", "x"))
-    P = formulas.lerp(m, A, D)
-    Q = formulas.lerp(n, B, C)
-    M = formulas.lerp(x, P, Q)
-    return tuple(sp.nsimplify(c) for c in M), sp.simplify(P[1] - Q[1]) == 0
+    points = phong_points(problem, solution)
+    P, Q, M = points["P"], points["Q"], points["M"]
+    return M, sp.simplify(P[1] - Q[1]) == 0
 
 
-def _phong(problem: Problem, size) -> Scene:
+def phong_points(problem: Problem, solution=None) -> dict:
+    """P (on its edge), Q (on its edge) and M, exactly, as the solution places them:
+    with ``ratios``, P = m·A + (1 − m)·D, Q = n·B + (1 − n)·C, M = x·P + (1 − x)·Q with the
+    solver's weights; with ``point``, P and Q are the ends of the solver's scan line through
+    M (its x_P, x_Q; an end on a horizontal edge, a vertex or an edge is M itself). None for
+    P and Q when the solver found no span (M outside the polygon)."""
+    gv = problem.given
+    if gv["point"] is None:
+        A, B, C, D = (tuple(gv["polygon"][n][:2]) for n in gv["names"])
+        m, n, x = (_answer(problem, solution, k) for k in ("m", "n", "x"))
+        P = tuple(sp.nsimplify(c) for c in formulas.lerp(m, A, D))
+        Q = tuple(sp.nsimplify(c) for c in formulas.lerp(n, B, C))
+        return {"P": P, "Q": Q, "M": tuple(sp.nsimplify(c) for c in formulas.lerp(x, P, Q))}
+    M = tuple(gv["point"])
+    steps = _steps(problem, solution, ["m", "n", "x"])
+    span = steps.get("span")
+    if span is None or span.value == "outside":
+        return {"P": None, "Q": None, "M": M}
+    ends = {k: steps[f"x_{k}"].value if f"x_{k}" in steps else M[0] for k in ("P", "Q")}
+    return {"P": (ends["P"], M[1]), "Q": (ends["Q"], M[1]), "M": M}
+
+
+def _steps(problem: Problem, solution, ask) -> dict:
+    """The solution's steps by name (solving exactly when no solution is given)."""
+    from ..solve import solve
+    steps = {} if solution is None else {s.name: s for s in solution.steps}
+    if not all(k in steps for k in ask):
+        steps = {s.name: s for s in solve(problem, ask=ask).steps}
+    return steps
+
+
+def _answer(problem: Problem, solution, part: str, exact: bool = True):
+    """One step's value: from ``solution`` when it holds it, else from a run asking for it."""
+    from ..solve import solve
+    if solution is not None:
+        for s in solution.steps:
+            if s.name == part:
+                return s.value
+    return solve(problem, exact=exact, ask=[part]).answers[part]
+
+
+def _phong(problem: Problem, size, solution=None) -> Scene:
     gv = problem.given
     names = gv["names"]
     pts = [tuple(gv["polygon"][n]) + (0,) * (3 - len(gv["polygon"][n])) for n in names]
-    M, _ = phong_point(problem)
+    M, _ = phong_point(problem, solution)
     camera, (W, H) = _fit_screen([p[:2] for p in pts], [M], [float(p[2]) for p in pts], size)
     mesh = Mesh.from_faces([_f(p) for p in pts], [list(range(len(pts)))], names=("".join(names),),
                            normals=np.array([_f(gv["normals"][n]) for n in names]))
@@ -298,13 +346,14 @@ def _phong(problem: Problem, size) -> Scene:
 
 def _zbuffer(problem: Problem, size) -> Scene:
     gv = problem.given
+    # the grid: the raster and every pixel asked about (one may lie outside the raster)
+    xs = [p[0] for p in gv["pixels"].values()]
+    ys = [p[1] for p in gv["pixels"].values()]
     if gv["raster"] is not None:
-        (x0, x1), (y0, y1) = gv["raster"]
-    else:
-        xs = [p[0] for p in gv["pixels"].values()]
-        ys = [p[1] for p in gv["pixels"].values()]
-        x0, x1, y0, y1 = (int(math.floor(min(xs))), int(math.ceil(max(xs))),
-                          int(math.floor(min(ys))), int(math.ceil(max(ys))))
+        (rx0, rx1), (ry0, ry1) = gv["raster"]
+        xs, ys = xs + [rx0, rx1], ys + [ry0, ry1]
+    x0, x1, y0, y1 = (int(math.floor(min(xs))), int(math.ceil(max(xs))),
+                      int(math.floor(min(ys))), int(math.ceil(max(ys))))
     polys, names = [], []
     for S in gv["order"]:
         spec = gv["surfaces"][S]
@@ -341,7 +390,7 @@ def _zbuffer(problem: Problem, size) -> Scene:
                  shading="flat", probes=probes, title=problem.title.get("en", ""))
 
 
-def _depthsort(problem: Problem, size) -> Scene:
+def _depthsort(problem: Problem, size, solution=None) -> Scene:
     from ..solve import solve
     from ..topics.depthsort import pieces
     gv = problem.given
@@ -355,7 +404,7 @@ def _depthsort(problem: Problem, size) -> Scene:
         start += len(p)
     mesh = Mesh.from_faces([_f(v) for v in pts], faces, names=tuple(names), colors=_colors(len(names)))
     index = {n: i for i, n in enumerate(names)}
-    drawn = pieces(solve(problem))
+    drawn = pieces(solution if solution is not None else solve(problem))
     notes = ()
     painter = tuple((index[name] if name in index else index[_PIECE.sub("", name)],
                      np.array([_f(v) for v in verts])) for name, verts in drawn.items())

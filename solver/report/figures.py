@@ -1,0 +1,1019 @@
+"""Figures of the solution book: a raster layer from the renderer and labelled vector marks.
+
+Each topic with a picture gets figures labelled like the lecture's drawings:
+
+* backface — the solid seen from the eye (the renderer culls by the solver's rule: visible
+  faces shaded), the edges of hidden faces dashed, vertices and visible faces named;
+* zbuffer — the pixel grid, each cell in its owner's colour (the renderer's owner at the
+  cell's sample) with the owner's name and depth when the cells are large enough, a legend
+  otherwise; the asked pixels framed;
+* depthsort — two figures: the projection (x, y) drawn by the painter's algorithm in the
+  solver's order, each polygon named with its place in that order, and a side view (z
+  across, x or y up) showing how the polygons overlap in depth;
+* gouraud, phong — the shaded polygon, its vertices, the scan line through the point
+  ("y = …"), the span's ends on the edges (Gouraud: I₄, I₅; Phong: P, Q) and the point;
+* lambert — the face seen obliquely, its normal N and the light direction L as arrows.
+
+Every position comes from the problem, the solution's steps or the raster scene
+(:func:`solver.raster.problems.scene_from_problem`); nothing here recomputes a course formula.
+:func:`to_svg` and :func:`to_tikz` lay a figure out for HTML and LaTeX; labels are untrusted
+text (problem files) and are escaped for each format.
+"""
+
+from __future__ import annotations
+
+import base64
+import dataclasses
+import io
+import math
+import re
+from dataclasses import dataclass
+from html import escape as _xml_escape
+
+import numpy as np
+
+SIZE = 480            # raster pixels across: about 8 cm in print (150 dpi), the HTML column width
+MARGIN = 36           # pixels kept around a cropped picture for labels
+KINDS = ("point", "segment", "arrow", "polygon", "label")
+STYLES = ("solid", "dashed", "thin", "bold", "hidden")
+ANCHORS = ("n", "ne", "e", "se", "s", "sw", "w", "nw", "c")
+
+
+@dataclass(frozen=True)
+class Mark:
+    """One vector-overlay primitive, in figure units (see :class:`Figure`)."""
+
+    kind: str                    # "point" | "segment" | "arrow" | "polygon" | "label"
+    points: tuple[tuple[float, float], ...]
+    label: str = ""              # plain Unicode text (vertex name, "N", "L", "P", "y = 0,5" ...)
+    style: str = "solid"         # "solid" | "dashed" | "thin" | "bold" | "hidden" (dashed grey)
+    anchor: str = "ne"           # where the label sits relative to points[0] (an arrow's: its end)
+
+
+@dataclass(frozen=True)
+class Figure:
+    """A raster layer (PNG from :mod:`solver.raster`, drawn at (0, 0)) and marks on top.
+
+    Figure units are raster pixels, origin top-left, y down; ``png`` may be None (marks only)."""
+
+    png: bytes | None
+    width: int
+    height: int
+    marks: tuple[Mark, ...]
+    caption: str                 # in the asked language (vi has no English words)
+    alt: str                     # short accessible description, same language
+
+
+# --- wording (the figures' own few sentences, vi and en) --------------------------------------
+
+WORDS = {
+    "vi": {
+        "backface_eye": "Khối đa diện nhìn từ mắt P{eye}: các mặt nhìn thấy được tô màu, "
+                        "cạnh của các mặt khuất vẽ nét đứt.",
+        "backface_dir": "Khối đa diện nhìn theo hướng {dir} (phép chiếu song song): các mặt nhìn thấy "
+                        "được tô màu, cạnh của các mặt khuất vẽ nét đứt.",
+        "backface_alt": "Hình khối đa diện; mặt nhìn thấy: {visible}; mặt khuất: {hidden}.",
+        "zbuffer": "Lưới điểm ảnh x = {x0} … {x1}, y = {y0} … {y1}: mỗi ô mang màu của mặt được vẽ tại "
+                   "điểm ảnh đó{depth}{asked}.",
+        "zbuffer_asked": "; ô viền đậm là điểm ảnh đề bài hỏi",
+        "zbuffer_depth": ", kèm độ sâu z",
+        "zbuffer_alt": "Lưới vùng đệm sâu; mặt được vẽ theo từng điểm ảnh.",
+        "zbuffer_none": "không mặt nào",
+        "background": "nền",
+        "depthsort_xy": "Hình chiếu lên mặt phẳng (x, y): các đa giác vẽ theo thứ tự của thuật toán "
+                        "sắp xếp theo chiều sâu (số trong ngoặc là thứ tự vẽ, từ xa đến gần).",
+        "depthsort_xy_none": "Hình chiếu lên mặt phẳng (x, y): thuật toán không cho thứ tự vẽ "
+                             "(xem lời giải).",
+        "depthsort_xy_alt": "Hình chiếu các đa giác; thứ tự vẽ: {order}.",
+        "depthsort_side": "Hình nhìn ngang ({axis} theo z): mắt nhìn theo chiều z tăng, "
+                          "z nhỏ hơn là gần hơn; khoảng z của các đa giác chồng lên nhau ở đâu thì "
+                          "cần các phép kiểm tra.",
+        "depthsort_side_alt": "Hình nhìn ngang các đa giác theo trục z.",
+        "eye": "mắt",
+        "gouraud": "Đa giác {poly} tô bóng Gouraud; dòng quét {lines} cắt các cạnh tại các điểm "
+                   "có cường độ I₄, I₅; điểm cần tính: {points}.",
+        "gouraud_plain": "Đa giác {poly} tô bóng Gouraud; điểm cần tính: {points}.",
+        "gouraud_alt": "Đa giác {poly} với dòng quét qua {points}.",
+        "phong": "Tứ giác {poly} tô bóng Phong; P và Q nằm trên các cạnh, M nằm trên đoạn PQ{line}.",
+        "phong_line": " (dòng quét {line})",
+        "phong_alt": "Đa giác {poly} với các điểm P, Q, M.",
+        "lambert": "Mặt {face} với pháp tuyến N và hướng tới nguồn sáng {lights}.",
+        "lambert_none": "Mặt {face} suy biến: không có pháp tuyến.",
+        "lambert_alt": "Mặt {face}, vectơ N và {lights}.",
+        "and": " và ",
+    },
+    "en": {
+        "backface_eye": "The solid seen from the eye P{eye}: visible faces shaded, edges of hidden "
+                        "faces dashed.",
+        "backface_dir": "The solid seen along {dir} (parallel projection): visible faces shaded, "
+                        "edges of hidden faces dashed.",
+        "backface_alt": "Picture of the solid; visible faces: {visible}; hidden faces: {hidden}.",
+        "zbuffer": "Pixel grid x = {x0} … {x1}, y = {y0} … {y1}: each cell has the colour of the surface "
+                   "drawn at that pixel{depth}{asked}.",
+        "zbuffer_asked": "; the framed cells are the pixels asked about",
+        "zbuffer_depth": ", with its depth z",
+        "zbuffer_alt": "Depth-buffer grid; the surface drawn at each pixel.",
+        "zbuffer_none": "none",
+        "background": "bg",
+        "depthsort_xy": "Projection onto the (x, y) plane: the polygons drawn in the depth sort's order "
+                        "(the number in brackets is the drawing order, far to near).",
+        "depthsort_xy_none": "Projection onto the (x, y) plane: the depth sort gives no drawing order "
+                             "(see the solution).",
+        "depthsort_xy_alt": "Projection of the polygons; drawing order: {order}.",
+        "depthsort_side": "Side view ({axis} against z): the eye looks towards increasing z, smaller "
+                          "z is nearer; where the polygons' z ranges overlap, the tests are needed.",
+        "depthsort_side_alt": "Side view of the polygons along the z axis.",
+        "eye": "eye",
+        "gouraud": "Polygon {poly} with Gouraud shading; the scan line {lines} cuts the edges at the points "
+                   "with intensities I₄, I₅; the point asked: {points}.",
+        "gouraud_plain": "Polygon {poly} with Gouraud shading; the point asked: {points}.",
+        "gouraud_alt": "Polygon {poly} with the scan line through {points}.",
+        "phong": "Quad {poly} with Phong shading; P and Q lie on the edges, M on the segment PQ{line}.",
+        "phong_line": " (scan line {line})",
+        "phong_alt": "Polygon {poly} with the points P, Q, M.",
+        "lambert": "Face {face} with its normal N and the direction towards the light {lights}.",
+        "lambert_none": "Face {face} is degenerate: it has no normal.",
+        "lambert_alt": "Face {face}, the vector N and {lights}.",
+        "and": " and ",
+    },
+}
+
+
+def _w(lang: str, key: str, **kw) -> str:
+    return WORDS["vi" if lang == "vi" else "en"][key].format(**kw)
+
+
+# --- numbers as short labels ------------------------------------------------------------------
+
+def number_label(x, lang: str) -> str:
+    """A short label for a value: an integer or a terminating decimal exactly ("0,5" in vi),
+    anything else to 4 significant digits; "−" for minus."""
+    import sympy as sp
+    if isinstance(x, str):
+        return x
+    v = sp.nsimplify(x) if isinstance(x, float) and math.isfinite(x) and x == round(x, 6) else x
+    if isinstance(v, sp.Rational) and _terminating(v):
+        s = _plain_decimal(v)
+    else:
+        f = float(v)
+        s = "∞" if math.isinf(f) else f"{f:.4g}"
+    s = s.replace("-", "−")
+    return s.replace(".", ",") if lang == "vi" else s
+
+
+def _terminating(q) -> bool:
+    d = int(q.q)
+    for p in (2, 5):
+        while d % p == 0:
+            d //= p
+    return d == 1 and len(str(abs(int(q.p)))) <= 8
+
+
+def _plain_decimal(q) -> str:
+    from decimal import Decimal
+    s = format(Decimal(int(q.p)) / Decimal(int(q.q)), "f")
+    return s.rstrip("0").rstrip(".") if "." in s else s
+
+
+def _vector_label(v, lang: str) -> str:
+    sep = "; " if lang == "vi" else ", "
+    return "(" + sep.join(number_label(c, lang) for c in v) + ")"
+
+
+# --- shared pieces ------------------------------------------------------------------------------
+
+def figures(solution, lang: str) -> tuple[Figure, ...]:
+    """The figures of ``solution`` in ``lang``; () for a topic or question without a picture."""
+    from ..raster.problems import needs_picture
+    problem = solution.problem
+    build = _BUILDERS.get(problem.topic)
+    if build is None or not needs_picture(problem):
+        return ()
+    return tuple(build(solution, lang))
+
+
+def _steps(solution) -> dict:
+    return {s.name: s for s in solution.steps}
+
+
+def _value(solution, name: str):
+    """A step's value, solving again (exactly) for it when ``solution`` did not compute it."""
+    for s in solution.steps:
+        if s.name == name:
+            return s.value
+    from ..solve import solve
+    return solve(solution.problem, ask=[name]).answers.get(name)
+
+
+def _render(scene):
+    from ..raster import render
+    return render(scene)
+
+
+def _png(rgb: np.ndarray) -> bytes:
+    """RGB bytes as a PNG (lossless: a palette would band the shading's gradients)."""
+    from PIL import Image
+    out = io.BytesIO()
+    Image.fromarray(np.ascontiguousarray(rgb), mode="RGB").save(out, format="PNG", compress_level=6)
+    return out.getvalue()
+
+
+LAMP = (1.0, 0.82, 0.55)   # the tint of a shaded picture: its brightest pixel stands out from the page
+
+
+def _rgb(frame, colors=None, tint=None) -> np.ndarray:
+    """The renderer's picture on a white page: intensity 0 … the largest drawn as black …
+    full colour, tinted by the face colours or by ``tint`` (the mapping of
+    :func:`solver.raster.image.to_rgb`, in float32: a figure is 480² pixels), undefined pixels
+    magenta, the background white."""
+    from ..raster.image import UNDEFINED_RGB
+    drawn = frame.owner >= 0
+    image = frame.image.astype(np.float32)
+    top = float(image[drawn & ~frame.undefined].max(initial=0.0))
+    grey = np.clip(image * np.float32(1.0 / (top if top > 0 else 1.0)), 0.0, 1.0)
+    if colors is not None and drawn.any():
+        rgb = grey[:, :, None] * np.asarray(colors, dtype=np.float32)[np.where(drawn, frame.owner, 0)]
+    else:
+        rgb = grey[:, :, None] * np.asarray(tint or (1.0, 1.0, 1.0), dtype=np.float32)
+    out = np.round(rgb * 255).astype(np.uint8)
+    if not top > 0:
+        out[drawn] = 210              # nothing lit (a light behind, unclamped): the shape in grey
+    out[frame.undefined] = np.round(np.array(UNDEFINED_RGB) * 255).astype(np.uint8)
+    out[~drawn] = 255
+    return out
+
+
+def _crop_box(mask: np.ndarray, points, margin: int = MARGIN) -> tuple[int, int, int, int]:
+    """(x0, y0, x1, y1): the drawn pixels and the marks' points with a margin (may reach past
+    the raster: the picture is then padded with white)."""
+    H, W = mask.shape
+    rows, cols = np.flatnonzero(mask.any(axis=1)), np.flatnonzero(mask.any(axis=0))
+    xs = [float(c) for c in cols[[0, -1]]] if len(cols) else []
+    ys = [float(r) for r in rows[[0, -1]]] if len(rows) else []
+    xs += [p[0] for p in points]
+    ys += [p[1] for p in points]
+    if not xs:
+        return 0, 0, W, H
+    return (int(math.floor(min(xs))) - margin, int(math.floor(min(ys))) - margin,
+            int(math.ceil(max(xs))) + margin + 1, int(math.ceil(max(ys))) + margin + 1)
+
+
+def _window(rgb: np.ndarray, x0: int, y0: int, x1: int, y1: int) -> np.ndarray:
+    """rgb[y0:y1, x0:x1], white where the box reaches past the picture."""
+    H, W = rgb.shape[:2]
+    out = np.full((y1 - y0, x1 - x0, 3), 255, dtype=np.uint8)
+    sx0, sy0, sx1, sy1 = max(x0, 0), max(y0, 0), min(x1, W), min(y1, H)
+    if sx1 > sx0 and sy1 > sy0:
+        out[sy0 - y0:sy1 - y0, sx0 - x0:sx1 - x0] = rgb[sy0:sy1, sx0:sx1]
+    return out
+
+
+def _shift(marks, dx: float, dy: float) -> tuple[Mark, ...]:
+    return tuple(dataclasses.replace(m, points=tuple((x - dx, y - dy) for x, y in m.points)) for m in marks)
+
+
+def _cropped(rgb: np.ndarray, marks, caption: str, alt: str, mask=None) -> Figure:
+    """A figure of ``rgb`` cut to what is drawn, the marks and their labels (moved with it)."""
+    mask = (rgb != 255).any(axis=2) if mask is None else mask
+    marks = place_labels(marks)
+    pts = [p for m in marks for p in m.points]
+    pts += [c for m in marks if m.label for c in _corners(label_box(m))]
+    x0, y0, x1, y1 = _crop_box(mask, pts, margin=8)
+    return Figure(_png(_window(rgb, x0, y0, x1, y1)), x1 - x0, y1 - y0, _shift(marks, x0, y0), caption, alt)
+
+
+def _corners(box):
+    return [(box[0], box[1]), (box[2], box[3])]
+
+
+def _window_points(scene, points3d) -> list:
+    """Window (x, y) of world points through the scene's camera; None behind the eye."""
+    W, H = scene.size
+    M = scene.camera.matrix(W, H)
+    out = []
+    for p in points3d:
+        p3 = list(float(c) for c in p) + [0.0] * (3 - len(p))
+        h = M @ np.array(p3 + [1.0])
+        out.append((float(h[0] / h[3]), float(h[1] / h[3])) if h[3] > 1e-9 else None)
+    return out
+
+
+def _anchor_away(p, centre) -> str:
+    """The label anchor pointing from ``centre`` through ``p`` (labels sit outside the shape)."""
+    dx, dy = p[0] - centre[0], p[1] - centre[1]
+    if abs(dx) < 1e-9 and abs(dy) < 1e-9:
+        return "ne"
+    angle = math.degrees(math.atan2(-dy, dx)) % 360        # y down: north is −y
+    return ("e", "ne", "n", "nw", "w", "sw", "s", "se")[int(((angle + 22.5) % 360) // 45)]
+
+
+def _mean(points) -> tuple[float, float]:
+    pts = [p for p in points if p is not None]
+    return (sum(p[0] for p in pts) / len(pts), sum(p[1] for p in pts) / len(pts)) if pts else (0.0, 0.0)
+
+
+def _names(items, lang: str) -> str:
+    items = list(items)
+    return ", ".join(items) if items else ("không có" if lang == "vi" else "none")
+
+
+# --- back-face ----------------------------------------------------------------------------------
+
+def _backface(solution, lang: str):
+    from ..raster.problems import scene_from_problem
+    problem = solution.problem
+    gv = problem.given
+    scene = scene_from_problem(problem, (SIZE, SIZE), solution=solution)
+    frame = _render(scene)
+    names = list(gv["points"])
+    window = dict(zip(names, _window_points(scene, scene.mesh.points)))
+    status = {F: _value(solution, f"faces.{F}.status") for F in gv["faces"]}
+    shown = {F for F, s in status.items() if s in ("visible", "edge_on")}
+    edges: dict[frozenset, set] = {}
+    for F, vs in gv["faces"].items():
+        for a, b in zip(vs, vs[1:] + vs[:1]):
+            edges.setdefault(frozenset((a, b)), set()).add(F)
+    marks = []
+    for edge, faces in edges.items():
+        a, b = sorted(edge, key=names.index)
+        if window[a] is None or window[b] is None:
+            continue                      # behind the eye (an eye inside the solid)
+        style = "solid" if faces & shown else ("hidden" if any(status[F] == "hidden" for F in faces) else "thin")
+        marks.append(Mark("segment", (window[a], window[b]), style=style))
+    marks.sort(key=lambda m: m.style != "hidden")      # dashed lines first, solid ones over them
+    centre = _mean(window.values())
+    for n in names:
+        if window[n] is not None:
+            marks.append(Mark("point", (window[n],), n, anchor=_anchor_away(window[n], centre)))
+    for F in gv["faces"]:
+        if status[F] == "visible" and all(window[v] is not None for v in gv["faces"][F]):
+            marks.append(Mark("label", (_mean(window[v] for v in gv["faces"][F]),), F, style="thin", anchor="c"))
+    if "eye" in gv:
+        caption = _w(lang, "backface_eye", eye=_vector_label(gv["eye"], lang))
+    else:
+        caption = _w(lang, "backface_dir", dir=_vector_label(gv["view_direction"], lang))
+    visible = [F for F in gv["faces"] if F in shown]
+    hidden = [F for F in gv["faces"] if status[F] == "hidden"]
+    alt = _w(lang, "backface_alt", visible=_names(visible, lang), hidden=_names(hidden, lang))
+    rgb = _rgb(frame, _pale(scene.mesh.colors, 0.75))
+    yield _cropped(rgb, marks, caption, alt)
+
+
+# --- depth buffer --------------------------------------------------------------------------------
+
+CELL_NAME_MIN = 34        # pixels a cell needs for its owner's name
+CELL_DEPTH_MIN = 56       # … and for its depth under the name
+PALE = 0.55               # owner colours mixed with white: the names stay readable on them
+
+
+def _zbuffer(solution, lang: str):
+    from ..raster.problems import scene_from_problem
+    problem = solution.problem
+    probe_scene = scene_from_problem(problem)          # only its sample list (no rendering)
+    grid = [tuple(int(c) for c in k.split(",")) for k in probe_scene.probes if re.fullmatch(r"-?\d+,-?\d+", k)]
+    x0, x1 = min(c[0] for c in grid), max(c[0] for c in grid)
+    y0, y1 = min(c[1] for c in grid), max(c[1] for c in grid)
+    s = max(1, SIZE // (max(x1 - x0, y1 - y0) + 3))    # one cell of margin each side, as the scene keeps
+    scene = scene_from_problem(problem, ((x1 - x0 + 3) * s, (y1 - y0 + 3) * s))
+    s = int(scene.camera.scale)
+    frame = _render(scene)
+    W, H = scene.size
+    names = tuple(scene.mesh.names)
+    colors = np.asarray(scene.mesh.colors) if scene.mesh.colors is not None and names else None
+    owners = _pixel_owners(solution, scene, frame, x0, x1, y0, y1)
+    depth_table = solution.answers.get("depth")
+    rgb = np.full((H, W, 3), 255, dtype=np.uint8)
+    marks = []
+    for (x, y), owner in owners.items():
+        i, j = _pixel(scene, x, y)
+        left, top = i - s // 2, j - s // 2
+        if owner in names and colors is not None:
+            rgb[max(top, 0):top + s, max(left, 0):left + s] = np.round(255 * (1 - PALE + PALE * colors[names.index(owner)]))
+        marks.append(Mark("polygon", ((left, top), (left + s, top), (left + s, top + s), (left, top + s)),
+                          style="thin"))
+        label = _cell_label(owner, depth_table, x, y, s, lang)
+        if label:
+            marks.append(Mark("label", ((i + 0.5, j + 0.5),), label, style="solid" if s >= CELL_DEPTH_MIN else "thin",
+                              anchor="c"))
+    marks += _asked_pixels(problem, scene, s)
+    marks += _zbuffer_outlines(problem, scene)
+    marks += _grid_axes(scene, s, x0, x1, y0, y1)
+    if s < CELL_NAME_MIN and colors is not None:
+        marks += _legend(rgb, scene, colors, s)
+    depth_words = _w(lang, "zbuffer_depth") if s >= CELL_DEPTH_MIN and depth_table is not None else ""
+    asked = _w(lang, "zbuffer_asked") if problem.given.get("pixels") else ""
+    caption = _w(lang, "zbuffer", x0=x0, x1=x1, y0=y0, y1=y1, depth=depth_words, asked=asked)
+    yield Figure(_png(rgb), W, H, tuple(marks), caption, _w(lang, "zbuffer_alt"))
+
+
+def _pixel_owners(solution, scene, frame, x0, x1, y0, y1) -> dict:
+    """(x, y) → the surface drawn there (None: the background): the solver's answer (its frame
+    table, or its verdict at an asked pixel); the renderer's owner at the pixel's sample for the
+    cells the solver did not compute. (On a polygon's edge the two may differ: the renderer
+    keeps OpenGL's top-left rule, the course counts an edge pixel as inside.)"""
+    answers = solution.answers
+    table = answers.get("frame")
+    background = solution.problem.given.get("background", "background")
+    out = {}
+    for y in range(y1, y0 - 1, -1):
+        for x in range(x0, x1 + 1):
+            if table is not None and _in_table(table, x, y):
+                name = table[y - table.y0][x - table.x0]
+            elif f"visible.{x},{y}" in answers:
+                name = answers[f"visible.{x},{y}"]
+            else:
+                i, j = _pixel(scene, x, y)
+                k = int(frame.owner[j, i]) if 0 <= i < frame.owner.shape[1] and 0 <= j < frame.owner.shape[0] else -1
+                name = scene.mesh.names[k] if k >= 0 else None
+            out[(x, y)] = None if name == background or not isinstance(name, str) else name
+    return out
+
+
+def _cell_label(owner, depth_table, x, y, s, lang) -> str:
+    """The owner's name and, in large cells, its depth from the solver's depth table."""
+    if s < CELL_NAME_MIN:
+        return ""
+    name = owner if owner is not None else _w(lang, "background")
+    if s >= CELL_DEPTH_MIN and depth_table is not None and _in_table(depth_table, x, y):
+        z = depth_table[y - depth_table.y0][x - depth_table.x0]
+        z_text = "∞" if z == "max" else number_label(z, lang)
+        if len(z_text) <= 7:
+            return f"{name}\n{z_text}"
+    return name
+
+
+def _in_table(t, x, y) -> bool:
+    return 0 <= y - t.y0 < len(t) and 0 <= x - t.x0 < len(t[0])
+
+
+def _pixel(scene, x: int, y: int) -> tuple[int, int]:
+    """(column, row) of the picture pixel on whose centre the problem's pixel (x, y) lands
+    (:func:`solver.raster.problems.probe_pixel`)."""
+    from ..raster.problems import probe_pixel
+    key = f"{x},{y}"
+    if key in scene.probes:
+        return probe_pixel(scene, key)
+    wx, wy = _window_points(scene, [(x, y, 0)])[0]
+    return int(math.floor(wx)), int(math.floor(wy))
+
+
+def _asked_pixels(problem, scene, s) -> list:
+    out = []
+    for x, y in (problem.given.get("pixels") or {}).values():
+        i, j = _pixel(scene, int(x), int(y))
+        l, t = i - s // 2, j - s // 2
+        out.append(Mark("polygon", ((l, t), (l + s, t), (l + s, t + s), (l, t + s)), style="bold"))
+    return out
+
+
+def _zbuffer_outlines(problem, scene) -> list:
+    """The surfaces' true outlines (given by vertices), dashed over the cells."""
+    out = []
+    mesh = scene.mesh
+    for f in range(mesh.face_count):
+        S = mesh.names[f]
+        if problem.given["surfaces"][S]["verts"] is None:
+            continue                               # a plane spans the whole raster
+        ids = mesh.faces[f, :mesh.counts[f]]
+        pts = _window_points(scene, mesh.points[ids])
+        if all(p is not None for p in pts):
+            out.append(Mark("polygon", tuple(pts), style="dashed"))
+    return out
+
+
+def _grid_axes(scene, s, x0, x1, y0, y1) -> list:
+    """Column numbers in the margin under the grid, row numbers in the margin left of it, the
+    axis names in the margin's corners."""
+    out = []
+    step = 1 if s >= 22 else (2 if s >= 12 else 5)
+    for x in range(x0, x1 + 1, step):
+        i, j = _pixel(scene, x, y0 - 1)
+        out.append(Mark("label", ((i + 0.5, j + 0.5),), str(x), style="thin", anchor="c"))
+    for y in range(y0, y1 + 1, step):
+        i, j = _pixel(scene, x0 - 1, y)
+        out.append(Mark("label", ((i + 0.5, j + 0.5),), str(y), style="thin", anchor="c"))
+    i, j = _pixel(scene, x1 + 1, y0 - 1)
+    out.append(Mark("label", ((i + 0.5, j + 0.5),), "x", anchor="c"))
+    i, j = _pixel(scene, x0 - 1, y1 + 1)
+    out.append(Mark("label", ((i + 0.5, j + 0.5),), "y", anchor="c"))
+    return out
+
+
+def _legend(rgb: np.ndarray, scene, colors, s: int) -> list:
+    """Small cells: the surfaces' colours painted as squares in the top margin, each named."""
+    out = []
+    x, side = max(s, 8), 14
+    top = max(2, (s - side) // 2) if s >= side + 4 else 2
+    for f, name in enumerate(scene.mesh.names):
+        if x + side >= rgb.shape[1]:
+            break
+        rgb[top:top + side, x:x + side] = np.round(255 * (1 - PALE + PALE * colors[f]))
+        out.append(Mark("polygon", ((x, top), (x + side, top), (x + side, top + side), (x, top + side)), style="thin"))
+        out.append(Mark("label", ((x + side + 2, top + side / 2),), name, style="thin", anchor="e"))
+        x += side + 16 + 9 * len(name)
+    return out
+
+
+# --- depth sort ---------------------------------------------------------------------------------
+
+def _depthsort(solution, lang: str):
+    yield _depthsort_projection(solution, lang)
+    yield _depthsort_side(solution, lang)
+
+
+def _depthsort_projection(solution, lang: str) -> Figure:
+    from ..raster.problems import scene_from_problem
+    from ..topics.depthsort import pieces
+    problem = solution.problem
+    scene = scene_from_problem(problem, (SIZE, SIZE), solution=solution)
+    frame = _render(scene)
+    marks = []
+    for name, verts in problem.given["polygons"].items():
+        pts = _window_points(scene, verts)
+        marks.append(Mark("polygon", tuple(pts), style="thin"))
+    drawn = pieces(solution)
+    for k, (name, verts) in enumerate(drawn.items(), start=1):
+        marks.append(Mark("label", (_mean(_window_points(scene, verts)),), f"{name} ({k})", style="bold", anchor="c"))
+    if not drawn:
+        for name, verts in problem.given["polygons"].items():
+            marks.append(Mark("label", (_mean(_window_points(scene, verts)),), name, style="bold", anchor="c"))
+    caption = _w(lang, "depthsort_xy" if drawn else "depthsort_xy_none")
+    order = " → ".join(drawn) if drawn else _w(lang, "zbuffer_none")
+    rgb = _rgb(frame, _pale(scene.mesh.colors))
+    return _cropped(rgb, marks, caption, _w(lang, "depthsort_xy_alt", order=order))
+
+
+def _pale(colors, amount: float = PALE):
+    """Face colours mixed with white (labels stay readable on them)."""
+    return None if colors is None else 1 - amount + amount * np.asarray(colors)
+
+
+def _depthsort_side(solution, lang: str) -> Figure:
+    """z across (the eye on the left, looking towards +z), x or y up: the axis along which the
+    scene is wider, so the polygons spread out."""
+    polys = solution.problem.given["polygons"]
+    pts = [tuple(float(c) for c in v) for vs in polys.values() for v in vs]
+    spread = [max(p[k] for p in pts) - min(p[k] for p in pts) for k in (0, 1)]
+    k = 0 if spread[0] >= spread[1] else 1
+    axis = "xy"[k]
+    z_lo, z_hi = min(p[2] for p in pts), max(p[2] for p in pts)
+    a_lo, a_hi = min(p[k] for p in pts), max(p[k] for p in pts)
+    W, H = 420, 280
+    left, right, top, bottom = 72, 34, 34, 66
+    sz = (W - left - right) / ((z_hi - z_lo) or 1.0)
+    sa = (H - top - bottom) / ((a_hi - a_lo) or 1.0)
+
+    def at(z, a):
+        return (left + (z - z_lo) * sz, H - bottom - (a - a_lo) * sa)
+    marks = []
+    for name, vs in polys.items():
+        side = tuple(at(float(v[2]), float(v[k])) for v in vs)
+        marks.append(Mark("polygon", side, style="solid"))
+        top_pt = min(side, key=lambda p: (p[1], p[0]))
+        marks.append(Mark("label", (top_pt,), name, style="bold", anchor="ne"))
+    base = H - bottom + 14
+    marks.append(Mark("arrow", ((left - 10, base), (W - right + 10, base)), "z", style="thin", anchor="e"))
+    marks.append(Mark("arrow", ((left - 30, H - bottom), (left - 30, top - 18)), axis, style="thin", anchor="e"))
+    for z in sorted({z_lo, z_hi}):
+        marks.append(Mark("label", ((at(z, a_lo)[0], base + 2),), number_label(_exact(z), lang), style="thin", anchor="s"))
+    for a in sorted({a_lo, a_hi}):
+        marks.append(Mark("label", ((left - 34, at(z_lo, a)[1]),), number_label(_exact(a), lang), style="thin", anchor="w"))
+    marks.append(Mark("label", ((left - 30, base + 18),), _w(lang, "eye") + " →", style="thin", anchor="s"))
+    return Figure(None, W, H, place_labels(marks), _w(lang, "depthsort_side", axis=axis),
+                  _w(lang, "depthsort_side_alt"))
+
+
+def _exact(f: float):
+    import sympy as sp
+    return sp.nsimplify(f) if f == round(f, 6) else f
+
+
+# --- Gouraud and Phong --------------------------------------------------------------------------
+
+def _polygon_marks(scene, polygon: dict) -> tuple[list, dict]:
+    """The polygon's outline and its labelled vertices (labels outside, away from its middle)."""
+    camera = scene.camera
+    window = {n: camera.to_window(float(v[0]), float(v[1])) for n, v in polygon.items()}
+    centre = _mean(window.values())
+    marks = [Mark("polygon", tuple(window.values()), style="solid")]
+    marks += [Mark("point", (p,), n, anchor=_anchor_away(p, centre)) for n, p in window.items()]
+    return marks, window
+
+
+def _scan_line(scene, window: dict, y, lang: str) -> Mark:
+    """The scan line y = y_P across the polygon (a little beyond it), labelled at its right."""
+    camera = scene.camera
+    xs = [p[0] for p in window.values()]
+    span = max(xs) - min(xs)
+    _, wy = camera.to_window(0.0, float(y))
+    return Mark("segment", ((min(xs) - 0.12 * span, wy), (max(xs) + 0.12 * span, wy)),
+                f"y = {number_label(y, lang)}", style="dashed", anchor="e")
+
+
+def _gouraud(solution, lang: str):
+    from ..raster.problems import scene_from_problem
+    problem = solution.problem
+    gv = problem.given
+    scene = scene_from_problem(problem, (SIZE, SIZE))
+    frame = _render(scene)
+    camera = scene.camera
+    shown = gv["all_points"] if gv["mesh"] is not None else gv["polygon"]
+    marks, window = _polygon_marks(scene, {n: shown[n] for n in gv["polygon"]})
+    if gv["mesh"] is not None:
+        marks += _mesh_marks(scene, gv, window)
+    steps = _steps(solution)
+    lines, point_names, ends_drawn = [], [], set()
+    for name, p in gv["points"].items():
+        s = f".{name}" if name else ""
+        label = name or "P"
+        point_names.append(label)
+        wp = camera.to_window(float(p[0]), float(p[1]))
+        if f"left.x{s}" in steps and f"right.x{s}" in steps:
+            if not any(l == p[1] for l in lines):
+                marks.append(_scan_line(scene, window, p[1], lang))
+                lines.append(p[1])
+            for side, sub in (("left", "I₄"), ("right", "I₅")):
+                xe = steps[f"{side}.x{s}"].value
+                we = camera.to_window(float(xe), float(p[1]))
+                key = (round(we[0], 6), round(we[1], 6))
+                if abs(we[0] - wp[0]) > 1e-6 and key not in ends_drawn:   # two points on one scan line share it
+                    ends_drawn.add(key)
+                    marks.append(Mark("point", (we,), sub, anchor="nw" if side == "left" else "ne"))
+        marks.append(Mark("point", (wp,), label, style="bold", anchor="n"))
+    poly = "".join(gv["polygon"])
+    if lines:
+        text = (", " if lang == "en" else "; ").join(f"y = {number_label(y, lang)}" for y in sorted(lines))
+        caption = _w(lang, "gouraud", poly=poly, lines=text, points=", ".join(point_names))
+    else:
+        caption = _w(lang, "gouraud_plain", poly=poly, points=", ".join(point_names))
+    rgb = _rgb(frame, tint=LAMP)
+    yield _cropped(rgb, marks, caption, _w(lang, "gouraud_alt", poly=poly, points=", ".join(point_names)),
+                   mask=frame.owner >= 0)
+
+
+def _mesh_marks(scene, gv, window) -> list:
+    """A Gouraud mesh: the other faces' edges (thin) and the vertices not on the shaded face."""
+    camera = scene.camera
+    pts = {n: camera.to_window(float(v[0]), float(v[1])) for n, v in gv["all_points"].items()}
+    centre = _mean(pts.values())
+    marks = []
+    for F, vs in gv["mesh"].items():
+        marks.append(Mark("polygon", tuple(pts[v] for v in vs), style="thin"))
+    marks += [Mark("point", (p,), n, anchor=_anchor_away(p, centre)) for n, p in pts.items() if n not in window]
+    return marks
+
+
+def _phong(solution, lang: str):
+    from ..raster.problems import phong_point, phong_points, scene_from_problem
+    problem = solution.problem
+    gv = problem.given
+    scene = scene_from_problem(problem, (SIZE, SIZE), solution=solution)
+    frame = _render(scene)
+    camera = scene.camera
+    marks, window = _polygon_marks(scene, {n: gv["polygon"][n] for n in gv["names"]})
+    where = phong_points(problem, solution)
+    _, on_scan_line = phong_point(problem, solution)
+    M = where["M"]
+    wm = camera.to_window(float(M[0]), float(M[1]))
+    line = ""
+    if where["P"] is not None:
+        wP = camera.to_window(float(where["P"][0]), float(where["P"][1]))
+        wQ = camera.to_window(float(where["Q"][0]), float(where["Q"][1]))
+        if on_scan_line:
+            marks.append(_scan_line(scene, window, M[1], lang))
+            line = _w(lang, "phong_line", line=f"y = {number_label(M[1], lang)}")
+        else:
+            marks.append(Mark("segment", (wP, wQ), style="dashed"))
+        for label, wpt, anchor in (("P", wP, "nw"), ("Q", wQ, "ne")):
+            if math.dist(wpt, wm) > 1e-6:
+                marks.append(Mark("point", (wpt,), label, anchor=anchor))
+    marks.append(Mark("point", (wm,), "M", style="bold", anchor="n"))
+    poly = "".join(gv["names"])
+    caption = _w(lang, "phong", poly=poly, line=line)
+    yield _cropped(_rgb(frame, tint=LAMP), marks, caption, _w(lang, "phong_alt", poly=poly), mask=frame.owner >= 0)
+
+
+# --- Lambert ------------------------------------------------------------------------------------
+
+OBLIQUE = 0.55        # how much of the view direction is along N: the face and both arrows show
+
+
+def _lambert(solution, lang: str):
+    from ..raster.problems import look_from, scene_from_problem
+    problem = solution.problem
+    gv = problem.given
+    scene = scene_from_problem(problem, (SIZE, SIZE))
+    verts = scene.mesh.points[scene.mesh.faces[0, :scene.mesh.counts[0]]]
+    at = np.asarray(scene.probes["I"], dtype=np.float64)
+    radius = float(np.max(np.linalg.norm(verts - at, axis=1))) or 1.0
+    N = _value(solution, "N")
+    has_normal = isinstance(N, tuple)
+    lights = [(j, _value(solution, f"L.{j}")) for j in range(1, len(gv["lights"]) + 1)]
+    lights = [(j, L) for j, L in lights if isinstance(L, tuple)]
+    n_hat = _display_unit(N) if has_normal else np.array([0.0, 0.0, 1.0])
+    tips = {"N": at + radius * n_hat} if has_normal else {}
+    for j, L in lights:
+        tips["L" if len(gv["lights"]) == 1 else f"L{_subscript(j)}"] = at + radius * _display_unit(L)
+    # look across the plane of N and L (both arrows at their true angle), tilted towards N
+    across = np.cross(n_hat, _display_unit(lights[0][1])) if lights else np.zeros(3)
+    if not np.linalg.norm(across) > 1e-9:
+        across = np.cross(n_hat, [1.0, 0, 0] if abs(n_hat[0]) < 0.9 else [0, 1.0, 0])
+    view = OBLIQUE * n_hat + math.sqrt(1 - OBLIQUE ** 2) * across / np.linalg.norm(across)
+    everything = np.vstack([verts] + [t[None] for t in tips.values()])
+    camera = look_from(at + view * 4 * radius, at, everything, 1.0)
+    scene = dataclasses.replace(scene, camera=camera)
+    frame = _render(scene)
+    window = _window_points(scene, verts)
+    names = list(gv["face"]) if gv["face"] is not None else []
+    marks = [Mark("polygon", tuple(window), style="solid")] if all(window) else []
+    centre = _mean(window)
+    marks += [Mark("point", (p,), n, anchor=_anchor_away(p, centre)) for n, p in zip(names, window) if p]
+    base = _window_points(scene, [at])[0]
+    for label, tip in tips.items():
+        end = _window_points(scene, [tip])[0]
+        if base and end:
+            marks.append(Mark("arrow", (base, end), label, style="bold", anchor=_anchor_away(end, base)))
+    if base:
+        marks.append(Mark("point", (base,), ""))
+    face = "".join(names) if names else "N"
+    light_names = [k for k in tips if k != "N"]
+    joined = _w(lang, "and").join(light_names) if light_names else "L"
+    caption = _w(lang, "lambert" if has_normal else "lambert_none", face=face, lights=joined)
+    rgb = _rgb(frame, tint=LAMP)
+    yield _cropped(rgb, marks, caption, _w(lang, "lambert_alt", face=face, lights=joined), mask=frame.owner >= 0)
+
+
+def _display_unit(v) -> np.ndarray:
+    """A direction to draw (an arrow of fixed length): not a course quantity."""
+    a = np.array([float(c) for c in v])
+    n = np.linalg.norm(a)
+    return a / n if n > 0 else a
+
+
+_SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+
+
+def _subscript(j: int) -> str:
+    return str(j).translate(_SUB)
+
+
+_BUILDERS = {"backface": _backface, "zbuffer": _zbuffer, "depthsort": _depthsort,
+             "gouraud": _gouraud, "phong": _phong, "lambert": _lambert}
+
+
+# --- SVG ----------------------------------------------------------------------------------------
+
+FONT_PX = 15
+STROKE = {"solid": ("#1a1a1a", 2.0, None), "dashed": ("#1a1a1a", 1.6, "7 5"), "thin": ("#555", 1.0, None),
+          "bold": ("#000", 3.0, None), "hidden": ("#808080", 1.5, "6 4")}
+# label offset (unit direction, y down) for each anchor: the label sits on that side of its point
+_DIR = {"n": (0, -1), "ne": (0.75, -0.75), "e": (1, 0), "se": (0.75, 0.75), "s": (0, 1),
+        "sw": (-0.75, 0.75), "w": (-1, 0), "nw": (-0.75, -0.75), "c": (0, 0)}
+
+
+def _esc(text: str) -> str:
+    """XML text and attribute escaping; control characters (not allowed in XML) dropped."""
+    text = "".join(ch for ch in str(text) if ch in "\n\t" or ord(ch) >= 32)
+    return _xml_escape(text, quote=True)
+
+
+def _f(v: float) -> str:
+    return f"{v:.2f}".rstrip("0").rstrip(".")
+
+
+def to_svg(fig: Figure) -> str:
+    """One ``<svg>`` element: the PNG as a data: URI ``<image>``, then the marks.
+
+    Self-contained: no script, no external reference, no ids (many figures share a page)."""
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{fig.width}" height="{fig.height}" '
+           f'viewBox="0 0 {fig.width} {fig.height}" role="img" aria-label="{_esc(fig.alt)}" '
+           f'font-family="DejaVu Sans, Liberation Sans, Arial, sans-serif" font-size="{FONT_PX}">',
+           f"<title>{_esc(fig.alt)}</title>"]
+    if fig.png is not None:
+        w, h = png_size(fig.png)
+        data = base64.b64encode(fig.png).decode("ascii")
+        out.append(f'<image x="0" y="0" width="{w}" height="{h}" href="data:image/png;base64,{data}"/>')
+    shapes, labels = [], []
+    for m in fig.marks:
+        shapes.append(_svg_shape(m))
+        if m.label:
+            labels.append(_svg_label(m))
+    out += [s for s in shapes if s] + labels + ["</svg>"]
+    return "\n".join(out)
+
+
+def png_size(png: bytes) -> tuple[int, int]:
+    """(width, height) from a PNG's IHDR chunk."""
+    if png[:8] != b"\x89PNG\r\n\x1a\n":
+        raise ValueError("not a PNG")
+    return int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
+
+
+def _stroke_attrs(style: str) -> str:
+    colour, width, dash = STROKE.get(style, STROKE["solid"])
+    return (f'fill="none" stroke="{colour}" stroke-width="{_f(width)}" stroke-linecap="round" '
+            f'stroke-linejoin="round"' + (f' stroke-dasharray="{dash}"' if dash else ""))
+
+
+def _svg_shape(m: Mark) -> str:
+    pts = m.points
+    if m.kind == "point":
+        x, y = pts[0]
+        r = 5 if m.style == "bold" else 3.5
+        return f'<circle cx="{_f(x)}" cy="{_f(y)}" r="{r}" fill="#000" stroke="#fff" stroke-width="1.5"/>'
+    if m.kind == "segment":
+        (x1, y1), (x2, y2) = pts[0], pts[-1]
+        return f'<line x1="{_f(x1)}" y1="{_f(y1)}" x2="{_f(x2)}" y2="{_f(y2)}" {_stroke_attrs(m.style)}/>'
+    if m.kind == "polygon":
+        return f'<polygon points="{" ".join(f"{_f(x)},{_f(y)}" for x, y in pts)}" {_stroke_attrs(m.style)}/>'
+    if m.kind == "arrow":
+        (x1, y1), (x2, y2) = pts[0], pts[-1]
+        head = _arrow_head((x1, y1), (x2, y2), 14 if m.style == "bold" else 10)
+        colour = STROKE.get(m.style, STROKE["solid"])[0]
+        line_end = head[0] if head else (x2, y2)
+        return (f'<line x1="{_f(x1)}" y1="{_f(y1)}" x2="{_f(line_end[0])}" y2="{_f(line_end[1])}" '
+                f'{_stroke_attrs(m.style)}/>' +
+                (f'<polygon points="{" ".join(f"{_f(x)},{_f(y)}" for x, y in head[1:])}" fill="{colour}"/>'
+                 if head else ""))
+    return ""
+
+
+def _arrow_head(a, b, size: float):
+    """(base of the head, tip, left barb, right barb), or None for a zero-length arrow."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    length = math.hypot(dx, dy)
+    if length < 1e-9:
+        return None
+    size = min(size, 0.6 * length)
+    ux, uy = dx / length, dy / length
+    bx, by = b[0] - ux * size, b[1] - uy * size
+    w = size * 0.45
+    return (bx, by), b, (bx - uy * w, by + ux * w), (bx + uy * w, by - ux * w)
+
+
+def _label_at(m: Mark) -> tuple[float, float]:
+    return m.points[-1] if m.kind in ("arrow", "segment") else m.points[0]
+
+
+def _font_px(m: Mark) -> int:
+    return FONT_PX - 2 if m.style == "thin" else (FONT_PX + 2 if m.style == "bold" else FONT_PX)
+
+
+def label_box(m: Mark) -> tuple[float, float, float, float]:
+    """The (x0, y0, x1, y1) a mark's label covers, in figure units (an estimate: a sans-serif
+    glyph is about 0.62 em wide), as :func:`to_svg` places it."""
+    x, y = _label_at(m)
+    dx, dy = _DIR.get(m.anchor, _DIR["ne"])
+    gap = 0 if m.anchor == "c" else 9
+    x, y = x + dx * gap, y + dy * gap
+    size = _font_px(m)
+    lines = str(m.label).split("\n")
+    width = 0.62 * size * max(len(t) for t in lines) + 2
+    height = size * 1.15 * len(lines)
+    left = x if dx > 0.1 else (x - width if dx < -0.1 else x - width / 2)
+    top = y - height if dy < -0.1 else (y if dy > 0.1 else y - height / 2)
+    return left, top, left + width, top + height
+
+
+def _overlap(a, b) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+_TRY_ANCHORS = ("ne", "nw", "se", "sw", "n", "s", "e", "w")
+
+
+def place_labels(marks) -> tuple[Mark, ...]:
+    """Move labels off each other and off the points: a point's or arrow's label tries the other
+    sides of its point, a free label (kind "label") steps down then up by a line."""
+    placed: list[tuple] = [(p[0] - 4, p[1] - 4, p[0] + 4, p[1] + 4) for m in marks if m.kind == "point"
+                           for p in m.points]
+    out = []
+    for m in marks:
+        if not m.label:
+            out.append(m)
+            continue
+        own = [(p[0] - 4, p[1] - 4, p[0] + 4, p[1] + 4) for p in m.points] if m.kind == "point" else []
+        others = [b for b in placed if b not in own]
+        for option in _label_options(m):
+            if not any(_overlap(label_box(option), b) for b in others):
+                m = option
+                break
+        placed.append(label_box(m))
+        out.append(m)
+    return tuple(out)
+
+
+def _label_options(m: Mark):
+    yield m
+    if m.kind == "label":
+        step = _font_px(m) * 1.2
+        for k in (1, -1, 2, -2, 3, -3):
+            yield dataclasses.replace(m, points=((m.points[0][0], m.points[0][1] + k * step),) + m.points[1:])
+    else:
+        for a in _TRY_ANCHORS:
+            if a != m.anchor:
+                yield dataclasses.replace(m, anchor=a)
+
+
+def _svg_label(m: Mark) -> str:
+    x, y = _label_at(m)
+    dx, dy = _DIR.get(m.anchor, _DIR["ne"])
+    gap = 0 if m.anchor == "c" else 9
+    x, y = x + dx * gap, y + dy * gap
+    text_anchor = "start" if dx > 0.1 else ("end" if dx < -0.1 else "middle")
+    size = _font_px(m)
+    lines = str(m.label).split("\n")
+    # the block of lines sits above, below or centred on the point, as the anchor says
+    height = size * 1.15 * len(lines)
+    top = y - height if dy < -0.1 else (y if dy > 0.1 else y - height / 2)
+    weight = ' font-weight="bold"' if m.style == "bold" else ""
+    tspans = "".join(f'<tspan x="{_f(x)}" y="{_f(top + size * (0.9 + 1.15 * k))}">{_esc(t)}</tspan>'
+                     for k, t in enumerate(lines))
+    return (f'<text text-anchor="{text_anchor}" font-size="{size}"{weight} fill="#000" stroke="#fff" '
+            f'stroke-width="3.5" stroke-linejoin="round" paint-order="stroke">{tspans}</text>')
+
+
+# --- TikZ ---------------------------------------------------------------------------------------
+
+_TEX_SPECIAL = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "&": r"\&", "%": r"\%",
+                "#": r"\#", "_": r"\_", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}",
+                "<": r"\textless{}", ">": r"\textgreater{}", "|": r"\textbar{}", '"': r"\textquotedbl{}",
+                "[": "{[}", "]": "{]}"}
+_SUBSCRIPTS = {ch: str(i) for i, ch in enumerate("₀₁₂₃₄₅₆₇₈₉")}
+
+
+def tex_escape(text: str) -> str:
+    """Untrusted text printed literally by (Lua)LaTeX: every special character made a letter,
+    control characters dropped, subscript digits as \\textsubscript (fonts lack their glyphs)."""
+    out = []
+    for ch in str(text):
+        if ch in _TEX_SPECIAL:
+            out.append(_TEX_SPECIAL[ch])
+        elif ch in _SUBSCRIPTS:
+            out.append(r"\textsubscript{" + _SUBSCRIPTS[ch] + "}")
+        elif ch == "\n":
+            out.append(r"\\")
+        elif ord(ch) < 32 or ord(ch) == 127:
+            continue
+        else:
+            out.append(ch)
+    return "".join(out)
+
+
+_SAFE_PATH = re.compile(r"[A-Za-z0-9._/\-]+")
+_TIKZ_STYLE = {"solid": "line width=0.9pt", "dashed": "line width=0.7pt, dashed", "thin": "line width=0.4pt, gray",
+               "bold": "line width=1.3pt", "hidden": "line width=0.6pt, gray, densely dashed"}
+_TIKZ_ANCHOR = {"n": "south", "ne": "south west", "e": "west", "se": "north west", "s": "north",
+                "sw": "north east", "w": "east", "nw": "south east", "c": "center"}
+
+
+def to_tikz(fig: Figure, png_path: str, width_cm: float) -> str:
+    """A ``tikzpicture``: ``\\includegraphics`` of ``png_path`` (the lead writes the PNG there),
+    the marks on top, ``width_cm`` wide. Needs only ``tikz`` and ``graphicx``.
+
+    ``png_path`` must be a plain relative or absolute path (letters, digits, ``. _ / -``): it
+    is written into the document unescaped, so anything else is refused."""
+    if fig.png is not None and not _SAFE_PATH.fullmatch(png_path or ""):
+        raise ValueError(f"figure path {png_path!r}: use letters, digits and . _ / - only")
+    u = width_cm / fig.width
+    lines = [rf"\begin{{tikzpicture}}[x={u:.5f}cm, y=-{u:.5f}cm, font=\sffamily\small]",
+             rf"\path[use as bounding box] (0,0) rectangle ({fig.width},{fig.height});"]
+    if fig.png is not None:
+        w, _ = png_size(fig.png)
+        lines.append(rf"\node[anchor=north west, inner sep=0pt] at (0,0) "
+                     rf"{{\includegraphics[width={w * u:.4f}cm]{{{png_path}}}}};")
+    labels = []
+    for m in fig.marks:
+        shape = _tikz_shape(m)
+        if shape:
+            lines.append(shape)
+        if m.label:
+            labels.append(_tikz_label(m))
+    lines += labels + [r"\end{tikzpicture}"]
+    return "\n".join(lines)
+
+
+def _c(p) -> str:
+    return f"({_f(p[0])},{_f(p[1])})"
+
+
+def _tikz_shape(m: Mark) -> str:
+    style = _TIKZ_STYLE.get(m.style, _TIKZ_STYLE["solid"])
+    if m.kind == "point":
+        r = "2.2pt" if m.style == "bold" else "1.6pt"
+        return rf"\fill[black, draw=white, line width=0.5pt] {_c(m.points[0])} circle[radius={r}];"
+    if m.kind == "segment":
+        return rf"\draw[{style}] {_c(m.points[0])} -- {_c(m.points[-1])};"
+    if m.kind == "polygon":
+        return rf"\draw[{style}] " + " -- ".join(_c(p) for p in m.points) + " -- cycle;"
+    if m.kind == "arrow":
+        return rf"\draw[{style}, -latex] {_c(m.points[0])} -- {_c(m.points[-1])};"
+    return ""
+
+
+def _tikz_label(m: Mark) -> str:
+    anchor = _TIKZ_ANCHOR.get(m.anchor, "south west")
+    size = r"\footnotesize" if m.style == "thin" else (r"\bfseries" if m.style == "bold" else "")
+    gap = "0pt" if m.anchor == "c" else "2.5pt"
+    return (rf"\node[anchor={anchor}, inner sep={gap}, fill=white, fill opacity=0.75, text opacity=1, "
+            rf"align=center, font=\sffamily\small{size}] at {_c(_label_at(m))} {{{tex_escape(m.label)}}};")
