@@ -6,6 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 from PIL import Image
 
@@ -55,8 +56,8 @@ def test_vietnamese_is_searchable_in_the_pdf(seed_pdf):
 def test_first_page_is_not_blank(seed_pdf, tmp_path):
     subprocess.run(["pdftoppm", "-png", "-r", "40", "-f", "1", "-l", "1", str(seed_pdf["vi"]), str(tmp_path / "p")],
                    check=True)
-    page = Image.open(next(tmp_path.glob("p*.png"))).convert("L")
-    dark = sum(1 for v in page.getdata() if v < 128)
+    page = np.asarray(Image.open(next(tmp_path.glob("p*.png"))).convert("L"))
+    dark = int((page < 128).sum())
     assert dark > 200                            # the title and the contents are printed
 
 

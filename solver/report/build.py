@@ -45,7 +45,8 @@ def build(solution: Solution, lang: str = "en", figures: bool = False) -> Docume
     format leaves them out."""
     p = solution.problem
     return Document(
-        id=p.id, topic=p.topic, lang=lang, title=p.title[lang], source=p.source,
+        # a file's source note is written in English: a Vietnamese page leaves it out
+        id=p.id, topic=p.topic, lang=lang, title=p.title[lang], source=p.source if lang == "en" else "",
         statement=tuple(layout.statement(p, lang)),
         conventions=tuple(convention_text(k, v, lang) for k, v in used_conventions(p).items()),
         sections=tuple(layout.sections(solution, lang)),

@@ -139,15 +139,15 @@ def _shading_data(g: dict, lang: str) -> list[str]:
     if g.get("lights"):
         parts.append(_lights(g["lights"], lang))
     if g.get("kd") is not None:
-        parts.append(f"k_d = {given_number(g['kd'], lang)}")
+        parts.append(_m(f"k_d = {given_number(g['kd'], lang)}"))
     if g.get("ambient"):
         Ia, ka = g["ambient"]
-        parts.append(f"{w('ambient', lang)} I_a = {given_number(Ia, lang)}, k_a = {given_number(ka, lang)}")
+        parts.append(f"{w('ambient', lang)} " + _m(f"I_a = {given_number(Ia, lang)}, k_a = {given_number(ka, lang)}"))
     spec = g.get("specular")
     if spec:
         viewer = spec.get("viewer") or spec.get("viewer_position")
-        parts.append(f"{w('specular', lang)} k_s = {given_number(spec['ks'], lang)}, "
-                     f"n_s = {given_number(spec['shininess'], lang)}, {w('viewer', lang)} {coords(viewer, lang)}")
+        parts.append(f"{w('specular', lang)} " + _m(f"k_s = {given_number(spec['ks'], lang)}, "
+                     f"n_s = {given_number(spec['shininess'], lang)}") + f", {w('viewer', lang)} {coords(viewer, lang)}")
     return parts
 
 
@@ -158,7 +158,7 @@ def statement(problem, lang: str) -> list:
     if problem.statement:
         return [Para((Text(problem.statement[lang]),))]
     maker = _STATEMENTS.get(problem.topic)
-    out = [Para((Text(s),)) for s in maker(problem, lang)] if maker else []
+    out = [_para(s) for s in maker(problem, lang)] if maker else []
     if problem.ask and problem.topic != "vectors":
         n_lights = len(problem.given.get("lights") or ()) or 1
         asked = [_word_label(part, lang) or part_label(problem, part, n_lights) for part in problem.wanted_parts()]
@@ -173,6 +173,23 @@ def _word_label(part: str, lang: str) -> str | None:
     return w(key, lang) if key else None
 
 
+_OPEN, _CLOSE = "⟦", "⟧"
+
+
+def _m(text: str) -> str:
+    """Marks a formula inside a sentence (typeset as math, not as words)."""
+    return f"{_OPEN}{text}{_CLOSE}"
+
+
+def _para(sentence: str) -> Para:
+    """A sentence with ⟦formula⟧ marks as a paragraph of words and math."""
+    parts = []
+    for k, piece in enumerate(re.split(f"[{_OPEN}{_CLOSE}]", sentence)):
+        if piece:
+            parts.append(Math(piece) if k % 2 else Text(piece))
+    return Para(tuple(parts))
+
+
 def _sentence(lang: str, items: list[str]) -> str:
     return w("given", lang) + " " + "; ".join(i for i in items if i) + "."
 
@@ -181,14 +198,14 @@ def _st_vectors(p, lang):
     g = p.given
     names = [w("angle", lang) if part == "angle_deg" else part_label(p, part) for part in p.parts()]
     listed = ", ".join(names[:-1]) + f" {w('and', lang)} {names[-1]}" if len(names) > 1 else names[0]
-    return [_sentence(lang, [f"a = {coords(g['a'], lang)}, b = {coords(g['b'], lang)}"]), w("vectors_ask", lang, listed)]
+    return [_sentence(lang, [_m(f"a = {coords(g['a'], lang)}, b = {coords(g['b'], lang)}")]), w("vectors_ask", lang, listed)]
 
 
 def _st_backface(p, lang):
     g = p.given
     faces = ", ".join(g["faces"])
     view = (f"{w('eye', lang)} P{coords(g['eye'], lang)}" if g.get("eye") is not None
-            else f"{w('view_direction', lang)} d = {coords(g['view_direction'], lang)}")
+            else f"{w('view_direction', lang)} " + _m(f"d = {coords(g['view_direction'], lang)}"))
     return [_sentence(lang, [f"{w('vertices', lang)} {points_text(g['points'], lang)}",
                              f"{w('faces', lang)} {faces}", view]), w("backface_ask", lang)]
 
@@ -201,7 +218,7 @@ def _st_lambert(p, lang):
         shown = {n: g["points"][n] for n in g["points"]}
         items = [f"{w('triangle', lang, names)} {points_text(shown, lang)}"]
     else:
-        items = [f"{w('normal_given', lang)} N = {coords(g['normal'], lang)}"]
+        items = [f"{w('normal_given', lang)} " + _m(f"N = {coords(g['normal'], lang)}")]
     if g.get("at") is not None:
         items.append(f"{w('at_point', lang)} {coords(g['at'], lang)}")
     return [_sentence(lang, items + _shading_data(g, lang)), w("lambert_ask", lang)]
@@ -225,23 +242,23 @@ def _st_gouraud(p, lang):
         items.append(f"{w('polygon_screen', lang, ''.join(g['polygon']))} {points_text(g['polygon'], lang)}")
     if g.get("intensities"):
         items.append(w("intensities", lang) + " " + ", ".join(
-            f"I_{n} = {given_number(v, lang)}" for n, v in g["intensities"].items()))
+            _m(f"I_{n} = {given_number(v, lang)}") for n, v in g["intensities"].items()))
     if g.get("normals"):
         items.append(w("vertex_normals", lang) + " " + ", ".join(
-            f"N_{n} = {coords(v, lang)}" for n, v in g["normals"].items()))
+            _m(f"N_{n} = {coords(v, lang)}") for n, v in g["normals"].items()))
     return [_sentence(lang, items + _shading_data(g, lang)), w("gouraud_ask", lang, _gouraud_points(g, lang))]
 
 
 def _st_phong(p, lang):
     g = p.given
     items = [f"{w('polygon_screen', lang, ''.join(g['polygon']))} {points_text(g['polygon'], lang)}",
-             w("vertex_normals", lang) + " " + ", ".join(f"N_{n} = {coords(v, lang)}" for n, v in g["normals"].items())]
+             w("vertex_normals", lang) + " " + ", ".join(_m(f"N_{n} = {coords(v, lang)}") for n, v in g["normals"].items())]
     items += _shading_data(g, lang)
     if g.get("point") is not None:
         items.append(f"{w('phong_point', lang)} M{coords(g['point'], lang)}")
     elif g.get("ratios"):
         r = g["ratios"]
-        items.append(w("phong_ratios", lang) + " " + ", ".join(f"{k} = {given_number(r[k], lang)}" for k in ("m", "n", "x")))
+        items.append(w("phong_ratios", lang) + " " + ", ".join(_m(f"{k} = {given_number(r[k], lang)}") for k in ("m", "n", "x")))
     return [_sentence(lang, items), w("phong_ask", lang)]
 
 
@@ -271,7 +288,7 @@ def _st_zbuffer(p, lang):
         elif s.get("verts"):
             surfaces.append(f"{name}: " + ", ".join(coords(v, lang) for v in s["verts"]))
         else:
-            surfaces.append(f"{name}: {_plane_text(s['plane'], lang)}")
+            surfaces.append(f"{name}: " + _m(_plane_text(s['plane'], lang)))
     kind = "zb_planes" if all(not s.get("verts") for s in g["surfaces"].values()) else "zb_surfaces"
     out = [_sentence(lang, [w(kind, lang) + " " + "; ".join(surfaces)])]
     if g.get("raster"):

@@ -46,6 +46,8 @@ class Tok:
     sub: str = ""
     sup: str = ""
     hat: bool = False     # a combining circumflex: n̂, the unit normal
+    start: int = -1       # where a number began and a word ended in the text (I4: I indexed by 4)
+    end: int = -1
 
 
 _CONTROL = dict.fromkeys([c for c in range(32) if c not in (9, 10)] + [127] + list(range(0xD800, 0xE000))
@@ -74,9 +76,9 @@ def tokens(text: str) -> list[Tok]:
     for m in _TOKEN.finditer(clean(text)):
         kind, s = m.lastgroup, m.group()
         if kind == "num":
-            out.append(Tok("num", s))
+            out.append(Tok("num", s, start=m.start()))
         elif kind == "word":
-            out.append(Tok("func" if s.lower() in FUNCTIONS else "text" if _is_word(s) else "ident", s))
+            out.append(Tok("func" if s.lower() in FUNCTIONS else "text" if _is_word(s) else "ident", s, end=m.end()))
         elif kind in ("sub", "usub", "sup"):
             base = s.translate(_SUB) if kind == "sub" else s.translate(_SUP) if kind == "sup" else s[1:].strip("{}")
             if out and out[-1].kind != "space":
@@ -90,7 +92,20 @@ def tokens(text: str) -> list[Tok]:
             out[-1].hat = True
         else:
             out.append(Tok(kind, s))
-    return _merge_words(out)
+    return _merge_words(_index_digits(out))
+
+
+def _index_digits(toks: list[Tok]) -> list[Tok]:
+    """A single letter written straight before digits is indexed by them, as the slides' I4, x5."""
+    out: list[Tok] = []
+    for t in toks:
+        prev = out[-1] if out else None
+        if (t.kind == "num" and t.text.isdigit() and prev is not None and prev.kind == "ident"
+                and len(prev.text) == 1 and not prev.sub and not prev.sup and prev.end == t.start):
+            prev.sub = t.text
+            continue
+        out.append(t)
+    return out
 
 
 def _merge_words(toks: list[Tok]) -> list[Tok]:
@@ -141,11 +156,25 @@ def _ml_sub(s: str) -> str:
     return f"<{kind}>{html.escape(s)}</{kind}>"
 
 
+_FENCE = '<mo stretchy="false" lspace="0" rspace="0">{0}</mo>'
+_PREFIX_AFTER = set("(;,=<>≤≥≈⇒+−-·×/|[")
+
+
+def _unary(items: list, i: int) -> bool:
+    """A minus sign that negates (after an opening, a separator or another operator)."""
+    before = next((x for x in reversed(items[:i]) if not (isinstance(x, Tok) and x.kind == "space")), None)
+    return before is None or (isinstance(before, Tok) and before.kind == "op" and before.text in _PREFIX_AFTER)
+
+
 def _ml(items: list) -> str:
     out: list[str] = []
     i = 0
     while i < len(items):
         t = items[i]
+        if isinstance(t, Tok) and t.kind == "op" and t.text in "−-" and _unary(items, i):
+            out.append('<mo form="prefix" lspace="0" rspace="0">−</mo>')
+            i += 1
+            continue
         if isinstance(t, list):
             out.append(_ml_group(t))
         elif t.kind == "sqrt":
@@ -166,8 +195,8 @@ def _ml(items: list) -> str:
 
 def _ml_group(g: list) -> str:
     inner = _ml(g[1:-1]) if len(g) > 1 and isinstance(g[-1], Tok) and g[-1].text == ")" else _ml(g[1:])
-    close = "<mo>)</mo>" if len(g) > 1 and isinstance(g[-1], Tok) and g[-1].text == ")" else ""
-    row = f"<mrow><mo>(</mo>{inner}{close}</mrow>"
+    close = _FENCE.format(")") if len(g) > 1 and isinstance(g[-1], Tok) and g[-1].text == ")" else ""
+    row = f"<mrow>{_FENCE.format('(')}{inner}{close}</mrow>"
     last = g[-1] if isinstance(g[-1], Tok) else None
     return _ml_script(row, last) if last is not None and (last.sub or last.sup) else row
 
@@ -184,8 +213,8 @@ def _ml_atom(t: Tok) -> str:
         return f"<mtext>{e}</mtext>"
     if t.kind == "space":
         return "<mspace width=\"0.3em\"/>"
-    if t.text == ")":
-        return "<mo>)</mo>"
+    if t.text in "()|/":
+        return _FENCE.format(t.text)
     return f"<mo>{html.escape(_MO_WORDS.get(t.text, t.text))}</mo>"
 
 
