@@ -1,32 +1,273 @@
-"""Numbers, vectors and verdicts as text, LaTeX and JSON leaves (printing apart from the math)."""
+"""Numbers, vectors and verdicts as text, LaTeX and JSON leaves (printing apart from the math).
+
+Human text follows the lecture's typography: √ for square roots, "·" for products, the
+minus sign "−" (U+2212), a decimal comma and ";" between vector components in Vietnamese.
+An exact number is printed in the shortest of a few equivalent forms (one fraction, or a
+rational part plus radical terms such as 608/√5866), a vector with its common factor taken
+out ((9; 3; 76)/√5866), an angle in degrees by its arccos. JSON's ``exact`` stays sympy's
+own string (a machine reads it).
+"""
 
 from __future__ import annotations
 
 import math
-import re
+from functools import reduce
 
 import sympy as sp
+from sympy.printing.str import StrPrinter
 
 from ..derivation import Table, Undefined
 from .wording import reason_text, status_text
 
-_SQRT = re.compile(r"sqrt\((\d+)\)")
+MINUS = "−"
 
 
-def _exact_str(x) -> str:
+class _TextPrinter(StrPrinter):
+    """sympy's printer with the lecture's symbols: √k, a·b, −, π, arccos; constants lead a sum."""
+
+    def __init__(self, lang: str = "en"):
+        super().__init__()
+        self.lang = lang
+
+    def _print_Integer(self, expr):
+        return MINUS + str(-expr.p) if expr.p < 0 else str(expr.p)
+
+    def _print_Rational(self, expr):
+        sign = MINUS if expr.p < 0 else ""
+        return f"{sign}{abs(expr.p)}/{expr.q}"
+
+    def _print_Float(self, expr):
+        return _float_str(float(expr), lang=self.lang)
+
+    def _print_Pi(self, expr):
+        return "π"
+
+    def _print_acos(self, expr):
+        return f"arccos({self._print(expr.args[0])})"
+
+    def _print_Pow(self, expr):
+        base, e = expr.args
+        if e == sp.Rational(1, 2):
+            return "√" + self._radicand(base)
+        if e == sp.Rational(-1, 2):
+            return "1/√" + self._radicand(base)
+        if e == -1:
+            return "1/" + self._factor(base)
+        return f"{self._factor(base)}^{self._factor(e)}"
+
+    def _radicand(self, base):
+        s = self._print(base)
+        return s if base.is_Integer and base >= 0 or base.is_Symbol else f"({s})"
+
+    def _factor(self, expr):
+        """``expr`` as one factor of a product: sums, negatives and quotients in parentheses."""
+        s = self._print(expr)
+        plain = expr.is_Atom and not (expr.is_Rational and not expr.is_Integer) and not s.startswith(MINUS)
+        return s if plain or expr.is_Pow and expr.exp == sp.Rational(1, 2) else f"({s})"
+
+    def _print_Mul(self, expr):
+        if _negative(expr):
+            inner = -expr
+            s = self._print(inner)
+            return MINUS + (f"({s})" if inner.is_Add else s)
+        num, den = sp.fraction(expr)
+        factors = sp.Mul.make_args(num)
+        texts = [self._factor(f) if len(factors) > 1 or f.is_Add and den != 1 else self._print(f)
+                 for f in factors]
+        num_s = texts[0]
+        for f, text in zip(factors[1:], texts[1:]):
+            # 3√3 as the lecture writes it; other products with a centred dot
+            num_s += text if factors[0].is_Integer and text.startswith("√") and f is factors[1] else "·" + text
+        if den == 1:
+            return num_s
+        den_s = self._print(den)
+        if den.is_Mul or den.is_Add or den.is_Pow and den.exp != sp.Rational(1, 2):
+            den_s = f"({den_s})"
+        return f"{num_s}/{den_s}"
+
+    def _print_Add(self, expr):
+        terms = _ordered_terms(expr)
+        if all(_negative(t) for t in terms):
+            return MINUS + "(" + self._print_Add(-expr) + ")"
+        return _join_terms([self._print(t) if not _negative(t) else self._print(-t) for t in terms],
+                           [_negative(t) for t in terms])
+
+
+def _negative(x) -> bool:
+    """A term printed with a leading minus: a negative coefficient."""
+    if x.is_number and x.is_Rational:
+        return x < 0
+    coeff, _ = x.as_coeff_Mul()
+    return coeff < 0
+
+
+def _ordered_terms(expr) -> list:
+    """The rational constant first (7 + √2), then sympy's order; a positive term leads."""
+    terms = list(sp.Add.make_args(expr))
+    terms.sort(key=lambda t: (not t.is_Rational, sp.default_sort_key(t)))
+    lead = next((i for i, t in enumerate(terms) if not _negative(t)), 0)
+    return [terms[lead]] + terms[:lead] + terms[lead + 1:]
+
+
+def _join_terms(texts: list[str], negative: list[bool]) -> str:
+    out = (MINUS if negative[0] else "") + texts[0]
+    for text, neg in zip(texts[1:], negative[1:]):
+        out += (f" {MINUS} " if neg else " + ") + text
+    return out
+
+
+_PRINTERS = {lang: _TextPrinter(lang) for lang in ("en", "vi")}
+
+
+def _print(x, lang: str) -> str:
+    return _PRINTERS.get(lang, _PRINTERS["en"]).doprint(x)
+
+
+def _exact_str(x, lang: str = "en") -> str:
+    """The shortest clear exact form of a number (ties keep the single fraction)."""
     if isinstance(x, float):
-        return _float_str(x)
-    if isinstance(x, (int, sp.Integer, sp.Rational)):
+        return _float_str(x, lang=lang)
+    if isinstance(x, int):
+        x = sp.Integer(x)
+    if not isinstance(x, sp.Basic):
         return str(x)
-    s = sp.sstr(sp.together(x), order="rev-lex")
-    s = _SQRT.sub(r"√\1", s).replace("sqrt(", "√(").replace("**", "^").replace("*", "·")
-    return s.replace("pi", "π").replace("acos", "arccos")
+    if x.is_Rational or not x.is_number:
+        return _print(x, lang)
+    if _is_degrees(x):
+        return _print(x * sp.pi / 180, lang)
+    forms = [_quotient_form(x, lang), _split_form(x, lang)]
+    return min((f for f in forms if f), key=len)
 
 
-def _float_str(v: float, digits: int = 6) -> str:
+def _quotient_form(x, lang: str) -> str:
+    """One fraction: (7 + √2)/9, −(7 + √2)/9."""
+    num, den = sp.fraction(sp.together(x))
+    neg = all(_negative(t) for t in sp.Add.make_args(num))
+    if neg:
+        num = -num
+    text = _print(num, lang)
+    if den != 1:
+        if num.is_Add:
+            text = f"({text})"
+        den_text = _print(den, lang)
+        text += "/" + (f"({den_text})" if den.is_Mul or den.is_Add else den_text)
+    elif neg and num.is_Add:
+        text = f"({text})"
+    return (MINUS if neg else "") + text
+
+
+def _split_form(x, lang: str) -> str | None:
+    """A rational part and radical terms, each as short as it goes: 0,2 + 608/√5866."""
+    terms = list(sp.Add.make_args(sp.expand(x)))
+    if len(terms) > 6:
+        return None
+    rational = [t for t in terms if t.is_Rational]
+    others = [t for t in terms if not t.is_Rational]
+    texts, negs = [], []
+    for r in rational:
+        texts.append(_terminating_decimal(abs(r), lang) if others else _print(abs(r), lang))
+        negs.append(r < 0)
+    for t in others:
+        texts.append(_radical_term(-t if _negative(t) else t, lang))
+        negs.append(_negative(t))
+    if not texts:
+        return None
+    lead = next((i for i, n in enumerate(negs) if not n), 0)
+    order = [lead] + [i for i in range(len(texts)) if i != lead]
+    return _join_terms([texts[i] for i in order], [negs[i] for i in order])
+
+
+def _radical_term(t, lang: str) -> str:
+    """c·√k as printed, or as (c·k)/√k when that is a whole number over the root and shorter."""
+    plain = _print(t, lang)
+    coeff, rest = t.as_coeff_Mul()
+    if rest.is_Pow and rest.exp == sp.Rational(1, 2) and rest.base.is_Integer:
+        over = coeff * rest.base
+        if over.is_Integer:
+            alt = f"{_print(over, lang)}/√{rest.base}"
+            if len(alt) < len(plain):
+                return alt
+    return plain
+
+
+def _terminating_decimal(r, lang: str) -> str:
+    """A fraction whose decimal stops within 4 places, as that decimal (1/5 → 0,2)."""
+    q = r.q
+    for p in (2, 5):
+        while q % p == 0:
+            q //= p
+    if q != 1:
+        return _print(r, lang)
+    text = f"{float(r):.4f}".rstrip("0").rstrip(".")
+    if sp.Rational(text) != r:
+        return _print(r, lang)
+    return text.replace(".", ",") if lang == "vi" else text
+
+
+def _is_degrees(x) -> bool:
+    """An angle in degrees, 180·arccos(…)/π: printed by its arccos and ≈ …°."""
+    return isinstance(x, sp.Basic) and x.has(sp.acos) and x.has(sp.pi)
+
+
+def _vector_str(v: tuple, lang: str) -> str:
+    """(a; b; c), or with a common radical factor taken out when that is shorter: (9; 3; 76)/√5866."""
+    sep = "; " if lang == "vi" else ", "
+    plain = "(" + sep.join(exact(c, lang) for c in v) + ")"
+    factored = _factored_vector(v, lang, sep)
+    return factored if factored and len(factored) < len(plain) else plain
+
+
+def _factored_vector(v: tuple, lang: str, sep: str) -> str | None:
+    comps = [sp.Integer(c) if isinstance(c, int) else c for c in v]
+    if any(not (isinstance(c, sp.Basic) and c.is_number) for c in comps):
+        return None
+    nonzero = [c for c in comps if c != 0]
+    if len(nonzero) < 2 or len(comps) > 3:
+        return None           # a plane's (A, B, C, D) or a row of depths is not a direction
+    best = None
+    for root in _common_roots(nonzero):     # a radical factor only: (1/2; 0; 0) stays as it is
+        scaled = [sp.expand(c * root) for c in comps]
+        coeffs = [c.as_coeff_Mul()[0] for c in scaled if c != 0]
+        if not all(c.is_Rational for c in coeffs):
+            continue
+        g = _rational_gcd(coeffs)
+        inner = [sp.expand(c / g) for c in scaled]
+        text = "(" + sep.join(_exact_str(c, lang) for c in inner) + ")" + _factor_suffix(g, root, lang)
+        if g.p != 1:
+            text = _print(sp.Integer(g.p), lang) + "·" + text
+        if best is None or _plainness(text) < _plainness(best):
+            best = text
+    return best
+
+
+def _plainness(text: str) -> tuple:
+    """Shorter first; at equal length, fewer radicals inside the parentheses."""
+    return len(text), text.count("√")
+
+
+def _common_roots(values) -> list:
+    """Every √k in the values: the candidate radicals of a common factor 1/√k."""
+    roots = {p for c in values for p in c.atoms(sp.Pow) if p.exp == sp.Rational(1, 2) and p.base.is_Integer}
+    return sorted(roots, key=sp.default_sort_key)
+
+
+def _rational_gcd(values) -> sp.Rational:
+    num = reduce(math.gcd, (abs(int(c.p)) for c in values))
+    den = reduce(lambda a, b: a * b // math.gcd(a, b), (int(c.q) for c in values))
+    return sp.Rational(num, den)
+
+
+def _factor_suffix(g, root, lang: str) -> str:
+    """The divisor of a factored vector: /√k or /(q√k)."""
+    radical = _print(root, lang)
+    return f"/{radical}" if g.q == 1 else f"/({g.q}{radical})"
+
+
+def _float_str(v: float, digits: int = 6, lang: str = "en") -> str:
     if v == 0:
         return "0"
-    return f"{v:.{digits}g}"
+    s = f"{v:.{digits}g}".replace("-", MINUS)
+    return s.replace(".", ",") if lang == "vi" else s
 
 
 def is_number(x) -> bool:
@@ -34,8 +275,8 @@ def is_number(x) -> bool:
 
 
 def decimal(x, lang: str = "en", digits: int = 6) -> str:
-    s = _float_str(float(x), digits)
-    return s.replace(".", ",") if lang == "vi" else s
+    """A number's decimal: 6 significant digits, "−", a decimal comma in Vietnamese."""
+    return _float_str(float(x), digits, lang)
 
 
 GRID_LIMIT = 16   # tables up to 16 x 16 are printed in full
@@ -56,20 +297,18 @@ def grid(t: Table, lang: str = "en", indent: str = "") -> str:
 
 
 def exact(x, lang: str = "en") -> str:
-    """Exact text of a value: 7/4 + √2/4 as (7 + √2)/4, vectors as (1, 1, 1)."""
+    """Exact text of a value: 7/4 + √2/4 as (7 + √2)/4, vectors as (1, 1, 1) or (1, 1, 1)/√3."""
     if isinstance(x, Undefined):
         return reason_text(x, lang)
     if isinstance(x, Table):
         return grid(x, lang)
     if isinstance(x, tuple):
-        sep = "; " if lang == "vi" else ", "
-        return "(" + sep.join(exact(c, lang) for c in x) + ")"
+        return _vector_str(x, lang)
     if isinstance(x, list):
         return ", ".join(str(c) for c in x) if x else "∅"
     if isinstance(x, str):
         return status_text(x, lang)
-    s = _exact_str(x)
-    return s.replace(".", ",") if lang == "vi" and isinstance(x, float) else s
+    return _exact_str(x, lang)
 
 
 def needs_decimal(x) -> bool:
@@ -84,12 +323,15 @@ def needs_decimal(x) -> bool:
 
 
 def approx(x, lang: str = "en") -> str:
-    """Decimal text of a number or vector."""
+    """Decimal text of a number or vector; an angle in degrees to two places (63,61°)."""
     if isinstance(x, tuple):
         sep = "; " if lang == "vi" else ", "
         return "(" + sep.join(approx(c, lang) for c in x) + ")"
     if isinstance(x, str):
         return status_text(x, lang)
+    if _is_degrees(x):
+        text = f"{float(x):.2f}".replace("-", MINUS)
+        return (text.replace(".", ",") if lang == "vi" else text) + "°"
     return decimal(x, lang)
 
 
@@ -106,7 +348,7 @@ def latex(x) -> str:
     if isinstance(x, str):
         return r"\text{%s}" % x.replace("_", r"\_")
     if isinstance(x, float):
-        return _float_str(x, 17)
+        return f"{x:.17g}"
     return sp.latex(sp.together(x), order="rev-lex")
 
 

@@ -12,7 +12,17 @@ from .wording import RULES, SIDES, formula_text, note_text, rule_text, status_te
 def _p(x, lang) -> str:
     """A component as a factor: negatives, sums, fractions and products in parentheses."""
     s = fmt.exact(x, lang)
-    return f"({s})" if s.startswith("-") or any(c in s for c in " ·/") and not s.startswith("(") else s
+    return f"({s})" if s.startswith(("-", "−")) or any(c in s for c in " ·/") and not s.startswith("(") else s
+
+
+def _operand(x, lang) -> str:
+    """A value as an operand of · or / in a formula ({p0} in a template): −3/5, sums and
+    quotients with a root in parentheses; a plain fraction (1/4) and vectors as they are."""
+    s = fmt.exact(x, lang)
+    if isinstance(x, tuple) or s.startswith("("):
+        return s
+    compound = s.startswith(("-", "−")) or " " in s or "/" in s and not re.fullmatch(r"\d+/\d+", s)
+    return f"({s})" if compound else s
 
 
 def _dot_expansion(a, b, lang) -> str:
@@ -47,8 +57,9 @@ def substitution(step: Step, lang: str) -> str | None:
     if template:
         values = {k: fmt.exact(v, lang) for k, v in step.inputs.items()}
         values.update({f"_{i}": fmt.exact(v, lang) for i, v in enumerate(ins)})
+        values.update({f"_p{i}": _operand(v, lang) for i, v in enumerate(ins)})
         values.update({k: str(v) for k, v in step.params.items() if k not in values})
-        return re.sub(r"\{(\d+)\}", r"{_\1}", template).format_map(_Missing(values))
+        return re.sub(r"\{(p?\d+)\}", r"{_\1}", template).format_map(_Missing(values))
     return None
 
 

@@ -308,7 +308,7 @@ def _txt(x) -> str:
 def _factor(x) -> str:
     """A number as a factor of a product: negatives and fractions in parentheses."""
     s = _txt(x)
-    return f"({s})" if s.startswith("-") or any(c in s for c in "/ ·+") else s
+    return f"({s})" if s.startswith(("-", "−")) or any(c in s for c in "/ ·+") else s
 
 
 def _tuple_txt(xs, sep=", ") -> str:

@@ -12,10 +12,10 @@ RULES = {
                          "vi": "Trọng số {w} của {U} trên cạnh nằm ngang {U}{W}",
                          "formula": "{w} = (x_M − x_{W}) / (x_{U} − x_{W})"},
     "weight_between": {"en": "Weight x of P between P and Q (x = MQ/PQ)", "vi": "Trọng số x của P trên đoạn PQ (x = MQ/PQ)",
-                       "formula": "x = (x_Q − x_M) / (x_Q − x_P)", "subst": "({0} − {1}) / ({0} − {2})"},
+                       "formula": "x = (x_Q − x_M) / (x_Q − x_P)", "subst": "({0} − {p1}) / ({0} − {p2})"},
     "weight_on_scanline": {"en": "Weight", "vi": "Trọng số", "formula": ""},
     "normal_interp": {"en": "Interpolated normal at {X}", "vi": "Véc tơ pháp tuyến nội suy tại {X}",
-                      "formula": "N_{X} = w n_{U} + (1 − w) n_{W}", "subst": "{0}·{1} + (1 − {0})·{2}"},
+                      "formula": "N_{X} = w n_{U} + (1 − w) n_{W}", "subst": "{p0}·{p1} + (1 − {p0})·{p2}"},
     "unit_interpolated_normal": {"en": "Renormalize the interpolated normal", "vi": "Chuẩn hoá véc tơ pháp tuyến nội suy",
                                  "formula": "n_M = N_M / |N_M|", "subst": "{0} / |{0}|"},
     "position_interp": {"en": "Position on the surface (same weights)", "vi": "Vị trí trên mặt (cùng trọng số)",
@@ -27,10 +27,10 @@ RULES = {
     "reflect": {"en": "Reflected direction of light {j}", "vi": "Hướng phản xạ của nguồn sáng {j}",
                 "formula": "R = 2 (n · L) n − L"},
     "specular_term": {"en": "Specular term of light {j}", "vi": "Thành phần phản xạ gương của nguồn sáng {j}",
-                      "formula": "k_s I_j max(0, R · V)^s", "subst": "{0} · {1} · ({2})^{3}"},
+                      "formula": "k_s I_j max(0, R · V)^s", "subst": "{p0} · {p1} · ({2})^{3}"},
     "intensity_interp": {"en": "Gouraud intensity at {X}, for comparison (same weights)",
                          "vi": "Cường độ Gouraud tại {X} để so sánh (cùng trọng số)",
-                         "formula": "I_{X} = w I₁ + (1 − w) I₂", "subst": "{0}·{1} + (1 − {0})·{2}"},
+                         "formula": "I_{X} = w I₁ + (1 − w) I₂", "subst": "{p0}·{p1} + (1 − {p0})·{p2}"},
 }
 
 NOTES = {
