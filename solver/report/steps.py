@@ -21,7 +21,8 @@ def _operand(x, lang) -> str:
     s = fmt.exact(x, lang)
     if isinstance(x, tuple) or s.startswith("("):
         return s
-    compound = s.startswith(("-", "−")) or " " in s or "/" in s and not re.fullmatch(r"\d+/\d+", s)
+    compound = (s.startswith(("-", "−")) or " " in s or "·" in s or "√" in s[1:]
+                or "/" in s and not re.fullmatch(r"\d+/\d+", s))
     return f"({s})" if compound else s
 
 
@@ -42,15 +43,16 @@ def substitution(step: Step, lang: str) -> str | None:
     ins = list(step.inputs.values())
     if any(isinstance(v, Undefined) for v in ins):
         return None   # nothing to put in: the result line says why the step is undefined
-    rule = step.rule
-    if rule in ("dot", "view_dot_normal", "cos_incidence") and len(ins) == 2:
+    rule = step.rule.split("@")[0]        # rule@vertex: the same formula, titled with its point
+    if rule in ("dot", "view_dot_normal", "cos_incidence", "normal_dot_light", "normal_dot_light_along_rays",
+                "normal_dot_point_light") and len(ins) == 2:
         return _dot_expansion(ins[0], ins[1], lang)
     if rule in ("cross", "face_normal_cross") and len(ins) == 2:
         return _cross_expansion(ins[0], ins[1], lang)
     if rule == "intensity_sum":
         return " + ".join(fmt.exact(v, lang) for v in ins) if len(ins) > 1 else None
-    if rule in ("length", "normal_length", "light_distance"):
-        return "√(" + " + ".join(f"{_p(c, lang)}²" for c in ins[0]) + ")"
+    if rule in ("length", "normal_length", "light_distance", "light_direction_length"):
+        return "√(" + " + ".join(fmt.exact(c * c, lang) for c in ins[0]) + ")"   # √(2 + 9 + 16)
     if rule.startswith("backface_test") and fmt.is_number(ins[0]):
         return f"{fmt.exact(ins[0], lang)} {_sign_symbol(ins[0])} 0"
     template = RULES.get(rule, {}).get("subst")

@@ -36,6 +36,29 @@ for _name in _TOPIC_WORDS:
         globals()[_table].update(getattr(_mod, _table, {}))
 
 
+_AT = {"vertex": {"vi": " tại đỉnh {at}", "en": " at vertex {at}"},
+       "point": {"vi": " tại {at}", "en": " at {at}"}}
+
+
+def _located_rules() -> dict[str, dict[str, str]]:
+    """rule@vertex and rule@point: a repeated block titled with the point it is computed at
+    ("Cường độ sáng tại đỉnh B"), and the point as the subscript of I and cos θ (I_B = …)."""
+    out = {}
+    for rule, entry in RULES.items():
+        for kind, suffix in _AT.items():
+            located = {**entry, "vi": entry["vi"] + suffix["vi"], "en": entry["en"] + suffix["en"]}
+            for key in [k for k in entry if k.startswith("formula")]:
+                formula = entry[key]
+                for symbol in ("I", "cos θ"):
+                    if formula.startswith(symbol + " = "):
+                        located[key] = symbol + "_{at}" + formula[len(symbol):]
+            out[f"{rule}@{kind}"] = located
+    return out
+
+
+RULES.update(_located_rules())
+
+
 class _Keep(dict):
     """Leaves an unknown {placeholder} as it is rather than failing."""
 

@@ -105,6 +105,8 @@ def solve_parts(problem, d, wanted) -> None:
                                    inputs={n: v for n, v in zip(gv["face"], verts)})
     sh = Shader(d, problem.conventions, gv)
     n = sh.unit_normal("n", N)
+    if d.has("n_len") and "n" not in d.substitute:
+        sh.face_normal = (N, d.value("n_len"))   # a student's own n (grading) is used as given
     for part in wanted:
         kind, _, j = part.partition(".")
         if part in ("N", "n"):
@@ -122,51 +124,110 @@ def solve_parts(problem, d, wanted) -> None:
 
 
 class Shader:
-    """The Lambert formula as steps, shared by the three shading topics."""
+    """The Lambert formula as steps, shared by the three shading topics.
 
-    def __init__(self, d, conventions, given):
+    What does not depend on the shaded point is computed once and named once: the ambient
+    term and a far light's L (Gouraud and Phong shade several points with the same light).
+    Steps that do depend on the point are titled with it ("… tại đỉnh B", "… tại M").
+    """
+
+    def __init__(self, d, conventions, given, point_label: str | None = None):
         self.d, self.ar, self.conv = d, d.arith, conventions
         self.kd = self.ar.num(given["kd"])
         self.lights = given["lights"]
         self.amb = given.get("ambient")
         self.spec = given.get("specular")
+        self.point_label = point_label      # the one shaded point of prefix "" (Phong's M)
+        self.face_normal = None             # (N, |N|): cos θ = N·ℓ / (|N| |ℓ|), as by hand (Lambert)
+
+    def located(self, prefix, rule, params):
+        """The rule's variant titled with the shaded point: rule@vertex or rule@point."""
+        if prefix.startswith("vertex."):
+            return f"{rule}@vertex", {**params, "at": prefix.split(".")[1]}
+        if prefix == "" and self.point_label:
+            return f"{rule}@point", {**params, "at": self.point_label}
+        return rule, params
+
+    def step(self, prefix, name, rule, compute, inputs, params):
+        rule, params = self.located(prefix, rule, params)
+        return self.d.step(name, rule, compute, inputs=inputs, params=params)
 
     def unit_normal(self, name, N, label=""):
-        """n = N / |N|, with |N| as a step of its own; ``label`` says whose normal it is."""
-        params = {"of": f" {label}" if label else ""}
+        """n̂ = N / |N|, with |N| as a step of its own; ``label`` says whose normal it is.
+
+        A normal of length exactly 1 is not divided by 1: the step says it is already a unit vector."""
+        params = {"of": f" {label}" if label else "", "sub": label[1:] if label.startswith("N_") else ""}
         if self.conv.get("mistake") == "unnormalized_normal":
             return self.d.step(name, "unit_normal", lambda: N, inputs={"N": N}, params=params)
         length = self.d.step(f"{name}_len", "normal_length", lambda: g.norm(N), inputs={"N": N}, params=params)
+        if not isinstance(length, Undefined) and self.d.decide(f"{name}.is_unit", lambda: g.is_zero(length - 1)):
+            return self.d.step(name, "unit_normal_already", lambda: N, inputs={"N": N}, params=params)
         return self.d.step(name, "unit_normal", lambda: _unit(N, "zero_normal"),
                            inputs={"N": N, "|N|": length}, params=params)
 
     def light_vector(self, prefix, j, at):
-        """L_j (unit, toward the light) and, for a point light, its distance d_j."""
+        """L_j (unit, toward the light) and, for a point light, its distance d_j.
+
+        A far light's L is the same at every point: one step ``L.j`` for all of them."""
         light = self.lights[j - 1]
         if light.position is None:
             direction = tuple(self.ar.num(c) for c in light.direction)
+            toward = self.toward_far_light(j)
+            length = self.direction_length(j)
             along = self.conv["light_vector"] == "along_rays"
             rule = "light_unit_along_rays" if along else "light_unit_direction"
-            return self.d.step(f"{prefix}L.{j}", rule,
-                               lambda: _unit(g.scale(-1, direction) if along else direction,
-                                             "zero_light_direction", j),
-                               inputs={"ℓ": direction}, params={"j": j}), None
+            return self.d.step(f"L.{j}", rule,
+                               lambda: _unit(toward, "zero_light_direction", j) if isinstance(length, Undefined)
+                               else tuple(c / length for c in toward),
+                               inputs={"ℓ": direction, "|ℓ|": length}, params={"j": j},
+                               allow_undefined=True), None     # a zero ℓ: its own reason, not "|ℓ| undefined"
         pos = tuple(self.ar.num(c) for c in light.position)
-        to_light = self.d.step(f"{prefix}toL.{j}", "to_point_light", lambda: g.sub(pos, at),
-                               inputs={"S": pos, "P": at}, params={"j": j})
-        dist = self.d.step(f"{prefix}d.{j}", "light_distance", lambda: _distance(to_light, j),
-                           inputs={"SP": to_light}, params={"j": j})
-        L = self.d.step(f"{prefix}L.{j}", "light_unit_point", lambda: tuple(c / dist for c in to_light),
-                        inputs={"SP": to_light, "d": dist}, params={"j": j})
+        to_light = self.step(prefix, f"{prefix}toL.{j}", "to_point_light", lambda: g.sub(pos, at),
+                             {"S": pos, "P": at}, {"j": j})
+        dist = self.step(prefix, f"{prefix}d.{j}", "light_distance", lambda: _distance(to_light, j),
+                         {"PS": to_light}, {"j": j})
+        L = self.step(prefix, f"{prefix}L.{j}", "light_unit_point", lambda: tuple(c / dist for c in to_light),
+                      {"PS": to_light, "d": dist}, {"j": j})
         return L, dist
+
+    def toward_far_light(self, j):
+        """The far light's given direction, turned toward the light under ``along_rays``."""
+        direction = tuple(self.ar.num(c) for c in self.lights[j - 1].direction)
+        return g.scale(-1, direction) if self.conv["light_vector"] == "along_rays" else direction
+
+    def direction_length(self, j):
+        """|ℓ| of a far light's given direction, once."""
+        direction = tuple(self.ar.num(c) for c in self.lights[j - 1].direction)
+        return self.d.step(f"l_len.{j}", "light_direction_length",
+                           lambda: _distance_or(direction, "zero_light_direction", j),
+                           inputs={"ℓ": direction}, params={"j": j})
 
     def cos(self, prefix, j, n, at, name=None):
         done, value = self.d.known(name or f"{prefix}cos.{j}")
         if done:
             return value
-        L, _ = self.light_vector(prefix, j, at)
-        return self.d.step(name or f"{prefix}cos.{j}", "cos_incidence", lambda: g.dot(n, L),
-                           inputs={"n": n, "L": L}, params={"j": j})
+        L, dist = self.light_vector(prefix, j, at)
+        if self.face_normal is not None and prefix == "":
+            return self._cos_by_ratio(j, name or f"cos.{j}", dist)
+        return self.step(prefix, name or f"{prefix}cos.{j}", "cos_incidence", lambda: g.dot(n, L),
+                         {"n̂": n, "L": L}, {"j": j})
+
+    def _cos_by_ratio(self, j, name, dist):
+        """cos θ = N·ℓ / (|N| |ℓ|): the dot product of the vectors as given, divided once
+        (no products of unit-vector radicals), as a student writes it."""
+        N, length = self.face_normal
+        light = self.lights[j - 1]
+        if light.position is None:
+            toward, toward_len = self.toward_far_light(j), self.direction_length(j)
+            rule = "normal_dot_light_along_rays" if self.conv["light_vector"] == "along_rays" else "normal_dot_light"
+        else:
+            toward, toward_len, rule = self.d.value(f"toL.{j}"), dist, "normal_dot_point_light"
+        dot = self.d.step(f"Ndotl.{j}", rule, lambda: g.dot(N, toward), inputs={"N": N, "ℓ": toward},
+                          params={"j": j})
+        ratio = {"normal_dot_light": "cos_ratio", "normal_dot_light_along_rays": "cos_ratio_along_rays",
+                 "normal_dot_point_light": "cos_ratio_point"}[rule]
+        return self.d.step(name, ratio, lambda: dot / (length * toward_len),
+                           inputs={"N·ℓ": dot, "|N|": length, "|ℓ|": toward_len}, params={"j": j})
 
     def attenuation(self, prefix, j, at):
         """d_j² for a point light under the inverse-square convention, else None."""
@@ -202,12 +263,13 @@ class Shader:
         if dist is not None:
             inputs["d"] = dist
             rule = "diffuse_point"
-        return self.d.step(f"{prefix}diffuse.{j}", rule + ("_clamped" if clamp else ""), compute,
-                           inputs=inputs, params={"j": j})
+        return self.step(prefix, f"{prefix}diffuse.{j}", rule + ("_clamped" if clamp else ""), compute,
+                         inputs, {"j": j})
 
-    def ambient(self, prefix):
+    def ambient(self, prefix=""):
+        """I_a k_a: the same at every point, one step."""
         Ia, ka = (self.ar.num(x) for x in self.amb)
-        return self.d.step(f"{prefix}ambient", "ambient_term", lambda: Ia * ka, inputs={"Ia": Ia, "ka": ka})
+        return self.d.step("ambient", "ambient_term", lambda: Ia * ka, inputs={"Ia": Ia, "ka": ka})
 
     def intensity(self, prefix, n, at, result, cos_name=None, extra_terms=()):
         """I = Ia ka + Σ diffuse_j (+ any extra terms, e.g. specular), recorded as step ``result``."""
@@ -222,19 +284,35 @@ class Shader:
         for label, term in extra_terms:
             terms[label] = term(self)
         values = list(terms.values())
+        remark = self.missing_terms() if result == "I" else None
 
         def compute():
             total = values[0]
             for v in values[1:]:
                 total = total + v
-            return total
-        return self.d.step(result, "intensity_sum", compute, inputs=terms)
+            return Noted(total, remark) if remark else total
+        rule = "intensity_sum_specular" if extra_terms else "intensity_sum"
+        return self.step(prefix, result, rule, compute, terms, {})
+
+    def missing_terms(self) -> str | None:
+        """The note on the final I saying why its formula has no ambient term (none given)
+        or no 1/d² (far lights only, or no attenuation by convention), if it has not."""
+        far_only = all(light.position is None for light in self.lights)
+        no_d2 = "far" if far_only else ("none" if self.conv["attenuation"] == "none" else "")
+        parts = (["no_ambient"] if self.amb is None else []) + ([f"no_d2_{no_d2}"] if no_d2 else [])
+        return "I_without." + "+".join(parts) if parts else None
 
 
 def _unit(v, code, *params):
     if g.is_zero_vector(v):
         raise DegenerateGeometry(code, *params)
     return g.normalize(v)
+
+
+def _distance_or(v, code, j):
+    if g.is_zero_vector(v):
+        raise DegenerateGeometry(code, j)
+    return g.norm(v)
 
 
 def _distance(v, j):
