@@ -117,9 +117,10 @@ CASES = [
     ("point-outside", {**PT_GIVEN, "point": [5, 1]}, None, {"n_M": UND(), "I": UND(), "I_gouraud": UND()}),
     # Specular: n_M = (0,0,1), L = (0,3,4)/5, cos = 4/5, diffuse 10·(1/2)·(4/5) = 4;
     # R = 2·(4/5)(0,0,1) − (0,3/5,4/5) = (0, −3/5, 4/5); V = (0,0,1): R·V = 4/5;
-    # specular = (1/2)·10·(4/5)² = 16/5; I = 4 + 16/5 = 36/5; I_gouraud = 4 (Lambert only).
+    # specular = (1/2)·10·(4/5)² = 16/5; I = 4 + 16/5 = 36/5. Gouraud with the same lighting model:
+    # every vertex normal is (0,0,1), so each vertex gets 4 + 16/5 = 36/5 too: I_gouraud = 36/5.
     ("specular", {**SPEC_GIVEN, "specular": {"ks": 0.5, "shininess": 2, "viewer": [0, 0, 1]}}, None,
-     {"cos": R(4, 5), "specular.1": R(16, 5), "I": R(36, 5), "I_gouraud": 4}),
+     {"cos": R(4, 5), "specular.1": R(16, 5), "I": R(36, 5), "I_gouraud": R(36, 5)}),
     # Viewer (0,0,2) → V = (0,0,1); shininess 3: specular = 5·(4/5)³ = 64/25; I = 4 + 64/25 = 164/25.
     ("specular-cubed-viewer-not-unit", {**SPEC_GIVEN, "specular": {"ks": 0.5, "shininess": 3, "viewer": [0, 0, 2]}},
      None, {"specular.1": R(64, 25), "I": R(164, 25)}),
@@ -145,9 +146,10 @@ CASES = [
                                                       {"intensity": 5, "direction": [0, 0, 1]}],
                              "specular": {"ks": 0.5, "shininess": 2, "viewer": [0, 0, 1]}}, None,
      {"cos.1": R(4, 5), "cos.2": 1, "specular.1": R(16, 5), "specular.2": R(5, 2), "I": R(61, 5)}),
-    # Zero viewer direction: V undefined → specular and I undefined (diffuse still 4).
+    # Zero viewer direction: V undefined → specular and I undefined (diffuse still 4); Gouraud uses the
+    # same lighting model at the vertices, so its vertex intensities and I_gouraud are undefined too.
     ("specular-zero-viewer", {**SPEC_GIVEN, "specular": {"ks": 0.5, "shininess": 2, "viewer": [0, 0, 0]}}, None,
-     {"cos": R(4, 5), "specular.1": UND(), "I": UND(), "I_gouraud": 4}),
+     {"cos": R(4, 5), "specular.1": UND(), "I": UND(), "I_gouraud": UND("depends_on_undefined")}),
     # Zero interpolated normal: n_A = n_D = (0,0,1), n_B = n_C = (0,0,−1); N_P = (0,0,1), N_Q = (0,0,−1),
     # x = 1/2 → N_M = (0,0,0): n_M, cos, I undefined. Gouraud is still defined: vertex I = 5, 0, 0, 5
     # (B, C clamped), I_P = 5, I_Q = 0, I_g = 5/2.
@@ -235,8 +237,8 @@ PROBLEM_FILES = [
                          "cos": 76 / sqrt(5866), "I": R(1, 5) + 608 / sqrt(5866), "I_gouraud": R(39, 5)}),
     # segment ratios 1, 3, 2 → weights 1/2, 1/4, 1/3 (see RATIO_EXPECTED)
     ("phong-segment-ratios.toml", {"m": R(1, 2), "n": R(1, 4), "x": R(1, 3), **RATIO_EXPECTED}),
-    # specular 16/5, I = 36/5, I_gouraud = 4
-    ("phong-specular.toml", {"cos": R(4, 5), "specular.1": R(16, 5), "I": R(36, 5), "I_gouraud": 4}),
+    # specular 16/5, I = 36/5; the vertices lit the same way (all normals (0,0,1)): I_gouraud = 36/5
+    ("phong-specular.toml", {"cos": R(4, 5), "specular.1": R(16, 5), "I": R(36, 5), "I_gouraud": R(36, 5)}),
     # N_M = 0 → n_M undefined; I_gouraud = 5/2
     ("phong-zero-normal.toml", {"x": R(1, 2), "N_M": (0, 0, 0), "n_M": UND("interpolated_normal_zero"),
                                 "cos": UND(), "I": UND(), "I_gouraud": R(5, 2)}),

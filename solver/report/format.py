@@ -270,6 +270,18 @@ def _float_str(v: float, digits: int = 6, lang: str = "en") -> str:
     return s.replace(".", ",") if lang == "vi" else s
 
 
+def given_number(x, lang: str = "en") -> str:
+    """A number as a problem states it: a short terminating decimal as that decimal (0,5),
+    anything else in its exact form (1/3, √2)."""
+    if isinstance(x, float):
+        return _float_str(x, lang=lang)
+    x = sp.nsimplify(x) if not isinstance(x, sp.Basic) else x
+    if x.is_Rational and not x.is_Integer:
+        text = _terminating_decimal(abs(x), lang)
+        return (MINUS if x < 0 else "") + text
+    return _exact_str(x, lang)
+
+
 def is_number(x) -> bool:
     return isinstance(x, (int, float)) or (isinstance(x, sp.Basic) and x.is_number)
 

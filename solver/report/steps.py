@@ -6,7 +6,7 @@ import re
 
 from ..derivation import Step, Table, Undefined
 from . import format as fmt
-from .wording import RULES, SIDES, formula_text, note_text, rule_text, status_text
+from .wording import RULES, SIDES, formula_text, note_text, param_text, rule_text, status_text
 
 
 def _p(x, lang) -> str:
@@ -45,7 +45,7 @@ def substitution(step: Step, lang: str) -> str | None:
         return None   # nothing to put in: the result line says why the step is undefined
     rule = step.rule.split("@")[0]        # rule@vertex: the same formula, titled with its point
     if rule in ("dot", "view_dot_normal", "cos_incidence", "normal_dot_light", "normal_dot_light_along_rays",
-                "normal_dot_point_light") and len(ins) == 2:
+                "normal_dot_point_light", "reflect_dot_viewer") and len(ins) == 2:
         return _dot_expansion(ins[0], ins[1], lang)
     if rule in ("cross", "face_normal_cross") and len(ins) == 2:
         return _cross_expansion(ins[0], ins[1], lang)
@@ -60,7 +60,7 @@ def substitution(step: Step, lang: str) -> str | None:
         values = {k: fmt.exact(v, lang) for k, v in step.inputs.items()}
         values.update({f"_{i}": fmt.exact(v, lang) for i, v in enumerate(ins)})
         values.update({f"_p{i}": _operand(v, lang) for i, v in enumerate(ins)})
-        values.update({k: str(v) for k, v in step.params.items() if k not in values})
+        values.update({k: param_text(v, lang) for k, v in step.params.items() if k not in values})
         return re.sub(r"\{(p?\d+)\}", r"{_\1}", template).format_map(_Missing(values))
     return None
 

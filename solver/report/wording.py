@@ -14,6 +14,7 @@ CONVENTION  (name, value) → the convention stated in words
 from __future__ import annotations
 
 import importlib
+import re
 
 LANGS = ("vi", "en")
 _TOPIC_WORDS = ("common", "vectors", "backface", "lambert", "gouraud", "phong", "zbuffer", "depthsort")
@@ -46,14 +47,19 @@ def _located_rules() -> dict[str, dict[str, str]]:
     out = {}
     for rule, entry in RULES.items():
         for kind, suffix in _AT.items():
-            located = {**entry, "vi": entry["vi"] + suffix["vi"], "en": entry["en"] + suffix["en"]}
+            located = {**entry, "vi": _insert(entry["vi"], suffix["vi"]), "en": _insert(entry["en"], suffix["en"])}
             for key in [k for k in entry if k.startswith("formula")]:
-                formula = entry[key]
-                for symbol in ("I", "cos θ"):
-                    if formula.startswith(symbol + " = "):
-                        located[key] = symbol + "_{at}" + formula[len(symbol):]
+                formula = re.sub(r"(cos θ|n̂)(?![_{])", r"\1_{at}", entry[key])
+                located[key] = "I_{at}" + formula[1:] if formula.startswith("I = ") else formula
             out[f"{rule}@{kind}"] = located
     return out
+
+
+def _insert(title: str, where: str) -> str:
+    """The place after the title's subject, before any aside: "Thành phần khuếch tán của nguồn
+    sáng 1 tại đỉnh A, suy giảm theo 1/d²"."""
+    cut = min((i for i in (title.find(", "), title.find(" (")) if i >= 0), default=len(title))
+    return title[:cut] + where + title[cut:]
 
 
 RULES.update(_located_rules())
@@ -66,23 +72,31 @@ class _Keep(dict):
         return "{" + key + "}"
 
 
-def _fill(template: str, params) -> str:
+def param_text(value, lang: str = "en") -> str:
+    """A parameter as printed: numbers as the problem gives them (0,5 in Vietnamese, "−"), the rest as is."""
+    if isinstance(value, float) or getattr(value, "is_number", False) and not isinstance(value, (bool, int)):
+        from .format import given_number      # format imports this module: imported when needed
+        return given_number(value, lang)
+    return str(value)
+
+
+def _fill(template: str, params, lang: str = "en") -> str:
     if isinstance(params, dict):
-        return template.format_map(_Keep({k: str(v) for k, v in params.items()}))
-    return template.format(*[str(p) for p in params])
+        return template.format_map(_Keep({k: param_text(v, lang) for k, v in params.items()}))
+    return template.format(*[param_text(p, lang) for p in params])
 
 
 def rule_text(rule: str, lang: str, params) -> str:
-    return _fill(RULES[rule][lang], params)
+    return _fill(RULES[rule][lang], params, lang)
 
 
 def formula_text(rule: str, params, lang: str = "en") -> str:
     entry = RULES[rule]
-    return _fill(entry.get(f"formula_{lang}", entry["formula"]), params)
+    return _fill(entry.get(f"formula_{lang}", entry["formula"]), params, lang)
 
 
 def note_text(note: str, lang: str, params) -> str:
-    return _fill(NOTES[note][lang], params)
+    return _fill(NOTES[note][lang], params, lang)
 
 
 def reason_text(undefined, lang: str = "en") -> str:
@@ -90,11 +104,11 @@ def reason_text(undefined, lang: str = "en") -> str:
     if undefined.code == "depends_on_undefined":
         name, inner = params
         params = [name, reason_text(inner, lang) if hasattr(inner, "code") else inner]
-    return _fill(REASONS[undefined.code][lang], params)
+    return _fill(REASONS[undefined.code][lang], params, lang)
 
 
 def warning_text(code: str, lang: str, params) -> str:
-    return _fill(WARNINGS[code][lang], params)
+    return _fill(WARNINGS[code][lang], params, lang)
 
 
 def convention_text(name: str, value, lang: str) -> str:

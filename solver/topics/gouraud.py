@@ -159,12 +159,13 @@ class _Gouraud:
         U, W = self.names[end.u], self.names[end.w]
         a, b = self.pts[end.u], self.pts[end.w]
         y = p[1]
+        given = self.gv["points"][name]
+        label = "x4" if side == "left" else "x5"
         if end.horizontal:
             x = self.d.step(f"{side}.x{s}", "on_horizontal_edge", lambda: p[0],
-                            inputs={"x_P": p[0]}, params={"edge": U + W})
+                            inputs={"x_P": p[0]}, params={"edge": U + W, "xs": label})
         else:
-            x = self.d.step(f"{side}.x{s}", "edge_crossing_x", lambda: _span.x_at(a, b, y),
-                            inputs={U: a, W: b, "y": y}, params={"edge": U + W, "U": U, "W": W})
+            x = crossing_step(self.d, f"{side}.x{s}", a, b, y, given[1], U, W, label)
         done, value = self.d.known(f"{side}.I{s}")
         if done:
             return x, value
@@ -179,7 +180,8 @@ class _Gouraud:
                               inputs={f"I_{U}": IU, f"I_{W}": IW, f"{'x' if k == 0 else 'y'}_{U}": a[k],
                                       f"{'x' if k == 0 else 'y'}_{W}": b[k], "t": t},
                               params={"edge": U + W, "U": U, "W": W, "side": side,
-                                      "label": "I4" if side == "left" else "I5"})
+                                      "label": "I4" if side == "left" else "I5",
+                                      "tP": given[0] if end.horizontal else given[1]})
 
     def point(self, name):
         s = _suffix(name)
@@ -188,8 +190,7 @@ class _Gouraud:
         if self.p.conventions["interpolation"] == "bilinear":
             return self.bilinear(name, p_exact, p)
         span = _span.find_span(self.exact_pts, p_exact)
-        self.d.step(f"span{s}", "scanline_span", lambda: _describe(span, self.names),
-                    inputs={"P": p}, params={"P": name or "P"})
+        span_step(self.d, f"span{s}", span, self.names, p[1], p_exact[1], name or "P")
         if span.kind == "outside":
             return self.d.step(f"I{s}", "gouraud_point", lambda: _raise("point_outside", name or "P"),
                                inputs={"P": p})
@@ -207,7 +208,7 @@ class _Gouraud:
         x5, I5 = self.end("right", name, span.right, p)
         x6 = p[0]
         return self.d.step(f"I{s}", "span_interp", lambda: formulas.lerp(formulas.span_weight(x6, x4, x5), I4, I5),
-                           inputs={"I4": I4, "I5": I5, "x4": x4, "x5": x5, "x6": x6})
+                           inputs={"I4": I4, "I5": I5, "x4": x4, "x5": x5, "x6": x6}, params={"xP": p_exact[0]})
 
     def point_span(self, name, x, I, sides=("left", "right")):
         """The span shrinks to the point itself (on a vertex or an edge): both ends are the point."""
@@ -242,6 +243,25 @@ def _axis_rectangle(pts):
     if {(v[0], v[1]) for v in pts} != {(x, y) for x in xs for y in ys}:
         return None
     return xs[0], ys[0], xs[1], ys[1]
+
+
+def span_step(d, name, span: _span.Span, names, y, y_given, label):
+    """The scan line y = y_P through the point, and the edges it crosses (left, right)."""
+    params = {"P": label, "y": y_given}
+    if span.kind == "interior":
+        params.update(left=names[span.left.u] + names[span.left.w], right=names[span.right.u] + names[span.right.w])
+    elif span.kind == "edge":
+        params["edge"] = names[span.left.u] + names[span.left.w]
+    elif span.kind == "vertex":
+        params["v"] = names[span.vertex]
+    return d.step(name, f"scanline_span.{span.kind}", lambda: y, inputs={"y_P": y}, params=params)
+
+
+def crossing_step(d, name, a, b, y, y_given, U, W, label):
+    """x where the scan line y meets edge UW, with y put into the formula."""
+    return d.step(name, "edge_crossing_x", lambda: _span.x_at(a, b, y),
+                  inputs={f"x_{U}": a[0], f"y_{U}": a[1], f"x_{W}": b[0], f"y_{W}": b[1]},
+                  params={"edge": U + W, "U": U, "W": W, "xs": label, "y": y_given})
 
 
 def _describe(span: _span.Span, names) -> str:

@@ -152,17 +152,18 @@ class Shader:
         rule, params = self.located(prefix, rule, params)
         return self.d.step(name, rule, compute, inputs=inputs, params=params)
 
-    def unit_normal(self, name, N, label=""):
+    def unit_normal(self, name, N, label="", zero_code="zero_normal", vertex=True):
         """n̂ = N / |N|, with |N| as a step of its own; ``label`` says whose normal it is.
 
-        A normal of length exactly 1 is not divided by 1: the step says it is already a unit vector."""
+        A normal of length exactly 1 is not divided by 1: the step says it is already a unit vector.
+        ``vertex``: a given or face normal, which the "unnormalized normal" misconception leaves as it is."""
         params = {"of": f" {label}" if label else "", "sub": label[1:] if label.startswith("N_") else ""}
-        if self.conv.get("mistake") == "unnormalized_normal":
+        if vertex and self.conv.get("mistake") == "unnormalized_normal":
             return self.d.step(name, "unit_normal", lambda: N, inputs={"N": N}, params=params)
         length = self.d.step(f"{name}_len", "normal_length", lambda: g.norm(N), inputs={"N": N}, params=params)
         if not isinstance(length, Undefined) and self.d.decide(f"{name}.is_unit", lambda: g.is_zero(length - 1)):
             return self.d.step(name, "unit_normal_already", lambda: N, inputs={"N": N}, params=params)
-        return self.d.step(name, "unit_normal", lambda: _unit(N, "zero_normal"),
+        return self.d.step(name, "unit_normal", lambda: _unit(N, zero_code),
                            inputs={"N": N, "|N|": length}, params=params)
 
     def light_vector(self, prefix, j, at):

@@ -14,7 +14,7 @@ from .. import formulas, geometry as g
 from ..derivation import Noted
 from ..errors import DegenerateGeometry
 from . import _span
-from .gouraud import _describe as _describe_span
+from .gouraud import crossing_step, span_step
 from .lambert import Shader, read_shading
 
 
@@ -79,7 +79,7 @@ class _Phong:
     def __init__(self, problem, d):
         self.p, self.d, self.ar, self.gv = problem, d, d.arith, problem.given
         self.names = self.gv["names"]
-        self.shader = Shader(d, problem.conventions, self.gv)
+        self.shader = Shader(d, problem.conventions, self.gv, point_label="M")
         self._ends = None
 
     def num(self, v):
@@ -103,8 +103,7 @@ class _Phong:
         pts = [tuple(self.gv["polygon"][n][:2]) for n in self.names]
         self.span = _span.find_span(pts, tuple(self.gv["point"]))
         sp_ = self.span
-        self.d.step("span", "scanline_span", lambda: _describe_span(sp_, self.names),
-                    inputs={"M": self.num(self.gv["point"])}, params={"P": "M"})
+        span_step(self.d, "span", sp_, self.names, self.ar.num(self.gv["point"][1]), self.gv["point"][1], "M")
         if sp_.kind == "outside":
             return None
         if sp_.kind == "vertex":
@@ -144,10 +143,12 @@ class _Phong:
         if which in ("m", "n"):
             end = self.span.left if which == "m" else self.span.right
             a, b = self.num(self.gv["polygon"][self.names[end.u]][:2]), self.num(self.gv["polygon"][self.names[end.w]][:2])
+            k = 0 if end.horizontal else 1
+            U, W = self.names[end.u], self.names[end.w]
             return self.d.step(name, "weight_on_edge_x" if end.horizontal else "weight_on_edge_y",
                                lambda: _span.weight(a, b, M, end.horizontal),
-                               inputs={"M": M, self.names[end.u]: a, self.names[end.w]: b},
-                               params={"w": which, "U": self.names[end.u], "W": self.names[end.w]})
+                               inputs={"M": M[k], U: a[k], W: b[k]},
+                               params={"w": which, "U": U, "W": W, "X": "P" if which == "m" else "Q"})
         if self.span.kind == "edge":
             return self.d.step(name, "weight_on_scanline", lambda: Noted(self.ar.num(1), "m_on_edge"), inputs={})
         xP, xQ = self.end_x("P"), self.end_x("Q")
@@ -161,10 +162,8 @@ class _Phong:
         y = self.ar.num(self.gv["point"][1])
         if end.horizontal:
             return self.ar.num(self.gv["point"][0])
-        return self.d.step(f"x_{label}", "edge_crossing_x", lambda: _span.x_at(a, b, y),
-                           inputs={self.names[end.u]: a, self.names[end.w]: b, "y": y},
-                           params={"edge": self.names[end.u] + self.names[end.w], "U": self.names[end.u],
-                                   "W": self.names[end.w]})
+        return crossing_step(self.d, f"x_{label}", a, b, y, self.gv["point"][1],
+                             self.names[end.u], self.names[end.w], f"x_{label}")
 
     # normals -------------------------------------------------------------------------
     def N_end(self, label):
@@ -178,7 +177,8 @@ class _Phong:
         U, W = ends[0] if label == "P" else ends[1]
         NU, NW = self.unit_vertex_normal(U), self.unit_vertex_normal(W)
         return self.d.step(f"N_{label}", "normal_interp", lambda: _lerp(w, NU, NW),
-                           inputs={"w": w, f"n_{U}": NU, f"n_{W}": NW}, params={"X": label, "U": U, "W": W})
+                           inputs={"w": w, f"n_{U}": NU, f"n_{W}": NW},
+                           params={"X": label, "w": "m" if label == "P" else "n", "u": f"n̂_{U}", "v": f"n̂_{W}"})
 
     def N_M(self):
         done, value = self.d.known("N_M")
@@ -189,7 +189,7 @@ class _Phong:
         if self.p.conventions.get("mistake") == "slides_typo" and self.ends() is not None:
             return self._N_M_typo(x)
         return self.d.step("N_M", "normal_interp", lambda: _lerp(x, NP, NQ),
-                           inputs={"x": x, "N_P": NP, "N_Q": NQ}, params={"X": "M", "U": "P", "W": "Q"})
+                           inputs={"x": x, "N_P": NP, "N_Q": NQ}, params={"X": "M", "w": "x", "u": "N_P", "v": "N_Q"})
 
     def _N_M_typo(self, x):
         """The slides' expansion with its typo: x n N_A in place of x m N_A."""
@@ -198,7 +198,8 @@ class _Phong:
         nA, nD, nB, nC = (self.unit_vertex_normal(v) for v in (A, D, B, C))
         return self.d.step("N_M", "normal_interp", lambda: g.add(
             g.add(g.scale(x * n, nA), g.scale(x * (1 - m), nD)),
-            g.add(g.scale(n * (1 - x), nB), g.scale((1 - x) * (1 - n), nC))), inputs={"x": x})
+            g.add(g.scale(n * (1 - x), nB), g.scale((1 - x) * (1 - n), nC))), inputs={"x": x},
+            params={"X": "M", "w": "x", "u": "N_P", "v": "N_Q"})
 
     def n_M(self):
         done, value = self.d.known("n_M")
@@ -207,8 +208,7 @@ class _Phong:
         N = self.N_M()
         if self.p.conventions.get("mistake") == "no_renormalize":
             return self.d.step("n_M", "unit_interpolated_normal", lambda: N, inputs={"N_M": N})
-        return self.d.step("n_M", "unit_interpolated_normal",
-                           lambda: _unit(N), inputs={"N_M": N})
+        return self.shader.unit_normal("n_M", N, "N_M", zero_code="interpolated_normal_zero", vertex=False)
 
     # the point M in 3D (point lights, viewer position) -----------------------------
     def position(self, label):
@@ -226,30 +226,38 @@ class _Phong:
     def intensity(self):
         n = self.n_M()
         at = self.position("M") if self.gv["three_d"] else None
-        extra = ()
-        if self.gv["specular"] is not None:
-            extra = tuple((f"specular_{j}", lambda sh, j=j: self.specular(j, n, at))
-                          for j in range(1, len(self.gv["lights"]) + 1))
-        return self.shader.intensity("", n, at, result="I", cos_name=_cos_name(self.p), extra_terms=extra)
+        return self.shader.intensity("", n, at, result="I", cos_name=_cos_name(self.p),
+                                     extra_terms=self.specular_terms("", n, at))
 
-    def viewer(self, at):
+    def specular_terms(self, prefix, n, at):
+        """The specular term of each light, as extra terms of the intensity (none without ``specular``)."""
+        if self.gv["specular"] is None:
+            return ()
+        return tuple((f"specular_{j}", lambda sh, j=j: self.specular(prefix, j, n, at))
+                     for j in range(1, len(self.gv["lights"]) + 1))
+
+    def viewer(self, prefix, at):
         spec = self.gv["specular"]
-        if spec["viewer"] is not None:
+        if spec["viewer"] is not None:     # a direction: the same V at every point
             v = self.num(spec["viewer"])
             return self.d.step("V", "viewer_unit", lambda: _unit(v, "zero_viewer"), inputs={"v": v})
         pos = self.num(spec["viewer_position"])
-        return self.d.step("V", "viewer_unit_position", lambda: _unit(g.sub(pos, at), "zero_viewer"), inputs={"E": pos, "M": at})
+        rule, params = self.shader.located(prefix, "viewer_unit_position", {})
+        return self.d.step(f"{prefix}V", rule, lambda: _unit(g.sub(pos, at), "zero_viewer"),
+                           inputs={"E": pos, "M": at}, params=params)
 
-    def specular(self, j, n, at):
+    def specular(self, prefix, j, n, at):
         spec = self.gv["specular"]
         ks, s = self.ar.num(spec["ks"]), int(spec["shininess"])
-        c = self.shader.cos("", j, n, at, _cos_name(self.p)(j))
-        L, _ = self.shader.light_vector("", j, at)
-        V = self.viewer(at)
-        R = self.d.step(f"R.{j}", "reflect", lambda: formulas.reflect(n, L, c), inputs={"cos θ": c, "n": n, "L": L},
-                        params={"j": j})
-        rv = self.d.step(f"RdotV.{j}", "dot", lambda: g.dot(R, V), inputs={"R": R, "V": V})
-        dist = self.shader.attenuation("", j, at)
+        cos_name = _cos_name(self.p)(j) if prefix == "" else None
+        c = self.shader.cos(prefix, j, n, at, cos_name)
+        L, _ = self.shader.light_vector(prefix, j, at)
+        V = self.viewer(prefix, at)
+        R = self.shader.step(prefix, f"{prefix}R.{j}", "reflect", lambda: formulas.reflect(n, L, c),
+                             {"cos θ": c, "n": n, "L": L}, {"j": j})
+        rv = self.shader.step(prefix, f"{prefix}RdotV.{j}", "reflect_dot_viewer", lambda: g.dot(R, V),
+                              {"R": R, "V": V}, {"j": j})
+        dist = self.shader.attenuation(prefix, j, at)
         Ij = self.ar.num(self.gv["lights"][j - 1].intensity)
 
         def compute():
@@ -261,32 +269,40 @@ class _Phong:
         inputs = {"ks": ks, "I_j": Ij, "R·V": rv, "s": self.ar.num(s)}
         if dist is not None:
             inputs["d"] = dist
-        return self.d.step(f"specular.{j}", "specular_term", compute, inputs=inputs, params={"j": j})
+        name = f"{prefix}specular.{j}" if prefix else f"specular.{j}"
+        return self.shader.step(prefix, name, "specular_term", compute, inputs, {"j": j})
 
     def gouraud(self):
-        """For comparison: interpolate vertex intensities with the same weights."""
+        """For comparison: interpolate vertex intensities with the same weights, each vertex
+        lit by the same model as M (ambient, diffuse and, when given, specular)."""
         ends = self.ends()
         vals = {}
         for label, (U, W) in zip("PQ", ends or ()):
             w = self.weight("m" if label == "P" else "n")
             IU, IW = self.vertex_intensity(U), self.vertex_intensity(W)
             vals[label] = self.d.step(f"gouraud.I_{label}", "intensity_interp", lambda w=w, IU=IU, IW=IW: formulas.lerp(w, IU, IW),
-                                      inputs={"w": w, f"I_{U}": IU, f"I_{W}": IW}, params={"X": label})
+                                      inputs={"w": w, f"I_{U}": IU, f"I_{W}": IW},
+                                      params={"X": label, "w": "m" if label == "P" else "n", "U": U, "W": W,
+                                              "sym": f"I_{label}"})
         if ends is None:
             return self.d.step("I_gouraud", "intensity_interp", lambda: _raise("point_outside", "M"), inputs={})
         x = self.weight("x")
         return self.d.step("I_gouraud", "intensity_interp", lambda: formulas.lerp(x, vals["P"], vals["Q"]),
-                           inputs={"x": x, "I_P": vals["P"], "I_Q": vals["Q"]}, params={"X": "M"})
+                           inputs={"x": x, "I_P": vals["P"], "I_Q": vals["Q"]},
+                           params={"X": "M", "w": "x", "U": "P", "W": "Q", "sym": "I_Gouraud"})
 
     def vertex_intensity(self, v):
         at = self.num(self.gv["polygon"][v]) if self.gv["three_d"] else None
-        return self.shader.intensity(f"vertex.{v}.", self.unit_vertex_normal(v), at, result=f"vertex_I.{v}")
+        prefix = f"vertex.{v}."
+        n = self.unit_vertex_normal(v)
+        return self.shader.intensity(prefix, n, at, result=f"vertex_I.{v}",
+                                     extra_terms=self.specular_terms(prefix, n, at))
 
 
 _lerp = formulas.lerp
 
 
-def _unit(v, code="interpolated_normal_zero"):
+def _unit(v, code):
     if g.is_zero_vector(v):
         raise DegenerateGeometry(code)
     return g.normalize(v)
