@@ -72,3 +72,149 @@ def test_printed_exact_form_reads_back_as_the_same_number(terms):
     for lang in ("en",):
         text = fmt.exact(x, lang)
         assert sp.simplify(expr.parse(text) - x) == 0, text
+
+
+# --- the worked solutions: helpers ---------------------------------------------------
+
+from pathlib import Path  # noqa: E402
+
+from solver import load_problem, solve  # noqa: E402
+from solver.report.steps import step_view  # noqa: E402
+
+PROBLEMS = Path(__file__).resolve().parent.parent / "problems"
+
+
+def _views(name: str, lang: str = "vi") -> list[dict]:
+    sol = solve(load_problem(PROBLEMS / name))
+    return [step_view(s, lang) | {"rule": s.rule, "step": s.name}
+            for s in sol.steps if not s.internal]
+
+
+def _only(views, **match) -> dict:
+    found = [v for v in views if all(v[k] == want for k, want in match.items())]
+    assert len(found) == 1, (match, [v["step"] for v in found])
+    return found[0]
+
+
+# --- key reasoning: Lambert ------------------------------------------------------------
+
+def test_lambert_shows_length_of_l_and_n_dot_l_then_one_division():
+    views = _views("lambert-abc.toml")
+    # ℓ = (√2, 3, 4): |ℓ| = √(2 + 9 + 16) = √27 = 3√3
+    length = _only(views, step="l_len.1")
+    assert length["substitution"] == "√(2 + 9 + 16)" and length["result"].startswith("3√3 ")
+    # N = (1, 1, 1): N·ℓ = √2 + 3 + 4 = 7 + √2
+    dot = _only(views, step="Ndotl.1")
+    assert dot["substitution"] == "1·√2 + 1·3 + 1·4" and dot["result"].startswith("7 + √2 ")
+    # cos θ = (7 + √2)/(√3 · 3√3) = (7 + √2)/9
+    cos = _only(views, step="cos.1")
+    assert cos["formula"] == "cos θ = N · ℓ / (|N| |ℓ|)"
+    assert cos["substitution"] == "(7 + √2) / (√3 · 3√3)" and cos["result"].startswith("(7 + √2)/9 ")
+    # no products of unit-vector radicals anywhere
+    assert not any("√3/3)·(" in (v["substitution"] or "") for v in views)
+    # the answer parts n and L.1 are still there, as unit vectors: (1, 1, 1)/√3 and ℓ/(3√3)
+    assert _only(views, step="n")["result"].startswith("(1; 1; 1)/√3")
+    assert _only(views, step="L.1")["result"].startswith("(√2; 3; 4)/(3√3)")
+
+
+def test_last_lambert_step_says_why_no_ambient_and_no_d2():
+    last = _views("lambert-abc.toml")[-1]
+    assert last["step"] == "I"
+    assert "không có số hạng I_a k_a" in last["note"] and "nguồn sáng ở xa" in last["note"]
+    en = _views("lambert-abc.toml", "en")[-1]["note"]
+    assert "no ambient light" in en and "far away" in en
+    # ambient given and a point light attenuated by 1/d²: nothing is missing, no note
+    assert _views("lambert-point-light-ambient.toml")[-1]["note"] is None
+
+
+def test_along_rays_dot_product_is_with_minus_l():
+    views = _views("lambert-along-rays-two-lights.toml")
+    # ℓ = (0, −3, −4) along the rays: −ℓ = (0, 3, 4), N = (0, 0, 9): N·(−ℓ) = 36, |ℓ| = 5, cos = 36/45 = 4/5
+    dot = _only(views, step="Ndotl.1")
+    assert dot["formula"].startswith("N · (−ℓ)") and dot["result"] == "36"
+    cos = _only(views, step="cos.1")
+    assert cos["substitution"] == "36 / (9 · 5)" and cos["result"].startswith("4/5 ")
+
+
+# --- each quantity once, every repeated block labelled ----------------------------------
+
+def test_phong_quad_computes_ambient_and_l_once_and_skips_unit_normals():
+    views = _views("phong-quad.toml")
+    assert [v["step"] for v in views].count("ambient") == 1
+    assert [v["rule"].split("@")[0] for v in views].count("light_unit_direction") == 1
+    # N_A = N_D = (0, 0, 1), N_B = (0,6; 0; 0,8), N_C = (0; 0,6; 0,8): all of length 1, none divided by 1
+    for v in "ABCD":
+        step = _only(views, step=f"vertex.{v}.n")
+        assert step["rule"] == "unit_normal_already" and "không cần chuẩn hoá" in step["title"]
+    # every block that is repeated per point names its point: titles are all different
+    titles = [v["title"] for v in views]
+    assert len(titles) == len(set(titles)), [t for t in titles if titles.count(t) > 1]
+    vertex_I = _only(views, step="vertex_I.B")
+    assert vertex_I["title"] == "Cường độ sáng tại đỉnh B" and vertex_I["formula"].startswith("I_B = ")
+
+
+def test_phong_quad_numbers_read_as_by_hand():
+    views = _views("phong-quad.toml")
+    # N_M = (9/80, 3/80, 19/20): |N_M| = √(81 + 9 + 5776)/80 = √5866/80; n̂_M = (9; 3; 76)/√5866
+    assert _only(views, step="n_M_len")["result"].startswith("√5866/80 ")
+    assert _only(views, step="n_M")["result"].startswith("(9; 3; 76)/√5866 ")
+    # I = 1/5 + 10·(4/5)·76/√5866 = 0,2 + 608/√5866
+    assert _only(views, step="I")["result"].startswith("0,2 + 608/√5866 ")
+
+
+def test_gouraud_mesh_computes_l_once():
+    views = _views("gouraud-mesh-two-faces.toml")
+    names = [v["step"] for v in views]
+    assert names.count("L.1") == 1 and not any(n.startswith("vertex.") and n.endswith(".L.1") for n in names)
+
+
+def test_mesh_vertex_normal_shows_sum_length_and_that_the_mean_is_not_unit():
+    views = _views("gouraud-mesh-two-faces.toml")
+    # at B: n̂_ABCD = (0, 0, 1), n̂_BEFC = (−6, 0, 8)/10: S_B = (−3/5, 0, 9/5)
+    total = _only(views, step="vertex.B.sum")
+    assert total["formula"] == "S_B = n̂_ABCD + n̂_BEFC" and total["result"].startswith("(−3/5; 0; 9/5)")
+    # |S_B| = √(9/25 + 81/25) = √90/5 = 3√10/5 = 6/√10
+    length = _only(views, step="vertex.B.sum_len")
+    assert length["substitution"] == "√(9/25 + 0 + 81/25)" and length["result"].startswith("6/√10 ")
+    # n_B = S_B/|S_B| = (−1, 0, 3)/√10; the slides' S_B/2 has length 3/√10 ≈ 0,949, not 1
+    normal = _only(views, step="vertex_normal.B")
+    assert normal["result"].startswith("(−1; 0; 3)/√10 ")
+    assert "3/√10 ≠ 1" in normal["note"] and "không phải véc tơ đơn vị" in normal["note"]
+    # a vertex on one face only takes that face's unit normal, nothing to add or divide
+    assert _only(views, step="vertex_normal.A")["rule"] == "vertex_normal_single"
+
+
+def test_gouraud_scan_line_is_written_and_substituted():
+    views = _views("gouraud-rectangle.toml")
+    span = _only(views, step="span")
+    assert span["title"] == "Dòng quét y = 0,5 qua P cắt AD (trái) và BC (phải)"
+    # x4 on AD: A(0, 0), D(0, 1): x = 0 + (0 − 0)·(0,5 − 0)/(1 − 0) = 0
+    x4 = _only(views, step="left.x")
+    assert x4["formula"].startswith("x4 = ") and x4["substitution"] == "0 + (0 − 0)·(0,5 − 0)/(1 − 0)"
+    # I4 = 8·(0,5 − 1)/(0 − 1) + 4·(0 − 0,5)/(0 − 1) = 4 + 2 = 6
+    I4 = _only(views, step="left.I")
+    assert I4["substitution"] == "8 · (0,5 − 1)/(0 − 1) + 4 · (0 − 0,5)/(0 − 1)" and I4["result"] == "6"
+
+
+# --- notation in Phong ------------------------------------------------------------------
+
+def test_phong_notation_weights_abscissas_and_unit_normals():
+    views = _views("phong-quad.toml")
+    formulas = " | ".join(v["formula"] for v in views)
+    assert " w " not in formulas and "(1 − w)" not in formulas and "I₁" not in formulas and "I₂" not in formulas
+    # M(1, 1) on the scan line y = 1: P on AD (A(0,0), D(0,4)): m = PD/AD = (1 − 4)/(0 − 4) = 3/4
+    m = _only(views, step="m")
+    assert m["formula"].startswith("m = PD/AD = ") and m["substitution"] == "(1 − 4) / (0 − 4)"
+    assert _only(views, step="x_P")["formula"].startswith("x_P = ")
+    assert _only(views, step="x_Q")["formula"].startswith("x_Q = ")
+    assert _only(views, step="N_P")["formula"] == "N_P = m n̂_A + (1 − m) n̂_D"
+    assert _only(views, step="x")["formula"].startswith("x = MQ/PQ")
+
+
+def test_phong_specular_compares_like_with_like_and_shows_the_term():
+    views = _views("phong-specular.toml")
+    final = _only(views, step="I")
+    assert "k_s I_j (R_j · V)^s" in final["formula"]
+    # all normals (0, 0, 1): each vertex gets 4 + 16/5 = 36/5, so Gouraud also gives 36/5
+    assert _only(views, step="vertex_I.A")["result"].startswith("36/5 ")
+    assert _only(views, step="I_gouraud")["result"].startswith("36/5 ")

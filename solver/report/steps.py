@@ -49,9 +49,9 @@ def substitution(step: Step, lang: str) -> str | None:
         return _dot_expansion(ins[0], ins[1], lang)
     if rule in ("cross", "face_normal_cross") and len(ins) == 2:
         return _cross_expansion(ins[0], ins[1], lang)
-    if rule == "intensity_sum":
+    if rule in ("intensity_sum", "vertex_normal_sum_vector"):
         return " + ".join(fmt.exact(v, lang) for v in ins) if len(ins) > 1 else None
-    if rule in ("length", "normal_length", "light_distance", "light_direction_length"):
+    if rule in ("length", "normal_length", "light_distance", "light_direction_length", "vertex_sum_length"):
         return "√(" + " + ".join(fmt.exact(c * c, lang) for c in ins[0]) + ")"   # √(2 + 9 + 16)
     if rule.startswith("backface_test") and fmt.is_number(ins[0]):
         return f"{fmt.exact(ins[0], lang)} {_sign_symbol(ins[0])} 0"

@@ -127,20 +127,30 @@ class _Gouraud:
         if done:
             return value
         adjacent = [F for F, names in self.gv["mesh"].items() if v in names]
-        units = {f"n_{F}": self.face_unit_normal(F) for F in adjacent}
+        units = {f"n̂_{F}": self.face_unit_normal(F) for F in adjacent}
+        params = {"v": v, "k": len(units), "faces": " + ".join(units)}
+        if len(units) == 1:     # one face: its unit normal is the vertex normal, nothing to average
+            (only,) = units.values()
+            return self.d.step(f"vertex_normal.{v}", "vertex_normal_single", lambda: only, inputs=units, params=params)
+        total = self.d.step(f"vertex.{v}.sum", "vertex_normal_sum_vector", lambda: _vector_sum(units.values()),
+                            inputs=units, params=params)
+        length = self.d.step(f"vertex.{v}.sum_len", "vertex_sum_length", lambda: g.norm(total),
+                             inputs={"S": total}, params=params)
         mean = self.p.conventions["vertex_normal"] == "mean"
+        k = len(units)
 
         def compute():
-            total = tuple(self.ar.num(0) for _ in range(3))
-            for u in units.values():
-                total = g.add(total, u)
             if g.is_zero_vector(total):
                 raise DegenerateGeometry("vertex_normal_zero", v)
-            if mean:
-                return tuple(c / len(units) for c in total)
-            return g.normalize(total)
+            value = tuple(c / k for c in total) if mean else tuple(c / length for c in total)
+            if g.is_zero(length / k - 1):
+                return value
+            # the slides' Σ/k has length |S|/k: say it is not a unit vector (Lambert needs one)
+            mean_length = length / k if self.ar.exact else float(length / k)
+            return Noted(value, "mean_kept_not_unit" if mean else "mean_not_unit", (k, mean_length))
         rule = "vertex_normal_mean" if mean else "vertex_normal_sum"
-        return self.d.step(f"vertex_normal.{v}", rule, compute, inputs=units, params={"v": v, "k": len(units)})
+        return self.d.step(f"vertex_normal.{v}", rule, compute, inputs={"S": total, "|S|": length, "k": k},
+                           params=params)
 
     def vertex_intensity(self, v):
         if self.gv["intensities"] is not None:
@@ -234,6 +244,14 @@ class _Gouraud:
         return self.d.step(f"I{s}", "bilinear",
                            lambda: (1 - u) * (1 - w) * I00 + u * (1 - w) * I10 + (1 - u) * w * I01 + u * w * I11,
                            inputs={"u": u, "v": w, "I00": I00, "I10": I10, "I01": I01, "I11": I11})
+
+
+def _vector_sum(vectors):
+    vectors = list(vectors)
+    total = vectors[0]
+    for u in vectors[1:]:
+        total = g.add(total, u)
+    return total
 
 
 def _axis_rectangle(pts):

@@ -1,12 +1,20 @@
 """Words of the Gouraud topic (see solver.report.wording)."""
 
 RULES = {
-    "vertex_normal_sum": {"en": "Normal at vertex {v}: normalized sum of the unit normals of its {k} faces",
-                          "vi": "Pháp tuyến tại đỉnh {v}: chuẩn hoá tổng các pháp tuyến đơn vị của {k} mặt chung đỉnh",
-                          "formula": "n_{v} = (n₁ + … + n_k) / |n₁ + … + n_k|"},
-    "vertex_normal_mean": {"en": "Normal at vertex {v}: the slides' average of the unit normals of its {k} faces (not renormalized)",
-                           "vi": "Pháp tuyến tại đỉnh {v}: trung bình các pháp tuyến đơn vị của {k} mặt (theo bài giảng, không chuẩn hoá lại)",
-                           "formula": "n_{v} = (n₁ + … + n_k) / k"},
+    "vertex_normal_single": {"en": "Normal at vertex {v}: it belongs to one face, whose unit normal it takes",
+                             "vi": "Pháp tuyến tại đỉnh {v}: đỉnh thuộc một mặt, lấy pháp tuyến đơn vị của mặt đó",
+                             "formula": "n̂_{v} = {faces}"},
+    "vertex_normal_sum_vector": {"en": "Sum of the unit normals of the {k} faces at vertex {v}",
+                                 "vi": "Tổng các pháp tuyến đơn vị của {k} mặt chung đỉnh {v}",
+                                 "formula": "S_{v} = {faces}"},
+    "vertex_sum_length": {"en": "Length of the sum at vertex {v}", "vi": "Độ dài của tổng tại đỉnh {v}",
+                          "formula": "|S_{v}| = √(Sₓ² + S_y² + S_z²)"},
+    "vertex_normal_sum": {"en": "Normal at vertex {v}: the sum normalized",
+                          "vi": "Pháp tuyến tại đỉnh {v}: chuẩn hoá tổng",
+                          "formula": "n̂_{v} = S_{v} / |S_{v}|", "subst": "{0} / {p1}"},
+    "vertex_normal_mean": {"en": "Normal at vertex {v}: the slides' average Σ/k (not renormalized)",
+                           "vi": "Pháp tuyến tại đỉnh {v}: trung bình Σ/k theo bài giảng (không chuẩn hoá lại)",
+                           "formula": "n_{v} = S_{v} / k", "subst": "{0} / {2}"},
     "scanline_span.interior": {"en": "The scan line y = {y} through {P} crosses {left} (left) and {right} (right)",
                                "vi": "Dòng quét y = {y} qua {P} cắt {left} (trái) và {right} (phải)",
                                "formula": "y = y_{P}"},
@@ -47,6 +55,10 @@ RULES = {
 }
 
 NOTES = {
+    "mean_not_unit": {"en": "the slides' Σ/k = S/{0} has length |S|/{0} = {1} ≠ 1: it is not a unit vector, hence the division by |S|",
+                      "vi": "Σ/k = S/{0} trong bài giảng có độ dài |S|/{0} = {1} ≠ 1: không phải véc tơ đơn vị, nên phải chia cho |S|"},
+    "mean_kept_not_unit": {"en": "its length is |S|/{0} = {1} ≠ 1: not a unit vector, used as it is (convention vertex_normal = mean)",
+                           "vi": "độ dài |S|/{0} = {1} ≠ 1: không phải véc tơ đơn vị, vẫn dùng như bài giảng (quy ước vertex_normal = mean)"},
     "on_vertex": {"en": "{0} coincides with vertex {1}", "vi": "{0} trùng với đỉnh {1}"},
     "on_edge": {"en": "{0} lies on an edge: no span is needed", "vi": "{0} nằm trên cạnh: không cần đoạn quét"},
 }
