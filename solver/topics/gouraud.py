@@ -127,20 +127,30 @@ class _Gouraud:
         if done:
             return value
         adjacent = [F for F, names in self.gv["mesh"].items() if v in names]
-        units = {f"n_{F}": self.face_unit_normal(F) for F in adjacent}
+        units = {f"n̂_{F}": self.face_unit_normal(F) for F in adjacent}
+        params = {"v": v, "k": len(units), "faces": " + ".join(units)}
+        if len(units) == 1:     # one face: its unit normal is the vertex normal, nothing to average
+            (only,) = units.values()
+            return self.d.step(f"vertex_normal.{v}", "vertex_normal_single", lambda: only, inputs=units, params=params)
+        total = self.d.step(f"vertex.{v}.sum", "vertex_normal_sum_vector", lambda: _vector_sum(units.values()),
+                            inputs=units, params=params)
+        length = self.d.step(f"vertex.{v}.sum_len", "vertex_sum_length", lambda: g.norm(total),
+                             inputs={"S": total}, params=params)
         mean = self.p.conventions["vertex_normal"] == "mean"
+        k = len(units)
 
         def compute():
-            total = tuple(self.ar.num(0) for _ in range(3))
-            for u in units.values():
-                total = g.add(total, u)
             if g.is_zero_vector(total):
                 raise DegenerateGeometry("vertex_normal_zero", v)
-            if mean:
-                return tuple(c / len(units) for c in total)
-            return g.normalize(total)
+            value = tuple(c / k for c in total) if mean else tuple(c / length for c in total)
+            if g.is_zero(length / k - 1):
+                return value
+            # the slides' Σ/k has length |S|/k: say it is not a unit vector (Lambert needs one)
+            mean_length = length / k if self.ar.exact else float(length / k)
+            return Noted(value, "mean_kept_not_unit" if mean else "mean_not_unit", (k, mean_length))
         rule = "vertex_normal_mean" if mean else "vertex_normal_sum"
-        return self.d.step(f"vertex_normal.{v}", rule, compute, inputs=units, params={"v": v, "k": len(units)})
+        return self.d.step(f"vertex_normal.{v}", rule, compute, inputs={"S": total, "|S|": length, "k": k},
+                           params=params)
 
     def vertex_intensity(self, v):
         if self.gv["intensities"] is not None:
@@ -159,12 +169,13 @@ class _Gouraud:
         U, W = self.names[end.u], self.names[end.w]
         a, b = self.pts[end.u], self.pts[end.w]
         y = p[1]
+        given = self.gv["points"][name]
+        label = "x4" if side == "left" else "x5"
         if end.horizontal:
             x = self.d.step(f"{side}.x{s}", "on_horizontal_edge", lambda: p[0],
-                            inputs={"x_P": p[0]}, params={"edge": U + W})
+                            inputs={"x_P": p[0]}, params={"edge": U + W, "xs": label})
         else:
-            x = self.d.step(f"{side}.x{s}", "edge_crossing_x", lambda: _span.x_at(a, b, y),
-                            inputs={U: a, W: b, "y": y}, params={"edge": U + W, "U": U, "W": W})
+            x = crossing_step(self.d, f"{side}.x{s}", a, b, y, given[1], U, W, label)
         done, value = self.d.known(f"{side}.I{s}")
         if done:
             return x, value
@@ -179,7 +190,8 @@ class _Gouraud:
                               inputs={f"I_{U}": IU, f"I_{W}": IW, f"{'x' if k == 0 else 'y'}_{U}": a[k],
                                       f"{'x' if k == 0 else 'y'}_{W}": b[k], "t": t},
                               params={"edge": U + W, "U": U, "W": W, "side": side,
-                                      "label": "I4" if side == "left" else "I5"})
+                                      "label": "I4" if side == "left" else "I5",
+                                      "tP": given[0] if end.horizontal else given[1]})
 
     def point(self, name):
         s = _suffix(name)
@@ -188,8 +200,7 @@ class _Gouraud:
         if self.p.conventions["interpolation"] == "bilinear":
             return self.bilinear(name, p_exact, p)
         span = _span.find_span(self.exact_pts, p_exact)
-        self.d.step(f"span{s}", "scanline_span", lambda: _describe(span, self.names),
-                    inputs={"P": p}, params={"P": name or "P"})
+        span_step(self.d, f"span{s}", span, self.names, p[1], p_exact[1], name or "P")
         if span.kind == "outside":
             return self.d.step(f"I{s}", "gouraud_point", lambda: _raise("point_outside", name or "P"),
                                inputs={"P": p})
@@ -207,7 +218,7 @@ class _Gouraud:
         x5, I5 = self.end("right", name, span.right, p)
         x6 = p[0]
         return self.d.step(f"I{s}", "span_interp", lambda: formulas.lerp(formulas.span_weight(x6, x4, x5), I4, I5),
-                           inputs={"I4": I4, "I5": I5, "x4": x4, "x5": x5, "x6": x6})
+                           inputs={"I4": I4, "I5": I5, "x4": x4, "x5": x5, "x6": x6}, params={"xP": p_exact[0]})
 
     def point_span(self, name, x, I, sides=("left", "right")):
         """The span shrinks to the point itself (on a vertex or an edge): both ends are the point."""
@@ -235,6 +246,14 @@ class _Gouraud:
                            inputs={"u": u, "v": w, "I00": I00, "I10": I10, "I01": I01, "I11": I11})
 
 
+def _vector_sum(vectors):
+    vectors = list(vectors)
+    total = vectors[0]
+    for u in vectors[1:]:
+        total = g.add(total, u)
+    return total
+
+
 def _axis_rectangle(pts):
     xs, ys = sorted({v[0] for v in pts}), sorted({v[1] for v in pts})
     if len(pts) != 4 or len(xs) != 2 or len(ys) != 2:
@@ -242,6 +261,25 @@ def _axis_rectangle(pts):
     if {(v[0], v[1]) for v in pts} != {(x, y) for x in xs for y in ys}:
         return None
     return xs[0], ys[0], xs[1], ys[1]
+
+
+def span_step(d, name, span: _span.Span, names, y, y_given, label):
+    """The scan line y = y_P through the point, and the edges it crosses (left, right)."""
+    params = {"P": label, "y": y_given}
+    if span.kind == "interior":
+        params.update(left=names[span.left.u] + names[span.left.w], right=names[span.right.u] + names[span.right.w])
+    elif span.kind == "edge":
+        params["edge"] = names[span.left.u] + names[span.left.w]
+    elif span.kind == "vertex":
+        params["v"] = names[span.vertex]
+    return d.step(name, f"scanline_span.{span.kind}", lambda: y, inputs={"y_P": y}, params=params)
+
+
+def crossing_step(d, name, a, b, y, y_given, U, W, label):
+    """x where the scan line y meets edge UW, with y put into the formula."""
+    return d.step(name, "edge_crossing_x", lambda: _span.x_at(a, b, y),
+                  inputs={f"x_{U}": a[0], f"y_{U}": a[1], f"x_{W}": b[0], f"y_{W}": b[1]},
+                  params={"edge": U + W, "U": U, "W": W, "xs": label, "y": y_given})
 
 
 def _describe(span: _span.Span, names) -> str:
