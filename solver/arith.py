@@ -63,12 +63,12 @@ class BoundedFloat:
             if q & (q - 1) == 0 and abs(p) < _EXACT_INT:
                 return cls(v, 0.0)    # dyadic with a short numerator: exact (0.25, 1.5)
             return cls(v, abs(v) * U)
-        # an irrational given (√2, sin(π/7)): 30 digits, and a zero in disguise found exactly
-        v = float(x.evalf(30))
-        if abs(v) < 1e-20:
-            from .geometry import is_zero
-            if is_zero(x):
-                return cls(0.0, 0.0)
+        # an irrational given (√2, sin(π/7)): evaluated strictly (radicals that cancel to
+        # 10^-300 too), a zero in disguise found exactly
+        from .numeric import to_float
+        v = to_float(x)
+        if v == 0.0:
+            return cls(0.0, 0.0)
         return cls(v, abs(v) * U * 2)
 
     def __repr__(self) -> str:

@@ -4,7 +4,8 @@
     ├── ProblemError(file, field, reason)   a malformed problem file (CLI exit status 2)
     ├── ExpressionError(text, offset, reason)  text the safe parser refuses
     │   └── AnswerParseError             the same, for a student's answer
-    └── DegenerateGeometry(code, *params)    a zero vector, a collinear face, a 0/0 formula
+    ├── DegenerateGeometry(code, *params)    a zero vector, a collinear face, a 0/0 formula
+    └── ImpreciseValue                   a decimal that cannot be computed to the digits shown
 
 A degenerate quantity inside a solution is not an exception: the solver records it
 as :class:`solver.derivation.Undefined` with the reason, and carries on.
@@ -38,6 +39,10 @@ class ExpressionError(SolverError):
         shown = self.text[start:start + width]
         shown = "".join(c if c.isprintable() else "?" for c in shown)
         return f"{shown}\n{' ' * (self.offset - start)}^"
+
+
+class ImpreciseValue(SolverError):
+    """A number whose decimal value cannot be computed to the digits asked (numeric.to_float)."""
 
 
 class AnswerParseError(ExpressionError):

@@ -40,7 +40,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .errors import ExpressionError
+from .errors import ExpressionError, ImpreciseValue
+from .numeric import is_zero_exact, to_float
 
 MAX_LENGTH = 1000
 MAX_TOKENS = 400
@@ -300,11 +301,19 @@ def evaluate(text: str, *, max_length: int = MAX_LENGTH) -> Evaluated:
     fb = _FloatBuilder(text, rw)
     value = fb.build(tree, 0)
     if fb.suspicious or abs(value) > 1e12:
-        # a divisor within rounding of 0, tan near a pole, a huge value: floats cannot tell
-        # an undefined expression from a large one, so the exact walk decides (and refuses)
-        value = float(_Builder(text, rw).build(tree, 0))
+        # a divisor within rounding of 0, a sum that cancels, a sine or cosine at a zero, tan
+        # near a pole, a huge value: floats cannot tell an undefined expression from a large
+        # one, so the exact walk decides (and refuses), and its value is evaluated strictly
+        value = _precise_float(text, _Builder(text, rw).build(tree, 0))
     lone = len(rw.numbers) == 1 and isinstance(tree, (ast.Name, ast.UnaryOp)) and not rw.names_used
     return Evaluated(value, not fb.decimals, _half_ulp(rw.literals[0]) if lone and fb.decimals else None)
+
+
+def _precise_float(text: str, exact: sp.Expr) -> float:
+    try:
+        return to_float(exact)
+    except (ImpreciseValue, OverflowError):
+        raise ExpressionError(text, 0, "value cannot be evaluated precisely") from None
 
 
 _PLAIN_DECIMAL = re.compile(r"\s*([+-]?(?:\d{1,30}(?:[.,]\d{1,30})?|[.,]\d{1,30})(?:[eE]([+-]?\d{1,3}))?)\s*\Z")
@@ -376,12 +385,18 @@ class _FloatBuilder(_Walk):
         if isinstance(node, ast.BinOp):
             a, b = self.build(node.left, depth + 1), self.build(node.right, depth + 1)
             op = node.op
-            if isinstance(op, ast.Add):
-                return a + b
-            if isinstance(op, ast.Sub):
-                return a - b
+            if isinstance(op, (ast.Add, ast.Sub)):
+                r = a + b if isinstance(op, ast.Add) else a - b
+                if abs(r) <= 1e-9 * max(abs(a), abs(b)) and (a or b):
+                    self.suspicious = True   # cancellation: the exact value may be 0, or far from r
+                if (a and r == b) or (b and r == a):
+                    self.suspicious = True   # 1 + 10^-300 is 1 in floats, not exactly: its size matters
+                return r
             if isinstance(op, ast.Mult):
-                return a * b
+                r = a * b
+                if a and b and abs(r) < 1e-290:
+                    self.suspicious = True   # underflow: 0 or a subnormal in floats, exact is not
+                return r
             if isinstance(op, ast.Div):
                 if b == 0:
                     self.fail(node.right, "division by zero")
@@ -395,6 +410,8 @@ class _FloatBuilder(_Walk):
                     self.fail(node, "0 to a power that is not positive")
                 if a < 0 and not float(b).is_integer():
                     self.fail(node, "not a real number")
+                if abs(b) > 64 and not float(a).is_integer():
+                    self.suspicious = True   # the exact value's size grows with the exponent: bounded there
                 return a ** b
             return self.fail(node, "operator not allowed")
         if isinstance(node, ast.Call):
@@ -410,7 +427,10 @@ class _FloatBuilder(_Walk):
                 c = math.cos(math.radians(x) if name == "tand" else x)
                 if abs(c) < 1e-9:
                     self.suspicious = True
-            return _MATH[name](x)
+            r = _MATH[name](x)
+            if name in _TRIG and x != 0 and abs(r) < 1e-9:
+                self.suspicious = True       # cos(pi/2) is 6e-17 in floats, 0 exactly
+            return r
         return self.fail(node, "not allowed here")
 
     def name(self, node) -> float:
@@ -469,7 +489,7 @@ class _Builder(_Walk):
         elif isinstance(op, ast.Mult):
             r = a * b
         elif isinstance(op, ast.Div):
-            if b.is_zero:
+            if is_zero_exact(b):
                 self.fail(node.right, "division by zero")
             r = a / b
         elif isinstance(op, ast.Pow):
@@ -492,6 +512,10 @@ class _Builder(_Walk):
             self.fail(node, "power too large")
         if b.is_Rational and not b.is_Integer and b.q > 12:
             self.fail(node, "fractional exponent with a large denominator")
+        if b.is_Rational and _rational_bits(a) * abs(int(b.p)) > MAX_BITS:
+            # (1 + 10^-300)^10000 is close to 1, so the log bound passes it, but its exact
+            # numerator has ten million bits: bound the size before building it
+            self.fail(node, "number too large (too many digits)")
         if a.is_negative and not b.is_Integer:
             self.fail(node, "not a real number (a negative number to a fractional power)")
         return a ** b
@@ -521,6 +545,13 @@ class _Builder(_Walk):
             self.fail(node, "undefined value (division by zero or infinity)")
         if r.has(sp.I):
             self.fail(node, "not a real number")
-        if r.is_Rational and max(abs(r.p).bit_length(), r.q.bit_length()) > MAX_BITS:
-            self.fail(node, "number too large")
+        if _rational_bits(r) > MAX_BITS:
+            self.fail(node, "number too large (too many digits)")
         return r
+
+
+def _rational_bits(x: sp.Expr) -> float:
+    """The size of the largest exact rational inside ``x``: log2 of its numerator or denominator."""
+    if x.is_Rational:
+        return max(math.log2(abs(int(x.p)) or 1), math.log2(int(x.q)))
+    return max((_rational_bits(r) for r in x.atoms(sp.Rational)), default=0.0)

@@ -21,6 +21,7 @@ import sympy as sp
 
 from .arith import Uncertain
 from .errors import DegenerateGeometry
+from .numeric import is_zero_exact
 
 Vec = tuple
 
@@ -43,17 +44,9 @@ def is_zero(x) -> bool:
 
 @lru_cache(maxsize=4096)
 def _sympy_is_zero(x: sp.Basic) -> bool:
-    """Cheap answers first (assumptions, 30 digits); simplification only for a value that
-    looks like 0. Cached: re-runs of one problem meet the same expressions again."""
-    known = x.is_zero
-    if known is not None:
-        return known
-    try:
-        if abs(complex(x.evalf(30))) > 1e-20:
-            return False
-    except (TypeError, ValueError):
-        pass
-    return sp.expand(x).is_zero is True or x.equals(0) is True
+    """Cheap answers first (a strict evaluation, assumptions); simplification only for a
+    value that looks like 0. Cached: re-runs of one problem meet the same expressions again."""
+    return is_zero_exact(x)
 
 
 def is_zero_vector(v: Sequence) -> bool:

@@ -8,6 +8,7 @@ import re
 import sympy as sp
 
 from ..derivation import Table, Undefined
+from ..numeric import MAX_PRECISION_BITS, to_float
 from .wording import reason_text, status_text
 
 _SQRT = re.compile(r"sqrt\((\d+)\)")
@@ -34,7 +35,10 @@ def is_number(x) -> bool:
 
 
 def decimal(x, lang: str = "en", digits: int = 6) -> str:
-    s = _float_str(float(x), digits)
+    try:
+        s = _float_str(to_float(x), digits)   # strict: right to every digit shown
+    except OverflowError:                      # beyond floats: sympy's own digits
+        s = str(sp.Float(x.evalf(digits, strict=True, maxn=MAX_PRECISION_BITS), digits))
     return s.replace(".", ",") if lang == "vi" else s
 
 
@@ -117,7 +121,7 @@ def json_value(x):
         return [json_value(c) for c in x]
     if isinstance(x, (list, str)) or x is None:
         return x
-    v = float(x)
+    v = to_float(x)
     if not math.isfinite(v):
         raise ValueError("non-finite value in a solution")
     return v

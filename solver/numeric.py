@@ -1,0 +1,75 @@
+"""Exact numbers to decimals that are right to every digit shown, and zero tests that
+never guess.
+
+sympy's ``float(x)`` evaluates at a fixed working precision and silently returns noise
+when terms cancel (√2 + √3 − √(5 + 2√6) + 10⁻³⁰⁰ comes out as 10⁻¹³³ or worse); its
+``x.is_zero`` can spend seconds and still answer None. Here the evaluation is *strict*:
+mpmath's adaptive precision is raised until the digits are certain, up to a bound that
+covers every number the parser lets through (:data:`MAX_PRECISION_BITS`); a value that
+cannot be told from zero within it is tested exactly, cheap checks first.
+
+>>> import sympy as sp
+>>> to_float(sp.sqrt(2) + sp.sqrt(3) - sp.sqrt(5 + 2 * sp.sqrt(6)) + sp.Rational(1, 10**300))
+1e-300
+>>> is_zero_exact(sp.sqrt(2) + sp.sqrt(3) - sp.sqrt(5 + 2 * sp.sqrt(6)))
+True
+"""
+
+from __future__ import annotations
+
+import math
+
+import sympy as sp
+from sympy.core.evalf import PrecisionExhausted
+
+from .errors import ImpreciseValue
+
+# The parser bounds every exact rational at 4000 bits (expr.MAX_BITS): a sum of such numbers
+# that cancels to a nonzero value keeps it above about 2^-8000 of its terms.
+MAX_PRECISION_BITS = 8_000
+_DIGITS = 17          # enough for a float to round-trip
+
+
+def _strict(x: sp.Expr, digits: int):
+    """x to ``digits`` certain significant digits, or None when it cannot be told from 0."""
+    try:
+        return x.evalf(digits, strict=True, maxn=MAX_PRECISION_BITS)
+    except PrecisionExhausted:
+        return None
+
+
+def to_float(x) -> float:
+    """The float nearest the exact value of ``x`` (0.0 for a zero in disguise).
+
+    Raises ImpreciseValue for an undecidable value, OverflowError for a value beyond floats.
+    """
+    if isinstance(x, (int, float)):
+        return float(x)
+    if isinstance(x, sp.Rational):
+        return int(x.p) / int(x.q)          # correctly rounded, any size
+    value = _strict(x, _DIGITS)
+    if value is None:
+        if is_zero_exact(x):
+            return 0.0
+        raise ImpreciseValue(f"cannot evaluate {x} precisely")
+    if not value.is_real:
+        value = sp.re(value)
+    f = float(value)
+    if math.isinf(f):
+        raise OverflowError("value beyond the float range")
+    return f
+
+
+def is_zero_exact(x) -> bool:
+    """x == 0, decided exactly: a strict evaluation settles any clearly nonzero value
+    quickly; only a value that looks like 0 at full precision pays for simplification."""
+    if not isinstance(x, sp.Basic) or x.is_Rational:
+        return x == 0
+    if x.is_Number:
+        return bool(x == 0)
+    if _strict(x, 5) is not None:
+        return False
+    known = x.is_zero
+    if known is not None:
+        return known
+    return sp.expand(x).is_zero is True or x.equals(0) is True
