@@ -10,6 +10,8 @@ from pathlib import Path
 from .errors import SolverError, user_message
 
 EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130   # Ctrl-C or SIGTERM, as a shell reports a signal
+MAX_VARIANTS = 1000      # variants per run: an exam, not a disk filler
 
 
 def _problem_files(paths: list[str]) -> list[Path]:
@@ -91,13 +93,19 @@ def cmd_grade(args) -> int:
 
 def cmd_variants(args) -> int:
     from .grading.variants import variant_text
-    from .problem import load_problem
+    from .problem import child_path, load_problem
 
+    if not 1 <= args.count <= MAX_VARIANTS:
+        print(f"error: --count must be between 1 and {MAX_VARIANTS}, got {args.count}", file=sys.stderr)
+        return EXIT_USAGE
+    if args.seed < 0:
+        print(f"error: --seed must be 0 or more (variants are named ID@SEED), got {args.seed}", file=sys.stderr)
+        return EXIT_USAGE
     problem = load_problem(args.problem)
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
     for seed in range(args.seed, args.seed + args.count):
-        path = out / f"{problem.id}@{seed}.toml"
+        path = child_path(out, f"{problem.id}@{seed}.toml")
         path.write_text(variant_text(problem, seed), encoding="utf-8")
         print(path)
     return 0
@@ -108,10 +116,14 @@ def cmd_render(args) -> int:
     from .raster import RenderError, render
     from .raster.image import write_depth_png, write_png
     from .raster.meshview import scene_for
+    from .raster.scene import check_render_memory
 
     size = tuple(args.size) if args.size else None
     try:
+        if size:
+            check_render_memory(size, 0)          # the frame alone, before the mesh is read
         scene = scene_for(args.source, size)
+        check_render_memory(size or scene.size, int((scene.mesh.counts - 2).sum()))
         hidden = args.hidden or scene.hidden
         if args.depth_out and hidden != "zbuffer":
             raise RenderError(f"--depth-out needs the depth buffer, not {hidden!r} (use --hidden zbuffer)")
@@ -139,9 +151,11 @@ def _figure(problem, folder: str) -> str | None:
         scene = scene_from_problem(problem)
     except RenderError:
         return None
+    from .problem import child_path
+
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
-    path = out / f"{problem.id}.png"
+    path = child_path(out, f"{problem.id}.png")
     write_png(path, render(scene), scene.mesh.colors)
     return str(path)
 
@@ -194,8 +208,37 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
+_CHECK_OPTIONS = {"--lang", "--format"}     # check's options that take a value
+
+
+def _check_positionals_first(argv: list[str]) -> list[str]:
+    """``check FILE PART -0,5``: an answer may start with '-' (-0,5, -sqrt(2)/2); only check's
+    own options are options, everything else is a positional (passed after ``--``)."""
+    options, positionals, k = [], [], 1
+    while k < len(argv):
+        a = argv[k]
+        if a == "--":
+            positionals += argv[k + 1:]
+            break
+        if a in _CHECK_OPTIONS and k + 1 < len(argv):
+            options += argv[k:k + 2]
+            k += 2
+            continue
+        if a in ("-h", "--help") or a.split("=", 1)[0] in _CHECK_OPTIONS and "=" in a:
+            options.append(a)
+        else:
+            positionals.append(a)
+        k += 1
+    return [argv[0], *options, "--", *positionals]
+
+
 def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv and argv[0] == "check":
+        argv = _check_positionals_first(argv)
     args = build_parser().parse_args(argv)
+    _text_safe_streams()
+    _terminate_as_interrupt()
     try:
         return args.func(args)
     except SolverError as err:
@@ -203,6 +246,46 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_USAGE
     except BrokenPipeError:
         return 0
+    except OSError as err:        # a missing folder, an output that is a folder, read-only, a name too long
+        print(os_error_message(err), file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except (MemoryError, RecursionError) as err:
+        print(f"error: input too large to process ({type(err).__name__})", file=sys.stderr)
+        return EXIT_USAGE
+    except Exception as err:      # noqa: BLE001 - a bug still gets one line, not a traceback
+        print(user_message(err), file=sys.stderr)
+        return 1
+
+
+def os_error_message(err: OSError, path=None) -> str:
+    """One line naming the path the user gave (never a temporary file)."""
+    where = path if path is not None else (err.filename or "")
+    return f"error: {where}: {err.strerror or err}" if where else f"error: {err.strerror or err}"
+
+
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
+def _terminate_as_interrupt() -> None:
+    """SIGTERM unwinds like Ctrl-C, so a half-written output's temporary file is removed."""
+    import signal
+    try:
+        signal.signal(signal.SIGTERM, _interrupt)
+    except ValueError:     # not the main thread (an embedding program): leave its handlers alone
+        pass
+
+
+def _text_safe_streams() -> None:
+    """Text to a strict terminal never crashes: an unencodable character becomes an escape."""
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.reconfigure(errors="backslashreplace")
+        except (AttributeError, ValueError):
+            pass
 
 
 if __name__ == "__main__":

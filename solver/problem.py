@@ -9,6 +9,7 @@ go through the safe parser (:mod:`solver.expr`).
 from __future__ import annotations
 
 import fnmatch
+import re
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -54,6 +55,30 @@ def select_parts(parts: list[str], ask) -> list[str]:
 
 def _matches(part: str, pattern: str) -> bool:
     return part == pattern or part.startswith(pattern + ".") or fnmatch.fnmatchcase(part, pattern)
+
+
+MAX_ID_LENGTH = 120
+# An id names output files (variants write OUT/<id>@<seed>.toml, figures DIR/<id>.png):
+# a plain file-name-safe token, never a path; "ID@SEED" is a variant's id.
+_SAFE_ID = re.compile(r"[A-Za-z0-9_-][A-Za-z0-9_.-]*(@[0-9]+)?")
+
+
+def is_safe_id(pid: str) -> bool:
+    """A problem id usable as a file name anywhere: no separator, no '..', no leading dot.
+
+    >>> is_safe_id("lambert-abc"), is_safe_id("lambert-abc@17"), is_safe_id("../../x"), is_safe_id("/etc/x")
+    (True, True, False, False)
+    """
+    return len(pid) <= MAX_ID_LENGTH and _SAFE_ID.fullmatch(pid) is not None
+
+
+def child_path(folder: str | Path, name: str) -> Path:
+    """``folder/name``, refusing any name that would leave ``folder`` (a second guard after the id check)."""
+    base = Path(folder)
+    path = base / name
+    if Path(name).name != name or name in ("", ".", "..") or not path.resolve().is_relative_to(base.resolve()):
+        raise ProblemError(str(folder), "id", f"{name!r} would be written outside the folder")
+    return path
 
 
 def _exact_float(text: str) -> sp.Rational:
@@ -194,6 +219,9 @@ def parse_problem(text: str, file: str = "<string>") -> Problem:
         raise ProblemError(file, "", f"bad TOML: {err}") from None
     top = Fields(file, "", raw)
     pid = top.string("id")
+    if not is_safe_id(pid):
+        top.fail("id", f"{pid[:80]!r}: must be letters, digits, '-', '_' or '.' (not starting with '.'), "
+                       f"at most {MAX_ID_LENGTH} characters; a variant adds @SEED")
     topic = top.string("topic")
     if topic not in TOPICS:
         top.fail("topic", f"unknown topic {topic!r}; expected one of {', '.join(TOPICS)}")

@@ -54,7 +54,37 @@ def scene_from_problem(problem: Problem, size: tuple | None = None) -> Scene:
                "zbuffer": _zbuffer, "depthsort": _depthsort}.get(problem.topic)
     if builder is None or not needs_picture(problem):
         raise RenderError(f"{problem.path}: a {problem.topic} problem has no picture to draw")
+    field = _too_large(problem.given, "given")
+    if field:
+        # the solver is exact at any size; the renderer works in floats, where the camera's
+        # squared distances of 1e308 coordinates overflow
+        raise RenderError(f"{problem.path}: {field}: too large to draw (the figure is drawn in floats: "
+                          f"each number must be at most {MAX_COORDINATE:g} in size)")
     return builder(problem, size)
+
+
+MAX_COORDINATE = 1e100
+
+
+def _too_large(value, where: str) -> str | None:
+    """The first field of ``given`` holding a number beyond MAX_COORDINATE (None: all fit)."""
+    if isinstance(value, dict):
+        items = value.items()
+    elif isinstance(value, (list, tuple)):
+        items = ((f"[{i}]", v) for i, v in enumerate(value))
+    else:
+        if isinstance(value, sp.Basic) and value.is_number:
+            try:
+                big = abs(float(value)) > MAX_COORDINATE
+            except (TypeError, OverflowError):
+                big = True
+            return where if big else None
+        return None
+    for key, v in items:
+        hit = _too_large(v, f"{where}{key}" if key.startswith("[") else f"{where}.{key}")
+        if hit:
+            return hit
+    return None
 
 
 def probe_pixel(scene: Scene, name: str) -> tuple[int, int]:

@@ -137,6 +137,28 @@ def torus(segments: int = 48, rings: int = 24, major: float = 1.0, minor: float 
     return Mesh.triangles(pts, tris, normals=(pts - centre) / minor)
 
 
+# What a frame costs, measured with /usr/bin/time on `cgsolve render` (cube at 2048², torus:1024x512
+# at 64²): about 134 bytes per pixel and 225 per triangle, beyond a fixed ~210 MB.
+BYTES_PER_PIXEL = 134
+BYTES_PER_TRIANGLE = 225
+MAX_RENDER_BYTES = 3 * 2**30          # refuse a frame that would need more than 3 GiB
+
+
+def check_render_memory(size: tuple | None, triangles: int) -> None:
+    """Refuse, before any work, a frame (W x H pixels, or None: the mesh alone) whose buffers
+    would pass MAX_RENDER_BYTES."""
+    width, height = size or (0, 0)
+    if size is not None and (width < 1 or height < 1):
+        raise RenderError(f"image size must be at least 1 x 1, got {width} x {height}")
+    need = width * height * BYTES_PER_PIXEL + triangles * BYTES_PER_TRIANGLE
+    if need > MAX_RENDER_BYTES:
+        what = [f"{width} x {height} pixels"] if size else []
+        what += [f"{triangles:,} triangles"] if triangles else []
+        raise RenderError(f"{' with '.join(what)} would need about "
+                          f"{need / 2**30:.1f} GiB of memory (limit {MAX_RENDER_BYTES / 2**30:.0f} GiB): "
+                          "use a smaller --size or a coarser mesh")
+
+
 def builtin_mesh(spec: str) -> Mesh:
     """``sphere``, ``sphere:32x16``, ``cube``, ``torus``, ``torus:48x24`` (detail: segments x rings)."""
     name, _, detail = spec.partition(":")
@@ -148,6 +170,8 @@ def builtin_mesh(spec: str) -> Mesh:
             raise RenderError(f"{spec}: the detail is SEGMENTSxRINGS, e.g. sphere:32x16") from None
         if any(n < 2 or n > 4096 for n in nums) or len(nums) > 2:
             raise RenderError(f"{spec}: detail must be one or two numbers from 2 to 4096")
+        segments, rings = (nums + nums)[:2]
+        check_render_memory(None, 2 * segments * rings)    # the mesh alone, before it is built
     if name == "sphere":
         return uv_sphere(*nums)
     if name == "torus":
