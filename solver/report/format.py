@@ -17,6 +17,7 @@ import sympy as sp
 from sympy.printing.str import StrPrinter
 
 from ..derivation import Table, Undefined
+from ..numeric import MAX_PRECISION_BITS, to_float
 from .wording import reason_text, status_text
 
 MINUS = "−"
@@ -287,8 +288,13 @@ def is_number(x) -> bool:
 
 
 def decimal(x, lang: str = "en", digits: int = 6) -> str:
-    """A number's decimal: 6 significant digits, "−", a decimal comma in Vietnamese."""
-    return _float_str(float(x), digits, lang)
+    """A number's decimal: 6 significant digits, "−", a decimal comma in Vietnamese; evaluated
+    strictly, so that every digit shown is right (radicals that nearly cancel included)."""
+    try:
+        return _float_str(to_float(x), digits, lang)
+    except OverflowError:                      # beyond floats: sympy's own digits
+        s = str(sp.Float(x.evalf(digits, strict=True, maxn=MAX_PRECISION_BITS), digits)).replace("-", MINUS)
+        return s.replace(".", ",") if lang == "vi" else s
 
 
 GRID_LIMIT = 16   # tables up to 16 x 16 are printed in full
@@ -371,7 +377,7 @@ def json_value(x):
         return [json_value(c) for c in x]
     if isinstance(x, (list, str)) or x is None:
         return x
-    v = float(x)
+    v = to_float(x)
     if not math.isfinite(v):
         raise ValueError("non-finite value in a solution")
     return v
