@@ -421,3 +421,51 @@ def test_worked_solutions_can_include_their_figures(tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert f"Figure: {png}" in out.stdout
     assert not (tmp_path / "vectors-zero-vector.png").exists()    # vector algebra has no picture
+
+
+# --- the kernels run interpreted (small work) or compiled (large): the same source, the same bits ----
+
+def _mode_scenes():
+    light = (Light(1.0, (1, 2, 3)),)
+    inside_sphere = Scene(uv_sphere(24, 12), Camera((0, 0, 0.2), (0, 0, -1)), size=(40, 32), lights=light)
+    torus_view = Scene(builtin_mesh("torus:24x12"), Camera((0.5, 2.0, 1.2), (0, 0, 0), fov=70.0, near=0.3),
+                       size=(48, 40), lights=light)      # the torus crosses the viewport's sides
+    cube_view = Scene(cube(1.0), Camera((2.0, 1.5, 3.0), (0, 0, 0)), size=(32, 32), lights=light)
+    rng = np.random.default_rng(5)
+    win = np.concatenate([rng.uniform(-8, 40, (30, 3, 2)), rng.uniform(-0.2, 1.2, (30, 3, 1))], -1)
+    return [(inside_sphere, dict(cull_faces=False, shading="phong")),
+            (inside_sphere, dict(cull_faces=False, shading="gouraud", dtype=np.float32)),
+            (torus_view, dict(shading="gouraud")), (torus_view, dict(hidden="none", shading="flat")),
+            (cube_view, dict(hidden="painter")),
+            (window_scene(win, 32, 32), dict(shading="flat")),   # crossing the sides, near and far
+            (window_scene(win, 32, 32, conventions={"depth_test": "<="}), dict(dtype=np.float32))]
+
+
+@pytest.mark.parametrize("k", range(7))
+def test_kernels_interpreted_and_compiled_give_the_same_frame(k):
+    from solver.raster import kernels
+    scene, kw = _mode_scenes()[k]
+    with kernels.mode("interpreted"):
+        a = render(scene, **kw)
+    with kernels.mode("compiled"):
+        b = render(scene, **kw)
+    assert (a.owner >= 0).any() and a.stats == b.stats
+    for name in ("image", "owner", "undefined", "depth"):
+        x, y = getattr(a, name), getattr(b, name)
+        assert (x is None and y is None) or (x.dtype == y.dtype and np.array_equal(x, y)), name
+
+
+def test_small_work_is_interpreted_large_work_compiled():
+    from solver.raster import kernels
+    small = np.zeros((10, 4))
+    kernel = kernels.Kernel(lambda a: "interpreted", cost=len)
+    kernel._compiled = None
+    assert kernel(small) == "interpreted"
+    kernel._compiled = lambda a: "compiled"      # stands for numba's dispatcher
+    assert kernel(small) == "compiled"           # once compiled in this process, always used
+    fresh = kernels.Kernel(lambda a: "interpreted", cost=len)
+    fresh._compiled = lambda a: "compiled"
+    assert fresh(np.zeros(kernels.INTERPRET_BUDGET + 1)) == "compiled"
+    with pytest.raises(ValueError, match="kernel mode"):
+        with kernels.mode("fast"):
+            pass

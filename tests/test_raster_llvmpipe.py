@@ -1,11 +1,15 @@
 """The renderer against a real reference: Mesa's llvmpipe, through moderngl on headless EGL.
 
 The same window-space triangles go to both. Inside the viewport the coverage must be
-identical (0 differing pixels) over random and fill-rule-stress scenes — vertices on the
-half-pixel grid, on the 1/256 snapping grid and off it (ties included), meshes with shared
-edges, fans, slivers, sub-pixel triangles — and the depth within 1e-4 in window z. Geometry
-crossing the viewport (and, with perspective, the near plane) is clipped by both in their
-own arithmetic (float32 there, float64 here): at most 1e-5 of the pixels may differ.
+identical (0 differing pixels, and the same triangle in each pixel: each triangle draws its
+own colour) over random and fill-rule-stress scenes — vertices on the half-pixel grid, on the
+1/256 snapping grid and off it (ties included), meshes with shared edges, fans, slivers,
+sub-pixel triangles — and the depth within 1e-4 in window z. Geometry crossing the viewport
+(and, with perspective, the near plane) is clipped by both in their own arithmetic (float32
+there, float64 here): at most 1e-5 of the pixels may differ. A stack of faces at one depth,
+some crossing the viewport's sides, checks the order of exact ties through clipping: the
+first drawn face wins under the test z < Depth, the last under z <= Depth and with no depth
+test (the painter's order in the order given).
 
 Coordinates are chosen exactly representable in float32 and the image sides are powers of
 two, so llvmpipe's viewport transform is exact and both rasterizers see the same vertices.
@@ -60,12 +64,13 @@ def gl():
     ctx.release()
 
 
-def gl_render(gl, clip: np.ndarray, W: int, H: int):
+def gl_render(gl, clip: np.ndarray, W: int, H: int, depth_func: str | None = "<"):
     """Triangles in homogeneous *window-matrix* space → (owner, depth) from llvmpipe.
 
     ``clip`` is (T, 3, 4) clip coordinates as our pipeline forms them before the window
     matrix; y is negated for OpenGL so that its row 0 is our row 0 (y down), where
-    llvmpipe's rule in memory order is the top-left rule.
+    llvmpipe's rule in memory order is the top-left rule. ``depth_func``: OpenGL's depth
+    test ("<" or "<="), or None for no depth test (drawn in the order given).
     """
     moderngl, ctx = gl
     prog = ctx.program(vertex_shader=VS, fragment_shader=FS)
@@ -79,7 +84,11 @@ def gl_render(gl, clip: np.ndarray, W: int, H: int):
                           depth_attachment=ctx.depth_renderbuffer((W, H)))
     fbo.use()
     ctx.viewport = (0, 0, W, H)
-    ctx.enable(moderngl.DEPTH_TEST)
+    if depth_func is None:
+        ctx.disable(moderngl.DEPTH_TEST)
+    else:
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.depth_func = depth_func
     ctx.disable(moderngl.CULL_FACE)
     fbo.clear(0.0, 0.0, 0.0, 0.0, 1.0)
     if len(c):
@@ -216,6 +225,7 @@ def test_coverage_and_depth_inside_the_viewport(gl, name, win, W, H):
     cov_gl, cov = o_gl >= 0, o >= 0
     assert cov.sum() > 0
     assert int((cov_gl != cov).sum()) == 0, "coverage differs from llvmpipe"
+    assert int((o_gl != o).sum()) == 0, "a pixel shows another triangle than in llvmpipe"
     assert np.abs(d_gl[cov] - d[cov]).max() <= 1e-4
 
 
@@ -248,8 +258,10 @@ CROSSING = crossing_scenes()
 
 
 def test_geometry_crossing_the_viewport(gl):
-    """A pixel differs if one side covers it and the other not, or their depths differ by > 1e-4."""
-    differ = total = 0
+    """A pixel differs if one side covers it and the other not, or their depths differ by > 1e-4;
+    it shows another triangle when both cover it with different ones (a near tie of depths
+    clipped in float32 there and float64 here)."""
+    differ = other = total = 0
     for name, clip, W, H in CROSSING:
         o_gl, d_gl = gl_render(gl, clip, W, H)
         o, d = ours(clip, W, H)
@@ -258,8 +270,41 @@ def test_geometry_crossing_the_viewport(gl):
         far = np.zeros_like(both)
         far[both] = np.abs(d_gl[both] - d[both]) > 1e-4
         differ += int((cov_gl != cov).sum() + far.sum())
+        other += int((both & (o_gl != o)).sum())
         total += W * H
     assert differ <= 1e-5 * total, f"{differ} of {total} pixels differ"
+    assert other <= 1e-5 * total, f"{other} of {total} pixels show another triangle"
+
+
+def coplanar_stack(rng, n, W, H):
+    """n triangles at one window depth (z = 1/2 exactly, so every depth ties exactly, in float32
+    and float64 alike), a third of them crossing the viewport's sides, listed in random order."""
+    big = rng.uniform(-0.75, 1.75, (n, 3, 2)) * [W, H]
+    small = rng.uniform(0.1, 0.9, (n, 1, 2)) * [W, H] + rng.uniform(-0.3, 0.3, (n, 3, 2)) * [W, H]
+    xy = np.where((np.arange(n) % 3 == 0)[:, None, None], big, np.clip(small, 0, [W, H]))
+    xy = np.round(xy * 64) / 64
+    return np.concatenate([xy, np.full((n, 3, 1), 0.5)], -1)
+
+
+@pytest.mark.parametrize("hidden,depth_test,gl_func", [("zbuffer", "<", "<"), ("zbuffer", "<=", "<="),
+                                                       ("none", "<", None)])
+def test_exact_ties_keep_the_order_given_through_clipping(gl, hidden, depth_test, gl_func):
+    """Regression: clipped faces went after all the others, so a clipped face won a tie it
+    should lose (z < Depth) and painted over later faces without a depth test."""
+    from solver.raster import Mesh, ScreenCamera
+    rng = np.random.default_rng(1212)
+    W, H = 128, 128
+    win = coplanar_stack(rng, 24, W, H)
+    o_gl, _ = gl_render(gl, to_clip(win, W, H), W, H, depth_func=gl_func)
+    pts = win.reshape(-1, 3).copy()
+    pts[:, 1] *= -1                                  # ScreenCamera: window y = −world y
+    scene = Scene(Mesh.triangles(pts, np.arange(len(pts)).reshape(-1, 3)), ScreenCamera(1.0, 0.0, 0.0),
+                  size=(W, H), cull=False, conventions={"depth_test": depth_test})
+    frame = render(scene, hidden=hidden, shading="flat")
+    crossing = ((win[..., :2] < 0) | (win[..., :2] > [W, H])).any(axis=(1, 2))
+    assert crossing.sum() >= 5 and (o_gl >= 0).mean() > 0.8     # the stack covers most of the image
+    assert np.isin(o_gl, np.nonzero(crossing)[0]).sum() > 1000  # clipped faces show, and hide others
+    assert int((frame.owner != o_gl).sum()) == 0, "a pixel shows another face than in llvmpipe"
 
 
 def test_the_full_pipeline_matches_on_a_mesh(gl):

@@ -6,19 +6,24 @@ and the hidden-surface resolve (depth test or painter's order), fused for the re
 depth test (:func:`_wins`). Then the visible pixels for the shader (:func:`visible`) and the
 frame's buffers (:func:`write_per_polygon`, :func:`write_values`); before covering, the
 per-face and per-vertex stages: normals and the back-face test (:func:`normals_cull`), the
-projection (:func:`affine`) and clip's outcodes and divide (:func:`clip_classify`), with the
-arithmetic of :mod:`solver.geometry` and of the numpy stages they replaced, in the same order
-(bit-identical results).
+projection (:func:`affine`), clip's outcodes and divide (:func:`clip_classify`) and the
+clipping itself (:func:`clip_polygons`), with the arithmetic of :mod:`solver.geometry` and of
+the numpy stages they replaced, in the same order (bit-identical results).
 
 Why numba and not numpy (measured, bench/render_speed.py, against Mesa's llvmpipe in the same
 run): the numpy version walked the rows of all triangles as arrays, built a dozen temporaries
 per step, materialized every fragment and resolved depth with ``np.minimum.at``: 3.4–6.8x
 llvmpipe's frame time. These loops visit each triangle's rows and each fragment once, with no
-list of fragments at all: about 1.5–2.5x. Compiled once (``cache=True``: the machine code is kept
-in ``__pycache__`` next to this file; a cold compile takes a few seconds). One thread: bands of
-rows across two threads measured no faster here, and cost seconds more to compile.
-There is one code path: the stages in :mod:`solver.raster.pipeline` call these kernels, and
-nothing else covers a pixel.
+list of fragments at all: about 1.5–2.5x. Clipping was a Python loop per crossing polygon
+(0.13 ms each: 4.7x llvmpipe with 5 % of the triangles crossing a side); it is a kernel too.
+One thread: bands of rows across two threads measured no faster here, and cost seconds more
+to compile. There is one code path: the stages in :mod:`solver.raster.pipeline` call these
+kernels, and nothing else covers a pixel.
+
+Compiled lazily and only when the work pays for it (:class:`Kernel`): a small call runs the
+same function interpreted, so a figure of a few faces never waits for the compiler (a cold
+compile of the kernels a frame needs takes about 2 s); the machine code is cached on disk
+(``__pycache__`` next to this file, else the user's cache directory, see :func:`_njit`).
 
 Every kernel does exactly the arithmetic the stage's documentation states, in the same order and
 in the same precision (float64 for the edge quotients, as the numpy version did: the coverage is
@@ -27,19 +32,148 @@ bit-identical, tests/test_raster_llvmpipe.py checks it pixel for pixel against l
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
+import functools
+from types import FunctionType
+
 import numpy as np
-from numba import njit
-from numba.extending import overload
 
 from .. import geometry as g
 
-# The solver's own vector formulas, compiled: one source for the slides' cross product and
-# the dot product, in the solver's steps and in these kernels alike.
-_cross = njit(cache=True, nogil=True)(g.cross)
-_dot = njit(cache=True, nogil=True)(g.dot)
+# The solver's own vector formulas: one source for the slides' cross product and the dot
+# product, in the solver's steps and in these kernels alike (compiled with them).
+_cross = g.cross
+_dot = g.dot
 
 SUB = 256             # subpixel steps per pixel (pipeline.SUB)
 _FREE = 1e18          # a bound that bounds nothing
+
+# --- one source, run compiled or interpreted ----------------------------------------------------
+#
+# Why two ways to run the same source: compiling these kernels takes seconds (about 2 s of JIT
+# on a cold cache), while a figure of five faces at 126 x 126 pixels is a few ten thousand loop
+# steps, which the interpreter runs in well under a tenth of a second. So a kernel call whose
+# work is small runs the Python function itself (numba is not even imported), and a large one
+# runs the compiled function; once a kernel is compiled in this process it is always used.
+# The source, the arithmetic and the results are the same either way (tests/test_raster.py
+# renders scenes both ways and compares every buffer bit for bit).
+
+INTERPRET_BUDGET = 100_000    # loop steps a kernel call may take interpreted (about 0.05 s)
+_MODE = contextvars.ContextVar("solver_raster_kernel_mode", default="auto")
+_NJIT = dict(nogil=True, error_model="numpy")
+_HELPERS: dict = {}           # name → (numba options, whether its globals are this module's)
+_KERNELS: dict = {}
+_NAMESPACE: dict | None = None
+
+
+@contextlib.contextmanager
+def mode(how: str):
+    """Run the kernels ``"compiled"``, ``"interpreted"`` or ``"auto"`` (by size) in this block."""
+    if how not in ("auto", "compiled", "interpreted"):
+        raise ValueError(f"kernel mode {how!r}: expected auto, compiled or interpreted")
+    token = _MODE.set(how)
+    try:
+        yield
+    finally:
+        _MODE.reset(token)
+
+
+def _helper(inline: bool = True, own_globals: bool = True, name: str | None = None):
+    """Mark a function the kernels call (by the global ``name``): compiled with them, inlined
+    when ``inline``; ``own_globals``: defined in this module (else compiled as it is)."""
+    def mark(fn):
+        _HELPERS[name or fn.__name__] = (dict(inline="always") if inline else {}, own_globals)
+        return fn
+    return mark
+
+
+_helper(inline=False, own_globals=False, name="_cross")(_cross)
+_helper(inline=False, own_globals=False, name="_dot")(_dot)
+
+
+class Kernel:
+    """A loop written once in (numba's subset of) Python: called interpreted when ``cost`` of
+    the arguments (about the number of loop steps) is within :data:`INTERPRET_BUDGET` and it is
+    not compiled yet, else compiled (numba, machine code cached on disk)."""
+
+    def __init__(self, fn, cost):
+        self.py_func = fn
+        self._cost = cost
+        self._compiled = None
+        functools.update_wrapper(self, fn)
+
+    def __call__(self, *args):
+        how = _MODE.get()
+        if how == "auto":
+            how = "compiled" if self._compiled is not None or self._cost(*args) > INTERPRET_BUDGET \
+                else "interpreted"
+        if how == "interpreted":
+            return self.py_func(*args)
+        return self.compiled(*args)
+
+    @property
+    def compiled(self):
+        if self._compiled is None:
+            ns = _numba_namespace()
+            self._compiled = _njit(_rebind(self.py_func, ns), {})
+            ns[self.py_func.__name__] = self._compiled
+        return self._compiled
+
+
+def _kernel(cost):
+    def make(fn):
+        k = Kernel(fn, cost)
+        _KERNELS[fn.__name__] = k
+        return k
+    return make
+
+
+def _rebind(fn, ns):
+    """The same code with ``ns`` as its globals (where the helpers are compiled functions)."""
+    out = FunctionType(fn.__code__, ns, fn.__name__, fn.__defaults__, fn.__closure__)
+    out.__qualname__, out.__doc__ = fn.__qualname__, fn.__doc__
+    return out
+
+
+def _njit(fn, options):
+    """numba.njit with the machine code cached on disk: next to this file when its
+    ``__pycache__`` is writable, else in the user's cache directory (numba's own fallback;
+    NUMBA_CACHE_DIR overrides both); compiled for this process only when neither is writable."""
+    from numba import njit
+    try:
+        return njit(cache=True, **_NJIT, **options)(fn)
+    except RuntimeError:             # "cannot cache function …: no locator available"
+        return njit(cache=False, **_NJIT, **options)(fn)
+
+
+def _numba_namespace() -> dict:
+    """This module's globals with every helper replaced by its compiled version (made once)."""
+    global _NAMESPACE
+    if _NAMESPACE is None:
+        from numba.extending import overload
+        overload(_like, inline="always")(_like_impl)
+        ns = dict(globals())
+        for name, (options, own_globals) in _HELPERS.items():
+            fn = globals()[name]
+            ns[name] = _njit(_rebind(fn, ns) if own_globals else fn, options)
+        _NAMESPACE = ns
+    return _NAMESPACE
+
+
+def _cover_cost(X, Y, W, H, *rest):
+    """Steps of covering triangles X, Y: per triangle, per row of its box in the viewport
+    (three edges) and per pixel of the box (an upper bound of the pixels covered)."""
+    T = len(X)
+    if T > INTERPRET_BUDGET:
+        return T
+    x_lo = np.clip(np.ceil(X.min(axis=1) / SUB), 0, W)
+    x_hi = np.clip(np.floor(X.max(axis=1) / SUB), -1, W - 1)
+    y_lo = np.clip(np.ceil(Y.min(axis=1) / SUB), 0, H)
+    y_hi = np.clip(np.floor(Y.max(axis=1) / SUB), -1, H - 1)
+    rows = np.maximum(y_hi - y_lo + 1, 0)
+    cols = np.maximum(x_hi - x_lo + 1, 0)
+    return T + int((rows * (cols + 3)).sum())
 
 
 def _like(x, arr):
@@ -47,13 +181,13 @@ def _like(x, arr):
     return arr.dtype.type(x)
 
 
-@overload(_like, inline="always")
 def _like_impl(x, arr):
+    """numba's version of :func:`_like` (registered when the kernels are first compiled)."""
     ty = arr.dtype
     return lambda x, arr: ty(x)
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@_helper()
 def _setup(X, Y, t, W, H, E):
     """Setup of snapped triangle t: orient it so its signed area is positive (interior to the
     right of each edge, y down), give each edge its constants A, B, C as float64 in E (3 × 3,
@@ -101,7 +235,7 @@ def _setup(X, Y, t, W, H, E):
     return x_lo, x_hi, y_lo, y_hi
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@_helper()
 def _span(E, j, x_lo, x_hi):
     """The covered columns [lo, hi] of row j (float64; empty when hi < lo): edge e keeps
     i ≥ q (A > 0) or i ≤ q (A < 0), q = (−B·j − C)/A."""
@@ -120,7 +254,7 @@ def _span(E, j, x_lo, x_hi):
     return max(np.ceil(qlo), x_lo), min(np.floor(qhi), x_hi)
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@_helper()
 def _wins(z, d, t, o, later_wins):
     """Whether fragment (depth z, triangle t) takes a pixel holding depth d, owner o: the nearest
     depth wins; at equal depth the first drawn triangle (test z < Depth) or the last drawn
@@ -130,13 +264,13 @@ def _wins(z, d, t, o, later_wins):
     return (z < d) | ((z == d) & ((t > o) if later_wins else ((t < o) | (o < 0))))
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@_helper()
 def _plane_at(px0, py0, pz0, gx, gy, t, lo, j):
     """Triangle t's window depth at the sample (lo, j), in float64."""
     return pz0[t] + gx[t] * (lo - px0[t]) + gy[t] * (j - py0[t])
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@_kernel(cost=_cover_cost)
 def cover_spans(X, Y, W, H, with_depth, px0, py0, pz0, gx, gy):
     """Exact spans of snapped triangles (X, Y: T × 3 int64, 1/256-pixel units from the
     pixel-centre lattice). Returns (tri, j, lo, count, z_lo, z_dx), non-empty spans only,
@@ -174,7 +308,7 @@ def cover_spans(X, Y, W, H, with_depth, px0, py0, pz0, gx, gy):
     return tri[:m], jj[:m], lo_out[:m], cnt[:m], z_lo, z_dx
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@_kernel(cost=_cover_cost)
 def cover_resolve(X, Y, W, H, zbuffer, later_wins, px0, py0, pz0, gx, gy, depth, owner):
     """Cover and resolve at once: each span of :func:`cover_spans` goes straight into the
     buffers (no list of spans or fragments is ever made). ``zbuffer``: the depth test of
@@ -214,7 +348,7 @@ def cover_resolve(X, Y, W, H, zbuffer, later_wins, px0, py0, pz0, gx, gy, depth,
     return n_frag
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@_kernel(cost=lambda tri, j, lo, count, W: len(count) + int(count.sum()))
 def expand_spans(tri, j, lo, count, W):
     """Per fragment (int32): pixel index (row·W + column), triangle, column offset in its span,
     and the span it belongs to."""
@@ -238,7 +372,7 @@ def expand_spans(tri, j, lo, count, W):
     return pix, ftri, k, span
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@_kernel(cost=lambda z_lo, z_dx, k, span, out: len(k))
 def fragment_depths(z_lo, z_dx, k, span, out):
     """out[f] = z_lo[span] + z_dx[span]·k in the buffers' precision (z_lo, z_dx and ``out`` of
     one dtype: float32 arithmetic for float32 buffers, as the numpy version)."""
@@ -248,7 +382,7 @@ def fragment_depths(z_lo, z_dx, k, span, out):
     return out
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@_kernel(cost=lambda pix, tri, z, depth, owner, later_wins: len(pix))
 def depth_resolve(pix, tri, z, depth, owner, later_wins):
     """The depth test of :func:`_wins` over a list of fragments, in any order."""
     for f in range(len(pix)):
@@ -259,7 +393,7 @@ def depth_resolve(pix, tri, z, depth, owner, later_wins):
     return owner, depth
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@_kernel(cost=lambda owner_tri, tri_pid, poly_face: 2 * len(owner_tri))
 def visible(owner_tri, tri_pid, poly_face):
     """The pixels a triangle owns (owner ≥ 0), the polygon and the mesh face each shows."""
     n = 0
@@ -282,7 +416,7 @@ def visible(owner_tri, tri_pid, poly_face):
 
 # --- the per-face and per-vertex stages: cull, project, clip's outcodes ------------------------
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@_helper()
 def _normal(points, a, b, c):
     """N = (v_b − v_a) × (v_c − v_a), as :func:`solver.geometry.face_normal` computes it."""
     ax = points[b, 0] - points[a, 0]
@@ -294,7 +428,7 @@ def _normal(points, a, b, c):
     return _cross((ax, ay, az), (bx, by, bz))
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@_kernel(cost=lambda points, faces, *rest: 2 * faces.size)
 def normals_cull(points, faces, counts, N, with_normals, mode, vec, to_eye, keep_edge_on, keep):
     """Face normals and the back-face decision in one pass over the faces.
 
@@ -351,7 +485,7 @@ def normals_cull(points, faces, counts, N, with_normals, mode, vec, to_eye, keep
     return N, keep
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@_kernel(cost=lambda points, matrix, out: out.size)
 def affine(points, matrix, out):
     """out = [points, 1] @ matrix.T, each entry as ((x·a + y·b) + z·c) + d."""
     R = matrix.shape[0]
@@ -364,7 +498,7 @@ def affine(points, matrix, out):
     return out
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@_kernel(cost=lambda hom, faces, planes, xyz: hom.shape[0] * planes.shape[0] + faces.size)
 def clip_classify(hom, faces, planes, xyz):
     """Outcodes (a bit per plane: a·x + b·y + c·z + d·w < 0) of every vertex, then per face
     0: all its vertices inside, 1: crossing a plane, 2: all beyond one plane (padding −1
@@ -401,9 +535,120 @@ def clip_classify(hom, faces, planes, xyz):
     return status
 
 
+def _clip_cost(hom, var, faces, counts, status, planes, *rest):
+    """Steps of clipping: per face, and per crossing face its vertices against each plane."""
+    crossing = int(np.count_nonzero(status == 1))
+    return len(faces) + crossing * (faces.shape[1] + planes.shape[0]) * planes.shape[0] * (4 + var.shape[1])
+
+
+@_kernel(cost=_clip_cost)
+def clip_polygons(hom, var, faces, counts, status, planes, xyz0, face_ids):
+    """Sutherland–Hodgman against each plane in turn, for the faces that cross one
+    (``status`` 1 from :func:`clip_classify`; 0: inside, kept as they are; 2: dropped), and
+    the clipped polygons in the order the faces came (why: at an exact depth tie the earlier
+    face wins under the test z < Depth, and without a depth test the later one paints over).
+
+    Each plane keeps the vertices a with d(a) = a·plane ≥ 0 and adds, on an edge a → b that
+    crosses it, a + t (b − a) with t = d(a) / (d(a) − d(b)), in homogeneous coordinates and
+    for the varyings alike; a polygon left with fewer than three vertices is gone. New
+    vertices come after the given ones, divided by w. Returns (xyz, var, faces padded with
+    −1, counts, face ids) of the polygons kept."""
+    F = faces.shape[0]
+    K = faces.shape[1]
+    V = hom.shape[0]
+    C = var.shape[1]
+    NP = planes.shape[0]
+    M = K + NP                          # each plane adds at most one vertex
+    n_cross = 0
+    for f in range(F):
+        if status[f] == 1:
+            n_cross += 1
+    new_h = np.empty((n_cross * M, 4))
+    new_v = np.empty((n_cross * M, C))
+    kept = np.zeros(F, dtype=np.int64)  # vertices of each face's polygon after clipping (0: gone)
+    first = np.zeros(F, dtype=np.int64)
+    ah = np.empty((M, 4))
+    av = np.empty((M, C))
+    bh = np.empty((M, 4))
+    bv = np.empty((M, C))
+    n_new = 0
+    K_out = K
+    for f in range(F):
+        if status[f] == 0:
+            kept[f] = counts[f]
+            continue
+        if status[f] != 1:
+            continue
+        n = counts[f]
+        for i in range(n):
+            ah[i, :] = hom[faces[f, i], :]
+            av[i, :] = var[faces[f, i], :]
+        for p in range(NP):
+            m = 0
+            for i in range(n):
+                j = i + 1 if i + 1 < n else 0
+                da = ah[i, 0] * planes[p, 0] + ah[i, 1] * planes[p, 1] + ah[i, 2] * planes[p, 2] + ah[i, 3] * planes[p, 3]
+                db = ah[j, 0] * planes[p, 0] + ah[j, 1] * planes[p, 1] + ah[j, 2] * planes[p, 2] + ah[j, 3] * planes[p, 3]
+                if da >= 0:
+                    bh[m, :] = ah[i, :]
+                    bv[m, :] = av[i, :]
+                    m += 1
+                if (da >= 0) != (db >= 0):
+                    t = da / (da - db)
+                    for c in range(4):
+                        bh[m, c] = ah[i, c] + t * (ah[j, c] - ah[i, c])
+                    for c in range(C):
+                        bv[m, c] = av[i, c] + t * (av[j, c] - av[i, c])
+                    m += 1
+            ah, bh = bh, ah
+            av, bv = bv, av
+            n = m
+            if n < 3:
+                break
+        if n < 3:
+            continue
+        kept[f] = n
+        first[f] = V + n_new
+        new_h[n_new:n_new + n, :] = ah[:n, :]
+        new_v[n_new:n_new + n, :] = av[:n, :]
+        n_new += n
+        K_out = max(K_out, n)
+    P = 0
+    for f in range(F):
+        if kept[f] > 0:
+            P += 1
+    xyz = np.empty((V + n_new, 3))
+    xyz[:V, :] = xyz0
+    for v in range(n_new):
+        w = new_h[v, 3]
+        xyz[V + v, 0] = new_h[v, 0] / w
+        xyz[V + v, 1] = new_h[v, 1] / w
+        xyz[V + v, 2] = new_h[v, 2] / w
+    var_out = np.empty((V + n_new, C))
+    var_out[:V, :] = var
+    var_out[V:, :] = new_v[:n_new, :]
+    faces_out = np.full((P, K_out), -1, dtype=np.int64)
+    counts_out = np.empty(P, dtype=np.int64)
+    ids_out = np.empty(P, dtype=np.int64)
+    r = 0
+    for f in range(F):
+        n = kept[f]
+        if n == 0:
+            continue
+        if status[f] == 0:
+            faces_out[r, :K] = faces[f, :]
+        else:
+            for i in range(n):
+                faces_out[r, i] = first[f] + i
+        counts_out[r] = n
+        ids_out[r] = face_ids[f]
+        r += 1
+    return xyz, var_out, faces_out, counts_out, ids_out
+
+
 # --- write ---------------------------------------------------------------------------------------
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@_kernel(cost=lambda owner_tri, *rest: len(owner_tri))
 def write_per_polygon(owner_tri, tri_pid, poly_face, poly_value, image, owner, undefined):
     """The frame from one value per polygon (a flat shader): every pixel a triangle owns gets
     its polygon's value (0 and ``undefined`` when not finite) and mesh face; the others 0, −1
@@ -426,7 +671,7 @@ def write_per_polygon(owner_tri, tri_pid, poly_face, poly_value, image, owner, u
     return n
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@_kernel(cost=lambda vis, *rest: len(vis))
 def write_values(vis, values, face, image, owner, undefined):
     """image[vis] = values (0 and ``undefined`` where not finite), owner[vis] = face."""
     for m in range(len(vis)):

@@ -1,13 +1,15 @@
 """The rasterizer, as a list of stages (tinyrenderer's ``our_gl.cpp``): compiled loops (numba,
 :mod:`solver.raster.kernels`) per face (normals and the back-face test in one pass), per vertex
-(projection, clip outcodes, the divide), per row span, per fragment and per pixel written;
-numpy around them. Why the per-face and per-vertex stages compiled too: once culling halves
+(projection, clip outcodes, the divide), per clipped polygon, per row span, per fragment and
+per pixel written; numpy around them (a small frame runs the same loops interpreted, see
+:class:`kernels.Kernel`). Why the per-face and per-vertex stages compiled too: once culling halves
 the covering, a dozen numpy temporaries per face and vertex were most of a culled frame
 (bench/render_speed.py).
 
     cull        → drop back faces by the solver's rule (V·N, in world space, before any pixel work)
     project     → world points to homogeneous window coordinates (one 4 × 4 matrix)
-    clip        → polygons against the near and far planes and the viewport's sides
+    clip        → polygons against the near and far planes and the viewport's sides, in the
+                  order the faces are given (ties in depth, and the order without one)
     setup       → polygons to triangles (a fan when convex, ear clipping when not)
     cover       → OpenGL's coverage rules: vertices snapped to 1/256 pixel (ties to even),
                   samples at pixel centres, a top-left fill rule; exact spans, one per triangle
@@ -158,57 +160,21 @@ def clip(hom: np.ndarray, var: np.ndarray, faces: np.ndarray, counts: np.ndarray
     int64. A polygon inside the view is left exactly as projected (no new vertices); one that
     crosses a side is cut at that side, as llvmpipe cuts it (measured: its coverage of such
     triangles then matches pixel for pixel), so the new vertices snap to the same subpixels.
+    The polygons keep the order of the faces (:func:`kernels.clip_polygons`): on an exact depth
+    tie the earlier face wins, as OpenGL draws primitives in the order they are given.
     """
     planes = np.array(_planes(W, H), dtype=np.float64)
     hom = np.ascontiguousarray(hom, dtype=np.float64)
-    K = faces.shape[1]
+    faces = np.ascontiguousarray(faces, dtype=np.int64)
     xyz0 = np.empty((len(hom), 3))
-    status = kernels.clip_classify(hom, np.ascontiguousarray(faces, dtype=np.int64), planes, xyz0)
-    some_out = status == 1          # crossing a plane (a face with all vertices beyond one is gone)
-    inside = status == 0
-    xyz_parts, var_parts = [hom], [var]
-    new_faces, new_counts, new_ids = [faces[inside]], [counts[inside]], [face_ids[inside]]
-    n_vert = len(hom)
-    for f in np.nonzero(some_out)[0]:
-        poly = [(hom[v], var[v]) for v in faces[f, :counts[f]]]
-        for p in planes:
-            poly = _clip_polygon(poly, p)
-            if len(poly) < 3:
-                break
-        if len(poly) < 3:
-            continue
-        xyz_parts.append(np.array([h for h, _ in poly]))
-        var_parts.append(np.array([a for _, a in poly]).reshape(len(poly), var.shape[1]))
-        idx = np.full((1, max(K, len(poly))), -1, dtype=np.int64)
-        idx[0, :len(poly)] = np.arange(n_vert, n_vert + len(poly))
-        n_vert += len(poly)
-        new_faces.append(idx)
-        new_counts.append(np.array([len(poly)]))
-        new_ids.append(face_ids[f:f + 1])
-    Kmax = max(a.shape[1] for a in new_faces)
-    if len(new_faces) == 1:                  # nothing crosses a plane: no new vertices
+    status = kernels.clip_classify(hom, faces, planes, xyz0)
+    if not (status == 1).any():              # nothing crosses a plane: no new vertices
+        inside = status == 0
         return Polygons(xyz0, var, faces[inside], counts[inside], face_ids[inside])
-    faces_out = np.vstack([np.pad(a, ((0, 0), (0, Kmax - a.shape[1])), constant_values=-1) for a in new_faces])
-    H4 = np.vstack(xyz_parts[1:])
-    w = H4[:, 3:4]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        xyz = H4[:, :3] / w                                # the perspective divide, after clipping
-    return Polygons(np.vstack([xyz0, xyz]), np.vstack(var_parts), faces_out, np.concatenate(new_counts),
-                    np.concatenate(new_ids))
-
-
-def _clip_polygon(poly, plane):
-    out = []
-    n = len(poly)
-    for i in range(n):
-        (a, va), (b, vb) = poly[i], poly[(i + 1) % n]
-        da, db = a @ plane, b @ plane
-        if da >= 0:
-            out.append((a, va))
-        if (da >= 0) != (db >= 0):
-            t = da / (da - db)
-            out.append((a + t * (b - a), va + t * (vb - va)))
-    return out
+    var = np.ascontiguousarray(var, dtype=np.float64).reshape(len(hom), -1)
+    out = kernels.clip_polygons(hom, var, faces, np.ascontiguousarray(counts, dtype=np.int64), status,
+                                planes, xyz0, np.ascontiguousarray(face_ids, dtype=np.int64))
+    return Polygons(*out)
 
 
 # --- setup ----------------------------------------------------------------------------------
