@@ -7,10 +7,18 @@ coordinates (both renderers get the same float32-exact vertices), a smooth depth
 test on, one flat intensity per triangle. Each triangle has a random centre in the viewport and
 its vertices within r pixels of it, with r such that the triangles cover the image about twice
 over (depth complexity 2: a mesh-like load; the 100k triangles at 512 x 512 are 5 pixels big).
+Vertices are not kept inside the viewport: the triangles near its border cross a side, and
+2 % of them have a vertex in front of the near plane (window z < 0), so both renderers clip
+them (the table gives the share crossing a side and the near plane).
 
 A frame, for both: vertex data in, the picture and the depth buffer out as numpy arrays
 (llvmpipe: buffer upload, clear, draw, finish, read back colour and depth; ours: render()).
-The ratio is ours / llvmpipe (lower is better; the target is <= 2 at 10k / 512, <= 4 everywhere).
+llvmpipe runs twice: on all cores (its default) and on one thread (LP_NUM_THREADS=1, in a
+subprocess, as the variable is read when the driver loads); ours runs on one thread, its
+kernels compiled (the steady state: a small call would otherwise run interpreted, see
+solver/raster/kernels.py; compiled ahead of the timed frames by the warm-up).
+The ratio is ours / llvmpipe on all cores (lower is better; the target is <= 2 at 10k / 512,
+<= 4 everywhere).
 
 Then the savings of skipping what a scene does not need (ours only):
 back-face culling before covering (a closed sphere), one intensity per face (flat vs Gouraud vs
@@ -30,7 +38,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from solver.raster import Camera, Light, Mesh, Scene, ScreenCamera, render, uv_sphere  # noqa: E402
+from solver.raster import Camera, Light, Mesh, Scene, ScreenCamera, kernels, render, uv_sphere  # noqa: E402
 
 
 def best(fn, repeat: int) -> float:
@@ -43,17 +51,34 @@ def best(fn, repeat: int) -> float:
     return min(times)
 
 
-def random_window_triangles(rng, n, W, H, coverage=2.0):
+NEAR_SHARE = 0.02          # triangles with a vertex in front of the near plane
+
+
+def random_window_triangles(rng, n, W, H, coverage=2.0, near_share=NEAR_SHARE):
     # mean area of a triangle with vertices uniform in a disc of radius r is about 0.23 r²
     r = np.sqrt(coverage * W * H / n / 0.23)
     c = rng.uniform(0, 1, (n, 1, 2)) * [W, H]
     ang = rng.uniform(0, 2 * np.pi, (n, 3))
     rad = r * np.sqrt(rng.uniform(0, 1, (n, 3)))
     xy = c + np.stack([np.cos(ang), np.sin(ang)], -1) * rad[..., None]
-    xy = np.clip(np.round(xy * 64) / 64, 0, [W, H])
+    xy = np.round(xy * 64) / 64            # not clamped: triangles at the border cross a side
     z = 0.5 + 0.3 * (xy[..., 0] / W - 0.5) + rng.uniform(-0.1, 0.1, (n, 1))
+    near = rng.uniform(0, 1, n) < near_share
+    z[near, 0] = -rng.uniform(0.05, 0.5, int(near.sum()))    # in front of the near plane z = 0
     z = np.round(z * 2 ** 16) / 2 ** 16
     return np.concatenate([xy, z[..., None]], -1)
+
+
+def crossing_shares(win, W, H) -> tuple[float, float]:
+    """Shares of the triangles crossing a side of the viewport, and the near plane."""
+    x, y, z = win[..., 0], win[..., 1], win[..., 2]
+    out = (x < 0) | (x > W) | (y < 0) | (y > H)
+    return float((out.any(1) & ~out.all(1)).mean()), float(((z < 0).any(1) & ~(z < 0).all(1)).mean())
+
+
+def scene_rng(W: int, n: int):
+    """The same triangles in every process (the one-thread llvmpipe run is a subprocess)."""
+    return np.random.default_rng([12345, W, n])
 
 
 def window_scene(win, W, H):
@@ -111,35 +136,77 @@ void main() { colour = vec4(v_id, 0.0, 0.0, 1.0); }"""
         return draw, full, (vao, vbo, fbo)
 
 
+def gl_times(sizes, repeat: int) -> dict:
+    """llvmpipe's full and draw-only frame times (s) for each (W, n), in this process."""
+    gl = Llvmpipe()
+    out = {"renderer": gl.renderer()}
+    for W, n in sizes:
+        win = random_window_triangles(scene_rng(W, n), n, W, W)
+        draw, full, objs = gl.frame(win, W, W)
+        out[f"{W},{n}"] = (best(full, repeat), best(draw, repeat))
+        for o in objs:
+            o.release()
+    return out
+
+
+def gl_times_one_thread(sizes, repeat: int) -> dict | None:
+    """The same in a subprocess with LP_NUM_THREADS=1 (llvmpipe reads it when it loads)."""
+    import json
+    import os
+    import subprocess
+    env = dict(os.environ, LP_NUM_THREADS="1")
+    spec = json.dumps([list(s) for s in sizes])
+    run = subprocess.run([sys.executable, __file__, "--gl-only", spec, "--repeat", str(repeat)],
+                         env=env, capture_output=True, text=True, timeout=1800)
+    if run.returncode != 0:
+        print(f"llvmpipe on one thread failed: {run.stderr.strip()[-300:]}")
+        return None
+    return json.loads(run.stdout)
+
+
 def main(argv=None) -> int:
+    import json
+    import os
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="1k and 10k only")
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--gl-only", metavar="JSON", help=argparse.SUPPRESS)   # the one-thread subprocess
     args = ap.parse_args(argv)
-    rng = np.random.default_rng(12345)
-    try:
-        gl = Llvmpipe()
-        print(f"reference: {gl.renderer()}")
-    except Exception as err:   # noqa: BLE001
-        gl = None
-        print(f"reference: llvmpipe not available ({type(err).__name__}: {err}); ours only")
-    print(f"{'size':>9} {'N':>7} {'ours ms':>9} {'llvmpipe ms':>12} {'(draw only)':>12} {'ratio':>6}")
+    if args.gl_only:
+        print(json.dumps(gl_times([tuple(s) for s in json.loads(args.gl_only)], args.repeat)))
+        return 0
     ns = (1000, 10000) if args.quick else (1000, 10000, 100000)
-    for W in (512, 1024):
-        for n in ns:
-            win = random_window_triangles(rng, n, W, W)
-            scene = window_scene(win, W, W)
+    sizes = [(W, n) for W in (512, 1024) for n in ns]
+    try:
+        gl_all = gl_times(sizes, args.repeat)
+        gl_one = gl_times_one_thread(sizes, args.repeat)
+        print(f"reference: {gl_all['renderer']}, on all {os.cpu_count()} cores and on one thread")
+    except Exception as err:   # noqa: BLE001
+        gl_all = gl_one = None
+        print(f"reference: llvmpipe not available ({type(err).__name__}: {err}); ours only")
+    print(f"{'size':>9} {'N':>7} {'side %':>7} {'near %':>7} {'ours ms':>8} {'llvmpipe ms':>12} {'(draw)':>8} "
+          f"{'1 thread ms':>12} {'ratio':>6} {'ratio 1t':>9}")
+    for W, n in sizes:
+        win = random_window_triangles(scene_rng(W, n), n, W, W)
+        side, near = crossing_shares(win, W, W)
+        scene = window_scene(win, W, W)
+        with kernels.mode("compiled"):
             t_ours = best(lambda: render(scene, hidden="zbuffer", shading="flat", dtype=np.float32), args.repeat)
-            line = f"{W:>4}x{W:<4} {n:>7} {t_ours * 1e3:>9.1f}"
-            if gl is not None:
-                draw, full, objs = gl.frame(win, W, W)
-                t_gl = best(full, args.repeat)
-                t_draw = best(draw, args.repeat)
-                for o in objs:
-                    o.release()
-                line += f" {t_gl * 1e3:>12.1f} {t_draw * 1e3:>12.1f} {t_ours / t_gl:>6.2f}"
-            print(line, flush=True)
+        line = f"{W:>4}x{W:<4} {n:>7} {100 * side:>7.1f} {100 * near:>7.1f} {t_ours * 1e3:>8.1f}"
+        if gl_all is not None:
+            t_gl, t_draw = gl_all[f"{W},{n}"]
+            t_one = gl_one[f"{W},{n}"][0] if gl_one else float("nan")
+            line += (f" {t_gl * 1e3:>12.1f} {t_draw * 1e3:>8.1f} {t_one * 1e3:>12.1f} {t_ours / t_gl:>6.2f}"
+                     f" {t_ours / t_one:>9.2f}")
+        print(line, flush=True)
+    with kernels.mode("compiled"):
+        savings(args)
+    return 0
 
+
+def savings(args) -> None:
+    """What skipping saves (ours only, kernels compiled)."""
+    rng = np.random.default_rng(12345)
     print("\nsavings (ours):")
     sphere = Scene(uv_sphere(256, 128), Camera((0.0, 0.0, 3.0), (0, 0, 0), fov=45.0), size=(512, 512),
                    lights=(Light(1.0, direction=(1.0, 1.0, 2.0)),))
@@ -168,9 +235,11 @@ def main(argv=None) -> int:
     zbp = load_problem(ROOT / "problems" / "zbuffer-three-triangles-16.toml")
     t_skip = best(lambda: needs_picture(vec), args.repeat)
     t_fig = best(lambda: render(scene_from_problem(zbp)), args.repeat)
+    with kernels.mode("interpreted"):
+        t_fig_py = best(lambda: render(scene_from_problem(zbp)), args.repeat)
     print(f"  a question that needs no picture (vectors): {t_skip * 1e6:.1f} µs to decide, nothing rasterized "
-          f"(a problem figure, zbuffer-three-triangles-16: {t_fig * 1e3:.1f} ms)")
-    return 0
+          f"(a problem figure, zbuffer-three-triangles-16: {t_fig * 1e3:.1f} ms compiled, "
+          f"{t_fig_py * 1e3:.1f} ms interpreted)")
 
 
 if __name__ == "__main__":

@@ -455,17 +455,31 @@ def test_kernels_interpreted_and_compiled_give_the_same_frame(k):
         assert (x is None and y is None) or (x.dtype == y.dtype and np.array_equal(x, y)), name
 
 
-def test_small_work_is_interpreted_large_work_compiled():
+def test_kernels_are_interpreted_while_small_and_few_then_compiled():
+    """Tiered, as a JIT: the dispatch rule only (the compiled function stood in by a probe)."""
     from solver.raster import kernels
-    small = np.zeros((10, 4))
-    kernel = kernels.Kernel(lambda a: "interpreted", cost=len)
-    kernel._compiled = None
-    assert kernel(small) == "interpreted"
-    kernel._compiled = lambda a: "compiled"      # stands for numba's dispatcher
-    assert kernel(small) == "compiled"           # once compiled in this process, always used
-    fresh = kernels.Kernel(lambda a: "interpreted", cost=len)
-    fresh._compiled = lambda a: "compiled"
-    assert fresh(np.zeros(kernels.INTERPRET_BUDGET + 1)) == "compiled"
+
+    class Probe(kernels.Kernel):
+        @property
+        def compiled(self):
+            self._compiled = lambda n: "compiled"
+            return self._compiled
+
+    def probe():
+        return Probe(lambda n: "interpreted", cost=lambda n: n)
+
+    step = kernels.INTERPRET_BUDGET // 2
+    few = kernels.HOT // step
+    kernel = probe()
+    assert [kernel(step) for _ in range(few)] == ["interpreted"] * few
+    assert kernel(step) == "compiled"                          # hot: compiled, and it stays so
+    assert kernel(1) == "compiled"
+    assert probe()(kernels.INTERPRET_BUDGET) == "interpreted"
+    assert probe()(kernels.INTERPRET_BUDGET + 1) == "compiled"   # one large call
+    with kernels.mode("interpreted"):
+        assert kernel(10 ** 9) == "interpreted"
+    with kernels.mode("compiled"):
+        assert probe()(1) == "compiled"
     with pytest.raises(ValueError, match="kernel mode"):
         with kernels.mode("fast"):
             pass

@@ -52,14 +52,17 @@ _FREE = 1e18          # a bound that bounds nothing
 # --- one source, run compiled or interpreted ----------------------------------------------------
 #
 # Why two ways to run the same source: compiling these kernels takes seconds (about 2 s of JIT
-# on a cold cache), while a figure of five faces at 126 x 126 pixels is a few ten thousand loop
-# steps, which the interpreter runs in well under a tenth of a second. So a kernel call whose
-# work is small runs the Python function itself (numba is not even imported), and a large one
-# runs the compiled function; once a kernel is compiled in this process it is always used.
-# The source, the arithmetic and the results are the same either way (tests/test_raster.py
-# renders scenes both ways and compares every buffer bit for bit).
+# on a cold cache), while a figure of five faces at 256 x 256 pixels is about a hundred
+# thousand loop steps, which the interpreter runs in about a tenth of a second. So a kernel
+# runs tiered, as a JIT does: interpreted (numba is not even imported) while its calls are
+# small and few, compiled once one call is large or the interpreted ones add up (a long run:
+# many figures, a benchmark); once compiled in this process it is always used. The source,
+# the arithmetic and the results are the same either way (tests/test_raster.py renders scenes
+# both ways and compares every buffer bit for bit). Costs are in loop steps of about 1 µs
+# interpreted (each kernel's ``cost`` is scaled to that, measured on this machine).
 
-INTERPRET_BUDGET = 100_000    # loop steps a kernel call may take interpreted (about 0.05 s)
+INTERPRET_BUDGET = 150_000    # steps one interpreted call may take (about 0.1 s)
+HOT = 300_000                 # interpreted steps of one kernel after which it is compiled
 _MODE = contextvars.ContextVar("solver_raster_kernel_mode", default="auto")
 _NJIT = dict(nogil=True, error_model="numpy")
 _HELPERS: dict = {}           # name → (numba options, whether its globals are this module's)
@@ -94,20 +97,25 @@ _helper(inline=False, own_globals=False, name="_dot")(_dot)
 
 class Kernel:
     """A loop written once in (numba's subset of) Python: called interpreted when ``cost`` of
-    the arguments (about the number of loop steps) is within :data:`INTERPRET_BUDGET` and it is
-    not compiled yet, else compiled (numba, machine code cached on disk)."""
+    the arguments (loop steps) is within :data:`INTERPRET_BUDGET` and the kernel's interpreted
+    steps stay within :data:`HOT`, else compiled (numba, machine code cached on disk)."""
 
     def __init__(self, fn, cost):
         self.py_func = fn
         self._cost = cost
         self._compiled = None
+        self._spent = 0               # interpreted steps so far
         functools.update_wrapper(self, fn)
 
     def __call__(self, *args):
         how = _MODE.get()
         if how == "auto":
-            how = "compiled" if self._compiled is not None or self._cost(*args) > INTERPRET_BUDGET \
-                else "interpreted"
+            how = "compiled"
+            if self._compiled is None:
+                cost = self._cost(*args)
+                if cost <= INTERPRET_BUDGET and self._spent + cost <= HOT:
+                    how = "interpreted"
+                    self._spent += cost
         if how == "interpreted":
             return self.py_func(*args)
         return self.compiled(*args)
@@ -428,7 +436,7 @@ def _normal(points, a, b, c):
     return _cross((ax, ay, az), (bx, by, bz))
 
 
-@_kernel(cost=lambda points, faces, *rest: 2 * faces.size)
+@_kernel(cost=lambda points, faces, *rest: 6 * len(faces) + 2 * faces.size)
 def normals_cull(points, faces, counts, N, with_normals, mode, vec, to_eye, keep_edge_on, keep):
     """Face normals and the back-face decision in one pass over the faces.
 
@@ -485,7 +493,7 @@ def normals_cull(points, faces, counts, N, with_normals, mode, vec, to_eye, keep
     return N, keep
 
 
-@_kernel(cost=lambda points, matrix, out: out.size)
+@_kernel(cost=lambda points, matrix, out: 6 * len(points))
 def affine(points, matrix, out):
     """out = [points, 1] @ matrix.T, each entry as ((x·a + y·b) + z·c) + d."""
     R = matrix.shape[0]
@@ -498,7 +506,7 @@ def affine(points, matrix, out):
     return out
 
 
-@_kernel(cost=lambda hom, faces, planes, xyz: hom.shape[0] * planes.shape[0] + faces.size)
+@_kernel(cost=lambda hom, faces, planes, xyz: 2 * (hom.shape[0] * planes.shape[0] + faces.size))
 def clip_classify(hom, faces, planes, xyz):
     """Outcodes (a bit per plane: a·x + b·y + c·z + d·w < 0) of every vertex, then per face
     0: all its vertices inside, 1: crossing a plane, 2: all beyond one plane (padding −1
@@ -646,9 +654,50 @@ def clip_polygons(hom, var, faces, counts, status, planes, xyz0, face_ids):
     return xyz, var_out, faces_out, counts_out, ids_out
 
 
+@_kernel(cost=lambda xyz, faces, counts: 4 * faces.size)
+def fans(xyz, faces, counts):
+    """Fans from the first vertex of the polygons that turn one way only in window space
+    (x, y of ``xyz``; a triangle always does): the triangles (T × 3 vertex indices) polygon by
+    polygon in the order given, the polygon of each, and whether each polygon is convex (a
+    non-convex one gets no triangles here). The turn at vertex b between a and c is
+    (b − a) × (c − a), z component."""
+    P = faces.shape[0]
+    convex = np.ones(P, dtype=np.bool_)
+    T = 0
+    for p in range(P):
+        n = counts[p]
+        if n > 3:
+            pos = False
+            neg = False
+            for i in range(n):
+                a = faces[p, i - 1 if i > 0 else n - 1]
+                b = faces[p, i]
+                c = faces[p, i + 1 if i + 1 < n else 0]
+                turn = ((xyz[b, 0] - xyz[a, 0]) * (xyz[c, 1] - xyz[a, 1])
+                        - (xyz[b, 1] - xyz[a, 1]) * (xyz[c, 0] - xyz[a, 0]))
+                pos = pos or turn > 0
+                neg = neg or turn < 0
+            convex[p] = not (pos and neg)
+        if convex[p] and n >= 3:
+            T += n - 2
+    tri = np.empty((T, 3), dtype=np.int64)
+    owner = np.empty(T, dtype=np.int64)
+    t = 0
+    for p in range(P):
+        if not convex[p]:
+            continue
+        for k in range(1, counts[p] - 1):
+            tri[t, 0] = faces[p, 0]
+            tri[t, 1] = faces[p, k]
+            tri[t, 2] = faces[p, k + 1]
+            owner[t] = p
+            t += 1
+    return tri, owner, convex
+
+
 # --- write ---------------------------------------------------------------------------------------
 
-@_kernel(cost=lambda owner_tri, *rest: len(owner_tri))
+@_kernel(cost=lambda owner_tri, *rest: 2 * len(owner_tri))
 def write_per_polygon(owner_tri, tri_pid, poly_face, poly_value, image, owner, undefined):
     """The frame from one value per polygon (a flat shader): every pixel a triangle owns gets
     its polygon's value (0 and ``undefined`` when not finite) and mesh face; the others 0, −1
@@ -671,7 +720,7 @@ def write_per_polygon(owner_tri, tri_pid, poly_face, poly_value, image, owner, u
     return n
 
 
-@_kernel(cost=lambda vis, *rest: len(vis))
+@_kernel(cost=lambda vis, *rest: 2 * len(vis))
 def write_values(vis, values, face, image, owner, undefined):
     """image[vis] = values (0 and ``undefined`` where not finite), owner[vis] = face."""
     for m in range(len(vis)):

@@ -190,12 +190,12 @@ def triangulate(polys: Polygons) -> tuple[np.ndarray, np.ndarray]:
     P, K = faces.shape
     if K == 3:                                   # a mesh of triangles: nothing to do
         return faces.copy(), np.arange(P)
-    tris, owner = [], []
-    convex = _convex(polys)
-    for k in range(1, K - 1):
-        sel = (counts > k + 1) & convex
-        tris.append(np.stack([faces[sel, 0], faces[sel, k], faces[sel, k + 1]], axis=1))
-        owner.append(np.nonzero(sel)[0])
+    faces = np.ascontiguousarray(faces, dtype=np.int64)
+    tri, own, convex = kernels.fans(np.ascontiguousarray(polys.xyz, dtype=np.float64), faces,
+                                    np.ascontiguousarray(counts, dtype=np.int64))
+    if convex.all():                             # in the listed (drawing) order already
+        return tri, own
+    tris, owner = [tri], [own]
     for p in np.nonzero(~convex)[0]:
         from ..topics._polygon2d import triangulate as ear_clip
         ids = faces[p, :counts[p]]
@@ -208,34 +208,10 @@ def triangulate(polys: Polygons) -> tuple[np.ndarray, np.ndarray]:
         for t in pieces:
             tris.append(np.array([[where[t[0]], where[t[1]], where[t[2]]]]))
             owner.append(np.array([p]))
-    if not tris:
-        return np.zeros((0, 3), dtype=np.int64), np.zeros(0, dtype=np.int64)
     tri = np.vstack(tris).astype(np.int64)
     own = np.concatenate(owner).astype(np.int64)
     order = np.argsort(own, kind="stable")      # keep the listed (drawing) order of the faces
     return tri[order], own[order]
-
-
-def _convex(polys: Polygons) -> np.ndarray:
-    """Whether each polygon turns one way only in window space (triangles always do)."""
-    faces, counts = polys.faces, polys.counts
-    P, K = faces.shape
-    if K == 3:
-        return np.ones(P, dtype=bool)
-    xy = polys.xyz[:, :2]
-    pos = np.zeros(P, dtype=bool)
-    neg = np.zeros(P, dtype=bool)
-    for i in range(K):
-        n = np.maximum(counts, 1)
-        a = faces[np.arange(P), (i - 1) % n]
-        b = faces[np.arange(P), i % n]
-        c = faces[np.arange(P), (i + 1) % n]
-        A, B, C = xy[np.where(a < 0, 0, a)], xy[np.where(b < 0, 0, b)], xy[np.where(c < 0, 0, c)]
-        turn = (B[:, 0] - A[:, 0]) * (C[:, 1] - A[:, 1]) - (B[:, 1] - A[:, 1]) * (C[:, 0] - A[:, 0])
-        live = i < counts
-        pos |= live & (turn > 0)
-        neg |= live & (turn < 0)
-    return ~(pos & neg)
 
 
 # --- cover ----------------------------------------------------------------------------------
