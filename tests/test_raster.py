@@ -483,3 +483,13 @@ def test_kernels_are_interpreted_while_small_and_few_then_compiled():
     with pytest.raises(ValueError, match="kernel mode"):
         with kernels.mode("fast"):
             pass
+
+
+def test_kernels_compile_without_a_cache_when_no_folder_can_hold_one():
+    """numba finds no cache folder for a function with no source file (as for a package where
+    neither __pycache__ nor the user's cache directory is writable): compiled all the same."""
+    from solver.raster import kernels
+    ns = {}
+    exec(compile("def add_one(x):\n    return x + 1\n", "<no source file>", "exec"), ns)
+    compiled = kernels._njit(ns["add_one"], {})
+    assert compiled(41) == 42 and compiled.signatures
