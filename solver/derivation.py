@@ -14,6 +14,7 @@ input is undefined is itself undefined, with a reason that says which input.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
 
@@ -104,6 +105,29 @@ def _to_float_kind(x):
     return x
 
 
+@dataclass(frozen=True)
+class _FromExact:
+    """A step's value decided by the exact derivation ``step`` (its recording follows)."""
+
+    value: Any
+    step: "Derivation"
+
+
+def _copy(value):
+    """A new object equal to ``value`` (a tuple, a Table or a BoundedFloat)."""
+    if isinstance(value, BoundedFloat):
+        return BoundedFloat(value.v, value.e)
+    if isinstance(value, Table):
+        return Table(value, value.x0, value.y0)
+    return tuple(list(value))
+
+
+def _float_step(step: Step, trace: bool) -> Step:
+    """An exact run's step as the float path records it (plain floats)."""
+    inputs = {k: to_plain(_to_float_kind(v)) for k, v in step.inputs.items()} if trace else {}
+    return dataclasses.replace(step, inputs=inputs, value=to_plain(_to_float_kind(step.value)))
+
+
 class Derivation:
     """Named, memoized steps, computed in one arithmetic (exact or bounded float)."""
 
@@ -117,6 +141,15 @@ class Derivation:
         self.steps: dict[str, Step] = {}      # as recorded: plain floats in the float path
         self._live: dict[str, Any] = {}       # as computed: BoundedFloats keep their error bounds
         self.warnings: list[tuple[str, tuple]] = []
+        # A topic may decide one step exactly without re-running the whole problem: given a
+        # step name, ``exact_source`` computes it in an exact derivation and returns that
+        # derivation (None: not offered for this step, the whole exact run decides it).
+        self.exact_source: Callable[[str], "Derivation | None"] | None = None
+        # Float path only: which step computed a value (by identity), and which steps each
+        # step's inputs came from, so a step taken from the exact run brings the numbers it
+        # was computed from along (a verdict never sits beside float numbers that contradict it).
+        self._owner: dict[int, str] = {}
+        self._deps: dict[str, tuple[str, ...]] = {}
 
     def seed(self, base: "Derivation", names) -> None:
         """Take these steps, as computed, from another float run of the same problem."""
@@ -161,22 +194,59 @@ class Derivation:
             if bad is not None:
                 value = Undefined("depends_on_undefined", (bad, inputs[bad]))
             else:
-                value = self._compute(name, compute)
+                value = self._compute(name, compute, inputs)
+        exact_step = None
+        if isinstance(value, _FromExact):
+            value, exact_step = value.value, value.step
         if isinstance(value, Noted):
             value, note, note_params = value.value, value.note, value.params
+        if not self.arith.exact:
+            value = self._track(name, value, inputs)
         self._live[name] = value
         if not self.trace:
             inputs = {}
         elif not self.arith.exact:
             inputs = {k: to_plain(v) for k, v in inputs.items()}
         self.steps[name] = Step(name, rule, inputs, to_plain(value), dict(params or {}), note, note_params, substituted)
+        if exact_step is not None:
+            self._adopt(name, exact_step)
         return value
+
+    # float path: where a value came from ---------------------------------------------------
+    def _track(self, name: str, value, inputs: Mapping[str, Any]):
+        """Record which steps ``name`` was computed from, and own its value (a value already
+        owned by another step, passed through unchanged, is copied so it has one owner)."""
+        owner = self._owner
+        deps = tuple(dict.fromkeys(o for o in (owner.get(id(v)) for v in inputs.values()) if o is not None))
+        if deps:
+            self._deps[name] = deps
+        if isinstance(value, (tuple, BoundedFloat)):
+            if id(value) in owner:
+                value = _copy(value)
+            owner[id(value)] = name
+        return value
+
+    def _adopt(self, name: str, source: "Derivation") -> None:
+        """``name`` was decided by the exact derivation ``source``: record it, and every step
+        it was computed from, with the exact run's inputs and values (as floats)."""
+        todo, seen = [name], set()
+        while todo:
+            n = todo.pop()
+            if n in seen:
+                continue
+            seen.add(n)
+            twin = source.steps.get(n)
+            if twin is not None and n not in self.substitute:
+                self.steps[n] = _float_step(twin, self.trace)
+            todo.extend(self._deps.get(n, ()))
 
     def decide(self, name: str, compute: Callable[[], Any]):
         """A decision made with comparisons (so exact in both paths), not printed as a step."""
         if name in self._live:
             return self._live[name]
         value = self._compute(name, compute)
+        if isinstance(value, _FromExact):
+            value = value.value
         self._live[name] = value
         self.steps[name] = Step(name, "decision", {}, value, internal=True)
         return value
@@ -188,12 +258,13 @@ class Derivation:
             return self.arith.num(v)
         return v
 
-    def _compute(self, name: str, compute: Callable[[], Any]):
+    def _compute(self, name: str, compute: Callable[[], Any], inputs: Mapping[str, Any] | None = None):
         try:
             value = compute()
             if self.arith.exact:
                 value = Noted(_tidy(value.value), value.note, value.params) if isinstance(value, Noted) else _tidy(value)
-            elif loose(value.value if isinstance(value, Noted) else value) and self._exact_twin_factory:
+            elif loose(value.value if isinstance(value, Noted) else value) and (
+                    self._exact_twin_factory or self.exact_source):
                 return self._from_exact_twin(name)
             return value
         except DegenerateGeometry as err:
@@ -201,19 +272,30 @@ class Derivation:
         except Uncertain:
             return self._from_exact_twin(name)
 
-    def _from_exact_twin(self, name: str):
-        """A float decision too close to call: take this step from the exact run."""
+    def _exact_run_for(self, name: str) -> "Derivation":
+        """The exact derivation that decides ``name``: the topic's own for this one step when
+        it offers one, else an exact run of the whole problem (made once)."""
+        if self.exact_source is not None:
+            source = self.exact_source(name)
+            if source is not None:
+                return source
         if self._exact_twin_factory is None:
             raise RuntimeError(f"step {name}: exact arithmetic cannot be uncertain")
         if self._twin is None:
             self._twin = self._exact_twin_factory()
-        twin_step = self._twin.steps.get(name)
+        return self._twin
+
+    def _from_exact_twin(self, name: str):
+        """A float decision too close to call (or a float value too loose): take this step
+        from an exact run, with the numbers it was computed from (see :meth:`_adopt`)."""
+        source = self._exact_run_for(name)
+        twin_step = source.steps.get(name)
         if twin_step is None:
             raise RuntimeError(f"step {name} is missing from the exact run")
         value = _to_float_kind(twin_step.value)
         if twin_step.note:
-            return Noted(value, twin_step.note, twin_step.note_params)
-        return value
+            value = Noted(value, twin_step.note, twin_step.note_params)
+        return _FromExact(value, source)
 
     def warnings_from_exact(self, *codes: str) -> None:
         """A warning check too close to call in floats: copy the exact run's verdict."""

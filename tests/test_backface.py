@@ -592,3 +592,38 @@ def test_single_triangle_outward_float_matches_exact():
     ex, fl = solve(p), solve(p, exact=False)
     assert val(fl, "flipped") == val(ex, "flipped") == []
     assert val(fl, "faces.ABC.status") == val(ex, "faces.ABC.status") == "visible"
+
+
+# --- float worked solutions agree with their verdicts near zero (issue 12) ---------------------
+
+def _float_text(problem) -> str:
+    from solver.report.text import render_text
+    return render_text(solve(problem, exact=False), "en")
+
+
+def test_float_solution_near_zero_dot_shows_the_exact_numbers():
+    # A = 0, B = (1, −1, 0), C = (0, 1, −1): N = AB × AC = (1, 1, 1). P = (0.7, 0.1, −4/5 + 10⁻²⁰):
+    # V·N = 0.7 + 0.1 − 0.8 + 10⁻²⁰ = 10⁻²⁰ > 0, visible. In floats 0.7 + 0.1 − 0.8 = −1.11e-16,
+    # a sign the bound cannot trust: the verdict and the V·N shown with it both come from the exact run.
+    p = make(points={"A": (0, 0, 0), "B": (1, -1, 0), "C": (0, 1, -1)}, faces=["ABC"],
+             eye=("0.7", "0.1", "-4/5 + 1e-20"))
+    s = solve(p, exact=False)
+    assert s.value("faces.ABC.status") == "visible"
+    assert s.value("faces.ABC.VdotN") == 1e-20
+    assert s.step("faces.ABC.status").inputs["V·N"] == 1e-20
+    text = _float_text(p)
+    assert "1e-20 > 0" in text and "e-16" not in text
+
+
+def test_float_solution_near_zero_normal_shows_the_exact_normal():
+    # A = 0, B = (1, 1, 1), C = (1, 1 + 10⁻¹⁷, 1): N = AB × AC = (1·1 − 1·(1 + 10⁻¹⁷), 1·1 − 1·1,
+    # 1·(1 + 10⁻¹⁷) − 1·1) = (−10⁻¹⁷, 0, 10⁻¹⁷); eye (0, 0, 1): V = (0, 0, 1), V·N = 10⁻¹⁷ > 0, visible.
+    # In floats 1 + 10⁻¹⁷ rounds to 1 and N to (0, 0, 0): the normal shown is the exact one.
+    p = make(points={"A": (0, 0, 0), "B": (1, 1, 1), "C": (1, "1 + 1e-17", 1)}, faces=["ABC"], eye=(0, 0, 1))
+    s = solve(p, exact=False)
+    assert s.value("faces.ABC.status") == "visible"
+    assert s.value("faces.ABC.N") == (-1e-17, 0.0, 1e-17)
+    assert s.value("faces.ABC.VdotN") == 1e-17
+    assert s.step("faces.ABC.VdotN").inputs["N"] == (-1e-17, 0.0, 1e-17)
+    text = _float_text(p)
+    assert "N = (0, 0, 0)" not in text and "1e-17 > 0" in text
