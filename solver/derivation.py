@@ -59,7 +59,7 @@ class Noted:
     params: tuple = ()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Step:
     name: str
     rule: str
@@ -217,9 +217,13 @@ class Derivation:
         """Record which steps ``name`` was computed from, and own its value (a value already
         owned by another step, passed through unchanged, is copied so it has one owner)."""
         owner = self._owner
-        deps = tuple(dict.fromkeys(o for o in (owner.get(id(v)) for v in inputs.values()) if o is not None))
+        deps = []
+        for v in inputs.values():
+            o = owner.get(id(v))
+            if o is not None and o not in deps:
+                deps.append(o)
         if deps:
-            self._deps[name] = deps
+            self._deps[name] = tuple(deps)
         if isinstance(value, (tuple, BoundedFloat)):
             if id(value) in owner:
                 value = _copy(value)

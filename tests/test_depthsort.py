@@ -320,3 +320,49 @@ def test_random_triangles_paint_correctly(scene):
     assert floats.value("draw_order") == order
     assert floats.value("tests") == exact.value("tests")
     assert floats.value("acceptable") == exact.value("acceptable")
+
+
+# --- scale (issue 12): no recursion on the number of polygons, exact per decision -----------------
+
+def test_orders_and_cycles_of_thousands_of_names_need_no_recursion():
+    names = [f"n{i}" for i in range(3000)]
+    # no constraints: the first orders in lexicographic order of the listed names permute the last three
+    first = list(ds._orders(names, [], limit=3))
+    assert first[0] == names
+    assert first[1] == names[:-2] + ["n2999", "n2998"]
+    assert first[2] == names[:-3] + ["n2998", "n2997", "n2999"]
+    chain = [(a, b) for a, b in zip(names, names[1:])]          # n0 < n1 < … < n2999: one order
+    assert list(ds._orders(names, chain)) == [names]
+    before = {b: {a} for a, b in chain}
+    before["n0"] = set()
+    assert ds._find_cycle(names, before) is None
+    before["n0"] = {"n2999"}                                      # n2999 before n0 closes the loop
+    assert ds._find_cycle(names, before) == names + ["n0"]
+
+
+def test_a_thousand_polygons_solve_without_recursion_error():
+    # A row of 1000 tilted triangles, T_i over x ∈ [3i, 3i + 2] (no two overlap), z = 1000 − i at
+    # two vertices and 1001 − i at the third: keys decrease with i, so the key order T0, T1, … is
+    # drawn as it is, every pair settled by depth alone, and any order paints correctly (no
+    # constraints; the listing of orders once recursed 1000 deep and died after 107 s).
+    import time
+    n = 1000
+    tris = {f"T{i}": [[3 * i, 0, n - i], [3 * i + 2, 0, n - i], [3 * i, 2, n - i + 1]] for i in range(n)}
+    t0 = time.perf_counter()
+    s = solve(make(tris), exact=False)
+    assert time.perf_counter() - t0 < 300            # a guard against a hang, not a speed check (bench/)
+    names = [f"T{i}" for i in range(n)]
+    assert s.value("draw_order") == names
+    assert s.value("acceptable") == [] and s.step("acceptable").note_params[0] == "many"
+
+
+def test_float_tie_is_decided_exactly_for_that_step_only():
+    # Keys (1 + 1 + 2)/3 = 4/3 and (0 + 2 + 2)/3 = 4/3: a tie floats cannot tell (4/3 is rounded),
+    # so the step "sorted" is decided exactly (ties keep the listed order: P, Q), and no exact run
+    # of the whole problem is made.
+    from solver.solve import derive
+    p = make({"P": [[0, 0, 1], [4, 0, 1], [0, 4, 2]], "Q": [[10, 0, 0], [14, 0, 2], [10, 4, 2]]})
+    d = derive(p)
+    assert d.steps["sorted"].value == ["P", "Q"] and d.steps["sorted"].note == "ds_key_ties"
+    assert d._twin is None
+    assert d.steps["draw_order"].value == ["P", "Q"]

@@ -36,6 +36,7 @@ the names of ``draw_order``; every order of those names respecting them paints c
 from __future__ import annotations
 
 import re
+from fractions import Fraction
 from typing import Iterator
 
 import sympy as sp
@@ -203,6 +204,7 @@ class _DepthSort:
         self.on = {S: tuple(frozenset((S,)) for _ in vs) for S, vs in gv["polygons"].items()}
         self.kind = problem.conventions["sort_key"]
         self.records: list[str] = []
+        self._recorded: set[str] = set()
         self.split_records: list[str] = []
         self.start: list[str] | None = None
         self.drawn: list[str] | None = None
@@ -211,6 +213,7 @@ class _DepthSort:
         self._cuts: dict = {}
         self._planes: dict = {}
         self._gaps: dict = {}
+        self._boxes: dict = {}
 
     def _n(self) -> int:
         self._count += 1
@@ -218,6 +221,8 @@ class _DepthSort:
 
     # per polygon ------------------------------------------------------------------
     def ext(self, S):
+        if self.d.has(f"ext.{S}"):          # asked for at every pair: skip building its inputs
+            return self.d.value(f"ext.{S}")
         vs = self.verts[S]
         k = len(vs)
 
@@ -397,7 +402,8 @@ class _DepthSort:
                   "front": f"{Q} in front of plane of {P}", "projection": "projections disjoint",
                   "reorder": f"{Q} moved before {P}", "split": "split"}[code]
         rec = f"{P},{Q}: {phrase}"
-        if rec not in self.records:
+        if rec not in self._recorded:
+            self._recorded.add(rec)
             self.records.append(rec)
 
     # splitting -----------------------------------------------------------------------
@@ -473,15 +479,51 @@ class _DepthSort:
                                          if U != V and (U, V) not in ((P, Q), (Q, P))]
         candidates.sort(key=lambda uv: not self.convex[uv[0]])      # convex polygons first (stable)
         for U, V in candidates:
-            s = self.side(U, V)
-
-            def compute(s=s):
-                signs = [p2.sign(x) for x in s]
-                return _YES if (1 in signs and -1 in signs) else _NO
-            if self.d.step(f"straddle.{U}|{V}", "ds_straddle", compute, inputs={"s": s},
-                           params={"U": U, "V": V}) == _YES:
+            if self.straddle(U, V) == _YES:
                 return (U, V)
         return None
+
+    def straddle(self, U, V):
+        """Does U have vertices on both sides of V's plane?"""
+        s = self.side(U, V)
+
+        def compute():
+            signs = [p2.sign(x) for x in s]
+            return _YES if (1 in signs and -1 in signs) else _NO
+        return self.d.step(f"straddle.{U}|{V}", "ds_straddle", compute, inputs={"s": s},
+                           params={"U": U, "V": V})
+
+    # the float path's exact decisions --------------------------------------------------
+    def exact_companion(self) -> "_DepthSort":
+        """An exact twin of this float run sharing its list state (pieces, roots, on-plane
+        sets, exact cuts), so a float decision too close to call is made exactly for that
+        one step, not by solving the whole problem again."""
+        from ..arith import Exact
+        from ..derivation import Derivation
+        twin = _DepthSort(self.p, Derivation(Exact, trace=self.d.trace))
+        twin.verts = twin.exact_verts = self.exact_verts
+        twin.convex, twin.root, twin.on = self.convex, self.root, self.on
+        twin._cuts, twin._gaps, twin._boxes = self._cuts, self._gaps, self._boxes
+        return twin
+
+    def exact_step(self, name: str):
+        """Compute the step ``name`` in this (exact) run; its derivation, or None for a step
+        that is not a single comparison (the whole exact run decides those)."""
+        head, _, rest = name.partition(".")
+        P, _, Q = rest.partition("|")
+        pair_steps = {"z": self.z_check, "t1": lambda P, Q: self._extent_test(P, Q, 0, "1"),
+                      "t2": lambda P, Q: self._extent_test(P, Q, 1, "2"), "t3": self.test3, "t4": self.test4,
+                      "t3r": self.test3r, "t4r": self.test4r, "t5": self.test5, "side": self.side,
+                      "straddle": self.straddle}
+        if head == "sorted" and not rest:
+            self.sorted()
+        elif head in ("key", "ext", "plane") and rest and not Q:
+            {"key": self.key, "ext": self.ext, "plane": self.plane}[head](rest)
+        elif head in pair_steps and Q:
+            pair_steps[head](P, Q)
+        else:
+            return None
+        return self.d
 
     # the list ------------------------------------------------------------------------
     def run(self):
@@ -586,12 +628,18 @@ class _DepthSort:
         """
         if (A, B) in self._gaps:
             return self._gaps[(A, B)]
-        exact = lambda S: tuple((v[0], v[1]) for v in self.exact_verts[S])  # noqa: E731
-        regions = p2.overlap_regions(exact(A), exact(B), self.convex[A], self.convex[B])
-        if not regions:
+        if self._boxes_apart(A, B):
             self._gaps[(A, B)] = (None, None)
             return None, None
         pa, pb = (tuple(c * pl[2] for c in pl[1]) for pl in (self._plane_of(self.root[A]), self._plane_of(self.root[B])))
+        projections = [tuple((v[0], v[1]) for v in self.exact_verts[S]) for S in (A, B)]
+        rational = _as_fractions([projections, pa, pb])    # the same exact numbers, ~20x faster
+        if rational is not None:
+            projections, pa, pb = rational
+        regions = p2.overlap_regions(*projections, self.convex[A], self.convex[B])
+        if not regions:
+            self._gaps[(A, B)] = (None, None)
+            return None, None
 
         def z(pl, q):
             return -(pl[0] * q[0] + pl[1] * q[1] + pl[3]) / pl[2]
@@ -614,20 +662,53 @@ class _DepthSort:
                         found[slot] = (w, z(pa, w), z(pb, w))
             if found[0] is not None and found[1] is not None:
                 break
+        found = [_as_sympy(f) for f in found]
         self._gaps[(A, B)] = (found[0], found[1])
         return found[0], found[1]
+
+    def _box(self, S):
+        """The x and y ranges of S's projection in floats, widened by far more than their
+        rounding (a filter: boxes apart by this margin are apart exactly)."""
+        if S not in self._boxes:
+            xs = [float(v[0]) for v in self.exact_verts[S]]
+            ys = [float(v[1]) for v in self.exact_verts[S]]
+            pad = 1e-9 * max(1.0, *map(abs, xs), *map(abs, ys))
+            self._boxes[S] = (min(xs) - pad, max(xs) + pad, min(ys) - pad, max(ys) + pad)
+        return self._boxes[S]
+
+    def _overlapping_pairs(self, names) -> list[tuple[str, str]]:
+        """The pairs (names[i], names[j]), i < j, in that order, whose projections' bounding
+        boxes meet: the only pairs whose interiors can overlap (a sweep along x, so a scene
+        of many small polygons costs far less than every pair)."""
+        at = {name: i for i, name in enumerate(names)}
+        by_left = sorted(names, key=lambda S: self._box(S)[0])
+        later: dict[str, list[str]] = {S: [] for S in names}
+        open_boxes: list[str] = []
+        for S in by_left:
+            left = self._box(S)[0]
+            open_boxes = [T for T in open_boxes if self._box(T)[1] >= left]
+            for T in open_boxes:
+                if not self._boxes_apart(S, T):
+                    A, B = (S, T) if at[S] < at[T] else (T, S)
+                    later[A].append(B)
+            open_boxes.append(S)
+        return [(A, B) for A in names for B in sorted(later[A], key=at.__getitem__)]
+
+    def _boxes_apart(self, A, B) -> bool:
+        """The projections' bounding boxes are disjoint (so the interiors cannot overlap)."""
+        a, b = self._box(A), self._box(B)
+        return a[1] < b[0] or b[1] < a[0] or a[3] < b[2] or b[3] < a[2]
 
     def key_check(self):
         """Is the key order a correct painting order? If not, is any order of the given polygons correct?"""
         start = self.start
 
         def compute():
-            for i, A in enumerate(start):
-                for B in start[i + 1:]:
-                    nearer, _ = self._depth_gap(A, B)
-                    if nearer is not None:
-                        w, za, zb = nearer
-                        return Noted(_NO, "ds_key_wrong", (A, B, _point_text(w), _num_text(za), _num_text(zb)))
+            for A, B in self._overlapping_pairs(start):
+                nearer, _ = self._depth_gap(A, B)
+                if nearer is not None:
+                    w, za, zb = nearer
+                    return Noted(_NO, "ds_key_wrong", (A, B, _point_text(w), _num_text(za), _num_text(zb)))
             return Noted(_YES, "ds_key_right")
         verdict = self.d.step("key_order", "ds_key_check", compute, inputs={"sorted": start})
         if verdict != _NO:
@@ -635,13 +716,12 @@ class _DepthSort:
 
         def any_order():
             before = {A: set() for A in start}       # before[A]: the polygons that must be drawn before A
-            for i, A in enumerate(start):
-                for B in start[i + 1:]:
-                    nearer, farther = self._depth_gap(A, B)
-                    if nearer is not None:
-                        before[A].add(B)
-                    if farther is not None:
-                        before[B].add(A)
+            for A, B in self._overlapping_pairs(start):
+                nearer, farther = self._depth_gap(A, B)
+                if nearer is not None:
+                    before[A].add(B)
+                if farther is not None:
+                    before[B].add(A)
             cycle = _find_cycle(start, before)
             if cycle:
                 return Noted(_NO, "ds_no_order", (" → ".join(cycle),))
@@ -657,26 +737,30 @@ class _DepthSort:
 
         def compute():
             n = len(drawn)
-            before = [[False] * n for _ in range(n)]
-            for i in range(n):
-                for j in range(i + 1, n):
-                    nearer, farther = self._depth_gap(drawn[i], drawn[j])
-                    if nearer is not None:
-                        if self.p.conventions.get("mistake"):   # a wrong rule's order may be wrong
-                            raise DegenerateGeometry("ds_wrong_rule_order")
-                        raise RuntimeError(f"depth sort: {drawn[i]} is drawn before {drawn[j]} but hides it")
-                    before[i][j] = farther is not None
-            for k in range(n):                     # transitive closure (Warshall)
-                for i in range(n):
-                    if before[i][k]:
-                        for j in range(n):
-                            if before[k][j]:
-                                before[i][j] = True
-            pairs = [f"{drawn[i]} < {drawn[j]}" for i in range(n) for j in range(n) if before[i][j]]
-            count = _count_orders(drawn, [(drawn[i], drawn[j]) for i in range(n) for j in range(n) if before[i][j]])
+            after = [0] * n        # bit j of after[i]: drawn[i] must be drawn before drawn[j]
+            at = {name: i for i, name in enumerate(drawn)}
+            for A, B in self._overlapping_pairs(drawn):
+                i, j = at[A], at[B]
+                nearer, farther = self._depth_gap(A, B)
+                if nearer is not None:
+                    if self.p.conventions.get("mistake"):   # a wrong rule's order may be wrong
+                        raise DegenerateGeometry("ds_wrong_rule_order")
+                    raise RuntimeError(f"depth sort: {drawn[i]} is drawn before {drawn[j]} but hides it")
+                if farther is not None:
+                    after[i] |= 1 << j
+            for i in reversed(range(n)):   # transitive closure: edges go forward, so later rows are closed first
+                row, closed = after[i], after[i]
+                while row:
+                    j = row.bit_length() - 1
+                    row &= ~(1 << j)
+                    closed |= after[j]
+                after[i] = closed
+            order_pairs = [(drawn[i], drawn[j]) for i in range(n) for j in _bits(after[i])]
+            pairs = [f"{a} < {b}" for a, b in order_pairs]
+            count = _count_orders(drawn, order_pairs)
             if count == 1:
                 return Noted(pairs, "ds_unique_order")
-            shown = list(_orders(drawn, _parse_pairs(pairs), limit=7))
+            shown = list(_orders(drawn, order_pairs, limit=7))
             listing = " | ".join(", ".join(o) for o in shown[:6]) + (" | …" if len(shown) > 6 else "")
             return Noted(pairs, "ds_orders", (str(count) if count is not None else "many", listing))
         return self.d.step("acceptable", "ds_acceptable", compute, inputs={"draw_order": drawn})
@@ -684,6 +768,14 @@ class _DepthSort:
 
 def solve_parts(problem, d, wanted) -> None:
     s = _DepthSort(problem, d)
+    if not d.arith.exact:
+        companion = []          # made at the first float decision too close to call
+
+        def exact_source(name):
+            if not companion:
+                companion.append(s.exact_companion())
+            return companion[0].exact_step(name)
+        d.exact_source = exact_source
     for S in problem.given["edge_on"]:
         d.warn("ds_edge_on", S)
     wanted = list(wanted)
@@ -711,31 +803,60 @@ def solve_parts(problem, d, wanted) -> None:
         s.acceptable()
 
 
-def _find_cycle(names, before) -> list[str] | None:
-    """A cycle a → b → … → a where each must be drawn before the next, or None."""
-    after = {n: [m for m in names if n in before[m]] for n in names}
-    state: dict[str, int] = {}
-    path: list[str] = []
-
-    def visit(n):
-        state[n] = 1
-        path.append(n)
-        for m in after[n]:
-            if state.get(m) == 1:
-                return path[path.index(m):] + [m]
-            if m not in state:
-                found = visit(m)
-                if found:
-                    return found
-        path.pop()
-        state[n] = 2
-        return None
-    for n in names:
-        if n not in state:
-            found = visit(n)
-            if found:
-                return found
+def _as_fractions(x):
+    """``x`` (nested tuples and lists of sympy numbers) with every number a Fraction, or None
+    when one is not rational."""
+    if isinstance(x, (tuple, list)):
+        out = [_as_fractions(c) for c in x]
+        return None if any(c is None for c in out) else type(x)(out)
+    if isinstance(x, sp.Rational):
+        return Fraction(int(x.p), int(x.q))
     return None
+
+
+def _as_sympy(x):
+    """Fractions (in nested tuples) back to sympy Rationals; anything else unchanged."""
+    if isinstance(x, tuple):
+        return tuple(_as_sympy(c) for c in x)
+    if isinstance(x, Fraction):
+        return sp.Rational(x.numerator, x.denominator)
+    return x
+
+
+def _find_cycle(names, before) -> list[str] | None:
+    """A cycle a → b → … → a where each must be drawn before the next, or None.
+
+    Depth-first search with an explicit stack (no recursion: any number of polygons)."""
+    after = {n: [] for n in names}
+    for m in names:
+        for n in before[m]:
+            after[n].append(m)
+    state: dict[str, int] = {}            # 1 on the current path, 2 done
+    for root in names:
+        if root in state:
+            continue
+        path, stack = [root], [iter(after[root])]
+        state[root] = 1
+        while stack:
+            m = next(stack[-1], None)
+            if m is None:
+                stack.pop()
+                state[path.pop()] = 2
+            elif state.get(m) == 1:
+                return path[path.index(m):] + [m]
+            elif m not in state:
+                state[m] = 1
+                path.append(m)
+                stack.append(iter(after[m]))
+    return None
+
+
+def _bits(mask: int):
+    """The positions of the set bits of ``mask``, lowest first."""
+    while mask:
+        low = mask & -mask
+        yield low.bit_length() - 1
+        mask ^= low
 
 
 # --- for graders: the acceptable orders ----------------------------------------------------
@@ -807,27 +928,49 @@ def pieces(solution) -> dict[str, tuple]:
 
 
 def _orders(names, pairs, limit=None) -> Iterator[list[str]]:
-    preds = {n: {a for a, b in pairs if b == n} for n in names}
-    out: list[str] = []
+    """The topological orders of ``names`` under ``pairs`` (a before b), in lexicographic
+    order of the listed names. Depth-first with an explicit stack: no recursion on the
+    number of names."""
+    names = list(names)
+    index = {n: i for i, n in enumerate(names)}
+    missing = [0] * len(names)           # how many predecessors of each name are not placed yet
+    succs: list[list[int]] = [[] for _ in names]
+    for a, b in set(pairs):
+        missing[index[b]] += 1
+        succs[index[a]].append(index[b])
+    out: list[int] = []
+    placed = [False] * len(names)
+    choices = [0]                        # choices[k]: the next candidate index for position k
     emitted = 0
-
-    def walk():
-        nonlocal emitted
-        if limit is not None and emitted >= limit:
-            return
-        if len(out) == len(names):
+    while choices and (limit is None or emitted < limit):
+        k = len(out)
+        if k == len(names):
             emitted += 1
-            yield list(out)
-            return
-        placed = set(out)
-        for n in names:
-            if n not in placed and preds[n] <= placed:
-                out.append(n)
-                yield from walk()
-                out.pop()
-                if limit is not None and emitted >= limit:
-                    return
-    return walk()
+            yield [names[i] for i in out]
+            choices.pop()
+            _unplace(out, placed, missing, succs)
+            continue
+        i = choices[-1]
+        while i < len(names) and (placed[i] or missing[i]):
+            i += 1
+        if i == len(names):              # no candidate left here: undo the previous position
+            choices.pop()
+            if out:
+                _unplace(out, placed, missing, succs)
+            continue
+        choices[-1] = i + 1
+        out.append(i)
+        placed[i] = True
+        for j in succs[i]:
+            missing[j] -= 1
+        choices.append(0)
+
+
+def _unplace(out, placed, missing, succs) -> None:
+    i = out.pop()
+    placed[i] = False
+    for j in succs[i]:
+        missing[j] += 1
 
 
 def _count_orders(names, pairs) -> int | None:
