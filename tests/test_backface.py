@@ -627,3 +627,14 @@ def test_float_solution_near_zero_normal_shows_the_exact_normal():
     assert s.step("faces.ABC.VdotN").inputs["N"] == (-1e-17, 0.0, 1e-17)
     text = _float_text(p)
     assert "N = (0, 0, 0)" not in text and "1e-17 > 0" in text
+
+
+def test_json_answers_nest_face_names_holding_dots():
+    # Unit cube seen from (5, 5, 5): the face named "x=1.0" (X, XY, XYZ, XZ) has N = (0,1,0) × (0,1,1)
+    # = (1·1 − 0·1, −(0·1 − 0·0), 0·1 − 1·0) = (1, 0, 0), V = P − X = (4, 5, 5), V·N = 4: visible.
+    from solver.report.jsonout import to_json
+    faces = {("x=1.0" if k == "x=1" else k): v for k, v in CUBE_FACES.items()}
+    answers = to_json(solve(make(points=CUBE, faces=faces, eye=(5, 5, 5))))["answers"]
+    assert answers["faces"]["x=1.0"]["N"]["exact"] == "(1, 0, 0)"
+    assert answers["faces"]["x=1.0"]["VdotN"]["exact"] == "4"
+    assert answers["faces"]["x=1.0"]["status"]["value"] == "visible"

@@ -238,3 +238,13 @@ def test_mesh_vertex_on_no_face():
 def test_bilinear_point_outside(point):
     sol = solve(make_problem({**SEED, "point": point}, {"interpolation": "bilinear"}))
     assert isinstance(sol.value("I"), Undefined)
+
+
+def test_json_answers_nest_every_level_with_dotted_point_names():
+    # Seed rectangle, points "P.1" (1/2, 1/2) → I = 23/4 with ends 0 (I = 6) and 1 (I = 11/2),
+    # and "Q" (1/4, 3/4) → 75/16: each level of a part's name is one level of the JSON answers.
+    from solver.report.jsonout import to_json
+    p = make_problem({"polygon": RECT, "intensities": SEED_I, "points": {"P.1": [0.5, 0.5], "Q": [0.25, 0.75]}})
+    answers = to_json(solve(p))["answers"]
+    assert answers["I"]["P.1"]["exact"] == "23/4" and answers["I"]["Q"]["exact"] == "75/16"
+    assert answers["left"]["x"]["P.1"]["exact"] == "0" and answers["right"]["I"]["P.1"]["exact"] == "11/2"

@@ -258,7 +258,7 @@ def test_text_and_json_render_in_both_languages():
     assert "vùng đệm sâu" in render_text(sol, "vi")
     doc = to_json(sol)
     assert doc["answers"]["depth"]["value"] == [[5.0, 4.5, 4.0, 3.5]]
-    assert doc["answers"]["z"]["S.1,1"]["exact"] == "9/2"
+    assert doc["answers"]["z"]["S"]["1,1"]["exact"] == "9/2"
     sol = solve(problem(TWO_SQUARES))
     assert to_json(sol)["answers"]["depth"]["value"][0][3] == "max"
 
@@ -403,3 +403,23 @@ def test_no_state_is_carried_between_solves():
     a, b = solve(problem(SHARED_EDGE)), solve(problem(SHARED_EDGE))
     assert [s.value for s in a.steps] == [s.value for s in b.steps]
     assert a.warnings == b.warnings
+
+
+# --- JSON answers nest every level; a pixel is keyed as the problem wrote it (issue 12) -----------
+
+def test_json_answers_nest_every_level_and_keep_pixels_as_written():
+    # x + 2y + 2z − 12 = 0; pixels written 0.25 (a TOML float, exactly 1/4),
+    # "1/2" (a string) and 1: z(1/4, 1) = −(1/4 + 2 − 12)/2 = 39/8, z(1, 1/2) = −(1 + 1 − 12)/2 = 5.
+    sol = solve(problem('planes = { S = { A = 1, B = 2, C = 2, D = -12 } }\npixels = [[0.25, 1], [1, "1/2"]]'))
+    assert "z.S.0.25,1" in sol.answers and "visible.1,1/2" in sol.answers
+    answers = to_json(sol)["answers"]
+    assert answers["z"]["S"]["0.25,1"]["exact"] == "39/8"
+    assert answers["z"]["S"]["1,1/2"]["exact"] == "5"
+    assert answers["visible"]["0.25,1"]["value"] == "S"
+    assert answers["plane"]["S"]["value"] == [1.0, 2.0, 2.0, -12.0]
+    assert answers["dzdx"]["S"]["exact"] == "-1/2"
+
+
+def test_the_same_pixel_written_two_ways_is_refused():
+    with pytest.raises(ProblemError, match="listed twice"):
+        problem('planes = { S = { A = 1, B = 2, C = 2, D = -12 } }\npixels = [[0.25, 1], ["1/4", 1]]')

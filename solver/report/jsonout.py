@@ -3,18 +3,19 @@
 from __future__ import annotations
 
 from ..solve import Solution
+from ..topics import part_path
 from .format import json_leaf
 from .wording import warning_text
 
 
-def nest(answers: dict) -> dict:
-    """{"faces.AED.VdotN": leaf} → {"faces": {"AED": {"VdotN": leaf}}}."""
+def nest(answers: dict, path=lambda part: tuple(part.split("."))) -> dict:
+    """One level per level of a part's name: {"faces.AED.VdotN": leaf} →
+    {"faces": {"AED": {"VdotN": leaf}}}, {"z.S.0.25,3": leaf} → {"z": {"S": {"0.25,3": leaf}}}.
+
+    ``path`` gives a part's levels (the topic's, which keeps names holding a dot whole)."""
     out: dict = {}
     for part, leaf in answers.items():
-        keys = part.split(".")
-        if part.startswith(("faces.", "z.", "visible.", "key.")) and len(keys) > 2:
-            # face and pixel names may contain dots ("x=1.5", "z.S1.0,1"): keep the middle whole
-            keys = [keys[0], ".".join(keys[1:-1]), keys[-1]] if part.startswith("faces.") else [keys[0], ".".join(keys[1:])]
+        keys = path(part)
         node = out
         for k in keys[:-1]:
             node = node.setdefault(k, {})
@@ -29,7 +30,8 @@ def to_json(solution: Solution, lang: str = "en") -> dict:
         "topic": p.topic,
         "exact": solution.exact,
         "conventions": dict(p.conventions),
-        "answers": nest({k: json_leaf(v) for k, v in solution.answers.items()}),
+        "answers": nest({k: json_leaf(v) for k, v in solution.answers.items()},
+                        lambda part: part_path(p, part)),
         "steps": [{"name": s.name, "rule": s.rule,
                    "inputs": {k: json_leaf(v) for k, v in s.inputs.items()},
                    **json_leaf(s.value),

@@ -38,6 +38,22 @@ def face_normal(d, prefix: str, name: str, face: str, names: list[str], verts: l
                   inputs={"a": a, "b": b}, params={"face": face, "a": la, "b": lb})
 
 
+def name_path(part: str, lead: int, tail: int = 0) -> tuple[str, ...]:
+    """A part's levels: ``lead`` words, one name of the problem kept whole (it may hold
+    dots: a face "x=1.5", a pixel "0.25,3"), then ``tail`` words.
+
+    >>> name_path("faces.x=1.5.N", 1, 1)
+    ('faces', 'x=1.5', 'N')
+    >>> name_path("left.x.P.1", 2)
+    ('left', 'x', 'P.1')
+    """
+    words = part.split(".")
+    if len(words) <= lead + tail:
+        return tuple(words)
+    middle = words[lead:len(words) - tail]
+    return (*words[:lead], ".".join(middle), *words[len(words) - tail:])
+
+
 def _raise(code, *params):
     raise DegenerateGeometry(code, *params)
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 from .. import geometry as g
 from ..arith import Uncertain
 from ..derivation import Noted, Undefined
-from ._common import face_normal, read_faces
+from ._common import face_normal, name_path, read_faces
 
 FACE_PARTS = ("N", "V", "VdotN", "status")
 SET_PARTS = ("visible", "hidden", "edge_on", "degenerate")
@@ -42,6 +42,11 @@ def parts(problem) -> list[str]:
     if problem.conventions["orientation"] == "outward":
         out.append("flipped")
     return out
+
+
+def part_path(problem, part) -> tuple[str, ...]:
+    """``faces.<F>.<what>``: the face name whole (``faces.x=1.5.N``)."""
+    return name_path(part, 1, 1) if part.startswith("faces.") else (part,)
 
 
 class _Backface:

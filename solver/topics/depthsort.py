@@ -126,6 +126,12 @@ def parts(problem) -> list[str]:
     return [f"key.{S}" for S in problem.given["polygons"]] + list(LIST_PARTS)
 
 
+def part_path(problem, part) -> tuple[str, ...]:
+    """``key.<S>`` → ("key", S), the polygon name whole."""
+    head, _, rest = part.partition(".")
+    return (head, rest) if rest else (head,)
+
+
 # --- numbers as text (for notes and the list-valued parts) -------------------------------
 
 def _num_text(x) -> str:

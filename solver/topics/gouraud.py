@@ -17,7 +17,7 @@ from ..derivation import Noted
 from ..errors import DegenerateGeometry
 from ..problem import split_names
 from . import _span
-from ._common import face_normal, read_faces
+from ._common import face_normal, name_path, read_faces
 from .lambert import Shader, read_shading
 
 
@@ -101,6 +101,11 @@ def parts(problem) -> list[str]:
         s = _suffix(name)
         out += [f"left.x{s}", f"left.I{s}", f"right.x{s}", f"right.I{s}", f"I{s}"]
     return out
+
+
+def part_path(problem, part) -> tuple[str, ...]:
+    """Vertex and point names kept whole: ``vertex_I.<V>``, ``left.x.<P>``, ``I.<P>``."""
+    return name_path(part, 2 if part.startswith(("left.", "right.")) else 1)
 
 
 class _Gouraud:

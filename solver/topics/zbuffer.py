@@ -160,18 +160,40 @@ def _read_pixels(f) -> dict[str, tuple]:
     if not isinstance(spec, list):
         f.fail("pixels", "expected a list of [x, y]")
     out: dict[str, tuple] = {}
+    seen: dict[tuple, str] = {}
     for i, v in enumerate(spec):
         x, y = vector(v, f.file, f"{f.where('pixels')}[{i}]", (2,))
-        key = pixel_key(x, y)
-        if key in out:
+        key = pixel_key(v[0], v[1])
+        if (x, y) in seen or key in out:
             f.fail(f"pixels[{i}]", f"pixel ({key}) is listed twice")
+        seen[(x, y)] = key
         out[key] = (x, y)
     return out
 
 
 def pixel_key(x, y) -> str:
-    """The pixel's part of an answer name: ``z.S1.1,2``, ``visible.1/2,3``."""
-    return f"{sp.sstr(x)},{sp.sstr(y)}"
+    """The pixel's part of an answer name, as the problem wrote its coordinates:
+    ``z.S1.1,2``, ``visible.0.25,3`` (a TOML float), ``visible.1/4,3`` (a string)."""
+    return f"{_written(x)},{_written(y)}"
+
+
+def _written(c) -> str:
+    """A coordinate as written in the problem file: an integer, a TOML float (read exactly,
+    so a terminating decimal: shown in decimal notation) or a string in the safe syntax."""
+    if isinstance(c, str):
+        return c.strip()
+    if isinstance(c, sp.Rational) and not c.is_Integer:
+        return _decimal(c)
+    return sp.sstr(c)
+
+
+def _decimal(r: sp.Rational) -> str:
+    """A rational whose denominator is 2^a·5^b in decimal notation, as a TOML float is
+    written (1/4 → "0.25", 10^-300 → "1e-300")."""
+    from decimal import Decimal, localcontext
+    with localcontext() as ctx:
+        ctx.prec = len(str(r.p)) + len(str(r.q)) + 2     # enough digits: the quotient terminates
+        return str((Decimal(int(r.p)) / Decimal(int(r.q))).normalize()).lower()
 
 
 def _read_raster(f):
@@ -206,6 +228,18 @@ def parts(problem) -> list[str]:
     if gv["raster"] is not None:
         out += ["depth", "frame"]
     return out
+
+
+def part_path(problem, part) -> tuple[str, ...]:
+    """``z.<S>.<pixel>`` → ("z", S, pixel), ``visible.<pixel>``, ``plane.<S>`` …: surface
+    names and pixels kept whole (a pixel "0.25,3" holds a dot, a surface name may)."""
+    head, _, rest = part.partition(".")
+    if head == "z":
+        gv = problem.given
+        for S in gv["surfaces"]:
+            if rest.startswith(S + ".") and rest[len(S) + 1:] in gv["pixels"]:
+                return ("z", S, rest[len(S) + 1:])
+    return (head, rest) if rest else (head,)
 
 
 # --------------------------------------------------------------------------- exact coverage
@@ -411,6 +445,7 @@ class _ZBuffer:
         self.order = gv["order"]
         self.bg = gv["background"]
         self.pixels = gv["pixels"]
+        self.key_at = {xy: key for key, xy in self.pixels.items()}     # a listed neighbour's key
         self.raster = gv["raster"]
         self.test = problem.conventions["depth_test"]
         self.le = self.test == "<="
@@ -546,8 +581,9 @@ class _ZBuffer:
     def _incremental_check(self, S, xe, ye, z):
         """The slides' incremental form from a listed neighbour (x − 1, y) or (x, y − 1), as a note."""
         for axis, (xn, yn) in (("x", (xe - 1, ye)), ("y", (xe, ye - 1))):
-            name, inc = f"z.{S}.{pixel_key(xn, yn)}", f"dzd{axis}.{S}"
-            if not (self.d.has(name) and self.d.has(inc)):
+            key = self.key_at.get((xn, yn))
+            name, inc = f"z.{S}.{key}", f"dzd{axis}.{S}"
+            if key is None or not (self.d.has(name) and self.d.has(inc)):
                 continue
             zn, dz = self.d.value(name), self.d.value(inc)
             if isinstance(zn, Undefined) or isinstance(dz, Undefined):
