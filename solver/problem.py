@@ -207,6 +207,8 @@ def parse_problem(text: str, file: str = "<string>") -> Problem:
     conventions = _conventions(top, topic)
     problem = Problem(pid, topic, title, given, conventions, top.string("source", ""), tuple(ask), file, raw)
     parts = module.parts(problem)
+    if hasattr(module, "require"):          # inputs needed only by some parts: by the asked ones
+        module.require(problem, select_parts(parts, ask) if ask else parts, top.sub("given").fail)
     for a in ask:
         if not select_parts(parts, [a]):
             top.fail("ask", f"unknown part {a!r}; this problem has: {', '.join(parts)}")

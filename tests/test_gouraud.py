@@ -248,3 +248,34 @@ def test_json_answers_nest_every_level_with_dotted_point_names():
     answers = to_json(solve(p))["answers"]
     assert answers["I"]["P.1"]["exact"] == "23/4" and answers["I"]["Q"]["exact"] == "75/16"
     assert answers["left"]["x"]["P.1"]["exact"] == "0" and answers["right"]["I"]["P.1"]["exact"] == "11/2"
+
+
+# --- ask for less, pay for less (issue 12) ---------------------------------------------------
+
+def test_mesh_asking_only_vertex_normals_needs_no_shading_inputs():
+    # The lecture's vertex-normal averaging on its own: no kd, lights or shade_points given.
+    # B: faces ABCD (n = (0,0,1)) and BEFC (n = (−3/5,0,4/5)): Σ = (−3/5, 0, 9/5), |Σ| = 3√10/5,
+    # n_B = (−1, 0, 3)/√10; A: ABCD only → (0, 0, 1) (worked out beside MESH above).
+    given = {k: v for k, v in MESH.items() if k not in ("kd", "lights")}
+    s = solve(make_problem(given, extra='ask = ["vertex_normal.*"]'))
+    assert same(s.value("vertex_normal.A"), (0, 0, 1))
+    assert same(s.value("vertex_normal.B"), (-1 / sp.sqrt(10), 0, 3 / sp.sqrt(10)))
+    assert not any(p.startswith(("vertex_I", "I")) for p in s.parts)
+    assert solve(s.problem, exact=False).value("vertex_normal.B") == pytest.approx((-10 ** -0.5, 0, 3 * 10 ** -0.5))
+
+
+@pytest.mark.parametrize("ask, missing", [
+    ('ask = ["vertex_I.*"]', "kd"),                 # intensities need kd and lights, not the points
+    ("", "shade_points"),                           # the whole problem: the points are needed too
+    ('ask = ["I.P"]', "shade_points"),
+])
+def test_mesh_missing_what_the_asked_parts_need_is_refused(ask, missing):
+    given = {k: v for k, v in MESH.items() if k not in ("kd", "lights")}
+    with pytest.raises(ProblemError, match=missing):
+        make_problem(given, extra=ask)
+
+
+def test_mesh_asking_vertex_intensities_needs_no_shade_points():
+    # A: n = (0, 0, 1), light 10 toward (0, 0, 1), kd = 1/2: I_A = (1/2)·10·1 = 5.
+    s = solve(make_problem(MESH, extra='ask = ["vertex_I.A"]'))
+    assert s.value("vertex_I.A") == 5

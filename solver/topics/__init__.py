@@ -6,7 +6,10 @@
   as named steps of the derivation ``d``;
 - optionally ``part_path(problem, part) -> tuple[str, ...]``: the levels of a part's name
   (``faces.x=1.5.N`` → ``("faces", "x=1.5", "N")``) where a name of the problem may hold a
-  dot; without it a part's levels are its dot-separated words.
+  dot; without it a part's levels are its dot-separated words;
+- optionally ``require(problem, asked, fail)``: refuse (``fail(field, reason)``) a problem
+  missing an input that one of the asked parts depends on, when ``read_given`` left it
+  optional because other parts do without it.
 """
 
 from __future__ import annotations

@@ -15,10 +15,10 @@ from __future__ import annotations
 from .. import formulas, geometry as g
 from ..derivation import Noted
 from ..errors import DegenerateGeometry
-from ..problem import split_names
+from ..problem import select_parts, split_names
 from . import _span
 from ._common import face_normal, name_path, read_faces
-from .lambert import Shader, read_shading
+from .lambert import Shader, read_lights, read_shading
 
 
 def read_given(f) -> dict:
@@ -33,7 +33,7 @@ def read_given(f) -> dict:
                 f.fail("face", f"vertex {n} of the shaded face belongs to no face of the mesh: it has no normal")
         polygon = {n: points[n] for n in shaded}
         given["points3d"] = polygon
-        given.update(read_shading(f))
+        given.update(_mesh_shading(f))
         given["all_points"] = points
     else:
         polygon = f.points("polygon", dims=(2, 3))
@@ -58,14 +58,44 @@ def read_given(f) -> dict:
     return given
 
 
+def _mesh_shading(f) -> dict:
+    """kd, lights and ambient of the mesh form, each read when given: the vertex normals
+    alone need none of them (:func:`require` asks for them when an asked part does)."""
+    out = {"kd": f.number("kd") if f.has("kd") else None,
+           "lights": read_lights(f) if f.has("lights") else None, "ambient": None, "specular": None}
+    if f.has("ambient"):
+        a = f.sub("ambient")
+        out["ambient"] = (a.number("Ia"), a.number("ka"))
+    return out
+
+
 def read_points(f) -> dict:
-    """``point = [x, y]`` (parts I, left.x …) or ``points = {P = [x, y]}`` (parts I.P …)."""
+    """``point = [x, y]`` (parts I, left.x …) or ``points = {P = [x, y]}`` (parts I.P …);
+    the mesh form's ``shade_points`` may be left out when no asked part needs them."""
     if f.has("point") == f.has("points") and not f.has("faces"):
         f.fail("point", "give exactly one of point = [x, y] or points = { P = [x, y], … }")
     if f.has("point"):
         return {"": f.vector("point", dims=(2,))}
     key = "shade_points" if f.has("faces") else "points"
+    if key == "shade_points" and not f.has(key):
+        return {}
     return f.points(key, dims=(2,))
+
+
+def require(problem, asked: list[str], fail) -> None:
+    """Refuse a mesh problem missing an input that an asked part depends on: the vertex
+    normals need the mesh only, the vertex intensities kd and lights too, and the
+    interpolated intensities the points to shade (``fail(field, reason)`` raises)."""
+    gv = problem.given
+    if gv["mesh"] is None:
+        return
+    if not gv["points"] and (not problem.ask or any(not select_parts(asked, [a]) for a in problem.ask)):
+        fail("shade_points", "missing: the points where the intensity is interpolated, "
+                             "e.g. shade_points = { P = [x, y] }")
+    if any(not part.startswith("vertex_normal.") for part in asked):
+        for key in ("kd", "lights"):
+            if gv[key] is None:
+                fail(key, "missing (the vertex intensities need it)")
 
 
 def used_conventions(problem) -> list[str]:
@@ -80,6 +110,8 @@ def used_conventions(problem) -> list[str]:
 
 def _lambert_conventions(gv) -> list[str]:
     """clamp and the light vector always matter; attenuation only with a point light."""
+    if gv["lights"] is None:            # a mesh problem asking only for vertex normals
+        return []
     names = ["light_vector", "clamp"]
     if any(l.position is not None for l in gv["lights"]):
         names.append("attenuation")

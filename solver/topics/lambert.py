@@ -126,7 +126,7 @@ class Shader:
 
     def __init__(self, d, conventions, given):
         self.d, self.ar, self.conv = d, d.arith, conventions
-        self.kd = self.ar.num(given["kd"])
+        self.kd = self.ar.num(given["kd"]) if given["kd"] is not None else None   # None: normals only
         self.lights = given["lights"]
         self.amb = given.get("ambient")
         self.spec = given.get("specular")
