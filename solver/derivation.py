@@ -135,6 +135,11 @@ class Derivation:
             return True, self.step(name, "substituted", lambda: None, params={"name": name})
         return False, None
 
+    @property
+    def used_exact_run(self) -> bool:
+        """Whether this float run took some step or warning from an exact run (a fallback)."""
+        return self._twin is not None
+
     def has(self, name: str) -> bool:
         return name in self._live
 

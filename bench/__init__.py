@@ -1,0 +1,1 @@
+"""Benchmarks and the time-versus-error study (``python -m bench`` writes reports/benchmark.html)."""
