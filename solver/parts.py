@@ -61,15 +61,29 @@ class Part:
     painting: bool = False           # an order that paints a picture: a wrong one draws it wrong
 
     def match(self, part: str) -> tuple[str, ...] | None:
-        want, got = self.pattern.split("."), part.split(".", len(self.pattern.split(".")) - 1)
-        if len(want) != len(got):
+        """The names the ``*`` stand for, or None. A name may hold dots (a face "x=1.5", a
+        pixel "0.25,3"): the fixed words before and after the stars are matched first, and the
+        last star takes what remains between them."""
+        want, got = self.pattern.split("."), part.split(".")
+        stars = [i for i, w in enumerate(want) if w == "*"]
+        if not stars:
+            return () if want == got else None
+        lead, tail = want[:stars[0]], want[stars[-1] + 1:]
+        if len(got) < len(want) or got[:len(lead)] != lead or (tail and got[-len(tail):] != tail):
             return None
-        fields = []
-        for w, g in zip(want, got):
-            if w == "*":
-                fields.append(g)
-            elif w != g:
+        middle = got[len(lead):len(got) - len(tail)]
+        inner = want[stars[0]:stars[-1] + 1]
+        fields, k = [], 0
+        for i, w in enumerate(inner):
+            if i == len(inner) - 1:
+                fields.append(".".join(middle[k:]))
+            elif w == "*":
+                fields.append(middle[k])
+                k += 1
+            elif middle[k] != w:
                 return None
+            else:
+                k += 1
         return tuple(fields)
 
     def name(self, part: str, lang: str) -> str:

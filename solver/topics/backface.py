@@ -15,7 +15,7 @@ from .. import geometry as g
 from ..arith import Uncertain
 from ..derivation import Noted, Undefined
 from ..parts import Kind, Part, Reading
-from ._common import face_normal, read_faces
+from ._common import face_normal, name_path, read_faces
 
 # How an answer to each part is read and named (the grader reads this; see solver/parts.py).
 ANSWER_PARTS = (
@@ -67,6 +67,11 @@ def parts(problem) -> list[str]:
     if problem.conventions["orientation"] == "outward":
         out.append("flipped")
     return out
+
+
+def part_path(problem, part) -> tuple[str, ...]:
+    """``faces.<F>.<what>``: the face name whole (``faces.x=1.5.N``)."""
+    return name_path(part, 1, 1) if part.startswith("faces.") else (part,)
 
 
 class _Backface:
