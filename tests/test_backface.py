@@ -612,7 +612,7 @@ def test_float_solution_near_zero_dot_shows_the_exact_numbers():
     assert s.value("faces.ABC.status") == "visible"
     assert s.value("faces.ABC.VdotN") == 1e-20
     assert s.step("faces.ABC.status").inputs["V·N"] == 1e-20
-    text = _float_text(p)
+    text = _float_text(p).replace("−", "-")      # the human text prints U+2212 for minus
     assert "1e-20 > 0" in text and "e-16" not in text
 
 
@@ -626,7 +626,7 @@ def test_float_solution_near_zero_normal_shows_the_exact_normal():
     assert s.value("faces.ABC.N") == (-1e-17, 0.0, 1e-17)
     assert s.value("faces.ABC.VdotN") == 1e-17
     assert s.step("faces.ABC.VdotN").inputs["N"] == (-1e-17, 0.0, 1e-17)
-    text = _float_text(p)
+    text = _float_text(p).replace("−", "-")
     assert "N = (0, 0, 0)" not in text and "1e-17 > 0" in text
 
 

@@ -125,14 +125,10 @@ def value_text(value, lang: str) -> str:
     return text
 
 
-def answer_line(label: str, value, lang: str, unit: str = "") -> Para:
+def answer_line(label: str, value, lang: str) -> Para:
     if isinstance(value, (list, str)) and not isinstance(value, RasterTable):
         return Para((Math(label), Text(": " + fmt.exact(value, lang))))
-    text = value_text(value, lang)
-    if unit and not isinstance(value, Undefined):
-        exact, sep, approx = text.partition(" ≈ ")
-        text = f"{exact}{unit}" + (f" ≈ {approx}{unit}" if sep else "")
-    return Para((Math(f"{label} = {text}"),))
+    return Para((Math(f"{label} = {value_text(value, lang)}"),))
 
 
 __all__ = ["build", "build_book", "step_block", "raster_table", "answer_line", "value_text",

@@ -522,11 +522,8 @@ def _answers_default(solution, lang):
         elif p.topic == "zbuffer" and part.startswith("plane.") and isinstance(value, tuple):
             out.append(Para((Math(f"{label}: {_plane_text(value, lang)}"),)))
         else:
-            out.append(answer_line(label, value, lang, _UNITS.get((p.topic, part), "")))
+            out.append(answer_line(label, value, lang))
     return out
-
-
-_UNITS = {("vectors", "angle_deg"): "°"}
 
 
 def _answers_backface(solution, lang):
