@@ -300,7 +300,7 @@ def test_undefined_quantities(en, vi):
     ("sum", "(3.1, 1, 4)", "incorrect", 1),
     ("cross", "(6, 2, -5)", "correct", None),
     ("cross", "(6; 2; −5)", "correct", None),
-    ("cross", "(-6, -2, 5)", "incorrect", 1),       # not a normal part: the sign matters
+    ("cross", "(-6, -2, 5)", "incorrect", None),    # not a normal part: the sign matters (b × a, named)
     ("cross", "(12, 4, -10)", "incorrect", 1),      # nor is a multiple right
     ("cross", "(6, 2, -5.01)", "incorrect", 3),
 ])
@@ -363,7 +363,7 @@ def test_negative_multiple_is_the_reversed_order_misconception(problem, part, te
     for lang in ("en", "vi"):
         r = Grader(lang).grade_part(problem, part, text)
         assert (r.verdict, r.score) == ("incorrect", 0.0)
-        assert r.feedback == message(problem.topic, "reversed_order", lang)
+        assert r.feedback == {"en": "possibly: ", "vi": "có thể: "}[lang] + message(problem.topic, "reversed_order", lang)
 
 
 @pytest.mark.parametrize("text", ["(1, 1, 2)", "(0, 0, 0)", "(1, -1, 1)"])
@@ -443,7 +443,7 @@ def test_ecf_backface_wrong_normal_then_consistent_vdotn(en, vi):
     assert (res["faces.AED.N"].verdict, res["faces.AED.N"].score) == ("incorrect", 0.0)
     r = res["faces.AED.VdotN"]
     assert (r.verdict, r.score) == ("partial", 0.8)
-    assert "error carried forward" in r.feedback and "faces.AED.N" in r.feedback
+    assert "error carried forward" in r.feedback and "N of face AED" in r.feedback and "faces." not in r.feedback
     r = vi.grade(PYRAMID, {"faces.AED.N": "(1, 2, 3)", "faces.AED.VdotN": "29"})["faces.AED.VdotN"]
     assert (r.verdict, r.score) == ("partial", 0.8) and "tính tiếp từ lỗi trước" in r.feedback
 
@@ -566,8 +566,10 @@ MISCONCEPTIONS = [
 def test_misconception_feedback(lang, problem, part, text, rule):
     r = Grader(lang).grade_part(problem, part, text)
     assert (r.verdict, r.score) == ("incorrect", 0.0), r
-    # the rule's message, then (for sets and orders) what is missing or misplaced
-    assert r.feedback.startswith(message(problem.topic, rule, lang)), r.feedback
+    # the rule's message, then (for sets and orders) what is missing or misplaced; one answer
+    # alone (no paper to confirm it) says it as a possibility (issue 9)
+    possibly = {"en": "possibly: ", "vi": "có thể: "}[lang]
+    assert r.feedback.startswith(possibly + message(problem.topic, rule, lang)), r.feedback
 
 
 def test_misconceptions_cover_every_topic_rule():
@@ -589,7 +591,7 @@ def test_misconception_messages_differ_by_language():
 def test_ratio_used_as_the_weight_on_the_weight_itself(lang):
     # P = (0, 1) on AD from A(0,0) to D(0,4): AP/PD = 1/3 (the weight of A is PD/AD = 3/4)
     r = Grader(lang).grade_part(PHONG, "m", "1/3")
-    assert r.feedback == message("phong", "ratio_as_weight", lang)
+    assert r.feedback == {"en": "possibly: ", "vi": "có thể: "}[lang] + message("phong", "ratio_as_weight", lang)
 
 
 # --- the phong weight n is a number, not a vector --------------------------------------------
@@ -630,3 +632,19 @@ def test_the_slides_formula_gets_the_credit_the_problem_gives(en):
     r0, r1 = en.grade_part(plain, "I", "4.75"), en.grade_part(given, "I", "4.75")
     assert (r0.verdict, r0.score) == ("incorrect", 0.0) and "renormalize" in r0.feedback
     assert (r1.verdict, r1.score) == ("partial", 0.5) and "renormalize" in r1.feedback
+
+
+def test_cross_product_in_the_wrong_order_is_named(en):
+    # a = (1, 2, 2), b = (2, −1, 2): a × b = (6, 2, −5), b × a = (−6, −2, 5)
+    r = en.grade_part(VECTORS, "cross", "(-6, -2, 5)")
+    assert r.verdict == "incorrect" and "b × a" in r.feedback
+
+
+@pytest.mark.parametrize("part, ratio", [("m", "AP/PD"), ("n", "BQ/QC"), ("x", "MP/MQ")])
+def test_the_ratio_rule_names_the_quantity_of_each_weight(part, ratio):
+    # phong-quad, M(1, 1) in the square (0,0)-(4,4): P(0, 1) on AD, Q(4, 1) on BC; AP/PD = BQ/QC =
+    # MP/MQ = 1/3 while the weights m = PD/AD, n = QC/BC, x = MQ/PQ are 3/4
+    for lang in ("en", "vi"):
+        r = Grader(lang).grade_part(PHONG, part, "1/3")
+        assert r.verdict == "incorrect" and ratio in r.feedback
+        assert all(other not in r.feedback for other in {"AP/PD", "BQ/QC", "MP/MQ"} - {ratio}), r.feedback

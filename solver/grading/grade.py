@@ -174,12 +174,12 @@ class Grader:
             if cfg is None:
                 cfg = self._default_cfg[(problem.id, id(problem))] = GradingConfig.of(problem)
         exact = self.solution(problem)
-        results: dict[str, GradeResult] = {}
+        graded: dict[str, tuple] = {}
         subs: dict[str, object] = {}
         order = [p for p in exact.parts if p in answers] + [p for p in answers if p not in exact.answers]
         for part in order:
-            results[part] = self._grade_one(problem, part, answers[part], exact, cfg, subs)
-        return results
+            graded[part] = self._grade_one(problem, part, answers[part], exact, cfg, subs)
+        return {part: self._on_paper(problem, part, graded, cfg, exact) for part in graded}
 
     def _grade_one(self, problem, part, text, exact: Solution, cfg: GradingConfig, subs: dict) -> GradeResult:
         """Grade one answer; the same answer in the same ECF context is graded once (a class
@@ -200,26 +200,28 @@ class Grader:
             try:
                 hit = self._grade_fresh(problem, part, text, exact, cfg, dict(relevant))
             except Exception as err:  # noqa: BLE001 - an internal fault is this row's verdict, not the class's
-                hit = (self._error_result(part, cfg, err), None)
+                hit = (self._error_result(part, cfg, err), None, None, None, None)
             self._memo[key] = hit
-        result, sub = hit
+        result, sub = hit[0], hit[1]
         if sub is not None:   # a right value is kept as the solver's own (one memo key for every student)
             wrong = result.score < result.max_score
             subs[part] = (sub if wrong else ("exact", part), wrong)
-        return result
+        return hit
 
-    def _grade_fresh(self, problem, part, text, exact, cfg, relevant) -> tuple[GradeResult, object]:
+    def _grade_fresh(self, problem, part, text, exact, cfg, relevant) -> tuple:
+        """(result, the value for ECF, the diagnosis to settle on the whole paper or None, the
+        parsed answer and its kind)."""
         lang, max_score, work = self.lang, cfg.max_score(part), None
         if part not in exact.answers:
             return GradeResult(part, 0.0, max_score, "invalid",
-                               feedback("unknown_part", lang, problem=problem.id, part=part), ""), None
+                               feedback("unknown_part", lang, problem=problem.id, part=part), ""), None, None, None, None
         value = exact.answers[part]
         expected_text = self.expected_text(problem, part, value)
         if text is None or (isinstance(text, str) and not text.strip()):
-            return GradeResult(part, 0.0, max_score, "missing", feedback("missing", lang), expected_text), None
+            return GradeResult(part, 0.0, max_score, "missing", feedback("missing", lang), expected_text), None, None, None, None
         kind, declared = kind_of(problem, part)
         if kind.kind is Kind.RECORD:   # a record (tests, splits): shown, not graded, not counted
-            return GradeResult(part, 0.0, 0.0, "invalid", feedback("not_graded", lang), expected_text), None
+            return GradeResult(part, 0.0, 0.0, "invalid", feedback("not_graded", lang), expected_text), None, None, None, None
         typed = text if isinstance(text, str) else str(text)
         try:
             work = working.read(A.clean(typed), chain=kind.chain) if kind.kind is not Kind.TABLE else None
@@ -228,7 +230,7 @@ class Grader:
             if work is not None:   # place the error in the answer as typed
                 err = AnswerParseError(typed, err.offset + work.offset + _lead_spaces(typed), err.reason)
             msg = feedback("invalid", lang, reason=reason(err.reason, lang), pos=err.offset + 1, pointer=_pointer(err))
-            return GradeResult(part, 0.0, max_score, "invalid", msg, expected_text), None
+            return GradeResult(part, 0.0, max_score, "invalid", msg, expected_text), None, None, None, None
         score, code, params = self._compare(kind, ans, value, problem, cfg, exact, part)
         if work is not None and work.members:
             score, code, params = self._check_working(kind, work, ans, value, (score, code, params), cfg, exact, part)
@@ -238,24 +240,120 @@ class Grader:
         if score < 1.0 and relevant:
             ecf = self._ecf(problem, part, kind, ans, cfg, relevant)
             if ecf is not None:
-                score, code, params = max(score, cfg.ecf_credit), "ecf", {"part": ", ".join(ecf)}
+                names = ", ".join(self.part_name(problem, k) for k in ecf if relevant[k][0] != "exact")
+                score, code, params = max(score, cfg.ecf_credit), "ecf", {"part": names}
+        rules = ()
         if score < 1.0 and code not in ("ecf", "working_slip"):
-            rule = self._misconception(problem, part, kind, ans, cfg, exact)
-            if rule is not None:   # a value from a wrong rule earns what the problem gives that rule (0 by default)
-                mist = getattr(rule, self.lang)
-                if kind.shares:
-                    mist = f"{mist} ({feedback(code, self.lang, **{'expected': expected_text, **params})})"
-                    score = max(score, cfg.rule_credit.get(rule.name, 0.0))
-                else:
-                    score = cfg.rule_credit.get(rule.name, 0.0)
-                code, params = "misconception", {"message": mist}
-        params.setdefault("expected", expected_text)
+            rules = self._misconceptions(problem, part, kind, ans, cfg, exact)
+        params = {"expected": expected_text, **params}
         if isinstance(value, Undefined):
             params.setdefault("reason", reason_text(value, lang))
+        note = self._impossible(problem, part, declared, ans, value) if score < 1.0 else ""
+        base = (score, code, params, note)
+        result = self._result(part, max_score, base, expected_text)
+        if rules:
+            result = self._with_rule(part, max_score, base, kind, rules[0], cfg, expected_text, possible=True)
+        diagnosis = (base, rules, expected_text) if rules or code in ("wrong_value", "component_wrong") else None
+        return result, kind.substitutable(ans), diagnosis, ans, kind
+
+    def _result(self, part, max_score, base, expected_text) -> GradeResult:
+        score, code, params, note = base
         verdict = "correct" if score >= 1.0 else ("partial" if score > 0 else "incorrect")
-        result = GradeResult(part, round(score * max_score, 6), max_score, verdict,
-                             feedback(code, lang, **params), expected_text)
-        return result, kind.substitutable(ans)
+        text = feedback(code, self.lang, **params) + (f"; {note}" if note else "")
+        return GradeResult(part, round(score * max_score, 6), max_score, verdict, text, expected_text)
+
+    def _with_rule(self, part, max_score, base, kind, rule, cfg, expected_text, possible: bool) -> GradeResult:
+        """The result when wrong rule ``rule`` explains the answer: what the problem gives that
+        rule (0 by default; a partly right set or order keeps its share); ``possible``: the
+        paper has no other answer it explains, so it is said as a possibility."""
+        score, code, params, note = base
+        mist = rule.text(self.lang, part)
+        if kind.shares:
+            mist = f"{mist} ({feedback(code, self.lang, **params)})"
+            score = max(score, cfg.rule_credit.get(rule.name, 0.0))
+        else:
+            score = cfg.rule_credit.get(rule.name, 0.0)
+        return self._result(part, max_score, (score, "misconception_possible" if possible else "misconception",
+                                              {"message": mist}, note), expected_text)
+
+    # the whole paper ----------------------------------------------------------------
+    def _on_paper(self, problem, part, graded, cfg, exact) -> GradeResult:
+        """A diagnosis that fits the whole paper: a wrong rule is named only when no other
+        answer of the student contradicts it (a right answer where the rule gives another
+        value); of several, the one that explains most answers; said for sure only when it
+        explains another answer too. A bare "wrong" names the first wrong step before it."""
+        result, _, diagnosis, _, kind = graded[part][:5]
+        if diagnosis is None or len(graded) == 1 and not diagnosis[1]:
+            return result
+        base, rules, expected_text = diagnosis
+        max_score = result.max_score
+        best, best_support = None, -1
+        for rule in rules:
+            support = self._support(problem, part, rule, graded, cfg, exact)
+            if support is not None and support > best_support:
+                best, best_support = rule, support
+        if best is not None:
+            return self._with_rule(part, max_score, base, kind, best, cfg, expected_text, possible=best_support == 0)
+        score, code, params, note = base
+        step = self._first_wrong_step(problem, part, graded)
+        if step:
+            note = f"{note}; {step}" if note else step
+        return self._result(part, max_score, (score, code, params, note), expected_text)
+
+    def _support(self, problem, part, rule, graded, cfg, exact) -> int | None:
+        """How many other answers the wrong rule explains, or None when one contradicts it."""
+        try:
+            wrong = self.solution(problem, mistake=rule.conventions)
+        except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
+            return 0
+        support = 0
+        for other, (res, _, _, ans, kind) in graded.items():
+            if other == part or ans is None or other not in wrong.answers or res.verdict in ("invalid", "missing", "error"):
+                continue
+            value = wrong.answers[other]
+            differs = not self._same_as_right(kind, value, problem, cfg, wrong, exact, other)
+            if res.verdict == "correct" and differs:
+                return None
+            if differs and self._matches(kind, ans, value, problem, cfg, wrong, other):
+                support += 1
+        return support
+
+    def _first_wrong_step(self, problem, part, graded) -> str:
+        """For a wrong value: the first step before it the student got wrong, or that the
+        steps before it are right (then the slip is in this one)."""
+        deps = self.depends_on(problem, part)
+        before = [q for q in graded if q != part and q in deps and graded[q][0].verdict not in ("missing", "invalid", "error")]
+        if not before:
+            return ""
+        wrong = [q for q in before if graded[q][0].verdict != "correct"]
+        if wrong:
+            return feedback("first_wrong_step", self.lang, part=self.part_name(problem, wrong[0]))
+        return feedback("steps_before_right", self.lang, parts=", ".join(self.part_name(problem, q) for q in before))
+
+    def part_name(self, problem, part: str) -> str:
+        """The part as the lecture names it (N of face BCE, cos θ of light 1), never its path."""
+        _, declared = kind_of(problem, part)
+        return declared.name(part, self.lang) if declared else part
+
+    def _impossible(self, problem, part, declared, ans, value) -> str:
+        """Why a value cannot be (I < 0, cos θ > 1, a weight outside [0, 1]), or ""."""
+        if declared is None or declared.range is None or not isinstance(ans, A.Number) or isinstance(value, Undefined):
+            return ""
+        lo, hi = declared.range
+        try:
+            inside = (lo is None or float(value) >= lo) and (hi is None or float(value) <= hi)
+        except (TypeError, ValueError):
+            return ""
+        if not inside:
+            return ""   # the right value itself is outside (an unclamped cos): no rule to state
+        name = declared.name(part, self.lang)
+        if lo is not None and ans.value < lo - 1e-12:
+            code = "impossible_low"
+        elif hi is not None and ans.value > hi + 1e-12:
+            code = "impossible_high"
+        else:
+            return ""
+        return feedback(code, self.lang, name=name, lo=_bound(lo, self.lang), hi=_bound(hi, self.lang))
 
     def _error_result(self, part, cfg: GradingConfig, err: Exception) -> GradeResult:
         return GradeResult(part, 0.0, cfg.max_score(part), "error",
@@ -329,7 +427,7 @@ class Grader:
             right = exact.answers.get(part)
             if isinstance(value, Undefined) or isinstance(right, Undefined):
                 same = isinstance(value, Undefined) and isinstance(right, Undefined)
-            elif kind not in ("number", "angle", "vector", "normal", "plane"):
+            elif kind.kind not in (Kind.NUMBER, Kind.ANGLE, Kind.VECTOR, Kind.NORMAL, Kind.PLANE):
                 same = value == right
             else:
                 a, b = self._float(wrong, part, value), self._float(exact, part, right)
@@ -383,8 +481,8 @@ class Grader:
                 return found
         return None
 
-    def _misconception(self, problem, part, kind, ans, cfg, exact):
-        """The wrong rule whose value the answer matches; of several, the nearest value."""
+    def _misconceptions(self, problem, part, kind, ans, cfg, exact) -> tuple:
+        """The wrong rules whose value the answer matches, the nearest value first."""
         found = []
         for m in mistakes_for(problem):
             try:
@@ -396,7 +494,13 @@ class Grader:
                 continue   # this wrong rule changes nothing here: it explains no wrong answer
             if self._matches(kind, ans, value, problem, cfg, wrong, part):
                 found.append((_distance(ans, self._float(wrong, part, value) if kind.chain else None), len(found), m))
-        return min(found)[2] if found else None
+        return tuple(m for _, _, m in sorted(found, key=lambda t: t[:2]))
+
+
+def _bound(x, lang: str) -> str:
+    if x is None:
+        return ""
+    return f"{x:g}".replace(".", ",") if lang == "vi" else f"{x:g}"
 
 
 def _credit(v) -> float:

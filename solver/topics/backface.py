@@ -166,6 +166,8 @@ class _Backface:
     def status(self, F):
         vn = self.vdotn(F)
         sign = 1 if self.conv["view_vector"] == "to_eye" else -1
+        if self.conv.get("mistake") == "sign_misread":   # misconception: −6 read as positive, or the test flipped
+            sign = -sign
 
         def compute():
             if isinstance(vn, Undefined):

@@ -190,6 +190,9 @@ class Shader:
             length = self.direction_length(j)
             along = self.conv["light_vector"] == "along_rays"
             rule = "light_unit_along_rays" if along else "light_unit_direction"
+            if self.conv.get("mistake") == "unnormalized_light":   # misconception: ℓ used as L
+                return self.d.step(f"L.{j}", rule, lambda: toward, inputs={"ℓ": direction, "|ℓ|": length},
+                                   params={"j": j}), None
             return self.d.step(f"L.{j}", rule,
                                lambda: _unit(toward, "zero_light_direction", j) if isinstance(length, Undefined)
                                else tuple(c / length for c in toward),
@@ -200,7 +203,9 @@ class Shader:
                              {"S": pos, "P": at}, {"j": j})
         dist = self.step(prefix, f"{prefix}d.{j}", "light_distance", lambda: _distance(to_light, j),
                          {"PS": to_light}, {"j": j})
-        L = self.step(prefix, f"{prefix}L.{j}", "light_unit_point", lambda: tuple(c / dist for c in to_light),
+        unit = self.conv.get("mistake") != "unnormalized_light"      # misconception: PS used as L
+        L = self.step(prefix, f"{prefix}L.{j}", "light_unit_point",
+                      (lambda: tuple(c / dist for c in to_light)) if unit else (lambda: to_light),
                       {"PS": to_light, "d": dist}, {"j": j})
         return L, dist
 
@@ -221,7 +226,8 @@ class Shader:
         if done:
             return value
         L, dist = self.light_vector(prefix, j, at)
-        if self.face_normal is not None and prefix == "":
+        # a given L (a student's value, re-run for ECF) is used as given: cos θ = n·L
+        if self.face_normal is not None and prefix == "" and f"L.{j}" not in self.d.substitute:
             return self._cos_by_ratio(j, name or f"cos.{j}", dist)
         return self.step(prefix, name or f"{prefix}cos.{j}", "cos_incidence", lambda: g.dot(n, L),
                          {"n̂": n, "L": L}, {"j": j})
@@ -240,6 +246,8 @@ class Shader:
                           params={"j": j})
         ratio = {"normal_dot_light": "cos_ratio", "normal_dot_light_along_rays": "cos_ratio_along_rays",
                  "normal_dot_point_light": "cos_ratio_point"}[rule]
+        if self.conv.get("mistake") == "unnormalized_light":       # misconception: |ℓ| left out
+            toward_len = 1
         return self.d.step(name, ratio, lambda: dot / (length * toward_len),
                            inputs={"N·ℓ": dot, "|N|": length, "|ℓ|": toward_len}, params={"j": j})
 
@@ -291,7 +299,7 @@ class Shader:
         if done:
             return value
         terms = {}
-        if self.amb is not None:
+        if self.amb is not None and self.conv.get("mistake") != "no_ambient":   # misconception: Ia·ka forgotten
             terms["Ia·ka"] = self.ambient(prefix)
         for j in range(1, len(self.lights) + 1):
             terms[f"diffuse_{j}"] = self.diffuse(prefix, j, n, at, cos_name(j) if cos_name else None)

@@ -241,6 +241,9 @@ class _Phong:
 
     # intensities ---------------------------------------------------------------------
     def intensity(self):
+        if self.p.conventions.get("mistake") == "gouraud_for_phong":   # misconception: Gouraud's I for Phong's
+            I_g = self.gouraud()
+            return self.d.step("I", "substituted", lambda: I_g, inputs={"I_Gouraud": I_g}, params={"name": "I"})
         n = self.n_M()
         at = self.position("M") if self.gv["three_d"] else None
         return self.shader.intensity("", n, at, result="I", cos_name=_cos_name(self.p),

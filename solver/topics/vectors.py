@@ -66,7 +66,9 @@ def solve_parts(problem, d, wanted) -> None:
         "len_b": lambda: length("len_b", b, "b"),
         "sum": lambda: d.step("sum", "vector_sum", lambda: g.add(a, b), inputs={"a": a, "b": b}),
         "dot": lambda: d.step("dot", "dot", lambda: g.dot(a, b), inputs={"a": a, "b": b}),
-        "cross": lambda: d.step("cross", "cross", lambda: g.cross(a, b), inputs={"a": a, "b": b}),
+        "cross": lambda: d.step("cross", "cross",
+                                (lambda: g.cross(b, a)) if mistake == "cross_reversed" else (lambda: g.cross(a, b)),
+                                inputs={"a": a, "b": b}),
         "cos": cos,
         "angle_deg": lambda: angle(cos()),
     }
