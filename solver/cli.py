@@ -122,7 +122,8 @@ def cmd_check(args) -> int:
         json.dump(result.__dict__, sys.stdout, ensure_ascii=False, indent=2)
         sys.stdout.write("\n")
     else:
-        print(f"{result.verdict}: {result.score:g}/{result.max_score:g} — {result.feedback}")
+        from .grading.words import verdict_word
+        print(f"{verdict_word(result.verdict, args.lang)}: {result.score:g}/{result.max_score:g} — {result.feedback}")
         if result.expected:
             print(("đáp số: " if args.lang == "vi" else "expected: ") + result.expected)
     return 0

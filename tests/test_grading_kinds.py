@@ -4,6 +4,7 @@ topic added here, touching nothing under solver/grading/, is graded fully."""
 
 from __future__ import annotations
 
+import re
 import sys
 import types
 from pathlib import Path
@@ -12,7 +13,7 @@ import pytest
 
 from solver import conventions, load_problem, problem as problem_module, solve
 from solver.grading import Grader
-from solver.grading.kinds import KINDS
+from solver.grading.kinds import KINDS, kind_of
 from solver.parts import Kind, Part, find_part
 from solver.topics import topic_module
 
@@ -85,3 +86,35 @@ def test_the_grader_names_no_part():
     for name in ('"draw_order"', '"sorted"', '"faces.', '"N"', '"key.', '== "status"', "_VECTOR_NAMES", "_ORDER_PARTS",
                  "_SET_PARTS"):
         assert name not in source, name
+
+
+def test_one_vietnamese_spelling_throughout():
+    # issue 9: one spelling (toạ độ, khoá, hoá, thoả: the tone mark on the second vowel)
+    import re
+    for f in (ROOT / "solver").rglob("*.py"):
+        text = f.read_text(encoding="utf-8")
+        found = [m.group() for m in re.finditer(r"\w*(?:òa|óa|ỏa|õa|ọa|òe|óe|ỏe|õe|ọe|ủy|ũy|ụy)\w*", text)]
+        assert not found, (f, found)
+
+
+_ENGLISH = re.compile(r"\b(the|is|are|of|and|own|moved|before|split|background|cannot|grade|disjoint|extents|"
+                      r"undefined|order|expected|correct|incorrect|missing|extra|face|not|with|from|possibly|"
+                      r"[a-z]+_[a-z0-9]+)\b")
+
+
+def test_vietnamese_grading_output_has_no_english():
+    """Every part of every bundled problem, answered wrong and right-ish, graded in Vietnamese."""
+    tries = {"number": ["0", "abc", "1/0"], "angle": ["0"], "vector": ["(0; 0; 1)", "1 2"], "normal": ["(-1; -1; -1)"],
+             "plane": ["(0; 0; 1; 0)"], "faces": ["∅", "ZZZ"], "order": ["X"], "table": ["1 2"],
+             "status": ["khuất", "nhìn thấy"], "label": ["nền", "ZZ"], "record": ["x"]}
+    g = Grader("vi")
+    for f in sorted((ROOT / "problems").glob("*.toml")):
+        p = load_problem(f)
+        sol = solve(p)
+        for part, value in sol.answers.items():
+            kind = kind_of(p, part)[0].kind.value
+            answers = list(tries[kind]) + ([", ".join(reversed(value))] if isinstance(value, list) else [])
+            for a in answers:
+                r = g.grade_part(p, part, a)
+                for text in (r.feedback, r.expected):
+                    assert not _ENGLISH.search(text), (f.stem, part, a, text)

@@ -159,7 +159,7 @@ class Grader:
         key = (problem.id, id(problem), part)
         text = self._expected.get(key)
         if text is None:
-            text = self._expected[key] = fmt.exact(value, self.lang)
+            text = self._expected[key] = kind_of(problem, part)[0].expected(value, self.lang, problem)
         return text
 
     # one part -----------------------------------------------------------------------

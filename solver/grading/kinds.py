@@ -10,6 +10,7 @@ own functions, asked by name through :class:`Context`.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -18,6 +19,7 @@ from ..errors import AnswerParseError
 from ..parts import Kind, find_part
 from ..problem import split_names
 from ..topics import topic_module
+from ..report import format as fmt
 from . import answers as A
 from . import compare as C
 from .words import feedback as _words
@@ -51,6 +53,10 @@ class AnswerKind:
 
     def feedback(self, code: str, lang: str, params: dict) -> str:
         return _words(code, lang, **params)
+
+    def expected(self, value, lang: str, problem) -> str:
+        """The right answer as the feedback shows it."""
+        return fmt.exact(value, lang)
 
     def substitutable(self, ans):
         """The student's value for a re-run of later steps (ECF), or None."""
@@ -161,7 +167,7 @@ class TableKind(AnswerKind):
         names = {n.lower() for n in labels(problem, ())}
         for row in ans.rows:
             for cell in row:
-                if cell.lower() not in names and cell.lower() not in INF_WORDS:
+                if cell.lower() not in names and cell.lower() not in INF_WORDS and cell.lower() not in _BACKGROUND_WORDS:
                     try:
                         A.number(cell)
                     except AnswerParseError as err:
@@ -171,6 +177,12 @@ class TableKind(AnswerKind):
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)
         return found or C.table(ans, value, lambda a, e: cell_equal(a, e, ctx.cfg.tolerance))
+
+    def expected(self, value, lang, problem):
+        text = fmt.exact(value, lang)
+        if lang == "vi" and problem.given.get("background", "background") == "background":
+            text = re.sub(r"\bbackground\b", "nền", text)    # the default background's name, in Vietnamese
+        return text
 
 
 _VISIBLE_WORDS = {"visible", "nhìn thấy", "thấy", "nhin thay", "thay", "seen", "front", "thấy được", "nhìn thấy được",
@@ -202,15 +214,25 @@ class StatusKind(AnswerKind):
         return (1.0, "correct", {}) if ok else (0.0, "label_wrong", {})
 
 
+_BACKGROUND_WORDS = {"background", "nền", "phông nền", "màu nền", "nền ảnh"}
+
+
 class LabelKind(AnswerKind):
     kind = Kind.LABEL
 
     def parse(self, text, value, problem):
         names = {name_key(n): n.lower() for n in labels(problem, (value,) if isinstance(value, str) else ())}
+        if A.word(text).rstrip(".") in _BACKGROUND_WORDS and "background" in names:
+            return "background"         # the default background, in either language
         named = A.names(text).items     # "mặt P2", "face P_2", "P2."
         if len(named) != 1 or name_key(named[0]) not in names:
             raise AnswerParseError(text, 0, f"unknown surface {text.strip()[:40]!r}")
         return names[name_key(named[0])]
+
+    def expected(self, value, lang, problem):
+        if value == "background" and lang == "vi":
+            return "nền"
+        return super().expected(value, lang, problem)
 
     def compare(self, ans, value, ctx):
         if isinstance(value, Undefined):
@@ -222,6 +244,9 @@ class LabelKind(AnswerKind):
 class RecordKind(AnswerKind):
     """Shown in the worked solution (tests, splits), not graded and not counted."""
     kind = Kind.RECORD
+
+    def expected(self, value, lang, problem):
+        return ""   # the worked solution shows the record, in the reader's language
 
     def parse(self, text, value, problem):
         return None
@@ -304,6 +329,8 @@ INF_WORDS = {"max", "inf", "∞", "+inf", "+∞", "infinity", "vô cùng"}
 def cell_equal(a: str, e, tol: C.Tolerance) -> bool:
     a_l = a.lower()
     if isinstance(e, str):
+        if e == "background" and a_l in _BACKGROUND_WORDS:
+            return True
         if e.lower() in INF_WORDS:
             return a_l in INF_WORDS
         return a_l == e.lower()

@@ -121,6 +121,18 @@ def reason(text: str, lang: str) -> str:
     return text
 
 
+VERDICT_WORDS = {
+    "correct": {"en": "correct", "vi": "đúng"}, "partial": {"en": "partial", "vi": "đúng một phần"},
+    "incorrect": {"en": "incorrect", "vi": "sai"}, "invalid": {"en": "invalid", "vi": "không đọc được"},
+    "missing": {"en": "missing", "vi": "chưa trả lời"}, "error": {"en": "error", "vi": "lỗi"},
+}
+
+
+def verdict_word(verdict: str, lang: str) -> str:
+    """A verdict as a reader of ``lang`` reads it (the CSV keeps the contract's English keyword)."""
+    return VERDICT_WORDS.get(verdict, {}).get(lang, verdict)
+
+
 def _shown(v, lang: str) -> str:
     """A parameter as the reader's language writes it (0,001 in Vietnamese)."""
     if isinstance(v, float) and lang == "vi":

@@ -302,7 +302,9 @@ class Shader:
         if self.amb is not None and self.conv.get("mistake") != "no_ambient":   # misconception: Ia·ka forgotten
             terms["Ia·ka"] = self.ambient(prefix)
         for j in range(1, len(self.lights) + 1):
-            terms[f"diffuse_{j}"] = self.diffuse(prefix, j, n, at, cos_name(j) if cos_name else None)
+            # named by the lecture's symbols (a reason "… undefined" quotes it in either language)
+            terms[f"I{_SUB[j % 10] if j < 10 else j}·kd·cos θ{_SUB[j % 10] if j < 10 else j}"] = \
+                self.diffuse(prefix, j, n, at, cos_name(j) if cos_name else None)
         for label, term in extra_terms:
             terms[label] = term(self)
         values = list(terms.values())
@@ -323,6 +325,9 @@ class Shader:
         no_d2 = "far" if far_only else ("none" if self.conv["attenuation"] == "none" else "")
         parts = (["no_ambient"] if self.amb is None else []) + ([f"no_d2_{no_d2}"] if no_d2 else [])
         return "I_without." + "+".join(parts) if parts else None
+
+
+_SUB = "₀₁₂₃₄₅₆₇₈₉"
 
 
 def _unit(v, code, *params):
