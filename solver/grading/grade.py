@@ -441,7 +441,8 @@ class Grader:
         """Does the answer follow from the student's own earlier values (those it depends on)?"""
         try:
             exact = self.solution(problem)
-            relevant = tuple(sorted((k, exact.answers[k] if v[0] == "exact" else _exact_sub(v)) for k, v in subs.items()))
+            relevant = tuple(sorted((k, self._right_sub(exact, k) if v[0] == "exact" else _exact_sub(v))
+                                    for k, v in subs.items()))
             rerun = self.solution(problem, substitute=relevant, ask=(part,))
         except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
             return None
@@ -449,6 +450,16 @@ class Grader:
         if value is not None and self._matches(kind, ans, value, problem, cfg, rerun, part):
             return [k for k, _ in relevant]
         return None
+
+    def _right_sub(self, exact, part):
+        """A right answer, substituted in a re-run as the rational nearest its float (as a
+        student's value is: cheap arithmetic, no radicals), or the exact value if not a number."""
+        value = exact.answers[part]
+        try:
+            f = self._float(exact, part, value)
+        except (TypeError, ValueError):
+            return value
+        return tuple(sp.Rational(repr(c)) for c in f) if isinstance(f, tuple) else sp.Rational(repr(f))
 
     def _readings(self, problem):
         key = (problem.id, id(problem), "readings")
