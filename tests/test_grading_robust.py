@@ -84,3 +84,27 @@ def test_error_rows_are_counted_and_the_batch_goes_on(tmp_path):
     for row, r in zip(rows, results):
         summary.add(row, r)
     assert "error" in summary.text().splitlines()[4] and summary.parts[("lambert-abc", "I")]["error"] == 1
+
+
+def test_a_class_file_of_realistic_answers_gets_a_verdict_per_row_and_no_error(tmp_path):
+    """`cgsolve grade` on the teacher's table as a class file (each row its own student, then
+    each paper as one student): one verdict per row, none `error`."""
+    import csv
+
+    from test_grading_teacher import PAPERS, TABLE
+
+    rows = [{"student": f"S{i}", "problem": p, "part": part, "answer": a} for i, (p, part, a, _, _) in enumerate(TABLE)]
+    for j, (p, answers, _, _, _) in enumerate(PAPERS):
+        rows += [{"student": f"P{j}", "problem": p, "part": part, "answer": a} for part, a in answers.items()]
+    src = tmp_path / "class.csv"
+    with src.open("w", newline="", encoding="utf-8") as fh:
+        w = csv.DictWriter(fh, ["student", "problem", "part", "answer"])
+        w.writeheader()
+        w.writerows(rows)
+    summary = batch.grade_file(str(src), str(ROOT / "problems"), str(tmp_path / "out.csv"), lang="vi",
+                               show_progress=False)
+    with (tmp_path / "out.csv").open(encoding="utf-8") as fh:
+        out = list(csv.DictReader(fh))
+    assert len(out) == len(rows)
+    assert all(r["verdict"] in ("correct", "partial", "incorrect", "invalid", "missing") for r in out)
+    assert sum(c["error"] for c in summary.parts.values()) == 0
