@@ -59,6 +59,10 @@ class Part:
     en: str
     range: tuple | None = None       # (low, high) outside which a value is impossible (None: open end)
     painting: bool = False           # an order that paints a picture: a wrong one draws it wrong
+    symbols: tuple = ()              # what students write before "=" for it (N, cos θ, I₄ …)
+
+    def written_as(self, name: str) -> bool:
+        return symbol_key(name) in {symbol_key(s) for s in self.symbols}
 
     def match(self, part: str) -> tuple[str, ...] | None:
         """The names the ``*`` stand for, or None. A name may hold dots (a face "x=1.5", a
@@ -88,6 +92,12 @@ class Part:
 
     def name(self, part: str, lang: str) -> str:
         return (self.vi if lang == "vi" else self.en).format(*(self.match(part) or ()))
+
+
+def symbol_key(name: str) -> str:
+    """I₄ and I4, cos θ and cosθ, a·b and a.b are one symbol (N and n are not)."""
+    t = name.translate(str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789"))
+    return "".join(t.replace("*", "·").replace(".", "·").split()).replace("_", "")
 
 
 def find_part(table, part: str) -> Part | None:

@@ -105,3 +105,12 @@ def test_what_is_not_an_answer_stays_invalid(problem, part, answer, at):
 def test_vietnamese_tolerance_uses_a_decimal_comma():
     r = Grader("vi").grade_part(GOURAUD, "I", "5,8")
     assert "0,001" in r.feedback or "0.001" not in r.feedback
+
+
+def test_working_that_names_another_quantity_is_said():
+    # cos θ = 0,9349 is the right cos θ, given for I (2,10355): wrong, and the misnaming said
+    r = Grader("en").grade_part(LAMBERT, "I", "cos θ = 0,9349")
+    assert r.verdict == "incorrect" and "you wrote cos θ" in r.feedback
+    r = Grader("vi").grade_part(LAMBERT, "cos.1", "I = 0,9349")      # right value, wrong name: said
+    assert r.verdict == "correct" and "bạn viết I" in r.feedback
+    assert "bạn viết" not in Grader("vi").grade_part(LAMBERT, "I", "I = 2,1036").feedback

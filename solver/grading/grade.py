@@ -249,6 +249,8 @@ class Grader:
         if isinstance(value, Undefined):
             params.setdefault("reason", reason_text(value, lang))
         note = self._impossible(problem, part, declared, ans, value) if score < 1.0 else ""
+        misnamed = self._misnamed(problem, part, declared, work)
+        note = "; ".join(n for n in (note, misnamed) if n)
         base = (score, code, params, note)
         result = self._result(part, max_score, base, expected_text)
         if rules:
@@ -334,6 +336,18 @@ class Grader:
         """The part as the lecture names it (N of face BCE, cos θ of light 1), never its path."""
         _, declared = kind_of(problem, part)
         return declared.name(part, self.lang) if declared else part
+
+    def _misnamed(self, problem, part, declared, work) -> str:
+        """When the working names another quantity of the topic (``cos θ = …`` for I), say so."""
+        if work is None or not work.names or declared is None or not declared.symbols:
+            return ""
+        written = work.names[0]
+        if declared.written_as(written):
+            return ""
+        table = getattr(topic_module(problem.topic), "ANSWER_PARTS", ())
+        if not any(p is not declared and p.written_as(written) for p in table):
+            return ""
+        return feedback("misnamed", self.lang, written=written.strip(), part=declared.name(part, self.lang))
 
     def _impossible(self, problem, part, declared, ans, value) -> str:
         """Why a value cannot be (I < 0, cos θ > 1, a weight outside [0, 1]), or ""."""

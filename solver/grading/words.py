@@ -49,6 +49,8 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "not_graded": {"en": "this part is not graded automatically", "vi": "câu này không được chấm tự động"},
     "misconception": {"en": "{message}", "vi": "{message}"},
     "misconception_possible": {"en": "possibly: {message}", "vi": "có thể: {message}"},
+    "misnamed": {"en": "you wrote {written} =, another quantity: this part asks for {part}",
+                 "vi": "bạn viết {written} =, là một đại lượng khác: câu này hỏi {part}"},
     "first_wrong_step": {"en": "the first wrong step is {part}", "vi": "bước sai đầu tiên là {part}"},
     "steps_before_right": {"en": "the steps before it ({parts}) are right: the slip is in this step",
                            "vi": "các bước trước ({parts}) đúng: lỗi nằm ở bước này"},

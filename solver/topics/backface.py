@@ -19,9 +19,9 @@ from ._common import face_normal, name_path, read_faces
 
 # How an answer to each part is read and named (the grader reads this; see solver/parts.py).
 ANSWER_PARTS = (
-    Part("faces.*.N", Kind.NORMAL, "N của mặt {0}", "N of face {0}"),
-    Part("faces.*.V", Kind.VECTOR, "V của mặt {0}", "V of face {0}"),
-    Part("faces.*.VdotN", Kind.NUMBER, "V·N của mặt {0}", "V·N of face {0}"),
+    Part("faces.*.N", Kind.NORMAL, "N của mặt {0}", "N of face {0}", symbols=("N",)),
+    Part("faces.*.V", Kind.VECTOR, "V của mặt {0}", "V of face {0}", symbols=("V",)),
+    Part("faces.*.VdotN", Kind.NUMBER, "V·N của mặt {0}", "V·N of face {0}", symbols=("V·N", "V.N", "VN")),
     Part("faces.*.status", Kind.STATUS, "kết luận cho mặt {0}", "the verdict for face {0}"),
     Part("visible", Kind.FACES, "các mặt nhìn thấy", "the visible faces"),
     Part("hidden", Kind.FACES, "các mặt khuất", "the hidden faces"),

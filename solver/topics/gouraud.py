@@ -25,15 +25,15 @@ from ..parts import Kind, Part
 ANSWER_PARTS = (
     Part("vertex_normal.*", Kind.VECTOR, "pháp tuyến đỉnh {0}", "the vertex normal at {0}"),
     Part("vertex_I.*", Kind.NUMBER, "I tại đỉnh {0}", "I at vertex {0}", range=(0, None)),
-    Part("left.x", Kind.NUMBER, "x₄ (đầu trái đoạn quét)", "x₄ (left end of the span)"),
-    Part("left.I", Kind.NUMBER, "I₄ (đầu trái đoạn quét)", "I₄ (left end of the span)", range=(0, None)),
-    Part("right.x", Kind.NUMBER, "x₅ (đầu phải đoạn quét)", "x₅ (right end of the span)"),
-    Part("right.I", Kind.NUMBER, "I₅ (đầu phải đoạn quét)", "I₅ (right end of the span)", range=(0, None)),
+    Part("left.x", Kind.NUMBER, "x₄ (đầu trái đoạn quét)", "x₄ (left end of the span)", symbols=("x4", "x₄")),
+    Part("left.I", Kind.NUMBER, "I₄ (đầu trái đoạn quét)", "I₄ (left end of the span)", range=(0, None), symbols=("I4", "I₄")),
+    Part("right.x", Kind.NUMBER, "x₅ (đầu phải đoạn quét)", "x₅ (right end of the span)", symbols=("x5", "x₅")),
+    Part("right.I", Kind.NUMBER, "I₅ (đầu phải đoạn quét)", "I₅ (right end of the span)", range=(0, None), symbols=("I5", "I₅")),
     Part("left.x.*", Kind.NUMBER, "x₄ cho điểm {0}", "x₄ for point {0}"),
     Part("left.I.*", Kind.NUMBER, "I₄ cho điểm {0}", "I₄ for point {0}", range=(0, None)),
     Part("right.x.*", Kind.NUMBER, "x₅ cho điểm {0}", "x₅ for point {0}"),
     Part("right.I.*", Kind.NUMBER, "I₅ cho điểm {0}", "I₅ for point {0}", range=(0, None)),
-    Part("I", Kind.NUMBER, "I tại điểm", "I at the point", range=(0, None)),
+    Part("I", Kind.NUMBER, "I tại điểm", "I at the point", range=(0, None), symbols=("I", "I6", "I₆", "IP", "I_P")),
     Part("I.*", Kind.NUMBER, "I tại {0}", "I at {0}", range=(0, None)),
 )
 

@@ -23,14 +23,14 @@ from ..parts import Kind, Part
 
 # How an answer to each part is read and named (the grader reads this; see solver/parts.py).
 ANSWER_PARTS = (
-    Part("N", Kind.NORMAL, "N", "N"),
-    Part("n", Kind.VECTOR, "n (N chuẩn hoá)", "n (the unit normal)"),
-    Part("L.*", Kind.VECTOR, "L của nguồn sáng {0}", "L of light {0}"),
-    Part("d.*", Kind.NUMBER, "d của nguồn sáng {0}", "d of light {0}", range=(0, None)),
-    Part("cos.*", Kind.NUMBER, "cos θ của nguồn sáng {0}", "cos θ of light {0}", range=(-1, 1)),
-    Part("ambient", Kind.NUMBER, "Ia·ka", "Ia·ka", range=(0, None)),
+    Part("N", Kind.NORMAL, "N", "N", symbols=("N",)),
+    Part("n", Kind.VECTOR, "n (N chuẩn hoá)", "n (the unit normal)", symbols=("n", "N/|N|")),
+    Part("L.*", Kind.VECTOR, "L của nguồn sáng {0}", "L of light {0}", symbols=("L",)),
+    Part("d.*", Kind.NUMBER, "d của nguồn sáng {0}", "d of light {0}", range=(0, None), symbols=("d",)),
+    Part("cos.*", Kind.NUMBER, "cos θ của nguồn sáng {0}", "cos θ of light {0}", range=(-1, 1), symbols=("cos θ", "cos", "cosθ")),
+    Part("ambient", Kind.NUMBER, "Ia·ka", "Ia·ka", range=(0, None), symbols=("Ia·ka", "Iaka")),
     Part("diffuse.*", Kind.NUMBER, "phần khuếch tán của nguồn sáng {0}", "the diffuse term of light {0}"),
-    Part("I", Kind.NUMBER, "I", "I", range=(0, None)),
+    Part("I", Kind.NUMBER, "I", "I", range=(0, None), symbols=("I",)),
 )
 
 

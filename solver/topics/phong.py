@@ -20,18 +20,18 @@ from ..parts import Kind, Part
 
 # How an answer to each part is read and named (the grader reads this; see solver/parts.py).
 ANSWER_PARTS = (
-    Part("m", Kind.NUMBER, "m (trọng số của A: PD/AD)", "m (the weight of A: PD/AD)", range=(0, 1)),
-    Part("n", Kind.NUMBER, "n (trọng số của B: QC/BC)", "n (the weight of B: QC/BC)", range=(0, 1)),
-    Part("x", Kind.NUMBER, "x (trọng số của P: MQ/PQ)", "x (the weight of P: MQ/PQ)", range=(0, 1)),
-    Part("N_P", Kind.VECTOR, "N_P", "N_P"),
-    Part("N_Q", Kind.VECTOR, "N_Q", "N_Q"),
-    Part("N_M", Kind.VECTOR, "N_M", "N_M"),
-    Part("n_M", Kind.VECTOR, "n_M (N_M chuẩn hoá)", "n_M (N_M normalized)"),
-    Part("cos", Kind.NUMBER, "cos θ", "cos θ", range=(-1, 1)),
+    Part("m", Kind.NUMBER, "m (trọng số của A: PD/AD)", "m (the weight of A: PD/AD)", range=(0, 1), symbols=("m",)),
+    Part("n", Kind.NUMBER, "n (trọng số của B: QC/BC)", "n (the weight of B: QC/BC)", range=(0, 1), symbols=("n",)),
+    Part("x", Kind.NUMBER, "x (trọng số của P: MQ/PQ)", "x (the weight of P: MQ/PQ)", range=(0, 1), symbols=("x",)),
+    Part("N_P", Kind.VECTOR, "N_P", "N_P", symbols=("N_P",)),
+    Part("N_Q", Kind.VECTOR, "N_Q", "N_Q", symbols=("N_Q",)),
+    Part("N_M", Kind.VECTOR, "N_M", "N_M", symbols=("N_M",)),
+    Part("n_M", Kind.VECTOR, "n_M (N_M chuẩn hoá)", "n_M (N_M normalized)", symbols=("n_M",)),
+    Part("cos", Kind.NUMBER, "cos θ", "cos θ", range=(-1, 1), symbols=("cos θ", "cos")),
     Part("cos.*", Kind.NUMBER, "cos θ của nguồn sáng {0}", "cos θ of light {0}", range=(-1, 1)),
     Part("specular.*", Kind.NUMBER, "phần phản xạ gương của nguồn sáng {0}", "the specular term of light {0}", range=(0, None)),
-    Part("I", Kind.NUMBER, "I (Phong)", "I (Phong)", range=(0, None)),
-    Part("I_gouraud", Kind.NUMBER, "I theo Gouraud", "I by Gouraud", range=(0, None)),
+    Part("I", Kind.NUMBER, "I (Phong)", "I (Phong)", range=(0, None), symbols=("I", "I_M")),
+    Part("I_gouraud", Kind.NUMBER, "I theo Gouraud", "I by Gouraud", range=(0, None), symbols=("I_Gouraud",)),
 )
 
 

@@ -8,13 +8,13 @@ from ..parts import Kind, Part
 
 # How an answer to each part is read and named (the grader reads this; see solver/parts.py).
 ANSWER_PARTS = (
-    Part("len_a", Kind.NUMBER, "|a|", "|a|", range=(0, None)),
-    Part("len_b", Kind.NUMBER, "|b|", "|b|", range=(0, None)),
-    Part("sum", Kind.VECTOR, "a + b", "a + b"),
-    Part("dot", Kind.NUMBER, "a · b", "a · b"),
-    Part("cross", Kind.VECTOR, "a × b", "a × b"),
-    Part("cos", Kind.NUMBER, "cos θ", "cos θ", range=(-1, 1)),
-    Part("angle_deg", Kind.ANGLE, "góc θ (độ)", "the angle θ (degrees)", range=(0, 180)),
+    Part("len_a", Kind.NUMBER, "|a|", "|a|", range=(0, None), symbols=("|a|",)),
+    Part("len_b", Kind.NUMBER, "|b|", "|b|", range=(0, None), symbols=("|b|",)),
+    Part("sum", Kind.VECTOR, "a + b", "a + b", symbols=("a + b",)),
+    Part("dot", Kind.NUMBER, "a · b", "a · b", symbols=("a·b", "a · b")),
+    Part("cross", Kind.VECTOR, "a × b", "a × b", symbols=("a × b", "axb", "a×b")),
+    Part("cos", Kind.NUMBER, "cos θ", "cos θ", range=(-1, 1), symbols=("cos θ", "cos", "cos(a, b)")),
+    Part("angle_deg", Kind.ANGLE, "góc θ (độ)", "the angle θ (degrees)", range=(0, 180), symbols=("θ", "góc")),
 )
 
 PARTS = ("len_a", "len_b", "sum", "dot", "cross", "cos", "angle_deg")

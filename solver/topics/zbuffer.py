@@ -46,9 +46,9 @@ from ..parts import Kind, Part
 # How an answer to each part is read and named (the grader reads this; see solver/parts.py).
 ANSWER_PARTS = (
     Part("plane.*", Kind.PLANE, "mặt phẳng (A; B; C; D) của {0}", "the plane (A, B, C, D) of {0}"),
-    Part("dzdx.*", Kind.NUMBER, "số gia −A/C của {0}", "the increment −A/C of {0}"),
-    Part("dzdy.*", Kind.NUMBER, "số gia −B/C của {0}", "the increment −B/C of {0}"),
-    Part("z.*.*", Kind.NUMBER, "z của {0} tại ({1})", "z of {0} at ({1})"),
+    Part("dzdx.*", Kind.NUMBER, "số gia −A/C của {0}", "the increment −A/C of {0}", symbols=("−A/C", "-A/C", "dz/dx")),
+    Part("dzdy.*", Kind.NUMBER, "số gia −B/C của {0}", "the increment −B/C of {0}", symbols=("−B/C", "-B/C", "dz/dy")),
+    Part("z.*.*", Kind.NUMBER, "z của {0} tại ({1})", "z of {0} at ({1})", symbols=("z",)),
     Part("visible.*", Kind.LABEL, "mặt nhìn thấy tại ({0})", "the surface seen at ({0})"),
     Part("depth", Kind.TABLE, "bộ đệm độ sâu", "the depth buffer"),
     Part("frame", Kind.TABLE, "bộ đệm khung", "the frame buffer"),
