@@ -145,3 +145,16 @@ def test_the_text_renderer_prints_every_section():
     for head in ("Statement:", "Conventions used:", "Worked solution:", "Answers:"):
         assert head in text
     assert all(isinstance(p, (Text, Math)) for b in d.statement for p in b.parts)
+
+
+def test_depth_sort_tabulates_extents_and_keys_and_shortens_later_pairs():
+    d = doc("depthsort-cycle", "vi")
+    table = d.sections[0].blocks[0]
+    assert isinstance(table, Table)
+    rows = {plain(r[0]): [plain(c).replace(" ", "") for c in r[1:]] for r in table.rows}
+    # A: z = 12 everywhere; B: z 17, 17, 1, 1 → mean 9; C: z 4, 8, 8, 4 → mean 6
+    assert rows == {"A": ["[0;9]", "[0;2]", "[12;12]", "12"], "B": ["[3;9]", "[0;8]", "[1;17]", "9"],
+                    "C": ["[0;6]", "[0;8]", "[4;8]", "6"]}
+    text = TextRenderer().render(d)
+    assert len(text.splitlines()) < 260                     # was about 460 with every test in full
+    assert "Cặp (B, C)" in text and "−2x + y + z − 4 = 0" in text   # C's plane: (−2, 1, 1, −4)

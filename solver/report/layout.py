@@ -68,6 +68,10 @@ _WORDS = {
     "zb_planes_only": {"vi": "Viết phương trình mặt phẳng của mỗi mặt và các số gia độ sâu theo x và y.",
                        "en": "Give each surface's plane equation and the depth increments along x and y."},
     "ds_polygons": {"vi": "các đa giác", "en": "the polygons"},
+    "ds_polygon": {"vi": "Đa giác", "en": "Polygon"},
+    "ds_extents": {"vi": "Khoảng tọa độ và khóa độ sâu của các đa giác", "en": "Extents and depth keys of the polygons"},
+    "ds_pair": {"vi": "Cặp ({0}, {1}): các kiểm tra (như đã trình bày ở cặp đầu tiên)",
+                "en": "Pair ({0}, {1}): the tests (as worked for the first pair)"},
     "ds_ask": {"vi": "Dùng thuật toán sắp xếp theo độ sâu (khóa: {0}), cho biết thứ tự theo khóa và thứ tự vẽ cuối cùng (xa trước, gần sau; tách đa giác nếu cần).",
                "en": "Using depth sorting (key: {0}), give the order by key and the final drawing order (far first; split polygons where needed)."},
     "ds_key_average": {"vi": "z trung bình", "en": "average z"},
@@ -492,7 +496,88 @@ def _index_after_last_scan(blocks) -> int:
     return len(blocks)
 
 
-_SECTIONS = {"backface": _sections_backface, "zbuffer": _sections_zbuffer}
+_PAIR_STEP = re.compile(r"^(z|t[1-5]r?|side)\.(.+)\|(.+)$")
+_EXTENT = re.compile(r"^(ext|key)\.(.+)$")
+
+
+def _sections_depthsort(solution, lang):
+    """Extents and keys as one table; the first pair's tests in full, every later pair as one
+    block of its tests' verdicts (the same tests, already shown once); moves, splits and the
+    drawing order in full."""
+    from .build import LABELS, step_block
+    steps = _visible(solution)
+    originals = list(solution.problem.given["polygons"])
+    table = _extent_table(solution, originals, lang)
+    blocks: list = [table] if table else []
+    first_pair, pair, group = None, None, []
+
+    def flush():
+        if group:
+            blocks.append(_pair_block(pair, group, lang))
+            group.clear()
+    for st in steps:
+        m = _EXTENT.match(st.name)
+        if m and m.group(2) in originals and table:
+            continue
+        m = _PAIR_STEP.match(st.name)
+        if m is None or st.name.startswith("side."):
+            key = (st.params.get("P"), st.params.get("Q")) if st.name.startswith(("z.", "t")) and m else None
+        else:
+            key = (st.params.get("P"), st.params.get("Q"))
+        if st.name.startswith(("side.", "plane.")) and pair is not None:
+            key = pair                                  # a plane or side test belongs to the pair under test
+        if key is not None and key[0] is not None:
+            if first_pair is None:
+                first_pair = key
+            if key == first_pair:
+                blocks.extend(step_block(st, lang))
+                continue
+            if key != pair:
+                flush()
+                pair = key
+            group.append(st)
+            continue
+        flush()
+        pair = None
+        blocks.extend(step_block(st, lang))
+    flush()
+    return [Section(LABELS[lang]["solution"], tuple(blocks))]
+
+
+def _extent_table(solution, names, lang) -> Table | None:
+    rows = []
+    for n in names:
+        try:
+            ext, key = solution.step(f"ext.{n}").value, solution.step(f"key.{n}").value
+        except StopIteration:
+            return None
+        cells = [(Text(n),)] + [(Math(f"[{fmt.exact(lo, lang)}; {fmt.exact(hi, lang)}]"),) for lo, hi in ext]
+        rows.append(tuple(cells) + ((Math(fmt.exact(key, lang)),),))
+    key = "z_max" if solution.problem.conventions.get("sort_key") == "max" else "z̄"
+    header = ((Text(w("ds_polygon", lang)),), (Math("x"),), (Math("y"),), (Math("z"),), (Math(key),))
+    return Table(header, tuple(rows), w("ds_extents", lang))
+
+
+def _pair_block(pair, steps, lang):
+    from .build import LABELS
+    from .document import StepBlock
+    from .steps import step_view
+    lines, notes = [], []
+    for st in steps:
+        view = step_view(st, lang)
+        if st.name.startswith("plane.") and isinstance(st.value, tuple):
+            lines.append(Math(f"{view['title'].split(':')[0]}: {_plane_text(st.value, lang)}"))
+        elif st.name.startswith("side."):
+            lines.append(Math(f"{view['title']}: s = {view['result']}"))
+        else:
+            lines.append(Math(f"{view['title']} — {view['result']}"))
+        if view["note"]:
+            notes.append(view["note"])
+    title = w("ds_pair", lang, pair[0], pair[1])
+    return StepBlock(title, tuple(lines), "; ".join(notes) or None)
+
+
+_SECTIONS = {"backface": _sections_backface, "zbuffer": _sections_zbuffer, "depthsort": _sections_depthsort}
 
 
 # --- answers ------------------------------------------------------------------------
