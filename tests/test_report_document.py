@@ -109,12 +109,16 @@ def test_a_bad_statement_is_refused_at_load():
 
 
 def test_an_undefined_answer_gives_its_root_cause_once():
+    # A, B, C collinear: no normal, so n, cos θ, the diffuse term and I are undefined for one reason
     d = doc("lambert-collinear-face", "vi")
     text = TextRenderer().render(d)
     answers = text.split("Đáp số:")[-1]
-    i_line = next(line for line in answers.splitlines() if line.strip().startswith("I ="))
-    assert "thẳng hàng" in i_line                      # the collinear vertices, said at the root
-    assert i_line.count("không xác định") == 1          # not "undefined (… undefined (… undefined …))"
+    line = next(line for line in answers.splitlines() if "không xác định" in line)
+    assert line.strip().startswith("N, n̂, cos θ") and ", I:" in line
+    assert "thẳng hàng" in line and line.count("không xác định") == 1
+    assert answers.count("thẳng hàng") == 1            # not once per undefined part
+    solution = text.split("Lời giải:")[1].split("Đáp số:")[0]
+    assert solution.count("thẳng hàng") == 1            # the steps that only inherit it are left out
 
 
 def test_large_depth_buffer_shows_one_scan_line_in_full():

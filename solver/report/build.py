@@ -50,7 +50,7 @@ def build(solution: Solution, lang: str = "en", figures: bool = False) -> Docume
         statement=tuple(layout.statement(p, lang)),
         conventions=tuple(convention_text(k, v, lang) for k, v in used_conventions(p).items()),
         sections=tuple(layout.sections(solution, lang)),
-        warnings=tuple(warning_text(code, lang, params) for code, params in solution.warnings),
+        warnings=tuple(_sentence_case(warning_text(code, lang, params)) for code, params in solution.warnings),
         answers=tuple(layout.answers(solution, lang)),
         figures=_figures(solution, lang) if figures else (),
         labels=LABELS[lang],
@@ -63,6 +63,10 @@ def build_book(solutions, lang: str = "en", figures: bool = True) -> Book:
     docs = [build(s, lang, figures) for s in solutions]
     docs.sort(key=lambda d: rank.get(d.topic, len(rank)))
     return Book(lang, LABELS[lang]["book"], tuple(docs), LABELS[lang])
+
+
+def _sentence_case(text: str) -> str:
+    return text[:1].upper() + text[1:]
 
 
 def _figures(solution: Solution, lang: str) -> tuple:
@@ -109,9 +113,18 @@ def raster_table(t: RasterTable, lang: str, caption: str | None = None) -> Table
     return Table(header, rows, caption)
 
 
+BACKGROUND = {"vi": "nền", "en": "background"}
+
+
 def _cell(c, lang: str):
+    """A buffer cell: a depth, +∞ for the slides' "max" (nothing drawn yet), a surface's name,
+    or the background."""
+    if c == "max":
+        return Math("+∞")
+    if c == "background":
+        return Text(BACKGROUND[lang])
     if isinstance(c, str):
-        return Text(fmt.exact(c, lang) if c == "max" else c)
+        return Text(c)
     return Math(fmt.exact(c, lang))
 
 

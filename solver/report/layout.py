@@ -11,7 +11,7 @@ import re
 
 import sympy as sp
 
-from ..derivation import Table as RasterTable
+from ..derivation import Table as RasterTable, Undefined
 from . import format as fmt
 from .document import Math, Para, Section, Table, Text
 
@@ -35,8 +35,12 @@ _WORDS = {
     "other_faces": {"vi": "Các mặt còn lại tính tương tự; kết quả của mọi mặt ở bảng trong phần Đáp số.",
                     "en": "The other faces are computed the same way; the table under Answers gives every face."},
     "none": {"vi": "không có", "en": "none"},
+    "eye_inside": {"vi": "Điểm nhìn nằm bên trong vật thể: mọi mặt đều được nhìn từ phía trong, nên kết luận của thuật toán loại bỏ mặt sau không có ý nghĩa ở đây.",
+                   "en": "The eye is inside the solid: every face is seen from its inner side, so the back-face verdicts do not apply here."},
     "light_far": {"vi": "nguồn sáng ở xa cường độ {I} theo hướng {d} (hướng tới nguồn)",
                   "en": "a far light of intensity {I} in direction {d} (toward the light)"},
+    "light_far_rays": {"vi": "nguồn sáng ở xa cường độ {I}, tia sáng truyền theo hướng {d}",
+                       "en": "a far light of intensity {I} whose rays travel along {d}"},
     "light_point": {"vi": "nguồn sáng điểm cường độ {I} đặt tại {p}",
                     "en": "a point light of intensity {I} at {p}"},
     "triangle": {"vi": "mặt {0} với", "en": "face {0} with"},
@@ -58,7 +62,7 @@ _WORDS = {
     "phong_point": {"vi": "điểm", "en": "the point"},
     "phong_ratios": {"vi": "M xác định bởi các trọng số", "en": "M given by the weights"},
     "specular": {"vi": "thành phần phản xạ gương", "en": "a specular term"},
-    "viewer": {"vi": "hướng nhìn", "en": "viewer direction"},
+    "viewer": {"vi": "hướng từ mặt tới người quan sát", "en": "direction toward the viewer"},
     "zb_surfaces": {"vi": "các mặt", "en": "the surfaces"},
     "zb_planes": {"vi": "các mặt phẳng", "en": "the planes"},
     "zb_pixels": {"vi": "Tính độ sâu z tại các điểm ảnh {0} và cho biết mặt nhìn thấy tại mỗi điểm ảnh (z nhỏ hơn là gần hơn).",
@@ -128,20 +132,22 @@ def points_text(points: dict, lang: str) -> str:
     return ", ".join(f"{name}{coords(p, lang)}" for name, p in points.items())
 
 
-def _lights(lights, lang: str) -> str:
+def _lights(lights, lang: str, along_rays: bool = False) -> str:
     out = []
     for light in lights:
         if light.position is not None:
             out.append(w("light_point", lang, I=given_number(light.intensity, lang), p=coords(light.position, lang)))
         else:
-            out.append(w("light_far", lang, I=given_number(light.intensity, lang), d=coords(light.direction, lang)))
+            key = "light_far_rays" if along_rays else "light_far"
+            out.append(w(key, lang, I=given_number(light.intensity, lang), d=coords(light.direction, lang)))
     return "; ".join(out)
 
 
-def _shading_data(g: dict, lang: str) -> list[str]:
+def _shading_data(g: dict, lang: str, conventions=None) -> list[str]:
     parts = []
     if g.get("lights"):
-        parts.append(_lights(g["lights"], lang))
+        along = (conventions or {}).get("light_vector") == "along_rays"
+        parts.append(_lights(g["lights"], lang, along))
     if g.get("kd") is not None:
         parts.append(_m(f"k_d = {given_number(g['kd'], lang)}"))
     if g.get("ambient"):
@@ -225,7 +231,7 @@ def _st_lambert(p, lang):
         items = [f"{w('normal_given', lang)} " + _m(f"N = {coords(g['normal'], lang)}")]
     if g.get("at") is not None:
         items.append(f"{w('at_point', lang)} {coords(g['at'], lang)}")
-    return [_sentence(lang, items + _shading_data(g, lang)), w("lambert_ask", lang)]
+    return [_sentence(lang, items + _shading_data(g, lang, p.conventions)), w("lambert_ask", lang)]
 
 
 def _gouraud_points(g, lang) -> str:
@@ -250,14 +256,14 @@ def _st_gouraud(p, lang):
     if g.get("normals"):
         items.append(w("vertex_normals", lang) + " " + ", ".join(
             _m(f"N_{n} = {coords(v, lang)}") for n, v in g["normals"].items()))
-    return [_sentence(lang, items + _shading_data(g, lang)), w("gouraud_ask", lang, _gouraud_points(g, lang))]
+    return [_sentence(lang, items + _shading_data(g, lang, p.conventions)), w("gouraud_ask", lang, _gouraud_points(g, lang))]
 
 
 def _st_phong(p, lang):
     g = p.given
     items = [f"{w('polygon_screen', lang, ''.join(g['polygon']))} {points_text(g['polygon'], lang)}",
              w("vertex_normals", lang) + " " + ", ".join(_m(f"N_{n} = {coords(v, lang)}") for n, v in g["normals"].items())]
-    items += _shading_data(g, lang)
+    items += _shading_data(g, lang, p.conventions)
     if g.get("point") is not None:
         items.append(f"{w('phong_point', lang)} M{coords(g['point'], lang)}")
     elif g.get("ratios"):
@@ -336,9 +342,8 @@ def part_label(problem, part: str, n_lights: int = 1) -> str:
         return {"len_a": "|a|", "len_b": "|b|", "sum": "a + b", "dot": "a · b", "cross": "a × b",
                 "cos": "cos(a, b)", "angle_deg": "θ"}.get(part, part)
     if topic == "lambert":
-        table = {"N": "N", "n": "n", "L": light("L"), "d": light("d"), "cos": light("cos θ"),
-                 "ambient": "I_a k_a", "diffuse": (f"I{_sub(rest)} k_d cos θ{_sub(rest)}" if rest else "I k_d cos θ"),
-                 "I": "I"}
+        table = {"N": "N", "n": "n̂", "L": light("L"), "d": light("d"), "cos": light("cos θ"),
+                 "ambient": "I_a k_a", "diffuse": _diffuse_label(problem, rest, n_lights), "I": "I"}
         return table.get(head, part)
     if topic == "gouraud":
         return _gouraud_label(part)
@@ -351,6 +356,20 @@ def part_label(problem, part: str, n_lights: int = 1) -> str:
         key = "z_max" if problem.conventions.get("sort_key") == "max" else "z̄"
         return f"{key}({rest})" if head == "key" else part
     return part
+
+
+def _diffuse_label(problem, j: str, n_lights: int) -> str:
+    """The diffuse term of light j as the solution computes it: I_j k_d max(0, cos θ_j), over
+    d_j² for a point light (unless the problem turns attenuation off)."""
+    k = _sub(j) if j and n_lights > 1 else ""
+    cos = f"cos θ{k}" if problem.conventions.get("clamp") is False else f"max(0, cos θ{k})"
+    term = f"I{_sub(j) if j else ''} k_d {cos}"
+    lights = problem.given.get("lights") or ()
+    light = lights[int(j) - 1] if j.isdigit() and 0 < int(j) <= len(lights) else None
+    point = light is not None and light.position is not None
+    if point and problem.conventions.get("attenuation") != "none":
+        term += f"/d{k or _sub(j)}²"
+    return term
 
 
 def _gouraud_label(part: str) -> str:
@@ -373,9 +392,9 @@ def _zbuffer_label(part: str) -> str:
     if head == "plane":
         return rest
     if head == "dzdx":
-        return f"−A/C ({rest})"
+        return f"Δz/Δx ({rest})"
     if head == "dzdy":
-        return f"−B/C ({rest})"
+        return f"Δz/Δy ({rest})"
     if head == "z":
         surface, _, pixel = rest.rpartition(".")
         return f"z{_sub(surface)}({pixel.replace(',', ', ')})"
@@ -400,7 +419,13 @@ def _blocks(steps, lang) -> list:
 
 
 def _visible(solution):
-    return [s for s in solution.steps if not s.internal]
+    """The steps a reader sees: not the hidden decisions, and not the steps that are undefined
+    only because an input is (the root cause is shown once, where it arises)."""
+    return [s for s in solution.steps if not s.internal and not _inherited_undefined(s.value)]
+
+
+def _inherited_undefined(value) -> bool:
+    return isinstance(value, Undefined) and value.code == "depends_on_undefined"
 
 
 def _sections_default(solution, lang):
@@ -442,7 +467,7 @@ def _face_value(solution, face: str, what: str):
 
 
 def _backface_table(solution, lang) -> Table | None:
-    from .build import value_text
+    from .build import LABELS, value_text
     faces = [f for f in solution.problem.given["faces"] if _face_value(solution, f, "VdotN") is not None
              or _face_value(solution, f, "status") is not None]
     if not faces:
@@ -456,7 +481,10 @@ def _backface_table(solution, lang) -> Table | None:
         cells = []
         for what in ("N", "V", "VdotN"):
             v = _face_value(solution, f, what)
-            cells.append((Math(value_text(v, lang)),) if v is not None else (Text("—"),))
+            if isinstance(v, Undefined):          # the reason is said once, under the table
+                cells.append((Text(LABELS[lang]["undefined"]),))
+            else:
+                cells.append((Math(value_text(v, lang)),) if v is not None else (Text("—"),))
         status = _face_value(solution, f, "status")
         verdict = fmt.exact(status, lang) if isinstance(status, str) else (value_text(status, lang) if status is not None else "—")
         rows.append(((Text(f),),) + tuple(cells) + ((Text(verdict),),))
@@ -595,11 +623,17 @@ def _answers_default(solution, lang):
     p = solution.problem
     n_lights = len(p.given.get("lights") or ()) or 1
     out = []
+    undefined = _undefined_groups(solution, lang, n_lights)
     for part in solution.parts:
         if part not in solution.answers or part in _NOT_ANSWERS:
             continue
         value = solution.answers[part]
         label = part_label(p, part, n_lights)
+        if isinstance(value, Undefined):
+            line = undefined.pop(part, None)
+            if line is not None:
+                out.append(line)
+            continue
         if _word_label(part, lang) and isinstance(value, list):
             out.append(Para((Text(f"{_word_label(part, lang)}: {', '.join(value) if value else w('none', lang)}."),)))
         elif isinstance(value, RasterTable):
@@ -609,6 +643,22 @@ def _answers_default(solution, lang):
         else:
             out.append(answer_line(label, value, lang))
     return out
+
+
+def _undefined_groups(solution, lang, n_lights) -> dict:
+    """One answer line per root cause: "n, L, cos θ, I: không xác định (…)", keyed by the
+    first part it covers."""
+    from .build import LABELS, root_reason
+    groups: dict[str, list] = {}
+    for part in solution.parts:
+        value = solution.answers.get(part)
+        if isinstance(value, Undefined) and part not in _NOT_ANSWERS:
+            groups.setdefault(root_reason(value, lang), []).append(part)
+    lines = {}
+    for reason, parts in groups.items():
+        labels = ", ".join(part_label(solution.problem, q, n_lights) for q in parts)
+        lines[parts[0]] = Para((Math(labels), Text(f": {LABELS[lang]['undefined']} ({reason})")))
+    return lines
 
 
 def _answers_backface(solution, lang):
@@ -622,6 +672,24 @@ def _answers_backface(solution, lang):
         if faces is None or (part in ("edge_on", "flipped") and not faces):
             continue
         out.append(Para((Text(f"{w(key, lang)}: {', '.join(faces) if faces else w('none', lang)}."),)))
+    out += _face_notes(solution, lang)
+    if any(code == "eye_inside" for code, _ in solution.warnings):
+        out.append(Para((Text(w("eye_inside", lang)),)))
+    return out
+
+
+_FACE_NOTES = ("skipped_collinear", "flipped_outward", "degenerate_face")
+
+
+def _face_notes(solution, lang) -> list:
+    """What the table cannot say: a face solved from another vertex triple, re-oriented, or
+    with no normal."""
+    from .wording import note_text
+    out = []
+    for st in solution.steps:
+        face = _face_of(st)
+        if face and st.note in _FACE_NOTES:
+            out.append(Para((Text(f"{w('face', lang)} {face}: {note_text(st.note, lang, st.note_params)}."),)))
     return out
 
 

@@ -187,7 +187,7 @@ def _ml(items: list) -> str:
                 i += 1
             else:
                 out.append("<mo>√</mo>")
-        elif t.kind != "space" or (out and out[-1].startswith("<mtext>")):
+        elif t.kind != "space" or _next_to_words(items, i):
             out.append(_ml_script(_ml_atom(t), t))
         i += 1
     return "".join(o for o in out if o)
@@ -204,6 +204,11 @@ def _ml_group(g: list) -> str:
 def _ml_atom(t: Tok) -> str:
     e = html.escape(t.text)
     if t.kind == "num":
+        sci = _sci(t.text)
+        if sci:
+            mant, exp = sci
+            head = "" if mant == "1" else f"<mn>{html.escape(mant)}</mn><mo>·</mo>"
+            return f"<mrow>{head}<msup><mn>10</mn><mn>{html.escape(exp)}</mn></msup></mrow>"
         return f"<mn>{e}</mn>"
     if t.kind == "ident":
         return f"<mover><mi>{e}</mi><mo>^</mo></mover>" if t.hat else f"<mi>{e}</mi>"
@@ -233,10 +238,28 @@ _TEX_OPS = {
     "~": r"\text{\textasciitilde}", "^": r"\text{\textasciicircum}", "\\": r"\text{\textbackslash}",
     '"': r"\text{\textquotedbl}", "'": r"\text{'}",
     "∂": r"\partial ", "′": "'", "∧": r"\wedge ", "±": r"\pm ",
+    ";": r";\allowbreak ", ",": r",\allowbreak ",          # a long tuple may break between components
 }
 _TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "#": r"\#", "$": r"\$",
                   "%": r"\%", "&": r"\&", "_": r"\_", "~": r"\textasciitilde{}",
                   "^": r"\textasciicircum{}", '"': r"\textquotedbl{}"}
+
+
+SYMBOL_SUB = re.compile(r"(?<![^\W_])([A-Za-zθ])_(\{[^{}]*\}|[A-Za-z0-9]+)")
+
+
+def split_symbols(text: str) -> list[tuple[str, str]]:
+    """Prose cut into ("text", …) and ("sub", base, index) pieces: "N_A" in a sentence is the
+    symbol N with index A, as the lecture prints it."""
+    out, last = [], 0
+    for m in SYMBOL_SUB.finditer(text):
+        if m.start() > last:
+            out.append(("text", text[last:m.start()]))
+        out.append(("sub", m.group(1), m.group(2).strip("{}")))
+        last = m.end()
+    if last < len(text):
+        out.append(("text", text[last:]))
+    return out
 
 
 def escape_tex(text: str) -> str:
@@ -276,12 +299,18 @@ def _tex(items: list) -> str:
             else:
                 out.append(r"\surd ")
         elif t.kind == "space":
-            if out and out[-1].startswith(r"\text{"):
+            if _next_to_words(items, i):
                 out.append(r"\ ")
         else:
             out.append(_tex_script(_tex_atom(t), t))
         i += 1
     return " ".join(o for o in out if o).replace("  ", " ").strip()
+
+
+def _next_to_words(items: list, i: int) -> bool:
+    """A space that separates a word from what stands beside it (kept: words need their spaces)."""
+    near = [items[j] for j in (i - 1, i + 1) if 0 <= j < len(items)]
+    return any(isinstance(x, Tok) and x.kind == "text" for x in near)
 
 
 def _tex_group(g: list) -> str:
@@ -291,8 +320,27 @@ def _tex_group(g: list) -> str:
     return _tex_script(body, last) if last is not None and (last.sub or last.sup) else body
 
 
+_SCI = re.compile(r"^(?P<m>\d+(?:[.,]\d+)*)e(?P<e>[+−-]?\d+)$")
+
+
+def _sci(text: str):
+    """(mantissa, exponent) of a number written 1e−20 or 1,4e+18; None for a plain one."""
+    m = _SCI.match(text)
+    if m is None:
+        return None
+    e = m.group("e").replace("+", "").replace("-", "−").lstrip("0") or "0"
+    if e.startswith("−0"):
+        e = "−" + e[1:].lstrip("0")
+    return m.group("m"), e
+
+
 def _tex_atom(t: Tok) -> str:
     if t.kind == "num":
+        sci = _sci(t.text)
+        if sci:
+            mant, e = sci
+            head = "" if mant == "1" else mant.replace(",", "{,}") + r" \cdot "
+            return head + "10^{" + e.replace("−", "-") + "}"
         return t.text.replace(",", "{,}").replace("−", "-")
     if t.kind == "ident":
         name = t.text if re.fullmatch(r"[A-Za-z\u0370-\u03ff]+", t.text) else r"\text{" + escape_tex(t.text) + "}"
@@ -307,3 +355,28 @@ def _tex_atom(t: Tok) -> str:
 def to_latex(text: str) -> str:
     """LaTeX math (without the surrounding $) for a line of Unicode math text."""
     return _tex(_groups(tokens(text)))
+
+
+def to_latex_inline(text: str) -> str:
+    """A line for a paragraph: its formulas in $…$ and its words as text, so that a long line
+    of words breaks at the page's edge (a word run inside math would not)."""
+    out, run = [], []
+
+    def flush():
+        trailing = bool(run) and isinstance(run[-1], Tok) and run[-1].kind == "space"
+        math = _tex(run).strip() if run else ""
+        if math:
+            out.append(f"${math}$" + (" " if trailing else ""))
+        run.clear()
+    for t in _groups(tokens(text)):
+        wordlike = isinstance(t, Tok) and (t.kind == "text" and not t.sub and not t.sup
+                                           or t.kind == "op" and t.text in ",:.;" and not run)
+        if wordlike:
+            flush()
+            out.append(escape_tex(t.text))
+        elif isinstance(t, Tok) and t.kind == "space" and not run:
+            out.append(" ")
+        else:
+            run.append(t)
+    flush()
+    return "".join(out).strip()

@@ -14,16 +14,22 @@ from markupsafe import Markup
 
 from .build import TOPIC_TITLES
 from .document import Book, Document, Math, Para, Renderer, Section, StepBlock, Table, Text
-from .mathtext import clean, to_mathml
+from .mathtext import clean, split_symbols, to_mathml
 
 
 def esc(text: str) -> str:
     return html.escape(clean(text))
 
 
+def prose(text: str) -> str:
+    """Words with the lecture's indexed symbols (N_A) printed as N<sub>A</sub>."""
+    return "".join(esc(p[1]) if p[0] == "text" else f"<i>{esc(p[1])}</i><sub>{esc(p[2])}</sub>"
+                   for p in split_symbols(text))
+
+
 class HtmlRenderer(Renderer):
     def _render_Text(self, t: Text) -> str:
-        return esc(t.text)
+        return prose(t.text)
 
     def _render_Math(self, m: Math) -> str:
         return to_mathml(m.text)
@@ -34,8 +40,8 @@ class HtmlRenderer(Renderer):
     def _render_StepBlock(self, s: StepBlock) -> str:
         lines = "".join(f'<div class="line">{to_mathml(x.text)}</div>' for x in s.lines)
         given = f' <span class="given">({esc(self.labels["substituted"])})</span>' if s.given else ""
-        note = f'<p class="note">{esc(s.note)}</p>' if s.note else ""
-        return f'<li><p class="step-title">{esc(s.title)}{given}</p>{lines}{note}</li>'
+        note = f'<p class="note">{prose(s.note)}</p>' if s.note else ""
+        return f'<li><p class="step-title">{prose(s.title)}{given}</p>{lines}{note}</li>'
 
     def _render_Table(self, t: Table) -> str:
         head = "".join(f"<th>{self.inline(c)}</th>" for c in t.header)
@@ -78,11 +84,11 @@ class HtmlRenderer(Renderer):
         if d.figures:
             out.append('<div class="figures">' + "".join(self.render(f) for f in d.figures) + "</div>")
         out.append(f'<section class="conventions"><h3>{esc(t["conventions"])}</h3><ul>'
-                   + "".join(f"<li>{esc(c)}</li>" for c in d.conventions) + "</ul></section>")
+                   + "".join(f"<li>{prose(c)}</li>" for c in d.conventions) + "</ul></section>")
         out += [self.render(s) for s in d.sections]
         if d.warnings:
             out.append(f'<section class="warnings"><h3>{esc(t["warnings"])}</h3><ul>'
-                       + "".join(f"<li>{esc(x)}</li>" for x in d.warnings) + "</ul></section>")
+                       + "".join(f"<li>{prose(x)}</li>" for x in d.warnings) + "</ul></section>")
         out.append(f'<section class="answers"><h3>{esc(t["answers"])}</h3>'
                    + "".join(self.render(b) for b in d.answers) + "</section></article>")
         return "".join(out)

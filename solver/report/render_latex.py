@@ -22,7 +22,7 @@ import jinja2
 
 from .build import TOPIC_TITLES
 from .document import Book, Document, Math, Para, Renderer, Section, StepBlock, Table, Text
-from .mathtext import escape_tex, to_latex
+from .mathtext import escape_tex, split_symbols, to_latex_inline
 
 TEX_PACKAGES = ("texlive-luatex", "texlive-latex-recommended", "texlive-fonts-recommended",
                 "texlive-lang-other", "texlive-pictures", "fonts-lmodern")
@@ -37,33 +37,39 @@ class TexFailed(RuntimeError):
     """lualatex ran and failed; the message holds the end of its log."""
 
 
+def prose(text: str) -> str:
+    """Words with the lecture's indexed symbols (N_A) as math."""
+    return "".join(escape_tex(p[1]) if p[0] == "text" else f"${escape_tex(p[1])}_{{{escape_tex(p[2])}}}$"
+                   for p in split_symbols(text))
+
+
 class LatexRenderer(Renderer):
     def __init__(self, figure_dir: str = "figures"):
         self.figure_dir = figure_dir      # PNG layers are referred to as figure_dir/<name>.png
         self.files: dict[str, bytes] = {}  # what must be written beside the .tex
 
     def _render_Text(self, t: Text) -> str:
-        return escape_tex(t.text)
+        return prose(t.text)
 
     def _render_Math(self, m: Math) -> str:
-        return "$" + to_latex(m.text) + "$"
+        return to_latex_inline(m.text)
 
     def _render_Para(self, p: Para) -> str:
         return self.inline(p.parts) + "\n\n"
 
     def _render_StepBlock(self, s: StepBlock) -> str:
         given = f" ({escape_tex(self.labels['substituted'])})" if s.given else ""
-        lines = "".join(f"\\solline{{{to_latex(x.text)}}}\n" for x in s.lines)
-        note = f"\\solnote{{{escape_tex(s.note)}}}\n" if s.note else ""
-        return f"\\item \\soltitle{{{escape_tex(s.title)}{given}}}\n{lines}{note}"
+        lines = "".join(f"\\solline{{{to_latex_inline(x.text)}}}\n" for x in s.lines)
+        note = f"\\solnote{{{prose(s.note)}}}\n" if s.note else ""
+        return f"\\item \\soltitle{{{prose(s.title)}{given}}}\n{lines}{note}"
 
     def _render_Table(self, t: Table) -> str:
         cols = "|" + "c|" * len(t.header)
         head = " & ".join(self.inline(c) for c in t.header) + r" \\ \hline"
         body = "\n".join(" & ".join(self.inline(c) for c in r) + r" \\ \hline" for r in t.rows)
         caption = f"\\textbf{{{escape_tex(t.caption)}}}\\\\[2pt]\n" if t.caption else ""
-        return (f"\\begin{{center}}\\small {caption}\\begin{{tabular}}{{{cols}}}\\hline\n{head}\n{body}\n"
-                f"\\end{{tabular}}\\end{{center}}\n")
+        return (f"\\begin{{center}}\\small {caption}\\soltable{{\\begin{{tabular}}{{{cols}}}\\hline\n{head}\n{body}\n"
+                f"\\end{{tabular}}}}\\end{{center}}\n")
 
     def _render_Section(self, s: Section) -> str:
         out, items = [f"\\solsection{{{escape_tex(s.title)}}}\n"], []
@@ -103,11 +109,11 @@ class LatexRenderer(Renderer):
             out.append(f"\\solsection{{{escape_tex(t['statement'])}}}\n" + "".join(self.render(b) for b in d.statement))
         out += [self.render(f) for f in d.figures]
         out.append(f"\\solsection{{{escape_tex(t['conventions'])}}}\n\\begin{{itemize}}\n"
-                   + "".join(f"\\item {escape_tex(c)}\n" for c in d.conventions) + "\\end{itemize}\n")
+                   + "".join(f"\\item {prose(c)}\n" for c in d.conventions) + "\\end{itemize}\n")
         out += [self.render(s) for s in d.sections]
         if d.warnings:
             out.append(f"\\solsection{{{escape_tex(t['warnings'])}}}\n\\begin{{itemize}}\n"
-                       + "".join(f"\\item {escape_tex(x)}\n" for x in d.warnings) + "\\end{itemize}\n")
+                       + "".join(f"\\item {prose(x)}\n" for x in d.warnings) + "\\end{itemize}\n")
         out.append(f"\\solsection{{{escape_tex(t['answers'])}}}\n" + "".join(self.render(b) for b in d.answers))
         return "".join(out) + "\\clearpage\n"
 
