@@ -114,3 +114,12 @@ def test_working_that_names_another_quantity_is_said():
     r = Grader("vi").grade_part(LAMBERT, "cos.1", "I = 0,9349")      # right value, wrong name: said
     assert r.verdict == "correct" and "bạn viết I" in r.feedback
     assert "bạn viết" not in Grader("vi").grade_part(LAMBERT, "I", "I = 2,1036").feedback
+
+
+def test_an_order_with_its_justification():
+    # P = (0,0,1) (10,0,6) (10,2,6) (0,2,1): average z 7/2; Q at z = 4: sorted far to near Q, P
+    from support import make_problem
+    ds = make_problem({"polygons": {"P": [[0, 0, 1], [10, 0, 6], [10, 2, 6], [0, 2, 1]],
+                                    "Q": [[8, 0, 4], [10, 0, 4], [10, 2, 4], [8, 2, 4]]}}, topic="depthsort")
+    assert Grader("vi").grade_part(ds, "sorted", "Q, P (z tb 4 > 3,5)").verdict == "correct"
+    assert Grader("vi").grade_part(ds, "sorted", "thứ tự: Q, P").verdict == "correct"

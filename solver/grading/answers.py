@@ -250,7 +250,7 @@ def _scale(original: str, t: str, start: int, end: int, base: int) -> Number | N
     return Number(prefix + suffix, value, exact, None)
 
 
-_NAME_SEP = re.compile(r"[\s,;/|>→←<&+]+|\bvà\b|\band\b|->|=>", re.IGNORECASE)
+_NAME_SEP = re.compile(r"[\s,;:/|>→←<&+]+|\bvà\b|\band\b|->|=>", re.IGNORECASE)
 
 
 # Words students put around names: "mặt AED, CDE", "face P2", "các mặt …", "polygons S, T"
