@@ -83,12 +83,23 @@ def cmd_grade(args) -> int:
     from .grading.batch import grade_file
 
     try:
-        summary = grade_file(args.answers, args.problems, args.output, args.lang)
+        summary = grade_file(args.answers, args.problems, args.output, args.lang, encoding=args.encoding,
+                             bom=not args.no_bom, delimiter=_DELIMITERS.get(args.delimiter),
+                             neutralise_formulas=not args.keep_formulas)
     except OSError as err:
-        print(f"error: {err.filename or ''}: {err.strerror or err}", file=sys.stderr)
+        print(os_error_message(err), file=sys.stderr)
         return EXIT_USAGE
+    for w in summary.warnings:
+        print(w, file=sys.stderr)
     print(summary.text())
+    if summary.errors:
+        print(f"error: {summary.errors} row(s) could not be graded (verdict error; the feedback says why)",
+              file=sys.stderr)
+        return 1
     return 0
+
+
+_DELIMITERS = {"comma": ",", "semicolon": ";", "tab": "\t"}
 
 
 def cmd_variants(args) -> int:
@@ -185,6 +196,13 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--problems", required=True, metavar="DIR")
     g.add_argument("-o", "--output", required=True, metavar="GRADED.csv")
     g.add_argument("--lang", choices=("vi", "en"), default="vi")
+    g.add_argument("--encoding", metavar="NAME",
+                   help="the class file's encoding (default: from its BOM, else UTF-8, else cp1258 with a warning)")
+    g.add_argument("--delimiter", choices=tuple(_DELIMITERS),
+                   help="the output's separator (default: the input's)")
+    g.add_argument("--no-bom", action="store_true", help="write UTF-8 without a BOM (default: with one, for Excel)")
+    g.add_argument("--keep-formulas", action="store_true",
+                   help="do not neutralise cells starting with = + - @ (default: prefixed with ')")
     g.set_defaults(func=cmd_grade)
 
     v = sub.add_parser("variants", help="write N seeded variants of a problem")

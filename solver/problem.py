@@ -204,6 +204,8 @@ def load_problem(path: str | Path) -> Problem:
         data = path.read_bytes()
     except OSError as err:
         raise ProblemError(str(path), "", f"cannot read: {err.strerror}") from None
+    if len(data) > MAX_FILE_CHARS * 4:
+        raise ProblemError(str(path), "", f"file too large: {len(data):,} bytes")
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as err:
@@ -213,10 +215,17 @@ def load_problem(path: str | Path) -> Problem:
 
 def parse_problem(text: str, file: str = "<string>") -> Problem:
     """Validate problem-file text (TOML); ``file`` names it in errors."""
+    if len(text) > MAX_FILE_CHARS:
+        raise ProblemError(file, "", f"file too large: {len(text):,} characters (limit {MAX_FILE_CHARS:,})")
     try:
         raw = tomllib.loads(text, parse_float=_exact_float)
     except (tomllib.TOMLDecodeError, ValueError) as err:
         raise ProblemError(file, "", f"bad TOML: {err}") from None
+    except (RecursionError, MemoryError):
+        raise ProblemError(file, "", "bad TOML: tables or lists nested too deeply") from None
+    depth = _nesting(raw)
+    if depth > MAX_NESTING:
+        raise ProblemError(file, "", f"tables or lists nested {depth} deep (limit {MAX_NESTING})")
     top = Fields(file, "", raw)
     pid = top.string("id")
     if not is_safe_id(pid):
@@ -231,14 +240,104 @@ def parse_problem(text: str, file: str = "<string>") -> Problem:
         top.fail("ask", "expected a list of part names")
     from .topics import topic_module
     module = topic_module(topic)
-    given = module.read_given(top.sub("given"))
+    given_fields = top.sub("given")
+    _check_sizes(given_fields, topic)
+    given = module.read_given(given_fields)
     conventions = _conventions(top, topic)
     problem = Problem(pid, topic, title, given, conventions, top.string("source", ""), tuple(ask), file, raw)
     parts = module.parts(problem)
     for a in ask:
         if not select_parts(parts, [a]):
             top.fail("ask", f"unknown part {a!r}; this problem has: {', '.join(parts)}")
+    _check_grading(top, parts)
     return problem
+
+
+# Sizes a problem may have (README "Limits"): a course exercise is a handful of faces and
+# pixels; beyond these the exact solution would take minutes and the worked solution pages.
+# topic -> field of [given] -> (most entries, most vertices in one entry or None)
+SIZE_LIMITS = {
+    "vectors": {},
+    "backface": {"points": (256, None), "faces": (128, 64)},
+    "zbuffer": {"points": (256, None), "surfaces": (32, 64), "planes": (32, None), "pixels": (4096, None)},
+    "depthsort": {"points": (256, None), "polygons": (200, 64)},
+    "lambert": {"points": (64, None), "lights": (16, None)},
+    "gouraud": {"points": (256, None), "faces": (128, 64), "polygon": (64, None), "normals": (256, None),
+                "shade_points": (64, None), "intensities": (64, None), "lights": (16, None)},
+    "phong": {"polygon": (64, None), "normals": (64, None), "lights": (16, None)},
+}
+MAX_RASTER_CELLS = 4096          # zbuffer raster = { x = [x0, x1], y = [y0, y1] }
+
+
+def _check_sizes(f: Fields, topic: str) -> None:
+    """Entry counts of [given]'s lists and tables, before anything is computed from them."""
+    for key, (most, most_vertices) in SIZE_LIMITS[topic].items():
+        value = f.table.get(key)
+        if not isinstance(value, (list, dict)):
+            continue
+        if len(value) > most:
+            f.fail(key, f"{len(value):,} entries: at most {most} are allowed (README, Limits)")
+        entries = value.items() if isinstance(value, dict) else enumerate(value)
+        for name, entry in entries if most_vertices else ():
+            if isinstance(entry, (list, str)) and len(entry) > most_vertices:
+                where = f"{key}.{name}" if isinstance(value, dict) else f"{key}[{name}]"
+                f.fail(where, f"{len(entry):,} vertices: at most {most_vertices} are allowed (README, Limits)")
+    raster = f.table.get("raster") if topic == "zbuffer" else None
+    if isinstance(raster, dict):
+        spans = [raster.get(a) for a in ("x", "y")]
+        if all(isinstance(s, list) and len(s) == 2 and all(type(c) is int for c in s) for s in spans):
+            cells = (abs(spans[0][1] - spans[0][0]) + 1) * (abs(spans[1][1] - spans[1][0]) + 1)
+            if cells > MAX_RASTER_CELLS:
+                f.fail("raster", f"{cells:,} pixels: at most {MAX_RASTER_CELLS} are allowed (README, Limits)")
+
+
+MAX_FILE_CHARS = 1_000_000     # a problem file is a page of numbers, not a data set
+MAX_NESTING = 12               # [given] tables of lists of points: 5 levels in the bundled files
+
+# [grading] values: (lowest, highest) accepted; a tolerance of 1e400 would make every answer right
+_GRADING_RANGES = {"rtol": (0, 0.5), "atol": (0, 1), "partial": (0, 1), "ecf_credit": (0, 1)}
+MAX_POINTS = 1000
+
+
+def _nesting(value, depth: int = 0) -> int:
+    """How deep tables and lists nest (iterative: a hostile file must not exhaust the stack)."""
+    deepest, stack = depth, [(value, depth)]
+    while stack:
+        v, d = stack.pop()
+        deepest = max(deepest, d)
+        if deepest > MAX_NESTING:
+            break
+        children = v.values() if isinstance(v, dict) else v if isinstance(v, list) else ()
+        stack.extend((c, d + 1) for c in children if isinstance(c, (dict, list)))
+    return deepest
+
+
+def _check_grading(top: Fields, parts: list[str]) -> None:
+    """Types and ranges of the optional [grading] table, at load (file, field, reason)."""
+    if not top.has("grading"):
+        return
+    g = top.sub("grading")
+    for key, (low, high) in _GRADING_RANGES.items():
+        if g.has(key):
+            _in_range(g, key, g.raw(key), low, high)
+    for key in ("points", "form"):
+        if not g.has(key):
+            continue
+        table = g.sub(key)
+        for part, value in table.table.items():
+            if not select_parts(parts, [part]):
+                table.fail(part, f"unknown part; this problem has: {', '.join(parts)}")
+            if key == "points":
+                _in_range(table, part, value, 0, MAX_POINTS)
+            elif value not in ("exact", "any"):
+                table.fail(part, "expected \"exact\" (an exact form is required) or \"any\"")
+
+
+def _in_range(fields: Fields, key: str, value, low, high) -> None:
+    if isinstance(value, bool) or not isinstance(value, (int, sp.Rational)):
+        fields.fail(key, f"expected a number from {low} to {high}, got {_kind(value)}")
+    if not low <= value <= high:
+        fields.fail(key, f"{float(value):g} is out of range: expected a number from {low} to {high}")
 
 
 def _title(top: Fields) -> dict[str, str]:

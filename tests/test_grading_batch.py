@@ -48,7 +48,10 @@ def write_csv(path: Path, rows: list[list[str]], *, bom=False, crlf=False, raw: 
 
 
 def read_csv(path: Path) -> tuple[list[str], list[dict]]:
-    text = path.read_bytes().decode("utf-8", errors="surrogateescape")
+    data = path.read_bytes()
+    assert data.startswith(b"\xef\xbb\xbf") and not data[3:].startswith(b"\xef\xbb\xbf"), \
+        "one UTF-8 BOM by default (issue 10: Excel then shows Vietnamese correctly)"
+    text = data[3:].decode("utf-8")
     reader = csv.DictReader(io.StringIO(text, newline=""))
     return list(reader.fieldnames or []), list(reader)
 
@@ -100,8 +103,8 @@ def test_grade_file_contract(tmp_path, problems, bom, crlf):
     out = tmp_path / "out.csv"
     summary = batch.grade_file(str(src), str(problems), str(out), lang="vi", show_progress=False)
     got = check_output(out)
-    # the BOM does not stick to the first column's name
-    assert "\ufeffstudent" not in read_csv(out)[0]
+    # the input's BOM does not stick to the first column's name (read_csv removes the output's one)
+    assert read_csv(out)[0][0] == "student"
     # expected answers are the solver's, in the grader's language
     vi = Grader("vi")
     lam = load_problem(problems / "lambert-abc.toml")

@@ -1,9 +1,17 @@
 """Grading a class from a long CSV: student,problem,part,answer (other columns kept).
 
 One output row for every input row, in order, whatever it holds: an unknown problem or
-part is *invalid*, an empty answer *missing*; duplicate rows are kept as given. A
-student's rows for one problem are graded together, so error carried forward works
-across parts. The output is written atomically (temporary file, then rename).
+part is *invalid*, an empty answer *missing*, a row naming a broken problem file *error*;
+duplicate rows are kept as given. A student's rows for one problem are graded together,
+so error carried forward works across parts.
+
+Class files come as spreadsheets write them (:mod:`.classfile`): ``,`` ``;`` or tab
+separated, UTF-8 with or without BOM, UTF-16, or cp1258. Rows are streamed: a first pass
+checks the file and notes where each student's problem ends, the second grades each group
+when its last row is read and writes rows out in order, so memory does not grow with the
+class (only with how far one student's rows are spread). The output is written to a
+temporary file beside it and renamed over it at the end; an interrupt (Ctrl-C, SIGTERM)
+removes the temporary file and leaves any earlier output untouched.
 """
 
 from __future__ import annotations
@@ -19,6 +27,7 @@ from pathlib import Path
 
 from ..errors import ProblemError, SolverError
 from ..problem import Problem, load_problem
+from .classfile import ClassFile, OutputDialect, neutralise, open_class_file
 from .grade import GradeResult, Grader
 from .variants import make_variant, split_variant_id
 from .words import feedback
@@ -26,24 +35,63 @@ from .words import feedback
 REQUIRED = ("student", "problem", "part", "answer")
 VERDICT_COLUMNS = ("correct", "partial", "incorrect", "invalid", "missing")
 ADDED = ("score", "max_score", "verdict", "feedback", "expected")
+_NUMBER_COLUMNS = 2      # score and max_score: ours, numbers, never neutralised
+
+
+class BrokenProblem:
+    """Why rows naming this problem cannot be graded (a malformed file, a duplicate id)."""
+
+    def __init__(self, code: str, **params):
+        self.code, self.params = code, params
+
+    def result(self, part: str, lang: str) -> GradeResult:
+        return GradeResult(part, 0.0, 1.0, "error", feedback(self.code, lang, **self.params), "")
 
 
 class ProblemSet:
-    """Problems by id from a folder; variants ``ID@S`` are rebuilt on first use."""
+    """Problems by id from a folder; variants ``ID@S`` are rebuilt on first use.
+
+    A malformed file does not stop the class: rows naming it (by its id, or its file name
+    when even the id cannot be read) are graded *error* with the file and the reason.
+    """
 
     def __init__(self, folder: str | Path):
+        folder = Path(folder)
+        if not folder.is_dir():
+            raise ProblemError(str(folder), "", "no such folder" if not folder.exists() else "not a folder")
+        files = sorted(folder.glob("*.toml"))
+        if not files:
+            raise ProblemError(str(folder), "", "no problem files (*.toml) in this folder")
         self.by_id: dict[str, Problem] = {}
-        for f in sorted(Path(folder).glob("*.toml")):
-            p = load_problem(f)
+        self.broken: dict[str, BrokenProblem] = {}
+        where: dict[str, Path] = {}
+        for f in files:
+            try:
+                p = load_problem(f)
+            except ProblemError as err:
+                reason = f"{err.field}: {err.reason}" if err.field else err.reason
+                for name in {f.stem, _declared_id(f)} - {None}:
+                    self.broken.setdefault(name, BrokenProblem("problem_file_error", file=str(f), reason=reason))
+                continue
+            if p.id in where:
+                self.broken[p.id] = BrokenProblem("duplicate_id", problem=p.id, files=f"{where[p.id]}, {f}")
+                continue
+            where[p.id] = f
             self.by_id[p.id] = p
+        for pid in self.broken:
+            self.by_id.pop(pid, None)
         self._failed: set[str] = set()
 
-    def get(self, name: str) -> Problem | None:
+    def get(self, name: str) -> Problem | BrokenProblem | None:
+        if name in self.broken:
+            return self.broken[name]
         if name in self.by_id:
             return self.by_id[name]
         if name in self._failed:
             return None
         split = split_variant_id(name)
+        if split and split[0] in self.broken:
+            return self.broken[split[0]]
         if split and split[0] in self.by_id:
             try:
                 self.by_id[name] = make_variant(self.by_id[split[0]], split[1])
@@ -54,68 +102,87 @@ class ProblemSet:
         return None
 
 
-def read_rows(path: str | Path) -> tuple[list[str], list[dict]]:
-    """Rows of a UTF-8 CSV (BOM and CRLF accepted; undecodable bytes kept, then refused per answer)."""
-    data = Path(path).read_bytes()
-    text = data.decode("utf-8-sig", errors="surrogateescape")
-    reader = csv.DictReader(io.StringIO(text, newline=""))
-    header = reader.fieldnames or []
-    missing = [c for c in REQUIRED if c not in header]
-    if missing:
-        raise ProblemError(str(path), missing[0], f"missing column {missing[0]!r} (the CSV needs {', '.join(REQUIRED)})")
-    rows = [dict(r) for r in reader]
-    return list(header), rows
+def _declared_id(path: Path) -> str | None:
+    """The id a broken file declares, if its first lines say (for naming it in rows)."""
+    import re
+    try:
+        with open(path, encoding="utf-8-sig", errors="replace") as fh:
+            head = fh.read(4096)
+    except OSError:
+        return None
+    m = re.search(r'^\s*id\s*=\s*"([^"\n]{1,200})"', head, re.MULTILINE)
+    return m.group(1) if m else None
+
+
+def read_rows(path: str | Path, encoding: str | None = None) -> tuple[list[str], list[dict]]:
+    """Rows of a class file as dicts (all in memory: for small files and tests)."""
+    cf = open_class_file(path, REQUIRED, encoding)
+    rows = [dict(zip(cf.header, cells)) for cells in cf.rows()]
+    return list(cf.header), rows
 
 
 @dataclass
 class Summary:
     students: dict = field(default_factory=lambda: defaultdict(lambda: [0.0, 0.0]))
     parts: dict = field(default_factory=lambda: defaultdict(Counter))
+    errors: int = 0          # rows that could not be graded (verdict error)
+    warnings: list = field(default_factory=list)
 
-    def add(self, row: dict, r: GradeResult) -> None:
-        s = self.students[row.get("student") or "?"]
+    def add(self, student: str, problem: str, part: str, r: GradeResult) -> None:
+        s = self.students[student or "?"]
         s[0] += r.score
         s[1] += r.max_score
-        self.parts[(row.get("problem") or "?", row.get("part") or "?")][r.verdict] += 1
+        self.parts[(problem or "?", part or "?")][r.verdict] += 1
+        self.errors += r.verdict == "error"
 
     def text(self) -> str:
-        """Two CSV tables: per student, then per part (names quoted where they need it)."""
+        """Two CSV tables: per student, then per part (names quoted where they need it);
+        an ``error`` column when some rows could not be graded."""
+        verdicts = VERDICT_COLUMNS + (("error",) if self.errors else ())
         out = io.StringIO()
         w = csv.writer(out, lineterminator="\n")
         w.writerow(["student", "score", "max_score"])
         w.writerows([name, f"{sc:g}", f"{mx:g}"] for name, (sc, mx) in self.students.items())
         out.write("\n")
-        w.writerow(["problem", "part", *VERDICT_COLUMNS])
-        w.writerows([prob, part, *(c[v] for v in VERDICT_COLUMNS)] for (prob, part), c in self.parts.items())
+        w.writerow(["problem", "part", *verdicts])
+        w.writerows([prob, part, *(c[v] for v in verdicts)] for (prob, part), c in self.parts.items())
         return out.getvalue().rstrip("\n")
 
 
+def grade_group(problem, rows: list[dict], grader: Grader, pname: str = "") -> list[GradeResult]:
+    """Results for one student's rows of one problem (dicts with part and answer), in order."""
+    if problem is None:
+        return [GradeResult(r.get("part") or "", 0.0, 1.0, "invalid",
+                            feedback("unknown_problem", grader.lang, problem=pname), "") for r in rows]
+    if isinstance(problem, BrokenProblem):
+        return [problem.result(r.get("part") or "", grader.lang) for r in rows]
+    first: dict[str, int] = {}
+    for i, r in enumerate(rows):
+        first.setdefault(r.get("part") or "", i)
+    graded = _safe_grade(grader, problem, {p: rows[i].get("answer") for p, i in first.items()})
+    out = []
+    for i, r in enumerate(rows):
+        part = r.get("part") or ""
+        if first[part] == i and part in graded:
+            out.append(graded[part])
+        else:   # a duplicate row: graded on its own
+            out.append(_safe_grade(grader, problem, {part: r.get("answer")}).get(part)
+                       or GradeResult(part, 0.0, 1.0, "error", feedback("internal_error", grader.lang, name="?"), ""))
+    return out
+
+
 def grade_rows(rows: list[dict], problems: ProblemSet, grader: Grader, progress=None) -> list[GradeResult]:
-    """A GradeResult for every row, in order."""
+    """A GradeResult for every row, in order (in memory; grade_file streams)."""
     results: list[GradeResult | None] = [None] * len(rows)
     groups: dict[tuple, list[int]] = defaultdict(list)
     for i, row in enumerate(rows):
         groups[(row.get("student") or "", row.get("problem") or "")].append(i)
-    for (student, pname), idx in groups.items():
-        problem = problems.get(pname)
-        if problem is None:
-            for i in idx:
-                results[i] = GradeResult(rows[i].get("part") or "", 0.0, 1.0, "invalid",
-                                         feedback("unknown_problem", grader.lang, problem=pname), "")
-            continue
-        first: dict[str, int] = {}
-        for i in idx:
-            first.setdefault(rows[i].get("part") or "", i)
-        graded = _safe_grade(grader, problem, {p: rows[i].get("answer") for p, i in first.items()})
-        for i in idx:
-            part = rows[i].get("part") or ""
-            if first[part] == i and part in graded:
-                results[i] = graded[part]
-            else:   # a duplicate row: graded on its own
-                results[i] = _safe_grade(grader, problem, {part: rows[i].get("answer")}).get(part)
+    for (_, pname), idx in groups.items():
+        for i, r in zip(idx, grade_group(problems.get(pname), [rows[i] for i in idx], grader, pname)):
+            results[i] = r
         if progress is not None:
             progress.update(len(idx))
-    return [r if r is not None else GradeResult("", 0.0, 1.0, "invalid", "internal error", "") for r in results]
+    return results
 
 
 def _safe_grade(grader: Grader, problem: Problem, answers: dict) -> dict:
@@ -128,48 +195,173 @@ def _safe_grade(grader: Grader, problem: Problem, answers: dict) -> dict:
             try:
                 out[part] = grader.grade(problem, {part: text})[part]
             except Exception as err:  # noqa: BLE001
-                out[part] = GradeResult(part, 0.0, 1.0, "invalid", f"cannot grade: {type(err).__name__}", "")
+                out[part] = GradeResult(part, 0.0, 1.0, "error",
+                                        feedback("internal_error", grader.lang, name=type(err).__name__), "")
         return out
 
 
-def write_rows_atomic(path: str | Path, header: list[str], rows: list[dict], results: list[GradeResult]) -> None:
-    path = Path(path)
-    out_header = [c for c in header if c not in ADDED] + list(ADDED)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent or ".")
+class AtomicOutput:
+    """A CSV written to ``OUT.<pid>.*.tmp`` beside ``OUT`` and renamed over it on success.
+
+    Errors name ``OUT``, never the temporary file; on any failure or interrupt the
+    temporary file is removed. Temporaries left by a killed run (SIGKILL cannot be caught)
+    are removed by the next run for the same output.
+    """
+
+    def __init__(self, path: str | Path, dialect: OutputDialect):
+        self.path, self.dialect = Path(path), dialect
+
+    def __enter__(self):
+        folder = self.path.parent
+        _remove_stale_temporaries(self.path)
+        try:
+            fd, self.tmp = tempfile.mkstemp(prefix=f"{self.path.name}.{os.getpid()}.", suffix=".tmp",
+                                            dir=folder if str(folder) else ".")
+        except OSError as err:
+            raise OSError(err.errno, err.strerror, str(self.path)) from None
+        self.fh = os.fdopen(fd, "w", encoding=self.dialect.encoding, newline="")
+        self.writer = csv.writer(self.fh, delimiter=self.dialect.delimiter, lineterminator="\r\n")
+        return self
+
+    def writerow(self, cells: list[str]) -> None:
+        try:
+            self.writer.writerow(cells)
+        except OSError as err:
+            raise OSError(err.errno, err.strerror, str(self.path)) from None
+
+    def __exit__(self, kind, exc, tb):
+        try:
+            self.fh.close()
+            if kind is None:
+                umask = os.umask(0)
+                os.umask(umask)
+                os.chmod(self.tmp, 0o666 & ~umask)   # mkstemp makes it private; give it a normal file's mode
+                os.replace(self.tmp, self.path)
+        except OSError as err:
+            _unlink(self.tmp)
+            raise OSError(err.errno, err.strerror, str(self.path)) from None
+        except BaseException:
+            _unlink(self.tmp)
+            raise
+        if kind is not None:
+            _unlink(self.tmp)
+        return False
+
+
+def _unlink(path: str) -> None:
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="", errors="replace") as fh:   # undecodable input bytes become U+FFFD
-            w = csv.writer(fh)
-            w.writerow(out_header)
-            kept = [c for c in header if c not in ADDED]
-            for row, r in zip(rows, results):
-                w.writerow([row.get(c) or "" for c in kept] + [f"{r.score:g}", f"{r.max_score:g}", r.verdict,
-                                                                r.feedback, r.expected])
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)   # mkstemp makes it private; give it a normal file's mode
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
+        os.unlink(path)
+    except OSError:
+        pass
 
 
-def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "vi", show_progress=None) -> Summary:
-    header, rows = read_rows(answers_csv)
-    problems = ProblemSet(problems_dir)
+def _remove_stale_temporaries(path: Path) -> None:
+    """``OUT.<pid>.*.tmp`` files whose process is gone (a run killed while writing)."""
+    folder = path.parent if str(path.parent) else Path(".")
+    try:
+        candidates = list(folder.glob(f"{_glob_escape(path.name)}.*.tmp"))
+    except OSError:
+        return
+    for tmp in candidates:
+        pid = tmp.name[len(path.name) + 1:].split(".", 1)[0]
+        if pid.isdigit() and int(pid) != os.getpid() and not _alive(int(pid)):
+            _unlink(str(tmp))
+
+
+def _glob_escape(name: str) -> str:
+    import glob
+    return glob.escape(name)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:
+        return True
+    return True
+
+
+def write_rows_atomic(path: str | Path, header: list[str], rows: list[dict], results: list[GradeResult],
+                      dialect: OutputDialect | None = None) -> None:
+    """The graded rows (dicts) to ``path`` (in memory; grade_file streams)."""
+    dialect = dialect or OutputDialect()
+    kept = [c for c in header if c not in ADDED]
+    with AtomicOutput(path, dialect) as out:
+        out.writerow(_out_cells(kept + list(ADDED), 0, dialect))
+        for row, r in zip(rows, results):
+            out.writerow(_out_cells([row.get(c) or "" for c in kept], r, dialect))
+
+
+def _out_cells(cells: list[str], r: GradeResult | int, dialect: OutputDialect) -> list[str]:
+    """Input cells then the grade, formula-neutralised unless told otherwise."""
+    added = [] if isinstance(r, int) else [f"{r.score:g}", f"{r.max_score:g}", r.verdict, r.feedback, r.expected]
+    if not dialect.neutralise:
+        return cells + added
+    return [neutralise(c) for c in cells] + added[:_NUMBER_COLUMNS] + [neutralise(c) for c in added[_NUMBER_COLUMNS:]]
+
+
+def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "vi", show_progress=None,
+               *, encoding: str | None = None, bom: bool = True, delimiter: str | None = None,
+               neutralise_formulas: bool = True) -> Summary:
+    """Grade a class file into ``out_csv`` (streamed; see the module docstring)."""
+    problems = ProblemSet(problems_dir)     # a missing or empty folder: an error before any output
+    cf = open_class_file(answers_csv, REQUIRED, encoding)
+    dialect = OutputDialect(delimiter or cf.delimiter, "utf-8-sig" if bom else "utf-8", neutralise_formulas)
+    summary = Summary(warnings=list(cf.warnings))
     grader = Grader(lang)
-    bar = None
-    if show_progress is None:
-        show_progress = sys.stderr.isatty()
-    if show_progress:
-        from tqdm import tqdm
-        bar = tqdm(total=len(rows), unit="row", file=sys.stderr)
+    bar = _progress_bar(cf.count, show_progress)
     try:
-        results = grade_rows(rows, problems, grader, bar)
+        with AtomicOutput(out_csv, dialect) as out:
+            out.writerow(_out_cells(cf.out_header(ADDED), 0, dialect))
+            for cells, r in _graded_in_order(cf, problems, grader, bar):
+                out.writerow(_out_cells(cf.kept_cells(cells, ADDED), r, dialect))
+                summary.add(cf.cell(cells, "student"), cf.cell(cells, "problem"), cf.cell(cells, "part"), r)
     finally:
         if bar is not None:
             bar.close()
-    write_rows_atomic(out_csv, header, rows, results)
-    summary = Summary()
-    for row, r in zip(rows, results):
-        summary.add(row, r)
     return summary
+
+
+def _progress_bar(total: int, show_progress):
+    if show_progress is None:
+        show_progress = sys.stderr.isatty()
+    if not show_progress:
+        return None
+    from tqdm import tqdm
+    return tqdm(total=total, unit="row", file=sys.stderr)
+
+
+def _graded_in_order(cf: ClassFile, problems: ProblemSet, grader: Grader, bar):
+    """(cells, result) for every row in file order. A group is graded when it ends: where the
+    next group starts, or at its last row when its rows are scattered; rows wait only until
+    every earlier row is graded."""
+    pending: dict[tuple, list[tuple[int, list[str]]]] = {}
+    done: dict[int, tuple[list[str], GradeResult]] = {}
+
+    def close(key):
+        group = pending.pop(key)
+        dicts = [{"part": cf.cell(c, "part"), "answer": cf.cell(c, "answer")} for _, c in group]
+        for (j, c), r in zip(group, grade_group(problems.get(key[1]), dicts, grader, key[1])):
+            done[j] = (c, r)
+        if bar is not None:
+            bar.update(len(group))
+
+    next_out, previous = 0, None
+    for i, cells in enumerate(cf.rows()):
+        key = cf.group_key(cells)
+        if key != previous and previous in pending and previous not in cf.scattered:
+            close(previous)
+        pending.setdefault(key, []).append((i, cells))
+        if cf.scattered.get(key) == i:
+            close(key)
+        previous = key
+        while next_out in done:
+            yield done.pop(next_out)
+            next_out += 1
+    for key in list(pending):
+        close(key)
+    while next_out in done:
+        yield done.pop(next_out)
+        next_out += 1

@@ -23,6 +23,8 @@ SET_PARTS = ("visible", "hidden", "edge_on", "degenerate")
 def read_given(f) -> dict:
     points = f.points("points")
     faces = read_faces(f, points)
+    for name, names in faces.items():
+        _check_planar(f, name, names, points)
     has_eye, has_dir = f.has("eye"), f.has("view_direction")
     if has_eye == has_dir:
         f.fail("eye", "give exactly one of eye (a point) or view_direction (parallel view)")
@@ -34,6 +36,21 @@ def read_given(f) -> dict:
         if g.is_zero_vector(given["view_direction"]):
             f.fail("view_direction", "the zero vector is not a direction")
     return given
+
+
+def _check_planar(f, face: str, names: list[str], points) -> None:
+    """A face's vertices must lie in one plane: its normal is taken from its first
+    non-collinear triple, which says nothing about a vertex off that plane (a face whose
+    vertices are all collinear is degenerate, and solved as such)."""
+    verts = [points[n] for n in names]
+    tri = g.first_noncollinear(verts)
+    if tri is None or len(verts) == 3:
+        return
+    plane = g.plane_through(*(verts[i] for i in tri))
+    for label, v in zip(names, verts):
+        if not g.is_zero(g.plane_value(plane, v)):
+            on = ", ".join(names[i] for i in tri)
+            f.fail(f"faces.{face}", f"face {face} is not planar: vertex {label} is off the plane through {on}")
 
 
 def parts(problem) -> list[str]:
