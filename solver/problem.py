@@ -291,7 +291,7 @@ def _check_sizes(f: Fields, topic: str) -> None:
                 f.fail("raster", f"{cells:,} pixels: at most {MAX_RASTER_CELLS} are allowed (README, Limits)")
 
 
-MAX_FILE_CHARS = 1_000_000     # a problem file is a page of numbers, not a data set
+MAX_FILE_CHARS = 300_000       # a problem file is a page of numbers, not a data set (200 polygons of 64 vertices fit)
 MAX_NESTING = 12               # [given] tables of lists of points: 5 levels in the bundled files
 
 # [grading] values: (lowest, highest) accepted; a tolerance of 1e400 would make every answer right

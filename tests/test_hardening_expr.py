@@ -109,3 +109,20 @@ def test_power_bomb_in_a_problem_file_is_refused_at_load_quickly():
             make_problem({"normal": [0, 0, 1], "kd": "((1+10^-300)^4)^10000*10^13",
                           "lights": [{"intensity": 1, "direction": [0, 0, 1]}]})
     assert cold_seconds(load) < 0.3          # was 17 s, paid by grade on every run
+
+
+def test_a_long_face_name_answer_costs_linear_time():
+    from pathlib import Path
+    from solver import load_problem
+    from solver.grading import Grader
+    problem = load_problem(Path(__file__).parent.parent / "problems" / "backface-pyramid-p555.toml")
+    grader = Grader("en")
+    grader.grade(problem, {"visible": "AED"})           # the solution itself is not what is timed
+
+    def grade(n):
+        return lambda: grader.grade(problem, {"visible": "ABCDE" * (n // 5)})
+    # one 2,000-letter name: 110 ms with the quadratic rotation check
+    assert cold_seconds(grade(2000)) < 0.03
+    assert grader.grade(problem, {"visible": "ABCDE" * 400})["visible"].verdict == "invalid"
+    # a rotation or reversal of a real face still names it: AED = EDA = DEA
+    assert grader.grade(problem, {"visible": "EDA, CDE, ABE"})["visible"].verdict == "correct"

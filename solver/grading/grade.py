@@ -412,11 +412,14 @@ def _face_canon(problem: Problem):
         by_key[name.upper()] = name
         by_key[_cyclic_key([v.upper() for v in verts])] = name
     upper_points = {k.upper(): k for k in points}
+    longest = max((sum(map(len, verts)) for verts in faces.values()), default=0)
 
     def canon(token: str) -> str:
         t = token.upper()
         if t in by_key:
             return by_key[t]
+        if sum(c not in " ,-" for c in t) > longest:
+            return token        # longer than every face: no rotation can match (and none is tried)
         try:
             verts = split_names(t, upper_points, "", "")
         except Exception:
