@@ -19,7 +19,7 @@ import sympy as sp
 
 from . import conventions as conv
 from .errors import ExpressionError, ProblemError
-from .expr import parse
+from .expr import MAX_BITS, parse
 
 TOPICS = ("vectors", "backface", "zbuffer", "depthsort", "lambert", "gouraud", "phong")
 
@@ -86,6 +86,9 @@ def _exact_float(text: str) -> sp.Rational:
     clean = text.replace("_", "")
     if clean.lstrip("+-") in ("inf", "nan"):
         raise ValueError(f"{text} is not a finite number")
+    mant, _, exp = clean.lower().partition("e")
+    if abs(int(exp or 0)) > 1000 or len(mant) > 300:
+        raise ValueError(f"{text[:40]} is too large or too precise (at most 300 digits, exponents up to ±1000)")
     return sp.Rational(clean)
 
 
@@ -151,6 +154,8 @@ def number(value, file: str, where: str) -> sp.Expr:
     if isinstance(value, bool):
         raise ProblemError(file, where, "expected a number, got a boolean")
     if isinstance(value, int):
+        if abs(value).bit_length() > MAX_BITS:
+            raise ProblemError(file, where, f"number too large (more than {MAX_BITS} bits)")
         return sp.Integer(value)
     if isinstance(value, sp.Rational):
         return value
@@ -337,7 +342,8 @@ def _in_range(fields: Fields, key: str, value, low, high) -> None:
     if isinstance(value, bool) or not isinstance(value, (int, sp.Rational)):
         fields.fail(key, f"expected a number from {low} to {high}, got {_kind(value)}")
     if not low <= value <= high:
-        fields.fail(key, f"{float(value):g} is out of range: expected a number from {low} to {high}")
+        shown = sp.sstr(value) if len(sp.sstr(value)) <= 20 else f"{sp.Float(value, 3)}"
+        fields.fail(key, f"{shown} is out of range: expected a number from {low} to {high}")
 
 
 def _title(top: Fields) -> dict[str, str]:
