@@ -35,6 +35,7 @@ class Problem:
     ask: tuple[str, ...] = ()
     path: str = "<string>"
     raw: Mapping[str, Any] = field(default_factory=dict, repr=False, compare=False)
+    statement: Mapping[str, str] | None = None   # the file's own wording of the question
 
     def parts(self) -> list[str]:
         """Every answer part of this problem, in the order a solution gives them."""
@@ -249,8 +250,11 @@ def parse_problem(text: str, file: str = "<string>") -> Problem:
     _check_sizes(given_fields, topic)
     given = module.read_given(given_fields)
     conventions = _conventions(top, topic)
-    problem = Problem(pid, topic, title, given, conventions, top.string("source", ""), tuple(ask), file, raw)
+    problem = Problem(pid, topic, title, given, conventions, top.string("source", ""), tuple(ask), file, raw,
+                      _statement(top))
     parts = module.parts(problem)
+    if hasattr(module, "require"):          # inputs needed only by some parts: by the asked ones
+        module.require(problem, select_parts(parts, ask) if ask else parts, top.sub("given").fail)
     for a in ask:
         if not select_parts(parts, [a]):
             top.fail("ask", f"unknown part {a!r}; this problem has: {', '.join(parts)}")
@@ -265,7 +269,7 @@ SIZE_LIMITS = {
     "vectors": {},
     "backface": {"points": (256, None), "faces": (128, 64)},
     "zbuffer": {"points": (256, None), "surfaces": (32, 64), "planes": (32, None), "pixels": (4096, None)},
-    "depthsort": {"points": (256, None), "polygons": (200, 64)},
+    "depthsort": {"points": (256, None), "polygons": (1000, 64)},   # 1000: bench/depthsort_scale.py
     "lambert": {"points": (64, None), "lights": (16, None)},
     "gouraud": {"points": (256, None), "faces": (128, 64), "polygon": (64, None), "normals": (256, None),
                 "shade_points": (64, None), "intensities": (64, None), "lights": (16, None)},
@@ -301,6 +305,7 @@ MAX_NESTING = 12               # [given] tables of lists of points: 5 levels in 
 
 # [grading] values: (lowest, highest) accepted; a tolerance of 1e400 would make every answer right
 _GRADING_RANGES = {"rtol": (0, 0.5), "atol": (0, 1), "partial": (0, 1), "ecf_credit": (0, 1)}
+_GRADING_WHOLE = {"decimals": (0, 15), "sig_figs": (1, 17)}
 MAX_POINTS = 1000
 
 
@@ -325,6 +330,17 @@ def _check_grading(top: Fields, parts: list[str]) -> None:
     for key, (low, high) in _GRADING_RANGES.items():
         if g.has(key):
             _in_range(g, key, g.raw(key), low, high)
+    for key, (low, high) in _GRADING_WHOLE.items():
+        if g.has(key):
+            _in_range(g, key, g.raw(key), low, high)
+            if not isinstance(g.raw(key), int):
+                g.fail(key, f"expected a whole number from {low} to {high}")
+    if g.has("order_credit") and g.raw("order_credit") not in ("picture", "subsequence"):
+        g.fail("order_credit", 'expected "picture" or "subsequence"')
+    if g.has("rule_credit"):
+        rules = g.sub("rule_credit")
+        for rule, value in rules.table.items():
+            _in_range(rules, rule, value, 0, 1)
     for key in ("points", "form"):
         if not g.has(key):
             continue
@@ -344,6 +360,14 @@ def _in_range(fields: Fields, key: str, value, low, high) -> None:
     if not low <= value <= high:
         shown = sp.sstr(value) if len(sp.sstr(value)) <= 20 else f"{sp.Float(value, 3)}"
         fields.fail(key, f"{shown} is out of range: expected a number from {low} to {high}")
+
+
+def _statement(top: Fields) -> dict[str, str] | None:
+    """The optional ``statement = { vi = "…", en = "…" }`` that replaces the generated one."""
+    if not top.has("statement"):
+        return None
+    t = top.sub("statement")
+    return {lang: t.string(lang) for lang in ("vi", "en")}
 
 
 def _title(top: Fields) -> dict[str, str]:

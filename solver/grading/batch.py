@@ -33,7 +33,7 @@ from .variants import make_variant, split_variant_id
 from .words import feedback
 
 REQUIRED = ("student", "problem", "part", "answer")
-VERDICT_COLUMNS = ("correct", "partial", "incorrect", "invalid", "missing")
+VERDICT_COLUMNS = ("correct", "partial", "incorrect", "invalid", "missing", "error")
 ADDED = ("score", "max_score", "verdict", "feedback", "expected")
 _NUMBER_COLUMNS = 2      # score and max_score: ours, numbers, never neutralised
 
@@ -128,7 +128,11 @@ class Summary:
     errors: int = 0          # rows that could not be graded (verdict error)
     warnings: list = field(default_factory=list)
 
-    def add(self, student: str, problem: str, part: str, r: GradeResult) -> None:
+    def add(self, row: dict, r: GradeResult) -> None:
+        """Count one graded row (a dict with student, problem and part)."""
+        self.add_cells(row.get("student") or "", row.get("problem") or "", row.get("part") or "", r)
+
+    def add_cells(self, student: str, problem: str, part: str, r: GradeResult) -> None:
         s = self.students[student or "?"]
         s[0] += r.score
         s[1] += r.max_score
@@ -136,9 +140,8 @@ class Summary:
         self.errors += r.verdict == "error"
 
     def text(self) -> str:
-        """Two CSV tables: per student, then per part (names quoted where they need it);
-        an ``error`` column when some rows could not be graded."""
-        verdicts = VERDICT_COLUMNS + (("error",) if self.errors else ())
+        """Two CSV tables: per student, then per part (names quoted where they need it)."""
+        verdicts = VERDICT_COLUMNS
         out = io.StringIO()
         w = csv.writer(out, lineterminator="\n")
         w.writerow(["student", "score", "max_score"])
@@ -317,7 +320,7 @@ def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "v
             out.writerow(_out_cells(cf.out_header(ADDED), 0, dialect))
             for cells, r in _graded_in_order(cf, problems, grader, bar):
                 out.writerow(_out_cells(cf.kept_cells(cells, ADDED), r, dialect))
-                summary.add(cf.cell(cells, "student"), cf.cell(cells, "problem"), cf.cell(cells, "part"), r)
+                summary.add_cells(cf.cell(cells, "student"), cf.cell(cells, "problem"), cf.cell(cells, "part"), r)
     finally:
         if bar is not None:
             bar.close()

@@ -6,13 +6,24 @@ import re
 
 from ..derivation import Step, Table, Undefined
 from . import format as fmt
-from .wording import RULES, SIDES, formula_text, note_text, rule_text, status_text
+from .wording import RULES, SIDES, formula_text, note_text, param_text, rule_text, status_text
 
 
 def _p(x, lang) -> str:
     """A component as a factor: negatives, sums, fractions and products in parentheses."""
     s = fmt.exact(x, lang)
-    return f"({s})" if s.startswith("-") or any(c in s for c in " ·/") and not s.startswith("(") else s
+    return f"({s})" if s.startswith(("-", "−")) or any(c in s for c in " ·/") and not s.startswith("(") else s
+
+
+def _operand(x, lang) -> str:
+    """A value as an operand of · or / in a formula ({p0} in a template): −3/5, sums and
+    quotients with a root in parentheses; a plain fraction (1/4) and vectors as they are."""
+    s = fmt.exact(x, lang)
+    if isinstance(x, tuple) or s.startswith("("):
+        return s
+    compound = (s.startswith(("-", "−")) or " " in s or "·" in s or "√" in s[1:]
+                or "/" in s and not re.fullmatch(r"\d+/\d+", s))
+    return f"({s})" if compound else s
 
 
 def _dot_expansion(a, b, lang) -> str:
@@ -32,23 +43,25 @@ def substitution(step: Step, lang: str) -> str | None:
     ins = list(step.inputs.values())
     if any(isinstance(v, Undefined) for v in ins):
         return None   # nothing to put in: the result line says why the step is undefined
-    rule = step.rule
-    if rule in ("dot", "view_dot_normal", "cos_incidence") and len(ins) == 2:
+    rule = step.rule.split("@")[0]        # rule@vertex: the same formula, titled with its point
+    if rule in ("dot", "view_dot_normal", "cos_incidence", "normal_dot_light", "normal_dot_light_along_rays",
+                "normal_dot_point_light", "reflect_dot_viewer") and len(ins) == 2:
         return _dot_expansion(ins[0], ins[1], lang)
     if rule in ("cross", "face_normal_cross") and len(ins) == 2:
         return _cross_expansion(ins[0], ins[1], lang)
-    if rule == "intensity_sum":
+    if rule in ("intensity_sum", "vertex_normal_sum_vector"):
         return " + ".join(fmt.exact(v, lang) for v in ins) if len(ins) > 1 else None
-    if rule in ("length", "normal_length", "light_distance"):
-        return "√(" + " + ".join(f"{_p(c, lang)}²" for c in ins[0]) + ")"
+    if rule in ("length", "normal_length", "light_distance", "light_direction_length", "vertex_sum_length"):
+        return "√(" + " + ".join(fmt.exact(c * c, lang) for c in ins[0]) + ")"   # √(2 + 9 + 16)
     if rule.startswith("backface_test") and fmt.is_number(ins[0]):
         return f"{fmt.exact(ins[0], lang)} {_sign_symbol(ins[0])} 0"
     template = RULES.get(rule, {}).get("subst")
     if template:
         values = {k: fmt.exact(v, lang) for k, v in step.inputs.items()}
         values.update({f"_{i}": fmt.exact(v, lang) for i, v in enumerate(ins)})
-        values.update({k: str(v) for k, v in step.params.items() if k not in values})
-        return re.sub(r"\{(\d+)\}", r"{_\1}", template).format_map(_Missing(values))
+        values.update({f"_p{i}": _operand(v, lang) for i, v in enumerate(ins)})
+        values.update({k: param_text(v, lang) for k, v in step.params.items() if k not in values})
+        return re.sub(r"\{(p?\d+)\}", r"{_\1}", template).format_map(_Missing(values))
     return None
 
 
