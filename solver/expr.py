@@ -49,6 +49,8 @@ MAX_PAREN_DEPTH = 40
 MAX_NODES = 400
 MAX_BITS = 4000          # about 1200 decimal digits in a numerator or denominator
 MAX_LOG10 = 300          # refuse a power whose magnitude passes 10^300
+MAX_MAGNITUDE = 1e305       # any value: past it, floats overflow within a few operations
+_MAX_MAGNITUDE_EXACT = sp.Integer(10) ** 305
 MAX_TRIG_ARG = 1e6       # refuse sin(10^300): no meaning, and costly to reduce
 
 _DEG = sp.pi / 180
@@ -299,7 +301,12 @@ def evaluate(text: str, *, max_length: int = MAX_LENGTH) -> Evaluated:
         return Evaluated(value, not decimal, _half_ulp(lit.lstrip("+-")) if decimal else None)
     tree, rw = _syntax_tree(text, max_length)
     fb = _FloatBuilder(text, rw)
-    value = fb.build(tree, 0)
+    try:
+        value = fb.build(tree, 0)
+    except ExpressionError:
+        if not fb.suspicious:
+            raise
+        value = math.inf     # refused in floats after a step floats cannot be trusted with: exact decides
     if fb.suspicious or abs(value) > 1e12:
         # a divisor within rounding of 0, a sum that cancels, a sine or cosine at a zero, tan
         # near a pole, a huge value: floats cannot tell an undefined expression from a large
@@ -372,7 +379,7 @@ class _FloatBuilder(_Walk):
             v = self._node(node, depth)
         except (OverflowError, ZeroDivisionError, ValueError) as err:
             return self.fail(node, _float_reason(err))
-        if not math.isfinite(v):
+        if not math.isfinite(v) or abs(v) > MAX_MAGNITUDE:
             self.fail(node, "number too large")
         return v
 
@@ -412,6 +419,8 @@ class _FloatBuilder(_Walk):
                     self.fail(node, "not a real number")
                 if abs(b) > 64 and not float(a).is_integer():
                     self.suspicious = True   # the exact value's size grows with the exponent: bounded there
+                if not float(b).is_integer():
+                    self.suspicious = True   # a fractional exponent: its exact denominator decides (≤ 12)
                 return a ** b
             return self.fail(node, "operator not allowed")
         if isinstance(node, ast.Call):
@@ -547,7 +556,22 @@ class _Builder(_Walk):
             self.fail(node, "not a real number")
         if _rational_bits(r) > MAX_BITS:
             self.fail(node, "number too large (too many digits)")
+        if _coefficient_too_large(r):
+            self.fail(node, "number too large")    # as the float reading refuses it
         return r
+
+
+def _coefficient_too_large(x: sp.Expr) -> bool:
+    """|x|, or its rational coefficient or term (10^310·√2, 10^310 + √2), beyond MAX_MAGNITUDE."""
+    c = x if x.is_Rational else x.as_coeff_Mul()[0] if x.is_Mul else x.as_coeff_Add()[0] if x.is_Add else None
+    if c is not None and c.is_Rational and c != 0 and abs(c) > _MAX_MAGNITUDE_EXACT:
+        return True
+    if x.is_Pow or x.is_Mul:        # where magnitudes multiply: 3 digits tell (terms cancel only in sums)
+        try:
+            return abs(x.evalf(3)) > _MAX_MAGNITUDE_EXACT
+        except (TypeError, ValueError):
+            return False
+    return False
 
 
 def _rational_bits(x: sp.Expr) -> float:

@@ -126,3 +126,36 @@ def test_a_long_face_name_answer_costs_linear_time():
     assert grader.grade(problem, {"visible": "ABCDE" * 400})["visible"].verdict == "invalid"
     # a rotation or reversal of a real face still names it: AED = EDA = DEA
     assert grader.grade(problem, {"visible": "EDA, CDE, ABE"})["visible"].verdict == "correct"
+
+
+# --- the float reading and the exact reading agree on what an answer is ------------------------
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+ATOMS = st.sampled_from(["0", "1", "2", "3", "0.1", "0,5", "2.1036", "1e-10", "10^-300", "10^300", "sqrt(2)",
+                         "sqrt(3)", "sqrt(6)", "pi", "e", "cos(pi/2)", "sin(pi)", "tan(pi/4)", "sind(30)", "1/3"])
+
+
+def _combine(parts):
+    a, op, b = parts
+    return f"({a}){op}({b})"
+
+
+EXPRESSIONS = st.recursive(ATOMS, lambda inner: st.tuples(inner, st.sampled_from(["+", "-", "*", "/", "^"]), inner)
+                           .map(_combine), max_leaves=6)
+
+
+@settings(max_examples=300, deadline=None)
+@given(EXPRESSIONS)
+def test_float_and_exact_readings_agree(text):
+    try:
+        exact = parse(text)
+    except ExpressionError:
+        exact = None
+    try:
+        quick = evaluate(text).value
+    except ExpressionError:
+        quick = None
+    assert (exact is None) == (quick is None), (text, exact, quick)
+    if exact is not None:
+        assert quick == pytest.approx(to_float(exact), rel=1e-9, abs=1e-300), text
