@@ -13,7 +13,7 @@ import tomllib
 from pathlib import Path
 
 import tomli_w
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, event, given, settings, strategies as st
 
 from solver.cli import main
 
@@ -58,10 +58,10 @@ def replaced(data, path, value):
 def problem_files(draw):
     topic = draw(st.sampled_from(sorted(SEEDS)))
     data = SEED_DATA[topic]
-    for _ in range(draw(st.integers(1, 3))):
+    for _ in range(draw(st.integers(0, 3))):
         candidates = [p for p in paths(data) if p]
         path = draw(st.sampled_from(candidates))
-        data = replaced(data, path, draw(values))
+        data = replaced(data, path, draw(st.one_of(st.integers(-5, 5), values)))   # small ints keep many files valid
     if draw(st.booleans()):
         data = {**data, "grading": draw(st.dictionaries(st.sampled_from(["rtol", "atol", "partial", "ecf_credit",
                                                                           "points", "form"]), values, max_size=3))}
@@ -94,8 +94,13 @@ def test_random_problem_files_end_cleanly(tmp_path_factory, text, part, answer):
     f = folder / "p.toml"
     f.write_text(text, encoding="utf-8")
     for args in (["solve", str(f), "--lang", "vi"], ["solve", str(f), "--float", "--format", "json"],
-                 ["check", str(f), part, answer, "--lang", "en"]):
-        assert_clean(*run(args))
+                 ["check", str(f), part, answer, "--lang", "en"],
+                 ["variants", str(f), "--count", "1", "--seed", "7", "-o", str(folder / "v")],
+                 ["render", str(f), "--size", "24", "24", "-o", str(folder / "f.png")]):
+        rc, err, seconds = run(args)
+        event(f"{args[0]} exit {rc}")
+        assert_clean(rc, err, seconds)
+    assert {p.parent for p in folder.rglob("*")} <= {folder, folder / "v"}     # nothing written elsewhere
 
 
 CELLS = st.one_of(st.sampled_from(HOSTILE_TEXT), st.text(max_size=20),
