@@ -49,6 +49,9 @@ def cmd_solve(args) -> int:
         except SolverError as err:
             print(user_message(err), file=sys.stderr)
             status = EXIT_USAGE
+        except OSError as err:    # the figures folder: missing, a file, read-only
+            print(os_error_message(err), file=sys.stderr)
+            status = EXIT_USAGE
         except Exception as err:  # a bug must not stop the other files
             print(f"{f}: {user_message(err)}", file=sys.stderr)
             status = max(status, 1)

@@ -138,3 +138,11 @@ def test_render_of_a_problem_with_overflowing_coordinates_names_the_field(tmp_pa
     r = run("render", bad, "-o", tmp_path / "x.png")
     assert r.returncode == 2 and "given.eye[0]: too large to draw" in r.stderr
     assert "near/far" not in r.stderr and "Traceback" not in r.stderr
+
+
+def test_solve_figures_into_a_file_is_one_line_naming_it(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    assert main(["solve", str(ROOT / "problems" / "backface-pyramid-p555.toml"), "--figures", str(blocker)]) == 2
+    err = capsys.readouterr().err
+    assert str(blocker) in err and "internal error" not in err and err.count("\n") == 1
