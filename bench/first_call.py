@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -33,10 +34,14 @@ PROBLEMS = ["backface-pyramid-p555.toml", "zbuffer-three-triangles-16.toml"]
 LARGE = ["render", "sphere:256x128", "--size", "512", "512"]
 
 
-def timed(cmd: list[str], env: dict) -> float:
+def timed(cmd: list[str], env: dict) -> tuple[float, float]:
+    """(wall time, CPU time of the child: user + system) in seconds."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    return time.perf_counter() - t
+    wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def cold_env(tmp: Path, **extra) -> dict:
@@ -46,20 +51,27 @@ def cold_env(tmp: Path, **extra) -> dict:
 
 def first_calls(runs: int, tmp: Path) -> None:
     cli = [sys.executable, "-m", "solver"]
-    print(f"{'problem':<36} {'solve best/median s':>20} {'render best/median s':>21} {'ratio':>6}")
+    print("seconds, best / median of the runs; wall time, then CPU time (user + system: what other")
+    print("processes on a shared machine do not change); ratio: render / solve of the medians")
+    print(f"{'problem':<34} {'solve wall':>12} {'render wall':>12} {'ratio':>6} {'solve CPU':>12} "
+          f"{'render CPU':>12} {'ratio':>6}")
     for name in PROBLEMS:
         problem = str(ROOT / "problems" / name)
         solve, render = [], []
         for k in range(runs):
             solve.append(timed(cli + ["solve", problem], cold_env(tmp)))
             render.append(timed(cli + ["render", problem, "-o", str(tmp / f"{k}.png")], cold_env(tmp)))
-        ms, mr = statistics.median(solve), statistics.median(render)
-        print(f"{name:<36} {min(solve):>9.2f} / {ms:<8.2f} {min(render):>9.2f} / {mr:<9.2f} {mr / ms:>6.2f}")
+        cells = []
+        for i in (0, 1):
+            s, r = [t[i] for t in solve], [t[i] for t in render]
+            ms, mr = statistics.median(s), statistics.median(r)
+            cells.append(f"{min(s):>5.2f} / {ms:<4.2f} {min(r):>5.2f} / {mr:<4.2f} {mr / ms:>6.2f}")
+        print(f"{name:<34} {'  '.join(cells)}")
     env = cold_env(tmp)
     cold = timed(cli + LARGE + ["-o", str(tmp / "large.png")], env)
     warm = timed(cli + LARGE + ["-o", str(tmp / "large.png")], env)
-    print(f"{' '.join(LARGE[1:])}: empty cache {cold:.2f} s (compiles its kernels), "
-          f"with the cache it left {warm:.2f} s")
+    print(f"{' '.join(LARGE[1:])}: empty cache {cold[0]:.2f} s wall, {cold[1]:.2f} s CPU (compiles its kernels); "
+          f"with the cache it left {warm[0]:.2f} s wall, {warm[1]:.2f} s CPU")
 
 
 def readonly_install(tmp: Path) -> int:

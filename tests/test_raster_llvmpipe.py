@@ -323,4 +323,6 @@ def test_the_full_pipeline_matches_on_a_mesh(gl):
     differ = int(((o_gl >= 0) != (frame.owner >= 0)).sum())
     assert differ <= 2                          # float32 vs float64 projection of the same vertices
     both = (o_gl >= 0) & (frame.owner >= 0)
+    face_gl = np.nonzero(keep)[0][np.maximum(o_gl, 0)]      # llvmpipe drew the kept faces in order
+    assert int((both & (face_gl != frame.owner)).sum()) <= 2
     assert np.abs(d_gl[both] - frame.depth[both]).max() <= 1e-4
