@@ -455,6 +455,21 @@ def test_kernels_interpreted_and_compiled_give_the_same_frame(k):
         assert (x is None and y is None) or (x.dtype == y.dtype and np.array_equal(x, y)), name
 
 
+def test_interpreted_kernels_divide_by_zero_as_compiled_ones():
+    """The eye on the sphere's vertices (w = 0): inf and NaN, no warning, as numba's numpy
+    error model, and the same frame both ways."""
+    import warnings
+    from solver.raster import kernels
+    scene = Scene(uv_sphere(12, 6), Camera((0.0, 0.0, 1.0), (0, 0, -1)), size=(32, 32))
+    frames = []
+    for how in ("interpreted", "compiled"):
+        with warnings.catch_warnings(), kernels.mode(how):
+            warnings.simplefilter("error")
+            frames.append(render(scene, cull_faces=False))
+    a, b = frames
+    assert (a.owner >= 0).any() and np.array_equal(a.owner, b.owner) and np.array_equal(a.depth, b.depth)
+
+
 def test_kernels_are_interpreted_while_small_and_few_then_compiled():
     """Tiered, as a JIT: the dispatch rule only (the compiled function stood in by a probe)."""
     from solver.raster import kernels

@@ -117,7 +117,8 @@ class Kernel:
                     how = "interpreted"
                     self._spent += cost
         if how == "interpreted":
-            return self.py_func(*args)
+            with np.errstate(all="ignore"):   # as compiled (error_model="numpy"): inf or NaN, silently
+                return self.py_func(*args)
         return self.compiled(*args)
 
     @property
