@@ -13,6 +13,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from solver import Undefined, load_problem, solve
 from solver.raster import (Camera, Light, Mesh, RenderError, Scene, ScreenCamera, builtin_mesh, cube,
@@ -453,6 +455,44 @@ def test_kernels_interpreted_and_compiled_give_the_same_frame(k):
     for name in ("image", "owner", "undefined", "depth"):
         x, y = getattr(a, name), getattr(b, name)
         assert (x is None and y is None) or (x.dtype == y.dtype and np.array_equal(x, y)), name
+
+
+_coord = st.floats(-40, 72, allow_nan=False).map(lambda v: round(v * 64) / 64)
+_depth = st.floats(-0.5, 1.5, allow_nan=False)
+_triangle = st.tuples(*[st.tuples(_coord, _coord, _depth)] * 3)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(tris=st.lists(_triangle, min_size=1, max_size=12), hidden=st.sampled_from(["zbuffer", "none"]),
+       le=st.booleans(), f32=st.booleans())
+def test_kernels_interpreted_and_compiled_agree_on_any_triangles(tris, hidden, le, f32):
+    """Triangles anywhere (across the sides, the near and the far plane, degenerate, tied)."""
+    from solver.raster import kernels
+    scene = window_scene(tris, 32, 32, conventions={"depth_test": "<=" if le else "<"})
+    kw = dict(hidden=hidden, dtype=np.float32 if f32 else np.float64)
+    with kernels.mode("interpreted"):
+        a = render(scene, **kw)
+    with kernels.mode("compiled"):
+        b = render(scene, **kw)
+    assert np.array_equal(a.owner, b.owner) and np.array_equal(a.image, b.image)
+    assert (a.depth is None and b.depth is None) or np.array_equal(a.depth, b.depth)
+
+
+@settings(max_examples=60, deadline=None)
+@given(tris=st.lists(_triangle, min_size=1, max_size=16), w=st.floats(0.25, 4.0))
+def test_clipping_keeps_the_order_of_the_faces(tris, w):
+    """Whatever crosses which plane, the clipped polygons come in the order of their faces, and
+    a face is dropped only when no part of it is inside (its window box misses the view)."""
+    from solver.raster.pipeline import clip
+    win = np.asarray(tris, dtype=np.float64)
+    hom = np.concatenate([win.reshape(-1, 3), np.ones((win.size // 3, 1))], 1) * w
+    T = len(win)
+    polys = clip(hom, np.zeros((3 * T, 0)), np.arange(3 * T).reshape(T, 3), np.full(T, 3),
+                 np.arange(T) + 100, 32, 32)
+    assert list(polys.face) == sorted(set(polys.face))                # in order, once each
+    outside = ((win[..., 0] < 0).all(1) | (win[..., 0] > 32).all(1) | (win[..., 1] < 0).all(1)
+               | (win[..., 1] > 32).all(1) | (win[..., 2] < 0).all(1) | (win[..., 2] > 1).all(1))
+    assert set(np.nonzero(outside)[0] + 100).isdisjoint(polys.face)
 
 
 def test_interpreted_kernels_divide_by_zero_as_compiled_ones():
