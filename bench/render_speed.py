@@ -178,24 +178,27 @@ def main(argv=None) -> int:
     ns = (1000, 10000) if args.quick else (1000, 10000, 100000)
     sizes = [(W, n) for W in (512, 1024) for n in ns]
     try:
-        gl_all = gl_times(sizes, args.repeat)
-        gl_one = gl_times_one_thread(sizes, args.repeat)
-        print(f"reference: {gl_all['renderer']}, on all {os.cpu_count()} cores and on one thread")
+        gl = Llvmpipe()
+        print(f"reference: {gl.renderer()}, on all {os.cpu_count()} cores and on one thread")
     except Exception as err:   # noqa: BLE001
-        gl_all = gl_one = None
+        gl = None
         print(f"reference: llvmpipe not available ({type(err).__name__}: {err}); ours only")
     print(f"{'size':>9} {'N':>7} {'side %':>7} {'near %':>7} {'ours ms':>8} {'llvmpipe ms':>12} {'(draw)':>8} "
           f"{'1 thread ms':>12} {'ratio':>6} {'ratio 1t':>9}")
-    for W, n in sizes:
+    for W, n in sizes:        # the three back to back on each scene: the machine's load changes
         win = random_window_triangles(scene_rng(W, n), n, W, W)
         side, near = crossing_shares(win, W, W)
         scene = window_scene(win, W, W)
         with kernels.mode("compiled"):
             t_ours = best(lambda: render(scene, hidden="zbuffer", shading="flat", dtype=np.float32), args.repeat)
         line = f"{W:>4}x{W:<4} {n:>7} {100 * side:>7.1f} {100 * near:>7.1f} {t_ours * 1e3:>8.1f}"
-        if gl_all is not None:
-            t_gl, t_draw = gl_all[f"{W},{n}"]
-            t_one = gl_one[f"{W},{n}"][0] if gl_one else float("nan")
+        if gl is not None:
+            draw, full, objs = gl.frame(win, W, W)
+            t_gl, t_draw = best(full, args.repeat), best(draw, args.repeat)
+            for o in objs:
+                o.release()
+            one = gl_times_one_thread([(W, n)], args.repeat)
+            t_one = one[f"{W},{n}"][0] if one else float("nan")
             line += (f" {t_gl * 1e3:>12.1f} {t_draw * 1e3:>8.1f} {t_one * 1e3:>12.1f} {t_ours / t_gl:>6.2f}"
                      f" {t_ours / t_one:>9.2f}")
         print(line, flush=True)
