@@ -5,15 +5,16 @@
 Each run is a new process with an empty compile cache (NUMBA_CACHE_DIR set to a new empty
 folder, which numba prefers to every other place), run alternately with `cgsolve solve` of the
 same problem so that both meet the same machine load; the table gives the best and the median
-wall time of each and the ratio of the medians (the target: render within 3x of solve).
-Then a frame that is large enough to compile its kernels (a sphere of 32,768 triangles at
-512 x 512), with an empty cache and again with the cache it left.
+wall time and CPU time of each and the ratios of the medians (the target: render within 3x of
+solve). Then a frame that is large enough to compile its kernels (a sphere of 65,024
+triangles at 512 x 512), with an empty cache and again with the cache it left.
 
 ``--readonly``: the package installed without -e (pip install --target, a wheel's files) into
 a folder mounted read-only (a private mount namespace: unshare -m, mount --bind -o ro), so
 numba cannot write next to the kernels' source; HOME and XDG_CACHE_HOME point to a new folder.
 The large frame runs twice: the second must find the machine code the first left in the
-user's cache directory. Needs root (or user namespaces) for the mount.
+user's cache directory, and nothing may be written into the package. Needs root (or user
+namespaces) for the mount; the exit status is 1 when the check fails.
 """
 
 from __future__ import annotations
@@ -75,8 +76,11 @@ def first_calls(runs: int, tmp: Path) -> None:
 
 
 def readonly_install(tmp: Path) -> int:
-    site = tmp / "site"
-    subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--target", str(site), str(ROOT)],
+    site, src = tmp / "site", tmp / "src"
+    # built from a copy: the build leaves its build/ folder next to the sources, not in the tree
+    shutil.copytree(ROOT, src, ignore=shutil.ignore_patterns(".venv", ".git", "build", "*.egg-info",
+                                                             "__pycache__", ".hypothesis", "reports"))
+    subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--target", str(site), str(src)],
                    check=True)
     if (site / "solver" / "raster" / "kernels.py").is_symlink() or not (site / "solver").is_dir():
         print("not a copy of the package: the test needs a non-editable install")
@@ -88,20 +92,21 @@ def readonly_install(tmp: Path) -> int:
                PYTHONDONTWRITEBYTECODE="1")
     run = (f"mount --bind -o ro {site} {site} && cd {tmp} && "
            f"{sys.executable} -c 'import solver, sys; print(solver.__file__, file=sys.stderr)' && "
-           + " && ".join(f"/usr/bin/time -f '%e' {sys.executable} -m solver {' '.join(LARGE)} -o {tmp}/ro{k}.png"
+           + " && ".join(f"/usr/bin/time -f 'time %e %U %S' {sys.executable} -m solver {' '.join(LARGE)} -o {tmp}/ro{k}.png"
                          for k in (1, 2)))
     out = subprocess.run(["unshare", "-m", "sh", "-c", run], env=env, capture_output=True, text=True)
     if out.returncode != 0:
         print(f"read-only run failed: {out.stderr.strip()[-500:]}")
         return 1
     lines = out.stderr.strip().splitlines()
-    times = [float(x) for x in lines if x.replace(".", "", 1).isdigit()]
+    times = [[float(v) for v in x.split()[1:]] for x in lines if x.startswith("time ")]
+    wall, cpu = [t[0] for t in times], [t[1] + t[2] for t in times]
     cached = sorted(str(p.relative_to(home)) for p in home.rglob("*.nbi"))
     written = [p for p in site.rglob("*") if p.suffix in (".nbi", ".nbc")]
-    print(f"read-only install ({lines[0]}): {' '.join(LARGE[1:])} first {times[0]:.2f} s, "
-          f"second {times[1]:.2f} s; {len(cached)} kernel index files in the user's cache "
+    print(f"read-only install ({lines[0]}): {' '.join(LARGE[1:])} first {wall[0]:.2f} s wall, {cpu[0]:.2f} s CPU; "
+          f"second {wall[1]:.2f} s wall, {cpu[1]:.2f} s CPU; {len(cached)} kernel index files in the user's cache "
           f"({Path(cached[0]).parent if cached else '-'}), {len(written)} files written into the package")
-    return 0 if cached and not written and times[1] < times[0] else 1
+    return 0 if cached and not written and cpu[1] < cpu[0] else 1
 
 
 def main(argv=None) -> int:
