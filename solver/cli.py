@@ -10,6 +10,8 @@ from pathlib import Path
 from .errors import SolverError, user_message
 
 EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130   # Ctrl-C or SIGTERM, as a shell reports a signal
+MAX_VARIANTS = 1000      # variants per run: an exam, not a disk filler
 
 
 def _problem_files(paths: list[str]) -> list[Path]:
@@ -29,10 +31,16 @@ def cmd_solve(args) -> int:
     if not files:
         print("error: no problem files found", file=sys.stderr)
         return EXIT_USAGE
-    status, outputs = 0, []
+    if args.format in DOCUMENT_FORMATS and not args.output:
+        print(f"error: --format {args.format} needs -o FILE", file=sys.stderr)
+        return EXIT_USAGE
+    status, outputs, solutions = 0, [], []
     for f in files:
         try:
             solution = solve(load_problem(f), exact=not args.float)
+            if args.format in DOCUMENT_FORMATS:
+                solutions.append(solution)
+                continue
             figure = _figure(solution.problem, args.figures) if args.figures else None
             if args.format == "json":
                 outputs.append({**to_json(solution, args.lang), **({"figure": figure} if figure else {})})
@@ -48,7 +56,61 @@ def cmd_solve(args) -> int:
         doc = outputs[0] if len(outputs) == 1 and len(files) == 1 else outputs
         json.dump(doc, sys.stdout, ensure_ascii=False, indent=2)
         sys.stdout.write("\n")
+    elif args.format in DOCUMENT_FORMATS:
+        status = max(status, _write_document(args.format, solutions, args.lang, args.output))
     return status
+
+
+DOCUMENT_FORMATS = ("html", "latex", "pdf")
+
+
+def _write_document(fmt: str, solutions, lang: str, output: str) -> int:
+    """The solution book of ``solutions`` as one HTML, LaTeX or PDF file."""
+    from .report import publish
+    from .report.render_latex import TexFailed, TexMissing
+
+    write = {"html": publish.write_html, "latex": publish.write_latex, "pdf": publish.write_pdf}[fmt]
+    try:
+        path = write(solutions, lang, Path(output))
+    except TexMissing as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_USAGE
+    except TexFailed as err:
+        print(f"error: {output}: {err}", file=sys.stderr)
+        return 1
+    except OSError as err:
+        print(f"error: {output}: {err.strerror or err}", file=sys.stderr)
+        return EXIT_USAGE
+    print(path)
+    return 0
+
+
+def cmd_book(args) -> int:
+    """The solution book of a problem folder in vi and en (HTML, LaTeX and PDF) into a folder."""
+    from .problem import load_problem
+    from .report import publish
+    from .report.render_latex import TexFailed, TexMissing
+    from .solve import solve
+
+    files = _problem_files(args.paths)
+    if not files:
+        print("error: no problem files found", file=sys.stderr)
+        return EXIT_USAGE
+    solutions = [solve(load_problem(f)) for f in files]
+    try:
+        written = publish.write_book(solutions, Path(args.output), pdf=not args.no_pdf)
+    except TexMissing as err:
+        print(f"error: {err} (or use --no-pdf)", file=sys.stderr)
+        return EXIT_USAGE
+    except TexFailed as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 1
+    except OSError as err:
+        print(f"error: {args.output}: {err.strerror or err}", file=sys.stderr)
+        return EXIT_USAGE
+    for path in written:
+        print(path)
+    return 0
 
 
 def cmd_check(args) -> int:
@@ -91,13 +153,19 @@ def cmd_grade(args) -> int:
 
 def cmd_variants(args) -> int:
     from .grading.variants import variant_text
-    from .problem import load_problem
+    from .problem import child_path, load_problem
 
+    if not 1 <= args.count <= MAX_VARIANTS:
+        print(f"error: --count must be between 1 and {MAX_VARIANTS}, got {args.count}", file=sys.stderr)
+        return EXIT_USAGE
+    if args.seed < 0:
+        print(f"error: --seed must be 0 or more (variants are named ID@SEED), got {args.seed}", file=sys.stderr)
+        return EXIT_USAGE
     problem = load_problem(args.problem)
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
     for seed in range(args.seed, args.seed + args.count):
-        path = out / f"{problem.id}@{seed}.toml"
+        path = child_path(out, f"{problem.id}@{seed}.toml")
         path.write_text(variant_text(problem, seed), encoding="utf-8")
         print(path)
     return 0
@@ -108,10 +176,14 @@ def cmd_render(args) -> int:
     from .raster import RenderError, render
     from .raster.image import write_depth_png, write_png
     from .raster.meshview import scene_for
+    from .raster.scene import check_render_memory
 
     size = tuple(args.size) if args.size else None
     try:
+        if size:
+            check_render_memory(size, 0)          # the frame alone, before the mesh is read
         scene = scene_for(args.source, size)
+        check_render_memory(size or scene.size, int((scene.mesh.counts - 2).sum()))
         hidden = args.hidden or scene.hidden
         if args.depth_out and hidden != "zbuffer":
             raise RenderError(f"--depth-out needs the depth buffer, not {hidden!r} (use --hidden zbuffer)")
@@ -139,9 +211,11 @@ def _figure(problem, folder: str) -> str | None:
         scene = scene_from_problem(problem)
     except RenderError:
         return None
+    from .problem import child_path
+
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
-    path = out / f"{problem.id}.png"
+    path = child_path(out, f"{problem.id}.png")
     write_png(path, render(scene), scene.mesh.colors)
     return str(path)
 
@@ -153,10 +227,18 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("solve", help="solve problem files and print worked solutions")
     s.add_argument("paths", nargs="+", metavar="FILE_OR_DIR")
     s.add_argument("--lang", choices=("vi", "en"), default="vi")
-    s.add_argument("--format", choices=("text", "json"), default="text")
+    s.add_argument("--format", choices=("text", "json") + DOCUMENT_FORMATS, default="text",
+                   help="text or json on stdout; html, latex or pdf: one solution book into -o FILE")
+    s.add_argument("-o", "--output", metavar="FILE", help="the book's file (html, latex, pdf)")
     s.add_argument("--float", action="store_true", help="float path (fast; same decisions as exact)")
     s.add_argument("--figures", metavar="DIR", help="also draw each problem's figure into DIR/<id>.png")
     s.set_defaults(func=cmd_solve)
+
+    b = sub.add_parser("book", help="write the solution book (vi and en; HTML, LaTeX, PDF) into a folder")
+    b.add_argument("paths", nargs="+", metavar="FILE_OR_DIR")
+    b.add_argument("-o", "--output", required=True, metavar="DIR")
+    b.add_argument("--no-pdf", action="store_true", help="HTML and LaTeX only (no TeX needed)")
+    b.set_defaults(func=cmd_book)
 
     c = sub.add_parser("check", help="grade one answer to one part of a problem")
     c.add_argument("problem", metavar="PROBLEM", help="a problem file (or FILE@SEED for a variant)")
@@ -194,8 +276,37 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
+_CHECK_OPTIONS = {"--lang", "--format"}     # check's options that take a value
+
+
+def _check_positionals_first(argv: list[str]) -> list[str]:
+    """``check FILE PART -0,5``: an answer may start with '-' (-0,5, -sqrt(2)/2); only check's
+    own options are options, everything else is a positional (passed after ``--``)."""
+    options, positionals, k = [], [], 1
+    while k < len(argv):
+        a = argv[k]
+        if a == "--":
+            positionals += argv[k + 1:]
+            break
+        if a in _CHECK_OPTIONS and k + 1 < len(argv):
+            options += argv[k:k + 2]
+            k += 2
+            continue
+        if a in ("-h", "--help") or a.split("=", 1)[0] in _CHECK_OPTIONS and "=" in a:
+            options.append(a)
+        else:
+            positionals.append(a)
+        k += 1
+    return [argv[0], *options, "--", *positionals]
+
+
 def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv and argv[0] == "check":
+        argv = _check_positionals_first(argv)
     args = build_parser().parse_args(argv)
+    _text_safe_streams()
+    _terminate_as_interrupt()
     try:
         return args.func(args)
     except SolverError as err:
@@ -203,6 +314,46 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_USAGE
     except BrokenPipeError:
         return 0
+    except OSError as err:        # a missing folder, an output that is a folder, read-only, a name too long
+        print(os_error_message(err), file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except (MemoryError, RecursionError) as err:
+        print(f"error: input too large to process ({type(err).__name__})", file=sys.stderr)
+        return EXIT_USAGE
+    except Exception as err:      # noqa: BLE001 - a bug still gets one line, not a traceback
+        print(user_message(err), file=sys.stderr)
+        return 1
+
+
+def os_error_message(err: OSError, path=None) -> str:
+    """One line naming the path the user gave (never a temporary file)."""
+    where = path if path is not None else (err.filename or "")
+    return f"error: {where}: {err.strerror or err}" if where else f"error: {err.strerror or err}"
+
+
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
+def _terminate_as_interrupt() -> None:
+    """SIGTERM unwinds like Ctrl-C, so a half-written output's temporary file is removed."""
+    import signal
+    try:
+        signal.signal(signal.SIGTERM, _interrupt)
+    except ValueError:     # not the main thread (an embedding program): leave its handlers alone
+        pass
+
+
+def _text_safe_streams() -> None:
+    """Text to a strict terminal never crashes: an unencodable character becomes an escape."""
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.reconfigure(errors="backslashreplace")
+        except (AttributeError, ValueError):
+            pass
 
 
 if __name__ == "__main__":

@@ -146,8 +146,9 @@ EDGE_VDOTN = {"AED": 0, "CDE": -10, "ABE": 18, "BCE": 8, "ADCB": -10}
 
 @pytest.mark.parametrize("exact", [True, False])
 @pytest.mark.parametrize("edge_on, aed_status, visible, hidden, edge", [
-    (None, "edge_on", ["ABE", "BCE"], ["CDE", "ADCB"], ["AED"]),
-    ("edge_on", "edge_on", ["ABE", "BCE"], ["CDE", "ADCB"], ["AED"]),
+    # the slides' rule V·N ≥ 0: AED (V·N = 0) is visible, and also listed as edge-on
+    (None, "edge_on", ["AED", "ABE", "BCE"], ["CDE", "ADCB"], ["AED"]),
+    ("edge_on", "edge_on", ["AED", "ABE", "BCE"], ["CDE", "ADCB"], ["AED"]),
     ("hidden", "hidden", ["ABE", "BCE"], ["AED", "CDE", "ADCB"], []),      # strict test (Hearn & Baker)
     ("visible", "visible", ["AED", "ABE", "BCE"], ["CDE", "ADCB"], []),    # the slides' ≥
 ])
@@ -175,7 +176,7 @@ def test_view_vector_from_eye_edge_on():
     s = solve(make(eye=EDGE_EYE, conventions={"view_vector": "from_eye"}))
     assert {F: val(s, f"faces.{F}.VdotN") for F in EDGE_VDOTN} == {F: -v for F, v in EDGE_VDOTN.items()}
     assert val(s, "edge_on") == ["AED"]
-    assert val(s, "visible") == ["ABE", "BCE"] and val(s, "hidden") == ["CDE", "ADCB"]
+    assert val(s, "visible") == ["AED", "ABE", "BCE"] and val(s, "hidden") == ["CDE", "ADCB"]
 
 
 # --------------------------------------------------------------------------- parallel view
@@ -202,7 +203,7 @@ def test_parallel_view_from_above(exact):
     # direction (0,0,−1): V = (0,0,1); V·N = N_z: AED 1, CDE 1, ABE −1, BCE −1, ADCB 0 (edge-on)
     s = solve(make(view_direction=(0, 0, -1)), exact=exact)
     assert [val(s, f"faces.{F}.VdotN") for F in PYRAMID_FACES] == [1, 1, -1, -1, 0]
-    assert val(s, "visible") == ["AED", "CDE"] and val(s, "hidden") == ["ABE", "BCE"]
+    assert val(s, "visible") == ["AED", "CDE", "ADCB"] and val(s, "hidden") == ["ABE", "BCE"]
     assert val(s, "edge_on") == ["ADCB"]
     assert all(val(s, f"faces.{F}.V") == (0, 0, 1) for F in PYRAMID_FACES)
 
@@ -360,7 +361,7 @@ def test_cube_face_table_edge_on():
     # x=0 −3; y=0 (3,1,1/2)·(0,−1,0) = −1; z=1 (3,1,−1/2)·(0,0,1) = −1/2; z=0 −1/2
     s = solve(make(points=CUBE, faces=CUBE_FACES, eye=(3, 1, Fraction(1, 2))))
     assert [val(s, f"faces.{F}.VdotN") for F in CUBE_FACES] == [2, -3, 0, -1, R(-1, 2), R(-1, 2)]
-    assert val(s, "edge_on") == ["y=1"] and val(s, "visible") == ["x=1"]
+    assert val(s, "edge_on") == ["y=1"] and val(s, "visible") == ["x=1", "y=1"]
 
 
 def test_cube_problem_file_matches():
@@ -592,3 +593,49 @@ def test_single_triangle_outward_float_matches_exact():
     ex, fl = solve(p), solve(p, exact=False)
     assert val(fl, "flipped") == val(ex, "flipped") == []
     assert val(fl, "faces.ABC.status") == val(ex, "faces.ABC.status") == "visible"
+
+
+# --- float worked solutions agree with their verdicts near zero (issue 12) ---------------------
+
+def _float_text(problem) -> str:
+    from solver.report.text import render_text
+    return render_text(solve(problem, exact=False), "en")
+
+
+def test_float_solution_near_zero_dot_shows_the_exact_numbers():
+    # A = 0, B = (1, −1, 0), C = (0, 1, −1): N = AB × AC = (1, 1, 1). P = (0.7, 0.1, −4/5 + 10⁻²⁰):
+    # V·N = 0.7 + 0.1 − 0.8 + 10⁻²⁰ = 10⁻²⁰ > 0, visible. In floats 0.7 + 0.1 − 0.8 = −1.11e-16,
+    # a sign the bound cannot trust: the verdict and the V·N shown with it both come from the exact run.
+    p = make(points={"A": (0, 0, 0), "B": (1, -1, 0), "C": (0, 1, -1)}, faces=["ABC"],
+             eye=("0.7", "0.1", "-4/5 + 1e-20"))
+    s = solve(p, exact=False)
+    assert s.value("faces.ABC.status") == "visible"
+    assert s.value("faces.ABC.VdotN") == 1e-20
+    assert s.step("faces.ABC.status").inputs["V·N"] == 1e-20
+    text = _float_text(p).replace("−", "-")      # the human text prints U+2212 for minus
+    assert "1e-20 > 0" in text and "e-16" not in text
+
+
+def test_float_solution_near_zero_normal_shows_the_exact_normal():
+    # A = 0, B = (1, 1, 1), C = (1, 1 + 10⁻¹⁷, 1): N = AB × AC = (1·1 − 1·(1 + 10⁻¹⁷), 1·1 − 1·1,
+    # 1·(1 + 10⁻¹⁷) − 1·1) = (−10⁻¹⁷, 0, 10⁻¹⁷); eye (0, 0, 1): V = (0, 0, 1), V·N = 10⁻¹⁷ > 0, visible.
+    # In floats 1 + 10⁻¹⁷ rounds to 1 and N to (0, 0, 0): the normal shown is the exact one.
+    p = make(points={"A": (0, 0, 0), "B": (1, 1, 1), "C": (1, "1 + 1e-17", 1)}, faces=["ABC"], eye=(0, 0, 1))
+    s = solve(p, exact=False)
+    assert s.value("faces.ABC.status") == "visible"
+    assert s.value("faces.ABC.N") == (-1e-17, 0.0, 1e-17)
+    assert s.value("faces.ABC.VdotN") == 1e-17
+    assert s.step("faces.ABC.VdotN").inputs["N"] == (-1e-17, 0.0, 1e-17)
+    text = _float_text(p).replace("−", "-")
+    assert "N = (0, 0, 0)" not in text and "1e-17 > 0" in text
+
+
+def test_json_answers_nest_face_names_holding_dots():
+    # Unit cube seen from (5, 5, 5): the face named "x=1.0" (X, XY, XYZ, XZ) has N = (0,1,0) × (0,1,1)
+    # = (1·1 − 0·1, −(0·1 − 0·0), 0·1 − 1·0) = (1, 0, 0), V = P − X = (4, 5, 5), V·N = 4: visible.
+    from solver.report.jsonout import to_json
+    faces = {("x=1.0" if k == "x=1" else k): v for k, v in CUBE_FACES.items()}
+    answers = to_json(solve(make(points=CUBE, faces=faces, eye=(5, 5, 5))))["answers"]
+    assert answers["faces"]["x=1.0"]["N"]["exact"] == "(1, 0, 0)"
+    assert answers["faces"]["x=1.0"]["VdotN"]["exact"] == "4"
+    assert answers["faces"]["x=1.0"]["status"]["value"] == "visible"
