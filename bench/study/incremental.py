@@ -47,7 +47,7 @@ def _errors(k, xs, ys, mode):
             err = abs(np.float64(z) - exact)
             if err > worst:
                 worst = err
-            if err / abs(exact) > worst_rel:
+            if exact != 0 and err / abs(exact) > worst_rel:     # relative error where z ≠ 0
                 worst_rel = err / abs(exact)
             z = z - a_c
         z_start = z_start - b_c

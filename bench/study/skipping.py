@@ -43,7 +43,7 @@ def one_part_rows():
         for exact in (True, False):
             t_all = best(lambda: solve(p, exact=exact, ask=["*"]), clear=True)
             t_one = best(lambda: solve(p, exact=exact, ask=[part]), clear=True)
-            rows.append({"problem": pid, "part": part, "path": "exact" if exact else "bounded float",
+            rows.append({"problem": pid, "title": dict(p.title), "part": part, "path": "exact" if exact else "bounded float",
                          "all_ms": t_all * 1e3, "one_ms": t_one * 1e3})
     return rows
 

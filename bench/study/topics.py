@@ -10,7 +10,9 @@ Problems are TOML texts given to the solver's own loader; the numpy baselines re
 numbers (nearest float of each decimal, as any float program would). A value's relative error
 is |approx − exact| / |exact|, capped at 1 (a wrong sign, or a nonzero answer for an exact 0,
 counts as 1). A decision (a face's status, the surface seen at a pixel, the sort order, the
-sign of cos θ that decides the clamp) is wrong when it differs from the exact one.
+clamp of cos θ, read from the intensity) is wrong when it differs from the exact one. A sign
+flip is a value (or vector component) whose sign differs from the exact value's: near a
+verdict it would print a number that contradicts it.
 """
 
 from __future__ import annotations
@@ -131,18 +133,23 @@ def bf_typical(rng):
     return {"points": tetra(rng), "faces": list(TETRA_FACES), "eye": [rint(rng, -30, 30) for _ in range(3)]}
 
 
-def bf_eye_near_plane(rng, offset=1e-14):
-    """The eye within ~1e-15 (relative) of face ABC's plane: V·N nearly 0."""
+def bf_eye_near_plane(rng, offset=0.0, fractional=True):
+    """The eye within ~1e-16 (relative) of face ABC's plane: V·N nearly 0. With fractional
+    plane coordinates the eye is off the plane by its decimals' rounding only (17 digits)."""
     pts = tetra(rng)
-    A, B, C = (np.array(pts[k]) for k in "ABC")
+    A, B, C = (np.array(pts[k], dtype=float) for k in "ABC")
     N = np.cross(B - A, C - A)
-    P = A + rng.randint(2, 6) * (B - A) + rng.randint(2, 6) * (C - A)     # in the plane, exactly
-    eye = P + N * offset * rng.choice((-1, 1)) * rng.uniform(1, 5)
+    if fractional:
+        s_, t_ = rng.uniform(-3, 3), rng.uniform(-3, 3)
+    else:
+        s_, t_ = rng.randint(2, 6), rng.randint(2, 6)
+    P = A + s_ * (B - A) + t_ * (C - A)
+    eye = P + N * offset * rng.choice((-1, 1)) * rng.uniform(0.1, 5)
     return {"points": pts, "faces": list(TETRA_FACES), "eye": [dec(c) for c in eye]}
 
 
 def bf_eye_in_plane(rng):
-    return bf_eye_near_plane(rng, offset=0.0)
+    return bf_eye_near_plane(rng, offset=0.0, fractional=False)
 
 
 def bf_huge(rng):
@@ -194,10 +201,11 @@ def zb_typical(rng):
     return {"planes": planes, "pixels": [[rint(rng, 0, 15), rint(rng, 0, 15)]]}
 
 
-def zb_nearly_parallel(rng, gap=1e-14):
-    """P2 = P1 moved by ~1e-15 relative in depth: the two z differ in the 15th digit."""
-    p = {"A": rint(rng), "B": rint(rng), "C": rint(rng, 1, 9), "D": rint(rng, -40, 40)}
-    q = dict(p, D=dec(p["D"] + gap * rng.choice((-1, 1)) * rng.uniform(1, 9) * max(1, abs(p["D"]))))
+def zb_nearly_parallel(rng, gap=2.0 ** -50):
+    """P2 = P1 moved by ~1e-15 relative in depth (D·(1 ± 2⁻⁵⁰), exact in binary): the two z
+    differ in the 15th digit; A and B have 17-digit decimals, so Ax + By rounds."""
+    p = {"A": dec(rng.uniform(-9, 9)), "B": dec(rng.uniform(-9, 9)), "C": rint(rng, 1, 9), "D": rint(rng, 10, 40) * rng.choice((-1, 1))}
+    q = dict(p, D=p["D"] * (1 + gap * rng.choice((-1, 1))))
     return {"planes": {"P1": p, "P2": q}, "pixels": [[rint(rng, 0, 15), rint(rng, 0, 15)]]}
 
 
@@ -253,7 +261,7 @@ def ds_huge(rng):
 
 def ds_near_ties(rng):
     base = rng.uniform(1, 20)
-    return {"polygons": {S: ds_triangle(rng, base, dz=lambda: rng.choice((-1, 0, 1)) * 1e-15 * base) for S in DS_NAMES}}
+    return {"polygons": {S: ds_triangle(rng, base, dz=lambda: rng.choice((-1, 0, 1)) * rng.uniform(0.3, 3) * 1e-16 * base) for S in DS_NAMES}}
 
 
 def ds_ties(rng):
@@ -277,12 +285,13 @@ def lam_typical(rng):
             "lights": [{"intensity": rint(rng, 1, 10), "direction": [rint(rng) for _ in range(2)] + [rint(rng, 1, 9)]}]}
 
 
-def lam_grazing(rng, offset=1e-15):
-    """Light direction within ~1e-15 of the face's plane: cos θ nearly 0, the clamp undecided."""
+def lam_grazing(rng, offset=0.0):
+    """Light direction within ~1e-16 of the face's plane (its decimals' rounding): cos θ nearly
+    0, the clamp undecided."""
     g = lam_typical(rng)
-    A, B, C = (np.array(g["points"][k]) for k in "ABC")
+    A, B, C = (np.array(g["points"][k], dtype=float) for k in "ABC")
     N = np.cross(B - A, C - A)
-    L = rng.randint(1, 5) * (B - A) + rng.randint(-5, 5) * (C - A) + N * offset * rng.choice((-1, 1)) * rng.uniform(1, 9)
+    L = rng.uniform(1, 5) * (B - A) + rng.uniform(-5, 5) * (C - A) + N * offset * rng.choice((-1, 1)) * rng.uniform(0.1, 9)
     g["lights"][0]["direction"] = [dec(c) for c in L]
     return g
 
@@ -309,11 +318,19 @@ def lam_plain(givens, dtype):
         n = N / _norm(N)[:, None]
         cos = (n * L).sum(-1) / _norm(L)
         I = Il * kd * np.maximum(cos, 0)
-    return [{"n": tuple(n[i]), "cos.1": cos[i], "I": I[i], "sign.cos": _sign(cos[i])} for i in range(len(givens))]
+    return [{"n": tuple(n[i]), "cos.1": cos[i], "I": I[i], "clamp": _clamp(I[i])} for i in range(len(givens))]
 
 
 def _sign(x) -> int:
     return 0 if x == 0 else (1 if x > 0 else -1) if x == x else 99
+
+
+def _clamp(I) -> str:
+    """The clamp's verdict as the intensity shows it (no ambient term in these batches):
+    I = 0 when max(0, cos θ) clamped the diffuse term (or cos θ = 0)."""
+    if hasattr(I, "code") or I is None or (isinstance(I, float) and I != I):
+        return "undefined"
+    return "clamped" if I == 0 else "lit"
 
 
 # Gouraud -----------------------------------------------------------------------------------------
@@ -386,10 +403,14 @@ def ph_typical(rng):
 
 
 def ph_grazing(rng):
-    """All four normals (0, 0, 1): N_M = (0, 0, 1); the light within ~1e-15 of the surface."""
+    """All four normals equal: N_M is that normal; the light within ~1e-16 of the surface."""
     g = ph_typical(rng)
-    g["normals"] = {k: [0, 0, rint(rng, 1, 5)] for k in "ABCD"}
-    g["lights"][0]["direction"] = [rint(rng, 1, 9), rint(rng, -9, 9), dec(rng.choice((-1, 1)) * rng.uniform(1, 9) * 1e-15)]
+    nrm = np.array([rint(rng, -3, 3), rint(rng, -3, 3), rint(rng, 1, 9)], dtype=float)
+    g["normals"] = {k: [int(c) for c in nrm] for k in "ABCD"}
+    u = np.cross(nrm, [1.0, 0.0, 0.0] if abs(nrm[0]) < abs(nrm[2]) else [0.0, 0.0, 1.0])
+    v = np.cross(nrm, u)
+    L = rng.uniform(1, 5) * u + rng.uniform(-5, 5) * v          # in the surface up to its decimals' rounding
+    g["lights"][0]["direction"] = [dec(c) for c in L]
     return g
 
 
@@ -417,7 +438,7 @@ def ph_plain(givens, dtype):
         nM = NM / _norm(NM)[:, None]
         cos = (nM * L).sum(-1) / _norm(L)
         I = Il * kd * np.maximum(cos, 0)
-    return [{"n_M": tuple(nM[i]), "cos": cos[i], "I": I[i], "sign.cos": _sign(cos[i])} for i in range(len(givens))]
+    return [{"n_M": tuple(nM[i]), "cos": cos[i], "I": I[i], "clamp": _clamp(I[i])} for i in range(len(givens))]
 
 
 TOPICS = [
@@ -434,13 +455,13 @@ TOPICS = [
     Topic("depthsort", tuple(f"key.{S}" for S in DS_NAMES), ("sorted",), ds_typical,
           (("z at 1e15, features of 0.1", ds_huge), ("keys within 1e-15", ds_near_ties), ("exact key ties", ds_ties)),
           ds_plain, ask=tuple(f"key.{S}" for S in DS_NAMES) + ("sorted",)),
-    Topic("lambert", ("n", "cos.1", "I"), ("sign.cos",), lam_typical,
-          (("grazing light (1e-15)", lam_grazing), ("coordinates at 1e15", lam_huge),
+    Topic("lambert", ("n", "cos.1", "I"), ("clamp",), lam_typical,
+          (("grazing light (1e-16)", lam_grazing), ("coordinates at 1e15", lam_huge),
            ("nearly collinear face", lam_collinear)), lam_plain),
     Topic("gouraud", ("I",), (), gou_typical,
           (("scan line within 1e-15 of a vertex", gou_near_vertex), ("coordinates at 1e15", gou_huge)), gou_plain),
-    Topic("phong", ("n_M", "cos", "I"), ("sign.cos",), ph_typical,
-          (("grazing light (1e-15)", ph_grazing), ("nearly zero interpolated normal", ph_near_zero_normal)), ph_plain),
+    Topic("phong", ("n_M", "cos", "I"), ("clamp",), ph_typical,
+          (("grazing light (1e-16)", ph_grazing), ("nearly zero interpolated normal", ph_near_zero_normal)), ph_plain),
 ]
 
 
@@ -466,22 +487,35 @@ def part_names(templates, given):
 
 
 def solver_answers(d_or_sol, topic: Topic):
-    """{part: value} of a solution (exact) or a float derivation, with the derived decision
-    sign.cos (the sign of cos θ: what the clamp decides)."""
+    """{part: value} of a solution (exact) or a float derivation, with the clamp's verdict
+    read from the solver's own intensity (shading topics)."""
     steps = d_or_sol.steps if hasattr(d_or_sol, "steps") and isinstance(d_or_sol.steps, dict) else {s.name: s for s in d_or_sol.steps}
     out = {name: s.value for name, s in steps.items()}
-    cos = out.get("cos.1", out.get("cos"))
-    if cos is not None and not hasattr(cos, "code"):
-        out["sign.cos"] = _exact_sign(cos)
+    if "clamp" in topic.decisions and "I" in out:
+        out["clamp"] = _clamp(out["I"])
     return out
 
 
-def _exact_sign(v) -> int:
-    if isinstance(v, float):
-        return _sign(v)
+def value_sign(v) -> int | None:
+    """The sign of a scalar (exact or float); None for what has none (undefined, text)."""
+    if hasattr(v, "code") or v is None or isinstance(v, (str, tuple, list)):
+        return None
+    if isinstance(v, (float, np.floating)):
+        return _sign(float(v))
     if v == 0:
         return 0
     return 1 if exact_float(v) > 0 else -1
+
+
+def sign_flips(approx, exact) -> int:
+    """Components whose sign differs from the exact one (a value printed beside a verdict
+    should not contradict it: V·N = −1e-16 printed for an exact +1e-20)."""
+    if isinstance(exact, tuple):
+        if not isinstance(approx, tuple):
+            return 0
+        return sum(sign_flips(a, e) for a, e in zip(approx, exact))
+    e, a = value_sign(exact), value_sign(approx)
+    return int(e is not None and a is not None and a != e)
 
 
 def rel_err(approx, exact, floor: float = 0.0) -> float:
@@ -530,14 +564,17 @@ def run_batch(topic: Topic, kind: str, n: int, seed: int = 1) -> dict:
     fallbacks = sum(d.used_exact_run for d in runs)
     plain, t_plain = {}, {}
     for name, dtype in (("float64", np.float64), ("float32", np.float32)):
-        t0 = time.perf_counter()
-        plain[name] = topic.plain(givens, dtype)
-        t_plain[name] = time.perf_counter() - t0
+        times = []
+        for _ in range(3):                   # best of 3: a batch takes milliseconds, a hiccup would dominate
+            t0 = time.perf_counter()
+            plain[name] = topic.plain(givens, dtype)
+            times.append(time.perf_counter() - t0)
+        t_plain[name] = min(times)
     results = {"exact": (exact, t_exact), "bounded": (bounded, t_bounded),
                "float64": (plain["float64"], t_plain["float64"]), "float32": (plain["float32"], t_plain["float32"])}
     row = {"topic": topic.name, "batch": kind, "n": n, "kinds": sorted(set(labels)), "methods": {}}
     for method, (answers, seconds) in results.items():
-        worst, worst_abs, wrong, decided = 0.0, 0.0, 0, 0
+        worst, worst_abs, wrong, decided, flips, signed = 0.0, 0.0, 0, 0, 0, 0
         worst_label = None
         for g, lab, ex, got in zip(givens, labels, exact, answers):
             for part in part_names(topic.values, g):
@@ -546,6 +583,8 @@ def run_batch(topic: Topic, kind: str, n: int, seed: int = 1) -> dict:
                     if e > worst:
                         worst, worst_label = e, lab
                     worst_abs = max(worst_abs, rel_err(got.get(part), ex[part], floor=1.0))
+                    flips += sign_flips(got.get(part), ex[part])
+                    signed += len(ex[part]) if isinstance(ex[part], tuple) else 1
             for part in part_names(topic.decisions, g):
                 if part in ex:
                     decided += 1
@@ -553,11 +592,12 @@ def run_batch(topic: Topic, kind: str, n: int, seed: int = 1) -> dict:
         row["methods"][method] = {
             "us_per_problem": seconds / n * 1e6, "max_rel_err": worst, "max_err_floor1": worst_abs,
             "worst_case": worst_label, "wrong_decisions": wrong, "decisions": decided,
+            "sign_flips": flips, "signed_values": signed,
             "fallback_rate": fallbacks / n if method == "bounded" else None}
     return row
 
 
-def run(n: int = 120, seed: int = 1, log=print) -> list[dict]:
+def run(n: int = 100, seed: int = 1, log=print) -> list[dict]:
     rows = []
     for topic in TOPICS:
         for kind in ("typical", "adversarial"):
