@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 import random
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
@@ -66,7 +66,6 @@ class Topic:
     adversarial: tuple     # (label, rng -> given) kinds, cycled
     plain: object          # (list of given, dtype) -> list of {part: value}
     ask: tuple | None = None
-    extra: dict = field(default_factory=dict)
 
     def toml(self, i: int, given: dict) -> str:
         doc = {"id": f"{self.name}-{i}", "topic": self.name, "title": {"vi": "t", "en": "t"}, "given": given}
@@ -486,11 +485,11 @@ def part_names(templates, given):
     return [t.format(px=px) for t in templates]
 
 
-def solver_answers(d_or_sol, topic: Topic):
-    """{part: value} of a solution (exact) or a float derivation, with the clamp's verdict
-    read from the solver's own intensity (shading topics)."""
-    steps = d_or_sol.steps if hasattr(d_or_sol, "steps") and isinstance(d_or_sol.steps, dict) else {s.name: s for s in d_or_sol.steps}
-    out = {name: s.value for name, s in steps.items()}
+def solver_answers(steps, topic: Topic):
+    """{part: value} of a run's steps (a Solution's tuple or a Derivation's dict), with the
+    clamp's verdict read from the solver's own intensity (shading topics)."""
+    steps = steps.values() if isinstance(steps, dict) else steps
+    out = {s.name: s.value for s in steps}
     if "clamp" in topic.decisions and "I" in out:
         out["clamp"] = _clamp(out["I"])
     return out
@@ -531,7 +530,10 @@ def rel_err(approx, exact, floor: float = 0.0) -> float:
         scale = max(math.sqrt(sum(c * c for c in e)), floor)
         if scale == 0:
             return 0.0 if all(float(a) == 0 for a in approx) else 1.0
-        return min(1.0, max(abs(float(a) - c) for a, c in zip(approx, e)) / scale)
+        diffs = [abs(float(a) - c) for a, c in zip(approx, e)]
+        if any(d != d for d in diffs):          # a NaN component (a zero normal normalized)
+            return 1.0
+        return min(1.0, max(diffs) / scale)
     if hasattr(approx, "code") or approx is None:
         return 1.0
     e, a = exact_float(exact), float(approx)
@@ -550,50 +552,54 @@ def _nan(x) -> bool:
         return False
 
 
+def timed(fn):
+    clear_cache()                            # sympy's cache: each batch starts cold
+    t0 = time.perf_counter()
+    out = fn()
+    return out, time.perf_counter() - t0
+
+
+def timed_plain(topic: Topic, givens, dtype):
+    """The numpy baseline on the whole batch, best of 3 (it takes milliseconds: one hiccup of
+    a shared machine would dominate a single try)."""
+    best, out = math.inf, None
+    for _ in range(3):
+        t0 = time.perf_counter()
+        out = topic.plain(givens, dtype)
+        best = min(best, time.perf_counter() - t0)
+    return out, best
+
+
+def score(topic: Topic, givens, labels, exact, answers) -> dict:
+    """Errors, wrong decisions and sign flips of one method's answers against the exact ones."""
+    worst, worst_label, worst_abs, wrong, decided, flips, signed = 0.0, None, 0.0, 0, 0, 0, 0
+    for g, label, ex, got in zip(givens, labels, exact, answers):
+        for part in (p for p in part_names(topic.values, g) if p in ex):
+            e = rel_err(got.get(part), ex[part])
+            if e > worst:
+                worst, worst_label = e, label
+            worst_abs = max(worst_abs, rel_err(got.get(part), ex[part], floor=1.0))
+            flips += sign_flips(got.get(part), ex[part])
+            signed += len(ex[part]) if isinstance(ex[part], tuple) else 1
+        for part in (p for p in part_names(topic.decisions, g) if p in ex):
+            decided += 1
+            wrong += got.get(part) != ex[part]
+    return {"max_rel_err": worst, "max_err_floor1": worst_abs, "worst_case": worst_label,
+            "wrong_decisions": wrong, "decisions": decided, "sign_flips": flips, "signed_values": signed}
+
+
 def run_batch(topic: Topic, kind: str, n: int, seed: int = 1) -> dict:
     givens, labels, problems = batch(topic, kind, n, seed)
-    clear_cache()
-    t0 = time.perf_counter()
-    exact = [solver_answers(solve(p), topic) for p in problems]
-    t_exact = time.perf_counter() - t0
-    clear_cache()
-    t0 = time.perf_counter()
-    runs = [derive(p) for p in problems]
-    t_bounded = time.perf_counter() - t0
-    bounded = [solver_answers(d, topic) for d in runs]
-    fallbacks = sum(d.used_exact_run for d in runs)
-    plain, t_plain = {}, {}
+    exact, t_exact = timed(lambda: [solver_answers(solve(p).steps, topic) for p in problems])
+    runs, t_bounded = timed(lambda: [derive(p) for p in problems])
+    results = {"exact": (exact, t_exact), "bounded": ([solver_answers(d.steps, topic) for d in runs], t_bounded)}
     for name, dtype in (("float64", np.float64), ("float32", np.float32)):
-        times = []
-        for _ in range(3):                   # best of 3: a batch takes milliseconds, a hiccup would dominate
-            t0 = time.perf_counter()
-            plain[name] = topic.plain(givens, dtype)
-            times.append(time.perf_counter() - t0)
-        t_plain[name] = min(times)
-    results = {"exact": (exact, t_exact), "bounded": (bounded, t_bounded),
-               "float64": (plain["float64"], t_plain["float64"]), "float32": (plain["float32"], t_plain["float32"])}
+        results[name] = timed_plain(topic, givens, dtype)
+    fallback_rate = sum(d.used_exact_run for d in runs) / n
     row = {"topic": topic.name, "batch": kind, "n": n, "kinds": sorted(set(labels)), "methods": {}}
     for method, (answers, seconds) in results.items():
-        worst, worst_abs, wrong, decided, flips, signed = 0.0, 0.0, 0, 0, 0, 0
-        worst_label = None
-        for g, lab, ex, got in zip(givens, labels, exact, answers):
-            for part in part_names(topic.values, g):
-                if part in ex:
-                    e = rel_err(got.get(part), ex[part])
-                    if e > worst:
-                        worst, worst_label = e, lab
-                    worst_abs = max(worst_abs, rel_err(got.get(part), ex[part], floor=1.0))
-                    flips += sign_flips(got.get(part), ex[part])
-                    signed += len(ex[part]) if isinstance(ex[part], tuple) else 1
-            for part in part_names(topic.decisions, g):
-                if part in ex:
-                    decided += 1
-                    wrong += got.get(part) != ex[part]
-        row["methods"][method] = {
-            "us_per_problem": seconds / n * 1e6, "max_rel_err": worst, "max_err_floor1": worst_abs,
-            "worst_case": worst_label, "wrong_decisions": wrong, "decisions": decided,
-            "sign_flips": flips, "signed_values": signed,
-            "fallback_rate": fallbacks / n if method == "bounded" else None}
+        row["methods"][method] = {"us_per_problem": seconds / n * 1e6, **score(topic, givens, labels, exact, answers),
+                                  "fallback_rate": fallback_rate if method == "bounded" else None}
     return row
 
 
