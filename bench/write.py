@@ -135,6 +135,22 @@ def finding1(rows: list, lang: str) -> Section:
         body.append([TOPIC[r["topic"]][lang], t(r["batch"], lang)] + dec + flips)
     s.blocks.append(Table(head, body, L("Wrong decisions, and values of the wrong sign (of those compared)",
                                         "Quyết định sai, và giá trị sai dấu (trên số được so)", lang)))
+    body = []
+    for r in rows:
+        for label, k in r.get("by_kind", {}).items():
+            if r["batch"] != "adversarial":
+                continue
+            dec = [f"{k[m]['wrong_decisions']} / {k[m]['decisions']}" if k[m]["decisions"] else "—" for m in METHOD_KEYS[1:]]
+            body.append([TOPIC[r["topic"]][lang], kind(label, lang), num(k["n"], lang), pct(k["fallback_rate"], lang)] + dec
+                        + [num(k[m]["max_rel_err"], lang) for m in ("float64", "float32")]
+                        + [f"{k[m]['sign_flips']} / {k[m]['signed_values']}" for m in ("bounded", "float64")])
+    if body:
+        head = [L("topic", "chủ đề", lang), L("adversarial kind", "loại bài khó", lang), L("problems", "số bài", lang),
+                L("bounded: exact fallback", "có cận: phải tính chính xác", lang)]
+        head += [L(f"wrong decisions: {t(m, lang)}", f"quyết định sai: {t(m, lang)}", lang) for m in METHOD_KEYS[1:]]
+        head += [L(f"max rel. error: {t(m, lang)}", f"sai số tương đối lớn nhất: {t(m, lang)}", lang) for m in ("float64", "float32")]
+        head += [L(f"values of the wrong sign: {t(m, lang)}", f"giá trị sai dấu: {t(m, lang)}", lang) for m in ("bounded", "float64")]
+        s.blocks.append(Table(head, body, L("The adversarial batch, kind by kind", "Lô bài khó, theo từng loại", lang)))
     s.blocks.append(Figure(plot1(rows, lang), L(
         "Left: time per problem, typical batch (log scale). Right: max relative error, adversarial batch (0 drawn at 10⁻¹⁸).",
         "Trái: thời gian mỗi bài, lô điển hình (thang logarit). Phải: sai số tương đối lớn nhất, lô khó (0 vẽ ở 10⁻¹⁸).", lang)))

@@ -595,11 +595,17 @@ def run_batch(topic: Topic, kind: str, n: int, seed: int = 1) -> dict:
     results = {"exact": (exact, t_exact), "bounded": ([solver_answers(d.steps, topic) for d in runs], t_bounded)}
     for name, dtype in (("float64", np.float64), ("float32", np.float32)):
         results[name] = timed_plain(topic, givens, dtype)
-    fallback_rate = sum(d.used_exact_run for d in runs) / n
-    row = {"topic": topic.name, "batch": kind, "n": n, "kinds": sorted(set(labels)), "methods": {}}
+    fell_back = [d.used_exact_run for d in runs]
+    row = {"topic": topic.name, "batch": kind, "n": n, "kinds": sorted(set(labels)), "methods": {}, "by_kind": {}}
     for method, (answers, seconds) in results.items():
         row["methods"][method] = {"us_per_problem": seconds / n * 1e6, **score(topic, givens, labels, exact, answers),
-                                  "fallback_rate": fallback_rate if method == "bounded" else None}
+                                  "fallback_rate": sum(fell_back) / n if method == "bounded" else None}
+    for label in row["kinds"]:                # the same scores, one adversarial kind at a time
+        pick = [i for i, lab in enumerate(labels) if lab == label]
+        sub = lambda xs: [xs[i] for i in pick]  # noqa: E731
+        row["by_kind"][label] = {"n": len(pick), "fallback_rate": sum(sub(fell_back)) / len(pick), **{
+            method: score(topic, sub(givens), sub(labels), sub(exact), sub(answers))
+            for method, (answers, _) in results.items()}}
     return row
 
 
