@@ -75,9 +75,12 @@ def L(en: str, vi: str, lang: str) -> str:
 def finding1(rows: list, lang: str) -> Section:
     s = Section(L("1. Four ways to compute, per topic", "1. Bốn cách tính, theo từng chủ đề", lang))
     n = rows[0]["n"] if rows else 0
+    smaller = sorted({(TOPIC[r["topic"]][lang], r["n"]) for r in rows if r["n"] != n})
+    note_en = "".join(f" ({name}: {k} each, its exact run being the slowest)" for name, k in smaller)
+    note_vi = "".join(f" ({name}: mỗi lô {k} bài, vì lần chạy chính xác của nó chậm nhất)" for name, k in smaller)
     s.blocks.append(L(
         f"What was run: for each topic, a batch of {n} typical random problems and a batch of {n} adversarial "
-        "ones (kinds below, in turn), each solved four ways: exactly by the solver (sympy; the reference), by the "
+        f"ones{note_en} (kinds below, in turn), each solved four ways: exactly by the solver (sympy; the reference), by the "
         "solver's error-bounded float path (the run grading uses: steps it cannot decide, and values whose bound "
         "is loose, are taken from an exact run), by plain float64 numpy code vectorized over the whole batch "
         "(no bounds), and by the same numpy code in float32. Problems are TOML texts read by the solver's own "
@@ -90,7 +93,7 @@ def finding1(rows: list, lang: str) -> Section:
         "order, or whether the clamp max(0, cos θ) zeroed the intensity, different from the exact one. A value of the "
         "wrong sign: a compared value (or vector component) whose sign differs from the exact one's; printed beside a "
         "verdict, it contradicts it.",
-        f"Đã chạy: với mỗi chủ đề, một lô {n} bài ngẫu nhiên điển hình và một lô {n} bài khó (các loại ở bảng "
+        f"Đã chạy: với mỗi chủ đề, một lô {n} bài ngẫu nhiên điển hình và một lô {n} bài khó{note_vi} (các loại ở bảng "
         "dưới, lần lượt), mỗi bài tính theo bốn cách: chính xác bằng bộ giải (sympy; làm chuẩn), bằng đường số "
         "thực có cận sai số của bộ giải (đường mà việc chấm bài dùng: bước nào không quyết định được, hoặc giá trị "
         "có cận lỏng, thì lấy từ lần chạy chính xác), bằng mã numpy float64 thuần tính cả lô một lượt (không có "

@@ -66,6 +66,7 @@ class Topic:
     adversarial: tuple     # (label, rng -> given) kinds, cycled
     plain: object          # (list of given, dtype) -> list of {part: value}
     ask: tuple | None = None
+    share: float = 1.0      # of the batch size: Phong's exact run costs ~0.3 s a problem (nested radicals)
 
     def toml(self, i: int, given: dict) -> str:
         doc = {"id": f"{self.name}-{i}", "topic": self.name, "title": {"vi": "t", "en": "t"}, "given": given}
@@ -460,7 +461,8 @@ TOPICS = [
     Topic("gouraud", ("I",), (), gou_typical,
           (("scan line within 1e-15 of a vertex", gou_near_vertex), ("coordinates at 1e15", gou_huge)), gou_plain),
     Topic("phong", ("n_M", "cos", "I"), ("clamp",), ph_typical,
-          (("grazing light (1e-16)", ph_grazing), ("nearly zero interpolated normal", ph_near_zero_normal)), ph_plain),
+          (("grazing light (1e-16)", ph_grazing), ("nearly zero interpolated normal", ph_near_zero_normal)), ph_plain,
+          share=0.5),
 ]
 
 
@@ -614,6 +616,6 @@ def run(n: int = 100, seed: int = 1, log=print) -> list[dict]:
     for topic in TOPICS:
         for kind in ("typical", "adversarial"):
             t0 = time.perf_counter()
-            rows.append(run_batch(topic, kind, n, seed))
+            rows.append(run_batch(topic, kind, max(8, round(n * topic.share)), seed))
             log(f"  finding 1: {topic.name} {kind}: {time.perf_counter() - t0:.1f} s")
     return rows
