@@ -155,8 +155,10 @@ def finding1(rows: list, lang: str) -> Section:
         head += [L(f"values of the wrong sign: {t(m, lang)}", f"giá trị sai dấu: {t(m, lang)}", lang) for m in ("bounded", "float64")]
         s.blocks.append(Table(head, body, L("The adversarial batch, kind by kind", "Lô bài khó, theo từng loại", lang)))
     s.blocks.append(Figure(plot1(rows, lang), L(
-        "Left: time per problem, typical batch (log scale). Right: max relative error, adversarial batch (0 drawn at 10⁻¹⁸).",
-        "Trái: thời gian mỗi bài, lô điển hình (thang logarit). Phải: sai số tương đối lớn nhất, lô khó (0 vẽ ở 10⁻¹⁸).", lang)))
+        "Left: time per problem, typical batch (log scale). Right: largest error divided by max(|exact|, 1), adversarial "
+        "batch (0 drawn at 10⁻¹⁸; the relative errors, which reach 1 near exact zeros for every float method, are in the tables).",
+        "Trái: thời gian mỗi bài, lô điển hình (thang logarit). Phải: sai số lớn nhất chia cho max(|chính xác|; 1), lô khó "
+        "(0 vẽ ở 10⁻¹⁸; sai số tương đối, lên tới 1 gần các đáp số bằng 0 với mọi cách tính bằng số thực, có trong các bảng).", lang)))
     s.blocks.append(conclusion1(rows, lang))
     return s
 
@@ -172,11 +174,11 @@ def plot1(rows, lang):
     axes[0].set_yscale("log")
     axes[0].set_ylabel(L("µs per problem", "µs mỗi bài", lang))
     for j, k in enumerate(METHOD_KEYS[1:]):
-        errs = [max(r["methods"][k]["max_rel_err"], 1e-18) for r in rows if r["batch"] == "adversarial"]
+        errs = [max(r["methods"][k]["max_err_floor1"], 1e-18) for r in rows if r["batch"] == "adversarial"]
         axes[1].bar(x + (j - 1) * 0.27, errs, 0.27, label=t(k, lang), color=f"C{j + 1}")
     axes[1].set_yscale("log")
     axes[1].set_ylim(1e-18, 3)
-    axes[1].set_ylabel(L("max relative error", "sai số tương đối lớn nhất", lang))
+    axes[1].set_ylabel(L("max error / max(|exact|, 1)", "sai số / max(|chính xác|; 1)", lang))
     for ax in axes:
         ax.set_xticks(x, [TOPIC[k][lang] for k in topics], rotation=30, ha="right")
         ax.grid(axis="y", alpha=0.3)
