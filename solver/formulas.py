@@ -29,7 +29,12 @@ def depth_steps(plane):
 def lerp(w, a, b):
     """w·a + (1 − w)·b: interpolation with the weight w of a (numbers, arrays or vectors)."""
     if isinstance(a, tuple):
-        return tuple(w * x + (1 - w) * y for x, y in zip(a, b))
+        return tuple(lerp_number(w, x, y) for x, y in zip(a, b))
+    return lerp_number(w, a, b)
+
+
+def lerp_number(w, a, b):
+    """w·a + (1 − w)·b for numbers or arrays (the renderer's compiled loops call this one)."""
     return w * a + (1 - w) * b
 
 

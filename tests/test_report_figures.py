@@ -216,6 +216,38 @@ def test_depthsort_projection_names_and_order_and_side_view():
     assert g > s
 
 
+def test_a_cache_renders_each_picture_once_for_both_languages():
+    solution = solve(load_problem(PROBLEMS / "gouraud-rectangle.toml"))
+    cache: dict = {}
+    (vi,) = figures(solution, "vi", cache)
+    frames = dict(cache)
+    (en,) = figures(solution, "en", cache)
+    assert len(cache) == len(frames) == 1 and all(cache[k] is frames[k] for k in frames)
+    assert vi.png == figures(solution, "vi")[0].png
+    assert {m.label for m in en.marks} - {m.label for m in vi.marks} == {"y = 0.5"}
+
+
+ENGLISH = re.compile(r"\b(the|and|of|with|scan|line|face|faces|edge|edges|pixel|grid|view|eye|polygon|"
+                     r"visible|hidden|shading|light|normal|side|order|none|bg)\b", re.IGNORECASE)
+
+
+@pytest.mark.parametrize("file", sorted(p.name for p in PROBLEMS.glob("*.toml")))
+def test_every_bundled_problem_has_well_formed_figures(file):
+    solution = solve(load_problem(PROBLEMS / file))
+    for lang in ("vi", "en"):
+        for fig in figures(solution, lang):
+            root = ET.fromstring(to_svg(fig))
+            assert root.attrib["width"] == str(fig.width) and fig.caption and fig.alt
+            if fig.png is not None:
+                assert Image.open(io.BytesIO(fig.png)).size == (fig.width, fig.height)
+            for m in fig.marks:
+                assert m.kind in ("point", "segment", "arrow", "polygon", "label") and m.points
+                assert all(math.isfinite(c) for p in m.points for c in p)
+            if lang == "vi":
+                words = " ".join([fig.caption, fig.alt] + [m.label for m in fig.marks])
+                assert not ENGLISH.search(words), ENGLISH.search(words)
+
+
 def test_no_figure_for_vectors():
     assert figs("vectors-slides-operations") == ()
 

@@ -31,12 +31,18 @@ import numpy as np
 from numba import njit
 from numba.extending import overload
 
-from .. import geometry as g
+from .. import formulas, geometry as g
 
 # The solver's own vector formulas, compiled: one source for the slides' cross product and
 # the dot product, in the solver's steps and in these kernels alike.
 _cross = njit(cache=True, nogil=True)(g.cross)
 _dot = njit(cache=True, nogil=True)(g.dot)
+
+# … and the slides' scan-line formulas (Gouraud's I4, I5, I6; Phong's N_P, N_Q, N_M)
+_edge_weight = njit(cache=True, nogil=True)(formulas.edge_weight)
+_edge_x = njit(cache=True, nogil=True)(formulas.edge_x)
+_span_weight = njit(cache=True, nogil=True)(formulas.span_weight)
+_lerp = njit(cache=True, nogil=True)(formulas.lerp_number)
 
 SUB = 256             # subpixel steps per pixel (pipeline.SUB)
 _FREE = 1e18          # a bound that bounds nothing
@@ -436,3 +442,81 @@ def write_values(vis, values, face, image, owner, undefined):
         image[p] = v if ok else 0
         undefined[p] = not ok
         owner[p] = face[m]
+
+
+# --- interpolate ---------------------------------------------------------------------------------
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def scanline_interpolate(xy, var, faces, counts, pid, px, py, out):
+    """out[i] = the varyings at (px[i], py[i]) in polygon pid[i] by the course's scan line
+    (:func:`solver.raster.pipeline.scanline_interpolate` states the rule): per pixel, the
+    nearest edge crossing on each side of the point (the slides' I4, I5: the weight along the
+    edge by y), then along the span by x (I6); horizontal edges skipped; a sample just outside
+    takes the nearest end, no crossing at all the first vertex's value. Why compiled: the
+    numpy version made a dozen temporaries per edge for every pixel (most of a shaded figure)."""
+    K = faces.shape[1]
+    C = var.shape[1]
+    val_l = np.zeros(C)
+    val_r = np.zeros(C)
+    far_vl = np.zeros(C)
+    far_vr = np.zeros(C)
+    for i in range(len(pid)):
+        p = pid[i]
+        c = counts[p]
+        y_lo, y_hi = np.inf, -np.inf
+        for k in range(c):
+            yk = xy[faces[p, k], 1]
+            y_lo = min(y_lo, yk)
+            y_hi = max(y_hi, yk)
+        y = min(max(py[i], y_lo), y_hi)          # a sample just off a snapped edge
+        x_p = px[i]
+        best_l, best_r, far_l, far_r = -np.inf, np.inf, np.inf, -np.inf
+        val_l[:] = 0.0
+        val_r[:] = 0.0
+        far_vl[:] = 0.0
+        far_vr[:] = 0.0
+        for k in range(min(c, K)):
+            a = faces[p, k]
+            b = faces[p, k + 1] if k + 1 < c else faces[p, 0]
+            ya, yb = xy[a, 1], xy[b, 1]
+            if ya == yb or not (min(ya, yb) <= y <= max(ya, yb)):
+                continue
+            w = _edge_weight(y, ya, yb)          # weight of a, the slides' (y4 − y2)/(y1 − y2)
+            x = _edge_x((xy[a, 0], ya), (xy[b, 0], yb), y)
+            left = x <= x_p and x > best_l
+            right = x >= x_p and x < best_r
+            lo = x < far_l
+            hi = x > far_r
+            for ch in range(C):
+                v = _lerp(w, var[a, ch], var[b, ch])
+                if left:
+                    val_l[ch] = v
+                if right:
+                    val_r[ch] = v
+                if lo:
+                    far_vl[ch] = v
+                if hi:
+                    far_vr[ch] = v
+            if left:
+                best_l = x
+            if right:
+                best_r = x
+            if lo:
+                far_l = x
+            if hi:
+                far_r = x
+        if np.isinf(best_l):                      # a sample just outside: the nearest end
+            best_l = far_l
+            val_l[:] = far_vl
+        if np.isinf(best_r):
+            best_r = far_r
+            val_r[:] = far_vr
+        if np.isinf(best_l) or np.isinf(best_r):  # no crossing at all: a vertex's value
+            for ch in range(C):
+                out[i, ch] = var[faces[p, 0], ch]
+            continue
+        s = 1.0
+        if best_r > best_l:
+            s = min(max(_span_weight(x_p, best_l, best_r), 0.0), 1.0)   # (x5 − x6)/(x5 − x4)
+        for ch in range(C):
+            out[i, ch] = _lerp(s, val_l[ch], val_r[ch])

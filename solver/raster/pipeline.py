@@ -402,52 +402,14 @@ def scanline_interpolate(polys: Polygons, pid: np.ndarray, px: np.ndarray, py: n
     Why the whole polygon and not its triangles: the Gouraud rectangle reads 23/4 at its
     centre, as in the solver, and not 5 or 6.5 (which diagonal would it be?).
     """
-    n, C = len(pid), polys.var.shape[1]
-    faces, counts = polys.faces[pid], polys.counts[pid]
-    xy = polys.xyz
-    K = faces.shape[1]
-    live_k = [k < counts for k in range(K)]
-    ys = np.where(np.stack(live_k, 1), xy[np.where(faces < 0, 0, faces), 1], np.nan)
-    py = np.clip(py, np.nanmin(ys, axis=1), np.nanmax(ys, axis=1))   # a sample just off a snapped edge
-    best_l, best_r = np.full(n, -np.inf), np.full(n, np.inf)
-    any_x = np.full(n, np.nan)
-    val_l, val_r = np.zeros((n, C)), np.zeros((n, C))
-    any_v = np.zeros((n, C))
-    far_l, far_r = np.full(n, np.inf), np.full(n, -np.inf)
-    vfar_l, vfar_r = np.zeros((n, C)), np.zeros((n, C))
-    rows = np.arange(n)
-    for k in range(K):
-        live = live_k[k]
-        nxt = np.where(k + 1 < counts, (k + 1) % K, 0)
-        a = np.where(live, faces[:, k], faces[:, 0])
-        b = faces[rows, nxt]
-        xa, ya, xb, yb = xy[a, 0], xy[a, 1], xy[b, 0], xy[b, 1]
-        cross = live & (ya != yb) & (np.minimum(ya, yb) <= py) & (py <= np.maximum(ya, yb))
-        with np.errstate(all="ignore"):                          # 0/0 on horizontal edges, not used
-            w = formulas.edge_weight(py, ya, yb)                 # weight of a, the slides' (y4 − y2)/(y1 − y2)
-            x = formulas.edge_x((xa, ya), (xb, yb), py)
-            v = formulas.lerp(w[:, None], polys.var[a], polys.var[b])
-        left = cross & (x <= px) & (x > best_l)
-        right = cross & (x >= px) & (x < best_r)
-        best_l, val_l = np.where(left, x, best_l), np.where(left[:, None], v, val_l)
-        best_r, val_r = np.where(right, x, best_r), np.where(right[:, None], v, val_r)
-        lo = cross & (x < far_l)
-        hi = cross & (x > far_r)
-        far_l, vfar_l = np.where(lo, x, far_l), np.where(lo[:, None], v, vfar_l)
-        far_r, vfar_r = np.where(hi, x, far_r), np.where(hi[:, None], v, vfar_r)
-        first = cross & np.isnan(any_x)
-        any_x, any_v = np.where(first, x, any_x), np.where(first[:, None], v, any_v)
-    no_l, no_r = np.isinf(best_l), np.isinf(best_r)       # a sample just outside: the nearest end
-    best_l, val_l = np.where(no_l, far_l, best_l), np.where(no_l[:, None], vfar_l, val_l)
-    best_r, val_r = np.where(no_r, far_r, best_r), np.where(no_r[:, None], vfar_r, val_r)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s = formulas.span_weight(px, best_l, best_r)           # weight of the left end, (x5 − x6)/(x5 − x4)
-    s = np.where(best_r > best_l, np.clip(s, 0.0, 1.0), 1.0)
-    with np.errstate(all="ignore"):
-        out = formulas.lerp(s[:, None], val_l, val_r)
-    none = np.isinf(best_l) | np.isinf(best_r)
-    if none.any():                                         # no crossing at all: a vertex's value
-        out[none] = polys.var[faces[none, 0]]
+    out = np.empty((len(pid), polys.var.shape[1]))
+    kernels.scanline_interpolate(np.ascontiguousarray(polys.xyz, dtype=np.float64),
+                                 np.ascontiguousarray(polys.var, dtype=np.float64),
+                                 np.ascontiguousarray(polys.faces, dtype=np.int64),
+                                 np.ascontiguousarray(polys.counts, dtype=np.int64),
+                                 np.ascontiguousarray(pid, dtype=np.int64),
+                                 np.ascontiguousarray(px, dtype=np.float64),
+                                 np.ascontiguousarray(py, dtype=np.float64), out)
     return out
 
 

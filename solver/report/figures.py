@@ -182,14 +182,32 @@ def _vector_label(v, lang: str) -> str:
 
 # --- shared pieces ------------------------------------------------------------------------------
 
-def figures(solution, lang: str) -> tuple[Figure, ...]:
-    """The figures of ``solution`` in ``lang``; () for a topic or question without a picture."""
+def figures(solution, lang: str, cache: dict | None = None) -> tuple[Figure, ...]:
+    """The figures of ``solution`` in ``lang``; () for a topic or question without a picture.
+
+    ``cache``: a dict the caller keeps for one book: each problem's pictures are rendered once
+    and shared by every language (only the labels and captions differ)."""
     from ..raster.problems import needs_picture
     problem = solution.problem
     build = _BUILDERS.get(problem.topic)
     if build is None or not needs_picture(problem):
         return ()
-    return tuple(build(solution, lang))
+    renders = _Renders(cache if cache is not None else {}, (problem.id, str(problem.path)))
+    return tuple(build(solution, lang, renders))
+
+
+class _Renders:
+    """The renderer's frames of one problem, by figure name, kept in the caller's cache."""
+
+    def __init__(self, cache: dict, key: tuple):
+        self.cache, self.key = cache, key
+
+    def frame(self, name: str, scene):
+        from ..raster import render
+        key = self.key + (name,)
+        if key not in self.cache:
+            self.cache[key] = render(scene)
+        return self.cache[key]
 
 
 def _steps(solution) -> dict:
@@ -205,42 +223,42 @@ def _value(solution, name: str):
     return solve(solution.problem, ask=[name]).answers.get(name)
 
 
-def _render(scene):
-    from ..raster import render
-    return render(scene)
-
-
 def _png(rgb: np.ndarray) -> bytes:
     """RGB bytes as a PNG (lossless: a palette would band the shading's gradients)."""
     from PIL import Image
     out = io.BytesIO()
-    Image.fromarray(np.ascontiguousarray(rgb), mode="RGB").save(out, format="PNG", compress_level=6)
+    Image.fromarray(np.ascontiguousarray(rgb), mode="RGB").save(out, format="PNG", compress_level=3)
     return out.getvalue()
-
-
-LAMP = (1.0, 0.82, 0.55)   # the tint of a shaded picture: its brightest pixel stands out from the page
 
 
 def _rgb(frame, colors=None, tint=None) -> np.ndarray:
     """The renderer's picture on a white page: intensity 0 … the largest drawn as black …
     full colour, tinted by the face colours or by ``tint`` (the mapping of
-    :func:`solver.raster.image.to_rgb`, in float32: a figure is 480² pixels), undefined pixels
-    magenta, the background white."""
+    :func:`solver.raster.image.to_rgb`; only the drawn pixels are computed, in float32),
+    undefined pixels magenta, the background white; nothing lit at all: the shape in grey."""
     from ..raster.image import UNDEFINED_RGB
-    drawn = frame.owner >= 0
-    image = frame.image.astype(np.float32)
-    top = float(image[drawn & ~frame.undefined].max(initial=0.0))
-    grey = np.clip(image * np.float32(1.0 / (top if top > 0 else 1.0)), 0.0, 1.0)
-    if colors is not None and drawn.any():
-        rgb = grey[:, :, None] * np.asarray(colors, dtype=np.float32)[np.where(drawn, frame.owner, 0)]
+    H, W = frame.owner.shape
+    out = np.full((H * W, 3), 255, dtype=np.uint8)
+    drawn = np.flatnonzero(frame.owner.ravel() >= 0)
+    if not len(drawn):
+        return out.reshape(H, W, 3)
+    undefined = frame.undefined.ravel()[drawn]
+    image = frame.image.ravel()[drawn].astype(np.float32)
+    top = float(image[~undefined].max(initial=0.0))
+    if top > 0:
+        grey = np.clip(image * np.float32(1.0 / top), 0.0, 1.0)[:, None]
+        if colors is not None:
+            tint_of = np.asarray(colors, dtype=np.float32)[frame.owner.ravel()[drawn]]
+        else:
+            tint_of = np.asarray(tint or (1.0, 1.0, 1.0), dtype=np.float32)[None, :]
+        out[drawn] = np.round(grey * tint_of * 255).astype(np.uint8)
     else:
-        rgb = grey[:, :, None] * np.asarray(tint or (1.0, 1.0, 1.0), dtype=np.float32)
-    out = np.round(rgb * 255).astype(np.uint8)
-    if not top > 0:
-        out[drawn] = 210              # nothing lit (a light behind, unclamped): the shape in grey
-    out[frame.undefined] = np.round(np.array(UNDEFINED_RGB) * 255).astype(np.uint8)
-    out[~drawn] = 255
-    return out
+        out[drawn] = 210
+    out[drawn[undefined]] = np.round(np.array(UNDEFINED_RGB) * 255).astype(np.uint8)
+    return out.reshape(H, W, 3)
+
+
+LAMP = (1.0, 0.82, 0.55)   # the tint of a shaded picture: its brightest pixel stands out from the page
 
 
 def _crop_box(mask: np.ndarray, points, margin: int = MARGIN) -> tuple[int, int, int, int]:
@@ -272,9 +290,9 @@ def _shift(marks, dx: float, dy: float) -> tuple[Mark, ...]:
     return tuple(dataclasses.replace(m, points=tuple((x - dx, y - dy) for x, y in m.points)) for m in marks)
 
 
-def _cropped(rgb: np.ndarray, marks, caption: str, alt: str, mask=None) -> Figure:
-    """A figure of ``rgb`` cut to what is drawn, the marks and their labels (moved with it)."""
-    mask = (rgb != 255).any(axis=2) if mask is None else mask
+def _cropped(rgb: np.ndarray, marks, caption: str, alt: str, mask: np.ndarray) -> Figure:
+    """A figure of ``rgb`` cut to what is drawn (``mask``), the marks and their labels (moved
+    with it)."""
     marks = place_labels(marks)
     pts = [p for m in marks for p in m.points]
     pts += [c for m in marks if m.label for c in _corners(label_box(m))]
@@ -319,12 +337,12 @@ def _names(items, lang: str) -> str:
 
 # --- back-face ----------------------------------------------------------------------------------
 
-def _backface(solution, lang: str):
+def _backface(solution, lang: str, renders: _Renders):
     from ..raster.problems import scene_from_problem
     problem = solution.problem
     gv = problem.given
     scene = scene_from_problem(problem, (SIZE, SIZE), solution=solution)
-    frame = _render(scene)
+    frame = renders.frame("solid", scene)
     names = list(gv["points"])
     window = dict(zip(names, _window_points(scene, scene.mesh.points)))
     status = {F: _value(solution, f"faces.{F}.status") for F in gv["faces"]}
@@ -356,7 +374,7 @@ def _backface(solution, lang: str):
     hidden = [F for F in gv["faces"] if status[F] == "hidden"]
     alt = _w(lang, "backface_alt", visible=_names(visible, lang), hidden=_names(hidden, lang))
     rgb = _rgb(frame, _pale(scene.mesh.colors, 0.75))
-    yield _cropped(rgb, marks, caption, alt)
+    yield _cropped(rgb, marks, caption, alt, mask=frame.owner >= 0)
 
 
 # --- depth buffer --------------------------------------------------------------------------------
@@ -366,7 +384,7 @@ CELL_DEPTH_MIN = 56       # … and for its depth under the name
 PALE = 0.55               # owner colours mixed with white: the names stay readable on them
 
 
-def _zbuffer(solution, lang: str):
+def _zbuffer(solution, lang: str, renders: _Renders):
     from ..raster.problems import scene_from_problem
     problem = solution.problem
     probe_scene = scene_from_problem(problem)          # only its sample list (no rendering)
@@ -376,7 +394,7 @@ def _zbuffer(solution, lang: str):
     s = max(1, SIZE // (max(x1 - x0, y1 - y0) + 3))    # one cell of margin each side, as the scene keeps
     scene = scene_from_problem(problem, ((x1 - x0 + 3) * s, (y1 - y0 + 3) * s))
     s = int(scene.camera.scale)
-    frame = _render(scene)
+    frame = renders.frame("grid", scene)
     W, H = scene.size
     names = tuple(scene.mesh.names)
     colors = np.asarray(scene.mesh.colors) if scene.mesh.colors is not None and names else None
@@ -516,17 +534,17 @@ def _legend(rgb: np.ndarray, scene, colors, s: int) -> list:
 
 # --- depth sort ---------------------------------------------------------------------------------
 
-def _depthsort(solution, lang: str):
-    yield _depthsort_projection(solution, lang)
+def _depthsort(solution, lang: str, renders: _Renders):
+    yield _depthsort_projection(solution, lang, renders)
     yield _depthsort_side(solution, lang)
 
 
-def _depthsort_projection(solution, lang: str) -> Figure:
+def _depthsort_projection(solution, lang: str, renders: _Renders) -> Figure:
     from ..raster.problems import scene_from_problem
     from ..topics.depthsort import pieces
     problem = solution.problem
     scene = scene_from_problem(problem, (SIZE, SIZE), solution=solution)
-    frame = _render(scene)
+    frame = renders.frame("projection", scene)
     marks = []
     for name, verts in problem.given["polygons"].items():
         pts = _window_points(scene, verts)
@@ -540,7 +558,7 @@ def _depthsort_projection(solution, lang: str) -> Figure:
     caption = _w(lang, "depthsort_xy" if drawn else "depthsort_xy_none")
     order = " → ".join(drawn) if drawn else _w(lang, "zbuffer_none")
     rgb = _rgb(frame, _pale(scene.mesh.colors))
-    return _cropped(rgb, marks, caption, _w(lang, "depthsort_xy_alt", order=order))
+    return _cropped(rgb, marks, caption, _w(lang, "depthsort_xy_alt", order=order), mask=frame.owner >= 0)
 
 
 def _pale(colors, amount: float = PALE):
@@ -610,12 +628,12 @@ def _scan_line(scene, window: dict, y, lang: str) -> Mark:
                 f"y = {number_label(y, lang)}", style="dashed", anchor="e")
 
 
-def _gouraud(solution, lang: str):
+def _gouraud(solution, lang: str, renders: _Renders):
     from ..raster.problems import scene_from_problem
     problem = solution.problem
     gv = problem.given
     scene = scene_from_problem(problem, (SIZE, SIZE))
-    frame = _render(scene)
+    frame = renders.frame("shaded", scene)
     camera = scene.camera
     shown = gv["all_points"] if gv["mesh"] is not None else gv["polygon"]
     marks, window = _polygon_marks(scene, {n: shown[n] for n in gv["polygon"]})
@@ -663,12 +681,12 @@ def _mesh_marks(scene, gv, window) -> list:
     return marks
 
 
-def _phong(solution, lang: str):
+def _phong(solution, lang: str, renders: _Renders):
     from ..raster.problems import phong_point, phong_points, scene_from_problem
     problem = solution.problem
     gv = problem.given
     scene = scene_from_problem(problem, (SIZE, SIZE), solution=solution)
-    frame = _render(scene)
+    frame = renders.frame("shaded", scene)
     camera = scene.camera
     marks, window = _polygon_marks(scene, {n: gv["polygon"][n] for n in gv["names"]})
     where = phong_points(problem, solution)
@@ -698,7 +716,7 @@ def _phong(solution, lang: str):
 OBLIQUE = 0.55        # how much of the view direction is along N: the face and both arrows show
 
 
-def _lambert(solution, lang: str):
+def _lambert(solution, lang: str, renders: _Renders):
     from ..raster.problems import look_from, scene_from_problem
     problem = solution.problem
     gv = problem.given
@@ -722,7 +740,7 @@ def _lambert(solution, lang: str):
     everything = np.vstack([verts] + [t[None] for t in tips.values()])
     camera = look_from(at + view * 4 * radius, at, everything, 1.0)
     scene = dataclasses.replace(scene, camera=camera)
-    frame = _render(scene)
+    frame = renders.frame("oblique", scene)
     window = _window_points(scene, verts)
     names = list(gv["face"]) if gv["face"] is not None else []
     marks = [Mark("polygon", tuple(window), style="solid")] if all(window) else []
