@@ -70,6 +70,8 @@ WORDS = {
     "vi": {
         "backface_eye": "Khối đa diện nhìn từ mắt P{eye}: các mặt nhìn thấy được tô màu, "
                         "cạnh của các mặt khuất vẽ nét đứt.",
+        "backface_inside": "Mắt P{eye} nằm trong khối: mọi mặt đều khuất, các cạnh vẽ nét đứt "
+                           "(những cạnh ở sau mắt không vẽ được).",
         "backface_dir": "Khối đa diện nhìn theo hướng {dir} (phép chiếu song song): các mặt nhìn thấy "
                         "được tô màu, cạnh của các mặt khuất vẽ nét đứt.",
         "backface_alt": "Hình khối đa diện; mặt nhìn thấy: {visible}; mặt khuất: {hidden}.",
@@ -99,12 +101,16 @@ WORDS = {
         "phong_alt": "Đa giác {poly} với các điểm P, Q, M.",
         "lambert": "Mặt {face} với pháp tuyến N và hướng tới nguồn sáng {lights}.",
         "lambert_none": "Mặt {face} suy biến: không có pháp tuyến.",
+        "lambert_given": "Mặt phẳng có pháp tuyến N cho trước, với hướng tới nguồn sáng {lights}.",
         "lambert_alt": "Mặt {face}, vectơ N và {lights}.",
+        "lambert_given_alt": "Mặt phẳng, vectơ N và {lights}.",
         "and": " và ",
     },
     "en": {
         "backface_eye": "The solid seen from the eye P{eye}: visible faces shaded, edges of hidden "
                         "faces dashed.",
+        "backface_inside": "The eye P{eye} is inside the solid: every face is hidden, the edges are "
+                           "dashed (those behind the eye cannot be drawn).",
         "backface_dir": "The solid seen along {dir} (parallel projection): visible faces shaded, "
                         "edges of hidden faces dashed.",
         "backface_alt": "Picture of the solid; visible faces: {visible}; hidden faces: {hidden}.",
@@ -133,7 +139,9 @@ WORDS = {
         "phong_alt": "Polygon {poly} with the points P, Q, M.",
         "lambert": "Face {face} with its normal N and the direction towards the light {lights}.",
         "lambert_none": "Face {face} is degenerate: it has no normal.",
+        "lambert_given": "A plane with the given normal N and the direction towards the light {lights}.",
         "lambert_alt": "Face {face}, the vector N and {lights}.",
+        "lambert_given_alt": "A plane, the vector N and {lights}.",
         "and": " and ",
     },
 }
@@ -366,7 +374,9 @@ def _backface(solution, lang: str, renders: _Renders):
     for F in gv["faces"]:
         if status[F] == "visible" and all(window[v] is not None for v in gv["faces"][F]):
             marks.append(Mark("label", (_mean(window[v] for v in gv["faces"][F]),), F, style="thin", anchor="c"))
-    if "eye" in gv:
+    if any(code == "eye_inside" for code, _ in solution.warnings):
+        caption = _w(lang, "backface_inside", eye=_vector_label(gv["eye"], lang))
+    elif "eye" in gv:
         caption = _w(lang, "backface_eye", eye=_vector_label(gv["eye"], lang))
     else:
         caption = _w(lang, "backface_dir", dir=_vector_label(gv["view_direction"], lang))
@@ -739,6 +749,7 @@ def _lambert(solution, lang: str, renders: _Renders):
     view = OBLIQUE * n_hat + math.sqrt(1 - OBLIQUE ** 2) * across / np.linalg.norm(across)
     everything = np.vstack([verts] + [t[None] for t in tips.values()])
     camera = look_from(at + view * 4 * radius, at, everything, 1.0)
+    camera = dataclasses.replace(camera, up=tuple(n_hat))      # N points up the page
     scene = dataclasses.replace(scene, camera=camera)
     frame = renders.frame("oblique", scene)
     window = _window_points(scene, verts)
@@ -747,18 +758,23 @@ def _lambert(solution, lang: str, renders: _Renders):
     centre = _mean(window)
     marks += [Mark("point", (p,), n, anchor=_anchor_away(p, centre)) for n, p in zip(names, window) if p]
     base = _window_points(scene, [at])[0]
+    arrows: dict = {}                      # one arrow for vectors of one direction: "N, L₁"
     for label, tip in tips.items():
         end = _window_points(scene, [tip])[0]
         if base and end:
-            marks.append(Mark("arrow", (base, end), label, style="bold", anchor=_anchor_away(end, base)))
+            same = next((k for k in arrows if math.dist(k, end) < 1.0), end)
+            arrows.setdefault(same, []).append(label)
+    for end, labels in arrows.items():
+        marks.append(Mark("arrow", (base, end), ", ".join(labels), style="bold", anchor=_anchor_away(end, base)))
     if base:
         marks.append(Mark("point", (base,), ""))
-    face = "".join(names) if names else "N"
+    face = "".join(names)
     light_names = [k for k in tips if k != "N"]
     joined = _w(lang, "and").join(light_names) if light_names else "L"
-    caption = _w(lang, "lambert" if has_normal else "lambert_none", face=face, lights=joined)
+    key = "lambert_given" if not names else ("lambert" if has_normal else "lambert_none")
+    caption = _w(lang, key, face=face, lights=joined)
     rgb = _rgb(frame, tint=LAMP)
-    yield _cropped(rgb, marks, caption, _w(lang, "lambert_alt", face=face, lights=joined), mask=frame.owner >= 0)
+    yield _cropped(rgb, marks, caption, _w(lang, "lambert_alt" if names else "lambert_given_alt", face=face, lights=joined), mask=frame.owner >= 0)
 
 
 def _display_unit(v) -> np.ndarray:
