@@ -34,6 +34,7 @@ from .scene import (DEFAULT_CONVENTIONS, Camera, Light, Mesh, RenderError, Scene
 PALETTE = np.array([[1.0, 0.55, 0.35], [0.35, 0.7, 1.0], [0.55, 0.9, 0.45], [1.0, 0.85, 0.3],
                     [0.8, 0.5, 1.0], [0.3, 0.9, 0.85], [1.0, 0.5, 0.7], [0.75, 0.75, 0.75]])
 NO_PICTURE_PARTS = ("plane.", "dzdx.", "dzdy.")
+MAX_GRID_PROBES = 65536      # a depth-buffer grid up to 256 x 256 gets a probe per pixel
 _PIECE = re.compile(r"(\.\d+)+$")        # "P.1.2" is a piece of P
 
 
@@ -344,16 +345,22 @@ def _phong(problem: Problem, size, solution=None) -> Scene:
 
 # --- depth buffer and depth sort ----------------------------------------------------------------
 
-def _zbuffer(problem: Problem, size) -> Scene:
+def zbuffer_grid(problem: Problem) -> tuple[int, int, int, int]:
+    """(x0, x1, y0, y1): the pixels a depth-buffer figure shows: the raster and every pixel
+    asked about (one may lie outside the raster)."""
     gv = problem.given
-    # the grid: the raster and every pixel asked about (one may lie outside the raster)
     xs = [p[0] for p in gv["pixels"].values()]
     ys = [p[1] for p in gv["pixels"].values()]
     if gv["raster"] is not None:
         (rx0, rx1), (ry0, ry1) = gv["raster"]
         xs, ys = xs + [rx0, rx1], ys + [ry0, ry1]
-    x0, x1, y0, y1 = (int(math.floor(min(xs))), int(math.ceil(max(xs))),
-                      int(math.floor(min(ys))), int(math.ceil(max(ys))))
+    return (int(math.floor(min(xs))), int(math.ceil(max(xs))),
+            int(math.floor(min(ys))), int(math.ceil(max(ys))))
+
+
+def _zbuffer(problem: Problem, size) -> Scene:
+    gv = problem.given
+    x0, x1, y0, y1 = zbuffer_grid(problem)
     polys, names = [], []
     for S in gv["order"]:
         spec = gv["surfaces"][S]
@@ -383,7 +390,10 @@ def _zbuffer(problem: Problem, size) -> Scene:
         start += len(p)
     mesh = Mesh.from_faces([_f(v) for v in pts] or np.zeros((0, 3)), faces, names=tuple(names),
                            colors=_colors(len(names)))
-    probes = {f"{x},{y}": (x, y) for y in range(y0, y1 + 1) for x in range(x0, x1 + 1)}
+    # every pixel of a small grid is a probe; a large one (up to the solver's million) keeps
+    # only the asked pixels: a million probes cost seconds and no figure reads them
+    probes = ({f"{x},{y}": (x, y) for y in range(y0, y1 + 1) for x in range(x0, x1 + 1)}
+              if W0 * H0 <= MAX_GRID_PROBES else {})
     for key, (x, y) in gv["pixels"].items():
         probes[key] = (x, y)
     return Scene(mesh, camera, size=(W, H), ambient=(1.0, 1.0), conventions=_conventions(problem), cull=False,

@@ -391,69 +391,85 @@ def _backface(solution, lang: str, renders: _Renders):
 
 CELL_NAME_MIN = 34        # pixels a cell needs for its owner's name
 CELL_DEPTH_MIN = 56       # … and for its depth under the name
+CELL_LINES_MIN = 6        # … and for its outline (a larger raster: the colours only)
 PALE = 0.55               # owner colours mixed with white: the names stay readable on them
 
 
 def _zbuffer(solution, lang: str, renders: _Renders):
-    from ..raster.problems import scene_from_problem
+    from ..raster.problems import scene_from_problem, zbuffer_grid
     problem = solution.problem
-    probe_scene = scene_from_problem(problem)          # only its sample list (no rendering)
-    grid = [tuple(int(c) for c in k.split(",")) for k in probe_scene.probes if re.fullmatch(r"-?\d+,-?\d+", k)]
-    x0, x1 = min(c[0] for c in grid), max(c[0] for c in grid)
-    y0, y1 = min(c[1] for c in grid), max(c[1] for c in grid)
-    s = max(1, SIZE // (max(x1 - x0, y1 - y0) + 3))    # one cell of margin each side, as the scene keeps
-    scene = scene_from_problem(problem, ((x1 - x0 + 3) * s, (y1 - y0 + 3) * s))
+    x0, x1, y0, y1 = grid = zbuffer_grid(problem)
+    nx, ny = x1 - x0 + 1, y1 - y0 + 1
+    s = max(1, SIZE // (max(nx, ny) + 2))             # one cell of margin each side, as the scene keeps
+    scene = scene_from_problem(problem, ((nx + 2) * s, (ny + 2) * s))
     s = int(scene.camera.scale)
     frame = renders.frame("grid", scene)
-    W, H = scene.size
     names = tuple(scene.mesh.names)
-    colors = np.asarray(scene.mesh.colors) if scene.mesh.colors is not None and names else None
-    owners = _pixel_owners(solution, scene, frame, x0, x1, y0, y1)
-    depth_table = solution.answers.get("depth")
+    owners = _owner_grid(solution, scene, frame, grid, s)
+    colors = _pale(scene.mesh.colors) if scene.mesh.colors is not None and names else np.zeros((0, 3))
+    legend = s < CELL_NAME_MIN and len(colors)
+    # the canvas: the cells, and margins wide enough for the axis numbers (and the legend)
+    i0, j0 = _pixel(scene, x0, y1)                     # the top-left cell's sample, in the scene
+    left, top = max(s, 30), max(s, 44 if legend else 24)
+    W, H = left + nx * s + max(s, 18), top + ny * s + max(s, 22)
+    dx, dy = i0 - s // 2 - left, j0 - s // 2 - top     # scene window → canvas
+    palette = np.round(255 * np.vstack([colors, [[1.0, 1.0, 1.0]]])).astype(np.uint8)   # −1: white
     rgb = np.full((H, W, 3), 255, dtype=np.uint8)
-    marks = []
-    for (x, y), owner in owners.items():
-        i, j = _pixel(scene, x, y)
-        left, top = i - s // 2, j - s // 2
-        if owner in names and colors is not None:
-            rgb[max(top, 0):top + s, max(left, 0):left + s] = np.round(255 * (1 - PALE + PALE * colors[names.index(owner)]))
-        marks.append(Mark("polygon", ((left, top), (left + s, top), (left + s, top + s), (left, top + s)),
-                          style="thin"))
-        label = _cell_label(owner, depth_table, x, y, s, lang)
-        if label:
-            marks.append(Mark("label", ((i + 0.5, j + 0.5),), label, style="solid" if s >= CELL_DEPTH_MIN else "thin",
-                              anchor="c"))
-    marks += _asked_pixels(problem, scene, s)
-    marks += _zbuffer_outlines(problem, scene)
-    marks += _grid_axes(scene, s, x0, x1, y0, y1)
-    if s < CELL_NAME_MIN and colors is not None:
-        marks += _legend(rgb, scene, colors, s)
+    rgb[top:top + ny * s, left:left + nx * s] = np.repeat(np.repeat(palette[owners], s, axis=0), s, axis=1)
+    marks = _grid_lines(left, top, nx, ny, s) if s >= CELL_LINES_MIN else []
+    depth_table = solution.answers.get("depth")
+    if s >= CELL_NAME_MIN:
+        for r in range(ny):
+            for c in range(nx):
+                owner = names[owners[r, c]] if owners[r, c] >= 0 else None
+                label = _cell_label(owner, depth_table, x0 + c, y1 - r, s, lang)
+                marks.append(Mark("label", ((left + c * s + s / 2, top + r * s + s / 2),), label,
+                                  style="solid" if s >= CELL_DEPTH_MIN else "thin", anchor="c"))
+    marks += _shift(_asked_pixels(problem, scene, s) + _zbuffer_outlines(problem, scene), dx, dy)
+    marks += _grid_axes(left, top, s, grid)
+    if legend:
+        marks += _legend(rgb, names, colors, left)
     depth_words = _w(lang, "zbuffer_depth") if s >= CELL_DEPTH_MIN and depth_table is not None else ""
     asked = _w(lang, "zbuffer_asked") if problem.given.get("pixels") else ""
     caption = _w(lang, "zbuffer", x0=x0, x1=x1, y0=y0, y1=y1, depth=depth_words, asked=asked)
     yield Figure(_png(rgb), W, H, tuple(marks), caption, _w(lang, "zbuffer_alt"))
 
 
-def _pixel_owners(solution, scene, frame, x0, x1, y0, y1) -> dict:
-    """(x, y) → the surface drawn there (None: the background): the solver's answer (its frame
-    table, or its verdict at an asked pixel); the renderer's owner at the pixel's sample for the
-    cells the solver did not compute. (On a polygon's edge the two may differ: the renderer
-    keeps OpenGL's top-left rule, the course counts an edge pixel as inside.)"""
+def _grid_lines(left, top, nx, ny, s) -> list:
+    """The cells' outlines: nx + 1 vertical and ny + 1 horizontal lines."""
+    right, bottom = left + nx * s, top + ny * s
+    return ([Mark("segment", ((left + c * s, top), (left + c * s, bottom)), style="thin") for c in range(nx + 1)] +
+            [Mark("segment", ((left, top + r * s), (right, top + r * s)), style="thin") for r in range(ny + 1)])
+
+
+def _owner_grid(solution, scene, frame, grid, s) -> np.ndarray:
+    """Rows from y1 down to y0, columns x0 … x1: the index of the surface drawn at each pixel
+    (−1: the background). The solver's answer where it has one (its frame table, its verdict
+    at an asked pixel); elsewhere the renderer's owner at the pixel's sample. (On a polygon's
+    edge the two may differ: the renderer keeps OpenGL's top-left rule, the course counts an
+    edge pixel as inside.)"""
+    x0, x1, y0, y1 = grid
+    nx, ny = x1 - x0 + 1, y1 - y0 + 1
+    i0, j0 = _pixel(scene, x0, y1)
+    cols = np.clip(i0 + s * np.arange(nx), 0, frame.owner.shape[1] - 1)
+    rows = np.clip(j0 + s * np.arange(ny), 0, frame.owner.shape[0] - 1)
+    out = frame.owner[np.ix_(rows, cols)].astype(np.int64)
+    index = {n: k for k, n in enumerate(scene.mesh.names)}
     answers = solution.answers
     table = answers.get("frame")
-    background = solution.problem.given.get("background", "background")
-    out = {}
-    for y in range(y1, y0 - 1, -1):
-        for x in range(x0, x1 + 1):
-            if table is not None and _in_table(table, x, y):
-                name = table[y - table.y0][x - table.x0]
-            elif f"visible.{x},{y}" in answers:
-                name = answers[f"visible.{x},{y}"]
-            else:
-                i, j = _pixel(scene, x, y)
-                k = int(frame.owner[j, i]) if 0 <= i < frame.owner.shape[1] and 0 <= j < frame.owner.shape[0] else -1
-                name = scene.mesh.names[k] if k >= 0 else None
-            out[(x, y)] = None if name == background or not isinstance(name, str) else name
+    raster = solution.problem.given.get("raster")
+    if table is not None and raster is not None:
+        # a Table knows its origin; the float path's plain rows start at the raster's corner
+        tx0, ty0 = getattr(table, "x0", raster[0][0]), getattr(table, "y0", raster[1][0])
+        for t, row in enumerate(table):
+            y = ty0 + t
+            if y0 <= y <= y1:
+                c0 = tx0 - x0
+                out[y1 - y, c0:c0 + len(row)] = [index.get(n, -1) for n in row][:max(0, nx - c0)]
+    for key, (x, y) in (solution.problem.given.get("pixels") or {}).items():
+        name = answers.get(f"visible.{key}")
+        if isinstance(name, str):
+            out[y1 - int(y), int(x) - x0] = index.get(name, -1)
     return out
 
 
@@ -462,7 +478,7 @@ def _cell_label(owner, depth_table, x, y, s, lang) -> str:
     if s < CELL_NAME_MIN:
         return ""
     name = owner if owner is not None else _w(lang, "background")
-    if s >= CELL_DEPTH_MIN and depth_table is not None and _in_table(depth_table, x, y):
+    if s >= CELL_DEPTH_MIN and hasattr(depth_table, "y0") and _in_table(depth_table, x, y):
         z = depth_table[y - depth_table.y0][x - depth_table.x0]
         z_text = "∞" if z == "max" else number_label(z, lang)
         if len(z_text) <= 7:
@@ -509,36 +525,33 @@ def _zbuffer_outlines(problem, scene) -> list:
     return out
 
 
-def _grid_axes(scene, s, x0, x1, y0, y1) -> list:
-    """Column numbers in the margin under the grid, row numbers in the margin left of it, the
-    axis names in the margin's corners."""
-    out = []
-    step = 1 if s >= 22 else (2 if s >= 12 else 5)
-    for x in range(x0, x1 + 1, step):
-        i, j = _pixel(scene, x, y0 - 1)
-        out.append(Mark("label", ((i + 0.5, j + 0.5),), str(x), style="thin", anchor="c"))
-    for y in range(y0, y1 + 1, step):
-        i, j = _pixel(scene, x0 - 1, y)
-        out.append(Mark("label", ((i + 0.5, j + 0.5),), str(y), style="thin", anchor="c"))
-    i, j = _pixel(scene, x1 + 1, y0 - 1)
-    out.append(Mark("label", ((i + 0.5, j + 0.5),), "x", anchor="c"))
-    i, j = _pixel(scene, x0 - 1, y1 + 1)
-    out.append(Mark("label", ((i + 0.5, j + 0.5),), "y", anchor="c"))
+def _grid_axes(left: int, top: int, s: int, grid) -> list:
+    """Column numbers under the grid, row numbers left of it (every one, or every 2nd, 5th,
+    10th … so that they fit), the axis names past the last column and above the last row."""
+    x0, x1, y0, y1 = grid
+    nx, ny = x1 - x0 + 1, y1 - y0 + 1
+    step = next(k for k in (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000) if k * s >= 22 or k == 1000)
+    below, beside = top + ny * s + 11, left - 14
+    out = [Mark("label", ((left + c * s + s / 2, below),), str(x0 + c), style="thin", anchor="c")
+           for c in range(0, nx, step)]
+    out += [Mark("label", ((beside, top + (y1 - y) * s + s / 2),), str(y), style="thin", anchor="c")
+            for y in range(y0, y1 + 1, step)]
+    out.append(Mark("label", ((left + nx * s + 9, below),), "x", anchor="c"))
+    out.append(Mark("label", ((beside, top - 11),), "y", anchor="c"))
     return out
 
 
-def _legend(rgb: np.ndarray, scene, colors, s: int) -> list:
-    """Small cells: the surfaces' colours painted as squares in the top margin, each named."""
+def _legend(rgb: np.ndarray, names, colors, left: int) -> list:
+    """Small cells: the surfaces' colours painted as squares above the grid, each named."""
     out = []
-    x, side = max(s, 8), 14
-    top = max(2, (s - side) // 2) if s >= side + 4 else 2
-    for f, name in enumerate(scene.mesh.names):
+    x, side, top = left, 14, 4
+    for f, name in enumerate(names):
         if x + side >= rgb.shape[1]:
             break
-        rgb[top:top + side, x:x + side] = np.round(255 * (1 - PALE + PALE * colors[f]))
+        rgb[top:top + side, x:x + side] = np.round(255 * colors[f])
         out.append(Mark("polygon", ((x, top), (x + side, top), (x + side, top + side), (x, top + side)), style="thin"))
         out.append(Mark("label", ((x + side + 2, top + side / 2),), name, style="thin", anchor="e"))
-        x += side + 16 + 9 * len(name)
+        x += side + 30 + 9 * len(name)
     return out
 
 
