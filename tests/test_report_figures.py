@@ -12,8 +12,12 @@ import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import time
+
 import pytest
 import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from PIL import Image
 
 from solver import load_problem, solve
@@ -336,3 +340,52 @@ def test_tikz_prints_a_hostile_label_literally_and_runs_nothing(tmp_path):
     assert NAME in text.replace(" ", "")
     assert "SECRETCONTENTS" not in text
     assert not (tmp_path / "pwned").exists() and not (tmp_path / "touch_pwned").exists()
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.text(max_size=60))
+def test_any_label_is_well_formed_svg_and_prints_as_written(label):
+    one_line = label.replace("\n", " ").replace("\r", " ")
+    fig = Figure(None, 100, 50, (Mark("label", ((10, 10),), one_line), Mark("point", ((5, 5),), one_line)),
+                 one_line, one_line)
+    root = ET.fromstring(to_svg(fig))
+    kept = "".join(ch for ch in one_line if ch == "\t" or 0x20 <= ord(ch) <= 0xD7FF or 0xE000 <= ord(ch) <= 0xFFFD
+                   or ord(ch) >= 0x10000)
+    texts = ["".join(t.itertext()) for t in root.iter(f"{SVG}text")]
+    assert texts == ([kept, kept] if one_line else [])        # an empty label draws no text
+    assert not any(el.tag.endswith("script") or el.tag.endswith("foreignObject") for el in root.iter())
+
+
+TEX_KNOWN = re.compile(r"\\(textbackslash|textasciitilde|textasciicircum|textless|textgreater|textbar|"
+                       r"textquotedbl)\{\}|\\[{}$&%#_]|\{\[\}|\{\]\}|\\\\|\\textsubscript\{\d\}")
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.text(max_size=60))
+def test_any_label_leaves_tex_nothing_to_execute(label):
+    out = TEX_KNOWN.sub("", tex_escape(label))
+    assert not any(c in out for c in "\\{}$&%#_~^")
+    assert not any(ord(c) < 32 or ord(c) == 127 for c in out)
+
+
+def test_a_large_depth_buffer_figure_is_bounded():
+    """400 x 400 pixels (the solver takes up to 1000 x 1000): colours and a legend, no mark
+    per cell, in bounded time (a generous bound, the best of three tries on fresh caches)."""
+    problem = parse_problem('''
+id = "large"
+topic = "zbuffer"
+title = { vi = "x", en = "x" }
+[given]
+surfaces = { A = [[0, 0, 1], [390, 0, 1], [390, 300, 3]], B = [[40, 20, 2], [399, 399, 0], [0, 399, 5]] }
+raster = { x = [0, 399], y = [0, 399] }
+''')
+    solution = solve(problem, exact=False)
+    figures(solution, "en")                          # warm-up: imports, compiled kernels
+    elapsed = []
+    for _ in range(3):
+        start = time.perf_counter()
+        (fig,) = figures(solution, "en", {})
+        elapsed.append(time.perf_counter() - start)
+    assert min(elapsed) < 3.0, f"{min(elapsed):.2f} s"
+    assert len(fig.marks) < 200 and max(fig.width, fig.height) < 1000
+    assert {m.label for m in fig.marks if m.kind == "label" and not m.label.isdigit()} == {"A", "B", "x", "y"}

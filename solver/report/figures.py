@@ -818,10 +818,15 @@ _DIR = {"n": (0, -1), "ne": (0.75, -0.75), "e": (1, 0), "se": (0.75, 0.75), "s":
         "sw": (-0.75, 0.75), "w": (-1, 0), "nw": (-0.75, -0.75), "c": (0, 0)}
 
 
+def _xml_char(ch: str) -> bool:
+    """A character XML 1.0 allows (and keeps: a parser turns \r into \n)."""
+    c = ord(ch)
+    return c in (0x9, 0xA) or 0x20 <= c <= 0xD7FF or 0xE000 <= c <= 0xFFFD or 0x10000 <= c <= 0x10FFFF
+
+
 def _esc(text: str) -> str:
-    """XML text and attribute escaping; control characters (not allowed in XML) dropped."""
-    text = "".join(ch for ch in str(text) if ch in "\n\t" or ord(ch) >= 32)
-    return _xml_escape(text, quote=True)
+    """XML text and attribute escaping; characters XML does not allow (controls) dropped."""
+    return _xml_escape("".join(ch for ch in str(text) if _xml_char(ch)), quote=True)
 
 
 def _f(v: float) -> str:
