@@ -312,7 +312,8 @@ def test_tikz_refuses_an_unsafe_picture_path():
     (fig,) = figs("gouraud-rectangle")
     with pytest.raises(ValueError):
         to_tikz(fig, r"x}\input{secret", 8.0)
-    assert r"\includegraphics[width=8.0000cm]{fig/gouraud-rectangle.png}" in to_tikz(fig, "fig/gouraud-rectangle.png", 8.0)
+    tikz = to_tikz(fig, "fig/gouraud-rectangle.png", 8.0)
+    assert r"\includegraphics[width=8.0000cm]{fig/gouraud-rectangle.png}" in tikz
 
 
 def test_tex_escape_leaves_no_active_character():

@@ -33,7 +33,7 @@ from html import escape as _xml_escape
 import numpy as np
 
 SIZE = 480            # raster pixels across: about 8 cm in print (150 dpi), the HTML column width
-MARGIN = 36           # pixels kept around a cropped picture for labels
+MARGIN = 8            # pixels kept around a cropped picture, past its labels
 KINDS = ("point", "segment", "arrow", "polygon", "label")
 STYLES = ("solid", "dashed", "thin", "bold", "hidden")
 ANCHORS = ("n", "ne", "e", "se", "s", "sw", "w", "nw", "c")
@@ -48,6 +48,11 @@ class Mark:
     label: str = ""              # plain Unicode text (vertex name, "N", "L", "P", "y = 0,5" ...)
     style: str = "solid"         # "solid" | "dashed" | "thin" | "bold" | "hidden" (dashed grey)
     anchor: str = "ne"           # where the label sits relative to points[0] (an arrow's: its end)
+
+    def __post_init__(self):
+        if self.kind not in KINDS or self.style not in STYLES or self.anchor not in ANCHORS:
+            raise ValueError(f"mark {self.kind!r}, style {self.style!r}, anchor {self.anchor!r}: "
+                             f"expected one of {KINDS}, {STYLES}, {ANCHORS}")
 
 
 @dataclass(frozen=True)
@@ -72,18 +77,18 @@ WORDS = {
                         "cạnh của các mặt khuất vẽ nét đứt.",
         "backface_inside": "Mắt P{eye} nằm trong khối: mọi mặt đều khuất, các cạnh vẽ nét đứt "
                            "(những cạnh ở sau mắt không vẽ được).",
-        "backface_dir": "Khối đa diện nhìn theo hướng {dir} (phép chiếu song song): các mặt nhìn thấy "
-                        "được tô màu, cạnh của các mặt khuất vẽ nét đứt.",
+        "backface_dir": "Khối đa diện nhìn theo hướng {dir} (phép chiếu song song): "
+                        "các mặt nhìn thấy được tô màu, cạnh của các mặt khuất vẽ nét đứt.",
         "backface_alt": "Hình khối đa diện; mặt nhìn thấy: {visible}; mặt khuất: {hidden}.",
-        "zbuffer": "Lưới điểm ảnh x = {x0} … {x1}, y = {y0} … {y1}: mỗi ô mang màu của mặt được vẽ tại "
-                   "điểm ảnh đó{depth}{asked}.",
+        "zbuffer": "Lưới điểm ảnh x = {x0} … {x1}, y = {y0} … {y1}: mỗi ô mang màu của mặt "
+                   "được vẽ tại điểm ảnh đó{depth}{asked}.",
         "zbuffer_asked": "; ô viền đậm là điểm ảnh đề bài hỏi",
         "zbuffer_depth": ", kèm độ sâu z",
         "zbuffer_alt": "Lưới vùng đệm sâu; mặt được vẽ theo từng điểm ảnh.",
         "zbuffer_none": "không mặt nào",
         "background": "nền",
-        "depthsort_xy": "Hình chiếu lên mặt phẳng (x, y): các đa giác vẽ theo thứ tự của thuật toán "
-                        "sắp xếp theo chiều sâu (số trong ngoặc là thứ tự vẽ, từ xa đến gần).",
+        "depthsort_xy": "Hình chiếu lên mặt phẳng (x, y): các đa giác vẽ theo thứ tự của thuật "
+                        "toán sắp xếp theo chiều sâu (số trong ngoặc là thứ tự vẽ, từ xa đến gần).",
         "depthsort_xy_none": "Hình chiếu lên mặt phẳng (x, y): thuật toán không cho thứ tự vẽ "
                              "(xem lời giải).",
         "depthsort_xy_alt": "Hình chiếu các đa giác; thứ tự vẽ: {order}.",
@@ -222,13 +227,19 @@ def _steps(solution) -> dict:
     return {s.name: s for s in solution.steps}
 
 
+def _values(solution, names) -> dict:
+    """Steps' values by name; the ones ``solution`` did not compute (a question asking for
+    less) from one more run asking for them."""
+    steps = {s.name: s.value for s in solution.steps}
+    missing = [n for n in names if n not in steps]
+    if missing:
+        from ..solve import solve
+        steps.update(solve(solution.problem, exact=solution.exact, ask=missing).answers)
+    return {n: steps.get(n) for n in names}
+
+
 def _value(solution, name: str):
-    """A step's value, solving again (exactly) for it when ``solution`` did not compute it."""
-    for s in solution.steps:
-        if s.name == name:
-            return s.value
-    from ..solve import solve
-    return solve(solution.problem, ask=[name]).answers.get(name)
+    return _values(solution, [name])[name]
 
 
 def _png(rgb: np.ndarray) -> bytes:
@@ -304,7 +315,7 @@ def _cropped(rgb: np.ndarray, marks, caption: str, alt: str, mask: np.ndarray) -
     marks = place_labels(marks)
     pts = [p for m in marks for p in m.points]
     pts += [c for m in marks if m.label for c in _corners(label_box(m))]
-    x0, y0, x1, y1 = _crop_box(mask, pts, margin=8)
+    x0, y0, x1, y1 = _crop_box(mask, pts)
     return Figure(_png(_window(rgb, x0, y0, x1, y1)), x1 - x0, y1 - y0, _shift(marks, x0, y0), caption, alt)
 
 
@@ -353,7 +364,9 @@ def _backface(solution, lang: str, renders: _Renders):
     frame = renders.frame("solid", scene)
     names = list(gv["points"])
     window = dict(zip(names, _window_points(scene, scene.mesh.points)))
-    status = {F: _value(solution, f"faces.{F}.status") for F in gv["faces"]}
+    wanted = {F: f"faces.{F}.status" for F in gv["faces"]}
+    found = _values(solution, list(wanted.values()))
+    status = {F: found[name] for F, name in wanted.items()}
     shown = {F for F, s in status.items() if s in ("visible", "edge_on")}
     edges: dict[frozenset, set] = {}
     for F, vs in gv["faces"].items():
@@ -614,11 +627,14 @@ def _depthsort_side(solution, lang: str) -> Figure:
         marks.append(Mark("label", (top_pt,), name, style="bold", anchor="ne"))
     base = H - bottom + 14
     marks.append(Mark("arrow", ((left - 10, base), (W - right + 10, base)), "z", style="thin", anchor="e"))
-    marks.append(Mark("arrow", ((left - 30, H - bottom), (left - 30, top - 18)), axis, style="thin", anchor="e"))
+    marks.append(Mark("arrow", ((left - 30, H - bottom), (left - 30, top - 18)), axis, style="thin",
+                      anchor="e"))
     for z in sorted({z_lo, z_hi}):
-        marks.append(Mark("label", ((at(z, a_lo)[0], base + 2),), number_label(_exact(z), lang), style="thin", anchor="s"))
+        marks.append(Mark("label", ((at(z, a_lo)[0], base + 2),), number_label(_exact(z), lang),
+                          style="thin", anchor="s"))
     for a in sorted({a_lo, a_hi}):
-        marks.append(Mark("label", ((left - 34, at(z_lo, a)[1]),), number_label(_exact(a), lang), style="thin", anchor="w"))
+        marks.append(Mark("label", ((left - 34, at(z_lo, a)[1]),), number_label(_exact(a), lang),
+                          style="thin", anchor="w"))
     marks.append(Mark("label", ((left - 30, base + 18),), _w(lang, "eye") + " →", style="thin", anchor="s"))
     return Figure(None, W, H, place_labels(marks), _w(lang, "depthsort_side", axis=axis),
                   _w(lang, "depthsort_side_alt"))
@@ -786,8 +802,8 @@ def _lambert(solution, lang: str, renders: _Renders):
     joined = _w(lang, "and").join(light_names) if light_names else "L"
     key = "lambert_given" if not names else ("lambert" if has_normal else "lambert_none")
     caption = _w(lang, key, face=face, lights=joined)
-    rgb = _rgb(frame, tint=LAMP)
-    yield _cropped(rgb, marks, caption, _w(lang, "lambert_alt" if names else "lambert_given_alt", face=face, lights=joined), mask=frame.owner >= 0)
+    alt = _w(lang, "lambert_alt" if names else "lambert_given_alt", face=face, lights=joined)
+    yield _cropped(_rgb(frame, tint=LAMP), marks, caption, alt, mask=frame.owner >= 0)
 
 
 def _display_unit(v) -> np.ndarray:
