@@ -97,19 +97,25 @@ WORDS = {
                           "cần các phép kiểm tra.",
         "depthsort_side_alt": "Hình nhìn ngang các đa giác theo trục z.",
         "eye": "mắt",
-        "gouraud": "Đa giác {poly} tô bóng Gouraud; dòng quét {lines} cắt các cạnh tại các điểm "
+        "gouraud": "{shape} {poly} tô bóng Gouraud; dòng quét {lines} cắt các cạnh tại các điểm "
                    "có cường độ I₄, I₅; điểm cần tính: {points}.",
-        "gouraud_plain": "Đa giác {poly} tô bóng Gouraud; điểm cần tính: {points}.",
-        "gouraud_alt": "Đa giác {poly} với dòng quét qua {points}.",
-        "phong": "Tứ giác {poly} tô bóng Phong; P và Q nằm trên các cạnh, M nằm trên đoạn PQ{line}.",
+        "gouraud_lines": "{shape} {poly} tô bóng Gouraud; các dòng quét {lines} cắt các cạnh tại các "
+                         "điểm có cường độ I₄, I₅; điểm cần tính: {points}.",
+        "gouraud_one": "{shape} {poly} tô bóng Gouraud; dòng quét {line} qua {P} cắt {left} (bên trái, "
+                       "cường độ I₄) và {right} (bên phải, cường độ I₅).",
+        "gouraud_plain": "{shape} {poly} tô bóng Gouraud; điểm cần tính: {points}.",
+        "gouraud_alt": "{shape} {poly} với dòng quét qua {points}.",
+        "phong_edges": "{shape} {poly} tô bóng Phong; P nằm trên {pe}, Q nằm trên {qe}, M nằm trên đoạn PQ{line}.",
+        "phong": "{shape} {poly} tô bóng Phong; P và Q nằm trên các cạnh, M nằm trên đoạn PQ{line}.",
         "phong_line": " (dòng quét {line})",
-        "phong_alt": "Đa giác {poly} với các điểm P, Q, M.",
+        "phong_alt": "{shape} {poly} với các điểm P, Q, M.",
         "lambert": "Mặt {face} với pháp tuyến N và hướng tới nguồn sáng {lights}.",
         "lambert_none": "Mặt {face} suy biến: không có pháp tuyến.",
         "lambert_given": "Mặt phẳng có pháp tuyến N cho trước, với hướng tới nguồn sáng {lights}.",
         "lambert_alt": "Mặt {face}, vectơ N và {lights}.",
         "lambert_given_alt": "Mặt phẳng, vectơ N và {lights}.",
         "and": " và ",
+        "shapes": ("Tam giác", "Tứ giác", "Đa giác"),
     },
     "en": {
         "backface_eye": "The solid seen from the eye P{eye}: visible faces shaded, edges of hidden "
@@ -135,25 +141,37 @@ WORDS = {
                           "z is nearer; where the polygons' z ranges overlap, the tests are needed.",
         "depthsort_side_alt": "Side view of the polygons along the z axis.",
         "eye": "eye",
-        "gouraud": "Polygon {poly} with Gouraud shading; the scan line {lines} cuts the edges at the points "
-                   "with intensities I₄, I₅; the point asked: {points}.",
-        "gouraud_plain": "Polygon {poly} with Gouraud shading; the point asked: {points}.",
-        "gouraud_alt": "Polygon {poly} with the scan line through {points}.",
-        "phong": "Quad {poly} with Phong shading; P and Q lie on the edges, M on the segment PQ{line}.",
+        "gouraud": "{shape} {poly} with Gouraud shading; the scan line {lines} cuts the edges at the points "
+                   "with intensities I₄, I₅; asked at {points}.",
+        "gouraud_lines": "{shape} {poly} with Gouraud shading; the scan lines {lines} cut the edges at the "
+                         "points with intensities I₄, I₅; asked at {points}.",
+        "gouraud_one": "{shape} {poly} with Gouraud shading; the scan line {line} through {P} cuts {left} "
+                       "(left, intensity I₄) and {right} (right, intensity I₅).",
+        "gouraud_plain": "{shape} {poly} with Gouraud shading; asked at {points}.",
+        "gouraud_alt": "{shape} {poly} with the scan line through {points}.",
+        "phong_edges": "{shape} {poly} with Phong shading; P lies on {pe}, Q on {qe}, M on the segment PQ{line}.",
+        "phong": "{shape} {poly} with Phong shading; P and Q lie on the edges, M on the segment PQ{line}.",
         "phong_line": " (scan line {line})",
-        "phong_alt": "Polygon {poly} with the points P, Q, M.",
+        "phong_alt": "{shape} {poly} with the points P, Q, M.",
         "lambert": "Face {face} with its normal N and the direction towards the light {lights}.",
         "lambert_none": "Face {face} is degenerate: it has no normal.",
         "lambert_given": "A plane with the given normal N and the direction towards the light {lights}.",
         "lambert_alt": "Face {face}, the vector N and {lights}.",
         "lambert_given_alt": "A plane, the vector N and {lights}.",
         "and": " and ",
+        "shapes": ("Triangle", "Quad", "Polygon"),
     },
 }
 
 
 def _w(lang: str, key: str, **kw) -> str:
     return WORDS["vi" if lang == "vi" else "en"][key].format(**kw)
+
+
+def _shape(vertices, lang: str) -> str:
+    """Tam giác / Tứ giác / Đa giác by the number of vertices (a name per vertex)."""
+    n = len(vertices)
+    return WORDS["vi" if lang == "vi" else "en"]["shapes"][0 if n == 3 else (1 if n == 4 else 2)]
 
 
 # --- numbers as short labels ------------------------------------------------------------------
@@ -673,39 +691,54 @@ def _gouraud(solution, lang: str, renders: _Renders):
     gv = problem.given
     scene = scene_from_problem(problem, (SIZE, SIZE))
     frame = renders.frame("shaded", scene)
-    camera = scene.camera
     shown = gv["all_points"] if gv["mesh"] is not None else gv["polygon"]
     marks, window = _polygon_marks(scene, {n: shown[n] for n in gv["polygon"]})
     if gv["mesh"] is not None:
         marks += _mesh_marks(scene, gv, window)
     steps = _steps(solution)
-    lines, point_names, ends_drawn = [], [], set()
+    lines, ends_drawn = [], set()
     for name, p in gv["points"].items():
-        s = f".{name}" if name else ""
-        label = name or "P"
-        point_names.append(label)
-        wp = camera.to_window(float(p[0]), float(p[1]))
-        if f"left.x{s}" in steps and f"right.x{s}" in steps:
-            if not any(l == p[1] for l in lines):
-                marks.append(_scan_line(scene, window, p[1], lang))
-                lines.append(p[1])
-            for side, sub in (("left", "I₄"), ("right", "I₅")):
-                xe = steps[f"{side}.x{s}"].value
-                we = camera.to_window(float(xe), float(p[1]))
-                key = (round(we[0], 6), round(we[1], 6))
-                if abs(we[0] - wp[0]) > 1e-6 and key not in ends_drawn:   # two points on one scan line share it
-                    ends_drawn.add(key)
-                    marks.append(Mark("point", (we,), sub, anchor="nw" if side == "left" else "ne"))
-        marks.append(Mark("point", (wp,), label, style="bold", anchor="n"))
-    poly = "".join(gv["polygon"])
-    if lines:
+        marks += _gouraud_point_marks(scene, window, steps, name, p, lines, ends_drawn, lang)
+    caption, alt = _gouraud_words(gv, steps, lines, lang)
+    yield _cropped(_rgb(frame, tint=LAMP), marks, caption, alt, mask=frame.owner >= 0)
+
+
+def _gouraud_point_marks(scene, window, steps, name, p, lines, ends_drawn, lang) -> list:
+    """One point asked: its scan line (once per y), the span's ends on the edges (the lecture's
+    I₄ left, I₅ right: the solver's left.x, right.x; once per place) and the point itself."""
+    camera, s = scene.camera, f".{name}" if name else ""
+    wp = camera.to_window(float(p[0]), float(p[1]))
+    marks = []
+    if f"left.x{s}" in steps and f"right.x{s}" in steps:
+        if p[1] not in lines:
+            marks.append(_scan_line(scene, window, p[1], lang))
+            lines.append(p[1])
+        for side, sub in (("left", "I₄"), ("right", "I₅")):
+            we = camera.to_window(float(steps[f"{side}.x{s}"].value), float(p[1]))
+            key = (round(we[0], 6), round(we[1], 6))
+            if abs(we[0] - wp[0]) > 1e-6 and key not in ends_drawn:   # two points on one scan line share it
+                ends_drawn.add(key)
+                marks.append(Mark("point", (we,), sub, anchor="nw" if side == "left" else "ne"))
+    marks.append(Mark("point", (wp,), name or "P", style="bold", anchor="n"))
+    return marks
+
+
+def _gouraud_words(gv, steps, lines, lang) -> tuple[str, str]:
+    """The caption (one point: the scan line and the edges it cuts, as the lecture says it)
+    and the alt text."""
+    poly, shape = "".join(gv["polygon"]), _shape(gv["polygon"], lang)
+    names = [n or "P" for n in gv["points"]]
+    edges = [steps[f"{side}.x"].params.get("edge") if f"{side}.x" in steps else None for side in ("left", "right")]
+    if len(names) == 1 and lines and all(edges):
+        caption = _w(lang, "gouraud_one", shape=shape, poly=poly, line=f"y = {number_label(lines[0], lang)}",
+                     P=names[0], left=edges[0], right=edges[1])
+    elif lines:
         text = (", " if lang == "en" else "; ").join(f"y = {number_label(y, lang)}" for y in sorted(lines))
-        caption = _w(lang, "gouraud", poly=poly, lines=text, points=", ".join(point_names))
+        caption = _w(lang, "gouraud_lines" if len(lines) > 1 else "gouraud", shape=shape, poly=poly, lines=text,
+                     points=", ".join(names))
     else:
-        caption = _w(lang, "gouraud_plain", poly=poly, points=", ".join(point_names))
-    rgb = _rgb(frame, tint=LAMP)
-    yield _cropped(rgb, marks, caption, _w(lang, "gouraud_alt", poly=poly, points=", ".join(point_names)),
-                   mask=frame.owner >= 0)
+        caption = _w(lang, "gouraud_plain", shape=shape, poly=poly, points=", ".join(names))
+    return caption, _w(lang, "gouraud_alt", shape=shape, poly=poly, points=", ".join(names))
 
 
 def _mesh_marks(scene, gv, window) -> list:
@@ -745,9 +778,22 @@ def _phong(solution, lang: str, renders: _Renders):
             if math.dist(wpt, wm) > 1e-6:
                 marks.append(Mark("point", (wpt,), label, anchor=anchor))
     marks.append(Mark("point", (wm,), "M", style="bold", anchor="n"))
-    poly = "".join(gv["names"])
-    caption = _w(lang, "phong", poly=poly, line=line)
-    yield _cropped(_rgb(frame, tint=LAMP), marks, caption, _w(lang, "phong_alt", poly=poly), mask=frame.owner >= 0)
+    poly, shape = "".join(gv["names"]), _shape(gv["names"], lang)
+    edges = _phong_edges(gv, _steps(solution))
+    caption = (_w(lang, "phong_edges", shape=shape, poly=poly, line=line, pe=edges[0], qe=edges[1]) if edges
+               else _w(lang, "phong", shape=shape, poly=poly, line=line))
+    alt = _w(lang, "phong_alt", shape=shape, poly=poly)
+    yield _cropped(_rgb(frame, tint=LAMP), marks, caption, alt, mask=frame.owner >= 0)
+
+
+def _phong_edges(gv, steps):
+    """(edge of P, edge of Q) as the solver names them: AD and BC for ratios, the scan line's
+    edges (its x_P, x_Q steps) for a point; None when P or Q is no point of an edge's inside."""
+    if gv["ratios"] is not None:
+        A, B, C, D = gv["names"]
+        return A + D, B + C
+    edges = tuple(steps[k].params.get("edge") if k in steps else None for k in ("x_P", "x_Q"))
+    return edges if all(edges) else None
 
 
 # --- Lambert ------------------------------------------------------------------------------------
