@@ -439,10 +439,15 @@ def _zbuffer(solution, lang: str, renders: _Renders):
     owners = _owner_grid(solution, scene, frame, grid, s)
     colors = _pale(scene.mesh.colors) if scene.mesh.colors is not None and names else np.zeros((0, 3))
     legend = s < CELL_NAME_MIN and len(colors)
-    # the canvas: the cells, and margins wide enough for the axis numbers (and the legend)
+    # the canvas: the cells, margins for the axis numbers (and the legend), and the surfaces'
+    # outlines where they reach past the grid (up to the scene's own margin of one cell)
     i0, j0 = _pixel(scene, x0, y1)                     # the top-left cell's sample, in the scene
-    left, top = max(s, 30), max(s, 44 if legend else 24)
-    W, H = left + nx * s + max(s, 18), top + ny * s + max(s, 22)
+    outside = _shift(_zbuffer_outlines(problem, scene), i0 - s // 2, j0 - s // 2)   # grid's corner at 0, 0
+    xs = [p[0] for m in outside for p in m.points] or [0.0]
+    ys = [p[1] for m in outside for p in m.points] or [0.0]
+    reach = lambda v: int(min(s, max(0.0, v)))         # noqa: E731
+    left, top = 30 + reach(-min(xs)), (44 if legend else 24) + reach(-min(ys))
+    W, H = left + nx * s + 18 + reach(max(xs) - nx * s), top + ny * s + 24 + reach(max(ys) - ny * s)
     dx, dy = i0 - s // 2 - left, j0 - s // 2 - top     # scene window → canvas
     palette = np.round(255 * np.vstack([colors, [[1.0, 1.0, 1.0]]])).astype(np.uint8)   # −1: white
     rgb = np.full((H, W, 3), 255, dtype=np.uint8)
