@@ -30,7 +30,7 @@ HOSTILE = r"<script>alert(1)</script> & \input{secret} \write18{touch pwned} $ %
 NAME = r"<script>alert(1)</script>&\input{secret}\write18{touch_pwned}$%#_{}~^\end"   # a surface name: no space
 
 
-def figs(name: str, lang: str = "vi"):
+def figs_of(name: str, lang: str = "vi"):
     return figures(solve(load_problem(PROBLEMS / f"{name}.toml")), lang)
 
 
@@ -51,7 +51,7 @@ def close(a, b, tol=0.51) -> bool:
 # --- back-face: seed 1 (NOTES.md): visible AED, CDE, ABE; hidden BCE, ADCB -----------------------
 
 def test_backface_seed_dashes_exactly_the_edges_of_hidden_faces_only():
-    (fig,) = figs("backface-pyramid-p555")
+    (fig,) = figs_of("backface-pyramid-p555")
     where = points(fig)
     assert set(where) == set("ABCDE")
     # edges of BCE and ADCB not shared with a visible face: only BC (AB, CD, DA, CE, EB are shared)
@@ -67,15 +67,15 @@ def test_backface_seed_dashes_exactly_the_edges_of_hidden_faces_only():
 
 
 def test_backface_visible_faces_are_shaded_in_the_raster():
-    (fig,) = figs("backface-pyramid-p555")
+    (fig,) = figs_of("backface-pyramid-p555")
     centre = next(m.points[0] for m in fig.marks if m.kind == "label" and m.label == "AED")
     assert pixel(fig, centre) != (255, 255, 255)
     assert fig.png is not None and Image.open(io.BytesIO(fig.png)).size == (fig.width, fig.height)
 
 
 def test_backface_caption_names_the_eye_in_each_language():
-    (vi,) = figs("backface-pyramid-p555", "vi")
-    (en,) = figs("backface-pyramid-p555", "en")
+    (vi,) = figs_of("backface-pyramid-p555", "vi")
+    (en,) = figs_of("backface-pyramid-p555", "en")
     assert "P(5; 5; 5)" in vi.caption and "nét đứt" in vi.caption
     assert "P(5, 5, 5)" in en.caption and "dashed" in en.caption
     assert "AED" in vi.alt and "BCE" in vi.alt
@@ -85,7 +85,7 @@ def test_backface_caption_names_the_eye_in_each_language():
 
 @pytest.mark.parametrize("lang, text", [("vi", "y = 0,5"), ("en", "y = 0.5")])
 def test_gouraud_rectangle_scan_line_through_P(lang, text):
-    (fig,) = figs("gouraud-rectangle", lang)
+    (fig,) = figs_of("gouraud-rectangle", lang)
     where = points(fig)
     line = next(m for m in fig.marks if m.kind == "segment" and m.label.startswith("y ="))
     assert line.label == text
@@ -101,7 +101,7 @@ def test_gouraud_rectangle_scan_line_through_P(lang, text):
 
 
 def test_gouraud_several_points_one_label_per_shared_end():
-    (fig,) = figs("gouraud-mesh-mean")        # P and Q on the same scan line y = 1
+    (fig,) = figs_of("gouraud-mesh-mean")        # P and Q on the same scan line y = 1
     ends = [m for m in fig.marks if m.kind == "point" and m.label in ("I₄", "I₅")]
     assert sorted(m.label for m in ends) == ["I₄", "I₅"]
 
@@ -109,7 +109,7 @@ def test_gouraud_several_points_one_label_per_shared_end():
 # --- Phong ------------------------------------------------------------------------------------
 
 def test_phong_point_given_P_Q_on_the_scan_line():
-    (fig,) = figs("phong-quad", "en")
+    (fig,) = figs_of("phong-quad", "en")
     w = points(fig)
     # square 0…4, M(1, 1): the scan line y = 1 cuts AD at P(0, 1) and BC at Q(4, 1)
     assert abs(w["P"][0] - w["A"][0]) < 1e-9 and abs(w["Q"][0] - w["B"][0]) < 1e-9
@@ -119,7 +119,7 @@ def test_phong_point_given_P_Q_on_the_scan_line():
 
 
 def test_phong_segment_ratios_places_P_Q_M_by_the_weights():
-    (fig,) = figs("phong-segment-ratios", "en")
+    (fig,) = figs_of("phong-segment-ratios", "en")
     w = points(fig)
     # by hand (the file's comment): m = 1/2, n = 1/4, x = 1/3 (weights of A, B, P)
     lerp = lambda t, a, b: (t * a[0] + (1 - t) * b[0], t * a[1] + (1 - t) * b[1])  # noqa: E731
@@ -133,7 +133,7 @@ def test_phong_segment_ratios_places_P_Q_M_by_the_weights():
 # --- Lambert ----------------------------------------------------------------------------------
 
 def test_lambert_normal_and_light_arrows_from_one_point():
-    (fig,) = figs("lambert-abc")
+    (fig,) = figs_of("lambert-abc")
     arrows = {m.label: m for m in fig.marks if m.kind == "arrow"}
     assert set(arrows) == {"N", "L"}
     assert arrows["N"].points[0] == arrows["L"].points[0]
@@ -146,7 +146,7 @@ def test_lambert_normal_and_light_arrows_from_one_point():
 
 
 def test_lambert_collinear_face_has_no_normal():
-    (fig,) = figs("lambert-collinear-face")
+    (fig,) = figs_of("lambert-collinear-face")
     assert not any(m.kind == "arrow" and m.label == "N" for m in fig.marks)
     assert "suy biến" in fig.caption
 
@@ -170,7 +170,7 @@ def _cells(fig: Figure) -> dict:
 
 
 def test_zbuffer_cells_show_owner_and_depth():
-    (fig,) = figs("zbuffer-two-rectangles", "vi")
+    (fig,) = figs_of("zbuffer-two-rectangles", "vi")
     cells = _cells(fig)
     # P: the square z = 5 over [0, 2]²; Q: the plane z = x + y over [1, 3]²; nearer (smaller) wins
     assert cells[(0, 0)] == "P\n5" and cells[(1, 1)] == "Q\n2" and cells[(2, 2)] == "Q\n4"
@@ -178,12 +178,12 @@ def test_zbuffer_cells_show_owner_and_depth():
     assert cells[(3, 0)] == "nền\n∞" and cells[(0, 3)] == "nền\n∞"
     asked = [m for m in fig.marks if m.kind == "polygon" and m.style == "bold"]
     assert len(asked) == 3                     # pixels (1, 1), (2, 2), (3, 0)
-    (en,) = figs("zbuffer-two-rectangles", "en")
+    (en,) = figs_of("zbuffer-two-rectangles", "en")
     assert _cells(en)[(3, 0)] == "bg\n∞"
 
 
 def test_zbuffer_cell_colours_follow_the_owner():
-    (fig,) = figs("zbuffer-two-rectangles")
+    (fig,) = figs_of("zbuffer-two-rectangles")
     centre = {}
     for m in fig.marks:
         if m.kind == "label" and "\n" in m.label:
@@ -195,13 +195,13 @@ def test_zbuffer_cell_colours_follow_the_owner():
 
 
 def test_zbuffer_large_grid_has_a_legend_not_names():
-    (fig,) = figs("zbuffer-three-triangles-16")
+    (fig,) = figs_of("zbuffer-three-triangles-16")
     names = {m.label for m in fig.marks if m.kind == "label" and not m.label.isdigit()} - {"x", "y"}
     assert names == {"T1", "T2", "T3"}         # the legend only: no name in 256 cells
 
 
 def test_zbuffer_asked_pixel_outside_the_raster_is_in_the_grid():
-    (fig,) = figs("zbuffer-slides-increments")   # raster y = 1 … 1, pixel (1, 2) asked too
+    (fig,) = figs_of("zbuffer-slides-increments")   # raster y = 1 … 1, pixel (1, 2) asked too
     cells = _cells(fig)
     assert cells[(1, 2)] == "S" and cells[(1, 1)] == "S\n4,5"   # z = (12 − 1 − 2)/2 = 4.5
 
@@ -209,7 +209,7 @@ def test_zbuffer_asked_pixel_outside_the_raster_is_in_the_grid():
 # --- depth sort: the slides' scene (average z: G 10, T 6, S 5) ------------------------------------
 
 def test_depthsort_projection_names_and_order_and_side_view():
-    xy, side = figs("depthsort-slides-scene")
+    xy, side = figs_of("depthsort-slides-scene")
     order = {m.label for m in xy.marks if m.kind == "label"}
     assert order == {"G (1)", "T (2)", "S (3)"}
     assert side.png is None
@@ -253,7 +253,7 @@ def test_every_bundled_problem_has_well_formed_figures(file):
 
 
 def test_no_figure_for_vectors():
-    assert figs("vectors-slides-operations") == ()
+    assert figs_of("vectors-slides-operations") == ()
 
 
 # --- labels: numbers and placement -----------------------------------------------------------------
@@ -309,7 +309,7 @@ def test_svg_of_a_figure_with_hostile_alt_and_label():
 
 
 def test_tikz_refuses_an_unsafe_picture_path():
-    (fig,) = figs("gouraud-rectangle")
+    (fig,) = figs_of("gouraud-rectangle")
     with pytest.raises(ValueError):
         to_tikz(fig, r"x}\input{secret", 8.0)
     tikz = to_tikz(fig, "fig/gouraud-rectangle.png", 8.0)
@@ -326,21 +326,32 @@ def test_tex_escape_leaves_no_active_character():
 
 @pytest.mark.skipif(shutil.which("lualatex") is None or shutil.which("pdftotext") is None,
                     reason="needs lualatex and pdftotext (texlive-luatex, poppler-utils)")
-def test_tikz_prints_a_hostile_label_literally_and_runs_nothing(tmp_path):
-    (fig,) = figures(solve(hostile_problem()), "en")
-    (tmp_path / "fig.png").write_bytes(fig.png)
+def test_tikz_compiles_every_topic_and_prints_a_hostile_label_literally(tmp_path):
+    """One LuaLaTeX run (no shell escape) of a figure per topic and of the hostile one: it
+    compiles, the labels read back as written, nothing is input or executed."""
+    figs = list(figures(solve(hostile_problem()), "en"))
+    for name in ("backface-pyramid-p555", "zbuffer-two-rectangles", "depthsort-slides-scene", "gouraud-rectangle",
+                 "phong-quad", "lambert-abc"):
+        figs += figs_of(name)
+    parts = []
+    for k, fig in enumerate(figs):
+        if fig.png is not None:
+            (tmp_path / f"f{k}.png").write_bytes(fig.png)
+        parts.append(to_tikz(fig, f"f{k}.png", 8.0) + "\n\n")
     (tmp_path / "secret.tex").write_text("SECRETCONTENTS", encoding="utf-8")
     doc = "\n".join([r"\documentclass{article}", r"\usepackage{fontspec}", r"\usepackage{tikz}",
-                     r"\begin{document}", to_tikz(fig, "fig.png", 8.0), r"\end{document}"])
+                     r"\begin{document}", *parts, r"\end{document}"])
     (tmp_path / "t.tex").write_text(doc, encoding="utf-8")
     run = subprocess.run(["lualatex", "-no-shell-escape", "-interaction=nonstopmode", "-halt-on-error", "t.tex"],
-                         cwd=tmp_path, capture_output=True, text=True, timeout=240)
+                         cwd=tmp_path, capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stdout[-2000:]
     text = subprocess.run(["pdftotext", "-layout", "t.pdf", "-"], cwd=tmp_path, capture_output=True,
                           text=True, timeout=60).stdout
     assert NAME in text.replace(" ", "")
     assert "SECRETCONTENTS" not in text
     assert not (tmp_path / "pwned").exists() and not (tmp_path / "touch_pwned").exists()
+    for label in ("y = 0,5", "I4", "I5", "G (1)", "T (2)", "S (3)", "AED", "nền"):
+        assert label in text, label
 
 
 @settings(max_examples=200, deadline=None)
