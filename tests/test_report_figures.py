@@ -224,9 +224,10 @@ def test_a_cache_renders_each_picture_once_for_both_languages():
     solution = solve(load_problem(PROBLEMS / "gouraud-rectangle.toml"))
     cache: dict = {}
     (vi,) = figures(solution, "vi", cache)
-    frames = dict(cache)
+    kept = dict(cache)
     (en,) = figures(solution, "en", cache)
-    assert len(cache) == len(frames) == 1 and all(cache[k] is frames[k] for k in frames)
+    assert all(cache[k] is kept[k] for k in kept)            # the render (and picture) reused
+    assert sum(1 for k in cache if len(k) == 3) == 1         # one frame: (id, path, figure)
     assert vi.png == figures(solution, "vi")[0].png
     assert {m.label for m in en.marks} - {m.label for m in vi.marks} == {"y = 0.5"}
 

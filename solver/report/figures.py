@@ -235,9 +235,20 @@ class _Renders:
 
     def frame(self, name: str, scene):
         from ..raster import render
-        key = self.key + (name,)
+        return self._kept((name,), lambda: render(scene))
+
+    def rgb(self, name: str, make) -> np.ndarray:
+        """The picture's colours (``make()``), once."""
+        return self._kept((name, "rgb"), make)
+
+    def png(self, name: str, rgb: np.ndarray, box: tuple) -> bytes:
+        """The PNG of ``rgb`` cut to ``box``, once per box (both languages often cut the same)."""
+        return self._kept((name, "png", box), lambda: _png(_window(rgb, *box)))
+
+    def _kept(self, key: tuple, make):
+        key = self.key + key
         if key not in self.cache:
-            self.cache[key] = render(scene)
+            self.cache[key] = make()
         return self.cache[key]
 
 
@@ -327,14 +338,15 @@ def _shift(marks, dx: float, dy: float) -> tuple[Mark, ...]:
     return tuple(dataclasses.replace(m, points=tuple((x - dx, y - dy) for x, y in m.points)) for m in marks)
 
 
-def _cropped(rgb: np.ndarray, marks, caption: str, alt: str, mask: np.ndarray) -> Figure:
+def _cropped(renders: _Renders, name: str, rgb: np.ndarray, marks, caption: str, alt: str,
+             mask: np.ndarray) -> Figure:
     """A figure of ``rgb`` cut to what is drawn (``mask``), the marks and their labels (moved
     with it)."""
     marks = place_labels(marks)
     pts = [p for m in marks for p in m.points]
     pts += [c for m in marks if m.label for c in _corners(label_box(m))]
-    x0, y0, x1, y1 = _crop_box(mask, pts)
-    return Figure(_png(_window(rgb, x0, y0, x1, y1)), x1 - x0, y1 - y0, _shift(marks, x0, y0), caption, alt)
+    x0, y0, x1, y1 = box = _crop_box(mask, pts)
+    return Figure(renders.png(name, rgb, box), x1 - x0, y1 - y0, _shift(marks, x0, y0), caption, alt)
 
 
 def _corners(box):
@@ -414,8 +426,8 @@ def _backface(solution, lang: str, renders: _Renders):
     visible = [F for F in gv["faces"] if F in shown]
     hidden = [F for F in gv["faces"] if status[F] == "hidden"]
     alt = _w(lang, "backface_alt", visible=_names(visible, lang), hidden=_names(hidden, lang))
-    rgb = _rgb(frame, _pale(scene.mesh.colors, 0.75))
-    yield _cropped(rgb, marks, caption, alt, mask=frame.owner >= 0)
+    rgb = renders.rgb("solid", lambda: _rgb(frame, _pale(scene.mesh.colors, 0.75)))
+    yield _cropped(renders, "solid", rgb, marks, caption, alt, mask=frame.owner >= 0)
 
 
 # --- depth buffer --------------------------------------------------------------------------------
@@ -468,7 +480,7 @@ def _zbuffer(solution, lang: str, renders: _Renders):
     depth_words = _w(lang, "zbuffer_depth") if s >= CELL_DEPTH_MIN and depth_table is not None else ""
     asked = _w(lang, "zbuffer_asked") if problem.given.get("pixels") else ""
     caption = _w(lang, "zbuffer", x0=x0, x1=x1, y0=y0, y1=y1, depth=depth_words, asked=asked)
-    yield Figure(_png(rgb), W, H, tuple(marks), caption, _w(lang, "zbuffer_alt"))
+    yield Figure(renders.png("grid", rgb, (0, 0, W, H)), W, H, tuple(marks), caption, _w(lang, "zbuffer_alt"))
 
 
 def _grid_lines(left, top, nx, ny, s) -> list:
@@ -616,8 +628,9 @@ def _depthsort_projection(solution, lang: str, renders: _Renders) -> Figure:
             marks.append(Mark("label", (_mean(_window_points(scene, verts)),), name, style="bold", anchor="c"))
     caption = _w(lang, "depthsort_xy" if drawn else "depthsort_xy_none")
     order = " → ".join(drawn) if drawn else _w(lang, "zbuffer_none")
-    rgb = _rgb(frame, _pale(scene.mesh.colors))
-    return _cropped(rgb, marks, caption, _w(lang, "depthsort_xy_alt", order=order), mask=frame.owner >= 0)
+    rgb = renders.rgb("projection", lambda: _rgb(frame, _pale(scene.mesh.colors)))
+    return _cropped(renders, "projection", rgb, marks, caption, _w(lang, "depthsort_xy_alt", order=order),
+                    mask=frame.owner >= 0)
 
 
 def _pale(colors, amount: float = PALE):
@@ -705,7 +718,8 @@ def _gouraud(solution, lang: str, renders: _Renders):
     for name, p in gv["points"].items():
         marks += _gouraud_point_marks(scene, window, steps, name, p, lines, ends_drawn, lang)
     caption, alt = _gouraud_words(gv, steps, lines, lang)
-    yield _cropped(_rgb(frame, tint=LAMP), marks, caption, alt, mask=frame.owner >= 0)
+    rgb = renders.rgb("shaded", lambda: _rgb(frame, tint=LAMP))
+    yield _cropped(renders, "shaded", rgb, marks, caption, alt, mask=frame.owner >= 0)
 
 
 def _gouraud_point_marks(scene, window, steps, name, p, lines, ends_drawn, lang) -> list:
@@ -788,7 +802,8 @@ def _phong(solution, lang: str, renders: _Renders):
     caption = (_w(lang, "phong_edges", shape=shape, poly=poly, line=line, pe=edges[0], qe=edges[1]) if edges
                else _w(lang, "phong", shape=shape, poly=poly, line=line))
     alt = _w(lang, "phong_alt", shape=shape, poly=poly)
-    yield _cropped(_rgb(frame, tint=LAMP), marks, caption, alt, mask=frame.owner >= 0)
+    rgb = renders.rgb("shaded", lambda: _rgb(frame, tint=LAMP))
+    yield _cropped(renders, "shaded", rgb, marks, caption, alt, mask=frame.owner >= 0)
 
 
 def _phong_edges(gv, steps):
@@ -854,7 +869,8 @@ def _lambert(solution, lang: str, renders: _Renders):
     key = "lambert_given" if not names else ("lambert" if has_normal else "lambert_none")
     caption = _w(lang, key, face=face, lights=joined)
     alt = _w(lang, "lambert_alt" if names else "lambert_given_alt", face=face, lights=joined)
-    yield _cropped(_rgb(frame, tint=LAMP), marks, caption, alt, mask=frame.owner >= 0)
+    rgb = renders.rgb("oblique", lambda: _rgb(frame, tint=LAMP))
+    yield _cropped(renders, "oblique", rgb, marks, caption, alt, mask=frame.owner >= 0)
 
 
 def _display_unit(v) -> np.ndarray:
