@@ -452,14 +452,18 @@ def scanline_interpolate(xy, var, faces, counts, pid, px, py, out):
     (:func:`solver.raster.pipeline.scanline_interpolate` states the rule): per pixel, the
     nearest edge crossing on each side of the point (the slides' I4, I5: the weight along the
     edge by y), then along the span by x (I6); horizontal edges skipped; a sample just outside
-    takes the nearest end, no crossing at all the first vertex's value. Why compiled: the
-    numpy version made a dozen temporaries per edge for every pixel (most of a shaded figure)."""
+    takes the nearest end, no crossing at all the first vertex's value.
+
+    Why compiled: the numpy version made a dozen temporaries per edge for every pixel (most of
+    a shaded figure). The crossings of a scan line (x and the varyings at each edge) are kept
+    while the pixels stay on it in one polygon (pixels come row by row): each pixel then only
+    picks its two ends; the same arithmetic on the same numbers, so the same bits."""
     K = faces.shape[1]
     C = var.shape[1]
-    val_l = np.zeros(C)
-    val_r = np.zeros(C)
-    far_vl = np.zeros(C)
-    far_vr = np.zeros(C)
+    cross_x = np.empty(K)
+    cross_v = np.empty((K, C))
+    n_cross = 0
+    last_p, last_y = -1, np.nan
     for i in range(len(pid)):
         p = pid[i]
         c = counts[p]
@@ -469,54 +473,59 @@ def scanline_interpolate(xy, var, faces, counts, pid, px, py, out):
             y_lo = min(y_lo, yk)
             y_hi = max(y_hi, yk)
         y = min(max(py[i], y_lo), y_hi)          # a sample just off a snapped edge
-        x_p = px[i]
-        best_l, best_r, far_l, far_r = -np.inf, np.inf, np.inf, -np.inf
-        val_l[:] = 0.0
-        val_r[:] = 0.0
-        far_vl[:] = 0.0
-        far_vr[:] = 0.0
-        for k in range(min(c, K)):
-            a = faces[p, k]
-            b = faces[p, k + 1] if k + 1 < c else faces[p, 0]
-            ya, yb = xy[a, 1], xy[b, 1]
-            if ya == yb or not (min(ya, yb) <= y <= max(ya, yb)):
-                continue
-            w = _edge_weight(y, ya, yb)          # weight of a, the slides' (y4 − y2)/(y1 − y2)
-            x = _edge_x((xy[a, 0], ya), (xy[b, 0], yb), y)
-            left = x <= x_p and x > best_l
-            right = x >= x_p and x < best_r
-            lo = x < far_l
-            hi = x > far_r
-            for ch in range(C):
-                v = _lerp(w, var[a, ch], var[b, ch])
-                if left:
-                    val_l[ch] = v
-                if right:
-                    val_r[ch] = v
-                if lo:
-                    far_vl[ch] = v
-                if hi:
-                    far_vr[ch] = v
-            if left:
-                best_l = x
-            if right:
-                best_r = x
-            if lo:
-                far_l = x
-            if hi:
-                far_r = x
-        if np.isinf(best_l):                      # a sample just outside: the nearest end
-            best_l = far_l
-            val_l[:] = far_vl
-        if np.isinf(best_r):
-            best_r = far_r
-            val_r[:] = far_vr
-        if np.isinf(best_l) or np.isinf(best_r):  # no crossing at all: a vertex's value
-            for ch in range(C):
-                out[i, ch] = var[faces[p, 0], ch]
-            continue
-        s = 1.0
-        if best_r > best_l:
-            s = min(max(_span_weight(x_p, best_l, best_r), 0.0), 1.0)   # (x5 − x6)/(x5 − x4)
+        if p != last_p or y != last_y:
+            n_cross = _crossings(xy, var, faces, p, c, y, cross_x, cross_v)
+            last_p, last_y = p, y
+        _pick_ends(px[i], cross_x, cross_v, n_cross, var[faces[p, 0]], out[i])
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _crossings(xy, var, faces, p, c, y, cross_x, cross_v):
+    """The edges of polygon p the scan line y crosses, in edge order: x (edge_x) and the
+    varyings there (the weight of the edge's first vertex by y, then lerp); their number."""
+    n = 0
+    C = var.shape[1]
+    for k in range(c):
+        a = faces[p, k]
+        b = faces[p, k + 1] if k + 1 < c else faces[p, 0]
+        ya, yb = xy[a, 1], xy[b, 1]
+        if ya == yb or not (min(ya, yb) <= y <= max(ya, yb)):
+            continue                              # horizontal (0/0), or not crossed
+        w = _edge_weight(y, ya, yb)              # weight of a, the slides' (y4 − y2)/(y1 − y2)
+        cross_x[n] = _edge_x((xy[a, 0], ya), (xy[b, 0], yb), y)
         for ch in range(C):
-            out[i, ch] = _lerp(s, val_l[ch], val_r[ch])
+            cross_v[n, ch] = _lerp(w, var[a, ch], var[b, ch])
+        n += 1
+    return n
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _pick_ends(x_p, cross_x, cross_v, n, first_vertex, out):
+    """The span's ends for a point at x_p: the nearest crossing at or left of it (the first of
+    equals) and at or right of it; a sample just outside takes the outermost crossing on that
+    side, none at all the first vertex's value; then I6 = lerp by the span weight."""
+    left, right, far_l, far_r = -1, -1, -1, -1
+    best_l, best_r, lo, hi = -np.inf, np.inf, np.inf, -np.inf
+    for k in range(n):
+        x = cross_x[k]
+        if x <= x_p and x > best_l:
+            best_l, left = x, k
+        if x >= x_p and x < best_r:
+            best_r, right = x, k
+        if x < lo:
+            lo, far_l = x, k
+        if x > hi:
+            hi, far_r = x, k
+    if left < 0:                                  # a sample just outside: the nearest end
+        best_l, left = lo, far_l
+    if right < 0:
+        best_r, right = hi, far_r
+    if left < 0 or right < 0:                     # no crossing at all: a vertex's value
+        for ch in range(len(out)):
+            out[ch] = first_vertex[ch]
+        return
+    s = 1.0
+    if best_r > best_l:
+        s = min(max(_span_weight(x_p, best_l, best_r), 0.0), 1.0)   # (x5 − x6)/(x5 − x4)
+    for ch in range(len(out)):
+        out[ch] = _lerp(s, cross_v[left, ch], cross_v[right, ch])
