@@ -4,7 +4,7 @@ Compared in the same run, on the same problems, with the baseline of drawing the
 picture as ``cgsolve solve --figures`` does (scene, render at the scene's own size, PNG);
 solutions are solved once beforehand (the book has them), numba and sympy caches warm.
 
-    python bench/figure_speed.py [--repeat 5]
+    python bench/figure_speed.py [--repeat 5] [--cpu]
 
 Prints, per topic, the best-of-N time per figure (one language), the baseline's, and the
 totals: one language, and both languages sharing one render cache (as the book does).
@@ -53,19 +53,26 @@ def both_languages(solutions) -> None:
             book_figures(s, lang, cache)
 
 
+CLOCK = time.perf_counter
+
+
 def best(fn, repeat: int) -> float:
     times = []
     for _ in range(repeat):
-        t = time.perf_counter()
+        t = CLOCK()
         fn()
-        times.append(time.perf_counter() - t)
+        times.append(CLOCK() - t)
     return min(times)
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--cpu", action="store_true",
+                    help="CPU time of this process instead of wall time (a machine shared with other jobs)")
     args = ap.parse_args()
+    global CLOCK
+    CLOCK = time.process_time if args.cpu else time.perf_counter
     solutions = [solve(load_problem(f)) for f in sorted((ROOT / "problems").glob("*.toml"))]
     for s in solutions:                        # warm: numba kernels, sympy caches
         book_figures(s, "vi")
