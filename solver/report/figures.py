@@ -32,6 +32,9 @@ from html import escape as _xml_escape
 
 import numpy as np
 
+__all__ = ["Figure", "Mark", "figures", "label_box", "number_label", "place_labels", "png_size", "tex_escape",
+           "to_svg", "to_tikz"]
+
 SIZE = 480            # raster pixels across: about 8 cm in print (150 dpi), the HTML column width
 MARGIN = 8            # pixels kept around a cropped picture, past its labels
 KINDS = ("point", "segment", "arrow", "polygon", "label")
