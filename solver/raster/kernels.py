@@ -47,10 +47,10 @@ _cross = g.cross
 _dot = g.dot
 
 # … and the slides' scan-line formulas (Gouraud's I4, I5, I6; Phong's N_P, N_Q, N_M)
-_edge_weight = njit(cache=True, nogil=True)(formulas.edge_weight)
-_edge_x = njit(cache=True, nogil=True)(formulas.edge_x)
-_span_weight = njit(cache=True, nogil=True)(formulas.span_weight)
-_lerp = njit(cache=True, nogil=True)(formulas.lerp_number)
+_edge_weight = formulas.edge_weight
+_edge_x = formulas.edge_x
+_span_weight = formulas.span_weight
+_lerp = formulas.lerp_number
 
 SUB = 256             # subpixel steps per pixel (pipeline.SUB)
 _FREE = 1e18          # a bound that bounds nothing
@@ -99,6 +99,8 @@ def _helper(inline: bool = True, own_globals: bool = True, name: str | None = No
 
 _helper(inline=False, own_globals=False, name="_cross")(_cross)
 _helper(inline=False, own_globals=False, name="_dot")(_dot)
+for _name in ("_edge_weight", "_edge_x", "_span_weight", "_lerp"):
+    _helper(inline=False, own_globals=False, name=_name)(globals()[_name])
 
 
 class Kernel:
@@ -740,7 +742,14 @@ def write_values(vis, values, face, image, owner, undefined):
 
 # --- interpolate ---------------------------------------------------------------------------------
 
-@njit(cache=True, nogil=True, error_model="numpy")
+def _scanline_cost(xy, var, faces, counts, pid, *rest):
+    """Steps of interpolating len(pid) pixels: per pixel, its polygon's vertices (the row's
+    bounds) and its crossings; per scan line of a polygon, its edges and varyings (bounded
+    by the pixels' count: at most one new scan line per pixel)."""
+    return len(pid) * (2 * faces.shape[1] + 2 * max(var.shape[1], 1))
+
+
+@_kernel(cost=_scanline_cost)
 def scanline_interpolate(xy, var, faces, counts, pid, px, py, out):
     """out[i] = the varyings at (px[i], py[i]) in polygon pid[i] by the course's scan line
     (:func:`solver.raster.pipeline.scanline_interpolate` states the rule): per pixel, the
@@ -773,7 +782,7 @@ def scanline_interpolate(xy, var, faces, counts, pid, px, py, out):
         _pick_ends(px[i], cross_x, cross_v, n_cross, var[faces[p, 0]], out[i])
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@_helper()
 def _crossings(xy, var, faces, p, c, y, cross_x, cross_v):
     """The edges of polygon p the scan line y crosses, in edge order: x (edge_x) and the
     varyings there (the weight of the edge's first vertex by y, then lerp); their number."""
@@ -793,7 +802,7 @@ def _crossings(xy, var, faces, p, c, y, cross_x, cross_v):
     return n
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@_helper()
 def _pick_ends(x_p, cross_x, cross_v, n, first_vertex, out):
     """The span's ends for a point at x_p: the nearest crossing at or left of it (the first of
     equals) and at or right of it; a sample just outside takes the outermost crossing on that

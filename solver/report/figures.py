@@ -1152,6 +1152,7 @@ def _tikz_shape(m: Mark) -> str:
 def _tikz_label(m: Mark) -> str:
     anchor = _TIKZ_ANCHOR.get(m.anchor, "south west")
     size = r"\footnotesize" if m.style == "thin" else (r"\bfseries" if m.style == "bold" else "")
-    gap = "0pt" if m.anchor == "c" else "2.5pt"
-    return (rf"\node[anchor={anchor}, inner sep={gap}, fill=white, fill opacity=0.75, text opacity=1, "
+    # the box keeps clear of its point (outer sep), as the SVG label keeps its gap
+    gap = "inner sep=0pt" if m.anchor == "c" else "inner sep=1pt, outer sep=3.5pt"
+    return (rf"\node[anchor={anchor}, {gap}, fill=white, fill opacity=0.75, text opacity=1, "
             rf"align=center, font=\sffamily\small{size}] at {_c(_label_at(m))} {{{tex_escape(m.label)}}};")
