@@ -38,11 +38,11 @@ TOPIC_TITLES = {
 TOPIC_ORDER = tuple(TOPIC_TITLES)
 
 
-def build(solution: Solution, lang: str = "en", figures: bool = False) -> Document:
+def build(solution: Solution, lang: str = "en", figures: bool = False, cache: dict | None = None) -> Document:
     """The document of one worked solution, in ``lang`` ("vi" or "en").
 
     ``figures`` draws the topic's figures (the raster renderer and its overlay); the text
-    format leaves them out."""
+    format leaves them out. ``cache`` lets the languages of one book share their pictures."""
     p = solution.problem
     return Document(
         # a file's source note is written in English: a Vietnamese page leaves it out
@@ -52,15 +52,15 @@ def build(solution: Solution, lang: str = "en", figures: bool = False) -> Docume
         sections=tuple(layout.sections(solution, lang)),
         warnings=tuple(_sentence_case(warning_text(code, lang, params)) for code, params in solution.warnings),
         answers=tuple(layout.answers(solution, lang)),
-        figures=_figures(solution, lang) if figures else (),
+        figures=_figures(solution, lang, cache) if figures else (),
         labels=LABELS[lang],
     )
 
 
-def build_book(solutions, lang: str = "en", figures: bool = True) -> Book:
+def build_book(solutions, lang: str = "en", figures: bool = True, cache: dict | None = None) -> Book:
     """The solution book: documents ordered by the lecture's topics, then by file order."""
     rank = {t: i for i, t in enumerate(TOPIC_ORDER)}
-    docs = [build(s, lang, figures) for s in solutions]
+    docs = [build(s, lang, figures, cache) for s in solutions]
     docs.sort(key=lambda d: rank.get(d.topic, len(rank)))
     return Book(lang, LABELS[lang]["book"], tuple(docs), LABELS[lang])
 
@@ -69,9 +69,9 @@ def _sentence_case(text: str) -> str:
     return text[:1].upper() + text[1:]
 
 
-def _figures(solution: Solution, lang: str) -> tuple:
+def _figures(solution: Solution, lang: str, cache: dict | None) -> tuple:
     from .figures import figures
-    return tuple(figures(solution, lang))
+    return tuple(figures(solution, lang, cache))
 
 
 # --- steps as blocks (shared by every topic's layout) --------------------------------

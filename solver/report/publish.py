@@ -64,9 +64,9 @@ def write_book(solutions, folder: Path, figures: bool = True, pdf: bool = True) 
     if pdf:
         lualatex()
     folder.mkdir(parents=True, exist_ok=True)
-    written = []
+    written, pictures = [], {}          # the languages share the rendered pictures
     for lang in LANGS:
-        book = build_book(solutions, lang, figures)
+        book = build_book(solutions, lang, figures, pictures)
         html_path = folder / f"book-{lang}.html"
         write_atomic(html_path, render_html(book).encode("utf-8"))
         tex, files = render_latex(book, "figures")
