@@ -51,6 +51,8 @@ def toy(monkeypatch):
     import solver.topics as topics
     monkeypatch.setattr(topics, "TOPICS", problem_module.TOPICS)
     monkeypatch.setitem(conventions.TOPIC_CONVENTIONS, "toy", ())
+    if hasattr(problem_module, "SIZE_LIMITS"):      # the problem file's size limits, per topic
+        monkeypatch.setitem(problem_module.SIZE_LIMITS, "toy", {})
     text = 'id = "toy-1"\ntopic = "toy"\ntitle = { vi = "t", en = "t" }\n[given]\nw = 3\nh = 1.5\n'
     return problem_module.parse_problem(text, "<toy>")
 

@@ -265,7 +265,7 @@ def names(text: str) -> Names:
     if t.lower() in ("", "∅", "{}", "none", "không có", "khong co", "empty", "rỗng"):
         return Names(t, ())
     t2 = t.strip("{}[]()").rstrip(".")
-    items = tuple(x.rstrip(".") for x in _NAME_SEP.split(t2) if x and x.lower() not in _NAME_FILLERS)
+    items = tuple(y for y in (x.rstrip(".") for x in _NAME_SEP.split(t2)) if y and y.lower() not in _NAME_FILLERS)
     for x in items:
         bad = next((i for i, c in enumerate(x) if not (c.isalnum() or c in "_.=-'")), None)
         if bad is not None:
