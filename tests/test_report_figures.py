@@ -382,15 +382,16 @@ def test_any_label_leaves_tex_nothing_to_execute(label):
 
 
 def test_a_large_depth_buffer_figure_is_bounded():
-    """400 x 400 pixels (the solver takes up to 1000 x 1000): colours and a legend, no mark
-    per cell, in bounded time (a generous bound, the best of three tries on fresh caches)."""
+    """64 x 64 pixels (the largest raster a problem file may ask for, README "Limits"): colours
+    and a legend, no mark per cell, in bounded time (a generous bound, the best of three tries
+    on fresh caches)."""
     problem = parse_problem('''
 id = "large"
 topic = "zbuffer"
 title = { vi = "x", en = "x" }
 [given]
-surfaces = { A = [[0, 0, 1], [390, 0, 1], [390, 300, 3]], B = [[40, 20, 2], [399, 399, 0], [0, 399, 5]] }
-raster = { x = [0, 399], y = [0, 399] }
+surfaces = { A = [[0, 0, 1], [62, 0, 1], [62, 48, 3]], B = [[6, 3, 2], [63, 63, 0], [0, 63, 5]] }
+raster = { x = [0, 63], y = [0, 63] }
 ''')
     solution = solve(problem, exact=False)
     figures(solution, "en")                          # warm-up: imports, compiled kernels
