@@ -171,6 +171,25 @@ def cmd_variants(args) -> int:
     return 0
 
 
+def cmd_moodle(args) -> int:
+    from .export.moodle import write_bank
+
+    if not 1 <= args.count <= MAX_VARIANTS:
+        print(f"error: --count must be between 1 and {MAX_VARIANTS}, got {args.count}", file=sys.stderr)
+        return EXIT_USAGE
+    if args.seed < 0:
+        print(f"error: --seed must be 0 or more (variants are named ID@SEED), got {args.seed}", file=sys.stderr)
+        return EXIT_USAGE
+    files = _problem_files(args.paths)
+    if not files:
+        print("error: no problem files found", file=sys.stderr)
+        return EXIT_USAGE
+    written = write_bank(files, args.count, args.seed, args.output, args.lang, args.course,
+                         warn=lambda msg: print(msg, file=sys.stderr))
+    print(f"{args.output}: {written} questions")
+    return 0 if written else EXIT_USAGE
+
+
 def cmd_render(args) -> int:
     """Draw a problem's figure or a mesh to PNG (and its depth buffer as a grey PNG)."""
     from .raster import RenderError, render
@@ -261,6 +280,15 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--seed", type=int, required=True)
     v.add_argument("-o", "--output", required=True, metavar="DIR")
     v.set_defaults(func=cmd_variants)
+
+    m = sub.add_parser("moodle", help="write a Moodle XML question bank of seeded variants")
+    m.add_argument("paths", nargs="+", metavar="PROBLEM")
+    m.add_argument("--count", type=int, required=True)
+    m.add_argument("--seed", type=int, required=True)
+    m.add_argument("-o", "--output", required=True, metavar="FILE")
+    m.add_argument("--lang", choices=("vi", "en"), default="vi")
+    m.add_argument("--course", default="cgsolve", help="the category under which each exercise gets its own")
+    m.set_defaults(func=cmd_moodle)
 
     r = sub.add_parser("render", help="draw a problem's figure or a mesh (OBJ, sphere, cube, torus) to PNG")
     r.add_argument("source", metavar="PROBLEM_OR_MESH",

@@ -1,0 +1,1 @@
+"""Exports of problems and their variants to other systems (Moodle XML)."""

@@ -1,0 +1,615 @@
+"""A Moodle XML question bank of seeded variants, graded by Moodle as this tool grades.
+
+One category per exercise (``$course$/top/<course>/<exercise id>``) holding one question per
+variant (``ID@S`` in its name and ``idnumber``), so a quiz can draw a random question from it.
+Each answer kind a topic declares maps to the Moodle type that grades it the same way
+(:func:`_blanks_for`); what the grader accepts is asked of the grader itself — the exact
+value's tolerance, the roundings it marks right or half right, the readings it accepts, the
+wrong rules it names — never recomputed here. What Moodle cannot express (error carried
+forward, any positive multiple of a normal …) is said in the question's feedback.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
+from fractions import Fraction
+from functools import reduce
+
+import sympy as sp
+
+from ..derivation import Undefined
+from ..errors import SolverError
+from ..grading.grade import _STATUS_WORDS, Grader, GradingConfig, _labels, part_kind
+from ..grading.misconceptions import mistakes_for
+from ..report import layout
+from ..report.build import build
+from ..solve import solve
+from ..topics import topic_module
+from .moodle_html import blocks_html, latex, no_blanks, solution_html
+
+# Moodle's grade list (question/format.php): an answer's fraction must be one of these.
+GRADE_LIST = (100.0, 90.0, 83.33333, 80.0, 75.0, 70.0, 66.66667, 60.0, 50.0, 40.0, 33.33333, 30.0,
+              25.0, 20.0, 16.66667, 14.28571, 12.5, 11.11111, 10.0, 5.0, 0.0)
+MAX_ROUNDING_DECIMALS = 12
+NUMERIC_KINDS = ("number", "angle")
+VECTOR_KINDS = ("vector", "normal", "plane")
+
+WORDS = {
+    "en": {
+        "notes": "How Moodle grades this question differently from cgsolve",
+        "decimal": "Type numbers with a decimal point (2.5), not a comma.",
+        "ecf": "Each blank is graded on its own: the credit cgsolve gives an answer that follows "
+               "correctly from your own earlier wrong value (error carried forward) is not given here.",
+        "digits": "Moodle reads a number's value, not how many digits are written: an answer cgsolve "
+                  "marks half right for too few digits (2.1 for 2.1036) gets the credit of the same "
+                  "value written with more digits (2.10).",
+        "vector": "A vector's components are graded one by one here; cgsolve marks the whole vector "
+                  "wrong when one component is wrong.",
+        "normal": "cgsolve accepts any positive multiple of a normal vector; here only the components "
+                  "of the normal as computed in the solution are accepted.",
+        "faces": "A set of faces: here each right face adds 1/n of the credit and each wrong one takes "
+                 "1/(n + 1) away (n right faces); cgsolve gives (right faces)/(n + wrong faces).",
+        "none": "When no face belongs to a set, the answer is the choice “none”.",
+        "positions": "An order asked among other parts is graded position by position here; cgsolve "
+                     "grades the whole order.",
+        "orders": "cgsolve also accepts every other order that paints the same picture (or that ties "
+                  "allow); Moodle accepts only the order of the solution.",
+        "reading": "cgsolve accepts both readings of an edge-on face (visible by the slides' V·N ≥ 0, "
+                   "hidden by the strict test); a choice list accepts only the slides' reading.",
+        "undefined": "Parts whose answer is undefined are not asked here (see the worked solution).",
+        "credit": "A partial credit that is not on Moodle's grade list is rounded down to it.",
+        "none_choice": "none", "verdict": "verdict",
+    },
+    "vi": {
+        "notes": "Moodle chấm câu hỏi này khác cgsolve ở những điểm sau",
+        "decimal": "Nhập số với dấu chấm thập phân (2.5), không dùng dấu phẩy.",
+        "ecf": "Mỗi ô được chấm riêng: điểm mà cgsolve cho một đáp số suy ra đúng từ chính giá trị sai "
+               "trước đó của bạn (sai số kéo theo) không được tính ở đây.",
+        "digits": "Moodle đọc giá trị của số, không xét số chữ số đã viết: đáp số mà cgsolve cho nửa điểm "
+                  "vì quá ít chữ số (2.1 thay cho 2.1036) được tính như cùng giá trị viết nhiều chữ số hơn (2.10).",
+        "vector": "Các thành phần của véc tơ được chấm riêng từng thành phần; cgsolve chấm cả véc tơ sai "
+                  "khi một thành phần sai.",
+        "normal": "cgsolve chấp nhận mọi bội dương của véc tơ pháp tuyến; ở đây chỉ chấp nhận các thành "
+                  "phần của pháp tuyến như trong lời giải.",
+        "faces": "Một tập các mặt: ở đây mỗi mặt đúng được 1/n số điểm, mỗi mặt sai bị trừ 1/(n + 1) "
+                 "(n mặt đúng); cgsolve cho (số mặt đúng)/(n + số mặt sai).",
+        "none": "Khi không có mặt nào thuộc một tập, đáp án là lựa chọn “không có”.",
+        "positions": "Một thứ tự hỏi cùng các ý khác được chấm theo từng vị trí; cgsolve chấm cả thứ tự.",
+        "orders": "cgsolve còn chấp nhận mọi thứ tự khác cho cùng một hình (hoặc do các khoá bằng nhau); "
+                  "Moodle chỉ chấp nhận thứ tự trong lời giải.",
+        "reading": "cgsolve chấp nhận cả hai cách hiểu một mặt nhìn theo cạnh (nhìn thấy theo V·N ≥ 0 của "
+                   "bài giảng, khuất theo kiểm tra chặt); danh sách lựa chọn chỉ chấp nhận cách hiểu của bài giảng.",
+        "undefined": "Các ý có đáp số không xác định không được hỏi ở đây (xem lời giải).",
+        "credit": "Điểm từng phần không có trong danh sách điểm của Moodle được làm tròn xuống.",
+        "none_choice": "không có", "verdict": "kết luận",
+    },
+}
+STATUS_CHOICES = {"en": ("visible", "hidden", "edge-on", "degenerate"),
+                  "vi": ("nhìn thấy", "khuất", "nhìn theo cạnh", "suy biến")}
+
+
+# --- answers of a blank ------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Alt:
+    """One answer Moodle recognises in a blank: its text, tolerance (numeric blanks), credit in
+    percent (on the grade list) and the feedback the student then sees."""
+    text: str
+    fraction: float
+    feedback: str = ""
+    tolerance: str | None = None
+
+
+@dataclass
+class Blank:
+    """One answer field: ``kind`` is NUMERICAL, MULTICHOICE, MULTIRESPONSE or SHORTANSWER."""
+    kind: str
+    alts: list
+    part: str
+    weight: Fraction = Fraction(1)
+
+
+@dataclass
+class Exported:
+    """What one problem contributes: its answer fields (by part, in solution order) and the notes
+    on what Moodle grades differently."""
+    fields: list = field(default_factory=list)     # (part, kind, [Blank], layout) in order
+    notes: list = field(default_factory=list)
+
+    def note(self, key: str) -> None:
+        if key not in self.notes:
+            self.notes.append(key)
+
+
+def on_grade_list(percent: float) -> float:
+    """The largest fraction on Moodle's grade list not above ``percent`` (negative: mirrored)."""
+    if percent < 0:
+        return -on_grade_list(-percent)
+    return next(g for g in GRADE_LIST if g <= percent + 1e-4)
+
+
+def _decimal(value) -> Decimal:
+    return Decimal(str(sp.N(value, 30)))
+
+
+def _plain(d: Decimal) -> str:
+    text = format(d, "f")
+    return "0" if text in ("-0", "-0." + "0" * (len(text) - 3)) and d == 0 else text
+
+
+def number_text(x: float) -> str:
+    """A float as Moodle reads it: decimal point, exponent allowed (its NUMBER_REGEX)."""
+    return "0" if x == 0 else repr(float(x))
+
+
+def _roundings(exact: Decimal, tol: float) -> list[str]:
+    """The value rounded and truncated at 0, 1, 2 … decimals, while a unit of the last place
+    is still wider than the tolerance (beyond that every rounding lies inside it)."""
+    out = []
+    for d in range(MAX_ROUNDING_DECIMALS + 1):
+        unit = Decimal(1).scaleb(-d)
+        for mode in (ROUND_HALF_UP, ROUND_DOWN):
+            text = _plain(exact.quantize(unit, rounding=mode))
+            if text not in out:
+                out.append(text)
+        if float(unit) / 2 <= tol:
+            break
+    return out
+
+
+class Answers:
+    """The answers a numeric field accepts, asked of the grader: the exact value within this
+    tool's tolerance, each rounding it marks right or half right outside that tolerance, the
+    values of the wrong rules it names (with their feedback)."""
+
+    def __init__(self, grader: Grader, problem, lang: str):
+        self.grader, self.problem, self.lang = grader, problem, lang
+        self.cfg = GradingConfig.of(problem)
+        self.exact = grader.solution(problem)
+
+    def tolerance(self, value: float, scale: float | None = None) -> float:
+        tol = self.cfg.tolerance
+        return max(tol.rtol * (abs(value) if scale is None else scale), tol.atol)
+
+    def grade(self, part: str, text: str):
+        r = self.grader.grade_part(self.problem, part, text, cfg=self.cfg)
+        return (r.score / r.max_score if r.max_score else 0.0), r.feedback
+
+    def numeric(self, part: str, kind: str, value, index: int | None, out: Exported) -> list[Alt]:
+        """Answers of the field for ``part`` (component ``index`` of a vector, else the number)."""
+        comps = value if index is not None else (value,)
+        floats = [float(c) for c in comps]
+        target = floats[index or 0]
+        scale = (math.sqrt(sum(f * f for f in floats)) or 1.0) if index is not None else None   # the grader's
+        tol = self.tolerance(target, scale)
+        alts = [Alt(number_text(target), 100.0, "", number_text(tol))]
+        for text in _roundings(_decimal(comps[index or 0]), tol):
+            if abs(float(text) - target) <= tol:
+                continue
+            score, feedback = self.grade(part, self._typed(comps, index, text, kind))
+            if score > 0:
+                if 0 < score < 1:
+                    out.note("digits")
+                alts.append(Alt(text, self._fraction(score, out), feedback, "0"))
+        alts += self._wrong_rules(part, kind, index, target, tol, floats, out)
+        return _first_match_order(alts)
+
+    def _typed(self, comps, index, text, kind) -> str:
+        """What a student would type: the candidate in its place, the exact value elsewhere."""
+        if index is None:
+            return text
+        shown = [text if i == index else _plain(_decimal(c)) for i, c in enumerate(comps)]
+        return "(" + "; ".join(shown) + ")"
+
+    def _fraction(self, score: float, out: Exported) -> float:
+        percent = on_grade_list(score * 100)
+        if abs(percent - score * 100) > 1e-4:
+            out.note("credit")
+        return percent
+
+    def _wrong_rules(self, part, kind, index, target, tol, floats, out) -> list[Alt]:
+        """The value each named wrong rule gives this field, with the grader's feedback for it
+        (when the grader does not mark it right: a rule may change nothing here)."""
+        alts = []
+        for mistake in mistakes_for(self.problem):
+            try:
+                wrong = self.grader.solution(self.problem, mistake=mistake.conventions).answers.get(part)
+            except Exception:  # noqa: BLE001 - a wrong rule that cannot run explains no answer
+                continue
+            try:
+                comps = tuple(float(c) for c in wrong) if index is not None else (float(wrong),)
+            except (TypeError, ValueError):
+                continue
+            if len(comps) != len(floats):
+                continue
+            w = comps[index or 0]
+            if not math.isfinite(w) or abs(w - target) <= tol:
+                continue
+            # the whole wrong value is graded, so that the grader names the rule
+            typed = "(" + "; ".join(number_text(c) for c in comps) + ")" if index is not None else number_text(w)
+            score, feedback = self.grade(part, typed)
+            if score < 1:
+                alts.append(Alt(number_text(w), self._fraction(score, out), feedback,
+                                number_text(self.tolerance(w))))
+        return alts
+
+
+def _first_match_order(alts: list[Alt]) -> list[Alt]:
+    """Moodle grades by the first answer that matches: full credit first, then by credit, so an
+    answer inside the tool's tolerance is never taken for a wrong rule's value nearby."""
+    seen, out = set(), []
+    for a in sorted(alts, key=lambda a: -a.fraction):
+        if (a.text, a.tolerance) not in seen:
+            seen.add((a.text, a.tolerance))
+            out.append(a)
+    return out
+
+
+# --- fields per answer kind ---------------------------------------------------------------
+
+def _kind(part: str, value) -> str:
+    """The answer kind the grader reads this part as (declared by the topic)."""
+    return part_kind(part, value)
+
+
+def part_name(problem, part: str, kind: str, lang: str) -> str:
+    """The part as the question names it: the topic's declared name when it has one (its
+    ``ANSWER_PARTS``), else the lecture's symbol, as HTML."""
+    from .. import parts as declared_parts
+    table = getattr(topic_module(problem.topic), "ANSWER_PARTS", None)
+    find = getattr(declared_parts, "find_part", None)
+    declared = find(table, part) if table and find else None
+    if declared is not None:
+        return no_blanks(_esc(declared.name(part, lang)))
+    words = layout._word_label(part, lang)
+    if words:
+        return no_blanks(_esc(words))
+    n_lights = len(problem.given.get("lights") or ()) or 1
+    symbol = layout.part_label(problem, part, n_lights)
+    if symbol == part and part.count(".") >= 2:      # faces.<F>.<what>: what, of the named item
+        head, *middle, what = part.split(".")
+        what = WORDS[lang]["verdict"] if kind == "status" else what.replace("dot", " · ")
+        return no_blanks(f"{latex(what) if kind != 'status' else _esc(what)} ({_esc('.'.join(middle))})")
+    return latex(symbol)
+
+
+def _choices_faces(problem) -> list[str]:
+    faces = problem.given.get("faces") or {}
+    return list(faces)
+
+
+def _face_blank(part: str, expected: list, problem, lang: str, out: Exported) -> Blank:
+    """Right faces 1/n each, a wrong one −1/(n + 1): a full set with one extra face scores
+    n/(n + 1), as cgsolve's (right)/(n + wrong) does. No face: the choice "none"."""
+    n = len(expected)
+    if n > 9:
+        raise SolverError(f"{problem.id}: {part}: {n} faces in a set, more than Moodle's grade list can weigh")
+    out.note("faces")
+    right, wrong = (on_grade_list(100 / n), -on_grade_list(100 / (n + 1))) if n else (0.0, -100.0)
+    alts = [Alt(name, right if name in expected else wrong) for name in _choices_faces(problem)]
+    if not n:
+        out.note("none")
+    alts.append(Alt(WORDS[lang]["none_choice"], 100.0 if not n else wrong))
+    return Blank("MULTIRESPONSE", alts, part)
+
+
+def _status_blank(part: str, value: str, lang: str, problem, out: Exported) -> Blank:
+    """The four verdicts in the lecture's words; right are those the grader's words accept."""
+    accepted = _STATUS_WORDS.get(value, {value})
+    if any(r.concerns(part) and r.applies_to(problem) for r in getattr(topic_module(problem.topic), "READINGS", ())) \
+            and value == "edge_on":
+        out.note("reading")
+    alts = [Alt(word, 100.0 if word in accepted else 0.0) for word in STATUS_CHOICES[lang]]
+    return Blank("MULTICHOICE", alts, part)
+
+
+def _label_blank(part: str, value: str, problem) -> Blank:
+    names = sorted(_labels(problem, (value,)))
+    return Blank("MULTICHOICE", [Alt(n, 100.0 if n.lower() == str(value).lower() else 0.0) for n in names], part)
+
+
+def _cell_blank(part: str, cell, answers: Answers, out: Exported) -> Blank:
+    if isinstance(cell, str):
+        return Blank("SHORTANSWER", [Alt(cell, 100.0)], part)
+    tol = answers.tolerance(float(cell))
+    return Blank("NUMERICAL", [Alt(number_text(float(cell)), 100.0, "", number_text(tol))], part)
+
+
+def export_fields(grader: Grader, problem, lang: str) -> Exported:
+    """The answer fields of every asked part, in solution order."""
+    out = Exported()
+    answers = Answers(grader, problem, lang)
+    values = answers.exact.answers
+    for part in problem.wanted_parts():
+        value = values.get(part)
+        kind = _kind(part, value)
+        if value is None or kind == "unsupported":
+            continue            # a record (tests, splits): shown in the solution, not graded
+        if isinstance(value, Undefined):
+            out.note("undefined")
+            continue
+        out.fields.append((part, kind, _blanks_for(part, kind, value, answers, problem, lang, out)))
+    return out
+
+
+def _blanks_for(part, kind, value, answers: Answers, problem, lang, out: Exported) -> list[Blank]:
+    if kind in NUMERIC_KINDS:
+        return [Blank("NUMERICAL", answers.numeric(part, kind, value, None, out), part)]
+    if kind in VECTOR_KINDS:
+        out.note("vector")
+        if kind == "normal":
+            out.note("normal")
+        return [Blank("NUMERICAL", answers.numeric(part, kind, value, i, out), part) for i in range(len(value))]
+    if kind == "faces":
+        return [_face_blank(part, list(value), problem, lang, out)]
+    if kind == "status":
+        return [_status_blank(part, value, lang, problem, out)]
+    if kind == "label":
+        return [_label_blank(part, value, problem)]
+    if kind == "order":
+        return [Blank("MULTICHOICE", [Alt(name, 100.0 if name == right else 0.0) for name in value], part)
+                for right in value]
+    if kind == "table":
+        return [_cell_blank(part, cell, answers, out) for row in value for cell in row]
+    raise SolverError(f"{problem.id}: {part}: no Moodle field for an answer of kind {kind}")
+
+
+def _has_other_orders(grader: Grader, problem, part: str, value) -> bool:
+    """Does the grader accept another order than the solution's? (tried over the permutations
+    of a short order; a long one is assumed to have some)"""
+    from itertools import islice, permutations
+    if len(value) > 6:
+        return True
+    for order in islice(permutations(value), 1, None):
+        r = grader.grade_part(problem, part, ", ".join(order))
+        if r.score >= r.max_score:
+            return True
+    return False
+
+
+# --- Cloze text -----------------------------------------------------------------------------
+
+_CLOZE_SPECIAL = {"\\": "\\\\", "}": "\\}", "#": "\\#", "~": "\\~", "/": "\\/", '"': '\\"'}
+
+
+def cloze_escape(text: str) -> str:
+    """An answer or feedback inside a blank: what Cloze reserves escaped by a backslash, what
+    HTML reserves as entities (the blank sits in the HTML question text)."""
+    escaped = "".join(_CLOZE_SPECIAL.get(c, c) for c in text)
+    return escaped.replace("&", "&#38;").replace("<", "&lt;").replace(">", "&gt;").replace("{", "&#123;")
+
+
+def _fraction_mark(fraction: float) -> str:
+    return "=" if fraction == 100 else f"%{_percent(fraction)}%"
+
+
+def _percent(fraction: float) -> str:
+    return f"{fraction:.5f}".rstrip("0").rstrip(".")
+
+
+def cloze_blank(b: Blank, weight: int) -> str:
+    alts = []
+    for a in b.alts:
+        text = cloze_escape(a.text) + (f":{a.tolerance}" if a.tolerance is not None else "")
+        fb = f"#{cloze_escape(a.feedback)}" if a.feedback else ""
+        alts.append(_fraction_mark(a.fraction) + text + fb)
+    return "{" + f"{weight}:{b.kind}:" + "~".join(alts) + "}"
+
+
+def _integer_weights(fields, cfg: GradingConfig) -> dict[int, int]:
+    """Cloze weights are integers: a part's points shared by its blanks, scaled to integers."""
+    shares = {}
+    for part, _, blanks in fields:
+        points = Fraction(str(cfg.max_score(part)))
+        for b in blanks:
+            shares[id(b)] = points / len(blanks)
+    lcm = reduce(lambda a, b: a * b // math.gcd(a, b), (s.denominator for s in shares.values()), 1)
+    return {k: int(s * lcm) for k, s in shares.items()}
+
+
+def _sep(lang: str) -> str:
+    return "; " if lang == "vi" else ", "
+
+
+def _field_html(problem, part, kind, blanks, weights, lang, value) -> str:
+    name = part_name(problem, part, kind, lang)
+    cells = [cloze_blank(b, weights[id(b)]) for b in blanks]
+    if kind in VECTOR_KINDS:
+        body = "(" + _sep(lang).join(cells) + ")"
+    elif kind == "order":
+        body = " → ".join(cells)
+    elif kind == "table":
+        body = _table_html(cells, value)
+    else:
+        body = " ".join(cells)
+    return f"<p>{name} = {body}</p>" if kind != "table" else f"<p>{name}:</p>{body}"
+
+
+def _table_html(cells, value) -> str:
+    """A raster table of blanks: rows by y, columns by x, as the solution prints it."""
+    x0, y0 = getattr(value, "x0", 0), getattr(value, "y0", 0)
+    width = len(value[0]) if value else 0
+    head = "<tr><th>y \\ x</th>" + "".join(f"<th>{x0 + i}</th>" for i in range(width)) + "</tr>"
+    rows, k = [], 0
+    for j, row in enumerate(value):
+        rows.append(f"<tr><th>{y0 + j}</th>" + "".join(f"<td>{cells[k + i]}</td>" for i in range(len(row))) + "</tr>")
+        k += len(row)
+    return f'<table class="generaltable">{head}{"".join(reversed(rows))}</table>'
+
+
+def _esc(text: str) -> str:
+    import html
+    return html.escape(text)
+
+
+# --- questions ------------------------------------------------------------------------------
+
+def _sub(parent, tag: str, text=None, **attrs):
+    el = ET.SubElement(parent, tag, attrs)
+    if text is not None:
+        el.text = str(text)
+    return el
+
+
+def _text(parent, tag: str, html_text: str, fmt: str = "html"):
+    el = _sub(parent, tag, format=fmt)
+    _sub(el, "text", html_text)
+    return el
+
+
+def _notes_html(notes: list, lang: str) -> str:
+    if not notes:
+        return ""
+    items = "".join(f"<li>{no_blanks(_esc(WORDS[lang][k]))}</li>" for k in notes)
+    return f"<h4>{no_blanks(_esc(WORDS[lang]['notes']))}</h4><ul>{items}</ul>"
+
+
+def question(grader: Grader, problem, lang: str) -> ET.Element:
+    """The Moodle question of one problem (or variant)."""
+    out = export_fields(grader, problem, lang)
+    if not out.fields:
+        raise SolverError(f"{problem.id}: no part of this problem can be asked in Moodle")
+    cfg = GradingConfig.of(problem)
+    statement = blocks_html(layout.statement(problem, lang))
+    kinds = [k for _, k, _ in out.fields]
+    if len(out.fields) == 1 and kinds[0] in NUMERIC_KINDS:
+        qtype = "numerical"
+    elif len(out.fields) == 1 and kinds[0] == "faces":
+        qtype = "multichoice"
+    elif len(out.fields) == 1 and kinds[0] == "order":
+        qtype = "ordering"
+    else:
+        qtype = "cloze"
+    if qtype == "cloze" and len(out.fields) > 1:
+        out.note("ecf")
+    if qtype == "cloze" and "order" in kinds:
+        out.note("positions")
+    for part, kind, _ in out.fields:
+        if kind == "order" and _has_other_orders(grader, problem, part, grader.solution(problem).answers[part]):
+            out.note("orders")
+    if any(k in NUMERIC_KINDS + VECTOR_KINDS or k == "table" for k in kinds):
+        out.notes.insert(0, "decimal")
+    q = ET.Element("question", type=qtype)
+    name = _sub(q, "name")
+    _sub(name, "text", f"{problem.id} — {problem.title[lang]}")
+    text_html = statement + (_cloze_body(problem, out, cfg, lang) if qtype == "cloze" else "")
+    _text(q, "questiontext", text_html)
+    feedback = solution_html(build(solve(problem), lang)) + _notes_html(out.notes, lang)
+    _text(q, "generalfeedback", feedback)
+    _sub(q, "defaultgrade", _percent(float(sum(Fraction(str(cfg.max_score(p))) for p, _, _ in out.fields))))
+    _sub(q, "penalty", "0")
+    _sub(q, "hidden", "0")
+    _sub(q, "idnumber", problem.id)
+    {"numerical": _numerical, "multichoice": _multichoice, "ordering": _ordering,
+     "cloze": lambda q, out, lang: None}[qtype](q, out, lang)
+    return q
+
+
+def _cloze_body(problem, out: Exported, cfg, lang) -> str:
+    weights = _integer_weights(out.fields, cfg)
+    values = solve(problem).answers
+    return "".join(_field_html(problem, part, kind, blanks, weights, lang, values[part])
+                   for part, kind, blanks in out.fields)
+
+
+def _answer(q, a: Alt, fmt: str = "moodle_auto_format"):
+    el = _sub(q, "answer", fraction=_percent(a.fraction), format=fmt)
+    _sub(el, "text", a.text if fmt != "html" else _esc(a.text))
+    _text(el, "feedback", no_blanks(_esc(a.feedback)))
+    if a.tolerance is not None:
+        _sub(el, "tolerance", a.tolerance)
+    return el
+
+
+def _numerical(q, out: Exported, lang):
+    for a in out.fields[0][2][0].alts:
+        _answer(q, a)
+    _sub(q, "unitgradingtype", "0")
+    _sub(q, "unitpenalty", "0")
+    _sub(q, "showunits", "3")          # no units
+    _sub(q, "unitsleft", "0")
+
+
+def _multichoice(q, out: Exported, lang):
+    _sub(q, "single", "false")
+    _sub(q, "shuffleanswers", "true")
+    _sub(q, "answernumbering", "none")
+    for a in out.fields[0][2][0].alts:
+        _answer(q, a, "html")
+
+
+def _ordering(q, out: Exported, lang):
+    """Moodle's ordering question: every item shown (its default shows a random subset),
+    all or nothing, as cgsolve grades a painting order."""
+    _sub(q, "layouttype", "VERTICAL")
+    _sub(q, "selecttype", "ALL")
+    _sub(q, "selectcount", "0")
+    _sub(q, "gradingtype", "ALLORNOTHING")
+    _sub(q, "showgrading", "SHOW")
+    _sub(q, "numberingstyle", "none")
+    order = [b.alts[[a.fraction for a in b.alts].index(100.0)].text for b in out.fields[0][2]]
+    for position, name in enumerate(order, start=1):
+        el = _sub(q, "answer", fraction=str(position), format="html")   # its fraction is the position
+        _sub(el, "text", _esc(name))
+
+
+def _category(quiz, course: str, problem, lang: str):
+    q = _sub(quiz, "question", type="category")
+    cat = _sub(q, "category")
+    _sub(cat, "text", f"$course$/top/{_path_word(course)}/{_path_word(problem.id)}")
+    _text(q, "info", _esc(problem.title[lang]))
+    _sub(q, "idnumber", problem.id)
+
+
+def _path_word(name: str) -> str:
+    """A category name: Moodle splits the path at "/" (a literal one is written "//")."""
+    return name.replace("/", "//")
+
+
+def bank(problems, count: int, seed: int, lang: str = "en", course: str = "cgsolve", warn=print) -> ET.Element:
+    """The ``<quiz>`` of ``count`` variants of each problem (seeds ``seed`` … ``seed + count − 1``).
+    A problem whose topic has no variants yet, or a seed with no usable variant, is skipped with
+    one message through ``warn``; the others are exported."""
+    from ..grading.variants import make_variant
+    quiz = ET.Element("quiz")
+    grader = Grader(lang)
+    for problem in problems:
+        made = []
+        for s in range(seed, seed + count):
+            try:
+                made.append(question(grader, make_variant(problem, s), lang))
+            except SolverError as err:
+                if s == seed and "variants are not made" in str(err):
+                    warn(f"{err}: skipped")
+                    break
+                warn(f"{err}: {problem.id}@{s} skipped")
+        if made:
+            _category(quiz, course, problem, lang)
+            quiz.extend(made)
+    return quiz
+
+
+def to_xml(quiz: ET.Element) -> bytes:
+    ET.indent(quiz)
+    return b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(quiz, encoding="utf-8")
+
+
+def write_bank(paths, count: int, seed: int, output, lang: str = "en", course: str = "cgsolve", warn=print) -> int:
+    """``cgsolve moodle``: the bank of the problem files ``paths`` written to ``output``; the
+    number of questions written. A file that does not load is reported and skipped."""
+    from pathlib import Path
+    from ..errors import user_message
+    from ..problem import load_problem
+    from ..report.publish import write_atomic
+    problems = []
+    for path in paths:
+        try:
+            problems.append(load_problem(path))
+        except SolverError as err:
+            warn(user_message(err))
+    quiz = bank(problems, count, seed, lang, course, warn)
+    write_atomic(Path(output), to_xml(quiz))
+    return sum(1 for q in quiz if q.get("type") != "category")
