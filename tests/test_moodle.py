@@ -369,3 +369,67 @@ def test_cli_refuses_a_bad_count(tmp_path, capsys):
                "-o", str(tmp_path / "b.xml")])
     assert rc == 2 and "--count" in capsys.readouterr().err
     assert not (tmp_path / "b.xml").exists()
+
+
+# --- verdicts, sets alone, undefined answers --------------------------------------------------
+
+def test_an_edge_on_face_accepts_every_verdict_the_grader_accepts():
+    """From P(5, 5, −9): V·N of AED = (4, 5, −9)·(1, 1, 1) = 0, edge-on: visible by the slides'
+    V·N ≥ 0, hidden by the strict reading, "edge-on" as such; BCE (V·N = 8) only visible."""
+    q = question(Grader("en"), _load("backface-pyramid-edge-on"), "en")
+    text = q.find("questiontext/text").text
+    verdicts = [b for b in parse_cloze(text) if b.qtype == "MULTICHOICE"]
+    right = [{a.answer for a in b.alts if a.fraction == 1.0} for b in verdicts]
+    assert right[0] == {"visible", "hidden", "edge-on"}
+    assert right[3] == {"visible"}
+    assert "both readings" in q.find("generalfeedback/text").text or "two readings" in q.find("generalfeedback/text").text
+
+
+def test_one_face_set_alone_is_a_multichoice_question_with_several_answers():
+    problem = dataclasses.replace(_load("backface-pyramid-p555"), ask=("hidden",))
+    q = question(Grader("vi"), problem, "vi")
+    assert q.get("type") == "multichoice" and q.find("single").text == "false"
+    fractions = {html.unescape(a.find("text").text): float(a.get("fraction")) for a in q.findall("answer")}
+    # hidden from P(5, 5, 5): BCE (V·N = −6) and ADCB (−10), by hand
+    assert fractions == {"AED": -33.33333, "CDE": -33.33333, "ABE": -33.33333, "BCE": 50.0, "ADCB": 50.0,
+                         "không có": -33.33333}
+
+
+def test_undefined_answers_are_not_asked_and_the_feedback_says_so():
+    """a = 0: cos θ and θ undefined; |a| = 0, |b| = √14, a + b = (1, 2, 3), a·b = 0, a × b = 0."""
+    q = question(Grader("en"), _load("vectors-zero-vector"), "en")
+    blanks = parse_cloze(q.find("questiontext/text").text)
+    right = [float(next(a.answer for a in b.alts if a.fraction == 1.0)) for b in blanks]
+    assert right == pytest.approx([0, math.sqrt(14), 1, 2, 3, 0, 0, 0, 0], abs=1e-12)
+    assert "undefined are not asked" in q.find("generalfeedback/text").text
+
+
+# --- hostile names, at random -----------------------------------------------------------------
+
+from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402
+
+_NAME = st.text(alphabet=st.sampled_from(list("ab}#~]]>{<script>&/\"\\:=%1 ")), min_size=1, max_size=12) \
+    .map(str.strip).filter(lambda s: s and '"' not in s and "\\" not in s)
+
+
+@settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(title=st.text(min_size=1, max_size=40).filter(lambda s: s.strip() and "\x00" not in s), face=_NAME)
+def test_any_title_and_face_name_stay_text(title, face):
+    import tomli_w
+    if face in ("BCE", "ADCB"):
+        return
+    raw = {"id": "h", "topic": "backface", "title": {"vi": title, "en": title},
+           "given": {"points": {"A": [1, 0, 0], "B": [0, 0, -1], "C": [-1, 0, 0], "D": [0, 0, 1], "E": [0, 1, 0]},
+                     "eye": [5, 5, 5], "faces": {face: ["A", "E", "D"], "BCE": ["B", "C", "E"],
+                                                 "ADCB": ["A", "D", "C", "B"]}}}
+    try:
+        problem = parse_problem(tomli_w.dumps(raw))
+    except Exception:   # noqa: BLE001 - a name the loader refuses gets its own message elsewhere
+        return
+    q = question(Grader("en"), problem, "en")
+    tree = lxml_etree.fromstring(to_xml(q))
+    text = tree.find("questiontext/text").text
+    assert not lxml_html.fromstring(text).findall(".//script")
+    blanks = parse_cloze(text)
+    assert len(blanks) == 3 * 8 + 4
+    assert face.strip() in {a.answer for a in blanks[-4].alts}

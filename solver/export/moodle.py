@@ -12,6 +12,7 @@ forward, any positive multiple of a normal …) is said in the question's feedba
 from __future__ import annotations
 
 import math
+import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
@@ -22,7 +23,7 @@ import sympy as sp
 
 from ..derivation import Undefined
 from ..errors import SolverError
-from ..grading.grade import _STATUS_WORDS, Grader, GradingConfig, _labels, part_kind
+from ..grading.grade import Grader, GradingConfig, _labels, part_kind
 from ..grading.misconceptions import mistakes_for
 from ..report import layout
 from ..report.build import build
@@ -57,8 +58,9 @@ WORDS = {
                      "grades the whole order.",
         "orders": "cgsolve also accepts every other order that paints the same picture (or that ties "
                   "allow); Moodle accepts only the order of the solution.",
-        "reading": "cgsolve accepts both readings of an edge-on face (visible by the slides' V·N ≥ 0, "
-                   "hidden by the strict test); a choice list accepts only the slides' reading.",
+        "reading": "cgsolve accepts both readings of a face seen edge-on (visible by the slides' V·N ≥ 0, "
+                   "hidden by the strict test V·N > 0); a set of faces here accepts only the slides' reading.",
+        "readings": "Where two readings of the lecture are both right, each right choice gets full credit.",
         "undefined": "Parts whose answer is undefined are not asked here (see the worked solution).",
         "credit": "A partial credit that is not on Moodle's grade list is rounded down to it.",
         "none_choice": "none", "verdict": "verdict",
@@ -81,7 +83,8 @@ WORDS = {
         "orders": "cgsolve còn chấp nhận mọi thứ tự khác cho cùng một hình (hoặc do các khoá bằng nhau); "
                   "Moodle chỉ chấp nhận thứ tự trong lời giải.",
         "reading": "cgsolve chấp nhận cả hai cách hiểu một mặt nhìn theo cạnh (nhìn thấy theo V·N ≥ 0 của "
-                   "bài giảng, khuất theo kiểm tra chặt); danh sách lựa chọn chỉ chấp nhận cách hiểu của bài giảng.",
+                   "bài giảng, khuất theo kiểm tra chặt V·N > 0); tập các mặt ở đây chỉ chấp nhận cách hiểu của bài giảng.",
+        "readings": "Khi hai cách hiểu bài giảng đều đúng, mỗi lựa chọn đúng đều được trọn điểm.",
         "undefined": "Các ý có đáp số không xác định không được hỏi ở đây (xem lời giải).",
         "credit": "Điểm từng phần không có trong danh sách điểm của Moodle được làm tròn xuống.",
         "none_choice": "không có", "verdict": "kết luận",
@@ -193,7 +196,7 @@ class Answers:
             if score > 0:
                 if 0 < score < 1:
                     out.note("digits")
-                alts.append(Alt(text, self._fraction(score, out), feedback, "0"))
+                alts.append(Alt(text, self.fraction(score, out), feedback, "0"))
         alts += self._wrong_rules(part, kind, index, target, tol, floats, out)
         return _first_match_order(alts)
 
@@ -204,7 +207,7 @@ class Answers:
         shown = [text if i == index else _plain(_decimal(c)) for i, c in enumerate(comps)]
         return "(" + "; ".join(shown) + ")"
 
-    def _fraction(self, score: float, out: Exported) -> float:
+    def fraction(self, score: float, out: Exported) -> float:
         percent = on_grade_list(score * 100)
         if abs(percent - score * 100) > 1e-4:
             out.note("credit")
@@ -232,7 +235,7 @@ class Answers:
             typed = "(" + "; ".join(number_text(c) for c in comps) + ")" if index is not None else number_text(w)
             score, feedback = self.grade(part, typed)
             if score < 1:
-                alts.append(Alt(number_text(w), self._fraction(score, out), feedback,
+                alts.append(Alt(number_text(w), self.fraction(score, out), feedback,
                                 number_text(self.tolerance(w))))
         return alts
 
@@ -296,19 +299,37 @@ def _face_blank(part: str, expected: list, problem, lang: str, out: Exported) ->
     return Blank("MULTIRESPONSE", alts, part)
 
 
-def _status_blank(part: str, value: str, lang: str, problem, out: Exported) -> Blank:
-    """The four verdicts in the lecture's words; right are those the grader's words accept."""
-    accepted = _STATUS_WORDS.get(value, {value})
-    if any(r.concerns(part) and r.applies_to(problem) for r in getattr(topic_module(problem.topic), "READINGS", ())) \
-            and value == "edge_on":
-        out.note("reading")
-    alts = [Alt(word, 100.0 if word in accepted else 0.0) for word in STATUS_CHOICES[lang]]
-    return Blank("MULTICHOICE", alts, part)
+def _graded_choices(part: str, words, answers: "Answers", out: Exported) -> list[Alt]:
+    """Each choice with the credit and feedback the grader gives it as an answer (a face seen
+    edge-on is right as "visible" by the slides and as "hidden" by the strict reading)."""
+    alts = []
+    for word in words:
+        score, feedback = answers.grade(part, word)
+        alts.append(Alt(word, answers.fraction(score, out), feedback if score < 1 else ""))
+    if sum(a.fraction == 100 for a in alts) > 1:
+        out.note("readings")
+    return alts
 
 
-def _label_blank(part: str, value: str, problem) -> Blank:
-    names = sorted(_labels(problem, (value,)))
-    return Blank("MULTICHOICE", [Alt(n, 100.0 if n.lower() == str(value).lower() else 0.0) for n in names], part)
+def _status_blank(part: str, lang: str, answers: "Answers", out: Exported) -> Blank:
+    """The four verdicts in the lecture's words."""
+    return Blank("MULTICHOICE", _graded_choices(part, STATUS_CHOICES[lang], answers, out), part)
+
+
+def _label_blank(part: str, value: str, problem, answers: "Answers", out: Exported) -> Blank:
+    """The surfaces (and the background) an answer may name."""
+    return Blank("MULTICHOICE", _graded_choices(part, sorted(_labels(problem, (value,))), answers, out), part)
+
+
+def _other_sets(grader: Grader, problem, part: str, value) -> bool:
+    """Does an accepted reading of the lecture give this face set another value? (Moodle's
+    choice list holds one right set.)"""
+    for r in getattr(topic_module(problem.topic), "READINGS", ()):
+        if r.concerns(part) and r.applies_to(problem):
+            other = grader.solution(problem, mistake=tuple(r.conventions.items())).answers.get(part)
+            if other is not None and sorted(other) != sorted(value):
+                return True
+    return False
 
 
 def _cell_blank(part: str, cell, answers: Answers, out: Exported) -> Blank:
@@ -344,11 +365,13 @@ def _blanks_for(part, kind, value, answers: Answers, problem, lang, out: Exporte
             out.note("normal")
         return [Blank("NUMERICAL", answers.numeric(part, kind, value, i, out), part) for i in range(len(value))]
     if kind == "faces":
+        if _other_sets(answers.grader, problem, part, value):
+            out.note("reading")
         return [_face_blank(part, list(value), problem, lang, out)]
     if kind == "status":
-        return [_status_blank(part, value, lang, problem, out)]
+        return [_status_blank(part, lang, answers, out)]
     if kind == "label":
-        return [_label_blank(part, value, problem)]
+        return [_label_blank(part, value, problem, answers, out)]
     if kind == "order":
         return [Blank("MULTICHOICE", [Alt(name, 100.0 if name == right else 0.0) for name in value], part)
                 for right in value]
@@ -447,10 +470,18 @@ def _esc(text: str) -> str:
 
 # --- questions ------------------------------------------------------------------------------
 
+_NOT_XML = re.compile("[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
+
+
+def xml_text(text: str) -> str:
+    """Text XML 1.0 can hold: a control character from a problem file becomes U+FFFD."""
+    return _NOT_XML.sub("\ufffd", text)
+
+
 def _sub(parent, tag: str, text=None, **attrs):
     el = ET.SubElement(parent, tag, attrs)
     if text is not None:
-        el.text = str(text)
+        el.text = xml_text(str(text))
     return el
 
 
@@ -491,7 +522,7 @@ def question(grader: Grader, problem, lang: str) -> ET.Element:
         if kind == "order" and _has_other_orders(grader, problem, part, grader.solution(problem).answers[part]):
             out.note("orders")
     if any(k in NUMERIC_KINDS + VECTOR_KINDS or k == "table" for k in kinds):
-        out.notes.insert(0, "decimal")
+        statement += f"<p><em>{no_blanks(_esc(WORDS[lang]['decimal']))}</em></p>"   # Moodle reads 2.5, not 2,5
     q = ET.Element("question", type=qtype)
     name = _sub(q, "name")
     _sub(name, "text", f"{problem.id} — {problem.title[lang]}")
