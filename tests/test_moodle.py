@@ -433,3 +433,25 @@ def test_any_title_and_face_name_stay_text(title, face):
     blanks = parse_cloze(text)
     assert len(blanks) == 3 * 8 + 4
     assert face.strip() in {a.answer for a in blanks[-4].alts}
+
+
+# --- [grading] settings ----------------------------------------------------------------------
+
+_LAMBERT = (ROOT / "problems/lambert-abc.toml").read_text(encoding="utf-8")
+
+
+def test_points_become_the_default_grade_and_the_blank_weights():
+    problem = parse_problem(_LAMBERT + '\n[grading]\npoints = { N = 3, I = 2 }\n')
+    problem = dataclasses.replace(problem, ask=("N", "I"))
+    q = question(Grader("en"), problem, "en")
+    assert float(q.find("defaultgrade").text) == 5
+    blanks = parse_cloze(q.find("questiontext/text").text)
+    assert [b.weight for b in blanks] == [1, 1, 1, 2]     # N's 3 points over its 3 components
+
+
+def test_a_part_asked_in_exact_form_takes_its_decimal_in_full():
+    problem = parse_problem(_LAMBERT + '\n[grading]\nform = { I = "exact" }\n')
+    q = question(Grader("en"), dataclasses.replace(problem, ask=("I",)), "en")
+    alts = _numerical_alts(q)
+    assert numerical_grade(alts, 2.10355)[0] == 1.0 and numerical_grade(alts, 2.10)[0] == 1.0
+    assert "exact form" in q.find("generalfeedback/text").text

@@ -11,6 +11,7 @@ forward, any positive multiple of a normal …) is said in the question's feedba
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 import xml.etree.ElementTree as ET
@@ -62,6 +63,8 @@ WORDS = {
                    "hidden by the strict test V·N > 0); a set of faces here accepts only the slides' reading.",
         "readings": "Where two readings of the lecture are both right, each right choice gets full credit.",
         "undefined": "Parts whose answer is undefined are not asked here (see the worked solution).",
+        "exact": "cgsolve asks some parts in exact form (√2/4); Moodle reads decimals only, so a right "
+                 "decimal gets full credit here.",
         "credit": "A partial credit that is not on Moodle's grade list is rounded down to it.",
         "none_choice": "none", "verdict": "verdict",
     },
@@ -86,6 +89,8 @@ WORDS = {
                    "bài giảng, khuất theo kiểm tra chặt V·N > 0); tập các mặt ở đây chỉ chấp nhận cách hiểu của bài giảng.",
         "readings": "Khi hai cách hiểu bài giảng đều đúng, mỗi lựa chọn đúng đều được trọn điểm.",
         "undefined": "Các ý có đáp số không xác định không được hỏi ở đây (xem lời giải).",
+        "exact": "cgsolve yêu cầu một số ý viết ở dạng chính xác (√2/4); Moodle chỉ đọc số thập phân, nên "
+                 "một số thập phân đúng được trọn điểm ở đây.",
         "credit": "Điểm từng phần không có trong danh sách điểm của Moodle được làm tròn xuống.",
         "none_choice": "không có", "verdict": "kết luận",
     },
@@ -170,7 +175,10 @@ class Answers:
 
     def __init__(self, grader: Grader, problem, lang: str):
         self.grader, self.problem, self.lang = grader, problem, lang
-        self.cfg = GradingConfig.of(problem)
+        declared = GradingConfig.of(problem)
+        self.exact_form = declared.exact_parts
+        # Moodle reads decimals only: a part asked in exact form is graded on its decimal value
+        self.cfg = dataclasses.replace(declared, exact_parts=frozenset())
         self.exact = grader.solution(problem)
 
     def tolerance(self, value: float, scale: float | None = None) -> float:
@@ -183,6 +191,8 @@ class Answers:
 
     def numeric(self, part: str, kind: str, value, index: int | None, out: Exported) -> list[Alt]:
         """Answers of the field for ``part`` (component ``index`` of a vector, else the number)."""
+        if part in self.exact_form:
+            out.note("exact")
         comps = value if index is not None else (value,)
         floats = [float(c) for c in comps]
         target = floats[index or 0]
