@@ -117,14 +117,13 @@ class Blank:
     kind: str
     alts: list
     part: str
-    weight: Fraction = Fraction(1)
 
 
 @dataclass
 class Exported:
     """What one problem contributes: its answer fields (by part, in solution order) and the notes
     on what Moodle grades differently."""
-    fields: list = field(default_factory=list)     # (part, kind, [Blank], layout) in order
+    fields: list = field(default_factory=list)     # (part, kind, [Blank]) in solution order
     notes: list = field(default_factory=list)
 
     def note(self, key: str) -> None:
@@ -145,7 +144,7 @@ def _decimal(value) -> Decimal:
 
 def _plain(d: Decimal) -> str:
     text = format(d, "f")
-    return "0" if text in ("-0", "-0." + "0" * (len(text) - 3)) and d == 0 else text
+    return text[1:] if d == 0 and text.startswith("-") else text      # −0.00 is written 0.00
 
 
 def number_text(x: float) -> str:
@@ -244,9 +243,10 @@ class Answers:
             # the whole wrong value is graded, so that the grader names the rule
             typed = "(" + "; ".join(number_text(c) for c in comps) + ")" if index is not None else number_text(w)
             score, feedback = self.grade(part, typed)
-            if score < 1:
+            if score < 1:   # matched as the grader matches a wrong rule's value: within its tolerance
+                wrong_scale = (math.sqrt(sum(c * c for c in comps)) or 1.0) if index is not None else None
                 alts.append(Alt(number_text(w), self.fraction(score, out), feedback,
-                                number_text(self.tolerance(w))))
+                                number_text(self.tolerance(w, wrong_scale))))
         return alts
 
 
