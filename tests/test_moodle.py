@@ -455,3 +455,13 @@ def test_a_part_asked_in_exact_form_takes_its_decimal_in_full():
     alts = _numerical_alts(q)
     assert numerical_grade(alts, 2.10355)[0] == 1.0 and numerical_grade(alts, 2.10)[0] == 1.0
     assert "exact form" in q.find("generalfeedback/text").text
+
+
+def test_vietnamese_questions_name_every_part_in_vietnamese():
+    q = question(Grader("vi"), _load("backface-pyramid-p555"), "vi")
+    text = q.find("questiontext/text").text
+    labels = [p.split(" = ")[0] for p in lxml_html.fromstring(f"<div>{text}</div>").xpath("//p/text()") if " = " in p]
+    assert "Các mặt suy biến" in text
+    for english in ("degenerate", "faces", "verdict", "visible", "hidden", "VdotN", "status"):
+        assert english not in text, english
+    assert labels

@@ -95,6 +95,7 @@ WORDS = {
         "none_choice": "không có", "verdict": "kết luận",
     },
 }
+_VERDICT_KEYS = ("visible", "hidden", "edge_on", "degenerate")
 STATUS_CHOICES = {"en": ("visible", "hidden", "edge-on", "degenerate"),
                   "vi": ("nhìn thấy", "khuất", "nhìn theo cạnh", "suy biến")}
 
@@ -280,6 +281,9 @@ def part_name(problem, part: str, kind: str, lang: str) -> str:
     words = layout._word_label(part, lang)
     if words:
         return no_blanks(_esc(words))
+    if kind == "faces" and part in _VERDICT_KEYS:      # a set of faces named by its verdict
+        word = STATUS_CHOICES[lang][_VERDICT_KEYS.index(part)]
+        return no_blanks(_esc(f"Các mặt {word}" if lang == "vi" else f"The {word} faces"))
     n_lights = len(problem.given.get("lights") or ()) or 1
     symbol = layout.part_label(problem, part, n_lights)
     if symbol == part and part.count(".") >= 2:      # faces.<F>.<what>: what, of the named item
