@@ -465,3 +465,24 @@ def test_vietnamese_questions_name_every_part_in_vietnamese():
     for english in ("degenerate", "faces", "verdict", "visible", "hidden", "VdotN", "status"):
         assert english not in text, english
     assert labels
+
+
+@pytest.mark.parametrize("lang", ["vi", "en"])
+def test_every_bundled_problem_exports_a_valid_question(lang):
+    """Originals of every topic (variants of the depth buffer and depth sort come with another
+    issue): well-formed, one blank per field, every choice list with a full-credit answer and
+    the positive credits of a set adding up to 100 %."""
+    grader = Grader(lang)
+    for path in sorted((ROOT / "problems").glob("*.toml")):
+        problem = load_problem(path)
+        q = lxml_etree.fromstring(to_xml(question(grader, problem, lang)))
+        fields = export_fields(grader, problem, lang).fields
+        assert q.get("type") == "cloze", path.name
+        blanks = parse_cloze(q.find("questiontext/text").text)
+        assert len(blanks) == sum(len(f[2]) for f in fields), path.name
+        for b in blanks:
+            assert all(_on_list(a.fraction * 100) for a in b.alts), (path.name, b)
+            if b.qtype == "MULTIRESPONSE":
+                assert sum(a.fraction for a in b.alts if a.fraction > 0) == pytest.approx(1, abs=1e-4)
+            else:
+                assert any(a.fraction == 1.0 for a in b.alts), (path.name, b)
