@@ -486,3 +486,14 @@ def test_every_bundled_problem_exports_a_valid_question(lang):
                 assert sum(a.fraction for a in b.alts if a.fraction > 0) == pytest.approx(1, abs=1e-4)
             else:
                 assert any(a.fraction == 1.0 for a in b.alts), (path.name, b)
+
+
+def test_buffer_cells_take_every_word_the_grader_takes():
+    """Squares P = [0, 2]² and Q = [1, 3]²: pixels (3, 0) and (0, 3) are covered by neither, so
+    their depth stays max (∞) and their frame shows the background."""
+    problem = dataclasses.replace(_load("zbuffer-two-rectangles"), ask=("depth", "frame"))
+    blanks = parse_cloze(question(Grader("en"), problem, "en").find("questiontext/text").text)
+    names = [{a.answer for a in b.alts} for b in blanks if b.qtype == "SHORTANSWER"]
+    assert sum({"max", "∞", "inf"} <= n for n in names) == 2
+    assert sum(n == {"background"} for n in names) == 2
+    assert len(blanks) == 2 * 16

@@ -24,7 +24,12 @@ import sympy as sp
 
 from ..derivation import Undefined
 from ..errors import SolverError
-from ..grading.grade import Grader, GradingConfig, _labels, part_kind
+from ..grading.grade import Grader, GradingConfig, part_kind
+try:    # the grader's own names and cell comparison (grading/kinds.py after the kinds rework)
+    from ..grading.kinds import INF_WORDS, cell_equal, kind_of, labels as answer_names
+except ImportError:
+    from ..grading.grade import _INF_WORDS as INF_WORDS, _cell_equal as cell_equal, _labels as answer_names
+    kind_of = None
 from ..grading.misconceptions import mistakes_for
 from ..report import layout
 from ..report.build import build
@@ -264,8 +269,10 @@ def _first_match_order(alts: list[Alt]) -> list[Alt]:
 
 # --- fields per answer kind ---------------------------------------------------------------
 
-def _kind(part: str, value) -> str:
+def _kind(problem, part: str, value) -> str:
     """The answer kind the grader reads this part as (declared by the topic)."""
+    if kind_of is not None:
+        return kind_of(problem, part)[0].kind.value
     return part_kind(part, value)
 
 
@@ -332,7 +339,7 @@ def _status_blank(part: str, lang: str, answers: "Answers", out: Exported) -> Bl
 
 def _label_blank(part: str, value: str, problem, answers: "Answers", out: Exported) -> Blank:
     """The surfaces (and the background) an answer may name."""
-    return Blank("MULTICHOICE", _graded_choices(part, sorted(_labels(problem, (value,))), answers, out), part)
+    return Blank("MULTICHOICE", _graded_choices(part, sorted(answer_names(problem, (value,))), answers, out), part)
 
 
 def _other_sets(grader: Grader, problem, part: str, value) -> bool:
@@ -346,9 +353,13 @@ def _other_sets(grader: Grader, problem, part: str, value) -> bool:
     return False
 
 
-def _cell_blank(part: str, cell, answers: Answers, out: Exported) -> Blank:
+def _cell_blank(part: str, cell, answers: Answers, problem) -> Blank:
+    """A cell of a depth or frame buffer: a number within the tolerance, or a name with every
+    word the grader takes for it ("max", "∞" …)."""
     if isinstance(cell, str):
-        return Blank("SHORTANSWER", [Alt(cell, 100.0)], part)
+        words = [cell] + sorted((INF_WORDS | set(answer_names(problem, ()))) - {cell})
+        right = [w for w in words if cell_equal(w, cell, answers.cfg.tolerance)]
+        return Blank("SHORTANSWER", [Alt(w, 100.0) for w in right], part)
     tol = answers.tolerance(float(cell))
     return Blank("NUMERICAL", [Alt(number_text(float(cell)), 100.0, "", number_text(tol))], part)
 
@@ -360,8 +371,8 @@ def export_fields(grader: Grader, problem, lang: str) -> Exported:
     values = answers.exact.answers
     for part in problem.wanted_parts():
         value = values.get(part)
-        kind = _kind(part, value)
-        if value is None or kind == "unsupported":
+        kind = _kind(problem, part, value)
+        if value is None or kind in ("unsupported", "record"):
             continue            # a record (tests, splits): shown in the solution, not graded
         if isinstance(value, Undefined):
             out.note("undefined")
@@ -390,7 +401,7 @@ def _blanks_for(part, kind, value, answers: Answers, problem, lang, out: Exporte
         return [Blank("MULTICHOICE", [Alt(name, 100.0 if name == right else 0.0) for name in value], part)
                 for right in value]
     if kind == "table":
-        return [_cell_blank(part, cell, answers, out) for row in value for cell in row]
+        return [_cell_blank(part, cell, answers, problem) for row in value for cell in row]
     raise SolverError(f"{problem.id}: {part}: no Moodle field for an answer of kind {kind}")
 
 
