@@ -283,8 +283,9 @@ def part_name(problem, part: str, kind: str, lang: str) -> str:
     table = getattr(topic_module(problem.topic), "ANSWER_PARTS", None)
     find = getattr(declared_parts, "find_part", None)
     declared = find(table, part) if table and find else None
-    if declared is not None:
-        return no_blanks(_esc(declared.name(part, lang)))
+    if declared is not None:   # it starts the line: sentence case ("các mặt khuất" → "Các mặt khuất")
+        name = declared.name(part, lang)
+        return no_blanks(_esc(name[:1].upper() + name[1:]))
     words = layout._word_label(part, lang)
     if words:
         return no_blanks(_esc(words))
