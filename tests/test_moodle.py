@@ -402,6 +402,16 @@ def test_undefined_answers_are_not_asked_and_the_feedback_says_so():
     right = [float(next(a.answer for a in b.alts if a.fraction == 1.0)) for b in blanks]
     assert right == pytest.approx([0, math.sqrt(14), 1, 2, 3, 0, 0, 0, 0], abs=1e-12)
     assert "undefined are not asked" in q.find("generalfeedback/text").text
+    assert "without the ° sign" not in q.find("questiontext/text").text      # θ is not asked
+
+
+def test_an_angle_is_asked_in_degrees_without_the_sign():
+    q = question(Grader("vi"), _load("vectors-slides-operations"), "vi")
+    text = q.find("questiontext/text").text
+    assert "không kèm dấu °" in text and "dấu chấm thập phân" in text
+    # a = (1, 2, 2), b = (2, −1, 2): a·b = 4, |a| = |b| = 3, cos θ = 4/9, θ = arccos(4/9) ≈ 63.6122°
+    last = parse_cloze(text)[-1]
+    assert float(last.alts[0].answer) == pytest.approx(math.degrees(math.acos(4 / 9)), abs=1e-9)
 
 
 # --- hostile names, at random -----------------------------------------------------------------

@@ -32,7 +32,7 @@ except ImportError:
     kind_of = None
 from ..grading.misconceptions import mistakes_for
 from ..report import layout
-from ..report.build import build
+from ..report.build import BACKGROUND, build
 from ..solve import solve
 from ..topics import topic_module
 from .moodle_html import blocks_html, latex, no_blanks, solution_html
@@ -48,6 +48,7 @@ WORDS = {
     "en": {
         "notes": "How Moodle grades this question differently from cgsolve",
         "decimal": "Type numbers with a decimal point (2.5), not a comma.",
+        "degrees": "Give angles in degrees, as a number without the ° sign.",
         "ecf": "Each blank is graded on its own: the credit cgsolve gives an answer that follows "
                "correctly from your own earlier wrong value (error carried forward) is not given here.",
         "digits": "Moodle reads a number's value, not how many digits are written: an answer cgsolve "
@@ -76,6 +77,7 @@ WORDS = {
     "vi": {
         "notes": "Moodle chấm câu hỏi này khác cgsolve ở những điểm sau",
         "decimal": "Nhập số với dấu chấm thập phân (2.5), không dùng dấu phẩy.",
+        "degrees": "Ghi góc bằng độ, chỉ ghi số, không kèm dấu °.",
         "ecf": "Mỗi ô được chấm riêng: điểm mà cgsolve cho một đáp số suy ra đúng từ chính giá trị sai "
                "trước đó của bạn (sai số kéo theo) không được tính ở đây.",
         "digits": "Moodle đọc giá trị của số, không xét số chữ số đã viết: đáp số mà cgsolve cho nửa điểm "
@@ -358,7 +360,9 @@ def _cell_blank(part: str, cell, answers: Answers, problem) -> Blank:
     """A cell of a depth or frame buffer: a number within the tolerance, or a name with every
     word the grader takes for it ("max", "∞" …)."""
     if isinstance(cell, str):
-        words = [cell] + sorted((INF_WORDS | set(answer_names(problem, ()))) - {cell})
+        # the words the solution prints (+∞, nền) are candidates too: the grader decides
+        printed = {"+∞", *BACKGROUND.values()}
+        words = [cell] + sorted((INF_WORDS | printed | set(answer_names(problem, ()))) - {cell})
         right = [w for w in words if cell_equal(w, cell, answers.cfg.tolerance)]
         return Blank("SHORTANSWER", [Alt(w, 100.0) for w in right], part)
     tol = answers.tolerance(float(cell))
@@ -486,7 +490,7 @@ def _table_html(cells, value) -> str:
     for j, row in enumerate(value):
         rows.append(f"<tr><th>{y0 + j}</th>" + "".join(f"<td>{cells[k + i]}</td>" for i in range(len(row))) + "</tr>")
         k += len(row)
-    return f'<table class="generaltable">{head}{"".join(reversed(rows))}</table>'
+    return f'<table class="generaltable">{head}{"".join(rows)}</table>'
 
 
 def _esc(text: str) -> str:
@@ -549,6 +553,8 @@ def question(grader: Grader, problem, lang: str) -> ET.Element:
             out.note("orders")
     if any(k in NUMERIC_KINDS + VECTOR_KINDS or k == "table" for k in kinds):
         statement += f"<p><em>{no_blanks(_esc(WORDS[lang]['decimal']))}</em></p>"   # Moodle reads 2.5, not 2,5
+    if "angle" in kinds:      # Moodle's number field takes no ° (cgsolve reads "60°" as 60)
+        statement += f"<p><em>{no_blanks(_esc(WORDS[lang]['degrees']))}</em></p>"
     q = ET.Element("question", type=qtype)
     name = _sub(q, "name")
     _sub(name, "text", f"{problem.id} — {problem.title[lang]}")
