@@ -21,7 +21,7 @@ def _problem_files(paths: list[str]) -> list[Path]:
 
 def cmd_solve(args) -> int:
     from .problem import load_problem
-    from .report.jsonout import to_json
+    from .report.jsonout import to_json, write_json
     from .report.text import render_text
     from .solve import solve
 
@@ -35,7 +35,7 @@ def cmd_solve(args) -> int:
             solution = solve(load_problem(f), exact=not args.float)
             figure = _figure(solution.problem, args.figures) if args.figures else None
             if args.format == "json":
-                outputs.append({**to_json(solution, args.lang), **({"figure": figure} if figure else {})})
+                outputs.append({**to_json(solution, args.lang, lazy_steps=True), **({"figure": figure} if figure else {})})
             else:
                 sys.stdout.write(render_text(solution, args.lang, figure=figure) + "\n")
         except SolverError as err:
@@ -46,8 +46,7 @@ def cmd_solve(args) -> int:
             status = max(status, 1)
     if args.format == "json":
         doc = outputs[0] if len(outputs) == 1 and len(files) == 1 else outputs
-        json.dump(doc, sys.stdout, ensure_ascii=False, indent=2)
-        sys.stdout.write("\n")
+        write_json(doc, sys.stdout)
     return status
 
 

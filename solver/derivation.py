@@ -141,6 +141,7 @@ class Derivation:
         self.steps: dict[str, Step] = {}      # as recorded: plain floats in the float path
         self._live: dict[str, Any] = {}       # as computed: BoundedFloats keep their error bounds
         self.warnings: list[tuple[str, tuple]] = []
+        self._warned: set = set()             # the same warnings, for a membership test in O(1)
         # A topic may decide one step exactly without re-running the whole problem: given a
         # step name, ``exact_source`` computes it in an exact derivation and returns that
         # derivation (None: not offered for this step, the whole exact run decides it).
@@ -312,5 +313,12 @@ class Derivation:
                 self.warn(code, *params)
 
     def warn(self, code: str, *params) -> None:
-        if (code, params) not in self.warnings:
-            self.warnings.append((code, params))
+        key = (code, params)
+        try:
+            if key in self._warned:
+                return
+            self._warned.add(key)
+        except TypeError:                     # unhashable parameters: the list decides
+            if key in self.warnings:
+                return
+        self.warnings.append(key)

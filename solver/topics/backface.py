@@ -87,6 +87,8 @@ class _Backface:
         return 1 if s > 0 else (-1 if s < 0 else 0)
 
     def normal(self, F):
+        if self.d.has(f"faces.{F}.N"):      # asked again by every set part: no second inward check
+            return self.d.value(f"faces.{F}.N")
         N0 = self.listed_normal(F)
         if self.conv["orientation"] != "outward":
             if not isinstance(N0, Undefined):
@@ -114,6 +116,8 @@ class _Backface:
 
     # view and test ----------------------------------------------------------------
     def view(self, F):
+        if self.d.has(f"faces.{F}.V"):
+            return self.d.value(f"faces.{F}.V")
         v1 = self.verts(F)[0]
         to_eye = self.conv["view_vector"] == "to_eye"
         mistake = self.conv.get("mistake")
@@ -134,11 +138,15 @@ class _Backface:
                            params={"face": F, "v1": self.faces[F][0]})
 
     def vdotn(self, F):
+        if self.d.has(f"faces.{F}.VdotN"):
+            return self.d.value(f"faces.{F}.VdotN")
         V, N = self.view(F), self.normal(F)
         return self.d.step(f"faces.{F}.VdotN", "view_dot_normal", lambda: g.dot(V, N), inputs={"V": V, "N": N},
                            params={"face": F})
 
     def status(self, F):
+        if self.d.has(f"faces.{F}.status"):
+            return self.d.value(f"faces.{F}.status")
         vn = self.vdotn(F)
         sign = 1 if self.conv["view_vector"] == "to_eye" else -1
 
