@@ -64,7 +64,7 @@ def run_case(name: str) -> None:
     t0 = time.process_time()
     write = getattr(jsonout, "write_json", None)
     if write is not None:                          # what `cgsolve solve --format json` does
-        write(jsonout.to_json(solution, lazy_steps=True), sink)
+        write(jsonout.to_json(solution, for_writing=True), sink)
     else:                                          # before write_json existed (the baseline)
         json.dump(jsonout.to_json(solution), sink, ensure_ascii=False, indent=2)
     times["json"] = time.process_time() - t0

@@ -35,7 +35,7 @@ def cmd_solve(args) -> int:
             solution = solve(load_problem(f), exact=not args.float)
             figure = _figure(solution.problem, args.figures) if args.figures else None
             if args.format == "json":
-                outputs.append({**to_json(solution, args.lang, lazy_steps=True), **({"figure": figure} if figure else {})})
+                outputs.append({**to_json(solution, args.lang, for_writing=True), **({"figure": figure} if figure else {})})
             else:
                 sys.stdout.write(render_text(solution, args.lang, figure=figure) + "\n")
         except SolverError as err:

@@ -12,6 +12,8 @@ from pathlib import Path
 
 import pytest
 import sympy as sp
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 from support import UND, same
 import support
@@ -279,3 +281,19 @@ def test_mesh_asking_vertex_intensities_needs_no_shade_points():
     # A: n = (0, 0, 1), light 10 toward (0, 0, 1), kd = 1/2: I_A = (1/2)·10·1 = 5.
     s = solve(make_problem(MESH, extra='ask = ["vertex_I.A"]'))
     assert s.value("vertex_I.A") == 5
+
+
+_q = st.fractions(min_value=-4, max_value=4, max_denominator=12)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(_q, _q), min_size=3, max_size=3), st.tuples(_q, _q))
+def test_span_on_whole_numbers_is_the_span_on_sympy_numbers(tri, p):
+    # Scaling every coordinate by a common denominator changes no comparison: the span found on
+    # whole numbers (the fast path) is the one found on the sympy rationals themselves.
+    from solver.topics import _span
+    rat = lambda c: sp.Rational(c.numerator, c.denominator)  # noqa: E731
+    pts = tuple((rat(x), rat(y)) for x, y in tri)
+    q = (rat(p[0]), rat(p[1]))
+    assume(len(set(pts)) == 3)
+    assert _span.find_span(pts, q) == _span._find_span.__wrapped__(pts, q)

@@ -29,7 +29,7 @@ def _reference_steps(solution) -> list:
 def test_written_json_is_the_contract_document(path, exact):
     sol = solve(load_problem(path), exact=exact)
     out = io.StringIO()
-    write_json(to_json(sol, lazy_steps=True), out)
+    write_json(to_json(sol, for_writing=True), out)
     doc = json.loads(out.getvalue())
     assert doc["steps"] == json.loads(json.dumps(_reference_steps(sol)))
     assert doc["id"] == sol.problem.id and doc["exact"] is exact
@@ -49,7 +49,7 @@ def test_negative_zero_and_integer_leaves_are_not_merged():
 def test_several_documents_and_empty_lists_are_valid_json():
     sol = solve(load_problem(PROBLEMS[0]))
     out = io.StringIO()
-    write_json([to_json(sol, lazy_steps=True), to_json(sol)], out)
+    write_json([to_json(sol, for_writing=True), to_json(sol)], out)
     first, second = json.loads(out.getvalue())
     assert first == second
     out = io.StringIO()

@@ -44,10 +44,15 @@ def _leaves():
             leaf = json_leaf(x)
             return leaf, _COMPACT(leaf)
         if found is None:
+            if len(memo) >= _MEMO_SIZE:    # bounded: repeats are mostly near each other
+                memo.clear()
             leaf = json_leaf(x)
             found = memo[key] = (leaf, _COMPACT(leaf))
         return found
     return remembered
+
+
+_MEMO_SIZE = 4096
 
 
 def _typed(x):
@@ -59,16 +64,19 @@ def _typed(x):
     return (type(x), x)
 
 
-def to_json(solution: Solution, lang: str = "en", *, lazy_steps: bool = False) -> dict:
-    """The JSON document of a solution. ``lazy_steps``: "steps" is an iterator, made while
-    :func:`write_json` writes it (a big solution's steps are never all held as JSON)."""
+def to_json(solution: Solution, lang: str = "en", *, for_writing: bool = False) -> dict:
+    """The JSON document of a solution.
+
+    ``for_writing``: the document as :func:`write_json` takes it, lean for a big solution:
+    "steps" an iterator encoding each step as it is written, and each answer leaf held as
+    its encoded text (the same JSON once written; never all the steps' objects at once)."""
     p = solution.problem
     leaves = _leaves()
 
     def json_leaf(x):
         return leaves(x)[0]
     shown = [s for s in solution.steps if not s.internal]
-    if lazy_steps:
+    if for_writing:
         steps = (_encoded_step(s, leaves) for s in shown)
     else:
         steps = [{"name": s.name, "rule": s.rule,
@@ -81,8 +89,8 @@ def to_json(solution: Solution, lang: str = "en", *, lazy_steps: bool = False) -
         "topic": p.topic,
         "exact": solution.exact,
         "conventions": dict(p.conventions),
-        "answers": nest({k: json_leaf(v) for k, v in solution.answers.items()},
-                        lambda part: part_path(p, part)),
+        "answers": nest({k: (_Encoded(leaves(v)[1]) if for_writing else json_leaf(v))
+                         for k, v in solution.answers.items()}, lambda part: part_path(p, part)),
         "steps": steps,
         "warnings": [{"code": code, "message": warning_text(code, lang, params)}
                      for code, params in solution.warnings],
@@ -135,6 +143,9 @@ def _document(doc: dict, out, indent: str) -> None:
 
 def _answers(node, out, indent: str) -> None:
     """The answers' levels one per line, each leaf compact on its line."""
+    if isinstance(node, _Encoded):
+        out.write(node)
+        return
     if not isinstance(node, dict) or "value" in node:
         out.write(_COMPACT(node))
         return

@@ -15,8 +15,12 @@ so the float path takes the same span by construction.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import lru_cache
+
+import sympy as sp
 
 from .. import formulas
 
@@ -55,8 +59,35 @@ x_at = formulas.edge_x
 
 
 def find_span(pts, p: tuple) -> Span:
-    """The span of the scan line through p in polygon pts (2D, exact coordinates)."""
-    return _find_span(tuple(tuple(v) for v in pts), tuple(p))
+    """The span of the scan line through p in polygon pts (2D, exact coordinates).
+
+    Rational coordinates are first scaled to whole numbers by a common denominator (the
+    same picture, so the same span, decided in Python integers: many times faster than
+    sympy's numbers, and a problem may shade many points)."""
+    pts, p = tuple(tuple(v) for v in pts), tuple(p)
+    scaled = _whole((pts, p))
+    return _find_span(*scaled) if scaled is not None else _find_span(pts, p)
+
+
+def _whole(shape):
+    """``(pts, p)`` with every coordinate times the common denominator, as ints (None when
+    a coordinate is not rational)."""
+    pts, p = shape
+    coords = [c for v in pts for c in v] + list(p)
+    if not all(isinstance(c, (int, sp.Rational)) for c in coords):
+        return None
+    common = math.lcm(*(1 if isinstance(c, int) else int(c.q) for c in coords))
+
+    def whole(c):
+        return c * common if isinstance(c, int) else int(c.p) * (common // int(c.q))
+    return tuple(tuple(whole(c) for c in v) for v in pts), tuple(whole(c) for c in p)
+
+
+def _crossing_x(a, b, y):
+    """x where edge a–b meets the scan line y: exact (a Fraction for whole coordinates)."""
+    if isinstance(y, int) and all(isinstance(c, int) for c in (*a, *b)):
+        return Fraction(a[0] * (b[1] - a[1]) + (b[0] - a[0]) * (y - a[1]), b[1] - a[1])
+    return x_at(a, b, y)
 
 
 @lru_cache(maxsize=1024)
@@ -80,7 +111,7 @@ def _find_span(pts: tuple, p: tuple) -> Span:   # cached: re-runs of a problem a
             continue
         lo, hi = min(a[1], b[1]), max(a[1], b[1])
         if lo <= y <= hi:
-            x = x_at(a, b, y)
+            x = _crossing_x(a, b, y)
             crossings.append((x, End(u, w)))
             if lo <= y < hi and x < p[0]:
                 parity ^= 1          # half-open rule: a vertex on the line counts once
