@@ -5,16 +5,15 @@
 Each scene: N triangles with integer vertices, centres uniform in [0, 100]², sides up to
 about 16, each vertex at its own depth (so every triangle is tilted), depths in [0, 100]
 (seeded, the same scene every run). Prints per N the float-path and exact solve times of
-all parts (best and median of 3 runs, sympy's cache cleared before each: the machine is
-shared, the best run is the code's cost), the number of steps and splits, and whether the
-two paths gave the same draw order. The issue's target: 200 triangles in under 1 s on the
+all parts (best of 3 runs, sympy's cache cleared before each; CPU seconds, the code's own
+cost on a shared machine, and wall seconds), the number of steps and splits, and whether
+the two paths gave the same draw order and constraints. The issue's target: 200 triangles in under 1 s on the
 float path.
 """
 
 from __future__ import annotations
 
 import random
-import statistics
 import sys
 import time
 from pathlib import Path
@@ -51,26 +50,29 @@ def scene_problem(tris: dict):
 
 
 def timed(fn, repeat: int = 3):
-    """(best, median) wall time of ``fn`` and its last result."""
-    times = []
+    """(best CPU seconds, best wall seconds) of ``fn`` over ``repeat`` runs, and its result.
+    CPU time (time.process_time) is the code's own cost on a shared machine; wall time
+    grows with the machine's load."""
+    cpu, wall = [], []
     for _ in range(repeat):
         clear_cache()
-        t0 = time.perf_counter()
+        c0, w0 = time.process_time(), time.perf_counter()
         out = fn()
-        times.append(time.perf_counter() - t0)
-    return min(times), statistics.median(times), out
+        cpu.append(time.process_time() - c0)
+        wall.append(time.perf_counter() - w0)
+    return min(cpu), min(wall), out
 
 
 def main(sizes) -> None:
-    print(f"{'N':>5} {'float best s':>13} {'float med s':>12} {'exact best s':>13} {'exact med s':>12} "
+    print(f"{'N':>5} {'float cpu s':>12} {'float wall s':>13} {'exact cpu s':>12} {'exact wall s':>13} "
           f"{'steps':>7} {'splits':>7} {'same order':>11}")
     for n in sizes:
         problem = scene_problem(tilted_triangles(n))
-        fb, fm, fl = timed(lambda: solve(problem, exact=False))
-        eb, em, ex = timed(lambda: solve(problem))
+        fc, fw, fl = timed(lambda: solve(problem, exact=False))
+        ec, ew, ex = timed(lambda: solve(problem))
         splits = fl.value("splits")
         same = fl.value("draw_order") == ex.value("draw_order") and fl.value("acceptable") == ex.value("acceptable")
-        print(f"{n:5d} {fb:13.3f} {fm:12.3f} {eb:13.3f} {em:12.3f} {len(fl.steps):7d} "
+        print(f"{n:5d} {fc:12.3f} {fw:13.3f} {ec:12.3f} {ew:13.3f} {len(fl.steps):7d} "
               f"{len(splits) if isinstance(splits, list) else '-':>7} {str(same):>11}")
 
 
