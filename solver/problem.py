@@ -9,6 +9,7 @@ go through the safe parser (:mod:`solver.expr`).
 from __future__ import annotations
 
 import fnmatch
+import re
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -34,6 +35,7 @@ class Problem:
     ask: tuple[str, ...] = ()
     path: str = "<string>"
     raw: Mapping[str, Any] = field(default_factory=dict, repr=False, compare=False)
+    statement: Mapping[str, str] | None = None   # the file's own wording of the question
 
     def parts(self) -> list[str]:
         """Every answer part of this problem, in the order a solution gives them."""
@@ -54,6 +56,30 @@ def select_parts(parts: list[str], ask) -> list[str]:
 
 def _matches(part: str, pattern: str) -> bool:
     return part == pattern or part.startswith(pattern + ".") or fnmatch.fnmatchcase(part, pattern)
+
+
+MAX_ID_LENGTH = 120
+# An id names output files (variants write OUT/<id>@<seed>.toml, figures DIR/<id>.png):
+# a plain file-name-safe token, never a path; "ID@SEED" is a variant's id.
+_SAFE_ID = re.compile(r"[A-Za-z0-9_-][A-Za-z0-9_.-]*(@[0-9]+)?")
+
+
+def is_safe_id(pid: str) -> bool:
+    """A problem id usable as a file name anywhere: no separator, no '..', no leading dot.
+
+    >>> is_safe_id("lambert-abc"), is_safe_id("lambert-abc@17"), is_safe_id("../../x"), is_safe_id("/etc/x")
+    (True, True, False, False)
+    """
+    return len(pid) <= MAX_ID_LENGTH and _SAFE_ID.fullmatch(pid) is not None
+
+
+def child_path(folder: str | Path, name: str) -> Path:
+    """``folder/name``, refusing any name that would leave ``folder`` (a second guard after the id check)."""
+    base = Path(folder)
+    path = base / name
+    if Path(name).name != name or name in ("", ".", "..") or not path.resolve().is_relative_to(base.resolve()):
+        raise ProblemError(str(folder), "id", f"{name!r} would be written outside the folder")
+    return path
 
 
 def _exact_float(text: str) -> sp.Rational:
@@ -194,6 +220,9 @@ def parse_problem(text: str, file: str = "<string>") -> Problem:
         raise ProblemError(file, "", f"bad TOML: {err}") from None
     top = Fields(file, "", raw)
     pid = top.string("id")
+    if not is_safe_id(pid):
+        top.fail("id", f"{pid[:80]!r}: must be letters, digits, '-', '_' or '.' (not starting with '.'), "
+                       f"at most {MAX_ID_LENGTH} characters; a variant adds @SEED")
     topic = top.string("topic")
     if topic not in TOPICS:
         top.fail("topic", f"unknown topic {topic!r}; expected one of {', '.join(TOPICS)}")
@@ -205,7 +234,8 @@ def parse_problem(text: str, file: str = "<string>") -> Problem:
     module = topic_module(topic)
     given = module.read_given(top.sub("given"))
     conventions = _conventions(top, topic)
-    problem = Problem(pid, topic, title, given, conventions, top.string("source", ""), tuple(ask), file, raw)
+    problem = Problem(pid, topic, title, given, conventions, top.string("source", ""), tuple(ask), file, raw,
+                      _statement(top))
     parts = module.parts(problem)
     if hasattr(module, "require"):          # inputs needed only by some parts: by the asked ones
         module.require(problem, select_parts(parts, ask) if ask else parts, top.sub("given").fail)
@@ -213,6 +243,14 @@ def parse_problem(text: str, file: str = "<string>") -> Problem:
         if not select_parts(parts, [a]):
             top.fail("ask", f"unknown part {a!r}; this problem has: {', '.join(parts)}")
     return problem
+
+
+def _statement(top: Fields) -> dict[str, str] | None:
+    """The optional ``statement = { vi = "…", en = "…" }`` that replaces the generated one."""
+    if not top.has("statement"):
+        return None
+    t = top.sub("statement")
+    return {lang: t.string(lang) for lang in ("vi", "en")}
 
 
 def _title(top: Fields) -> dict[str, str]:
