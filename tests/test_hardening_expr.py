@@ -109,3 +109,53 @@ def test_power_bomb_in_a_problem_file_is_refused_at_load_quickly():
             make_problem({"normal": [0, 0, 1], "kd": "((1+10^-300)^4)^10000*10^13",
                           "lights": [{"intensity": 1, "direction": [0, 0, 1]}]})
     assert cold_seconds(load) < 0.3          # was 17 s, paid by grade on every run
+
+
+def test_a_long_face_name_answer_costs_linear_time():
+    from pathlib import Path
+    from solver import load_problem
+    from solver.grading import Grader
+    problem = load_problem(Path(__file__).parent.parent / "problems" / "backface-pyramid-p555.toml")
+    grader = Grader("en")
+    grader.grade(problem, {"visible": "AED"})           # the solution itself is not what is timed
+
+    def grade(n):
+        return lambda: grader.grade(problem, {"visible": "ABCDE" * (n // 5)})
+    # one 2,000-letter name: 110 ms with the quadratic rotation check
+    assert cold_seconds(grade(2000)) < 0.03
+    assert grader.grade(problem, {"visible": "ABCDE" * 400})["visible"].verdict == "invalid"
+    # a rotation or reversal of a real face still names it: AED = EDA = DEA
+    assert grader.grade(problem, {"visible": "EDA, CDE, ABE"})["visible"].verdict == "correct"
+
+
+# --- the float reading and the exact reading agree on what an answer is ------------------------
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+ATOMS = st.sampled_from(["0", "1", "2", "3", "0.1", "0,5", "2.1036", "1e-10", "10^-300", "10^300", "sqrt(2)",
+                         "sqrt(3)", "sqrt(6)", "pi", "e", "cos(pi/2)", "sin(pi)", "tan(pi/4)", "sind(30)", "1/3"])
+
+
+def _combine(parts):
+    a, op, b = parts
+    return f"({a}){op}({b})"
+
+
+EXPRESSIONS = st.recursive(ATOMS, lambda inner: st.tuples(inner, st.sampled_from(["+", "-", "*", "/", "^"]), inner)
+                           .map(_combine), max_leaves=6)
+
+
+@settings(max_examples=300, deadline=None)
+@given(EXPRESSIONS)
+def test_float_and_exact_readings_agree(text):
+    try:
+        exact = parse(text)
+    except ExpressionError:
+        exact = None
+    try:
+        quick = evaluate(text).value
+    except ExpressionError:
+        quick = None
+    assert (exact is None) == (quick is None), (text, exact, quick)
+    if exact is not None:
+        assert quick == pytest.approx(to_float(exact), rel=1e-9, abs=1e-300), text
