@@ -8,7 +8,8 @@ Cases (each measured in a fresh process, so its peak resident memory is its own)
             (written as `cgsolve solve --format json` writes it, to a stream that counts it);
   gouraud   the seed rectangle's intensities at 100,000 points to shade (a 400 × 250 grid
             inside the unit square): load, exact solve, JSON.
-Prints per stage the CPU seconds of the process (time.process_time: on a shared machine the
+Both are larger than a problem file may be (300,000 characters, 128 faces, 64 points to
+shade: README "Limits"): the bench lifts those limits in its own process. Prints per stage the CPU seconds of the process (time.process_time: on a shared machine the
 code's own cost; wall time is longer under load), the JSON size and the peak resident set
 size (ru_maxrss) of the process.
 """
@@ -52,6 +53,12 @@ def run_case(name: str) -> None:
     """In this process: time each stage, then print one JSON line."""
     from solver import parse_problem, solve
     from solver.report import jsonout
+    import solver.problem
+    # Problem files are limited in size and entry counts at load (README, Limits); these cases
+    # are bigger on purpose (what a mesh built in Python costs): lift the limits in this process.
+    solver.problem.MAX_FILE_CHARS = max(getattr(solver.problem, "MAX_FILE_CHARS", 0), 10 ** 8)
+    for limits in getattr(solver.problem, "SIZE_LIMITS", {}).values():    # entry counts too
+        limits.clear()
     text = {"backface": backface_text, "gouraud": gouraud_text}[name]()
     times = {}
     t0 = time.process_time()
