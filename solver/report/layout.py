@@ -526,7 +526,7 @@ def _answers_default(solution, lang):
     return out
 
 
-_UNITS = {("vectors", "angle_deg"): "°"}
+_UNITS: dict = {}    # an angle's "°" comes with its value: θ = arccos(4/9) ≈ 63,61° (format.approx)
 
 
 def _answers_backface(solution, lang):

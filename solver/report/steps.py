@@ -54,7 +54,11 @@ def substitution(step: Step, lang: str) -> str | None:
     if rule in ("length", "normal_length", "light_distance", "light_direction_length", "vertex_sum_length"):
         return "√(" + " + ".join(fmt.exact(c * c, lang) for c in ins[0]) + ")"   # √(2 + 9 + 16)
     if rule.startswith("backface_test") and fmt.is_number(ins[0]):
-        return f"{fmt.exact(ins[0], lang)} {_sign_symbol(ins[0])} 0"
+        # the decision in one line: (V · N =) 14 > 0 ⇒ mặt AED nhìn thấy
+        vn = ins[0]
+        comparison = fmt.exact(vn, lang) + ("" if vn == 0 else f" {_sign_symbol(vn)} 0")
+        return rule_text("backface_decision", lang, {"vn": comparison, "face": step.params.get("face", ""),
+                                                      "status": status_text(step.value, lang)})
     template = RULES.get(rule, {}).get("subst")
     if template:
         values = {k: fmt.exact(v, lang) for k, v in step.inputs.items()}

@@ -39,6 +39,9 @@ RULES: dict[str, dict[str, str]] = {
                       "formula": "visible iff V · N < 0 (strict test)", "formula_vi": "nhìn thấy khi và chỉ khi V · N < 0 (kiểm tra chặt)"},
     "backface_test.from_eye.visible": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
                       "formula": "visible iff V · N ≤ 0", "formula_vi": "nhìn thấy khi và chỉ khi V · N ≤ 0"},
+    # the decision as one line after "V · N": 14 > 0 ⇒ mặt AED nhìn thấy
+    "backface_decision": {"en": "{vn} ⇒ face {face} is {status}", "vi": "{vn} ⇒ mặt {face} {status}",
+                          "formula": ""},
     "view_dot_normal": {"en": "V · N for face {face}", "vi": "Tích vô hướng V · N của mặt {face}",
                         "formula": "V · N = VₓNₓ + V_yN_y + V_zN_z"},
     "collect_faces": {"en": "Faces that are {which}", "vi": "Các mặt {which}", "formula": ""},

@@ -7,7 +7,7 @@ RULES = {
 STATUS = {
     "visible": {"en": "visible", "vi": "nhìn thấy"},
     "hidden": {"en": "hidden", "vi": "bị khuất"},
-    "edge_on": {"en": "edge-on", "vi": "nhìn thấy theo cạnh (V·N = 0)"},
+    "edge_on": {"en": "edge-on (parallel to the line of sight, V·N = 0)", "vi": "song song với tia nhìn (V·N = 0)"},
     "degenerate": {"en": "degenerate", "vi": "suy biến"},
 }
 

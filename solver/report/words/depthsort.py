@@ -9,18 +9,18 @@ def _listed(k: int, sep: str = " + ") -> str:
 
 RULES: dict[str, dict[str, str]] = {
     # per polygon ----------------------------------------------------------------
-    "ds_extents": {"en": "Polygon {poly}: vertices and extents", "vi": "Đa giác {poly}: các đỉnh và khoảng tọa độ",
+    "ds_extents": {"en": "Polygon {poly}: vertices and extents", "vi": "Đa giác {poly}: các đỉnh và khoảng toạ độ",
                    "formula": "x ∈ [x_min, x_max], y ∈ [y_min, y_max], z ∈ [z_min, z_max]"},
     "ds_key.average": {"en": "Depth key of {poly}: the average z of its vertices",
-                       "vi": "Khóa độ sâu của {poly}: z trung bình của các đỉnh",
+                       "vi": "Khoá độ sâu của {poly}: z trung bình của các đỉnh",
                        "formula": "key({poly}) = (z₁ + … + z_k)/k, k = {k}"},
     "ds_key.max": {"en": "Depth key of {poly}: the largest z of its vertices (Newell, Newell & Sancha)",
-                   "vi": "Khóa độ sâu của {poly}: z lớn nhất trong các đỉnh (Newell, Newell & Sancha)",
+                   "vi": "Khoá độ sâu của {poly}: z lớn nhất trong các đỉnh (Newell, Newell & Sancha)",
                    "formula": "key({poly}) = max(z₁, …, z_k), k = {k}"},
     "ds_sorted": {"en": "Sort the polygons by key, far to near (decreasing z): the initial list",
-                  "vi": "Sắp xếp các đa giác theo khóa, từ xa đến gần (z giảm dần): danh sách ban đầu",
+                  "vi": "Sắp xếp các đa giác theo khoá, từ xa đến gần (z giảm dần): danh sách ban đầu",
                   "formula": "key(S₁) ≥ key(S₂) ≥ … (equal keys keep the listed order)",
-                  "formula_vi": "key(S₁) ≥ key(S₂) ≥ … (khóa bằng nhau giữ thứ tự đã cho)"},
+                  "formula_vi": "key(S₁) ≥ key(S₂) ≥ … (khoá bằng nhau giữ thứ tự đã cho)"},
     "ds_plane": {"en": "Plane of {poly}: A·x + B·y + C·z + D = 0", "vi": "Mặt phẳng của {poly}: A·x + B·y + C·z + D = 0",
                  "formula": "(A, B, C) = (v₂ − v₁) × (v₃ − v₁), D = −(A·x₁ + B·y₁ + C·z₁), then scaled so that C ≥ 0",
                  "formula_vi": "(A, B, C) = (v₂ − v₁) × (v₃ − v₁), D = −(A·x₁ + B·y₁ + C·z₁), rồi nhân hệ số để C ≥ 0",
@@ -58,7 +58,7 @@ RULES: dict[str, dict[str, str]] = {
                  "formula_vi": "{P}′ và {Q}′ không có điểm trong chung (chỉ chạm nhau theo cạnh hoặc tại đỉnh được coi là rời nhau)",
                  "subst": "{P}′ = {0}, {Q}′ = {1}"},
     "ds_test3r": {"en": "Tests 1–5 all fail: {P} may hide {Q}. Can {Q} be drawn first? Test 3′: is {Q} wholly behind the plane of {P}?",
-                  "vi": "Cả năm kiểm tra đều không thỏa: {P} có thể che {Q}. Có thể vẽ {Q} trước không? Kiểm tra 3′: {Q} có nằm hoàn toàn phía sau mặt phẳng của {P} không?",
+                  "vi": "Cả năm kiểm tra đều không thoả: {P} có thể che {Q}. Có thể vẽ {Q} trước không? Kiểm tra 3′: {Q} có nằm hoàn toàn phía sau mặt phẳng của {P} không?",
                   "formula": "s ≥ 0 at every vertex of {Q}", "formula_vi": "s ≥ 0 tại mọi đỉnh của {Q}",
                   "subst": "s = {0}"},
     "ds_test4r": {"en": "Test 4′ for ({P}, {Q}): is {P} wholly in front of the plane of {Q}?",
@@ -86,7 +86,7 @@ RULES: dict[str, dict[str, str]] = {
     "ds_piece_near": {"en": "Piece {piece}: the part of {U} in front of the plane of {V} (s ≤ 0)",
                       "vi": "Mảnh {piece}: phần của {U} ở phía trước mặt phẳng của {V} (s ≤ 0)", "formula": ""},
     "ds_order": {"en": "The pieces take the place of {U} in the list (all marks are cleared)",
-                 "vi": "Các mảnh thay thế {U} trong danh sách (xóa mọi dấu)", "formula": ""},
+                 "vi": "Các mảnh thay thế {U} trong danh sách (xoá mọi dấu)", "formula": ""},
     "ds_draw": {"en": "{P} hides none of the polygons after it in the list: draw {P}. Drawn so far",
                 "vi": "{P} không che đa giác nào đứng sau nó trong danh sách: vẽ {P}. Đã vẽ", "formula": ""},
     # answers ----------------------------------------------------------------------
@@ -96,7 +96,7 @@ RULES: dict[str, dict[str, str]] = {
     "ds_draw_order": {"en": "Draw order, far to near (after the tests and any splits)",
                       "vi": "Thứ tự vẽ, từ xa đến gần (sau các kiểm tra và chia cắt)", "formula": ""},
     "ds_key_check": {"en": "Check: is the order by key alone a correct painting order?",
-                     "vi": "Kiểm tra lại: chỉ sắp xếp theo khóa có cho thứ tự vẽ đúng không?",
+                     "vi": "Kiểm tra lại: chỉ sắp xếp theo khoá có cho thứ tự vẽ đúng không?",
                      "formula": "wrong if, at a point inside both projections, a polygon drawn earlier is nearer (smaller z) than one drawn later",
                      "formula_vi": "sai nếu tại một điểm nằm trong cả hai hình chiếu, đa giác vẽ trước lại gần hơn (z nhỏ hơn) đa giác vẽ sau"},
     "ds_some_order_check": {"en": "Is any order of the given polygons correct, without splitting?",
@@ -116,7 +116,7 @@ for _k in range(3, LISTED_MAX + 1):
 
 NOTES: dict[str, dict[str, str]] = {
     "ds_key_ties": {"en": "equal keys ({0}): they keep the listed order",
-                    "vi": "khóa bằng nhau ({0}): giữ thứ tự đã cho"},
+                    "vi": "khoá bằng nhau ({0}): giữ thứ tự đã cho"},
     "ds_plane_edge_on": {"en": "C = 0: the plane of {0} contains the viewing direction (it is seen edge-on)",
                          "vi": "C = 0: mặt phẳng của {0} chứa hướng nhìn (được nhìn theo cạnh)"},
     "ds_plane_scaled": {"en": "the cross product gives (A, B, C, D) = {0}, multiplied by {1} so that C > 0 with the smallest whole numbers (only the signs of s matter)",
@@ -124,9 +124,9 @@ NOTES: dict[str, dict[str, str]] = {
     "ds_z_nearer": {"en": "{0} lies wholly in front of {1}: {1} cannot hide {0}",
                     "vi": "{0} nằm hoàn toàn phía trước {1}: {1} không thể che {0}"},
     "ds_settled": {"en": "test {0} settles the pair: {1} cannot hide {2}",
-                   "vi": "kiểm tra {0} thỏa: {1} không thể che {2}"},
+                   "vi": "kiểm tra {0} thoả: {1} không thể che {2}"},
     "ds_reverse": {"en": "test {0} holds: {2} cannot hide {1}, so {2} may be drawn first",
-                   "vi": "kiểm tra {0} thỏa: {2} không thể che {1}, nên có thể vẽ {2} trước"},
+                   "vi": "kiểm tra {0} thoả: {2} không thể che {1}, nên có thể vẽ {2} trước"},
     "ds_plane_vertical": {"en": "the plane of {0} contains the viewing direction (C = 0): this test does not apply",
                           "vi": "mặt phẳng của {0} chứa hướng nhìn (C = 0): không áp dụng được kiểm tra này"},
     "ds_overlap_point": {"en": "the point {0} lies inside both projections",
@@ -137,8 +137,8 @@ NOTES: dict[str, dict[str, str]] = {
                            "vi": "đường thẳng qua {0} và {1} (một cạnh của {2}′) tách rời hai hình chiếu: {3} không thể che {4}"},
     "ds_triangles_apart": {"en": "no triangle of {0}′ overlaps a triangle of {1}′: {0} cannot hide {1}",
                            "vi": "không tam giác nào của {0}′ chồng lấp một tam giác của {1}′: {0} không thể che {1}"},
-    "ds_order_same": {"en": "the tests confirm the order by key", "vi": "các kiểm tra xác nhận thứ tự theo khóa"},
-    "ds_order_changed": {"en": "the tests changed the order by key", "vi": "các kiểm tra đã thay đổi thứ tự theo khóa"},
+    "ds_order_same": {"en": "the tests confirm the order by key", "vi": "các kiểm tra xác nhận thứ tự theo khoá"},
+    "ds_order_changed": {"en": "the tests changed the order by key", "vi": "các kiểm tra đã thay đổi thứ tự theo khoá"},
     "ds_key_wrong": {"en": "no: {0} is drawn before {1}, but at {2} {0} is nearer (z = {3}) than {1} (z = {4}), so {1} would wrongly cover {0}",
                      "vi": "không: {0} được vẽ trước {1}, nhưng tại {2} {0} gần hơn (z = {3}) so với {1} (z = {4}), nên {1} sẽ che sai lên {0}"},
     "ds_key_right": {"en": "yes: no polygon drawn earlier is nearer than one drawn later where they overlap",
@@ -146,10 +146,10 @@ NOTES: dict[str, dict[str, str]] = {
     "ds_no_order": {"en": "no: {0}, each must be drawn before the next (a cycle), so a polygon must be split",
                     "vi": "không: {0}, mỗi đa giác phải được vẽ trước đa giác tiếp theo (một chu trình), nên phải chia cắt một đa giác"},
     "ds_some_order": {"en": "yes: only the order by key is wrong; reordering is enough",
-                      "vi": "có: chỉ thứ tự theo khóa là sai; đổi thứ tự là đủ"},
+                      "vi": "có: chỉ thứ tự theo khoá là sai; đổi thứ tự là đủ"},
     "ds_unique_order": {"en": "only the draw order above paints correctly", "vi": "chỉ có thứ tự vẽ trên là đúng"},
     "ds_orders": {"en": "{0} orders paint correctly (every order respecting these constraints): {1}",
-                  "vi": "có {0} thứ tự vẽ đúng (mọi thứ tự thỏa các ràng buộc này): {1}"},
+                  "vi": "có {0} thứ tự vẽ đúng (mọi thứ tự thoả các ràng buộc này): {1}"},
 }
 
 REASONS: dict[str, dict[str, str]] = {
@@ -191,15 +191,15 @@ _COMMON = {
            "are painted far to near (decreasing z); equal keys keep the listed order. Newell's tests then correct "
            "the order; projections that only touch along an edge or at a vertex count as disjoint."),
     "vi": ("Người quan sát nhìn theo hướng +z (chiếu song song lên mặt phẳng xy), z nhỏ hơn là gần hơn, các đa giác "
-           "được vẽ từ xa đến gần (z giảm dần); khóa bằng nhau giữ thứ tự đã cho. Sau đó các kiểm tra của Newell sửa "
+           "được vẽ từ xa đến gần (z giảm dần); khoá bằng nhau giữ thứ tự đã cho. Sau đó các kiểm tra của Newell sửa "
            "thứ tự; hai hình chiếu chỉ chạm nhau theo cạnh hoặc tại đỉnh được coi là rời nhau."),
 }
 
 CONVENTION: dict[tuple[str, object], dict[str, str]] = {
     ("sort_key", "average"): {
         "en": "Depth sorting key: the average z of a polygon's vertices (the slides). " + _COMMON["en"],
-        "vi": "Khóa sắp xếp theo chiều sâu: z trung bình của các đỉnh đa giác (như bài giảng). " + _COMMON["vi"]},
+        "vi": "Khoá sắp xếp theo chiều sâu: z trung bình của các đỉnh đa giác (như bài giảng). " + _COMMON["vi"]},
     ("sort_key", "max"): {
         "en": "Depth sorting key: the largest z of a polygon's vertices (Newell, Newell & Sancha; Hearn & Baker). " + _COMMON["en"],
-        "vi": "Khóa sắp xếp theo chiều sâu: z lớn nhất trong các đỉnh đa giác (Newell, Newell & Sancha; Hearn & Baker). " + _COMMON["vi"]},
+        "vi": "Khoá sắp xếp theo chiều sâu: z lớn nhất trong các đỉnh đa giác (Newell, Newell & Sancha; Hearn & Baker). " + _COMMON["vi"]},
 }

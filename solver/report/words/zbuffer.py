@@ -1,7 +1,7 @@
 """Words of the depth-buffer topic (see solver.report.wording).
 
 Terms of the slides: vùng đệm sâu (depth buffer, Depth(x, y)), vùng đệm khung (frame buffer,
-the slides' Fresh(x, y)), mặt phẳng (plane), độ sâu (depth), điểm ảnh (pixel), dòng quét
+Frame(x, y), which the slides write Fresh(x, y)), mặt phẳng (plane), độ sâu (depth), điểm ảnh (pixel), dòng quét
 (scan line). "max" and "background" are the slides' own words and are kept in both languages.
 """
 
@@ -28,7 +28,7 @@ RULES: dict[str, dict[str, str]] = {
                       "vi": "Độ sâu của mặt {surface} tại điểm ảnh ({x}, {y})", "formula": ""},
     "zb.buffers_init": {"en": "Initialize the depth buffer and the frame buffer, x = {xs}, y = {ys}",
                      "vi": "Khởi tạo vùng đệm sâu và vùng đệm khung, x = {xs}, y = {ys}",
-                     "formula": "(Depth(x, y), Fresh(x, y)) := (max, {background})"},
+                     "formula": "(Depth(x, y), Frame(x, y)) := (max, {background})"},
     "zb.scan_line": {"en": "Surface {surface}, scan line y = {y}: depths at x = {xs}",
                   "vi": "Mặt {surface}, dòng quét y = {y}: độ sâu tại x = {xs}",
                   "formula": "at the first pixel x₀: z(x₀, y) = −(A·x₀ + B·y + D)/C, then z(x + 1, y) = z(x, y) + Δz/Δx",
@@ -37,8 +37,8 @@ RULES: dict[str, dict[str, str]] = {
     "zb.depth_table": {"en": "Depth buffer after all surfaces: Depth(x, y), rows y = {ys}, x = {xs}",
                     "vi": "Vùng đệm sâu sau khi xử lý mọi mặt: Depth(x, y), hàng y = {ys}, x = {xs}",
                     "formula": ""},
-    "zb.frame_table": {"en": "Frame buffer after all surfaces: Fresh(x, y), rows y = {ys}, x = {xs}",
-                    "vi": "Vùng đệm khung sau khi xử lý mọi mặt: Fresh(x, y), hàng y = {ys}, x = {xs}",
+    "zb.frame_table": {"en": "Frame buffer after all surfaces: Frame(x, y), rows y = {ys}, x = {xs}",
+                    "vi": "Vùng đệm khung sau khi xử lý mọi mặt: Frame(x, y), hàng y = {ys}, x = {xs}",
                     "formula": ""},
 }
 
@@ -46,25 +46,25 @@ for _op, _sym in _TEST.items():
     RULES[f"zb.visible_at_pixel.{_op}"] = {
         "en": "Visible surface at pixel ({x}, {y}): the depth test in drawing order",
         "vi": "Mặt nhìn thấy tại điểm ảnh ({x}, {y}): so sánh độ sâu theo thứ tự vẽ",
-        "formula": f"Depth := max; then for each surface in turn: if z {_sym} Depth: Depth := z, Fresh := the surface",
-        "formula_vi": f"Depth := max; lần lượt với mỗi mặt: nếu z {_sym} Depth thì Depth := z, Fresh := mặt đó"}
+        "formula": f"Depth := max; then for each surface in turn: if z {_sym} Depth: Depth := z, Frame := the surface",
+        "formula_vi": f"Depth := max; lần lượt với mỗi mặt: nếu z {_sym} Depth thì Depth := z, Frame := mặt đó"}
     RULES[f"zb.depth_test_row.{_op}"] = {
-        "en": "Depth test of {surface} on scan line y = {y} (the row of Fresh after it)",
-        "vi": "So sánh độ sâu của mặt {surface} trên dòng quét y = {y} (hàng Fresh sau khi cập nhật)",
-        "formula": f"if z {_sym} Depth(x, y): Depth(x, y) := z, Fresh(x, y) := {{surface}}",
-        "formula_vi": f"nếu z {_sym} Depth(x, y): Depth(x, y) := z, Fresh(x, y) := {{surface}}"}
+        "en": "Depth test of {surface} on scan line y = {y} (the row of Frame after it)",
+        "vi": "So sánh độ sâu của mặt {surface} trên dòng quét y = {y} (hàng Frame sau khi cập nhật)",
+        "formula": f"if z {_sym} Depth(x, y): Depth(x, y) := z, Frame(x, y) := {{surface}}",
+        "formula_vi": f"nếu z {_sym} Depth(x, y): Depth(x, y) := z, Frame(x, y) := {{surface}}"}
     RULES[f"zb.run.{_op}"] = {
         "en": "The depth-buffer algorithm over x = {xs}, y = {ys} ({n} pixels, summarized)",
         "vi": "Thuật toán vùng đệm sâu trên x = {xs}, y = {ys} ({n} điểm ảnh, tóm tắt)",
-        "formula": f"for each surface, scan line and pixel: if z {_sym} Depth(x, y): Depth(x, y) := z, Fresh(x, y) := surface",
-        "formula_vi": f"với mỗi mặt, mỗi dòng quét, mỗi điểm ảnh: nếu z {_sym} Depth(x, y): Depth(x, y) := z, Fresh(x, y) := mặt"}
+        "formula": f"for each surface, scan line and pixel: if z {_sym} Depth(x, y): Depth(x, y) := z, Frame(x, y) := surface",
+        "formula_vi": f"với mỗi mặt, mỗi dòng quét, mỗi điểm ảnh: nếu z {_sym} Depth(x, y): Depth(x, y) := z, Frame(x, y) := mặt"}
 
 NOTES: dict[str, dict[str, str]] = {
     "zb.plane_equation": {"en": "plane: {0}", "vi": "mặt phẳng: {0}"},
     "zb.incremental": {"en": "incremental form: z = z({0}, {1}) + {2} = {3} + {4} = {5}",
                           "vi": "theo công thức gia số: z = z({0}, {1}) + {2} = {3} + {4} = {5}"},
-    "zb.pixel_trace": {"en": "{0}  (✓: Depth, Fresh updated; ✗: unchanged; —: no depth here)",
-                    "vi": "{0}  (✓: cập nhật Depth, Fresh; ✗: giữ nguyên; —: mặt không có độ sâu tại đây)"},
+    "zb.pixel_trace": {"en": "{0}  (✓: Depth, Frame updated; ✗: unchanged; —: no depth here)",
+                    "vi": "{0}  (✓: cập nhật Depth, Frame; ✗: giữ nguyên; —: mặt không có độ sâu tại đây)"},
     "zb.row_test": {"en": "{0}  (✓ updated, ✗ unchanged); now Depth(x, {1}) = {2}",
                  "vi": "{0}  (✓ cập nhật, ✗ giữ nguyên); lúc này Depth(x, {1}) = {3}"},
     "zb.depth_grid": {"en": "the table, rows by y:{0}", "vi": "bảng, theo hàng y:{0}"},
@@ -96,11 +96,11 @@ WARNINGS: dict[str, dict[str, str]] = {
 _COMMON = {
     "en": ("Plane Ax + By + Cz + D = 0, (A, B, C) = N = (v₂ − v₁) × (v₃ − v₁); depth z = −(Ax + By + D)/C, "
            "z(x + 1, y) = z − A/C, z(x, y + 1) = z − B/C. The viewer looks along +z: smaller z is nearer. "
-           "Depth(x, y) starts at max (+∞), Fresh(x, y) at the background; pixel (x, y) is sampled at the point "
+           "Depth(x, y) starts at max (+∞), Frame(x, y) (the frame buffer; the slides write Fresh) at the background; pixel (x, y) is sampled at the point "
            "(x, y), and a point on a polygon's edge belongs to it. "),
     "vi": ("Mặt phẳng Ax + By + Cz + D = 0, (A, B, C) = N = (v₂ − v₁) × (v₃ − v₁); độ sâu z = −(Ax + By + D)/C, "
            "z(x + 1, y) = z − A/C, z(x, y + 1) = z − B/C. Người quan sát nhìn theo hướng +z: z càng nhỏ càng gần. "
-           "Depth(x, y) khởi tạo bằng max (+∞), Fresh(x, y) bằng màu nền (background); điểm ảnh (x, y) được lấy "
+           "Depth(x, y) khởi tạo bằng max (+∞), Frame(x, y) — vùng đệm khung (bài giảng ghi Fresh) — bằng màu nền (background); điểm ảnh (x, y) được lấy "
            "mẫu tại điểm (x, y), điểm nằm trên cạnh đa giác thuộc về đa giác đó. "),
 }
 
