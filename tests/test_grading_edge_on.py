@@ -61,4 +61,4 @@ def test_a_fixed_convention_decides(problem, answer, verdict):
 
 def test_vietnamese_feedback_explains_edge_on():
     r = Grader("vi").grade_part(OPEN, "faces.BCE.status", "khuất")
-    assert r.verdict == "correct" and "theo cạnh" in r.feedback and "edge" not in r.feedback
+    assert r.verdict == "correct" and "song song với tia nhìn" in r.feedback and "edge" not in r.feedback

@@ -43,7 +43,7 @@ _STATUS_WORDS = {
                "is hidden", "culled", "bị loại", "ẩn", "bị ẩn"},
     # by the slides' V·N ≥ 0 a face seen edge-on is visible: "visible" is right for it
     "edge_on": {"edge_on", "edge-on", "edge on", "theo cạnh", "nhìn theo cạnh", "nhìn thấy theo cạnh",
-                "song song với hướng nhìn", "song song hướng nhìn", "nhìn đúng theo cạnh", "parallel to the view",
+                "song song với hướng nhìn", "song song hướng nhìn", "song song với tia nhìn", "song song tia nhìn", "nhìn đúng theo cạnh", "parallel to the view",
                 "seen edge-on", "v·n = 0", "v.n = 0"} | _VISIBLE_WORDS,
     "degenerate": {"degenerate", "suy biến", "suy bien"},
 }

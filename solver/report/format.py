@@ -18,7 +18,7 @@ from sympy.printing.str import StrPrinter
 
 from ..derivation import Table, Undefined
 from ..numeric import MAX_PRECISION_BITS, to_float
-from .wording import reason_text, status_text
+from .wording import reason_text, record_text, status_text
 
 MINUS = "−"
 
@@ -323,7 +323,8 @@ def exact(x, lang: str = "en") -> str:
     if isinstance(x, tuple):
         return _vector_str(x, lang)
     if isinstance(x, list):
-        return ", ".join(str(c) for c in x) if x else "∅"
+        items = [record_text(str(c), lang) for c in x]
+        return ("; " if any(": " in c for c in items) else ", ").join(items) if items else "∅"
     if isinstance(x, str):
         return status_text(x, lang)
     return _exact_str(x, lang)

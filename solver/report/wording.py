@@ -26,6 +26,8 @@ WARNINGS: dict[str, dict[str, str]] = {}
 CONVENTION: dict[tuple[str, object], dict[str, str]] = {}
 STATUS: dict[str, dict[str, str]] = {}
 
+RECORDS: list[tuple[str, dict[str, str]]] = []
+
 for _name in _TOPIC_WORDS:
     try:
         _mod = importlib.import_module(f"{__package__}.words.{_name}")
@@ -35,6 +37,8 @@ for _name in _TOPIC_WORDS:
         continue
     for _table in ("RULES", "NOTES", "REASONS", "WARNINGS", "CONVENTION", "STATUS"):
         globals()[_table].update(getattr(_mod, _table, {}))
+    RECORDS.extend(getattr(_mod, "RECORDS", []))
+_RECORD_PATTERNS = [(re.compile(pattern), words) for pattern, words in RECORDS]
 
 
 _AT = {"vertex": {"vi": " tại đỉnh {at}", "en": " at vertex {at}"},
@@ -113,6 +117,20 @@ def warning_text(code: str, lang: str, params) -> str:
 
 def convention_text(name: str, value, lang: str) -> str:
     return CONVENTION[(name, value)][lang]
+
+
+def record_text(record: str, lang: str) -> str:
+    """A worded-code record ("P,Q: x-extents disjoint") in the reader's language; coordinates
+    inside it with "−" and, in Vietnamese, ";" between components and a decimal comma."""
+    for pattern, words in _RECORD_PATTERNS:
+        match = pattern.fullmatch(record)
+        if match:
+            record = words[lang].format(**match.groupdict())
+            break
+    record = re.sub(r"-(?=\d)", "−", record)
+    if lang == "vi":
+        record = re.sub(r"\(([^()]*)\)", lambda m: "(" + m.group(1).replace(", ", "; ").replace(".", ",") + ")", record)
+    return record
 
 
 SIDES = {"left": {"en": "left", "vi": "trái"}, "right": {"en": "right", "vi": "phải"}}

@@ -23,7 +23,7 @@ FACE_PARTS = ("N", "V", "VdotN", "status")
 # strict textbook test: both are right unless the problem fixes ``edge_on``.
 READINGS = (
     Reading({"edge_on": "hidden"},
-            vi="V·N = 0: mặt được nhìn đúng theo cạnh; theo bài giảng (V·N ≥ 0) mặt nhìn thấy, "
+            vi="V·N = 0: mặt song song với tia nhìn; theo bài giảng (V·N ≥ 0) mặt nhìn thấy, "
                "theo kiểm tra chặt (V·N > 0) mặt khuất — cả hai cách hiểu đều được chấp nhận",
             en="V·N = 0: the face is seen exactly edge-on; by the slides' V·N ≥ 0 it is visible, "
                "by the strict test V·N > 0 it is hidden — both readings are accepted",

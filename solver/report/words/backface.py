@@ -28,13 +28,13 @@ RULES: dict[str, dict[str, str]] = {
                                       "vi": "Véc tơ hướng nhìn (chiếu song song), theo hướng nhìn",
                                       "formula": "V = d"},
     "backface_test.to_eye.edge_on": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
-                      "formula": "visible iff V · N ≥ 0 (the slides); V · N = 0: seen edge-on, still visible", "formula_vi": "nhìn thấy khi và chỉ khi V · N ≥ 0 (bài giảng); V · N = 0: nhìn theo cạnh, vẫn nhìn thấy"},
+                      "formula": "visible iff V · N ≥ 0 (the slides); V · N = 0: seen edge-on, still visible", "formula_vi": "nhìn thấy khi và chỉ khi V · N ≥ 0 (bài giảng); V · N = 0: mặt song song với tia nhìn, vẫn nhìn thấy"},
     "backface_test.to_eye.hidden": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
                       "formula": "visible iff V · N > 0 (strict test)", "formula_vi": "nhìn thấy khi và chỉ khi V · N > 0 (kiểm tra chặt)"},
     "backface_test.to_eye.visible": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
                       "formula": "visible iff V · N ≥ 0", "formula_vi": "nhìn thấy khi và chỉ khi V · N ≥ 0"},
     "backface_test.from_eye.edge_on": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
-                      "formula": "visible iff V · N ≤ 0; V · N = 0: seen edge-on, still visible", "formula_vi": "nhìn thấy khi và chỉ khi V · N ≤ 0; V · N = 0: nhìn theo cạnh, vẫn nhìn thấy"},
+                      "formula": "visible iff V · N ≤ 0; V · N = 0: seen edge-on, still visible", "formula_vi": "nhìn thấy khi và chỉ khi V · N ≤ 0; V · N = 0: mặt song song với tia nhìn, vẫn nhìn thấy"},
     "backface_test.from_eye.hidden": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
                       "formula": "visible iff V · N < 0 (strict test)", "formula_vi": "nhìn thấy khi và chỉ khi V · N < 0 (kiểm tra chặt)"},
     "backface_test.from_eye.visible": {"en": "Back-face test for face {face}", "vi": "Kiểm tra mặt sau cho mặt {face}",
@@ -57,18 +57,18 @@ NOTES: dict[str, dict[str, str]] = {
     "degenerate_face": {"en": "face {0} has no normal: it is degenerate and cannot be tested",
                         "vi": "mặt {0} không có véc tơ pháp tuyến: mặt suy biến, không kiểm tra được"},
     "edge_on_face.edge_on": {"en": "V · N = 0: face {0} is seen exactly edge-on; by the slides' V · N ≥ 0 it counts as visible",
-                             "vi": "V · N = 0: mặt {0} được nhìn đúng theo cạnh; theo điều kiện V · N ≥ 0 của bài giảng, mặt được coi là nhìn thấy"},
+                             "vi": "V · N = 0: mặt {0} song song với tia nhìn; theo điều kiện V · N ≥ 0 của bài giảng, mặt được coi là nhìn thấy"},
     "edge_on_face.hidden": {"en": "V · N = 0: face {0} is seen exactly edge-on; the strict test counts it as hidden",
-                            "vi": "V · N = 0: mặt {0} được nhìn đúng theo cạnh; theo kiểm tra chặt, mặt bị coi là khuất"},
+                            "vi": "V · N = 0: mặt {0} song song với tia nhìn; theo kiểm tra chặt, mặt bị coi là khuất"},
     "edge_on_face.visible": {"en": "V · N = 0: face {0} is seen exactly edge-on; it counts as visible",
-                             "vi": "V · N = 0: mặt {0} được nhìn đúng theo cạnh; mặt được coi là nhìn thấy"},
+                             "vi": "V · N = 0: mặt {0} song song với tia nhìn; mặt được coi là nhìn thấy"},
 }
 
 WARNINGS: dict[str, dict[str, str]] = {
     "normal_inward": {"en": "the normal of face {0} points into the solid: its vertices are listed clockwise seen from outside (use orientation = \"outward\" to re-orient)",
                       "vi": "pháp tuyến của mặt {0} hướng vào trong vật thể: các đỉnh được liệt kê theo chiều kim đồng hồ nhìn từ ngoài (dùng orientation = \"outward\" để định hướng lại)"},
     "eye_inside": {"en": "the eye is inside the solid: every face is seen from its inner side, so back-face removal does not apply",
-                   "vi": "điểm nhìn nằm bên trong vật thể: mọi mặt đều được nhìn từ phía trong, thuật toán back-face không áp dụng được"},
+                   "vi": "điểm nhìn nằm bên trong vật thể: mọi mặt đều được nhìn từ phía trong, thuật toán loại bỏ mặt sau không áp dụng được"},
     "orientation_unknown": {"en": "the plane of face {0} passes through the interior reference point: its outward side cannot be told",
                             "vi": "mặt phẳng của mặt {0} đi qua điểm tham chiếu bên trong: không xác định được phía ngoài"},
 }
@@ -88,7 +88,7 @@ CONVENTION: dict[tuple[str, object], dict[str, str]] = {
         "vi": "Véc tơ hướng nhìn V = v₁ − P, từ điểm nhìn tới mặt: nhìn thấy khi V · N ≤ 0."},
     ("edge_on", "edge_on"): {
         "en": "Visible iff V · N ≥ 0 (the slides' cos θ ≥ 0); a face with V · N = 0 is visible and is also listed as seen edge-on.",
-        "vi": "Nhìn thấy khi V · N ≥ 0 (cos θ ≥ 0 trong bài giảng); mặt có V · N = 0 vẫn nhìn thấy và được liệt kê thêm là nhìn theo cạnh."},
+        "vi": "Nhìn thấy khi V · N ≥ 0 (cos θ ≥ 0 trong bài giảng); mặt có V · N = 0 vẫn nhìn thấy và được liệt kê thêm là song song với tia nhìn."},
     ("edge_on", "hidden"): {
         "en": "Strict test (Hearn & Baker): a face with V · N = 0 is hidden.",
         "vi": "Kiểm tra chặt (Hearn & Baker): mặt có V · N = 0 bị coi là khuất."},

@@ -87,8 +87,8 @@ RULES: dict[str, dict[str, str]] = {
                       "vi": "Mảnh {piece}: phần của {U} ở phía trước mặt phẳng của {V} (s ≤ 0)", "formula": ""},
     "ds_order": {"en": "The pieces take the place of {U} in the list (all marks are cleared)",
                  "vi": "Các mảnh thay thế {U} trong danh sách (xoá mọi dấu)", "formula": ""},
-    "ds_draw": {"en": "{P} hides none of the polygons after it in the list: draw {P}. Drawn so far",
-                "vi": "{P} không che đa giác nào đứng sau nó trong danh sách: vẽ {P}. Đã vẽ", "formula": ""},
+    "ds_draw": {"en": "{P} hides none of the polygons after it in the list: draw {P}. Polygons drawn so far",
+                "vi": "{P} không che đa giác nào đứng sau nó trong danh sách: vẽ {P}. Các đa giác đã vẽ", "formula": ""},
     # answers ----------------------------------------------------------------------
     "ds_tests": {"en": "Summary: how each pair (P, Q) was settled", "vi": "Tóm tắt: cách phân định từng cặp (P, Q)",
                  "formula": ""},
@@ -203,3 +203,27 @@ CONVENTION: dict[tuple[str, object], dict[str, str]] = {
         "en": "Depth sorting key: the largest z of a polygon's vertices (Newell, Newell & Sancha; Hearn & Baker). " + _COMMON["en"],
         "vi": "Khoá sắp xếp theo chiều sâu: z lớn nhất trong các đỉnh đa giác (Newell, Newell & Sancha; Hearn & Baker). " + _COMMON["vi"]},
 }
+
+
+# The records of the parts `tests` and `splits` are worded codes: "P,Q: x-extents disjoint",
+# "B split by plane of A: B.1 = [...]; B.2 = [...]" (the JSON keeps them as they are); a person
+# reads them in their language.
+_NAME = r"[^,:\s]+"
+RECORDS: list[tuple[str, dict[str, str]]] = [
+    (rf"(?P<P>{_NAME}),(?P<Q>{_NAME}): x-extents disjoint",
+     {"en": "{P},{Q}: x-extents disjoint", "vi": "{P},{Q}: hai khoảng x rời nhau"}),
+    (rf"(?P<P>{_NAME}),(?P<Q>{_NAME}): y-extents disjoint",
+     {"en": "{P},{Q}: y-extents disjoint", "vi": "{P},{Q}: hai khoảng y rời nhau"}),
+    (rf"(?P<P>{_NAME}),(?P<Q>{_NAME}): (?P<X>{_NAME}) behind plane of (?P<Y>{_NAME})",
+     {"en": "{P},{Q}: {X} behind the plane of {Y}", "vi": "{P},{Q}: {X} nằm sau mặt phẳng của {Y}"}),
+    (rf"(?P<P>{_NAME}),(?P<Q>{_NAME}): (?P<X>{_NAME}) in front of plane of (?P<Y>{_NAME})",
+     {"en": "{P},{Q}: {X} in front of the plane of {Y}", "vi": "{P},{Q}: {X} nằm trước mặt phẳng của {Y}"}),
+    (rf"(?P<P>{_NAME}),(?P<Q>{_NAME}): projections disjoint",
+     {"en": "{P},{Q}: projections disjoint", "vi": "{P},{Q}: hai hình chiếu rời nhau"}),
+    (rf"(?P<P>{_NAME}),(?P<Q>{_NAME}): (?P<X>{_NAME}) moved before (?P<Y>{_NAME})",
+     {"en": "{P},{Q}: {X} moved before {Y}", "vi": "{P},{Q}: đưa {X} lên trước {Y}"}),
+    (rf"(?P<P>{_NAME}),(?P<Q>{_NAME}): split",
+     {"en": "{P},{Q}: split", "vi": "{P},{Q}: phải chia cắt"}),
+    (rf"(?P<U>{_NAME}) split by plane of (?P<V>{_NAME}): (?P<rest>.*)",
+     {"en": "{U} split by the plane of {V}: {rest}", "vi": "{U} bị chia cắt theo mặt phẳng của {V}: {rest}"}),
+]
