@@ -218,3 +218,90 @@ def test_phong_specular_compares_like_with_like_and_shows_the_term():
     # all normals (0, 0, 1): each vertex gets 4 + 16/5 = 36/5, so Gouraud also gives 36/5
     assert _only(views, step="vertex_I.A")["result"].startswith("36/5 ")
     assert _only(views, step="I_gouraud")["result"].startswith("36/5 ")
+
+
+# --- Vietnamese wording -----------------------------------------------------------------
+
+def test_backface_decision_is_one_line():
+    views = _views("backface-pyramid-p555.toml")
+    # N = AE × AD = (1, 1, 1), V = P − A = (4, 5, 5): V·N = 14 > 0
+    decision = _only(views, step="faces.AED.status")
+    assert decision["substitution"] == "14 > 0 ⇒ mặt AED nhìn thấy"
+    # BCE: V·N = −6 (the seed answer)
+    assert _only(views, step="faces.BCE.status")["substitution"] == "−6 < 0 ⇒ mặt BCE bị khuất"
+
+
+def test_edge_on_face_is_parallel_to_the_line_of_sight():
+    from solver.report.wording import status_text
+    assert status_text("edge_on", "vi") == "song song với tia nhìn (V·N = 0)"
+
+
+def test_point_light_vector_is_ps():
+    views = _views("lambert-point-light-ambient.toml")
+    # S = (1, 2, 3), P = (1, 2, 0): PS = S − P = (0, 0, 3)
+    step = _only(views, step="toL.1")
+    assert step["formula"] == "PS = S − P" and step["result"] == "(0; 0; 3)"
+
+
+def test_degenerate_span_wording():
+    from solver.report.wording import rule_text
+    assert rule_text("degenerate_span_x", "vi", {}) == "Đoạn quét suy biến thành một điểm"
+
+
+def test_depth_sort_records_are_worded_in_vietnamese():
+    views = _views("depthsort-cycle.toml")
+    tests_line = _only(views, step="tests")["result"]
+    splits_line = _only(views, step="splits")["result"]
+    for english in ("moved before", "in front of", "split", "disjoint", "plane of"):
+        assert english not in tests_line and english not in splits_line
+    assert "đưa B lên trước A" in tests_line and "B bị chia cắt theo mặt phẳng của A" in splits_line
+    # coordinates inside a record: ";" between components, "−" for negatives, decimal comma
+    assert "(7; 0; 17)" in splits_line
+    # the JSON keeps the records as they are (a machine reads them)
+    sol = solve(load_problem(PROBLEMS / "depthsort-cycle.toml"))
+    assert "B,A: A in front of plane of B" in sol.answers["tests"]
+
+
+def test_draw_step_names_what_was_drawn():
+    views = _views("depthsort-slides-scene.toml")
+    draw = next(v for v in views if v["rule"] == "ds_draw")
+    assert draw["title"].endswith("Các đa giác đã vẽ") and "Đã vẽ" not in draw["title"]
+
+
+def test_frame_buffer_is_frame_with_the_slides_name_noted():
+    from solver.report.wording import CONVENTION, RULES
+    texts = [e["vi"] for e in CONVENTION.values()] + [e.get("formula_vi", e["formula"]) for e in RULES.values()]
+    texts += [e["vi"] for e in RULES.values()]
+    zb = [t for t in texts if "Frame(" in t or "Fresh" in t]
+    assert zb and all("Fresh" not in t or "(bài giảng ghi Fresh)" in t for t in zb)
+
+
+def test_one_spelling_tone_mark_on_the_main_vowel():
+    """toạ độ, khoá, chuẩn hoá (not tọa, khóa, hóa) in every Vietnamese text the tool prints."""
+    import re
+    from solver.report import wording
+    old_style = re.compile(r"(?:[òóỏõọ][ae]|(?<![qQ])[ùúủũụ]y)(?![A-Za-zÀ-ỹ])")
+    tables = (wording.RULES, wording.NOTES, wording.REASONS, wording.WARNINGS, wording.CONVENTION, wording.STATUS)
+    texts = [e.get(k, "") for table in tables for e in table.values() for k in ("vi", "formula_vi")]
+    assert texts and not [t for t in texts if old_style.search(t)]
+
+
+def test_no_english_left_in_vietnamese_solutions():
+    """Every bundled solution in vi: none of these English words outside names and symbols."""
+    import re
+    from solver.report.text import render_text
+    english = {"the", "of", "and", "disjoint", "moved", "before", "behind", "front", "split", "plane",
+               "undefined", "visible", "hidden", "edge", "left", "right", "vertex", "face", "light", "normal"}
+    for path in sorted(PROBLEMS.glob("*.toml")):
+        text = render_text(solve(load_problem(path)), "vi")
+        body = "\n".join(line for line in text.splitlines() if not line.startswith(("Nguồn:", "Bài toán:")))
+        words = set(re.findall(r"(?<![\w_.])[A-Za-z]+(?![\w_])", body))
+        assert not (words & english), (path.name, words & english)
+
+
+def test_numbers_in_titles_and_notes_follow_the_language():
+    from solver.report.wording import param_text
+    assert param_text(sp.Rational(1, 2), "vi") == "0,5" and param_text(sp.Rational(1, 2), "en") == "0.5"
+    assert param_text(sp.Rational(-5, 2), "vi") == "−2,5"
+    assert param_text(sp.Rational(1, 3), "vi") == "1/3"          # no terminating decimal: exact
+    assert param_text(2.5, "vi") == "2,5" and param_text(3, "vi") == "3"

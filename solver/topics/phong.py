@@ -58,7 +58,10 @@ def read_given(f) -> dict:
 def used_conventions(problem) -> list[str]:
     from .lambert import used_conventions as lambert_conventions
     names = lambert_conventions(problem)
-    return names + ["phong_ratios"] if problem.given["ratios"] is not None else names
+    # stated with a point M too: the scan line's m = PD/AD and x = MQ/PQ are the weights (errata)
+    if problem.given["ratios"] is not None or problem.conventions["phong_ratios"] == "weights":
+        return names + ["phong_ratios"]
+    return names
 
 
 def _cos_name(problem):
