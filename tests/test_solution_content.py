@@ -305,3 +305,15 @@ def test_numbers_in_titles_and_notes_follow_the_language():
     assert param_text(sp.Rational(-5, 2), "vi") == "−2,5"
     assert param_text(sp.Rational(1, 3), "vi") == "1/3"          # no terminating decimal: exact
     assert param_text(2.5, "vi") == "2,5" and param_text(3, "vi") == "3"
+
+
+def test_phong_figure_knows_a_point_outside_from_the_span_step():
+    """The span step's value is now the scan line's y; the figure reads "outside" from its rule."""
+    from solver import parse_problem
+    from solver.raster.problems import phong_points
+    p = parse_problem('id = "t"\ntopic = "phong"\ntitle = { vi = "t", en = "t" }\n[given]\n'
+                      'polygon = { A = [0, 0], B = [4, 0], C = [4, 4], D = [0, 4] }\n'
+                      'normals = { A = [0, 0, 1], B = [0, 0, 1], C = [0, 0, 1], D = [0, 0, 1] }\n'
+                      'kd = 0.5\nlights = [ { intensity = 10, direction = [0, 0, 1] } ]\npoint = [9, 9]\n')
+    # M(9, 9) lies outside the square [0, 4]²: no P, no Q
+    assert phong_points(p, solve(p)) == {"P": None, "Q": None, "M": (9, 9)}

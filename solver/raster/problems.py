@@ -335,7 +335,7 @@ def phong_points(problem: Problem, solution=None) -> dict:
     M = tuple(gv["point"])
     steps = _steps(problem, solution, ["m", "n", "x"])
     span = steps.get("span")
-    if span is None or span.value == "outside":
+    if span is None or span.rule == "scanline_span.outside":     # the step's value is the scan line's y
         return {"P": None, "Q": None, "M": M}
     ends = {k: steps[f"x_{k}"].value if f"x_{k}" in steps else M[0] for k in ("P", "Q")}
     return {"P": (ends["P"], M[1]), "Q": (ends["Q"], M[1]), "M": M}

@@ -11,7 +11,7 @@ own string (a machine reads it).
 from __future__ import annotations
 
 import math
-from functools import reduce
+from functools import lru_cache, reduce
 
 import sympy as sp
 from sympy.printing.str import StrPrinter
@@ -126,6 +126,17 @@ def _print(x, lang: str) -> str:
 
 def _exact_str(x, lang: str = "en") -> str:
     """The shortest clear exact form of a number (ties keep the single fraction)."""
+    if isinstance(x, sp.Basic) and not x.is_Rational:
+        return _cached_exact_str(x, lang)      # the same radicals come back in many steps
+    return _exact_str_uncached(x, lang)
+
+
+@lru_cache(maxsize=4096)
+def _cached_exact_str(x, lang: str) -> str:
+    return _exact_str_uncached(x, lang)
+
+
+def _exact_str_uncached(x, lang: str = "en") -> str:
     if isinstance(x, float):
         return _float_str(x, lang=lang)
     if isinstance(x, int):
@@ -212,6 +223,17 @@ def _is_degrees(x) -> bool:
 
 def _vector_str(v: tuple, lang: str) -> str:
     """(a; b; c), or with a common radical factor taken out when that is shorter: (9; 3; 76)/√5866."""
+    if all(isinstance(c, sp.Basic) for c in v) and not all(c.is_Rational for c in v):
+        return _cached_vector_str(v, lang)
+    return _vector_str_uncached(v, lang)
+
+
+@lru_cache(maxsize=2048)
+def _cached_vector_str(v: tuple, lang: str) -> str:
+    return _vector_str_uncached(v, lang)
+
+
+def _vector_str_uncached(v: tuple, lang: str) -> str:
     sep = "; " if lang == "vi" else ", "
     plain = "(" + sep.join(exact(c, lang) for c in v) + ")"
     factored = _factored_vector(v, lang, sep)

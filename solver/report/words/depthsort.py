@@ -118,7 +118,7 @@ NOTES: dict[str, dict[str, str]] = {
     "ds_key_ties": {"en": "equal keys ({0}): they keep the listed order",
                     "vi": "khoá bằng nhau ({0}): giữ thứ tự đã cho"},
     "ds_plane_edge_on": {"en": "C = 0: the plane of {0} contains the viewing direction (it is seen edge-on)",
-                         "vi": "C = 0: mặt phẳng của {0} chứa hướng nhìn (được nhìn theo cạnh)"},
+                         "vi": "C = 0: mặt phẳng của {0} chứa hướng nhìn"},
     "ds_plane_scaled": {"en": "the cross product gives (A, B, C, D) = {0}, multiplied by {1} so that C > 0 with the smallest whole numbers (only the signs of s matter)",
                         "vi": "tích có hướng cho (A, B, C, D) = {0}, nhân với {1} để C > 0 và các hệ số là số nguyên nhỏ nhất (chỉ dấu của s là quan trọng)"},
     "ds_z_nearer": {"en": "{0} lies wholly in front of {1}: {1} cannot hide {0}",
@@ -175,7 +175,7 @@ WARNINGS: dict[str, dict[str, str]] = {
     "ds_no_order": {"en": "no painting order of the given polygons is correct ({0}: each must be drawn before the next, a cycle): they pierce each other or overlap cyclically, so the algorithm splits a polygon",
                     "vi": "không có thứ tự vẽ nào của các đa giác đã cho là đúng ({0}: mỗi đa giác phải vẽ trước đa giác tiếp theo, một chu trình): chúng cắt xuyên nhau hoặc che nhau theo chu trình, nên thuật toán phải chia cắt đa giác"},
     "ds_edge_on": {"en": "polygon {0} is seen edge-on (its plane contains the viewing direction): it covers no area on screen",
-                   "vi": "đa giác {0} được nhìn theo cạnh (mặt phẳng của nó chứa hướng nhìn): hình chiếu không có diện tích trên màn hình"},
+                   "vi": "mặt phẳng của đa giác {0} chứa hướng nhìn: hình chiếu không có diện tích trên màn hình"},
 }
 
 STATUS: dict[str, dict[str, str]] = {

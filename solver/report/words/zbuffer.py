@@ -77,14 +77,14 @@ NOTES: dict[str, dict[str, str]] = {
 
 REASONS: dict[str, dict[str, str]] = {
     "zb.edge_on_plane": {"en": "C = 0: the plane of {0} contains the viewing direction (seen edge-on), so z is not a function of x and y",
-                      "vi": "C = 0: mặt phẳng của {0} song song với hướng nhìn (nhìn theo cạnh), z không phải là hàm của x và y"},
+                      "vi": "C = 0: mặt phẳng của {0} song song với hướng nhìn, z không phải là hàm của x và y"},
     "zb.outside_surface": {"en": "pixel ({1}, {2}) is outside surface {0}",
                         "vi": "điểm ảnh ({1}; {2}) nằm ngoài mặt {0}"},
 }
 
 WARNINGS: dict[str, dict[str, str]] = {
     "zb.edge_on_surface": {"en": "surface {0} is seen edge-on (C = 0): it has no depth z(x, y) and draws nothing",
-                        "vi": "mặt {0} được nhìn theo cạnh (C = 0): không có độ sâu z(x, y) và không được vẽ"},
+                        "vi": "mặt {0} song song với hướng nhìn (C = 0): không có độ sâu z(x, y) và không được vẽ"},
     "zb.no_pixels": {"en": "surface {0} covers no pixel of the raster",
                   "vi": "mặt {0} không phủ điểm ảnh nào của lưới"},
     "zb.tie_kept": {"en": "exact depth tie (z = Depth) between {1} and {2} at {4} pixel(s), {0}: with the test z < Depth, {2} (drawn first) is kept",
