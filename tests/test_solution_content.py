@@ -317,3 +317,13 @@ def test_phong_figure_knows_a_point_outside_from_the_span_step():
                       'kd = 0.5\nlights = [ { intensity = 10, direction = [0, 0, 1] } ]\npoint = [9, 9]\n')
     # M(9, 9) lies outside the square [0, 4]²: no P, no Q
     assert phong_points(p, solve(p)) == {"P": None, "Q": None, "M": (9, 9)}
+
+
+def test_latex_follows_the_text_form():
+    # the same readable forms in the JSON's latex field
+    assert fmt.latex(-(7 + r2) / 9) == r"-\frac{7 + \sqrt{2}}{9}"
+    assert fmt.latex((1520 * sp.sqrt(5866) + 2933) / 14665) == r"0.2 + \frac{608}{\sqrt{5866}}"
+    n_M = tuple(c / sp.sqrt(5866) for c in (9, 3, 76))
+    assert fmt.latex(n_M) == r"\frac{1}{\sqrt{5866}}\left(9, 3, 76\right)"
+    assert fmt.latex((1, 0, -1)) == r"\left(1, 0, -1\right)"
+    assert fmt.json_leaf(-(7 + r2) / 9)["latex"] == r"-\frac{7 + \sqrt{2}}{9}"

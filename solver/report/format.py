@@ -241,6 +241,12 @@ def _vector_str_uncached(v: tuple, lang: str) -> str:
 
 
 def _factored_vector(v: tuple, lang: str, sep: str) -> str | None:
+    factored = _vector_factor(v, lang, sep)
+    return factored[0] if factored else None
+
+
+def _vector_factor(v: tuple, lang: str, sep: str):
+    """(text, inner components, g, root) of the shortest v = g/root · inner, or None."""
     comps = [sp.Integer(c) if isinstance(c, int) else c for c in v]
     if any(not (isinstance(c, sp.Basic) and c.is_number) for c in comps):
         return None
@@ -258,8 +264,8 @@ def _factored_vector(v: tuple, lang: str, sep: str) -> str | None:
         text = "(" + sep.join(_exact_str(c, lang) for c in inner) + ")" + _factor_suffix(g, root, lang)
         if g.p != 1:
             text = _print(sp.Integer(g.p), lang) + "·" + text
-        if best is None or _plainness(text) < _plainness(best):
-            best = text
+        if best is None or _plainness(text) < _plainness(best[0]):
+            best = (text, inner, g, root)
     return best
 
 
@@ -383,14 +389,63 @@ def latex(x) -> str:
         rows = [" & ".join(latex(c) for c in r) for r in x]
         return r"\begin{array}{" + "c" * (len(x[0]) if x else 1) + "}" + r" \\ ".join(rows) + r"\end{array}"
     if isinstance(x, tuple):
-        return r"\left(" + ", ".join(latex(c) for c in x) + r"\right)"
+        return _latex_vector(x)
     if isinstance(x, list):
         return r"\{" + ", ".join(r"\text{%s}" % c for c in x) + r"\}"
     if isinstance(x, str):
         return r"\text{%s}" % x.replace("_", r"\_")
     if isinstance(x, float):
         return f"{x:.17g}"
+    if isinstance(x, sp.Basic) and x.is_number and not x.is_Rational and not _is_degrees(x):
+        return _latex_number(x)
     return sp.latex(sp.together(x), order="rev-lex")
+
+
+def _latex_vector(v: tuple) -> str:
+    """The vector as the text prints it: \\frac{1}{\\sqrt{5866}}\\left(9, 3, 76\\right) when a factor comes out."""
+    plain = r"\left(" + ", ".join(latex(c) for c in v) + r"\right)"
+    factored = _vector_factor(v, "en", ", ")
+    if not factored or _vector_str_uncached(v, "en") != factored[0]:     # as the text chose
+        return plain
+    _, inner, g, root = factored
+    factor = r"\frac{%d}{%s\sqrt{%s}}" % (g.p, "" if g.q == 1 else g.q, root.base)
+    return factor + r"\left(" + ", ".join(latex(c) for c in inner) + r"\right)"
+
+
+def _latex_number(x) -> str:
+    """The form the text chose, in LaTeX: -\\frac{7 + \\sqrt{2}}{9}, 0.2 + \\frac{608}{\\sqrt{5866}}."""
+    split = _split_form(x, "en")
+    if split is not None and len(split) < len(_quotient_form(x, "en")):
+        terms = list(sp.Add.make_args(sp.expand(x)))
+        texts = [_latex_term(t) for t in terms if t.is_Rational] + [_latex_term(t) for t in terms if not t.is_Rational]
+        negs = [t < 0 if t.is_Rational else _negative(t) for t in terms if t.is_Rational] + \
+               [_negative(t) for t in terms if not t.is_Rational]
+        lead = next((i for i, n in enumerate(negs) if not n), 0)
+        order = [lead] + [i for i in range(len(texts)) if i != lead]
+        out = ("-" if negs[lead] else "") + texts[lead]
+        for i in order[1:]:
+            out += (" - " if negs[i] else " + ") + texts[i]
+        return out
+    num, den = sp.fraction(sp.together(x))
+    neg = all(_negative(t) for t in sp.Add.make_args(num))
+    body = sp.latex(-num if neg else num, order="rev-lex")
+    if den != 1:
+        return ("-" if neg else "") + r"\frac{" + body + "}{" + sp.latex(den) + "}"
+    return ("-" if neg else "") + (r"\left(" + body + r"\right)" if neg and num.is_Add else body)
+
+
+def _latex_term(t) -> str:
+    """|t| as the text writes it: a terminating decimal, a fraction, c√k or (c·k)/√k."""
+    t = abs(t) if t.is_Rational else (-t if _negative(t) else t)
+    if t.is_Rational:
+        text = _terminating_decimal(t, "en")
+        return text if "/" not in text else sp.latex(t)
+    coeff, rest = t.as_coeff_Mul()
+    if rest.is_Pow and rest.exp == sp.Rational(1, 2) and rest.base.is_Integer:
+        over = coeff * rest.base
+        if over.is_Integer and _radical_term(t, "en").endswith(f"/√{rest.base}"):
+            return r"\frac{" + sp.latex(over) + r"}{\sqrt{" + str(rest.base) + "}}"
+    return sp.latex(t)
 
 
 def json_value(x):

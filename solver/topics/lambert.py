@@ -163,6 +163,9 @@ class Shader:
         length = self.d.step(f"{name}_len", "normal_length", lambda: g.norm(N), inputs={"N": N}, params=params)
         if not isinstance(length, Undefined) and self.d.decide(f"{name}.is_unit", lambda: g.is_zero(length - 1)):
             return self.d.step(name, "unit_normal_already", lambda: N, inputs={"N": N}, params=params)
+        if not isinstance(length, Undefined) and self.d.decide(f"{name}.is_zero", lambda: g.is_zero(length)):
+            # |N| = 0: no "N / 0" to write out; the result says why there is no unit normal
+            return self.d.step(name, "unit_normal_of_zero", lambda: _unit(N, zero_code), inputs={"N": N}, params=params)
         return self.d.step(name, "unit_normal", lambda: _unit(N, zero_code),
                            inputs={"N": N, "|N|": length}, params=params)
 

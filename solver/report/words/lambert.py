@@ -9,6 +9,8 @@ RULES = {
                       "formula": "|N{sub}| = √(Nₓ² + N_y² + N_z²)"},
     "unit_normal": {"en": "Unit normal{of}", "vi": "Véc tơ pháp tuyến đơn vị{of}",
                     "formula": "n̂{sub} = N{sub} / |N{sub}|", "subst": "{0} / {p1}"},
+    "unit_normal_of_zero": {"en": "Unit normal{of}", "vi": "Véc tơ pháp tuyến đơn vị{of}",
+                            "formula": "n̂{sub} = N{sub} / |N{sub}|"},
     "unit_normal_already": {"en": "The normal{of} is already a unit vector (|N{sub}| = 1): nothing to normalize",
                             "vi": "Véc tơ pháp tuyến{of} đã là véc tơ đơn vị (|N{sub}| = 1): không cần chuẩn hoá",
                             "formula": "n̂{sub} = N{sub}"},
