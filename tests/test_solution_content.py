@@ -245,7 +245,7 @@ def test_point_light_vector_is_ps():
 
 def test_degenerate_span_wording():
     from solver.report.wording import rule_text
-    assert rule_text("degenerate_span_x", "vi", {}) == "Đoạn quét suy biến thành một điểm"
+    assert rule_text("degenerate_span_x", "vi", {"side": "trái"}) == "Đoạn quét suy biến thành một điểm: hoành độ đầu trái"
 
 
 def test_depth_sort_records_are_worded_in_vietnamese():
@@ -327,3 +327,11 @@ def test_latex_follows_the_text_form():
     assert fmt.latex(n_M) == r"\frac{1}{\sqrt{5866}}\left(9, 3, 76\right)"
     assert fmt.latex((1, 0, -1)) == r"\left(1, 0, -1\right)"
     assert fmt.json_leaf(-(7 + r2) / 9)["latex"] == r"-\frac{7 + \sqrt{2}}{9}"
+
+
+def test_several_points_each_block_names_its_point():
+    """gouraud-quad-several-points shades P, Q, R, S: no two steps have the same title."""
+    views = _views("gouraud-quad-several-points.toml")
+    titles = [v["title"] for v in views]
+    assert len(titles) == len(set(titles)), sorted(t for t in titles if titles.count(t) > 1)
+    assert any(t.endswith("— điểm P") for t in titles)

@@ -56,6 +56,8 @@ def _located_rules() -> dict[str, dict[str, str]]:
                 formula = re.sub(r"(cos θ|n̂)(?![_{])", r"\1_{at}", entry[key])
                 located[key] = "I_{at}" + formula[1:] if formula.startswith("I = ") else formula
             out[f"{rule}@{kind}"] = located
+        # one of several shaded points (Gouraud's P, Q …): named after the title
+        out[f"{rule}@for"] = {**entry, "vi": entry["vi"] + " — điểm {at}", "en": entry["en"] + " — point {at}"}
     return out
 
 

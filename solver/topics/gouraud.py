@@ -200,6 +200,12 @@ class _Gouraud:
         return self.shader.intensity(f"vertex.{v}.", n, at, result=f"vertex_I.{v}")
 
     # interpolation --------------------------------------------------------------------
+    def _step(self, point, name, rule, compute, **kw):
+        """A step of the interpolation at ``point``: with several points, its title names it."""
+        if point:
+            rule, kw["params"] = f"{rule}@for", {**kw.get("params", {}), "at": point}
+        return self.d.step(name, rule, compute, **kw)
+
     def end(self, side, name, end: _span.End, p):
         """One end of the span: its x on the scan line and its intensity (the slides' I4 / I5)."""
         s = _suffix(name)
@@ -209,10 +215,10 @@ class _Gouraud:
         given = self.gv["points"][name]
         label = "x4" if side == "left" else "x5"
         if end.horizontal:
-            x = self.d.step(f"{side}.x{s}", "on_horizontal_edge", lambda: p[0],
+            x = self._step(name, f"{side}.x{s}", "on_horizontal_edge", lambda: p[0],
                             inputs={"x_P": p[0]}, params={"edge": U + W, "xs": label})
         else:
-            x = crossing_step(self.d, f"{side}.x{s}", a, b, y, given[1], U, W, label)
+            x = crossing_step(self.d, f"{side}.x{s}", a, b, y, given[1], U, W, label, at=name)
         done, value = self.d.known(f"{side}.I{s}")
         if done:
             return x, value
@@ -222,7 +228,7 @@ class _Gouraud:
         t = x if end.horizontal else y
         if self.p.conventions.get("mistake") == "swapped_weights":
             IU, IW = IW, IU        # each end weighted by the other end's distance
-        return x, self.d.step(f"{side}.I{s}", rule,
+        return x, self._step(name, f"{side}.I{s}", rule,
                               lambda: formulas.lerp(formulas.edge_weight(t, a[k], b[k]), IU, IW),
                               inputs={f"I_{U}": IU, f"I_{W}": IW, f"{'x' if k == 0 else 'y'}_{U}": a[k],
                                       f"{'x' if k == 0 else 'y'}_{W}": b[k], "t": t},
@@ -239,46 +245,46 @@ class _Gouraud:
         span = _span.find_span(self.exact_pts, p_exact)
         span_step(self.d, f"span{s}", span, self.names, p[1], p_exact[1], name or "P")
         if span.kind == "outside":
-            return self.d.step(f"I{s}", "gouraud_point", lambda: _raise("point_outside", name or "P"),
+            return self._step(name, f"I{s}", "gouraud_point", lambda: _raise("point_outside", name or "P"),
                                inputs={"P": p})
         if span.kind == "vertex":
             v = self.names[span.vertex]
             I = self.vertex_intensity(v)
             self.point_span(name, p[0], I)
-            return self.d.step(f"I{s}", "gouraud_at_vertex", lambda: Noted(I, "on_vertex", (name or "P", v)),
+            return self._step(name, f"I{s}", "gouraud_at_vertex", lambda: Noted(I, "on_vertex", (name or "P", v)),
                                inputs={f"I_{v}": I})
         x4, I4 = self.end("left", name, span.left, p)
         if span.kind == "edge":
             self.point_span(name, x4, I4, sides=("right",))
-            return self.d.step(f"I{s}", "gouraud_on_edge", lambda: Noted(I4, "on_edge", (name or "P",)),
+            return self._step(name, f"I{s}", "gouraud_on_edge", lambda: Noted(I4, "on_edge", (name or "P",)),
                                inputs={"I_edge": I4})
         x5, I5 = self.end("right", name, span.right, p)
         x6 = p[0]
-        return self.d.step(f"I{s}", "span_interp", lambda: formulas.lerp(formulas.span_weight(x6, x4, x5), I4, I5),
+        return self._step(name, f"I{s}", "span_interp", lambda: formulas.lerp(formulas.span_weight(x6, x4, x5), I4, I5),
                            inputs={"I4": I4, "I5": I5, "x4": x4, "x5": x5, "x6": x6}, params={"xP": p_exact[0]})
 
     def point_span(self, name, x, I, sides=("left", "right")):
         """The span shrinks to the point itself (on a vertex or an edge): both ends are the point."""
         s = _suffix(name)
         for side in sides:
-            self.d.step(f"{side}.x{s}", "degenerate_span_x", lambda: x, inputs={"x_P": x})
-            self.d.step(f"{side}.I{s}", "degenerate_span_I", lambda: I, inputs={"I_P": I})
+            self._step(name, f"{side}.x{s}", "degenerate_span_x", lambda: x, inputs={"x_P": x}, params={"side": side})
+            self._step(name, f"{side}.I{s}", "degenerate_span_I", lambda: I, inputs={"I_P": I}, params={"side": side})
 
     def bilinear(self, name, p_exact, p):
         s = _suffix(name)
         box = _axis_rectangle(self.exact_pts)
         if box is None:
-            return self.d.step(f"I{s}", "bilinear", lambda: _raise("bilinear_needs_rectangle"), inputs={})
+            return self._step(name, f"I{s}", "bilinear", lambda: _raise("bilinear_needs_rectangle"), inputs={})
         (x0, y0, x1, y1) = box
         if not (x0 <= p_exact[0] <= x1 and y0 <= p_exact[1] <= y1):
-            return self.d.step(f"I{s}", "bilinear", lambda: _raise("point_outside", name or "P"), inputs={})
+            return self._step(name, f"I{s}", "bilinear", lambda: _raise("point_outside", name or "P"), inputs={})
         corner = {}
         for i, v in enumerate(self.exact_pts):
             corner[(v[0] == x1, v[1] == y1)] = self.vertex_intensity(self.names[i])
         u = (p[0] - self.ar.num(x0)) / self.ar.num(x1 - x0)
         w = (p[1] - self.ar.num(y0)) / self.ar.num(y1 - y0)
         I00, I10, I01, I11 = corner[(False, False)], corner[(True, False)], corner[(False, True)], corner[(True, True)]
-        return self.d.step(f"I{s}", "bilinear",
+        return self._step(name, f"I{s}", "bilinear",
                            lambda: (1 - u) * (1 - w) * I00 + u * (1 - w) * I10 + (1 - u) * w * I01 + u * w * I11,
                            inputs={"u": u, "v": w, "I00": I00, "I10": I10, "I01": I01, "I11": I11})
 
@@ -312,21 +318,14 @@ def span_step(d, name, span: _span.Span, names, y, y_given, label):
     return d.step(name, f"scanline_span.{span.kind}", lambda: y, inputs={"y_P": y}, params=params)
 
 
-def crossing_step(d, name, a, b, y, y_given, U, W, label):
-    """x where the scan line y meets edge UW, with y put into the formula."""
-    return d.step(name, "edge_crossing_x", lambda: _span.x_at(a, b, y),
+def crossing_step(d, name, a, b, y, y_given, U, W, label, at=""):
+    """x where the scan line y meets edge UW, with y put into the formula (``at``: the point's
+    name when a problem shades several)."""
+    params = {"edge": U + W, "U": U, "W": W, "xs": label, "y": y_given}
+    rule = "edge_crossing_x@for" if at else "edge_crossing_x"
+    return d.step(name, rule, lambda: _span.x_at(a, b, y),
                   inputs={f"x_{U}": a[0], f"y_{U}": a[1], f"x_{W}": b[0], f"y_{W}": b[1]},
-                  params={"edge": U + W, "U": U, "W": W, "xs": label, "y": y_given})
-
-
-def _describe(span: _span.Span, names) -> str:
-    if span.kind == "vertex":
-        return f"vertex {names[span.vertex]}"
-    if span.kind == "outside":
-        return "outside"
-    if span.kind == "edge":
-        return f"edge {names[span.left.u]}{names[span.left.w]}"
-    return f"{names[span.left.u]}{names[span.left.w]} | {names[span.right.u]}{names[span.right.w]}"
+                  params={**params, "at": at} if at else params)
 
 
 def _raise(code, *params):
