@@ -39,12 +39,18 @@ from types import FunctionType
 
 import numpy as np
 
-from .. import geometry as g
+from .. import formulas, geometry as g
 
 # The solver's own vector formulas: one source for the slides' cross product and the dot
 # product, in the solver's steps and in these kernels alike (compiled with them).
 _cross = g.cross
 _dot = g.dot
+
+# … and the slides' scan-line formulas (Gouraud's I4, I5, I6; Phong's N_P, N_Q, N_M)
+_edge_weight = formulas.edge_weight
+_edge_x = formulas.edge_x
+_span_weight = formulas.span_weight
+_lerp = formulas.lerp_number
 
 SUB = 256             # subpixel steps per pixel (pipeline.SUB)
 _FREE = 1e18          # a bound that bounds nothing
@@ -93,6 +99,8 @@ def _helper(inline: bool = True, own_globals: bool = True, name: str | None = No
 
 _helper(inline=False, own_globals=False, name="_cross")(_cross)
 _helper(inline=False, own_globals=False, name="_dot")(_dot)
+for _name in ("_edge_weight", "_edge_x", "_span_weight", "_lerp"):
+    _helper(inline=False, own_globals=False, name=_name)(globals()[_name])
 
 
 class Kernel:
@@ -117,7 +125,8 @@ class Kernel:
                     how = "interpreted"
                     self._spent += cost
         if how == "interpreted":
-            return self.py_func(*args)
+            with np.errstate(all="ignore"):   # as compiled (error_model="numpy"): inf or NaN, silently
+                return self.py_func(*args)
         return self.compiled(*args)
 
     @property
@@ -730,3 +739,97 @@ def write_values(vis, values, face, image, owner, undefined):
         image[p] = v if ok else 0
         undefined[p] = not ok
         owner[p] = face[m]
+
+
+# --- interpolate ---------------------------------------------------------------------------------
+
+def _scanline_cost(xy, var, faces, counts, pid, *rest):
+    """Steps of interpolating len(pid) pixels: per pixel, its polygon's vertices (the row's
+    bounds) and its crossings; per scan line of a polygon, its edges and varyings (bounded
+    by the pixels' count: at most one new scan line per pixel)."""
+    return len(pid) * (2 * faces.shape[1] + 2 * max(var.shape[1], 1))
+
+
+@_kernel(cost=_scanline_cost)
+def scanline_interpolate(xy, var, faces, counts, pid, px, py, out):
+    """out[i] = the varyings at (px[i], py[i]) in polygon pid[i] by the course's scan line
+    (:func:`solver.raster.pipeline.scanline_interpolate` states the rule): per pixel, the
+    nearest edge crossing on each side of the point (the slides' I4, I5: the weight along the
+    edge by y), then along the span by x (I6); horizontal edges skipped; a sample just outside
+    takes the nearest end, no crossing at all the first vertex's value.
+
+    Why compiled: the numpy version made a dozen temporaries per edge for every pixel (most of
+    a shaded figure). The crossings of a scan line (x and the varyings at each edge) are kept
+    while the pixels stay on it in one polygon (pixels come row by row): each pixel then only
+    picks its two ends; the same arithmetic on the same numbers, so the same bits."""
+    K = faces.shape[1]
+    C = var.shape[1]
+    cross_x = np.empty(K)
+    cross_v = np.empty((K, C))
+    n_cross = 0
+    last_p, last_y = -1, np.nan
+    for i in range(len(pid)):
+        p = pid[i]
+        c = counts[p]
+        y_lo, y_hi = np.inf, -np.inf
+        for k in range(c):
+            yk = xy[faces[p, k], 1]
+            y_lo = min(y_lo, yk)
+            y_hi = max(y_hi, yk)
+        y = min(max(py[i], y_lo), y_hi)          # a sample just off a snapped edge
+        if p != last_p or y != last_y:
+            n_cross = _crossings(xy, var, faces, p, c, y, cross_x, cross_v)
+            last_p, last_y = p, y
+        _pick_ends(px[i], cross_x, cross_v, n_cross, var[faces[p, 0]], out[i])
+
+
+@_helper()
+def _crossings(xy, var, faces, p, c, y, cross_x, cross_v):
+    """The edges of polygon p the scan line y crosses, in edge order: x (edge_x) and the
+    varyings there (the weight of the edge's first vertex by y, then lerp); their number."""
+    n = 0
+    C = var.shape[1]
+    for k in range(c):
+        a = faces[p, k]
+        b = faces[p, k + 1] if k + 1 < c else faces[p, 0]
+        ya, yb = xy[a, 1], xy[b, 1]
+        if ya == yb or not (min(ya, yb) <= y <= max(ya, yb)):
+            continue                              # horizontal (0/0), or not crossed
+        w = _edge_weight(y, ya, yb)              # weight of a, the slides' (y4 − y2)/(y1 − y2)
+        cross_x[n] = _edge_x((xy[a, 0], ya), (xy[b, 0], yb), y)
+        for ch in range(C):
+            cross_v[n, ch] = _lerp(w, var[a, ch], var[b, ch])
+        n += 1
+    return n
+
+
+@_helper()
+def _pick_ends(x_p, cross_x, cross_v, n, first_vertex, out):
+    """The span's ends for a point at x_p: the nearest crossing at or left of it (the first of
+    equals) and at or right of it; a sample just outside takes the outermost crossing on that
+    side, none at all the first vertex's value; then I6 = lerp by the span weight."""
+    left, right, far_l, far_r = -1, -1, -1, -1
+    best_l, best_r, lo, hi = -np.inf, np.inf, np.inf, -np.inf
+    for k in range(n):
+        x = cross_x[k]
+        if x <= x_p and x > best_l:
+            best_l, left = x, k
+        if x >= x_p and x < best_r:
+            best_r, right = x, k
+        if x < lo:
+            lo, far_l = x, k
+        if x > hi:
+            hi, far_r = x, k
+    if left < 0:                                  # a sample just outside: the nearest end
+        best_l, left = lo, far_l
+    if right < 0:
+        best_r, right = hi, far_r
+    if left < 0 or right < 0:                     # no crossing at all: a vertex's value
+        for ch in range(len(out)):
+            out[ch] = first_vertex[ch]
+        return
+    s = 1.0
+    if best_r > best_l:
+        s = min(max(_span_weight(x_p, best_l, best_r), 0.0), 1.0)   # (x5 − x6)/(x5 − x4)
+    for ch in range(len(out)):
+        out[ch] = _lerp(s, cross_v[left, ch], cross_v[right, ch])

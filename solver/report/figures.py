@@ -32,8 +32,11 @@ from html import escape as _xml_escape
 
 import numpy as np
 
+__all__ = ["Figure", "Mark", "figures", "label_box", "number_label", "place_labels", "png_size", "tex_escape",
+           "to_svg", "to_tikz"]
+
 SIZE = 480            # raster pixels across: about 8 cm in print (150 dpi), the HTML column width
-MARGIN = 36           # pixels kept around a cropped picture for labels
+MARGIN = 8            # pixels kept around a cropped picture, past its labels
 KINDS = ("point", "segment", "arrow", "polygon", "label")
 STYLES = ("solid", "dashed", "thin", "bold", "hidden")
 ANCHORS = ("n", "ne", "e", "se", "s", "sw", "w", "nw", "c")
@@ -48,6 +51,11 @@ class Mark:
     label: str = ""              # plain Unicode text (vertex name, "N", "L", "P", "y = 0,5" ...)
     style: str = "solid"         # "solid" | "dashed" | "thin" | "bold" | "hidden" (dashed grey)
     anchor: str = "ne"           # where the label sits relative to points[0] (an arrow's: its end)
+
+    def __post_init__(self):
+        if self.kind not in KINDS or self.style not in STYLES or self.anchor not in ANCHORS:
+            raise ValueError(f"mark {self.kind!r}, style {self.style!r}, anchor {self.anchor!r}: "
+                             f"expected one of {KINDS}, {STYLES}, {ANCHORS}")
 
 
 @dataclass(frozen=True)
@@ -70,18 +78,20 @@ WORDS = {
     "vi": {
         "backface_eye": "Khối đa diện nhìn từ mắt P{eye}: các mặt nhìn thấy được tô màu, "
                         "cạnh của các mặt khuất vẽ nét đứt.",
-        "backface_dir": "Khối đa diện nhìn theo hướng {dir} (phép chiếu song song): các mặt nhìn thấy "
-                        "được tô màu, cạnh của các mặt khuất vẽ nét đứt.",
+        "backface_inside": "Mắt P{eye} nằm trong khối: mọi mặt đều khuất, các cạnh vẽ nét đứt "
+                           "(những cạnh ở sau mắt không vẽ được).",
+        "backface_dir": "Khối đa diện nhìn theo hướng {dir} (phép chiếu song song): "
+                        "các mặt nhìn thấy được tô màu, cạnh của các mặt khuất vẽ nét đứt.",
         "backface_alt": "Hình khối đa diện; mặt nhìn thấy: {visible}; mặt khuất: {hidden}.",
-        "zbuffer": "Lưới điểm ảnh x = {x0} … {x1}, y = {y0} … {y1}: mỗi ô mang màu của mặt được vẽ tại "
-                   "điểm ảnh đó{depth}{asked}.",
+        "zbuffer": "Lưới điểm ảnh x = {x0} … {x1}, y = {y0} … {y1}: mỗi ô mang màu của mặt "
+                   "được vẽ tại điểm ảnh đó{depth}{asked}.",
         "zbuffer_asked": "; ô viền đậm là điểm ảnh đề bài hỏi",
         "zbuffer_depth": ", kèm độ sâu z",
         "zbuffer_alt": "Lưới vùng đệm sâu; mặt được vẽ theo từng điểm ảnh.",
         "zbuffer_none": "không mặt nào",
         "background": "nền",
-        "depthsort_xy": "Hình chiếu lên mặt phẳng (x, y): các đa giác vẽ theo thứ tự của thuật toán "
-                        "sắp xếp theo chiều sâu (số trong ngoặc là thứ tự vẽ, từ xa đến gần).",
+        "depthsort_xy": "Hình chiếu lên mặt phẳng (x, y): các đa giác vẽ theo thứ tự của thuật "
+                        "toán sắp xếp theo chiều sâu (số trong ngoặc là thứ tự vẽ, từ xa đến gần).",
         "depthsort_xy_none": "Hình chiếu lên mặt phẳng (x, y): thuật toán không cho thứ tự vẽ "
                              "(xem lời giải).",
         "depthsort_xy_alt": "Hình chiếu các đa giác; thứ tự vẽ: {order}.",
@@ -90,21 +100,31 @@ WORDS = {
                           "cần các phép kiểm tra.",
         "depthsort_side_alt": "Hình nhìn ngang các đa giác theo trục z.",
         "eye": "mắt",
-        "gouraud": "Đa giác {poly} tô bóng Gouraud; dòng quét {lines} cắt các cạnh tại các điểm "
+        "gouraud": "{shape} {poly} tô bóng Gouraud; dòng quét {lines} cắt các cạnh tại các điểm "
                    "có cường độ I₄, I₅; điểm cần tính: {points}.",
-        "gouraud_plain": "Đa giác {poly} tô bóng Gouraud; điểm cần tính: {points}.",
-        "gouraud_alt": "Đa giác {poly} với dòng quét qua {points}.",
-        "phong": "Tứ giác {poly} tô bóng Phong; P và Q nằm trên các cạnh, M nằm trên đoạn PQ{line}.",
+        "gouraud_lines": "{shape} {poly} tô bóng Gouraud; các dòng quét {lines} cắt các cạnh tại các "
+                         "điểm có cường độ I₄, I₅; điểm cần tính: {points}.",
+        "gouraud_one": "{shape} {poly} tô bóng Gouraud; dòng quét {line} qua {P} cắt {left} (bên trái, "
+                       "cường độ I₄) và {right} (bên phải, cường độ I₅).",
+        "gouraud_plain": "{shape} {poly} tô bóng Gouraud; điểm cần tính: {points}.",
+        "gouraud_alt": "{shape} {poly} với dòng quét qua {points}.",
+        "phong_edges": "{shape} {poly} tô bóng Phong; P nằm trên {pe}, Q nằm trên {qe}, M nằm trên đoạn PQ{line}.",
+        "phong": "{shape} {poly} tô bóng Phong; P và Q nằm trên các cạnh, M nằm trên đoạn PQ{line}.",
         "phong_line": " (dòng quét {line})",
-        "phong_alt": "Đa giác {poly} với các điểm P, Q, M.",
+        "phong_alt": "{shape} {poly} với các điểm P, Q, M.",
         "lambert": "Mặt {face} với pháp tuyến N và hướng tới nguồn sáng {lights}.",
         "lambert_none": "Mặt {face} suy biến: không có pháp tuyến.",
+        "lambert_given": "Mặt phẳng có pháp tuyến N cho trước, với hướng tới nguồn sáng {lights}.",
         "lambert_alt": "Mặt {face}, vectơ N và {lights}.",
+        "lambert_given_alt": "Mặt phẳng, vectơ N và {lights}.",
         "and": " và ",
+        "shapes": ("Tam giác", "Tứ giác", "Đa giác"),
     },
     "en": {
         "backface_eye": "The solid seen from the eye P{eye}: visible faces shaded, edges of hidden "
                         "faces dashed.",
+        "backface_inside": "The eye P{eye} is inside the solid: every face is hidden, the edges are "
+                           "dashed (those behind the eye cannot be drawn).",
         "backface_dir": "The solid seen along {dir} (parallel projection): visible faces shaded, "
                         "edges of hidden faces dashed.",
         "backface_alt": "Picture of the solid; visible faces: {visible}; hidden faces: {hidden}.",
@@ -124,23 +144,37 @@ WORDS = {
                           "z is nearer; where the polygons' z ranges overlap, the tests are needed.",
         "depthsort_side_alt": "Side view of the polygons along the z axis.",
         "eye": "eye",
-        "gouraud": "Polygon {poly} with Gouraud shading; the scan line {lines} cuts the edges at the points "
-                   "with intensities I₄, I₅; the point asked: {points}.",
-        "gouraud_plain": "Polygon {poly} with Gouraud shading; the point asked: {points}.",
-        "gouraud_alt": "Polygon {poly} with the scan line through {points}.",
-        "phong": "Quad {poly} with Phong shading; P and Q lie on the edges, M on the segment PQ{line}.",
+        "gouraud": "{shape} {poly} with Gouraud shading; the scan line {lines} cuts the edges at the points "
+                   "with intensities I₄, I₅; asked at {points}.",
+        "gouraud_lines": "{shape} {poly} with Gouraud shading; the scan lines {lines} cut the edges at the "
+                         "points with intensities I₄, I₅; asked at {points}.",
+        "gouraud_one": "{shape} {poly} with Gouraud shading; the scan line {line} through {P} cuts {left} "
+                       "(left, intensity I₄) and {right} (right, intensity I₅).",
+        "gouraud_plain": "{shape} {poly} with Gouraud shading; asked at {points}.",
+        "gouraud_alt": "{shape} {poly} with the scan line through {points}.",
+        "phong_edges": "{shape} {poly} with Phong shading; P lies on {pe}, Q on {qe}, M on the segment PQ{line}.",
+        "phong": "{shape} {poly} with Phong shading; P and Q lie on the edges, M on the segment PQ{line}.",
         "phong_line": " (scan line {line})",
-        "phong_alt": "Polygon {poly} with the points P, Q, M.",
+        "phong_alt": "{shape} {poly} with the points P, Q, M.",
         "lambert": "Face {face} with its normal N and the direction towards the light {lights}.",
         "lambert_none": "Face {face} is degenerate: it has no normal.",
+        "lambert_given": "A plane with the given normal N and the direction towards the light {lights}.",
         "lambert_alt": "Face {face}, the vector N and {lights}.",
+        "lambert_given_alt": "A plane, the vector N and {lights}.",
         "and": " and ",
+        "shapes": ("Triangle", "Quad", "Polygon"),
     },
 }
 
 
 def _w(lang: str, key: str, **kw) -> str:
     return WORDS["vi" if lang == "vi" else "en"][key].format(**kw)
+
+
+def _shape(vertices, lang: str) -> str:
+    """Tam giác / Tứ giác / Đa giác by the number of vertices (a name per vertex)."""
+    n = len(vertices)
+    return WORDS["vi" if lang == "vi" else "en"]["shapes"][0 if n == 3 else (1 if n == 4 else 2)]
 
 
 # --- numbers as short labels ------------------------------------------------------------------
@@ -182,65 +216,100 @@ def _vector_label(v, lang: str) -> str:
 
 # --- shared pieces ------------------------------------------------------------------------------
 
-def figures(solution, lang: str) -> tuple[Figure, ...]:
-    """The figures of ``solution`` in ``lang``; () for a topic or question without a picture."""
+def figures(solution, lang: str, cache: dict | None = None) -> tuple[Figure, ...]:
+    """The figures of ``solution`` in ``lang``; () for a topic or question without a picture.
+
+    ``cache``: a dict the caller keeps for one book: each problem's pictures are rendered once
+    and shared by every language (only the labels and captions differ)."""
     from ..raster.problems import needs_picture
     problem = solution.problem
     build = _BUILDERS.get(problem.topic)
     if build is None or not needs_picture(problem):
         return ()
-    return tuple(build(solution, lang))
+    renders = _Renders(cache if cache is not None else {}, (problem.id, str(problem.path)))
+    return tuple(build(solution, lang, renders))
+
+
+class _Renders:
+    """The renderer's frames of one problem, by figure name, kept in the caller's cache."""
+
+    def __init__(self, cache: dict, key: tuple):
+        self.cache, self.key = cache, key
+
+    def frame(self, name: str, scene):
+        from ..raster import render
+        return self._kept((name,), lambda: render(scene))
+
+    def rgb(self, name: str, make) -> np.ndarray:
+        """The picture's colours (``make()``), once."""
+        return self._kept((name, "rgb"), make)
+
+    def png(self, name: str, rgb: np.ndarray, box: tuple) -> bytes:
+        """The PNG of ``rgb`` cut to ``box``, once per box (both languages often cut the same)."""
+        return self._kept((name, "png", box), lambda: _png(_window(rgb, *box)))
+
+    def _kept(self, key: tuple, make):
+        key = self.key + key
+        if key not in self.cache:
+            self.cache[key] = make()
+        return self.cache[key]
 
 
 def _steps(solution) -> dict:
     return {s.name: s for s in solution.steps}
 
 
+def _values(solution, names) -> dict:
+    """Steps' values by name; the ones ``solution`` did not compute (a question asking for
+    less) from one more run asking for them."""
+    steps = {s.name: s.value for s in solution.steps}
+    missing = [n for n in names if n not in steps]
+    if missing:
+        from ..solve import solve
+        steps.update(solve(solution.problem, exact=solution.exact, ask=missing).answers)
+    return {n: steps.get(n) for n in names}
+
+
 def _value(solution, name: str):
-    """A step's value, solving again (exactly) for it when ``solution`` did not compute it."""
-    for s in solution.steps:
-        if s.name == name:
-            return s.value
-    from ..solve import solve
-    return solve(solution.problem, ask=[name]).answers.get(name)
-
-
-def _render(scene):
-    from ..raster import render
-    return render(scene)
+    return _values(solution, [name])[name]
 
 
 def _png(rgb: np.ndarray) -> bytes:
     """RGB bytes as a PNG (lossless: a palette would band the shading's gradients)."""
     from PIL import Image
     out = io.BytesIO()
-    Image.fromarray(np.ascontiguousarray(rgb), mode="RGB").save(out, format="PNG", compress_level=6)
+    Image.fromarray(np.ascontiguousarray(rgb), mode="RGB").save(out, format="PNG", compress_level=3)
     return out.getvalue()
-
-
-LAMP = (1.0, 0.82, 0.55)   # the tint of a shaded picture: its brightest pixel stands out from the page
 
 
 def _rgb(frame, colors=None, tint=None) -> np.ndarray:
     """The renderer's picture on a white page: intensity 0 … the largest drawn as black …
     full colour, tinted by the face colours or by ``tint`` (the mapping of
-    :func:`solver.raster.image.to_rgb`, in float32: a figure is 480² pixels), undefined pixels
-    magenta, the background white."""
+    :func:`solver.raster.image.to_rgb`; only the drawn pixels are computed, in float32),
+    undefined pixels magenta, the background white; nothing lit at all: the shape in grey."""
     from ..raster.image import UNDEFINED_RGB
-    drawn = frame.owner >= 0
-    image = frame.image.astype(np.float32)
-    top = float(image[drawn & ~frame.undefined].max(initial=0.0))
-    grey = np.clip(image * np.float32(1.0 / (top if top > 0 else 1.0)), 0.0, 1.0)
-    if colors is not None and drawn.any():
-        rgb = grey[:, :, None] * np.asarray(colors, dtype=np.float32)[np.where(drawn, frame.owner, 0)]
+    H, W = frame.owner.shape
+    out = np.full((H * W, 3), 255, dtype=np.uint8)
+    drawn = np.flatnonzero(frame.owner.ravel() >= 0)
+    if not len(drawn):
+        return out.reshape(H, W, 3)
+    undefined = frame.undefined.ravel()[drawn]
+    image = frame.image.ravel()[drawn].astype(np.float32)
+    top = float(image[~undefined].max(initial=0.0))
+    if top > 0:
+        grey = np.clip(image * np.float32(1.0 / top), 0.0, 1.0)[:, None]
+        if colors is not None:
+            tint_of = np.asarray(colors, dtype=np.float32)[frame.owner.ravel()[drawn]]
+        else:
+            tint_of = np.asarray(tint or (1.0, 1.0, 1.0), dtype=np.float32)[None, :]
+        out[drawn] = np.round(grey * tint_of * 255).astype(np.uint8)
     else:
-        rgb = grey[:, :, None] * np.asarray(tint or (1.0, 1.0, 1.0), dtype=np.float32)
-    out = np.round(rgb * 255).astype(np.uint8)
-    if not top > 0:
-        out[drawn] = 210              # nothing lit (a light behind, unclamped): the shape in grey
-    out[frame.undefined] = np.round(np.array(UNDEFINED_RGB) * 255).astype(np.uint8)
-    out[~drawn] = 255
-    return out
+        out[drawn] = 210
+    out[drawn[undefined]] = np.round(np.array(UNDEFINED_RGB) * 255).astype(np.uint8)
+    return out.reshape(H, W, 3)
+
+
+LAMP = (1.0, 0.82, 0.55)   # the tint of a shaded picture: its brightest pixel stands out from the page
 
 
 def _crop_box(mask: np.ndarray, points, margin: int = MARGIN) -> tuple[int, int, int, int]:
@@ -272,14 +341,15 @@ def _shift(marks, dx: float, dy: float) -> tuple[Mark, ...]:
     return tuple(dataclasses.replace(m, points=tuple((x - dx, y - dy) for x, y in m.points)) for m in marks)
 
 
-def _cropped(rgb: np.ndarray, marks, caption: str, alt: str, mask=None) -> Figure:
-    """A figure of ``rgb`` cut to what is drawn, the marks and their labels (moved with it)."""
-    mask = (rgb != 255).any(axis=2) if mask is None else mask
+def _cropped(renders: _Renders, name: str, rgb: np.ndarray, marks, caption: str, alt: str,
+             mask: np.ndarray) -> Figure:
+    """A figure of ``rgb`` cut to what is drawn (``mask``), the marks and their labels (moved
+    with it)."""
     marks = place_labels(marks)
     pts = [p for m in marks for p in m.points]
     pts += [c for m in marks if m.label for c in _corners(label_box(m))]
-    x0, y0, x1, y1 = _crop_box(mask, pts, margin=8)
-    return Figure(_png(_window(rgb, x0, y0, x1, y1)), x1 - x0, y1 - y0, _shift(marks, x0, y0), caption, alt)
+    x0, y0, x1, y1 = box = _crop_box(mask, pts)
+    return Figure(renders.png(name, rgb, box), x1 - x0, y1 - y0, _shift(marks, x0, y0), caption, alt)
 
 
 def _corners(box):
@@ -319,15 +389,17 @@ def _names(items, lang: str) -> str:
 
 # --- back-face ----------------------------------------------------------------------------------
 
-def _backface(solution, lang: str):
+def _backface(solution, lang: str, renders: _Renders):
     from ..raster.problems import scene_from_problem
     problem = solution.problem
     gv = problem.given
     scene = scene_from_problem(problem, (SIZE, SIZE), solution=solution)
-    frame = _render(scene)
+    frame = renders.frame("solid", scene)
     names = list(gv["points"])
     window = dict(zip(names, _window_points(scene, scene.mesh.points)))
-    status = {F: _value(solution, f"faces.{F}.status") for F in gv["faces"]}
+    wanted = {F: f"faces.{F}.status" for F in gv["faces"]}
+    found = _values(solution, list(wanted.values()))
+    status = {F: found[name] for F, name in wanted.items()}
     shown = {F for F, s in status.items() if s in ("visible", "edge_on")}
     edges: dict[frozenset, set] = {}
     for F, vs in gv["faces"].items():
@@ -348,84 +420,107 @@ def _backface(solution, lang: str):
     for F in gv["faces"]:
         if status[F] == "visible" and all(window[v] is not None for v in gv["faces"][F]):
             marks.append(Mark("label", (_mean(window[v] for v in gv["faces"][F]),), F, style="thin", anchor="c"))
-    if "eye" in gv:
+    if any(code == "eye_inside" for code, _ in solution.warnings):
+        caption = _w(lang, "backface_inside", eye=_vector_label(gv["eye"], lang))
+    elif "eye" in gv:
         caption = _w(lang, "backface_eye", eye=_vector_label(gv["eye"], lang))
     else:
         caption = _w(lang, "backface_dir", dir=_vector_label(gv["view_direction"], lang))
     visible = [F for F in gv["faces"] if F in shown]
     hidden = [F for F in gv["faces"] if status[F] == "hidden"]
     alt = _w(lang, "backface_alt", visible=_names(visible, lang), hidden=_names(hidden, lang))
-    rgb = _rgb(frame, _pale(scene.mesh.colors, 0.75))
-    yield _cropped(rgb, marks, caption, alt)
+    rgb = renders.rgb("solid", lambda: _rgb(frame, _pale(scene.mesh.colors, 0.75)))
+    yield _cropped(renders, "solid", rgb, marks, caption, alt, mask=frame.owner >= 0)
 
 
 # --- depth buffer --------------------------------------------------------------------------------
 
 CELL_NAME_MIN = 34        # pixels a cell needs for its owner's name
 CELL_DEPTH_MIN = 56       # … and for its depth under the name
+CELL_LINES_MIN = 6        # … and for its outline (a larger raster: the colours only)
 PALE = 0.55               # owner colours mixed with white: the names stay readable on them
 
 
-def _zbuffer(solution, lang: str):
-    from ..raster.problems import scene_from_problem
+def _zbuffer(solution, lang: str, renders: _Renders):
+    from ..raster.problems import scene_from_problem, zbuffer_grid
     problem = solution.problem
-    probe_scene = scene_from_problem(problem)          # only its sample list (no rendering)
-    grid = [tuple(int(c) for c in k.split(",")) for k in probe_scene.probes if re.fullmatch(r"-?\d+,-?\d+", k)]
-    x0, x1 = min(c[0] for c in grid), max(c[0] for c in grid)
-    y0, y1 = min(c[1] for c in grid), max(c[1] for c in grid)
-    s = max(1, SIZE // (max(x1 - x0, y1 - y0) + 3))    # one cell of margin each side, as the scene keeps
-    scene = scene_from_problem(problem, ((x1 - x0 + 3) * s, (y1 - y0 + 3) * s))
+    x0, x1, y0, y1 = grid = zbuffer_grid(problem)
+    nx, ny = x1 - x0 + 1, y1 - y0 + 1
+    s = max(1, SIZE // (max(nx, ny) + 2))             # one cell of margin each side, as the scene keeps
+    scene = scene_from_problem(problem, ((nx + 2) * s, (ny + 2) * s))
     s = int(scene.camera.scale)
-    frame = _render(scene)
-    W, H = scene.size
+    frame = renders.frame("grid", scene)
     names = tuple(scene.mesh.names)
-    colors = np.asarray(scene.mesh.colors) if scene.mesh.colors is not None and names else None
-    owners = _pixel_owners(solution, scene, frame, x0, x1, y0, y1)
-    depth_table = solution.answers.get("depth")
+    owners = _owner_grid(solution, scene, frame, grid, s)
+    colors = _pale(scene.mesh.colors) if scene.mesh.colors is not None and names else np.zeros((0, 3))
+    legend = s < CELL_NAME_MIN and len(colors)
+    # the canvas: the cells, margins for the axis numbers (and the legend), and the surfaces'
+    # outlines where they reach past the grid (up to the scene's own margin of one cell)
+    i0, j0 = _pixel(scene, x0, y1)                     # the top-left cell's sample, in the scene
+    outside = _shift(_zbuffer_outlines(problem, scene), i0 - s // 2, j0 - s // 2)   # grid's corner at 0, 0
+    xs = [p[0] for m in outside for p in m.points] or [0.0]
+    ys = [p[1] for m in outside for p in m.points] or [0.0]
+    reach = lambda v: int(min(s, max(0.0, v)))         # noqa: E731
+    left, top = 30 + reach(-min(xs)), (44 if legend else 24) + reach(-min(ys))
+    W, H = left + nx * s + 18 + reach(max(xs) - nx * s), top + ny * s + 24 + reach(max(ys) - ny * s)
+    dx, dy = i0 - s // 2 - left, j0 - s // 2 - top     # scene window → canvas
+    palette = np.round(255 * np.vstack([colors, [[1.0, 1.0, 1.0]]])).astype(np.uint8)   # −1: white
     rgb = np.full((H, W, 3), 255, dtype=np.uint8)
-    marks = []
-    for (x, y), owner in owners.items():
-        i, j = _pixel(scene, x, y)
-        left, top = i - s // 2, j - s // 2
-        if owner in names and colors is not None:
-            rgb[max(top, 0):top + s, max(left, 0):left + s] = np.round(255 * (1 - PALE + PALE * colors[names.index(owner)]))
-        marks.append(Mark("polygon", ((left, top), (left + s, top), (left + s, top + s), (left, top + s)),
-                          style="thin"))
-        label = _cell_label(owner, depth_table, x, y, s, lang)
-        if label:
-            marks.append(Mark("label", ((i + 0.5, j + 0.5),), label, style="solid" if s >= CELL_DEPTH_MIN else "thin",
-                              anchor="c"))
-    marks += _asked_pixels(problem, scene, s)
-    marks += _zbuffer_outlines(problem, scene)
-    marks += _grid_axes(scene, s, x0, x1, y0, y1)
-    if s < CELL_NAME_MIN and colors is not None:
-        marks += _legend(rgb, scene, colors, s)
+    rgb[top:top + ny * s, left:left + nx * s] = np.repeat(np.repeat(palette[owners], s, axis=0), s, axis=1)
+    marks = _grid_lines(left, top, nx, ny, s) if s >= CELL_LINES_MIN else []
+    depth_table = solution.answers.get("depth")
+    if s >= CELL_NAME_MIN:
+        for r in range(ny):
+            for c in range(nx):
+                owner = names[owners[r, c]] if owners[r, c] >= 0 else None
+                label = _cell_label(owner, depth_table, x0 + c, y1 - r, s, lang)
+                marks.append(Mark("label", ((left + c * s + s / 2, top + r * s + s / 2),), label,
+                                  style="solid" if s >= CELL_DEPTH_MIN else "thin", anchor="c"))
+    marks += _shift(_asked_pixels(problem, scene, s) + _zbuffer_outlines(problem, scene), dx, dy)
+    marks += _grid_axes(left, top, s, grid)
+    if legend:
+        marks += _legend(rgb, names, colors, left)
     depth_words = _w(lang, "zbuffer_depth") if s >= CELL_DEPTH_MIN and depth_table is not None else ""
     asked = _w(lang, "zbuffer_asked") if problem.given.get("pixels") else ""
     caption = _w(lang, "zbuffer", x0=x0, x1=x1, y0=y0, y1=y1, depth=depth_words, asked=asked)
-    yield Figure(_png(rgb), W, H, tuple(marks), caption, _w(lang, "zbuffer_alt"))
+    yield Figure(renders.png("grid", rgb, (0, 0, W, H)), W, H, tuple(marks), caption, _w(lang, "zbuffer_alt"))
 
 
-def _pixel_owners(solution, scene, frame, x0, x1, y0, y1) -> dict:
-    """(x, y) → the surface drawn there (None: the background): the solver's answer (its frame
-    table, or its verdict at an asked pixel); the renderer's owner at the pixel's sample for the
-    cells the solver did not compute. (On a polygon's edge the two may differ: the renderer
-    keeps OpenGL's top-left rule, the course counts an edge pixel as inside.)"""
+def _grid_lines(left, top, nx, ny, s) -> list:
+    """The cells' outlines: nx + 1 vertical and ny + 1 horizontal lines."""
+    right, bottom = left + nx * s, top + ny * s
+    return ([Mark("segment", ((left + c * s, top), (left + c * s, bottom)), style="thin") for c in range(nx + 1)] +
+            [Mark("segment", ((left, top + r * s), (right, top + r * s)), style="thin") for r in range(ny + 1)])
+
+
+def _owner_grid(solution, scene, frame, grid, s) -> np.ndarray:
+    """Rows from y1 down to y0, columns x0 … x1: the index of the surface drawn at each pixel
+    (−1: the background). The solver's answer where it has one (its frame table, its verdict
+    at an asked pixel); elsewhere the renderer's owner at the pixel's sample. (On a polygon's
+    edge the two may differ: the renderer keeps OpenGL's top-left rule, the course counts an
+    edge pixel as inside.)"""
+    x0, x1, y0, y1 = grid
+    nx, ny = x1 - x0 + 1, y1 - y0 + 1
+    i0, j0 = _pixel(scene, x0, y1)
+    cols = np.clip(i0 + s * np.arange(nx), 0, frame.owner.shape[1] - 1)
+    rows = np.clip(j0 + s * np.arange(ny), 0, frame.owner.shape[0] - 1)
+    out = frame.owner[np.ix_(rows, cols)].astype(np.int64)
+    index = {n: k for k, n in enumerate(scene.mesh.names)}
     answers = solution.answers
     table = answers.get("frame")
-    background = solution.problem.given.get("background", "background")
-    out = {}
-    for y in range(y1, y0 - 1, -1):
-        for x in range(x0, x1 + 1):
-            if table is not None and _in_table(table, x, y):
-                name = table[y - table.y0][x - table.x0]
-            elif f"visible.{x},{y}" in answers:
-                name = answers[f"visible.{x},{y}"]
-            else:
-                i, j = _pixel(scene, x, y)
-                k = int(frame.owner[j, i]) if 0 <= i < frame.owner.shape[1] and 0 <= j < frame.owner.shape[0] else -1
-                name = scene.mesh.names[k] if k >= 0 else None
-            out[(x, y)] = None if name == background or not isinstance(name, str) else name
+    raster = solution.problem.given.get("raster")
+    if table is not None and raster is not None:
+        # a Table knows its origin; the float path's plain rows start at the raster's corner
+        tx0, ty0 = getattr(table, "x0", raster[0][0]), getattr(table, "y0", raster[1][0])
+        for t, row in enumerate(table):
+            y = ty0 + t
+            if y0 <= y <= y1:
+                c0 = tx0 - x0
+                out[y1 - y, c0:c0 + len(row)] = [index.get(n, -1) for n in row][:max(0, nx - c0)]
+    for key, (x, y) in (solution.problem.given.get("pixels") or {}).items():
+        name = answers.get(f"visible.{key}")
+        if isinstance(name, str):
+            out[y1 - int(y), int(x) - x0] = index.get(name, -1)
     return out
 
 
@@ -434,7 +529,7 @@ def _cell_label(owner, depth_table, x, y, s, lang) -> str:
     if s < CELL_NAME_MIN:
         return ""
     name = owner if owner is not None else _w(lang, "background")
-    if s >= CELL_DEPTH_MIN and depth_table is not None and _in_table(depth_table, x, y):
+    if s >= CELL_DEPTH_MIN and hasattr(depth_table, "y0") and _in_table(depth_table, x, y):
         z = depth_table[y - depth_table.y0][x - depth_table.x0]
         z_text = "∞" if z == "max" else number_label(z, lang)
         if len(z_text) <= 7:
@@ -481,52 +576,49 @@ def _zbuffer_outlines(problem, scene) -> list:
     return out
 
 
-def _grid_axes(scene, s, x0, x1, y0, y1) -> list:
-    """Column numbers in the margin under the grid, row numbers in the margin left of it, the
-    axis names in the margin's corners."""
-    out = []
-    step = 1 if s >= 22 else (2 if s >= 12 else 5)
-    for x in range(x0, x1 + 1, step):
-        i, j = _pixel(scene, x, y0 - 1)
-        out.append(Mark("label", ((i + 0.5, j + 0.5),), str(x), style="thin", anchor="c"))
-    for y in range(y0, y1 + 1, step):
-        i, j = _pixel(scene, x0 - 1, y)
-        out.append(Mark("label", ((i + 0.5, j + 0.5),), str(y), style="thin", anchor="c"))
-    i, j = _pixel(scene, x1 + 1, y0 - 1)
-    out.append(Mark("label", ((i + 0.5, j + 0.5),), "x", anchor="c"))
-    i, j = _pixel(scene, x0 - 1, y1 + 1)
-    out.append(Mark("label", ((i + 0.5, j + 0.5),), "y", anchor="c"))
+def _grid_axes(left: int, top: int, s: int, grid) -> list:
+    """Column numbers under the grid, row numbers left of it (every one, or every 2nd, 5th,
+    10th … so that they fit), the axis names past the last column and above the last row."""
+    x0, x1, y0, y1 = grid
+    nx, ny = x1 - x0 + 1, y1 - y0 + 1
+    step = next(k for k in (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000) if k * s >= 22 or k == 1000)
+    below, beside = top + ny * s + 11, left - 14
+    out = [Mark("label", ((left + c * s + s / 2, below),), str(x0 + c), style="thin", anchor="c")
+           for c in range(0, nx, step)]
+    out += [Mark("label", ((beside, top + (y1 - y) * s + s / 2),), str(y), style="thin", anchor="c")
+            for y in range(y0, y1 + 1, step)]
+    out.append(Mark("label", ((left + nx * s + 9, below),), "x", anchor="c"))
+    out.append(Mark("label", ((beside, top - 11),), "y", anchor="c"))
     return out
 
 
-def _legend(rgb: np.ndarray, scene, colors, s: int) -> list:
-    """Small cells: the surfaces' colours painted as squares in the top margin, each named."""
+def _legend(rgb: np.ndarray, names, colors, left: int) -> list:
+    """Small cells: the surfaces' colours painted as squares above the grid, each named."""
     out = []
-    x, side = max(s, 8), 14
-    top = max(2, (s - side) // 2) if s >= side + 4 else 2
-    for f, name in enumerate(scene.mesh.names):
+    x, side, top = left, 14, 4
+    for f, name in enumerate(names):
         if x + side >= rgb.shape[1]:
             break
-        rgb[top:top + side, x:x + side] = np.round(255 * (1 - PALE + PALE * colors[f]))
+        rgb[top:top + side, x:x + side] = np.round(255 * colors[f])
         out.append(Mark("polygon", ((x, top), (x + side, top), (x + side, top + side), (x, top + side)), style="thin"))
         out.append(Mark("label", ((x + side + 2, top + side / 2),), name, style="thin", anchor="e"))
-        x += side + 16 + 9 * len(name)
+        x += side + 30 + 9 * len(name)
     return out
 
 
 # --- depth sort ---------------------------------------------------------------------------------
 
-def _depthsort(solution, lang: str):
-    yield _depthsort_projection(solution, lang)
+def _depthsort(solution, lang: str, renders: _Renders):
+    yield _depthsort_projection(solution, lang, renders)
     yield _depthsort_side(solution, lang)
 
 
-def _depthsort_projection(solution, lang: str) -> Figure:
+def _depthsort_projection(solution, lang: str, renders: _Renders) -> Figure:
     from ..raster.problems import scene_from_problem
     from ..topics.depthsort import pieces
     problem = solution.problem
     scene = scene_from_problem(problem, (SIZE, SIZE), solution=solution)
-    frame = _render(scene)
+    frame = renders.frame("projection", scene)
     marks = []
     for name, verts in problem.given["polygons"].items():
         pts = _window_points(scene, verts)
@@ -539,8 +631,9 @@ def _depthsort_projection(solution, lang: str) -> Figure:
             marks.append(Mark("label", (_mean(_window_points(scene, verts)),), name, style="bold", anchor="c"))
     caption = _w(lang, "depthsort_xy" if drawn else "depthsort_xy_none")
     order = " → ".join(drawn) if drawn else _w(lang, "zbuffer_none")
-    rgb = _rgb(frame, _pale(scene.mesh.colors))
-    return _cropped(rgb, marks, caption, _w(lang, "depthsort_xy_alt", order=order))
+    rgb = renders.rgb("projection", lambda: _rgb(frame, _pale(scene.mesh.colors)))
+    return _cropped(renders, "projection", rgb, marks, caption, _w(lang, "depthsort_xy_alt", order=order),
+                    mask=frame.owner >= 0)
 
 
 def _pale(colors, amount: float = PALE):
@@ -573,11 +666,14 @@ def _depthsort_side(solution, lang: str) -> Figure:
         marks.append(Mark("label", (top_pt,), name, style="bold", anchor="ne"))
     base = H - bottom + 14
     marks.append(Mark("arrow", ((left - 10, base), (W - right + 10, base)), "z", style="thin", anchor="e"))
-    marks.append(Mark("arrow", ((left - 30, H - bottom), (left - 30, top - 18)), axis, style="thin", anchor="e"))
+    marks.append(Mark("arrow", ((left - 30, H - bottom), (left - 30, top - 18)), axis, style="thin",
+                      anchor="e"))
     for z in sorted({z_lo, z_hi}):
-        marks.append(Mark("label", ((at(z, a_lo)[0], base + 2),), number_label(_exact(z), lang), style="thin", anchor="s"))
+        marks.append(Mark("label", ((at(z, a_lo)[0], base + 2),), number_label(_exact(z), lang),
+                          style="thin", anchor="s"))
     for a in sorted({a_lo, a_hi}):
-        marks.append(Mark("label", ((left - 34, at(z_lo, a)[1]),), number_label(_exact(a), lang), style="thin", anchor="w"))
+        marks.append(Mark("label", ((left - 34, at(z_lo, a)[1]),), number_label(_exact(a), lang),
+                          style="thin", anchor="w"))
     marks.append(Mark("label", ((left - 30, base + 18),), _w(lang, "eye") + " →", style="thin", anchor="s"))
     return Figure(None, W, H, place_labels(marks), _w(lang, "depthsort_side", axis=axis),
                   _w(lang, "depthsort_side_alt"))
@@ -610,45 +706,61 @@ def _scan_line(scene, window: dict, y, lang: str) -> Mark:
                 f"y = {number_label(y, lang)}", style="dashed", anchor="e")
 
 
-def _gouraud(solution, lang: str):
+def _gouraud(solution, lang: str, renders: _Renders):
     from ..raster.problems import scene_from_problem
     problem = solution.problem
     gv = problem.given
     scene = scene_from_problem(problem, (SIZE, SIZE))
-    frame = _render(scene)
-    camera = scene.camera
+    frame = renders.frame("shaded", scene)
     shown = gv["all_points"] if gv["mesh"] is not None else gv["polygon"]
     marks, window = _polygon_marks(scene, {n: shown[n] for n in gv["polygon"]})
     if gv["mesh"] is not None:
         marks += _mesh_marks(scene, gv, window)
     steps = _steps(solution)
-    lines, point_names, ends_drawn = [], [], set()
+    lines, ends_drawn = [], set()
     for name, p in gv["points"].items():
-        s = f".{name}" if name else ""
-        label = name or "P"
-        point_names.append(label)
-        wp = camera.to_window(float(p[0]), float(p[1]))
-        if f"left.x{s}" in steps and f"right.x{s}" in steps:
-            if not any(l == p[1] for l in lines):
-                marks.append(_scan_line(scene, window, p[1], lang))
-                lines.append(p[1])
-            for side, sub in (("left", "I₄"), ("right", "I₅")):
-                xe = steps[f"{side}.x{s}"].value
-                we = camera.to_window(float(xe), float(p[1]))
-                key = (round(we[0], 6), round(we[1], 6))
-                if abs(we[0] - wp[0]) > 1e-6 and key not in ends_drawn:   # two points on one scan line share it
-                    ends_drawn.add(key)
-                    marks.append(Mark("point", (we,), sub, anchor="nw" if side == "left" else "ne"))
-        marks.append(Mark("point", (wp,), label, style="bold", anchor="n"))
-    poly = "".join(gv["polygon"])
-    if lines:
+        marks += _gouraud_point_marks(scene, window, steps, name, p, lines, ends_drawn, lang)
+    caption, alt = _gouraud_words(gv, steps, lines, lang)
+    rgb = renders.rgb("shaded", lambda: _rgb(frame, tint=LAMP))
+    yield _cropped(renders, "shaded", rgb, marks, caption, alt, mask=frame.owner >= 0)
+
+
+def _gouraud_point_marks(scene, window, steps, name, p, lines, ends_drawn, lang) -> list:
+    """One point asked: its scan line (once per y), the span's ends on the edges (the lecture's
+    I₄ left, I₅ right: the solver's left.x, right.x; once per place) and the point itself."""
+    camera, s = scene.camera, f".{name}" if name else ""
+    wp = camera.to_window(float(p[0]), float(p[1]))
+    marks = []
+    if f"left.x{s}" in steps and f"right.x{s}" in steps:
+        if p[1] not in lines:
+            marks.append(_scan_line(scene, window, p[1], lang))
+            lines.append(p[1])
+        for side, sub in (("left", "I₄"), ("right", "I₅")):
+            we = camera.to_window(float(steps[f"{side}.x{s}"].value), float(p[1]))
+            key = (round(we[0], 6), round(we[1], 6))
+            if abs(we[0] - wp[0]) > 1e-6 and key not in ends_drawn:   # two points on one scan line share it
+                ends_drawn.add(key)
+                marks.append(Mark("point", (we,), sub, anchor="nw" if side == "left" else "ne"))
+    marks.append(Mark("point", (wp,), name or "P", style="bold", anchor="n"))
+    return marks
+
+
+def _gouraud_words(gv, steps, lines, lang) -> tuple[str, str]:
+    """The caption (one point: the scan line and the edges it cuts, as the lecture says it)
+    and the alt text."""
+    poly, shape = "".join(gv["polygon"]), _shape(gv["polygon"], lang)
+    names = [n or "P" for n in gv["points"]]
+    edges = [steps[f"{side}.x"].params.get("edge") if f"{side}.x" in steps else None for side in ("left", "right")]
+    if len(names) == 1 and lines and all(edges):
+        caption = _w(lang, "gouraud_one", shape=shape, poly=poly, line=f"y = {number_label(lines[0], lang)}",
+                     P=names[0], left=edges[0], right=edges[1])
+    elif lines:
         text = (", " if lang == "en" else "; ").join(f"y = {number_label(y, lang)}" for y in sorted(lines))
-        caption = _w(lang, "gouraud", poly=poly, lines=text, points=", ".join(point_names))
+        caption = _w(lang, "gouraud_lines" if len(lines) > 1 else "gouraud", shape=shape, poly=poly, lines=text,
+                     points=", ".join(names))
     else:
-        caption = _w(lang, "gouraud_plain", poly=poly, points=", ".join(point_names))
-    rgb = _rgb(frame, tint=LAMP)
-    yield _cropped(rgb, marks, caption, _w(lang, "gouraud_alt", poly=poly, points=", ".join(point_names)),
-                   mask=frame.owner >= 0)
+        caption = _w(lang, "gouraud_plain", shape=shape, poly=poly, points=", ".join(names))
+    return caption, _w(lang, "gouraud_alt", shape=shape, poly=poly, points=", ".join(names))
 
 
 def _mesh_marks(scene, gv, window) -> list:
@@ -663,12 +775,12 @@ def _mesh_marks(scene, gv, window) -> list:
     return marks
 
 
-def _phong(solution, lang: str):
+def _phong(solution, lang: str, renders: _Renders):
     from ..raster.problems import phong_point, phong_points, scene_from_problem
     problem = solution.problem
     gv = problem.given
     scene = scene_from_problem(problem, (SIZE, SIZE), solution=solution)
-    frame = _render(scene)
+    frame = renders.frame("shaded", scene)
     camera = scene.camera
     marks, window = _polygon_marks(scene, {n: gv["polygon"][n] for n in gv["names"]})
     where = phong_points(problem, solution)
@@ -688,9 +800,23 @@ def _phong(solution, lang: str):
             if math.dist(wpt, wm) > 1e-6:
                 marks.append(Mark("point", (wpt,), label, anchor=anchor))
     marks.append(Mark("point", (wm,), "M", style="bold", anchor="n"))
-    poly = "".join(gv["names"])
-    caption = _w(lang, "phong", poly=poly, line=line)
-    yield _cropped(_rgb(frame, tint=LAMP), marks, caption, _w(lang, "phong_alt", poly=poly), mask=frame.owner >= 0)
+    poly, shape = "".join(gv["names"]), _shape(gv["names"], lang)
+    edges = _phong_edges(gv, _steps(solution))
+    caption = (_w(lang, "phong_edges", shape=shape, poly=poly, line=line, pe=edges[0], qe=edges[1]) if edges
+               else _w(lang, "phong", shape=shape, poly=poly, line=line))
+    alt = _w(lang, "phong_alt", shape=shape, poly=poly)
+    rgb = renders.rgb("shaded", lambda: _rgb(frame, tint=LAMP))
+    yield _cropped(renders, "shaded", rgb, marks, caption, alt, mask=frame.owner >= 0)
+
+
+def _phong_edges(gv, steps):
+    """(edge of P, edge of Q) as the solver names them: AD and BC for ratios, the scan line's
+    edges (its x_P, x_Q steps) for a point; None when P or Q is no point of an edge's inside."""
+    if gv["ratios"] is not None:
+        A, B, C, D = gv["names"]
+        return A + D, B + C
+    edges = tuple(steps[k].params.get("edge") if k in steps else None for k in ("x_P", "x_Q"))
+    return edges if all(edges) else None
 
 
 # --- Lambert ------------------------------------------------------------------------------------
@@ -698,7 +824,7 @@ def _phong(solution, lang: str):
 OBLIQUE = 0.55        # how much of the view direction is along N: the face and both arrows show
 
 
-def _lambert(solution, lang: str):
+def _lambert(solution, lang: str, renders: _Renders):
     from ..raster.problems import look_from, scene_from_problem
     problem = solution.problem
     gv = problem.given
@@ -721,26 +847,33 @@ def _lambert(solution, lang: str):
     view = OBLIQUE * n_hat + math.sqrt(1 - OBLIQUE ** 2) * across / np.linalg.norm(across)
     everything = np.vstack([verts] + [t[None] for t in tips.values()])
     camera = look_from(at + view * 4 * radius, at, everything, 1.0)
+    camera = dataclasses.replace(camera, up=tuple(n_hat))      # N points up the page
     scene = dataclasses.replace(scene, camera=camera)
-    frame = _render(scene)
+    frame = renders.frame("oblique", scene)
     window = _window_points(scene, verts)
     names = list(gv["face"]) if gv["face"] is not None else []
     marks = [Mark("polygon", tuple(window), style="solid")] if all(window) else []
     centre = _mean(window)
     marks += [Mark("point", (p,), n, anchor=_anchor_away(p, centre)) for n, p in zip(names, window) if p]
     base = _window_points(scene, [at])[0]
+    arrows: dict = {}                      # one arrow for vectors of one direction: "N, L₁"
     for label, tip in tips.items():
         end = _window_points(scene, [tip])[0]
         if base and end:
-            marks.append(Mark("arrow", (base, end), label, style="bold", anchor=_anchor_away(end, base)))
+            same = next((k for k in arrows if math.dist(k, end) < 1.0), end)
+            arrows.setdefault(same, []).append(label)
+    for end, labels in arrows.items():
+        marks.append(Mark("arrow", (base, end), ", ".join(labels), style="bold", anchor=_anchor_away(end, base)))
     if base:
         marks.append(Mark("point", (base,), ""))
-    face = "".join(names) if names else "N"
+    face = "".join(names)
     light_names = [k for k in tips if k != "N"]
     joined = _w(lang, "and").join(light_names) if light_names else "L"
-    caption = _w(lang, "lambert" if has_normal else "lambert_none", face=face, lights=joined)
-    rgb = _rgb(frame, tint=LAMP)
-    yield _cropped(rgb, marks, caption, _w(lang, "lambert_alt", face=face, lights=joined), mask=frame.owner >= 0)
+    key = "lambert_given" if not names else ("lambert" if has_normal else "lambert_none")
+    caption = _w(lang, key, face=face, lights=joined)
+    alt = _w(lang, "lambert_alt" if names else "lambert_given_alt", face=face, lights=joined)
+    rgb = renders.rgb("oblique", lambda: _rgb(frame, tint=LAMP))
+    yield _cropped(renders, "oblique", rgb, marks, caption, alt, mask=frame.owner >= 0)
 
 
 def _display_unit(v) -> np.ndarray:
@@ -771,10 +904,15 @@ _DIR = {"n": (0, -1), "ne": (0.75, -0.75), "e": (1, 0), "se": (0.75, 0.75), "s":
         "sw": (-0.75, 0.75), "w": (-1, 0), "nw": (-0.75, -0.75), "c": (0, 0)}
 
 
+def _xml_char(ch: str) -> bool:
+    """A character XML 1.0 allows (and keeps: a parser turns \r into \n)."""
+    c = ord(ch)
+    return c in (0x9, 0xA) or 0x20 <= c <= 0xD7FF or 0xE000 <= c <= 0xFFFD or 0x10000 <= c <= 0x10FFFF
+
+
 def _esc(text: str) -> str:
-    """XML text and attribute escaping; control characters (not allowed in XML) dropped."""
-    text = "".join(ch for ch in str(text) if ch in "\n\t" or ord(ch) >= 32)
-    return _xml_escape(text, quote=True)
+    """XML text and attribute escaping; characters XML does not allow (controls) dropped."""
+    return _xml_escape("".join(ch for ch in str(text) if _xml_char(ch)), quote=True)
 
 
 def _f(v: float) -> str:
@@ -1014,6 +1152,7 @@ def _tikz_shape(m: Mark) -> str:
 def _tikz_label(m: Mark) -> str:
     anchor = _TIKZ_ANCHOR.get(m.anchor, "south west")
     size = r"\footnotesize" if m.style == "thin" else (r"\bfseries" if m.style == "bold" else "")
-    gap = "0pt" if m.anchor == "c" else "2.5pt"
-    return (rf"\node[anchor={anchor}, inner sep={gap}, fill=white, fill opacity=0.75, text opacity=1, "
+    # the box keeps clear of its point (outer sep), as the SVG label keeps its gap
+    gap = "inner sep=0pt" if m.anchor == "c" else "inner sep=1pt, outer sep=3.5pt"
+    return (rf"\node[anchor={anchor}, {gap}, fill=white, fill opacity=0.75, text opacity=1, "
             rf"align=center, font=\sffamily\small{size}] at {_c(_label_at(m))} {{{tex_escape(m.label)}}};")
