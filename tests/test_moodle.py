@@ -505,5 +505,5 @@ def test_buffer_cells_take_every_word_the_grader_takes():
     blanks = parse_cloze(question(Grader("en"), problem, "en").find("questiontext/text").text)
     names = [{a.answer for a in b.alts} for b in blanks if b.qtype == "SHORTANSWER"]
     assert sum({"max", "∞", "inf"} <= n for n in names) == 2
-    assert sum(n == {"background"} for n in names) == 2
+    assert sum("background" in n for n in names) == 2          # and any other word the grader takes for it
     assert len(blanks) == 2 * 16
