@@ -90,11 +90,14 @@ def step_block(step, lang: str) -> list:
     if isinstance(value, RasterTable):
         return [StepBlock(view["title"], tuple(lines), view["note"], view["substituted"]),
                 raster_table(value, lang)]
+    title = view["title"]
     if isinstance(value, Undefined):
         lines.append(Math(f"{symbol}{LABELS[lang]['undefined']}: " + root_reason(value, lang)))
-    else:
-        lines.append(Math(f"{symbol}= {view['result']}"))
-    return [StepBlock(view["title"], tuple(lines), view["note"], view["substituted"])]
+    elif not lines and isinstance(value, (list, str)):
+        title = f"{title}: {view['result']}"          # "Các đa giác đã vẽ: G, T": one line says it
+    elif not (lines and view["substitution"] and view["substitution"].endswith(view["result"])):
+        lines.append(Math(f"{symbol}= {view['result']}"))   # unless the last line already ends with it
+    return [StepBlock(title, tuple(lines), view["note"], view["substituted"])]
 
 
 def root_reason(value: Undefined, lang: str) -> str:
