@@ -17,18 +17,33 @@ from .pipeline import Frame
 UNDEFINED_RGB = (1.0, 0.0, 1.0)
 
 
+BAND_PIXELS = 1 << 18   # pixels converted at once: a frame's colour arithmetic in float64 costs
+                        # ~100 bytes a pixel, so a large frame is converted band by band, not whole
+
+
 def to_rgb(frame: Frame, colors: np.ndarray | None = None, scale: float | None = None) -> np.ndarray:
     """H × W × 3 bytes."""
-    drawn = frame.owner >= 0
-    I = frame.image.astype(np.float64)
     if scale is None:
-        top = I[drawn & ~frame.undefined].max(initial=0.0)
+        lit = (frame.owner >= 0) & ~frame.undefined
+        top = float(frame.image[lit].max(initial=0.0)) if lit.any() else 0.0
         scale = top if top > 0 else 1.0
-    grey = np.clip(I / scale, 0.0, 1.0)
+    H, W = frame.image.shape
+    out = np.empty((H, W, 3), dtype=np.uint8)
+    palette = None if colors is None else np.asarray(colors, dtype=np.float64)
+    band = max(1, BAND_PIXELS // max(W, 1))
+    for r in range(0, H, band):
+        rows = slice(r, r + band)
+        out[rows] = _rgb_band(frame.image[rows], frame.owner[rows], frame.undefined[rows], palette, scale)
+    return out
+
+
+def _rgb_band(image, owner, undefined, palette, scale) -> np.ndarray:
+    drawn = owner >= 0
+    grey = np.clip(image.astype(np.float64) / scale, 0.0, 1.0)
     rgb = np.repeat(grey[:, :, None], 3, axis=2)
-    if colors is not None and drawn.any():
-        rgb[drawn] *= np.asarray(colors, dtype=np.float64)[frame.owner[drawn]]
-    rgb[frame.undefined] = UNDEFINED_RGB
+    if palette is not None and drawn.any():
+        rgb[drawn] *= palette[owner[drawn]]
+    rgb[undefined] = UNDEFINED_RGB
     rgb[~drawn] = 0.0
     return np.round(rgb * 255).astype(np.uint8)
 

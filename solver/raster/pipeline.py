@@ -68,6 +68,9 @@ class Frame:
         return int(np.floor(window_xy[0])), int(np.floor(window_xy[1]))
 
 
+SHADE_BLOCK = 1 << 18          # pixels shaded at once (about 256k: a few MB of varyings)
+
+
 @dataclass(frozen=True, eq=False)
 class Polygons:
     """Window-space polygons after clipping: vertex positions (V × 3: x, y, z), the shader's
@@ -420,12 +423,16 @@ def render(scene: Scene, size: tuple | None = None, shading=None, hidden: str | 
         n_vis = kernels.write_per_polygon(owner_tri, tri_pid, polys.face, values, image, owner, undefined)
     else:
         vis, pid, face = kernels.visible(owner_tri, tri_pid, polys.face)
-        values = shader.fragment(polys, pid, face, (vis % W) + 0.5, (vis // W) + 0.5)
-        values = np.ascontiguousarray(np.broadcast_to(np.asarray(values, dtype=dtype), vis.shape))
         image[:] = 0
         undefined[:] = False
         owner[:] = -1
-        kernels.write_values(vis, values, face, image, owner, undefined)
+        # shaded in blocks of pixels: a shader's varyings and normals cost tens of bytes a
+        # pixel, so a whole large frame at once would hold them all (each pixel is independent)
+        for lo in range(0, len(vis), SHADE_BLOCK):
+            v, p, f = vis[lo:lo + SHADE_BLOCK], pid[lo:lo + SHADE_BLOCK], face[lo:lo + SHADE_BLOCK]
+            values = shader.fragment(polys, p, f, (v % W) + 0.5, (v // W) + 0.5)
+            values = np.ascontiguousarray(np.broadcast_to(np.asarray(values, dtype=dtype), v.shape))
+            kernels.write_values(v, values, f, image, owner, undefined)
         n_vis = len(vis)
     stats["visible_pixels"] = int(n_vis)
     return Frame(image.reshape(H, W), owner.reshape(H, W),

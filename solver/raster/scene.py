@@ -137,9 +137,11 @@ def torus(segments: int = 48, rings: int = 24, major: float = 1.0, minor: float 
     return Mesh.triangles(pts, tris, normals=(pts - centre) / minor)
 
 
-# What a frame costs, measured with /usr/bin/time on `cgsolve render` (cube at 2048², torus:1024x512
-# at 64²): about 134 bytes per pixel and 225 per triangle, beyond a fixed ~210 MB.
-BYTES_PER_PIXEL = 134
+# What a frame costs, measured with /usr/bin/time on `cgsolve render` (torus:1024x512 at 64² for
+# triangles; sphere:128x64 with Phong at 4096², cube at 8192² for pixels, shading and the PNG
+# written in blocks): about 41 bytes per pixel (134 before the blocks) and 225 per triangle,
+# beyond a fixed ~210 MB; 48 leaves a margin.
+BYTES_PER_PIXEL = 48
 BYTES_PER_TRIANGLE = 225
 MAX_RENDER_BYTES = 3 * 2**30          # refuse a frame that would need more than 3 GiB
 
