@@ -72,7 +72,7 @@ def test_answers_use_the_lectures_symbols(name, expected):
     for b in d.answers:
         if isinstance(b, Para) and isinstance(b.parts[0], Math):
             label, _, value = b.parts[0].text.partition(" = ")
-            lines[label] = value.split(" ≈ ")[0]
+            lines[label] = value.split(" ≈ ")[0].split(" = ")[0]      # the exact form, before its decimal
     for label, value in expected.items():
         assert label in lines, f"{label} missing from {sorted(lines)}"
         assert lines[label].replace(" ", "") == value.replace(" ", "")

@@ -256,7 +256,7 @@ def test_text_and_json_render_in_both_languages():
         rows = [[c.strip() for c in line.split("|")] for line in text.splitlines() if "|" in line]
         assert ["y \\ x", "0", "1", "2", "3"] in rows             # the depth grid, columns x = 0…3
         assert ["1", "5", "9/2", "4", "7/2"] in rows
-    assert "vùng đệm sâu" in render_text(sol, "vi")
+    assert "vùng đệm độ sâu" in render_text(sol, "vi")
     doc = to_json(sol)
     assert doc["answers"]["depth"]["value"] == [[5.0, 4.5, 4.0, 3.5]]
     assert doc["answers"]["z"]["S"]["1,1"]["exact"] == "9/2"

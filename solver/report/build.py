@@ -135,10 +135,7 @@ def value_text(value, lang: str) -> str:
     """A value as the answer line shows it: exact, then its decimal when that adds something."""
     if isinstance(value, Undefined):
         return f"{LABELS[lang]['undefined']} ({root_reason(value, lang)})"
-    text = fmt.exact(value, lang)
-    if fmt.needs_decimal(value):
-        text += " ≈ " + fmt.approx(value, lang)
-    return text
+    return fmt.with_decimal(value, lang) if fmt.needs_decimal(value) else fmt.exact(value, lang)
 
 
 def answer_line(label: str, value, lang: str) -> Para:

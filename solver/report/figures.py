@@ -87,7 +87,7 @@ WORDS = {
                    "được vẽ tại điểm ảnh đó{depth}{asked}.",
         "zbuffer_asked": "; ô viền đậm là điểm ảnh đề bài hỏi",
         "zbuffer_depth": ", kèm độ sâu z",
-        "zbuffer_alt": "Lưới vùng đệm sâu; mặt được vẽ theo từng điểm ảnh.",
+        "zbuffer_alt": "Lưới vùng đệm độ sâu; mặt được vẽ theo từng điểm ảnh.",
         "zbuffer_none": "không mặt nào",
         "background": "nền",
         "depthsort_xy": "Hình chiếu lên mặt phẳng (x, y): các đa giác vẽ theo thứ tự của thuật "

@@ -369,6 +369,25 @@ def needs_decimal(x) -> bool:
     return not isinstance(x, (int, sp.Integer))
 
 
+def with_decimal(x, lang: str = "en") -> str:
+    """The exact text followed by its decimal: "= 0,5" when the decimal is the value itself
+    (1/2 = 0,5), "≈ 0,333333" when it is rounded."""
+    dec = approx(x, lang)
+    return f"{exact(x, lang)} {'=' if _decimal_is_exact(x) else '≈'} {dec}"
+
+
+def _decimal_is_exact(x) -> bool:
+    if isinstance(x, tuple):
+        return all(_decimal_is_exact(c) for c in x)
+    if not isinstance(x, sp.Rational) or _is_degrees(x):
+        return False
+    text = decimal(x, "en").replace(MINUS, "-")
+    try:
+        return sp.Rational(text) == x
+    except (TypeError, ValueError):
+        return False
+
+
 def approx(x, lang: str = "en") -> str:
     """Decimal text of a number or vector; an angle in degrees to two places (63,61°)."""
     if isinstance(x, tuple):

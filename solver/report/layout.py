@@ -157,7 +157,7 @@ def _shading_data(g: dict, lang: str, conventions=None) -> list[str]:
     if spec:
         viewer = spec.get("viewer") or spec.get("viewer_position")
         parts.append(f"{w('specular', lang)} " + _m(f"k_s = {given_number(spec['ks'], lang)}, "
-                     f"n_s = {given_number(spec['shininess'], lang)}") + f", {w('viewer', lang)} {coords(viewer, lang)}")
+                     f"s = {given_number(spec['shininess'], lang)}") + f", {w('viewer', lang)} {coords(viewer, lang)}")
     return parts
 
 
@@ -348,8 +348,11 @@ def part_label(problem, part: str, n_lights: int = 1) -> str:
     if topic == "gouraud":
         return _gouraud_label(part)
     if topic == "phong":
+        if head in ("cos", "specular") and rest:
+            k = _sub(rest) if n_lights > 1 else ""
+            return f"cos θ{k}" if head == "cos" else f"k_s I{k} (R{k} · V)ˢ"
         return {"m": "m", "n": "n", "x": "x", "N_P": "N_P", "N_Q": "N_Q", "N_M": "N_M", "n_M": "n̂_M",
-                "cos": "cos θ", "I": "I_M", "I_gouraud": "I_M (Gouraud)"}.get(part, part)
+                "cos": "cos θ", "specular": "k_s I (R · V)ˢ", "I": "I_M", "I_gouraud": "I_M (Gouraud)"}.get(part, part)
     if topic == "zbuffer":
         return _zbuffer_label(part)
     if topic == "depthsort":

@@ -22,9 +22,9 @@ import unicodedata
 from dataclasses import dataclass
 
 _SUB = str.maketrans("₀₁₂₃₄₅₆₇₈₉ₐₑₒₓₔₕₖₗₘₙₚₛₜᵢⱼᵣᵤᵥ₊₋", "0123456789aeoxəhklmnpstijruv+-")
-_SUP = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻ⁿ", "0123456789+-n")
+_SUP = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻ⁿˢ", "0123456789+-ns")
 SUBSCRIPTS = "₀₁₂₃₄₅₆₇₈₉ₐₑₒₓₔₕₖₗₘₙₚₛₜᵢⱼᵣᵤᵥ₊₋"
-SUPERSCRIPTS = "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻ⁿ"
+SUPERSCRIPTS = "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻ⁿˢ"
 FUNCTIONS = {"cos", "sin", "tan", "arccos", "acos", "max", "min", "sign", "sgn", "log", "ln", "exp"}
 
 _TOKEN = re.compile(r"""
@@ -147,7 +147,7 @@ def _ml_script(base: str, t) -> str:
     if isinstance(t, Tok) and t.sub:
         base = f"<msub>{base}{_ml_sub(t.sub)}</msub>"
     if isinstance(t, Tok) and t.sup:
-        base = f"<msup>{base}<mn>{html.escape(t.sup)}</mn></msup>"
+        base = f"<msup>{base}{_ml_sub(t.sup)}</msup>"
     return base
 
 

@@ -155,11 +155,13 @@ def lualatex() -> str:
     return exe
 
 
-def compile_pdf(tex: str, files: dict[str, bytes], runs: int = 2) -> bytes:
+def compile_pdf(tex: str, files: dict[str, bytes], runs: int = 3) -> bytes:
     """Compile ``tex`` (with its figure files) in a private folder; return the PDF's bytes.
 
     Shell escape is off and TeX may read and write only inside that folder (openin_any and
-    openout_any "p"aranoid). Dates are fixed so that the same source gives the same PDF."""
+    openout_any "p"aranoid). Dates are fixed so that the same source gives the same PDF.
+    Three runs: the contents are written by the first, printed by the second (which moves
+    every page by the contents' own length) and right from the third."""
     exe = lualatex()
     digest = hashlib.sha256(tex.encode()).hexdigest()
     with tempfile.TemporaryDirectory(prefix="cgsolve-tex-") as tmp:

@@ -88,10 +88,7 @@ def result(step: Step, lang: str) -> str:
         return fmt.exact(v, lang)
     if isinstance(v, Table):
         return "\n" + fmt.grid(v, lang, indent=" " * 7)
-    text = fmt.exact(v, lang)
-    if fmt.needs_decimal(v):
-        text += " ≈ " + fmt.approx(v, lang)
-    return text
+    return fmt.with_decimal(v, lang) if fmt.needs_decimal(v) else fmt.exact(v, lang)
 
 
 def step_view(step: Step, lang: str) -> dict:

@@ -336,7 +336,7 @@ def _covers_point(poly, x, y) -> bool:
 def _txt(x) -> str:
     """A cell or number as short text (language-neutral: integers, fractions, max, names)."""
     if isinstance(x, str):
-        return "max" if isinstance(x, _Max) else x
+        return "+∞" if isinstance(x, _Max) else x        # the slides' max: nothing drawn yet
     if isinstance(x, BoundedFloat):
         x = x.v
     if isinstance(x, sp.Integer):

@@ -87,8 +87,8 @@ CONVENTION: dict[tuple[str, object], dict[str, str]] = {
         "en": "View vector V = v₁ − P, from the eye toward the face: visible iff V · N ≤ 0.",
         "vi": "Véc tơ hướng nhìn V = v₁ − P, từ điểm nhìn tới mặt: nhìn thấy khi V · N ≤ 0."},
     ("edge_on", "edge_on"): {
-        "en": "Visible iff V · N ≥ 0 (the slides' cos θ ≥ 0); a face with V · N = 0 is visible and is also listed as seen edge-on.",
-        "vi": "Nhìn thấy khi V · N ≥ 0 (cos θ ≥ 0 trong bài giảng); mặt có V · N = 0 vẫn nhìn thấy và được liệt kê thêm là song song với tia nhìn."},
+        "en": "A face with V · N = 0 (the slides' cos θ ≥ 0 includes it) is visible and is also listed as seen edge-on.",
+        "vi": "Mặt có V · N = 0 (điều kiện cos θ ≥ 0 của bài giảng gồm cả trường hợp này) vẫn nhìn thấy và được liệt kê thêm là song song với tia nhìn."},
     ("edge_on", "hidden"): {
         "en": "Strict test (Hearn & Baker): a face with V · N = 0 is hidden.",
         "vi": "Kiểm tra chặt (Hearn & Baker): mặt có V · N = 0 bị coi là khuất."},

@@ -5,6 +5,8 @@ RULES = {
 }
 
 STATUS = {
+    "max": {"en": "+∞", "vi": "+∞"},                   # the slides' Depth(x, y) = max: nothing drawn yet
+    "background": {"en": "background", "vi": "nền"},
     "visible": {"en": "visible", "vi": "nhìn thấy"},
     "hidden": {"en": "hidden", "vi": "bị khuất"},
     "edge_on": {"en": "edge-on (parallel to the line of sight, V·N = 0)", "vi": "song song với tia nhìn (V·N = 0)"},

@@ -1,8 +1,9 @@
 """Words of the depth-buffer topic (see solver.report.wording).
 
-Terms of the slides: vùng đệm sâu (depth buffer, Depth(x, y)), vùng đệm khung (frame buffer,
+Terms of the slides: vùng đệm độ sâu (depth buffer, Depth(x, y)), vùng đệm khung (frame buffer,
 Frame(x, y), which the slides write Fresh(x, y)), mặt phẳng (plane), độ sâu (depth), điểm ảnh (pixel), dòng quét
-(scan line). "max" and "background" are the slides' own words and are kept in both languages.
+(scan line). The slides' "max" is printed +∞ where it is a value, and their "background" is
+"nền" in Vietnamese.
 """
 
 _TEST = {"<": "<", "<=": "≤"}
@@ -27,15 +28,16 @@ RULES: dict[str, dict[str, str]] = {
     "zb.depth_outside": {"en": "Depth of surface {surface} at pixel ({x}, {y})",
                       "vi": "Độ sâu của mặt {surface} tại điểm ảnh ({x}, {y})", "formula": ""},
     "zb.buffers_init": {"en": "Initialize the depth buffer and the frame buffer, x = {xs}, y = {ys}",
-                     "vi": "Khởi tạo vùng đệm sâu và vùng đệm khung, x = {xs}, y = {ys}",
-                     "formula": "(Depth(x, y), Frame(x, y)) := (max, {background})"},
+                     "vi": "Khởi tạo vùng đệm độ sâu và vùng đệm khung, x = {xs}, y = {ys}",
+                     "formula": "(Depth(x, y), Frame(x, y)) := (+∞, {background})",
+                     "formula_vi": "(Depth(x, y), Frame(x, y)) := (+∞, nền)"},
     "zb.scan_line": {"en": "Surface {surface}, scan line y = {y}: depths at x = {xs}",
                   "vi": "Mặt {surface}, dòng quét y = {y}: độ sâu tại x = {xs}",
                   "formula": "at the first pixel x₀: z(x₀, y) = −(A·x₀ + B·y + D)/C, then z(x + 1, y) = z(x, y) + Δz/Δx",
                   "formula_vi": "tại điểm ảnh đầu x₀: z(x₀, y) = −(A·x₀ + B·y + D)/C, rồi z(x + 1, y) = z(x, y) + Δz/Δx",
                   "subst": "{sub}"},
     "zb.depth_table": {"en": "Depth buffer after all surfaces: Depth(x, y), rows y = {ys}, x = {xs}",
-                    "vi": "Vùng đệm sâu sau khi xử lý mọi mặt: Depth(x, y), hàng y = {ys}, x = {xs}",
+                    "vi": "Vùng đệm độ sâu sau khi xử lý mọi mặt: Depth(x, y), hàng y = {ys}, x = {xs}",
                     "formula": ""},
     "zb.frame_table": {"en": "Frame buffer after all surfaces: Frame(x, y), rows y = {ys}, x = {xs}",
                     "vi": "Vùng đệm khung sau khi xử lý mọi mặt: Frame(x, y), hàng y = {ys}, x = {xs}",
@@ -55,7 +57,7 @@ for _op, _sym in _TEST.items():
         "formula_vi": f"nếu z {_sym} Depth(x, y): Depth(x, y) := z, Frame(x, y) := {{surface}}"}
     RULES[f"zb.run.{_op}"] = {
         "en": "The depth-buffer algorithm over x = {xs}, y = {ys} ({n} pixels, summarized)",
-        "vi": "Thuật toán vùng đệm sâu trên x = {xs}, y = {ys} ({n} điểm ảnh, tóm tắt)",
+        "vi": "Thuật toán vùng đệm độ sâu trên x = {xs}, y = {ys} ({n} điểm ảnh, tóm tắt)",
         "formula": f"for each surface, scan line and pixel: if z {_sym} Depth(x, y): Depth(x, y) := z, Frame(x, y) := surface",
         "formula_vi": f"với mỗi mặt, mỗi dòng quét, mỗi điểm ảnh: nếu z {_sym} Depth(x, y): Depth(x, y) := z, Frame(x, y) := mặt"}
 
@@ -100,7 +102,7 @@ _COMMON = {
            "(x, y), and a point on a polygon's edge belongs to it. "),
     "vi": ("Mặt phẳng Ax + By + Cz + D = 0, (A, B, C) = N = (v₂ − v₁) × (v₃ − v₁); độ sâu z = −(Ax + By + D)/C, "
            "z(x + 1, y) = z − A/C, z(x, y + 1) = z − B/C. Người quan sát nhìn theo hướng +z: z càng nhỏ càng gần. "
-           "Depth(x, y) khởi tạo bằng max (+∞), Frame(x, y) — vùng đệm khung (bài giảng ghi Fresh) — bằng màu nền (background); điểm ảnh (x, y) được lấy "
+           "Depth(x, y) khởi tạo bằng max (+∞), Frame(x, y) — vùng đệm khung (bài giảng ghi Fresh) — bằng màu nền; điểm ảnh (x, y) được lấy "
            "mẫu tại điểm (x, y), điểm nằm trên cạnh đa giác thuộc về đa giác đó. "),
 }
 
