@@ -165,16 +165,23 @@ def cmd_grade(args) -> int:
 _DELIMITERS = {"comma": ",", "semicolon": ";", "tab": "\t"}
 
 
-def cmd_variants(args) -> int:
-    from .grading.variants import variant_text
-    from .problem import child_path, load_problem
-
+def _bad_count_or_seed(args) -> int | None:
+    """The exit status for a --count or --seed out of range (with its message), else None."""
     if not 1 <= args.count <= MAX_VARIANTS:
         print(f"error: --count must be between 1 and {MAX_VARIANTS}, got {args.count}", file=sys.stderr)
         return EXIT_USAGE
     if args.seed < 0:
         print(f"error: --seed must be 0 or more (variants are named ID@SEED), got {args.seed}", file=sys.stderr)
         return EXIT_USAGE
+    return None
+
+
+def cmd_variants(args) -> int:
+    from .grading.variants import variant_text
+    from .problem import child_path, load_problem
+
+    if (bad := _bad_count_or_seed(args)) is not None:
+        return bad
     problem = load_problem(args.problem)
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
@@ -188,12 +195,8 @@ def cmd_variants(args) -> int:
 def cmd_moodle(args) -> int:
     from .export.moodle import write_bank
 
-    if not 1 <= args.count <= MAX_VARIANTS:
-        print(f"error: --count must be between 1 and {MAX_VARIANTS}, got {args.count}", file=sys.stderr)
-        return EXIT_USAGE
-    if args.seed < 0:
-        print(f"error: --seed must be 0 or more (variants are named ID@SEED), got {args.seed}", file=sys.stderr)
-        return EXIT_USAGE
+    if (bad := _bad_count_or_seed(args)) is not None:
+        return bad
     files = _problem_files(args.paths)
     if not files:
         print("error: no problem files found", file=sys.stderr)

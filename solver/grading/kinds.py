@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import re
+from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -40,16 +41,18 @@ class Context:
         return self.grader._float(self.sol, self.part, value)
 
 
-class AnswerKind:
+class AnswerKind(ABC):
     kind: Kind
     chain = False                    # its answers may come as working: "I = 9·0,25·0,93 = 2,1"
     shares = False                   # partly right earns a share (sets, orders, tables), even by a wrong rule
 
+    @abstractmethod
     def parse(self, text: str, value, problem):
-        raise NotImplementedError
+        """The answer read from the student's text (AnswerParseError: invalid)."""
 
+    @abstractmethod
     def compare(self, ans, value, ctx: Context) -> tuple[float, str, dict]:
-        raise NotImplementedError
+        """(score, code, params) of an answer against the expected value."""
 
     def feedback(self, code: str, lang: str, params: dict) -> str:
         return _words(code, lang, **params)
