@@ -189,6 +189,8 @@ def _ml(items: list) -> str:
                 out.append("<mo>√</mo>")
         elif t.kind != "space" or _next_to_words(items, i):
             out.append(_ml_script(_ml_atom(t), t))
+            if t.kind == "func":          # U+2061, function application: the thin space of "cos θ"
+                out.append("<mo>&#x2061;</mo>")
         i += 1
     return "".join(o for o in out if o)
 
