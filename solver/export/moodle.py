@@ -32,7 +32,8 @@ except ImportError:
     kind_of = None
 from ..grading.misconceptions import mistakes_for
 from ..report import layout
-from ..report.build import BACKGROUND, build
+from ..report.blocks import BACKGROUND
+from ..report.build import build
 from ..solve import solve
 from ..topics import topic_module
 from .moodle_html import blocks_html, latex, no_blanks, solution_html

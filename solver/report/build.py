@@ -2,29 +2,17 @@
 
 Every format (text, HTML, LaTeX) renders what :func:`build` returns and decides nothing.
 A topic's own layout — its statement, its answers as a student writes them, the tables the
-lecture uses — lives in :mod:`solver.report.layout`; this module holds what all topics share.
+lecture uses — lives in :mod:`solver.report.layout`; the blocks every topic's page is made of
+(a step, a buffer table, an answer line) in :mod:`solver.report.blocks`.
 """
 
 from __future__ import annotations
 
-from ..derivation import Table as RasterTable, Undefined
 from ..solve import Solution, used_conventions
-from . import format as fmt
 from . import layout
-from .document import Book, Document, Math, Para, Section, StepBlock, Table, Text
-from .steps import step_view
-from .wording import convention_text, reason_text, warning_text
-
-LABELS = {
-    "en": {"problem": "Problem", "statement": "Statement", "source": "Source",
-           "conventions": "Conventions used", "solution": "Worked solution", "warnings": "Warnings",
-           "answers": "Answers", "substituted": "value given, not computed", "figure": "Figure",
-           "contents": "Contents", "book": "Worked solutions", "undefined": "undefined"},
-    "vi": {"problem": "Bài toán", "statement": "Đề bài", "source": "Nguồn",
-           "conventions": "Quy ước sử dụng", "solution": "Lời giải", "warnings": "Cảnh báo",
-           "answers": "Đáp số", "substituted": "giá trị cho trước, không tính", "figure": "Hình vẽ",
-           "contents": "Mục lục", "book": "Lời giải các bài tập", "undefined": "không xác định"},
-}
+from .blocks import LABELS
+from .document import Book, Document
+from .wording import convention_text, warning_text
 
 TOPIC_TITLES = {
     "vectors": {"vi": "Véc tơ", "en": "Vectors"},
@@ -72,77 +60,3 @@ def _sentence_case(text: str) -> str:
 def _figures(solution: Solution, lang: str, cache: dict | None) -> tuple:
     from .figures import figures
     return tuple(figures(solution, lang, cache))
-
-
-# --- steps as blocks (shared by every topic's layout) --------------------------------
-
-def step_block(step, lang: str) -> list:
-    """A step as its block (title, formula, numbers put in, result), and its table if the
-    value is a raster table."""
-    view = step_view(step, lang)
-    lines = []
-    if view["formula"]:
-        lines.append(Math(view["formula"]))
-    if view["substitution"]:
-        lines.append(Math("= " + view["substitution"]))
-    value = step.value
-    symbol = f"{view['symbol']} " if view["symbol"] else ""
-    if isinstance(value, RasterTable):
-        return [StepBlock(view["title"], tuple(lines), view["note"], view["substituted"]),
-                raster_table(value, lang)]
-    title = view["title"]
-    if isinstance(value, Undefined):
-        lines.append(Math(f"{symbol}{LABELS[lang]['undefined']}: " + root_reason(value, lang)))
-    elif not lines and isinstance(value, (list, str)):
-        title = f"{title}: {view['result']}"          # "Các đa giác đã vẽ: G, T": one line says it
-    elif not (lines and view["substitution"] and view["substitution"].endswith(view["result"])):
-        lines.append(Math(f"{symbol}= {view['result']}"))   # unless the last line already ends with it
-    return [StepBlock(title, tuple(lines), view["note"], view["substituted"])]
-
-
-def root_reason(value: Undefined, lang: str) -> str:
-    """The root cause of an undefined value, said once (not 'x undefined: y undefined: …')."""
-    while value.code == "depends_on_undefined" and isinstance(value.params[1], Undefined):
-        value = value.params[1]
-    return reason_text(value, lang)
-
-
-def raster_table(t: RasterTable, lang: str, caption: str | None = None) -> Table:
-    """A depth or frame buffer as a table: rows by y, columns by x, as the lecture draws it."""
-    width = len(t[0]) if len(t) else 0
-    header = ((Math("y \\ x"),),) + tuple((Math(str(t.x0 + i)),) for i in range(width))
-    rows = tuple(((Math(str(t.y0 + j)),),) + tuple((_cell(c, lang),) for c in row)
-                 for j, row in enumerate(t))
-    return Table(header, rows, caption)
-
-
-BACKGROUND = {"vi": "nền", "en": "background"}
-
-
-def _cell(c, lang: str):
-    """A buffer cell: a depth, +∞ for the slides' "max" (nothing drawn yet), a surface's name,
-    or the background."""
-    if c == "max":
-        return Math("+∞")
-    if c == "background":
-        return Text(BACKGROUND[lang])
-    if isinstance(c, str):
-        return Text(c)
-    return Math(fmt.exact(c, lang))
-
-
-def value_text(value, lang: str) -> str:
-    """A value as the answer line shows it: exact, then its decimal when that adds something."""
-    if isinstance(value, Undefined):
-        return f"{LABELS[lang]['undefined']} ({root_reason(value, lang)})"
-    return fmt.with_decimal(value, lang) if fmt.needs_decimal(value) else fmt.exact(value, lang)
-
-
-def answer_line(label: str, value, lang: str) -> Para:
-    if isinstance(value, (list, str)) and not isinstance(value, RasterTable):
-        return Para((Math(label), Text(": " + fmt.exact(value, lang))))
-    return Para((Math(f"{label} = {value_text(value, lang)}"),))
-
-
-__all__ = ["build", "build_book", "step_block", "raster_table", "answer_line", "value_text",
-           "root_reason", "LABELS", "TOPIC_TITLES", "Section", "Para", "Text", "Math"]

@@ -180,33 +180,20 @@ def _shape(vertices, lang: str) -> str:
 # --- numbers as short labels ------------------------------------------------------------------
 
 def number_label(x, lang: str) -> str:
-    """A short label for a value: an integer or a terminating decimal exactly ("0,5" in vi),
-    anything else to 4 significant digits; "−" for minus."""
+    """A short label for a value: an integer or a short terminating decimal exactly ("0,5" in
+    vi, as the problem states it), anything else to 4 significant digits; "−" for minus."""
     import sympy as sp
+    from . import format as fmt
     if isinstance(x, str):
         return x
     v = sp.nsimplify(x) if isinstance(x, float) and math.isfinite(x) and x == round(x, 6) else x
-    if isinstance(v, sp.Rational) and _terminating(v):
-        s = _plain_decimal(v)
-    else:
-        f = float(v)
-        s = "∞" if math.isinf(f) else f"{f:.4g}"
-    s = s.replace("-", "−")
+    if isinstance(v, (int, sp.Rational)):
+        text = fmt.given_number(sp.Rational(v), lang)
+        if "/" not in text:
+            return text
+    f = float(v)
+    s = "∞" if math.isinf(f) else f"{f:.4g}".replace("-", "−")
     return s.replace(".", ",") if lang == "vi" else s
-
-
-def _terminating(q) -> bool:
-    d = int(q.q)
-    for p in (2, 5):
-        while d % p == 0:
-            d //= p
-    return d == 1 and len(str(abs(int(q.p)))) <= 8
-
-
-def _plain_decimal(q) -> str:
-    from decimal import Decimal
-    s = format(Decimal(int(q.p)) / Decimal(int(q.q)), "f")
-    return s.rstrip("0").rstrip(".") if "." in s else s
 
 
 def _vector_label(v, lang: str) -> str:

@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import re
 
-import sympy as sp
 
 from ..derivation import Table as RasterTable, Undefined
 from . import format as fmt
+from .blocks import LABELS, answer_line, raster_table, root_reason, step_block, value_text
 from .document import Math, Para, Section, Table, Text
 
 _WORDS = {
@@ -99,28 +99,7 @@ def w(key: str, lang: str, *args, **kw) -> str:
 
 # --- numbers and points as the problem gives them ---------------------------------------
 
-def given_number(x, lang: str) -> str:
-    """A given number as a teacher writes it: 0,25 rather than 1/4 when it is a finite decimal."""
-    if isinstance(x, sp.Rational) and not isinstance(x, sp.Integer):
-        den = int(x.q)
-        for prime in (2, 5):
-            while den % prime == 0:
-                den //= prime
-        if den == 1:
-            text = _decimal_of(x)
-            return text.replace(".", ",") if lang == "vi" else text
-    return fmt.exact(x, lang)
-
-
-def _decimal_of(q: sp.Rational) -> str:
-    sign = "−" if q < 0 else ""
-    q = abs(q)
-    digits = 0
-    while (q * 10 ** digits).q != 1:
-        digits += 1
-    n = int(q * 10 ** digits)
-    whole, frac = divmod(n, 10 ** digits)
-    return f"{sign}{whole}." + str(frac).rjust(digits, "0") if digits else f"{sign}{whole}"
+given_number = fmt.given_number      # 0,25 rather than 1/4, as the file gives it
 
 
 def coords(v, lang: str) -> str:
@@ -414,7 +393,6 @@ def sections(solution, lang: str) -> list[Section]:
 
 
 def _blocks(steps, lang) -> list:
-    from .build import step_block
     out: list = []
     for s in steps:
         out.extend(step_block(s, lang))
@@ -432,11 +410,7 @@ def _inherited_undefined(value) -> bool:
 
 
 def _sections_default(solution, lang):
-    from .build import LABELS
     return [Section(LABELS[lang]["solution"], tuple(_blocks(_visible(solution), lang)))]
-
-
-_FACE_STEP = re.compile(r"^faces\.(.+)\.(e\d|N|V|VdotN|status|n_len|n|orient|ref)$")
 
 
 def _face_of(step) -> str | None:
@@ -452,7 +426,6 @@ def _sections_backface(solution, lang):
     shared = [s for s in steps if _face_of(s) is None and not s.rule.startswith("collect")]
     out = []
     if shared:
-        from .build import LABELS
         out.append(Section(LABELS[lang]["solution"], tuple(_blocks(shared, lang))))
     if first is not None:
         out.append(Section(w("first_face", lang, first), tuple(_blocks([s for s in steps if _face_of(s) == first], lang))))
@@ -470,7 +443,6 @@ def _face_value(solution, face: str, what: str):
 
 
 def _backface_table(solution, lang) -> Table | None:
-    from .build import LABELS, value_text
     faces = [f for f in solution.problem.given["faces"] if _face_value(solution, f, "VdotN") is not None
              or _face_value(solution, f, "status") is not None]
     if not faces:
@@ -498,33 +470,23 @@ _SCAN = re.compile(r"^(scan|test)\.(.+)\.(\d+)$")
 
 
 def _sections_zbuffer(solution, lang):
-    from .build import LABELS
-    steps = _visible(solution)
+    """Every step, but of the traced algorithm only each surface's first scan line; a remark
+    after the last one shown says where the other lines are (the final tables)."""
     first_row: dict[str, str] = {}
-    kept, skipped = [], False
-    for s in steps:
+    blocks, last_scan, skipped = [], None, False
+    for s in _visible(solution):
         m = _SCAN.match(s.name)
         if m:
             surface, row = m.group(2), m.group(3)
-            first_row.setdefault(surface, row)
-            if first_row[surface] != row:
+            if first_row.setdefault(surface, row) != row:
                 skipped = True
                 continue
-        kept.append(s)
-    blocks = _blocks(kept, lang)
+        blocks.extend(step_block(s, lang))
+        if m:
+            last_scan = len(blocks)
     if skipped:
-        blocks.insert(_index_after_last_scan(blocks), Para((Text(w("first_line", lang)),)))
+        blocks.insert(last_scan, Para((Text(w("first_line", lang)),)))
     return [Section(LABELS[lang]["solution"], tuple(blocks))]
-
-
-def _index_after_last_scan(blocks) -> int:
-    for i in range(len(blocks) - 1, -1, -1):
-        if isinstance(blocks[i], Table):
-            continue
-        title = getattr(blocks[i], "title", "")
-        if title and ("quét" in title or "scan" in title.lower()):
-            return i + 1
-    return len(blocks)
 
 
 _PAIR_STEP = re.compile(r"^(z|t[1-5]r?|side)\.(.+)\|(.+)$")
@@ -535,7 +497,6 @@ def _sections_depthsort(solution, lang):
     """Extents and keys as one table; the first pair's tests in full, every later pair as one
     block of its tests' verdicts (the same tests, already shown once); moves, splits and the
     drawing order in full."""
-    from .build import LABELS, step_block
     steps = _visible(solution)
     originals = list(solution.problem.given["polygons"])
     table = _extent_table(solution, originals, lang)
@@ -550,11 +511,8 @@ def _sections_depthsort(solution, lang):
         m = _EXTENT.match(st.name)
         if m and m.group(2) in originals and table:
             continue
-        m = _PAIR_STEP.match(st.name)
-        if m is None or st.name.startswith("side."):
-            key = (st.params.get("P"), st.params.get("Q")) if st.name.startswith(("z.", "t")) and m else None
-        else:
-            key = (st.params.get("P"), st.params.get("Q"))
+        pair_test = _PAIR_STEP.match(st.name) and not st.name.startswith("side.")
+        key = (st.params.get("P"), st.params.get("Q")) if pair_test else None
         if st.name.startswith(("side.", "plane.")) and pair is not None:
             key = pair                                  # a plane or side test belongs to the pair under test
         if key is not None and key[0] is not None:
@@ -590,7 +548,6 @@ def _extent_table(solution, names, lang) -> Table | None:
 
 
 def _pair_block(pair, steps, lang):
-    from .build import LABELS
     from .document import StepBlock
     from .steps import step_view
     lines, notes = [], []
@@ -622,7 +579,6 @@ def answers(solution, lang: str) -> list:
 
 
 def _answers_default(solution, lang):
-    from .build import answer_line, raster_table
     p = solution.problem
     n_lights = len(p.given.get("lights") or ()) or 1
     out = []
@@ -651,7 +607,6 @@ def _answers_default(solution, lang):
 def _undefined_groups(solution, lang, n_lights) -> dict:
     """One answer line per root cause: "n, L, cos θ, I: không xác định (…)", keyed by the
     first part it covers."""
-    from .build import LABELS, root_reason
     groups: dict[str, list] = {}
     for part in solution.parts:
         value = solution.answers.get(part)
