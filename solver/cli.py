@@ -125,7 +125,9 @@ def cmd_check(args) -> int:
         sys.stdout.write("\n")
     else:
         from .grading.words import verdict_word
-        print(f"{verdict_word(result.verdict, args.lang)}: {result.score:g}/{result.max_score:g} — {result.feedback}")
+        score = f"{result.score:g}/{result.max_score:g}"
+        score = score.replace(".", ",") if args.lang == "vi" else score      # a person reads this line
+        print(f"{verdict_word(result.verdict, args.lang)}: {score} — {result.feedback}")
         if result.expected:
             print(("đáp số: " if args.lang == "vi" else "expected: ") + result.expected)
     return 0
