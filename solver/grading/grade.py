@@ -40,6 +40,8 @@ class GradeResult:
     verdict: str
     feedback: str
     expected: str
+    rule: str = ""        # the named wrong rule (misconceptions.Mistake.name) the answer matched, if any
+    ecf: bool = False     # credit given because the answer follows from the student's earlier wrong value
 
 
 @dataclass(frozen=True)
@@ -258,11 +260,12 @@ class Grader:
         diagnosis = (base, rules, expected_text) if rules or code in ("wrong_value", "component_wrong") else None
         return result, kind.substitutable(ans), diagnosis, ans, kind
 
-    def _result(self, part, max_score, base, expected_text) -> GradeResult:
+    def _result(self, part, max_score, base, expected_text, rule: str = "") -> GradeResult:
         score, code, params, note = base
         verdict = "correct" if score >= 1.0 else ("partial" if score > 0 else "incorrect")
         text = feedback(code, self.lang, **params) + (f"; {note}" if note else "")
-        return GradeResult(part, round(score * max_score, 6), max_score, verdict, text, expected_text)
+        return GradeResult(part, round(score * max_score, 6), max_score, verdict, text, expected_text,
+                           rule, code == "ecf")
 
     def _with_rule(self, part, max_score, base, kind, rule, cfg, expected_text, possible: bool) -> GradeResult:
         """The result when wrong rule ``rule`` explains the answer: what the problem gives that
@@ -276,7 +279,7 @@ class Grader:
         else:
             score = cfg.rule_credit.get(rule.name, 0.0)
         return self._result(part, max_score, (score, "misconception_possible" if possible else "misconception",
-                                              {"message": mist}, note), expected_text)
+                                              {"message": mist}, note), expected_text, rule.name)
 
     # the whole paper ----------------------------------------------------------------
     def _on_paper(self, problem, part, graded, cfg, exact) -> GradeResult:
