@@ -209,6 +209,54 @@ def cmd_moodle(args) -> int:
     return 0 if written else EXIT_USAGE
 
 
+def cmd_exam(args) -> int:
+    """A paper per student from seeded variants, the answer key and answers.csv, into -o DIR.
+    Every check (seed, problem files, roster, TeX, each student's variants) comes before any file."""
+    from .classroom import exam
+    from .report.render_latex import TexFailed, TexMissing, lualatex
+
+    if args.seed < 0:
+        print(f"error: --seed must be 0 or more (variants are named ID@SEED), got {args.seed}", file=sys.stderr)
+        return EXIT_USAGE
+    files = _problem_files(args.paths)
+    if not files:
+        print("error: no problem files found", file=sys.stderr)
+        return EXIT_USAGE
+    originals, errors = exam.load_originals(files)
+    for message in errors:
+        print(f"error: {message}", file=sys.stderr)
+    if errors:
+        return EXIT_USAGE
+    try:
+        students, warnings = exam.read_roster(args.roster, args.encoding)
+    except SolverError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_USAGE
+    except OSError as err:
+        print(os_error_message(err, args.roster), file=sys.stderr)
+        return EXIT_USAGE
+    for w in warnings:
+        print(w, file=sys.stderr)
+    try:
+        if not args.no_pdf:
+            lualatex()
+        plan = exam.plan_exam(originals, students, args.seed, args.lang)
+        counts = exam.write_exam(plan, args.output, pdf=not args.no_pdf)
+    except TexMissing as err:
+        print(f"error: {err} (or use --no-pdf)", file=sys.stderr)
+        return EXIT_USAGE
+    except TexFailed as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 1
+    except SolverError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_USAGE
+    print(f"{args.output}: {len(students)} papers ({'HTML and PDF' if not args.no_pdf else 'HTML'}) in papers/, "
+          f"key.html{'' if args.no_pdf else ' and key.pdf'}, answers.csv ({counts['rows']} rows), "
+          f"{counts['problems']} problem files in problems/")
+    return 0
+
+
 def cmd_render(args) -> int:
     """Draw a problem's figure or a mesh to PNG (and its depth buffer as a grey PNG)."""
     from .raster import RenderError, render
@@ -315,6 +363,17 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--lang", choices=("vi", "en"), default="vi")
     m.add_argument("--course", default="cgsolve", help="the category under which each exercise gets its own")
     m.set_defaults(func=cmd_moodle)
+
+    e = sub.add_parser("exam", help="a paper per student from seeded variants, the answer key and answers.csv")
+    e.add_argument("paths", nargs="+", metavar="PROBLEM")
+    e.add_argument("--roster", required=True, metavar="ROSTER.csv", help="columns student and optional name")
+    e.add_argument("--seed", type=int, required=True, help="the exam's seed: each student's variant follows from it")
+    e.add_argument("-o", "--output", required=True, metavar="DIR")
+    e.add_argument("--lang", choices=("vi", "en"), default="vi")
+    e.add_argument("--no-pdf", action="store_true", help="HTML papers and key only (no TeX needed)")
+    e.add_argument("--encoding", metavar="NAME",
+                   help="the roster's encoding (default: from its BOM, else UTF-8, else cp1258 with a warning)")
+    e.set_defaults(func=cmd_exam)
 
     r = sub.add_parser("render", help="draw a problem's figure or a mesh (OBJ, sphere, cube, torus) to PNG")
     r.add_argument("source", metavar="PROBLEM_OR_MESH",

@@ -86,7 +86,9 @@ class ClassFile:
         return cells[k] if k < len(cells) else ""
 
     def group_key(self, cells: list[str]) -> tuple[str, str]:
-        return self.cell(cells, "student"), self.cell(cells, "problem")
+        # a roster (``cgsolve exam``) has no problem column: its groups are its students
+        problem = self.cell(cells, "problem") if "problem" in self.index else ""
+        return self.cell(cells, "student"), problem
 
     def _kept(self, added) -> list[int]:
         return [k for k, name in enumerate(self.header) if name not in added]

@@ -101,3 +101,11 @@ class Renderer:
 
     def inline(self, parts) -> str:
         return "".join(self.render(p) for p in parts)
+
+
+@dataclass(frozen=True)
+class AnswerBox:
+    """An empty box a student writes one answer in (an exam paper): its label names the
+    quantity as the lecture does (``parts`` of Text | Math), ``lines`` the room to write."""
+    parts: tuple
+    lines: int = 2

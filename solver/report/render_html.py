@@ -107,6 +107,11 @@ class HtmlRenderer(Renderer):
         return _page(b.lang, b.title, b.labels["contents"], Markup("".join(toc)),
                      Markup("".join(self.render(d) for d in b.documents)))
 
+    def _render_AnswerBox(self, b) -> str:
+        """A labelled empty box with room for ``b.lines`` lines of writing (its height grows with them)."""
+        return (f'<div class="answer-box" style="min-height: {2 + 1.6 * b.lines:.1f}em">'
+                f'<span class="box-label">{self.inline(b.parts)}</span></div>')
+
 
 @lru_cache(maxsize=1)
 def _env() -> jinja2.Environment:

@@ -128,6 +128,13 @@ class LatexRenderer(Renderer):
             babel="vietnamese" if b.lang == "vi" else "english", title=escape_tex(b.title),
             body="".join(parts))
 
+    def _render_AnswerBox(self, b) -> str:
+        """A framed box the width of the text, the label at its top, room for ``b.lines`` lines
+        (plain LaTeX: any preamble renders it)."""
+        return ("\\par\\smallskip\\noindent\\fbox{\\parbox[t][" + f"{1 + 1.4 * b.lines:.1f}"
+                + "\\baselineskip][t]{\\dimexpr\\linewidth-2\\fboxsep-2\\fboxrule\\relax}{\\textbf{"
+                + self.inline(b.parts) + "}}}\\par\n")
+
 
 def _safe(name: str) -> str:
     return "".join(c if c.isascii() and (c.isalnum() or c in "-_") else "_" for c in name) or "figure"

@@ -62,3 +62,7 @@ class TextRenderer(Renderer):
             out += ["", f"{t['warnings']}:"] + [f"  ! {x}" for x in d.warnings]
         out += ["", f"{t['answers']}:"] + [self.render(b) for b in d.answers]
         return "\n".join(out) + "\n"
+
+    def _render_AnswerBox(self, b) -> str:
+        """A label and ruled lines to write on."""
+        return "\n".join([f"  [{self.inline(b.parts)}]"] + ["     " + "_" * 60] * b.lines)

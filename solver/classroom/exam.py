@@ -1,0 +1,304 @@
+"""``cgsolve exam``: a paper per student from seeded variants, the answer key and the
+``answers.csv`` template that ``cgsolve grade`` reads once filled in.
+
+The steps, each a short function:
+
+1. **read the roster** (:func:`read_roster`): a class file as spreadsheets write it (the
+   encodings and separators of :mod:`solver.grading.classfile`), columns ``student`` and
+   optional ``name``; an empty, duplicate, over-long or formula-like id stops the exam with
+   one message naming its line (a paper handed to nobody, or two students on one answer
+   row, is worse than a fixed roster);
+2. **choose the variants** (:func:`plan_exam`): each student's seed comes from the exam's
+   seed and the student id alone (SHA-256 of both), so reordering the roster changes nobody's
+   paper; a seed with no acceptable variant gives way to the next seed derived the same way;
+3. **what is asked** (:func:`asked_parts`): the parts the grader grades — the solution's
+   answers minus the records (depth-sort tests and splits), as the Moodle export chooses;
+4. **write** (:func:`write_exam`): papers, key, ``answers.csv`` and a copy of each problem
+   file, every file written whole or not at all, only inside the exam folder.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import unicodedata
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..derivation import Undefined
+from ..errors import ProblemError, SolverError
+from ..grading.classfile import open_class_file
+from ..grading.grade import Grader
+from ..grading.kinds import kind_of
+from ..grading.variants import make_variant
+from ..parts import Kind
+from ..problem import MAX_ID_LENGTH, Problem, child_path, load_problem
+from ..report import format as fmt
+from ..solve import Solution
+from .files import sheet_name
+
+MAX_STUDENTS = 1000              # as ``variants --count``: an exam, not a disk filler
+MAX_NAME = 200                   # characters of a name on a paper's header
+MAX_ROSTER_BYTES = 4 * 2**20     # 1000 rows of ids, names and an LMS export's other columns
+SEED_RANGE = 10**6               # a student's variant is ID@SEED with SEED below this
+MAX_SEED_TRIES = 16              # derived seeds tried before a student's problem is given up
+_FORMULA_START = ("=", "+", "-", "@", "'")     # a spreadsheet would run or change such a cell
+ANSWERS_HEADER = ("student", "problem", "part", "answer")
+
+
+@dataclass(frozen=True)
+class Student:
+    id: str          # as written in the roster, surrounding spaces removed (untrusted text)
+    name: str        # may be empty (untrusted text)
+    line: int        # where the roster has it, for messages
+
+
+@dataclass(frozen=True)
+class Asked:
+    """One box of a paper: the part the grader grades, its name in the lecture's words,
+    the answer the grader expects (the key's line for it) and its answer kind."""
+    part: str
+    label: str
+    expected: str
+    kind: Kind
+
+
+@dataclass(frozen=True)
+class Variant:
+    original: str               # the id of the problem it varies
+    problem: Problem            # id ``ID@SEED``
+    solution: Solution          # exact: the key's worked solution and expected answers
+    asked: tuple                # of Asked, in solution order
+
+
+@dataclass(frozen=True)
+class Exam:
+    seed: int
+    lang: str
+    originals: tuple            # of (Problem, Path): the problems in the order given
+    students: tuple             # of Student, in roster order
+    assigned: dict              # student id -> variant ids, one per original, in order
+    variants: dict              # variant id -> Variant, in order of first use
+
+    def answer_rows(self):
+        """``answers.csv``'s rows: student × problem × asked part, answer empty, roster order."""
+        for s in self.students:
+            for vid in self.assigned[s.id]:
+                for a in self.variants[vid].asked:
+                    yield (s.id, vid, a.part, "")
+
+
+# --- 1. the roster ---------------------------------------------------------------------
+
+def read_roster(path: str | Path, encoding: str | None = None) -> tuple[list[Student], list[str]]:
+    """The students of a roster file and the reader's warnings (a cp1258 guess); raises
+    ProblemError naming the file, the line and the reason."""
+    path = Path(path)
+    size = path.stat().st_size
+    if size > MAX_ROSTER_BYTES:
+        raise ProblemError(str(path), "", f"roster too large: {size:,} bytes (limit {MAX_ROSTER_BYTES:,})")
+    cf = open_class_file(path, ("student",), encoding)
+    if cf.count > MAX_STUDENTS:
+        raise ProblemError(str(path), "", f"{cf.count:,} students (limit {MAX_STUDENTS:,} per exam)")
+    name_at = _name_column(path, cf.header)
+    students: list[Student] = []
+    seen: dict[str, int] = {}
+    for line, cells in _rows_with_lines(cf):
+        student = _student(path, line, cf.cell(cells, "student"),
+                           cells[name_at] if name_at is not None and name_at < len(cells) else "")
+        if student.id in seen:
+            raise ProblemError(str(path), f"line {line}", f"student {_shown(student.id)} is already on line {seen[student.id]}")
+        seen[student.id] = line
+        students.append(student)
+    if not students:
+        raise ProblemError(str(path), "", "no students (a header 'student' and one row per student)")
+    return students, list(cf.warnings)
+
+
+def _name_column(path: Path, header: list[str]) -> int | None:
+    found = [k for k, h in enumerate(header) if h.strip().lower() == "name"]
+    if len(found) > 1:
+        raise ProblemError(str(path), "header", "two columns are named 'name': rename one")
+    return found[0] if found else None
+
+
+def _rows_with_lines(cf):
+    """Each non-blank data row with the line it ends on (what a spreadsheet shows as its row)."""
+    with open(cf.path, encoding=cf.encoding, newline="") as fh:
+        if cf.skip_sep_line:
+            next(fh, None)
+        reader = csv.reader(fh, delimiter=cf.delimiter)
+        next(reader, None)
+        offset = 1 if cf.skip_sep_line else 0
+        for cells in reader:
+            if any(c.strip() for c in cells):      # a spreadsheet's trailing ",,," rows are blank
+                yield reader.line_num + offset, cells
+
+
+def _student(path: Path, line: int, sid: str, name: str) -> Student:
+    """One roster row checked: an id a paper, a file name and a CSV cell can all carry."""
+    where = f"line {line}"
+    sid, name = sid.strip(), name.strip()
+    if not sid:
+        raise ProblemError(str(path), where, "empty student id")
+    if len(sid) > MAX_ID_LENGTH:
+        raise ProblemError(str(path), where, f"student id of {len(sid)} characters (limit {MAX_ID_LENGTH})")
+    if len(name) > MAX_NAME:
+        raise ProblemError(str(path), where, f"name of {len(name)} characters (limit {MAX_NAME})")
+    for what, text in (("student id", sid), ("name", name)):
+        if any(unicodedata.category(c) == "Cc" for c in text):
+            raise ProblemError(str(path), where, f"{what} {_shown(text)} holds a control character")
+    if sid.startswith(_FORMULA_START):
+        # answers.csv must give the grader back the id exactly: a cell a spreadsheet runs (=, +, -, @)
+        # or silently changes (a leading ') cannot be written as it is
+        raise ProblemError(str(path), where, f"student id {_shown(sid)} starts with {sid[0]!r}, "
+                           "which a spreadsheet reads as a formula: rename it")
+    return Student(sid, name, line)
+
+
+def _shown(text: str) -> str:
+    return repr(text if len(text) <= 60 else text[:57] + "...")
+
+
+# --- 2. the variants -------------------------------------------------------------------
+
+def student_seed(exam_seed: int, student: str, attempt: int = 0) -> int:
+    """The seed of ``student``'s variants: from the exam's seed and the id only (never the
+    roster's order); ``attempt`` 1, 2 … are the next seeds when one has no usable variant.
+
+    >>> student_seed(7, "SV001") == student_seed(7, "SV001") != student_seed(8, "SV001")
+    True
+    """
+    text = f"{exam_seed}\n{attempt}\n{student}"          # the id last: no two inputs give one text
+    digest = hashlib.sha256(text.encode("utf-8", "surrogatepass")).digest()
+    return int.from_bytes(digest[:8], "big") % SEED_RANGE
+
+
+def variant_for(problem: Problem, exam_seed: int, student: str, made: dict) -> Problem:
+    """``problem``'s variant for ``student``: the first derived seed with a usable variant
+    (``made`` caches them: students who share a seed share the variant)."""
+    last = None
+    for attempt in range(MAX_SEED_TRIES):
+        seed = student_seed(exam_seed, student, attempt)
+        key = (problem.id, seed)
+        if key not in made:
+            try:
+                made[key] = make_variant(problem, seed)
+            except SolverError as err:
+                if "variants are not made" in str(err):     # the topic has none yet: say it once
+                    raise
+                made[key] = err
+        if isinstance(made[key], Problem):
+            return made[key]
+        last = made[key]
+    raise SolverError(f"{problem.id}: no usable variant for student {_shown(student)} "
+                      f"in {MAX_SEED_TRIES} seeds ({last})")
+
+
+def asked_parts(solution: Solution) -> list[str]:
+    """The parts a paper asks: those the grader grades (records such as the depth sort's
+    tests and splits are shown in the worked solution, not graded)."""
+    problem = solution.problem
+    return [p for p in solution.parts
+            if p in solution.answers and kind_of(problem, p)[0].kind is not Kind.RECORD]
+
+
+def plan_exam(originals, students, exam_seed: int, lang: str) -> Exam:
+    """Every student's variant of every problem, with what each paper asks and the key expects."""
+    grader, made = Grader(lang), {}
+    assigned: dict[str, tuple] = {}
+    variants: dict[str, Variant] = {}
+    for s in students:
+        ids = []
+        for problem, _ in originals:
+            v = variant_for(problem, exam_seed, s.id, made)
+            if v.id not in variants:
+                variants[v.id] = _variant(grader, problem.id, v)
+            ids.append(v.id)
+        assigned[s.id] = tuple(ids)
+    return Exam(exam_seed, lang, tuple(originals), tuple(students), assigned, variants)
+
+
+def _variant(grader: Grader, original: str, problem: Problem) -> Variant:
+    solution = grader.solution(problem)        # exact, every step traced: the key's solution too
+    asked = []
+    for part in asked_parts(solution):
+        kind, value = kind_of(problem, part)[0].kind, solution.answers[part]
+        asked.append(Asked(part, grader.part_name(problem, part), _key_answer(grader, problem, part, kind, value), kind))
+    return Variant(original, problem, solution, tuple(asked))
+
+
+def _key_answer(grader: Grader, problem: Problem, part: str, kind: Kind, value) -> str:
+    """The answer as the key states it: what the grader shows as expected, except an angle,
+    whose exact form ``arccos(4/9)`` (degrees by the report's convention) a student copying it
+    would be read as radians: the key gives its degrees (63,61°), as the worked solution does."""
+    if kind is Kind.ANGLE and not isinstance(value, Undefined):
+        return fmt.approx(value, grader.lang)
+    return grader.expected_text(problem, part, value)
+
+
+def load_originals(paths) -> tuple[list, list[str]]:
+    """(problem, path) for each file, and one message per file that does not load, per id
+    given twice (two students' rows could not tell the problems apart)."""
+    loaded, errors, where = [], [], {}
+    for path in map(Path, paths):
+        try:
+            p = load_problem(path)
+        except SolverError as err:
+            errors.append(str(err))
+            continue
+        if p.id in where:
+            errors.append(f"{path}: id {p.id!r} is also the id of {where[p.id]}: an exam asks each problem once")
+            continue
+        where[p.id] = path
+        loaded.append((p, path))
+    return loaded, errors
+
+
+# --- 4. writing ------------------------------------------------------------------------
+
+def answers_csv(exam: Exam) -> bytes:
+    """The template as ``cgsolve grade`` writes its output: UTF-8 with a BOM (Excel shows
+    Vietnamese right), comma-separated, CRLF line ends."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\r\n")
+    w.writerow(ANSWERS_HEADER)
+    w.writerows(exam.answer_rows())
+    return buf.getvalue().encode("utf-8-sig")
+
+
+def _folder(base: Path, name: str) -> Path:
+    """A subfolder of the exam folder, refused when it is a link (it could lead elsewhere)."""
+    path = child_path(base, name)
+    if path.is_symlink():
+        raise ProblemError(str(path), "", "is a symbolic link: the exam writes only inside its folder")
+    path.mkdir(exist_ok=True)
+    return path
+
+
+def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = True) -> dict[str, int]:
+    """Everything into ``out``: ``papers/<student>.html`` (and ``.pdf``), ``key.html`` (and
+    ``.pdf``), ``answers.csv`` and ``problems/<id>.toml``; how many files of each were written."""
+    from ..report.publish import write_atomic
+    from . import paper
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    papers, problems = _folder(out, "papers"), _folder(out, "problems")
+    for problem, path in exam.originals:        # the grader rebuilds every ID@SEED from these
+        write_atomic(child_path(problems, f"{problem.id}.toml"), Path(path).read_bytes())
+    write_atomic(out / "answers.csv", answers_csv(exam))
+    for student in exam.students:
+        doc = paper.paper_document(exam, student)
+        stem = sheet_name(student.id)
+        write_atomic(child_path(papers, f"{stem}.html"), paper.paper_html(doc).encode("utf-8"))
+        if pdf:
+            write_atomic(child_path(papers, f"{stem}.pdf"), paper.paper_pdf(doc))
+    key = paper.key_document(exam, figures)
+    write_atomic(out / "key.html", paper.key_html(key).encode("utf-8"))
+    if pdf:
+        write_atomic(out / "key.pdf", paper.key_pdf(key))
+    n = len(exam.students)
+    return {"papers": n * (2 if pdf else 1), "key": 2 if pdf else 1, "rows": sum(1 for _ in exam.answer_rows()),
+            "problems": len(exam.originals)}

@@ -1,0 +1,222 @@
+"""The exam's documents: a student's paper and the answer key, built from the document model
+(:mod:`solver.report.document`) and laid out by the report's renderers.
+
+A paper holds, per problem of the student's variant, its title, its statement
+(:func:`solver.report.layout.statement`: no solution, no answer) and an empty
+:class:`~solver.report.document.AnswerBox` per asked part, labelled with the name the
+grader gives the part. The key holds who got which variant, then every variant's worked
+solution (:func:`solver.report.build.build`) followed by the answer the grader expects in
+each box of the paper. Student ids and names are untrusted: every renderer escapes them.
+
+Nodes (beside the report's)::
+
+    Paper(lang, student, name, problems)        problems: PaperProblem
+      PaperProblem(heading, code, statement, boxes)
+    AnswerKey(lang, roster, groups)             roster: Tables; groups: KeyGroup
+      KeyGroup(heading, variants)               variants: (Document, Table of expected answers)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from markupsafe import Markup
+
+from ..parts import Kind
+from ..report import layout
+from ..report.build import build
+from ..report.document import AnswerBox, Table, Text
+from ..report.mathtext import escape_tex
+from ..report.render_html import HtmlRenderer, _env as _html_env, esc
+from ..report.render_latex import LatexRenderer, _env as _tex_env, compile_pdf
+
+WORDS = {
+    "vi": {"paper": "Bài kiểm tra", "student": "Mã số", "name": "Họ và tên", "problem": "Bài {0}",
+           "variant": "Mã đề: {0}",
+           "instructions": "Ghi đáp số của mỗi câu vào ô của nó; có thể ghi kèm các bước tính.",
+           "key": "Đáp án", "roster": "Đề của từng người", "box": "Ô", "quantity": "Đại lượng", "answer": "Đáp số",
+           "expected": "Đáp số theo từng ô của đề", "in_table": "bảng ở phần Đáp số"},
+    "en": {"paper": "Exam paper", "student": "Student", "name": "Name", "problem": "Problem {0}",
+           "variant": "Variant: {0}",
+           "instructions": "Write each answer in its box; working may be shown.",
+           "key": "Answer key", "roster": "Each student's variants", "box": "Box", "quantity": "Quantity",
+           "answer": "Answer", "expected": "The answer expected in each box of the paper",
+           "in_table": "the table under Answers"},
+}
+# room to write, in lines: a name or a list fits on one, a number or a vector with its working on two
+_ROOM = {Kind.FACES: 1, Kind.ORDER: 1, Kind.STATUS: 1, Kind.LABEL: 1}
+ROSTER_ROWS = 40          # rows of one roster table: a LaTeX table does not break across pages
+
+
+@dataclass(frozen=True)
+class PaperProblem:
+    heading: str            # "Bài 1. <the variant's title>"
+    code: str               # "Mã đề: ID@SEED", what the answer rows name
+    statement: tuple        # of blocks
+    boxes: tuple            # of AnswerBox
+
+
+@dataclass(frozen=True)
+class Paper:
+    lang: str
+    student: str
+    name: str
+    problems: tuple         # of PaperProblem
+
+
+@dataclass(frozen=True)
+class KeyGroup:
+    heading: str
+    variants: tuple         # of (Document, Table)
+
+
+@dataclass(frozen=True)
+class AnswerKey:
+    lang: str
+    roster: tuple           # of Table
+    groups: tuple           # of KeyGroup
+
+
+# --- building ---------------------------------------------------------------------------
+
+def box_number(problem_number: int, box: int) -> str:
+    return f"{problem_number}.{box}"
+
+
+def _room(asked, solution) -> int:
+    if asked.kind is Kind.TABLE:                       # a depth or frame buffer: a row per y, and a header
+        return len(solution.answers[asked.part]) + 2
+    return _ROOM.get(asked.kind, 2)
+
+
+def paper_document(exam, student) -> Paper:
+    """``student``'s paper: each problem of their variants with its statement and boxes."""
+    t = WORDS[exam.lang]
+    problems = []
+    for k, vid in enumerate(exam.assigned[student.id], 1):
+        v = exam.variants[vid]
+        boxes = tuple(AnswerBox((Text(f"{box_number(k, j)}  {a.label}"),), _room(a, v.solution))
+                      for j, a in enumerate(v.asked, 1))
+        problems.append(PaperProblem(f"{t['problem'].format(k)}. {v.problem.title[exam.lang]}",
+                                     t["variant"].format(vid), tuple(layout.statement(v.problem, exam.lang)), boxes))
+    return Paper(exam.lang, student.id, student.name, tuple(problems))
+
+
+def key_document(exam, figures: bool = True) -> AnswerKey:
+    """The key: the roster with each student's variants, then per problem every variant used,
+    its worked solution and the answer expected in each box."""
+    lang, t = exam.lang, WORDS[exam.lang]
+    header = tuple((Text(x),) for x in (t["student"], t["name"], *(t["problem"].format(k) for k in
+                                                                     range(1, len(exam.originals) + 1))))
+    rows = [tuple((Text(x),) for x in (s.id, s.name, *exam.assigned[s.id])) for s in exam.students]
+    roster = tuple(Table(header, tuple(rows[i:i + ROSTER_ROWS]), t["roster"] if i == 0 else None)
+                   for i in range(0, len(rows), ROSTER_ROWS))
+    pictures: dict = {}
+    groups = []
+    for k, (original, _) in enumerate(exam.originals, 1):
+        used = [v for v in exam.variants.values() if v.original == original.id]
+        docs = tuple((build(v.solution, lang, figures, pictures), _expected_table(v, k, lang)) for v in used)
+        groups.append(KeyGroup(f"{t['problem'].format(k)}. {original.title[lang]}", docs))
+    return AnswerKey(lang, roster, tuple(groups))
+
+
+def _expected_table(variant, k: int, lang: str) -> Table:
+    """Box, quantity, the answer the grader expects (a table's answer is the table above)."""
+    t = WORDS[lang]
+    rows = tuple(((Text(box_number(k, j)),), (Text(a.label),),
+                  (Text(t["in_table"] if a.kind is Kind.TABLE else a.expected),))
+                 for j, a in enumerate(variant.asked, 1))
+    return Table(((Text(t["box"]),), (Text(t["quantity"]),), (Text(t["answer"]),)), rows, t["expected"])
+
+
+# --- HTML -------------------------------------------------------------------------------
+
+class ExamHtmlRenderer(HtmlRenderer):
+    def _render_Paper(self, p: Paper) -> str:
+        t = WORDS[p.lang]
+        header = (f'<h1>{esc(t["paper"])}</h1><table class="who">'
+                  f'<tr><th>{esc(t["student"])}</th><td class="student">{esc(p.student)}</td></tr>'
+                  f'<tr><th>{esc(t["name"])}</th><td class="name">{esc(p.name)}</td></tr></table>'
+                  f'<p class="instructions">{esc(t["instructions"])}</p>')
+        body = "".join(self.render(q) for q in p.problems)
+        return _html_page(p.lang, f"{t['paper']}: {p.student}", header, body)
+
+    def _render_PaperProblem(self, q: PaperProblem) -> str:
+        return (f'<section class="problem"><h2>{esc(q.heading)}</h2><p class="variant">{esc(q.code)}</p>'
+                + "".join(self.render(b) for b in q.statement)
+                + "".join(self.render(b) for b in q.boxes) + "</section>")
+
+    def _render_AnswerKey(self, k: AnswerKey) -> str:
+        t = WORDS[k.lang]
+        body = ['<section class="roster">' + "".join(self.render(x) for x in k.roster) + "</section>"]
+        for g in k.groups:
+            body.append(f'<section class="exercise"><h1>{esc(g.heading)}</h1>')
+            body += [self.render(doc) + self.render(expected) for doc, expected in g.variants]
+            body.append("</section>")
+        return _html_page(k.lang, t["key"], f"<h1>{esc(t['key'])}</h1>", "".join(body))
+
+
+def _html_page(lang: str, title: str, header: str, body: str) -> str:
+    return _html_env().get_template("paper.html.j2").render(lang=lang, title=title, header=Markup(header),
+                                                            body=Markup(body))
+
+
+def paper_html(p: Paper) -> str:
+    return ExamHtmlRenderer().render(p)
+
+
+def key_html(k: AnswerKey) -> str:
+    return ExamHtmlRenderer().render(k)
+
+
+# --- LaTeX and PDF ----------------------------------------------------------------------
+
+class ExamLatexRenderer(LatexRenderer):
+    def _render_Paper(self, p: Paper) -> str:
+        t = WORDS[p.lang]
+        header = (f"\\begin{{center}}{{\\Large\\bfseries {escape_tex(t['paper'])}}}\\end{{center}}\n"
+                  f"\\noindent\\begin{{tabular}}{{@{{}}l p{{0.7\\linewidth}}@{{}}}}\n"
+                  f"{escape_tex(t['student'])}: & \\textbf{{{escape_tex(p.student)}}} \\\\[4pt]\n"
+                  f"{escape_tex(t['name'])}: & {escape_tex(p.name)} \\\\\n\\end{{tabular}}\n\n"
+                  f"{{\\itshape {escape_tex(t['instructions'])}}}\n\n")
+        return _tex_page(p.lang, header, "".join(self.render(q) for q in p.problems))
+
+    def _render_PaperProblem(self, q: PaperProblem) -> str:
+        return (f"\\subsection*{{{escape_tex(q.heading)}}}\n{{\\small {escape_tex(q.code)}}}\n\n"
+                + "".join(self.render(b) for b in q.statement)
+                + "".join(self.render(b) for b in q.boxes))
+
+    def _render_AnswerKey(self, k: AnswerKey) -> str:
+        t = WORDS[k.lang]
+        header = f"\\begin{{center}}{{\\LARGE\\bfseries {escape_tex(t['key'])}}}\\end{{center}}\n"
+        body = ["".join(self.render(x) for x in k.roster), "\\clearpage\n"]
+        for g in k.groups:
+            body.append(f"\\section{{{escape_tex(g.heading)}}}\n")
+            for doc, expected in g.variants:
+                text = self.render(doc)        # ends with \clearpage: the expected answers come before it
+                body.append(text.removesuffix("\\clearpage\n") + self.render(expected) + "\\clearpage\n")
+        return _tex_page(k.lang, header, "".join(body))
+
+
+def _tex_page(lang: str, header: str, body: str) -> str:
+    return _tex_env().get_template("paper.tex.j2").render(
+        babel="vietnamese" if lang == "vi" else "english", header=header, body=body)
+
+
+def paper_latex(p: Paper) -> str:
+    return ExamLatexRenderer().render(p)
+
+
+def paper_pdf(p: Paper) -> bytes:
+    """One TeX run: a paper has no contents and no cross-reference to settle."""
+    return compile_pdf(paper_latex(p), {}, runs=1)
+
+
+def key_latex(k: AnswerKey) -> tuple[str, dict]:
+    r = ExamLatexRenderer("figures")
+    return r.render(k), r.files
+
+
+def key_pdf(k: AnswerKey) -> bytes:
+    tex, files = key_latex(k)
+    return compile_pdf(tex, files, runs=1)
