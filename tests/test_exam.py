@@ -328,3 +328,16 @@ def test_a_paper_has_the_statement_and_a_box_per_part_but_no_solution(tmp_path):
 def test_a_box_in_text_is_its_label_and_lines_to_write_on():
     text = TextRenderer().render(AnswerBox((Text("1.1  |a|"),), 2))
     assert text.splitlines() == ["  [1.1  |a|]", "     " + "_" * 60, "     " + "_" * 60]
+
+
+def test_an_english_exam_is_in_english_and_a_vietnamese_one_has_no_english_words(tmp_path):
+    roster = _roster(tmp_path, "student,name\nSV01,An\n")
+    _, en = _exam(tmp_path, roster, "en", "--lang", "en")
+    _, vi = _exam(tmp_path, roster, "vi")
+    page_en = (en / "papers" / "SV01.html").read_text(encoding="utf-8")
+    assert "Exam paper" in page_en and "Problem 2. Lambert shading" in page_en and "2.4  cos θ of light 1" in page_en
+    body_vi = (vi / "papers" / "SV01.html").read_text(encoding="utf-8").split("<main>")[1]
+    words = set(re.findall(r"[A-Za-z]{3,}", re.sub(r"<[^>]*>|Mã đề: [^<]*", " ", body_vi)))
+    assert not words & {"Problem", "Exam", "Student", "Name", "variant", "the", "face", "light", "Box", "Answer"}
+    key_en = (en / "key.html").read_text(encoding="utf-8")
+    assert "Answer key" in key_en and "The answer expected in each box of the paper" in key_en

@@ -295,10 +295,7 @@ def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = Tr
         write_atomic(child_path(papers, f"{stem}.html"), paper.paper_html(doc).encode("utf-8"))
         if pdf:
             write_atomic(child_path(papers, f"{stem}.pdf"), paper.paper_pdf(doc))
-    key = paper.key_document(exam, figures)
-    write_atomic(out / "key.html", paper.key_html(key).encode("utf-8"))
-    if pdf:
-        write_atomic(out / "key.pdf", paper.key_pdf(key))
+    paper.write_key(exam, out / "key.html", out / "key.pdf" if pdf else None, figures)
     n = len(exam.students)
     return {"papers": n * (2 if pdf else 1), "key": 2 if pdf else 1, "rows": sum(1 for _ in exam.answer_rows()),
             "problems": len(exam.originals)}

@@ -12,8 +12,11 @@ Nodes (beside the report's)::
 
     Paper(lang, student, name, problems)        problems: PaperProblem
       PaperProblem(heading, code, statement, boxes)
-    AnswerKey(lang, roster, groups)             roster: Tables; groups: KeyGroup
-      KeyGroup(heading, variants)               variants: (Document, Table of expected answers)
+    the key, a stream of nodes (each variant's document is built, rendered and let go, so
+    a key of thousands of variants never holds them all):
+      KeyRoster(tables)                         who got which variant
+      KeyHeading(text)                          a problem of the exam
+      KeyEntry(document, expected)              a variant's worked solution, its Table of answers
 """
 
 from __future__ import annotations
@@ -65,16 +68,19 @@ class Paper:
 
 
 @dataclass(frozen=True)
-class KeyGroup:
-    heading: str
-    variants: tuple         # of (Document, Table)
+class KeyRoster:
+    tables: tuple           # of Table
 
 
 @dataclass(frozen=True)
-class AnswerKey:
-    lang: str
-    roster: tuple           # of Table
-    groups: tuple           # of KeyGroup
+class KeyHeading:
+    text: str
+
+
+@dataclass(frozen=True)
+class KeyEntry:
+    document: object        # the report's Document
+    expected: Table
 
 
 # --- building ---------------------------------------------------------------------------
@@ -102,22 +108,21 @@ def paper_document(exam, student) -> Paper:
     return Paper(exam.lang, student.id, student.name, tuple(problems))
 
 
-def key_document(exam, figures: bool = True) -> AnswerKey:
-    """The key: the roster with each student's variants, then per problem every variant used,
-    its worked solution and the answer expected in each box."""
+def key_nodes(exam, figures: bool = True):
+    """The key, node by node: the roster with each student's variants, then per problem every
+    variant used, its worked solution and the answer expected in each box."""
     lang, t = exam.lang, WORDS[exam.lang]
     header = tuple((Text(x),) for x in (t["student"], t["name"], *(t["problem"].format(k) for k in
                                                                      range(1, len(exam.originals) + 1))))
     rows = [tuple((Text(x),) for x in (s.id, s.name, *exam.assigned[s.id])) for s in exam.students]
-    roster = tuple(Table(header, tuple(rows[i:i + ROSTER_ROWS]), t["roster"] if i == 0 else None)
-                   for i in range(0, len(rows), ROSTER_ROWS))
-    pictures: dict = {}
-    groups = []
+    yield KeyRoster(tuple(Table(header, tuple(rows[i:i + ROSTER_ROWS]), t["roster"] if i == 0 else None)
+                          for i in range(0, len(rows), ROSTER_ROWS)))
     for k, (original, _) in enumerate(exam.originals, 1):
-        used = [v for v in exam.variants.values() if v.original == original.id]
-        docs = tuple((build(v.solution, lang, figures, pictures), _expected_table(v, k, lang)) for v in used)
-        groups.append(KeyGroup(f"{t['problem'].format(k)}. {original.title[lang]}", docs))
-    return AnswerKey(lang, roster, tuple(groups))
+        yield KeyHeading(f"{t['problem'].format(k)}. {original.title[lang]}")
+        for v in exam.variants.values():
+            if v.original == original.id:
+                # no picture cache: each variant is drawn once, and a cache would keep every frame
+                yield KeyEntry(build(v.solution, lang, figures), _expected_table(v, k, lang))
 
 
 def _expected_table(variant, k: int, lang: str) -> Table:
@@ -146,14 +151,14 @@ class ExamHtmlRenderer(HtmlRenderer):
                 + "".join(self.render(b) for b in q.statement)
                 + "".join(self.render(b) for b in q.boxes) + "</section>")
 
-    def _render_AnswerKey(self, k: AnswerKey) -> str:
-        t = WORDS[k.lang]
-        body = ['<section class="roster">' + "".join(self.render(x) for x in k.roster) + "</section>"]
-        for g in k.groups:
-            body.append(f'<section class="exercise"><h1>{esc(g.heading)}</h1>')
-            body += [self.render(doc) + self.render(expected) for doc, expected in g.variants]
-            body.append("</section>")
-        return _html_page(k.lang, t["key"], f"<h1>{esc(t['key'])}</h1>", "".join(body))
+    def _render_KeyRoster(self, r: KeyRoster) -> str:
+        return '<section class="roster">' + "".join(self.render(x) for x in r.tables) + "</section>"
+
+    def _render_KeyHeading(self, h: KeyHeading) -> str:
+        return f'<h1 class="exercise">{esc(h.text)}</h1>'
+
+    def _render_KeyEntry(self, e: KeyEntry) -> str:
+        return self.render(e.document) + self.render(e.expected)
 
 
 def _html_page(lang: str, title: str, header: str, body: str) -> str:
@@ -163,10 +168,6 @@ def _html_page(lang: str, title: str, header: str, body: str) -> str:
 
 def paper_html(p: Paper) -> str:
     return ExamHtmlRenderer().render(p)
-
-
-def key_html(k: AnswerKey) -> str:
-    return ExamHtmlRenderer().render(k)
 
 
 # --- LaTeX and PDF ----------------------------------------------------------------------
@@ -186,16 +187,15 @@ class ExamLatexRenderer(LatexRenderer):
                 + "".join(self.render(b) for b in q.statement)
                 + "".join(self.render(b) for b in q.boxes))
 
-    def _render_AnswerKey(self, k: AnswerKey) -> str:
-        t = WORDS[k.lang]
-        header = f"\\begin{{center}}{{\\LARGE\\bfseries {escape_tex(t['key'])}}}\\end{{center}}\n"
-        body = ["".join(self.render(x) for x in k.roster), "\\clearpage\n"]
-        for g in k.groups:
-            body.append(f"\\section{{{escape_tex(g.heading)}}}\n")
-            for doc, expected in g.variants:
-                text = self.render(doc)        # ends with \clearpage: the expected answers come before it
-                body.append(text.removesuffix("\\clearpage\n") + self.render(expected) + "\\clearpage\n")
-        return _tex_page(k.lang, header, "".join(body))
+    def _render_KeyRoster(self, r: KeyRoster) -> str:
+        return "".join(self.render(x) for x in r.tables) + "\\clearpage\n"
+
+    def _render_KeyHeading(self, h: KeyHeading) -> str:
+        return f"\\section{{{escape_tex(h.text)}}}\n"
+
+    def _render_KeyEntry(self, e: KeyEntry) -> str:
+        text = self.render(e.document)      # ends with \clearpage: the expected answers come before it
+        return text.removesuffix("\\clearpage\n") + self.render(e.expected) + "\\clearpage\n"
 
 
 def _tex_page(lang: str, header: str, body: str) -> str:
@@ -212,11 +212,19 @@ def paper_pdf(p: Paper) -> bytes:
     return compile_pdf(paper_latex(p), {}, runs=1)
 
 
-def key_latex(k: AnswerKey) -> tuple[str, dict]:
-    r = ExamLatexRenderer("figures")
-    return r.render(k), r.files
-
-
-def key_pdf(k: AnswerKey) -> bytes:
-    tex, files = key_latex(k)
-    return compile_pdf(tex, files, runs=1)
+def write_key(exam, html_path, pdf_path=None, figures: bool = True) -> None:
+    """The key as HTML (and PDF): one pass over its nodes renders each in both formats."""
+    from ..report.publish import write_atomic
+    t = WORDS[exam.lang]
+    html_r, tex_r = ExamHtmlRenderer(), ExamLatexRenderer("figures")
+    html_parts, tex_parts = [], []
+    for node in key_nodes(exam, figures):
+        html_parts.append(html_r.render(node))
+        if pdf_path is not None:
+            tex_parts.append(tex_r.render(node))
+    write_atomic(html_path, _html_page(exam.lang, t["key"], f"<h1>{esc(t['key'])}</h1>",
+                                       "".join(html_parts)).encode("utf-8"))
+    if pdf_path is not None:
+        header = f"\\begin{{center}}{{\\LARGE\\bfseries {escape_tex(t['key'])}}}\\end{{center}}\n"
+        tex = _tex_page(exam.lang, header, "".join(tex_parts))
+        write_atomic(pdf_path, compile_pdf(tex, tex_r.files, runs=1))   # no contents: one run

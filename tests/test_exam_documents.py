@@ -1,0 +1,143 @@
+"""The exam's papers and key in the real tools: Debian's Chromium through Playwright (offline:
+no console error, no request, every <math> rendered) and lualatex read back with pdftotext.
+Student ids and names from a hostile roster land inside exam/papers/ and print literally."""
+
+import os
+import shutil
+import subprocess
+import unicodedata
+from pathlib import Path
+
+import pytest
+
+from solver.classroom.files import sheet_name
+from solver.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+PROBLEMS = [ROOT / "problems" / f"{n}.toml" for n in ("vectors-slides-operations", "lambert-abc")]
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync"]
+HOSTILE = [("../../x", "Nguyễn Thị Ánh Tuyết"), ("CON", "Trần Đức Bảo & 100% {x} $y #1 _z"),
+           ("<script>alert(1)</script>", "<img src=x onerror=alert(2)>"), (r"\input{/etc/passwd}", r"\write18{touch x}")]
+MATH_BOXES = """() => Array.from(document.querySelectorAll('math')).filter(m => {
+    const r = m.getBoundingClientRect(); return !(r.width > 0 && r.height > 0); }).length"""
+
+
+def _roster(tmp_path, students) -> Path:
+    import csv
+    path = tmp_path / "roster.csv"
+    with open(path, "w", encoding="utf-8", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["student", "name"])
+        w.writerows(students)
+    return path
+
+
+def _exam(tmp_path, students, pdf: bool) -> Path:
+    out = tmp_path / "exam"
+    code = main(["exam", *map(str, PROBLEMS), "--roster", str(_roster(tmp_path, students)), "--seed", "11",
+                 "-o", str(out), *([] if pdf else ["--no-pdf"])])
+    assert code == 0
+    return out
+
+
+def _files(tmp_path) -> set[str]:
+    return {str(p.relative_to(tmp_path)) for p in tmp_path.rglob("*") if p.is_file()}
+
+
+def test_hostile_ids_write_inside_the_papers_folder(tmp_path):
+    out = _exam(tmp_path, HOSTILE, pdf=False)
+    names = {f"exam/papers/{sheet_name(sid)}.html" for sid, _ in HOSTILE}
+    assert len(names) == len(HOSTILE)
+    assert _files(tmp_path) == {"roster.csv", "exam/answers.csv", "exam/key.html",
+                                "exam/problems/vectors-slides-operations.toml", "exam/problems/lambert-abc.toml"} | names
+    for p in (out / "papers").iterdir():
+        assert p.resolve().parent == (out / "papers").resolve()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        sync_playwright = None
+    if sync_playwright is None or not Path(CHROMIUM).exists():
+        if os.environ.get("CI"):
+            pytest.fail("CI needs playwright and Debian's chromium for the browser tests")
+        pytest.skip("playwright or chromium is not installed")
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
+        yield b
+        b.close()
+
+
+def _open(browser, path: Path):
+    page = browser.new_page(viewport={"width": 1000, "height": 1400})
+    seen = {"requests": [], "errors": [], "dialogs": []}
+    url = path.resolve().as_uri()
+
+    def route(r):
+        if r.request.url == url:
+            r.continue_()
+        else:
+            seen["requests"].append(r.request.url)
+            r.abort()
+    page.route("**/*", route)
+    page.on("console", lambda m: m.type == "error" and seen["errors"].append(m.text))
+    page.on("pageerror", lambda e: seen["errors"].append(str(e)))
+    page.on("dialog", lambda d: (seen["dialogs"].append(d.message), d.dismiss()))
+    page.goto(url, wait_until="load")
+    return page, seen
+
+
+def test_papers_and_key_render_offline_and_print_names_literally(browser, tmp_path):
+    out = _exam(tmp_path, HOSTILE, pdf=False)
+    for sid, name in HOSTILE:
+        page, seen = _open(browser, out / "papers" / f"{sheet_name(sid)}.html")
+        assert seen == {"requests": [], "errors": [], "dialogs": []}
+        assert page.evaluate("document.querySelectorAll('script, img').length") == 0
+        assert page.evaluate("document.querySelector('td.student').textContent") == sid
+        assert page.evaluate("document.querySelector('td.name').textContent") == name
+        assert page.evaluate("document.querySelectorAll('.answer-box').length") == 7 + 6
+        assert page.evaluate("document.querySelectorAll('math').length") >= 2      # a, b; k_d
+        assert page.evaluate(MATH_BOXES) == 0, "a <math> element has no rendered box"
+        page.close()
+    page, seen = _open(browser, out / "key.html")
+    assert seen == {"requests": [], "errors": [], "dialogs": []}
+    cells = page.evaluate("Array.from(document.querySelectorAll('.roster tbody tr')).map(r => r.cells[0].textContent + '|' + r.cells[1].textContent)")
+    assert cells == [f"{sid}|{name}" for sid, name in HOSTILE]
+    assert page.evaluate("document.querySelectorAll('article').length") == 2 * len(HOSTILE)
+    assert page.evaluate(MATH_BOXES) == 0
+    page.close()
+
+
+def _need(tool):
+    if shutil.which(tool) is None:
+        if os.environ.get("CI"):
+            pytest.fail(f"CI needs {tool} for the PDF test")
+        pytest.skip(f"{tool} is not installed")
+
+
+def _pdf_text(path: Path) -> str:
+    text = subprocess.run(["pdftotext", str(path), "-"], capture_output=True, text=True, check=True).stdout
+    return " ".join(unicodedata.normalize("NFC", text).split())
+
+
+def test_pdf_papers_and_key_print_the_roster_literally_and_tex_writes_nothing(tmp_path, monkeypatch):
+    for tool in ("lualatex", "pdftotext"):
+        _need(tool)
+    monkeypatch.chdir(tmp_path)
+    students = [HOSTILE[3], HOSTILE[1]]               # \input{/etc/passwd}; TeX's specials in a Vietnamese name
+    out = _exam(tmp_path, students, pdf=True)
+    stems = [sheet_name(sid) for sid, _ in students]
+    assert _files(tmp_path) == {"roster.csv", "exam/answers.csv", "exam/key.html", "exam/key.pdf",
+                                "exam/problems/vectors-slides-operations.toml", "exam/problems/lambert-abc.toml",
+                                *(f"exam/papers/{s}.{ext}" for s in stems for ext in ("html", "pdf"))}
+    for (sid, name), stem in zip(students, stems):
+        text = _pdf_text(out / "papers" / f"{stem}.pdf")
+        assert f"Mã số: {sid}" in text and f"Họ và tên: {name}" in text
+        assert "Bài 1." in text and "1.1 |a|" in text and "Lời giải" not in text
+        assert "root:" not in text                      # /etc/passwd was printed as a name, not read
+    key = _pdf_text(out / "key.pdf")
+    assert "Đáp án" in key and "Lời giải" in key and students[0][0] in key and "root:" not in key
