@@ -14,6 +14,7 @@ import unicodedata
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
 
 from solver.classroom import exam as E
 from solver.cli import main
@@ -320,7 +321,7 @@ def test_a_paper_has_the_statement_and_a_box_per_part_but_no_solution(tmp_path):
     seed = E.student_seed(SEED, "SV01")
     v = ProblemSet(folder / "problems").get(f"lambert-abc@{seed}")
     kd = f"{float(v.given['kd']):g}".replace(".", ",")      # the variant's own k_d, in the statement
-    assert f"Mã đề: lambert-abc@{seed}" in page and f"<mn>{kd}</mn>" in page
+    assert f"<mn>{kd}</mn>" in page
     assert "1.1  |a|" in page and "2.4  cos θ của nguồn sáng 1" in page and "3.1  N của mặt AED" in page
     assert not re.search(r"faces\.AED|cos\.1|len_a", page.split("<main>")[1])   # no part path reaches a reader
 
@@ -337,7 +338,34 @@ def test_an_english_exam_is_in_english_and_a_vietnamese_one_has_no_english_words
     page_en = (en / "papers" / "SV01.html").read_text(encoding="utf-8")
     assert "Exam paper" in page_en and "Problem 2. Lambert shading" in page_en and "2.4  cos θ of light 1" in page_en
     body_vi = (vi / "papers" / "SV01.html").read_text(encoding="utf-8").split("<main>")[1]
-    words = set(re.findall(r"[A-Za-z]{3,}", re.sub(r"<[^>]*>|Mã đề: [^<]*", " ", body_vi)))
+    words = set(re.findall(r"[A-Za-z]{3,}", re.sub(r"<[^>]*>", " ", body_vi)))
     assert not words & {"Problem", "Exam", "Student", "Name", "variant", "the", "face", "light", "Box", "Answer"}
     key_en = (en / "key.html").read_text(encoding="utf-8")
     assert "Answer key" in key_en and "The answer expected in each box of the paper" in key_en
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(rows=st.lists(st.tuples(st.text(max_size=30), st.text(max_size=30)), max_size=8))
+def test_any_roster_is_students_or_one_message(tmp_path, rows):
+    buf = io.StringIO()
+    csv.writer(buf).writerows([("student", "name"), *rows])
+    path = _roster(tmp_path, buf.getvalue())
+    try:
+        students, _ = E.read_roster(path)
+    except ProblemError as err:
+        assert err.reason and "\n" not in err.reason
+        return
+    ids = [s.id for s in students]
+    assert ids and len(set(ids)) == len(ids)
+    assert all(i == i.strip() and not i.startswith(("=", "+", "-", "@", "'")) for i in ids)
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(data=st.binary(max_size=200))
+def test_any_bytes_as_a_roster_are_students_or_one_message(tmp_path, data):
+    path = tmp_path / "roster.csv"
+    path.write_bytes(b"student,name\n" + data)
+    try:
+        E.read_roster(path)
+    except ProblemError:
+        pass

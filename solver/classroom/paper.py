@@ -11,7 +11,7 @@ each box of the paper. Student ids and names are untrusted: every renderer escap
 Nodes (beside the report's)::
 
     Paper(lang, student, name, problems)        problems: PaperProblem
-      PaperProblem(heading, code, statement, boxes)
+      PaperProblem(heading, statement, boxes)
     the key, a stream of nodes (each variant's document is built, rendered and let go, so
     a key of thousands of variants never holds them all):
       KeyRoster(tables)                         who got which variant
@@ -35,12 +35,10 @@ from ..report.render_latex import LatexRenderer, _env as _tex_env, compile_pdf
 
 WORDS = {
     "vi": {"paper": "Bài kiểm tra", "student": "Mã số", "name": "Họ và tên", "problem": "Bài {0}",
-           "variant": "Mã đề: {0}",
            "instructions": "Ghi đáp số của mỗi câu vào ô của nó; có thể ghi kèm các bước tính.",
            "key": "Đáp án", "roster": "Đề của từng người", "box": "Ô", "quantity": "Đại lượng", "answer": "Đáp số",
            "expected": "Đáp số theo từng ô của đề", "in_table": "bảng ở phần Đáp số"},
     "en": {"paper": "Exam paper", "student": "Student", "name": "Name", "problem": "Problem {0}",
-           "variant": "Variant: {0}",
            "instructions": "Write each answer in its box; working may be shown.",
            "key": "Answer key", "roster": "Each student's variants", "box": "Box", "quantity": "Quantity",
            "answer": "Answer", "expected": "The answer expected in each box of the paper",
@@ -53,8 +51,7 @@ ROSTER_ROWS = 40          # rows of one roster table: a LaTeX table does not bre
 
 @dataclass(frozen=True)
 class PaperProblem:
-    heading: str            # "Bài 1. <the variant's title>"
-    code: str               # "Mã đề: ID@SEED", what the answer rows name
+    heading: str            # "Bài 1. <the variant's title>" (answers.csv names the variant by id)
     statement: tuple        # of blocks
     boxes: tuple            # of AnswerBox
 
@@ -104,7 +101,7 @@ def paper_document(exam, student) -> Paper:
         boxes = tuple(AnswerBox((Text(f"{box_number(k, j)}  {a.label}"),), _room(a, v.solution))
                       for j, a in enumerate(v.asked, 1))
         problems.append(PaperProblem(f"{t['problem'].format(k)}. {v.problem.title[exam.lang]}",
-                                     t["variant"].format(vid), tuple(layout.statement(v.problem, exam.lang)), boxes))
+                                     tuple(layout.statement(v.problem, exam.lang)), boxes))
     return Paper(exam.lang, student.id, student.name, tuple(problems))
 
 
@@ -147,7 +144,7 @@ class ExamHtmlRenderer(HtmlRenderer):
         return _html_page(p.lang, f"{t['paper']}: {p.student}", header, body)
 
     def _render_PaperProblem(self, q: PaperProblem) -> str:
-        return (f'<section class="problem"><h2>{esc(q.heading)}</h2><p class="variant">{esc(q.code)}</p>'
+        return (f'<section class="problem"><h2>{esc(q.heading)}</h2>'
                 + "".join(self.render(b) for b in q.statement)
                 + "".join(self.render(b) for b in q.boxes) + "</section>")
 
@@ -183,7 +180,7 @@ class ExamLatexRenderer(LatexRenderer):
         return _tex_page(p.lang, header, "".join(self.render(q) for q in p.problems))
 
     def _render_PaperProblem(self, q: PaperProblem) -> str:
-        return (f"\\subsection*{{{escape_tex(q.heading)}}}\n{{\\small {escape_tex(q.code)}}}\n\n"
+        return (f"\\subsection*{{{escape_tex(q.heading)}}}\n"
                 + "".join(self.render(b) for b in q.statement)
                 + "".join(self.render(b) for b in q.boxes))
 
