@@ -53,9 +53,9 @@ def _roster(tmp_path, text: str, name="roster.csv", encoding="utf-8") -> Path:
     return path
 
 
-def _exam(tmp_path, roster: Path, out="exam", *extra) -> tuple[int, Path]:
+def _exam(tmp_path, roster: Path, out="exam", *extra, problems=PROBLEMS) -> tuple[int, Path]:
     folder = tmp_path / out
-    code = main(["exam", *map(str, PROBLEMS), "--roster", str(roster), "--seed", str(SEED), "-o", str(folder),
+    code = main(["exam", *map(str, problems), "--roster", str(roster), "--seed", str(SEED), "-o", str(folder),
                  "--no-pdf", *extra])
     return code, folder
 
@@ -158,13 +158,16 @@ def test_bad_problem_files_are_one_line_each(tmp_path, capsys):
     bad.write_text('id = "x"\ntopic = "nope"\n')
     twin = tmp_path / "twin.toml"
     twin.write_text(PROBLEMS[1].read_text())
+    variant = tmp_path / "variant.toml"
+    variant.write_text(PROBLEMS[1].read_text().replace('id = "lambert-abc"', 'id = "lambert-abc@3"'))
     roster = _roster(tmp_path, "student\nA\n")
-    code = main(["exam", str(bad), str(PROBLEMS[1]), str(twin), "--roster", str(roster), "--seed", "1",
+    code = main(["exam", str(bad), str(PROBLEMS[1]), str(twin), str(variant), "--roster", str(roster), "--seed", "1",
                  "-o", str(tmp_path / "exam"), "--no-pdf"])
     lines = capsys.readouterr().err.strip().splitlines()
-    assert code == 2 and len(lines) == 2
+    assert code == 2 and len(lines) == 3
     assert "bad.toml" in lines[0] and "unknown topic" in lines[0]
     assert "twin.toml" in lines[1] and "'lambert-abc'" in lines[1]
+    assert "variant.toml" in lines[2] and "is a variant already" in lines[2]
     assert not (tmp_path / "exam").exists()
 
 
@@ -225,8 +228,16 @@ def _fill(rows: list[dict], answer_of) -> str:
     return buf.getvalue()
 
 
-def test_the_keys_answers_are_all_graded_right(tmp_path):
-    code, folder = _exam(tmp_path, _roster(tmp_path, "student,name\nSV01,A\nSV02,B\nSV03,C\n"))
+# the seed problems, then problems whose answers are no plain value: an undefined normal (collinear
+# face), a zero vector's angle, a face seen edge-on (its verdict), a point outside the polygon
+ODD = [ROOT / "problems" / f"{n}.toml" for n in ("lambert-collinear-face", "vectors-zero-vector",
+                                               "backface-pyramid-parallel-view", "gouraud-quad-several-points")]
+
+
+@pytest.mark.parametrize("problems, lang", [(PROBLEMS, "vi"), (ODD, "vi"), (ODD, "en")])
+def test_the_keys_answers_are_all_graded_right(tmp_path, problems, lang):
+    code, folder = _exam(tmp_path, _roster(tmp_path, "student,name\nSV01,A\nSV02,B\nSV03,C\n"), "exam",
+                         "--lang", lang, problems=problems)
     assert code == 0
     key = _key_answers(folder / "key.html")
     rows = _rows(folder / "answers.csv")
@@ -234,9 +245,14 @@ def test_the_keys_answers_are_all_graded_right(tmp_path):
     filled = tmp_path / "filled.csv"
     filled.write_text(_fill(rows, lambda r, k: key[r["problem"]][k]), encoding="utf-8")
     graded = tmp_path / "graded.csv"
-    assert main(["grade", str(filled), "--problems", str(folder / "problems"), "-o", str(graded)]) == 0
+    assert main(["grade", str(filled), "--problems", str(folder / "problems"), "-o", str(graded),
+                 "--lang", lang]) == 0
     out = _rows(graded)
     assert len(out) == len(rows)
+    if problems is ODD:     # the odd answers are asked: "không xác định", the edge-on verdict
+        answers = {r["answer"] for r in out}
+        assert {"không xác định", "song song với tia nhìn"} <= answers if lang == "vi" else \
+            {"undefined", "edge-on"} <= answers
     wrong = [(r["problem"], r["part"], r["answer"], r["feedback"]) for r in out if r["verdict"] != "correct"]
     assert wrong == []
 

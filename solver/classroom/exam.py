@@ -31,10 +31,12 @@ from ..errors import ProblemError, SolverError
 from ..grading.classfile import open_class_file
 from ..grading.grade import Grader
 from ..grading.kinds import kind_of
-from ..grading.variants import make_variant
+from ..grading.variants import make_variant, split_variant_id
 from ..parts import Kind
 from ..problem import MAX_ID_LENGTH, Problem, child_path, load_problem
 from ..report import format as fmt
+from ..report.blocks import LABELS
+from ..report.wording import status_text
 from ..solve import Solution
 from .files import sheet_name
 
@@ -230,11 +232,18 @@ def _variant(grader: Grader, original: str, problem: Problem) -> Variant:
 
 
 def _key_answer(grader: Grader, problem: Problem, part: str, kind: Kind, value) -> str:
-    """The answer as the key states it: what the grader shows as expected, except an angle,
-    whose exact form ``arccos(4/9)`` (degrees by the report's convention) a student copying it
-    would be read as radians: the key gives its degrees (63,61°), as the worked solution does."""
-    if kind is Kind.ANGLE and not isinstance(value, Undefined):
-        return fmt.approx(value, grader.lang)
+    """The answer as the key states it, written as a student would: what the grader shows as
+    expected, except where that text is an explanation rather than an answer — an undefined
+    quantity is "không xác định" (the reason is in the worked solution above), a verdict is
+    its word without the gloss ("song song với tia nhìn", not "… (V·N = 0)"), and an angle
+    is its degrees (63,61°): its exact form ``arccos(4/9)`` would be read as radians."""
+    lang = grader.lang
+    if isinstance(value, Undefined):
+        return LABELS[lang]["undefined"]
+    if kind is Kind.ANGLE:
+        return fmt.approx(value, lang)
+    if kind is Kind.STATUS:
+        return status_text(value, lang).split(" (")[0]
     return grader.expected_text(problem, part, value)
 
 
@@ -247,6 +256,9 @@ def load_originals(paths) -> tuple[list, list[str]]:
             p = load_problem(path)
         except SolverError as err:
             errors.append(str(err))
+            continue
+        if split_variant_id(p.id):
+            errors.append(f"{path}: {p.id!r} is a variant already: give the problem it varies")
             continue
         if p.id in where:
             errors.append(f"{path}: id {p.id!r} is also the id of {where[p.id]}: an exam asks each problem once")
