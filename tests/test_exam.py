@@ -385,3 +385,19 @@ def test_any_bytes_as_a_roster_are_students_or_one_message(tmp_path, data):
         E.read_roster(path)
     except ProblemError:
         pass
+
+
+def test_an_output_that_is_a_file_or_a_linked_papers_folder_is_one_message(tmp_path, capsys):
+    roster = _roster(tmp_path, "student\nA\n")
+    (tmp_path / "taken").write_text("x")
+    code, _ = _exam(tmp_path, roster, "taken")
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and "taken" in lines[0]
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    (tmp_path / "exam").mkdir()
+    (tmp_path / "exam" / "papers").symlink_to(elsewhere)
+    code, _ = _exam(tmp_path, roster)
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and "symbolic link" in lines[0]
+    assert list(elsewhere.iterdir()) == []

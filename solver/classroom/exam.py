@@ -282,10 +282,10 @@ def answers_csv(exam: Exam) -> bytes:
 
 def _folder(base: Path, name: str) -> Path:
     """A subfolder of the exam folder, refused when it is a link (it could lead elsewhere)."""
-    path = child_path(base, name)
+    path = base / name
     if path.is_symlink():
         raise ProblemError(str(path), "", "is a symbolic link: the exam writes only inside its folder")
-    path.mkdir(exist_ok=True)
+    child_path(base, name).mkdir(exist_ok=True)
     return path
 
 
