@@ -209,19 +209,27 @@ def paper_pdf(p: Paper) -> bytes:
     return compile_pdf(paper_latex(p), {}, runs=1)
 
 
-def write_key(exam, html_path, pdf_path=None, figures: bool = True) -> None:
-    """The key as HTML (and PDF): one pass over its nodes renders each in both formats."""
-    from ..report.publish import write_atomic
+def render_key(exam, figures: bool = True, latex: bool = True) -> tuple[str, str | None, dict]:
+    """The key's HTML page, its LaTeX source (None unless ``latex``) and the figure files the
+    source includes: one pass over the key's nodes renders each in both formats."""
     t = WORDS[exam.lang]
     html_r, tex_r = ExamHtmlRenderer(), ExamLatexRenderer("figures")
     html_parts, tex_parts = [], []
     for node in key_nodes(exam, figures):
         html_parts.append(html_r.render(node))
-        if pdf_path is not None:
+        if latex:
             tex_parts.append(tex_r.render(node))
-    write_atomic(html_path, _html_page(exam.lang, t["key"], f"<h1>{esc(t['key'])}</h1>",
-                                       "".join(html_parts)).encode("utf-8"))
+    page = _html_page(exam.lang, t["key"], f"<h1>{esc(t['key'])}</h1>", "".join(html_parts))
+    if not latex:
+        return page, None, {}
+    header = f"\\begin{{center}}{{\\LARGE\\bfseries {escape_tex(t['key'])}}}\\end{{center}}\n"
+    return page, _tex_page(exam.lang, header, "".join(tex_parts)), tex_r.files
+
+
+def write_key(exam, html_path, pdf_path=None, figures: bool = True) -> None:
+    """``key.html`` (and ``key.pdf``: one TeX run, the key has no contents)."""
+    from ..report.publish import write_atomic
+    page, tex, files = render_key(exam, figures, latex=pdf_path is not None)
+    write_atomic(html_path, page.encode("utf-8"))
     if pdf_path is not None:
-        header = f"\\begin{{center}}{{\\LARGE\\bfseries {escape_tex(t['key'])}}}\\end{{center}}\n"
-        tex = _tex_page(exam.lang, header, "".join(tex_parts))
-        write_atomic(pdf_path, compile_pdf(tex, tex_r.files, runs=1))   # no contents: one run
+        write_atomic(pdf_path, compile_pdf(tex, files, runs=1))
