@@ -2,10 +2,17 @@
 
 Variant ``ID@S`` is built from ``random.Random("ID@S")``: integers move by up to ±2 and
 decimals by up to ±2 units in their last written place; number strings (``"sqrt(2)"``)
-and names are kept. A candidate is kept only if its exact solution has no undefined
-answer, no degenerate or edge-on face and no warning the original did not have;
-otherwise the next candidate of the same generator is tried (so the result depends only
-on ID and S). A grading CSV may name ``ID@S`` as its problem: it is rebuilt from here.
+and names are kept. What moves depends on the topic: the keys of ``PERTURBED``, or for the
+depth buffer and depth sort a mover of :mod:`solver.grading.variant_topics` (plane
+coefficients, pixels, depths moved so that every polygon stays planar). A candidate is kept
+only if its exact solution has no undefined answer, no degenerate or edge-on face, no zero
+answer and no warning the original did not have, and the topic's check of the same structure
+passes (back faces: as many visible; depth buffer: the same coverage of each probed pixel, the
+same ties; depth sort: the same tests deciding each pair); otherwise the next candidate of the
+same generator is tried (so the result depends only on ID and S). The title quotes the
+variant's own numbers (:mod:`solver.grading.variant_titles`) and the file is compact TOML
+(:mod:`solver.grading.variant_toml`). A grading CSV may name ``ID@S`` as its problem: it is
+rebuilt from here.
 """
 
 from __future__ import annotations
@@ -15,12 +22,14 @@ import re
 from fractions import Fraction
 
 import sympy as sp
-import tomli_w
 
 from ..derivation import Undefined
 from ..errors import SolverError
 from ..problem import Problem, parse_problem
 from ..solve import solve
+from . import variant_toml
+from .variant_titles import variant_title
+from .variant_topics import CHECKS, MOVERS, PART_NAMES, TRIES
 
 MAX_TRIES = 60
 
@@ -32,9 +41,9 @@ PERTURBED = {
     "lambert": ("points", "kd", "lights", "ambient", "at", "normal"),
     "gouraud": ("intensities", "point", "points", "kd", "lights", "ambient", "normals"),
     "phong": ("normals", "kd", "lights", "ambient", "point", "ratios", "specular"),
-    "zbuffer": (),             # moved vertices break coplanarity, moved pixels leave the raster
-    "depthsort": (),
 }
+# The depth buffer and depth sort: a moved vertex could break a polygon's planarity and a moved
+# pixel leave the raster, so their movers (variant_topics.MOVERS) say what moves and how.
 _VARIANT = re.compile(r"^(?P<id>.+)@(?P<seed>\d+)$")
 
 
@@ -95,45 +104,68 @@ def _plain(value):
 
 def _profile(sol) -> tuple[set, ...]:
     """What makes a solution special: its warnings, its steps' notes, its zero, undefined
-    and degenerate or edge-on answers."""
-    zeros = {p for p, v in sol.answers.items() if hasattr(v, "is_zero") and v.is_zero}
-    odd = {p for p, v in sol.answers.items() if isinstance(v, Undefined) or v in ("degenerate", "edge_on")}
+    and degenerate or edge-on answers (parts named as the topic compares them: a depth-buffer
+    pixel by its place in the list, since a variant probes other pixels)."""
+    name = PART_NAMES.get(sol.problem.topic, lambda s: (lambda part: part))(sol)
+    zeros = {name(p) for p, v in sol.answers.items() if hasattr(v, "is_zero") and v.is_zero}
+    odd = {name(p) for p, v in sol.answers.items()
+           if isinstance(v, Undefined) or v in ("degenerate", "edge_on")}
     return ({c for c, _ in sol.warnings}, {s.note for s in sol.steps if s.note}, zeros, odd)
 
 
-def _acceptable(problem: Problem, baseline: tuple[set, ...]) -> bool:
+def _acceptable(problem: Problem, original) -> bool:
     """Nothing special (an undefined answer, a degenerate or edge-on face, a clamped light,
     a warning, a zero answer) that the original problem does not have too: a problem built
-    around a point outside its polygon keeps that point outside, and no other."""
+    around a point outside its polygon keeps that point outside, and no other. Then the
+    topic's own check: the same structure as the original's solution."""
     try:
         sol = solve(problem)
     except SolverError:
         return False
-    return all(new <= old for new, old in zip(_profile(sol), baseline))
+    if not all(new <= old for new, old in zip(_profile(sol), _profile(original))):
+        return False
+    same = CHECKS.get(problem.topic)
+    return same is None or same(original, sol)
+
+
+def _moved_given(problem: Problem, rng: random.Random) -> dict:
+    given = problem.raw["given"]
+    if problem.topic in MOVERS:
+        return MOVERS[problem.topic](problem, given, rng)
+    keys = PERTURBED.get(problem.topic, ())
+    return {k: (_perturb(v, rng) if k in keys else v) for k, v in given.items()}
 
 
 def variant_text(problem: Problem, seed: int) -> str:
     """The TOML text of variant ``problem.id@seed`` (deterministic)."""
-    if not PERTURBED.get(problem.topic):
+    if not PERTURBED.get(problem.topic) and problem.topic not in MOVERS:
         raise SolverError(f"{problem.id}: variants are not made for topic {problem.topic}")
     rng = random.Random(f"{problem.id}@{seed}")
-    baseline = _profile(solve(problem))
-    for _ in range(MAX_TRIES):
+    original = solve(problem)
+    tries = TRIES.get(problem.topic, MAX_TRIES)
+    moved = False
+    for _ in range(tries):
+        given = _moved_given(problem, rng)
+        if _plain(given) == _plain(problem.raw["given"]):
+            continue                     # nothing moved: not a variant
+        moved = True
         raw = dict(problem.raw)
-        keys = PERTURBED.get(problem.topic, ())
-        raw["given"] = {k: (_perturb(v, rng) if k in keys else v) for k, v in problem.raw["given"].items()}
+        raw["given"] = given
         raw["id"] = f"{problem.id}@{seed}"
-        raw["title"] = {"vi": f"{problem.title['vi']} (biến thể {seed})", "en": f"{problem.title['en']} (variant {seed})"}
+        raw["title"] = variant_title(problem, given)
         raw["source"] = f"variant {seed} of {problem.id}"
         raw.pop("statement", None)      # its numbers are the original's: the variant's is generated
-        text = tomli_w.dumps(_plain(raw))
+        text = variant_toml.dumps(_plain(raw))
         try:
             candidate = parse_problem(text, f"{problem.id}@{seed}")
         except SolverError:
             continue
-        if _acceptable(candidate, baseline):
+        if _acceptable(candidate, original):
             return text
-    raise SolverError(f"{problem.id}: no non-degenerate variant found for seed {seed} in {MAX_TRIES} tries")
+    if not moved:
+        raise SolverError(f"{problem.id}: no number of it can move (number strings such as sqrt(2) or 1e-20 "
+                          f"are kept, and values in [0, 1] stay there): no variant for seed {seed}")
+    raise SolverError(f"{problem.id}: no variant of the same kind found for seed {seed} in {tries} tries")
 
 
 def make_variant(problem: Problem, seed: int) -> Problem:
