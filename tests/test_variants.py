@@ -186,3 +186,354 @@ def test_cli_variants_bad_problem_is_a_clear_error(tmp_path):
     r = run_cli("variants", str(bad), "--count", "2", "--seed", "1", "-o", str(tmp_path / "out"))
     assert r.returncode == 2
     assert "Traceback" not in r.stderr
+
+
+# --- depth buffer and depth sort (issue 11) --------------------------------------------------
+# Values below are worked out in the test from the variant's own numbers (read back from its
+# TOML text with exact fractions), never taken from the solver.
+
+import re  # noqa: E402
+import tomllib  # noqa: E402
+from fractions import Fraction  # noqa: E402
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+from solver.errors import SolverError  # noqa: E402
+from solver.grading import variant_toml  # noqa: E402
+
+ZBUFFER = sorted(p.stem for p in (ROOT / "problems").glob("zbuffer-*.toml"))
+DEPTHSORT = sorted(p.stem for p in (ROOT / "problems").glob("depthsort-*.toml"))
+BACKFACE = sorted(p.stem for p in (ROOT / "problems").glob("backface-*.toml"))
+ALL = sorted(p.stem for p in (ROOT / "problems").glob("*.toml"))
+SEEDS = range(10)
+
+
+def _load(name):
+    return load_problem(ROOT / "problems" / f"{name}.toml")
+
+
+def _exact(text: str) -> dict:
+    return tomllib.loads(text, parse_float=Fraction)
+
+
+def _variants(name, seeds=SEEDS):
+    """seed → (variant problem, its given data read exactly) for the seeds that have a variant."""
+    p, out = _load(name), {}
+    for s in seeds:
+        try:
+            text = variant_text(p, s)
+        except SolverError as err:
+            assert name in str(err) and "variant" in str(err)          # one clear message
+            continue
+        out[s] = (parse_problem(text, f"{name}@{s}"), _exact(text)["given"])
+    return out
+
+
+def _plane_z(A, B, C, D, x, y):
+    return -(Fraction(A) * x + Fraction(B) * y + Fraction(D)) / Fraction(C)
+
+
+def test_zbuffer_two_planes_by_hand():
+    """z = −(Ax + By + D)/C at each probed pixel, the nearer (smaller z) plane seen, from the
+    variant's own coefficients; the increments −A/C and −B/C."""
+    for seed, (v, given) in _variants("zbuffer-two-planes-pixel", range(5)).items():
+        sol = solve(v)
+        planes, pixels = given["planes"], given["pixels"]
+        assert [list(p) for p in pixels] != [[1, 1], [4, 2]] or planes != _exact(
+            (ROOT / "problems/zbuffer-two-planes-pixel.toml").read_text("utf-8"))["given"]["planes"]
+        for x, y in pixels:
+            key = f"{x},{y}"
+            zs = {S: _plane_z(P["A"], P["B"], P["C"], P["D"], x, y) for S, P in planes.items()}
+            for S, z in zs.items():
+                assert Fraction(str(sol.value(f"z.{S}.{key}"))) == z, (seed, S, key)
+            nearest = min(zs.values())
+            assert list(zs.values()).count(nearest) == 1             # no tie: the original has none
+            assert sol.value(f"visible.{key}") == min(zs, key=zs.get)
+        for S, P in planes.items():
+            assert Fraction(str(sol.value(f"dzdx.{S}"))) == -Fraction(P["A"]) / P["C"]
+            assert Fraction(str(sol.value(f"dzdy.{S}"))) == -Fraction(P["B"]) / P["C"]
+        # the original asks about two pixels that show different planes: so does the variant
+        assert len({sol.value(f"visible.{x},{y}") for x, y in pixels}) == 2
+
+
+def _cross(u, v):
+    return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+
+
+def test_zbuffer_two_rectangles_by_hand():
+    """Square P (axis-aligned, one depth) and the tilted Q: Q's plane through its first three
+    vertices by the cross product, coverage of the axis-aligned squares read off their corners."""
+    for seed, (v, given) in _variants("zbuffer-two-rectangles", range(4)).items():
+        sol = solve(v)
+        pts = given["points"]
+        P = [pts[n] for n in "ABCD"]
+        Q = given["surfaces"]["Q"]
+        assert len({p[2] for p in P}) == 1, "P moved as a whole: still one depth"
+        zP = P[0][2]
+        a, b, c = Q[0], Q[1], Q[2]
+        N = _cross([b[i] - a[i] for i in range(3)], [c[i] - a[i] for i in range(3)])
+        D = -sum(N[i] * a[i] for i in range(3))
+        assert sum(N[i] * Q[3][i] for i in range(3)) + D == 0, "Q stays planar"
+
+        def inside(square, x, y):
+            xs, ys = [p[0] for p in square], [p[1] for p in square]
+            return min(xs) <= x <= max(xs) and min(ys) <= y <= max(ys)
+        for x, y in given["pixels"]:
+            key = f"{x},{y}"
+            seen = {}
+            if inside(P, x, y):
+                assert Fraction(str(sol.value(f"z.P.{key}"))) == zP
+                seen["P"] = Fraction(zP)
+            else:
+                assert isinstance(sol.value(f"z.P.{key}"), Undefined)
+            if inside(Q, x, y):
+                zQ = _plane_z(N[0], N[1], N[2], D, x, y)
+                assert Fraction(str(sol.value(f"z.Q.{key}"))) == zQ
+                seen["Q"] = zQ
+            else:
+                assert isinstance(sol.value(f"z.Q.{key}"), Undefined)
+            want = min(seen, key=lambda S: (seen[S], S != "P")) if seen else "background"
+            assert sol.value(f"visible.{key}") == want, (seed, key)
+
+
+def _avg_z(poly):
+    return sum(Fraction(v[2]) for v in poly) / len(poly)
+
+
+def test_depthsort_slides_scene_by_hand():
+    """Keys are the average z of each polygon's own vertices; far to near is decreasing key; T and
+    S keep disjoint x-extents (x never moves), so the one recorded test is the x-extent test."""
+    for seed, (v, given) in _variants("depthsort-slides-scene", range(5)).items():
+        sol = solve(v)
+        polys = given["polygons"]
+        keys = {S: _avg_z(poly) for S, poly in polys.items()}
+        for S, k in keys.items():
+            assert Fraction(str(sol.value(f"key.{S}"))) == k
+        by_key = sorted(polys, key=lambda S: -keys[S])            # stable: equal keys keep the list order
+        assert sol.value("sorted") == by_key
+        T, S = polys["T"], polys["S"]
+        assert max(p[0] for p in T) < min(p[0] for p in S)
+        assert sol.value("tests") == ["T,S: x-extents disjoint"]
+        assert sol.value("draw_order") == by_key
+
+
+def _plane_side(poly, point):
+    """s(v) = A x + B y + C z + D for the plane of poly, signs chosen so that C ≥ 0 (s > 0: behind)."""
+    a, b, c = poly[0], poly[1], poly[2]
+    N = _cross([b[i] - a[i] for i in range(3)], [c[i] - a[i] for i in range(3)])
+    if N[2] < 0:
+        N = tuple(-n for n in N)
+    D = -sum(N[i] * a[i] for i in range(3))
+    return sum(N[i] * point[i] for i in range(3)) + D
+
+
+def test_depthsort_plane_test_by_hand():
+    """The pair is settled by test 4 as in the original: the depth extents overlap, and every
+    vertex of Q is in front of (or on) P's plane, from the variant's own vertices."""
+    for seed, (v, given) in _variants("depthsort-newell-plane-test", range(5)).items():
+        sol = solve(v)
+        P, Q = given["polygons"]["P"], given["polygons"]["Q"]
+        zP, zQ = [p[2] for p in P], [q[2] for q in Q]
+        assert min(zP) < max(zQ) and min(zQ) < max(zP), "depth extents still overlap"
+        assert not (max(p[2] for p in P) <= min(zQ))
+        assert all(_plane_side(P, q) <= 0 for q in Q)
+        assert any(_plane_side(Q, p) > 0 for p in P) and any(_plane_side(Q, p) < 0 for p in P), \
+            "P straddles Q's plane: test 3 cannot settle the pair"
+        assert sol.value("tests") == ["P,Q: Q in front of plane of P"]
+        assert sol.value("draw_order") == ["P", "Q"]
+
+
+def _coverage(sol):
+    gv = sol.problem.given
+    return [sum(1 for S in gv["surfaces"]
+                if not (isinstance(sol.value(f"z.{S}.{key}"), Undefined)
+                        and sol.value(f"z.{S}.{key}").code == "zb.outside_surface")) for key in gv["pixels"]]
+
+
+def _edge_on(sol):
+    return {S for S in sol.problem.given["surfaces"]
+            if not isinstance(sol.value(f"plane.{S}"), Undefined) and sol.value(f"plane.{S}")[2] == 0}
+
+
+@pytest.mark.parametrize("name", ZBUFFER)
+def test_zbuffer_variants_keep_the_exercise(name):
+    original = solve(_load(name))
+    ogiven = _exact((ROOT / "problems" / f"{name}.toml").read_text("utf-8"))["given"]
+    made = _variants(name)
+    assert len(made) == len(SEEDS), f"{name}: variants for seeds {sorted(made)} only"
+    codes = {c for c, _ in original.warnings}
+    for seed, (v, given) in made.items():
+        sol = solve(v)
+        assert given != ogiven
+        assert _coverage(sol) == _coverage(original), (name, seed)
+        assert _edge_on(sol) == _edge_on(original)                         # C = 0 only where it was
+        assert {c for c, _ in sol.warnings} == codes                       # a tie only if the original has one
+        undefined = [p for p, x in sol.answers.items() if isinstance(x, Undefined)]
+        assert len(undefined) == sum(isinstance(x, Undefined) for x in original.answers.values())
+        _pixels_stay(ogiven, given)
+        _polygons_stay_planar(ogiven, given)
+
+
+def _pixels_stay(ogiven, given):
+    old, new = ogiven.get("pixels", []), given.get("pixels", [])
+    assert len(new) == len(old) and len({tuple(p) for p in new}) == len(new)
+    r = ogiven.get("raster")
+    for (x0, y0), (x1, y1) in zip(old, new):
+        if r and r["x"][0] <= x0 <= r["x"][1] and r["y"][0] <= y0 <= r["y"][1]:
+            assert r["x"][0] <= x1 <= r["x"][1] and r["y"][0] <= y1 <= r["y"][1]
+        assert (x1 - x0, y1 - y0) == (new[0][0] - old[0][0], new[0][1] - old[0][1])   # one shift
+
+
+def _polygons_stay_planar(ogiven, given):
+    """x and y never move; a polygon of 4+ vertices moves by one depth offset."""
+    def vertices(g, S):
+        spec = g["surfaces"][S]
+        return spec if isinstance(spec, list) else [g["points"][n] for n in spec]
+    for S in ogiven.get("surfaces", {}):
+        old, new = vertices(ogiven, S), vertices(given, S)
+        assert [v[:2] for v in old] == [v[:2] for v in new]
+        if len(old) >= 4:
+            assert len({b[2] - a[2] for a, b in zip(old, new)}) == 1, S
+
+
+@pytest.mark.parametrize("name", DEPTHSORT)
+def test_depthsort_variants_keep_newells_decisions(name):
+    original = solve(_load(name))
+    ogiven = _exact((ROOT / "problems" / f"{name}.toml").read_text("utf-8"))["given"]
+    made = _variants(name)
+    assert len(made) == len(SEEDS), f"{name}: variants for seeds {sorted(made)} only"
+    for seed, (v, given) in made.items():
+        sol = solve(v)
+        assert given != ogiven
+        assert sol.value("tests") == original.value("tests"), (name, seed)
+        assert len(sol.value("splits")) == len(original.value("splits"))
+        assert len(sol.value("draw_order")) == len(original.value("draw_order"))
+        assert {c for c, _ in sol.warnings} == {c for c, _ in original.warnings}
+        for S, poly in ogiven["polygons"].items():            # each polygon moved as a whole along z
+            new = given["polygons"][S]
+            assert [p[:2] for p in new] == [p[:2] for p in poly]
+            assert len({b[2] - a[2] for a, b in zip(poly, new)}) == 1
+
+
+@pytest.mark.parametrize("name", BACKFACE)
+def test_backface_variants_keep_the_number_of_visible_faces(name):
+    original = solve(_load(name))
+    for seed, (v, _) in _variants(name, range(5)).items():
+        sol = solve(v)
+        assert len(sol.value("visible")) == len(original.value("visible")), (name, seed)
+        assert len(sol.value("edge_on")) == len(original.value("edge_on"))
+
+
+def test_problems_whose_numbers_cannot_move_say_so():
+    for name in ("vectors-irrational-2d", "backface-pyramid-tiny-coordinates"):
+        with pytest.raises(SolverError, match="no number of it can move"):
+            variant_text(_load(name), 1)
+
+
+@pytest.mark.parametrize("name", ["zbuffer-two-planes-pixel", "depthsort-cycle"])
+def test_depth_variants_are_deterministic_across_processes(name, tmp_path):
+    a, b = tmp_path / "a", tmp_path / "b"
+    for folder, hashseed in ((a, "1"), (b, "4242")):
+        r = run_cli("variants", f"problems/{name}.toml", "--count", "5", "--seed", "17", "-o", str(folder),
+                    env={"PYTHONHASHSEED": hashseed})
+        assert r.returncode == 0, r.stderr
+    assert sorted(files_of(a)) == [f"{name}@{s}.toml" for s in range(17, 22)]
+    assert files_of(a) == files_of(b)
+    assert (a / f"{name}@17.toml").read_text("utf-8") == variant_text(_load(name), 17)
+
+
+# --- titles quote the variant's own numbers ---------------------------------------------------
+
+_TITLE_NUMBER = {"en": re.compile(r"\d+(?:\.\d+)?"), "vi": re.compile(r"\d+(?:,\d+)?")}
+
+
+def _title_numbers(title: str, lang: str) -> list[Fraction]:
+    """Every number written in a title, except digits ending a name (T1, v1)."""
+    out = []
+    for m in _TITLE_NUMBER[lang].finditer(title):
+        if m.start() and title[m.start() - 1].isalpha():
+            continue
+        out.append(Fraction(m[0].replace(",", ".")))
+    return out
+
+
+def _given_numbers(data) -> set:
+    if isinstance(data, dict):
+        return set().union(*(_given_numbers(v) for v in data.values())) if data else set()
+    if isinstance(data, list):
+        return set().union(*(_given_numbers(v) for v in data)) if data else set()
+    if isinstance(data, (int, Fraction)) and not isinstance(data, bool):
+        return {abs(Fraction(data))}
+    return set()
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_variant_titles_quote_only_the_variants_numbers(name):
+    p = _load(name)
+    for seed in (1, 2, 3):
+        try:
+            text = variant_text(p, seed)
+        except SolverError:
+            continue
+        data = _exact(text)
+        numbers = _given_numbers(data["given"])
+        for lang in ("vi", "en"):
+            title = data["title"][lang]
+            assert title, (name, lang)
+            for x in _title_numbers(title, lang):
+                assert x in numbers, (name, seed, lang, title, x)
+            if any(x not in numbers for x in _title_numbers(p.title[lang], lang)):
+                assert title != p.title[lang]
+        if "vi" in data["title"]:
+            assert not re.search(r"\d\.\d", data["title"]["vi"]), "decimal comma in Vietnamese"
+
+
+def test_the_issues_two_titles():
+    v = _exact(variant_text(_load("backface-pyramid-p555"), 3))
+    x, y, z = v["given"]["eye"]
+    assert (x, y, z) != (5, 5, 5)
+    assert v["title"] == {"en": f"Faces visible from P({x}, {y}, {z})", "vi": f"Các mặt nhìn thấy từ P({x}; {y}; {z})"}
+    v = _exact(variant_text(_load("gouraud-rectangle"), 3))
+    px, py = v["given"]["point"]
+    assert (px, py) != (Fraction(1, 2), Fraction(1, 2))
+    en = f"P({float(px):g}, {float(py):g})"
+    vi = en.replace(".", ",").replace(", ", "; ")
+    assert v["title"]["en"] == f"Gouraud shading of rectangle ABCD at {en}"
+    assert v["title"]["vi"] == f"Tô bóng Gouraud cho hình chữ nhật ABCD tại {vi}"
+
+
+# --- compact TOML -----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", ALL)
+def test_bundled_problems_round_trip_through_the_compact_writer(name):
+    data = tomllib.loads((ROOT / "problems" / f"{name}.toml").read_text("utf-8"))
+    assert tomllib.loads(variant_toml.dumps(data)) == data
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_variant_files_are_compact(name):
+    p = _load(name)
+    try:
+        text = variant_text(p, 2)
+    except SolverError:
+        return
+    data = tomllib.loads(text)
+    assert variant_toml.dumps(data) == text                     # what was read is what is written
+    lines = text.splitlines()
+    assert not any(re.fullmatch(r"\s*[-+]?[\d.e]+,?\s*|\s*\[?\s*|\s*\]\s*,?", line) for line in lines if line), text
+    assert [line for line in lines if line.startswith("[")] == \
+        [f"[{k}]" for k, v in data.items() if isinstance(v, dict) and k != "title"]
+    assert lines[:2] == [f'id = "{name}@2"', f'topic = "{p.topic}"']
+
+
+_SCALARS = st.one_of(st.integers(-2 ** 63, 2 ** 63 - 1), st.booleans(), st.text(),
+                     st.floats(allow_nan=False), st.sampled_from(['"""', "\\", 'a"b', "x\ny", "\t'", "\x7f"]))
+_VALUES = st.recursive(_SCALARS, lambda inner: st.one_of(st.lists(inner, max_size=4),
+                                                          st.dictionaries(st.text(), inner, max_size=4)),
+                       max_leaves=20)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.dictionaries(st.text(), st.one_of(_VALUES, st.dictionaries(st.text(), _VALUES, max_size=5)), max_size=6))
+def test_hostile_strings_survive_the_round_trip(data):
+    assert tomllib.loads(variant_toml.dumps(data)) == data

@@ -22,7 +22,7 @@ Depth buffer (``zbuffer``):
   seen in the frame buffer.
 
 Depth sort (``depthsort``): every polygon given by its vertices moves as a whole along z by an
-integer offset of up to ±2 (a polygon given by point names is kept: its points may be shared).
+integer offset of up to ±3 (a polygon given by point names is kept: its points may be shared).
 Kept: the same sequence of steps (the same test of Newell's sequence deciding each pair, the same
 moves, splits and cycles), the same record of tests, the same number of splits, a drawing order of
 the same length, and the same warnings (no order by key, a cycle).
@@ -44,6 +44,9 @@ SHIFT = 2          # the largest move of a number, in units of its last written 
 # than a shading problem (ties, coverage, Newell's decisions), so fewer candidates pass; each
 # solve is cheap.
 TRIES = {"zbuffer": 200, "depthsort": 200}
+# A depth sort moves only whole polygons, and most offsets change which test decides a pair:
+# a wider offset gives more variants that keep the structure.
+DEPTH_OFFSET = 3
 
 
 # --- small moves ------------------------------------------------------------------------------
@@ -98,7 +101,7 @@ def _moved_depths(problem, given: dict, rng: random.Random) -> tuple[dict, dict]
     surfaces = problem.given["surfaces"]
     named = {S: s["labels"] for S, s in surfaces.items()
              if s["verts"] is not None and not isinstance(given["surfaces"].get(S), list)}
-    offsets = _group_offsets(named, rng)
+    offsets = _group_offsets(named, given.get("points", {}), rng)
     points = {}
     for name, p in given.get("points", {}).items():
         if name in offsets:
@@ -114,13 +117,13 @@ def _moved_depths(problem, given: dict, rng: random.Random) -> tuple[dict, dict]
             if len(spec) == 3:
                 spec = [_with_z(v, rng.randint(-SHIFT, SHIFT)) for v in spec]
             else:
-                dz = rng.randint(-SHIFT, SHIFT)
+                dz = _rigid_offset(spec, rng, SHIFT)
                 spec = [_with_z(v, dz) for v in spec]
         out_surfaces[S] = spec
     return points, out_surfaces
 
 
-def _group_offsets(named: dict, rng: random.Random) -> dict:
+def _group_offsets(named: dict, points: dict, rng: random.Random) -> dict:
     """Point name → the depth offset of its group: the points of polygons of 4+ vertices,
     polygons sharing a point joined (one offset keeps all of them planar)."""
     parent: dict = {}
@@ -134,12 +137,19 @@ def _group_offsets(named: dict, rng: random.Random) -> dict:
         if len(labels) >= 4:
             for other in labels[1:]:
                 parent[root(other)] = root(labels[0])
-    by_root: dict = {}
+    members: dict = {}
     for name in sorted(parent, key=str):           # sorted: the same draws whatever the hash seed
-        r = root(name)
-        if r not in by_root:
-            by_root[r] = rng.randint(-SHIFT, SHIFT)
+        members.setdefault(root(name), []).append(points.get(name))
+    by_root = {r: _rigid_offset(group, rng, SHIFT) for r, group in members.items()}
     return {name: by_root[root(name)] for name in parent}
+
+
+def _rigid_offset(vertices, rng: random.Random, largest: int) -> int:
+    """One depth offset for a whole polygon (or group), drawn among those that take no vertex
+    at z ≥ 0 below 0 (a polygon moved only in part would no longer be planar)."""
+    zs = [v[2] for v in vertices if isinstance(v, list) and len(v) == 3 and _is_number(v[2])]
+    allowed = [d for d in range(-largest, largest + 1) if not any(z >= 0 > z + d for z in zs)]
+    return rng.choice(allowed)                     # 0 is always allowed
 
 
 def _with_z(point, dz: int):
@@ -260,7 +270,7 @@ def move_depthsort(problem, given: dict, rng: random.Random) -> dict:
     polygons = {}
     for name, spec in given["polygons"].items():
         if isinstance(spec, list) and spec and all(isinstance(v, list) for v in spec):
-            dz = rng.randint(-SHIFT, SHIFT)            # the whole polygon along z: it stays planar
+            dz = _rigid_offset(spec, rng, DEPTH_OFFSET)     # the whole polygon along z: it stays planar
             spec = [_with_z(v, dz) for v in spec]
         polygons[name] = spec
     out["polygons"] = polygons
