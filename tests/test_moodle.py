@@ -351,16 +351,21 @@ def test_cloze_escape_reads_back_through_moodles_parser():
 
 # --- the command ------------------------------------------------------------------------------
 
-def test_cli_writes_the_bank_and_skips_topics_without_variants(tmp_path, capsys):
+def test_cli_writes_the_bank_and_skips_problems_without_variants(tmp_path, capsys):
+    """The depth sort has variants now (issue 11); a problem none of whose numbers can move
+    (a = (1, 0), b = (−√3, 1): 1 and 0 stay, √3 is a number string) is skipped with one message."""
     out = tmp_path / "bank.xml"
     rc = main(["moodle", str(ROOT / "problems/lambert-abc.toml"), str(ROOT / "problems/depthsort-cycle.toml"),
+               str(ROOT / "problems/vectors-irrational-2d.toml"),
                "--count", "2", "--seed", "5", "-o", str(out), "--lang", "en"])
     err = capsys.readouterr().err
     assert rc == 0
-    assert "depthsort-cycle" in err and "skipped" in err
+    assert "vectors-irrational-2d" in err and "skipped" in err and err.count("skipped") == 1
+    assert "depthsort-cycle" not in err
     tree = lxml_etree.parse(str(out)).getroot()
     assert tree.tag == "quiz"
-    assert [q.find("idnumber").text for q in tree] == ["lambert-abc", "lambert-abc@5", "lambert-abc@6"]
+    assert [q.find("idnumber").text for q in tree] == ["lambert-abc", "lambert-abc@5", "lambert-abc@6",
+                                                       "depthsort-cycle", "depthsort-cycle@5", "depthsort-cycle@6"]
     assert list(tmp_path.iterdir()) == [out]       # nothing else written
 
 
@@ -507,3 +512,59 @@ def test_buffer_cells_take_every_word_the_grader_takes():
     assert sum({"max", "∞", "inf"} <= n for n in names) == 2
     assert sum("background" in n for n in names) == 2          # and any other word the grader takes for it
     assert len(blanks) == 2 * 16
+
+
+# --- depth buffer and depth sort variants (issue 11) -----------------------------------------
+
+def _blank_values(q):
+    """The correct answer of every blank, in order (a number as float, a choice as text)."""
+    out = []
+    for blank in parse_cloze(_questiontext(q)):
+        right = next(a for a in blank.alts if a.fraction == 1.0)
+        out.append(float(right.answer) if blank.qtype == "NUMERICAL" else right.answer)
+    return out
+
+
+def test_a_zbuffer_question_asks_about_its_own_variant():
+    """zbuffer-two-planes-pixel@7: its title, statement and blanks quote the variant's planes and
+    pixels; each depth blank is z = −(Ax + By + D)/C worked out here from the variant's numbers."""
+    import tomllib
+    from fractions import Fraction
+    from solver.grading.variants import variant_text
+    data = tomllib.loads(variant_text(_load("zbuffer-two-planes-pixel"), 7), parse_float=Fraction)
+    planes, pixels = data["given"]["planes"], data["given"]["pixels"]
+    quiz = _tree(bank([_load("zbuffer-two-planes-pixel")], count=1, seed=7, lang="en", warn=lambda m: None))
+    q = _questions(quiz)[0]
+    assert q.find("idnumber").text == "zbuffer-two-planes-pixel@7"
+    pix = " and ".join(f"({x}, {y})" for x, y in pixels)
+    assert q.find("name/text").text == f"zbuffer-two-planes-pixel@7 — Which plane is seen at pixels {pix}?"
+    values = _blank_values(q)
+    want = []
+    for S, P in planes.items():
+        A, B, C, D = (Fraction(P[k]) for k in "ABCD")
+        want += [float(A), float(B), float(C), float(D), float(-A / C), float(-B / C)]
+    for x, y in pixels:
+        zs = {S: -(P["A"] * x + P["B"] * y + P["D"]) / Fraction(P["C"]) for S, P in planes.items()}
+        want += [float(zs[S]) for S in planes] + [min(zs, key=zs.get)]
+    assert values == [pytest.approx(w) if isinstance(w, float) else w for w in want]
+
+
+def test_a_depthsort_question_asks_about_its_own_variant():
+    """depthsort-slides-scene@7: the statement lists the variant's vertices and the key blanks are
+    the average z of each polygon's own vertices."""
+    import tomllib
+    from fractions import Fraction
+    from solver.grading.variants import variant_text
+    data = tomllib.loads(variant_text(_load("depthsort-slides-scene"), 7), parse_float=Fraction)
+    polys = data["given"]["polygons"]
+    quiz = _tree(bank([_load("depthsort-slides-scene")], count=1, seed=7, lang="en", warn=lambda m: None))
+    q = _questions(quiz)[0]
+    assert q.find("idnumber").text == "depthsort-slides-scene@7"
+    text = _questiontext(q)
+    for S, poly in polys.items():
+        assert all(str(v[2]) in text for v in poly)
+    keys = [float(sum(Fraction(v[2]) for v in poly) / len(poly)) for poly in polys.values()]
+    assert _blank_values(q)[:len(keys)] == pytest.approx(keys)
+    original = {S: [v[2] for v in poly] for S, poly in tomllib.loads(
+        (ROOT / "problems/depthsort-slides-scene.toml").read_text("utf-8"))["given"]["polygons"].items()}
+    assert {S: [v[2] for v in poly] for S, poly in polys.items()} != original

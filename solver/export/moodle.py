@@ -635,9 +635,9 @@ def _path_word(name: str) -> str:
 
 def bank(problems, count: int, seed: int, lang: str = "en", course: str = "cgsolve", warn=print) -> ET.Element:
     """The ``<quiz>`` of ``count`` variants of each problem (seeds ``seed`` … ``seed + count − 1``).
-    A problem whose topic has no variants yet, or a seed with no usable variant, is skipped with
-    one message through ``warn``; the others are exported."""
-    from ..grading.variants import make_variant
+    A problem with no variants (``NoVariants``: none of its numbers can move), or a seed with no
+    usable variant, is skipped with one message through ``warn``; the others are exported."""
+    from ..grading.variants import NoVariants, make_variant
     quiz = ET.Element("quiz")
     grader = Grader(lang)
     for problem in problems:
@@ -646,7 +646,7 @@ def bank(problems, count: int, seed: int, lang: str = "en", course: str = "cgsol
             try:
                 made.append(question(grader, make_variant(problem, s), lang))
             except SolverError as err:
-                if s == seed and "variants are not made" in str(err):
+                if s == seed and isinstance(err, NoVariants):
                     warn(f"{err}: skipped")
                     break
                 warn(f"{err}: {problem.id}@{s} skipped")

@@ -33,6 +33,11 @@ from .variant_topics import CHECKS, MOVERS, PART_NAMES, TRIES
 
 MAX_TRIES = 60
 
+
+class NoVariants(SolverError):
+    """The problem has no variant for any seed (its topic makes none, or none of its numbers can
+    move): a consumer (the Moodle bank, an exam) says so once and does not try other seeds."""
+
 # The [given] keys perturbed per topic: numbers whose change keeps the figure valid
 # (a pyramid's vertices moved one by one would no longer have planar faces).
 PERTURBED = {
@@ -139,7 +144,7 @@ def _moved_given(problem: Problem, rng: random.Random) -> dict:
 def variant_text(problem: Problem, seed: int) -> str:
     """The TOML text of variant ``problem.id@seed`` (deterministic)."""
     if not PERTURBED.get(problem.topic) and problem.topic not in MOVERS:
-        raise SolverError(f"{problem.id}: variants are not made for topic {problem.topic}")
+        raise NoVariants(f"{problem.id}: variants are not made for topic {problem.topic}")
     rng = random.Random(f"{problem.id}@{seed}")
     original = solve(problem)
     tries = TRIES.get(problem.topic, MAX_TRIES)
@@ -163,8 +168,8 @@ def variant_text(problem: Problem, seed: int) -> str:
         if _acceptable(candidate, original):
             return text
     if not moved:
-        raise SolverError(f"{problem.id}: no number of it can move (number strings such as sqrt(2) or 1e-20 "
-                          f"are kept, and values in [0, 1] stay there): no variant for seed {seed}")
+        raise NoVariants(f"{problem.id}: no number of it can move (number strings such as sqrt(2) or 1e-20 "
+                          f"are kept, and values in [0, 1] stay there): it has no variants")
     raise SolverError(f"{problem.id}: no variant of the same kind found for seed {seed} in {tries} tries")
 
 
