@@ -537,3 +537,65 @@ _VALUES = st.recursive(_SCALARS, lambda inner: st.one_of(st.lists(inner, max_siz
 @given(st.dictionaries(st.text(), st.one_of(_VALUES, st.dictionaries(st.text(), _VALUES, max_size=5)), max_size=6))
 def test_hostile_strings_survive_the_round_trip(data):
     assert tomllib.loads(variant_toml.dumps(data)) == data
+
+
+# --- hostile and random input ------------------------------------------------------------------
+
+def _scene(n: int) -> str:
+    """n squares at their own depths, overlapping in places (an untrusted, large depth sort)."""
+    import random
+    rng = random.Random(2)
+    polys = []
+    for i in range(n):
+        x, y, z = rng.randint(0, 30), rng.randint(0, 30), rng.randint(5, 95)
+        polys.append(f"P{i} = [[{x}, {y}, {z}], [{x + 6}, {y}, {z}], [{x + 6}, {y + 6}, {z}], [{x}, {y + 6}, {z}]]")
+    return ('id = "scene"\ntopic = "depthsort"\ntitle = { vi = "x", en = "x" }\n[given]\npolygons = { '
+            + ", ".join(polys) + " }\n")
+
+
+def test_a_large_depth_sort_gets_its_answer_in_bounded_time():
+    import time
+    from sympy.core.cache import clear_cache
+    p = parse_problem(_scene(32), "scene")
+    best = math.inf
+    for _ in range(3):
+        clear_cache()
+        t = time.process_time()
+        try:
+            variant_text(p, 1)
+        except SolverError as err:
+            assert "scene" in str(err)
+        best = min(best, time.process_time() - t)
+        if best < 20:
+            break
+    assert best < 20, best
+
+
+_COEF = st.integers(-6, 6)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(_COEF, _COEF, _COEF, _COEF), min_size=1, max_size=3),
+       st.lists(st.tuples(st.integers(0, 5), st.integers(0, 5)), min_size=1, max_size=3, unique=True),
+       st.integers(0, 10 ** 6))
+def test_random_plane_problems_get_a_variant_or_a_clear_refusal(planes, pixels, seed):
+    body = ", ".join(f"S{i} = {{ A = {a}, B = {b}, C = {c}, D = {d} }}" for i, (a, b, c, d) in enumerate(planes))
+    text = (f'id = "rnd"\ntopic = "zbuffer"\ntitle = {{ vi = "x", en = "x" }}\n[given]\nplanes = {{ {body} }}\n'
+            f"pixels = {[list(p) for p in pixels]}\nraster = {{ x = [0, 5], y = [0, 5] }}\n")
+    try:
+        p = parse_problem(text, "rnd")
+    except SolverError:
+        return                                               # A = B = C = 0: not a problem at all
+    try:
+        out = variant_text(p, seed)
+    except SolverError as err:
+        assert "rnd" in str(err)
+        return
+    v = parse_problem(out, f"rnd@{seed}")
+    new = _exact(out)["given"]
+    for (a, b, c, d), S in zip(planes, new["planes"]):
+        P = new["planes"][S]
+        for old, key in ((a, "A"), (b, "B"), (c, "C"), (d, "D")):
+            assert (old > 0) == (P[key] > 0) and (old == 0) == (P[key] == 0)   # sign kept, zero kept
+    assert _coverage(solve(v)) == _coverage(solve(p))
+    assert {c for c, _ in solve(v).warnings} == {c for c, _ in solve(p).warnings}

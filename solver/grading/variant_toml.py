@@ -20,7 +20,7 @@ import re
 
 import tomli_w
 
-_BARE_KEY = re.compile(r"^[A-Za-z0-9_-]+$")
+_BARE_KEY = re.compile(r"[A-Za-z0-9_-]+")
 
 
 def dumps(data: dict) -> str:
@@ -40,7 +40,7 @@ def _is_section(key: str, value) -> bool:
 
 def _key(key) -> str:
     key = str(key)
-    return key if _BARE_KEY.match(key) else _scalar(key)
+    return key if _BARE_KEY.fullmatch(key) else _scalar(key)   # fullmatch: "0\n" is not bare
 
 
 def _value(value) -> str:

@@ -44,6 +44,18 @@ SHIFT = 2          # the largest move of a number, in units of its last written 
 # than a shading problem (ties, coverage, Newell's decisions), so fewer candidates pass; each
 # solve is cheap.
 TRIES = {"zbuffer": 200, "depthsort": 200}
+# A depth sort of many polygons rarely keeps every decision of Newell's sequence, and each try
+# solves the whole scene: beyond a few polygons the tries shrink (32 polygons: 30 tries), so a
+# large scene is refused in a second or two rather than ten.
+FEW_POLYGONS = 4
+
+
+def tries(problem, default: int) -> int:
+    n = TRIES.get(problem.topic, default)
+    if problem.topic == "depthsort":
+        polygons = len(problem.given["polygons"])
+        n = max(default // 2, n * FEW_POLYGONS // max(polygons, FEW_POLYGONS))
+    return n
 # A depth sort moves only whole polygons, and most offsets change which test decides a pair:
 # a wider offset gives more variants that keep the structure.
 DEPTH_OFFSET = 3

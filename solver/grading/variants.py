@@ -29,7 +29,7 @@ from ..problem import Problem, parse_problem
 from ..solve import solve
 from . import variant_toml
 from .variant_titles import variant_title
-from .variant_topics import CHECKS, MOVERS, PART_NAMES, TRIES
+from .variant_topics import CHECKS, MOVERS, PART_NAMES, tries as tries_for
 
 MAX_TRIES = 60
 
@@ -147,7 +147,7 @@ def variant_text(problem: Problem, seed: int) -> str:
         raise NoVariants(f"{problem.id}: variants are not made for topic {problem.topic}")
     rng = random.Random(f"{problem.id}@{seed}")
     original = solve(problem)
-    tries = TRIES.get(problem.topic, MAX_TRIES)
+    tries = tries_for(problem, MAX_TRIES)
     moved = False
     for _ in range(tries):
         given = _moved_given(problem, rng)
