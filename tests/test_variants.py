@@ -599,3 +599,20 @@ def test_random_plane_problems_get_a_variant_or_a_clear_refusal(planes, pixels, 
             assert (old > 0) == (P[key] > 0) and (old == 0) == (P[key] == 0)   # sign kept, zero kept
     assert _coverage(solve(v)) == _coverage(solve(p))
     assert {c for c, _ in solve(v).warnings} == {c for c, _ in solve(p).warnings}
+
+
+def test_points_shared_by_a_square_and_a_triangle_move_with_the_square():
+    """A, B belong to the square P and to the triangle T: they move with P's one offset (P stays
+    planar), and E, a vertex of T alone, moves freely."""
+    text = ('id = "shared"\ntopic = "zbuffer"\ntitle = { vi = "x", en = "x" }\n[given]\n'
+            'points = { A = [0, 0, 5], B = [4, 0, 5], C = [4, 4, 5], D = [0, 4, 5], E = [2, 2, 1] }\n'
+            'surfaces = { P = ["A", "B", "C", "D"], T = "ABE" }\npixels = [[1, 1], [3, 3]]\n'
+            'raster = { x = [0, 4], y = [0, 4] }\n')
+    p = parse_problem(text, "shared")
+    moved_e = set()
+    for seed in range(8):
+        pts = _exact(variant_text(p, seed))["given"]["points"]
+        assert len({pts[n][2] for n in "ABCD"}) == 1, (seed, pts)
+        assert all(pts[n][:2] == v for n, v in zip("ABCDE", ([0, 0], [4, 0], [4, 4], [0, 4], [2, 2])))
+        moved_e.add(pts["E"][2] - pts["A"][2])
+    assert len(moved_e) > 1, "E moves on its own"

@@ -63,12 +63,10 @@ DEPTH_OFFSET = 3
 
 # --- small moves ------------------------------------------------------------------------------
 
-def _unit(value) -> sp.Rational:
-    """The unit of a number's last written place: 1 for an integer, 1/100 for 0.25."""
-    if isinstance(value, int) or (isinstance(value, sp.Rational) and value.q == 1):
-        return sp.Integer(1)
+def last_place(r: sp.Rational) -> sp.Rational:
+    """The unit of the last decimal place of a TOML float read exactly (0.25 → 1/100)."""
     k = 1
-    while (value * 10 ** k).q != 1 and k < 12:
+    while (r * 10 ** k).q != 1 and k < 12:
         k += 1
     return sp.Rational(1, 10 ** k)
 
@@ -81,7 +79,7 @@ def _moved(value, step: int):
     """``value`` moved by ``step`` units of its last written place (an integer stays an int)."""
     if isinstance(value, int):
         return value + step
-    return value + _unit(value) * step
+    return value + last_place(value) * step
 
 
 def _shift_keeping_sign(value, rng: random.Random):
@@ -112,7 +110,7 @@ def _moved_depths(problem, given: dict, rng: random.Random) -> tuple[dict, dict]
     """New depths for the points and the inline polygons, every polygon kept planar."""
     surfaces = problem.given["surfaces"]
     named = {S: s["labels"] for S, s in surfaces.items()
-             if s["verts"] is not None and not isinstance(given["surfaces"].get(S), list)}
+             if s["verts"] is not None and not _inline(given["surfaces"].get(S))}
     offsets = _group_offsets(named, given.get("points", {}), rng)
     points = {}
     for name, p in given.get("points", {}).items():
@@ -125,7 +123,7 @@ def _moved_depths(problem, given: dict, rng: random.Random) -> tuple[dict, dict]
         points[name] = _with_z(p, dz)
     out_surfaces = {}
     for S, spec in given["surfaces"].items():
-        if isinstance(spec, list) and spec and all(isinstance(v, list) for v in spec):
+        if _inline(spec):
             if len(spec) == 3:
                 spec = [_with_z(v, rng.randint(-SHIFT, SHIFT)) for v in spec]
             else:
@@ -133,6 +131,11 @@ def _moved_depths(problem, given: dict, rng: random.Random) -> tuple[dict, dict]
                 spec = [_with_z(v, dz) for v in spec]
         out_surfaces[S] = spec
     return points, out_surfaces
+
+
+def _inline(spec) -> bool:
+    """A polygon written as its vertices [[x, y, z], …] (not as point names "ABC" or ["A", "B", "C"])."""
+    return isinstance(spec, list) and bool(spec) and all(isinstance(v, list) for v in spec)
 
 
 def _group_offsets(named: dict, points: dict, rng: random.Random) -> dict:
@@ -281,7 +284,7 @@ def move_depthsort(problem, given: dict, rng: random.Random) -> dict:
     out = dict(given)
     polygons = {}
     for name, spec in given["polygons"].items():
-        if isinstance(spec, list) and spec and all(isinstance(v, list) for v in spec):
+        if _inline(spec):
             dz = _rigid_offset(spec, rng, DEPTH_OFFSET)     # the whole polygon along z: it stays planar
             spec = [_with_z(v, dz) for v in spec]
         polygons[name] = spec

@@ -29,7 +29,7 @@ from ..problem import Problem, parse_problem
 from ..solve import solve
 from . import variant_toml
 from .variant_titles import variant_title
-from .variant_topics import CHECKS, MOVERS, PART_NAMES, tries as tries_for
+from .variant_topics import CHECKS, MOVERS, PART_NAMES, last_place, tries as tries_for
 
 MAX_TRIES = 60
 
@@ -37,6 +37,7 @@ MAX_TRIES = 60
 class NoVariants(SolverError):
     """The problem has no variant for any seed (its topic makes none, or none of its numbers can
     move): a consumer (the Moodle bank, an exam) says so once and does not try other seeds."""
+
 
 # The [given] keys perturbed per topic: numbers whose change keeps the figure valid
 # (a pyramid's vertices moved one by one would no longer have planar faces).
@@ -71,21 +72,13 @@ def _perturb(value, rng: random.Random):
         new = value + rng.randint(-2, 2)
         return new if _keeps_kind(value, new) else value
     if isinstance(value, sp.Rational):
-        new = value + _last_place(value) * rng.randint(-2, 2)
+        new = value + last_place(value) * rng.randint(-2, 2)
         return new if _keeps_kind(value, new) else value
     if isinstance(value, list):
         return [_perturb(v, rng) for v in value]
     if isinstance(value, dict):
         return {k: _perturb(v, rng) for k, v in value.items()}
     return value
-
-
-def _last_place(r: sp.Rational) -> sp.Rational:
-    """The unit of the last decimal place of a TOML float read exactly (0.25 → 1/100)."""
-    k = 1
-    while (r * 10 ** k).q != 1 and k < 12:
-        k += 1
-    return sp.Rational(1, 10 ** k)
 
 
 def _plain(value):
