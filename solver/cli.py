@@ -147,16 +147,22 @@ def _load_problem_or_variant(spec: str):
 def cmd_grade(args) -> int:
     from .grading.batch import grade_file
 
+    if (bad := _report_needs(args)) is not None:
+        return bad
+    rows = [] if args.report else None          # the graded rows, for the class report
     try:
         summary = grade_file(args.answers, args.problems, args.output, args.lang, encoding=args.encoding,
                              bom=not args.no_bom, delimiter=_DELIMITERS.get(args.delimiter),
-                             neutralise_formulas=not args.keep_formulas)
+                             neutralise_formulas=not args.keep_formulas,
+                             on_row=rows.append if rows is not None else None)
     except OSError as err:
         print(os_error_message(err), file=sys.stderr)
         return EXIT_USAGE
     for w in summary.warnings:
         print(w, file=sys.stderr)
     print(summary.text())
+    if rows is not None and (bad := _write_class_report(args, rows, summary.problems)) is not None:
+        return bad
     if summary.errors:
         print(f"error: {summary.errors} row(s) could not be graded (verdict error; the feedback says why)",
               file=sys.stderr)
@@ -165,6 +171,39 @@ def cmd_grade(args) -> int:
 
 
 _DELIMITERS = {"comma": ",", "semicolon": ";", "tab": "\t"}
+
+
+def _report_needs(args) -> int | None:
+    """--report-format pdf without TeX: the one-line message, before any grading."""
+    if not args.report and args.report_format != "html":
+        print("error: --report-format needs --report DIR", file=sys.stderr)
+        return EXIT_USAGE
+    if args.report and args.report_format == "pdf":
+        from .report.render_latex import TexMissing, lualatex
+        try:
+            lualatex()
+        except TexMissing as err:
+            print(f"error: {err} (or use --report-format html)", file=sys.stderr)
+            return EXIT_USAGE
+    return None
+
+
+def _write_class_report(args, rows, problems) -> int | None:
+    """The class report into --report DIR (its files printed to stderr); an exit status on failure."""
+    from .classroom.report import write_report
+    from .report.render_latex import TexFailed
+
+    try:
+        written = write_report(rows, problems, args.lang, Path(args.report), pdf=args.report_format == "pdf")
+    except TexFailed as err:
+        print(f"error: {args.report}: {err}", file=sys.stderr)
+        return 1
+    except OSError as err:
+        print(os_error_message(err, args.report), file=sys.stderr)
+        return EXIT_USAGE
+    for path in written:
+        print(path, file=sys.stderr)
+    return None
 
 
 def _bad_count_or_seed(args) -> int | None:
@@ -298,6 +337,10 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--no-bom", action="store_true", help="write UTF-8 without a BOM (default: with one, for Excel)")
     g.add_argument("--keep-formulas", action="store_true",
                    help="do not neutralise cells starting with = + - @ (default: prefixed with ')")
+    g.add_argument("--report", metavar="DIR", help="also write the class report into DIR: index.html, "
+                   "stats.csv, gradebook.csv")
+    g.add_argument("--report-format", choices=("html", "pdf"), default="html",
+                   help="pdf: index.pdf too (needs lualatex); the HTML is always written")
     g.set_defaults(func=cmd_grade)
 
     v = sub.add_parser("variants", help="write N seeded variants of a problem")

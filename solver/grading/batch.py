@@ -127,6 +127,7 @@ class Summary:
     parts: dict = field(default_factory=lambda: defaultdict(Counter))
     errors: int = 0          # rows that could not be graded (verdict error)
     warnings: list = field(default_factory=list)
+    problems: "ProblemSet | None" = None     # the problems the class was graded against (for its report)
 
     def add(self, row: dict, r: GradeResult) -> None:
         """Count one graded row (a dict with student, problem and part)."""
@@ -307,12 +308,18 @@ def _out_cells(cells: list[str], r: GradeResult | int, dialect: OutputDialect) -
 
 def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "vi", show_progress=None,
                *, encoding: str | None = None, bom: bool = True, delimiter: str | None = None,
-               neutralise_formulas: bool = True) -> Summary:
-    """Grade a class file into ``out_csv`` (streamed; see the module docstring)."""
+               neutralise_formulas: bool = True, on_row=None) -> Summary:
+    """Grade a class file into ``out_csv`` (streamed; see the module docstring).
+
+    ``on_row``, if given, is called with a :class:`solver.classroom.model.GradedRow` for every
+    row, in file order, with the student, problem, part and answer cells as written (for the
+    class report and the feedback sheets); without it nothing more is made."""
     problems = ProblemSet(problems_dir)     # a missing or empty folder: an error before any output
     cf = open_class_file(answers_csv, REQUIRED, encoding)
     dialect = OutputDialect(delimiter or cf.delimiter, "utf-8-sig" if bom else "utf-8", neutralise_formulas)
-    summary = Summary(warnings=list(cf.warnings))
+    summary = Summary(warnings=list(cf.warnings), problems=problems)
+    if on_row is not None:
+        from ..classroom.model import GradedRow     # classroom builds on grading: imported only when asked
     grader = Grader(lang)
     bar = _progress_bar(cf.count, show_progress)
     try:
@@ -321,6 +328,9 @@ def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "v
             for cells, r in _graded_in_order(cf, problems, grader, bar):
                 out.writerow(_out_cells(cf.kept_cells(cells, ADDED), r, dialect))
                 summary.add_cells(cf.cell(cells, "student"), cf.cell(cells, "problem"), cf.cell(cells, "part"), r)
+                if on_row is not None:
+                    on_row(GradedRow(cf.cell(cells, "student"), cf.cell(cells, "problem"), cf.cell(cells, "part"),
+                                     cf.cell(cells, "answer"), r))
     finally:
         if bar is not None:
             bar.close()

@@ -101,3 +101,32 @@ class Renderer:
 
     def inline(self, parts) -> str:
         return "".join(self.render(p) for p in parts)
+
+
+# The class report (solver/classroom/report.py) -------------------------------------------
+
+@dataclass(frozen=True)
+class Link:
+    """Words that link to a file beside the page (a student's feedback sheet). ``href`` is a
+    relative path the program made from safe characters; ``text`` is untrusted, escaped."""
+    text: str
+    href: str
+
+
+@dataclass(frozen=True)
+class Chart:
+    """A chart drawn beforehand (matplotlib): SVG for HTML, PDF for LaTeX, both deterministic."""
+    name: str               # the file stem beside the .tex (safe characters)
+    svg: str
+    pdf: bytes
+    alt: str
+    caption: str
+
+
+@dataclass(frozen=True)
+class ClassReport:
+    """A page of sections (no steps): the class report after grading."""
+    lang: str
+    title: str
+    sections: tuple         # of Section; blocks: Para | Table | Chart
+    contents: str           # the word for the table of contents

@@ -107,6 +107,25 @@ class HtmlRenderer(Renderer):
         return _page(b.lang, b.title, b.labels["contents"], Markup("".join(toc)),
                      Markup("".join(self.render(d) for d in b.documents)))
 
+    # the class report -------------------------------------------------------------------
+    def _render_Link(self, link) -> str:
+        return f'<a href="{esc(link.href)}">{esc(link.text)}</a>'
+
+    def _render_Chart(self, c) -> str:
+        """The SVG as an image (its ids and styles stay its own, and it can run nothing)."""
+        import base64
+        data = base64.b64encode(c.svg.encode("utf-8")).decode("ascii")
+        return (f'<figure class="chart"><img src="data:image/svg+xml;base64,{data}" alt="{esc(c.alt)}" '
+                f'style="max-width:100%;height:auto">'
+                f"<figcaption>{esc(c.caption)}</figcaption></figure>")
+
+    def _render_ClassReport(self, r) -> str:
+        self.labels = {}
+        toc = "".join(f'<li><a href="#part-{i}">{esc(s.title)}</a></li>' for i, s in enumerate(r.sections, 1))
+        body = "".join(f'<section id="part-{i}"><h2>{esc(s.title)}</h2>' + "".join(self.render(b) for b in s.blocks)
+                       + "</section>" for i, s in enumerate(r.sections, 1))
+        return _page(r.lang, r.title, r.contents, Markup(toc), Markup(body))
+
 
 @lru_cache(maxsize=1)
 def _env() -> jinja2.Environment:

@@ -128,6 +128,33 @@ class LatexRenderer(Renderer):
             babel="vietnamese" if b.lang == "vi" else "english", title=escape_tex(b.title),
             body="".join(parts))
 
+    # the class report -------------------------------------------------------------------
+    LONG_TABLE_ROWS = 35     # a tabular does not break across pages: longer tables are cut, header repeated
+
+    def _render_Link(self, link) -> str:
+        return escape_tex(link.text)     # a PDF is read on its own: the sheet's name, no link
+
+    def _render_Chart(self, c) -> str:
+        path = f"{self.figure_dir}/{c.name}.pdf"
+        self.files[path] = c.pdf
+        return (f"\\begin{{center}}\n\\includegraphics[width=12cm]{{{path}}}\n\n"
+                f"{{\\small {escape_tex(c.caption)}}}\n\\end{{center}}\n")
+
+    def _render_ClassReport(self, r) -> str:
+        self.labels = {}
+        parts = []
+        for s in r.sections:
+            parts.append(f"\\section{{{escape_tex(s.title)}}}\n")
+            for b in s.blocks:
+                if isinstance(b, Table) and len(b.rows) > self.LONG_TABLE_ROWS:
+                    n = self.LONG_TABLE_ROWS
+                    parts += [self.render(Table(b.header, b.rows[k:k + n], b.caption if k == 0 else None))
+                              for k in range(0, len(b.rows), n)]
+                else:
+                    parts.append(self.render(b))
+        return _env().get_template("book.tex.j2").render(
+            babel="vietnamese" if r.lang == "vi" else "english", title=escape_tex(r.title), body="".join(parts))
+
 
 def _safe(name: str) -> str:
     return "".join(c if c.isascii() and (c.isalnum() or c in "-_") else "_" for c in name) or "figure"

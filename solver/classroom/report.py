@@ -1,0 +1,488 @@
+"""The class report after grading: ``cgsolve grade … --report DIR``.
+
+Writes into ``DIR`` (created; nothing outside it; each file whole or not at all):
+
+* ``index.html`` (always) and ``index.pdf`` (``pdf=True``): the number of students, mean,
+  median and SD of the totals, their histogram, Cronbach's α; per exercise and part (named as
+  the lecture names the quantity) facility, SD, discrimination, the count of each verdict,
+  credit through error carried forward, the parts flagged for review; per part what went
+  wrong (answers matching each named wrong rule, with its sentence, and the five most common
+  wrong answers); the students with their totals, each linking to ``students/<name>.html``;
+* ``stats.csv``: one row per part (data: decimal point, an undefined value is an empty cell);
+* ``gradebook.csv``: one row per student, one column per exercise, then ``total``.
+
+The statistics are :mod:`solver.classroom.stats`'s (its docstring states the decisions:
+sample SDs, a missing row scores 0, a duplicated row counts once, the first). Rows that are no
+item (an unknown problem or part, a broken problem file, a part that is shown but not graded,
+a duplicate) are counted apart with their reason. "Wrong answers" are the answers graded
+incorrect or partial (an unreadable answer is counted under its verdict, *invalid*), as
+written, surrounding spaces removed.
+
+The report is a :class:`solver.report.document.ClassReport` rendered by the solution book's
+HTML and LaTeX renderers: the same escaping of untrusted text (student ids, answers).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable
+
+from ..grading.batch import VERDICT_COLUMNS, BrokenProblem
+from ..grading.classfile import neutralise
+from ..grading.grade import Grader
+from ..grading.misconceptions import MISTAKES
+from ..grading.words import verdict_word
+from ..problem import Problem
+from ..report.document import Chart, ClassReport, Link, Math, Para, Section, Table, Text
+from . import stats
+from .files import sheet_name
+from .model import GradedRow
+
+TOP_WRONG = 5
+STATS_COLUMNS = ("problem", "part", "n", "mean", "max_score", "facility", "sd", "discrimination", *VERDICT_COLUMNS)
+
+WORDS = {
+    "title": {"en": "Class report", "vi": "Báo cáo kết quả của lớp"},
+    "contents": {"en": "Contents", "vi": "Mục lục"},
+    "overview": {"en": "Overview", "vi": "Tổng quan"},
+    "students_n": {"en": "Students", "vi": "Số sinh viên"},
+    "max_total": {"en": "Highest possible total", "vi": "Tổng điểm tối đa"},
+    "mean": {"en": "Mean", "vi": "Trung bình"},
+    "median": {"en": "Median", "vi": "Trung vị"},
+    "sd": {"en": "Standard deviation", "vi": "Độ lệch chuẩn"},
+    "alpha": {"en": "Cronbach's α", "vi": "Hệ số α của Cronbach"},
+    "quantity": {"en": "Quantity", "vi": "Đại lượng"},
+    "value": {"en": "Value", "vi": "Giá trị"},
+    "histogram": {"en": "Total scores: how many students in each interval",
+                  "vi": "Tổng điểm: số sinh viên trong mỗi khoảng"},
+    "total_score": {"en": "Total score", "vi": "Tổng điểm"},
+    "parts": {"en": "Parts", "vi": "Từng câu"},
+    "problem": {"en": "Problem", "vi": "Bài"},
+    "part": {"en": "Part", "vi": "Câu"},
+    "max_score": {"en": "Points", "vi": "Điểm tối đa"},
+    "facility": {"en": "Facility", "vi": "Độ dễ"},
+    "discrimination": {"en": "Discrimination", "vi": "Độ phân biệt"},
+    "review": {"en": "To review", "vi": "Cần xem lại"},
+    "stats_note": {"en": "Facility: the mean score as a fraction of the part's points. Discrimination: the "
+                         "correlation of the part's score with the rest of the test (total − part). Standard "
+                         "deviations divide by n − 1. A student with no answer to a part scores 0 for it.",
+                   "vi": "Độ dễ: điểm trung bình chia cho điểm tối đa của câu. Độ phân biệt: hệ số tương quan "
+                         "giữa điểm của câu và điểm phần còn lại của bài (tổng − câu). Độ lệch chuẩn chia cho "
+                         "n − 1. Sinh viên không trả lời một câu được 0 điểm câu đó."},
+    "verdicts": {"en": "Verdicts", "vi": "Kết quả chấm"},
+    "ecf_rows": {"en": "Credit from an earlier error: answers", "vi": "Điểm tính tiếp từ lỗi trước: số câu trả lời"},
+    "ecf_points": {"en": "points", "vi": "số điểm"},
+    "flagged": {"en": "Parts to review", "vi": "Các câu cần xem lại"},
+    "none_flagged": {"en": "No part is flagged.", "vi": "Không có câu nào cần xem lại."},
+    "low_facility": {"en": "facility {v} < 0.3", "vi": "độ dễ {v} < 0,3"},
+    "low_discrimination": {"en": "discrimination {v} < 0.2", "vi": "độ phân biệt {v} < 0,2"},
+    "wrong": {"en": "What went wrong", "vi": "Các lỗi thường gặp"},
+    "nothing_wrong": {"en": "No answer was wrong.", "vi": "Không có câu trả lời sai."},
+    "rule": {"en": "Wrong rule", "vi": "Quy tắc sai"},
+    "answers": {"en": "Answers", "vi": "Số câu trả lời"},
+    "top_wrong": {"en": "most common wrong answers", "vi": "các câu trả lời sai gặp nhiều nhất"},
+    "answer": {"en": "Answer", "vi": "Câu trả lời"},
+    "count": {"en": "Count", "vi": "Số lần"},
+    "rules_caption": {"en": "answers matching a wrong rule", "vi": "câu trả lời khớp một quy tắc sai"},
+    "students": {"en": "Students", "vi": "Sinh viên"},
+    "student": {"en": "Student", "vi": "Sinh viên"},
+    "total": {"en": "Total", "vi": "Tổng"},
+    "students_note": {"en": "Each name links to the student's feedback sheet.",
+                      "vi": "Mỗi tên dẫn tới phiếu nhận xét của sinh viên đó."},
+    "not_counted": {"en": "Rows not counted", "vi": "Các dòng không được tính"},
+    "reason": {"en": "Reason", "vi": "Lý do"},
+    "rows": {"en": "Rows", "vi": "Số dòng"},
+    "undefined": {"en": "undefined: {reason}", "vi": "không xác định: {reason}"},
+}
+
+REASONS = {   # why a statistic is undefined (stats.Undefined.reason)
+    "no_students": {"en": "no students", "vi": "không có sinh viên"},
+    "one_student": {"en": "only one student", "vi": "chỉ có một sinh viên"},
+    "constant_item": {"en": "every student has the same score on this part",
+                      "vi": "mọi sinh viên có cùng điểm ở câu này"},
+    "constant_rest": {"en": "the rest of the test gives every student the same score",
+                      "vi": "phần còn lại của bài cho mọi sinh viên cùng số điểm"},
+    "one_item": {"en": "fewer than two parts", "vi": "ít hơn hai câu"},
+    "constant_total": {"en": "every student has the same total", "vi": "mọi sinh viên có cùng tổng điểm"},
+    "no_points": {"en": "the part is worth no points", "vi": "câu này không có điểm"},
+}
+
+NOT_COUNTED = {   # why a row is no item
+    "unknown_problem": {"en": "the problem is not in the problem folder", "vi": "bài không có trong thư mục bài tập"},
+    "unknown_part": {"en": "the problem has no such part", "vi": "bài không có câu này"},
+    "broken_problem": {"en": "the problem's file could not be read", "vi": "không đọc được tệp của bài"},
+    "not_graded": {"en": "the part is shown, not graded", "vi": "câu chỉ để trình bày, không chấm điểm"},
+    "duplicate": {"en": "a second answer of the same student to the same part (the first counts)",
+                  "vi": "câu trả lời thứ hai của cùng sinh viên cho cùng câu (tính câu đầu tiên)"},
+}
+
+
+def _w(key: str, lang: str, **params) -> str:
+    return WORDS[key][lang].format(**params)
+
+
+# Collecting the graded rows ------------------------------------------------------------------
+
+@dataclass
+class ItemTally:
+    """What the rows of one item (exercise, part) say beyond the scores."""
+    exercise: str
+    part: str
+    name: str                   # the part as the lecture names it (the grader's part_name)
+    position: int               # the part's place in its problem's solution
+    verdicts: Counter = field(default_factory=Counter)
+    ecf_rows: int = 0
+    ecf_points: float = 0.0
+    rules: Counter = field(default_factory=Counter)     # wrong rule's sentence → answers
+    wrong: Counter = field(default_factory=Counter)     # wrong answer as written → count
+
+
+class ClassTally:
+    """The graded rows of a class reduced to what the report needs, one row at a time (usable
+    as ``grade_file``'s ``on_row``): per student and item the first score, per item its counts.
+    Memory: the scores, and per item its distinct wrong answers."""
+
+    def __init__(self, problems, lang: str):
+        self.problems, self.lang = problems, lang
+        self.grader = Grader(lang)
+        self.students: dict[str, None] = {}
+        self.exercises: dict[str, None] = {}
+        self.items: dict[tuple, ItemTally] = {}
+        self.entries: list[tuple] = []
+        self.seen: set[tuple] = set()
+        self.not_counted: Counter = Counter()
+        self._known: dict[str, object] = {}
+
+    def __call__(self, row: GradedRow) -> None:
+        self.add(row)
+
+    def add(self, row: GradedRow) -> None:
+        self.students.setdefault(row.student, None)
+        problem = self._problem(row.problem)
+        reason = self._not_an_item(problem, row)
+        if reason:
+            self.not_counted[reason] += 1
+            return
+        key = (row.exercise, row.part)
+        if (row.student, key) in self.seen:
+            self.not_counted["duplicate"] += 1
+            return
+        self.seen.add((row.student, key))
+        self.exercises.setdefault(row.exercise, None)
+        item = self.items.get(key) or self._new_item(key, problem)
+        r = row.result
+        self.entries.append((row.student, key, r.score, r.max_score))
+        item.verdicts[r.verdict] += 1
+        if r.ecf:
+            item.ecf_rows += 1
+            item.ecf_points += r.score
+        if r.rule:
+            item.rules[self._rule_text(problem, r.rule, row.part)] += 1
+        if r.verdict in ("incorrect", "partial"):
+            item.wrong[row.answer.strip()] += 1
+
+    def _problem(self, name: str):
+        if name not in self._known:
+            problem = self.problems.get(name)
+            self._known[name] = (problem, frozenset(problem.parts())) if isinstance(problem, Problem) else (problem, None)
+        return self._known[name]
+
+    @staticmethod
+    def _not_an_item(problem, row: GradedRow) -> str:
+        found, parts = problem
+        if found is None:
+            return "unknown_problem"
+        if isinstance(found, BrokenProblem):
+            return "broken_problem"
+        if row.part not in parts:
+            return "unknown_part"
+        if row.result.max_score <= 0:
+            return "not_graded"
+        return ""
+
+    def _new_item(self, key: tuple, problem) -> ItemTally:
+        found, _ = problem
+        item = self.items[key] = ItemTally(key[0], key[1], self.grader.part_name(found, key[1]),
+                                           found.parts().index(key[1]))
+        return item
+
+    def _rule_text(self, problem, rule: str, part: str) -> str:
+        found, _ = problem
+        for mistake in MISTAKES.get(found.topic, ()):
+            if mistake.name == rule:
+                return mistake.text(self.lang, part)
+        return rule
+
+    # the statistics --------------------------------------------------------------------------
+    def item_order(self) -> list[tuple]:
+        """Exercises as the class file first names them, parts in their solution's order."""
+        rank = {e: i for i, e in enumerate(self.exercises)}
+        return sorted(self.items, key=lambda k: (rank[k[0]], self.items[k].position, k[1]))
+
+    def matrix(self) -> stats.ScoreMatrix:
+        m = stats.score_matrix(self.entries, self.item_order())
+        if len(m.students) == len(self.students):
+            return m
+        # students whose every row was set apart: in the class, with 0 everywhere
+        import numpy as np
+        index = {s: i for i, s in enumerate(m.students)}
+        scores = np.zeros((len(self.students), len(m.items)))
+        for i, s in enumerate(self.students):
+            if s in index:
+                scores[i] = m.scores[index[s]]
+        return stats.ScoreMatrix(tuple(self.students), m.items, scores, m.max_scores)
+
+
+def tally(rows: Iterable[GradedRow], problems, lang: str) -> ClassTally:
+    t = ClassTally(problems, lang)
+    for row in rows:
+        t.add(row)
+    return t
+
+
+# Numbers for a reader and for a spreadsheet ---------------------------------------------------
+
+def shown(x, lang: str, decimals: int = 3) -> str:
+    """A statistic for a reader: 3 decimals, "−", a decimal comma in Vietnamese."""
+    if isinstance(x, stats.Undefined):
+        return _w("undefined", lang, reason=REASONS[x.reason][lang])
+    text = f"{x:.{decimals}f}".replace("-", "−")
+    return text.replace(".", ",") if lang == "vi" else text
+
+
+def points(x: float, lang: str) -> str:
+    """A score as a teacher writes it: 2, 2,5, 0,8."""
+    text = f"{round(x, 6):g}".replace("-", "−")
+    return text.replace(".", ",") if lang == "vi" else text
+
+
+def data(x) -> str:
+    """A number for a CSV: decimal point, enough digits; undefined is an empty cell."""
+    if isinstance(x, stats.Undefined):
+        return ""
+    if isinstance(x, int):
+        return str(x)
+    return format(round(float(x), 12), ".12g")
+
+
+# The histogram ------------------------------------------------------------------------------------
+
+def histogram(totals, max_total: float, lang: str) -> Chart:
+    """The students' totals in bins of one point (or 20 bins for a larger test), as SVG and PDF
+    with no date or random id in them (the same class gives the same bytes)."""
+    import matplotlib
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import FuncFormatter, MaxNLocator
+
+    top = max(float(max_total), max((float(t) for t in totals), default=0.0), 1.0)
+    width = 1.0 if top <= 30 else top / 20
+    edges = [k * width for k in range(int(-(-top // width)) + 1)]
+    comma = FuncFormatter(lambda v, _: points(v, lang))
+    with matplotlib.rc_context({"svg.hashsalt": "cgsolve", "svg.fonttype": "path", "pdf.fonttype": 42,
+                                "font.family": "DejaVu Sans"}):
+        fig = Figure(figsize=(6.4, 3.2))
+        ax = fig.add_subplot()
+        ax.hist(list(totals), bins=edges, color="#4a78a8", edgecolor="white")
+        ax.set_xlabel(_w("total_score", lang))
+        ax.set_ylabel(_w("students_n", lang))
+        ax.xaxis.set_major_formatter(comma)
+        ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+        ax.yaxis.set_major_formatter(comma)
+        ax.set_xlim(0, edges[-1])
+        fig.tight_layout()
+        svg, pdf = io.BytesIO(), io.BytesIO()
+        fig.savefig(svg, format="svg", metadata={"Date": None, "Creator": None})
+        fig.savefig(pdf, format="pdf", metadata={"CreationDate": None, "ModDate": None, "Creator": None,
+                                                 "Producer": None})
+    caption = _w("histogram", lang)
+    return Chart("histogram", svg.getvalue().decode("utf-8"), pdf.getvalue(), caption, caption)
+
+
+# The document -----------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class ClassFigures:
+    """Every number the report shows, computed once (the document and the CSVs read it)."""
+    matrix: stats.ScoreMatrix
+    summary: stats.Description
+    alpha: object
+    items: tuple                # of (ItemTally, stats.ItemStats)
+    exercises: tuple            # exercise ids, in order
+    exercise_totals: dict       # student → {exercise: points}
+    exercise_max: dict          # exercise → points
+
+
+def figures(t: ClassTally) -> ClassFigures:
+    m = t.matrix()
+    items = tuple((t.items[key], stats.item_stats(m, j)) for j, key in enumerate(m.items))
+    exercises = tuple(dict.fromkeys(key[0] for key in m.items))
+    per_student = {s: {e: 0.0 for e in exercises} for s in m.students}
+    exercise_max = {e: 0.0 for e in exercises}
+    for j, (exercise, _) in enumerate(m.items):
+        exercise_max[exercise] += m.max_scores[j]
+        for i, s in enumerate(m.students):
+            per_student[s][exercise] += float(m.scores[i, j])
+    return ClassFigures(m, stats.describe(m.totals()), stats.cronbach_alpha(m), items, exercises,
+                        per_student, exercise_max)
+
+
+def _t(text: str) -> tuple:
+    return (Text(text),)
+
+
+def build(t: ClassTally, f: ClassFigures, lang: str) -> ClassReport:
+    sections = [_overview(f, lang), _parts(f, lang), _flagged(f, lang), _what_went_wrong(f, lang),
+                _students(f, lang)]
+    if t.not_counted:
+        sections.append(_not_counted(t, lang))
+    return ClassReport(lang, _w("title", lang), tuple(sections), _w("contents", lang))
+
+
+def _overview(f: ClassFigures, lang: str) -> Section:
+    d, max_total = f.summary, sum(f.matrix.max_scores)
+    rows = [(_t(_w("students_n", lang)), _t(str(d.n))),
+            (_t(_w("max_total", lang)), _t(points(max_total, lang))),
+            (_t(_w("mean", lang)), _t(shown(d.mean, lang))),
+            (_t(_w("median", lang)), _t(shown(d.median, lang))),
+            (_t(_w("sd", lang)), _t(shown(d.sd, lang)))]
+    alpha = f.alpha
+    alpha_cell = (Math(f"α = {shown(alpha, lang)}"),) if isinstance(alpha, float) else _t(shown(alpha, lang))
+    rows.append((_t(_w("alpha", lang)), alpha_cell))
+    table = Table((_t(_w("quantity", lang)), _t(_w("value", lang))), tuple(rows))
+    return Section(_w("overview", lang), (table, histogram(f.matrix.totals(), max_total, lang)))
+
+
+def _parts(f: ClassFigures, lang: str) -> Section:
+    head = tuple(_t(_w(k, lang)) for k in ("problem", "part", "max_score", "mean", "facility", "sd",
+                                           "discrimination", "review"))
+    rows = tuple((_t(item.exercise), _t(item.name), _t(points(s.max_score, lang)), _t(shown(s.mean, lang)),
+                  _t(shown(s.facility, lang)), _t(shown(s.sd, lang)), _t(shown(s.discrimination, lang)),
+                  _t("; ".join(_flag_text(s, flag, lang) for flag in s.flags())))
+                 for item, s in f.items)
+    verdict_head = (_t(_w("problem", lang)), _t(_w("part", lang)),
+                    *(_t(verdict_word(v, lang)) for v in VERDICT_COLUMNS),
+                    _t(_w("ecf_rows", lang)), _t(_w("ecf_points", lang)))
+    verdict_rows = tuple((_t(item.exercise), _t(item.name), *(_t(str(_count(f, item, v))) for v in VERDICT_COLUMNS),
+                          _t(str(item.ecf_rows)), _t(points(item.ecf_points, lang)))
+                         for item, _ in f.items)
+    return Section(_w("parts", lang), (Table(head, rows), Para(_t(_w("stats_note", lang))),
+                                       Table(verdict_head, verdict_rows, _w("verdicts", lang))))
+
+
+def _count(f: ClassFigures, item: ItemTally, verdict: str) -> int:
+    """Verdict counts over every student: one with no row for the item counts as missing."""
+    if verdict != "missing":
+        return item.verdicts[verdict]
+    return item.verdicts["missing"] + len(f.matrix.students) - sum(item.verdicts.values())
+
+
+def _flag_text(s: stats.ItemStats, flag: str, lang: str) -> str:
+    value = s.facility if flag == "low_facility" else s.discrimination
+    return _w(flag, lang, v=shown(value, lang))
+
+
+def _flagged(f: ClassFigures, lang: str) -> Section:
+    flagged = [(item, s) for item, s in f.items if s.flags()]
+    if not flagged:
+        return Section(_w("flagged", lang), (Para(_t(_w("none_flagged", lang))),))
+    rows = tuple((_t(item.exercise), _t(item.name), _t("; ".join(_flag_text(s, x, lang) for x in s.flags())))
+                 for item, s in flagged)
+    return Section(_w("flagged", lang), (Table((_t(_w("problem", lang)), _t(_w("part", lang)),
+                                                _t(_w("reason", lang))), rows),))
+
+
+def _what_went_wrong(f: ClassFigures, lang: str) -> Section:
+    blocks = []
+    for item, _ in f.items:
+        where = f"{item.exercise} — {item.name}"
+        if item.rules:
+            rows = tuple((_t(text), _t(str(n))) for text, n in _most_common(item.rules))
+            blocks.append(Table((_t(_w("rule", lang)), _t(_w("answers", lang))), rows,
+                                f"{where}: {_w('rules_caption', lang)}"))
+        if item.wrong:
+            rows = tuple((_t(text), _t(str(n))) for text, n in _most_common(item.wrong)[:TOP_WRONG])
+            blocks.append(Table((_t(_w("answer", lang)), _t(_w("count", lang))), rows,
+                                f"{where}: {_w('top_wrong', lang)}"))
+    return Section(_w("wrong", lang), tuple(blocks) or (Para(_t(_w("nothing_wrong", lang))),))
+
+
+def _most_common(counter: Counter) -> list:
+    """By count, then by text (the same class gives the same order)."""
+    return sorted(counter.items(), key=lambda kv: (-kv[1], kv[0]))
+
+
+def _students(f: ClassFigures, lang: str) -> Section:
+    head = (_t(_w("student", lang)),
+            *(_t(f"{e} ({points(f.exercise_max[e], lang)})") for e in f.exercises),
+            _t(f"{_w('total', lang)} ({points(sum(f.exercise_max.values()), lang)})"))
+    totals = f.matrix.totals()
+    rows = tuple(((Link(s, f"students/{sheet_name(s)}.html"),),
+                  *(_t(points(f.exercise_totals[s][e], lang)) for e in f.exercises),
+                  _t(points(float(totals[i]), lang)))
+                 for i, s in enumerate(f.matrix.students))
+    return Section(_w("students", lang), (Para(_t(_w("students_note", lang))), Table(head, rows)))
+
+
+def _not_counted(t: ClassTally, lang: str) -> Section:
+    rows = tuple((_t(NOT_COUNTED[k][lang]), _t(str(n))) for k, n in sorted(t.not_counted.items()))
+    return Section(_w("not_counted", lang), (Table((_t(_w("reason", lang)), _t(_w("rows", lang))), rows),))
+
+
+# The CSV files ------------------------------------------------------------------------------------
+
+def _csv(rows: Iterable[list]) -> bytes:
+    """UTF-8 with a BOM and CRLF, as graded.csv (Excel shows Vietnamese right)."""
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\r\n")
+    writer.writerows(rows)
+    return out.getvalue().encode("utf-8-sig")
+
+
+def stats_csv(f: ClassFigures) -> bytes:
+    """One row per part; the part as the class file names it (for joining with graded.csv)."""
+    rows = [list(STATS_COLUMNS)]
+    for item, s in f.items:
+        rows.append([neutralise(item.exercise), neutralise(item.part), data(s.n), data(s.mean), data(s.max_score),
+                     data(s.facility), data(s.sd), data(s.discrimination),
+                     *(str(_count(f, item, v)) for v in VERDICT_COLUMNS)])
+    return _csv(rows)
+
+
+def gradebook_csv(f: ClassFigures) -> bytes:
+    rows = [["student", *(neutralise(e) for e in f.exercises), "total"]]
+    totals = f.matrix.totals()
+    for i, s in enumerate(f.matrix.students):
+        rows.append([neutralise(s), *(data(f.exercise_totals[s][e]) for e in f.exercises), data(float(totals[i]))])
+    return _csv(rows)
+
+
+# Writing ---------------------------------------------------------------------------------------------
+
+def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, folder, pdf: bool = False) -> list[Path]:
+    """The class report into ``folder`` (see the module docstring); the paths written."""
+    from ..report.publish import write_atomic
+    from ..report.render_html import HtmlRenderer
+    from ..report.render_latex import LatexRenderer, compile_pdf, lualatex
+
+    if pdf:
+        lualatex()                       # no TeX: said before any work
+    t = rows if isinstance(rows, ClassTally) else tally(rows, problems, lang)
+    f = figures(t)
+    doc = build(t, f, lang)
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, content in (("index.html", HtmlRenderer().render(doc).encode("utf-8")),
+                          ("stats.csv", stats_csv(f)), ("gradebook.csv", gradebook_csv(f))):
+        write_atomic(folder / name, content)
+        written.append(folder / name)
+    if pdf:
+        renderer = LatexRenderer("figures")
+        tex = renderer.render(doc)
+        write_atomic(folder / "index.pdf", compile_pdf(tex, renderer.files))
+        written.append(folder / "index.pdf")
+    return written
