@@ -14,9 +14,10 @@ Writes into ``DIR`` (created; nothing outside it; each file whole or not at all)
 The statistics are :mod:`solver.classroom.stats`'s (its docstring states the decisions:
 sample SDs, a missing row scores 0, a duplicated row counts once, the first). Rows that are no
 item (an unknown problem or part, a broken problem file, a part that is shown but not graded,
-a duplicate) are counted apart with their reason. "Wrong answers" are the answers graded
-incorrect or partial (an unreadable answer is counted under its verdict, *invalid*), as
-written, surrounding spaces removed.
+a duplicate) are counted apart with their reason. "Wrong answers" are the answers not fully
+right that a student wrote: graded incorrect, partial (error carried forward included) or
+invalid (unreadable: a notation many students share shows there), as written, surrounding
+spaces removed; an empty answer is *missing*, not a wrong answer.
 
 The report is a :class:`solver.report.document.ClassReport` rendered by the solution book's
 HTML and LaTeX renderers: the same escaping of untrusted text (student ids, answers).
@@ -43,6 +44,7 @@ from .files import sheet_name
 from .model import GradedRow
 
 TOP_WRONG = 5
+WRONG_VERDICTS = ("incorrect", "partial", "invalid")
 STATS_COLUMNS = ("problem", "part", "n", "mean", "max_score", "facility", "sd", "discrimination", *VERDICT_COLUMNS)
 
 WORDS = {
@@ -74,20 +76,24 @@ WORDS = {
                          "giữa điểm của câu và điểm phần còn lại của bài (tổng − câu). Độ lệch chuẩn chia cho "
                          "n − 1. Sinh viên không trả lời một câu được 0 điểm câu đó."},
     "verdicts": {"en": "Verdicts", "vi": "Kết quả chấm"},
-    "ecf_rows": {"en": "Credit from an earlier error: answers", "vi": "Điểm tính tiếp từ lỗi trước: số câu trả lời"},
-    "ecf_points": {"en": "points", "vi": "số điểm"},
+    "ecf_rows": {"en": "Carried forward: answers", "vi": "Tính tiếp: số câu"},
+    "ecf_points": {"en": "Carried forward: points", "vi": "Tính tiếp: số điểm"},
+    "verdicts_note": {"en": "Carried forward: answers given credit because they follow correctly from the "
+                            "student's own earlier wrong value (error carried forward), and the points they "
+                            "earned. A student with no row for a part counts as missing.",
+                      "vi": "Tính tiếp: các câu trả lời được điểm vì tính đúng từ giá trị sai trước đó của chính "
+                            "sinh viên (tính tiếp từ lỗi trước), và số điểm của chúng. Sinh viên không có dòng "
+                            "cho một câu được tính là chưa trả lời."},
     "flagged": {"en": "Parts to review", "vi": "Các câu cần xem lại"},
     "none_flagged": {"en": "No part is flagged.", "vi": "Không có câu nào cần xem lại."},
     "low_facility": {"en": "facility {v} < 0.3", "vi": "độ dễ {v} < 0,3"},
     "low_discrimination": {"en": "discrimination {v} < 0.2", "vi": "độ phân biệt {v} < 0,2"},
     "wrong": {"en": "What went wrong", "vi": "Các lỗi thường gặp"},
     "nothing_wrong": {"en": "No answer was wrong.", "vi": "Không có câu trả lời sai."},
-    "rule": {"en": "Wrong rule", "vi": "Quy tắc sai"},
+    "rule": {"en": "Wrong rule the answers match", "vi": "Quy tắc sai mà câu trả lời khớp"},
     "answers": {"en": "Answers", "vi": "Số câu trả lời"},
-    "top_wrong": {"en": "most common wrong answers", "vi": "các câu trả lời sai gặp nhiều nhất"},
-    "answer": {"en": "Answer", "vi": "Câu trả lời"},
+    "wrong_answer": {"en": "Most common wrong answers", "vi": "Câu trả lời sai gặp nhiều nhất"},
     "count": {"en": "Count", "vi": "Số lần"},
-    "rules_caption": {"en": "answers matching a wrong rule", "vi": "câu trả lời khớp một quy tắc sai"},
     "students": {"en": "Students", "vi": "Sinh viên"},
     "student": {"en": "Student", "vi": "Sinh viên"},
     "total": {"en": "Total", "vi": "Tổng"},
@@ -97,6 +103,7 @@ WORDS = {
     "reason": {"en": "Reason", "vi": "Lý do"},
     "rows": {"en": "Rows", "vi": "Số dòng"},
     "undefined": {"en": "undefined: {reason}", "vi": "không xác định: {reason}"},
+    "undefined_short": {"en": "undefined", "vi": "không xác định"},
 }
 
 REASONS = {   # why a statistic is undefined (stats.Undefined.reason)
@@ -182,7 +189,7 @@ class ClassTally:
             item.ecf_points += r.score
         if r.rule:
             item.rules[self._rule_text(problem, r.rule, row.part)] += 1
-        if r.verdict in ("incorrect", "partial"):
+        if r.verdict in WRONG_VERDICTS:
             item.wrong[row.answer.strip()] += 1
 
     def _problem(self, name: str):
@@ -356,11 +363,31 @@ def _overview(f: ClassFigures, lang: str) -> Section:
     return Section(_w("overview", lang), (table, histogram(f.matrix.totals(), max_total, lang)))
 
 
+class _Notes:
+    """An undefined value in a table cell: "undefined¹", its reason once under the table (a
+    cell stays short enough for a printed table)."""
+    MARKS = "¹²³⁴⁵⁶⁷⁸⁹"
+
+    def __init__(self, lang: str):
+        self.lang, self.reasons = lang, {}
+
+    def cell(self, x) -> tuple:
+        if not isinstance(x, stats.Undefined):
+            return _t(shown(x, self.lang))
+        mark = self.reasons.setdefault(x.reason, self.MARKS[len(self.reasons) % len(self.MARKS)])
+        return _t(WORDS["undefined_short"][self.lang] + mark)
+
+    def blocks(self) -> tuple:
+        return tuple(Para(_t(f"{mark} {_w('undefined', self.lang, reason=REASONS[reason][self.lang])}"))
+                     for reason, mark in self.reasons.items())
+
+
 def _parts(f: ClassFigures, lang: str) -> Section:
     head = tuple(_t(_w(k, lang)) for k in ("problem", "part", "max_score", "mean", "facility", "sd",
                                            "discrimination", "review"))
-    rows = tuple((_t(item.exercise), _t(item.name), _t(points(s.max_score, lang)), _t(shown(s.mean, lang)),
-                  _t(shown(s.facility, lang)), _t(shown(s.sd, lang)), _t(shown(s.discrimination, lang)),
+    notes = _Notes(lang)
+    rows = tuple((_t(item.exercise), _t(item.name), _t(points(s.max_score, lang)), notes.cell(s.mean),
+                  notes.cell(s.facility), notes.cell(s.sd), notes.cell(s.discrimination),
                   _t("; ".join(_flag_text(s, flag, lang) for flag in s.flags())))
                  for item, s in f.items)
     verdict_head = (_t(_w("problem", lang)), _t(_w("part", lang)),
@@ -369,8 +396,9 @@ def _parts(f: ClassFigures, lang: str) -> Section:
     verdict_rows = tuple((_t(item.exercise), _t(item.name), *(_t(str(_count(f, item, v))) for v in VERDICT_COLUMNS),
                           _t(str(item.ecf_rows)), _t(points(item.ecf_points, lang)))
                          for item, _ in f.items)
-    return Section(_w("parts", lang), (Table(head, rows), Para(_t(_w("stats_note", lang))),
-                                       Table(verdict_head, verdict_rows, _w("verdicts", lang))))
+    return Section(_w("parts", lang), (Table(head, rows), *notes.blocks(), Para(_t(_w("stats_note", lang))),
+                                       Table(verdict_head, verdict_rows, _w("verdicts", lang)),
+                                       Para(_t(_w("verdicts_note", lang)))))
 
 
 def _count(f: ClassFigures, item: ItemTally, verdict: str) -> int:
@@ -398,15 +426,15 @@ def _flagged(f: ClassFigures, lang: str) -> Section:
 def _what_went_wrong(f: ClassFigures, lang: str) -> Section:
     blocks = []
     for item, _ in f.items:
-        where = f"{item.exercise} — {item.name}"
+        if not (item.rules or item.wrong):
+            continue
+        blocks.append(Para(_t(f"{item.exercise} — {item.name}")))
         if item.rules:
             rows = tuple((_t(text), _t(str(n))) for text, n in _most_common(item.rules))
-            blocks.append(Table((_t(_w("rule", lang)), _t(_w("answers", lang))), rows,
-                                f"{where}: {_w('rules_caption', lang)}"))
+            blocks.append(Table((_t(_w("rule", lang)), _t(_w("answers", lang))), rows))
         if item.wrong:
             rows = tuple((_t(text), _t(str(n))) for text, n in _most_common(item.wrong)[:TOP_WRONG])
-            blocks.append(Table((_t(_w("answer", lang)), _t(_w("count", lang))), rows,
-                                f"{where}: {_w('top_wrong', lang)}"))
+            blocks.append(Table((_t(_w("wrong_answer", lang)), _t(_w("count", lang))), rows))
     return Section(_w("wrong", lang), tuple(blocks) or (Para(_t(_w("nothing_wrong", lang))),))
 
 
