@@ -241,3 +241,26 @@ def test_formula_cells_are_neutralised_in_both_csv(tmp_path):
     stats = read_csv(tmp_path / "rep" / "stats.csv")
     # one item, k = 1: α undefined; 1 and 0: facility 0,5, discrimination undefined (the rest is 0 for both)
     assert stats[1][:8] == ["lambert-abc", "I", "2", "0.5", "1", "0.5", "0.707106781187", ""]
+
+
+def test_the_tally_builds_the_same_matrix_as_stats():
+    """ClassTally fills its matrix with numpy; stats.score_matrix is the reference (first row
+    counts, no row scores 0)."""
+    import random
+
+    from solver.classroom.model import GradedRow
+    from solver.classroom.report import tally
+    from solver.classroom.stats import score_matrix
+    from solver.grading.batch import ProblemSet
+    from solver.grading.grade import GradeResult
+
+    rng = random.Random(3)
+    parts = ["N", "n", "L.1", "cos.1", "diffuse.1", "I"]
+    rows = [GradedRow(f"S{rng.randrange(12)}", "lambert-abc", p, "", GradeResult(p, rng.choice([0, 0.5, 0.8, 1]),
+                                                                                     1.0, "partial", "", ""))
+            for p in (rng.choice(parts) for _ in range(60))]
+    m = tally(rows, ProblemSet(PROBLEMS), "en").matrix()
+    ref = score_matrix([(r.student, ("lambert-abc", r.part), r.result.score, 1.0) for r in rows], m.items)
+    assert m.students == ref.students and m.items == ref.items and m.max_scores == ref.max_scores
+    assert m.scores.tolist() == ref.scores.tolist()
+    assert [k[1] for k in m.items] == [p for p in parts if p in {r.part for r in rows}]   # the solution's order

@@ -141,6 +141,7 @@ class ItemTally:
     part: str
     name: str                   # the part as the lecture names it (the grader's part_name)
     position: int               # the part's place in its problem's solution
+    max_score: float = 0.0      # the largest max_score of its rows (the problem's points)
     verdicts: Counter = field(default_factory=Counter)
     ecf_rows: int = 0
     ecf_points: float = 0.0
@@ -159,8 +160,7 @@ class ClassTally:
         self.students: dict[str, None] = {}
         self.exercises: dict[str, None] = {}
         self.items: dict[tuple, ItemTally] = {}
-        self.entries: list[tuple] = []
-        self.seen: set[tuple] = set()
+        self.first: dict[tuple, float] = {}      # (student, item) → the score of its first row
         self.not_counted: Counter = Counter()
         self._known: dict[str, object] = {}
 
@@ -169,56 +169,58 @@ class ClassTally:
 
     def add(self, row: GradedRow) -> None:
         self.students.setdefault(row.student, None)
-        problem = self._problem(row.problem)
-        reason = self._not_an_item(problem, row)
+        known = self._known.get(row.problem) or self._look_up(row)
+        found, exercise, parts = known
+        r = row.result
+        reason = parts if isinstance(parts, str) else self._not_an_item(parts, row.part, r.max_score)
         if reason:
             self.not_counted[reason] += 1
             return
-        key = (row.exercise, row.part)
-        if (row.student, key) in self.seen:
+        key = (exercise, row.part)
+        cell = (row.student, key)
+        if cell in self.first:
             self.not_counted["duplicate"] += 1
             return
-        self.seen.add((row.student, key))
-        self.exercises.setdefault(row.exercise, None)
-        item = self.items.get(key) or self._new_item(key, problem)
-        r = row.result
-        self.entries.append((row.student, key, r.score, r.max_score))
+        self.first[cell] = r.score
+        item = self.items.get(key) or self._new_item(key, found)
+        if r.max_score > item.max_score:
+            item.max_score = r.max_score
         item.verdicts[r.verdict] += 1
         if r.ecf:
             item.ecf_rows += 1
             item.ecf_points += r.score
         if r.rule:
-            item.rules[self._rule_text(problem, r.rule, row.part)] += 1
+            item.rules[self._rule_text(found, r.rule, row.part)] += 1
         if r.verdict in WRONG_VERDICTS:
             item.wrong[row.answer.strip()] += 1
 
-    def _problem(self, name: str):
-        if name not in self._known:
-            problem = self.problems.get(name)
-            self._known[name] = (problem, frozenset(problem.parts())) if isinstance(problem, Problem) else (problem, None)
-        return self._known[name]
+    def _look_up(self, row: GradedRow) -> tuple:
+        """(problem, exercise, its parts or why its rows are no item), once per problem name."""
+        found = self.problems.get(row.problem)
+        if found is None:
+            known = (None, row.exercise, "unknown_problem")
+        elif isinstance(found, BrokenProblem):
+            known = (found, row.exercise, "broken_problem")
+        else:
+            known = (found, row.exercise, frozenset(found.parts()))
+            self.exercises.setdefault(row.exercise, None)
+        self._known[row.problem] = known
+        return known
 
     @staticmethod
-    def _not_an_item(problem, row: GradedRow) -> str:
-        found, parts = problem
-        if found is None:
-            return "unknown_problem"
-        if isinstance(found, BrokenProblem):
-            return "broken_problem"
-        if row.part not in parts:
+    def _not_an_item(parts: frozenset, part: str, max_score: float) -> str:
+        if part not in parts:
             return "unknown_part"
-        if row.result.max_score <= 0:
+        if max_score <= 0:
             return "not_graded"
         return ""
 
-    def _new_item(self, key: tuple, problem) -> ItemTally:
-        found, _ = problem
+    def _new_item(self, key: tuple, found) -> ItemTally:
         item = self.items[key] = ItemTally(key[0], key[1], self.grader.part_name(found, key[1]),
                                            found.parts().index(key[1]))
         return item
 
-    def _rule_text(self, problem, rule: str, part: str) -> str:
-        found, _ = problem
+    def _rule_text(self, found, rule: str, part: str) -> str:
         for mistake in MISTAKES.get(found.topic, ()):
             if mistake.name == rule:
                 return mistake.text(self.lang, part)
@@ -231,17 +233,18 @@ class ClassTally:
         return sorted(self.items, key=lambda k: (rank[k[0]], self.items[k].position, k[1]))
 
     def matrix(self) -> stats.ScoreMatrix:
-        m = stats.score_matrix(self.entries, self.item_order())
-        if len(m.students) == len(self.students):
-            return m
-        # students whose every row was set apart: in the class, with 0 everywhere
+        """The score matrix (as :func:`stats.score_matrix` makes it: the first row counts, no row
+        scores 0), every student of the class included, even one whose rows were all set apart;
+        filled with numpy: a 100,000-row class takes a few hundredths of a second."""
         import numpy as np
-        index = {s: i for i, s in enumerate(m.students)}
-        scores = np.zeros((len(self.students), len(m.items)))
-        for i, s in enumerate(self.students):
-            if s in index:
-                scores[i] = m.scores[index[s]]
-        return stats.ScoreMatrix(tuple(self.students), m.items, scores, m.max_scores)
+        students, items = tuple(self.students), self.item_order()
+        row_of = {s: i for i, s in enumerate(students)}
+        column_of = {k: j for j, k in enumerate(items)}
+        n = len(self.first)
+        scores = np.zeros((len(students), len(items)))
+        scores[np.fromiter((row_of[s] for s, _ in self.first), np.intp, n),
+               np.fromiter((column_of[k] for _, k in self.first), np.intp, n)] = np.fromiter(self.first.values(), float, n)
+        return stats.ScoreMatrix(students, tuple(items), scores, tuple(self.items[k].max_score for k in items))
 
 
 def tally(rows: Iterable[GradedRow], problems, lang: str) -> ClassTally:
@@ -278,9 +281,9 @@ def data(x) -> str:
 
 # The histogram ------------------------------------------------------------------------------------
 
-def histogram(totals, max_total: float, lang: str) -> Chart:
-    """The students' totals in bins of one point (or 20 bins for a larger test), as SVG and PDF
-    with no date or random id in them (the same class gives the same bytes)."""
+def histogram(totals, max_total: float, lang: str, pdf: bool = True) -> Chart:
+    """The students' totals in bins of one point (or 20 bins for a larger test), as SVG (and
+    PDF when asked) with no date or random id in them (the same class gives the same bytes)."""
     import matplotlib
     from matplotlib.figure import Figure
     from matplotlib.ticker import FuncFormatter, MaxNLocator
@@ -301,12 +304,13 @@ def histogram(totals, max_total: float, lang: str) -> Chart:
         ax.yaxis.set_major_formatter(comma)
         ax.set_xlim(0, edges[-1])
         fig.tight_layout()
-        svg, pdf = io.BytesIO(), io.BytesIO()
+        svg, pdf_file = io.BytesIO(), io.BytesIO()
         fig.savefig(svg, format="svg", metadata={"Date": None, "Creator": None})
-        fig.savefig(pdf, format="pdf", metadata={"CreationDate": None, "ModDate": None, "Creator": None,
-                                                 "Producer": None})
+        if pdf:
+            fig.savefig(pdf_file, format="pdf", metadata={"CreationDate": None, "ModDate": None, "Creator": None,
+                                                          "Producer": None})
     caption = _w("histogram", lang)
-    return Chart("histogram", svg.getvalue().decode("utf-8"), pdf.getvalue(), caption, caption)
+    return Chart("histogram", svg.getvalue().decode("utf-8"), pdf_file.getvalue(), caption, caption)
 
 
 # The document -----------------------------------------------------------------------------------
@@ -341,15 +345,16 @@ def _t(text: str) -> tuple:
     return (Text(text),)
 
 
-def build(t: ClassTally, f: ClassFigures, lang: str) -> ClassReport:
-    sections = [_overview(f, lang), _parts(f, lang), _flagged(f, lang), _what_went_wrong(f, lang),
+def build(t: ClassTally, f: ClassFigures, lang: str, pdf: bool = True) -> ClassReport:
+    """The report as a document; ``pdf``: its chart drawn for LaTeX too."""
+    sections = [_overview(f, lang, pdf), _parts(f, lang), _flagged(f, lang), _what_went_wrong(f, lang),
                 _students(f, lang)]
     if t.not_counted:
         sections.append(_not_counted(t, lang))
     return ClassReport(lang, _w("title", lang), tuple(sections), _w("contents", lang))
 
 
-def _overview(f: ClassFigures, lang: str) -> Section:
+def _overview(f: ClassFigures, lang: str, pdf: bool) -> Section:
     d, max_total = f.summary, sum(f.matrix.max_scores)
     rows = [(_t(_w("students_n", lang)), _t(str(d.n))),
             (_t(_w("max_total", lang)), _t(points(max_total, lang))),
@@ -360,7 +365,7 @@ def _overview(f: ClassFigures, lang: str) -> Section:
     alpha_cell = (Math(f"α = {shown(alpha, lang)}"),) if isinstance(alpha, float) else _t(shown(alpha, lang))
     rows.append((_t(_w("alpha", lang)), alpha_cell))
     table = Table((_t(_w("quantity", lang)), _t(_w("value", lang))), tuple(rows))
-    return Section(_w("overview", lang), (table, histogram(f.matrix.totals(), max_total, lang)))
+    return Section(_w("overview", lang), (table, histogram(f.matrix.totals(), max_total, lang, pdf)))
 
 
 class _Notes:
@@ -500,7 +505,7 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
         lualatex()                       # no TeX: said before any work
     t = rows if isinstance(rows, ClassTally) else tally(rows, problems, lang)
     f = figures(t)
-    doc = build(t, f, lang)
+    doc = build(t, f, lang, pdf)
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     written = []
