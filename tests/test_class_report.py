@@ -264,3 +264,47 @@ def test_the_tally_builds_the_same_matrix_as_stats():
     assert m.students == ref.students and m.items == ref.items and m.max_scores == ref.max_scores
     assert m.scores.tolist() == ref.scores.tolist()
     assert [k[1] for k in m.items] == [p for p in parts if p in {r.part for r in rows}]   # the solution's order
+
+
+_VERDICT_SCORES = {"correct": 1.0, "partial": 0.8, "incorrect": 0.0, "invalid": 0.0, "missing": 0.0, "error": 0.0}
+
+
+@pytest.fixture(scope="module")
+def problem_set():
+    from solver.grading.batch import ProblemSet
+    return ProblemSet(PROBLEMS)
+
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_HOSTILE_TEXT = st.one_of(st.sampled_from([HOSTILE_SCRIPT, HOSTILE_TEX, HOSTILE_PATH, "CON", "=1+1", "", " ",
+                                           "x" * 5000, "\u202e\u0000\ud800"]), st.text(max_size=40))
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.tuples(_HOSTILE_TEXT, st.sampled_from(["lambert-abc", "lambert-abc@3", "nope", "../x"]),
+                          st.sampled_from(["I", "cos.1", "zzz"]), _HOSTILE_TEXT, st.sampled_from(list(_VERDICT_SCORES)),
+                          st.booleans(), st.sampled_from(["", "unnormalized_normal", "no_such_rule"])), max_size=25),
+       st.sampled_from(["vi", "en"]))
+def test_any_class_gives_a_report_with_its_text_escaped(problem_set, rows, lang):
+    from solver.classroom.model import GradedRow
+    from solver.classroom.report import build, figures, gradebook_csv, stats_csv, tally
+    from solver.grading.grade import GradeResult
+    from solver.report.render_html import HtmlRenderer
+    from solver.report.render_latex import LatexRenderer
+
+    graded = [GradedRow(student, problem, part, answer,
+                        GradeResult(part, _VERDICT_SCORES[verdict], 1.0, verdict, "", "", rule, ecf))
+              for student, problem, part, answer, verdict, ecf, rule in rows]
+    t = tally(graded, problem_set, lang)
+    f = figures(t)
+    doc = build(t, f, lang, pdf=False)
+    page = HtmlRenderer().render(doc)
+    assert "<script>" not in page.split("</head>", 1)[1] and "nan" not in page.lower().replace("nang", "")
+    LatexRenderer().render(doc)
+    import io
+    book = list(csv.reader(io.StringIO(gradebook_csv(f).decode("utf-8-sig"), newline="")))
+    assert len(book) == 1 + len({s for s, *_ in rows})                 # every student, once
+    assert len(list(csv.reader(io.StringIO(stats_csv(f).decode("utf-8-sig"), newline="")))) == 1 + len(f.items)
+    assert all(len(cell) <= 120 for item, _ in f.items for cell in item.wrong)

@@ -17,7 +17,8 @@ item (an unknown problem or part, a broken problem file, a part that is shown bu
 a duplicate) are counted apart with their reason. "Wrong answers" are the answers not fully
 right that a student wrote: graded incorrect, partial (error carried forward included) or
 invalid (unreadable: a notation many students share shows there), as written, surrounding
-spaces removed; an empty answer is *missing*, not a wrong answer.
+spaces removed, cut to 120 characters (so are student ids in the document; the CSVs keep
+them whole); an empty answer is *missing*, not a wrong answer.
 
 The report is a :class:`solver.report.document.ClassReport` rendered by the solution book's
 HTML and LaTeX renderers: the same escaping of untrusted text (student ids, answers).
@@ -44,6 +45,7 @@ from .files import sheet_name
 from .model import GradedRow
 
 TOP_WRONG = 5
+SHOWN_CHARS = 120       # a longer answer or student id is shown cut, with "…" (the CSVs keep ids whole)
 WRONG_VERDICTS = ("incorrect", "partial", "invalid")
 STATS_COLUMNS = ("problem", "part", "n", "mean", "max_score", "facility", "sd", "discrimination", *VERDICT_COLUMNS)
 
@@ -192,7 +194,7 @@ class ClassTally:
         if r.rule:
             item.rules[self._rule_text(found, r.rule, row.part)] += 1
         if r.verdict in WRONG_VERDICTS:
-            item.wrong[row.answer.strip()] += 1
+            item.wrong[cut(row.answer.strip())] += 1     # cut: a class of huge answers stays small here
 
     def _look_up(self, row: GradedRow) -> tuple:
         """(problem, exercise, its parts or why its rows are no item), once per problem name."""
@@ -255,6 +257,11 @@ def tally(rows: Iterable[GradedRow], problems, lang: str) -> ClassTally:
 
 
 # Numbers for a reader and for a spreadsheet ---------------------------------------------------
+
+def cut(text: str) -> str:
+    """Untrusted text as a table shows it: at most SHOWN_CHARS characters."""
+    return text if len(text) <= SHOWN_CHARS else text[:SHOWN_CHARS - 1] + "…"
+
 
 def shown(x, lang: str, decimals: int = 3) -> str:
     """A statistic for a reader: 3 decimals, "−", a decimal comma in Vietnamese."""
@@ -453,7 +460,7 @@ def _students(f: ClassFigures, lang: str) -> Section:
             *(_t(f"{e} ({points(f.exercise_max[e], lang)})") for e in f.exercises),
             _t(f"{_w('total', lang)} ({points(sum(f.exercise_max.values()), lang)})"))
     totals = f.matrix.totals()
-    rows = tuple(((Link(s, f"students/{sheet_name(s)}.html"),),
+    rows = tuple(((Link(cut(s), f"students/{sheet_name(s)}.html"),),
                   *(_t(points(f.exercise_totals[s][e], lang)) for e in f.exercises),
                   _t(points(float(totals[i]), lang)))
                  for i, s in enumerate(f.matrix.students))
@@ -472,7 +479,7 @@ def _csv(rows: Iterable[list]) -> bytes:
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\r\n")
     writer.writerows(rows)
-    return out.getvalue().encode("utf-8-sig")
+    return out.getvalue().encode("utf-8-sig", errors="backslashreplace")   # a lone surrogate: shown, not a crash
 
 
 def stats_csv(f: ClassFigures) -> bytes:
@@ -509,7 +516,7 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     written = []
-    for name, content in (("index.html", HtmlRenderer().render(doc).encode("utf-8")),
+    for name, content in (("index.html", HtmlRenderer().render(doc).encode("utf-8", errors="backslashreplace")),
                           ("stats.csv", stats_csv(f)), ("gradebook.csv", gradebook_csv(f))):
         write_atomic(folder / name, content)
         written.append(folder / name)
