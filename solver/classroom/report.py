@@ -33,12 +33,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable
 
+import numpy as np
+
 from ..grading.batch import VERDICT_COLUMNS, BrokenProblem
 from ..grading.classfile import neutralise
 from ..grading.grade import Grader
 from ..grading.misconceptions import MISTAKES
 from ..grading.words import verdict_word
-from ..problem import Problem
 from ..report.document import Chart, ClassReport, Link, Math, Para, Section, Table, Text
 from . import stats
 from .files import sheet_name
@@ -70,7 +71,6 @@ WORDS = {
     "max_score": {"en": "Points", "vi": "Điểm tối đa"},
     "facility": {"en": "Facility", "vi": "Độ dễ"},
     "discrimination": {"en": "Discrimination", "vi": "Độ phân biệt"},
-    "review": {"en": "To review", "vi": "Cần xem lại"},
     "stats_note": {"en": "Facility: the mean score as a fraction of the part's points. Discrimination: the "
                          "correlation of the part's score with the rest of the test (total − part). Standard "
                          "deviations divide by n − 1. A student with no answer to a part scores 0 for it.",
@@ -238,7 +238,6 @@ class ClassTally:
         """The score matrix (as :func:`stats.score_matrix` makes it: the first row counts, no row
         scores 0), every student of the class included, even one whose rows were all set apart;
         filled with numpy: a 100,000-row class takes a few hundredths of a second."""
-        import numpy as np
         students, items = tuple(self.students), self.item_order()
         row_of = {s: i for i, s in enumerate(students)}
         column_of = {k: j for j, k in enumerate(items)}
@@ -396,11 +395,10 @@ class _Notes:
 
 def _parts(f: ClassFigures, lang: str) -> Section:
     head = tuple(_t(_w(k, lang)) for k in ("problem", "part", "max_score", "mean", "facility", "sd",
-                                           "discrimination", "review"))
-    notes = _Notes(lang)
+                                           "discrimination"))
+    notes = _Notes(lang)           # the flags have their own section (a narrower table to print)
     rows = tuple((_t(item.exercise), _t(item.name), _t(points(s.max_score, lang)), notes.cell(s.mean),
-                  notes.cell(s.facility), notes.cell(s.sd), notes.cell(s.discrimination),
-                  _t("; ".join(_flag_text(s, flag, lang) for flag in s.flags())))
+                  notes.cell(s.facility), notes.cell(s.sd), notes.cell(s.discrimination))
                  for item, s in f.items)
     verdict_head = (_t(_w("problem", lang)), _t(_w("part", lang)),
                     *(_t(verdict_word(v, lang)) for v in VERDICT_COLUMNS),
