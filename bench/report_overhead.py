@@ -17,9 +17,10 @@ student answering each of their 31 numeric parts (so about 3,200 students for 10
 about half right, a third wrong, the rest unreadable; answers repeated as a class writes them
 (``--distinct``: every answer text different), from ``bench/grade_speed.py``'s generator.
 Caches (ours and sympy's) are cleared before each timed run; the two runs alternate
-``--repeat`` times and the fastest of each is kept (the machine may be shared). The time of
-``write_report`` alone is printed too: on a shared machine it is the steadier measure of the
-report's cost (grading's own noise can exceed it). The memory the
+``--repeat`` times and the fastest of each is kept (the machine may be shared). Wall-clock and
+CPU time are both printed; on a shared machine the CPU time is the steadier of the two (another
+session's load stretches one run's wall clock and not the other's), and the time of
+``write_report`` alone shows the report's own cost apart from grading's noise. The memory the
 report keeps is measured on the last run: the list of graded rows (what ``cgsolve grade
 --report`` holds until the report is written) and the report's tally of it.
 """
@@ -49,23 +50,33 @@ def exam_parts(problems: str) -> list:
     return [p for p in grade_speed.numeric_parts(Path(problems)) if p[0] in EXAM]
 
 
-def without_report(src: Path, problems: str, out: Path) -> float:
+def _clocks() -> tuple[float, float]:
+    """Wall-clock and this process's CPU time: on a shared machine the CPU time is the steadier
+    measure (other sessions' load stretches the wall clock of one run and not the other)."""
+    return time.perf_counter(), time.process_time()
+
+
+def _since(start: tuple[float, float]) -> tuple[float, float]:
+    now = _clocks()
+    return now[0] - start[0], now[1] - start[1]
+
+
+def without_report(src: Path, problems: str, out: Path) -> tuple[float, float]:
     grade_speed.clear_caches()
-    t0 = time.perf_counter()
+    t0 = _clocks()
     grade_file(str(src), problems, str(out), "vi", show_progress=False)
-    return time.perf_counter() - t0
+    return _since(t0)
 
 
-def with_report(src: Path, problems: str, out: Path, folder: Path) -> tuple[float, float, list, object]:
-    """(the whole time, the report's own part of it, the graded rows, the problems)."""
+def with_report(src: Path, problems: str, out: Path, folder: Path) -> tuple[tuple, tuple, list, object]:
+    """((wall, CPU) of the whole, (wall, CPU) of the report's own part, the graded rows, the problems)."""
     grade_speed.clear_caches()
-    t0 = time.perf_counter()
+    t0 = _clocks()
     rows: list = []
     summary = grade_file(str(src), problems, str(out), "vi", show_progress=False, on_row=rows.append)
-    t1 = time.perf_counter()
+    t1 = _clocks()
     write_report(rows, summary.problems, "vi", folder)
-    t2 = time.perf_counter()
-    return t2 - t0, t2 - t1, rows, summary.problems
+    return _since(t0), _since(t1), rows, summary.problems
 
 
 def deep_size(objects) -> int:
@@ -114,11 +125,14 @@ def run(rows: int = 100_000, repeat: int = 2, distinct: bool = False, problems: 
         tally_bytes = tally_size(tally(graded, problem_set, "vi"))
         students = len({r.student for r in graded})
         index_bytes = (tmp / "report" / "index.html").stat().st_size
-    t_plain, t_report = min(plain), min(report)
+    wall = [min(t[0] for t in runs) for runs in (plain, report, own)]
+    cpu = [min(t[1] for t in runs) for runs in (plain, report, own)]
     return {"rows": rows, "students": students, "parts_per_student": len(parts), "distinct": distinct,
-            "repeat": repeat, "without_report_s": t_plain, "with_report_s": t_report,
-            "ratio": t_report / t_plain, "target_ratio": 1.25, "write_report_s": min(own),
-            "report_share": min(own) / t_plain, "graded_csv_identical": same,
+            "repeat": repeat, "without_report_s": wall[0], "with_report_s": wall[1],
+            "ratio": wall[1] / wall[0], "target_ratio": 1.25, "write_report_s": wall[2],
+            "report_share": wall[2] / wall[0],
+            "cpu": {"without_report_s": cpu[0], "with_report_s": cpu[1], "ratio": cpu[1] / cpu[0],
+                    "write_report_s": cpu[2]}, "graded_csv_identical": same,
             "rows_list_mb": rows_bytes / 2 ** 20, "bytes_per_row": rows_bytes / rows,
             "tally_mb": tally_bytes / 2 ** 20, "index_html_kb": index_bytes / 1024,
             "all_runs": {"without": plain, "with": report, "write_report": own}}
@@ -135,11 +149,13 @@ def main() -> int:
     r = run(args.rows, args.repeat, args.distinct, args.problems)
     print(f"{r['rows']} rows, {r['students']} students × {r['parts_per_student']} parts"
           f"{' (every answer distinct)' if r['distinct'] else ''}, best of {r['repeat']}")
-    print(f"grading without the report: {r['without_report_s']:.2f} s")
-    print(f"grading with the report:    {r['with_report_s']:.2f} s")
-    print(f"ratio: {r['ratio']:.3f} (target ≤ {r['target_ratio']}); graded.csv identical: {r['graded_csv_identical']}")
-    print(f"of which write_report (statistics, histogram, index.html, the CSVs): {r['write_report_s']:.2f} s, "
-          f"{100 * r['report_share']:.1f} % of grading without it")
+    cpu = r["cpu"]
+    print(f"grading without the report: {r['without_report_s']:.2f} s wall, {cpu['without_report_s']:.2f} s CPU")
+    print(f"grading with the report:    {r['with_report_s']:.2f} s wall, {cpu['with_report_s']:.2f} s CPU")
+    print(f"ratio: {r['ratio']:.3f} wall, {cpu['ratio']:.3f} CPU (target ≤ {r['target_ratio']}); "
+          f"graded.csv identical: {r['graded_csv_identical']}")
+    print(f"of which write_report (statistics, histogram, index.html, the CSVs): {r['write_report_s']:.2f} s wall, "
+          f"{cpu['write_report_s']:.2f} s CPU ({100 * r['report_share']:.1f} % of grading without it)")
     print(f"kept for the report: the graded rows {r['rows_list_mb']:.1f} MB ({r['bytes_per_row']:.0f} B a row), "
           f"their tally {r['tally_mb']:.1f} MB; index.html {r['index_html_kb']:.0f} KB")
     if args.json:

@@ -16,4 +16,5 @@ def test_the_overhead_benchmark_runs_on_a_small_class():
     assert r["graded_csv_identical"]
     assert r["without_report_s"] > 0 and r["with_report_s"] > r["write_report_s"] > 0
     assert r["ratio"] == r["with_report_s"] / r["without_report_s"]
+    assert r["cpu"]["ratio"] == r["cpu"]["with_report_s"] / r["cpu"]["without_report_s"]
     assert r["bytes_per_row"] > 0 and r["index_html_kb"] > 0
