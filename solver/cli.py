@@ -174,9 +174,12 @@ _DELIMITERS = {"comma": ",", "semicolon": ";", "tab": "\t"}
 
 
 def _report_needs(args) -> int | None:
-    """--report-format pdf without TeX: the one-line message, before any grading."""
+    """A --report that cannot be written (not a folder, pdf without TeX): one line, before any grading."""
     if not args.report and args.report_format != "html":
         print("error: --report-format needs --report DIR", file=sys.stderr)
+        return EXIT_USAGE
+    if args.report and Path(args.report).exists() and not Path(args.report).is_dir():
+        print(f"error: {args.report}: not a folder (--report DIR)", file=sys.stderr)
         return EXIT_USAGE
     if args.report and args.report_format == "pdf":
         from .report.render_latex import TexMissing, lualatex

@@ -224,6 +224,15 @@ def test_pdf_without_tex_says_so_before_grading(tmp_path, capsys, monkeypatch):
     assert not (tmp_path / "g.csv").exists() and not (tmp_path / "rep").exists()
 
 
+def test_a_report_folder_that_is_a_file_is_refused_before_grading(tmp_path, capsys):
+    src = write_class(tmp_path / "answers.csv")
+    (tmp_path / "rep").write_text("a file")
+    assert main(["grade", str(src), "--problems", PROBLEMS, "-o", str(tmp_path / "g.csv"),
+                 "--report", str(tmp_path / "rep")]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "not a folder" in err and not (tmp_path / "g.csv").exists()
+
+
 def test_report_format_without_report_is_refused(tmp_path, capsys):
     src = write_class(tmp_path / "answers.csv")
     assert main(["grade", str(src), "--problems", PROBLEMS, "-o", str(tmp_path / "g.csv"),
