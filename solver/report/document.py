@@ -101,3 +101,29 @@ class Renderer:
 
     def inline(self, parts) -> str:
         return "".join(self.render(p) for p in parts)
+
+
+# --- nodes of a student's feedback sheet (solver/classroom/sheets.py) -------------------
+
+@dataclass(frozen=True)
+class Verbatim(Text):
+    """Untrusted text shown exactly as written (a student's answer or id): escaped for the
+    format, with no symbol reading (an answer's ``N_A`` stays ``N_A``)."""
+
+
+@dataclass(frozen=True)
+class PartResult:
+    """One graded answer as a sheet shows it; every field is already in the reader's language."""
+    quantity: Inline        # the lecture's name of the part (Text), or the part as written (Verbatim)
+    answer: str             # as written (untrusted)
+    verdict: str            # the verdict key (correct, partial …): for the layout only
+    verdict_text: str       # the verdict in words
+    score: str              # "0,8/1"
+    feedback: str
+    expected: str
+
+
+@dataclass(frozen=True)
+class PartResults:
+    """A problem's graded answers, one :class:`PartResult` per row, in the class file's order."""
+    rows: tuple

@@ -1,0 +1,131 @@
+"""A feedback sheet's layout: one self-contained HTML page, or LaTeX for one lualatex run.
+
+The renderers are the solution book's (MathML and LaTeX for the steps, the same escaping),
+with the sheet's own nodes added (:class:`PartResults`, :class:`Verbatim`) and the page of a
+sheet in place of a solution's article. A step block shared by many sheets (the same variant,
+the same wrong part) is laid out once per renderer and reused.
+"""
+
+from __future__ import annotations
+
+import html
+from functools import lru_cache
+
+import jinja2
+from markupsafe import Markup
+
+from ..report.document import Document, PartResults, StepBlock, Table, Verbatim
+from ..report.mathtext import clean, escape_tex
+from ..report.render_html import HtmlRenderer
+from ..report.render_latex import LatexRenderer
+
+_SHARED = (StepBlock, Table)          # the nodes worth laying out once (MathML or LaTeX of steps)
+
+
+def _esc(text: str) -> str:
+    return html.escape(clean(text))
+
+
+class _Memo:
+    """Lays out each shared node once: a class repeats the same steps on many sheets."""
+
+    def render(self, node) -> str:
+        if isinstance(node, _SHARED):
+            memo = self.__dict__.setdefault("_memo", {})
+            text = memo.get(node)
+            if text is None:
+                if len(memo) > 200_000:     # a huge, varied class: keep memory bounded
+                    memo.clear()
+                text = memo[node] = super().render(node)
+            return text
+        return super().render(node)
+
+
+class SheetHtml(_Memo, HtmlRenderer):
+    def _render_Verbatim(self, v: Verbatim) -> str:
+        return f'<span class="written">{_esc(v.text)}</span>'
+
+    def _render_PartResults(self, p: PartResults) -> str:
+        t = self.labels
+        head = "".join(f"<th>{_esc(t[k])}</th>" for k in ("quantity", "answer", "verdict", "score", "expected"))
+        rows = []
+        for r in p.rows:
+            answer = (f'<span class="written">{_esc(r.answer)}</span>' if r.answer.strip()
+                      else f'<span class="blank">{_esc(t["blank"])}</span>')
+            rows.append(f'<tr class="{_esc(r.verdict)}"><td>{self.render(r.quantity)}</td><td>{answer}</td>'
+                        f'<td class="verdict">{_esc(r.verdict_text)}</td><td>{_esc(r.score)}</td>'
+                        f"<td>{_expected_html(r.expected)}</td></tr>"
+                        f'<tr class="feedback"><td colspan="5">{_esc(t["feedback"])}: {_esc(r.feedback)}</td></tr>')
+        return f'<table class="parts"><thead><tr>{head}</tr></thead><tbody>{"".join(rows)}</tbody></table>'
+
+    def _render_Document(self, d: Document) -> str:
+        self.labels, self._n = d.labels, 0
+        out = ['<article class="sheet">', f"<h1>{_esc(d.title)}</h1>", '<div class="student">']
+        out += [self.render(b) for b in d.statement]
+        out += ["</div>", '<div class="total">'] + [self.render(b) for b in d.answers] + ["</div>"]
+        out += [self.render(s) for s in d.sections]
+        out.append("</article>")
+        return "".join(out)
+
+    def page(self, d: Document) -> str:
+        """The sheet as one HTML file."""
+        return _env().get_template("sheet.html.j2").render(lang=d.lang, title=d.title, body=Markup(self.render(d)))
+
+
+class SheetLatex(_Memo, LatexRenderer):
+    def _render_Verbatim(self, v: Verbatim) -> str:
+        return escape_tex(v.text)
+
+    def _render_PartResults(self, p: PartResults) -> str:
+        t = self.labels
+        items = []
+        for r in p.rows:
+            answer = escape_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
+            items.append(f"\\item \\textbf{{{self.render(r.quantity)}}} --- {escape_tex(r.verdict_text)}, "
+                         f"{escape_tex(r.score)}\\par\n"
+                         f"{escape_tex(t['answer'])}: {answer}\\par\n"
+                         f"{escape_tex(t['feedback'])}: {escape_tex(r.feedback)}\\par\n"
+                         f"{escape_tex(t['expected'])}: {_expected_tex(r.expected)}\n")
+        return "\\begin{itemize}\n" + "".join(items) + "\\end{itemize}\n"
+
+    def _render_Document(self, d: Document) -> str:
+        self.labels, self._n, self._doc_id, self._fig_index = d.labels, 0, "sheet", 1
+        out = [f"\\section*{{{escape_tex(d.title)}}}\n"]
+        out += [self.render(b) for b in d.statement]
+        out += [f"\\textbf{{{self.render(b).strip()}}}\n\n" for b in d.answers]
+        out += [self.render(s) for s in d.sections]
+        return "".join(out)
+
+    def page(self, d: Document) -> str:
+        """The sheet as a LaTeX file for lualatex (no contents: one run is enough)."""
+        return _tex_env().get_template("sheet.tex.j2").render(
+            babel="vietnamese" if d.lang == "vi" else "english", body=self.render(d))
+
+
+def _expected_html(text: str) -> str:
+    """The expected answer; a table (a depth buffer written as rows) keeps its lines and columns."""
+    if "\n" in text:
+        return f'<span class="grid">{_esc(text)}</span>'
+    return _esc(text or "—")
+
+
+def _expected_tex(text: str) -> str:
+    if "\n" in text:
+        rows = (escape_tex(line).replace(" ", "~") for line in text.splitlines())
+        return "\\par{\\ttfamily\\small " + "\\\\\n".join(rows) + "}\\par"
+    return escape_tex(text or "—")
+
+
+@lru_cache(maxsize=1)
+def _env() -> jinja2.Environment:
+    return jinja2.Environment(loader=jinja2.PackageLoader("solver.report", "templates"),
+                              autoescape=True, keep_trailing_newline=True)
+
+
+@lru_cache(maxsize=1)
+def _tex_env() -> jinja2.Environment:
+    return jinja2.Environment(loader=jinja2.PackageLoader("solver.report", "templates"),
+                              autoescape=False, keep_trailing_newline=True,
+                              block_start_string="<%", block_end_string="%>",
+                              variable_start_string="<<", variable_end_string=">>",
+                              comment_start_string="<#", comment_end_string="#>")

@@ -1,0 +1,235 @@
+"""A feedback sheet per student after grading: ``DIR/students/<student>.html`` (and ``.pdf``).
+
+A sheet lists, per problem the student answered (titled as the student's own variant), the
+score out of the maximum, then per row: the quantity as the lecture names it, the answer as
+written, the verdict, the score, the grader's feedback and the expected answer; and, for the
+parts not fully correct, the steps of the worked solution that compute them and the steps
+they depend on (``Grader.depends_on``), each step once per problem.
+
+A class repeats itself: many students share a variant and get the same parts wrong. So one
+:class:`SheetMaker` keeps, per variant, its solution (the grader's cache), its title and each
+part's name, and, per variant and set of parts, the step blocks; its renderer lays out each
+step block once (:mod:`.sheet_render`). A sheet then costs little more than its own rows.
+
+Everything a student wrote (id, name, answers, and problem or part names that match nothing)
+is shown as :class:`~solver.report.document.Verbatim` text: escaped, never read as math.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+from pathlib import Path
+from typing import Iterable, Mapping
+
+from ..grading.batch import ProblemSet
+from ..grading.grade import Grader, GradeResult
+from ..grading.words import verdict_word
+from ..problem import Problem
+from ..report import layout
+from ..report.blocks import LABELS, step_block
+from ..report.document import Document, Para, PartResult, PartResults, Section, Text, Verbatim
+from ..report.publish import write_atomic
+from .files import sheet_name
+from .model import GradedRow
+
+WORDS = {
+    "vi": {"sheet": "Phiếu nhận xét bài làm", "student": "Mã sinh viên", "name": "Họ và tên",
+           "total": "Tổng điểm", "quantity": "Đại lượng", "answer": "Bài làm", "verdict": "Kết quả",
+           "score": "Điểm", "feedback": "Nhận xét", "expected": "Đáp án", "blank": "(để trống)",
+           "no_id": "(không có mã)", "steps": "Các bước của lời giải cho các câu chưa đúng",
+           "unknown": "(không có trong bộ đề)"},
+    "en": {"sheet": "Feedback sheet", "student": "Student", "name": "Name",
+           "total": "Total", "quantity": "Quantity", "answer": "Your answer", "verdict": "Verdict",
+           "score": "Score", "feedback": "Feedback", "expected": "Expected answer", "blank": "(blank)",
+           "no_id": "(no id)", "steps": "The steps of the worked solution for the parts not fully right",
+           "unknown": "(not in the problem set)"},
+}
+
+# Topics whose solution page condenses repeated work (a depth buffer shows each surface's first
+# scan line, depth sorting the first pair's tests in full): their layout is kept on a sheet too.
+_CONDENSED = ("zbuffer", "depthsort")
+
+
+def number_text(x: float, lang: str) -> str:
+    """A score as a person reads it: 0,8 in Vietnamese, 0.8 in English.
+
+    >>> number_text(0.8, "vi"), number_text(2.0, "en"), number_text(1 / 3, "vi")
+    ('0,8', '2', '0,3333')
+    """
+    text = f"{round(x, 4):g}"
+    return text.replace(".", ",") if lang == "vi" else text
+
+
+def score_text(score: float, max_score: float, lang: str) -> str:
+    return f"{number_text(score, lang)}/{number_text(max_score, lang)}"
+
+
+class SheetMaker:
+    """Builds the sheets of one class in one language, sharing each variant's work."""
+
+    def __init__(self, problems: ProblemSet, lang: str, grader: Grader | None = None):
+        self.problems, self.lang = problems, lang
+        self.grader = grader if grader is not None else Grader(lang)   # pass the class's grader to reuse its solutions
+        self.words = WORDS[lang]
+        self.labels = {**LABELS[lang], **self.words}
+        self._found: dict[str, Problem | None] = {}
+        self._solutions: dict[str, object] = {}
+        self._names: dict[tuple, object] = {}
+        self._steps: dict[tuple, tuple] = {}
+        self._step_blocks: dict[tuple, tuple] = {}
+
+    # a student's sheet -------------------------------------------------------------------
+    def sheet(self, student: str, rows: Iterable[GradedRow], name: str | None = None) -> Document:
+        by_problem: dict[str, list[GradedRow]] = {}
+        for r in rows:
+            by_problem.setdefault(r.problem, []).append(r)
+        sections = tuple(self._problem_section(pname, group) for pname, group in by_problem.items())
+        score = sum(r.result.score for group in by_problem.values() for r in group)
+        top = sum(r.result.max_score for group in by_problem.values() for r in group)
+        w = self.words
+        who = [Para((Text(f"{w['student']}: "), Verbatim(student) if student else Text(w["no_id"])))]
+        if name:
+            who.append(Para((Text(f"{w['name']}: "), Verbatim(name))))
+        return Document(
+            id=student, topic="sheet", lang=self.lang, title=w["sheet"], source="",
+            statement=tuple(who), conventions=(), sections=sections, warnings=(),
+            answers=(Para((Text(f"{w['total']}: {score_text(score, top, self.lang)}"),)),),
+            labels=self.labels)
+
+    def _problem_section(self, pname: str, rows: list[GradedRow]) -> Section:
+        problem = self._problem(pname)
+        solution = self._solution(pname, problem)
+        score = sum(r.result.score for r in rows)
+        top = sum(r.result.max_score for r in rows)
+        title = problem.title[self.lang] if problem is not None else f"{pname} {self.words['unknown']}"
+        parts = PartResults(tuple(self._part_result(pname, problem, solution, r) for r in rows))
+        blocks: tuple = (parts,)
+        to_explain = frozenset(r.part for r in rows if r.result.score < r.result.max_score
+                               and solution is not None and r.part in solution.answers)
+        steps = self._relevant_steps(pname, problem, solution, to_explain) if to_explain else ()
+        if steps:
+            blocks += (Section(self.words["steps"], steps),)
+        return Section(f"{title} — {score_text(score, top, self.lang)}", blocks)
+
+    def _part_result(self, pname: str, problem, solution, row: GradedRow) -> PartResult:
+        r: GradeResult = row.result
+        return PartResult(
+            quantity=self._quantity(pname, problem, solution, row.part), answer=row.answer,
+            verdict=r.verdict, verdict_text=verdict_word(r.verdict, self.lang),
+            score=score_text(r.score, r.max_score, self.lang), feedback=r.feedback, expected=r.expected)
+
+    # what is shared across students ---------------------------------------------------------
+    def _problem(self, pname: str) -> Problem | None:
+        """The problem (or variant) a row names, or None when it is unknown or broken."""
+        if pname not in self._found:
+            found = self.problems.get(pname)
+            self._found[pname] = found if isinstance(found, Problem) else None
+        return self._found[pname]
+
+    def _solution(self, pname: str, problem: Problem | None):
+        """The exact solution (the grader's cached one), or None when there is none to show."""
+        if problem is None:
+            return None
+        if pname not in self._solutions:
+            try:
+                self._solutions[pname] = self.grader.solution(problem)
+            except Exception:  # noqa: BLE001 - a problem that cannot be solved still gets its rows shown
+                self._solutions[pname] = None
+        return self._solutions[pname]
+
+    def _quantity(self, pname: str, problem, solution, part: str):
+        """The part as the lecture names it; a part the problem does not have, as written."""
+        key = (pname, part)
+        if key not in self._names:
+            if solution is not None and part in solution.answers:
+                self._names[key] = Text(self.grader.part_name(problem, part))
+            else:
+                self._names[key] = Verbatim(part)
+        return self._names[key]
+
+    def _relevant_steps(self, pname: str, problem: Problem, solution, parts: frozenset) -> tuple:
+        """The blocks of the steps that compute ``parts`` and the steps they depend on, in the
+        solution's order, each once."""
+        key = (pname, parts)
+        if key not in self._steps:
+            needed: set = set()
+            for part in parts:
+                needed |= self.grader.depends_on(problem, part)
+            kept = tuple(s for s in solution.steps if s.name in needed)
+            if problem.topic in _CONDENSED:
+                subset = dataclasses.replace(solution, steps=kept)
+                blocks = tuple(b for section in layout.sections(subset, self.lang) for b in section.blocks)
+            else:
+                blocks = tuple(b for s in kept if _shown(s) for b in self._blocks_of(pname, s))
+            self._steps[key] = blocks
+        return self._steps[key]
+
+    def _blocks_of(self, pname: str, step) -> tuple:
+        key = (pname, step.name)
+        if key not in self._step_blocks:
+            self._step_blocks[key] = tuple(step_block(step, self.lang))
+        return self._step_blocks[key]
+
+
+def _shown(step) -> bool:
+    """A step a worked solution prints: not a hidden decision, and not one undefined only because
+    an input is (the root cause is shown where it arises)."""
+    value = step.value
+    inherited = getattr(value, "code", None) == "depends_on_undefined"
+    return not step.internal and not inherited
+
+
+def sheet(student: str, rows: Iterable[GradedRow], problems: ProblemSet, lang: str,
+          name: str | None = None, grader: Grader | None = None) -> Document:
+    """The feedback sheet of one student (their rows of a graded class) as a document."""
+    return SheetMaker(problems, lang, grader).sheet(student, rows, name)
+
+
+def write_sheets(rows: Iterable[GradedRow], problems: ProblemSet, lang: str, folder: Path, pdf: bool = False,
+                 *, names: Mapping[str, str] | None = None, grader: Grader | None = None) -> dict[str, Path]:
+    """Every student's sheet as ``folder/students/<sheet_name(student)>.html`` (and ``.pdf``
+    beside it when ``pdf``); returns student → HTML path. Each file is written whole or not at
+    all, and nothing is written outside ``folder/students/``. ``names`` (student → name) adds
+    the names a roster knows; ``grader`` (the one that graded the class) shares its solutions."""
+    from . import sheet_render
+
+    if pdf:
+        from ..report.render_latex import lualatex
+        lualatex()                        # no TeX: say so before any work
+    students_dir = _students_folder(Path(folder))
+    by_student: dict[str, list[GradedRow]] = {}
+    for r in rows:
+        by_student.setdefault(r.student, []).append(r)
+    maker = SheetMaker(problems, lang, grader)
+    html, latex = sheet_render.SheetHtml(), sheet_render.SheetLatex() if pdf else None
+    written: dict[str, Path] = {}
+    stems: dict[str, str] = {}
+    for student, own in by_student.items():
+        doc = maker.sheet(student, own, (names or {}).get(student))
+        path = students_dir / f"{_unique_stem(student, stems)}.html"
+        write_atomic(path, html.page(doc).encode("utf-8"))
+        if latex is not None:
+            from ..report.render_latex import compile_pdf
+            write_atomic(path.with_suffix(".pdf"), compile_pdf(latex.page(doc), {}, runs=1))
+        written[student] = path
+    return written
+
+
+def _students_folder(folder: Path) -> Path:
+    """``folder/students``, created; refused when it is a link that would lead elsewhere."""
+    target = folder / "students"
+    if target.is_symlink():
+        raise OSError(f"{target}: is a symbolic link; refusing to write sheets through it")
+    target.mkdir(parents=True, exist_ok=True)
+    return target
+
+
+def _unique_stem(student: str, taken: dict[str, str]) -> str:
+    """``sheet_name(student)``, or, in the unlikely case another id of this class already has
+    that name, one made longer by a digest of the id (two students never share a file)."""
+    stem = sheet_name(student)
+    if taken.get(stem, student) != student:
+        stem = f"{stem[:40]}-{hashlib.sha256(student.encode('utf-8', 'surrogatepass')).hexdigest()[:20]}"
+    taken[stem] = student
+    return stem

@@ -1,0 +1,196 @@
+"""Feedback sheets of a hand-graded class (tests/sheets_class.py): what each sheet shows, which
+steps of the worked solution it explains, its language, and where its files go."""
+
+import os
+import re
+from pathlib import Path
+
+import lxml.html
+import pytest
+
+from solver.classroom.files import sheet_name
+from solver.classroom.model import GradedRow
+from solver.classroom.sheets import sheet, write_sheets
+from solver.grading.grade import GradeResult
+from solver.report.document import Document, PartResults, Section
+
+from sheets_class import HOSTILE, LAMBERT, LAMBERT_GIVEN, VECTORS, graded
+
+
+@pytest.fixture(scope="module")
+def vi_class():
+    return graded("vi")
+
+
+@pytest.fixture(scope="module")
+def vi_sheets(vi_class, tmp_path_factory):
+    rows, ps, grader = vi_class
+    folder = tmp_path_factory.mktemp("report")
+    paths = write_sheets(rows, ps, "vi", folder, names={"SV01": "Nguyễn Văn An"}, grader=grader)
+    return folder, paths
+
+
+def _page(path: Path):
+    return lxml.html.fromstring(path.read_text(encoding="utf-8"))
+
+
+def _sections(page) -> dict:
+    """Problem heading → {'rows': [(quantity, answer, verdict, score, expected, feedback)], 'steps': [titles]}."""
+    out = {}
+    for sec in page.xpath("//article/section"):
+        rows, cells = [], None
+        for tr in sec.xpath("./table[@class='parts']/tbody/tr"):
+            texts = [td.text_content() for td in tr.xpath("./td")]
+            if "feedback" in tr.get("class"):
+                rows.append((*cells, texts[0]))
+            else:
+                cells = texts
+        steps = [p.text_content() for p in sec.xpath("./section//p[@class='step-title']")]
+        out[sec.xpath("./h3")[0].text_content()] = {"rows": rows, "steps": steps}
+    return out
+
+
+def _problem(sections: dict, start: str) -> dict:
+    return next(v for k, v in sections.items() if k.startswith(start))
+
+
+def test_the_lambert_variant_is_the_one_worked_by_hand(vi_class):
+    _, ps, _ = vi_class
+    given = ps.get(LAMBERT).given
+    raw = ps.get(LAMBERT).raw["given"]
+    assert {k: raw[k] for k in LAMBERT_GIVEN} == LAMBERT_GIVEN, "the variant changed: work it again by hand"
+    assert float(given["kd"]) == 0.24 and float(raw["lights"][0]["intensity"]) == 8
+
+
+def test_each_answer_verdict_and_hand_worked_expected_answer_is_on_the_sheet(vi_sheets):
+    folder, paths = vi_sheets
+    page = _page(paths["SV01"])
+    assert "Nguyễn Văn An" in page.text_content() and "SV01" in page.text_content()
+    sections = _sections(page)
+    vectors = _problem(sections, "Các phép toán véc tơ")
+    rows = {r[0]: r for r in vectors["rows"]}
+    assert rows["|a|"][1:5] == ("3", "đúng", "1/1", "3")
+    assert rows["|b|"][1:5] == ("9", "sai", "0/1", "3")
+    assert rows["a + b"][1:5] == ("(3; 1; 4)", "đúng", "1/1", "(3; 1; 4)")
+    assert rows["a × b"][1:5] == ("(-6; -2; 5)", "sai", "0/1", "(6; 2; −5)")
+    assert "b × a" in rows["a × b"][5]                             # the named rule, in Vietnamese
+    assert rows["a · b"][1:5] == ("(để trống)", "chưa trả lời", "0/1", "4")
+    lambert = _problem(sections, "Tô bóng Lambert cho tam giác ABC")
+    rows = {r[0]: r for r in lambert["rows"]}
+    assert rows["N"][1:5] == ("(1; 1; 1)", "đúng", "1/1", "(1; 1; 1)")
+    assert rows["L của nguồn sáng 1"][1:4] == ("(1; 2", "không đọc được", "0/1")
+    assert "thiếu dấu đóng ngoặc" in rows["L của nguồn sáng 1"][5]
+    assert rows["I"][1:5] == ("3,1831", "sai", "0/1", "8√15·(6 + √2)/125")     # = 24(6 + √2)/(25√15)
+    assert "chưa chuẩn hoá" in rows["I"][5]
+    assert rows["phần khuếch tán của nguồn sáng 1"][2] == "chưa trả lời"
+    heads = list(sections)
+    assert heads[0].endswith("— 2/5") and heads[1].endswith("— 1/4")
+    assert "Tổng điểm: 3/9" in page.xpath("//div[@class='total']")[0].text_content()
+
+
+def test_a_wrong_part_brings_the_steps_that_compute_it_and_only_those(vi_sheets):
+    _, paths = vi_sheets
+    sections = _sections(_page(paths["SV01"]))
+    steps = _problem(sections, "Các phép toán véc tơ")["steps"]
+    # |b|, a × b and a · b are not right; |a| and a + b are, and none of the three uses them
+    assert steps == ["Độ dài véc tơ b", "Tích vô hướng", "Tích có hướng (hệ toạ độ bàn tay phải)"]
+    lambert = _problem(sections, "Tô bóng Lambert")["steps"]
+    # I needs every step: N (right) still appears, as I depends on it, and each step once
+    assert lambert[0] == "Véc tơ cạnh AB" and lambert[-1] == "Cường độ sáng" and len(lambert) == len(set(lambert))
+    assert "Véc tơ pháp tuyến của mặt ABC (tích có hướng AB × AC)" in lambert
+
+
+def test_error_carried_forward_and_the_decimal_comma(vi_sheets):
+    _, paths = vi_sheets
+    page = _page(paths["SV02"])
+    vectors = _problem(_sections(page), "Các phép toán véc tơ")
+    rows = {r[0]: r for r in vectors["rows"]}
+    assert rows["cos θ"][1:5] == ("4/27", "đúng một phần", "0,8/1", "4/9")
+    assert "|b|" in rows["cos θ"][5]
+    assert "Quên lấy căn bậc hai" in rows["|b|"][5]
+    assert "Tổng điểm: 0,8/2" in page.text_content()
+    # cos θ is computed from a · b, |a| and |b|: all three are explained, a + b and a × b are not
+    assert vectors["steps"] == ["Độ dài véc tơ a", "Độ dài véc tơ b", "Tích vô hướng", "Cosin góc giữa a và b"]
+
+
+def test_a_row_of_an_unknown_problem_still_appears(vi_sheets):
+    _, paths = vi_sheets
+    sections = _sections(_page(paths["SV03"]))
+    (head, body), = sections.items()
+    assert head.startswith("no-such-problem") and head.endswith("— 0/1")
+    assert body["rows"][0][1:3] == ("2", "không đọc được")
+    assert "không có bài toán no-such-problem" in body["rows"][0][5] and body["steps"] == []
+
+
+_ENGLISH = re.compile(r"\b(the|is|are|of|and|with|from|not|expected|correct|incorrect|partial|missing|invalid|"
+                      r"error|answer|score|student|total|feedback|verdict|blank|steps?|variant|sheet|possibly|"
+                      r"name|quantity|unknown)\b", re.IGNORECASE)
+
+
+def test_vietnamese_sheets_hold_no_english_and_use_the_decimal_comma(vi_sheets):
+    _, paths = vi_sheets
+    for student, path in paths.items():
+        page = _page(path)
+        for written in page.xpath("//span[@class='written']"):      # what students wrote is theirs
+            written.drop_tree()
+        text = page.xpath("//body")[0].text_content()                 # the words a reader sees, not the style
+        text = text.replace("no-such-problem", "")                   # a problem id as the class file wrote it
+        assert not _ENGLISH.search(text), (student, _ENGLISH.search(text))
+        assert not re.search(r"\d\.\d", text), (student, re.search(r".{20}\d\.\d.{20}", text))
+
+
+def test_english_sheets_say_it_in_english(vi_class, tmp_path):
+    rows, ps, _ = graded("en")
+    paths = write_sheets(rows, ps, "en", tmp_path)
+    text = _page(paths["SV02"]).text_content()
+    assert "Total: 0.8/2" in text and "Expected answer" in text and "partial" in text
+
+
+def test_a_sheet_is_a_document_of_the_report_model(vi_class):
+    rows, ps, grader = vi_class
+    doc = sheet("SV01", [r for r in rows if r.student == "SV01"], ps, "vi", grader=grader)
+    assert isinstance(doc, Document) and doc.lang == "vi"
+    assert [type(b) for b in doc.sections[0].blocks] == [PartResults, Section]
+    lambert = doc.sections[1].blocks[0].rows
+    assert [r.quantity.text for r in lambert] == ["N", "L của nguồn sáng 1", "phần khuếch tán của nguồn sáng 1", "I"]
+
+
+def test_files_are_named_safely_and_stay_in_the_students_folder(vi_class, tmp_path):
+    _, ps, _ = vi_class
+    ids = ["../../x", "CON", "/etc/passwd", "", "a/b", "a\\b", HOSTILE, "Nguyễn Văn Đức"]
+    result = GradeResult("len_a", 1.0, 1.0, "correct", "đúng", "3")
+    rows = [GradedRow(s, VECTORS, "len_a", "3", result) for s in ids]
+    folder = tmp_path / "report"
+    before = set(tmp_path.rglob("*"))
+    paths = write_sheets(rows, ps, "vi", folder)
+    students = (folder / "students").resolve()
+    assert set(paths) == set(ids) and len(set(paths.values())) == len(ids)
+    for student, path in paths.items():
+        assert path.resolve().parent == students and path.name == f"{sheet_name(student)}.html"
+        assert path.stem.split("-")[0].upper() != "CON"
+    created = set(tmp_path.rglob("*")) - before
+    assert created == {folder, folder / "students", *paths.values()}
+    assert not (tmp_path.parent / "x").exists() and not Path("x.html").exists()
+    assert os.listdir(folder) == ["students"]
+
+
+def test_a_link_in_place_of_the_students_folder_is_refused(vi_class, tmp_path):
+    rows, ps, _ = vi_class
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    (tmp_path / "report").mkdir()
+    (tmp_path / "report" / "students").symlink_to(elsewhere)
+    with pytest.raises(OSError):
+        write_sheets(rows[:1], ps, "vi", tmp_path / "report")
+    assert list(elsewhere.iterdir()) == []
+
+
+def test_shared_steps_are_built_once_for_many_students(vi_class, tmp_path):
+    """Students with the same variant and the same wrong part share one block of steps."""
+    from solver.classroom.sheets import SheetMaker
+    rows, ps, grader = vi_class
+    maker = SheetMaker(ps, "vi", grader)
+    wrong = next(r for r in rows if r.student == "SV01" and r.part == "cross")
+    a = maker.sheet("A", [wrong])
+    b = maker.sheet("B", [GradedRow("B", wrong.problem, wrong.part, "(0; 0; 0)", wrong.result)])
+    assert a.sections[0].blocks[1].blocks is b.sections[0].blocks[1].blocks
