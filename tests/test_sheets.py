@@ -7,6 +7,7 @@ from pathlib import Path
 
 import lxml.html
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from solver.classroom.files import sheet_name
 from solver.classroom.model import GradedRow
@@ -14,7 +15,9 @@ from solver.classroom.sheets import sheet, write_sheets
 from solver.grading.grade import GradeResult
 from solver.report.document import Document, PartResults, Section
 
-from sheets_class import HOSTILE, LAMBERT, LAMBERT_GIVEN, VECTORS, graded
+from sheets_class import HOSTILE, LAMBERT, LAMBERT_GIVEN, VECTORS, graded, problems
+
+_PROBLEMS = problems()
 
 
 @pytest.fixture(scope="module")
@@ -194,3 +197,39 @@ def test_shared_steps_are_built_once_for_many_students(vi_class, tmp_path):
     a = maker.sheet("A", [wrong])
     b = maker.sheet("B", [GradedRow("B", wrong.problem, wrong.part, "(0; 0; 0)", wrong.result)])
     assert a.sections[0].blocks[1].blocks is b.sections[0].blocks[1].blocks
+
+
+def test_every_bundled_problem_answered_wrong_gives_a_vietnamese_sheet(tmp_path):
+    """Every topic's layout on a sheet (the depth buffer's and depth sort's condensed ones too):
+    no English, decimal commas, and only steps of the problem's own solution."""
+    ps = problems()
+    rows = [(pid, pid, part, "0") for pid, p in sorted(ps.by_id.items()) for part in p.parts()]
+    graded_rows, ps, grader = graded("vi", rows, ps)
+    paths = write_sheets(graded_rows, ps, "vi", tmp_path, grader=grader)
+    assert len(paths) == len(ps.by_id) >= 40
+    for student, path in paths.items():
+        page = _page(path)
+        for written in page.xpath("//span[@class='written']"):
+            written.drop_tree()
+        text = page.xpath("//body")[0].text_content()
+        assert not _ENGLISH.search(text), (student, _ENGLISH.search(text))
+        assert not re.search(r"\d\.\d", text), (student, re.search(r".{20}\d\.\d.{20}", text))
+        assert page.xpath("//section/section//p[@class='step-title']"), student   # "0" is wrong somewhere
+
+
+@settings(max_examples=40, deadline=None)
+@given(student=st.text(max_size=80), answer=st.text(max_size=300), part=st.text(max_size=30))
+def test_any_id_answer_and_part_is_shown_as_written_inside_the_folder(student, answer, part):
+    import tempfile
+    from solver.report.mathtext import clean
+    result = GradeResult(part, 0.0, 1.0, "invalid", "x", "")
+    with tempfile.TemporaryDirectory() as tmp:
+        paths = write_sheets([GradedRow(student, VECTORS, part, answer, result)], _PROBLEMS, "vi", Path(tmp))
+        path = paths[student]
+        assert path.parent == Path(tmp) / "students" and os.listdir(tmp) == ["students"]
+        page = _page(path)
+        written = [w.text_content() for w in page.xpath("//span[@class='written']")]
+        if student:
+            assert written[0] == clean(student).replace("\r\n", "\n").replace("\r", "\n")
+        if answer.strip():
+            assert clean(answer).replace("\r\n", "\n").replace("\r", "\n") in written

@@ -14,12 +14,14 @@ from functools import lru_cache
 import jinja2
 from markupsafe import Markup
 
-from ..report.document import Document, PartResults, StepBlock, Table, Verbatim
+from ..report.document import Document, PartResult, PartResults, StepBlock, Table, Verbatim
 from ..report.mathtext import clean, escape_tex
 from ..report.render_html import HtmlRenderer
 from ..report.render_latex import LatexRenderer
 
-_SHARED = (StepBlock, Table)          # the nodes worth laying out once (MathML or LaTeX of steps)
+# The nodes worth laying out once: steps (their MathML or LaTeX), and a graded row, which a class
+# repeats (the same variant, part and answer give the same result, feedback and expected answer).
+_SHARED = (StepBlock, Table, PartResult)
 
 
 def _esc(text: str) -> str:
@@ -32,11 +34,12 @@ class _Memo:
     def render(self, node) -> str:
         if isinstance(node, _SHARED):
             memo = self.__dict__.setdefault("_memo", {})
-            text = memo.get(node)
+            key = (self.labels["sheet"], node)      # the words around a node are the sheet's language's
+            text = memo.get(key)
             if text is None:
                 if len(memo) > 200_000:     # a huge, varied class: keep memory bounded
                     memo.clear()
-                text = memo[node] = super().render(node)
+                text = memo[key] = super().render(node)
             return text
         return super().render(node)
 
@@ -48,15 +51,17 @@ class SheetHtml(_Memo, HtmlRenderer):
     def _render_PartResults(self, p: PartResults) -> str:
         t = self.labels
         head = "".join(f"<th>{_esc(t[k])}</th>" for k in ("quantity", "answer", "verdict", "score", "expected"))
-        rows = []
-        for r in p.rows:
-            answer = (f'<span class="written">{_esc(r.answer)}</span>' if r.answer.strip()
-                      else f'<span class="blank">{_esc(t["blank"])}</span>')
-            rows.append(f'<tr class="{_esc(r.verdict)}"><td>{self.render(r.quantity)}</td><td>{answer}</td>'
-                        f'<td class="verdict">{_esc(r.verdict_text)}</td><td>{_esc(r.score)}</td>'
-                        f"<td>{_expected_html(r.expected)}</td></tr>"
-                        f'<tr class="feedback"><td colspan="5">{_esc(t["feedback"])}: {_esc(r.feedback)}</td></tr>')
-        return f'<table class="parts"><thead><tr>{head}</tr></thead><tbody>{"".join(rows)}</tbody></table>'
+        body = "".join(self.render(r) for r in p.rows)
+        return f'<table class="parts"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+
+    def _render_PartResult(self, r: PartResult) -> str:
+        t = self.labels
+        answer = (f'<span class="written">{_esc(r.answer)}</span>' if r.answer.strip()
+                  else f'<span class="blank">{_esc(t["blank"])}</span>')
+        return (f'<tr class="{_esc(r.verdict)}"><td>{self.render(r.quantity)}</td><td>{answer}</td>'
+                f'<td class="verdict">{_esc(r.verdict_text)}</td><td>{_esc(r.score)}</td>'
+                f"<td>{_expected_html(r.expected)}</td></tr>"
+                f'<tr class="feedback"><td colspan="5">{_esc(t["feedback"])}: {_esc(r.feedback)}</td></tr>')
 
     def _render_Document(self, d: Document) -> str:
         self.labels, self._n = d.labels, 0
@@ -77,16 +82,16 @@ class SheetLatex(_Memo, LatexRenderer):
         return escape_tex(v.text)
 
     def _render_PartResults(self, p: PartResults) -> str:
+        return "\\begin{itemize}\n" + "".join(self.render(r) for r in p.rows) + "\\end{itemize}\n"
+
+    def _render_PartResult(self, r: PartResult) -> str:
         t = self.labels
-        items = []
-        for r in p.rows:
-            answer = escape_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
-            items.append(f"\\item \\textbf{{{self.render(r.quantity)}}} --- {escape_tex(r.verdict_text)}, "
-                         f"{escape_tex(r.score)}\\par\n"
-                         f"{escape_tex(t['answer'])}: {answer}\\par\n"
-                         f"{escape_tex(t['feedback'])}: {escape_tex(r.feedback)}\\par\n"
-                         f"{escape_tex(t['expected'])}: {_expected_tex(r.expected)}\n")
-        return "\\begin{itemize}\n" + "".join(items) + "\\end{itemize}\n"
+        answer = escape_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
+        return (f"\\item \\textbf{{{self.render(r.quantity)}}} --- {escape_tex(r.verdict_text)}, "
+                f"{escape_tex(r.score)}\\par\n"
+                f"{escape_tex(t['answer'])}: {answer}\\par\n"
+                f"{escape_tex(t['feedback'])}: {escape_tex(r.feedback)}\\par\n"
+                f"{escape_tex(t['expected'])}: {_expected_tex(r.expected)}\n")
 
     def _render_Document(self, d: Document) -> str:
         self.labels, self._n, self._doc_id, self._fig_index = d.labels, 0, "sheet", 1
