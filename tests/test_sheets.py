@@ -233,3 +233,15 @@ def test_any_id_answer_and_part_is_shown_as_written_inside_the_folder(student, a
             assert written[0] == clean(student).replace("\r\n", "\n").replace("\r", "\n")
         if answer.strip():
             assert clean(answer).replace("\r\n", "\n").replace("\r", "\n") in written
+
+
+def test_a_huge_answer_is_shown_cut_short_with_its_length(tmp_path):
+    from solver.classroom.sheets import MAX_SHOWN
+    answer = "1234567890" * 100_000                        # a megabyte in one cell
+    result = GradeResult("len_a", 0.0, 1.0, "invalid", "x", "3")
+    paths = write_sheets([GradedRow("SV", VECTORS, "len_a", answer, result)], _PROBLEMS, "vi", tmp_path)
+    page = _page(paths["SV"])
+    written = page.xpath("//table[@class='parts']//span[@class='written']")[0].text_content()
+    assert written == answer[:MAX_SHOWN]
+    assert "bài làm dài 1000000 ký tự" in page.text_content()
+    assert paths["SV"].stat().st_size < 40_000

@@ -58,6 +58,8 @@ class SheetHtml(_Memo, HtmlRenderer):
         t = self.labels
         answer = (f'<span class="written">{_esc(r.answer)}</span>' if r.answer.strip()
                   else f'<span class="blank">{_esc(t["blank"])}</span>')
+        if r.answer_note:
+            answer += f' <span class="blank">{_esc(r.answer_note)}</span>'
         return (f'<tr class="{_esc(r.verdict)}"><td>{self.render(r.quantity)}</td><td>{answer}</td>'
                 f'<td class="verdict">{_esc(r.verdict_text)}</td><td>{_esc(r.score)}</td>'
                 f"<td>{_expected_html(r.expected)}</td></tr>"
@@ -87,6 +89,8 @@ class SheetLatex(_Memo, LatexRenderer):
     def _render_PartResult(self, r: PartResult) -> str:
         t = self.labels
         answer = escape_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
+        if r.answer_note:
+            answer += f" \\textit{{{escape_tex(r.answer_note)}}}"
         return (f"\\item \\textbf{{{self.render(r.quantity)}}} --- {escape_tex(r.verdict_text)}, "
                 f"{escape_tex(r.score)}\\par\n"
                 f"{escape_tex(t['answer'])}: {answer}\\par\n"

@@ -38,17 +38,21 @@ WORDS = {
            "total": "Tổng điểm", "quantity": "Đại lượng", "answer": "Bài làm", "verdict": "Kết quả",
            "score": "Điểm", "feedback": "Nhận xét", "expected": "Đáp án", "blank": "(để trống)",
            "no_id": "(không có mã)", "steps": "Các bước của lời giải cho các câu chưa đúng",
-           "unknown": "(không có trong bộ đề)"},
+           "unknown": "(không có trong bộ đề)", "cut": "… (đã cắt bớt; bài làm dài {0} ký tự)"},
     "en": {"sheet": "Feedback sheet", "student": "Student", "name": "Name",
            "total": "Total", "quantity": "Quantity", "answer": "Your answer", "verdict": "Verdict",
            "score": "Score", "feedback": "Feedback", "expected": "Expected answer", "blank": "(blank)",
            "no_id": "(no id)", "steps": "The steps of the worked solution for the parts not fully right",
-           "unknown": "(not in the problem set)"},
+           "unknown": "(not in the problem set)", "cut": "… (cut short; the answer is {0} characters long)"},
 }
 
 # Topics whose solution page condenses repeated work (a depth buffer shows each surface's first
 # scan line, depth sorting the first pair's tests in full): their layout is kept on a sheet too.
 _CONDENSED = ("zbuffer", "depthsort")
+
+# A class file's cells may be of any size (a very long answer is graded invalid): a sheet shows
+# the beginning of such an answer and its length, so a page stays readable and quick to typeset.
+MAX_SHOWN = 2000
 
 
 def number_text(x: float, lang: str) -> str:
@@ -114,10 +118,17 @@ class SheetMaker:
 
     def _part_result(self, pname: str, problem, solution, row: GradedRow) -> PartResult:
         r: GradeResult = row.result
+        answer, cut = self._answer_shown(row.answer)
         return PartResult(
-            quantity=self._quantity(pname, problem, solution, row.part), answer=row.answer,
+            quantity=self._quantity(pname, problem, solution, row.part), answer=answer, answer_note=cut,
             verdict=r.verdict, verdict_text=verdict_word(r.verdict, self.lang),
             score=score_text(r.score, r.max_score, self.lang), feedback=r.feedback, expected=r.expected)
+
+    def _answer_shown(self, answer: str) -> tuple[str, str]:
+        """(the answer as written, or its first MAX_SHOWN characters; a note saying it was cut)."""
+        if len(answer) <= MAX_SHOWN:
+            return answer, ""
+        return answer[:MAX_SHOWN], self.words["cut"].format(len(answer))
 
     # what is shared across students ---------------------------------------------------------
     def _problem(self, pname: str) -> Problem | None:
@@ -161,7 +172,7 @@ class SheetMaker:
                 subset = dataclasses.replace(solution, steps=kept)
                 blocks = tuple(b for section in layout.sections(subset, self.lang) for b in section.blocks)
             else:
-                blocks = tuple(b for s in kept if _shown(s) for b in self._blocks_of(pname, s))
+                blocks = tuple(b for s in kept if _printed(s) for b in self._blocks_of(pname, s))
             self._steps[key] = blocks
         return self._steps[key]
 
@@ -172,7 +183,7 @@ class SheetMaker:
         return self._step_blocks[key]
 
 
-def _shown(step) -> bool:
+def _printed(step) -> bool:
     """A step a worked solution prints: not a hidden decision, and not one undefined only because
     an input is (the root cause is shown where it arises)."""
     value = step.value

@@ -121,6 +121,7 @@ class PartResult:
     score: str              # "0,8/1"
     feedback: str
     expected: str
+    answer_note: str = ""   # said after the answer (a very long answer is shown cut short)
 
 
 @dataclass(frozen=True)
