@@ -15,7 +15,8 @@ cold
     ``write_sheets`` with a fresh grader: every variant solved again for its sheets.
 
 Each sheet is one HTML file written atomically into a temporary folder (removed at the end).
-``--pdf N`` also times N sheets compiled with lualatex (one run each): seconds per sheet.
+``--pdf N`` also times N sheets as PDF: seconds per sheet (lualatex typesets 25 sheets a run,
+the PDF is then cut per student).
 """
 
 from __future__ import annotations

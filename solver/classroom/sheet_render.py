@@ -107,8 +107,36 @@ class SheetLatex(_Memo, LatexRenderer):
 
     def page(self, d: Document) -> str:
         """The sheet as a LaTeX file for lualatex (no contents: one run is enough)."""
+        return self.pages([d])
+
+    def pages(self, docs) -> str:
+        """Several sheets (of one language) in one LaTeX file: one TeX run typesets them all,
+        and :func:`split_pages` cuts the PDF back into one file per sheet."""
+        body = "".join(f"\\cgsheet\n{self.render(d)}" for d in docs)
+        lang = docs[0].lang if docs else "en"
         return _tex_env().get_template("sheet.tex.j2").render(
-            babel="vietnamese" if d.lang == "vi" else "english", body=self.render(d))
+            babel="vietnamese" if lang == "vi" else "english", body=body)
+
+
+def split_pages(pdf: bytes, count: int) -> list[bytes]:
+    """The PDF of :meth:`SheetLatex.pages` as ``count`` PDFs, one per sheet, by the start pages
+    TeX recorded in its info entry /CgsolveSheets."""
+    import io
+
+    from pypdf import PdfReader, PdfWriter
+    reader = PdfReader(io.BytesIO(pdf))
+    starts = [int(n) for n in str((reader.metadata or {}).get("/CgsolveSheets", "")).split()]
+    if len(starts) != count or starts != sorted(set(starts)) or (starts and starts[-1] > len(reader.pages)):
+        raise ValueError(f"the sheets' PDF does not say where its {count} sheets start")
+    out = []
+    for first, end in zip(starts, starts[1:] + [len(reader.pages) + 1]):
+        writer = PdfWriter()
+        for i in range(first - 1, end - 1):
+            writer.add_page(reader.pages[i])
+        buffer = io.BytesIO()
+        writer.write(buffer)
+        out.append(buffer.getvalue())
+    return out
 
 
 def _expected_html(text: str) -> str:

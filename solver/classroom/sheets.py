@@ -216,15 +216,47 @@ def write_sheets(rows: Iterable[GradedRow], problems: ProblemSet, lang: str, fol
     html, latex = sheet_render.SheetHtml(), sheet_render.SheetLatex() if pdf else None
     written: dict[str, Path] = {}
     stems: dict[str, str] = {}
+    batch: list[tuple[Path, Document]] = []
+    failed: list[str] = []
     for student, own in by_student.items():
         doc = maker.sheet(student, own, (names or {}).get(student))
         path = students_dir / f"{_unique_stem(student, stems)}.html"
         write_atomic(path, html.page(doc).encode("utf-8"))
-        if latex is not None:
-            from ..report.render_latex import compile_pdf
-            write_atomic(path.with_suffix(".pdf"), compile_pdf(latex.page(doc), {}, runs=1))
         written[student] = path
+        if latex is not None:
+            batch.append((path.with_suffix(".pdf"), doc))
+            if len(batch) == PDF_BATCH:
+                failed += _write_pdfs(latex, batch)
+                batch = []
+    if batch:
+        failed += _write_pdfs(latex, batch)
+    if failed:
+        from ..report.render_latex import TexFailed
+        shown = ", ".join(repr(s[:40]) for s in failed[:5]) + (f" and {len(failed) - 5} more" if len(failed) > 5 else "")
+        raise TexFailed(f"lualatex could not typeset the sheets of {shown}; every other sheet is written")
     return written
+
+
+# Sheets typeset per lualatex run: a run costs about a second to start (fonts) and little per
+# page, so a class's PDFs take one run per PDF_BATCH students, not one per student.
+PDF_BATCH = 25
+
+
+def _write_pdfs(latex, batch: list[tuple[Path, Document]]) -> list[str]:
+    """Typeset ``batch`` (PDF path, sheet) in one run and write one PDF per sheet; if the run
+    fails, each sheet alone, so one sheet TeX cannot typeset costs only its own PDF. Returns the
+    students whose sheet could not be typeset."""
+    from ..report.render_latex import TexFailed, compile_pdf
+    from .sheet_render import split_pages
+    try:
+        parts = split_pages(compile_pdf(latex.pages([doc for _, doc in batch]), {}, runs=1), len(batch))
+    except (TexFailed, ValueError):
+        if len(batch) == 1:
+            return [batch[0][1].id]
+        return [student for item in batch for student in _write_pdfs(latex, [item])]
+    for (path, _), data in zip(batch, parts):
+        write_atomic(path, data)
+    return []
 
 
 def _students_folder(folder: Path) -> Path:
