@@ -41,13 +41,13 @@ def _sections(page) -> dict:
     """Problem heading → {'rows': [(quantity, answer, verdict, score, expected, feedback)], 'steps': [titles]}."""
     out = {}
     for sec in page.xpath("//article/section"):
-        rows, cells = [], None
+        rows = []
         for tr in sec.xpath("./table[@class='parts']/tbody/tr"):
             texts = [td.text_content() for td in tr.xpath("./td")]
-            if "feedback" in tr.get("class"):
-                rows.append((*cells, texts[0]))
+            if "feedback" in tr.get("class"):        # the row above's feedback, when it says more than the verdict
+                rows[-1] = (*rows[-1][:5], texts[0])
             else:
-                cells = texts
+                rows.append((*texts, ""))
         steps = [p.text_content() for p in sec.xpath("./section//p[@class='step-title']")]
         out[sec.xpath("./h3")[0].text_content()] = {"rows": rows, "steps": steps}
     return out
@@ -77,7 +77,8 @@ def test_each_answer_verdict_and_hand_worked_expected_answer_is_on_the_sheet(vi_
     assert rows["a + b"][1:5] == ("(3; 1; 4)", "đúng", "1/1", "(3; 1; 4)")
     assert rows["a × b"][1:5] == ("(-6; -2; 5)", "sai", "0/1", "(6; 2; −5)")
     assert "b × a" in rows["a × b"][5]                             # the named rule, in Vietnamese
-    assert rows["a · b"][1:5] == ("(để trống)", "chưa trả lời", "0/1", "4")
+    assert rows["a · b"] == ("a · b", "(để trống)", "chưa trả lời", "0/1", "4", "")     # no "chưa trả lời" twice
+    assert rows["|a|"][5] == ""                                                          # nor "đúng"
     lambert = _problem(sections, "Tô bóng Lambert cho tam giác ABC")
     rows = {r[0]: r for r in lambert["rows"]}
     assert rows["N"][1:5] == ("(1; 1; 1)", "đúng", "1/1", "(1; 1; 1)")

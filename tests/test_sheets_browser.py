@@ -32,7 +32,8 @@ def test_a_sheet_loads_offline_with_every_formula_rendered(browser, sheets):  # 
     assert seen["errors"] == [] and seen["requests"] == [] and seen["dialogs"] == []
     assert page.evaluate("document.querySelectorAll('math').length") > 30
     assert page.evaluate(MATH_BOXES) == 0, "a <math> element has no rendered box"
-    assert page.evaluate("document.querySelectorAll('table.parts tbody tr').length") == 2 * 9
+    assert page.evaluate("document.querySelectorAll('table.parts tbody tr:not(.feedback)').length") == 9
+    assert page.evaluate("document.title") == "Phiếu nhận xét bài làm — SV01"
     page.close()
 
 
@@ -44,6 +45,7 @@ def test_a_hostile_id_and_answer_show_literally_and_nothing_runs(browser, sheets
     written = page.evaluate("Array.from(document.querySelectorAll('.written')).map(e => e.textContent)")
     assert written.count(HOSTILE) >= 3                      # the id, the name and the answer, as typed
     assert HOSTILE + " (1; 2; 3)" in written
+    assert page.evaluate("document.title") == "Phiếu nhận xét bài làm — " + " ".join(HOSTILE.split())
     body = page.evaluate("document.body.innerText")
     assert all(a in body for a in ATTACKS)
     assert page.evaluate(MATH_BOXES) == 0

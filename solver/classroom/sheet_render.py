@@ -63,7 +63,8 @@ class SheetHtml(_Memo, HtmlRenderer):
         return (f'<tr class="{_esc(r.verdict)}"><td>{self.render(r.quantity)}</td><td>{answer}</td>'
                 f'<td class="verdict">{_esc(r.verdict_text)}</td><td>{_esc(r.score)}</td>'
                 f"<td>{_expected_html(r.expected)}</td></tr>"
-                f'<tr class="feedback"><td colspan="5">{_esc(t["feedback"])}: {_esc(r.feedback)}</td></tr>')
+                + (f'<tr class="feedback"><td colspan="5">{_esc(t["feedback"])}: {_esc(r.feedback)}</td></tr>'
+                   if r.feedback != r.verdict_text else ""))      # a bare "đúng" says nothing the verdict does not
 
     def _render_Document(self, d: Document) -> str:
         self.labels, self._n = d.labels, 0
@@ -76,7 +77,8 @@ class SheetHtml(_Memo, HtmlRenderer):
 
     def page(self, d: Document) -> str:
         """The sheet as one HTML file."""
-        return _env().get_template("sheet.html.j2").render(lang=d.lang, title=d.title, body=Markup(self.render(d)))
+        title = f"{d.title} — {d.id}" if d.id else d.title     # the tab says whose sheet it is (escaped by jinja2)
+        return _env().get_template("sheet.html.j2").render(lang=d.lang, title=clean(title), body=Markup(self.render(d)))
 
 
 class SheetLatex(_Memo, LatexRenderer):
@@ -91,10 +93,11 @@ class SheetLatex(_Memo, LatexRenderer):
         answer = escape_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
         if r.answer_note:
             answer += f" \\textit{{{escape_tex(r.answer_note)}}}"
+        feedback = f"{escape_tex(t['feedback'])}: {escape_tex(r.feedback)}\\par\n" if r.feedback != r.verdict_text else ""
         return (f"\\item \\textbf{{{self.render(r.quantity)}}} --- {escape_tex(r.verdict_text)}, "
                 f"{escape_tex(r.score)}\\par\n"
                 f"{escape_tex(t['answer'])}: {answer}\\par\n"
-                f"{escape_tex(t['feedback'])}: {escape_tex(r.feedback)}\\par\n"
+                + feedback +
                 f"{escape_tex(t['expected'])}: {_expected_tex(r.expected)}\n")
 
     def _render_Document(self, d: Document) -> str:
