@@ -246,3 +246,18 @@ def test_a_huge_answer_is_shown_cut_short_with_its_length(tmp_path):
     assert written == answer[:MAX_SHOWN]
     assert "bài làm dài 1000000 ký tự" in page.text_content()
     assert paths["SV"].stat().st_size < 40_000
+
+
+def test_a_row_of_a_broken_problem_file_says_so(tmp_path):
+    import shutil
+    from solver.grading.batch import ProblemSet
+    folder = tmp_path / "problems"
+    folder.mkdir()
+    shutil.copy(Path(__file__).resolve().parents[1] / "problems" / f"{VECTORS}.toml", folder)
+    (folder / "broken.toml").write_text('id = "broken"\ntopic = "lambert"\n[given\n', encoding="utf-8")
+    rows, ps, grader = graded("vi", [("SV", "broken", "I", "2"), ("SV", VECTORS, "len_a", "3")], ProblemSet(folder))
+    paths = write_sheets(rows, ps, "vi", tmp_path / "report", grader=grader)
+    sections = _sections(_page(paths["SV"]))
+    (head, body), (head2, _) = sections.items()
+    assert head == "broken (tệp bài toán bị lỗi) — 0/1" and body["rows"][0][2] == "lỗi"
+    assert "bị lỗi" in body["rows"][0][5] and head2.endswith("— 1/1")

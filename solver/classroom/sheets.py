@@ -38,12 +38,12 @@ WORDS = {
            "total": "Tổng điểm", "quantity": "Đại lượng", "answer": "Bài làm", "verdict": "Kết quả",
            "score": "Điểm", "feedback": "Nhận xét", "expected": "Đáp án", "blank": "(để trống)",
            "no_id": "(không có mã)", "steps": "Các bước của lời giải cho các câu chưa đúng",
-           "unknown": "(không có trong bộ đề)", "cut": "… (đã cắt bớt; bài làm dài {0} ký tự)"},
+           "unknown": "(không có trong bộ đề)", "broken": "(tệp bài toán bị lỗi)", "cut": "… (đã cắt bớt; bài làm dài {0} ký tự)"},
     "en": {"sheet": "Feedback sheet", "student": "Student", "name": "Name",
            "total": "Total", "quantity": "Quantity", "answer": "Your answer", "verdict": "Verdict",
            "score": "Score", "feedback": "Feedback", "expected": "Expected answer", "blank": "(blank)",
            "no_id": "(no id)", "steps": "The steps of the worked solution for the parts not fully right",
-           "unknown": "(not in the problem set)", "cut": "… (cut short; the answer is {0} characters long)"},
+           "unknown": "(not in the problem set)", "broken": "(its problem file is broken)", "cut": "… (cut short; the answer is {0} characters long)"},
 }
 
 # Topics whose solution page condenses repeated work (a depth buffer shows each surface's first
@@ -78,6 +78,7 @@ class SheetMaker:
         self.words = WORDS[lang]
         self.labels = {**LABELS[lang], **self.words}
         self._found: dict[str, Problem | None] = {}
+        self._missing: dict[str, str] = {}        # why a row's problem has no solution: unknown or broken
         self._solutions: dict[str, object] = {}
         self._names: dict[tuple, object] = {}
         self._steps: dict[tuple, tuple] = {}
@@ -106,7 +107,7 @@ class SheetMaker:
         solution = self._solution(pname, problem)
         score = sum(r.result.score for r in rows)
         top = sum(r.result.max_score for r in rows)
-        title = problem.title[self.lang] if problem is not None else f"{pname} {self.words['unknown']}"
+        title = problem.title[self.lang] if problem is not None else f"{pname} {self.words[self._missing[pname]]}"
         parts = PartResults(tuple(self._part_result(pname, problem, solution, r) for r in rows))
         blocks: tuple = (parts,)
         to_explain = frozenset(r.part for r in rows if r.result.score < r.result.max_score
@@ -118,7 +119,7 @@ class SheetMaker:
 
     def _part_result(self, pname: str, problem, solution, row: GradedRow) -> PartResult:
         r: GradeResult = row.result
-        answer, cut = self._answer_shown(row.answer)
+        answer, cut = self._answer_shown(row.answer or "")
         return PartResult(
             quantity=self._quantity(pname, problem, solution, row.part), answer=answer, answer_note=cut,
             verdict=r.verdict, verdict_text=verdict_word(r.verdict, self.lang),
@@ -136,6 +137,8 @@ class SheetMaker:
         if pname not in self._found:
             found = self.problems.get(pname)
             self._found[pname] = found if isinstance(found, Problem) else None
+            if not isinstance(found, Problem):
+                self._missing[pname] = "unknown" if found is None else "broken"
         return self._found[pname]
 
     def _solution(self, pname: str, problem: Problem | None):
