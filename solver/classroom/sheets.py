@@ -22,6 +22,7 @@ import hashlib
 from pathlib import Path
 from typing import Iterable, Mapping
 
+from ..derivation import Undefined
 from ..grading.batch import ProblemSet
 from ..grading.grade import Grader, GradeResult
 from ..grading.words import verdict_word
@@ -169,15 +170,27 @@ class SheetMaker:
         if key not in self._steps:
             needed: set = set()
             for part in parts:
-                needed |= self.grader.depends_on(problem, part)
+                needed |= self._depends_on(problem, part)
             kept = tuple(s for s in solution.steps if s.name in needed)
-            if problem.topic in _CONDENSED:
-                subset = dataclasses.replace(solution, steps=kept)
-                blocks = tuple(b for section in layout.sections(subset, self.lang) for b in section.blocks)
-            else:
+            blocks = self._condensed(solution, kept) if problem.topic in _CONDENSED else None
+            if blocks is None:
                 blocks = tuple(b for s in kept if _printed(s) for b in self._blocks_of(pname, s))
             self._steps[key] = blocks
         return self._steps[key]
+
+    def _depends_on(self, problem: Problem, part: str) -> frozenset:
+        try:
+            return self.grader.depends_on(problem, part)
+        except Exception:  # noqa: BLE001 - a sheet still shows the part's own step
+            return frozenset({part})
+
+    def _condensed(self, solution, kept: tuple) -> tuple | None:
+        """The topic's own layout of these steps, or None if it cannot lay out this subset."""
+        try:
+            subset = dataclasses.replace(solution, steps=kept)
+            return tuple(b for section in layout.sections(subset, self.lang) for b in section.blocks)
+        except Exception:  # noqa: BLE001 - then the steps one by one, as for the other topics
+            return None
 
     def _blocks_of(self, pname: str, step) -> tuple:
         key = (pname, step.name)
@@ -189,8 +202,7 @@ class SheetMaker:
 def _printed(step) -> bool:
     """A step a worked solution prints: not a hidden decision, and not one undefined only because
     an input is (the root cause is shown where it arises)."""
-    value = step.value
-    inherited = getattr(value, "code", None) == "depends_on_undefined"
+    inherited = isinstance(step.value, Undefined) and step.value.code == "depends_on_undefined"
     return not step.internal and not inherited
 
 
