@@ -261,3 +261,15 @@ def test_a_row_of_a_broken_problem_file_says_so(tmp_path):
     (head, body), (head2, _) = sections.items()
     assert head == "broken (tệp bài toán bị lỗi) — 0/1" and body["rows"][0][2] == "lỗi"
     assert "bị lỗi" in body["rows"][0][5] and head2.endswith("— 1/1")
+
+
+def test_an_expected_table_keeps_its_lines_and_columns():
+    """A depth buffer written as rows (as the grader writes it) keeps its leading spaces: in HTML
+    as preformatted text, in LaTeX each row a box of fixed-width spaces (TeX drops glue after a
+    line break)."""
+    from solver.classroom.sheet_render import _expected_html, _expected_tex
+    grid = "y \\ x  0  1\n    0  5  max\n    1  2  nền"
+    assert _expected_html(grid) == '<span class="grid">y \\ x  0  1\n    0  5  max\n    1  2  nền</span>'
+    tex = _expected_tex(grid)
+    assert "\\mbox{~~~~0~~5~~max}" in tex and "\\mbox{~~~~1~~2~~nền}" in tex
+    assert _expected_tex("(6; 2; −5)") == "(6; 2; −5)" and _expected_html("") == "—"

@@ -151,7 +151,8 @@ def _expected_html(text: str) -> str:
 
 def _expected_tex(text: str) -> str:
     if "\n" in text:
-        rows = (escape_tex(line).replace(" ", "~") for line in text.splitlines())
+        # each row in a box: TeX drops the glue after a line break, which would eat a row's leading spaces
+        rows = ("\\mbox{" + escape_tex(line).replace(" ", "~") + "}" for line in text.splitlines())
         return "\\par{\\ttfamily\\small " + "\\\\\n".join(rows) + "}\\par"
     return escape_tex(text or "—")
 
