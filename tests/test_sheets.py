@@ -273,3 +273,19 @@ def test_an_expected_table_keeps_its_lines_and_columns():
     tex = _expected_tex(grid)
     assert "\\mbox{~~~~0~~5~~max}" in tex and "\\mbox{~~~~1~~2~~nền}" in tex
     assert _expected_tex("(6; 2; −5)") == "(6; 2; −5)" and _expected_html("") == "—"
+
+
+def test_the_layout_memo_stays_bounded_and_right(vi_class):
+    """A class of distinct answers: the memo is emptied when full, and a sheet laid out after
+    that is the same page."""
+    from solver.classroom.sheet_render import SheetHtml
+    from solver.classroom.sheets import SheetMaker
+    rows, ps, grader = vi_class
+    maker, html = SheetMaker(ps, "vi", grader), SheetHtml()
+    html.MEMO_CHARS = 5_000
+    own = [r for r in rows if r.student == "SV01"]
+    first = html.page(maker.sheet("SV01", own))
+    for k in range(30):
+        html.page(maker.sheet(f"X{k}", [GradedRow(f"X{k}", VECTORS, "len_a", str(k), own[0].result)]))
+        assert html._memo_chars <= 5_000 + 4_000
+    assert html.page(maker.sheet("SV01", own)) == first

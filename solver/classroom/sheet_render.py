@@ -31,15 +31,20 @@ def _esc(text: str) -> str:
 class _Memo:
     """Lays out each shared node once: a class repeats the same steps on many sheets."""
 
+    MEMO_CHARS = 20_000_000         # the laid-out text kept (about 40 MB): a huge, varied class stays bounded
+
     def render(self, node) -> str:
         if isinstance(node, _SHARED):
             memo = self.__dict__.setdefault("_memo", {})
             key = (self.labels["sheet"], node)      # the words around a node are the sheet's language's
             text = memo.get(key)
             if text is None:
-                if len(memo) > 200_000:     # a huge, varied class: keep memory bounded
+                text = super().render(node)
+                self._memo_chars = getattr(self, "_memo_chars", 0) + len(text)
+                if self._memo_chars > self.MEMO_CHARS:
                     memo.clear()
-                text = memo[key] = super().render(node)
+                    self._memo_chars = len(text)
+                memo[key] = text
             return text
         return super().render(node)
 
