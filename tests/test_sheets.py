@@ -13,7 +13,7 @@ from solver.classroom.files import sheet_name
 from solver.classroom.model import GradedRow
 from solver.classroom.sheets import sheet, write_sheets
 from solver.grading.grade import GradeResult
-from solver.report.document import Document, PartResults, Section
+from solver.report.document import Document, PartResults, Section, WorkedSteps
 
 from sheets_class import HOSTILE, LAMBERT, LAMBERT_GIVEN, VECTORS, graded, problems
 
@@ -102,6 +102,8 @@ def test_a_wrong_part_brings_the_steps_that_compute_it_and_only_those(vi_sheets)
     # I needs every step: N (right) still appears, as I depends on it, and each step once
     assert lambert[0] == "Véc tơ cạnh AB" and lambert[-1] == "Cường độ sáng" and len(lambert) == len(set(lambert))
     assert "Véc tơ pháp tuyến của mặt ABC (tích có hướng AB × AC)" in lambert
+    page = _page(paths["SV01"])
+    assert [ol.get("start") for ol in page.xpath("//article/section/section/ol")] == ["1", "1"]   # per problem
 
 
 def test_error_carried_forward_and_the_decimal_comma(vi_sheets):
@@ -154,7 +156,8 @@ def test_a_sheet_is_a_document_of_the_report_model(vi_class):
     rows, ps, grader = vi_class
     doc = sheet("SV01", [r for r in rows if r.student == "SV01"], ps, "vi", grader=grader)
     assert isinstance(doc, Document) and doc.lang == "vi"
-    assert [type(b) for b in doc.sections[0].blocks] == [PartResults, Section]
+    assert [type(b) for b in doc.sections[0].blocks] == [PartResults, WorkedSteps]
+    assert isinstance(doc.sections[0], Section) and isinstance(doc.sections[0].blocks[1], Section)
     lambert = doc.sections[1].blocks[0].rows
     assert [r.quantity.text for r in lambert] == ["N", "L của nguồn sáng 1", "phần khuếch tán của nguồn sáng 1", "I"]
 
@@ -197,7 +200,7 @@ def test_shared_steps_are_built_once_for_many_students(vi_class, tmp_path):
     wrong = next(r for r in rows if r.student == "SV01" and r.part == "cross")
     a = maker.sheet("A", [wrong])
     b = maker.sheet("B", [GradedRow("B", wrong.problem, wrong.part, "(0; 0; 0)", wrong.result)])
-    assert a.sections[0].blocks[1].blocks is b.sections[0].blocks[1].blocks
+    assert a.sections[0].blocks[1] is b.sections[0].blocks[1]
 
 
 def test_every_bundled_problem_answered_wrong_gives_a_vietnamese_sheet(tmp_path):

@@ -14,14 +14,18 @@ from functools import lru_cache
 import jinja2
 from markupsafe import Markup
 
-from ..report.document import Document, PartResult, PartResults, StepBlock, Table, Verbatim
+from ..report.document import Document, PartResult, PartResults, StepBlock, Table, Verbatim, WorkedSteps
 from ..report.mathtext import clean, escape_tex
 from ..report.render_html import HtmlRenderer
 from ..report.render_latex import LatexRenderer
 
-# The nodes worth laying out once: steps (their MathML or LaTeX), and a graded row, which a class
-# repeats (the same variant, part and answer give the same result, feedback and expected answer).
-_SHARED = (StepBlock, Table, PartResult)
+# Laid out once per class: a graded row (the same variant, part and answer give the same result,
+# feedback and expected answer), found by equality as each sheet builds its own; and each block
+# of worked steps, the very object every sheet needing it shares (SheetMaker builds it once),
+# found by identity (hashing a few dozen step blocks per sheet costs more than the lookup saves).
+# A problem's whole set of steps is not kept: which parts a student got wrong varies too much.
+_BY_VALUE = (PartResult,)
+_BY_IDENTITY = (StepBlock, Table)
 
 
 def _esc(text: str) -> str:
@@ -29,27 +33,46 @@ def _esc(text: str) -> str:
 
 
 class _Memo:
-    """Lays out each shared node once: a class repeats the same steps on many sheets."""
+    """Lays out each shared node once: a class repeats the same rows and steps on many sheets."""
 
     MEMO_CHARS = 20_000_000         # the laid-out text kept (about 40 MB): a huge, varied class stays bounded
 
     def render(self, node) -> str:
-        if isinstance(node, _SHARED):
-            memo = self.__dict__.setdefault("_memo", {})
-            key = (self.labels["sheet"], node)      # the words around a node are the sheet's language's
-            text = memo.get(key)
-            if text is None:
-                text = super().render(node)
-                self._memo_chars = getattr(self, "_memo_chars", 0) + len(text)
-                if self._memo_chars > self.MEMO_CHARS:
-                    memo.clear()
-                    self._memo_chars = len(text)
-                memo[key] = text
-            return text
+        if isinstance(node, _BY_IDENTITY):
+            key = (self.labels["sheet"], id(node))
+            hit = self._memo().get(key)
+            if hit is not None and hit[0] is node:        # the entry keeps its node alive: ids are not reused
+                return hit[1]
+            return self._remember(key, (node, super().render(node)))[1]
+        if isinstance(node, _BY_VALUE):
+            key = (self.labels["sheet"], node)            # the words around a node are the sheet's language's
+            text = self._memo().get(key)
+            return text if text is not None else self._remember(key, super().render(node))
         return super().render(node)
 
+    def _memo(self) -> dict:
+        return self.__dict__.setdefault("_memo_entries", {})
 
-class SheetHtml(_Memo, HtmlRenderer):
+    def _remember(self, key, entry):
+        text = entry[1] if isinstance(entry, tuple) else entry
+        memo = self._memo()
+        self._memo_chars = getattr(self, "_memo_chars", 0) + len(text)
+        if self._memo_chars > self.MEMO_CHARS:
+            memo.clear()
+            self._memo_chars = len(text)
+        memo[key] = entry
+        return entry
+
+
+class _Numbered:
+    """A sheet numbers each problem's steps from 1 (a student reads them problem by problem)."""
+
+    def _render_WorkedSteps(self, w: WorkedSteps) -> str:
+        self._n = 0                         # each problem's steps are numbered from 1
+        return self._render_Section(w)
+
+
+class SheetHtml(_Memo, _Numbered, HtmlRenderer):
     def _render_Verbatim(self, v: Verbatim) -> str:
         return f'<span class="written">{_esc(v.text)}</span>'
 
@@ -86,7 +109,7 @@ class SheetHtml(_Memo, HtmlRenderer):
         return _env().get_template("sheet.html.j2").render(lang=d.lang, title=clean(title), body=Markup(self.render(d)))
 
 
-class SheetLatex(_Memo, LatexRenderer):
+class SheetLatex(_Memo, _Numbered, LatexRenderer):
     def _render_Verbatim(self, v: Verbatim) -> str:
         return escape_tex(v.text)
 

@@ -29,7 +29,7 @@ from ..grading.words import verdict_word
 from ..problem import Problem
 from ..report import layout
 from ..report.blocks import LABELS, step_block
-from ..report.document import Document, Para, PartResult, PartResults, Section, Text, Verbatim
+from ..report.document import Document, Para, PartResult, PartResults, Section, Text, Verbatim, WorkedSteps
 from ..report.publish import write_atomic
 from .files import sheet_name
 from .model import GradedRow
@@ -113,9 +113,9 @@ class SheetMaker:
         blocks: tuple = (parts,)
         to_explain = frozenset(r.part for r in rows if r.result.score < r.result.max_score
                                and solution is not None and r.part in solution.answers)
-        steps = self._relevant_steps(pname, problem, solution, to_explain) if to_explain else ()
-        if steps:
-            blocks += (Section(self.words["steps"], steps),)
+        steps = self._relevant_steps(pname, problem, solution, to_explain) if to_explain else None
+        if steps is not None and steps.blocks:
+            blocks += (steps,)
         return Section(f"{title} — {score_text(score, top, self.lang)}", blocks)
 
     def _part_result(self, pname: str, problem, solution, row: GradedRow) -> PartResult:
@@ -163,9 +163,9 @@ class SheetMaker:
                 self._names[key] = Verbatim(part)
         return self._names[key]
 
-    def _relevant_steps(self, pname: str, problem: Problem, solution, parts: frozenset) -> tuple:
-        """The blocks of the steps that compute ``parts`` and the steps they depend on, in the
-        solution's order, each once."""
+    def _relevant_steps(self, pname: str, problem: Problem, solution, parts: frozenset) -> WorkedSteps:
+        """The steps that compute ``parts`` and the steps they depend on, in the solution's
+        order, each once: one object per variant and set of parts, shared by the sheets."""
         key = (pname, parts)
         if key not in self._steps:
             needed: set = set()
@@ -175,7 +175,7 @@ class SheetMaker:
             blocks = self._condensed(solution, kept) if problem.topic in _CONDENSED else None
             if blocks is None:
                 blocks = tuple(b for s in kept if _printed(s) for b in self._blocks_of(pname, s))
-            self._steps[key] = blocks
+            self._steps[key] = WorkedSteps(self.words["steps"], blocks)
         return self._steps[key]
 
     def _depends_on(self, problem: Problem, part: str) -> frozenset:

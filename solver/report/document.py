@@ -128,3 +128,9 @@ class PartResult:
 class PartResults:
     """A problem's graded answers, one :class:`PartResult` per row, in the class file's order."""
     rows: tuple
+
+
+@dataclass(frozen=True)
+class WorkedSteps(Section):
+    """The steps of a worked solution shown on a sheet under a problem's answers (numbered from 1
+    under each problem), the same object on every sheet that needs them."""
