@@ -77,8 +77,8 @@ class SheetHtml(_Memo, _Numbered, HtmlRenderer):
         return f'<span class="written">{_esc(v.text)}</span>'
 
     def _render_PartResults(self, p: PartResults) -> str:
-        t = self.labels
-        head = "".join(f"<th>{_esc(t[k])}</th>" for k in ("quantity", "answer", "verdict", "score", "expected"))
+        head = _table_head(self.labels["quantity"], self.labels["answer"], self.labels["verdict"],
+                           self.labels["score"], self.labels["expected"])
         body = "".join(self.render(r) for r in p.rows)
         return f'<table class="parts"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
 
@@ -168,6 +168,11 @@ def split_pages(pdf: bytes, count: int) -> list[bytes]:
         writer.write(buffer)
         out.append(buffer.getvalue())
     return out
+
+
+@lru_cache(maxsize=8)
+def _table_head(*labels: str) -> str:
+    return "".join(f"<th>{_esc(label)}</th>" for label in labels)
 
 
 def _expected_html(text: str) -> str:

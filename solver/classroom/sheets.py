@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+from functools import lru_cache
 from pathlib import Path
 from typing import Iterable, Mapping
 
@@ -66,6 +67,7 @@ def number_text(x: float, lang: str) -> str:
     return text.replace(".", ",") if lang == "vi" else text
 
 
+@lru_cache(maxsize=4096)        # a class has few distinct scores, and every row shows one
 def score_text(score: float, max_score: float, lang: str) -> str:
     return f"{number_text(score, lang)}/{number_text(max_score, lang)}"
 
