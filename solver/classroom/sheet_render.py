@@ -1,0 +1,205 @@
+"""A feedback sheet's layout: one self-contained HTML page, or LaTeX for one lualatex run.
+
+The renderers are the solution book's (MathML and LaTeX for the steps, the same escaping),
+with the sheet's own nodes added (:class:`PartResults`, :class:`Verbatim`) and the page of a
+sheet in place of a solution's article. A step block shared by many sheets (the same variant,
+the same wrong part) is laid out once per renderer and reused.
+"""
+
+from __future__ import annotations
+
+import html
+from functools import lru_cache
+
+import jinja2
+from markupsafe import Markup
+
+from ..report.document import Document, PartResult, PartResults, StepBlock, Table, Verbatim, WorkedSteps
+from ..report.mathtext import clean, escape_tex
+from ..report.render_html import HtmlRenderer
+from ..report.render_latex import LatexRenderer
+
+# Laid out once per class: a graded row (the same variant, part and answer give the same result,
+# feedback and expected answer), found by equality as each sheet builds its own; and each block
+# of worked steps, the very object every sheet needing it shares (SheetMaker builds it once),
+# found by identity (hashing a few dozen step blocks per sheet costs more than the lookup saves).
+# A problem's whole set of steps is not kept: which parts a student got wrong varies too much.
+_BY_VALUE = (PartResult,)
+_BY_IDENTITY = (StepBlock, Table)
+
+
+def _esc(text: str) -> str:
+    return html.escape(clean(text))
+
+
+class _Memo:
+    """Lays out each shared node once: a class repeats the same rows and steps on many sheets."""
+
+    MEMO_CHARS = 20_000_000         # the laid-out text kept (about 40 MB): a huge, varied class stays bounded
+
+    def render(self, node) -> str:
+        if isinstance(node, _BY_IDENTITY):
+            key = (self.labels["sheet"], id(node))
+            hit = self._memo().get(key)
+            if hit is not None and hit[0] is node:        # the entry keeps its node alive: ids are not reused
+                return hit[1]
+            return self._remember(key, (node, super().render(node)))[1]
+        if isinstance(node, _BY_VALUE):
+            key = (self.labels["sheet"], node)            # the words around a node are the sheet's language's
+            text = self._memo().get(key)
+            return text if text is not None else self._remember(key, super().render(node))
+        return super().render(node)
+
+    def _memo(self) -> dict:
+        return self.__dict__.setdefault("_memo_entries", {})
+
+    def _remember(self, key, entry):
+        text = entry[1] if isinstance(entry, tuple) else entry
+        memo = self._memo()
+        self._memo_chars = getattr(self, "_memo_chars", 0) + len(text)
+        if self._memo_chars > self.MEMO_CHARS:
+            memo.clear()
+            self._memo_chars = len(text)
+        memo[key] = entry
+        return entry
+
+
+class _Numbered:
+    """A sheet numbers each problem's steps from 1 (a student reads them problem by problem)."""
+
+    def _render_WorkedSteps(self, w: WorkedSteps) -> str:
+        self._n = 0                         # each problem's steps are numbered from 1
+        return self._render_Section(w)
+
+
+class SheetHtml(_Memo, _Numbered, HtmlRenderer):
+    def _render_Verbatim(self, v: Verbatim) -> str:
+        return f'<span class="written">{_esc(v.text)}</span>'
+
+    def _render_PartResults(self, p: PartResults) -> str:
+        head = _table_head(self.labels["quantity"], self.labels["answer"], self.labels["verdict"],
+                           self.labels["score"], self.labels["expected"])
+        body = "".join(self.render(r) for r in p.rows)
+        return f'<table class="parts"><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+
+    def _render_PartResult(self, r: PartResult) -> str:
+        t = self.labels
+        answer = (f'<span class="written">{_esc(r.answer)}</span>' if r.answer.strip()
+                  else f'<span class="blank">{_esc(t["blank"])}</span>')
+        if r.answer_note:
+            answer += f' <span class="blank">{_esc(r.answer_note)}</span>'
+        return (f'<tr class="{_esc(r.verdict)}"><td>{self.render(r.quantity)}</td><td>{answer}</td>'
+                f'<td class="verdict">{_esc(r.verdict_text)}</td><td>{_esc(r.score)}</td>'
+                f"<td>{_expected_html(r.expected)}</td></tr>"
+                + (f'<tr class="feedback"><td colspan="5">{_esc(t["feedback"])}: {_esc(r.feedback)}</td></tr>'
+                   if r.feedback != r.verdict_text else ""))      # a bare "đúng" says nothing the verdict does not
+
+    def _render_Document(self, d: Document) -> str:
+        self.labels, self._n = d.labels, 0
+        out = ['<article class="sheet">', f"<h1>{_esc(d.title)}</h1>", '<div class="student">']
+        out += [self.render(b) for b in d.statement]
+        out += ["</div>", '<div class="total">'] + [self.render(b) for b in d.answers] + ["</div>"]
+        out += [self.render(s) for s in d.sections]
+        out.append("</article>")
+        return "".join(out)
+
+    def page(self, d: Document) -> str:
+        """The sheet as one HTML file."""
+        title = f"{d.title} — {d.id}" if d.id else d.title     # the tab says whose sheet it is (escaped by jinja2)
+        return _env().get_template("sheet.html.j2").render(lang=d.lang, title=clean(title), body=Markup(self.render(d)))
+
+
+class SheetLatex(_Memo, _Numbered, LatexRenderer):
+    def _render_Verbatim(self, v: Verbatim) -> str:
+        return escape_tex(v.text)
+
+    def _render_PartResults(self, p: PartResults) -> str:
+        return "\\begin{itemize}\n" + "".join(self.render(r) for r in p.rows) + "\\end{itemize}\n"
+
+    def _render_PartResult(self, r: PartResult) -> str:
+        t = self.labels
+        answer = escape_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
+        if r.answer_note:
+            answer += f" \\textit{{{escape_tex(r.answer_note)}}}"
+        feedback = f"{escape_tex(t['feedback'])}: {escape_tex(r.feedback)}\\par\n" if r.feedback != r.verdict_text else ""
+        return (f"\\item \\textbf{{{self.render(r.quantity)}}} --- {escape_tex(r.verdict_text)}, "
+                f"{escape_tex(r.score)}\\par\n"
+                f"{escape_tex(t['answer'])}: {answer}\\par\n"
+                + feedback +
+                f"{escape_tex(t['expected'])}: {_expected_tex(r.expected)}\n")
+
+    def _render_Document(self, d: Document) -> str:
+        self.labels, self._n, self._doc_id, self._fig_index = d.labels, 0, "sheet", 1
+        out = [f"\\section*{{{escape_tex(d.title)}}}\n"]
+        out += [self.render(b) for b in d.statement]
+        out += [f"\\textbf{{{self.render(b).strip()}}}\n\n" for b in d.answers]
+        out += [self.render(s) for s in d.sections]
+        return "".join(out)
+
+    def page(self, d: Document) -> str:
+        """The sheet as a LaTeX file for lualatex (no contents: one run is enough)."""
+        return self.pages([d])
+
+    def pages(self, docs) -> str:
+        """Several sheets (of one language) in one LaTeX file: one TeX run typesets them all,
+        and :func:`split_pages` cuts the PDF back into one file per sheet."""
+        body = "".join(f"\\cgsheet\n{self.render(d)}" for d in docs)
+        lang = docs[0].lang if docs else "en"
+        return _tex_env().get_template("sheet.tex.j2").render(
+            babel="vietnamese" if lang == "vi" else "english", body=body)
+
+
+def split_pages(pdf: bytes, count: int) -> list[bytes]:
+    """The PDF of :meth:`SheetLatex.pages` as ``count`` PDFs, one per sheet, by the start pages
+    TeX recorded in its info entry /CgsolveSheets."""
+    import io
+
+    from pypdf import PdfReader, PdfWriter
+    reader = PdfReader(io.BytesIO(pdf))
+    starts = [int(n) for n in str((reader.metadata or {}).get("/CgsolveSheets", "")).split()]
+    if len(starts) != count or starts != sorted(set(starts)) or (starts and starts[-1] > len(reader.pages)):
+        raise ValueError(f"the sheets' PDF does not say where its {count} sheets start")
+    out = []
+    for first, end in zip(starts, starts[1:] + [len(reader.pages) + 1]):
+        writer = PdfWriter()
+        for i in range(first - 1, end - 1):
+            writer.add_page(reader.pages[i])
+        buffer = io.BytesIO()
+        writer.write(buffer)
+        out.append(buffer.getvalue())
+    return out
+
+
+@lru_cache(maxsize=8)
+def _table_head(*labels: str) -> str:
+    return "".join(f"<th>{_esc(label)}</th>" for label in labels)
+
+
+def _expected_html(text: str) -> str:
+    """The expected answer; a table (a depth buffer written as rows) keeps its lines and columns."""
+    if "\n" in text:
+        return f'<span class="grid">{_esc(text)}</span>'
+    return _esc(text or "—")
+
+
+def _expected_tex(text: str) -> str:
+    if "\n" in text:
+        # each row in a box: TeX drops the glue after a line break, which would eat a row's leading spaces
+        rows = ("\\mbox{" + escape_tex(line).replace(" ", "~") + "}" for line in text.splitlines())
+        return "\\par{\\ttfamily\\small " + "\\\\\n".join(rows) + "}\\par"
+    return escape_tex(text or "—")
+
+
+@lru_cache(maxsize=1)
+def _env() -> jinja2.Environment:
+    return jinja2.Environment(loader=jinja2.PackageLoader("solver.report", "templates"),
+                              autoescape=True, keep_trailing_newline=True)
+
+
+@lru_cache(maxsize=1)
+def _tex_env() -> jinja2.Environment:
+    return jinja2.Environment(loader=jinja2.PackageLoader("solver.report", "templates"),
+                              autoescape=False, keep_trailing_newline=True,
+                              block_start_string="<%", block_end_string="%>",
+                              variable_start_string="<<", variable_end_string=">>",
+                              comment_start_string="<#", comment_end_string="#>")
