@@ -161,7 +161,7 @@ def cmd_grade(args) -> int:
     for w in summary.warnings:
         print(w, file=sys.stderr)
     print(summary.text())
-    if rows is not None and (bad := _write_class_report(args, rows, summary.problems)) is not None:
+    if rows is not None and (bad := _write_class_report(args, rows, summary)) is not None:
         return bad
     if summary.errors:
         print(f"error: {summary.errors} row(s) could not be graded (verdict error; the feedback says why)",
@@ -191,13 +191,15 @@ def _report_needs(args) -> int | None:
     return None
 
 
-def _write_class_report(args, rows, problems) -> int | None:
-    """The class report into --report DIR (its files printed to stderr); an exit status on failure."""
+def _write_class_report(args, rows, summary) -> int | None:
+    """The class report and the students' sheets into --report DIR (its files printed to
+    stderr); an exit status on failure."""
     from .classroom.report import write_report
     from .report.render_latex import TexFailed
 
     try:
-        written = write_report(rows, problems, args.lang, Path(args.report), pdf=args.report_format == "pdf")
+        written = write_report(rows, summary.problems, args.lang, Path(args.report), pdf=args.report_format == "pdf",
+                               grader=summary.grader, names=summary.names)
     except TexFailed as err:
         print(f"error: {args.report}: {err}", file=sys.stderr)
         return 1

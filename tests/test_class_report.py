@@ -174,6 +174,10 @@ def test_students_link_to_their_sheets_inside_the_folder(graded):
     for student, href in links.items():
         assert href == f"students/{sheet_name(student)}.html"
         assert ".." not in href and "/" not in href[len("students/"):]
+        sheet = lxml_html.fromstring((graded / "report-en" / href).read_text(encoding="utf-8"))
+        assert student in sheet.text_content()          # the link leads to that student's own sheet
+    written = sorted(p.name for p in (graded / "report-en" / "students").iterdir())
+    assert written == sorted(f"{sheet_name(s)}.html" for s in STUDENTS)
 
 
 def test_vietnamese_report_has_decimal_commas_and_no_english(graded):
@@ -196,9 +200,9 @@ def test_the_report_is_the_same_bytes_twice_and_writes_only_where_asked(tmp_path
     for k in (1, 2):
         assert main(["grade", str(src), "--problems", PROBLEMS, "-o", str(tmp_path / f"g{k}.csv"),
                      "--report", str(tmp_path / f"r{k}")]) == 0
-    for name in ("index.html", "stats.csv", "gradebook.csv"):
+    for name in ("index.html", "stats.csv", "gradebook.csv", f"students/{sheet_name('S1')}.html"):
         assert (tmp_path / "r1" / name).read_bytes() == (tmp_path / "r2" / name).read_bytes()
-    assert sorted(p.name for p in (tmp_path / "r1").iterdir()) == ["gradebook.csv", "index.html", "stats.csv"]
+    assert sorted(p.name for p in (tmp_path / "r1").iterdir()) == ["gradebook.csv", "index.html", "stats.csv", "students"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["answers.csv", "g1.csv", "g2.csv", "r1", "r2"]
 
 
@@ -317,3 +321,13 @@ def test_any_class_gives_a_report_with_its_text_escaped(problem_set, rows, lang)
     assert len(book) == 1 + len({s for s, *_ in rows})                 # every student, once
     assert len(list(csv.reader(io.StringIO(stats_csv(f).decode("utf-8-sig"), newline="")))) == 1 + len(f.items)
     assert all(len(cell) <= 120 for item, _ in f.items for cell in item.wrong)
+
+
+def test_a_name_column_puts_the_names_on_the_sheets(tmp_path):
+    src = tmp_path / "answers.csv"
+    src.write_text("student,name,problem,part,answer\nSV1,Nguyễn Văn Đức,lambert-abc,I,2.1036\n"
+                   "SV1,,lambert-abc,cos.1,0.9\n", encoding="utf-8")
+    assert main(["grade", str(src), "--problems", PROBLEMS, "-o", str(tmp_path / "g.csv"),
+                 "--report", str(tmp_path / "r")]) == 0
+    sheet = (tmp_path / "r" / "students" / "SV1.html").read_text(encoding="utf-8")
+    assert "Nguyễn Văn Đức" in sheet

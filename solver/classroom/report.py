@@ -351,10 +351,11 @@ def _t(text: str) -> tuple:
     return (Text(text),)
 
 
-def build(t: ClassTally, f: ClassFigures, lang: str, pdf: bool = True) -> ClassReport:
-    """The report as a document; ``pdf``: its chart drawn for LaTeX too."""
+def build(t: ClassTally, f: ClassFigures, lang: str, pdf: bool = True, sheets: dict | None = None) -> ClassReport:
+    """The report as a document; ``pdf``: its chart drawn for LaTeX too; ``sheets``: student →
+    the sheet's path relative to the report (default ``students/<sheet_name>.html``)."""
     sections = [_overview(f, lang, pdf), _parts(f, lang), _flagged(f, lang), _what_went_wrong(f, lang),
-                _students(f, lang)]
+                _students(f, lang, sheets or {})]
     if t.not_counted:
         sections.append(_not_counted(t, lang))
     return ClassReport(lang, _w("title", lang), tuple(sections), _w("contents", lang))
@@ -453,12 +454,12 @@ def _most_common(counter: Counter) -> list:
     return sorted(counter.items(), key=lambda kv: (-kv[1], kv[0]))
 
 
-def _students(f: ClassFigures, lang: str) -> Section:
+def _students(f: ClassFigures, lang: str, sheets: dict) -> Section:
     head = (_t(_w("student", lang)),
             *(_t(f"{e} ({points(f.exercise_max[e], lang)})") for e in f.exercises),
             _t(f"{_w('total', lang)} ({points(sum(f.exercise_max.values()), lang)})"))
     totals = f.matrix.totals()
-    rows = tuple(((Link(cut(s), f"students/{sheet_name(s)}.html"),),
+    rows = tuple(((Link(cut(s), sheets.get(s) or f"students/{sheet_name(s)}.html"),),
                   *(_t(points(f.exercise_totals[s][e], lang)) for e in f.exercises),
                   _t(points(float(totals[i]), lang)))
                  for i, s in enumerate(f.matrix.students))
@@ -500,20 +501,34 @@ def gradebook_csv(f: ClassFigures) -> bytes:
 
 # Writing ---------------------------------------------------------------------------------------------
 
-def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, folder, pdf: bool = False) -> list[Path]:
-    """The class report into ``folder`` (see the module docstring); the paths written."""
+def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, folder, pdf: bool = False,
+                 *, grader=None, names: dict | None = None) -> list[Path]:
+    """The class report into ``folder`` (see the module docstring), with every student's
+    feedback sheet in ``folder/students/`` when given the rows (not only their tally); the
+    paths written. ``grader``, the one that graded the class, lends the sheets its solutions;
+    ``names``: student → name, shown on the sheets."""
     from ..report.publish import write_atomic
     from ..report.render_html import HtmlRenderer
-    from ..report.render_latex import LatexRenderer, compile_pdf, lualatex
+    from ..report.render_latex import LatexRenderer, TexFailed, compile_pdf, lualatex
 
     if pdf:
         lualatex()                       # no TeX: said before any work
+    if not isinstance(rows, ClassTally):
+        rows = list(rows)                # read twice: the tally, then the sheets
     t = rows if isinstance(rows, ClassTally) else tally(rows, problems, lang)
     f = figures(t)
-    doc = build(t, f, lang, pdf)
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    written = []
+    sheets, written, sheet_failure = {}, [], None
+    if not isinstance(rows, ClassTally):
+        from .sheets import write_sheets
+        try:
+            paths = write_sheets(rows, problems, lang, folder, pdf, names=names, grader=grader)
+        except TexFailed as err:         # some PDF sheets: every HTML sheet and the rest are written
+            paths, sheet_failure = {}, err
+        sheets = {s: p.relative_to(folder).as_posix() for s, p in paths.items()}
+        written += [folder / "students"] if paths else []
+    doc = build(t, f, lang, pdf, sheets)
     for name, content in (("index.html", HtmlRenderer().render(doc).encode("utf-8", errors="backslashreplace")),
                           ("stats.csv", stats_csv(f)), ("gradebook.csv", gradebook_csv(f))):
         write_atomic(folder / name, content)
@@ -523,4 +538,6 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
         tex = renderer.render(doc)
         write_atomic(folder / "index.pdf", compile_pdf(tex, renderer.files))
         written.append(folder / "index.pdf")
+    if sheet_failure is not None:
+        raise sheet_failure
     return written

@@ -128,6 +128,8 @@ class Summary:
     errors: int = 0          # rows that could not be graded (verdict error)
     warnings: list = field(default_factory=list)
     problems: "ProblemSet | None" = None     # the problems the class was graded against (for its report)
+    grader: "Grader | None" = None            # the grader that graded it (its solutions, for the sheets)
+    names: dict = field(default_factory=dict)  # student → name, from a `name` column if the file has one
 
     def add(self, row: dict, r: GradeResult) -> None:
         """Count one graded row (a dict with student, problem and part)."""
@@ -320,7 +322,8 @@ def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "v
     summary = Summary(warnings=list(cf.warnings), problems=problems)
     if on_row is not None:
         from ..classroom.model import GradedRow     # classroom builds on grading: imported only when asked
-    grader = Grader(lang)
+    grader = summary.grader = Grader(lang)
+    name_at = cf.column("name")
     bar = _progress_bar(cf.count, show_progress)
     try:
         with AtomicOutput(out_csv, dialect) as out:
@@ -328,6 +331,8 @@ def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "v
             for cells, r in _graded_in_order(cf, problems, grader, bar):
                 out.writerow(_out_cells(cf.kept_cells(cells, ADDED), r, dialect))
                 summary.add_cells(cf.cell(cells, "student"), cf.cell(cells, "problem"), cf.cell(cells, "part"), r)
+                if name_at is not None and name_at < len(cells) and cells[name_at].strip():
+                    summary.names.setdefault(cf.cell(cells, "student"), cells[name_at].strip())
                 if on_row is not None:
                     on_row(GradedRow(cf.cell(cells, "student"), cf.cell(cells, "problem"), cf.cell(cells, "part"),
                                      cf.cell(cells, "answer"), r))

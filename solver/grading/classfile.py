@@ -85,6 +85,10 @@ class ClassFile:
         k = self.index[name]
         return cells[k] if k < len(cells) else ""
 
+    def column(self, name: str) -> int | None:
+        """The position of an optional column (``name``), matched as required ones are."""
+        return next((k for k, h in enumerate(self.header) if _norm(h) == name), None)
+
     def group_key(self, cells: list[str]) -> tuple[str, str]:
         return self.cell(cells, "student"), self.cell(cells, "problem")
 
