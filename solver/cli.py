@@ -293,7 +293,8 @@ def cmd_exam(args) -> int:
         print(f"error: {err}", file=sys.stderr)
         return 1
     except SolverError as err:
-        print(f"error: {err}", file=sys.stderr)
+        for line in str(err).splitlines():       # several problems without variants: one line each
+            print(f"error: {line}", file=sys.stderr)
         return EXIT_USAGE
     print(f"{args.output}: {len(students)} papers ({'HTML and PDF' if not args.no_pdf else 'HTML'}) in papers/, "
           f"key.html{'' if args.no_pdf else ' and key.pdf'}, answers.csv ({counts['rows']} rows), "

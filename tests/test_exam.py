@@ -21,6 +21,7 @@ from solver.cli import main
 from solver.errors import ProblemError, SolverError
 from solver.grading import Grader
 from solver.grading.batch import ProblemSet
+from solver.grading.variants import NoVariants
 from solver.grading.misconceptions import MISTAKES
 from solver.problem import load_problem
 from solver.report.document import AnswerBox, Text
@@ -137,11 +138,12 @@ def test_a_seed_without_a_usable_variant_gives_way_to_the_next_derived_seed(monk
 
 def test_a_topic_without_variants_is_one_message_and_no_files(tmp_path, capsys, monkeypatch):
     def none(p, seed):
-        raise SolverError(f"{p.id}: variants are not made for topic {p.topic}")
+        raise NoVariants(f"{p.id}: variants are not made for topic {p.topic}")
     monkeypatch.setattr(E, "make_variant", none)
     code, folder = _exam(tmp_path, _roster(tmp_path, "student\nA\nB\n"))
     lines = capsys.readouterr().err.strip().splitlines()
-    assert code == 2 and lines == ["error: vectors-slides-operations: variants are not made for topic vectors"]
+    assert code == 2 and lines == [f"error: {p.stem}: variants are not made for topic {p.stem.split('-')[0]}"
+                                   for p in PROBLEMS]           # every such problem named, each once
     assert not folder.exists()
 
 
@@ -229,9 +231,12 @@ def _fill(rows: list[dict], answer_of) -> str:
 
 
 # the seed problems, then problems whose answers are no plain value: an undefined normal (collinear
-# face), a zero vector's angle, a face seen edge-on (its verdict), a point outside the polygon
+# face), a zero vector's angle, a face seen edge-on (its verdict), a point outside the polygon, a
+# depth and a frame buffer (+∞ and the background in them, depths of pixels outside a surface), a
+# painting order
 ODD = [ROOT / "problems" / f"{n}.toml" for n in ("lambert-collinear-face", "vectors-zero-vector",
-                                               "backface-pyramid-parallel-view", "gouraud-quad-several-points")]
+                                               "backface-pyramid-parallel-view", "gouraud-quad-several-points",
+                                               "zbuffer-two-rectangles", "depthsort-slides-scene")]
 
 
 @pytest.mark.parametrize("problems, lang", [(PROBLEMS, "vi"), (ODD, "vi"), (ODD, "en")])
@@ -249,10 +254,12 @@ def test_the_keys_answers_are_all_graded_right(tmp_path, problems, lang):
                  "--lang", lang]) == 0
     out = _rows(graded)
     assert len(out) == len(rows)
-    if problems is ODD:     # the odd answers are asked: "không xác định", the edge-on verdict
+    if problems is ODD:     # the odd answers are asked: "không xác định", the edge-on verdict, buffers
         answers = {r["answer"] for r in out}
         assert {"không xác định", "song song với tia nhìn"} <= answers if lang == "vi" else \
             {"undefined", "edge-on"} <= answers
+        frames = [r["answer"] for r in out if r["part"] == "frame"]
+        assert len(frames) == 3 and all(("nền" if lang == "vi" else "background") in f for f in frames)
     wrong = [(r["problem"], r["part"], r["answer"], r["feedback"]) for r in out if r["verdict"] != "correct"]
     assert wrong == []
 

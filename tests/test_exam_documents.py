@@ -19,7 +19,8 @@ CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
          "--disable-component-update", "--disable-sync"]
 HOSTILE = [("../../x", "Nguyễn Thị Ánh Tuyết"), ("CON", "Trần Đức Bảo & 100% {x} $y #1 _z"),
-           ("<script>alert(1)</script>", "<img src=x onerror=alert(2)>"), (r"\input{/etc/passwd}", r"\write18{touch x}")]
+           ("<script>alert(1)</script>", "<img src=x onerror=alert(2)>"), (r"\input{/etc/passwd}", r"\write18{touch x}"),
+           ("N_A", "x_1 y_B")]        # no symbol reading: N_A is no N with index A
 MATH_BOXES = """() => Array.from(document.querySelectorAll('math')).filter(m => {
     const r = m.getBoundingClientRect(); return !(r.width > 0 && r.height > 0); }).length"""
 

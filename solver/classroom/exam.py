@@ -31,11 +31,11 @@ from ..errors import ProblemError, SolverError
 from ..grading.classfile import open_class_file
 from ..grading.grade import Grader
 from ..grading.kinds import kind_of
-from ..grading.variants import make_variant, split_variant_id
+from ..grading.variants import NoVariants, make_variant, split_variant_id
 from ..parts import Kind
 from ..problem import MAX_ID_LENGTH, Problem, child_path, load_problem
 from ..report import format as fmt
-from ..report.blocks import LABELS
+from ..report.blocks import BACKGROUND, LABELS
 from ..report.wording import status_text
 from ..solve import Solution
 from .files import sheet_name
@@ -187,9 +187,9 @@ def variant_for(problem: Problem, exam_seed: int, student: str, made: dict) -> P
         if key not in made:
             try:
                 made[key] = make_variant(problem, seed)
+            except NoVariants:          # none of its numbers can move: no seed will do, say it once
+                raise
             except SolverError as err:
-                if "variants are not made" in str(err):     # the topic has none yet: say it once
-                    raise
                 made[key] = err
         if isinstance(made[key], Problem):
             return made[key]
@@ -207,10 +207,12 @@ def asked_parts(solution: Solution) -> list[str]:
 
 
 def plan_exam(originals, students, exam_seed: int, lang: str) -> Exam:
-    """Every student's variant of every problem, with what each paper asks and the key expects."""
+    """Every student's variant of every problem, with what each paper asks and the key expects.
+    Problems that have no variants at all are named together, one line each (NoVariants)."""
     grader, made = Grader(lang), {}
     assigned: dict[str, tuple] = {}
     variants: dict[str, Variant] = {}
+    _check_variants(originals, exam_seed, students[0].id, made)
     for s in students:
         ids = []
         for problem, _ in originals:
@@ -220,6 +222,19 @@ def plan_exam(originals, students, exam_seed: int, lang: str) -> Exam:
             ids.append(v.id)
         assigned[s.id] = tuple(ids)
     return Exam(exam_seed, lang, tuple(originals), tuple(students), assigned, variants)
+
+
+def _check_variants(originals, exam_seed: int, student: str, made: dict) -> None:
+    """Every problem can make variants (tried for the first student), or one error whose lines
+    name each problem that cannot."""
+    refused = []
+    for problem, _ in originals:
+        try:
+            variant_for(problem, exam_seed, student, made)
+        except NoVariants as err:
+            refused.append(str(err))
+    if refused:
+        raise NoVariants("\n".join(refused))
 
 
 def _variant(grader: Grader, original: str, problem: Problem) -> Variant:
@@ -235,8 +250,9 @@ def _key_answer(grader: Grader, problem: Problem, part: str, kind: Kind, value) 
     """The answer as the key states it, written as a student would: what the grader shows as
     expected, except where that text is an explanation rather than an answer — an undefined
     quantity is "không xác định" (the reason is in the worked solution above), a verdict is
-    its word without the gloss ("song song với tia nhìn", not "… (V·N = 0)"), and an angle
-    is its degrees (63,61°): its exact form ``arccos(4/9)`` would be read as radians."""
+    its word without the gloss ("song song với tia nhìn", not "… (V·N = 0)"), an angle is its
+    degrees (63,61°): its exact form ``arccos(4/9)`` would be read as radians, and a buffer is
+    its rows on one line (the grid with its x and y headers is in the worked solution)."""
     lang = grader.lang
     if isinstance(value, Undefined):
         return LABELS[lang]["undefined"]
@@ -244,7 +260,21 @@ def _key_answer(grader: Grader, problem: Problem, part: str, kind: Kind, value) 
         return fmt.approx(value, lang)
     if kind is Kind.STATUS:
         return status_text(value, lang).split(" (")[0]
+    if kind is Kind.TABLE:
+        return table_answer(value, lang)
     return grader.expected_text(problem, part, value)
+
+
+def table_answer(table, lang: str) -> str:
+    """A depth or frame buffer on one line as a student may write it: rows by y separated by
+    " / ", cells by spaces (+∞ where nothing was drawn, the background by its word)."""
+    def cell(c) -> str:
+        if c == "max":
+            return "+∞"
+        if c == "background":
+            return BACKGROUND[lang]
+        return c if isinstance(c, str) else fmt.exact(c, lang)
+    return " / ".join(" ".join(cell(c) for c in row) for row in table)
 
 
 def load_originals(paths) -> tuple[list, list[str]]:

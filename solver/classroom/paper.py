@@ -28,7 +28,7 @@ from markupsafe import Markup
 from ..parts import Kind
 from ..report import layout
 from ..report.build import build
-from ..report.document import AnswerBox, Table, Text
+from ..report.document import AnswerBox, Table, Text, Verbatim
 from ..report.mathtext import escape_tex
 from ..report.render_html import HtmlRenderer, _env as _html_env, esc
 from ..report.render_latex import LatexRenderer, _env as _tex_env, compile_pdf
@@ -37,12 +37,11 @@ WORDS = {
     "vi": {"paper": "Bài kiểm tra", "student": "Mã số", "name": "Họ và tên", "problem": "Bài {0}",
            "instructions": "Ghi đáp số của mỗi câu vào ô của nó; có thể ghi kèm các bước tính.",
            "key": "Đáp án", "roster": "Đề của từng người", "box": "Ô", "quantity": "Đại lượng", "answer": "Đáp số",
-           "expected": "Đáp số theo từng ô của đề", "in_table": "bảng ở phần Đáp số"},
+           "expected": "Đáp số theo từng ô của đề"},
     "en": {"paper": "Exam paper", "student": "Student", "name": "Name", "problem": "Problem {0}",
            "instructions": "Write each answer in its box; working may be shown.",
            "key": "Answer key", "roster": "Each student's variants", "box": "Box", "quantity": "Quantity",
-           "answer": "Answer", "expected": "The answer expected in each box of the paper",
-           "in_table": "the table under Answers"},
+           "answer": "Answer", "expected": "The answer expected in each box of the paper"},
 }
 # room to write, in lines: a name or a list fits on one, a number or a vector with its working on two
 _ROOM = {Kind.FACES: 1, Kind.ORDER: 1, Kind.STATUS: 1, Kind.LABEL: 1}
@@ -111,7 +110,7 @@ def key_nodes(exam, figures: bool = True):
     lang, t = exam.lang, WORDS[exam.lang]
     header = tuple((Text(x),) for x in (t["student"], t["name"], *(t["problem"].format(k) for k in
                                                                      range(1, len(exam.originals) + 1))))
-    rows = [tuple((Text(x),) for x in (s.id, s.name, *exam.assigned[s.id])) for s in exam.students]
+    rows = [tuple((Verbatim(x),) for x in (s.id, s.name, *exam.assigned[s.id])) for s in exam.students]
     yield KeyRoster(tuple(Table(header, tuple(rows[i:i + ROSTER_ROWS]), t["roster"] if i == 0 else None)
                           for i in range(0, len(rows), ROSTER_ROWS)))
     for k, (original, _) in enumerate(exam.originals, 1):
@@ -123,10 +122,9 @@ def key_nodes(exam, figures: bool = True):
 
 
 def _expected_table(variant, k: int, lang: str) -> Table:
-    """Box, quantity, the answer the grader expects (a table's answer is the table above)."""
+    """Box, quantity, the answer the grader takes, as a student writes it."""
     t = WORDS[lang]
-    rows = tuple(((Text(box_number(k, j)),), (Text(a.label),),
-                  (Text(t["in_table"] if a.kind is Kind.TABLE else a.expected),))
+    rows = tuple(((Text(box_number(k, j)),), (Text(a.label),), (Text(a.expected),))
                  for j, a in enumerate(variant.asked, 1))
     return Table(((Text(t["box"]),), (Text(t["quantity"]),), (Text(t["answer"]),)), rows, t["expected"])
 
@@ -147,6 +145,9 @@ class ExamHtmlRenderer(HtmlRenderer):
         return (f'<section class="problem"><h2>{esc(q.heading)}</h2>'
                 + "".join(self.render(b) for b in q.statement)
                 + "".join(self.render(b) for b in q.boxes) + "</section>")
+
+    def _render_Verbatim(self, v: Verbatim) -> str:
+        return esc(v.text)          # an id or a name as written: no symbol reading (N_A stays N_A)
 
     def _render_KeyRoster(self, r: KeyRoster) -> str:
         return '<section class="roster">' + "".join(self.render(x) for x in r.tables) + "</section>"
@@ -183,6 +184,9 @@ class ExamLatexRenderer(LatexRenderer):
         return (f"\\subsection*{{{escape_tex(q.heading)}}}\n"
                 + "".join(self.render(b) for b in q.statement)
                 + "".join(self.render(b) for b in q.boxes))
+
+    def _render_Verbatim(self, v: Verbatim) -> str:
+        return escape_tex(v.text)
 
     def _render_KeyRoster(self, r: KeyRoster) -> str:
         return "".join(self.render(x) for x in r.tables) + "\\clearpage\n"
