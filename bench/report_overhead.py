@@ -8,8 +8,8 @@ without the report
     ``grade_file`` (read the CSV, grade, write graded.csv), as ``cgsolve grade`` without ``--report``;
 with the report
     the same, collecting every graded row (``on_row``), then ``write_report`` (HTML): the
-    statistics, the histogram (matplotlib), index.html, stats.csv and gradebook.csv; as
-    ``cgsolve grade … --report DIR``.
+    statistics, the histogram (matplotlib), index.html, stats.csv, gradebook.csv and every
+    student's feedback sheet (students/*.html); as ``cgsolve grade … --report DIR``.
 
 The class: an exam of six problems from six topics (lambert-abc, backface-pyramid-p555,
 gouraud-rectangle, phong-quad, vectors-slides-operations, zbuffer-two-planes-pixel), every
@@ -75,7 +75,7 @@ def with_report(src: Path, problems: str, out: Path, folder: Path) -> tuple[tupl
     rows: list = []
     summary = grade_file(str(src), problems, str(out), "vi", show_progress=False, on_row=rows.append)
     t1 = _clocks()
-    write_report(rows, summary.problems, "vi", folder)
+    write_report(rows, summary.problems, "vi", folder, grader=summary.grader)
     return _since(t0), _since(t1), rows, summary.problems
 
 
@@ -154,7 +154,7 @@ def main() -> int:
     print(f"grading with the report:    {r['with_report_s']:.2f} s wall, {cpu['with_report_s']:.2f} s CPU")
     print(f"ratio: {r['ratio']:.3f} wall, {cpu['ratio']:.3f} CPU (target ≤ {r['target_ratio']}); "
           f"graded.csv identical: {r['graded_csv_identical']}")
-    print(f"of which write_report (statistics, histogram, index.html, the CSVs): {r['write_report_s']:.2f} s wall, "
+    print(f"of which write_report (statistics, histogram, index.html, the CSVs, the sheets): {r['write_report_s']:.2f} s wall, "
           f"{cpu['write_report_s']:.2f} s CPU ({100 * r['report_share']:.1f} % of grading without it)")
     print(f"kept for the report: the graded rows {r['rows_list_mb']:.1f} MB ({r['bytes_per_row']:.0f} B a row), "
           f"their tally {r['tally_mb']:.1f} MB; index.html {r['index_html_kb']:.0f} KB")
