@@ -396,8 +396,9 @@ class _FloatBuilder(_Walk):
                 r = a + b if isinstance(op, ast.Add) else a - b
                 if abs(r) <= 1e-9 * max(abs(a), abs(b)) and (a or b):
                     self.suspicious = True   # cancellation: the exact value may be 0, or far from r
-                if (a and r == b) or (b and r == a):
-                    self.suspicious = True   # 1 + 10^-300 is 1 in floats, not exactly: its size matters
+                term = b if isinstance(op, ast.Add) else -b
+                if (a and r == term) or (b and r == a):
+                    self.suspicious = True   # 1 + 10^-300 is 1 in floats, not exactly (10^-300 − 1 too): its size matters
                 return r
             if isinstance(op, ast.Mult):
                 r = a * b

@@ -130,7 +130,7 @@ def test_a_long_face_name_answer_costs_linear_time():
 
 # --- the float reading and the exact reading agree on what an answer is ------------------------
 
-from hypothesis import given, settings, strategies as st  # noqa: E402
+from hypothesis import example, given, settings, strategies as st  # noqa: E402
 
 ATOMS = st.sampled_from(["0", "1", "2", "3", "0.1", "0,5", "2.1036", "1e-10", "10^-300", "10^300", "sqrt(2)",
                          "sqrt(3)", "sqrt(6)", "pi", "e", "cos(pi/2)", "sin(pi)", "tan(pi/4)", "sind(30)", "1/3"])
@@ -147,6 +147,7 @@ EXPRESSIONS = st.recursive(ATOMS, lambda inner: st.tuples(inner, st.sampled_from
 
 @settings(max_examples=300, deadline=None)
 @given(EXPRESSIONS)
+@example("(1)^((10^-300)-(1))")     # a tiny term absorbed by a subtraction: found by hypothesis
 def test_float_and_exact_readings_agree(text):
     try:
         exact = parse(text)
