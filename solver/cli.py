@@ -219,6 +219,11 @@ def _bad_count_or_seed(args) -> int | None:
     if args.seed < 0:
         print(f"error: --seed must be 0 or more (variants are named ID@SEED), got {args.seed}", file=sys.stderr)
         return EXIT_USAGE
+    from .grading.variants import MAX_SEED
+    if args.seed + args.count - 1 > MAX_SEED:     # the grader reads no longer seed back
+        print(f"error: --seed plus --count must stay below 10^18 (variants are named ID@SEED), got {args.seed}",
+              file=sys.stderr)
+        return EXIT_USAGE
     return None
 
 

@@ -50,7 +50,11 @@ PERTURBED = {
 }
 # The depth buffer and depth sort: a moved vertex could break a polygon's planarity and a moved
 # pixel leave the raster, so their movers (variant_topics.MOVERS) say what moves and how.
-_VARIANT = re.compile(r"^(?P<id>.+)@(?P<seed>\d+)$")
+# A seed is at most 18 digits: a name with a longer one is no variant (an unknown problem), never a
+# number Python refuses to read (int() of over 4300 digits raises) or a search no exam made.
+MAX_SEED_DIGITS = 18
+MAX_SEED = 10**MAX_SEED_DIGITS - 1
+_VARIANT = re.compile(r"^(?P<id>.+)@(?P<seed>\d{1,%d})$" % MAX_SEED_DIGITS)
 
 
 def split_variant_id(name: str) -> tuple[str, int] | None:

@@ -1,0 +1,52 @@
+"""The class cycle attacked as a hostile student or a broken spreadsheet would (issue 11 review):
+each test is a way in that once worked, and the behaviour the project promises instead — a
+verdict or one clear message, one bad row never stopping the class, nothing written outside
+the folder asked for, every sheet its own file."""
+
+import csv
+import shutil
+from pathlib import Path
+
+import pytest
+
+from solver.classroom.files import sheet_name
+from solver.cli import main
+from solver.grading.variants import split_variant_id
+
+from sheets_class import VECTORS, graded
+
+ROOT = Path(__file__).resolve().parents[1]
+PROBLEMS = ROOT / "problems"
+
+
+def _class_file(path: Path, rows) -> Path:
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f)
+        w.writerow(["student", "problem", "part", "answer"])
+        w.writerows(rows)
+    return path
+
+
+def _graded_rows(path: Path) -> list[dict]:
+    return list(csv.DictReader(path.read_text(encoding="utf-8-sig").splitlines()))
+
+
+# --- a seed too long to be a number ------------------------------------------------------------
+
+def test_a_seed_of_thousands_of_digits_is_an_unknown_problem_not_the_end_of_the_class(tmp_path):
+    """Python refuses int() of more than 4300 digits: such a problem cell once raised out of the
+    grader and stopped the whole class with "internal error"."""
+    huge = "lambert-abc@" + "9" * 5000
+    answers = _class_file(tmp_path / "a.csv", [("s1", huge, "I", "1"), ("s2", "lambert-abc", "I", "(7+sqrt(2))/4")])
+    code = main(["grade", str(answers), "--problems", str(PROBLEMS), "-o", str(tmp_path / "g.csv"),
+                 "--report", str(tmp_path / "rep")])
+    assert code == 0
+    rows = _graded_rows(tmp_path / "g.csv")
+    assert [r["verdict"] for r in rows] == ["invalid", "correct"]   # lambert-abc: I = 9 · 0,25 · (7 + √2)/9
+    assert (tmp_path / "rep" / "index.html").is_file()
+
+
+def test_a_variant_seed_is_a_number_of_at_most_18_digits():
+    assert split_variant_id("lambert-abc@" + "1" * 18) == ("lambert-abc", int("1" * 18))
+    assert split_variant_id("lambert-abc@" + "1" * 19) is None
+    assert split_variant_id("lambert-abc@" + "9" * 5000) is None
