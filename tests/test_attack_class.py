@@ -50,3 +50,34 @@ def test_a_variant_seed_is_a_number_of_at_most_18_digits():
     assert split_variant_id("lambert-abc@" + "1" * 18) == ("lambert-abc", int("1" * 18))
     assert split_variant_id("lambert-abc@" + "1" * 19) is None
     assert split_variant_id("lambert-abc@" + "9" * 5000) is None
+
+
+# --- a control character (or U+FFFD) in an id or an answer, and TeX ----------------------------
+
+def _need_tex():
+    if shutil.which("lualatex") is None or shutil.which("pdftotext") is None:
+        pytest.skip("lualatex and pdftotext are needed")
+
+
+def test_control_characters_in_a_student_id_and_answer_still_give_every_pdf(tmp_path):
+    """escape_tex shows a control character as U+FFFD, and lualatex stops on a U+FFFD in its input
+    ("String contains an invalid utf-8 sequence"): one such id or answer once cost the class
+    report's index.pdf and that student's sheet."""
+    from test_report_latex import pdf_text
+    _need_tex()
+    answers = _class_file(tmp_path / "a.csv", [("a\x00b", VECTORS, "len_a", "3\x1b[2J"),
+                                               ("c\ufffdd", VECTORS, "len_a", "\ufffd"),
+                                               ("SV02", VECTORS, "len_a", "3")])
+    rep = tmp_path / "rep"
+    code = main(["grade", str(answers), "--problems", str(PROBLEMS), "-o", str(tmp_path / "g.csv"),
+                 "--report", str(rep), "--report-format", "pdf"])
+    assert code == 0
+    assert "SV02" in pdf_text(rep / "index.pdf")
+    for student in ("a\x00b", "c\ufffdd"):
+        assert "\ufffd" in pdf_text(rep / "students" / f"{sheet_name(student)}.pdf")   # shown, not dropped
+
+
+def test_escape_tex_never_writes_a_replacement_character_tex_cannot_read():
+    from solver.report.mathtext import escape_tex
+    for text in ("a\x00b", "a\ufffdb", "\x7f", "\ud800"):
+        assert "\ufffd" not in escape_tex(text)

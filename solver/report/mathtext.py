@@ -244,7 +244,10 @@ _TEX_OPS = {
 }
 _TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "#": r"\#", "$": r"\$",
                   "%": r"\%", "&": r"\&", "_": r"\_", "~": r"\textasciitilde{}",
-                  "^": r"\textasciicircum{}", '"': r"\textquotedbl{}"}
+                  "^": r"\textasciicircum{}", '"': r"\textquotedbl{}",
+                  # lualatex stops on a U+FFFD in its input ("invalid utf-8 sequence"), and clean()
+                  # shows every control character as one: the character by its code instead
+                  "\ufffd": r'{\char"FFFD}'}
 
 
 SYMBOL_SUB = re.compile(r"(?<![^\W_])([A-Za-zθ])_(\{[^{}]*\}|[A-Za-z0-9]+)")
