@@ -81,3 +81,40 @@ def test_escape_tex_never_writes_a_replacement_character_tex_cannot_read():
     from solver.report.mathtext import escape_tex
     for text in ("a\x00b", "a\ufffdb", "\x7f", "\ud800"):
         assert "\ufffd" not in escape_tex(text)
+
+
+# --- ids whose file names coincide -----------------------------------------------------------
+
+def _stems(paths) -> list[str]:
+    return [Path(p).stem for p in paths]
+
+
+def test_ids_differing_only_in_case_get_sheets_a_case_insensitive_disk_keeps_apart(tmp_path):
+    """SV01 and sv01 are two students; on Windows, macOS or a USB stick (FAT) SV01.html and
+    sv01.html are one file, and one student would read the other's sheet."""
+    from solver.classroom.sheets import write_sheets
+    digest_twin = sheet_name("a/b")                           # an id written as another's file name
+    rows, ps, grader = graded("vi", [(s, VECTORS, "len_a", "3") for s in
+                                     ("SV01", "sv01", "a/b", digest_twin, digest_twin.upper())])
+    paths = write_sheets(rows, ps, "vi", tmp_path, grader=grader)
+    stems = [s.casefold() for s in _stems(paths.values())]
+    assert len(set(stems)) == 5
+    assert len(list((tmp_path / "students").iterdir())) == 5
+
+
+def _roster(path: Path, ids) -> Path:
+    path.write_text("student\n" + "".join(f"{i}\n" for i in ids), encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize("ids", [("SV01", "sv01"), ("a/b", sheet_name("a/b")), ("a/b", sheet_name("a/b").upper())])
+def test_an_exam_refuses_two_students_whose_papers_would_be_one_file(tmp_path, capsys, ids):
+    """The exam's papers are named by sheet_name alone: two such ids once wrote one paper over
+    the other (or would on a case-insensitive disk): a paper handed to nobody."""
+    roster = _roster(tmp_path / "roster.csv", ids)
+    out = tmp_path / "exam"
+    code = main(["exam", str(PROBLEMS / "lambert-abc.toml"), "--roster", str(roster), "--seed", "1",
+                 "-o", str(out), "--no-pdf"])
+    err = capsys.readouterr().err
+    assert code == 2 and not out.exists()
+    assert "line 2" in err and "line 3" in err and err.count("\n") == 1

@@ -106,12 +106,14 @@ def read_roster(path: str | Path, encoding: str | None = None) -> tuple[list[Stu
     name_at = _name_column(path, cf.header)
     students: list[Student] = []
     seen: dict[str, int] = {}
+    files: dict[str, Student] = {}     # a paper's file name, case-folded → the student who has it
     for line, cells in _rows_with_lines(cf):
         student = _student(path, line, cf.cell(cells, "student"),
                            cells[name_at] if name_at is not None and name_at < len(cells) else "")
         if student.id in seen:
             raise ProblemError(str(path), f"line {line}", f"student {_shown(student.id)} is already on line {seen[student.id]}")
         seen[student.id] = line
+        _file_name_free(path, student, files)
         students.append(student)
     if not students:
         raise ProblemError(str(path), "", "no students (a header 'student' and one row per student)")
@@ -157,6 +159,18 @@ def _student(path: Path, line: int, sid: str, name: str) -> Student:
         raise ProblemError(str(path), where, f"student id {_shown(sid)} starts with {sid[0]!r}, "
                            "which a spreadsheet reads as a formula: rename it")
     return Student(sid, name, line)
+
+
+def _file_name_free(path: Path, student: Student, files: dict[str, Student]) -> None:
+    """Refuses a student whose paper would be another's file: ids that reduce to one name (an id
+    written as another's digest-suffixed name) or differ only in case (one file on Windows, macOS
+    or a FAT stick): one paper would be written over the other and handed to nobody."""
+    key = sheet_name(student.id).casefold()
+    other = files.setdefault(key, student)
+    if other is not student:
+        raise ProblemError(str(path), f"line {student.line}",
+                           f"student {_shown(student.id)} and {_shown(other.id)} on line {other.line} would get the "
+                           f"same paper file {sheet_name(student.id)}.html (names are compared ignoring case): rename one")
 
 
 def _shown(text: str) -> str:

@@ -287,9 +287,13 @@ def _students_folder(folder: Path) -> Path:
 
 def _unique_stem(student: str, taken: dict[str, str]) -> str:
     """``sheet_name(student)``, or, in the unlikely case another id of this class already has
-    that name, one made longer by a digest of the id (two students never share a file)."""
-    stem = sheet_name(student)
-    if taken.get(stem, student) != student:
-        stem = f"{stem[:40]}-{hashlib.sha256(student.encode('utf-8', 'surrogatepass')).hexdigest()[:20]}"
-    taken[stem] = student
+    that name, one made longer by a digest of the id (two students never share a file). Names
+    are compared case-folded: on Windows, macOS or a FAT stick ``SV01.html`` and ``sv01.html``
+    are one file, and one student would read the other's sheet."""
+    stem, tries = sheet_name(student), 0
+    while taken.get(stem.casefold(), student) != student:     # a crafted id may hold the longer name too
+        tries += 1
+        digest = hashlib.sha256(f"{student}\0{tries}".encode("utf-8", "surrogatepass")).hexdigest()[:20]
+        stem = f"{sheet_name(student)[:40]}-{digest}"
+    taken[stem.casefold()] = student
     return stem
