@@ -181,6 +181,8 @@ def _report_needs(args) -> int | None:
     if args.report and Path(args.report).exists() and not Path(args.report).is_dir():
         print(f"error: {args.report}: not a folder (--report DIR)", file=sys.stderr)
         return EXIT_USAGE
+    if args.report and (bad := _report_clash(args)) is not None:
+        return bad
     if args.report and args.report_format == "pdf":
         from .report.render_latex import TexMissing, lualatex
         try:
@@ -189,6 +191,17 @@ def _report_needs(args) -> int | None:
             print(f"error: {err} (or use --report-format html)", file=sys.stderr)
             return EXIT_USAGE
     return None
+
+
+def _report_clash(args) -> int | None:
+    """A --report DIR whose files would replace the class file or the graded output: one line."""
+    from .classroom.report import overwritten
+    clash = overwritten(args.report, (args.answers, args.output))
+    if clash is None:
+        return None
+    print(f"error: {clash}: the class report in {args.report} would write over it (--report DIR: choose another "
+          f"folder, or rename the file)", file=sys.stderr)
+    return EXIT_USAGE
 
 
 def _write_class_report(args, rows, summary) -> int | None:

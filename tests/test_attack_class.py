@@ -118,3 +118,20 @@ def test_an_exam_refuses_two_students_whose_papers_would_be_one_file(tmp_path, c
     err = capsys.readouterr().err
     assert code == 2 and not out.exists()
     assert "line 2" in err and "line 3" in err and err.count("\n") == 1
+
+
+# --- the report written over the class's own files ----------------------------------------------
+
+@pytest.mark.parametrize("input_name, output_name", [("stats.csv", "graded.csv"), ("answers.csv", "gradebook.csv"),
+                                                     ("index.html", "graded.csv")])
+def test_the_report_refuses_to_overwrite_the_class_file_or_the_graded_output(tmp_path, capsys, input_name, output_name):
+    """--report DIR beside the class file: a class file named stats.csv (or -o gradebook.csv) was
+    silently replaced by the report's own table, the teacher's typed answers lost."""
+    answers = _class_file(tmp_path / input_name, [("s1", VECTORS, "len_a", "3")])
+    before = answers.read_bytes()
+    code = main(["grade", str(answers), "--problems", str(PROBLEMS), "-o", str(tmp_path / output_name),
+                 "--report", str(tmp_path)])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and "--report" in err
+    assert answers.read_bytes() == before
+    assert not (tmp_path / output_name).exists() or output_name == input_name

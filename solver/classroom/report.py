@@ -541,3 +541,19 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
     if sheet_failure is not None:
         raise sheet_failure
     return written
+
+
+REPORT_FILES = ("index.html", "index.pdf", "stats.csv", "gradebook.csv")
+
+
+def overwritten(folder, keep) -> Path | None:
+    """The first path of ``keep`` (the class file, the graded output) that writing the report into
+    ``folder`` would replace — one of its own files, or inside ``students/`` — else None. A
+    report written beside a class file named ``stats.csv`` would replace the teacher's answers."""
+    folder = Path(folder).resolve()
+    own = {folder / name for name in REPORT_FILES}
+    for path in map(Path, keep):
+        target = path.resolve()
+        if target in own or target.parent == folder / "students":
+            return path
+    return None
