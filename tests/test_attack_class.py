@@ -135,3 +135,21 @@ def test_the_report_refuses_to_overwrite_the_class_file_or_the_graded_output(tmp
     assert code == 2 and err.count("\n") == 1 and "--report" in err
     assert answers.read_bytes() == before
     assert not (tmp_path / output_name).exists() or output_name == input_name
+
+
+# --- an exam folder whose problems/ is the problem folder itself ---------------------------------
+
+def test_an_exam_refuses_to_copy_problems_into_the_folder_they_come_from(tmp_path, capsys):
+    """`cgsolve exam src/problems/foo.toml -o src`: the copy src/problems/<id>.toml beside foo.toml
+    (id ≠ file name) gave the problem folder two files of one id, and every row of it an error."""
+    src = tmp_path / "src" / "problems"
+    src.mkdir(parents=True)
+    text = (PROBLEMS / "lambert-abc.toml").read_text(encoding="utf-8").replace('id = "lambert-abc"', 'id = "bar"')
+    (src / "foo.toml").write_text(text, encoding="utf-8")
+    roster = _roster(tmp_path / "roster.csv", ("SV01",))
+    code = main(["exam", str(src / "foo.toml"), "--roster", str(roster), "--seed", "1", "-o", str(src.parent),
+                 "--no-pdf"])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and "foo.toml" in err
+    assert sorted(p.name for p in src.iterdir()) == ["foo.toml"]
+    assert not (src.parent / "papers").exists()

@@ -333,6 +333,17 @@ def _folder(base: Path, name: str) -> Path:
     return path
 
 
+def _not_beside_originals(exam: Exam, problems: Path) -> None:
+    """Refuses an exam folder whose ``problems/`` is where a given problem file lives: the copy
+    ``<id>.toml`` beside ``foo.toml`` (another name, the same id) would give that folder two files
+    of one id, and the grader an error for every row of it."""
+    for problem, path in exam.originals:
+        source, copy = Path(path).resolve(), (problems / f"{problem.id}.toml").resolve()
+        if source.parent == copy.parent and source != copy:     # the same file: rewritten as it is
+            raise ProblemError(str(path), "", f"the exam's {problems} is this file's own folder: the exam would "
+                               "copy the problems beside their originals; choose another -o")
+
+
 def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = True) -> dict[str, int]:
     """Everything into ``out``: ``papers/<student>.html`` (and ``.pdf``), ``key.html`` (and
     ``.pdf``), ``answers.csv`` and ``problems/<id>.toml``; how many files of each were written."""
@@ -340,6 +351,7 @@ def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = Tr
     from . import paper
 
     out = Path(out)
+    _not_beside_originals(exam, out / "problems")
     out.mkdir(parents=True, exist_ok=True)
     papers, problems = _folder(out, "papers"), _folder(out, "problems")
     for problem, path in exam.originals:        # the grader rebuilds every ID@SEED from these
