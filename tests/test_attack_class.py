@@ -153,3 +153,17 @@ def test_an_exam_refuses_to_copy_problems_into_the_folder_they_come_from(tmp_pat
     assert code == 2 and err.count("\n") == 1 and "foo.toml" in err
     assert sorted(p.name for p in src.iterdir()) == ["foo.toml"]
     assert not (src.parent / "papers").exists()
+
+
+# --- the summary on the teacher's terminal ---------------------------------------------------------
+
+def test_the_summary_printed_to_a_terminal_runs_no_escape_sequence(tmp_path, capsys):
+    """A student id "\\x1b]0;…\\x07" or "\\x1b[2J" printed as it is retitles or clears the teacher's
+    terminal, and U+202E reverses what follows it; the summary shows such characters escaped."""
+    ids = ("x\x1b[2J", "y\x1b]0;owned\x07", "z\u202eabc", "w\x9b31m")
+    answers = _class_file(tmp_path / "a.csv", [(s, VECTORS, "len_a", "3") for s in ids])
+    assert main(["grade", str(answers), "--problems", str(PROBLEMS), "-o", str(tmp_path / "g.csv")]) == 0
+    out = capsys.readouterr().out
+    assert not any(c in out for c in "\x1b\x07\u202e\x9b")
+    assert "x\\x1b[2J" in out and "z\\u202eabc" in out                      # still told apart
+    assert [r["student"] for r in _graded_rows(tmp_path / "g.csv")] == list(ids)  # the CSV keeps every cell

@@ -19,6 +19,7 @@ from __future__ import annotations
 import csv
 import io
 import os
+import re
 import sys
 import tempfile
 from collections import Counter, defaultdict
@@ -148,11 +149,22 @@ class Summary:
         out = io.StringIO()
         w = csv.writer(out, lineterminator="\n")
         w.writerow(["student", "score", "max_score"])
-        w.writerows([name, f"{sc:g}", f"{mx:g}"] for name, (sc, mx) in self.students.items())
+        w.writerows([_on_terminal(name), f"{sc:g}", f"{mx:g}"] for name, (sc, mx) in self.students.items())
         out.write("\n")
         w.writerow(["problem", "part", *verdicts])
-        w.writerows([prob, part, *(c[v] for v in verdicts)] for (prob, part), c in self.parts.items())
+        w.writerows([_on_terminal(prob), _on_terminal(part), *(c[v] for v in verdicts)]
+                    for (prob, part), c in self.parts.items())
         return out.getvalue().rstrip("\n")
+
+
+# Printed as they are, control characters (ESC, BEL, C1) in a cell run as terminal commands (clear
+# the screen, retitle the window) and bidirectional overrides reverse the text after them.
+_TERMINAL_UNSAFE = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069]")
+
+
+def _on_terminal(text: str) -> str:
+    """A cell for the summary printed to a terminal: such characters shown escaped (\\x1b)."""
+    return _TERMINAL_UNSAFE.sub(lambda m: m[0].encode("unicode_escape").decode("ascii"), text)
 
 
 def grade_group(problem, rows: list[dict], grader: Grader, pname: str = "") -> list[GradeResult]:
