@@ -167,3 +167,26 @@ def test_the_summary_printed_to_a_terminal_runs_no_escape_sequence(tmp_path, cap
     assert not any(c in out for c in "\x1b\x07\u202e\x9b")
     assert "x\\x1b[2J" in out and "z\\u202eabc" in out                      # still told apart
     assert [r["student"] for r in _graded_rows(tmp_path / "g.csv")] == list(ids)  # the CSV keeps every cell
+
+
+# --- a class file naming thousands of variants ------------------------------------------------------
+
+def test_a_class_file_cannot_make_the_grader_build_variants_without_end(tmp_path, monkeypatch):
+    """Every distinct ID@SEED is a variant search (up to 200 exact solves) kept in memory: 1000
+    seeds of depthsort-cycle took 67 s and 300 MB, so a 100,000-row file naming a new seed per row
+    would take hours and tens of GB. An exam gives each student one variant of a problem and has
+    at most 1000 students: past that many variants of one problem, rows are an error that says so."""
+    from solver.grading import batch
+    monkeypatch.setattr(batch, "MAX_VARIANTS_PER_PROBLEM", 3)
+    built = []
+    real = batch.make_variant
+    monkeypatch.setattr(batch, "make_variant", lambda p, seed: built.append(seed) or real(p, seed))
+    rows = [("s0", "lambert-abc@0", "N", "(1; 1; 1)")] + [(f"s{i}", f"lambert-abc@{i}", "I", "1") for i in range(6)]
+    answers = _class_file(tmp_path / "a.csv", rows)
+    code = main(["grade", str(answers), "--problems", str(PROBLEMS), "-o", str(tmp_path / "g.csv"), "--lang", "en"])
+    graded_rows = _graded_rows(tmp_path / "g.csv")
+    assert code == 1 and built == [0, 1, 2]
+    assert graded_rows[0]["verdict"] == "correct"          # A, B, C do not move (coordinates in [0, 1] stay): N = AB × AC = (1, 1, 1)
+    assert [r["verdict"] for r in graded_rows[4:]] == ["error"] * 3
+    assert "more than 3 variants of lambert-abc" in graded_rows[4]["feedback"]
+    assert len(graded_rows) == 7

@@ -39,6 +39,12 @@ ADDED = ("score", "max_score", "verdict", "feedback", "expected")
 _NUMBER_COLUMNS = 2      # score and max_score: ours, numbers, never neutralised
 
 
+# A variant search is up to 200 exact solves, and a variant and its solution are kept: a class
+# file naming a new ID@SEED on every row would grade for hours in tens of GB. An exam gives each
+# student one variant of each problem and has at most 1000 students (classroom.exam.MAX_STUDENTS).
+MAX_VARIANTS_PER_PROBLEM = 1000
+
+
 class BrokenProblem:
     """Why rows naming this problem cannot be graded (a malformed file, a duplicate id)."""
 
@@ -82,6 +88,7 @@ class ProblemSet:
         for pid in self.broken:
             self.by_id.pop(pid, None)
         self._failed: set[str] = set()
+        self._variants_built: Counter = Counter()     # variant searches per problem, found or not
 
     def get(self, name: str) -> Problem | BrokenProblem | None:
         if name in self.broken:
@@ -94,6 +101,9 @@ class ProblemSet:
         if split and split[0] in self.broken:
             return self.broken[split[0]]
         if split and split[0] in self.by_id:
+            if self._variants_built[split[0]] >= MAX_VARIANTS_PER_PROBLEM:
+                return BrokenProblem("too_many_variants", problem=split[0], limit=MAX_VARIANTS_PER_PROBLEM)
+            self._variants_built[split[0]] += 1
             try:
                 self.by_id[name] = make_variant(self.by_id[split[0]], split[1])
                 return self.by_id[name]

@@ -49,6 +49,10 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "invalid": {"en": "cannot read the answer: {reason} at character {pos}: {pointer}",
                 "vi": "không đọc được đáp số: {reason} tại ký tự {pos}: {pointer}"},
     "unknown_problem": {"en": "unknown problem {problem}", "vi": "không có bài toán {problem}"},
+    "too_many_variants": {"en": "cannot grade: the class file names more than {limit} variants of {problem} "
+                                "(an exam gives each student one)",
+                          "vi": "không chấm được: tệp của lớp có hơn {limit} biến thể của bài {problem} "
+                                "(mỗi sinh viên một biến thể)"},
     "unknown_part": {"en": "problem {problem} has no part {part}", "vi": "bài toán {problem} không có câu {part}"},
     "not_graded": {"en": "this part is not graded automatically", "vi": "câu này không được chấm tự động"},
     "misconception": {"en": "{message}", "vi": "{message}"},
