@@ -190,3 +190,17 @@ def test_a_class_file_cannot_make_the_grader_build_variants_without_end(tmp_path
     assert [r["verdict"] for r in graded_rows[4:]] == ["error"] * 3
     assert "more than 3 variants of lambert-abc" in graded_rows[4]["feedback"]
     assert len(graded_rows) == 7
+
+
+# --- a student's sheet and the gradebook agree ------------------------------------------------------
+
+def test_a_repeated_row_counts_once_on_the_sheet_as_in_the_gradebook(tmp_path):
+    """The statistics and the gradebook count a student's first row of a part (report.py); the
+    sheet summed every row, so ten thousand rows of one part read 0/10000, and a right answer
+    written twice 2/2 where the gradebook says 1. |a| = |(1, 2, 2)| = 3."""
+    from solver.classroom.sheets import write_sheets
+    rows, ps, grader = graded("vi", [("SV01", VECTORS, "len_a", "3"), ("SV01", VECTORS, "len_a", "3"),
+                                     ("SV01", VECTORS, "len_a", "5")])
+    page = write_sheets(rows, ps, "vi", tmp_path, grader=grader)["SV01"].read_text(encoding="utf-8")
+    assert "Tổng điểm: 1/1" in page and "— 1/1" in page
+    assert page.count("lặp lại") == 2             # the second and third rows say they are not counted

@@ -40,12 +40,14 @@ WORDS = {
            "total": "Tổng điểm", "quantity": "Đại lượng", "answer": "Bài làm", "verdict": "Kết quả",
            "score": "Điểm", "feedback": "Nhận xét", "expected": "Đáp án", "blank": "(để trống)",
            "no_id": "(không có mã)", "steps": "Các bước của lời giải cho các câu chưa đúng",
-           "unknown": "(không có trong bộ đề)", "broken": "(tệp bài toán bị lỗi)", "cut": "… (đã cắt bớt; bài làm dài {0} ký tự)"},
+           "unknown": "(không có trong bộ đề)", "broken": "(tệp bài toán bị lỗi)", "cut": "… (đã cắt bớt; bài làm dài {0} ký tự)",
+           "repeat": "(câu trả lời lặp lại: chỉ tính câu trả lời đầu tiên)"},
     "en": {"sheet": "Feedback sheet", "student": "Student", "name": "Name",
            "total": "Total", "quantity": "Quantity", "answer": "Your answer", "verdict": "Verdict",
            "score": "Score", "feedback": "Feedback", "expected": "Expected answer", "blank": "(blank)",
            "no_id": "(no id)", "steps": "The steps of the worked solution for the parts not fully right",
-           "unknown": "(not in the problem set)", "broken": "(its problem file is broken)", "cut": "… (cut short; the answer is {0} characters long)"},
+           "unknown": "(not in the problem set)", "broken": "(its problem file is broken)", "cut": "… (cut short; the answer is {0} characters long)",
+           "repeat": "(a repeated answer: only the first one counts)"},
 }
 
 # Topics whose solution page condenses repeated work (a depth buffer shows each surface's first
@@ -90,11 +92,14 @@ class SheetMaker:
     # a student's sheet -------------------------------------------------------------------
     def sheet(self, student: str, rows: Iterable[GradedRow], name: str | None = None) -> Document:
         by_problem: dict[str, list[GradedRow]] = {}
+        first: dict[tuple, GradedRow] = {}
         for r in rows:
             by_problem.setdefault(r.problem, []).append(r)
-        sections = tuple(self._problem_section(pname, group) for pname, group in by_problem.items())
-        score = sum(r.result.score for group in by_problem.values() for r in group)
-        top = sum(r.result.max_score for group in by_problem.values() for r in group)
+            first.setdefault((r.exercise, r.part), r)
+        counted = {id(r) for r in first.values()}     # as the gradebook: a repeated row counts once, the first
+        sections = tuple(self._problem_section(pname, group, counted) for pname, group in by_problem.items())
+        score = sum(r.result.score for r in first.values())
+        top = sum(r.result.max_score for r in first.values())
         w = self.words
         who = [Para((Text(f"{w['student']}: "), Verbatim(student) if student else Text(w["no_id"])))]
         if name:
@@ -105,13 +110,13 @@ class SheetMaker:
             answers=(Para((Text(f"{w['total']}: {score_text(score, top, self.lang)}"),)),),
             labels=self.labels)
 
-    def _problem_section(self, pname: str, rows: list[GradedRow]) -> Section:
+    def _problem_section(self, pname: str, rows: list[GradedRow], counted: set) -> Section:
         problem = self._problem(pname)
         solution = self._solution(pname, problem)
-        score = sum(r.result.score for r in rows)
-        top = sum(r.result.max_score for r in rows)
+        score = sum(r.result.score for r in rows if id(r) in counted)
+        top = sum(r.result.max_score for r in rows if id(r) in counted)
         title = problem.title[self.lang] if problem is not None else f"{pname} {self.words[self._missing[pname]]}"
-        parts = PartResults(tuple(self._part_result(pname, problem, solution, r) for r in rows))
+        parts = PartResults(tuple(self._part_result(pname, problem, solution, r, id(r) not in counted) for r in rows))
         blocks: tuple = (parts,)
         to_explain = frozenset(r.part for r in rows if r.result.score < r.result.max_score
                                and solution is not None and r.part in solution.answers)
@@ -120,9 +125,11 @@ class SheetMaker:
             blocks += (steps,)
         return Section(f"{title} — {score_text(score, top, self.lang)}", blocks)
 
-    def _part_result(self, pname: str, problem, solution, row: GradedRow) -> PartResult:
+    def _part_result(self, pname: str, problem, solution, row: GradedRow, repeated: bool = False) -> PartResult:
         r: GradeResult = row.result
         answer, cut = self._answer_shown(row.answer or "")
+        if repeated:
+            cut = f"{cut} {self.words['repeat']}".strip()
         return PartResult(
             quantity=self._quantity(pname, problem, solution, row.part), answer=answer, answer_note=cut,
             verdict=r.verdict, verdict_text=verdict_word(r.verdict, self.lang),
