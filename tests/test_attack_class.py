@@ -204,3 +204,16 @@ def test_a_repeated_row_counts_once_on_the_sheet_as_in_the_gradebook(tmp_path):
     page = write_sheets(rows, ps, "vi", tmp_path, grader=grader)["SV01"].read_text(encoding="utf-8")
     assert "Tổng điểm: 1/1" in page and "— 1/1" in page
     assert page.count("lặp lại") == 2             # the second and third rows say they are not counted
+
+
+def test_a_student_id_of_300000_characters_still_gets_its_pdf_sheet(tmp_path):
+    """A cell may be of any size; the sheet showed the whole id, which TeX cannot typeset (a
+    300,000-letter word): that student's PDF was lost. The sheet shows it cut, as the report does."""
+    from test_report_latex import pdf_text
+    from solver.classroom.sheets import write_sheets
+    _need_tex()
+    student = "L" * 300_000
+    rows, ps, grader = graded("vi", [(student, VECTORS, "len_a", "3")])
+    html = write_sheets(rows, ps, "vi", tmp_path, pdf=True, grader=grader)[student]
+    assert len(html.read_text(encoding="utf-8")) < 100_000
+    assert "L" * 100 in pdf_text(html.with_suffix(".pdf"))

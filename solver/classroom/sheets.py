@@ -34,6 +34,7 @@ from ..report.document import Document, Para, PartResult, PartResults, Section, 
 from ..report.publish import write_atomic
 from .files import sheet_name
 from .model import GradedRow
+from .report import cut
 
 WORDS = {
     "vi": {"sheet": "Phiếu nhận xét bài làm", "student": "Mã sinh viên", "name": "Họ và tên",
@@ -101,9 +102,10 @@ class SheetMaker:
         score = sum(r.result.score for r in first.values())
         top = sum(r.result.max_score for r in first.values())
         w = self.words
+        student = cut(student)      # as the report shows it: a cell of any size, TeX typesets no 300,000-letter word
         who = [Para((Text(f"{w['student']}: "), Verbatim(student) if student else Text(w["no_id"])))]
         if name:
-            who.append(Para((Text(f"{w['name']}: "), Verbatim(name))))
+            who.append(Para((Text(f"{w['name']}: "), Verbatim(cut(name)))))
         return Document(
             id=student, topic="sheet", lang=self.lang, title=w["sheet"], source="",
             statement=tuple(who), conventions=(), sections=sections, warnings=(),
