@@ -217,3 +217,23 @@ def test_a_student_id_of_300000_characters_still_gets_its_pdf_sheet(tmp_path):
     html = write_sheets(rows, ps, "vi", tmp_path, pdf=True, grader=grader)[student]
     assert len(html.read_text(encoding="utf-8")) < 100_000
     assert "L" * 100 in pdf_text(html.with_suffix(".pdf"))
+
+
+# --- a problem file crafted to make the variant search slow -----------------------------------------
+
+def _depth_sort(n: int):
+    from solver.problem import parse_problem
+    tris = ", ".join(f"T{i} = [[{3 * i}, 0, {i % 7}], [{3 * i + 2}, 0, {i % 5}], [{3 * i}, 2, {i % 3}]]" for i in range(n))
+    return parse_problem(f'id = "ds{n}"\ntopic = "depthsort"\ntitle = {{ vi = "b", en = "b" }}\n'
+                         f"[given]\npolygons = {{ {tris} }}\n")
+
+
+def test_a_large_depth_sort_is_searched_for_variants_in_a_few_solves_not_thirty():
+    """Each try solves the whole scene exactly, and that grows faster than the square of the
+    polygons (measured: 200 polygons 0.4 s, 1000 polygons 21 s): with at least 30 tries one seed
+    of a 1000-polygon scene took over ten minutes. The tries now fall with the square of the
+    polygons; scenes of up to 100 polygons (every bundled one) keep theirs."""
+    from solver.grading.variant_topics import tries
+    assert [tries(_depth_sort(n), 60) for n in (3, 8, 100)] == [200, 100, 30]
+    assert tries(_depth_sort(200), 60) == 7          # 300,000 / 200²
+    assert tries(_depth_sort(1000), 60) == 1

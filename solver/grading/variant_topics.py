@@ -48,6 +48,10 @@ TRIES = {"zbuffer": 200, "depthsort": 200}
 # solves the whole scene: beyond a few polygons the tries shrink (32 polygons: 30 tries), so a
 # large scene is refused in a second or two rather than ten.
 FEW_POLYGONS = 4
+# An exact solve grows faster than the square of the polygons (200: 0.4 s, 1000: 21 s), so past
+# 100 polygons the tries fall with that square: 30 at 100, 7 at 200, 1 at 1000 (a seed of the
+# largest scene a file may hold costs two solves, not thirty: about 40 s, not ten minutes).
+POLYGON_BUDGET = 30 * 100**2
 
 
 def tries(problem, default: int) -> int:
@@ -55,6 +59,7 @@ def tries(problem, default: int) -> int:
     if problem.topic == "depthsort":
         polygons = len(problem.given["polygons"])
         n = max(default // 2, n * FEW_POLYGONS // max(polygons, FEW_POLYGONS))
+        n = max(1, min(n, POLYGON_BUDGET // polygons**2))
     return n
 # A depth sort moves only whole polygons, and most offsets change which test decides a pair:
 # a wider offset gives more variants that keep the structure.
