@@ -299,6 +299,10 @@ def cmd_exam(args) -> int:
         return EXIT_USAGE
     for w in warnings:
         print(w, file=sys.stderr)
+    if exam.overwrites(args.output, args.roster, originals):
+        print(f"error: {args.roster}: the exam in {args.output} would write over it (--roster: keep the roster "
+              f"outside the exam's files, or choose another -o)", file=sys.stderr)
+        return EXIT_USAGE
     try:
         if not args.no_pdf:
             lualatex()

@@ -237,3 +237,17 @@ def test_a_large_depth_sort_is_searched_for_variants_in_a_few_solves_not_thirty(
     assert [tries(_depth_sort(n), 60) for n in (3, 8, 100)] == [200, 100, 30]
     assert tries(_depth_sort(200), 60) == 7          # 300,000 / 200²
     assert tries(_depth_sort(1000), 60) == 1
+
+
+@pytest.mark.parametrize("roster_name", ["answers.csv", "key.html"])
+def test_an_exam_refuses_to_write_its_files_over_the_roster(tmp_path, capsys, roster_name):
+    """`--roster exam/answers.csv -o exam/`: the template replaced the roster it was made from."""
+    out = tmp_path / "exam"
+    out.mkdir()
+    roster = _roster(out / roster_name, ("SV01",))
+    before = roster.read_bytes()
+    code = main(["exam", str(PROBLEMS / "lambert-abc.toml"), "--roster", str(roster), "--seed", "1",
+                 "-o", str(out), "--no-pdf"])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and "--roster" in err
+    assert roster.read_bytes() == before and sorted(p.name for p in out.iterdir()) == [roster_name]

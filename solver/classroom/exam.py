@@ -367,3 +367,15 @@ def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = Tr
     n = len(exam.students)
     return {"papers": n * (2 if pdf else 1), "key": 2 if pdf else 1, "rows": sum(1 for _ in exam.answer_rows()),
             "problems": len(exam.originals)}
+
+
+EXAM_FILES = ("answers.csv", "key.html", "key.pdf")
+
+
+def overwrites(out: str | Path, path: str | Path, originals=()) -> bool:
+    """Whether writing the exam into ``out`` would replace ``path`` (the roster): one of the exam's
+    own files, a file in ``papers/``, or a problem's copy ``problems/<id>.toml``. A roster kept as
+    ``exam/answers.csv`` was replaced by the template made from it."""
+    out, target = Path(out).resolve(), Path(path).resolve()
+    own = {out / name for name in EXAM_FILES} | {out / "problems" / f"{p.id}.toml" for p, _ in originals}
+    return target in own or target.parent == out / "papers"
