@@ -194,8 +194,13 @@ def _report_needs(args) -> int | None:
 
 
 def _report_clash(args) -> int | None:
-    """A --report DIR whose files would replace the class file or the graded output: one line."""
+    """A --report DIR whose files would replace the class file or the graded output, or whose
+    students/ is a link: one line."""
     from .classroom.report import overwritten
+    if Path(args.report, "students").is_symlink():    # refused by write_sheets too, but only after grading
+        print(f"error: {Path(args.report, 'students')}: is a symbolic link; refusing to write sheets through it",
+              file=sys.stderr)
+        return EXIT_USAGE
     clash = overwritten(args.report, (args.answers, args.output))
     if clash is None:
         return None

@@ -251,3 +251,18 @@ def test_an_exam_refuses_to_write_its_files_over_the_roster(tmp_path, capsys, ro
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1 and "--roster" in err
     assert roster.read_bytes() == before and sorted(p.name for p in out.iterdir()) == [roster_name]
+
+
+def test_a_linked_students_folder_is_refused_before_any_grading(tmp_path, capsys):
+    """DIR/students a link elsewhere was refused only once the whole class had been graded (and
+    graded.csv written): one line before the work, as for a --report that is a file."""
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    (tmp_path / "rep").mkdir()
+    (tmp_path / "rep" / "students").symlink_to(elsewhere)
+    answers = _class_file(tmp_path / "a.csv", [("s1", VECTORS, "len_a", "3")])
+    code = main(["grade", str(answers), "--problems", str(PROBLEMS), "-o", str(tmp_path / "g.csv"),
+                 "--report", str(tmp_path / "rep")])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and "link" in err
+    assert not (tmp_path / "g.csv").exists() and list(elsewhere.iterdir()) == []
