@@ -266,3 +266,17 @@ def test_a_linked_students_folder_is_refused_before_any_grading(tmp_path, capsys
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1 and "link" in err
     assert not (tmp_path / "g.csv").exists() and list(elsewhere.iterdir()) == []
+
+
+def test_a_sheet_pdf_shows_dashes_and_quotes_as_written_not_as_tex_ligatures(tmp_path):
+    """TeX's ligatures print -- as –, ``x'' as “x”, A' as A’ and !` as ¡: an answer "--5" read
+    "–5" on the student's PDF sheet. Written as characters, they come back as typed."""
+    from test_report_latex import pdf_text
+    from solver.classroom.sheets import write_sheets
+    _need_tex()
+    answer = "--5 ``x'' A' !` ?` a---b"
+    rows, ps, grader = graded("vi", [("O'Neil--x", VECTORS, "len_a", answer)])
+    pdf = write_sheets(rows, ps, "vi", tmp_path, pdf=True, grader=grader)["O'Neil--x"].with_suffix(".pdf")
+    text = pdf_text(pdf)
+    assert answer in text and "O'Neil--x" in text
+    assert "–5" not in text and "“x”" not in text and "O’Neil" not in text

@@ -29,7 +29,7 @@ from ..parts import Kind
 from ..report import layout
 from ..report.build import build
 from ..report.document import AnswerBox, Table, Text, Verbatim
-from ..report.mathtext import escape_tex
+from ..report.mathtext import escape_literal_tex, escape_tex
 from ..report.render_html import HtmlRenderer, _env as _html_env, esc
 from ..report.render_latex import LatexRenderer, _env as _tex_env, compile_pdf
 
@@ -175,8 +175,8 @@ class ExamLatexRenderer(LatexRenderer):
         t = WORDS[p.lang]
         header = (f"\\begin{{center}}{{\\Large\\bfseries {escape_tex(t['paper'])}}}\\end{{center}}\n"
                   f"\\noindent\\begin{{tabular}}{{@{{}}l p{{0.7\\linewidth}}@{{}}}}\n"
-                  f"{escape_tex(t['student'])}: & \\textbf{{{escape_tex(p.student)}}} \\\\[4pt]\n"
-                  f"{escape_tex(t['name'])}: & {escape_tex(p.name)} \\\\\n\\end{{tabular}}\n\n"
+                  f"{escape_tex(t['student'])}: & \\textbf{{{escape_literal_tex(p.student)}}} \\\\[4pt]\n"
+                  f"{escape_tex(t['name'])}: & {escape_literal_tex(p.name)} \\\\\n\\end{{tabular}}\n\n"
                   f"{{\\itshape {escape_tex(t['instructions'])}}}\n\n")
         return _tex_page(p.lang, header, "".join(self.render(q) for q in p.problems))
 
@@ -186,7 +186,7 @@ class ExamLatexRenderer(LatexRenderer):
                 + "".join(self.render(b) for b in q.boxes))
 
     def _render_Verbatim(self, v: Verbatim) -> str:
-        return escape_tex(v.text)
+        return escape_literal_tex(v.text)     # an id or name as written: no TeX ligature
 
     def _render_KeyRoster(self, r: KeyRoster) -> str:
         return "".join(self.render(x) for x in r.tables) + "\\clearpage\n"

@@ -15,7 +15,7 @@ import jinja2
 from markupsafe import Markup
 
 from ..report.document import Document, PartResult, PartResults, StepBlock, Table, Verbatim, WorkedSteps
-from ..report.mathtext import clean, escape_tex
+from ..report.mathtext import clean, escape_literal_tex, escape_tex
 from ..report.render_html import HtmlRenderer
 from ..report.render_latex import LatexRenderer
 
@@ -111,17 +111,17 @@ class SheetHtml(_Memo, _Numbered, HtmlRenderer):
 
 class SheetLatex(_Memo, _Numbered, LatexRenderer):
     def _render_Verbatim(self, v: Verbatim) -> str:
-        return escape_tex(v.text)
+        return escape_literal_tex(v.text)      # as the student wrote it: no TeX ligature
 
     def _render_PartResults(self, p: PartResults) -> str:
         return "\\begin{itemize}\n" + "".join(self.render(r) for r in p.rows) + "\\end{itemize}\n"
 
     def _render_PartResult(self, r: PartResult) -> str:
         t = self.labels
-        answer = escape_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
+        answer = escape_literal_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
         if r.answer_note:
             answer += f" \\textit{{{escape_tex(r.answer_note)}}}"
-        feedback = f"{escape_tex(t['feedback'])}: {escape_tex(r.feedback)}\\par\n" if r.feedback != r.verdict_text else ""
+        feedback = f"{escape_tex(t['feedback'])}: {escape_literal_tex(r.feedback)}\\par\n" if r.feedback != r.verdict_text else ""
         return (f"\\item \\textbf{{{self.render(r.quantity)}}} --- {escape_tex(r.verdict_text)}, "
                 f"{escape_tex(r.score)}\\par\n"
                 f"{escape_tex(t['answer'])}: {answer}\\par\n"

@@ -272,6 +272,19 @@ def escape_tex(text: str) -> str:
     return "".join(_TEXT_SPECIALS.get(c, c) for c in clean(text))
 
 
+# TeX's ligatures turn -- into –, ``x'' into “x”, ' into ’ and !` into ¡: right for prose, wrong for
+# what a person typed (an answer "--5", a name "O'Neil"), which must come back as it was written.
+_LITERAL = {"'": r"\textquotesingle{}", "`": r"\textasciigrave{}"}
+_DASHES = re.compile(r"-(?=-)")
+
+
+def escape_literal_tex(text: str) -> str:
+    """Untrusted text (a student's id, name or answer) for LaTeX exactly as written: escaped as
+    :func:`escape_tex`, quotes as their ASCII signs, and no two dashes joined into one."""
+    out = _DASHES.sub(r"-\\kern0pt{}", escape_tex(text))
+    return "".join(_LITERAL.get(c, c) for c in out)
+
+
 def _tex_script(base: str, t) -> str:
     if isinstance(t, Tok) and t.sub:
         base = f"{{{base}}}_{{{_tex_plain(t.sub)}}}"
