@@ -280,3 +280,9 @@ def test_a_sheet_pdf_shows_dashes_and_quotes_as_written_not_as_tex_ligatures(tmp
     text = pdf_text(pdf)
     assert answer in text and "O'Neil--x" in text
     assert "–5" not in text and "“x”" not in text and "O’Neil" not in text
+
+
+def test_a_figure_label_never_holds_a_replacement_character_tex_cannot_read():
+    """The TikZ labels' escaping drops control characters but kept U+FFFD, on which lualatex stops."""
+    from solver.report.figures import tex_escape
+    assert "\ufffd" not in tex_escape("A\ufffdB")
