@@ -8,6 +8,7 @@ import shutil
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from solver.classroom.files import sheet_name
 from solver.cli import main
@@ -286,3 +287,15 @@ def test_a_figure_label_never_holds_a_replacement_character_tex_cannot_read():
     """The TikZ labels' escaping drops control characters but kept U+FFFD, on which lualatex stops."""
     from solver.report.figures import tex_escape
     assert "\ufffd" not in tex_escape("A\ufffdB")
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.one_of(st.text(max_size=40), st.sampled_from(["SV01", "sv01", "Sv01", "a/b", "A/B", "a_b",
+                                                                  sheet_name("a/b"), sheet_name("a/b").upper()])),
+                unique=True, max_size=30))
+def test_any_class_gets_one_sheet_file_per_student_on_any_disk(students):
+    from solver.classroom.sheets import _unique_stem
+    taken: dict = {}
+    stems = [_unique_stem(s, taken) for s in students]
+    assert len({s.casefold() for s in stems}) == len(students)
+    assert stems == [_unique_stem(s, taken) for s in students]       # the same id, the same file
