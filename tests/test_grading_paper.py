@@ -96,3 +96,17 @@ def test_first_wrong_step_is_named():
     assert "bước sai đầu tiên là N" in res["I"].feedback, res["I"]
     res = Grader("en").grade(LAMBERT, {"N": "(1; 1; 1)", "cos.1": "0,9345", "I": "3"})
     assert "the slip is in this step" in res["I"].feedback, res["I"]
+
+
+def test_steps_after_a_part_are_never_called_its_earlier_steps():
+    """gouraud-rectangle (NOTES.md): the scan line y = 0,5 meets AD at x₄ = 0 (I₄ = 6) and BC at
+    x₅ = 1 (I₅ = 11/2); I at P = 23/4. A wrong x₅ with everything else right: the steps before
+    x₅ are x₄ and I₄, never I at P, which is computed from x₅ (the topic computes the whole
+    scan line at once, so its lazy run records I after x₅)."""
+    problem = P("gouraud-rectangle")
+    g = Grader("en")
+    r = g.grade(problem, {"left.x": "0", "left.I": "6", "right.x": "3.2", "right.I": "5.5", "I": "5.75"})
+    assert r["right.x"].verdict == "incorrect"
+    said = r["right.x"].feedback
+    assert "x₄" in said and "I₄" in said and "I at" not in said and "point" not in said
+    assert g.depends_on(problem, "left.x") == {"span", "left.x"}

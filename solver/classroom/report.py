@@ -38,7 +38,10 @@ import numpy as np
 from ..grading.batch import VERDICT_COLUMNS, BrokenProblem
 from ..grading.classfile import neutralise
 from ..grading.grade import Grader
+from ..grading.kinds import kind_of
 from ..grading.misconceptions import MISTAKES
+from ..grading.variant_topics import PROBLEM_PART_NAMES
+from ..grading.variants import split_variant_id
 from ..grading.words import verdict_word
 from ..report.document import Chart, ClassReport, Link, Math, Para, Section, Table, Text
 from . import stats
@@ -106,6 +109,7 @@ WORDS = {
     "rows": {"en": "Rows", "vi": "Số dòng"},
     "undefined": {"en": "undefined: {reason}", "vi": "không xác định: {reason}"},
     "undefined_short": {"en": "undefined", "vi": "không xác định"},
+    "nth_pixel": {"en": "pixel no. {k}", "vi": "điểm ảnh thứ {k}"},
 }
 
 REASONS = {   # why a statistic is undefined (stats.Undefined.reason)
@@ -172,19 +176,19 @@ class ClassTally:
     def add(self, row: GradedRow) -> None:
         self.students.setdefault(row.student, None)
         known = self._known.get(row.problem) or self._look_up(row)
-        found, exercise, parts = known
+        found, exercise, parts, rename = known
         r = row.result
         reason = parts if isinstance(parts, str) else self._not_an_item(parts, row.part, r.max_score)
         if reason:
             self.not_counted[reason] += 1
             return
-        key = (exercise, row.part)
+        key = (exercise, rename(row.part) if rename else row.part)
         cell = (row.student, key)
         if cell in self.first:
             self.not_counted["duplicate"] += 1
             return
         self.first[cell] = r.score
-        item = self.items.get(key) or self._new_item(key, found)
+        item = self.items.get(key) or self._new_item(key, found, row.part)
         if r.max_score > item.max_score:
             item.max_score = r.max_score
         item.verdicts[r.verdict] += 1
@@ -200,11 +204,11 @@ class ClassTally:
         """(problem, exercise, its parts or why its rows are no item), once per problem name."""
         found = self.problems.get(row.problem)
         if found is None:
-            known = (None, row.exercise, "unknown_problem")
+            known = (None, row.exercise, "unknown_problem", None)
         elif isinstance(found, BrokenProblem):
-            known = (found, row.exercise, "broken_problem")
+            known = (found, row.exercise, "broken_problem", None)
         else:
-            known = (found, row.exercise, frozenset(found.parts()))
+            known = (found, row.exercise, frozenset(found.parts()), _variant_part_name(row.problem, found))
             self.exercises.setdefault(row.exercise, None)
         self._known[row.problem] = known
         return known
@@ -217,9 +221,9 @@ class ClassTally:
             return "not_graded"
         return ""
 
-    def _new_item(self, key: tuple, found) -> ItemTally:
-        item = self.items[key] = ItemTally(key[0], key[1], self.grader.part_name(found, key[1]),
-                                           found.parts().index(key[1]))
+    def _new_item(self, key: tuple, found, part: str) -> ItemTally:
+        name = self.grader.part_name(found, part) if key[1] == part else _place_name(found, key[1], part, self.lang)
+        item = self.items[key] = ItemTally(key[0], key[1], name, found.parts().index(part))
         return item
 
     def _rule_text(self, found, rule: str, part: str) -> str:
@@ -246,6 +250,26 @@ class ClassTally:
         scores[np.fromiter((row_of[s] for s, _ in self.first), np.intp, n),
                np.fromiter((column_of[k] for _, k in self.first), np.intp, n)] = np.fromiter(self.first.values(), float, n)
         return stats.ScoreMatrix(students, tuple(items), scores, tuple(self.items[k].max_score for k in items))
+
+
+def _variant_part_name(problem_id: str, problem):
+    """How an item is named across the variants of one exercise, or None (the part as written):
+    a depth buffer's variants probe other pixels, so a pixel is its place in the list (``z.P1.#0``)."""
+    make = PROBLEM_PART_NAMES.get(problem.topic)
+    return make(problem) if make and split_variant_id(problem_id) else None
+
+
+def _place_name(problem, item_part: str, part: str, lang: str) -> str:
+    """The lecture's name of a part whose pixel is a place (``#0``): "z của P1 tại điểm ảnh thứ 1"."""
+    declared = kind_of(problem, part)[1]
+    fields = declared.match(item_part) if declared else None
+    if not fields:
+        return item_part
+    places = {f: _w("nth_pixel", lang, k=int(f[1:]) + 1) for f in fields if f[:1] == "#" and f[1:].isdigit()}
+    name = (declared.vi if lang == "vi" else declared.en).format(*(places.get(f, f) for f in fields))
+    for place in places.values():
+        name = name.replace(f"({place})", place)     # "tại (1; 3)" but "tại điểm ảnh thứ 1"
+    return name
 
 
 def tally(rows: Iterable[GradedRow], problems, lang: str) -> ClassTally:

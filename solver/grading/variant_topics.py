@@ -209,15 +209,21 @@ def _inside(p, raster) -> bool:
         return False
 
 
-def _pixel_index(sol) -> dict[str, str]:
-    return {key: f"#{i}" for i, key in enumerate(sol.problem.given["pixels"])}
+def _pixel_index(problem) -> dict[str, str]:
+    return {key: f"#{i}" for i, key in enumerate(problem.given["pixels"])}
 
 
 def zbuffer_part_name(sol):
     """Part names with the pixel written as its place in the list (``z.P1.#0``): the pixels of a
     variant are other pixels, the parts are the same."""
-    index = _pixel_index(sol)
-    surfaces = sol.problem.given["surfaces"]
+    return zbuffer_problem_part_name(sol.problem)
+
+
+def zbuffer_problem_part_name(problem):
+    """:func:`zbuffer_part_name` for a problem (the class report groups every student's variant
+    of one exercise by these names)."""
+    index = _pixel_index(problem)
+    surfaces = problem.given["surfaces"]
 
     def rename(part: str) -> str:
         head, _, rest = part.partition(".")
@@ -326,3 +332,5 @@ def _notes(sol) -> set:
 MOVERS = {"zbuffer": move_zbuffer, "depthsort": move_depthsort}
 CHECKS = {"zbuffer": same_zbuffer, "depthsort": same_depthsort, "backface": same_backface}
 PART_NAMES = {"zbuffer": zbuffer_part_name}
+# The same renaming from a problem: a class of variants has one item per place, not per pixel.
+PROBLEM_PART_NAMES = {"zbuffer": zbuffer_problem_part_name}
