@@ -149,11 +149,14 @@ class Grader:
         return names
 
     def depends_on(self, problem: Problem, part: str) -> frozenset:
-        """The steps ``part`` is computed from: exactly those a lazy run for it records."""
+        """The steps ``part`` is computed from: those a lazy run for it records, up to its own
+        step (a step's inputs are computed before it, so a step recorded after it is none of
+        them, even where a topic computes a whole scan line at once)."""
         key = (problem.id, id(problem), part)
         deps = self._deps.get(key)
         if deps is None:
-            deps = frozenset(s.name for s in solve(problem, exact=False, ask=[part], trace=False).steps)
+            names = [s.name for s in solve(problem, exact=False, ask=[part], trace=False).steps]
+            deps = frozenset(names[:names.index(part) + 1] if part in names else names)
             self._deps[key] = deps
         return deps
 
