@@ -7,6 +7,8 @@ the grader reads these declarations and never names a topic's part itself.
 
 from __future__ import annotations
 
+import re
+
 from dataclasses import dataclass, field
 from enum import Enum
 from fnmatch import fnmatchcase
@@ -91,7 +93,23 @@ class Part:
         return tuple(fields)
 
     def name(self, part: str, lang: str) -> str:
-        return (self.vi if lang == "vi" else self.en).format(*(self.match(part) or ()))
+        fields = (_pair_shown(f, lang) for f in self.match(part) or ())
+        return (self.vi if lang == "vi" else self.en).format(*fields)
+
+
+_PAIR = re.compile(r"^(-?\d+(?:\.\d+)?),(-?\d+(?:\.\d+)?)$")
+
+
+def _pair_shown(field: str, lang: str) -> str:
+    """A pixel key ``1,3`` written as the language writes a pair: "1; 3" in Vietnamese (whose
+    comma is the decimal separator: "(1,3)" reads as 1.3, and 0.25 is "0,25"), "1, 3" in English."""
+    m = _PAIR.match(field)
+    if not m:
+        return field
+    parts = [c.replace("-", "−") for c in m.groups()]
+    if lang == "vi":
+        return "; ".join(c.replace(".", ",") for c in parts)
+    return ", ".join(parts)
 
 
 def symbol_key(name: str) -> str:
