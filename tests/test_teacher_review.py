@@ -29,3 +29,36 @@ def two_planes():
 ])
 def test_a_pixel_in_a_box_name_is_written_as_the_language_writes_a_pair(two_planes, lang, part, name):
     assert Grader(lang).part_name(two_planes, part) == name
+
+
+# --- a variant's title is true for the variant ------------------------------------------------
+
+from fractions import Fraction
+
+from solver.grading.variants import make_variant
+
+SEEDS = range(1, 7)
+
+
+def test_the_cube_eye_inside_variants_are_not_titled_at_the_centre():
+    """Every variant moves the eye off the centre (1/2, 1/2, 1/2) of the unit cube, keeping it
+    strictly inside (0 < x, y, z < 1): the title says "inside", never "at the centre"."""
+    original = load_problem(ROOT / "problems" / "backface-cube-eye-inside.toml")
+    for seed in SEEDS:
+        v = make_variant(original, seed)
+        eye = [Fraction(str(c)) for c in v.raw["given"]["eye"]]
+        assert eye != [Fraction(1, 2)] * 3 and all(0 < c < 1 for c in eye)
+        assert v.title == {"vi": "Điểm nhìn ở bên trong hình lập phương", "en": "The eye inside the cube"}
+        assert "tâm" not in v.title["vi"] and "centre" not in v.title["en"]
+
+
+def test_the_scan_line_through_a_vertex_stays_through_a_vertex():
+    """gouraud-triangle-scanline-vertex: A(0, 0), B(4, 2), C(0, 4) stay; the point P moves, and its
+    scan line must still pass through B: y_P = 2 in every variant (seed 803957 of the exam in the
+    README's cycle moved P to (1, 3), a scan line through no vertex, under the title "a scan line
+    through a vertex")."""
+    original = load_problem(ROOT / "problems" / "gouraud-triangle-scanline-vertex.toml")
+    for seed in (*SEEDS, 803957):
+        v = make_variant(original, seed)
+        polygon, point = v.raw["given"]["polygon"], v.raw["given"]["point"]
+        assert polygon == {"A": [0, 0], "B": [4, 2], "C": [0, 4]} and point[1] == 2

@@ -29,6 +29,10 @@ the same length, and the same warnings (no order by key, a cycle).
 
 Back-face culling: the eye or view direction moves (see ``PERTURBED``); kept: the same number of
 visible faces (and, by the generic check, no edge-on face the original lacks).
+
+Gouraud shading (numbers moved as ``PERTURBED`` says): kept, for a problem of one point: its scan
+line meets as many vertices of the polygon (a scan line through a vertex, the case the slides'
+formulas need care for).
 """
 
 from __future__ import annotations
@@ -319,6 +323,25 @@ def same_backface(original, candidate) -> bool:
                for k in ("visible", "hidden", "edge_on"))
 
 
+# --- Gouraud shading ---------------------------------------------------------------------------
+
+def _vertices_on_scan_lines(sol) -> dict:
+    """Per asked point: how many vertices of the polygon lie on its scan line (y = y_P). A scan
+    line through a vertex is an exercise of its own (one end of the span is that vertex)."""
+    given = sol.problem.given
+    ys = [v[1] for v in (given.get("polygon") or {}).values()]
+    return {name: sum(1 for y in ys if y == p[1]) for name, p in (given.get("points") or {}).items()}
+
+
+def same_gouraud(original, candidate) -> bool:
+    """The point's scan line meets as many vertices as in the original (a scan line through a
+    vertex stays so, and none appears where the original has none). Only for one point: the
+    points of a problem of several move one by one, and asking it of each leaves too few
+    candidates (a seed of gouraud-quad-several-points then finds none)."""
+    before = _vertices_on_scan_lines(original)
+    return len(before) != 1 or _vertices_on_scan_lines(candidate) == before
+
+
 # --- shared ------------------------------------------------------------------------------------
 
 def _warning_codes(sol) -> set:
@@ -330,7 +353,8 @@ def _notes(sol) -> set:
 
 
 MOVERS = {"zbuffer": move_zbuffer, "depthsort": move_depthsort}
-CHECKS = {"zbuffer": same_zbuffer, "depthsort": same_depthsort, "backface": same_backface}
+CHECKS = {"zbuffer": same_zbuffer, "depthsort": same_depthsort, "backface": same_backface,
+          "gouraud": same_gouraud}
 PART_NAMES = {"zbuffer": zbuffer_part_name}
 # The same renaming from a problem: a class of variants has one item per place, not per pixel.
 PROBLEM_PART_NAMES = {"zbuffer": zbuffer_problem_part_name}
