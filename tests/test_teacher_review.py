@@ -62,3 +62,19 @@ def test_the_scan_line_through_a_vertex_stays_through_a_vertex():
         v = make_variant(original, seed)
         polygon, point = v.raw["given"]["polygon"], v.raw["given"]["point"]
         assert polygon == {"A": [0, 0], "B": [4, 2], "C": [0, 4]} and point[1] == 2
+
+
+def test_a_variant_that_loses_the_vertex_point_is_not_titled_on_a_vertex():
+    """gouraud-quad-several-points: A(0, 0), B(6, 0), C(4, 4), D(1, 4); the original asks S(4, 4),
+    the vertex C, and its title says so. A variant whose points are none of the four vertices
+    has a title that does not say "on a vertex" (seed 1 moves S to (3, 3), in the original seed
+    sequence), and one that keeps a point on a vertex (seed 2: S stays at C) keeps the title."""
+    original = load_problem(ROOT / "problems" / "gouraud-quad-several-points.toml")
+    vertices = [[0, 0], [6, 0], [4, 4], [1, 4]]
+    kept = 0
+    for seed in SEEDS:
+        v = make_variant(original, seed)
+        on_vertex = any(p in vertices for p in v.raw["given"]["points"].values())
+        assert ("on a vertex" in v.title["en"]) == on_vertex and ("tại đỉnh" in v.title["vi"]) == on_vertex
+        kept += on_vertex
+    assert 0 < kept < len(SEEDS)          # both cases seen

@@ -28,7 +28,7 @@ from ..errors import SolverError
 from ..problem import Problem, parse_problem
 from ..solve import solve
 from . import variant_toml
-from .variant_titles import variant_title
+from .variant_titles import generated_title, variant_title
 from .variant_topics import CHECKS, MOVERS, PART_NAMES, last_place, tries as tries_for
 
 MAX_TRIES = 60
@@ -159,11 +159,23 @@ def variant_text(problem: Problem, seed: int) -> str:
         except SolverError:
             continue
         if _acceptable(candidate, original):
-            return text
+            return _titled_for_what_it_keeps(text, raw, candidate, original)
     if not moved:
         raise NoVariants(f"{problem.id}: no number of it can move (number strings such as sqrt(2) or 1e-20 "
                           f"are kept, and values in [0, 1] stay there): it has no variants")
     raise SolverError(f"{problem.id}: no variant of the same kind found for seed {seed} in {tries} tries")
+
+
+def _titled_for_what_it_keeps(text: str, raw: dict, candidate: Problem, original) -> str:
+    """The variant's text, its title generated from its data when it lost a special case of the
+    original (a point on a vertex, an undefined answer, a warning): a title kept word for word
+    may name that case ("… at several points (inside, on an edge, on a vertex, outside)")."""
+    kept, before = _profile(solve(candidate, exact=False, trace=False)), _profile(original)
+    warnings, notes, _, odd = (b - k for k, b in zip(kept, before))   # a zero lost names no case
+    if not (warnings or notes or odd):
+        return text
+    generated = {lang: generated_title(candidate.topic, raw["given"], lang) for lang in ("vi", "en")}
+    return text if raw["title"] == generated else variant_toml.dumps(_plain({**raw, "title": generated}))
 
 
 def make_variant(problem: Problem, seed: int) -> Problem:
