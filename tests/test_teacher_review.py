@@ -78,3 +78,13 @@ def test_a_variant_that_loses_the_vertex_point_is_not_titled_on_a_vertex():
         assert ("on a vertex" in v.title["en"]) == on_vertex and ("tại đỉnh" in v.title["vi"]) == on_vertex
         kept += on_vertex
     assert 0 < kept < len(SEEDS)          # both cases seen
+
+
+def test_vietnamese_titles_separate_the_components_of_a_point_with_semicolons():
+    """"P(5, 5, 5)" in a Vietnamese title: ";" between components (a comma is the decimal
+    separator), as the statements and every variant's title write it: "P(5; 5; 5)"."""
+    import re
+    tuple_with_comma = re.compile(r"\([^()]*[\d√], [−\d][^()]*\)")
+    for path in sorted((ROOT / "problems").glob("*.toml")):
+        title = load_problem(path).title["vi"]
+        assert not tuple_with_comma.search(title), f"{path.name}: {title}"
