@@ -88,3 +88,12 @@ def test_vietnamese_titles_separate_the_components_of_a_point_with_semicolons():
     for path in sorted((ROOT / "problems").glob("*.toml")):
         title = load_problem(path).title["vi"]
         assert not tuple_with_comma.search(title), f"{path.name}: {title}"
+
+
+def test_the_depth_test_in_a_wrong_rule_is_written_as_the_slides_write_it():
+    """The slides: "If (Z < Depth(x,y))". The wrong rule's sentence said "z < depth", an English
+    word in the Vietnamese text; it names the buffer as the slides do, in both languages."""
+    from solver.grading.misconceptions import MISTAKES
+    rule = next(m for m in MISTAKES["zbuffer"] if m.name == "larger_z_nearer")
+    for text in (rule.vi, rule.en):
+        assert "z < Depth(x, y)" in text and "< depth" not in text

@@ -102,8 +102,8 @@ MISTAKES: dict[str, tuple[Mistake, ...]] = {
            "The ambient term Ia·ka is missing: I = Ia·ka + Σ Ij·kd·cos θj."),
     ),
     "zbuffer": (
-        _m("larger_z_nearer", "Quy ước: z nhỏ hơn là gần hơn (vùng đệm độ sâu khởi tạo bằng max, thay khi z < depth).",
-           "Convention: smaller z is nearer (the depth buffer starts at max; replace when z < depth)."),
+        _m("larger_z_nearer", "Quy ước: z nhỏ hơn là gần hơn (vùng đệm độ sâu khởi tạo bằng max, thay khi z < Depth(x, y)).",
+           "Convention: smaller z is nearer (the depth buffer starts at max; replace when z < Depth(x, y))."),
         _m("increment_sign", "Sai dấu số gia: z(x + 1, y) = z − A/C và z(x, y + 1) = z − B/C.",
            "Wrong sign of the increment: z(x + 1, y) = z − A/C and z(x, y + 1) = z − B/C."),
         _m("no_depth_test", "Thiếu phép so sánh độ sâu: mặt vẽ sau không phải lúc nào cũng che mặt vẽ trước.",
