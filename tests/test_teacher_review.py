@@ -97,3 +97,19 @@ def test_the_depth_test_in_a_wrong_rule_is_written_as_the_slides_write_it():
     rule = next(m for m in MISTAKES["zbuffer"] if m.name == "larger_z_nearer")
     for text in (rule.vi, rule.en):
         assert "z < Depth(x, y)" in text and "< depth" not in text
+
+
+def test_a_step_at_a_pixel_writes_the_pixel_with_a_semicolon_in_vietnamese():
+    """zbuffer-two-planes-pixel probes (1, 1) and (4, 2): the worked solution's steps are titled
+    "… tại điểm ảnh (1; 1)" in Vietnamese (as its title and statement write the pixel), "… at
+    pixel (1, 1)" in English."""
+    from solver.report.build import build_book
+    from solver.report.render_html import render_html
+    from solver.solve import solve
+    sol = solve(load_problem(ROOT / "problems" / "zbuffer-two-planes-pixel.toml"))
+    vi, en = render_html(build_book([sol], "vi")), render_html(build_book([sol], "en"))
+    for pixel in ("1; 1", "4; 2"):
+        assert f"Độ sâu của mặt P1 tại điểm ảnh ({pixel})" in vi
+        assert f"Mặt nhìn thấy tại điểm ảnh ({pixel})" in vi
+    assert "tại điểm ảnh (1, 1)" not in vi and "tại điểm ảnh (4, 2)" not in vi
+    assert "Depth of surface P1 at pixel (1, 1)" in en

@@ -23,10 +23,10 @@ RULES: dict[str, dict[str, str]] = {
                      "vi": "Số gia độ sâu của mặt {surface} khi chuyển sang dòng quét kế tiếp (y → y + 1)",
                      "formula": "Δz/Δy = −B/C", "subst": "{sub}"},
     "zb.depth_at_pixel": {"en": "Depth of surface {surface} at pixel ({x}, {y})",
-                       "vi": "Độ sâu của mặt {surface} tại điểm ảnh ({x}, {y})",
+                       "vi": "Độ sâu của mặt {surface} tại điểm ảnh ({x}; {y})",
                        "formula": "z = −(A·x + B·y + D)/C", "subst": "{sub}"},
     "zb.depth_outside": {"en": "Depth of surface {surface} at pixel ({x}, {y})",
-                      "vi": "Độ sâu của mặt {surface} tại điểm ảnh ({x}, {y})", "formula": ""},
+                      "vi": "Độ sâu của mặt {surface} tại điểm ảnh ({x}; {y})", "formula": ""},
     "zb.buffers_init": {"en": "Initialize the depth buffer and the frame buffer, x = {xs}, y = {ys}",
                      "vi": "Khởi tạo vùng đệm độ sâu và vùng đệm khung, x = {xs}, y = {ys}",
                      "formula": "(Depth(x, y), Frame(x, y)) := (+∞, {background})",
@@ -47,7 +47,7 @@ RULES: dict[str, dict[str, str]] = {
 for _op, _sym in _TEST.items():
     RULES[f"zb.visible_at_pixel.{_op}"] = {
         "en": "Visible surface at pixel ({x}, {y}): the depth test in drawing order",
-        "vi": "Mặt nhìn thấy tại điểm ảnh ({x}, {y}): so sánh độ sâu theo thứ tự vẽ",
+        "vi": "Mặt nhìn thấy tại điểm ảnh ({x}; {y}): so sánh độ sâu theo thứ tự vẽ",
         "formula": f"Depth := max; then for each surface in turn: if z {_sym} Depth: Depth := z, Frame := the surface",
         "formula_vi": f"Depth := max; lần lượt với mỗi mặt: nếu z {_sym} Depth thì Depth := z, Frame := mặt đó"}
     RULES[f"zb.depth_test_row.{_op}"] = {
