@@ -113,3 +113,34 @@ def test_a_step_at_a_pixel_writes_the_pixel_with_a_semicolon_in_vietnamese():
         assert f"Mặt nhìn thấy tại điểm ảnh ({pixel})" in vi
     assert "tại điểm ảnh (1, 1)" not in vi and "tại điểm ảnh (4, 2)" not in vi
     assert "Depth of surface P1 at pixel (1, 1)" in en
+
+
+# --- the key: which variant is whose ---------------------------------------------------------
+
+def test_the_key_says_whose_each_variant_is_and_its_roster_fits_a_page(tmp_path):
+    """Six variants of the cube share one title ("the eye inside the cube"): each worked solution
+    in the key is preceded by a line naming the variant (its seed, its id as answers.csv writes
+    it) and the students who have it; the roster gives each student's variant by its seed, so a
+    table of five problems is not shrunk to an unreadable width by five long ids per row."""
+    from lxml import html
+    from solver.classroom import exam as E
+    from solver.classroom.paper import render_key
+    roster = tmp_path / "roster.csv"
+    roster.write_text("student,name\nSV01,Nguyễn Văn An\nSV02,Trần Thị Bình\n", encoding="utf-8")
+    students, _ = E.read_roster(roster)
+    originals, _ = E.load_originals([ROOT / "problems" / "backface-cube-eye-inside.toml",
+                                     ROOT / "problems" / "lambert-abc.toml"])
+    ex = E.plan_exam(originals, students, 2026, "vi")
+    page, tex, _ = render_key(ex, figures=False)
+    tree = html.fromstring(page)
+    cells = [[td.text_content() for td in tr.findall("td")] for tr in tree.find_class("roster")[0].iter("tr")
+             if tr.findall("td")]
+    for s, row in zip(students, cells):
+        seeds = [vid.split("@")[1] for vid in ex.assigned[s.id]]
+        assert row == [s.id, s.name, *seeds]
+    for article in tree.iter("article"):
+        vid = article.get("id")
+        (who,) = [s for s in students if vid in ex.assigned[s.id]]
+        label = article.getprevious().text_content()
+        assert f"Đề số {vid.split('@')[1]}" in label and vid in label and f"{who.id} {who.name}" in label
+        assert f"{who.id} {who.name}" in tex

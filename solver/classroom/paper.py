@@ -37,11 +37,12 @@ WORDS = {
     "vi": {"paper": "Bài kiểm tra", "student": "Mã số", "name": "Họ và tên", "problem": "Bài {0}",
            "instructions": "Ghi đáp số của mỗi câu vào ô của nó; có thể ghi kèm các bước tính.",
            "key": "Đáp án", "roster": "Đề của từng người", "box": "Ô", "quantity": "Đại lượng", "answer": "Đáp số",
-           "expected": "Đáp số theo từng ô của đề"},
+           "expected": "Đáp số theo từng ô của đề", "variant": "Đề số {seed} ({id}): {who}"},
     "en": {"paper": "Exam paper", "student": "Student", "name": "Name", "problem": "Problem {0}",
            "instructions": "Write each answer in its box; working may be shown.",
            "key": "Answer key", "roster": "Each student's variants", "box": "Box", "quantity": "Quantity",
-           "answer": "Answer", "expected": "The answer expected in each box of the paper"},
+           "answer": "Answer", "expected": "The answer expected in each box of the paper",
+           "variant": "Variant {seed} ({id}): {who}"},
 }
 # room to write, in lines: a name or a list fits on one, a number or a vector with its working on two
 _ROOM = {Kind.FACES: 1, Kind.ORDER: 1, Kind.STATUS: 1, Kind.LABEL: 1}
@@ -77,6 +78,7 @@ class KeyHeading:
 class KeyEntry:
     document: object        # the report's Document
     expected: Table
+    label: str = ""         # the variant and whose it is: its variants can share one title
 
 
 # --- building ---------------------------------------------------------------------------
@@ -110,7 +112,9 @@ def key_nodes(exam, figures: bool = True):
     lang, t = exam.lang, WORDS[exam.lang]
     header = tuple((Text(x),) for x in (t["student"], t["name"], *(t["problem"].format(k) for k in
                                                                      range(1, len(exam.originals) + 1))))
-    rows = [tuple((Verbatim(x),) for x in (s.id, s.name, *exam.assigned[s.id])) for s in exam.students]
+    # a variant by its seed (its id is on its entry): five long ids a row shrink the table unreadably
+    rows = [tuple((Verbatim(x),) for x in (s.id, s.name, *(_seed(v) for v in exam.assigned[s.id])))
+            for s in exam.students]
     yield KeyRoster(tuple(Table(header, tuple(rows[i:i + ROSTER_ROWS]), t["roster"] if i == 0 else None)
                           for i in range(0, len(rows), ROSTER_ROWS)))
     for k, (original, _) in enumerate(exam.originals, 1):
@@ -118,7 +122,18 @@ def key_nodes(exam, figures: bool = True):
         for v in exam.variants.values():
             if v.original == original.id:
                 # no picture cache: each variant is drawn once, and a cache would keep every frame
-                yield KeyEntry(build(v.solution, lang, figures), _expected_table(v, k, lang))
+                yield KeyEntry(build(v.solution, lang, figures), _expected_table(v, k, lang), _whose(exam, v))
+
+
+def _seed(variant_id: str) -> str:
+    return variant_id.rpartition("@")[2]
+
+
+def _whose(exam, variant) -> str:
+    """"Đề số 494679 (backface-cube-eye-inside@494679): SV04 Phạm Thu Dung"."""
+    vid = variant.problem.id
+    who = ", ".join(f"{s.id} {s.name}".strip() for s in exam.students if vid in exam.assigned[s.id])
+    return WORDS[exam.lang]["variant"].format(seed=_seed(vid), id=vid, who=who)
 
 
 def _expected_table(variant, k: int, lang: str) -> Table:
@@ -156,7 +171,8 @@ class ExamHtmlRenderer(HtmlRenderer):
         return f'<h1 class="exercise">{esc(h.text)}</h1>'
 
     def _render_KeyEntry(self, e: KeyEntry) -> str:
-        return self.render(e.document) + self.render(e.expected)
+        label = f'<p class="variant"><strong>{esc(e.label)}</strong></p>' if e.label else ""
+        return label + self.render(e.document) + self.render(e.expected)
 
 
 def _html_page(lang: str, title: str, header: str, body: str) -> str:
@@ -196,7 +212,8 @@ class ExamLatexRenderer(LatexRenderer):
 
     def _render_KeyEntry(self, e: KeyEntry) -> str:
         text = self.render(e.document)      # ends with \clearpage: the expected answers come before it
-        return text.removesuffix("\\clearpage\n") + self.render(e.expected) + "\\clearpage\n"
+        label = f"\\noindent\\textbf{{{escape_tex(e.label)}}}\\par\n" if e.label else ""
+        return label + text.removesuffix("\\clearpage\n") + self.render(e.expected) + "\\clearpage\n"
 
 
 def _tex_page(lang: str, header: str, body: str) -> str:
