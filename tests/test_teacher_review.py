@@ -144,3 +144,13 @@ def test_the_key_says_whose_each_variant_is_and_its_roster_fits_a_page(tmp_path)
         label = article.getprevious().text_content()
         assert f"Đề số {vid.split('@')[1]}" in label and vid in label and f"{who.id} {who.name}" in label
         assert f"{who.id} {who.name}" in tex
+
+
+def test_the_asked_points_of_a_variant_stay_distinct():
+    """gouraud-quad-several-points asks I at P(3, 1), Q(2, 2), R(3, 0), S(4, 4), T(6, 4): five
+    different points. Seed 521734 (SV01's in the README's cycle, exam seed 2026) moved Q and S
+    both to (3, 2): the same question twice. Every variant keeps five different points."""
+    original = load_problem(ROOT / "problems" / "gouraud-quad-several-points.toml")
+    for seed in (*SEEDS, 521734):
+        points = [tuple(p) for p in make_variant(original, seed).raw["given"]["points"].values()]
+        assert len(set(points)) == len(points) == 5, (seed, points)

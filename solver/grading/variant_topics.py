@@ -30,9 +30,9 @@ the same length, and the same warnings (no order by key, a cycle).
 Back-face culling: the eye or view direction moves (see ``PERTURBED``); kept: the same number of
 visible faces (and, by the generic check, no edge-on face the original lacks).
 
-Gouraud shading (numbers moved as ``PERTURBED`` says): kept, for a problem of one point: its scan
-line meets as many vertices of the polygon (a scan line through a vertex, the case the slides'
-formulas need care for).
+Gouraud shading (numbers moved as ``PERTURBED`` says): kept: the asked points distinct (when they
+are), and for a problem of one point, its scan line meets as many vertices of the polygon (a scan
+line through a vertex, the case the slides' formulas need care for).
 """
 
 from __future__ import annotations
@@ -339,7 +339,14 @@ def same_gouraud(original, candidate) -> bool:
     points of a problem of several move one by one, and asking it of each leaves too few
     candidates (a seed of gouraud-quad-several-points then finds none)."""
     before = _vertices_on_scan_lines(original)
+    if _distinct_points(original) and not _distinct_points(candidate):
+        return False                 # two asked points moved onto one: the same question twice
     return len(before) != 1 or _vertices_on_scan_lines(candidate) == before
+
+
+def _distinct_points(sol) -> bool:
+    points = [tuple(p) for p in (sol.problem.given.get("points") or {}).values()]
+    return len(set(points)) == len(points)
 
 
 # --- shared ------------------------------------------------------------------------------------
