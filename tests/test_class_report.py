@@ -141,14 +141,14 @@ def _tables_after(page, heading: str) -> list:
 
 def test_the_index_counts_the_wrong_rule_and_the_common_wrong_answers(graded):
     page = _page(graded, "en")
-    rules, wrong = _tables_after(page, "lambert-abc — I")
+    rules, wrong = _tables_after(page, "Problem 1 — I")
     # ../../x's 3,6435 is the unnormalized normal's I (the sentence of misconceptions.py)
     assert rules == [["Unnormalized normal: cos θ = N·L / (|N| |L|).", "1"]]
     # I's wrong answers (incorrect, partial or unreadable): 2.5 twice, then 1.8 and 3.6435 once (ties by text)
     assert wrong == [["2.5", "2"], ["1.8", "1"], ["3.6435", "1"]]
-    [cos_wrong] = _tables_after(page, "lambert-abc — cos θ of light 1")
+    [cos_wrong] = _tables_after(page, "Problem 1 — cos θ of light 1")
     assert cos_wrong == [["0.8", "1"]]
-    [diffuse_wrong] = _tables_after(page, "lambert-abc — the diffuse term of light 1")
+    [diffuse_wrong] = _tables_after(page, "Problem 1 — the diffuse term of light 1")
     assert diffuse_wrong == [["1.8", "1"], ["abc", "1"]]          # ECF's 1,8 (partial) and an unreadable answer
 
 
@@ -331,3 +331,17 @@ def test_a_name_column_puts_the_names_on_the_sheets(tmp_path):
                  "--report", str(tmp_path / "r")]) == 0
     sheet = (tmp_path / "r" / "students" / "SV1.html").read_text(encoding="utf-8")
     assert "Nguyễn Văn Đức" in sheet
+
+
+def test_problems_are_numbered_in_the_document_with_a_legend_and_kept_as_ids_in_the_csv(graded):
+    """The report names each exercise "Bài k" (a problem id is a file name, not Vietnamese), in the
+    order the class file first names it, with a legend of ids and titles; the CSVs keep the ids."""
+    page = _page(graded, "vi")
+    legend = next(t for t in page.iter("table") if "Tệp đề (mã)" in t.text_content())
+    rows = [[td.text_content() for td in tr.findall("td")] for tr in legend.find("tbody")]
+    assert rows == [["Bài 1", "lambert-abc", "Tô bóng Lambert cho tam giác ABC"],
+                    ["Bài 2", "vectors-slides-operations", "Các phép toán véc tơ: a = (1; 2; 2), b = (2; −1; 2)"]]
+    heads = [th.text_content() for th in next(t for t in page.iter("table") if "Tổng" in t.find("thead").text_content()
+                                                and "Sinh viên" in t.find("thead").text_content()).find("thead").iter("th")]
+    assert heads[1:3] == ["Bài 1 (3)", "Bài 2 (1)"]
+    assert read_csv(graded / "report-vi" / "gradebook.csv")[0] == ["student", "lambert-abc", "vectors-slides-operations", "total"]

@@ -58,6 +58,9 @@ WORDS = {
     "contents": {"en": "Contents", "vi": "Mục lục"},
     "overview": {"en": "Overview", "vi": "Tổng quan"},
     "students_n": {"en": "Students", "vi": "Số sinh viên"},
+    "exercise_n": {"en": "Problem {k}", "vi": "Bài {k}"},
+    "problem_file": {"en": "Problem file (id)", "vi": "Tệp đề (mã)"},
+    "problem_title": {"en": "Title", "vi": "Tên bài"},
     "max_total": {"en": "Highest possible total", "vi": "Tổng điểm tối đa"},
     "mean": {"en": "Mean", "vi": "Trung bình"},
     "median": {"en": "Median", "vi": "Trung vị"},
@@ -355,6 +358,8 @@ class ClassFigures:
     exercises: tuple            # exercise ids, in order
     exercise_totals: dict       # student → {exercise: points}
     exercise_max: dict          # exercise → points
+    labels: dict = None         # exercise → "Bài 1" …: how the document names it (the CSVs keep ids)
+    titles: dict = None         # exercise → its problem's title in the class's language
 
 
 def figures(t: ClassTally) -> ClassFigures:
@@ -367,8 +372,17 @@ def figures(t: ClassTally) -> ClassFigures:
         exercise_max[exercise] += m.max_scores[j]
         for i, s in enumerate(m.students):
             per_student[s][exercise] += float(m.scores[i, j])
+    labels = {e: _w("exercise_n", t.lang, k=k + 1) for k, e in enumerate(exercises)}
     return ClassFigures(m, stats.describe(m.totals()), stats.cronbach_alpha(m), items, exercises,
-                        per_student, exercise_max)
+                        per_student, exercise_max, labels, {e: _exercise_title(t, e) for e in exercises})
+
+
+def _exercise_title(t: ClassTally, exercise: str) -> str:
+    """The title of the problem every student's variant comes from (its own numbers are each
+    student's: the sheets and the key quote them)."""
+    found = t.problems.get(exercise) if t.problems is not None else None
+    title = getattr(found, "title", None)
+    return title.get(t.lang, exercise) if isinstance(title, dict) else exercise
 
 
 def _t(text: str) -> tuple:
@@ -396,7 +410,9 @@ def _overview(f: ClassFigures, lang: str, pdf: bool) -> Section:
     alpha_cell = (Math(f"α = {shown(alpha, lang)}"),) if isinstance(alpha, float) else _t(shown(alpha, lang))
     rows.append((_t(_w("alpha", lang)), alpha_cell))
     table = Table((_t(_w("quantity", lang)), _t(_w("value", lang))), tuple(rows))
-    return Section(_w("overview", lang), (table, histogram(f.matrix.totals(), max_total, lang, pdf)))
+    legend = Table((_t(_w("problem", lang)), _t(_w("problem_file", lang)), _t(_w("problem_title", lang))),
+                   tuple((_t(f.labels[e]), _t(cut(e)), _t(cut(f.titles[e]))) for e in f.exercises))
+    return Section(_w("overview", lang), (table, legend, histogram(f.matrix.totals(), max_total, lang, pdf)))
 
 
 class _Notes:
@@ -422,13 +438,13 @@ def _parts(f: ClassFigures, lang: str) -> Section:
     head = tuple(_t(_w(k, lang)) for k in ("problem", "part", "max_score", "mean", "facility", "sd",
                                            "discrimination"))
     notes = _Notes(lang)           # the flags have their own section (a narrower table to print)
-    rows = tuple((_t(item.exercise), _t(item.name), _t(points(s.max_score, lang)), notes.cell(s.mean),
+    rows = tuple((_t(f.labels[item.exercise]), _t(item.name), _t(points(s.max_score, lang)), notes.cell(s.mean),
                   notes.cell(s.facility), notes.cell(s.sd), notes.cell(s.discrimination))
                  for item, s in f.items)
     verdict_head = (_t(_w("problem", lang)), _t(_w("part", lang)),
                     *(_t(verdict_word(v, lang)) for v in VERDICT_COLUMNS),
                     _t(_w("ecf_rows", lang)), _t(_w("ecf_points", lang)))
-    verdict_rows = tuple((_t(item.exercise), _t(item.name), *(_t(str(_count(f, item, v))) for v in VERDICT_COLUMNS),
+    verdict_rows = tuple((_t(f.labels[item.exercise]), _t(item.name), *(_t(str(_count(f, item, v))) for v in VERDICT_COLUMNS),
                           _t(str(item.ecf_rows)), _t(points(item.ecf_points, lang)))
                          for item, _ in f.items)
     return Section(_w("parts", lang), (Table(head, rows), *notes.blocks(), Para(_t(_w("stats_note", lang))),
@@ -452,7 +468,7 @@ def _flagged(f: ClassFigures, lang: str) -> Section:
     flagged = [(item, s) for item, s in f.items if s.flags()]
     if not flagged:
         return Section(_w("flagged", lang), (Para(_t(_w("none_flagged", lang))),))
-    rows = tuple((_t(item.exercise), _t(item.name), _t("; ".join(_flag_text(s, x, lang) for x in s.flags())))
+    rows = tuple((_t(f.labels[item.exercise]), _t(item.name), _t("; ".join(_flag_text(s, x, lang) for x in s.flags())))
                  for item, s in flagged)
     return Section(_w("flagged", lang), (Table((_t(_w("problem", lang)), _t(_w("part", lang)),
                                                 _t(_w("reason", lang))), rows),))
@@ -463,7 +479,7 @@ def _what_went_wrong(f: ClassFigures, lang: str) -> Section:
     for item, _ in f.items:
         if not (item.rules or item.wrong):
             continue
-        blocks.append(Para(_t(f"{item.exercise} — {item.name}")))
+        blocks.append(Para(_t(f"{f.labels[item.exercise]} — {item.name}")))
         if item.rules:
             rows = tuple((_t(text), _t(str(n))) for text, n in _most_common(item.rules))
             blocks.append(Table((_t(_w("rule", lang)), _t(_w("answers", lang))), rows))
@@ -480,7 +496,7 @@ def _most_common(counter: Counter) -> list:
 
 def _students(f: ClassFigures, lang: str, sheets: dict) -> Section:
     head = (_t(_w("student", lang)),
-            *(_t(f"{e} ({points(f.exercise_max[e], lang)})") for e in f.exercises),
+            *(_t(f"{f.labels[e]} ({points(f.exercise_max[e], lang)})") for e in f.exercises),
             _t(f"{_w('total', lang)} ({points(sum(f.exercise_max.values()), lang)})"))
     totals = f.matrix.totals()
     rows = tuple(((Link(cut(s), sheets.get(s) or f"students/{sheet_name(s)}.html"),),
