@@ -299,3 +299,21 @@ def test_any_class_gets_one_sheet_file_per_student_on_any_disk(students):
     stems = [_unique_stem(s, taken) for s in students]
     assert len({s.casefold() for s in stems}) == len(students)
     assert stems == [_unique_stem(s, taken) for s in students]       # the same id, the same file
+
+
+def test_when_the_index_pdf_fails_too_the_sheets_that_failed_are_still_named(tmp_path, monkeypatch, capsys):
+    """A failed index.pdf raised over the sheets' own failure, which was then never said."""
+    from solver.classroom import sheets
+    from solver.report import render_latex
+    _need_tex()
+    monkeypatch.setattr(sheets, "_write_pdfs", lambda latex, batch: [doc.id for _, doc in batch])
+
+    def no_pdf(tex, files, runs=3):
+        raise render_latex.TexFailed("lualatex failed: index")
+    monkeypatch.setattr(render_latex, "compile_pdf", no_pdf)
+    answers = _class_file(tmp_path / "a.csv", [("SV01", VECTORS, "len_a", "3")])
+    code = main(["grade", str(answers), "--problems", str(PROBLEMS), "-o", str(tmp_path / "g.csv"),
+                 "--report", str(tmp_path / "rep"), "--report-format", "pdf"])
+    err = capsys.readouterr().err
+    assert code == 1 and "index" in err and "'SV01'" in err
+    assert (tmp_path / "rep" / "students" / "SV01.html").is_file() and (tmp_path / "rep" / "index.html").is_file()

@@ -576,7 +576,10 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
     if pdf:
         renderer = LatexRenderer("figures")
         tex = renderer.render(doc)
-        write_atomic(folder / "index.pdf", compile_pdf(tex, renderer.files))
+        try:
+            write_atomic(folder / "index.pdf", compile_pdf(tex, renderer.files))
+        except TexFailed as err:        # said with the sheets' own failure, which it would hide
+            raise TexFailed(f"{sheet_failure}; index.pdf: {err}" if sheet_failure is not None else str(err)) from err
         written.append(folder / "index.pdf")
     if sheet_failure is not None:
         raise sheet_failure
