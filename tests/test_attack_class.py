@@ -317,3 +317,16 @@ def test_when_the_index_pdf_fails_too_the_sheets_that_failed_are_still_named(tmp
     err = capsys.readouterr().err
     assert code == 1 and "index" in err and "'SV01'" in err
     assert (tmp_path / "rep" / "students" / "SV01.html").is_file() and (tmp_path / "rep" / "index.html").is_file()
+
+
+def test_a_sheet_counts_a_part_never_answered_as_the_report_does(tmp_path):
+    """The report's students table scores a student with no row for a part 0 out of its points;
+    the sheet summed only the rows present, so a student who left a part out read 1/1 on the
+    sheet and 1/2 in the report. |a| = |(1, 2, 2)| = 3, |b| = |(2, −1, 2)| = 3."""
+    from solver.classroom.report import write_report
+    rows, ps, grader = graded("vi", [("SV01", VECTORS, "len_a", "3"), ("SV01", VECTORS, "len_b", "3"),
+                                     ("SV02", VECTORS, "len_a", "3")])
+    write_report(rows, ps, "vi", tmp_path, grader=grader)
+    page = (tmp_path / "students" / "SV02.html").read_text(encoding="utf-8")
+    assert "Tổng điểm: 1/2" in page and "— 1/2" in page
+    assert "Tổng điểm: 2/2" in (tmp_path / "students" / "SV01.html").read_text(encoding="utf-8")

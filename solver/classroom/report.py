@@ -563,7 +563,8 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
     if not isinstance(rows, ClassTally):
         from .sheets import write_sheets
         try:
-            paths = write_sheets(rows, problems, lang, folder, pdf, names=names, grader=grader)
+            paths = write_sheets(rows, problems, lang, folder, pdf, names=names, grader=grader,
+                                 points=(f.exercise_totals, f.exercise_max))    # a sheet's totals are the report's
         except TexFailed as err:         # some PDF sheets: every HTML sheet and the rest are written
             paths, sheet_failure = {}, err
         sheets = {s: p.relative_to(folder).as_posix() for s, p in paths.items()}

@@ -91,16 +91,21 @@ class SheetMaker:
         self._step_blocks: dict[tuple, tuple] = {}
 
     # a student's sheet -------------------------------------------------------------------
-    def sheet(self, student: str, rows: Iterable[GradedRow], name: str | None = None) -> Document:
+    def sheet(self, student: str, rows: Iterable[GradedRow], name: str | None = None,
+              points: tuple[Mapping, Mapping] | None = None) -> Document:
+        """``points``: (exercise → the student's points, exercise → its points) as the class report
+        counts them (a part never answered scores 0 of its points), so both show the same totals."""
         by_problem: dict[str, list[GradedRow]] = {}
         first: dict[tuple, GradedRow] = {}
         for r in rows:
             by_problem.setdefault(r.problem, []).append(r)
             first.setdefault((r.exercise, r.part), r)
         counted = {id(r) for r in first.values()}     # as the gradebook: a repeated row counts once, the first
-        sections = tuple(self._problem_section(pname, group, counted) for pname, group in by_problem.items())
+        sections = tuple(self._problem_section(pname, group, counted, points) for pname, group in by_problem.items())
         score = sum(r.result.score for r in first.values())
         top = sum(r.result.max_score for r in first.values())
+        if points is not None:
+            score, top = sum(points[0].values()), sum(points[1].values())
         w = self.words
         student = cut(student)      # as the report shows it: a cell of any size, TeX typesets no 300,000-letter word
         who = [Para((Text(f"{w['student']}: "), Verbatim(student) if student else Text(w["no_id"])))]
@@ -112,11 +117,14 @@ class SheetMaker:
             answers=(Para((Text(f"{w['total']}: {score_text(score, top, self.lang)}"),)),),
             labels=self.labels)
 
-    def _problem_section(self, pname: str, rows: list[GradedRow], counted: set) -> Section:
+    def _problem_section(self, pname: str, rows: list[GradedRow], counted: set, points=None) -> Section:
         problem = self._problem(pname)
         solution = self._solution(pname, problem)
         score = sum(r.result.score for r in rows if id(r) in counted)
         top = sum(r.result.max_score for r in rows if id(r) in counted)
+        exercise = rows[0].exercise
+        if points is not None and exercise in points[1]:
+            score, top = points[0].get(exercise, 0.0), points[1][exercise]
         title = problem.title[self.lang] if problem is not None else f"{pname} {self.words[self._missing[pname]]}"
         parts = PartResults(tuple(self._part_result(pname, problem, solution, r, id(r) not in counted) for r in rows))
         blocks: tuple = (parts,)
@@ -224,11 +232,13 @@ def sheet(student: str, rows: Iterable[GradedRow], problems: ProblemSet, lang: s
 
 
 def write_sheets(rows: Iterable[GradedRow], problems: ProblemSet, lang: str, folder: Path, pdf: bool = False,
-                 *, names: Mapping[str, str] | None = None, grader: Grader | None = None) -> dict[str, Path]:
+                 *, names: Mapping[str, str] | None = None, grader: Grader | None = None,
+                 points: tuple[Mapping, Mapping] | None = None) -> dict[str, Path]:
     """Every student's sheet as ``folder/students/<sheet_name(student)>.html`` (and ``.pdf``
     beside it when ``pdf``); returns student → HTML path. Each file is written whole or not at
     all, and nothing is written outside ``folder/students/``. ``names`` (student → name) adds
-    the names a roster knows; ``grader`` (the one that graded the class) shares its solutions."""
+    the names a roster knows; ``grader`` (the one that graded the class) shares its solutions;
+    ``points`` (student → exercise → points, exercise → points): the report's totals."""
     from . import sheet_render
 
     if pdf:
@@ -245,7 +255,8 @@ def write_sheets(rows: Iterable[GradedRow], problems: ProblemSet, lang: str, fol
     batch: list[tuple[Path, Document]] = []
     failed: list[str] = []
     for student, own in by_student.items():
-        doc = maker.sheet(student, own, (names or {}).get(student))
+        doc = maker.sheet(student, own, (names or {}).get(student),
+                          None if points is None else (points[0].get(student, {}), points[1]))
         path = students_dir / f"{_unique_stem(student, stems)}.html"
         write_atomic(path, html.page(doc).encode("utf-8"))
         written[student] = path
