@@ -345,3 +345,21 @@ def test_problems_are_numbered_in_the_document_with_a_legend_and_kept_as_ids_in_
                                                 and "Sinh viên" in t.find("thead").text_content()).find("thead").iter("th")]
     assert heads[1:3] == ["Bài 1 (3)", "Bài 2 (1)"]
     assert read_csv(graded / "report-vi" / "gradebook.csv")[0] == ["student", "lambert-abc", "vectors-slides-operations", "total"]
+
+
+def test_wrong_answers_are_printed_as_written_without_tex_ligatures(tmp_path):
+    """A wrong answer --5 or O'Neil is what the student wrote: TeX would print –5 and O’Neil."""
+    from solver.classroom.report import build, figures, tally
+    from solver.grading.batch import ProblemSet, grade_file
+    from solver.report.render_html import HtmlRenderer
+    from solver.report.render_latex import LatexRenderer
+
+    src = write_class(tmp_path / "a.csv", [("S1", "lambert-abc", "I", "--5"), ("S2", "lambert-abc", "I", "O'Neil")])
+    rows = []
+    grade_file(str(src), PROBLEMS, str(tmp_path / "g.csv"), "en", show_progress=False, on_row=rows.append)
+    t = tally(rows, ProblemSet(PROBLEMS), "en")
+    doc = build(t, figures(t), "en", pdf=False)
+    tex = LatexRenderer("figures").render(doc)
+    assert r"-\kern0pt{}-5" in tex and r"O\textquotesingle{}Neil" in tex
+    page = HtmlRenderer().render(doc)
+    assert '<span class="written">--5</span>' in page and "O&#x27;Neil" in page

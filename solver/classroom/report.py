@@ -43,7 +43,7 @@ from ..grading.misconceptions import MISTAKES
 from ..grading.variant_topics import PROBLEM_PART_NAMES
 from ..grading.variants import split_variant_id
 from ..grading.words import verdict_word
-from ..report.document import Chart, ClassReport, Link, Math, Para, Section, Table, Text
+from ..report.document import Chart, ClassReport, Link, Math, Para, Section, Table, Text, Verbatim
 from . import stats
 from .files import sheet_name
 from .model import GradedRow
@@ -484,7 +484,7 @@ def _what_went_wrong(f: ClassFigures, lang: str) -> Section:
             rows = tuple((_t(text), _t(str(n))) for text, n in _most_common(item.rules))
             blocks.append(Table((_t(_w("rule", lang)), _t(_w("answers", lang))), rows))
         if item.wrong:
-            rows = tuple((_t(text), _t(str(n))) for text, n in _most_common(item.wrong)[:TOP_WRONG])
+            rows = tuple(((Verbatim(text),), _t(str(n))) for text, n in _most_common(item.wrong)[:TOP_WRONG])
             blocks.append(Table((_t(_w("wrong_answer", lang)), _t(_w("count", lang))), rows))
     return Section(_w("wrong", lang), tuple(blocks) or (Para(_t(_w("nothing_wrong", lang))),))
 

@@ -31,6 +31,10 @@ class HtmlRenderer(Renderer):
     def _render_Text(self, t: Text) -> str:
         return prose(t.text)
 
+    def _render_Verbatim(self, v) -> str:
+        """Untrusted text as written (an answer, an id): escaped, no symbol reading."""
+        return f'<span class="written">{html.escape(clean(v.text))}</span>'
+
     def _render_Math(self, m: Math) -> str:
         return to_mathml(m.text)
 

@@ -22,7 +22,7 @@ import jinja2
 
 from .build import TOPIC_TITLES
 from .document import Book, Document, Math, Para, Renderer, Section, StepBlock, Table, Text
-from .mathtext import escape_tex, split_symbols, to_latex_inline
+from .mathtext import escape_literal_tex, escape_tex, split_symbols, to_latex_inline
 
 TEX_PACKAGES = ("texlive-luatex", "texlive-latex-recommended", "texlive-fonts-recommended",
                 "texlive-lang-other", "texlive-pictures", "fonts-lmodern")
@@ -50,6 +50,10 @@ class LatexRenderer(Renderer):
 
     def _render_Text(self, t: Text) -> str:
         return prose(t.text)
+
+    def _render_Verbatim(self, v) -> str:
+        """Untrusted text as written (an answer, an id): escaped, without TeX's ligatures."""
+        return escape_literal_tex(v.text)
 
     def _render_Math(self, m: Math) -> str:
         return to_latex_inline(m.text)
