@@ -14,10 +14,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from test_class_report import (HOSTILE_PATH, HOSTILE_SCRIPT, HOSTILE_TEX, PROBLEMS, write_class)  # noqa: E402
 
 from solver.cli import main  # noqa: E402
+from test_report_html import MATH_BOXES, _open, browser  # noqa: E402,F401 - the shared offline browser
 
-CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
-FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync"]
 HOSTILE_ANSWER = r"<img src=x onerror=alert(2)> \input{/etc/passwd}"
 
 
@@ -33,36 +31,8 @@ def report(tmp_path_factory):
     return tmp / "rep" / "index.html"
 
 
-@pytest.fixture(scope="module")
-def browser():
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        pytest.skip("playwright is not installed")
-    if not Path(CHROMIUM).exists():
-        pytest.skip("chromium is not installed")
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
-        yield b
-        b.close()
-
-
 def test_the_class_report_renders_offline_and_shows_hostile_text_literally(browser, report):
-    page = browser.new_page(viewport={"width": 1000, "height": 1400})
-    seen = {"requests": [], "errors": [], "dialogs": []}
-    url = report.resolve().as_uri()
-
-    def route(r):
-        if r.request.url == url:
-            r.continue_()
-        else:
-            seen["requests"].append(r.request.url)
-            r.abort()
-    page.route("**/*", route)
-    page.on("console", lambda m: m.type == "error" and seen["errors"].append(m.text))
-    page.on("pageerror", lambda e: seen["errors"].append(str(e)))
-    page.on("dialog", lambda d: (seen["dialogs"].append(d.message), d.dismiss()))
-    page.goto(url, wait_until="load")
+    page, seen = _open(browser, report)
     assert seen == {"requests": [], "errors": [], "dialogs": []}
     images = page.evaluate("""async () => {
         const out = [];
@@ -72,8 +42,7 @@ def test_the_class_report_renders_offline_and_shows_hostile_text_literally(brows
             out.push(im.naturalWidth > 0 && r.width > 0 && r.height > 0 ? 'ok' : 'no box'); }
         return out; }""")
     assert images == ["ok"]                                            # the histogram
-    unboxed = page.evaluate("""() => Array.from(document.querySelectorAll('math')).filter(m => {
-        const r = m.getBoundingClientRect(); return !(r.width > 0 && r.height > 0); }).length""")
+    unboxed = page.evaluate(MATH_BOXES)
     assert page.locator("math").count() >= 1 and unboxed == 0
     text = page.inner_text("body")
     for hostile in (HOSTILE_SCRIPT, HOSTILE_TEX, HOSTILE_PATH, HOSTILE_ANSWER):

@@ -12,17 +12,13 @@ import pytest
 
 from solver.classroom.files import sheet_name
 from solver.cli import main
+from test_report_html import MATH_BOXES, _open, browser  # noqa: F401 - the shared offline browser
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = [ROOT / "problems" / f"{n}.toml" for n in ("vectors-slides-operations", "lambert-abc")]
-CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
-FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync"]
 HOSTILE = [("../../x", "Nguyễn Thị Ánh Tuyết"), ("CON", "Trần Đức Bảo & 100% {x} $y #1 _z"),
            ("<script>alert(1)</script>", "<img src=x onerror=alert(2)>"), (r"\input{/etc/passwd}", r"\write18{touch x}"),
            ("N_A", "x_1 y_B")]        # no symbol reading: N_A is no N with index A
-MATH_BOXES = """() => Array.from(document.querySelectorAll('math')).filter(m => {
-    const r = m.getBoundingClientRect(); return !(r.width > 0 && r.height > 0); }).length"""
 
 
 def _roster(tmp_path, students) -> Path:
@@ -55,41 +51,6 @@ def test_hostile_ids_write_inside_the_papers_folder(tmp_path):
                                 "exam/problems/vectors-slides-operations.toml", "exam/problems/lambert-abc.toml"} | names
     for p in (out / "papers").iterdir():
         assert p.resolve().parent == (out / "papers").resolve()
-
-
-@pytest.fixture(scope="module")
-def browser():
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        sync_playwright = None
-    if sync_playwright is None or not Path(CHROMIUM).exists():
-        if os.environ.get("CI"):
-            pytest.fail("CI needs playwright and Debian's chromium for the browser tests")
-        pytest.skip("playwright or chromium is not installed")
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS)
-        yield b
-        b.close()
-
-
-def _open(browser, path: Path):
-    page = browser.new_page(viewport={"width": 1000, "height": 1400})
-    seen = {"requests": [], "errors": [], "dialogs": []}
-    url = path.resolve().as_uri()
-
-    def route(r):
-        if r.request.url == url:
-            r.continue_()
-        else:
-            seen["requests"].append(r.request.url)
-            r.abort()
-    page.route("**/*", route)
-    page.on("console", lambda m: m.type == "error" and seen["errors"].append(m.text))
-    page.on("pageerror", lambda e: seen["errors"].append(str(e)))
-    page.on("dialog", lambda d: (seen["dialogs"].append(d.message), d.dismiss()))
-    page.goto(url, wait_until="load")
-    return page, seen
 
 
 def test_papers_and_key_render_offline_and_print_names_literally(browser, tmp_path):
