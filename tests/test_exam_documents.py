@@ -101,5 +101,7 @@ def test_pdf_papers_and_key_print_the_roster_literally_and_tex_writes_nothing(tm
         assert f"Mã số: {sid}" in text and f"Họ và tên: {name}" in text
         assert "Bài 1." in text and "1.1 |a|" in text and "Lời giải" not in text
         assert "root:" not in text                      # /etc/passwd was printed as a name, not read
+        others = [o for o, _ in students if o != sid]
+        assert all(f"Mã số: {o}" not in text for o in others)     # one TeX run for all, cut per student
     key = _pdf_text(out / "key.pdf")
     assert "Đáp án" in key and "Lời giải" in key and students[0][0] in key and "root:" not in key

@@ -357,13 +357,19 @@ def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = Tr
     for problem, path in exam.originals:        # the grader rebuilds every ID@SEED from these
         write_atomic(child_path(problems, f"{problem.id}.toml"), Path(path).read_bytes())
     write_atomic(out / "answers.csv", answers_csv(exam))
+    typeset = []
     for student in exam.students:
         doc = paper.paper_document(exam, student)
         stem = sheet_name(student.id)
         write_atomic(child_path(papers, f"{stem}.html"), paper.paper_html(doc).encode("utf-8"))
         if pdf:
-            write_atomic(child_path(papers, f"{stem}.pdf"), paper.paper_pdf(doc))
+            typeset.append((child_path(papers, f"{stem}.pdf"), doc))
+    failed = paper.write_paper_pdfs(typeset)      # PDF_BATCH papers to a TeX run
     paper.write_key(exam, out / "key.html", out / "key.pdf" if pdf else None, figures)
+    if failed:
+        from ..report.render_latex import TexFailed
+        raise TexFailed(f"lualatex could not typeset the papers of {', '.join(repr(s[:40]) for s in failed[:5])}"
+                        f"{f' and {len(failed) - 5} more' if len(failed) > 5 else ''}; every other paper is written")
     n = len(exam.students)
     return {"papers": n * (2 if pdf else 1), "key": 2 if pdf else 1, "rows": sum(1 for _ in exam.answer_rows()),
             "problems": len(exam.originals)}

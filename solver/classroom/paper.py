@@ -188,13 +188,22 @@ def paper_html(p: Paper) -> str:
 
 class ExamLatexRenderer(LatexRenderer):
     def _render_Paper(self, p: Paper) -> str:
+        return _tex_page(p.lang, "", self._paper_body(p))
+
+    def pages(self, papers) -> str:
+        """Several papers in one LaTeX file: one TeX run typesets them all, and
+        :func:`solver.classroom.pdfs.split_pages` cuts the PDF back into one file per student."""
+        lang = papers[0].lang if papers else "en"
+        return _tex_page(lang, "", "".join(f"\\cgsheet\n{self._paper_body(p)}" for p in papers))
+
+    def _paper_body(self, p: Paper) -> str:
         t = WORDS[p.lang]
         header = (f"\\begin{{center}}{{\\Large\\bfseries {escape_tex(t['paper'])}}}\\end{{center}}\n"
                   f"\\noindent\\begin{{tabular}}{{@{{}}l p{{0.7\\linewidth}}@{{}}}}\n"
                   f"{escape_tex(t['student'])}: & \\textbf{{{escape_literal_tex(p.student)}}} \\\\[4pt]\n"
                   f"{escape_tex(t['name'])}: & {escape_literal_tex(p.name)} \\\\\n\\end{{tabular}}\n\n"
                   f"{{\\itshape {escape_tex(t['instructions'])}}}\n\n")
-        return _tex_page(p.lang, header, "".join(self.render(q) for q in p.problems))
+        return header + "".join(self.render(q) for q in p.problems)
 
     def _render_PaperProblem(self, q: PaperProblem) -> str:
         return (f"\\subsection*{{{escape_tex(q.heading)}}}\n"
@@ -228,6 +237,16 @@ def paper_latex(p: Paper) -> str:
 def paper_pdf(p: Paper) -> bytes:
     """One TeX run: a paper has no contents and no cross-reference to settle."""
     return compile_pdf(paper_latex(p), {}, runs=1)
+
+
+def write_paper_pdfs(batch: list) -> list[str]:
+    """The PDF of each paper of ``batch`` ((PDF path, paper) pairs), PDF_BATCH to a TeX run
+    (:mod:`solver.classroom.pdfs`); the students whose paper TeX could not typeset."""
+    from .pdfs import PDF_BATCH, typeset_each
+    latex, failed = ExamLatexRenderer(), []
+    for k in range(0, len(batch), PDF_BATCH):
+        failed += typeset_each(latex.pages, batch[k:k + PDF_BATCH], lambda p: p.student)
+    return failed
 
 
 def render_key(exam, figures: bool = True, latex: bool = True) -> tuple[str, str | None, dict]:

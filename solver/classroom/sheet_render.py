@@ -142,32 +142,11 @@ class SheetLatex(_Memo, _Numbered, LatexRenderer):
 
     def pages(self, docs) -> str:
         """Several sheets (of one language) in one LaTeX file: one TeX run typesets them all,
-        and :func:`split_pages` cuts the PDF back into one file per sheet."""
+        and :func:`solver.classroom.pdfs.split_pages` cuts the PDF back into one file per sheet."""
         body = "".join(f"\\cgsheet\n{self.render(d)}" for d in docs)
         lang = docs[0].lang if docs else "en"
         return _tex_env().get_template("sheet.tex.j2").render(
             babel="vietnamese" if lang == "vi" else "english", body=body)
-
-
-def split_pages(pdf: bytes, count: int) -> list[bytes]:
-    """The PDF of :meth:`SheetLatex.pages` as ``count`` PDFs, one per sheet, by the start pages
-    TeX recorded in its info entry /CgsolveSheets."""
-    import io
-
-    from pypdf import PdfReader, PdfWriter
-    reader = PdfReader(io.BytesIO(pdf))
-    starts = [int(n) for n in str((reader.metadata or {}).get("/CgsolveSheets", "")).split()]
-    if len(starts) != count or starts != sorted(set(starts)) or (starts and starts[-1] > len(reader.pages)):
-        raise ValueError(f"the sheets' PDF does not say where its {count} sheets start")
-    out = []
-    for first, end in zip(starts, starts[1:] + [len(reader.pages) + 1]):
-        writer = PdfWriter()
-        for i in range(first - 1, end - 1):
-            writer.add_page(reader.pages[i])
-        buffer = io.BytesIO()
-        writer.write(buffer)
-        out.append(buffer.getvalue())
-    return out
 
 
 @lru_cache(maxsize=8)

@@ -33,6 +33,7 @@ from ..report.blocks import LABELS, step_block
 from ..report.document import Document, Para, PartResult, PartResults, Section, Text, Verbatim, WorkedSteps
 from ..report.publish import write_atomic
 from .files import sheet_name
+from .pdfs import PDF_BATCH, typeset_each
 from .model import GradedRow
 from .report import cut
 
@@ -274,26 +275,10 @@ def write_sheets(rows: Iterable[GradedRow], problems: ProblemSet, lang: str, fol
     return written
 
 
-# Sheets typeset per lualatex run: a run costs about a second to start (fonts) and little per
-# page, so a class's PDFs take one run per PDF_BATCH students, not one per student.
-PDF_BATCH = 25
-
-
 def _write_pdfs(latex, batch: list[tuple[Path, Document]]) -> list[str]:
-    """Typeset ``batch`` (PDF path, sheet) in one run and write one PDF per sheet; if the run
-    fails, each sheet alone, so one sheet TeX cannot typeset costs only its own PDF. Returns the
+    """The PDF of each sheet of ``batch`` (PDF path, sheet), PDF_BATCH to a TeX run; the
     students whose sheet could not be typeset."""
-    from ..report.render_latex import TexFailed, compile_pdf
-    from .sheet_render import split_pages
-    try:
-        parts = split_pages(compile_pdf(latex.pages([doc for _, doc in batch]), {}, runs=1), len(batch))
-    except (TexFailed, ValueError):
-        if len(batch) == 1:
-            return [batch[0][1].id]
-        return [student for item in batch for student in _write_pdfs(latex, [item])]
-    for (path, _), data in zip(batch, parts):
-        write_atomic(path, data)
-    return []
+    return typeset_each(latex.pages, batch, lambda doc: doc.id)
 
 
 def _students_folder(folder: Path) -> Path:
