@@ -105,3 +105,24 @@ def test_pdf_papers_and_key_print_the_roster_literally_and_tex_writes_nothing(tm
         assert all(f"Mã số: {o}" not in text for o in others)     # one TeX run for all, cut per student
     key = _pdf_text(out / "key.pdf")
     assert "Đáp án" in key and "Lời giải" in key and students[0][0] in key and "root:" not in key
+
+
+def test_a_paper_tex_cannot_typeset_costs_only_its_own_pdf(tmp_path, monkeypatch, capsys):
+    """Papers are typeset many to a TeX run; a run that fails is retried paper by paper, so the
+    other students' papers and the key are still written, and the one that failed is named."""
+    for tool in ("lualatex", "pdftotext"):
+        _need(tool)
+    from solver.classroom import paper
+    body = paper.ExamLatexRenderer._paper_body
+
+    def broken_for_sv02(self, p):
+        return body(self, p) + ("\\undefinedcommandforthetest\n" if p.student == "SV02" else "")
+    monkeypatch.setattr(paper.ExamLatexRenderer, "_paper_body", broken_for_sv02)
+    monkeypatch.chdir(tmp_path)
+    roster = tmp_path / "roster.csv"
+    roster.write_text("student,name\nSV01,An\nSV02,Bình\nSV03,Chi\n", encoding="utf-8")
+    code = main(["exam", str(PROBLEMS[0]), "--roster", str(roster), "--seed", "5", "-o", "exam"])
+    assert code == 1 and "SV02" in capsys.readouterr().err
+    papers = tmp_path / "exam" / "papers"
+    assert sorted(p.name for p in papers.glob("*.pdf")) == ["SV01.pdf", "SV03.pdf"]
+    assert "Mã số: SV03" in _pdf_text(papers / "SV03.pdf") and (tmp_path / "exam" / "key.pdf").exists()
