@@ -27,6 +27,7 @@ from solver.problem import load_problem
 from solver.report.document import AnswerBox, Text
 from solver.report.render_text import TextRenderer
 from solver.solve import solve
+from test_hardening_classfile import cp1258_bytes  # Excel's Vietnamese CSV bytes
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = [ROOT / "problems" / f"{n}.toml" for n in ("vectors-slides-operations", "lambert-abc", "backface-pyramid-p555")]
@@ -34,18 +35,6 @@ PROBLEMS = [ROOT / "problems" / f"{n}.toml" for n in ("vectors-slides-operations
 # light N, n, L, cos θ, the diffuse term, I; the pyramid's five faces N, V, V·N, verdict, then the four sets
 PARTS_PER_STUDENT = 7 + 6 + 5 * 4 + 4
 SEED = 2026
-
-
-def cp1258_bytes(text: str) -> bytes:
-    """As Excel writes cp1258: a letter with a tone mark as its base letter and a combining tone."""
-    out = []
-    for ch in text:
-        try:
-            out.append(ch.encode("cp1258"))
-        except UnicodeEncodeError:
-            d = unicodedata.normalize("NFD", ch)
-            out.append((unicodedata.normalize("NFC", d[:-1]) + d[-1]).encode("cp1258"))
-    return b"".join(out)
 
 
 def _roster(tmp_path, text: str, name="roster.csv", encoding="utf-8") -> Path:

@@ -11,13 +11,12 @@ from __future__ import annotations
 import html
 from functools import lru_cache
 
-import jinja2
 from markupsafe import Markup
 
 from ..report.document import Document, PartResult, PartResults, StepBlock, Table, Verbatim, WorkedSteps
 from ..report.mathtext import clean, escape_literal_tex, escape_tex
-from ..report.render_html import HtmlRenderer
-from ..report.render_latex import LatexRenderer
+from ..report.render_html import HtmlRenderer, _env
+from ..report.render_latex import LatexRenderer, _env as _tex_env
 
 # Laid out once per class: a graded row (the same variant, part and answer give the same result,
 # feedback and expected answer), found by equality as each sheet builds its own; and each block
@@ -169,16 +168,3 @@ def _expected_tex(text: str) -> str:
     return escape_tex(text or "—")
 
 
-@lru_cache(maxsize=1)
-def _env() -> jinja2.Environment:
-    return jinja2.Environment(loader=jinja2.PackageLoader("solver.report", "templates"),
-                              autoescape=True, keep_trailing_newline=True)
-
-
-@lru_cache(maxsize=1)
-def _tex_env() -> jinja2.Environment:
-    return jinja2.Environment(loader=jinja2.PackageLoader("solver.report", "templates"),
-                              autoescape=False, keep_trailing_newline=True,
-                              block_start_string="<%", block_end_string="%>",
-                              variable_start_string="<<", variable_end_string=">>",
-                              comment_start_string="<#", comment_end_string="#>")

@@ -19,7 +19,6 @@ from ..errors import AnswerParseError, DegenerateGeometry, SolverError
 from ..parts import Kind, find_part
 from ..expr import parse
 from ..problem import Problem
-from ..report import format as fmt
 from ..report.wording import reason_text
 from ..solve import Solution, derive, solve
 from ..topics import topic_module
