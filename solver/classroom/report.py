@@ -163,9 +163,9 @@ class ClassTally:
     as ``grade_file``'s ``on_row``): per student and item the first score, per item its counts.
     Memory: the scores, and per item its distinct wrong answers."""
 
-    def __init__(self, problems, lang: str):
+    def __init__(self, problems, lang: str, grader: Grader | None = None):
         self.problems, self.lang = problems, lang
-        self.grader = Grader(lang)
+        self.grader = grader if grader is not None else Grader(lang)   # the class's: its part names are cached
         self.students: dict[str, None] = {}
         self.exercises: dict[str, None] = {}
         self.items: dict[tuple, ItemTally] = {}
@@ -275,8 +275,8 @@ def _place_name(problem, item_part: str, part: str, lang: str) -> str:
     return name
 
 
-def tally(rows: Iterable[GradedRow], problems, lang: str) -> ClassTally:
-    t = ClassTally(problems, lang)
+def tally(rows: Iterable[GradedRow], problems, lang: str, grader: Grader | None = None) -> ClassTally:
+    t = ClassTally(problems, lang, grader)
     for row in rows:
         t.add(row)
     return t
@@ -555,7 +555,7 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
         lualatex()                       # no TeX: said before any work
     if not isinstance(rows, ClassTally):
         rows = list(rows)                # read twice: the tally, then the sheets
-    t = rows if isinstance(rows, ClassTally) else tally(rows, problems, lang)
+    t = rows if isinstance(rows, ClassTally) else tally(rows, problems, lang, grader)
     f = figures(t)
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
