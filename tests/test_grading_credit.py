@@ -50,3 +50,16 @@ def test_the_issue_cases():
     # configurable per problem: 3 decimals demanded
     strict = C.Tolerance(decimals=3, sig_figs=4)
     assert C.number(A.number("2.10"), e, strict)[0] == 0.5
+
+
+def test_one_unit_below_an_exact_value_is_no_truncation():
+    """23/4 = 5,75 truncated to 2 decimals is 5,75 itself, so 5,74 is wrong; 377/100 = 3,77 gives
+    no credit to 3,76, nor 3/4 to 0,74, nor 15/2 to 7,4 (found by a teacher's read of the sheets:
+    they once scored 1, 1, 1 and 0,5). Truncations that are truncations still count: 5,7 for
+    5,75 is one digit short (partial), 2,10 for (7 + √2)/4 ≈ 2,1036 is right."""
+    assert _score("5,74", 5.75) == 0.0
+    assert _score("3,76", 3.77) == 0.0
+    assert _score("0,74", 0.75) == 0.0
+    assert _score("7,4", 7.5) == 0.0
+    assert _score("5,7", 5.75) == TOL.partial
+    assert _score("2,10", (7 + math.sqrt(2)) / 4) == 1.0

@@ -39,7 +39,9 @@ def _rounding(ans: Number, expected: float) -> bool:
     gap = abs(ans.value - expected)
     tiny = 1e-9 * ans.half_ulp + 4e-16 * abs(expected)
     truncated = abs(ans.value) <= abs(expected) + tiny and (ans.value >= 0) == (expected >= 0)
-    return gap <= ans.half_ulp + tiny or (truncated and gap < 2 * ans.half_ulp + tiny)
+    # truncation: |answer| ≤ |value| < |answer| + one unit of the last place written, strictly
+    # (3,76 is no truncation of 3,77: that is 3,77 itself)
+    return gap <= ans.half_ulp + tiny or (truncated and gap < 2 * ans.half_ulp - tiny)
 
 
 def _precision(ans: Number, expected: float, tol: Tolerance) -> str | None:
