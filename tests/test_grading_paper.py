@@ -110,3 +110,12 @@ def test_steps_after_a_part_are_never_called_its_earlier_steps():
     said = r["right.x"].feedback
     assert "x₄" in said and "I₄" in said and "I at" not in said and "point" not in said
     assert g.depends_on(problem, "left.x") == {"span", "left.x"}
+
+
+def test_an_impossible_value_earns_nothing_carried_forward():
+    """lambert-abc, ℓ = (√2, 3, 4) left unnormalized: cos θ = N·ℓ/|N| = (7 + √2)/√3 ≈ 4,858 follows
+    from that wrong L, but a cosine above 1 is impossible: 0, not the 0,8 of error carried
+    forward, and the two messages read as two sentences."""
+    r = Grader("en").grade(LAMBERT, {"n": "(1,1,1)/sqrt(3)", "L.1": "(sqrt(2),3,4)", "cos.1": "4.8580"})
+    assert r["cos.1"].score == 0.0 and not r["cos.1"].ecf
+    assert "|ℓ|)). Impossible: cos θ of light 1 cannot exceed 1" in r["cos.1"].feedback

@@ -241,7 +241,8 @@ class Grader:
         reading = self._reading(problem, part, kind, ans, cfg, value, score)
         if reading is not None:   # another reading of the lecture, right unless the problem fixes it
             score, code, params = reading
-        if score < 1.0 and relevant:
+        impossible = self._impossible(problem, part, declared, ans, value) if score < 1.0 else ""
+        if score < 1.0 and relevant and not impossible:    # a cos θ above 1 earns nothing carried forward
             ecf = self._ecf(problem, part, kind, ans, cfg, relevant)
             if ecf is not None:
                 names = ", ".join(self.part_name(problem, k) for k in ecf if relevant[k][0] != "exact")
@@ -252,7 +253,7 @@ class Grader:
         params = {"expected": expected_text, **params}
         if isinstance(value, Undefined):
             params.setdefault("reason", reason_text(value, lang))
-        note = self._impossible(problem, part, declared, ans, value) if score < 1.0 else ""
+        note = impossible if score < 1.0 else ""
         misnamed = self._misnamed(problem, part, declared, work)
         note = "; ".join(n for n in (note, misnamed) if n)
         base = (score, code, params, note)
@@ -265,7 +266,7 @@ class Grader:
     def _result(self, part, max_score, base, expected_text, rule: str = "") -> GradeResult:
         score, code, params, note = base
         verdict = "correct" if score >= 1.0 else ("partial" if score > 0 else "incorrect")
-        text = feedback(code, self.lang, **params) + (f"; {note}" if note else "")
+        text = _joined(feedback(code, self.lang, **params), note)
         return GradeResult(part, round(score * max_score, 6), max_score, verdict, text, expected_text,
                            rule, code == "ecf")
 
@@ -590,3 +591,12 @@ def _exact_sub(desc):
 
 
 __all__ = ["Grader", "GradeResult", "GradingConfig", "VERDICTS", "part_kind"]
+
+
+def _joined(text: str, note: str) -> str:
+    """A feedback and the note after it: "…; note", or a sentence of its own after a full stop."""
+    if not note:
+        return text
+    if text.rstrip().endswith("."):
+        return f"{text.rstrip()} {note[:1].upper()}{note[1:]}"
+    return f"{text}; {note}"
