@@ -331,6 +331,9 @@ def test_a_name_column_puts_the_names_on_the_sheets(tmp_path):
                  "--report", str(tmp_path / "r")]) == 0
     sheet = (tmp_path / "r" / "students" / "SV1.html").read_text(encoding="utf-8")
     assert "Nguyễn Văn Đức" in sheet
+    page = lxml_html.fromstring((tmp_path / "r" / "index.html").read_bytes())
+    students = next(t for t in page.iter("table") if "Họ và tên" in t.find("thead").text_content())
+    assert [td.text_content() for td in students.find("tbody").find("tr").findall("td")[:2]] == ["SV1", "Nguyễn Văn Đức"]
 
 
 def test_problems_are_numbered_in_the_document_with_a_legend_and_kept_as_ids_in_the_csv(graded):

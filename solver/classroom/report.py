@@ -104,9 +104,10 @@ WORDS = {
     "count": {"en": "Count", "vi": "Số lần"},
     "students": {"en": "Students", "vi": "Sinh viên"},
     "student": {"en": "Student", "vi": "Sinh viên"},
+    "name": {"en": "Name", "vi": "Họ và tên"},
     "total": {"en": "Total", "vi": "Tổng"},
-    "students_note": {"en": "Each name links to the student's feedback sheet.",
-                      "vi": "Mỗi tên dẫn tới phiếu nhận xét của sinh viên đó."},
+    "students_note": {"en": "Each student id links to that student's feedback sheet.",
+                      "vi": "Mỗi mã sinh viên dẫn tới phiếu nhận xét của sinh viên đó."},
     "not_counted": {"en": "Rows not counted", "vi": "Các dòng không được tính"},
     "reason": {"en": "Reason", "vi": "Lý do"},
     "rows": {"en": "Rows", "vi": "Số dòng"},
@@ -389,11 +390,12 @@ def _t(text: str) -> tuple:
     return (Text(text),)
 
 
-def build(t: ClassTally, f: ClassFigures, lang: str, pdf: bool = True, sheets: dict | None = None) -> ClassReport:
+def build(t: ClassTally, f: ClassFigures, lang: str, pdf: bool = True, sheets: dict | None = None,
+          names: dict | None = None) -> ClassReport:
     """The report as a document; ``pdf``: its chart drawn for LaTeX too; ``sheets``: student →
     the sheet's path relative to the report (default ``students/<sheet_name>.html``)."""
     sections = [_overview(f, lang, pdf), _parts(f, lang), _flagged(f, lang), _what_went_wrong(f, lang),
-                _students(f, lang, sheets or {})]
+                _students(f, lang, sheets or {}, names or {})]
     if t.not_counted:
         sections.append(_not_counted(t, lang))
     return ClassReport(lang, _w("title", lang), tuple(sections), _w("contents", lang))
@@ -494,12 +496,14 @@ def _most_common(counter: Counter) -> list:
     return sorted(counter.items(), key=lambda kv: (-kv[1], kv[0]))
 
 
-def _students(f: ClassFigures, lang: str, sheets: dict) -> Section:
-    head = (_t(_w("student", lang)),
+def _students(f: ClassFigures, lang: str, sheets: dict, names: dict) -> Section:
+    named = any(names.get(s) for s in f.matrix.students)     # a name column only when the class file has names
+    head = (_t(_w("student", lang)), *((_t(_w("name", lang)),) if named else ()),
             *(_t(f"{f.labels[e]} ({points(f.exercise_max[e], lang)})") for e in f.exercises),
             _t(f"{_w('total', lang)} ({points(sum(f.exercise_max.values()), lang)})"))
     totals = f.matrix.totals()
     rows = tuple(((Link(cut(s), sheets.get(s) or f"students/{sheet_name(s)}.html"),),
+                  *(((Verbatim(cut(names.get(s) or "")),),) if named else ()),
                   *(_t(points(f.exercise_totals[s][e], lang)) for e in f.exercises),
                   _t(points(float(totals[i]), lang)))
                  for i, s in enumerate(f.matrix.students))
@@ -569,7 +573,7 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
             paths, sheet_failure = {}, err
         sheets = {s: p.relative_to(folder).as_posix() for s, p in paths.items()}
         written += [folder / "students"] if paths else []
-    doc = build(t, f, lang, pdf, sheets)
+    doc = build(t, f, lang, pdf, sheets, names)
     for name, content in (("index.html", HtmlRenderer().render(doc).encode("utf-8", errors="backslashreplace")),
                           ("stats.csv", stats_csv(f)), ("gradebook.csv", gradebook_csv(f))):
         write_atomic(folder / name, content)
