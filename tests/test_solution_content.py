@@ -335,3 +335,19 @@ def test_several_points_each_block_names_its_point():
     titles = [v["title"] for v in views]
     assert len(titles) == len(set(titles)), sorted(t for t in titles if titles.count(t) > 1)
     assert any(t.endswith("— điểm P") for t in titles)
+
+
+def test_a_step_whose_numbers_end_like_its_result_still_states_it():
+    """phong-quad (problems/phong-quad.toml): n̂_A = n̂_D = (0; 0; 1) and m = 3/4, so
+    N_P = 3/4·(0; 0; 1) + (1 − 3/4)·(0; 0; 1) = (0; 0; 1): the last term reads like the result,
+    but the sum is no result line. A verdict after ⇒ is one ("… ⇒ mặt x=1 bị khuất")."""
+    from pathlib import Path
+    from solver import load_problem, solve
+    from solver.report.text import render_text
+    root = Path(__file__).resolve().parents[1]
+    text = render_text(solve(load_problem(root / "problems" / "phong-quad.toml")), "vi")
+    lines = [ln.strip() for ln in text.splitlines()]
+    k = lines.index("= 3/4·(0; 0; 1) + (1 − 3/4)·(0; 0; 1)")
+    assert lines[k + 1] == "N_P = (0; 0; 1)"
+    cube = render_text(solve(load_problem(root / "problems" / "backface-cube-eye-inside.toml")), "vi")
+    assert "= bị khuất" not in cube and "= nhìn thấy" not in cube

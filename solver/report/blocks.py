@@ -40,9 +40,22 @@ def step_block(step, lang: str) -> list:
         lines.append(Math(f"{symbol}{LABELS[lang]['undefined']}: " + root_reason(value, lang)))
     elif not lines and isinstance(value, (list, str)):
         title = f"{title}: {view['result']}"          # "Các đa giác đã vẽ: G, T": one line says it
-    elif not (lines and view["substitution"] and view["substitution"].endswith(view["result"])):
+    elif not (lines and view["substitution"] and _states(view["substitution"], view["result"])):
         lines.append(Math(f"{symbol}= {view['result']}"))   # unless the last line already ends with it
     return [StepBlock(title, tuple(lines), view["note"], view["substituted"])]
+
+
+_OPERATORS = ("·", "×", "+", "−", "-", "*", "/", "(", "√", "^")
+
+
+def _states(substitution: str, result: str) -> bool:
+    """The numbers put in already end with the result ("… = 1/2", "… ⇒ mặt AED nhìn thấy"), not
+    with a last term that happens to read like it ("… + (1 − 3/4)·(0; 0; 1)" for N_P = (0; 0; 1),
+    "0·0 + 0·0 + 1·1" for cos θ = 1)."""
+    if not substitution.endswith(result):
+        return False
+    before = substitution[:-len(result)].rstrip()
+    return not before.endswith(_OPERATORS)
 
 
 def root_reason(value: Undefined, lang: str) -> str:
