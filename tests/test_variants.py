@@ -616,3 +616,19 @@ def test_points_shared_by_a_square_and_a_triangle_move_with_the_square():
         assert all(pts[n][:2] == v for n, v in zip("ABCDE", ([0, 0], [4, 0], [4, 4], [0, 4], [2, 2])))
         moved_e.add(pts["E"][2] - pts["A"][2])
     assert len(moved_e) > 1, "E moves on its own"
+
+
+def test_unit_normals_stay_unit_in_a_variant():
+    """phong-quad gives unit normals with rational components, (0; 0; 1) and (0,6; 0; 0,8) =
+    (3/5; 0; 4/5), so that every step stays short: its variants keep them (moved, (0,4; 0; 0,8) had
+    length √0,8 and n̂_M became a radical no student could write), and still move other numbers.
+    A normal that is not a unit vector (phong-segment-ratios' (3; 0; 4)) moves as before."""
+    quad = load_problem(ROOT / "problems" / "phong-quad.toml")
+    for seed in range(5):
+        v = make_variant(quad, seed)
+        for n in v.raw["given"]["normals"].values():
+            assert sum(float(c) ** 2 for c in n) == pytest.approx(1.0, abs=1e-12)
+        assert v.raw["given"] != quad.raw["given"]
+    ratios = load_problem(ROOT / "problems" / "phong-segment-ratios.toml")
+    moved = {str(make_variant(ratios, seed).raw["given"]["normals"]["B"]) for seed in range(5)}
+    assert len(moved) > 1

@@ -4,7 +4,8 @@ Variant ``ID@S`` is built from ``random.Random("ID@S")``: integers move by up to
 decimals by up to ±2 units in their last written place; number strings (``"sqrt(2)"``)
 and names are kept. What moves depends on the topic: the keys of ``PERTURBED``, or for the
 depth buffer and depth sort a mover of :mod:`solver.grading.variant_topics` (plane
-coefficients, pixels, depths moved so that every polygon stays planar). A candidate is kept
+coefficients, pixels, depths moved so that every polygon stays planar); a normal given as a
+unit vector is kept (its steps stay short). A candidate is kept
 only if its exact solution has no undefined answer, no degenerate or edge-on face, no zero
 answer and no warning the original did not have, and the topic's check of the same structure
 passes (back faces: as many visible; depth buffer: the same coverage of each probed pixel, the
@@ -135,7 +136,31 @@ def _moved_given(problem: Problem, rng: random.Random) -> dict:
     if problem.topic in MOVERS:
         return MOVERS[problem.topic](problem, given, rng)
     keys = PERTURBED.get(problem.topic, ())
-    return {k: (_perturb(v, rng) if k in keys else v) for k, v in given.items()}
+    return {k: ((_perturb_normals if k in _NORMALS else _perturb)(v, rng) if k in keys else v)
+            for k, v in given.items()}
+
+
+# Normals a problem gives as unit vectors stay as they are (moved, (0,6; 0; 0,8) would become a
+# vector of length ≠ 1, and every later step a long radical: the exercise no longer the same);
+# any other normal moves like every other number.
+_NORMALS = ("normals", "normal")
+
+
+def _is_unit(v) -> bool:
+    """A vector of exact numbers (ints, rationals as the file is read) of length 1."""
+    if not (isinstance(v, list) and 2 <= len(v) <= 3):
+        return False
+    if not all(isinstance(c, (int, sp.Rational)) and not isinstance(c, bool) for c in v):
+        return False
+    return sum(sp.Rational(c) ** 2 for c in v) == 1
+
+
+def _perturb_normals(value, rng: random.Random):
+    if _is_unit(value):
+        return value
+    if isinstance(value, dict):
+        return {k: _perturb_normals(v, rng) for k, v in value.items()}
+    return _perturb(value, rng)
 
 
 def variant_text(problem: Problem, seed: int) -> str:
