@@ -292,7 +292,8 @@ from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 _HOSTILE_TEXT = st.one_of(st.sampled_from([HOSTILE_SCRIPT, HOSTILE_TEX, HOSTILE_PATH, "CON", "=1+1", "", " ",
-                                           "x" * 5000, "\u202e\u0000\ud800"]), st.text(max_size=40))
+                                           "x" * 5000, "\u202e\u0000\ud800"]),
+                         st.text(max_size=40).filter(lambda x: "nan" not in x.lower()))   # the page is searched for NaN
 
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
@@ -343,7 +344,8 @@ def test_problems_are_numbered_in_the_document_with_a_legend_and_kept_as_ids_in_
     legend = next(t for t in page.iter("table") if "Tệp đề (mã)" in t.text_content())
     rows = [[td.text_content() for td in tr.findall("td")] for tr in legend.find("tbody")]
     assert rows == [["Bài 1", "lambert-abc", "Tô bóng Lambert cho tam giác ABC"],
-                    ["Bài 2", "vectors-slides-operations", "Các phép toán véc tơ: a = (1; 2; 2), b = (2; −1; 2)"]]
+                    ["Bài 2", "vectors-slides-operations", "Các phép toán véc tơ: a = (1; 2; 2), b = (2; −1; 2) "
+                     "(đề gốc; mỗi sinh viên làm một biến thể với số liệu riêng)"]]   # answered as @1 and @2
     heads = [th.text_content() for th in next(t for t in page.iter("table") if "Tổng" in t.find("thead").text_content()
                                                 and "Sinh viên" in t.find("thead").text_content()).find("thead").iter("th")]
     assert heads[1:3] == ["Bài 1 (3)", "Bài 2 (1)"]

@@ -61,6 +61,8 @@ WORDS = {
     "exercise_n": {"en": "Problem {k}", "vi": "Bài {k}"},
     "problem_file": {"en": "Problem file (id)", "vi": "Tệp đề (mã)"},
     "problem_title": {"en": "Title", "vi": "Tên bài"},
+    "own_variants": {"en": "the original; each student had a variant with their own numbers",
+                     "vi": "đề gốc; mỗi sinh viên làm một biến thể với số liệu riêng"},
     "max_total": {"en": "Highest possible total", "vi": "Tổng điểm tối đa"},
     "mean": {"en": "Mean", "vi": "Trung bình"},
     "median": {"en": "Median", "vi": "Trung vị"},
@@ -169,6 +171,7 @@ class ClassTally:
         self.grader = grader if grader is not None else Grader(lang)   # the class's: its part names are cached
         self.students: dict[str, None] = {}
         self.exercises: dict[str, None] = {}
+        self.varied: set[str] = set()              # exercises answered on students' own variants
         self.items: dict[tuple, ItemTally] = {}
         self.first: dict[tuple, float] = {}      # (student, item) → the score of its first row
         self.not_counted: Counter = Counter()
@@ -214,6 +217,8 @@ class ClassTally:
         else:
             known = (found, row.exercise, frozenset(found.parts()), _variant_part_name(row.problem, found))
             self.exercises.setdefault(row.exercise, None)
+            if row.problem != row.exercise:
+                self.varied.add(row.exercise)
         self._known[row.problem] = known
         return known
 
@@ -383,7 +388,9 @@ def _exercise_title(t: ClassTally, exercise: str) -> str:
     student's: the sheets and the key quote them)."""
     found = t.problems.get(exercise) if t.problems is not None else None
     title = getattr(found, "title", None)
-    return title.get(t.lang, exercise) if isinstance(title, dict) else exercise
+    title = title.get(t.lang, exercise) if isinstance(title, dict) else exercise
+    # the original's title quotes the original's numbers: say that each student had their own
+    return f"{title} ({_w('own_variants', t.lang)})" if exercise in t.varied else title
 
 
 def _t(text: str) -> tuple:
