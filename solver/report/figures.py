@@ -903,7 +903,9 @@ def _esc(text: str) -> str:
 
 
 def _f(v: float) -> str:
-    return f"{v:.2f}".rstrip("0").rstrip(".")
+    # Rounded to 6 places first: a coordinate on a half-hundredth (243.525 ± one ulp, which another
+    # numpy or CPU may give) then prints the same on every machine.
+    return f"{round(v, 6):.2f}".rstrip("0").rstrip(".")
 
 
 def to_svg(fig: Figure) -> str:
