@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -98,6 +99,7 @@ def cmd_book(args) -> int:
     if not files:
         print("error: no problem files found", file=sys.stderr)
         return EXIT_USAGE
+    publish.check_book_folder(args.output)          # before any work (OutputRefused: one line)
     solutions = [solve(load_problem(f)) for f in files]
     try:
         written = publish.write_book(solutions, Path(args.output), pdf=not args.no_pdf)
@@ -160,9 +162,10 @@ def cmd_grade(args) -> int:
         return EXIT_USAGE
     for w in summary.warnings:
         print(w, file=sys.stderr)
-    print(summary.text())
+    # the report before the summary: a reader that stops early (| head -1) must not cost it
     if rows is not None and (bad := _write_class_report(args, rows, summary)) is not None:
         return bad
+    _print_to_a_reader(summary.text())
     if summary.errors:
         print(f"error: {summary.errors} row(s) could not be graded (verdict error; the feedback says why)",
               file=sys.stderr)
@@ -193,20 +196,33 @@ def _report_needs(args) -> int | None:
     return None
 
 
+def _print_to_a_reader(text: str) -> None:
+    """``text`` on stdout; a reader that has stopped reading (``| head -1``) is no error: what
+    is left unprinted is dropped (the files are written already), and so is the rest."""
+    try:
+        print(text, flush=True)
+    except BrokenPipeError:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())       # no second error when Python flushes at exit
+        os.close(devnull)
+
+
 def _report_clash(args) -> int | None:
-    """A --report DIR whose files would replace the class file or the graded output, or whose
-    students/ is a link: one line."""
-    from .classroom.report import overwritten
-    if Path(args.report, "students").is_symlink():    # refused by write_sheets too, but only after grading
-        print(f"error: {Path(args.report, 'students')}: is a symbolic link; refusing to write sheets through it",
-              file=sys.stderr)
-        return EXIT_USAGE
+    """A --report DIR whose files would replace the class file or the graded output, or that
+    the report may not fill (a link, a file of someone else's under its names): one line."""
+    from .classroom.report import check_folder, overwritten
+    from .outfolder import OutputRefused
     clash = overwritten(args.report, (args.answers, args.output))
-    if clash is None:
-        return None
-    print(f"error: {clash}: the class report in {args.report} would write over it (--report DIR: choose another "
-          f"folder, or rename the file)", file=sys.stderr)
-    return EXIT_USAGE
+    if clash is not None:
+        print(f"error: {clash}: the class report in {args.report} would write over it (--report DIR: choose another "
+              f"folder, or rename the file)", file=sys.stderr)
+        return EXIT_USAGE
+    try:
+        check_folder(args.report)          # checked again at the end, but only after grading
+    except OutputRefused as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_USAGE
+    return None
 
 
 def _write_class_report(args, rows, summary) -> int | None:
@@ -215,18 +231,27 @@ def _write_class_report(args, rows, summary) -> int | None:
     from .classroom.report import write_report
     from .report.render_latex import TexFailed
 
+    from .outfolder import progress
     try:
         written = write_report(rows, summary.problems, args.lang, Path(args.report), pdf=args.report_format == "pdf",
-                               grader=summary.grader, names=summary.names)
+                               grader=summary.grader, names=summary.names,
+                               progress=progress(f"{args.report}: sheets", _students(rows)))
     except TexFailed as err:
         print(f"error: {args.report}: {err}", file=sys.stderr)
         return 1
+    except SolverError as err:            # no room on the disk for the sheets, a folder changed meanwhile
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_USAGE
     except OSError as err:
         print(os_error_message(err, args.report), file=sys.stderr)
         return EXIT_USAGE
     for path in written:
         print(path, file=sys.stderr)
     return None
+
+
+def _students(rows) -> int:
+    return len({r.student for r in rows})
 
 
 def _bad_count_or_seed(args) -> int | None:
@@ -308,11 +333,14 @@ def cmd_exam(args) -> int:
         print(f"error: {args.roster}: the exam in {args.output} would write over it (--roster: keep the roster "
               f"outside the exam's files, or choose another -o)", file=sys.stderr)
         return EXIT_USAGE
+    from .outfolder import progress
     try:
+        exam.check_folder(args.output)
         if not args.no_pdf:
             lualatex()
         plan = exam.plan_exam(originals, students, args.seed, args.lang)
-        counts = exam.write_exam(plan, args.output, pdf=not args.no_pdf)
+        counts = exam.write_exam(plan, args.output, pdf=not args.no_pdf,
+                                 progress=progress(f"{args.output}: papers", len(students)))
     except TexMissing as err:
         print(f"error: {err} (or use --no-pdf)", file=sys.stderr)
         return EXIT_USAGE

@@ -324,15 +324,6 @@ def answers_csv(exam: Exam) -> bytes:
     return buf.getvalue().encode("utf-8-sig")
 
 
-def _folder(base: Path, name: str) -> Path:
-    """A subfolder of the exam folder, refused when it is a link (it could lead elsewhere)."""
-    path = base / name
-    if path.is_symlink():
-        raise ProblemError(str(path), "", "is a symbolic link: the exam writes only inside its folder")
-    child_path(base, name).mkdir(exist_ok=True)
-    return path
-
-
 def _not_beside_originals(exam: Exam, problems: Path) -> None:
     """Refuses an exam folder whose ``problems/`` is where a given problem file lives: the copy
     ``<id>.toml`` beside ``foo.toml`` (another name, the same id) would give that folder two files
@@ -344,28 +335,28 @@ def _not_beside_originals(exam: Exam, problems: Path) -> None:
                                "copy the problems beside their originals; choose another -o")
 
 
-def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = True) -> dict[str, int]:
+EXAM_FILES = ("answers.csv", "key.html", "key.pdf")
+EXAM_NAMES = (*EXAM_FILES, "papers", "problems")    # the exam's own names in its folder (outfolder)
+
+
+def check_folder(out: str | Path) -> None:
+    """Refuses (OutputRefused) an ``out`` the exam may not fill: before any work."""
+    from ..outfolder import check
+    check(out, "exam", EXAM_NAMES)
+
+
+def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = True,
+               progress=None) -> dict[str, int]:
     """Everything into ``out``: ``papers/<student>.html`` (and ``.pdf``), ``key.html`` (and
-    ``.pdf``), ``answers.csv`` and ``problems/<id>.toml``; how many files of each were written."""
-    from ..report.publish import write_atomic
-    from . import paper
+    ``.pdf``), ``answers.csv`` and ``problems/<id>.toml``; how many files of each were written.
+    The files are made beside ``out`` and replace the exam's earlier ones at the end
+    (:mod:`solver.outfolder`); ``progress(done)`` is told each paper written."""
+    from ..outfolder import building
 
     out = Path(out)
     _not_beside_originals(exam, out / "problems")
-    out.mkdir(parents=True, exist_ok=True)
-    papers, problems = _folder(out, "papers"), _folder(out, "problems")
-    for problem, path in exam.originals:        # the grader rebuilds every ID@SEED from these
-        write_atomic(child_path(problems, f"{problem.id}.toml"), Path(path).read_bytes())
-    write_atomic(out / "answers.csv", answers_csv(exam))
-    typeset = []
-    for student in exam.students:
-        doc = paper.paper_document(exam, student)
-        stem = sheet_name(student.id)
-        write_atomic(child_path(papers, f"{stem}.html"), paper.paper_html(doc).encode("utf-8"))
-        if pdf:
-            typeset.append((child_path(papers, f"{stem}.pdf"), doc))
-    failed = paper.write_paper_pdfs(typeset)      # PDF_BATCH papers to a TeX run
-    paper.write_key(exam, out / "key.html", out / "key.pdf" if pdf else None, figures)
+    with building(out, "exam", EXAM_NAMES) as folder:
+        failed = _write_files(exam, folder, out, pdf, figures, progress or (lambda done: None))
     if failed:
         from ..report.render_latex import TexFailed
         raise TexFailed(f"lualatex could not typeset the papers of {', '.join(repr(s[:40]) for s in failed[:5])}"
@@ -375,7 +366,52 @@ def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = Tr
             "problems": len(exam.originals)}
 
 
-EXAM_FILES = ("answers.csv", "key.html", "key.pdf")
+def _write_files(exam: Exam, folder: Path, out: Path, pdf: bool, figures: bool, progress) -> list[str]:
+    """The exam's files into the fresh ``folder``; the students whose PDF paper TeX could not
+    typeset. The free space is checked once the first papers are written (their size times
+    the students), before the long part."""
+    from ..report.publish import write_atomic
+    from . import paper
+    from .pdfs import PDF_BATCH
+
+    papers, problems = folder / "papers", folder / "problems"
+    papers.mkdir()
+    problems.mkdir()
+    for problem, path in exam.originals:        # the grader rebuilds every ID@SEED from these
+        write_atomic(child_path(problems, f"{problem.id}.toml"), Path(path).read_bytes())
+    write_atomic(folder / "answers.csv", answers_csv(exam))
+    batch, failed, n = [], [], len(exam.students)
+    for done, student in enumerate(exam.students, 1):
+        doc = paper.paper_document(exam, student)
+        stem = sheet_name(student.id)
+        write_atomic(child_path(papers, f"{stem}.html"), paper.paper_html(doc).encode("utf-8"))
+        if pdf:
+            batch.append((child_path(papers, f"{stem}.pdf"), doc))
+        if len(batch) == PDF_BATCH or done == n:
+            failed += paper.write_paper_pdfs(batch)       # PDF_BATCH papers to a TeX run
+            batch = []
+        if done == min(n, PDF_BATCH):
+            _enough_space(exam, out, folder, done, pdf, figures)
+        progress(done)
+    paper.write_key(exam, folder / "key.html", folder / "key.pdf" if pdf else None, figures)
+    return failed
+
+
+def _enough_space(exam: Exam, out: Path, folder: Path, done: int, pdf: bool, figures: bool) -> None:
+    """The rest of the exam fits on the disk: the other papers as big as the ``done`` written,
+    and the key as big as the first student's part of it times the variants (measured on two
+    problems: the key's HTML 34 kB a student against 5 kB a paper, its PDF 17 kB against 45)."""
+    from dataclasses import replace
+
+    from ..outfolder import check_free_space
+    from .paper import render_key
+    written = sum(p.stat().st_size for p in (folder / "papers").iterdir())
+    first = exam.students[0]
+    ids = exam.assigned[first.id]
+    one = replace(exam, students=(first,), assigned={first.id: ids}, variants={v: exam.variants[v] for v in ids})
+    key = len(render_key(one, figures, latex=False)[0].encode("utf-8")) * (1.5 if pdf else 1)
+    rest = written * (len(exam.students) - done) // done + int(key * len(exam.variants) / len(ids))
+    check_free_space(out, rest, "the exam")
 
 
 def overwrites(out: str | Path, path: str | Path, originals=()) -> bool:

@@ -553,14 +553,15 @@ def gradebook_csv(f: ClassFigures) -> bytes:
 # Writing ---------------------------------------------------------------------------------------------
 
 def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, folder, pdf: bool = False,
-                 *, grader=None, names: dict | None = None) -> list[Path]:
+                 *, grader=None, names: dict | None = None, progress=None) -> list[Path]:
     """The class report into ``folder`` (see the module docstring), with every student's
     feedback sheet in ``folder/students/`` when given the rows (not only their tally); the
     paths written. ``grader``, the one that graded the class, lends the sheets its solutions;
-    ``names``: student → name, shown on the sheets."""
-    from ..report.publish import write_atomic
-    from ..report.render_html import HtmlRenderer
-    from ..report.render_latex import LatexRenderer, TexFailed, compile_pdf, lualatex
+    ``names``: student → name, shown on the sheets; ``progress(done)`` is told each sheet
+    written. The files are made beside ``folder`` and replace the report's earlier ones at the
+    end (:mod:`solver.outfolder`): an HTML report leaves no PDF of an earlier one."""
+    from ..outfolder import building, final_path
+    from ..report.render_latex import lualatex
 
     if pdf:
         lualatex()                       # no TeX: said before any work
@@ -568,14 +569,27 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
         rows = list(rows)                # read twice: the tally, then the sheets
     t = rows if isinstance(rows, ClassTally) else tally(rows, problems, lang, grader)
     f = figures(t)
-    folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
+    with building(folder, "report", REPORT_NAMES) as fresh:
+        written, sheet_failure = _write_files(rows, problems, lang, fresh, pdf, t, f, grader, names, progress)
+    written = [final_path(p, fresh, folder) for p in written]
+    if sheet_failure is not None:
+        raise sheet_failure
+    return written
+
+
+def _write_files(rows, problems, lang: str, folder: Path, pdf: bool, t, f, grader, names, progress):
+    """The report's files into the fresh ``folder``: the paths written, and what TeX could not
+    typeset (sheets, index.pdf: everything else is written, and that is said after the swap)."""
+    from ..report.publish import write_atomic
+    from ..report.render_html import HtmlRenderer
+    from ..report.render_latex import LatexRenderer, TexFailed, compile_pdf
+
     sheets, written, sheet_failure = {}, [], None
     if not isinstance(rows, ClassTally):
         from .sheets import write_sheets
         try:
             paths = write_sheets(rows, problems, lang, folder, pdf, names=names, grader=grader,
-                                 points=(f.exercise_totals, f.exercise_max))    # a sheet's totals are the report's
+                                 points=(f.exercise_totals, f.exercise_max), progress=progress)
         except TexFailed as err:         # some PDF sheets: every HTML sheet and the rest are written
             paths, sheet_failure = {}, err
         sheets = {s: p.relative_to(folder).as_posix() for s, p in paths.items()}
@@ -590,15 +604,20 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
         tex = renderer.render(doc)
         try:
             write_atomic(folder / "index.pdf", compile_pdf(tex, renderer.files))
+            written.append(folder / "index.pdf")
         except TexFailed as err:        # said with the sheets' own failure, which it would hide
-            raise TexFailed(f"{sheet_failure}; index.pdf: {err}" if sheet_failure is not None else str(err)) from err
-        written.append(folder / "index.pdf")
-    if sheet_failure is not None:
-        raise sheet_failure
-    return written
+            sheet_failure = TexFailed(f"{sheet_failure}; index.pdf: {err}" if sheet_failure is not None else str(err))
+    return written, sheet_failure
 
 
 REPORT_FILES = ("index.html", "index.pdf", "stats.csv", "gradebook.csv")
+REPORT_NAMES = (*REPORT_FILES, "students")     # the report's own names in its folder (outfolder)
+
+
+def check_folder(folder) -> None:
+    """Refuses (OutputRefused) a ``folder`` the report may not fill: before any grading."""
+    from ..outfolder import check
+    check(folder, "report", REPORT_NAMES)
 
 
 def overwritten(folder, keep) -> Path | None:

@@ -234,12 +234,14 @@ def sheet(student: str, rows: Iterable[GradedRow], problems: ProblemSet, lang: s
 
 def write_sheets(rows: Iterable[GradedRow], problems: ProblemSet, lang: str, folder: Path, pdf: bool = False,
                  *, names: Mapping[str, str] | None = None, grader: Grader | None = None,
-                 points: tuple[Mapping, Mapping] | None = None) -> dict[str, Path]:
+                 points: tuple[Mapping, Mapping] | None = None, progress=None) -> dict[str, Path]:
     """Every student's sheet as ``folder/students/<sheet_name(student)>.html`` (and ``.pdf``
     beside it when ``pdf``); returns student → HTML path. Each file is written whole or not at
     all, and nothing is written outside ``folder/students/``. ``names`` (student → name) adds
     the names a roster knows; ``grader`` (the one that graded the class) shares its solutions;
-    ``points`` (student → exercise → points, exercise → points): the report's totals."""
+    ``points`` (student → exercise → points, exercise → points): the report's totals;
+    ``progress(done)`` is told each sheet written. Once the first sheets are written, their
+    size times the students must fit on the disk, or nothing more is written (OutputRefused)."""
     from . import sheet_render
 
     if pdf:
@@ -255,7 +257,8 @@ def write_sheets(rows: Iterable[GradedRow], problems: ProblemSet, lang: str, fol
     stems: dict[str, str] = {}
     batch: list[tuple[Path, Document]] = []
     failed: list[str] = []
-    for student, own in by_student.items():
+    n = len(by_student)
+    for done, (student, own) in enumerate(by_student.items(), 1):
         doc = maker.sheet(student, own, (names or {}).get(student),
                           None if points is None else (points[0].get(student, {}), points[1]))
         path = students_dir / f"{_unique_stem(student, stems)}.html"
@@ -263,16 +266,25 @@ def write_sheets(rows: Iterable[GradedRow], problems: ProblemSet, lang: str, fol
         written[student] = path
         if latex is not None:
             batch.append((path.with_suffix(".pdf"), doc))
-            if len(batch) == PDF_BATCH:
+            if len(batch) == PDF_BATCH or done == n:
                 failed += _write_pdfs(latex, batch)
                 batch = []
-    if batch:
-        failed += _write_pdfs(latex, batch)
+        if done == min(n, PDF_BATCH):
+            _enough_space(students_dir, done, n)
+        if progress is not None:
+            progress(done)
     if failed:
         from ..report.render_latex import TexFailed
         shown = ", ".join(repr(s[:40]) for s in failed[:5]) + (f" and {len(failed) - 5} more" if len(failed) > 5 else "")
         raise TexFailed(f"lualatex could not typeset the sheets of {shown}; every other sheet is written")
     return written
+
+
+def _enough_space(students_dir: Path, done: int, n: int) -> None:
+    """The other sheets fit on the disk: the ``done`` written so far tell their size."""
+    from ..outfolder import check_free_space
+    written = sum(p.stat().st_size for p in students_dir.iterdir())
+    check_free_space(students_dir, written * (n - done) // done, f"the sheets of {n:,} students")
 
 
 def _write_pdfs(latex, batch: list[tuple[Path, Document]]) -> list[str]:

@@ -57,13 +57,29 @@ def write_pdf(solutions, lang: str, out: Path, figures: bool = True) -> Path:
     return out
 
 
+BOOK_NAMES = (*(f"book-{lang}.{ext}" for lang in LANGS for ext in ("html", "tex", "pdf")), "figures")
+
+
+def check_book_folder(folder) -> None:
+    """Refuses (OutputRefused) a ``folder`` the book may not fill: before any work."""
+    from ..outfolder import check
+    check(folder, "book", BOOK_NAMES)
+
+
 def write_book(solutions, folder: Path, figures: bool = True, pdf: bool = True) -> list[Path]:
     """The book in every language: ``book-<lang>.html``, ``.tex`` (figures in ``figures/``)
-    and ``.pdf``, in ``folder``."""
-    folder = Path(folder)
+    and ``.pdf``, in ``folder``. The files are made beside ``folder`` and replace the book's
+    earlier ones at the end (:mod:`solver.outfolder`); other files in ``folder`` stay."""
+    from ..outfolder import building, final_path
+
     if pdf:
         lualatex()
-    folder.mkdir(parents=True, exist_ok=True)
+    with building(folder, "book", BOOK_NAMES) as fresh:
+        written = _write_book_files(solutions, fresh, figures, pdf)
+    return [final_path(p, fresh, folder) for p in written]
+
+
+def _write_book_files(solutions, folder: Path, figures: bool, pdf: bool) -> list[Path]:
     written, pictures = [], {}          # the languages share the rendered pictures
     for lang in LANGS:
         book = build_book(solutions, lang, figures, pictures)

@@ -5,7 +5,11 @@ Unicode (Vietnamese letters with stacked accents, √ · ≈ ⇒ ₁ …), which
 written, and its PDF carries a Unicode text layer, so a reader can search and copy "Đáp số".
 
 Every text from a problem file is escaped (:func:`mathtext.escape_tex`); TeX always runs
-with ``-no-shell-escape`` and with file access restricted to its working folder.
+with ``-no-shell-escape`` and with file access restricted to its working folder. The second
+wall, for Lua code that escaping would have let through: ``--nosocket`` and
+``templates/tex_wall.lua`` (run before the format: no file written, removed or renamed outside
+the run's folder, no program, no C library; LuaTeX's ``--safer`` does the same, but
+luaotfload refuses to run under it).
 """
 
 from __future__ import annotations
@@ -193,6 +197,33 @@ def lualatex() -> str:
     return exe
 
 
+TEX_WALL = Path(__file__).with_name("templates") / "tex_wall.lua"
+
+
+@lru_cache(maxsize=4)
+def _font_caches(exe: str) -> tuple[str, Path | None]:
+    """Where luaotfload keeps its caches (TEXMFCACHE), and its font names index there.
+
+    The wall lets luaotfload write only in the run's folder, so that folder comes first in
+    TEXMFCACHE and the usual places after it, where it still reads the fonts' caches; the
+    names index it reads only from where it writes, so a copy of it (some 50 kB) goes into the
+    run's folder (without one, luaotfload would index every font again in each run)."""
+    caches = os.environ.get("TEXMFCACHE", "")
+    if not caches:
+        kpsewhich = shutil.which("kpsewhich", path=str(Path(exe).parent)) or shutil.which("kpsewhich")
+        try:
+            caches = subprocess.run([kpsewhich, "-var-value", "TEXMFCACHE"], capture_output=True, text=True,
+                                    timeout=30, stdin=subprocess.DEVNULL).stdout.strip() if kpsewhich else ""
+        except (OSError, subprocess.SubprocessError):
+            caches = ""
+    caches = caches or os.path.expanduser("~/.texlive/texmf-var")
+    names = (Path(c, *LUAOTFLOAD_NAMES) for c in caches.split(os.pathsep) if c)
+    return caches, next((n for n in names if n.is_dir() and any(n.glob("luaotfload-names.*"))), None)
+
+
+LUAOTFLOAD_NAMES = ("luatex-cache", "generic", "names")
+
+
 def compile_pdf(tex: str, files: dict[str, bytes], runs: int = 3) -> bytes:
     """Compile ``tex`` (with its figure files) in a private folder; return the PDF's bytes.
 
@@ -200,19 +231,26 @@ def compile_pdf(tex: str, files: dict[str, bytes], runs: int = 3) -> bytes:
     openout_any "p"aranoid). Dates are fixed so that the same source gives the same PDF.
     Three runs: the contents are written by the first, printed by the second (which moves
     every page by the contents' own length) and right from the third."""
+    from ..outfolder import sweep_tex_folders, tex_folder_prefix
     exe = lualatex()
     digest = hashlib.sha256(tex.encode()).hexdigest()
-    with tempfile.TemporaryDirectory(prefix="cgsolve-tex-") as tmp:
+    sweep_tex_folders()                       # those of killed runs hold names and answers
+    with tempfile.TemporaryDirectory(prefix=tex_folder_prefix()) as tmp:
         work = Path(tmp)
         (work / "book.tex").write_text(tex.replace("@@SOURCE-SHA256@@", digest), encoding="utf-8")
         for rel, data in files.items():
             target = work / rel
             target.parent.mkdir(parents=True, exist_ok=True)
             target.write_bytes(data)
+        caches, names = _font_caches(exe)
+        if names is not None:
+            shutil.copytree(names, work.joinpath(*LUAOTFLOAD_NAMES))
         env = {**os.environ, "openin_any": "p", "openout_any": "p", "shell_escape": "f",
-               "SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1", "TEXMFOUTPUT": str(work)}
+               "SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1", "TEXMFOUTPUT": str(work),
+               "TEXMFCACHE": os.pathsep.join((str(work), caches))}
         for _ in range(runs):
-            proc = subprocess.run([exe, "-no-shell-escape", "-interaction=nonstopmode", "-halt-on-error",
+            proc = subprocess.run([exe, f"--lua={TEX_WALL}", "--nosocket", "-no-shell-escape",
+                                   "-interaction=nonstopmode", "-halt-on-error",
                                    "book.tex"], cwd=work, env=env, stdin=subprocess.DEVNULL,
                                   capture_output=True, timeout=600)
             if proc.returncode != 0:
