@@ -338,9 +338,10 @@ def cmd_exam(args) -> int:
         exam.check_folder(args.output)
         if not args.no_pdf:
             lualatex()
-        plan = exam.plan_exam(originals, students, args.seed, args.lang)
-        counts = exam.write_exam(plan, args.output, pdf=not args.no_pdf,
-                                 progress=progress(f"{args.output}: papers", len(students)))
+        def stage(what: str, total: int):        # "exam/: papers 250/1000" on stderr
+            return progress(f"{args.output}: {what}", total)
+        plan = exam.plan_exam(originals, students, args.seed, args.lang, progress=stage)
+        counts = exam.write_exam(plan, args.output, pdf=not args.no_pdf, progress=stage)
     except TexMissing as err:
         print(f"error: {err} (or use --no-pdf)", file=sys.stderr)
         return EXIT_USAGE

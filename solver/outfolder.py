@@ -140,8 +140,11 @@ def final_path(path, partial: Path, target) -> Path:
 def _sibling(target: Path, kind: str) -> Path:
     folder = target.with_name(f"{target.name}.{kind}-{os.getpid()}")
     shutil.rmtree(folder, ignore_errors=True)     # a dead process's leftover, its pid now ours
-    folder.mkdir(parents=True)
-    (folder / OURS).write_text(f"{os.getpid()}\n", encoding="utf-8")
+    try:
+        folder.mkdir(parents=True)
+        (folder / OURS).write_text(f"{os.getpid()}\n", encoding="utf-8")
+    except OSError as err:                        # a read-only parent: said of the folder asked for
+        raise OSError(err.errno, f"{err.strerror} (writing beside it, in {target.parent})", str(target)) from err
     return folder
 
 

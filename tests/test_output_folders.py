@@ -294,8 +294,10 @@ def test_the_space_an_exam_needs_is_what_it_writes(tmp_path, monkeypatch):
 def test_a_long_exam_says_how_far_it_is(tmp_path, capsys):
     roster = _roster(tmp_path / "roster.csv", *(f"SV{k:03d}" for k in range(120)))
     assert _exam(tmp_path / "E", roster, 1, "--no-pdf") == 0
-    lines = [line for line in capsys.readouterr().err.splitlines() if "papers:" in line]
-    assert lines and lines[-1].endswith("papers: 120/120")
+    err = capsys.readouterr().err.splitlines()
+    for stage in ("variants", "papers", "key"):          # 120 students, a variant each: 120 in the key
+        lines = [line for line in err if f"{stage}:" in line]
+        assert lines and lines[-1] == f"{tmp_path / 'E'}: {stage}: 120/120", err
 
 
 # --- the TeX wall ------------------------------------------------------------------------------------

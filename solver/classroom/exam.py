@@ -220,14 +220,16 @@ def asked_parts(solution: Solution) -> list[str]:
             if p in solution.answers and kind_of(problem, p)[0].kind is not Kind.RECORD]
 
 
-def plan_exam(originals, students, exam_seed: int, lang: str) -> Exam:
+def plan_exam(originals, students, exam_seed: int, lang: str, progress=None) -> Exam:
     """Every student's variant of every problem, with what each paper asks and the key expects.
-    Problems that have no variants at all are named together, one line each (NoVariants)."""
+    Problems that have no variants at all are named together, one line each (NoVariants).
+    ``progress(stage, total)``, if given, makes the callable told each student done."""
+    tick = (progress or _silent)("variants", len(students))
     grader, made = Grader(lang), {}
     assigned: dict[str, tuple] = {}
     variants: dict[str, Variant] = {}
     _check_variants(originals, exam_seed, students[0].id, made)
-    for s in students:
+    for done, s in enumerate(students, 1):
         ids = []
         for problem, _ in originals:
             v = variant_for(problem, exam_seed, s.id, made)
@@ -235,7 +237,12 @@ def plan_exam(originals, students, exam_seed: int, lang: str) -> Exam:
                 variants[v.id] = _variant(grader, problem.id, v)
             ids.append(v.id)
         assigned[s.id] = tuple(ids)
+        tick(done)
     return Exam(exam_seed, lang, tuple(originals), tuple(students), assigned, variants)
+
+
+def _silent(stage: str, total: int):
+    return lambda done: None
 
 
 def _check_variants(originals, exam_seed: int, student: str, made: dict) -> None:
@@ -350,13 +357,14 @@ def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = Tr
     """Everything into ``out``: ``papers/<student>.html`` (and ``.pdf``), ``key.html`` (and
     ``.pdf``), ``answers.csv`` and ``problems/<id>.toml``; how many files of each were written.
     The files are made beside ``out`` and replace the exam's earlier ones at the end
-    (:mod:`solver.outfolder`); ``progress(done)`` is told each paper written."""
+    (:mod:`solver.outfolder`); ``progress(stage, total)``, if given, makes the callable told
+    each paper (stage "papers"), then each variant's worked solution in the key ("key"), done."""
     from ..outfolder import building
 
     out = Path(out)
     _not_beside_originals(exam, out / "problems")
     with building(out, "exam", EXAM_NAMES) as folder:
-        failed = _write_files(exam, folder, out, pdf, figures, progress or (lambda done: None))
+        failed = _write_files(exam, folder, out, pdf, figures, progress or _silent)
     if failed:
         from ..report.render_latex import TexFailed
         raise TexFailed(f"lualatex could not typeset the papers of {', '.join(repr(s[:40]) for s in failed[:5])}"
@@ -381,6 +389,7 @@ def _write_files(exam: Exam, folder: Path, out: Path, pdf: bool, figures: bool, 
         write_atomic(child_path(problems, f"{problem.id}.toml"), Path(path).read_bytes())
     write_atomic(folder / "answers.csv", answers_csv(exam))
     batch, failed, n = [], [], len(exam.students)
+    tick = progress("papers", n)
     for done, student in enumerate(exam.students, 1):
         doc = paper.paper_document(exam, student)
         stem = sheet_name(student.id)
@@ -392,8 +401,9 @@ def _write_files(exam: Exam, folder: Path, out: Path, pdf: bool, figures: bool, 
             batch = []
         if done == min(n, PDF_BATCH):
             _enough_space(exam, out, folder, done, pdf, figures)
-        progress(done)
-    paper.write_key(exam, folder / "key.html", folder / "key.pdf" if pdf else None, figures)
+        tick(done)
+    paper.write_key(exam, folder / "key.html", folder / "key.pdf" if pdf else None, figures,
+                    progress("key", len(exam.variants)))
     return failed
 
 

@@ -249,14 +249,18 @@ def write_paper_pdfs(batch: list) -> list[str]:
     return failed
 
 
-def render_key(exam, figures: bool = True, latex: bool = True) -> tuple[str, str | None, dict]:
+def render_key(exam, figures: bool = True, latex: bool = True, progress=None) -> tuple[str, str | None, dict]:
     """The key's HTML page, its LaTeX source (None unless ``latex``) and the figure files the
     source includes: one pass over the key's nodes renders each in both formats."""
     t = WORDS[exam.lang]
     html_r, tex_r = ExamHtmlRenderer(), ExamLatexRenderer("figures")
     html_parts, tex_parts = [], []
+    done = 0
     for node in key_nodes(exam, figures):
         html_parts.append(html_r.render(node))
+        if progress is not None and isinstance(node, KeyEntry):
+            done += 1
+            progress(done)
         if latex:
             tex_parts.append(tex_r.render(node))
     page = _html_page(exam.lang, t["key"], f"<h1>{esc(t['key'])}</h1>", "".join(html_parts))
@@ -266,10 +270,11 @@ def render_key(exam, figures: bool = True, latex: bool = True) -> tuple[str, str
     return page, _tex_page(exam.lang, header, "".join(tex_parts)), tex_r.files
 
 
-def write_key(exam, html_path, pdf_path=None, figures: bool = True) -> None:
-    """``key.html`` (and ``key.pdf``: one TeX run, the key has no contents)."""
+def write_key(exam, html_path, pdf_path=None, figures: bool = True, progress=None) -> None:
+    """``key.html`` (and ``key.pdf``: one TeX run, the key has no contents); ``progress(done)``
+    is told each variant's worked solution rendered."""
     from ..report.publish import write_atomic
-    page, tex, files = render_key(exam, figures, latex=pdf_path is not None)
+    page, tex, files = render_key(exam, figures, latex=pdf_path is not None, progress=progress)
     write_atomic(html_path, page.encode("utf-8"))
     if pdf_path is not None:
         write_atomic(pdf_path, compile_pdf(tex, files, runs=1))
