@@ -4,9 +4,9 @@ them into ``DIR`` only at the end.
 
 What is whose. Each command has its own names at the top of its folder (the exam's
 ``answers.csv``, ``key.*``, ``papers/``, ``problems/`` …) and leaves a record,
-``DIR/.cgsolve-output``, of the command and of every file it wrote. A later run of the same
-command replaces those files; everything else in ``DIR`` (a roster, ``graded.csv``, the
-benchmark's pages beside the book) is never touched. A file under one of the command's names
+``DIR/.cgsolve-<command>``, of every file it wrote. A later run of the same command replaces
+those files; everything else in ``DIR`` (a roster, ``graded.csv``, the benchmark's pages beside
+the book, another command's output: their names differ) is never touched. A file under one of the command's names
 that the record does not list — written by someone else, by an older cgsolve, or a link — is
 refused before any work, naming it: nothing a person put there is deleted silently.
 
@@ -36,7 +36,6 @@ from pathlib import Path
 
 from .errors import SolverError
 
-RECORD = ".cgsolve-output"          # in DIR: the command and the files it wrote
 OURS = ".cgsolve-partial"           # in DIR.partial-<pid> and DIR.old-<pid>: made by this process
 MAX_RECORD_BYTES = 64 * 2**20       # 10⁶ rows' sheets are a few 100,000 names
 TEX_PREFIX = "cgsolve-tex-"         # TeX's private folders: cgsolve-tex-<pid>-<random>
@@ -76,15 +75,15 @@ _NO_RECORD: frozenset = frozenset()
 
 
 def _foreign(path: Path, target: Path, command: str, no_record: bool) -> str:
-    why = (f"no record {RECORD} of a cgsolve {command} run in {target}" if no_record
-           else f"not in the record {RECORD} of the last cgsolve {command} run")
+    why = (f"no record {record_name(command)} of a cgsolve {command} run in {target}" if no_record
+           else f"not in the record {record_name(command)} of the last cgsolve {command} run")
     return (f"{path}: not written by cgsolve {command} ({why}); it would be replaced: move it away, "
             f"or choose another folder")
 
 
 def _listed(target: Path, command: str) -> frozenset:
     """The files the last run of ``command`` wrote into ``target``, by its record."""
-    record = target / RECORD
+    record = target / record_name(command)
     if record.is_symlink() or not record.is_file() or record.stat().st_size > MAX_RECORD_BYTES:
         return _NO_RECORD
     try:
@@ -93,7 +92,13 @@ def _listed(target: Path, command: str) -> frozenset:
         return _NO_RECORD
     if not isinstance(data, dict) or data.get("command") != command or not isinstance(data.get("files"), list):
         return _NO_RECORD
-    return frozenset(f for f in data["files"] if isinstance(f, str)) | {RECORD}
+    return frozenset(f for f in data["files"] if isinstance(f, str)) | {record_name(command)}
+
+
+def record_name(command: str) -> str:
+    """The record of ``command``'s last run in its folder: one per command, so that an exam and
+    its report may share a folder (their names differ)."""
+    return f".cgsolve-{command}"
 
 
 def _walk(path: Path):
@@ -123,10 +128,10 @@ def building(target, command: str, names):
     partial = _sibling(target, "partial")
     try:
         yield partial
-        _write(partial / RECORD, _record(partial, command))
+        _write(partial / record_name(command), _record(partial, command))
         with _signals_held():
             check(target, command, names)      # what changed in DIR while the run worked
-            _swap(partial, target, names)
+            _swap(partial, target, names, record_name(command))
     finally:
         with _signals_held():                  # a second Ctrl-C must not leave half of it
             shutil.rmtree(partial, ignore_errors=True)
@@ -148,7 +153,7 @@ def _sibling(target: Path, kind: str) -> Path:
     return folder
 
 
-def _swap(partial: Path, target: Path, names) -> None:
+def _swap(partial: Path, target: Path, names, record: str) -> None:
     if not target.exists():
         (partial / OURS).unlink()
         os.rename(partial, target)
@@ -156,10 +161,10 @@ def _swap(partial: Path, target: Path, names) -> None:
     old = _sibling(target, "old")
     try:
         earlier = [n for n in sorted(names) if os.path.lexists(target / n)]
-        for name in [*earlier, RECORD] if os.path.lexists(target / RECORD) else earlier:   # the record last
+        for name in [*earlier, record] if os.path.lexists(target / record) else earlier:   # the record last
             os.rename(target / name, old / name)
-        new = sorted(p.name for p in partial.iterdir() if p.name not in (OURS, RECORD))
-        for name in [RECORD, *new]:                                                       # the record first
+        new = sorted(p.name for p in partial.iterdir() if p.name not in (OURS, record))
+        for name in [record, *new]:                                                       # the record first
             os.rename(partial / name, target / name)
     finally:
         shutil.rmtree(old, ignore_errors=True)

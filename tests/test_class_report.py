@@ -202,7 +202,7 @@ def test_the_report_is_the_same_bytes_twice_and_writes_only_where_asked(tmp_path
                      "--report", str(tmp_path / f"r{k}")]) == 0
     for name in ("index.html", "stats.csv", "gradebook.csv", f"students/{sheet_name('S1')}.html"):
         assert (tmp_path / "r1" / name).read_bytes() == (tmp_path / "r2" / name).read_bytes()
-    assert sorted(p.name for p in (tmp_path / "r1").iterdir()) == [".cgsolve-output", "gradebook.csv", "index.html",
+    assert sorted(p.name for p in (tmp_path / "r1").iterdir()) == [".cgsolve-report", "gradebook.csv", "index.html",
                                                                   "stats.csv", "students"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["answers.csv", "g1.csv", "g2.csv", "r1", "r2"]
 

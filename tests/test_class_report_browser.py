@@ -66,6 +66,6 @@ def test_the_class_report_pdf_prints_the_numbers_and_hostile_names(tmp_path):
     for hostile in (HOSTILE_SCRIPT, HOSTILE_TEX, HOSTILE_PATH):
         assert hostile in text
     assert not list(tmp_path.rglob("x")) and sorted(p.name for p in (tmp_path / "rep").iterdir()) == [
-        ".cgsolve-output", "gradebook.csv", "index.html", "index.pdf", "stats.csv", "students"]
+        ".cgsolve-report", "gradebook.csv", "index.html", "index.pdf", "stats.csv", "students"]
     sheets = sorted(p.suffix for p in (tmp_path / "rep" / "students").iterdir())
     assert sheets == [".html"] * 5 + [".pdf"] * 5          # a PDF sheet beside each HTML one

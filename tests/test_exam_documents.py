@@ -47,7 +47,7 @@ def test_hostile_ids_write_inside_the_papers_folder(tmp_path):
     out = _exam(tmp_path, HOSTILE, pdf=False)
     names = {f"exam/papers/{sheet_name(sid)}.html" for sid, _ in HOSTILE}
     assert len(names) == len(HOSTILE)
-    assert _files(tmp_path) == {"roster.csv", "exam/.cgsolve-output", "exam/answers.csv", "exam/key.html",
+    assert _files(tmp_path) == {"roster.csv", "exam/.cgsolve-exam", "exam/answers.csv", "exam/key.html",
                                 "exam/problems/vectors-slides-operations.toml", "exam/problems/lambert-abc.toml"} | names
     for p in (out / "papers").iterdir():
         assert p.resolve().parent == (out / "papers").resolve()
@@ -93,7 +93,7 @@ def test_pdf_papers_and_key_print_the_roster_literally_and_tex_writes_nothing(tm
     students = [HOSTILE[3], HOSTILE[1]]               # \input{/etc/passwd}; TeX's specials in a Vietnamese name
     out = _exam(tmp_path, students, pdf=True)
     stems = [sheet_name(sid) for sid, _ in students]
-    assert _files(tmp_path) == {"roster.csv", "exam/.cgsolve-output", "exam/answers.csv", "exam/key.html", "exam/key.pdf",
+    assert _files(tmp_path) == {"roster.csv", "exam/.cgsolve-exam", "exam/answers.csv", "exam/key.html", "exam/key.pdf",
                                 "exam/problems/vectors-slides-operations.toml", "exam/problems/lambert-abc.toml",
                                 *(f"exam/papers/{s}.{ext}" for s in stems for ext in ("html", "pdf"))}
     for (sid, name), stem in zip(students, stems):

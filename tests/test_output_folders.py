@@ -109,6 +109,25 @@ def test_files_that_are_not_the_commands_stay_and_its_own_names_are_not_taken_fr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["E"]          # no partial folder left either
 
 
+def test_an_exam_and_its_report_may_share_a_folder(tmp_path):
+    """Each command keeps its own record (.cgsolve-exam, .cgsolve-report): a report written into
+    the exam's folder neither takes the exam's files nor makes the next exam refuse them."""
+    out, roster = tmp_path / "C", _roster(tmp_path / "roster.csv", "SV01", "SV02")
+    grade = ["grade", str(out / "answers.csv"), "--problems", str(out / "problems"), "-o", str(out / "graded.csv"),
+             "--report", str(out)]
+    assert _exam(out, roster, 1, "--no-pdf") == 0
+    assert main(grade) == 0
+    assert _exam(out, roster, 2, "--no-pdf") == 0 and main(grade) == 0
+    names = sorted(p.name for p in out.iterdir())
+    assert names == [".cgsolve-exam", ".cgsolve-report", "answers.csv", "gradebook.csv", "graded.csv", "index.html",
+                     "key.html", "papers", "problems", "stats.csv", "students"]
+    variants = {row["problem"] for row in csv.DictReader((out / "answers.csv").read_text(encoding="utf-8-sig")
+                                                         .splitlines())}
+    graded = {row["problem"] for row in csv.DictReader((out / "graded.csv").read_text(encoding="utf-8-sig")
+                                                       .splitlines())}
+    assert graded == variants and all(v in (out / "key.html").read_text(encoding="utf-8") for v in variants)
+
+
 def test_a_folder_of_someone_elses_under_the_books_names_is_refused(tmp_path, capsys):
     out = tmp_path / "B"
     (out / "figures").mkdir(parents=True)
