@@ -50,6 +50,8 @@ def cmd_solve(args) -> int:
         except SolverError as err:
             print(user_message(err), file=sys.stderr)
             status = EXIT_USAGE
+        except BrokenPipeError:   # the reader has stopped (| head): no use solving the rest
+            raise
         except OSError as err:    # the figures folder: missing, a file, read-only
             print(os_error_message(err), file=sys.stderr)
             status = EXIT_USAGE
@@ -202,9 +204,18 @@ def _print_to_a_reader(text: str) -> None:
     try:
         print(text, flush=True)
     except BrokenPipeError:
+        _silence_stdout()
+
+
+def _silence_stdout() -> None:
+    """After a broken pipe: what is left in stdout's buffer goes nowhere, so that Python's
+    flush at exit does not fail again ("Exception ignored … BrokenPipeError")."""
+    try:
         devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())       # no second error when Python flushes at exit
+        os.dup2(devnull, sys.stdout.fileno())
         os.close(devnull)
+    except (OSError, AttributeError, ValueError):   # no real stdout (embedded, captured)
+        pass
 
 
 def _report_clash(args) -> int | None:
@@ -530,7 +541,8 @@ def main(argv: list[str] | None = None) -> int:
     except SolverError as err:
         print(user_message(err), file=sys.stderr)
         return EXIT_USAGE
-    except BrokenPipeError:
+    except BrokenPipeError:       # the reader stopped (| head -1): what it read is what it wanted
+        _silence_stdout()
         return 0
     except OSError as err:        # a missing folder, an output that is a folder, read-only, a name too long
         print(os_error_message(err), file=sys.stderr)

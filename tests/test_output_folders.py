@@ -272,6 +272,16 @@ def test_grade_into_a_closed_pipe_still_writes_the_report(tmp_path):
     assert "Traceback" not in err and "Exception ignored" not in err
 
 
+def test_solve_into_a_closed_pipe_stops_quietly(tmp_path):
+    """`cgsolve solve problems/ | head -1` said "error: Broken pipe" once per remaining file and
+    exited 2."""
+    proc = subprocess.Popen([PYTHON, "-m", "solver", "solve", str(ROOT / "problems")], cwd=ROOT,
+                            env={**os.environ, "PYTHONPATH": str(ROOT)}, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.close()
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=300) == 0 and err == ""
+
+
 # --- bounded by the disk -----------------------------------------------------------------------------
 
 def _disk_with(free: int):
