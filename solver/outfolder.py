@@ -6,9 +6,10 @@ What is whose. Each command has its own names at the top of its folder (the exam
 ``answers.csv``, ``key.*``, ``papers/``, ``problems/`` …) and leaves a record,
 ``DIR/.cgsolve-<command>``, of every file it wrote. A later run of the same command replaces
 those files; everything else in ``DIR`` (a roster, ``graded.csv``, the benchmark's pages beside
-the book, another command's output: their names differ) is never touched. A file under one of the command's names
-that the record does not list — written by someone else, by an older cgsolve, or a link — is
-refused before any work, naming it: nothing a person put there is deleted silently.
+the book, another command's output: their names differ) is never touched. A file under one of
+the command's names that the record does not list — written by someone else, by an older
+cgsolve, or a link — is refused before any work, naming it: nothing a person put there is
+deleted silently.
 
 The swap, when the run is done (SIGINT and SIGTERM held meanwhile, so it is not cut halfway):
 the command's earlier files move to a sibling ``DIR.old-<pid>/``, the new ones from the
@@ -144,7 +145,8 @@ def final_path(path, partial: Path, target) -> Path:
 
 def _sibling(target: Path, kind: str) -> Path:
     folder = target.with_name(f"{target.name}.{kind}-{os.getpid()}")
-    shutil.rmtree(folder, ignore_errors=True)     # a dead process's leftover, its pid now ours
+    if (folder / OURS).is_file() and not folder.is_symlink():
+        shutil.rmtree(folder, ignore_errors=True)     # a dead process's leftover, its pid now ours
     try:
         folder.mkdir(parents=True)
         (folder / OURS).write_text(f"{os.getpid()}\n", encoding="utf-8")
