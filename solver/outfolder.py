@@ -14,9 +14,10 @@ deleted silently.
 The swap, when the run is done (SIGINT and SIGTERM held meanwhile, so it is not cut halfway):
 the command's earlier files move to a sibling ``DIR.old-<pid>/``, the new ones from the
 partial folder into ``DIR`` (the record first), and the old folder is removed. Siblings are on
-the filesystem of ``DIR`` (renames, never copies), ``DIR`` itself is never renamed (a mount
-point, the current folder, its permissions stay as they are), and a rename moves a link, never
-what it points to. Interrupted by SIGINT or SIGTERM, a run removes its partial folder; killed
+the filesystem of ``DIR`` (renames, never copies; when ``DIR`` is a filesystem of its own, a
+mounted stick, they are hidden folders inside it, ``DIR/.cgsolve-partial-<pid>``), ``DIR``
+itself is never renamed (a mount point, the current folder, its permissions stay as they are),
+and a rename moves a link, never what it points to. Interrupted by SIGINT or SIGTERM, a run removes its partial folder; killed
 (SIGKILL, power), it leaves ``DIR.partial-<pid>`` or ``DIR.old-<pid>``, which the next run for
 ``DIR`` removes once that process is gone, with the TeX folders ``cgsolve-tex-<pid>-*`` that
 dead processes left in the temporary folder.
@@ -143,8 +144,24 @@ def final_path(path, partial: Path, target) -> Path:
     return Path(target) / Path(path).relative_to(partial)
 
 
+def _place(target: Path, kind: str, pid: int) -> Path:
+    """Where the ``kind`` ("partial", "old") folder of process ``pid`` goes: beside ``target``,
+    on its filesystem; inside it, hidden, when ``target`` is a filesystem of its own (a USB stick
+    mounted there: a sibling would be on another one, and the swap's renames would fail)."""
+    if _own_filesystem(target):
+        return target / f".cgsolve-{kind}-{pid}"
+    return target.with_name(f"{target.name}.{kind}-{pid}")
+
+
+def _own_filesystem(target: Path) -> bool:
+    try:
+        return target.is_dir() and target.stat().st_dev != target.parent.stat().st_dev
+    except OSError:
+        return False
+
+
 def _sibling(target: Path, kind: str) -> Path:
-    folder = target.with_name(f"{target.name}.{kind}-{os.getpid()}")
+    folder = _place(target, kind, os.getpid())
     if (folder / OURS).is_file() and not folder.is_symlink():
         shutil.rmtree(folder, ignore_errors=True)     # a dead process's leftover, its pid now ours
     try:
@@ -195,18 +212,20 @@ def _write(path: Path, data: bytes) -> None:
 # --- what dead runs left ---------------------------------------------------------------------
 
 def sweep(target) -> None:
-    """Removes what killed runs left: ``target.partial-<pid>`` and ``target.old-<pid>`` made by
-    cgsolve (they hold its mark) of processes that are gone, and their TeX folders."""
+    """Removes what killed runs left: ``target.partial-<pid>`` and ``target.old-<pid>`` (or
+    ``target/.cgsolve-partial-<pid>`` … on a filesystem of its own) made by cgsolve (they hold
+    its mark) of processes that are gone, and their TeX folders."""
     target = Path(target)
-    pattern = re.compile(re.escape(target.name) + r"\.(?:partial|old)-(\d+)")
-    try:
-        siblings = list(target.parent.iterdir())
-    except OSError:
-        siblings = []
-    for path in siblings:
-        m = pattern.fullmatch(path.name)
-        if m and not _alive(int(m.group(1))) and not path.is_symlink() and (path / OURS).is_file():
-            shutil.rmtree(path, ignore_errors=True)
+    for where, pattern in ((target.parent, re.escape(target.name) + r"\.(?:partial|old)-(\d+)"),
+                           (target, r"\.cgsolve-(?:partial|old)-(\d+)")):
+        try:
+            entries = list(where.iterdir()) if where.is_dir() and not where.is_symlink() else []
+        except OSError:
+            entries = []
+        for path in entries:
+            m = re.fullmatch(pattern, path.name)
+            if m and not _alive(int(m.group(1))) and not path.is_symlink() and (path / OURS).is_file():
+                shutil.rmtree(path, ignore_errors=True)
     sweep_tex_folders()
 
 

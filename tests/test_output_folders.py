@@ -138,6 +138,25 @@ def test_a_folder_of_someone_elses_under_the_books_names_is_refused(tmp_path, ca
     assert _tree(out) == {"figures/logo.png": b"\x89PNG"}
 
 
+def test_a_folder_that_is_a_filesystem_of_its_own_is_built_inside_it(tmp_path, monkeypatch):
+    """A USB stick mounted at DIR: a sibling would be on another filesystem and the swap's renames
+    would fail after all the work; the partial folder is then a hidden one inside DIR."""
+    monkeypatch.setattr(outfolder, "_own_filesystem", lambda target: target.is_dir())
+    out, roster = tmp_path / "stick", _roster(tmp_path / "roster.csv", "SV01", "SV02")
+    out.mkdir()
+    left = out / ".cgsolve-partial-999999999"            # of a run killed on the stick
+    left.mkdir()
+    (left / outfolder.OURS).write_text("x")
+    made = []
+    real = outfolder._sibling
+    monkeypatch.setattr(outfolder, "_sibling", lambda target, kind: made.append(real(target, kind)) or made[-1])
+    assert _exam(out, roster, 1, "--no-pdf") == 0 and _exam(out, _roster(roster, "SV02"), 2, "--no-pdf") == 0
+    assert made and all(p.parent == out and p.name.startswith((".cgsolve-partial-", ".cgsolve-old-")) for p in made)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["roster.csv", "stick"]
+    assert sorted(p.name for p in out.iterdir()) == [".cgsolve-exam", "answers.csv", "key.html", "papers", "problems"]
+    assert sorted(p.name for p in (out / "papers").iterdir()) == ["SV02.html"]
+
+
 # --- links: refused before the first file --------------------------------------------------------
 
 def test_a_linked_paper_in_an_exam_folder_is_refused_before_the_first_file(tmp_path, capsys):
