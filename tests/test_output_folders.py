@@ -14,11 +14,13 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
+from hypothesis import HealthCheck, example, given, settings, strategies as st
 
 from solver import outfolder
 from solver.cli import main
@@ -387,3 +389,54 @@ def test_lua_in_a_document_writes_removes_and_runs_nothing_outside_the_tex_folde
     with pytest.raises(TexFailed):
         compile_pdf(sneak, {}, runs=1)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["victim.txt"] and victim.read_text() == "kept"
+
+
+# --- the rule, for any sequence of runs --------------------------------------------------------------
+
+OWN = ("a.txt", "d")                       # a command's names: a file and a folder
+FOREIGN = ("notes.txt", "z")               # what someone else keeps beside them
+RUN_FILES = st.sets(st.sampled_from(["a.txt", "d/x", "d/y", "d/e/f"]), max_size=4)
+STEP = st.one_of(st.tuples(st.just("run"), RUN_FILES),
+                 st.tuples(st.just("foreign"), st.sampled_from(["notes.txt", "z/k", "d/intruder", "a.txt"])))
+
+
+@example(steps=[("run", {"a.txt", "d/x"}), ("foreign", "notes.txt"), ("run", {"d/y"}), ("foreign", "d/intruder"),
+                ("run", {"a.txt"})])
+@example(steps=[("run", {"a.txt"}), ("foreign", "a.txt"), ("run", set())])     # found: an edited file of ours
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(steps=st.lists(STEP, min_size=1, max_size=6))
+def test_a_folder_holds_the_last_run_and_whatever_else_was_there(steps):
+    """After each run, the command's names hold exactly that run's files; a file someone put
+    beside them stays; one put under them makes the next run refuse before any change, until it
+    is taken away (a file of the last run's that someone changed is still the command's)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        target = Path(tmp) / "out"
+        own: dict[str, bytes] = {}          # what the last run wrote
+        theirs: dict[str, bytes] = {}       # what someone else put there
+        for k, (kind, what) in enumerate(steps):
+            if kind == "foreign":
+                path = target / what
+                path.parent.mkdir(parents=True, exist_ok=True)
+                path.write_bytes(f"theirs {k}".encode())
+                if what not in own:         # over a file the last run wrote: still the command's
+                    theirs[what] = path.read_bytes()
+                continue
+            before = _tree(target) if target.exists() else None
+            intruded = any(name.split("/")[0] in OWN for name in theirs)
+            try:
+                with outfolder.building(target, "t", OWN) as fresh:
+                    for name in what:
+                        (fresh / name).parent.mkdir(parents=True, exist_ok=True)
+                        (fresh / name).write_bytes(f"run {k}".encode())
+            except outfolder.OutputRefused:
+                assert intruded and (_tree(target) if target.exists() else None) == before
+                for name in [n for n in theirs if n.split("/")[0] in OWN]:     # the person takes it away
+                    (target / name).unlink()
+                    del theirs[name]
+                continue
+            assert not intruded
+            own = {name: f"run {k}".encode() for name in what}
+            tree = _tree(target)
+            assert {n: b for n, b in tree.items() if n.split("/")[0] in OWN} == own
+            assert {n: b for n, b in tree.items() if n.split("/")[0] in FOREIGN} == theirs
+            assert sorted(p.name for p in Path(tmp).iterdir()) == ["out"]          # no partial, no old
