@@ -568,3 +568,25 @@ def test_a_depthsort_question_asks_about_its_own_variant():
     original = {S: [v[2] for v in poly] for S, poly in tomllib.loads(
         (ROOT / "problems/depthsort-slides-scene.toml").read_text("utf-8"))["given"]["polygons"].items()}
     assert {S: [v[2] for v in poly] for S, poly in polys.items()} != original
+
+
+def test_a_depth_buffer_problem_asking_one_slope_has_variants_of_the_same_kind():
+    """ask = ["dzdx.P1"] (issue 21: `KeyError: 'visible.1,1'`): each variant is a numerical
+    question whose answer is −A/C of its own P1, and it still shows a different plane at each of
+    its two pixels, as the original does (at (1, 1) P2 with z = 2 < 3, at (4, 2) P1 with
+    z = 2/3 < 3), though the pixels are not asked."""
+    import tomllib
+    from fractions import Fraction
+    from solver.grading.variants import variant_text
+    text = (ROOT / "problems/zbuffer-two-planes-pixel.toml").read_text(encoding="utf-8")
+    original = parse_problem(text.replace("[given]", 'ask = ["dzdx.P1"]\n[given]', 1))
+    quiz = _tree(bank([original], count=3, seed=1, lang="en", warn=lambda m: None))
+    questions = _questions(quiz)
+    assert [q.get("type") for q in questions] == ["numerical"] * 3
+    for seed, q in enumerate(questions, start=1):
+        data = tomllib.loads(variant_text(original, seed), parse_float=Fraction)
+        planes = {S: {k: Fraction(v) for k, v in P.items()} for S, P in data["given"]["planes"].items()}
+        assert float(q.find("answer/text").text) == pytest.approx(float(-planes["P1"]["A"] / planes["P1"]["C"]))
+        seen = [min(planes, key=lambda S: -(planes[S]["A"] * x + planes[S]["B"] * y + planes[S]["D"]) / planes[S]["C"])
+                for x, y in data["given"]["pixels"]]
+        assert len(set(seen)) == 2, (seed, seen)

@@ -284,7 +284,17 @@ def _negative_depths(sol) -> set:
     return out
 
 
+def _whole(sol):
+    """The solution of every part: a problem that asks only some parts (``ask = ["dzdx.S"]``)
+    is still compared by its coverage and its surfaces seen, which other parts hold."""
+    if not sol.problem.ask:
+        return sol
+    from ..solve import solve      # solve imports the topics, which import this module
+    return solve(sol.problem, ask=())
+
+
 def same_zbuffer(original, candidate) -> bool:
+    original, candidate = _whole(original), _whole(candidate)
     return (_coverage(candidate) == _coverage(original)
             and _seen_at_pixels(candidate) == _seen_at_pixels(original)
             and _negative_depths(candidate) <= _negative_depths(original)
