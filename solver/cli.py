@@ -270,8 +270,12 @@ def cmd_moodle(args) -> int:
     if not files:
         print("error: no problem files found", file=sys.stderr)
         return EXIT_USAGE
-    written = write_bank(files, args.count, args.seed, args.output, args.lang, args.course,
-                         warn=lambda msg: print(msg, file=sys.stderr))
+    try:
+        written = write_bank(files, args.count, args.seed, args.output, args.lang, args.course,
+                             warn=lambda msg: print(msg, file=sys.stderr), decimal=args.decimal)
+    except SolverError as err:      # too many questions for one bank: refused before any work
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_USAGE
     print(f"{args.output}: {written} questions")
     return 0 if written else EXIT_USAGE
 
@@ -438,6 +442,9 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("-o", "--output", required=True, metavar="FILE")
     m.add_argument("--lang", choices=("vi", "en"), default="vi")
     m.add_argument("--course", default="cgsolve", help="the category under which each exercise gets its own")
+    m.add_argument("--decimal", choices=("point", "comma"), default=None,
+                   help="the decimal separator the Moodle site reads, said in each question "
+                        "(default: comma for --lang vi, point for en); it must match the site's language pack")
     m.set_defaults(func=cmd_moodle)
 
     e = sub.add_parser("exam", help="a paper per student from seeded variants, the answer key and answers.csv")

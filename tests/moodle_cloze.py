@@ -33,7 +33,6 @@ ANSWER_TYPE_DEF_REGEX = ("(NUMERICAL|NM)|(MULTICHOICE|MC)|(MULTICHOICE_V|MCV)|(M
 ANSWER_START_REGEX = r"\{([0-9]*):(" + ANSWER_TYPE_DEF_REGEX + "):"
 ANSWER_REGEX = (ANSWER_START_REGEX + "(" + ANSWER_ALTERNATIVE_REGEX + "(~" + ANSWER_ALTERNATIVE_REGEX + ")*)\\}")
 
-_UNESCAPE = re.compile(r"\\([}#~/\"\\])")
 
 
 @dataclass
@@ -52,7 +51,9 @@ class ClozeBlank:
 
 
 def unescape(text: str) -> str:
-    return html.unescape(_UNESCAPE.sub(r"\1", text))
+    """What Moodle 4.5 makes of an answer or feedback it has cut out of a blank: HTML entities
+    decoded (html_entity_decode), then "\\}" read as "}" and "\\#" as "#" — nothing else."""
+    return html.unescape(text).replace("\\}", "}").replace("\\#", "#")
 
 
 def parse_cloze(questiontext: str) -> list[ClozeBlank]:

@@ -59,6 +59,11 @@ def _questiontext(q) -> str:
     return q.find("questiontext/text").text
 
 
+def shown(markup: str) -> str:
+    """What a browser shows of a choice (Moodle stores a choice as HTML)."""
+    return lxml_html.fragment_fromstring(markup, create_parent="div").text_content() if markup else ""
+
+
 def _on_list(percent: float) -> bool:
     return any(abs(abs(percent) - g) < 1e-6 for g in GRADES)
 
@@ -140,9 +145,11 @@ def test_backface_cloze_reads_back_the_hand_values():
     chosen = [{a.answer for a in b.alts if a.fraction > 0} for b in sets]
     assert chosen == [{"AED", "CDE", "ABE"}, {"BCE", "ADCB"}, {"none"}, {"none"}]
     visible = {a.answer: a.fraction for a in sets[0].alts}
-    assert visible["AED"] == pytest.approx(1 / 3, abs=1e-6) and visible["BCE"] == -0.25
-    # all three right and one wrong face: Moodle 1 − 1/4 = 3/4, as cgsolve's 3/(3 + 1)
-    assert sum(visible[f] for f in ("AED", "CDE", "ABE", "BCE")) == pytest.approx(0.75, abs=1e-6)
+    # multiple-response scoring: +1/n per right face (n = 3), −1/m per wrong one (m = 2: BCE, ADCB)
+    assert visible["AED"] == pytest.approx(1 / 3, abs=1e-6) and visible["BCE"] == -0.5
+    assert visible["none"] == -0.5
+    # all three right and one wrong face: 1 − 1/2 = 1/2
+    assert sum(visible[f] for f in ("AED", "CDE", "ABE", "BCE")) == pytest.approx(0.5, abs=1e-6)
 
 
 # --- lambert-abc: I = (7 + √2)/4 ≈ 2.10355 (course/NOTES.md) ---------------------------------
@@ -291,7 +298,9 @@ def test_a_painting_order_alone_is_an_ordering_question_all_or_nothing():
     problem = dataclasses.replace(_load("depthsort-slides-scene"), ask=("draw_order",))
     q = question(Grader("en"), problem, "en")
     assert q.get("type") == "ordering"
-    assert q.find("selecttype").text == "ALL" and q.find("gradingtype").text == "ALLORNOTHING"
+    # the constants Moodle 4.5's qtype_ordering reads (ALLORNOTHING is read as "relative to the next item")
+    assert q.find("selecttype").text == "ALL" and q.find("gradingtype").text == "ALL_OR_NOTHING"
+    assert q.find("shownumcorrect").text == "1"       # without it the import stops (hints with no format)
     items = [html.unescape(a.find("text").text) for a in q.findall("answer")]
     assert items == list(solve(problem).answers["draw_order"])
 
@@ -330,7 +339,7 @@ def test_reserved_characters_are_text_not_markup():
     q = question(Grader("en"), problem, "en")
     raw = to_xml(q)
     tree = lxml_etree.fromstring(raw)              # well-formed despite "]]>" in names and title
-    assert b"<script" not in raw
+    assert not tree.findall(".//script")           # text (CDATA), not markup
     assert "]]>" in tree.find("name/text").text    # the title kept as text
     text = tree.find("questiontext/text").text
     assert not lxml_html.fromstring(text).findall(".//script")
@@ -338,7 +347,7 @@ def test_reserved_characters_are_text_not_markup():
     assert not lxml_html.fromstring(feedback).findall(".//script")
     blanks = parse_cloze(text)
     assert len(blanks) == 5 * 8 + 4                # the title's "{1:NUMERICAL:=9}" is no blank
-    visible = {a.answer for a in blanks[-4].alts}
+    visible = {shown(a.answer) for a in blanks[-4].alts}
     assert {"a}#~b", "<script>", "x]]>y", "AD/CB"} <= visible
 
 
@@ -413,7 +422,7 @@ def test_undefined_answers_are_not_asked_and_the_feedback_says_so():
 def test_an_angle_is_asked_in_degrees_without_the_sign():
     q = question(Grader("vi"), _load("vectors-slides-operations"), "vi")
     text = q.find("questiontext/text").text
-    assert "không kèm dấu °" in text and "dấu chấm thập phân" in text
+    assert "không kèm dấu °" in text and "dấu phẩy thập phân (2,5)" in text    # a Vietnamese site reads 2,5
     # a = (1, 2, 2), b = (2, −1, 2): a·b = 4, |a| = |b| = 3, cos θ = 4/9, θ = arccos(4/9) ≈ 63.6122°
     last = parse_cloze(text)[-1]
     assert float(last.alts[0].answer) == pytest.approx(math.degrees(math.acos(4 / 9)), abs=1e-9)
@@ -447,7 +456,7 @@ def test_any_title_and_face_name_stay_text(title, face):
     assert not lxml_html.fromstring(text).findall(".//script")
     blanks = parse_cloze(text)
     assert len(blanks) == 3 * 8 + 4
-    assert face.strip() in {a.answer for a in blanks[-4].alts}
+    assert face.strip() in {shown(a.answer) for a in blanks[-4].alts}
 
 
 # --- [grading] settings ----------------------------------------------------------------------

@@ -31,12 +31,12 @@ except ImportError:
     from ..grading.grade import _INF_WORDS as INF_WORDS, _cell_equal as cell_equal, _labels as answer_names
     kind_of = None
 from ..grading.misconceptions import mistakes_for
-from ..report import layout
+from ..report import format as fmt, layout
 from ..report.blocks import BACKGROUND
 from ..report.build import build
 from ..solve import solve
 from ..topics import topic_module
-from .moodle_html import blocks_html, latex, no_blanks, solution_html
+from .moodle_html import blocks_html, latex, no_tex, plain_html, solution_html
 
 # Moodle's grade list (question/format.php): an answer's fraction must be one of these.
 GRADE_LIST = (100.0, 90.0, 83.33333, 80.0, 75.0, 70.0, 66.66667, 60.0, 50.0, 40.0, 33.33333, 30.0,
@@ -48,19 +48,18 @@ VECTOR_KINDS = ("vector", "normal", "plane")
 WORDS = {
     "en": {
         "notes": "How Moodle grades this question differently from cgsolve",
-        "decimal": "Type numbers with a decimal point (2.5), not a comma.",
+        "decimal_point": "Type numbers with a decimal point (2.5), not a comma.",
+        "decimal_comma": "Type numbers with a decimal comma (2,5), not a point.",
         "degrees": "Give angles in degrees, as a number without the ° sign.",
         "ecf": "Each blank is graded on its own: the credit cgsolve gives an answer that follows "
                "correctly from your own earlier wrong value (error carried forward) is not given here.",
         "digits": "Moodle reads a number's value, not how many digits are written: an answer cgsolve "
-                  "marks half right for too few digits (2.1 for 2.1036) gets the credit of the same "
-                  "value written with more digits (2.10).",
+                  "gives part of the credit for too few digits ({short} for {exact}) gets the credit of the "
+                  "same value written with more digits ({long}).",
         "vector": "A vector's components are graded one by one here; cgsolve marks the whole vector "
                   "wrong when one component is wrong.",
         "normal": "cgsolve accepts any positive multiple of a normal vector; here only the components "
                   "of the normal as computed in the solution are accepted.",
-        "faces": "A set of faces: here each right face adds 1/n of the credit and each wrong one takes "
-                 "1/(n + 1) away (n right faces); cgsolve gives (right faces)/(n + wrong faces).",
         "none": "When no face belongs to a set, the answer is the choice “none”.",
         "positions": "An order asked among other parts is graded position by position here; cgsolve "
                      "grades the whole order.",
@@ -73,22 +72,24 @@ WORDS = {
         "exact": "cgsolve asks some parts in exact form (√2/4); Moodle reads decimals only, so a right "
                  "decimal gets full credit here.",
         "credit": "A partial credit that is not on Moodle's grade list is rounded down to it.",
-        "none_choice": "none", "verdict": "verdict",
+        "marks": "Moodle counts this question's blanks in whole marks: its {points} points are {marks} "
+                 "marks here (each blank's share kept).",
+        "none_choice": "none", "verdict": "verdict", "with": "with",
     },
     "vi": {
         "notes": "Moodle chấm câu hỏi này khác cgsolve ở những điểm sau",
-        "decimal": "Nhập số với dấu chấm thập phân (2.5), không dùng dấu phẩy.",
+        "decimal_point": "Nhập số với dấu chấm thập phân (2.5), không dùng dấu phẩy.",
+        "decimal_comma": "Nhập số với dấu phẩy thập phân (2,5), không dùng dấu chấm.",
         "degrees": "Ghi góc bằng độ, chỉ ghi số, không kèm dấu °.",
         "ecf": "Mỗi ô được chấm riêng: điểm mà cgsolve cho một đáp số suy ra đúng từ chính giá trị sai "
                "trước đó của bạn (sai số kéo theo) không được tính ở đây.",
-        "digits": "Moodle đọc giá trị của số, không xét số chữ số đã viết: đáp số mà cgsolve cho nửa điểm "
-                  "vì quá ít chữ số (2.1 thay cho 2.1036) được tính như cùng giá trị viết nhiều chữ số hơn (2.10).",
+        "digits": "Moodle đọc giá trị của số, không xét số chữ số đã viết: đáp số mà cgsolve cho một phần "
+                  "số điểm vì quá ít chữ số ({short} thay cho {exact}) được tính như cùng giá trị viết nhiều "
+                  "chữ số hơn ({long}).",
         "vector": "Các thành phần của véc tơ được chấm riêng từng thành phần; cgsolve chấm cả véc tơ sai "
                   "khi một thành phần sai.",
         "normal": "cgsolve chấp nhận mọi bội dương của véc tơ pháp tuyến; ở đây chỉ chấp nhận các thành "
                   "phần của pháp tuyến như trong lời giải.",
-        "faces": "Một tập các mặt: ở đây mỗi mặt đúng được 1/n số điểm, mỗi mặt sai bị trừ 1/(n + 1) "
-                 "(n mặt đúng); cgsolve cho (số mặt đúng)/(n + số mặt sai).",
         "none": "Khi không có mặt nào thuộc một tập, đáp án là lựa chọn “không có”.",
         "positions": "Một thứ tự hỏi cùng các ý khác được chấm theo từng vị trí; cgsolve chấm cả thứ tự.",
         "orders": "cgsolve còn chấp nhận mọi thứ tự khác cho cùng một hình (hoặc do các khoá bằng nhau); "
@@ -100,7 +101,9 @@ WORDS = {
         "exact": "cgsolve yêu cầu một số ý viết ở dạng chính xác (√2/4); Moodle chỉ đọc số thập phân, nên "
                  "một số thập phân đúng được trọn điểm ở đây.",
         "credit": "Điểm từng phần không có trong danh sách điểm của Moodle được làm tròn xuống.",
-        "none_choice": "không có", "verdict": "kết luận",
+        "marks": "Moodle tính các ô của câu hỏi này bằng số điểm nguyên: {points} điểm của bài là {marks} "
+                 "điểm ở đây (giữ nguyên tỉ lệ giữa các ô).",
+        "none_choice": "không có", "verdict": "kết luận", "with": "với",
     },
 }
 _VERDICT_KEYS = ("visible", "hidden", "edge_on", "degenerate")
@@ -133,11 +136,10 @@ class Exported:
     """What one problem contributes: its answer fields (by part, in solution order) and the notes
     on what Moodle grades differently."""
     fields: list = field(default_factory=list)     # (part, kind, [Blank]) in solution order
-    notes: list = field(default_factory=list)
+    notes: dict = field(default_factory=dict)      # note key -> the values its sentence quotes
 
-    def note(self, key: str) -> None:
-        if key not in self.notes:
-            self.notes.append(key)
+    def note(self, key: str, **values) -> None:
+        self.notes.setdefault(key, values)
 
 
 def on_grade_list(percent: float) -> float:
@@ -206,17 +208,20 @@ class Answers:
         target = floats[index or 0]
         scale = (math.sqrt(sum(f * f for f in floats)) or 1.0) if index is not None else None   # the grader's
         tol = self.tolerance(target, scale)
-        alts = [Alt(number_text(target), 100.0, "", number_text(tol))]
+        accepted = [Alt(number_text(target), 100.0, "", number_text(tol))]
         for text in _roundings(_decimal(comps[index or 0]), tol):
             if abs(float(text) - target) <= tol:
                 continue
             score, feedback = self.grade(part, self._typed(comps, index, text, kind))
             if score > 0:
-                if 0 < score < 1:
-                    out.note("digits")
-                alts.append(Alt(text, self.fraction(score, out), feedback, "0"))
-        alts += self._wrong_rules(part, kind, index, target, tol, floats, out)
-        return _first_match_order(alts)
+                accepted.append(Alt(text, self.fraction(score, out), feedback, "0"))
+        named = self._wrong_rules(part, kind, index, target, tol, floats, out)
+        alts, shadowed = first_match_order(accepted, named)
+        for short, long in shadowed:
+            if short.fraction < long.fraction and short in accepted:   # 5.5 (too few digits) behind 5.50
+                exact = _plain(_decimal(comps[index or 0]).quantize(Decimal(1).scaleb(-_places(long.text) - 2)))
+                out.note("digits", short=short.text, long=long.text, exact=exact)
+        return alts
 
     def _typed(self, comps, index, text, kind) -> str:
         """What a student would type: the candidate in its place, the exact value elsewhere."""
@@ -259,15 +264,36 @@ class Answers:
         return alts
 
 
-def _first_match_order(alts: list[Alt]) -> list[Alt]:
-    """Moodle grades by the first answer that matches: full credit first, then by credit, so an
-    answer inside the tool's tolerance is never taken for a wrong rule's value nearby."""
-    seen, out = set(), []
-    for a in sorted(alts, key=lambda a: -a.fraction):
-        if (a.text, a.tolerance) not in seen:
-            seen.add((a.text, a.tolerance))
-            out.append(a)
-    return out
+def _places(text: str) -> int:
+    return len(text.partition(".")[2])
+
+
+def _interval(a: Alt) -> tuple[float, float]:
+    v, t = float(a.text), abs(float(a.tolerance or 0))
+    return v - t, v + t
+
+
+def _inside(a: Alt, b: Alt) -> bool:
+    """Every response ``a`` matches is matched by ``b`` (Moodle compares values: 5.5 is 5.50)."""
+    (lo, hi), (blo, bhi) = _interval(a), _interval(b)
+    eps = 1e-12 * max(1.0, abs(lo), abs(hi))
+    return blo - eps <= lo and hi <= bhi + eps
+
+
+def first_match_order(accepted: list[Alt], named: list[Alt]) -> tuple[list[Alt], list[tuple[Alt, Alt]]]:
+    """Moodle grades a number by the first answer that matches it. The answers the grader
+    accepts (the exact value, its roundings) come first, by credit, then the named wrong rules,
+    by credit: a wrong rule is never preferred to an accepted rounding. An answer that lies
+    inside an earlier one could never match and is left out; the pairs (left out, the earlier
+    answer that takes its responses) are returned too."""
+    kept, shadowed = [], []
+    for a in sorted(accepted, key=lambda a: -a.fraction) + sorted(named, key=lambda a: -a.fraction):
+        earlier = next((b for b in kept if _inside(a, b)), None)
+        if earlier is None:
+            kept.append(a)
+        else:
+            shadowed.append((a, earlier))
+    return kept, shadowed
 
 
 # --- fields per answer kind ---------------------------------------------------------------
@@ -288,19 +314,19 @@ def part_name(problem, part: str, kind: str, lang: str) -> str:
     declared = find(table, part) if table and find else None
     if declared is not None:   # it starts the line: sentence case ("các mặt khuất" → "Các mặt khuất")
         name = declared.name(part, lang)
-        return no_blanks(_esc(name[:1].upper() + name[1:]))
+        return plain_html(name[:1].upper() + name[1:])
     words = layout._word_label(part, lang)
     if words:
-        return no_blanks(_esc(words))
+        return plain_html(words)
     if kind == "faces" and part in _VERDICT_KEYS:      # a set of faces named by its verdict
         word = STATUS_CHOICES[lang][_VERDICT_KEYS.index(part)]
-        return no_blanks(_esc(f"Các mặt {word}" if lang == "vi" else f"The {word} faces"))
+        return plain_html(f"Các mặt {word}" if lang == "vi" else f"The {word} faces")
     n_lights = len(problem.given.get("lights") or ()) or 1
     symbol = layout.part_label(problem, part, n_lights)
     if symbol == part and part.count(".") >= 2:      # faces.<F>.<what>: what, of the named item
         head, *middle, what = part.split(".")
         what = WORDS[lang]["verdict"] if kind == "status" else what.replace("dot", " · ")
-        return no_blanks(f"{latex(what) if kind != 'status' else _esc(what)} ({_esc('.'.join(middle))})")
+        return f"{latex(what) if kind != 'status' else plain_html(what)} ({plain_html('.'.join(middle))})"
     return latex(symbol)
 
 
@@ -310,14 +336,18 @@ def _choices_faces(problem) -> list[str]:
 
 
 def _face_blank(part: str, expected: list, problem, lang: str, out: Exported) -> Blank:
-    """Right faces 1/n each, a wrong one −1/(n + 1): a full set with one extra face scores
-    n/(n + 1), as cgsolve's (right)/(n + wrong) does. No face: the choice "none"."""
-    n = len(expected)
+    """Moodle's multiple-response scoring, which cgsolve's is: +1/n per right face, −1/m per
+    wrong one (m the faces not in the set), never below 0. No face: the choice "none" (with
+    every face in the set, "none" is the only wrong choice and takes everything away)."""
+    faces = _choices_faces(problem)
+    n, m = len(expected), len([f for f in faces if f not in expected])
     if n > 9:
         raise SolverError(f"{problem.id}: {part}: {n} faces in a set, more than Moodle's grade list can weigh")
-    out.note("faces")
-    right, wrong = (on_grade_list(100 / n), -on_grade_list(100 / (n + 1))) if n else (0.0, -100.0)
-    alts = [Alt(name, right if name in expected else wrong) for name in _choices_faces(problem)]
+    right = on_grade_list(100 / n) if n else 0.0
+    wrong = -on_grade_list(100 / m) if m else -100.0
+    if abs(abs(wrong) - 100 / max(m, 1)) > 1e-4:
+        out.note("credit")
+    alts = [Alt(name, right if name in expected else wrong) for name in faces]
     if not n:
         out.note("none")
     alts.append(Alt(WORDS[lang]["none_choice"], 100.0 if not n else wrong))
@@ -426,14 +456,34 @@ def _has_other_orders(grader: Grader, problem, part: str, value) -> bool:
 
 # --- Cloze text -----------------------------------------------------------------------------
 
-_CLOZE_SPECIAL = {"\\": "\\\\", "}": "\\}", "#": "\\#", "~": "\\~", "/": "\\/", '"': '\\"'}
+# Moodle 4.5's Cloze parser (question/type/multianswer/questiontype.php) cuts a blank at "~",
+# "#" and "}" not preceded by "\" (or, in an answer, by "&" or "&amp;"), then decodes HTML
+# entities, then turns "\}" into "}" and "\#" into "#" — and undoes nothing else ("\/" stays
+# "\/"). So every character the cut or the two replacements would read is written as a
+# numeric entity, which only the decoding reads; "\" too, lest it hide the blank's own end.
+_CLOZE_ENTITY = {"&": "&#38;", "#": "&#35;", "}": "&#125;", "~": "&#126;", "\\": "&#92;",
+                 "{": "&#123;", "<": "&lt;", ">": "&gt;", "\n": " ", "\r": " "}
 
 
-def cloze_escape(text: str) -> str:
-    """An answer or feedback inside a blank: what Cloze reserves escaped by a backslash, what
-    HTML reserves as entities (the blank sits in the HTML question text)."""
-    escaped = "".join(_CLOZE_SPECIAL.get(c, c) for c in text)
-    return escaped.replace("&", "&#38;").replace("<", "&lt;").replace(">", "&gt;").replace("{", "&#123;")
+def cloze_escape(stored: str) -> str:
+    """The text Moodle's Cloze parser reads back as ``stored`` (an answer, or a feedback's
+    HTML). Its last step turns "\\}" into "}" and "\\#" into "#": a backslash before each of
+    those two is written first, so that the step gives back exactly ``stored``."""
+    protected = stored.replace("}", "\\}").replace("#", "\\#")
+    return "".join(_CLOZE_ENTITY.get(c, c) for c in protected)
+
+
+def cloze_feedback(text: str) -> str:
+    """A feedback sentence in a blank: Moodle shows it as HTML."""
+    return cloze_escape(no_tex(_esc(text)))
+
+
+def cloze_answer(text: str, kind: str) -> str:
+    """A choice is HTML (shown as text); a short answer is compared with what the student
+    types, "*" being its wildcard unless written "\\*"."""
+    if kind == "SHORTANSWER":
+        return cloze_escape(text.replace("*", "\\*"))
+    return cloze_escape(no_tex(_esc(text)))
 
 
 def _fraction_mark(fraction: float) -> str:
@@ -447,31 +497,53 @@ def _percent(fraction: float) -> str:
 def cloze_blank(b: Blank, weight: int) -> str:
     alts = []
     for a in b.alts:
-        text = cloze_escape(a.text) + (f":{a.tolerance}" if a.tolerance is not None else "")
-        fb = f"#{cloze_escape(a.feedback)}" if a.feedback else ""
+        if b.kind == "NUMERICAL":       # a number as Moodle's NUMBER_REGEX reads it: nothing to escape
+            text = a.text + (f":{a.tolerance}" if a.tolerance is not None else "")
+        else:
+            text = cloze_answer(a.text, b.kind)
+        fb = f"#{cloze_feedback(a.feedback)}" if a.feedback else ""
         alts.append(_fraction_mark(a.fraction) + text + fb)
     return "{" + f"{weight}:{b.kind}:" + "~".join(alts) + "}"
 
 
-def _integer_weights(fields, cfg: GradingConfig) -> dict[int, int]:
-    """Cloze weights are integers: a part's points shared by its blanks, scaled to integers."""
+def _lcm(numbers) -> int:
+    return reduce(lambda a, b: a * b // math.gcd(a, b), numbers, 1)
+
+
+def integer_weights(fields, cfg: GradingConfig) -> tuple[dict[int, int], int]:
+    """Cloze weights, which Moodle takes as the question's marks (it ignores ``defaultgrade``
+    for Cloze) and reads as whole numbers: each part's points shared evenly by its blanks. The
+    smallest scale k that makes every share whole is used, so the weights sum to k × the
+    points: k = 1 when every part has whole points and no more blanks than points divide.
+    Returns the weights (by blank) and k."""
     shares = {}
     for part, _, blanks in fields:
         points = Fraction(str(cfg.max_score(part)))
         for b in blanks:
             shares[id(b)] = points / len(blanks)
-    lcm = reduce(lambda a, b: a * b // math.gcd(a, b), (s.denominator for s in shares.values()), 1)
-    return {k: int(s * lcm) for k, s in shares.items()}
+    k = _lcm(s.denominator for s in shares.values())
+    return {key: int(s * k) for key, s in shares.items()}, k
 
 
 def _sep(lang: str) -> str:
     return "; " if lang == "vi" else ", "
 
 
+def plane_scale(value, lang: str) -> str:
+    """Which multiple of a plane (A; B; C; D) the blanks take, as the question says it: its D
+    (the first non-zero of A, B, C when D = 0). cgsolve accepts any non-zero multiple; told one
+    coefficient, a student's plane has one multiple left, the solution's."""
+    names = "ABCD"
+    k = 3 if value[3] != 0 else next((i for i in range(3) if value[i] != 0), 3)
+    return latex(f"{names[k]} = {fmt.exact(value[k], lang)}")
+
+
 def _field_html(problem, part, kind, blanks, weights, lang, value) -> str:
     name = part_name(problem, part, kind, lang)
     cells = [cloze_blank(b, weights[id(b)]) for b in blanks]
-    if kind in VECTOR_KINDS:
+    if kind == "plane":
+        body = "(" + _sep(lang).join(cells) + ")" + f", {WORDS[lang]['with']} {plane_scale(value, lang)}"
+    elif kind in VECTOR_KINDS:
         body = "(" + _sep(lang).join(cells) + ")"
     elif kind == "order":
         body = " → ".join(cells)
@@ -509,6 +581,16 @@ def xml_text(text: str) -> str:
     return _NOT_XML.sub("\ufffd", text)
 
 
+def cdata(text: str) -> str:
+    """A text field as Moodle writes one: CDATA, "]]>" split over two sections. Moodle's XML
+    reader (lib/xmlize.php) drops every piece of character data that is only white space, and
+    its parser cuts text at each entity and letter outside ASCII: a space between two escaped
+    tags, or before "đ", would be lost; inside CDATA it is kept. A line break (a piece of its
+    own) is written as the space it means in HTML."""
+    body = re.sub(r"\s*[\r\n]+\s*", " ", xml_text(text)).strip()
+    return "<![CDATA[" + body.replace("]]>", "]]]]><![CDATA[>") + "]]>"
+
+
 def _sub(parent, tag: str, text=None, **attrs):
     el = ET.SubElement(parent, tag, attrs)
     if text is not None:
@@ -522,15 +604,38 @@ def _text(parent, tag: str, html_text: str, fmt: str = "html"):
     return el
 
 
-def _notes_html(notes: list, lang: str) -> str:
+def _notes_html(notes: dict, lang: str, decimal: str) -> str:
     if not notes:
         return ""
-    items = "".join(f"<li>{no_blanks(_esc(WORDS[lang][k]))}</li>" for k in notes)
-    return f"<h4>{no_blanks(_esc(WORDS[lang]['notes']))}</h4><ul>{items}</ul>"
+    items = "".join(f"<li>{plain_html(_note(k, values, lang, decimal))}</li>" for k, values in notes.items())
+    return f"<h4>{plain_html(WORDS[lang]['notes'])}</h4><ul>{items}</ul>"
 
 
-def question(grader: Grader, problem, lang: str) -> ET.Element:
-    """The Moodle question of one problem (or variant)."""
+def _note(key: str, values: dict, lang: str, decimal: str) -> str:
+    """A note's sentence, its numbers written with the separator the site reads."""
+    shown = {k: decimal_text(v, decimal) for k, v in values.items()}
+    return WORDS[lang][key].format(**shown)
+
+
+DECIMALS = ("point", "comma")
+
+
+def default_decimal(lang: str) -> str:
+    """The separator a site in this language reads: Vietnamese language packs a comma."""
+    return "comma" if lang == "vi" else "point"
+
+
+def decimal_text(number: str, decimal: str) -> str:
+    """A number as the student types it on the site (``--decimal``)."""
+    text = str(number)
+    return text.replace(".", ",") if decimal == "comma" else text
+
+
+def question(grader: Grader, problem, lang: str, decimal: str | None = None) -> ET.Element:
+    """The Moodle question of one problem (or variant); ``decimal`` ("point" or "comma", by
+    default the language's) is the separator the question tells students to type: it must be
+    the one the Moodle site's language pack reads (an English site reads -0,70 as −70)."""
+    decimal = decimal or default_decimal(lang)
     out = export_fields(grader, problem, lang)
     if not out.fields:
         raise SolverError(f"{problem.id}: no part of this problem can be asked in Moodle")
@@ -553,17 +658,24 @@ def question(grader: Grader, problem, lang: str) -> ET.Element:
         if kind == "order" and _has_other_orders(grader, problem, part, grader.solution(problem).answers[part]):
             out.note("orders")
     if any(k in NUMERIC_KINDS + VECTOR_KINDS or k == "table" for k in kinds):
-        statement += f"<p><em>{no_blanks(_esc(WORDS[lang]['decimal']))}</em></p>"   # Moodle reads 2.5, not 2,5
+        # Moodle reads numbers with the site's separator: 2,5 on a Vietnamese site, 2.5 on an English one
+        statement += f"<p><em>{plain_html(WORDS[lang]['decimal_' + decimal])}</em></p>"
     if "angle" in kinds:      # Moodle's number field takes no ° (cgsolve reads "60°" as 60)
-        statement += f"<p><em>{no_blanks(_esc(WORDS[lang]['degrees']))}</em></p>"
+        statement += f"<p><em>{plain_html(WORDS[lang]['degrees'])}</em></p>"
+    points = sum(Fraction(str(cfg.max_score(p))) for p, _, _ in out.fields)
+    body = ""
+    if qtype == "cloze":
+        weights, k = integer_weights(out.fields, cfg)
+        body = _cloze_body(problem, out, weights, lang)
+        if k != 1:     # Moodle's marks for a Cloze question are its weights' sum
+            out.note("marks", points=_percent(float(points)), marks=_percent(float(points * k)))
     q = ET.Element("question", type=qtype)
     name = _sub(q, "name")
     _sub(name, "text", f"{problem.id} — {problem.title[lang]}")
-    text_html = statement + (_cloze_body(problem, out, cfg, lang) if qtype == "cloze" else "")
-    _text(q, "questiontext", text_html)
-    feedback = solution_html(build(solve(problem), lang)) + _notes_html(out.notes, lang)
+    _text(q, "questiontext", statement + body)
+    feedback = solution_html(build(solve(problem), lang)) + _notes_html(out.notes, lang, decimal)
     _text(q, "generalfeedback", feedback)
-    _sub(q, "defaultgrade", _percent(float(sum(Fraction(str(cfg.max_score(p))) for p, _, _ in out.fields))))
+    _sub(q, "defaultgrade", _percent(float(points)))
     _sub(q, "penalty", "0")
     _sub(q, "hidden", "0")
     _sub(q, "idnumber", problem.id)
@@ -572,8 +684,7 @@ def question(grader: Grader, problem, lang: str) -> ET.Element:
     return q
 
 
-def _cloze_body(problem, out: Exported, cfg, lang) -> str:
-    weights = _integer_weights(out.fields, cfg)
+def _cloze_body(problem, out: Exported, weights, lang) -> str:
     values = solve(problem).answers
     return "".join(_field_html(problem, part, kind, blanks, weights, lang, values[part])
                    for part, kind, blanks in out.fields)
@@ -581,8 +692,8 @@ def _cloze_body(problem, out: Exported, cfg, lang) -> str:
 
 def _answer(q, a: Alt, fmt: str = "moodle_auto_format"):
     el = _sub(q, "answer", fraction=_percent(a.fraction), format=fmt)
-    _sub(el, "text", a.text if fmt != "html" else _esc(a.text))
-    _text(el, "feedback", no_blanks(_esc(a.feedback)))
+    _sub(el, "text", a.text if fmt != "html" else plain_html(a.text))
+    _text(el, "feedback", plain_html(a.feedback))
     if a.tolerance is not None:
         _sub(el, "tolerance", a.tolerance)
     return el
@@ -606,25 +717,29 @@ def _multichoice(q, out: Exported, lang):
 
 
 def _ordering(q, out: Exported, lang):
-    """Moodle's ordering question: every item shown (its default shows a random subset),
-    all or nothing, as cgsolve grades a painting order."""
+    """Moodle's ordering question (question/type/ordering, import_from_xml): every item shown
+    (its default shows a random subset), ALL_OR_NOTHING as cgsolve grades a painting order (an
+    unknown name is read as "relative to the next item"), and ``shownumcorrect`` given: without
+    it the importer makes hints with no text format, which PostgreSQL refuses, and the import
+    stops there."""
+    order = [b.alts[[a.fraction for a in b.alts].index(100.0)].text for b in out.fields[0][2]]
     _sub(q, "layouttype", "VERTICAL")
     _sub(q, "selecttype", "ALL")
-    _sub(q, "selectcount", "0")
-    _sub(q, "gradingtype", "ALLORNOTHING")
+    _sub(q, "selectcount", str(len(order)))
+    _sub(q, "gradingtype", "ALL_OR_NOTHING")
     _sub(q, "showgrading", "SHOW")
     _sub(q, "numberingstyle", "none")
-    order = [b.alts[[a.fraction for a in b.alts].index(100.0)].text for b in out.fields[0][2]]
+    _sub(q, "shownumcorrect", "1")
     for position, name in enumerate(order, start=1):
         el = _sub(q, "answer", fraction=str(position), format="html")   # its fraction is the position
-        _sub(el, "text", _esc(name))
+        _sub(el, "text", plain_html(name))
 
 
 def _category(quiz, course: str, problem, lang: str):
     q = _sub(quiz, "question", type="category")
     cat = _sub(q, "category")
     _sub(cat, "text", f"$course$/top/{_path_word(course)}/{_path_word(problem.id)}")
-    _text(q, "info", _esc(problem.title[lang]))
+    _text(q, "info", plain_html(problem.title[lang]))
     _sub(q, "idnumber", problem.id)
 
 
@@ -633,18 +748,30 @@ def _path_word(name: str) -> str:
     return name.replace("/", "//")
 
 
-def bank(problems, count: int, seed: int, lang: str = "en", course: str = "cgsolve", warn=print) -> ET.Element:
+# A bank is one upload and one import: 2000 questions take about 15 minutes to write here and
+# an import of that size runs into a site's upload and time limits.
+MAX_BANK_QUESTIONS = 2000
+# PHP's default upload_max_filesize (a site may set another): a bigger bank is said so.
+UPLOAD_LIMIT = 2 * 1024 * 1024
+
+
+def bank(problems, count: int, seed: int, lang: str = "en", course: str = "cgsolve", warn=print,
+         decimal: str | None = None) -> ET.Element:
     """The ``<quiz>`` of ``count`` variants of each problem (seeds ``seed`` … ``seed + count − 1``).
     A problem with no variants (``NoVariants``: none of its numbers can move), or a seed with no
-    usable variant, is skipped with one message through ``warn``; the others are exported."""
+    usable variant, is skipped with one message through ``warn``; the others are exported.
+    More than ``MAX_BANK_QUESTIONS`` questions are refused before any is made."""
     from ..grading.variants import NoVariants, make_variant
+    if len(problems) * count > MAX_BANK_QUESTIONS:
+        raise SolverError(f"{len(problems)} problems × --count {count} = {len(problems) * count} questions: "
+                          f"a bank holds at most {MAX_BANK_QUESTIONS} (write several banks)")
     quiz = ET.Element("quiz")
     grader = Grader(lang)
     for problem in problems:
         made = []
         for s in range(seed, seed + count):
             try:
-                made.append(question(grader, make_variant(problem, s), lang))
+                made.append(question(grader, make_variant(problem, s), lang, decimal))
             except SolverError as err:
                 if s == seed and isinstance(err, NoVariants):
                     warn(f"{err}: skipped")
@@ -657,13 +784,33 @@ def bank(problems, count: int, seed: int, lang: str = "en", course: str = "cgsol
 
 
 def to_xml(quiz: ET.Element) -> bytes:
-    ET.indent(quiz)
-    return b'<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(quiz, encoding="utf-8")
+    """The bank as Moodle XML: every ``<text>`` a CDATA section (:func:`cdata`)."""
+    out = ['<?xml version="1.0" encoding="UTF-8"?>\n']
+    _write(quiz, 0, out)
+    return "".join(out).encode("utf-8")
 
 
-def write_bank(paths, count: int, seed: int, output, lang: str = "en", course: str = "cgsolve", warn=print) -> int:
+def _write(el: ET.Element, depth: int, out: list) -> None:
+    from xml.sax.saxutils import escape, quoteattr
+    pad = "  " * depth
+    attrs = "".join(f" {k}={quoteattr(xml_text(str(v)))}" for k, v in el.attrib.items())
+    if len(el):
+        out.append(f"{pad}<{el.tag}{attrs}>\n")
+        for child in el:
+            _write(child, depth + 1, out)
+        out.append(f"{pad}</{el.tag}>\n")
+    elif not el.text:
+        out.append(f"{pad}<{el.tag}{attrs}/>\n")
+    else:
+        body = cdata(el.text) if el.tag == "text" else escape(xml_text(el.text))
+        out.append(f"{pad}<{el.tag}{attrs}>{body}</{el.tag}>\n")
+
+
+def write_bank(paths, count: int, seed: int, output, lang: str = "en", course: str = "cgsolve", warn=print,
+               decimal: str | None = None) -> int:
     """``cgsolve moodle``: the bank of the problem files ``paths`` written to ``output``; the
-    number of questions written. A file that does not load is reported and skipped."""
+    number of questions written. A file that does not load is reported and skipped; the bank's
+    size is said (through ``warn``) before it is written."""
     from pathlib import Path
     from ..errors import user_message
     from ..problem import load_problem
@@ -674,6 +821,12 @@ def write_bank(paths, count: int, seed: int, output, lang: str = "en", course: s
             problems.append(load_problem(path))
         except SolverError as err:
             warn(user_message(err))
-    quiz = bank(problems, count, seed, lang, course, warn)
-    write_atomic(Path(output), to_xml(quiz))
-    return sum(1 for q in quiz if q.get("type") != "category")
+    quiz = bank(problems, count, seed, lang, course, warn, decimal)
+    data = to_xml(quiz)
+    n = sum(1 for q in quiz if q.get("type") != "category")
+    size = f"{len(data) / 1024 / 1024:.1f} MB"
+    warn(f"{output}: writing {n} questions, {size}" + (
+        " (more than PHP's default upload limit of 2 MB: the site's limit must allow it)"
+        if len(data) > UPLOAD_LIMIT else ""))
+    write_atomic(Path(output), data)
+    return n
