@@ -155,8 +155,9 @@ def test_a_named_mistake_never_comes_before_an_accepted_rounding():
 
 # --- text as Moodle shows it --------------------------------------------------------------------
 
-@settings(max_examples=60, deadline=None, derandomize=True)
-@given(st.text(alphabet=st.sampled_from(list("ab}#~\\/\"'&<>{:;=%*\n ]đ")), min_size=1, max_size=12))
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.sampled_from([*"ab}#~\\/\"'&<>{:;=%*\n ]đ", "&amp;", "&#35;", "\\}", "\\#", "&lt;"]),
+                min_size=1, max_size=12).map("".join))
 @example("a\\}b")
 @example("\\#")
 @example("x&amp;")

@@ -617,9 +617,6 @@ def _note(key: str, values: dict, lang: str, decimal: str) -> str:
     return WORDS[lang][key].format(**shown)
 
 
-DECIMALS = ("point", "comma")
-
-
 def default_decimal(lang: str) -> str:
     """The separator a site in this language reads: Vietnamese language packs a comma."""
     return "comma" if lang == "vi" else "point"
