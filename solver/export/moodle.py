@@ -618,7 +618,8 @@ def _note(key: str, values: dict, lang: str, decimal: str) -> str:
 
 
 def default_decimal(lang: str) -> str:
-    """The separator a site in this language reads: Vietnamese language packs a comma."""
+    """The separator assumed for a bank in this language (``--decimal`` says another): a comma
+    in Vietnamese, a point in English."""
     return "comma" if lang == "vi" else "point"
 
 
@@ -655,7 +656,7 @@ def question(grader: Grader, problem, lang: str, decimal: str | None = None) -> 
         if kind == "order" and _has_other_orders(grader, problem, part, grader.solution(problem).answers[part]):
             out.note("orders")
     if any(k in NUMERIC_KINDS + VECTOR_KINDS or k == "table" for k in kinds):
-        # Moodle reads numbers with the site's separator: 2,5 on a Vietnamese site, 2.5 on an English one
+        # Moodle reads a number with its site's separator (the language pack's decsep): -0,70 is −70 in English
         statement += f"<p><em>{plain_html(WORDS[lang]['decimal_' + decimal])}</em></p>"
     if "angle" in kinds:      # Moodle's number field takes no ° (cgsolve reads "60°" as 60)
         statement += f"<p><em>{plain_html(WORDS[lang]['degrees'])}</em></p>"
