@@ -183,12 +183,16 @@ def test_feedback_shows_the_graders_words_with_no_backslash():
 
 
 def test_formulas_use_only_what_mathjax_typesets():
-    """(R·V)^s was printed as R·V)\\textasciicircum s by MathJax; the table's "y \\ x" as \\textbackslash."""
+    """(R·V)^s was printed as R·V)\\textasciicircum s by MathJax; the table's "y \\ x" as \\textbackslash;
+    the mean depth z̄ as a z and a macron beside it."""
     grader = Grader("en")
     for name in ("phong-specular", "zbuffer-two-rectangles", "depthsort-slides-scene"):
         q, raw = _one(question(grader, load_problem(ROOT / f"problems/{name}.toml"), "en"))
-        for field in (b"textasciicircum", b"textbackslash", b"textquotedbl", b"textasciitilde"):
+        for field in (b"textasciicircum", b"textbackslash", b"textquotedbl", b"textasciitilde",
+                      "\u0304".encode()):        # z̄'s combining macron: MathJax sets it beside the z
             assert field not in raw, (name, field)
+    q, _ = _one(question(grader, load_problem(ROOT / "problems/depthsort-slides-scene.toml"), "en"))
+    assert r"\bar{z}" in _text(q, "generalfeedback/text")
     q, _ = _one(question(grader, load_problem(ROOT / "problems/phong-specular.toml"), "en"))
     assert "{}^{s}" in _text(q, "generalfeedback/text")
 

@@ -53,7 +53,9 @@ _MATHJAX = [(re.compile(r"\\text\{\\textasciicircum\}\s*(\{[^{}]*\}|\\?[A-Za-z0-
             (re.compile(r"\\text\{\\textasciicircum\}"), r"{}^{\\wedge}"),
             (re.compile(r"\\text\{\\textbackslash\}"), r"\\backslash "),
             (re.compile(r"\\text\{\\textquotedbl\}"), r'\\text{"}'),
-            (re.compile(r"\\text\{\\textasciitilde\}"), r"\\sim ")]
+            (re.compile(r"\\text\{\\textasciitilde\}"), r"\\sim "),
+            # z̄ (a combining macron, which MathJax sets beside the letter): \bar{z}
+            (re.compile("([A-Za-z])\\s*(?:\\{\u0304\\}|\u0304)"), r"\\bar{\1}")]
 
 
 def mathjax_tex(tex: str) -> str:
