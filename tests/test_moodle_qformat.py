@@ -299,3 +299,11 @@ def test_a_face_set_takes_one_mth_per_wrong_face():
     assert credit == pytest.approx({"AED": 1 / 3, "CDE": 1 / 3, "ABE": 1 / 3, "BCE": -0.5, "ADCB": -0.5,
                                     "none": -0.5}, abs=1e-6)
     assert math.isclose(max(0, sum(credit[f] for f in ("AED", "CDE", "ABE", "BCE"))), 0.5, abs_tol=1e-6)
+
+
+def test_a_missing_output_folder_is_one_line_before_any_work(tmp_path, capsys):
+    out = tmp_path / "no such folder" / "b.xml"
+    rc = main(["moodle", str(ROOT / "problems/lambert-abc.toml"), "--count", "1", "--seed", "1", "-o", str(out)])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and "no such folder" in err and ".tmp" not in err
+    assert list(tmp_path.iterdir()) == []

@@ -813,6 +813,9 @@ def write_bank(paths, count: int, seed: int, output, lang: str = "en", course: s
     from ..errors import user_message
     from ..problem import load_problem
     from ..report.publish import write_atomic
+    folder = Path(output).parent
+    if not folder.is_dir():     # before any work (the message would name a temporary file)
+        raise SolverError(f"{folder}: the folder for {Path(output).name} does not exist")
     problems = []
     for path in paths:
         try:
