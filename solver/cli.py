@@ -325,7 +325,7 @@ def cmd_exam(args) -> int:
         return EXIT_USAGE
     print(f"{args.output}: {len(students)} papers ({'HTML and PDF' if not args.no_pdf else 'HTML'}) in papers/, "
           f"key.html{'' if args.no_pdf else ' and key.pdf'}, answers.csv ({counts['rows']} rows), "
-          f"{counts['problems']} problem files in problems/")
+          f"{counts['problems']} problem files and {counts['variants']} variants in problems/")
     return 0
 
 

@@ -205,6 +205,11 @@ def _split_string(spec: str, names: Mapping[str, Any], file: str, where: str) ->
 
 def load_problem(path: str | Path) -> Problem:
     """Read and validate one problem file."""
+    return parse_problem(problem_text(path), str(path))
+
+
+def problem_text(path: str | Path) -> str:
+    """A problem file's text (UTF-8, a BOM dropped), bounded in size; ProblemError naming it."""
     path = Path(path)
     try:
         data = path.read_bytes()
@@ -216,7 +221,7 @@ def load_problem(path: str | Path) -> Problem:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as err:
         raise ProblemError(str(path), "", f"not UTF-8 text (byte {err.start})") from None
-    return parse_problem(text, str(path))
+    return text
 
 
 def parse_problem(text: str, file: str = "<string>") -> Problem:

@@ -181,7 +181,7 @@ def test_a_class_file_cannot_make_the_grader_build_variants_without_end(tmp_path
     monkeypatch.setattr(batch, "MAX_VARIANTS_PER_PROBLEM", 3)
     built = []
     real = batch.make_variant
-    monkeypatch.setattr(batch, "make_variant", lambda p, seed: built.append(seed) or real(p, seed))
+    monkeypatch.setattr(batch, "make_variant", lambda p, seed, *solved: built.append(seed) or real(p, seed, *solved))
     rows = [("s0", "lambert-abc@0", "N", "(1; 1; 1)")] + [(f"s{i}", f"lambert-abc@{i}", "I", "1") for i in range(6)]
     answers = _class_file(tmp_path / "a.csv", rows)
     code = main(["grade", str(answers), "--problems", str(PROBLEMS), "-o", str(tmp_path / "g.csv"), "--lang", "en"])

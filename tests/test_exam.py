@@ -21,7 +21,7 @@ from solver.cli import main
 from solver.errors import ProblemError, SolverError
 from solver.grading import Grader
 from solver.grading.batch import ProblemSet
-from solver.grading.variants import NoVariants
+from solver.grading.variants import NoVariants, variant_text
 from solver.grading.misconceptions import MISTAKES
 from solver.problem import load_problem
 from solver.report.document import AnswerBox, Text
@@ -189,7 +189,14 @@ def test_answers_csv_is_the_grading_template_in_roster_order(tmp_path):
     seed = E.student_seed(SEED, "SV01")
     assert problems == [f"vectors-slides-operations@{seed}", f"lambert-abc@{seed}", f"backface-pyramid-p555@{seed}"]
     assert [r["part"] for r in sv01[:7]] == ["len_a", "len_b", "sum", "dot", "cross", "cos", "angle_deg"]
-    assert sorted(p.name for p in (folder / "problems").iterdir()) == sorted(f"{p.stem}.toml" for p in PROBLEMS)
+    variants = {r["problem"] for r in rows}                       # each student's variant of each problem
+    assert len(variants) == 3 * 3
+    assert sorted(p.name for p in (folder / "problems").iterdir()) == sorted(
+        [f"{p.stem}.toml" for p in PROBLEMS] + [f"{v}.toml" for v in variants])
+    for v in variants:                                            # as ``cgsolve variants`` writes them
+        name, seed = v.split("@")
+        assert (folder / "problems" / f"{v}.toml").read_text(encoding="utf-8") == \
+            variant_text(load_problem(ROOT / "problems" / f"{name}.toml"), int(seed))
     assert (folder / "problems" / "lambert-abc.toml").read_bytes() == PROBLEMS[1].read_bytes()
     assert sorted(p.name for p in (folder / "papers").iterdir()) == ["SV01.html", "SV02.html", "SV03.html"]
 

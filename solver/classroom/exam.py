@@ -13,8 +13,9 @@ The steps, each a short function:
    paper; a seed with no acceptable variant gives way to the next seed derived the same way;
 3. **what is asked** (:func:`asked_parts`): the parts the grader grades — the solution's
    answers minus the records (depth-sort tests and splits), as the Moodle export chooses;
-4. **write** (:func:`write_exam`): papers, key, ``answers.csv`` and a copy of each problem
-   file, every file written whole or not at all, only inside the exam folder.
+4. **write** (:func:`write_exam`): papers, key, ``answers.csv``, a copy of each problem file
+   and each variant chosen (``ID@SEED.toml``, which ``cgsolve grade`` reads instead of searching
+   again), every file written whole or not at all, only inside the exam folder.
 """
 
 from __future__ import annotations
@@ -31,13 +32,13 @@ from ..errors import ProblemError, SolverError
 from ..grading.classfile import open_class_file
 from ..grading.grade import Grader
 from ..grading.kinds import kind_of
-from ..grading.variants import NoVariants, make_variant, split_variant_id
+from ..grading.variants import NoVariants, file_text, make_variant, split_variant_id
 from ..parts import Kind
 from ..problem import MAX_ID_LENGTH, Problem, child_path, load_problem
 from ..report import format as fmt
 from ..report.blocks import BACKGROUND, LABELS
 from ..report.wording import status_text
-from ..solve import Solution
+from ..solve import Solution, solve
 from .files import sheet_name
 
 MAX_STUDENTS = 1000              # as ``variants --count``: an exam, not a disk filler
@@ -191,16 +192,17 @@ def student_seed(exam_seed: int, student: str, attempt: int = 0) -> int:
     return int.from_bytes(digest[:8], "big") % SEED_RANGE
 
 
-def variant_for(problem: Problem, exam_seed: int, student: str, made: dict) -> Problem:
+def variant_for(problem: Problem, exam_seed: int, student: str, made: dict, original=None) -> Problem:
     """``problem``'s variant for ``student``: the first derived seed with a usable variant
-    (``made`` caches them: students who share a seed share the variant)."""
+    (``made`` caches them: students who share a seed share the variant). ``original``: the
+    problem's exact solution, which every search of it compares with (solved once per exam)."""
     last = None
     for attempt in range(MAX_SEED_TRIES):
         seed = student_seed(exam_seed, student, attempt)
         key = (problem.id, seed)
         if key not in made:
             try:
-                made[key] = make_variant(problem, seed)
+                made[key] = make_variant(problem, seed, *([original] if original is not None else []))
             except NoVariants:          # none of its numbers can move: no seed will do, say it once
                 raise
             except SolverError as err:
@@ -227,10 +229,11 @@ def plan_exam(originals, students, exam_seed: int, lang: str) -> Exam:
     assigned: dict[str, tuple] = {}
     variants: dict[str, Variant] = {}
     _check_variants(originals, exam_seed, students[0].id, made)
+    solved = {problem.id: solve(problem) for problem, _ in originals}    # once, not once per search
     for s in students:
         ids = []
         for problem, _ in originals:
-            v = variant_for(problem, exam_seed, s.id, made)
+            v = variant_for(problem, exam_seed, s.id, made, solved[problem.id])
             if v.id not in variants:
                 variants[v.id] = _variant(grader, problem.id, v)
             ids.append(v.id)
@@ -346,7 +349,8 @@ def _not_beside_originals(exam: Exam, problems: Path) -> None:
 
 def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = True) -> dict[str, int]:
     """Everything into ``out``: ``papers/<student>.html`` (and ``.pdf``), ``key.html`` (and
-    ``.pdf``), ``answers.csv`` and ``problems/<id>.toml``; how many files of each were written."""
+    ``.pdf``), ``answers.csv``, ``problems/<id>.toml`` and each variant chosen as
+    ``problems/<id>@<seed>.toml``; how many files of each were written."""
     from ..report.publish import write_atomic
     from . import paper
 
@@ -354,8 +358,10 @@ def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = Tr
     _not_beside_originals(exam, out / "problems")
     out.mkdir(parents=True, exist_ok=True)
     papers, problems = _folder(out, "papers"), _folder(out, "problems")
-    for problem, path in exam.originals:        # the grader rebuilds every ID@SEED from these
+    for problem, path in exam.originals:        # what the grader checks each ID@SEED file against
         write_atomic(child_path(problems, f"{problem.id}.toml"), Path(path).read_bytes())
+    for vid, v in exam.variants.items():         # read by the grader instead of searching again
+        write_atomic(child_path(problems, f"{vid}.toml"), file_text(v.problem).encode("utf-8"))
     write_atomic(out / "answers.csv", answers_csv(exam))
     typeset = []
     for student in exam.students:
@@ -372,7 +378,7 @@ def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = Tr
                         f"{f' and {len(failed) - 5} more' if len(failed) > 5 else ''}; every other paper is written")
     n = len(exam.students)
     return {"papers": n * (2 if pdf else 1), "key": 2 if pdf else 1, "rows": sum(1 for _ in exam.answer_rows()),
-            "problems": len(exam.originals)}
+            "problems": len(exam.originals), "variants": len(exam.variants)}
 
 
 EXAM_FILES = ("answers.csv", "key.html", "key.pdf")
@@ -384,4 +390,6 @@ def overwrites(out: str | Path, path: str | Path, originals=()) -> bool:
     ``exam/answers.csv`` was replaced by the template made from it."""
     out, target = Path(out).resolve(), Path(path).resolve()
     own = {out / name for name in EXAM_FILES} | {out / "problems" / f"{p.id}.toml" for p, _ in originals}
+    if target.parent == out / "problems" and (split := split_variant_id(target.stem)):
+        return target.suffix == ".toml" and split[0] in {p.id for p, _ in originals}   # a variant's file
     return target in own or target.parent == out / "papers"

@@ -17,6 +17,7 @@ removes the temporary file and leaves any earlier output untouched.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import os
 import re
@@ -27,10 +28,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import ProblemError, SolverError
-from ..problem import Problem, load_problem
+from ..problem import Problem, parse_problem, problem_text
+from ..solve import solve
 from .classfile import ClassFile, OutputDialect, neutralise, open_class_file
 from .grade import GradeResult, Grader
-from .variants import make_variant, split_variant_id
+from .variants import is_variant_text, make_variant, split_variant_id
 from .words import feedback
 
 REQUIRED = ("student", "problem", "part", "answer")
@@ -56,10 +58,17 @@ class BrokenProblem:
 
 
 class ProblemSet:
-    """Problems by id from a folder; variants ``ID@S`` are rebuilt on first use.
+    """Problems by id from a folder; variants ``ID@S`` are read from their files or rebuilt.
 
     A malformed file does not stop the class: rows naming it (by its id, or its file name
     when even the id cannot be read) are graded *error* with the file and the reason.
+
+    A file whose id is a variant ``ID@S`` (``cgsolve exam`` writes one per variant it chose,
+    ``cgsolve variants`` writes them too) is used instead of searching again from the seed, once
+    it is checked to be what the generator of ``ID@S`` writes (:func:`variants.is_variant_text`:
+    byte for byte one of its tries' texts, no solve): a hand-edited variant cannot slip in, and
+    its rows are *error* saying so; so are a variant file's rows when its original ``ID`` is not
+    in the folder to check it against. A variant named without a file is searched for as before.
     """
 
     def __init__(self, folder: str | Path):
@@ -71,10 +80,11 @@ class ProblemSet:
             raise ProblemError(str(folder), "", "no problem files (*.toml) in this folder")
         self.by_id: dict[str, Problem] = {}
         self.broken: dict[str, BrokenProblem] = {}
+        self._variant_files: dict[str, tuple[Path, str, Problem]] = {}   # ID@S -> its file, text, problem
         where: dict[str, Path] = {}
         for f in files:
             try:
-                p = load_problem(f)
+                text, p = _read_problem(f)
             except ProblemError as err:
                 reason = f"{err.field}: {err.reason}" if err.field else err.reason
                 for name in {f.stem, _declared_id(f)} - {None}:
@@ -84,11 +94,16 @@ class ProblemSet:
                 self.broken[p.id] = BrokenProblem("duplicate_id", problem=p.id, files=f"{where[p.id]}, {f}")
                 continue
             where[p.id] = f
-            self.by_id[p.id] = p
+            if split_variant_id(p.id):
+                self._variant_files[p.id] = (f, text, p)     # checked when a row first names it
+            else:
+                self.by_id[p.id] = p
         for pid in self.broken:
             self.by_id.pop(pid, None)
+            self._variant_files.pop(pid, None)
         self._failed: set[str] = set()
-        self._variants_built: Counter = Counter()     # variant searches per problem, found or not
+        self._variants_built: Counter = Counter()     # variants per problem, searched or read, found or not
+        self._originals: dict[str, object] = {}       # ID -> its exact solution (each search and check needs it)
 
     def get(self, name: str) -> Problem | BrokenProblem | None:
         if name in self.broken:
@@ -100,17 +115,50 @@ class ProblemSet:
         split = split_variant_id(name)
         if split and split[0] in self.broken:
             return self.broken[split[0]]
+        if split and name in self._variant_files and split[0] not in self.by_id:
+            path = self._variant_files[name][0]
+            return self._refuse(name, BrokenProblem("variant_without_original", file=str(path), problem=split[0]))
         if split and split[0] in self.by_id:
             if self._variants_built[split[0]] >= MAX_VARIANTS_PER_PROBLEM:
                 return BrokenProblem("too_many_variants", problem=split[0], limit=MAX_VARIANTS_PER_PROBLEM)
             self._variants_built[split[0]] += 1
             try:
-                self.by_id[name] = make_variant(self.by_id[split[0]], split[1])
-                return self.by_id[name]
+                found = self._variant(name, self.by_id[split[0]], split[1])
             except SolverError:
-                pass
+                found = None
+            if found is not None:
+                if isinstance(found, BrokenProblem):
+                    return self._refuse(name, found)
+                self.by_id[name] = found
+                return found
         self._failed.add(name)
         return None
+
+    def _variant(self, name: str, original: Problem, seed: int) -> Problem | BrokenProblem:
+        """Variant ``name`` from its file when the folder has one (checked), else searched."""
+        solved = self._original_solution(original)
+        if name not in self._variant_files:
+            return make_variant(original, seed, solved)
+        path, text, problem = self._variant_files.pop(name)
+        if not is_variant_text(original, seed, text, solved):
+            return BrokenProblem("variant_edited", file=str(path), problem=original.id, seed=seed)
+        return dataclasses.replace(problem, path=name)     # as make_variant names it
+
+    def _original_solution(self, original: Problem):
+        solved = self._originals.get(original.id)
+        if solved is None:
+            solved = self._originals[original.id] = solve(original)
+        return solved
+
+    def _refuse(self, name: str, why: BrokenProblem) -> BrokenProblem:
+        self.broken[name] = why
+        return why
+
+
+def _read_problem(path: Path) -> tuple[str, Problem]:
+    """A problem file's text and its problem (as load_problem reads it)."""
+    text = problem_text(path)
+    return text, parse_problem(text, str(path))
 
 
 def _declared_id(path: Path) -> str | None:

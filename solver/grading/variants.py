@@ -163,26 +163,42 @@ def _perturb_normals(value, rng: random.Random):
     return _perturb(value, rng)
 
 
-def variant_text(problem: Problem, seed: int) -> str:
-    """The TOML text of variant ``problem.id@seed`` (deterministic)."""
+def _can_vary(problem: Problem) -> None:
     if not PERTURBED.get(problem.topic) and problem.topic not in MOVERS:
         raise NoVariants(f"{problem.id}: variants are not made for topic {problem.topic}")
+
+
+def _tries(problem: Problem, seed: int):
+    """The generator of variant ``ID@seed``: for each of its tries, in order, the candidate's
+    (raw data, TOML text), or None where nothing moved. The search and the check of a variant
+    file (:func:`is_variant_text`) walk the same tries: one random sequence per ID and seed."""
     rng = random.Random(f"{problem.id}@{seed}")
-    original = solve(problem)
-    tries = tries_for(problem, MAX_TRIES)
-    moved = False
-    for _ in range(tries):
+    unmoved = _plain(problem.raw["given"])
+    for _ in range(tries_for(problem, MAX_TRIES)):
         given = _moved_given(problem, rng)
-        if _plain(given) == _plain(problem.raw["given"]):
-            continue                     # nothing moved: not a variant
-        moved = True
+        if _plain(given) == unmoved:
+            yield None                   # nothing moved: not a variant
+            continue
         raw = dict(problem.raw)
         raw["given"] = given
         raw["id"] = f"{problem.id}@{seed}"
         raw["title"] = variant_title(problem, given)
         raw["source"] = f"variant {seed} of {problem.id}"
         raw.pop("statement", None)      # its numbers are the original's: the variant's is generated
-        text = variant_toml.dumps(_plain(raw))
+        yield raw, variant_toml.dumps(_plain(raw))
+
+
+def variant_text(problem: Problem, seed: int, original=None) -> str:
+    """The TOML text of variant ``problem.id@seed`` (deterministic). ``original``: the problem's
+    exact solution when the caller has it (an exam searches many seeds of one problem)."""
+    _can_vary(problem)
+    original = original if original is not None else solve(problem)
+    moved = False
+    for found in _tries(problem, seed):
+        if found is None:
+            continue
+        moved = True
+        raw, text = found
         try:
             candidate = parse_problem(text, f"{problem.id}@{seed}")
         except SolverError:
@@ -192,7 +208,51 @@ def variant_text(problem: Problem, seed: int) -> str:
     if not moved:
         raise NoVariants(f"{problem.id}: no number of it can move (number strings such as sqrt(2) or 1e-20 "
                           f"are kept, and values in [0, 1] stay there): it has no variants")
-    raise SolverError(f"{problem.id}: no variant of the same kind found for seed {seed} in {tries} tries")
+    raise SolverError(f"{problem.id}: no variant of the same kind found for seed {seed} in "
+                      f"{tries_for(problem, MAX_TRIES)} tries")
+
+
+def is_variant_text(problem: Problem, seed: int, text: str, original=None) -> bool:
+    """Whether ``text`` is, byte for byte, what the generator of ``problem.id@seed`` writes for
+    one of its tries: a variant file an exam (or ``cgsolve variants``) wrote, not one edited by
+    hand. No candidate is solved (the search's cost is its exact solves): a changed number, name,
+    title or comment makes a text no try gives. Which try the search accepted is not re-checked
+    (that would be the search again); a try's text is the generator's own numbers either way.
+    ``original``: the problem's exact solution, needed only when the original has a special case
+    a variant may lose (then the title the search gives depends on a float solve)."""
+    if not PERTURBED.get(problem.topic) and problem.topic not in MOVERS:
+        return False
+    for found in _tries(problem, seed):
+        if found is None:
+            continue
+        raw, candidate = found
+        retitled = None
+        if text != candidate:
+            if raw["title"] == generated_titles(problem, raw):
+                continue
+            retitled = variant_toml.dumps(_plain({**raw, "title": generated_titles(problem, raw)}))
+            if text != retitled:
+                continue
+        return _title_as_searched(problem, seed, text, raw, candidate, original)
+    return False
+
+
+def generated_titles(problem: Problem, raw: dict) -> dict:
+    return {lang: generated_title(problem.topic, raw["given"], lang) for lang in ("vi", "en")}
+
+
+def _title_as_searched(problem: Problem, seed: int, text: str, raw: dict, candidate: str, original) -> bool:
+    """A text found among the tries carries the title the search would give it: the quoted one
+    unless the variant lost a special case of the original (only then is a solve needed)."""
+    original = original if original is not None else solve(problem)
+    warnings, notes, _, odd = _profile(original)
+    if not (warnings or notes or odd):       # nothing to lose: the search keeps the quoted title
+        return text == candidate
+    try:
+        parsed = parse_problem(candidate, f"{problem.id}@{seed}")
+        return text == _titled_for_what_it_keeps(candidate, raw, parsed, original)
+    except SolverError:
+        return False
 
 
 def _titled_for_what_it_keeps(text: str, raw: dict, candidate: Problem, original) -> str:
@@ -203,9 +263,15 @@ def _titled_for_what_it_keeps(text: str, raw: dict, candidate: Problem, original
     warnings, notes, _, odd = (b - k for k, b in zip(kept, before))   # a zero lost names no case
     if not (warnings or notes or odd):
         return text
-    generated = {lang: generated_title(candidate.topic, raw["given"], lang) for lang in ("vi", "en")}
+    generated = generated_titles(candidate, raw)
     return text if raw["title"] == generated else variant_toml.dumps(_plain({**raw, "title": generated}))
 
 
-def make_variant(problem: Problem, seed: int) -> Problem:
-    return parse_problem(variant_text(problem, seed), f"{problem.id}@{seed}")
+def make_variant(problem: Problem, seed: int, original=None) -> Problem:
+    return parse_problem(variant_text(problem, seed, original), f"{problem.id}@{seed}")
+
+
+def file_text(variant: Problem) -> str:
+    """The TOML text of a variant made by :func:`make_variant`, as :func:`variant_text` wrote it
+    (its data read back and written again the same way), for an exam's ``problems/ID@S.toml``."""
+    return variant_toml.dumps(_plain(dict(variant.raw)))

@@ -49,6 +49,14 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "invalid": {"en": "cannot read the answer: {reason} at character {pos}: {pointer}",
                 "vi": "không đọc được đáp số: {reason} tại ký tự {pos}: {pointer}"},
     "unknown_problem": {"en": "unknown problem {problem}", "vi": "không có bài toán {problem}"},
+    "variant_edited": {"en": "cannot grade: the variant file {file} is not variant {seed} of {problem} as the exam "
+                             "made it (was it edited?): remove it, and the variant is rebuilt from its seed",
+                       "vi": "không chấm được: tệp {file} không phải đề số {seed} của bài {problem} như khi ra đề "
+                             "(tệp đã bị sửa?): xoá tệp này thì đề được dựng lại từ số đề"},
+    "variant_without_original": {"en": "cannot grade: the variant file {file} is checked against its problem "
+                                       "{problem}, which is not in the problems folder",
+                                 "vi": "không chấm được: tệp đề {file} được đối chiếu với bài gốc {problem}, "
+                                       "nhưng thư mục bài toán không có bài này"},
     "too_many_variants": {"en": "cannot grade: the class file names more than {limit} variants of {problem} "
                                 "(an exam gives each student one)",
                           "vi": "không chấm được: tệp của lớp có hơn {limit} biến thể của bài {problem} "
