@@ -224,16 +224,22 @@ def problem_text(path: str | Path) -> str:
     return text
 
 
-def parse_problem(text: str, file: str = "<string>") -> Problem:
-    """Validate problem-file text (TOML); ``file`` names it in errors."""
+def read_toml(text: str, file: str = "<string>") -> dict:
+    """Problem-file text as data, floats exact from their decimal text; ProblemError if it is
+    too large or no TOML."""
     if len(text) > MAX_FILE_CHARS:
         raise ProblemError(file, "", f"file too large: {len(text):,} characters (limit {MAX_FILE_CHARS:,})")
     try:
-        raw = tomllib.loads(text, parse_float=_exact_float)
+        return tomllib.loads(text, parse_float=_exact_float)
     except (tomllib.TOMLDecodeError, ValueError) as err:
         raise ProblemError(file, "", f"bad TOML: {err}") from None
     except (RecursionError, MemoryError):
         raise ProblemError(file, "", "bad TOML: tables or lists nested too deeply") from None
+
+
+def parse_problem(text: str, file: str = "<string>") -> Problem:
+    """Validate problem-file text (TOML); ``file`` names it in errors."""
+    raw = read_toml(text, file)
     depth = _nesting(raw)
     if depth > MAX_NESTING:
         raise ProblemError(file, "", f"tables or lists nested {depth} deep (limit {MAX_NESTING})")

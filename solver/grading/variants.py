@@ -26,7 +26,7 @@ import sympy as sp
 
 from ..derivation import Undefined
 from ..errors import SolverError
-from ..problem import Problem, parse_problem
+from ..problem import Problem, parse_problem, read_toml
 from ..solve import solve
 from . import variant_toml
 from .variant_titles import generated_title, variant_title
@@ -169,23 +169,25 @@ def _can_vary(problem: Problem) -> None:
 
 
 def _tries(problem: Problem, seed: int):
-    """The generator of variant ``ID@seed``: for each of its tries, in order, the candidate's
-    (raw data, TOML text), or None where nothing moved. The search and the check of a variant
-    file (:func:`is_variant_text`) walk the same tries: one random sequence per ID and seed."""
+    """The generator of variant ``ID@seed``: each try's moved [given], in order, or None where
+    nothing moved. The search and the check of a variant file (:func:`is_variant_text`) walk
+    the same tries: one random sequence per ID and seed."""
     rng = random.Random(f"{problem.id}@{seed}")
     unmoved = _plain(problem.raw["given"])
     for _ in range(tries_for(problem, MAX_TRIES)):
         given = _moved_given(problem, rng)
-        if _plain(given) == unmoved:
-            yield None                   # nothing moved: not a variant
-            continue
-        raw = dict(problem.raw)
-        raw["given"] = given
-        raw["id"] = f"{problem.id}@{seed}"
-        raw["title"] = variant_title(problem, given)
-        raw["source"] = f"variant {seed} of {problem.id}"
-        raw.pop("statement", None)      # its numbers are the original's: the variant's is generated
-        yield raw, variant_toml.dumps(_plain(raw))
+        yield None if _plain(given) == unmoved else given      # nothing moved: not a variant
+
+
+def _candidate(problem: Problem, seed: int, given: dict) -> tuple[dict, str]:
+    """A try's raw data and TOML text."""
+    raw = dict(problem.raw)
+    raw["given"] = given
+    raw["id"] = f"{problem.id}@{seed}"
+    raw["title"] = variant_title(problem, given)
+    raw["source"] = f"variant {seed} of {problem.id}"
+    raw.pop("statement", None)      # its numbers are the original's: the variant's is generated
+    return raw, variant_toml.dumps(_plain(raw))
 
 
 def variant_text(problem: Problem, seed: int, original=None) -> str:
@@ -194,11 +196,11 @@ def variant_text(problem: Problem, seed: int, original=None) -> str:
     _can_vary(problem)
     original = original if original is not None else solve(problem)
     moved = False
-    for found in _tries(problem, seed):
-        if found is None:
+    for given in _tries(problem, seed):
+        if given is None:
             continue
         moved = True
-        raw, text = found
+        raw, text = _candidate(problem, seed, given)
         try:
             candidate = parse_problem(text, f"{problem.id}@{seed}")
         except SolverError:
@@ -215,24 +217,26 @@ def variant_text(problem: Problem, seed: int, original=None) -> str:
 def is_variant_text(problem: Problem, seed: int, text: str, original=None) -> bool:
     """Whether ``text`` is, byte for byte, what the generator of ``problem.id@seed`` writes for
     one of its tries: a variant file an exam (or ``cgsolve variants``) wrote, not one edited by
-    hand. No candidate is solved (the search's cost is its exact solves): a changed number, name,
-    title or comment makes a text no try gives. Which try the search accepted is not re-checked
-    (that would be the search again); a try's text is the generator's own numbers either way.
-    ``original``: the problem's exact solution, needed only when the original has a special case
-    a variant may lose (then the title the search gives depends on a float solve)."""
+    hand. The tries' random numbers are replayed until one gives the file's [given]; that try's
+    text must then be the file's, title and all (a changed number, name, title or comment is
+    refused). No try is solved exactly (the search's cost is its exact solves); which try the
+    search accepted is not re-checked (that would be the search again): a try's numbers are the
+    generator's own either way. ``original``: the problem's exact solution, needed only when the
+    original has a special case a variant may lose (then the search's title needs a float solve)."""
     if not PERTURBED.get(problem.topic) and problem.topic not in MOVERS:
         return False
-    for found in _tries(problem, seed):
-        if found is None:
+    try:
+        wanted = _plain(read_toml(text).get("given"))
+    except SolverError:
+        return False
+    for given in _tries(problem, seed):
+        if given is None or _plain(given) != wanted:
             continue
-        raw, candidate = found
-        retitled = None
+        raw, candidate = _candidate(problem, seed, given)
         if text != candidate:
-            if raw["title"] == generated_titles(problem, raw):
-                continue
-            retitled = variant_toml.dumps(_plain({**raw, "title": generated_titles(problem, raw)}))
-            if text != retitled:
-                continue
+            generated = generated_titles(problem, raw)
+            if raw["title"] == generated or text != variant_toml.dumps(_plain({**raw, "title": generated})):
+                return False
         return _title_as_searched(problem, seed, text, raw, candidate, original)
     return False
 
