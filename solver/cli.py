@@ -144,8 +144,22 @@ def _load_problem_or_variant(spec: str):
     return load_problem(spec)
 
 
+def _jobs(text: str) -> int:
+    n = int(text)
+    if not 1 <= n <= 64:
+        raise argparse.ArgumentTypeError(f"must be between 1 and 64, got {n}")
+    return n
+
+
+def _jobs_or_cores(args) -> int:
+    from .grading.parallel import default_jobs
+    return args.jobs if args.jobs is not None else default_jobs()
+
+
 def cmd_grade(args) -> int:
     from .grading.batch import grade_file
+
+    args.jobs = _jobs_or_cores(args)
 
     if (bad := _report_needs(args)) is not None:
         return bad
@@ -154,7 +168,7 @@ def cmd_grade(args) -> int:
         summary = grade_file(args.answers, args.problems, args.output, args.lang, encoding=args.encoding,
                              bom=not args.no_bom, delimiter=_DELIMITERS.get(args.delimiter),
                              neutralise_formulas=not args.keep_formulas,
-                             on_row=rows.append if rows is not None else None)
+                             on_row=rows.append if rows is not None else None, jobs=args.jobs)
     except OSError as err:
         print(os_error_message(err), file=sys.stderr)
         return EXIT_USAGE
@@ -311,7 +325,9 @@ def cmd_exam(args) -> int:
     try:
         if not args.no_pdf:
             lualatex()
-        plan = exam.plan_exam(originals, students, args.seed, args.lang)
+        from .progress import Step
+        with Step(len(students), "variants", "student") as bar:
+            plan = exam.plan_exam(originals, students, args.seed, args.lang, jobs=_jobs_or_cores(args), progress=bar)
         counts = exam.write_exam(plan, args.output, pdf=not args.no_pdf)
     except TexMissing as err:
         print(f"error: {err} (or use --no-pdf)", file=sys.stderr)
@@ -422,6 +438,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "stats.csv, gradebook.csv")
     g.add_argument("--report-format", choices=("html", "pdf"), default="html",
                    help="pdf: index.pdf too (needs lualatex); the HTML is always written")
+    g.add_argument("--jobs", type=_jobs, default=None, metavar="N",
+                   help="grade the students in N processes (default: the cores); the output is the same")
     g.set_defaults(func=cmd_grade)
 
     v = sub.add_parser("variants", help="write N seeded variants of a problem")
@@ -447,6 +465,8 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("-o", "--output", required=True, metavar="DIR")
     e.add_argument("--lang", choices=("vi", "en"), default="vi")
     e.add_argument("--no-pdf", action="store_true", help="HTML papers and key only (no TeX needed)")
+    e.add_argument("--jobs", type=_jobs, default=None, metavar="N",
+                   help="search the students' variants in N processes (default: the cores); the same files")
     e.add_argument("--encoding", metavar="NAME",
                    help="the roster's encoding (default: from its BOM, else UTF-8, else cp1258 with a warning)")
     e.set_defaults(func=cmd_exam)

@@ -39,6 +39,7 @@ from ..report import format as fmt
 from ..report.blocks import BACKGROUND, LABELS
 from ..report.wording import status_text
 from ..solve import Solution, solve
+from ..progress import Step
 from .files import sheet_name
 
 MAX_STUDENTS = 1000              # as ``variants --count``: an exam, not a disk filler
@@ -222,14 +223,19 @@ def asked_parts(solution: Solution) -> list[str]:
             if p in solution.answers and kind_of(problem, p)[0].kind is not Kind.RECORD]
 
 
-def plan_exam(originals, students, exam_seed: int, lang: str) -> Exam:
+def plan_exam(originals, students, exam_seed: int, lang: str, jobs: int = 1, progress=None) -> Exam:
     """Every student's variant of every problem, with what each paper asks and the key expects.
-    Problems that have no variants at all are named together, one line each (NoVariants)."""
+    Problems that have no variants at all are named together, one line each (NoVariants).
+    ``jobs`` > 1: the students' first seeds are searched in that many processes (the same
+    variants: a search depends on its ID and seed only). ``progress``: a bar to advance by one
+    for each student planned."""
     grader, made = Grader(lang), {}
     assigned: dict[str, tuple] = {}
     variants: dict[str, Variant] = {}
     _check_variants(originals, exam_seed, students[0].id, made)
     solved = {problem.id: solve(problem) for problem, _ in originals}    # once, not once per search
+    if jobs > 1:
+        _search_in_processes(originals, students, exam_seed, made, jobs)
     for s in students:
         ids = []
         for problem, _ in originals:
@@ -238,7 +244,44 @@ def plan_exam(originals, students, exam_seed: int, lang: str) -> Exam:
                 variants[v.id] = _variant(grader, problem.id, v)
             ids.append(v.id)
         assigned[s.id] = tuple(ids)
+        if progress is not None:
+            progress.update(1)
     return Exam(exam_seed, lang, tuple(originals), tuple(students), assigned, variants)
+
+
+MIN_SEARCHES_PER_JOB = 6        # fewer: a process costs more to start than it saves
+
+
+def _search_in_processes(originals, students, exam_seed: int, made: dict, jobs: int) -> None:
+    """Each student's first seed of each problem searched in ``jobs`` processes, into ``made``
+    as :func:`variant_for` would put it (a seed with no variant gives way to the next in
+    :func:`variant_for`, here, as without processes)."""
+    from ..grading import parallel
+    from ..problem import parse_problem
+    wanted = list(dict.fromkeys((p.id, student_seed(exam_seed, s.id)) for s in students for p, _ in originals))
+    wanted = [key for key in wanted if key not in made]
+    if len(wanted) < MIN_SEARCHES_PER_JOB * 2:
+        return
+    by_id = {p.id: p for p, _ in originals}
+    tasks = [(by_id[pid], seed) for pid, seed in wanted]
+    with parallel.pool(min(jobs, len(wanted) // MIN_SEARCHES_PER_JOB)) as pool:
+        for (pid, seed), (text, error) in zip(wanted, pool.map(_search, tasks, chunksize=max(1, len(tasks) // (jobs * 8)))):
+            made[(pid, seed)] = parse_problem(text, f"{pid}@{seed}") if error is None else SolverError(error)
+
+
+_solved: dict = {}      # a search process's exact solutions of the originals, by id
+
+
+def _search(task) -> tuple:
+    """(variant text, None) or (None, why there is none), in a search process."""
+    from ..grading.variants import variant_text
+    problem, seed = task
+    try:
+        if problem.id not in _solved:
+            _solved[problem.id] = solve(problem)
+        return variant_text(problem, seed, _solved[problem.id]), None
+    except SolverError as err:
+        return None, str(err)
 
 
 def _check_variants(originals, exam_seed: int, student: str, made: dict) -> None:
@@ -347,7 +390,8 @@ def _not_beside_originals(exam: Exam, problems: Path) -> None:
                                "copy the problems beside their originals; choose another -o")
 
 
-def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = True) -> dict[str, int]:
+def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = True,
+               show_progress: bool | None = None) -> dict[str, int]:
     """Everything into ``out``: ``papers/<student>.html`` (and ``.pdf``), ``key.html`` (and
     ``.pdf``), ``answers.csv``, ``problems/<id>.toml`` and each variant chosen as
     ``problems/<id>@<seed>.toml``; how many files of each were written."""
@@ -364,14 +408,20 @@ def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = Tr
         write_atomic(child_path(problems, f"{vid}.toml"), file_text(v.problem).encode("utf-8"))
     write_atomic(out / "answers.csv", answers_csv(exam))
     typeset = []
-    for student in exam.students:
-        doc = paper.paper_document(exam, student)
-        stem = sheet_name(student.id)
-        write_atomic(child_path(papers, f"{stem}.html"), paper.paper_html(doc).encode("utf-8"))
-        if pdf:
-            typeset.append((child_path(papers, f"{stem}.pdf"), doc))
-    failed = paper.write_paper_pdfs(typeset)      # PDF_BATCH papers to a TeX run
-    paper.write_key(exam, out / "key.html", out / "key.pdf" if pdf else None, figures)
+    with Step(len(exam.students), "papers", "paper", show_progress) as bar:
+        for student in exam.students:
+            doc = paper.paper_document(exam, student)
+            stem = sheet_name(student.id)
+            write_atomic(child_path(papers, f"{stem}.html"), paper.paper_html(doc).encode("utf-8"))
+            if pdf:
+                typeset.append((child_path(papers, f"{stem}.pdf"), doc))
+            bar.update(1)
+    with Step(1, "papers (TeX)", "step", show_progress) as bar:
+        failed = paper.write_paper_pdfs(typeset)      # PDF_BATCH papers to a TeX run
+        bar.update(1)
+    with Step(1, "key", "step", show_progress) as bar:
+        paper.write_key(exam, out / "key.html", out / "key.pdf" if pdf else None, figures)
+        bar.update(1)
     if failed:
         from ..report.render_latex import TexFailed
         raise TexFailed(f"lualatex could not typeset the papers of {', '.join(repr(s[:40]) for s in failed[:5])}"

@@ -28,8 +28,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import ProblemError, SolverError
-from ..problem import Problem, parse_problem, problem_text
+from ..problem import Problem, load_problem, parse_problem, problem_text
 from ..solve import solve
+from . import parallel
 from .classfile import ClassFile, OutputDialect, neutralise, open_class_file
 from .grade import GradeResult, Grader
 from .variants import is_variant_text, make_variant, split_variant_id
@@ -80,22 +81,27 @@ class ProblemSet:
             raise ProblemError(str(folder), "", "no problem files (*.toml) in this folder")
         self.by_id: dict[str, Problem] = {}
         self.broken: dict[str, BrokenProblem] = {}
-        self._variant_files: dict[str, tuple[Path, str, Problem]] = {}   # ID@S -> its file, text, problem
+        # ID@S -> its file, read when a row first names it (an exam of 1000 has 6000 of them, and a
+        # grading process reads only its own students'); a variant file's name is its id
+        self._variant_files: dict[str, Path] = {f.stem: f for f in files if split_variant_id(f.stem)}
         where: dict[str, Path] = {}
         for f in files:
+            if f.stem in self._variant_files:
+                continue
             try:
-                text, p = _read_problem(f)
+                p = load_problem(f)
             except ProblemError as err:
                 reason = f"{err.field}: {err.reason}" if err.field else err.reason
                 for name in {f.stem, _declared_id(f)} - {None}:
                     self.broken.setdefault(name, BrokenProblem("problem_file_error", file=str(f), reason=reason))
                 continue
-            if p.id in where:
-                self.broken[p.id] = BrokenProblem("duplicate_id", problem=p.id, files=f"{where[p.id]}, {f}")
+            if p.id in where or p.id in self._variant_files:
+                other = where.get(p.id) or self._variant_files[p.id]
+                self.broken[p.id] = BrokenProblem("duplicate_id", problem=p.id, files=f"{other}, {f}")
                 continue
             where[p.id] = f
-            if split_variant_id(p.id):
-                self._variant_files[p.id] = (f, text, p)     # checked when a row first names it
+            if split_variant_id(p.id):              # a variant under another file name: checked all the same
+                self._variant_files[p.id] = f
             else:
                 self.by_id[p.id] = p
         for pid in self.broken:
@@ -103,7 +109,7 @@ class ProblemSet:
             self._variant_files.pop(pid, None)
         self._failed: set[str] = set()
         self._variants_built: Counter = Counter()     # variants per problem, searched or read, found or not
-        self._originals: dict[str, object] = {}       # ID -> its exact solution (each search and check needs it)
+        self._originals: dict[str, object] = {}       # ID -> its exact solution (each search compares with it)
 
     def get(self, name: str) -> Problem | BrokenProblem | None:
         if name in self.broken:
@@ -116,7 +122,7 @@ class ProblemSet:
         if split and split[0] in self.broken:
             return self.broken[split[0]]
         if split and name in self._variant_files and split[0] not in self.by_id:
-            path = self._variant_files[name][0]
+            path = self._variant_files[name]
             return self._refuse(name, BrokenProblem("variant_without_original", file=str(path), problem=split[0]))
         if split and split[0] in self.by_id:
             if self._variants_built[split[0]] >= MAX_VARIANTS_PER_PROBLEM:
@@ -136,11 +142,19 @@ class ProblemSet:
 
     def _variant(self, name: str, original: Problem, seed: int) -> Problem | BrokenProblem:
         """Variant ``name`` from its file when the folder has one (checked), else searched."""
-        solved = self._original_solution(original)
         if name not in self._variant_files:
-            return make_variant(original, seed, solved)
-        path, text, problem = self._variant_files.pop(name)
-        if not is_variant_text(original, seed, text, solved):
+            return make_variant(original, seed, self._original_solution(original))
+        path = self._variant_files.pop(name)
+        try:
+            text = problem_text(path)
+            problem = parse_problem(text, str(path))
+        except ProblemError as err:
+            return BrokenProblem("problem_file_error", file=str(path),
+                                 reason=f"{err.field}: {err.reason}" if err.field else err.reason)
+        if problem.id != name:
+            return BrokenProblem("problem_file_error", file=str(path),
+                                 reason=f"its id is {problem.id!r}: a variant file is named by its id")
+        if not is_variant_text(original, seed, text, lambda: self._original_solution(original)):
             return BrokenProblem("variant_edited", file=str(path), problem=original.id, seed=seed)
         return dataclasses.replace(problem, path=name)     # as make_variant names it
 
@@ -153,12 +167,6 @@ class ProblemSet:
     def _refuse(self, name: str, why: BrokenProblem) -> BrokenProblem:
         self.broken[name] = why
         return why
-
-
-def _read_problem(path: Path) -> tuple[str, Problem]:
-    """A problem file's text and its problem (as load_problem reads it)."""
-    text = problem_text(path)
-    return text, parse_problem(text, str(path))
 
 
 def _declared_id(path: Path) -> str | None:
@@ -380,12 +388,15 @@ def _out_cells(cells: list[str], r: GradeResult | int, dialect: OutputDialect) -
 
 def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "vi", show_progress=None,
                *, encoding: str | None = None, bom: bool = True, delimiter: str | None = None,
-               neutralise_formulas: bool = True, on_row=None) -> Summary:
+               neutralise_formulas: bool = True, on_row=None, jobs: int = 1) -> Summary:
     """Grade a class file into ``out_csv`` (streamed; see the module docstring).
 
     ``on_row``, if given, is called with a :class:`solver.classroom.model.GradedRow` for every
     row, in file order, with the student, problem, part and answer cells as written (for the
-    class report and the feedback sheets); without it nothing more is made."""
+    class report and the feedback sheets); without it nothing more is made.
+
+    ``jobs`` > 1 grades the students in that many processes (:mod:`.parallel`): the rows are
+    then held in memory, and the output is the same, byte for byte, as with one."""
     problems = ProblemSet(problems_dir)     # a missing or empty folder: an error before any output
     cf = open_class_file(answers_csv, REQUIRED, encoding)
     dialect = OutputDialect(delimiter or cf.delimiter, "utf-8-sig" if bom else "utf-8", neutralise_formulas)
@@ -398,7 +409,9 @@ def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "v
     try:
         with AtomicOutput(out_csv, dialect) as out:
             out.writerow(_out_cells(cf.out_header(ADDED), 0, dialect))
-            for cells, r in _graded_in_order(cf, problems, grader, bar):
+            graded = (_graded_in_order(cf, problems, grader, bar) if jobs <= 1 else
+                      parallel.graded_in_order(cf, problems, grader, bar, problems_dir, lang, jobs))
+            for cells, r in graded:
                 out.writerow(_out_cells(cf.kept_cells(cells, ADDED), r, dialect))
                 summary.add_cells(cf.cell(cells, "student"), cf.cell(cells, "problem"), cf.cell(cells, "part"), r)
                 if name_at is not None and name_at < len(cells) and cells[name_at].strip():
@@ -413,12 +426,8 @@ def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "v
 
 
 def _progress_bar(total: int, show_progress):
-    if show_progress is None:
-        show_progress = sys.stderr.isatty()
-    if not show_progress:
-        return None
-    from tqdm import tqdm
-    return tqdm(total=total, unit="row", file=sys.stderr)
+    from ..progress import bar
+    return bar(total, "grade", "row", show_progress)
 
 
 def _graded_in_order(cf: ClassFile, problems: ProblemSet, grader: Grader, bar):

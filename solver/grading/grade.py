@@ -86,10 +86,14 @@ def part_kind(part: str, value=None, problem=None) -> str:
 
 
 class Grader:
-    """Grades answers; caches solutions, re-runs and parsed answers across calls."""
+    """Grades answers; caches solutions, re-runs and parsed answers across calls.
 
-    def __init__(self, lang: str = "en"):
+    ``full``: the slow path kept for the benchmark and the same-bytes test: every named
+    mistake re-runs the whole problem (otherwise only the part a wrong answer is to)."""
+
+    def __init__(self, lang: str = "en", *, full: bool = False):
         self.lang = lang
+        self.full = full
         self._solutions: dict = {}
         self._deps: dict = {}
         self._expected: dict = {}
@@ -515,9 +519,10 @@ class Grader:
     def _misconceptions(self, problem, part, kind, ans, cfg, exact) -> tuple:
         """The wrong rules whose value the answer matches, the nearest value first."""
         found = []
+        ask = () if self.full else (part,)      # the rule's value of this part only: what it is compared with
         for m in mistakes_for(problem):
             try:
-                wrong = self.solution(problem, mistake=m.conventions)
+                wrong = self.solution(problem, mistake=m.conventions, ask=ask)
             except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
                 continue
             value = wrong.answers.get(part)

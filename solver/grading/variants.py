@@ -221,8 +221,9 @@ def is_variant_text(problem: Problem, seed: int, text: str, original=None) -> bo
     text must then be the file's, title and all (a changed number, name, title or comment is
     refused). No try is solved exactly (the search's cost is its exact solves); which try the
     search accepted is not re-checked (that would be the search again): a try's numbers are the
-    generator's own either way. ``original``: the problem's exact solution, needed only when the
-    original has a special case a variant may lose (then the search's title needs a float solve)."""
+    generator's own either way. ``original``: the problem's exact solution, or a function that
+    gives it (it is needed only when the original has a special case a variant may lose, and
+    then the search's title needs a float solve too)."""
     if not PERTURBED.get(problem.topic) and problem.topic not in MOVERS:
         return False
     try:
@@ -248,7 +249,7 @@ def generated_titles(problem: Problem, raw: dict) -> dict:
 def _title_as_searched(problem: Problem, seed: int, text: str, raw: dict, candidate: str, original) -> bool:
     """A text found among the tries carries the title the search would give it: the quoted one
     unless the variant lost a special case of the original (only then is a solve needed)."""
-    original = original if original is not None else solve(problem)
+    original = solve(problem) if original is None else original() if callable(original) else original
     warnings, notes, _, odd = _profile(original)
     if not (warnings or notes or odd):       # nothing to lose: the search keeps the quoted title
         return text == candidate

@@ -1,0 +1,117 @@
+"""Grading a class in several processes (``cgsolve grade --jobs N``), with the bytes of one.
+
+A student's rows of one problem are one group (error carried forward works inside it, and
+nothing crosses groups: the grader's caches only save work), so groups can be graded anywhere.
+The rows are read into memory, their groups sent to N worker processes in chunks of whole
+students (a student's problems share nothing either, but a chunk keeps a worker's caches warm
+on the problems it has), and the results put back in file order. Each worker reads the problems
+folder itself, as the parent does, so a variant is checked or searched where it is graded.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from concurrent.futures import ProcessPoolExecutor
+
+MIN_GROUPS_PER_JOB = 4      # fewer: a process costs more to start than it saves
+
+
+def default_jobs() -> int:
+    """The cores this process may run on."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
+def graded_in_order(cf, problems, grader, bar, problems_dir: str, lang: str, jobs: int):
+    """(cells, result) for every row of ``cf`` in file order, its groups graded in ``jobs``
+    processes (in this one when there are too few groups to share)."""
+    from .batch import _graded_in_order
+
+    rows = list(cf.rows())
+    groups: dict[tuple, list[int]] = {}
+    for i, cells in enumerate(rows):
+        groups.setdefault(cf.group_key(cells), []).append(i)
+    jobs = min(jobs, len(groups) // MIN_GROUPS_PER_JOB)
+    if jobs <= 1 or _over_variant_limit(groups):
+        yield from _graded_in_order(cf, problems, grader, bar)
+        return
+    keys = list(groups)
+    tasks = [[(key[1], [{"part": cf.cell(rows[i], "part"), "answer": cf.cell(rows[i], "answer")} for i in groups[key]])
+              for key in chunk] for chunk in _chunks(keys, jobs)]
+    results: list = [None] * len(rows)
+    with _pool(jobs, problems_dir, lang) as pool:
+        done = 0
+        for chunk, graded in zip(_chunks(keys, jobs), pool.map(_grade_chunk, tasks)):
+            for key, group_results in zip(chunk, graded):
+                for i, r in zip(groups[key], group_results):
+                    results[i] = r
+                if bar is not None:
+                    bar.update(len(groups[key]))
+            while done < len(rows) and results[done] is not None:     # rows out as soon as they are in order
+                yield rows[done], results[done]
+                done += 1
+    for i in range(done, len(rows)):
+        yield rows[i], results[i]
+
+
+def _over_variant_limit(groups) -> bool:
+    """Whether a problem has more variants named than the grader builds (batch's limit): which
+    rows are refused depends on the order variants are first met, which one process keeps."""
+    from .batch import MAX_VARIANTS_PER_PROBLEM
+    from .variants import split_variant_id
+    named: dict[str, set] = {}
+    for _, pname in groups:
+        split = split_variant_id(pname)
+        if split:
+            named.setdefault(split[0], set()).add(pname)
+    return any(len(v) > MAX_VARIANTS_PER_PROBLEM for v in named.values())
+
+
+def _chunks(keys: list, jobs: int) -> list[list]:
+    """Consecutive groups, cut only between students, about four chunks a job (a slow chunk
+    at the end waits for less)."""
+    target = max(1, len(keys) // (jobs * 4))
+    chunks, current = [], []
+    for k, key in enumerate(keys):
+        current.append(key)
+        if len(current) >= target and (k + 1 == len(keys) or keys[k + 1][0] != key[0]):
+            chunks.append(current)
+            current = []
+    if current:
+        chunks.append(current)
+    return chunks
+
+
+# --- the workers ---------------------------------------------------------------------------
+
+_state: dict = {}       # a worker's problems and grader (one per process)
+
+
+def _pool(jobs: int, problems_dir: str, lang: str) -> ProcessPoolExecutor:
+    return pool(jobs, _start, (str(problems_dir), lang))
+
+
+def pool(jobs: int, initializer=None, initargs=()) -> ProcessPoolExecutor:
+    """``jobs`` worker processes. Not forked from this one (it may run threads: a progress
+    bar's): a fork server starts them from a clean process with the grader imported already."""
+    methods = multiprocessing.get_all_start_methods()
+    context = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+    if "forkserver" in methods:
+        context.set_forkserver_preload(["solver.grading.batch"])
+    return ProcessPoolExecutor(jobs, mp_context=context, initializer=initializer, initargs=initargs)
+
+
+def _start(problems_dir: str, lang: str) -> None:
+    from .batch import ProblemSet
+    from .grade import Grader
+    _state["problems"], _state["grader"] = ProblemSet(problems_dir), Grader(lang)
+
+
+def _grade_chunk(groups: list) -> list:
+    """Each group's results: (problem name, [{part, answer}]) → [GradeResult]."""
+    from .batch import grade_group
+    problems, grader = _state["problems"], _state["grader"]
+    return [grade_group(problems.get(name), dicts, grader, name) for name, dicts in groups]
