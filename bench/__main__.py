@@ -6,8 +6,8 @@ reports/benchmark.json; every number in them comes from this run.
 
 Findings: 1 four ways to compute, per topic, on typical and adversarial batches; 2 incremental
 depth along scan lines; 3 shading quality against cost on a sphere; 4 skipping what is not
-needed; 5 the renderer against llvmpipe (bench/render_speed.py) and the grader against a naive
-baseline (bench/grade_speed.py), both run as they are, in a subprocess.
+needed; 5 the renderer against llvmpipe (bench/render_speed.py) and the grader against its own
+full path (bench/grade_speed.py), both run as they are, in a subprocess.
 """
 
 from __future__ import annotations
@@ -94,9 +94,9 @@ def run_all(args) -> dict:
     log(f"render_speed: {results['render']['seconds']:.1f} s, ok={results['render']['ok']}")
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "grade.json"
-        rows, sample = (5000, 500) if args.quick else (20000, 2000)
-        g = run_script(["bench/grade_speed.py", "--rows", str(rows), "--sample", str(sample), "--json", str(out)],
-                       timeout=400)
+        sample, students = (300, 8) if args.quick else (2000, 40)
+        g = run_script(["bench/grade_speed.py", "--sample", str(sample), "--students", str(students), "--json", str(out)],
+                       timeout=900)
         g["numbers"] = json.loads(out.read_text()) if out.exists() else None
         results["grade"] = g
     log(f"grade_speed: {results['grade']['seconds']:.1f} s, ok={results['grade']['ok']}")

@@ -1,36 +1,28 @@
-"""Benchmark: the grader against a naive parse_expr + simplify baseline, on the same rows.
+"""Benchmark: the grader's fast path against its full path, on the same rows, verdicts equal.
 
-    python bench/grade_speed.py [--rows 100000] [--sample 2000] [--json FILE]
+    python bench/grade_speed.py [--sample 2000] [--students 40] [--repeat 1] [--json FILE]
 
-Three class files over the bundled problems' numeric parts (about half right, a third wrong,
-the rest invalid):
+Three class files, each graded end to end as ``cgsolve grade`` does (read the CSV, grade,
+write graded.csv; with ``--report``-style runs also the class report and every sheet):
 
-same rows, answers as a class repeats them
-    ``--sample`` rows, each row its own student (so no error carried forward: both graders
-    do the same job), right and wrong answers drawn from a few texts per part, as a class
-    writes them. Ours (``grade_file``: read CSV, grade, write CSV) and the baseline grade
-    exactly these rows.
-same rows, every answer distinct
-    the same size, every answer text different (right answers with varied digits, wrong
-    ones distinct numbers, invalid ones distinct texts): the grader's memo of repeated
-    answers cannot help, so this is its speed on new work. Ours and the baseline again.
-a whole class, twice (ours only)
-    ``--rows`` rows, students answering every part (error carried forward on), end to end:
-    the throughput a teacher sees; once with answers repeated as a class writes them, once
-    with every answer distinct. The baseline is not run on them (at its speed it would take
-    minutes); its rate comes from the same-row runs above.
+repeated answers
+    ``--sample`` rows over the bundled problems' numeric parts, each row its own student,
+    right and wrong answers drawn from a few texts per part, as a class writes them;
+every answer distinct
+    the same size, every answer text different (the grader's memo of repeated answers
+    cannot help: its speed on new work);
+a variant exam
+    ``--students`` students, six problems, each student's own numbers: ``cgsolve exam
+    --no-pdf`` then answers.csv filled from each student's key, a quarter of the boxes wrong
+    (``bench/exam_class.py``).
 
-Every timing of ours includes solving each problem exactly once (the grader's reference).
-The memo's effect is ours on the distinct whole class against ours on the repeated one.
-Caches (ours, and sympy's) are cleared before every timed run; each run is repeated
-``--repeat`` times and the fastest kept (the machine may be shared), for both graders.
-
-The baseline parses with ``sympy.parse_expr``, calls ``simplify(a − e) == 0``, and otherwise
-accepts an answer within the same tolerance as ours (|a − e| ≤ max(rtol·|e|, atol), the
-problem's own rtol and atol), so its verdicts are honest; a text that does not parse or is not
-a number is invalid. The agreement of the two graders' verdicts is reported per file.
-It exists only here, on generated text, to measure against: the project's own code never
-parses text with parse_expr or sympify.
+Ours runs with ``--jobs 1`` and ``--jobs 2``, with and without the report. The baseline is
+the grader's full path (``grade_file(full=True)``): every variant searched again from its seed
+(its file unread), every named mistake a whole re-run, one process; it grades the same rows,
+and its graded.csv (and report) must be the same bytes as ours, or the benchmark stops. Caches
+(ours, and sympy's) are cleared before every timed run; each run is repeated ``--repeat``
+times and the fastest kept. Times are wall seconds (the machine may be shared: the load
+average is printed with them); cells are answer rows.
 """
 
 from __future__ import annotations
@@ -38,6 +30,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import os
 import random
 import sys
 import tempfile
@@ -46,6 +39,7 @@ from collections import Counter
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import sympy as sp  # noqa: E402
 from sympy.core.cache import clear_cache  # noqa: E402
@@ -117,119 +111,97 @@ def clear_caches() -> None:
                     obj.cache_clear()
 
 
-def ours(src: Path, problems: str) -> tuple[float, list[str]]:
+def grade_once(src: Path, problems: str, out: Path, *, jobs: int = 1, full: bool = False,
+               report: Path | None = None) -> float:
+    """Wall seconds of one ``cgsolve grade`` run (with the report when ``report``), caches cold."""
+    from solver.classroom.report import write_report
     clear_caches()
-    out = src.with_suffix(".graded.csv")
+    rows = [] if report is not None else None
     t0 = time.perf_counter()
-    grade_file(str(src), problems, str(out), "vi", show_progress=False)
-    seconds = time.perf_counter() - t0
-    with out.open(encoding="utf-8") as fh:
-        verdicts = [row["verdict"] for row in csv.DictReader(fh)]
-    return seconds, verdicts
+    summary = grade_file(str(src), problems, str(out), "vi", show_progress=False, jobs=jobs, full=full,
+                         on_row=rows.append if rows is not None else None)
+    if report is not None:
+        write_report(rows, summary.problems, "vi", report, grader=summary.grader, names=summary.names)
+    return time.perf_counter() - t0
 
 
-def baseline(src: Path, parts) -> tuple[float, list[str]]:
-    """parse_expr, then simplify(a − e) == 0, else the same tolerance as ours."""
-    from sympy.parsing.sympy_parser import implicit_multiplication_application, parse_expr, standard_transformations
-    expected = {(pid, part): (exact, value, tol) for pid, part, exact, value, tol in parts}
-    tr = standard_transformations + (implicit_multiplication_application,)
-    verdicts = []
-    clear_cache()
-    t0 = time.perf_counter()
-    with src.open(encoding="utf-8") as fh:
-        for row in csv.DictReader(fh):
-            exact, value, (rtol, atol) = expected[(row["problem"], row["part"])]
-            try:
-                a = parse_expr(row["answer"].replace("^", "**").replace(",", "."), transformations=tr)
-                if not (isinstance(a, sp.Expr) and a.is_number and a.is_finite):
-                    verdicts.append("invalid")
-                    continue
-                if sp.simplify(a - exact) == 0 or abs(float(a) - value) <= max(rtol * abs(value), atol):
-                    verdicts.append("correct")
-                else:
-                    verdicts.append("incorrect")
-            except Exception:   # noqa: BLE001 - a text the baseline cannot read is invalid
-                verdicts.append("invalid")
-    return time.perf_counter() - t0, verdicts
+def _files(folder: Path) -> dict:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
 
 
-def best_of(repeat: int, fn):
-    """The fastest of ``repeat`` runs (the machine is shared: the best is the code's cost) and
-    the verdicts of the last (identical every time)."""
-    runs = [fn() for _ in range(repeat)]
-    return min(t for t, _ in runs), runs[-1][1]
+def measure(name: str, src: Path, problems: str, tmp: Path, repeat: int) -> dict:
+    """Ours (jobs 1 and 2, with and without the report) and the baseline on one class file."""
+    with src.open(encoding="utf-8-sig") as fh:
+        cells = sum(1 for _ in csv.DictReader(fh))
+    runs, outputs = {}, {}
+    for label, kwargs in (("baseline", {"full": True}), ("jobs1", {"jobs": 1}), ("jobs2", {"jobs": 2})):
+        for with_report in (False, True):
+            key = f"{label}{'_report' if with_report else ''}"
+            out, rep = tmp / f"{name}.{key}.csv", (tmp / f"{name}.{key}.report" if with_report else None)
+            seconds = min(grade_once(src, problems, out, report=rep, **kwargs) for _ in range(repeat))
+            outputs[key] = (out.read_bytes(), _files(rep) if rep else None)
+            runs[key] = {"seconds": seconds, "cells_per_s": cells / seconds, "ms_per_cell": 1000 * seconds / cells}
+    for key, (graded, report) in outputs.items():       # the same bytes, or the numbers mean nothing
+        base = outputs["baseline_report" if report is not None else "baseline"]
+        assert graded == base[0], f"{name}: {key}'s graded.csv differs from the baseline's"
+        assert report == base[1], f"{name}: {key}'s report differs from the baseline's"
+    with (tmp / f"{name}.jobs1.csv").open(encoding="utf-8-sig") as fh:
+        verdicts = Counter(row["verdict"] for row in csv.DictReader(fh))
+    speedup = {f"{k}{s}": runs[f"baseline{s}"]["seconds"] / runs[f"{k}{s}"]["seconds"]
+               for s in ("", "_report") for k in ("jobs1", "jobs2")}
+    return {"cells": cells, "verdicts": dict(verdicts), "runs": runs, "speedup": speedup}
 
 
-def compare_on(src: Path, rows: int, keys: int, parts, problems: str, repeat: int) -> dict:
-    t_ours, v_ours = best_of(repeat, lambda: ours(src, problems))
-    t_base, v_base = best_of(repeat, lambda: baseline(src, parts))
-    pairs = Counter(zip(v_ours, v_base))
-    with src.open(encoding="utf-8") as fh:
-        texts = [row["answer"] for row in csv.DictReader(fh)]
-    examples: dict = {}
-    for a, b, text in zip(v_ours, v_base, texts):
-        if a != b and len(examples.setdefault(f"{a} / {b}", [])) < 4:
-            examples[f"{a} / {b}"].append(text)
-    agree = sum(n for (a, b), n in pairs.items() if a == b)
-    return {"rows": rows, "distinct_answers": keys, "ours_s": t_ours, "baseline_s": t_base,
-            "ours_rows_per_s": rows / t_ours, "baseline_rows_per_s": rows / t_base,
-            "ratio": t_base / t_ours, "agreement": agree / rows,
-            "verdicts_ours": dict(Counter(v_ours)), "verdicts_baseline": dict(Counter(v_base)),
-            "disagreements": {f"{a} / {b}": n for (a, b), n in sorted(pairs.items()) if a != b},
-            "examples": examples}
-
-
-def run(rows: int = 100_000, sample: int = 2000, problems: str = "problems", repeat: int = 3) -> dict:
+def run(sample: int = 2000, students: int = 40, problems: str = "problems", repeat: int = 1) -> dict:
+    import exam_class
     parts = numeric_parts(Path(problems))
-    result = {"parts": len(parts), "sample": sample, "rows": rows, "repeat": repeat}
+    result = {"parts": len(parts), "sample": sample, "students": students, "repeat": repeat,
+              "load_before": os.getloadavg()[0]}
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        rep, dis, whole = tmp / "repeated.csv", tmp / "distinct.csv", tmp / "class.csv"
         warm = tmp / "warm.csv"                      # imports, templates, compiled code: paid once, not timed
         generate(warm, 50, parts, seed=2, own_students=True)
-        ours(warm, problems)
-        baseline(warm, parts)
-        k_rep = generate(rep, sample, parts, own_students=True)
-        k_dis = generate(dis, sample, parts, distinct=True, own_students=True)
-        result["repeated"] = compare_on(rep, sample, k_rep, parts, problems, repeat)
-        result["distinct"] = compare_on(dis, sample, k_dis, parts, problems, repeat)
-        for name, distinct in (("class", False), ("class_distinct", True)):
-            k_whole = generate(whole, rows, parts, distinct=distinct)
-            t_whole, v_whole = best_of(repeat, lambda: ours(whole, problems))
-            result[name] = {"rows": rows, "distinct_answers": k_whole, "ours_s": t_whole,
-                            "ours_rows_per_s": rows / t_whole, "verdicts": dict(Counter(v_whole))}
-        result["memo_effect"] = result["class_distinct"]["ours_s"] / result["class"]["ours_s"]
+        grade_once(warm, problems, tmp / "warm.out.csv", report=tmp / "warm.report")
+        rep, dis = tmp / "repeated.csv", tmp / "distinct.csv"
+        generate(rep, sample, parts, own_students=True)
+        generate(dis, sample, parts, distinct=True, own_students=True)
+        folder, filled = exam_class.build(tmp / "variant-exam", students)
+        result["repeated"] = measure("repeated", rep, problems, tmp, repeat)
+        result["distinct"] = measure("distinct", dis, problems, tmp, repeat)
+        result["variant_exam"] = measure("variant_exam", filled, str(folder / "problems"), tmp, repeat)
+    result["load_after"] = os.getloadavg()[0]
     return result
 
 
+LABELS = {"repeated": "repeated answers", "distinct": "every answer distinct", "variant_exam": "a variant exam"}
+RUNS = (("baseline", "baseline (full path, 1 process)"), ("jobs1", "ours --jobs 1"), ("jobs2", "ours --jobs 2"))
+
+
 def report(r: dict) -> str:
-    lines = [f"numeric parts: {r['parts']}; best of {r['repeat']} runs each"]
-    for name, label in (("repeated", "same rows, answers repeated as a class writes them"),
-                        ("distinct", "same rows, every answer distinct")):
+    lines = [f"load average {r['load_before']:.1f} before, {r['load_after']:.1f} after (2 cores: above 2, "
+             f"wall times are shared); best of {r['repeat']}; graded.csv and the report equal to the baseline's"]
+    for name, label in LABELS.items():
         c = r[name]
-        lines += [f"{label}: {c['rows']} rows, {c['distinct_answers']} distinct answers",
-                  f"  ours     {c['ours_s']:.2f} s  {c['ours_rows_per_s']:,.0f} rows/s  verdicts {c['verdicts_ours']}",
-                  f"  baseline {c['baseline_s']:.2f} s  {c['baseline_rows_per_s']:,.0f} rows/s  verdicts {c['verdicts_baseline']}",
-                  f"  ours is {c['ratio']:.1f}x the baseline's speed; verdicts agree on {c['agreement']:.1%} of rows"
-                  + (f"; ours / baseline where they differ: {c['disagreements']}, e.g. {c['examples']}"
-                     if c["disagreements"] else "")]
-    for name, label in (("class", "a whole class, answers repeated"), ("class_distinct", "a whole class, every answer distinct")):
-        c = r[name]
-        lines.append(f"{label} (ours only, error carried forward on): {c['rows']} rows, {c['distinct_answers']} "
-                     f"distinct answers, {c['ours_s']:.2f} s, {c['ours_rows_per_s']:,.0f} rows/s")
-    lines.append(f"memo's effect (ours on the whole class: distinct / repeated time): {r['memo_effect']:.1f}x")
+        lines.append(f"{label}: {c['cells']} cells, verdicts {c['verdicts']}")
+        for key, what in RUNS:
+            for s, rep in (("", "grade"), ("_report", "grade + report")):
+                run_ = c["runs"][key + s]
+                ratio = f"  ({c['speedup'][key + s]:.1f}x the baseline)" if key != "baseline" else ""
+                lines.append(f"  {what:32s} {rep:15s} {run_['seconds']:7.2f} s  {run_['cells_per_s']:8,.0f} cells/s  "
+                             f"{run_['ms_per_cell']:6.2f} ms/cell{ratio}")
     return "\n".join(lines)
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--rows", type=int, default=100_000, help="rows of the whole-class file (ours only)")
-    ap.add_argument("--sample", type=int, default=2000, help="rows graded by both, per same-row file")
+    ap.add_argument("--sample", type=int, default=2000, help="rows of the repeated and distinct class files")
+    ap.add_argument("--students", type=int, default=40, help="students of the variant exam (six problems)")
+    ap.add_argument("--rows", type=int, help=argparse.SUPPRESS)       # the study's old option: ignored
     ap.add_argument("--problems", default="problems")
-    ap.add_argument("--repeat", type=int, default=3, help="timed runs of each (the best is kept)")
+    ap.add_argument("--repeat", type=int, default=1, help="timed runs of each (the best is kept)")
     ap.add_argument("--json", help="also write the numbers to this JSON file")
     args = ap.parse_args(argv)
-    r = run(args.rows, args.sample, args.problems, args.repeat)
+    r = run(args.sample, args.students, args.problems, args.repeat)
     print(report(r))
     if args.json:
         Path(args.json).write_text(json.dumps(r, indent=1), encoding="utf-8")

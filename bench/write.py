@@ -480,66 +480,37 @@ def finding5(results: dict, lang: str) -> Section:
     if not G:
         s.blocks.append(("pre", g["stdout"] + "\n" + g["stderr"]))
         return s
+    if "variant_exam" not in G:               # numbers of an older run of the benchmark
+        s.blocks.append(("pre", g["stdout"]))
+        return s
     s.blocks.append(L(
-        f"The grader: `{g['command'].split(' --json')[0]}`, {num(g['seconds'], 'en')} s. Ours (read CSV, grade, write CSV; every problem solved "
-        "exactly once inside the time) against a baseline that parses with sympy's parse_expr, checks simplify(a − e) == 0 "
-        "and otherwise accepts within the same tolerance as ours; both on exactly the same rows, each row its own student "
-        f"(no error carried forward), caches cleared before each run, best of {G['repeat']}.",
-        f"Bộ chấm: `{g['command'].split(' --json')[0]}`, {num(g['seconds'], 'vi')} giây. Bộ chấm của dự án (đọc CSV, chấm, ghi CSV; thời gian đã "
-        "gồm việc giải chính xác mỗi bài một lần) so với cách chấm đọc bằng parse_expr của sympy, kiểm tra simplify(a − e) "
-        "== 0, nếu không thì chấp nhận trong cùng dung sai như của dự án; cả hai trên đúng cùng các dòng, mỗi dòng một sinh "
-        f"viên (không mang lỗi sang phần sau), xóa bộ nhớ đệm trước mỗi lần, lấy lần nhanh nhất trong {G['repeat']} lần.", lang))
-    head = [L("rows", "dòng", lang), L("distinct answers", "đáp án khác nhau", lang), L("ours, rows/s", "của dự án, dòng/giây", lang),
-            L("baseline, rows/s", "cách ngây thơ, dòng/giây", lang), L("ours / baseline", "dự án / ngây thơ", lang),
-            L("verdicts agree", "kết luận trùng", lang)]
+        f"The grader: `{g['command'].split(' --json')[0]}`, {num(g['seconds'], 'en')} s. Each file graded end to end as "
+        "cgsolve grade does (read CSV, grade, write graded.csv; and with the class report and every sheet), ours with "
+        "--jobs 1 and 2 against the grader's full path (every variant searched again, every named mistake a whole re-run, "
+        "one process); graded.csv and the report are the same bytes for all, or the run stops. Wall seconds, best of "
+        f"{G['repeat']}, load average {num(G['load_before'], 'en')} before and {num(G['load_after'], 'en')} after (2 cores).",
+        f"Bộ chấm: `{g['command'].split(' --json')[0]}`, {num(g['seconds'], 'vi')} giây. Mỗi tệp được chấm trọn như cgsolve "
+        "grade (đọc CSV, chấm, ghi graded.csv; và cả báo cáo lớp với phiếu của từng sinh viên), của dự án với --jobs 1 và 2, "
+        "so với đường chấm đầy đủ (dựng lại mọi đề từ số đề, mỗi lỗi sai có tên chạy lại cả bài, một tiến trình); graded.csv "
+        "và báo cáo giống nhau từng byte ở mọi lần chạy, nếu không thì phép đo dừng. Giây thực, lần nhanh nhất trong "
+        f"{G['repeat']}, tải trung bình {num(G['load_before'], 'vi')} trước và {num(G['load_after'], 'vi')} sau (2 nhân).", lang))
+    labels = {"repeated": L("answers repeated", "đáp án lặp lại", lang),
+              "distinct": L("every answer distinct", "mọi đáp án khác nhau", lang),
+              "variant_exam": L("a variant exam", "đề thi nhiều đề", lang)}
+    runs = {"baseline": L("full path", "đường đầy đủ", lang), "jobs1": "--jobs 1", "jobs2": "--jobs 2"}
     body = []
-    labels = {"repeated": L("same rows, answers repeated as a class writes them", "cùng các dòng, đáp án lặp lại như một lớp viết", lang),
-              "distinct": L("same rows, every answer distinct", "cùng các dòng, mọi đáp án khác nhau", lang)}
-    for key in ("repeated", "distinct"):
+    for key, label in labels.items():
         c = G[key]
-        body.append([labels[key] + f": {num(c['rows'], lang)}", num(c["distinct_answers"], lang), num(c["ours_rows_per_s"], lang),
-                     num(c["baseline_rows_per_s"], lang), num(c["ratio"], lang) + "×", pct(c["agreement"], lang)])
-    s.blocks.append(Table([L("file", "tệp", lang)] + head[1:], body, L("Same rows for both", "Cùng các dòng cho cả hai", lang)))
-    verdict = {"correct": L("correct", "đúng", lang), "incorrect": L("incorrect", "sai", lang), "invalid": L("invalid", "không hợp lệ", lang),
-               "partial": L("partial", "một phần", lang)}
-    dis = []
-    for key in ("repeated", "distinct"):
-        for pair, n in G[key]["disagreements"].items():
-            a, b = pair.split(" / ")
-            ex = ", ".join(f"«{x}»" for x in G[key]["examples"].get(pair, [])[:4])
-            dis.append([labels[key].split(",")[1].strip() if "," in labels[key] else labels[key], verdict.get(a, a), verdict.get(b, b), num(n, lang), ex])
-    if dis:
-        s.blocks.append(Table([L("file", "tệp", lang), L("ours", "dự án", lang), L("baseline", "ngây thơ", lang), L("rows", "dòng", lang),
-                               L("examples", "ví dụ", lang)], dis, L("Where the verdicts differ", "Những chỗ kết luận khác nhau", lang)))
-    cl, cd = G["class"], G["class_distinct"]
-    s.blocks.append(Table([L("whole class (ours only, error carried forward on)", "cả lớp (chỉ của dự án, có mang lỗi sang phần sau)", lang),
-                           L("rows", "dòng", lang), L("distinct answers", "đáp án khác nhau", lang), L("seconds", "giây", lang), L("rows/s", "dòng/giây", lang)],
-                          [[L("answers repeated", "đáp án lặp lại", lang), num(cl["rows"], lang), num(cl["distinct_answers"], lang), num(cl["ours_s"], lang), num(cl["ours_rows_per_s"], lang)],
-                           [L("every answer distinct", "mọi đáp án khác nhau", lang), num(cd["rows"], lang), num(cd["distinct_answers"], lang), num(cd["ours_s"], lang), num(cd["ours_rows_per_s"], lang)]],
-                          L("The memo's effect", "Tác dụng của bộ nhớ các đáp án đã chấm", lang)))
-    rep, dst = G["repeated"], G["distinct"]
-    on_valid = sum(n for key in ("repeated", "distinct") for pair, n in G[key]["disagreements"].items() if "invalid" not in pair)
-    if on_valid:
-        why_en = (f"{on_valid} rows differ on answers both read as numbers (the table above): a difference of judgement "
-                  "to look at, beyond the texts the two read differently.")
-        why_vi = (f"{on_valid} dòng khác nhau ở những đáp án cả hai đều đọc được thành số (bảng trên): một khác biệt về "
-                  "cách chấm cần xem xét, ngoài những văn bản hai bên đọc khác nhau.")
-    else:
-        why_en = ("every difference is a text the two read differently (the table above): the baseline's implicit "
-                  "multiplication reads «2 3» as 2·3 and «2..1» as 2·0.1 where ours refuses them as invalid, and the "
-                  "baseline cannot read «√».")
-        why_vi = ("mọi chỗ khác là một văn bản hai bên đọc khác nhau (bảng trên): phép nhân ngầm của cách ngây thơ đọc «2 3» "
-                  "thành 2·3 và «2..1» thành 2·0,1, còn bộ chấm của dự án từ chối chúng là không hợp lệ, và cách ngây thơ "
-                  "không đọc được «√».")
-    s.blocks.append(L(
-        f"Conclusion: on the same rows ours is {num(rep['ratio'], 'en')}× the baseline's speed with answers repeated as a class "
-        f"writes them and {num(dst['ratio'], 'en')}× with every answer distinct; the memo of repeated answers makes a whole class "
-        f"{num(G['memo_effect'], 'en')}× faster ({num(cl['ours_rows_per_s'], 'en')} against {num(cd['ours_rows_per_s'], 'en')} rows/s). "
-        f"The verdicts agree on {pct(rep['agreement'], 'en')} and {pct(dst['agreement'], 'en')} of rows; " + why_en,
-        f"Kết luận: trên cùng các dòng, bộ chấm của dự án nhanh gấp {num(rep['ratio'], 'vi')} lần cách ngây thơ khi đáp án lặp lại "
-        f"như một lớp viết và {num(dst['ratio'], 'vi')} lần khi mọi đáp án khác nhau; bộ nhớ các đáp án đã chấm làm cả lớp nhanh "
-        f"hơn {num(G['memo_effect'], 'vi')} lần ({num(cl['ours_rows_per_s'], 'vi')} so với {num(cd['ours_rows_per_s'], 'vi')} dòng/giây). "
-        f"Kết luận của hai bên trùng nhau ở {pct(rep['agreement'], 'vi')} và {pct(dst['agreement'], 'vi')} số dòng; " + why_vi, lang))
+        for run, what in runs.items():
+            for suffix, rep in (("", L("grade", "chấm", lang)), ("_report", L("grade + report", "chấm + báo cáo", lang))):
+                r = c["runs"][run + suffix]
+                ratio = num(c["speedup"][run + suffix], lang) + "×" if run != "baseline" else ""
+                body.append([f"{label}: {num(c['cells'], lang)}", what, rep, num(r["seconds"], lang), num(r["cells_per_s"], lang),
+                             num(r["ms_per_cell"], lang), ratio])
+    s.blocks.append(Table([L("file: cells", "tệp: ô", lang), L("path", "đường", lang), L("work", "việc", lang),
+                           L("seconds", "giây", lang), L("cells/s", "ô/giây", lang), L("ms/cell", "ms/ô", lang),
+                           L("× full path", "× đường đầy đủ", lang)], body,
+                          L("The grader's fast and full paths on the same rows", "Đường nhanh và đường đầy đủ trên cùng các dòng", lang)))
     return s
 
 
@@ -623,12 +594,13 @@ def summary(results: dict, lang: str) -> Section:
           f"Mặt cầu {num(f3[('flat', hi)]['triangles'], 'vi')} tam giác: RMSE phẳng {num(f3[('flat', hi)]['rmse'], 'vi')}, Gouraud "
           f"{num(f3[('gouraud', hi)]['rmse'], 'vi')}, Phong {num(f3[('phong', hi)]['rmse'], 'vi')}.", lang),
     ]
-    if G:
+    if G and "variant_exam" in G:
+        v = G["variant_exam"]["runs"]
         items.append(L(
-            f"Grading, same rows: ours {num(G['repeated']['ratio'], 'en')}× the baseline (answers repeated), "
-            f"{num(G['distinct']['ratio'], 'en')}× (all distinct); the memo: {num(G['memo_effect'], 'en')}× on a whole class.",
-            f"Chấm bài, cùng các dòng: dự án nhanh gấp {num(G['repeated']['ratio'], 'vi')} lần cách ngây thơ (đáp án lặp lại), "
-            f"{num(G['distinct']['ratio'], 'vi')} lần (mọi đáp án khác nhau); bộ nhớ đáp án: {num(G['memo_effect'], 'vi')} lần trên cả lớp.", lang))
+            f"Grading a variant exam: {num(v['jobs1']['ms_per_cell'], 'en')} ms a cell with --jobs 1, "
+            f"{num(v['jobs2']['ms_per_cell'], 'en')} with --jobs 2, {num(v['baseline']['ms_per_cell'], 'en')} on the full path.",
+            f"Chấm một đề thi nhiều đề: {num(v['jobs1']['ms_per_cell'], 'vi')} ms một ô với --jobs 1, "
+            f"{num(v['jobs2']['ms_per_cell'], 'vi')} với --jobs 2, {num(v['baseline']['ms_per_cell'], 'vi')} trên đường đầy đủ.", lang))
     s.blocks.extend(items)
     return s
 

@@ -1,5 +1,5 @@
 """The study's own arithmetic (python -m bench): error measures, number formatting, the
-incremental-depth and shading references, the baseline grader's tolerance, self-contained HTML.
+incremental-depth and shading references, the grade benchmark's runs, self-contained HTML.
 Expected values are worked out by hand."""
 
 import csv
@@ -74,20 +74,24 @@ def test_shading_reference_at_a_pixel_by_hand():
     assert ref[1, 0] == 0.0
 
 
-def test_baseline_grader_uses_the_same_tolerance(tmp_path):
+def test_grade_benchmark_times_both_paths_on_the_same_rows(tmp_path):
+    """The benchmark's runs on six rows graded by hand (lambert-abc's I = (7 + √2)/4 ≈ 2.103553):
+    every run's verdicts are these, and its graded.csv the baseline's bytes (else it raises)."""
     sys.path.insert(0, str(ROOT / "bench"))
     import grade_speed
-    exact = (7 + sp.sqrt(2)) / 4                                           # lambert-abc's I, ≈ 2.103553
-    parts = [("lambert-abc", "I", exact, float(exact), (1e-3, 1e-6))]
     src = tmp_path / "rows.csv"
     with src.open("w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
         w.writerow(["student", "problem", "part", "answer"])
-        for i, a in enumerate(["2.1036", "(7+sqrt(2))/4", "2.102", "2.2", "abc", "1/0"]):
+        for i, a in enumerate(["2,1036", "(7+sqrt(2))/4", "2,102", "2,2", "abc", ""]):
             w.writerow([f"S{i}", "lambert-abc", "I", a])
-    _, verdicts = grade_speed.baseline(src, parts)
-    # 2.102 is 7.4e-4 relative from 2.10355: inside 1e-3; 2.2 is 4.6 % away
-    assert verdicts == ["correct", "correct", "correct", "incorrect", "invalid", "invalid"]
+    r = grade_speed.measure("six", src, str(ROOT / "problems"), tmp_path, repeat=1)
+    # 2,102 is 7.4e-4 relative from 2.10355: inside the default 1e-3; 2,2 is 4.6 % away; abc is no
+    # number; the last is empty
+    assert r["cells"] == 6
+    assert r["verdicts"] == {"correct": 3, "incorrect": 1, "invalid": 1, "missing": 1}
+    assert set(r["runs"]) == {f"{k}{s}" for k in ("baseline", "jobs1", "jobs2") for s in ("", "_report")}
+    assert all(v["ms_per_cell"] > 0 for v in r["runs"].values())
 
 
 def test_html_is_self_contained():

@@ -72,7 +72,9 @@ class ProblemSet:
     in the folder to check it against. A variant named without a file is searched for as before.
     """
 
-    def __init__(self, folder: str | Path):
+    def __init__(self, folder: str | Path, *, search_variants: bool = False):
+        """``search_variants``: the slow path (the benchmark's baseline): every variant is searched
+        for from its seed, its file left unread."""
         folder = Path(folder)
         if not folder.is_dir():
             raise ProblemError(str(folder), "", "no such folder" if not folder.exists() else "not a folder")
@@ -84,6 +86,7 @@ class ProblemSet:
         # ID@S -> its file, read when a row first names it (an exam of 1000 has 6000 of them, and a
         # grading process reads only its own students'); a variant file's name is its id
         self._variant_files: dict[str, Path] = {f.stem: f for f in files if split_variant_id(f.stem)}
+        self._search = search_variants
         where: dict[str, Path] = {}
         for f in files:
             if f.stem in self._variant_files:
@@ -142,7 +145,7 @@ class ProblemSet:
 
     def _variant(self, name: str, original: Problem, seed: int) -> Problem | BrokenProblem:
         """Variant ``name`` from its file when the folder has one (checked), else searched."""
-        if name not in self._variant_files:
+        if name not in self._variant_files or self._search:
             return make_variant(original, seed, self._original_solution(original))
         path = self._variant_files.pop(name)
         try:
@@ -388,7 +391,7 @@ def _out_cells(cells: list[str], r: GradeResult | int, dialect: OutputDialect) -
 
 def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "vi", show_progress=None,
                *, encoding: str | None = None, bom: bool = True, delimiter: str | None = None,
-               neutralise_formulas: bool = True, on_row=None, jobs: int = 1) -> Summary:
+               neutralise_formulas: bool = True, on_row=None, jobs: int = 1, full: bool = False) -> Summary:
     """Grade a class file into ``out_csv`` (streamed; see the module docstring).
 
     ``on_row``, if given, is called with a :class:`solver.classroom.model.GradedRow` for every
@@ -396,14 +399,19 @@ def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "v
     class report and the feedback sheets); without it nothing more is made.
 
     ``jobs`` > 1 grades the students in that many processes (:mod:`.parallel`): the rows are
-    then held in memory, and the output is the same, byte for byte, as with one."""
-    problems = ProblemSet(problems_dir)     # a missing or empty folder: an error before any output
+    then held in memory, and the output is the same, byte for byte, as with one.
+
+    ``full``: the slow path, kept for the benchmark's baseline and the same-bytes test: every
+    variant searched for again (its file unread), every named mistake a whole re-run, one
+    process. Its output is the same as the fast path's, byte for byte."""
+    problems = ProblemSet(problems_dir, search_variants=full)     # a missing or empty folder: an error first
     cf = open_class_file(answers_csv, REQUIRED, encoding)
     dialect = OutputDialect(delimiter or cf.delimiter, "utf-8-sig" if bom else "utf-8", neutralise_formulas)
     summary = Summary(warnings=list(cf.warnings), problems=problems)
     if on_row is not None:
         from ..classroom.model import GradedRow     # classroom builds on grading: imported only when asked
-    grader = summary.grader = Grader(lang)
+    grader = summary.grader = Grader(lang, full=full)
+    jobs = 1 if full else jobs
     name_at = cf.column("name")
     bar = _progress_bar(cf.count, show_progress)
     try:

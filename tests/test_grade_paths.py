@@ -1,0 +1,84 @@
+"""Issue 20: the grader's fast path (variant files read, a named mistake re-run for one part,
+N processes) writes the bytes its full path writes (every variant searched again, every
+mistake a whole re-run, one process): graded.csv and the class report with every sheet, on the
+bundled problems and on a small variant exam. Not timed: bench/grade_speed.py times them."""
+
+import csv
+import random
+import sys
+from pathlib import Path
+
+import pytest
+
+from solver.classroom.report import write_report
+from solver.grading import Grader
+from solver.grading.batch import grade_file
+from solver.problem import load_problem
+from solver.solve import solve
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "bench"))
+import exam_class  # noqa: E402
+
+
+def _files(folder: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def _graded(src: Path, problems: Path, out: Path, **kwargs) -> tuple[bytes, dict]:
+    rows = []
+    summary = grade_file(str(src), str(problems), str(out / "graded.csv"), "vi", show_progress=False,
+                         on_row=rows.append, **kwargs)
+    write_report(rows, summary.problems, "vi", out / "report", grader=summary.grader, names=summary.names)
+    return (out / "graded.csv").read_bytes(), _files(out / "report")
+
+
+def _bundled_class(path: Path) -> Path:
+    """Three students answering every part of every bundled problem: the expected answer, that
+    answer with a digit changed, or a text the reader cannot take (so ECF, named mistakes and
+    invalid answers all happen)."""
+    rng = random.Random(20)
+    grader = Grader("vi")
+    with path.open("w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(["student", "problem", "part", "answer"])
+        for f in sorted((ROOT / "problems").glob("*.toml")):
+            problem = load_problem(f)
+            sol = solve(problem)
+            for student in ("A", "B", "C"):
+                for part in sol.parts:
+                    if part not in sol.answers:
+                        continue
+                    right = grader.grade_part(problem, part, "").expected
+                    r = rng.random()
+                    answer = (right if r < 0.5 else exam_class.mistaken(right, rng) if r < 0.9 else "(1;")
+                    w.writerow([student, problem.id, part, answer])
+    return path
+
+
+def test_the_bundled_problems_grade_to_the_same_bytes_on_both_paths(tmp_path):
+    src = _bundled_class(tmp_path / "class.csv")
+    (tmp_path / "full").mkdir()
+    (tmp_path / "fast").mkdir()
+    full = _graded(src, ROOT / "problems", tmp_path / "full", full=True)
+    fast = _graded(src, ROOT / "problems", tmp_path / "fast", jobs=2)
+    assert full[0] == fast[0]
+    assert full[1] == fast[1] and len(full[1]) == 3 + 3
+
+
+@pytest.fixture(scope="module")
+def variant_exam(tmp_path_factory):
+    return exam_class.build(tmp_path_factory.mktemp("vexam"), students=4)
+
+
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_a_variant_exam_grades_to_the_same_bytes_on_both_paths(variant_exam, tmp_path, jobs):
+    folder, filled = variant_exam
+    (tmp_path / "full").mkdir()
+    (tmp_path / "fast").mkdir()
+    full = _graded(filled, folder / "problems", tmp_path / "full", full=True)
+    fast = _graded(filled, folder / "problems", tmp_path / "fast", jobs=jobs)
+    assert full[0] == fast[0]
+    assert full[1] == fast[1] and len(full[1]) == 3 + 4
+    verdicts = {row["verdict"] for row in csv.DictReader((tmp_path / "fast" / "graded.csv").open(encoding="utf-8-sig"))}
+    assert {"correct", "incorrect"} <= verdicts
