@@ -167,6 +167,26 @@ class ProblemSet:
             solved = self._originals[original.id] = solve(original)
         return solved
 
+    def variants_of(self, names) -> dict:
+        """What :meth:`get` made of these variant names (a problem, a refusal, or None)."""
+        return {n: self.broken.get(n) or self.by_id.get(n) for n in names
+                if split_variant_id(n) and (n in self.broken or n in self.by_id or n in self._failed)}
+
+    def adopt(self, made: dict) -> None:
+        """Variants another process's ProblemSet of the same folder made (:meth:`variants_of`)."""
+        for name, found in made.items():
+            if name in self.by_id or name in self.broken or name in self._failed:
+                continue
+            split = split_variant_id(name)
+            self._variants_built[split[0]] += 1
+            self._variant_files.pop(name, None)
+            if found is None:
+                self._failed.add(name)
+            elif isinstance(found, BrokenProblem):
+                self.broken[name] = found
+            else:
+                self.by_id[name] = found
+
     def _refuse(self, name: str, why: BrokenProblem) -> BrokenProblem:
         self.broken[name] = why
         return why

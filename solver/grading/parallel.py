@@ -5,7 +5,8 @@ nothing crosses groups: the grader's caches only save work), so groups can be gr
 The rows are read into memory, their groups sent to N worker processes in chunks of whole
 students (a student's problems share nothing either, but a chunk keeps a worker's caches warm
 on the problems it has), and the results put back in file order. Each worker reads the problems
-folder itself, as the parent does, so a variant is checked or searched where it is graded.
+folder itself, as the parent does, so a variant is checked or searched where it is graded, and
+sends it back with the results (the class report reads it in the parent).
 """
 
 from __future__ import annotations
@@ -44,7 +45,8 @@ def graded_in_order(cf, problems, grader, bar, problems_dir: str, lang: str, job
     results: list = [None] * len(rows)
     with _pool(jobs, problems_dir, lang) as pool:
         done = 0
-        for chunk, graded in zip(_chunks(keys, jobs), pool.map(_grade_chunk, tasks)):
+        for chunk, (graded, built) in zip(_chunks(keys, jobs), pool.map(_grade_chunk, tasks)):
+            problems.adopt(built)             # the report reads them here: not searched or checked again
             for key, group_results in zip(chunk, graded):
                 for i, r in zip(groups[key], group_results):
                     results[i] = r
@@ -110,8 +112,10 @@ def _start(problems_dir: str, lang: str) -> None:
     _state["problems"], _state["grader"] = ProblemSet(problems_dir), Grader(lang)
 
 
-def _grade_chunk(groups: list) -> list:
-    """Each group's results: (problem name, [{part, answer}]) → [GradeResult]."""
+def _grade_chunk(groups: list) -> tuple[list, dict]:
+    """Each group's results: (problem name, [{part, answer}]) → [GradeResult]; and the variants
+    this chunk named, as the worker's problems have them (for the parent's)."""
     from .batch import grade_group
     problems, grader = _state["problems"], _state["grader"]
-    return [grade_group(problems.get(name), dicts, grader, name) for name, dicts in groups]
+    results = [grade_group(problems.get(name), dicts, grader, name) for name, dicts in groups]
+    return results, problems.variants_of({name for name, _ in groups})
