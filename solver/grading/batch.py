@@ -157,7 +157,7 @@ class ProblemSet:
         if problem.id != name:
             return BrokenProblem("problem_file_error", file=str(path),
                                  reason=f"its id is {problem.id!r}: a variant file is named by its id")
-        if not is_variant_text(original, seed, text, lambda: self._original_solution(original)):
+        if not is_variant_text(original, seed, text, lambda: self._original_solution(original), problem):
             return BrokenProblem("variant_edited", file=str(path), problem=original.id, seed=seed)
         return dataclasses.replace(problem, path=name)     # as make_variant names it
 

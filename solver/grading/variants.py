@@ -214,7 +214,7 @@ def variant_text(problem: Problem, seed: int, original=None) -> str:
                       f"{tries_for(problem, MAX_TRIES)} tries")
 
 
-def is_variant_text(problem: Problem, seed: int, text: str, original=None) -> bool:
+def is_variant_text(problem: Problem, seed: int, text: str, original=None, parsed: Problem | None = None) -> bool:
     """Whether ``text`` is, byte for byte, what the generator of ``problem.id@seed`` writes for
     one of its tries: a variant file an exam (or ``cgsolve variants``) wrote, not one edited by
     hand. The tries' random numbers are replayed until one gives the file's [given]; that try's
@@ -223,11 +223,12 @@ def is_variant_text(problem: Problem, seed: int, text: str, original=None) -> bo
     search accepted is not re-checked (that would be the search again): a try's numbers are the
     generator's own either way. ``original``: the problem's exact solution, or a function that
     gives it (it is needed only when the original has a special case a variant may lose, and
-    then the search's title needs a float solve too)."""
+    then the search's title needs a float solve too). ``parsed``: ``text`` read as a problem
+    already (its data is not read again)."""
     if not PERTURBED.get(problem.topic) and problem.topic not in MOVERS:
         return False
     try:
-        wanted = _plain(read_toml(text).get("given"))
+        wanted = _plain((parsed.raw if parsed is not None else read_toml(text)).get("given"))
     except SolverError:
         return False
     for given in _tries(problem, seed):
@@ -238,7 +239,7 @@ def is_variant_text(problem: Problem, seed: int, text: str, original=None) -> bo
             generated = generated_titles(problem, raw)
             if raw["title"] == generated or text != variant_toml.dumps(_plain({**raw, "title": generated})):
                 return False
-        return _title_as_searched(problem, seed, text, raw, candidate, original)
+        return _title_as_searched(problem, seed, text, raw, candidate, original, parsed if text == candidate else None)
     return False
 
 
@@ -246,7 +247,8 @@ def generated_titles(problem: Problem, raw: dict) -> dict:
     return {lang: generated_title(problem.topic, raw["given"], lang) for lang in ("vi", "en")}
 
 
-def _title_as_searched(problem: Problem, seed: int, text: str, raw: dict, candidate: str, original) -> bool:
+def _title_as_searched(problem: Problem, seed: int, text: str, raw: dict, candidate: str, original,
+                       parsed: Problem | None = None) -> bool:
     """A text found among the tries carries the title the search would give it: the quoted one
     unless the variant lost a special case of the original (only then is a solve needed)."""
     original = solve(problem) if original is None else original() if callable(original) else original
@@ -254,7 +256,7 @@ def _title_as_searched(problem: Problem, seed: int, text: str, raw: dict, candid
     if not (warnings or notes or odd):       # nothing to lose: the search keeps the quoted title
         return text == candidate
     try:
-        parsed = parse_problem(candidate, f"{problem.id}@{seed}")
+        parsed = parsed if parsed is not None else parse_problem(candidate, f"{problem.id}@{seed}")
         return text == _titled_for_what_it_keeps(candidate, raw, parsed, original)
     except SolverError:
         return False
