@@ -264,7 +264,7 @@ def _search_in_processes(originals, students, exam_seed: int, made: dict, jobs: 
         return
     by_id = {p.id: p for p, _ in originals}
     tasks = [(by_id[pid], seed) for pid, seed in wanted]
-    with parallel.pool(min(jobs, len(wanted) // MIN_SEARCHES_PER_JOB)) as pool:
+    with parallel.running(parallel.pool(min(jobs, len(wanted) // MIN_SEARCHES_PER_JOB))) as pool:
         for (pid, seed), (text, error) in zip(wanted, pool.map(_search, tasks, chunksize=max(1, len(tasks) // (jobs * 8)))):
             made[(pid, seed)] = parse_problem(text, f"{pid}@{seed}") if error is None else SolverError(error)
 

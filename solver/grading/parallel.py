@@ -11,6 +11,7 @@ sends it back with the results (the class report reads it in the parent).
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 from concurrent.futures import ProcessPoolExecutor
@@ -43,7 +44,7 @@ def graded_in_order(cf, problems, grader, bar, problems_dir: str, lang: str, job
     tasks = [[(key[1], [{"part": cf.cell(rows[i], "part"), "answer": cf.cell(rows[i], "answer")} for i in groups[key]])
               for key in chunk] for chunk in _chunks(keys, jobs)]
     results: list = [None] * len(rows)
-    with _pool(jobs, problems_dir, lang) as pool:
+    with running(_pool(jobs, problems_dir, lang)) as pool:
         done = 0
         for chunk, (graded, built) in zip(_chunks(keys, jobs), pool.map(_grade_chunk, tasks)):
             problems.adopt(built)             # the report reads them here: not searched or checked again
@@ -103,7 +104,31 @@ def pool(jobs: int, initializer=None, initargs=()) -> ProcessPoolExecutor:
     context = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
     if "forkserver" in methods:
         context.set_forkserver_preload(["solver.grading.batch"])
-    return ProcessPoolExecutor(jobs, mp_context=context, initializer=initializer, initargs=initargs)
+    return ProcessPoolExecutor(jobs, mp_context=context, initializer=_worker_start, initargs=(initializer, initargs))
+
+
+@contextlib.contextmanager
+def running(pool: ProcessPoolExecutor):
+    """``with running(pool(...)) as p:`` the pool, shut down at the end; on an interrupt or an
+    error its queued work is dropped and its processes stopped at once (a plain ``with`` waits
+    for every queued chunk, and hangs when Ctrl-C has killed a worker starting up)."""
+    try:
+        yield pool
+    except BaseException:
+        pool.shutdown(wait=False, cancel_futures=True)
+        for process in list((getattr(pool, "_processes", None) or {}).values()):
+            process.terminate()
+        raise
+    pool.shutdown()
+
+
+def _worker_start(initializer, initargs) -> None:
+    """Ctrl-C reaches the whole process group: the parent stops the work and cleans up (its
+    output's temporary file); a worker prints no traceback of its own."""
+    import signal
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if initializer is not None:
+        initializer(*initargs)
 
 
 def _start(problems_dir: str, lang: str) -> None:
