@@ -43,12 +43,20 @@ def _files(tmp_path) -> set[str]:
     return {str(p.relative_to(tmp_path)) for p in tmp_path.rglob("*") if p.is_file()}
 
 
+def _variant_files(out: Path) -> set[str]:
+    """Each variant answers.csv names, as the exam writes it: problems/ID@SEED.toml."""
+    import csv
+    with (out / "answers.csv").open(encoding="utf-8-sig", newline="") as fh:
+        return {f"exam/problems/{row['problem']}.toml" for row in csv.DictReader(fh)}
+
+
 def test_hostile_ids_write_inside_the_papers_folder(tmp_path):
     out = _exam(tmp_path, HOSTILE, pdf=False)
     names = {f"exam/papers/{sheet_name(sid)}.html" for sid, _ in HOSTILE}
     assert len(names) == len(HOSTILE)
     assert _files(tmp_path) == {"roster.csv", "exam/answers.csv", "exam/key.html",
-                                "exam/problems/vectors-slides-operations.toml", "exam/problems/lambert-abc.toml"} | names
+                                "exam/problems/vectors-slides-operations.toml", "exam/problems/lambert-abc.toml"} | names \
+        | _variant_files(out)
     for p in (out / "papers").iterdir():
         assert p.resolve().parent == (out / "papers").resolve()
 
@@ -95,7 +103,7 @@ def test_pdf_papers_and_key_print_the_roster_literally_and_tex_writes_nothing(tm
     stems = [sheet_name(sid) for sid, _ in students]
     assert _files(tmp_path) == {"roster.csv", "exam/answers.csv", "exam/key.html", "exam/key.pdf",
                                 "exam/problems/vectors-slides-operations.toml", "exam/problems/lambert-abc.toml",
-                                *(f"exam/papers/{s}.{ext}" for s in stems for ext in ("html", "pdf"))}
+                                *(f"exam/papers/{s}.{ext}" for s in stems for ext in ("html", "pdf"))} | _variant_files(out)
     for (sid, name), stem in zip(students, stems):
         text = _pdf_text(out / "papers" / f"{stem}.pdf")
         assert f"Mã số: {sid}" in text and f"Họ và tên: {name}" in text
