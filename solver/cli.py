@@ -229,9 +229,12 @@ def _write_class_report(args, rows, summary) -> int | None:
     from .classroom.report import write_report
     from .report.render_latex import TexFailed
 
+    from .progress import Step
     try:
-        written = write_report(rows, summary.problems, args.lang, Path(args.report), pdf=args.report_format == "pdf",
-                               grader=summary.grader, names=summary.names)
+        with Step(1, "report and sheets", "step") as bar:
+            written = write_report(rows, summary.problems, args.lang, Path(args.report), pdf=args.report_format == "pdf",
+                                   grader=summary.grader, names=summary.names)
+            bar.update(1)
     except TexFailed as err:
         print(f"error: {args.report}: {err}", file=sys.stderr)
         return 1
