@@ -148,8 +148,22 @@ def _load_problem_or_variant(spec: str):
     return load_problem(spec)
 
 
+def _jobs(text: str) -> int:
+    n = int(text)
+    if not 1 <= n <= 64:
+        raise argparse.ArgumentTypeError(f"must be between 1 and 64, got {n}")
+    return n
+
+
+def _jobs_or_cores(args) -> int:
+    from .grading.parallel import default_jobs
+    return args.jobs if args.jobs is not None else default_jobs()
+
+
 def cmd_grade(args) -> int:
     from .grading.batch import grade_file
+
+    args.jobs = _jobs_or_cores(args)
 
     if (bad := _report_needs(args)) is not None:
         return bad
@@ -158,7 +172,7 @@ def cmd_grade(args) -> int:
         summary = grade_file(args.answers, args.problems, args.output, args.lang, encoding=args.encoding,
                              bom=not args.no_bom, delimiter=_DELIMITERS.get(args.delimiter),
                              neutralise_formulas=not args.keep_formulas,
-                             on_row=rows.append if rows is not None else None)
+                             on_row=rows.append if rows is not None else None, jobs=args.jobs)
     except OSError as err:
         print(os_error_message(err), file=sys.stderr)
         return EXIT_USAGE
@@ -355,7 +369,7 @@ def cmd_exam(args) -> int:
             lualatex()
         def stage(what: str, total: int):        # "exam/: papers 250/1000" on stderr
             return progress(f"{args.output}: {what}", total)
-        plan = exam.plan_exam(originals, students, args.seed, args.lang, progress=stage)
+        plan = exam.plan_exam(originals, students, args.seed, args.lang, jobs=_jobs_or_cores(args), progress=stage)
         counts = exam.write_exam(plan, args.output, pdf=not args.no_pdf, progress=stage)
     except TexMissing as err:
         print(f"error: {err} (or use --no-pdf)", file=sys.stderr)
@@ -369,7 +383,7 @@ def cmd_exam(args) -> int:
         return EXIT_USAGE
     print(f"{args.output}: {len(students)} papers ({'HTML and PDF' if not args.no_pdf else 'HTML'}) in papers/, "
           f"key.html{'' if args.no_pdf else ' and key.pdf'}, answers.csv ({counts['rows']} rows), "
-          f"{counts['problems']} problem files in problems/")
+          f"{counts['problems']} problem files and {counts['variants']} variants in problems/")
     return 0
 
 
@@ -466,6 +480,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "stats.csv, gradebook.csv")
     g.add_argument("--report-format", choices=("html", "pdf"), default="html",
                    help="pdf: index.pdf too (needs lualatex); the HTML is always written")
+    g.add_argument("--jobs", type=_jobs, default=None, metavar="N",
+                   help="grade the students in N processes (default: the cores); the output is the same")
     g.set_defaults(func=cmd_grade)
 
     v = sub.add_parser("variants", help="write N seeded variants of a problem")
@@ -494,6 +510,8 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("-o", "--output", required=True, metavar="DIR")
     e.add_argument("--lang", choices=("vi", "en"), default="vi")
     e.add_argument("--no-pdf", action="store_true", help="HTML papers and key only (no TeX needed)")
+    e.add_argument("--jobs", type=_jobs, default=None, metavar="N",
+                   help="search the students' variants in N processes (default: the cores); the same files")
     e.add_argument("--encoding", metavar="NAME",
                    help="the roster's encoding (default: from its BOM, else UTF-8, else cp1258 with a warning)")
     e.set_defaults(func=cmd_exam)

@@ -205,6 +205,11 @@ def _split_string(spec: str, names: Mapping[str, Any], file: str, where: str) ->
 
 def load_problem(path: str | Path) -> Problem:
     """Read and validate one problem file."""
+    return parse_problem(problem_text(path), str(path))
+
+
+def problem_text(path: str | Path) -> str:
+    """A problem file's text (UTF-8, a BOM dropped), bounded in size; ProblemError naming it."""
     path = Path(path)
     try:
         data = path.read_bytes()
@@ -216,19 +221,25 @@ def load_problem(path: str | Path) -> Problem:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as err:
         raise ProblemError(str(path), "", f"not UTF-8 text (byte {err.start})") from None
-    return parse_problem(text, str(path))
+    return text
 
 
-def parse_problem(text: str, file: str = "<string>") -> Problem:
-    """Validate problem-file text (TOML); ``file`` names it in errors."""
+def read_toml(text: str, file: str = "<string>") -> dict:
+    """Problem-file text as data, floats exact from their decimal text; ProblemError if it is
+    too large or no TOML."""
     if len(text) > MAX_FILE_CHARS:
         raise ProblemError(file, "", f"file too large: {len(text):,} characters (limit {MAX_FILE_CHARS:,})")
     try:
-        raw = tomllib.loads(text, parse_float=_exact_float)
+        return tomllib.loads(text, parse_float=_exact_float)
     except (tomllib.TOMLDecodeError, ValueError) as err:
         raise ProblemError(file, "", f"bad TOML: {err}") from None
     except (RecursionError, MemoryError):
         raise ProblemError(file, "", "bad TOML: tables or lists nested too deeply") from None
+
+
+def parse_problem(text: str, file: str = "<string>") -> Problem:
+    """Validate problem-file text (TOML); ``file`` names it in errors."""
+    raw = read_toml(text, file)
     depth = _nesting(raw)
     if depth > MAX_NESTING:
         raise ProblemError(file, "", f"tables or lists nested {depth} deep (limit {MAX_NESTING})")

@@ -17,6 +17,7 @@ removes the temporary file and leaves any earlier output untouched.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import os
 import re
@@ -27,10 +28,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import ProblemError, SolverError
-from ..problem import Problem, load_problem
+from ..problem import Problem, load_problem, parse_problem, problem_text
+from ..solve import solve
+from . import parallel
 from .classfile import ClassFile, OutputDialect, neutralise, open_class_file
 from .grade import GradeResult, Grader
-from .variants import make_variant, split_variant_id
+from .variants import is_variant_text, make_variant, split_variant_id
 from .words import feedback
 
 REQUIRED = ("student", "problem", "part", "answer")
@@ -56,13 +59,22 @@ class BrokenProblem:
 
 
 class ProblemSet:
-    """Problems by id from a folder; variants ``ID@S`` are rebuilt on first use.
+    """Problems by id from a folder; variants ``ID@S`` are read from their files or rebuilt.
 
     A malformed file does not stop the class: rows naming it (by its id, or its file name
     when even the id cannot be read) are graded *error* with the file and the reason.
+
+    A file whose id is a variant ``ID@S`` (``cgsolve exam`` writes one per variant it chose,
+    ``cgsolve variants`` writes them too) is used instead of searching again from the seed, once
+    it is checked to be what the generator of ``ID@S`` writes (:func:`variants.is_variant_text`:
+    byte for byte one of its tries' texts, no solve): a hand-edited variant cannot slip in, and
+    its rows are *error* saying so; so are a variant file's rows when its original ``ID`` is not
+    in the folder to check it against. A variant named without a file is searched for as before.
     """
 
-    def __init__(self, folder: str | Path):
+    def __init__(self, folder: str | Path, *, search_variants: bool = False):
+        """``search_variants``: the slow path (the benchmark's baseline): every variant is searched
+        for from its seed, its file left unread."""
         folder = Path(folder)
         if not folder.is_dir():
             raise ProblemError(str(folder), "", "no such folder" if not folder.exists() else "not a folder")
@@ -71,8 +83,14 @@ class ProblemSet:
             raise ProblemError(str(folder), "", "no problem files (*.toml) in this folder")
         self.by_id: dict[str, Problem] = {}
         self.broken: dict[str, BrokenProblem] = {}
+        # ID@S -> its file, read when a row first names it (an exam of 1000 has 6000 of them, and a
+        # grading process reads only its own students'); a variant file's name is its id
+        self._variant_files: dict[str, Path] = {f.stem: f for f in files if split_variant_id(f.stem)}
+        self._search = search_variants
         where: dict[str, Path] = {}
         for f in files:
+            if f.stem in self._variant_files:
+                continue
             try:
                 p = load_problem(f)
             except ProblemError as err:
@@ -80,15 +98,21 @@ class ProblemSet:
                 for name in {f.stem, _declared_id(f)} - {None}:
                     self.broken.setdefault(name, BrokenProblem("problem_file_error", file=str(f), reason=reason))
                 continue
-            if p.id in where:
-                self.broken[p.id] = BrokenProblem("duplicate_id", problem=p.id, files=f"{where[p.id]}, {f}")
+            if p.id in where or p.id in self._variant_files:
+                other = where.get(p.id) or self._variant_files[p.id]
+                self.broken[p.id] = BrokenProblem("duplicate_id", problem=p.id, files=f"{other}, {f}")
                 continue
             where[p.id] = f
-            self.by_id[p.id] = p
+            if split_variant_id(p.id):              # a variant under another file name: checked all the same
+                self._variant_files[p.id] = f
+            else:
+                self.by_id[p.id] = p
         for pid in self.broken:
             self.by_id.pop(pid, None)
+            self._variant_files.pop(pid, None)
         self._failed: set[str] = set()
-        self._variants_built: Counter = Counter()     # variant searches per problem, found or not
+        self._variants_built: Counter = Counter()     # variants per problem, searched or read, found or not
+        self._originals: dict[str, object] = {}       # ID -> its exact solution (each search compares with it)
 
     def get(self, name: str) -> Problem | BrokenProblem | None:
         if name in self.broken:
@@ -100,17 +124,72 @@ class ProblemSet:
         split = split_variant_id(name)
         if split and split[0] in self.broken:
             return self.broken[split[0]]
+        if split and name in self._variant_files and split[0] not in self.by_id:
+            path = self._variant_files[name]
+            return self._refuse(name, BrokenProblem("variant_without_original", file=str(path), problem=split[0]))
         if split and split[0] in self.by_id:
             if self._variants_built[split[0]] >= MAX_VARIANTS_PER_PROBLEM:
                 return BrokenProblem("too_many_variants", problem=split[0], limit=MAX_VARIANTS_PER_PROBLEM)
             self._variants_built[split[0]] += 1
             try:
-                self.by_id[name] = make_variant(self.by_id[split[0]], split[1])
-                return self.by_id[name]
+                found = self._variant(name, self.by_id[split[0]], split[1])
             except SolverError:
-                pass
+                found = None
+            if found is not None:
+                if isinstance(found, BrokenProblem):
+                    return self._refuse(name, found)
+                self.by_id[name] = found
+                return found
         self._failed.add(name)
         return None
+
+    def _variant(self, name: str, original: Problem, seed: int) -> Problem | BrokenProblem:
+        """Variant ``name`` from its file when the folder has one (checked), else searched."""
+        if name not in self._variant_files or self._search:
+            return make_variant(original, seed, self._original_solution(original))
+        path = self._variant_files.pop(name)
+        try:
+            text = problem_text(path)
+            problem = parse_problem(text, str(path))
+        except ProblemError as err:
+            return BrokenProblem("problem_file_error", file=str(path),
+                                 reason=f"{err.field}: {err.reason}" if err.field else err.reason)
+        if problem.id != name:
+            return BrokenProblem("problem_file_error", file=str(path),
+                                 reason=f"its id is {problem.id!r}: a variant file is named by its id")
+        if not is_variant_text(original, seed, text, lambda: self._original_solution(original), problem):
+            return BrokenProblem("variant_edited", file=str(path), problem=original.id, seed=seed)
+        return dataclasses.replace(problem, path=name)     # as make_variant names it
+
+    def _original_solution(self, original: Problem):
+        solved = self._originals.get(original.id)
+        if solved is None:
+            solved = self._originals[original.id] = solve(original)
+        return solved
+
+    def variants_of(self, names) -> dict:
+        """What :meth:`get` made of these variant names (a problem, a refusal, or None)."""
+        return {n: self.broken.get(n) or self.by_id.get(n) for n in names
+                if split_variant_id(n) and (n in self.broken or n in self.by_id or n in self._failed)}
+
+    def adopt(self, made: dict) -> None:
+        """Variants another process's ProblemSet of the same folder made (:meth:`variants_of`)."""
+        for name, found in made.items():
+            if name in self.by_id or name in self.broken or name in self._failed:
+                continue
+            split = split_variant_id(name)
+            self._variants_built[split[0]] += 1
+            self._variant_files.pop(name, None)
+            if found is None:
+                self._failed.add(name)
+            elif isinstance(found, BrokenProblem):
+                self.broken[name] = found
+            else:
+                self.by_id[name] = found
+
+    def _refuse(self, name: str, why: BrokenProblem) -> BrokenProblem:
+        self.broken[name] = why
+        return why
 
 
 def _declared_id(path: Path) -> str | None:
@@ -332,25 +411,35 @@ def _out_cells(cells: list[str], r: GradeResult | int, dialect: OutputDialect) -
 
 def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "vi", show_progress=None,
                *, encoding: str | None = None, bom: bool = True, delimiter: str | None = None,
-               neutralise_formulas: bool = True, on_row=None) -> Summary:
+               neutralise_formulas: bool = True, on_row=None, jobs: int = 1, full: bool = False) -> Summary:
     """Grade a class file into ``out_csv`` (streamed; see the module docstring).
 
     ``on_row``, if given, is called with a :class:`solver.classroom.model.GradedRow` for every
     row, in file order, with the student, problem, part and answer cells as written (for the
-    class report and the feedback sheets); without it nothing more is made."""
-    problems = ProblemSet(problems_dir)     # a missing or empty folder: an error before any output
+    class report and the feedback sheets); without it nothing more is made.
+
+    ``jobs`` > 1 grades the students in that many processes (:mod:`.parallel`): the rows are
+    then held in memory, and the output is the same, byte for byte, as with one.
+
+    ``full``: the slow path, kept for the benchmark's baseline and the same-bytes test: every
+    variant searched for again (its file unread), every named mistake a whole re-run, one
+    process. Its output is the same as the fast path's, byte for byte."""
+    problems = ProblemSet(problems_dir, search_variants=full)     # a missing or empty folder: an error first
     cf = open_class_file(answers_csv, REQUIRED, encoding)
     dialect = OutputDialect(delimiter or cf.delimiter, "utf-8-sig" if bom else "utf-8", neutralise_formulas)
     summary = Summary(warnings=list(cf.warnings), problems=problems)
     if on_row is not None:
         from ..classroom.model import GradedRow     # classroom builds on grading: imported only when asked
-    grader = summary.grader = Grader(lang)
+    grader = summary.grader = Grader(lang, full=full)
+    jobs = 1 if full else jobs
     name_at = cf.column("name")
     bar = _progress_bar(cf.count, show_progress)
     try:
         with AtomicOutput(out_csv, dialect) as out:
             out.writerow(_out_cells(cf.out_header(ADDED), 0, dialect))
-            for cells, r in _graded_in_order(cf, problems, grader, bar):
+            graded = (_graded_in_order(cf, problems, grader, bar) if jobs <= 1 else
+                      parallel.graded_in_order(cf, problems, grader, bar, problems_dir, lang, jobs))
+            for cells, r in graded:
                 out.writerow(_out_cells(cf.kept_cells(cells, ADDED), r, dialect))
                 summary.add_cells(cf.cell(cells, "student"), cf.cell(cells, "problem"), cf.cell(cells, "part"), r)
                 if name_at is not None and name_at < len(cells) and cells[name_at].strip():
@@ -365,12 +454,8 @@ def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "v
 
 
 def _progress_bar(total: int, show_progress):
-    if show_progress is None:
-        show_progress = sys.stderr.isatty()
-    if not show_progress:
-        return None
-    from tqdm import tqdm
-    return tqdm(total=total, unit="row", file=sys.stderr)
+    from ..progress import bar
+    return bar(total, "grade", "row", show_progress)
 
 
 def _graded_in_order(cf: ClassFile, problems: ProblemSet, grader: Grader, bar):

@@ -26,7 +26,7 @@ import sympy as sp
 
 from ..derivation import Undefined
 from ..errors import SolverError
-from ..problem import Problem, parse_problem
+from ..problem import Problem, parse_problem, read_toml
 from ..solve import solve
 from . import variant_toml
 from .variant_titles import generated_title, variant_title
@@ -163,26 +163,44 @@ def _perturb_normals(value, rng: random.Random):
     return _perturb(value, rng)
 
 
-def variant_text(problem: Problem, seed: int) -> str:
-    """The TOML text of variant ``problem.id@seed`` (deterministic)."""
+def _can_vary(problem: Problem) -> None:
     if not PERTURBED.get(problem.topic) and problem.topic not in MOVERS:
         raise NoVariants(f"{problem.id}: variants are not made for topic {problem.topic}")
+
+
+def _tries(problem: Problem, seed: int):
+    """The generator of variant ``ID@seed``: each try's moved [given], in order, or None where
+    nothing moved. The search and the check of a variant file (:func:`is_variant_text`) walk
+    the same tries: one random sequence per ID and seed."""
     rng = random.Random(f"{problem.id}@{seed}")
-    original = solve(problem)
-    tries = tries_for(problem, MAX_TRIES)
-    moved = False
-    for _ in range(tries):
+    unmoved = _plain(problem.raw["given"])
+    for _ in range(tries_for(problem, MAX_TRIES)):
         given = _moved_given(problem, rng)
-        if _plain(given) == _plain(problem.raw["given"]):
-            continue                     # nothing moved: not a variant
+        yield None if _plain(given) == unmoved else given      # nothing moved: not a variant
+
+
+def _candidate(problem: Problem, seed: int, given: dict) -> tuple[dict, str]:
+    """A try's raw data and TOML text."""
+    raw = dict(problem.raw)
+    raw["given"] = given
+    raw["id"] = f"{problem.id}@{seed}"
+    raw["title"] = variant_title(problem, given)
+    raw["source"] = f"variant {seed} of {problem.id}"
+    raw.pop("statement", None)      # its numbers are the original's: the variant's is generated
+    return raw, variant_toml.dumps(_plain(raw))
+
+
+def variant_text(problem: Problem, seed: int, original=None) -> str:
+    """The TOML text of variant ``problem.id@seed`` (deterministic). ``original``: the problem's
+    exact solution when the caller has it (an exam searches many seeds of one problem)."""
+    _can_vary(problem)
+    original = original if original is not None else solve(problem)
+    moved = False
+    for given in _tries(problem, seed):
+        if given is None:
+            continue
         moved = True
-        raw = dict(problem.raw)
-        raw["given"] = given
-        raw["id"] = f"{problem.id}@{seed}"
-        raw["title"] = variant_title(problem, given)
-        raw["source"] = f"variant {seed} of {problem.id}"
-        raw.pop("statement", None)      # its numbers are the original's: the variant's is generated
-        text = variant_toml.dumps(_plain(raw))
+        raw, text = _candidate(problem, seed, given)
         try:
             candidate = parse_problem(text, f"{problem.id}@{seed}")
         except SolverError:
@@ -192,7 +210,56 @@ def variant_text(problem: Problem, seed: int) -> str:
     if not moved:
         raise NoVariants(f"{problem.id}: no number of it can move (number strings such as sqrt(2) or 1e-20 "
                           f"are kept, and values in [0, 1] stay there): it has no variants")
-    raise SolverError(f"{problem.id}: no variant of the same kind found for seed {seed} in {tries} tries")
+    raise SolverError(f"{problem.id}: no variant of the same kind found for seed {seed} in "
+                      f"{tries_for(problem, MAX_TRIES)} tries")
+
+
+def is_variant_text(problem: Problem, seed: int, text: str, original=None, parsed: Problem | None = None) -> bool:
+    """Whether ``text`` is, byte for byte, what the generator of ``problem.id@seed`` writes for
+    one of its tries: a variant file an exam (or ``cgsolve variants``) wrote, not one edited by
+    hand. The tries' random numbers are replayed until one gives the file's [given]; that try's
+    text must then be the file's, title and all (a changed number, name, title or comment is
+    refused). No try is solved exactly (the search's cost is its exact solves); which try the
+    search accepted is not re-checked (that would be the search again): a try's numbers are the
+    generator's own either way. ``original``: the problem's exact solution, or a function that
+    gives it (it is needed only when the original has a special case a variant may lose, and
+    then the search's title needs a float solve too). ``parsed``: ``text`` read as a problem
+    already (its data is not read again)."""
+    if not PERTURBED.get(problem.topic) and problem.topic not in MOVERS:
+        return False
+    try:
+        wanted = _plain((parsed.raw if parsed is not None else read_toml(text)).get("given"))
+    except SolverError:
+        return False
+    for given in _tries(problem, seed):
+        if given is None or _plain(given) != wanted:
+            continue
+        raw, candidate = _candidate(problem, seed, given)
+        if text != candidate:
+            generated = generated_titles(problem, raw)
+            if raw["title"] == generated or text != variant_toml.dumps(_plain({**raw, "title": generated})):
+                return False
+        return _title_as_searched(problem, seed, text, raw, candidate, original, parsed if text == candidate else None)
+    return False
+
+
+def generated_titles(problem: Problem, raw: dict) -> dict:
+    return {lang: generated_title(problem.topic, raw["given"], lang) for lang in ("vi", "en")}
+
+
+def _title_as_searched(problem: Problem, seed: int, text: str, raw: dict, candidate: str, original,
+                       parsed: Problem | None = None) -> bool:
+    """A text found among the tries carries the title the search would give it: the quoted one
+    unless the variant lost a special case of the original (only then is a solve needed)."""
+    original = solve(problem) if original is None else original() if callable(original) else original
+    warnings, notes, _, odd = _profile(original)
+    if not (warnings or notes or odd):       # nothing to lose: the search keeps the quoted title
+        return text == candidate
+    try:
+        parsed = parsed if parsed is not None else parse_problem(candidate, f"{problem.id}@{seed}")
+        return text == _titled_for_what_it_keeps(candidate, raw, parsed, original)
+    except SolverError:
+        return False
 
 
 def _titled_for_what_it_keeps(text: str, raw: dict, candidate: Problem, original) -> str:
@@ -203,9 +270,15 @@ def _titled_for_what_it_keeps(text: str, raw: dict, candidate: Problem, original
     warnings, notes, _, odd = (b - k for k, b in zip(kept, before))   # a zero lost names no case
     if not (warnings or notes or odd):
         return text
-    generated = {lang: generated_title(candidate.topic, raw["given"], lang) for lang in ("vi", "en")}
+    generated = generated_titles(candidate, raw)
     return text if raw["title"] == generated else variant_toml.dumps(_plain({**raw, "title": generated}))
 
 
-def make_variant(problem: Problem, seed: int) -> Problem:
-    return parse_problem(variant_text(problem, seed), f"{problem.id}@{seed}")
+def make_variant(problem: Problem, seed: int, original=None) -> Problem:
+    return parse_problem(variant_text(problem, seed, original), f"{problem.id}@{seed}")
+
+
+def file_text(variant: Problem) -> str:
+    """The TOML text of a variant made by :func:`make_variant`, as :func:`variant_text` wrote it
+    (its data read back and written again the same way), for an exam's ``problems/ID@S.toml``."""
+    return variant_toml.dumps(_plain(dict(variant.raw)))
