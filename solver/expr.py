@@ -8,7 +8,8 @@ refusal is an :class:`~solver.errors.ExpressionError` whose offset points at the
 offending character of the original text.
 
 Accepted syntax
-    numbers        ``2``, ``2.1036``, ``2,1036`` (decimal comma), ``.5``, ``1e-10``
+    numbers        ``2``, ``2.1036``, ``2,1036`` (decimal comma), ``.5``, ``1e-10``, and powers
+                   of ten as printed: ``3,1·10⁻⁸``, ``4,5·10^-4`` (a superscript run is one exponent)
                    (read exactly from their decimal text: 0.25 is 1/4)
     operators      ``+ - * / ** ^``, unary minus, parentheses, ``×`` ``·`` ``÷`` ``−``,
                    ``²`` ``³``, postfix ``%`` (÷100) and ``°`` (degrees → radians)
@@ -97,11 +98,32 @@ class _Tok:
     pos: int       # offset in the original text
 
 
+_SUPERSCRIPTS = {"⁰": "0", "¹": "1", "²": "2", "³": "3", "⁴": "4", "⁵": "5", "⁶": "6", "⁷": "7", "⁸": "8",
+                 "⁹": "9", "⁻": "-", "⁺": "+"}
+
+
+def _superscript(text: str, i: int, toks: list) -> int:
+    """A power as printed, ``10⁻⁸`` or ``x²``: the run of superscripts is one exponent."""
+    j = i
+    while j < len(text) and text[j] in _SUPERSCRIPTS:
+        j += 1
+    exponent = "".join(_SUPERSCRIPTS[c] for c in text[i:j])
+    toks += [_Tok("op", "^", i), _Tok("op", "(", i)]
+    for sub in _TOKEN.finditer(exponent):
+        if sub.lastgroup != "space":
+            toks.append(_Tok(sub.lastgroup, sub.group(), i + sub.start()))
+    toks.append(_Tok("op", ")", j - 1))
+    return j
+
+
 def _tokenize(text: str) -> list[_Tok]:
     toks: list[_Tok] = []
     i = 0
     while i < len(text):
         ch = text[i]
+        if ch in _SUPERSCRIPTS and ch not in "²³" or (ch in "²³" and text[i + 1:i + 2] in _SUPERSCRIPTS):
+            i = _superscript(text, i, toks)
+            continue
         if ch in _UNICODE:
             rep = _UNICODE[ch]
             for sub in _TOKEN.finditer(rep):
@@ -299,6 +321,16 @@ def evaluate(text: str, *, max_length: int = MAX_LENGTH) -> Evaluated:
         value = float(lit.replace(",", "."))
         decimal = any(c in lit for c in ".,eE")
         return Evaluated(value, not decimal, _half_ulp(lit.lstrip("+-")) if decimal else None)
+    sci = _SCIENTIFIC.match(text) if len(text) <= 64 else None
+    if sci:
+        # a number as printed, 3,1·10⁻⁸: read as the literal 3.1e-8 (correctly rounded), the
+        # last place written known as in any decimal
+        mant = sci.group(1).replace(",", ".").replace("−", "-")
+        exp = int((sci.group(2) or sci.group(3).translate(_SUPER_DIGITS)).replace("−", "-"))
+        if abs(exp) <= MAX_LOG10:
+            decimal = "." in mant
+            return Evaluated(float(f"{mant}e{exp}"), not decimal,
+                             _half_ulp(f"{mant.lstrip('+-')}e{exp}") if decimal else None)
     tree, rw = _syntax_tree(text, max_length)
     fb = _FloatBuilder(text, rw)
     try:
@@ -324,6 +356,11 @@ def _precise_float(text: str, exact: sp.Expr) -> float:
 
 
 _PLAIN_DECIMAL = re.compile(r"\s*([+-]?(?:\d{1,30}(?:[.,]\d{1,30})?|[.,]\d{1,30})(?:[eE]([+-]?\d{1,3}))?)\s*\Z")
+
+
+_SCIENTIFIC = re.compile(r"\s*([+\-−]?\d{1,30}(?:[.,]\d{1,30})?)\s*[·*×⋅]\s*10\s*(?:\^\s*\(?\s*([+\-−]?\d{1,3})\s*\)?"
+                         r"|([⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]{1,3}))\s*\Z")
+_SUPER_DIGITS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺", "0123456789-+")
 
 
 def _half_ulp(literal: str) -> float:

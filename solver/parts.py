@@ -62,6 +62,7 @@ class Part:
     range: tuple | None = None       # (low, high) outside which a value is impossible (None: open end)
     painting: bool = False           # an order that paints a picture: a wrong one draws it wrong
     symbols: tuple = ()              # what students write before "=" for it (N, cos θ, I₄ …)
+    about: str = ""                  # a set of faces: the verdict it lists (a meaning of the topic's WORDS)
 
     def written_as(self, name: str) -> bool:
         return symbol_key(name) in {symbol_key(s) for s in self.symbols}
@@ -110,6 +111,12 @@ def _pair_shown(field: str, lang: str) -> str:
     if lang == "vi":
         return "; ".join(c.replace(".", ",") for c in parts)
     return ", ".join(parts)
+
+
+# A topic may also declare ``WORDS``: {meaning: phrases}, the words (vi and en) that say a
+# verdict ("visible": "nhìn thấy", "thấy được" …), that a quantity does not exist
+# ("undefined": "không phủ tới" …) or name the background; the grader's reader reads them
+# as tokens of that meaning. A new topic adds words there, never code in the reader.
 
 
 def symbol_key(name: str) -> str:

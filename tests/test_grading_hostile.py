@@ -49,7 +49,7 @@ HOSTILE = {
     "import-os-system": "__import__('os').system('touch /tmp/pwned')",
     "attribute-chain": "().__class__.__bases__",
     "subclasses": "().__class__.__bases__[0].__subclasses__()",
-    "lambda": "lambda: 1",
+    "lambda": "lambda: (1).__class__",       # prose before ':' is read past (issue 17): what follows must not run
     "dunder-builtins": "__builtins__",
     "dunder-class": "__class__",
     "dunder-import": "__import__",

@@ -326,7 +326,7 @@ FAILURES = [
     (LAMBERT, "I", "2 3", 3),                  # a second number with no operator
     (LAMBERT, "I", "2;1", 2),                  # ';' in a number
     (LAMBERT, "I", "x + 1", 1),                # unknown name
-    (LAMBERT, "I", "lambda: 1", 7),            # ':'
+    (LAMBERT, "I", "lambda: 1$", 10),          # prose is read past (issue 17); the '$' is no number
     (LAMBERT, "I", "2\u200b.1", 2),            # zero-width space
     (LAMBERT, "I", "\u202e2.1", 1),            # right-to-left override
     (LAMBERT, "I", "1\x002", 2),               # NUL

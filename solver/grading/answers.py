@@ -26,6 +26,7 @@ class Number:
     value: float
     exact_form: bool
     half_ulp: float | None
+    unit: str = ""          # a unit written after it: "deg" (độ, °), "rad" (rad, or π in an angle), "unit"
 
 
 @dataclass(frozen=True)
@@ -271,6 +272,37 @@ def names(text: str) -> Names:
         if bad is not None:
             _fail(text, text.find(x) + bad, f"unexpected character {x[bad]!r} in a name")
     return Names(t, items)
+
+
+_PLANE_TERM = re.compile(r"[+\-−]?[^+\-−]+")
+
+
+def plane_equation(text: str, left: tuple[str, int], right: tuple[str, int]) -> Vector:
+    """``2x + y − z + 3 = 0``, ``z = 4 − 2x/3``: the coefficients (A; B; C; D) of
+    Ax + By + Cz + D = 0, each read by :mod:`solver.expr` (the variable stands for 1 in its
+    term: 2x/3 is 2/3). ``left``, ``right``: the two sides with their offsets in ``text``."""
+    coef = {"x": 0.0, "y": 0.0, "z": 0.0, "": 0.0}
+    exact = True
+    for (side, at), sign in ((left, 1.0), (right, -1.0)):
+        if not side.strip():
+            _fail(text, at, "empty side of the equation")
+        for m in _PLANE_TERM.finditer(side):
+            term = m.group()
+            if not term.strip():
+                continue
+            found = [v for v in "xyz" if v in term]
+            if len(found) > 1 or (found and term.count(found[0]) > 1):
+                _fail(text, at + m.start(), "a term of the plane has one of x, y, z at most")
+            var = found[0] if found else ""
+            body = term.replace(var, "(1)") if var else term
+            stripped = body.strip()
+            if stripped in ("+(1)", "(1)", "-(1)", "−(1)"):
+                body = body.replace("(1)", "1")
+            n = _number_at(text, body, at + m.start())
+            coef[var] += sign * n.value
+            exact = exact and n.exact_form
+    comps = tuple(Number(k or "1", coef[k], exact, None) for k in ("x", "y", "z", ""))
+    return Vector(text, comps)
 
 
 @lru_cache(maxsize=4096)

@@ -8,7 +8,7 @@ answered; misconceptions re-run it with one wrong rule (see misconceptions.py).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Mapping
 
 import sympy as sp
@@ -25,7 +25,7 @@ from ..topics import topic_module
 from . import answers as A
 from . import compare as C
 from . import kinds as K
-from . import working
+from . import reader as R
 from .kinds import kind_of
 from .misconceptions import mistakes_for
 from .words import feedback, reason
@@ -41,6 +41,7 @@ class GradeResult:
     expected: str
     rule: str = ""        # the named wrong rule (misconceptions.Mistake.name) the answer matched, if any
     ecf: bool = False     # credit given because the answer follows from the student's earlier wrong value
+    review: str | None = None   # what the reader was unsure of (prose read past, a claim it could not map), for the teacher
 
 
 @dataclass(frozen=True)
@@ -52,6 +53,7 @@ class GradingConfig:
     exact_parts: frozenset = frozenset()
     order_credit: str = "picture"      # or "subsequence": partial credit for a wrong painting order
     rule_credit: Mapping[str, float] = field(default_factory=dict)   # credit for a named rule (the slides' Σ/k …)
+    reason_credit: float = 0.5         # a right conclusion beside a wrong claim of its working or justification
 
     @classmethod
     def of(cls, problem: Problem) -> "GradingConfig":
@@ -66,7 +68,8 @@ class GradingConfig:
         credit = "subsequence" if g.get("order_credit") == "subsequence" else "picture"
         rules = g.get("rule_credit") if isinstance(g.get("rule_credit"), dict) else {}
         rules = {str(k): min(1.0, max(0.0, _credit(v))) for k, v in rules.items()}
-        return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact, credit, rules)
+        reason = min(1.0, max(0.0, _credit(g.get("reason_credit", 0.5))))
+        return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact, credit, rules, reason_credit=reason)
 
     def max_score(self, part: str) -> float:
         return float(self.points.get(part, 1)) if self.points else 1.0
@@ -183,7 +186,8 @@ class Grader:
         order = [p for p in exact.parts if p in answers] + [p for p in answers if p not in exact.answers]
         for part in order:
             graded[part] = self._grade_one(problem, part, answers[part], exact, cfg, subs)
-        return {part: self._on_paper(problem, part, graded, cfg, exact) for part in graded}
+        return {part: _reviewed(self._on_paper(problem, part, graded, cfg, exact), graded[part][0].review)
+                for part in graded}
 
     def _grade_one(self, problem, part, text, exact: Solution, cfg: GradingConfig, subs: dict) -> GradeResult:
         """Grade one answer; the same answer in the same ECF context is graded once (a class
@@ -228,36 +232,57 @@ class Grader:
             return GradeResult(part, 0.0, 0.0, "invalid", feedback("not_graded", lang), expected_text), None, None, None, None
         typed = text if isinstance(text, str) else str(text)
         try:
-            work = working.read(A.clean(typed), chain=kind.chain) if kind.kind is not Kind.TABLE else None
-            ans = kind.parse(work.answer if work else typed, value, problem)
+            cleaned = A.clean(typed)
+            if R.is_blank(cleaned):    # "-", "?", "bỏ trống", "không biết": no answer, not an unreadable one
+                return GradeResult(part, 0.0, max_score, "missing", feedback("missing", lang), expected_text), \
+                    None, None, None, None
+            ans, work = kind.take(cleaned, value, problem, declared)
+        except R.Blank:                # "không biết làm câu này": no answer
+            return GradeResult(part, 0.0, max_score, "missing", feedback("missing", lang), expected_text), \
+                None, None, None, None
         except AnswerParseError as err:
-            if work is not None:   # place the error in the answer as typed
-                err = AnswerParseError(typed, err.offset + work.offset + _lead_spaces(typed), err.reason)
+            if err.text != typed:   # place the error in the answer as typed
+                err = AnswerParseError(typed, err.offset + _lead_spaces(typed), err.reason)
             msg = feedback("invalid", lang, reason=reason(err.reason, lang), pos=err.offset + 1, pointer=_pointer(err))
             return GradeResult(part, 0.0, max_score, "invalid", msg, expected_text), None, None, None, None
         score, code, params = self._compare(kind, ans, value, problem, cfg, exact, part)
         if work is not None and work.members:
             score, code, params = self._check_working(kind, work, ans, value, (score, code, params), cfg, exact, part)
+        wrong_claims, unsure, claimed = self._claims(problem, part, work, exact, cfg)
+        if wrong_claims and score >= 1.0:   # right verdict, wrong reason
+            claim, target = wrong_claims[0]
+            score, code, params = cfg.reason_credit, "wrong_reason", self._claim_params(problem, claim, target, exact)
         reading = self._reading(problem, part, kind, ans, cfg, value, score)
         if reading is not None:   # another reading of the lecture, right unless the problem fixes it
             score, code, params = reading
         impossible = self._impossible(problem, part, declared, ans, value) if score < 1.0 else ""
-        if score < 1.0 and relevant and not impossible:    # a cos θ above 1 earns nothing carried forward
-            ecf = self._ecf(problem, part, kind, ans, cfg, relevant)
+        carried = dict(relevant)
+        if claimed and score < 1.0 and code != "wrong_reason":   # a wrong intermediate written in the working is the student's own value
+            deps = self.depends_on(problem, part)
+            carried.update({k: v for k, v in claimed.items() if k in deps})
+            if not any(v[0] != "exact" for v in carried.values()):
+                carried = dict(relevant)
+        if score < 1.0 and carried and not impossible and code != "wrong_reason":    # a cos θ above 1 earns nothing carried forward
+            ecf = self._ecf(problem, part, kind, ans, cfg, carried)
             if ecf is not None:
-                names = ", ".join(self.part_name(problem, k) for k in ecf if relevant[k][0] != "exact")
+                names = ", ".join(self.part_name(problem, k) for k in ecf if carried[k][0] != "exact")
                 score, code, params = max(score, cfg.ecf_credit), "ecf", {"part": names}
         rules = ()
-        if score < 1.0 and code not in ("ecf", "working_slip"):
+        if score < 1.0 and code not in ("ecf", "working_slip", "wrong_reason"):
             rules = self._misconceptions(problem, part, kind, ans, cfg, exact)
         params = {"expected": expected_text, **params}
         if isinstance(value, Undefined):
             params.setdefault("reason", reason_text(value, lang))
         note = impossible if score < 1.0 else ""
         misnamed = self._misnamed(problem, part, declared, work)
-        note = "; ".join(n for n in (note, misnamed) if n)
+        wrong_note = ""
+        if wrong_claims and code != "wrong_reason":
+            claim, target = wrong_claims[0]
+            wrong_note = feedback("claim_wrong", lang, **self._claim_params(problem, claim, target, exact))
+        note = "; ".join(n for n in (note, misnamed, wrong_note) if n)
         base = (score, code, params, note)
         result = self._result(part, max_score, base, expected_text)
+        result = _reviewed(result, self._review(work, unsure))
         if rules:
             result = self._with_rule(part, max_score, base, kind, rules[0], cfg, expected_text, possible=True)
         diagnosis = (base, rules, expected_text) if rules or code in ("wrong_value", "component_wrong") else None
@@ -405,6 +430,87 @@ class Grader:
             return 0.0, "last_step_wrong" if right else "working_disagrees", {"member": member, "answer": work.answer}
         return score, code, params
 
+    # claims of the working ---------------------------------------------------------
+    def _claims(self, problem, part, work, exact, cfg):
+        """The claims of the working and justification, each mapped to the solution's step by
+        its symbol and checked: (the wrong ones with their step, those that could not be
+        mapped, the values claimed as {step: value for a re-run} for error carried forward)."""
+        wrong, unsure, claimed = [], [], {}
+        for claim in getattr(work, "claims", ()) or ():
+            target = self._claim_part(problem, part, claim, exact)
+            if target is None:
+                unsure.append(claim)
+                continue
+            if target == part:
+                continue
+            verdict = self._claim_right(problem, claim, target, exact, cfg)
+            if verdict is None:
+                unsure.append(claim)
+            elif verdict[0] is False:
+                wrong.append((claim, target))
+            if verdict is not None and verdict[1] is not None:
+                claimed[target] = verdict[1] if verdict[0] is False else ("exact", target)
+        return wrong, unsure, claimed
+
+    def _claim_part(self, problem, part, claim, exact):
+        """The step a claim names: the solution's parts its symbol's declarations match, narrowed
+        by the index or names written with it, else by the asked part's own names (V·N for the
+        verdict of face ACD is V·N of ACD); several left: the one whose value it states."""
+        found = [p for p in exact.answers if any(d.match(p) is not None for d in claim.parts)]
+        if len(found) > 1:
+            fields = lambda p: {R.name_key(f) for d in claim.parts for f in (d.match(p) or ())}
+            written = {R.name_key(x) for x in ((claim.index,) if claim.index else ()) + claim.names}
+            if written:
+                found = [p for p in found if written <= fields(p)] or found
+            if len(found) > 1:
+                _, asked = kind_of(problem, part)
+                mine = {R.name_key(f) for f in (asked.match(part) or ())} if asked else set()
+                narrowed = [p for p in found if mine and fields(p) <= mine | fields(p) and fields(p) & mine]
+                found = narrowed or found
+        if len(found) > 1 and claim.value:
+            found = [p for p in found if (self._claim_right(problem, claim, p, exact, None) or (False,))[0] is True][:1]
+        return found[0] if len(found) == 1 else None
+
+    def _claim_right(self, problem, claim, target, exact, cfg):
+        """(right?, its value for a re-run or None), or None when it cannot be read."""
+        kind, _ = kind_of(problem, target)
+        value = exact.answers[target]
+        if isinstance(value, Undefined) or kind.kind not in (Kind.NUMBER, Kind.ANGLE, Kind.VECTOR, Kind.NORMAL):
+            return None
+        cfg = cfg or self._default_cfg.get((problem.id, id(problem))) or GradingConfig.of(problem)
+        right, sub = True, None
+        if claim.value:
+            try:
+                ans = kind.parse(claim.value, value, problem)
+            except (AnswerParseError, TypeError, ValueError):
+                return None
+            if isinstance(ans, A.UndefinedAnswer):
+                return None
+            right = self._compare(kind, ans, value, problem, cfg, exact, target)[0] > 0
+            sub = kind.substitutable(ans)
+        if claim.relation and right and not isinstance(value, tuple):
+            try:
+                bound = A.number(claim.relation[1]).value
+            except AnswerParseError:
+                return None
+            f = self._float(exact, target, value)
+            right = {"<": f < bound, ">": f > bound, "≤": f <= bound, "≥": f >= bound, "≠": f != bound}[claim.relation[0]]
+        return right, sub
+
+    def _claim_params(self, problem, claim, target, exact) -> dict:
+        value = exact.answers[target]
+        return {"claim": claim.text, "name": self.part_name(problem, target),
+                "value": self.expected_text(problem, target, value)}
+
+    def _review(self, work, unsure) -> str | None:
+        """What the reader was unsure of, said for the teacher, or None."""
+        said = []
+        for code, detail in getattr(work, "review", ()) or ():
+            said.append(feedback(f"review_{code}", self.lang, words=detail))
+        for claim in unsure[:2]:
+            said.append(feedback("review_unmapped", self.lang, claim=claim.text))
+        return "; ".join(said) or None
+
     def _float(self, sol, part, value):
         """The solver's value in floats, converted once per solution and part."""
         key = (id(sol), part)
@@ -551,6 +657,10 @@ def _distance(ans, value) -> float:
     if isinstance(ans, A.Vector) and isinstance(value, tuple):
         return sum(abs(c.value - v) for c, v in zip(ans.components, value))
     return 0.0
+
+
+def _reviewed(result: GradeResult, review: str | None) -> GradeResult:
+    return result if result.review == review else replace(result, review=review)
 
 
 def _lead_spaces(text: str) -> int:

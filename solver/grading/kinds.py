@@ -23,6 +23,7 @@ from ..topics import topic_module
 from ..report import format as fmt
 from . import answers as A
 from . import compare as C
+from . import reader as R
 from .words import feedback as _words
 
 
@@ -45,10 +46,43 @@ class AnswerKind(ABC):
     kind: Kind
     chain = False                    # its answers may come as working: "I = 9·0,25·0,93 = 2,1"
     shares = False                   # partly right earns a share (sets, orders, tables), even by a wrong rule
+    names_kind = False               # its answer is names: "→", "rồi", "," separate them, a key in brackets is a remark
+    expects = "expected a number"    # said when the text holds no candidate of this kind
 
     @abstractmethod
     def parse(self, text: str, value, problem):
-        """The answer read from the student's text (AnswerParseError: invalid)."""
+        """A bare candidate read as this kind (AnswerParseError: invalid)."""
+
+    def take(self, text: str, value, problem, declared=None):
+        """(the answer, what the reader took) from a student's whole text, as the reader
+        splits it (see reader.py); AnswerParseError when it holds no candidate of this kind
+        (the reason says what the part expects) or two that disagree."""
+        reading = R.read(text, R.lexicon(problem), self.names_kind)
+        try:
+            return self._take(reading, value, problem, declared)
+        except R.NoCandidate as err:
+            if any(t.kind == R.BLANK_K for c in reading.clauses for t in c.toks):
+                raise R.Blank() from None       # "không biết làm câu này" and nothing else: no answer
+            raise AnswerParseError(text, err.offset, err.reason or self.expects) from None
+
+    def _take(self, reading, value, problem, declared):
+        taken = R.take_value(reading, declared)
+        return self._parse_taken(reading.text, taken, value, problem), taken
+
+    def _parse_taken(self, text, taken, value, problem):
+        """The candidate parsed, its errors placed in the whole text; another candidate of the
+        same clause that reads differently makes the answer ambiguous."""
+        if taken.answer == "không xác định" and not taken.members:
+            return A.UndefinedAnswer(taken.answer)
+        ans = _at(text, taken.offset, lambda: self.parse(taken.answer, value, problem))
+        for other, at in taken.others:
+            try:
+                alt = self.parse(other, value, problem)
+            except AnswerParseError:
+                continue
+            if not _same_reading(alt, ans):
+                raise AnswerParseError(text, at + len(other), f"two different answers: {other} and {taken.answer}")
+        return ans
 
     @abstractmethod
     def compare(self, ans, value, ctx: Context) -> tuple[float, str, dict]:
@@ -81,6 +115,16 @@ class NumberKind(AnswerKind):
     def parse(self, text, value, problem):
         return A.number(text, angle=self.angle)
 
+    def _take(self, reading, value, problem, declared):
+        taken = R.take_value(reading, declared)
+        ans = self._parse_taken(reading.text, taken, value, problem)
+        unit = taken.unit or ("deg" if self.angle and taken.answer.rstrip().endswith("°") else "")
+        if self.angle and not unit and ("π" in taken.answer or "pi" in taken.answer):
+            unit = "rad"                  # π/6 for an angle in degrees: a radian value, as written
+        if unit and isinstance(ans, A.Number):
+            ans = A.Number(ans.text, ans.value, ans.exact_form, ans.half_ulp, unit)
+        return ans, taken
+
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)
         if found:
@@ -102,9 +146,14 @@ class VectorKind(AnswerKind):
     kind, chain = Kind.VECTOR, True
     direction: bool | str = False     # True: any positive multiple; "any_multiple": any nonzero one
     default_dims = 3
+    expects = "expected a vector, e.g. (a; b; c)"
 
     def parse(self, text, value, problem):
         return A.vector(text, len(value) if isinstance(value, tuple) else self.default_dims)
+
+    def _take(self, reading, value, problem, declared):
+        taken = R.take_value(reading, declared, seps=True)
+        return self._parse_taken(reading.text, taken, value, problem), taken
 
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)
@@ -123,6 +172,22 @@ class NormalKind(VectorKind):
 class PlaneKind(VectorKind):
     """Ax + By + Cz + D = 0 is the same plane for any nonzero multiple of (A, B, C, D)."""
     kind, direction, default_dims, chain = Kind.PLANE, "any_multiple", 4, False
+    expects = "expected a plane: Ax + By + Cz + D = 0 or (A; B; C; D)"
+
+    def _take(self, reading, value, problem, declared):
+        """The lecture's equation (any clause with x, y or z and one "=") or its coefficients."""
+        for clause in reversed(reading.clauses):
+            if clause.role == "remark" or not any(R.as_variable(t).kind == R.VAR and t.text in ("x", "y", "z") for t in clause.toks):
+                continue
+            members = R.chain(tuple(R.as_variable(t) for t in clause.toks))
+            if len(members) < 2:
+                continue
+            left, right = (R.math_runs(m) for m in members[-2:])
+            if len(left) == 1 and len(right) == 1:
+                ans = A.plane_equation(reading.text, R.span(reading.text, left[0]),
+                                       R.span(reading.text, right[0]))
+                return ans, R.Taken(ans.text, left[0][0].start, review=R._prose_review(reading))
+        return super()._take(reading, value, problem, declared)
 
     def substitutable(self, ans):
         return None
@@ -130,13 +195,28 @@ class PlaneKind(VectorKind):
 
 class FacesKind(AnswerKind):
     kind = Kind.FACES
-    shares = True
+    shares = names_kind = True
+    expects = "expected face names, e.g. ABE, AED"
 
     def parse(self, text, value, problem):
         ans = A.names(text)
         canon, faces = face_canon(problem), set(problem.given.get("faces") or ())
         known(text, ans.items, lambda x: canon(x) in faces, "unknown face")
         return ans
+
+    def _take(self, reading, value, problem, declared):
+        """The faces said to have the part's verdict (``Part.about``), "the rest" the others,
+        a word for "none" the empty set."""
+        module = topic_module(problem.topic)
+        faces = tuple(problem.given.get("faces") or ())
+        toks, _ = R.take_set(reading, getattr(declared, "about", ""), getattr(module, "ALSO_MEANS", {}), faces)
+        canon = face_canon(problem)
+        for t in toks:
+            if canon(t.meaning or t.text) not in set(faces):
+                raise AnswerParseError(reading.text, t.start, f"unknown face {t.text[:40]!r}")
+        items = tuple(dict.fromkeys(t.meaning or t.text for t in toks))
+        return A.Names(reading.text, items), R.Taken(", ".join(items), 0, claims=reading.claims,
+                                                     review=R._prose_review(reading))
 
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)
@@ -145,13 +225,38 @@ class FacesKind(AnswerKind):
 
 class OrderKind(AnswerKind):
     kind = Kind.ORDER
-    shares = True
+    shares = names_kind = True
+    expects = "expected an order of names, e.g. S1, S2, S3"
 
     def parse(self, text, value, problem):
         ans = A.names(text)
         names = {name_key(n): n for n in labels(problem, value if isinstance(value, list) else ())}
         known(text, ans.items, lambda x: name_key(x) in names, "unknown name in the order")
         return A.Names(ans.text, tuple(names[name_key(x)] for x in ans.items))
+
+    def _take(self, reading, value, problem, declared):
+        """The names in the order written ("B → A → C", "nền trước, sau đó S1 rồi S2"); the
+        background is left out when the order does not hold it (it is drawn first anyway)."""
+        expected = value if isinstance(value, list) else ()
+        names = {name_key(n): n for n in labels(problem, expected)}
+        has_background = any(name_key(str(e)) == name_key(str(problem.given.get("background", "background")))
+                             for e in expected)
+        items = []
+        for t in R.take_sequence(reading):
+            if t.kind == R.VERDICT:           # the background, by a word
+                if has_background:
+                    items.append(str(problem.given.get("background", "background")))
+                continue
+            key = name_key(t.meaning or t.text)
+            if key not in names:
+                raise AnswerParseError(reading.text, t.start, f"unknown name in the order {t.text[:40]!r}")
+            if names[key] == str(problem.given.get("background", "background")) and not has_background:
+                continue
+            items.append(names[key])
+        if not items:
+            raise AnswerParseError(reading.text, 0, self.expects)
+        return A.Names(reading.text, tuple(items)), R.Taken(", ".join(items), 0, claims=reading.claims,
+                                                            review=R._prose_review(reading))
 
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)
@@ -171,11 +276,17 @@ class TableKind(AnswerKind):
         for row in ans.rows:
             for cell in row:
                 if cell.lower() not in names and cell.lower() not in INF_WORDS and cell.lower() not in _BACKGROUND_WORDS:
+                    if any(c.isalpha() and c not in "eπ" for c in cell):     # a word, not a number
+                        raise AnswerParseError(text, max(0, text.find(cell)),
+                                               "expected a table: rows of numbers or surface names")
                     try:
                         A.number(cell)
                     except AnswerParseError as err:
                         raise AnswerParseError(text, max(0, text.find(cell)) + err.offset, err.reason) from None
         return ans
+
+    def take(self, text, value, problem, declared=None):
+        return self.parse(text, value, problem), None
 
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)
@@ -188,32 +299,22 @@ class TableKind(AnswerKind):
         return text
 
 
-_VISIBLE_WORDS = {"visible", "nhìn thấy", "thấy", "nhin thay", "thay", "seen", "front", "thấy được", "nhìn thấy được",
-                  "mặt trước", "front face", "is visible", "được nhìn thấy", "hiện", "hiển thị"}
-STATUS_WORDS = {
-    "visible": _VISIBLE_WORDS,
-    "hidden": {"hidden", "khuất", "bị khuất", "khuat", "bi khuat", "invisible", "không thấy", "back", "bị che",
-               "bị che khuất", "che khuất", "không nhìn thấy", "không thấy được", "mặt sau", "back face", "back-face",
-               "is hidden", "culled", "bị loại", "ẩn", "bị ẩn"},
-    # by the slides' V·N ≥ 0 a face seen edge-on is visible: "visible" is right for it
-    "edge_on": {"edge_on", "edge-on", "edge on", "theo cạnh", "nhìn theo cạnh", "nhìn thấy theo cạnh",
-                "song song với hướng nhìn", "song song hướng nhìn", "song song với tia nhìn", "song song tia nhìn", "nhìn đúng theo cạnh", "parallel to the view",
-                "seen edge-on", "v·n = 0", "v.n = 0"} | _VISIBLE_WORDS,
-    "degenerate": {"degenerate", "suy biến", "suy bien"},
-}
-
-
 class StatusKind(AnswerKind):
+    """A verdict: the meaning of the verdict words the topic declares (``WORDS``)."""
     kind = Kind.STATUS
+    expects = "not a verdict: expected visible, hidden, edge-on or degenerate"
 
     def parse(self, text, value, problem):
-        word = A.word(text).rstrip(".!")
-        if not any(word in words for words in STATUS_WORDS.values()):
-            raise AnswerParseError(text, 0, "not a verdict: expected visible, hidden, edge-on or degenerate")
-        return word
+        return self.take(text, value, problem)[0]
+
+    def _take(self, reading, value, problem, declared):
+        also = getattr(topic_module(problem.topic), "ALSO_MEANS", {}) if problem is not None else {}
+        meaning, tok, review = R.take_verdict(reading, also)
+        return meaning, R.Taken(tok.text, tok.start, claims=reading.claims, review=review)
 
     def compare(self, ans, value, ctx):
-        ok = ans in STATUS_WORDS.get(value, {value})
+        also = getattr(topic_module(ctx.problem.topic), "ALSO_MEANS", {}) if ctx.problem is not None else {}
+        ok = ans == value or ans in also.get(value, ())
         return (1.0, "correct", {}) if ok else (0.0, "label_wrong", {})
 
 
@@ -222,6 +323,21 @@ _BACKGROUND_WORDS = {"background", "nền", "phông nền", "màu nền", "nền
 
 class LabelKind(AnswerKind):
     kind = Kind.LABEL
+    names_kind = True
+    expects = "expected a surface name"
+
+    def _take(self, reading, value, problem, declared):
+        """One surface; a word for the background, "none" or "not covered" is the background."""
+        names = {name_key(n): n.lower() for n in labels(problem, (value,) if isinstance(value, str) else ())}
+        tok, review = R.take_one_name(reading)
+        if tok.kind == R.VERDICT:
+            if "background" not in names and name_key(str(problem.given.get("background", ""))) not in names:
+                raise AnswerParseError(reading.text, tok.start, self.expects)
+            return "background", R.Taken(tok.text, tok.start, claims=reading.claims, review=review)
+        key = name_key(tok.meaning or tok.text)
+        if key not in names:
+            raise AnswerParseError(reading.text, tok.start, f"unknown surface {tok.text[:40]!r}")
+        return names[key], R.Taken(tok.text, tok.start, claims=reading.claims, review=review)
 
     def parse(self, text, value, problem):
         names = {name_key(n): n.lower() for n in labels(problem, (value,) if isinstance(value, str) else ())}
@@ -253,6 +369,9 @@ class RecordKind(AnswerKind):
 
     def parse(self, text, value, problem):
         return None
+
+    def take(self, text, value, problem, declared=None):
+        return None, None
 
     def compare(self, ans, value, ctx):
         return 0.0, "not_graded", {}
@@ -289,6 +408,24 @@ def labels(problem, extra) -> set[str]:
         if isinstance(gv.get(key), dict):
             names |= set(gv[key])
     return names
+
+
+def _at(text: str, offset: int, parse):
+    """``parse()``, its error placed at ``offset`` in the whole text."""
+    try:
+        return parse()
+    except AnswerParseError as err:
+        raise AnswerParseError(text, offset + err.offset, err.reason) from None
+
+
+def _same_reading(a, b) -> bool:
+    """Two candidates of one clause that say the same (2,1 and 2,10)."""
+    if isinstance(a, A.Number) and isinstance(b, A.Number):
+        return abs(a.value - b.value) <= 1e-9 * max(1.0, abs(b.value))
+    if isinstance(a, A.Vector) and isinstance(b, A.Vector):
+        return len(a.components) == len(b.components) and all(
+            abs(x.value - y.value) <= 1e-9 * max(1.0, abs(y.value)) for x, y in zip(a.components, b.components))
+    return a == b
 
 
 def known(text: str, items, ok, reason_text: str) -> None:

@@ -23,12 +23,34 @@ ANSWER_PARTS = (
     Part("faces.*.V", Kind.VECTOR, "V của mặt {0}", "V of face {0}", symbols=("V",)),
     Part("faces.*.VdotN", Kind.NUMBER, "V·N của mặt {0}", "V·N of face {0}", symbols=("V·N", "V.N", "VN")),
     Part("faces.*.status", Kind.STATUS, "kết luận cho mặt {0}", "the verdict for face {0}"),
-    Part("visible", Kind.FACES, "các mặt nhìn thấy", "the visible faces"),
-    Part("hidden", Kind.FACES, "các mặt khuất", "the hidden faces"),
-    Part("edge_on", Kind.FACES, "các mặt nhìn theo cạnh", "the faces seen edge-on"),
-    Part("degenerate", Kind.FACES, "các mặt suy biến", "the degenerate faces"),
-    Part("flipped", Kind.FACES, "các mặt đã đảo thứ tự đỉnh", "the faces whose vertex order was reversed"),
+    Part("visible", Kind.FACES, "các mặt nhìn thấy", "the visible faces", about="visible"),
+    Part("hidden", Kind.FACES, "các mặt khuất", "the hidden faces", about="hidden"),
+    Part("edge_on", Kind.FACES, "các mặt nhìn theo cạnh", "the faces seen edge-on", about="edge_on"),
+    Part("degenerate", Kind.FACES, "các mặt suy biến", "the degenerate faces", about="degenerate"),
+    Part("flipped", Kind.FACES, "các mặt đã đảo thứ tự đỉnh", "the faces whose vertex order was reversed",
+         about="flipped"),
 )
+
+# The words that say a verdict (the reader takes the longest phrase: "không nhìn thấy" is
+# hidden, "nhìn thấy" visible). By the slides' V·N ≥ 0 a face seen edge-on is visible.
+WORDS = {
+    "visible": ("visible", "nhìn thấy", "thấy", "nhin thay", "thay", "seen", "front", "thấy được", "nhìn thấy được",
+                "mặt trước", "front face", "is visible", "được nhìn thấy", "hiện", "hiển thị", "không bị khuất",
+                "không khuất", "không bị che", "không bị che khuất", "giữ lại", "được giữ lại", "được vẽ", "kept",
+                "drawn", "not hidden", "nhìn được", "vẫn thấy", "vẫn nhìn thấy"),
+    "hidden": ("hidden", "khuất", "bị khuất", "khuat", "bi khuat", "invisible", "không thấy", "back", "bị che",
+               "bị che khuất", "che khuất", "không nhìn thấy", "không thấy được", "mặt sau", "back face", "back-face",
+               "is hidden", "culled", "bị loại", "ẩn", "bị ẩn", "loại bỏ", "bị loại bỏ", "loại", "không vẽ",
+               "không được vẽ", "removed", "not visible", "không nhìn thấy được", "bị cull", "cull", "mặt khuất"),
+    "edge_on": ("edge_on", "edge-on", "edge on", "theo cạnh", "nhìn theo cạnh", "nhìn thấy theo cạnh",
+                "song song với hướng nhìn", "song song hướng nhìn", "song song với tia nhìn", "song song tia nhìn",
+                "nhìn đúng theo cạnh", "parallel to the view", "seen edge-on", "v·n = 0", "v.n = 0", "song song",
+                "parallel", "tiếp tuyến với tia nhìn"),
+    "degenerate": ("degenerate", "suy biến", "suy bien", "thoái hoá"),
+    "flipped": ("đảo thứ tự", "đổi thứ tự", "bị đảo", "đã đảo", "đảo", "reversed", "flipped"),
+}
+# A verdict that a part's value accepts besides its own: the edge-on face is visible.
+ALSO_MEANS = {"edge_on": ("visible",)}
 
 FACE_PARTS = ("N", "V", "VdotN", "status")
 

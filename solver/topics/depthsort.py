@@ -51,7 +51,7 @@ from ..parts import Kind, Part
 
 # How an answer to each part is read and named (the grader reads this; see solver/parts.py).
 ANSWER_PARTS = (
-    Part("key.*", Kind.NUMBER, "khoá độ sâu của {0}", "the depth key of {0}", symbols=("z tb", "key", "khoá")),
+    Part("key.*", Kind.NUMBER, "khoá độ sâu của {0}", "the depth key of {0}", symbols=("z tb", "key", "khoá", "z̄", "z_tb", "ztb", "z trung bình", "z max", "zmax", "z")),
     Part("sorted", Kind.ORDER, "thứ tự theo khoá (xa đến gần)", "the order by key (far to near)"),
     Part("draw_order", Kind.ORDER, "thứ tự vẽ", "the painting order", painting=True),
     Part("tests", Kind.RECORD, "các phép kiểm tra", "the tests"),

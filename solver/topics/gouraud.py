@@ -23,8 +23,8 @@ from ..parts import Kind, Part
 
 # How an answer to each part is read and named (the grader reads this; see solver/parts.py).
 ANSWER_PARTS = (
-    Part("vertex_normal.*", Kind.VECTOR, "pháp tuyến đỉnh {0}", "the vertex normal at {0}"),
-    Part("vertex_I.*", Kind.NUMBER, "I tại đỉnh {0}", "I at vertex {0}", range=(0, None)),
+    Part("vertex_normal.*", Kind.VECTOR, "pháp tuyến đỉnh {0}", "the vertex normal at {0}", symbols=("N",)),
+    Part("vertex_I.*", Kind.NUMBER, "I tại đỉnh {0}", "I at vertex {0}", range=(0, None), symbols=("I",)),
     Part("left.x", Kind.NUMBER, "x₄ (đầu trái đoạn quét)", "x₄ (left end of the span)", symbols=("x4", "x₄")),
     Part("left.I", Kind.NUMBER, "I₄ (đầu trái đoạn quét)", "I₄ (left end of the span)", range=(0, None), symbols=("I4", "I₄")),
     Part("right.x", Kind.NUMBER, "x₅ (đầu phải đoạn quét)", "x₅ (right end of the span)", symbols=("x5", "x₅")),

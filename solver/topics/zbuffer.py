@@ -54,6 +54,15 @@ ANSWER_PARTS = (
     Part("frame", Kind.TABLE, "bộ đệm khung", "the frame buffer"),
 )
 
+# Words for a pixel no surface covers (its z does not exist; the pixel shows the background)
+# and for the background itself.
+WORDS = {
+    "undefined": ("không phủ", "không phủ tới", "không phủ pixel", "không phủ điểm ảnh", "không che", "không che phủ",
+                  "không chứa", "ở ngoài", "nằm ngoài", "ngoài đa giác", "ngoài tam giác", "ngoài mặt", "không thuộc",
+                  "not covered", "outside", "does not cover", "không cắt", "không chiếu tới", "không tới"),
+    "background": ("background", "nền", "phông nền", "màu nền", "nền ảnh"),
+}
+
 SMALL = 16                  # rasters up to SMALL x SMALL get per-scan-line steps and full grids
 MAX_PIXELS = 1_000_000      # refuse larger rasters (the exact run would take minutes)
 _SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")

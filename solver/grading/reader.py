@@ -1,0 +1,891 @@
+"""One reader for every answer kind: tokens, clauses and their roles, then candidates.
+
+A student writes ``Vậy I ≈ 2,10 (với cos θ₁ ≈ 0,93)``, ``mặt ACD bị khuất vì V·N = −9 < 0``,
+``thấy ABC và ACD, còn lại khuất``, ``vẽ nền trước, sau đó S1 rồi S2``. A teacher reads
+past the prose to the conclusion, and checks the claims of the working on the way. So:
+
+1. **Tokens**, once: numbers and the operators between them, brackets, relations
+   (= ≈ < > ≤ ≥, and the words là, bằng, xấp xỉ), separators, connectives (⇒ nên suy ra
+   vậy; vì do bởi vì; rồi sau đó trước →), the problem's own names, the lecture's symbols
+   (each topic declares them with its parts: ``Part.symbols``), the words of the topic
+   (``WORDS``: verdicts, "not covered", the background), units, blanks, and prose.
+   Longer phrases win (``không nhìn thấy`` is one token, not "không" + "nhìn thấy").
+2. **Clauses**: a bracket holding words, a relation or a symbol is a *remark* (a
+   *justification* after vì); the rest is cut at connectives and sentence stops: what
+   follows vì/do is a *justification*, what comes before nên/⇒ is *working*, the other
+   clauses are *main*. The answer kind takes its candidate from the last main clause
+   that has one, or from the clause that names the asked quantity.
+3. **Claims**: every ``symbol = value`` (``V·N = −6 < 0``, ``cos θ ≥ 0``) of any clause is
+   kept with its offset, to be checked against the solution's step it names.
+
+Nothing here evaluates text: numbers are read later by :mod:`solver.expr`. The lexicon of
+a problem (its names, its topic's symbols and words, this module's language words) is
+built once per problem. A new topic adds symbols and words to its declarations, never code here.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass, field
+
+from ..parts import symbol_key
+
+# --- the language's own words (vi and en) ----------------------------------------------
+THEN = ("⇒", "=>", "⟹", "nên", "suy ra", "do đó", "vì vậy", "vì thế", "vậy", "vậy nên", "cho nên", "kết luận",
+        "hence", "thus", "therefore", "so")
+BECAUSE = ("vì", "bởi vì", "bởi", "do", "tại vì", "vì rằng", "because", "since")
+SEQ = ("→", "->", "⟶", "rồi", "sau đó", "tiếp theo", "tiếp đến", "cuối cùng", "trước", "trước tiên", "đầu tiên",
+       "sau cùng", "then", "first", "next", "finally", "đến", "tới", "lần lượt")
+AND = ("và", "and", "với", "cùng", "cùng với", "&")
+RELATION_WORDS = {"là": "=", "bằng": "=", "xấp xỉ": "≈", "xấp xỉ bằng": "≈", "khoảng": "≈", "gần bằng": "≈",
+                  "equals": "=", "is": "=", "is about": "≈", "about": "≈", "approximately": "≈"}
+REST = ("còn lại", "các mặt còn lại", "mặt còn lại", "những mặt còn lại", "the rest", "the others", "others",
+        "the other faces", "all others")
+EMPTY = ("không có", "không mặt nào", "không có mặt nào", "không", "none", "no face", "no faces", "∅", "rỗng",
+         "tập rỗng", "empty", "{}", "nothing", "chẳng có", "không có gì", "không có đa giác nào", "no surface")
+UNDEFINED = ("không xác định", "khong xac dinh", "undefined", "không tồn tại", "kxđ", "nan", "vô nghĩa",
+             "not defined", "does not exist", "không định nghĩa")
+UNITS = {"đơn vị": "unit", "đvdd": "unit", "đv": "unit", "units": "unit", "unit": "unit", "đơn vị độ dài": "unit",
+         "đơn vị cường độ": "unit", "độ": "deg", "deg": "deg", "degrees": "deg", "degree": "deg", "rad": "rad",
+         "radian": "rad", "radians": "rad"}
+# Words around an answer that say nothing a teacher checks (read past without a note).
+FILLERS = ("cường độ", "cường độ sáng", "độ sáng", "độ sâu", "độ dài", "toạ độ", "độ lớn", "ta có", "ta được", "ta thấy", "đáp số", "đáp án", "kết quả", "lấy", "answer", "result", "we get", "take",
+           "mặt", "các", "những", "gồm", "gồm có", "face", "faces", "polygon", "polygons", "đa giác", "surface",
+           "surfaces", "the", "are", "thứ tự", "vẽ", "order", "plane", "mặt phẳng", "planes", "phẳng", "điểm",
+           "tại", "của", "thì", "này", "đó", "ấy", "được", "có", "pixel", "điểm ảnh", "giá trị", "value", "theo",
+           "chỉ", "only", "thứ tự vẽ", "thứ tự là", "at", "of", "for", "là các mặt", "mặt là", "a", "an")
+BLANKS = ("bỏ trống", "không biết", "không làm", "chưa làm", "không trả lời", "bỏ qua", "pass", "skip", "n/a",
+          "không rõ", "chưa biết", "em không biết", "em chưa làm", "i don't know", "don't know", "no answer")
+_BLANK_MARKS = re.compile(r"[\s\-—–?.…_/x*]*")
+FUNCTIONS = {"sqrt", "cbrt", "abs", "sin", "cos", "tan", "sind", "cosd", "tand", "asin", "acos", "atan",
+             "arcsin", "arccos", "arctan", "asind", "acosd", "atand", "pi", "e", "i", "j", "k"}
+
+# kinds of token
+NUM, OP, OPEN, CLOSE, REL, SEP, STOP = "num", "op", "open", "close", "rel", "sep", "stop"
+THEN_K, BECAUSE_K, SEQ_K, AND_K = "then", "because", "seq", "and"
+SYM, NAME, VERDICT, UNIT, EMPTY_K, UNDEF, REST_K, FILLER, FUNC, VAR, WORD, OTHER = (
+    "sym", "name", "verdict", "unit", "empty", "undef", "rest", "filler", "func", "var", "word", "other")
+BLANK_K = "blank"
+MATH = {NUM, OP, OPEN, CLOSE, FUNC, VAR, OTHER}
+
+
+@dataclass(frozen=True)
+class Tok:
+    kind: str
+    text: str
+    start: int
+    end: int
+    meaning: object = None        # sym: (declarations, index); name/verdict/unit/rel: what it stands for
+
+
+@dataclass(frozen=True)
+class Clause:
+    role: str                     # "main" | "working" | "justification" | "remark"
+    toks: tuple[Tok, ...]
+
+    @property
+    def start(self) -> int:
+        return self.toks[0].start if self.toks else 0
+
+
+@dataclass(frozen=True)
+class Claim:
+    """``V·N = −6 < 0``: the symbol as written and what it stands for, the value claimed
+    (text and offset, "" for a relation alone) and a relation to a bound (``("<", "0")``)."""
+    symbol: str
+    parts: tuple                  # the topic's declarations the symbol names
+    index: str                    # a written index (cos θ₁ → "1"), or ""
+    names: tuple                  # the problem's names written with it (V·N của ACD → ("ACD",))
+    value: str
+    offset: int
+    relation: tuple | None
+    role: str
+    text: str                     # the claim as written
+    clause: int = 0               # which clause of the reading holds it
+
+
+@dataclass(frozen=True)
+class Reading:
+    text: str
+    clauses: tuple[Clause, ...]
+    claims: tuple[Claim, ...]
+    blank: bool = False
+    prose: tuple[str, ...] = ()   # words read past that the lexicon does not know
+
+
+# --- the lexicon of a problem ------------------------------------------------------------
+
+@dataclass
+class Lexicon:
+    pattern: re.Pattern
+    words: dict                   # lower-cased phrase -> (kind, meaning)
+    symbols: dict                 # symbol_key -> declarations
+    indexed: dict                 # symbol_key of a base symbol of a part with stars -> declarations
+    names: dict                   # name key -> the problem's name
+    first: frozenset = frozenset()   # the characters a phrase or symbol may start with
+    faces: tuple = ()
+    extra: dict = field(default_factory=dict)
+
+
+def _phrase_regex(phrase: str, case: bool, index: bool = False) -> str:
+    """A phrase as a pattern: blanks as any blanks (at least one between two words), · . *
+    as one product dot, a digit as itself or its subscript, an optional underscore, word
+    edges kept; ``index``: a symbol that may carry an index (cos θ₁, d1, I_A)."""
+    out = []
+    for k, ch in enumerate(phrase):
+        if ch.isspace():
+            between_words = k and phrase[k - 1].isalnum() and k + 1 < len(phrase) and phrase[k + 1].isalnum()
+            out.append(r"\s+" if between_words and not case else r"\s*")
+        elif ch in "·.*⋅":
+            out.append(r"\s*[·.*⋅]\s*")
+        elif ch == "_":
+            out.append("_?")
+        elif ch in "0123456789":
+            out.append(f"[{ch}{'₀₁₂₃₄₅₆₇₈₉'[int(ch)]}]")
+        elif ch in "₀₁₂₃₄₅₆₇₈₉":
+            out.append(f"[{'0123456789'['₀₁₂₃₄₅₆₇₈₉'.index(ch)]}{ch}]")
+        else:
+            out.append(re.escape(ch))
+    body = "".join(out)
+    if not case:
+        body = f"(?i:{body})"
+    if index:
+        body += r"(?:_[A-Za-z0-9]+|[0-9₀-₉]+)?"
+    lead = r"(?<!\w)" if phrase[:1].isalnum() else ""
+    tail = r"(?!\w)" if phrase[-1:].isalnum() or index else ""
+    return f"{lead}{body}{tail}"
+
+
+def _key(text: str) -> str:
+    return " ".join(text.lower().split())
+
+
+def name_key(name: str) -> str:
+    return name.lower().replace("_", "").replace(".", "").replace("-", "")
+
+
+_LEX_CACHE: dict = {}
+
+
+def lexicon(problem) -> Lexicon:
+    """The problem's lexicon (cached per problem object)."""
+    key = (getattr(problem, "id", None), id(problem))
+    hit = _LEX_CACHE.get(key)
+    if hit is not None and hit[0] is problem:
+        return hit[1]
+    if len(_LEX_CACHE) > 2000:
+        _LEX_CACHE.clear()
+    lex = _build(problem)
+    _LEX_CACHE[key] = (problem, lex)
+    return lex
+
+
+def _topic_tables(problem):
+    if problem is None:
+        return (), {}
+    from ..topics import topic_module
+    module = topic_module(problem.topic)
+    return getattr(module, "ANSWER_PARTS", ()), getattr(module, "WORDS", {})
+
+
+def problem_names(problem) -> dict:
+    """Every name an answer may use: faces, points, surfaces, polygons, the background."""
+    if problem is None:
+        return {}
+    gv = problem.given
+    names = {}
+    for key in ("faces", "surfaces", "planes", "polygons", "points", "intensities", "normals"):
+        if isinstance(gv.get(key), dict):
+            for n in gv[key]:
+                if n:
+                    names[name_key(str(n))] = str(n)
+    for n in gv.get("names") or ():
+        names[name_key(str(n))] = str(n)
+    return names
+
+
+def _build(problem) -> Lexicon:
+    parts, topic_words = _topic_tables(problem)
+    words: dict = {}
+
+    def add(phrases, kind, meaning=None):
+        for p in phrases:
+            words.setdefault(_key(p), (kind, meaning if meaning is not None else _key(p)))
+    # the topic's words first: its meaning of a phrase wins over the language's
+    for meaning, phrases in topic_words.items():
+        kind = UNDEF if meaning == "undefined" else VERDICT
+        add(phrases, kind, meaning)
+    add(BLANKS, BLANK_K)
+    add(THEN, THEN_K)
+    add(BECAUSE, BECAUSE_K)
+    add(SEQ, SEQ_K)
+    add(AND, AND_K)
+    add(REST, REST_K)
+    add(EMPTY, EMPTY_K)
+    add(UNDEFINED, UNDEF, "undefined")
+    for w, u in UNITS.items():
+        words.setdefault(_key(w), (UNIT, u))
+    for w, r in RELATION_WORDS.items():
+        words.setdefault(_key(w), (REL, r))
+    add(FILLERS, FILLER)
+    symbols, indexed = {}, {}
+    for decl in parts:
+        for s in decl.symbols:
+            if decl not in symbols.setdefault(symbol_key(s), []):
+                symbols[symbol_key(s)].append(decl)
+            if "*" in decl.pattern and decl not in indexed.setdefault(symbol_key(s), []):
+                indexed[symbol_key(s)].append(decl)
+    names = problem_names(problem)
+    for face, verts in ((problem.given.get("faces") or {}).items() if problem is not None else ()):
+        for ring in (list(verts), list(reversed(verts))):     # a face by any rotation or reversal of its vertices
+            for k in range(len(ring)):
+                names.setdefault(name_key("".join(ring[k:] + ring[:k])), face)
+    sym_alts = sorted({s for decl in parts for s in decl.symbols}, key=len, reverse=True)
+    sym_re = "|".join(_phrase_regex(s, True, index=symbol_key(s) in indexed) for s in sym_alts)
+    phrases = sorted(set(words) | {n for n in names.values()}, key=len, reverse=True)
+    word_re = "|".join(_phrase_regex(w, False) for w in phrases)
+    alternatives = ([f"(?P<sym>{sym_re})"] if sym_re else []) + ([f"(?P<word>{word_re})"] if word_re else [])
+    pattern = re.compile("|".join(alternatives) or r"(?!x)x")
+    faces = tuple((problem.given.get("faces") or {}).keys()) if problem is not None else ()
+    first = frozenset(c for p in list(phrases) + sym_alts for c in (p[:1], p[:1].lower(), p[:1].upper()))
+    return Lexicon(pattern, words, symbols, indexed, names, first, faces)
+
+
+# --- tokens ------------------------------------------------------------------------------
+
+_NUMBER = re.compile(r"\d+(?:[.,]\d+)?(?:[eE][+-]?\d+)?|[.,]\d+")
+_SUPERSCRIPT = "⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺"
+_VULGAR = "½⅓⅔¼¾⅕⅖⅗⅘⅙⅚⅐⅛⅜⅝⅞⅑⅒"
+_OPS = "+-−–*·×÷/^√∛%°²³⋅∙'|" + _SUPERSCRIPT
+_RELATIONS = ("<=", ">=", "≤", "≥", "<", ">", "==", "=", "≈", "≅", "≃", "≠", "~")
+_WORD = re.compile(r"[^\W\d_](?:[^\W_]|[\u0300-\u036f₀-₉'′])*(?:_(?:[^\W_]|[\u0300-\u036f])+)*")
+_NAME_LIKE = re.compile(r"[A-Z](?:[A-Z]*|[A-Za-z]?[0-9₀-₉']+|_[0-9A-Za-z]+)(?:[-,][A-Z])*")
+
+
+def tokenize(text: str, lex: Lexicon | None) -> tuple[Tok, ...]:
+    toks: list[Tok] = []
+    i, n = 0, len(text)
+    while i < n:
+        ch = text[i]
+        if ch.isspace():
+            if ch == "\n":
+                toks.append(Tok(STOP, ch, i, i + 1))
+            i += 1
+            continue
+        if lex is not None and ch in lex.first and (i == 0 or not (text[i - 1].isalpha() or text[i - 1] == "_")):
+            m = lex.pattern.match(text, i)
+            if m and m.end() > i:
+                tok = _lexicon_token(m, lex, text)
+                if tok is not None and tok.kind == NAME and re.match(r"\.\d", text[tok.end:tok.end + 2]):
+                    tok = None          # P.1: a piece of P, read whole below
+                if tok is not None:
+                    toks.append(tok)
+                    i = m.end()
+                    continue
+        tok = _plain_token(text, i, lex)
+        toks.append(tok)
+        i = tok.end
+    return tuple(toks)
+
+
+def _lexicon_token(m: re.Match, lex: Lexicon, text: str) -> Tok | None:
+    s, a, b = m.group(), m.start(), m.end()
+    if m.lastgroup == "sym":
+        base, index = _split_index(s, lex)
+        decls = lex.symbols.get(symbol_key(base)) if not index else lex.indexed.get(symbol_key(base))
+        if not decls:
+            return None
+        rest = text[b:].lstrip()
+        if base.strip().lower() in FUNCTIONS and rest.startswith("("):
+            return None          # cos(…) is the function
+        return Tok(SYM, s, a, b, (tuple(decls), index))
+    key = _key(s)
+    found = lex.words.get(key)
+    if found is not None:
+        kind, meaning = found
+        return Tok(kind, s, a, b, meaning)
+    nk = name_key(s)
+    if nk in lex.names:
+        return Tok(NAME, s, a, b, lex.names[nk])
+    return None
+
+
+def _split_index(s: str, lex: Lexicon) -> tuple[str, str]:
+    """``cos θ₁`` → ("cos θ", "1"); a symbol declared as written keeps no index (I₄)."""
+    if symbol_key(s) in lex.symbols:
+        return s, ""
+    m = re.search(r"_?([0-9₀-₉]+|[A-Z][0-9₀-₉]*)$", s)
+    if not m:
+        return s, ""
+    idx = m.group(1).translate(str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789"))
+    return s[:m.start()], idx
+
+
+def _plain_token(text: str, i: int, lex) -> Tok:
+    ch = text[i]
+    m = _NUMBER.match(text, i)
+    if m and ch != ",":
+        return Tok(NUM, m.group(), i, m.end())
+    if ch in _VULGAR:
+        return Tok(NUM, ch, i, i + 1)
+    for r in _RELATIONS:
+        if text.startswith(r, i):
+            if r in ("<", ">") and text.startswith(("<-", "->"), i):
+                break
+            return Tok(REL, r, i, i + len(r), {"<=": "≤", ">=": "≥", "==": "=", "~": "≈"}.get(r, r))
+    for arrow, kind in (("=>", THEN_K), ("⇒", THEN_K), ("⟹", THEN_K), ("->", SEQ_K), ("→", SEQ_K), ("⟶", SEQ_K)):
+        if text.startswith(arrow, i):
+            return Tok(kind, arrow, i, i + len(arrow))
+    if ch in "([{":
+        return Tok(OPEN, ch, i, i + 1)
+    if ch in ")]}":
+        return Tok(CLOSE, ch, i, i + 1)
+    if ch in ",;":
+        return Tok(SEP, ch, i, i + 1)
+    if ch == "." and (i + 1 >= len(text) or text[i + 1].isspace()):
+        return Tok(STOP, ch, i, i + 1)
+    if ch in ":!?":
+        return Tok(STOP, ch, i, i + 1)
+    if ch == "π":
+        return Tok(FUNC, ch, i, i + 1)
+    if ch in _OPS:
+        j = i + 1
+        if ch in _SUPERSCRIPT:
+            while j < len(text) and text[j] in _SUPERSCRIPT:
+                j += 1
+        return Tok(OP, text[i:j], i, j)
+    m = _WORD.match(text, i)
+    if m:
+        piece = re.compile(r"(?:\.\d+)+(?!\w)").match(text, m.end()) if _NAME_LIKE.fullmatch(m.group()) else None
+        if piece:                      # a piece of a polygon: P.1
+            w = text[i:piece.end()]
+            return Tok(NAME, w, i, piece.end(), (lex.names.get(name_key(w)) if lex is not None else None))
+        w = m.group()
+        if w.lower() in FUNCTIONS and (len(w) > 1 or w in "eijk"):
+            return Tok(FUNC, w, i, m.end())
+        if lex is not None and name_key(w) in lex.names:
+            return Tok(NAME, w, i, m.end(), lex.names[name_key(w)])
+        nm = _NAME_LIKE.fullmatch(w)
+        if nm:
+            return Tok(NAME, w, i, m.end(), None)           # a name the problem does not have
+        if len(w) == 1 and w.isascii():
+            return Tok(VAR, w, i, m.end())
+        return Tok(WORD, w, i, m.end())
+    return Tok(OTHER, ch, i, i + 1)
+
+
+# --- clauses -----------------------------------------------------------------------------
+
+_REMARKABLE = {WORD, REL, THEN_K, BECAUSE_K, VERDICT, UNIT, SYM, EMPTY_K, UNDEF, REST_K, STOP, FILLER, SEQ_K, AND_K}
+
+
+MAX_DEPTH = 40      # brackets nested deeper are left to the expression parser, which refuses them
+
+
+def _groups(toks) -> list:
+    """Top-level items: a token, or a bracket group (a list of its tokens, brackets included)."""
+    out, stack = [], []
+    for t in toks:
+        if t.kind == OPEN and len(stack) >= MAX_DEPTH:
+            return list(toks)
+        if t.kind == OPEN:
+            stack.append([t])
+        elif t.kind == CLOSE and stack:
+            g = stack.pop()
+            g.append(t)
+            (stack[-1] if stack else out).append(g) if stack else out.append(g)
+            if stack:
+                stack[-1].pop()          # appended twice above when nested: keep one
+                stack[-1].append(g)
+        elif stack:
+            stack[-1].append(t)
+        else:
+            out.append(t)
+    for g in stack:                      # unclosed: its tokens stay in line (expr says "unclosed")
+        first, *rest = _flat(g)
+        out.extend([Tok(OTHER, first.text, first.start, first.end, "unclosed"), *rest])
+    return out
+
+
+def _flat(item) -> list:
+    if isinstance(item, Tok):
+        return [item]
+    out = []
+    for x in item:
+        out.extend(_flat(x))
+    return out
+
+
+def _is_remark(group, names_kind: bool) -> bool:
+    """A bracket holding words, a relation, a symbol or a verdict: read as a remark.
+    For names, a bracket of numbers after a name (``A (7,5)``) is its key: a remark too."""
+    inner = _flat(group)[1:-1]
+    if any(t.kind in _REMARKABLE for t in inner):
+        return True
+    if names_kind and not any(t.kind == NAME for t in inner):
+        return True
+    return False
+
+
+def clauses(toks, names_kind: bool = False) -> tuple[Clause, ...]:
+    """The clauses of a token stream, each with its role."""
+    out: list[Clause] = []
+    current: list[Tok] = []
+    role = "main"
+
+    def close(next_role: str, promote: bool = False):
+        nonlocal current, role
+        if current:
+            out.append(Clause(role, tuple(current)))
+        if promote:      # a clause before nên/⇒ is working, unless it is a justification
+            for k in range(len(out) - 1, -1, -1):
+                if out[k].role == "main":
+                    out[k] = Clause("working", out[k].toks)
+                    break
+                if out[k].role != "remark":
+                    break
+        current, role = [], next_role
+
+    items = _groups(toks)
+    for k, item in enumerate(items):
+        if isinstance(item, list):
+            if _is_remark(item, names_kind):
+                inner = _flat(item)[1:-1]
+                first = inner[0].kind if inner else None
+                sub_role = "justification" if first == BECAUSE_K else "remark"
+                out.extend(Clause("remark" if c.role == "main" and sub_role == "remark" else
+                                  ("justification" if sub_role == "justification" else c.role), c.toks)
+                           for c in clauses(inner, names_kind))
+            else:
+                current.extend(_flat(item))
+            continue
+        t = item
+        if t.kind == BECAUSE_K:
+            close("justification")
+        elif t.kind == THEN_K or (t.kind == SEQ_K and not names_kind):
+            close("main", promote=True) if role == "main" else close("main")
+            if role == "main" and out and out[-1].role == "justification":
+                pass
+        elif t.kind == STOP or (t.kind == SEP and _claim_follows(items, k)):
+            close("main")
+        else:
+            current.append(t)
+    close("main")
+    return tuple(out)
+
+
+def _claim_follows(items, k: int) -> bool:
+    """``I₄ = 6; I₅ = 5,5``: a separator before ``symbol =`` ends a clause."""
+    nxt = items[k + 1:k + 3]
+    return len(nxt) == 2 and all(isinstance(x, Tok) for x in nxt) and nxt[0].kind == SYM and nxt[1].kind == REL
+
+
+# --- claims ------------------------------------------------------------------------------
+
+_EQ = {"=", "≈", "≅", "≃"}
+_INEQ = {"<", ">", "≤", "≥", "≠"}
+
+
+def chain(toks) -> list[list[Tok]]:
+    """A clause's members, cut at = and ≈ (an inequality stays in its member)."""
+    out, cur = [], []
+    for t in toks:
+        if t.kind == REL and t.meaning in _EQ:
+            out.append(cur)
+            cur = []
+        else:
+            cur.append(t)
+    out.append(cur)
+    return out
+
+
+def _head_symbol(member) -> Tok | None:
+    """The symbol a member names: the member is a symbol with at most names and fillers."""
+    syms = [t for t in member if t.kind == SYM]
+    if len(syms) != 1:
+        return None
+    if any(t.kind in MATH - {OPEN, CLOSE} and t.kind != VAR for t in member if t is not syms[0]):
+        return None
+    return syms[0]
+
+
+def split_inequality(member) -> tuple[list[Tok], tuple | None]:
+    """``−6 < 0`` → (tokens of −6, ("<", "0"))."""
+    for k, t in enumerate(member):
+        if t.kind == REL and t.meaning in _INEQ:
+            bound = member[k + 1:]
+            nums = [b for b in bound if b.kind in MATH]
+            if nums:
+                return member[:k], (t.meaning, "".join(b.text for b in nums))
+            return member[:k], None
+    return member, None
+
+
+def span(text: str, toks) -> tuple[str, int]:
+    if not toks:
+        return "", 0
+    return text[toks[0].start:toks[-1].end], toks[0].start
+
+
+def claims_of(text: str, clause: Clause, at: int = 0) -> list[Claim]:
+    members = chain(clause.toks)
+    out = []
+    for k, member in enumerate(members):
+        head = _head_symbol(member) if k < len(members) - 1 or any(
+            t.kind == REL and t.meaning in _INEQ for t in member) else None
+        if head is None:
+            head_ineq = _head_symbol(split_inequality(member)[0]) if any(
+                t.kind == REL and t.meaning in _INEQ for t in member) else None
+            if head_ineq is None:
+                continue
+            head = head_ineq
+            _, rel = split_inequality(member)
+            value_toks: list[Tok] = []
+        else:
+            if k == len(members) - 1:
+                left, rel = split_inequality(member)
+                value_toks = [t for t in left if t is not head and t.kind in MATH]
+            else:
+                last, rel = split_inequality(members[-1])
+                value_toks = _math_run(last)
+        decls, index = head.meaning
+        names = tuple(t.meaning or t.text for t in member if t.kind == NAME)
+        value, v_at = span(text, value_toks)
+        whole_end = clause.toks[-1].end
+        out.append(Claim(head.text, decls, index, names, value, v_at, rel, clause.role,
+                         text[head.start:whole_end].strip(), at))
+        break        # one claim per clause: its first symbol (the others are the working of it)
+    return out
+
+
+def _math_run(toks) -> list[Tok]:
+    """The last run of math tokens (the value at the end of a member)."""
+    runs = math_runs(toks)
+    return runs[-1] if runs else []
+
+
+def _glued(t: Tok, toks, k: int) -> bool:
+    """A name or an unknown word written against a number (``6O°``, ``2.1ÿ``), or a word
+    written as a call (``factorial(…)``), is part of the arithmetic: a typo, not prose."""
+    if t.kind not in (NAME, WORD) or (t.kind == NAME and not t.text.isascii()):
+        return False
+    before = toks[k - 1] if k else None
+    after = toks[k + 1] if k + 1 < len(toks) else None
+    touches = {NUM, OP} if t.kind == NAME else {NUM}
+    return (before is not None and before.end == t.start and before.kind in touches) or \
+        (after is not None and after.start == t.end and (after.kind in touches and after.text not in "'"
+                                                         or after.kind == OPEN))
+
+
+def math_runs(toks, seps: bool = False) -> list[list[Tok]]:
+    """Maximal runs of tokens that read as arithmetic (numbers, operators, brackets, functions,
+    single letters); a separator joins a run when ``seps`` (a vector without brackets)."""
+    runs, cur, depth = [], [], 0
+    for k, t in enumerate(toks):
+        joins = t.kind in MATH or (t.kind == SEP and (seps or depth > 0)) or _glued(t, toks, k)
+        if joins:
+            cur.append(t)
+            depth += (t.kind == OPEN) - (t.kind == CLOSE)
+        else:
+            if cur:
+                runs.append(cur)
+            cur, depth = [], 0
+    if cur:
+        runs.append(cur)
+    # a lone trailing sign or separator is no value
+    return [r for r in (_trim(r) for r in runs) if r]
+
+
+def _trim(run):
+    while run and run[-1].kind == SEP:
+        run = run[:-1]
+    while run and run[0].kind == SEP:
+        run = run[1:]
+    if len(run) == 1 and run[0].kind == OP and run[0].text not in "√∛":
+        return []
+    return run
+
+
+# --- the whole reading -------------------------------------------------------------------
+
+def is_blank(text: str) -> bool:
+    t = _key(text).strip(" .!")
+    return bool(_BLANK_MARKS.fullmatch(t)) or t in {_key(b) for b in BLANKS}
+
+
+def read(text: str, lex: Lexicon | None, names_kind: bool = False) -> Reading:
+    """The reading of a cleaned answer (NFC, no control characters)."""
+    return _read(text, lex, names_kind)
+
+
+def _read(text: str, lex, names_kind: bool) -> Reading:
+    if is_blank(text):
+        return Reading(text, (), (), blank=True)
+    toks = tokenize(unicodedata.normalize("NFC", text), lex)
+    cls = clauses(toks, names_kind)
+    found = []
+    for k, c in enumerate(cls):
+        found.extend(claims_of(text, c, k))
+    prose = []
+    for c in cls:       # each clause's prose as written, from its first unknown word to its last
+        words = [t for t in c.toks if t.kind == WORD]
+        if words:
+            prose.append(text[words[0].start:words[-1].end])
+    return Reading(text, cls, tuple(found), prose=tuple(prose))
+
+
+# --- candidates: what each answer kind takes ----------------------------------------------
+
+class Blank(Exception):
+    """The answer says the student did not answer ("không biết làm câu này")."""
+
+
+def as_variable(t: Tok) -> Tok:
+    """x, y, z of a plane's equation, even where the topic declares z as a symbol."""
+    return Tok(VAR, t.text, t.start, t.end) if t.text in ("x", "y", "z") and t.kind in (SYM, NAME) else t
+
+
+class NoCandidate(Exception):
+    """No candidate of the asked kind (``reason``), or two that disagree."""
+
+    def __init__(self, offset: int, reason: str):
+        super().__init__(reason)
+        self.offset, self.reason = offset, reason
+
+
+@dataclass(frozen=True)
+class Taken:
+    """The candidate a kind took: its text and offset, the other members of its chain (to
+    agree with it), the symbols written before it, the claims to check, the unit written and
+    what the reader was unsure of."""
+    answer: str
+    offset: int
+    members: tuple = ()
+    names: tuple = ()
+    claims: tuple = ()
+    unit: str = ""
+    review: tuple = ()
+    others: tuple = ()            # further candidates of the same clause: (text, offset)
+
+
+def _names_asked(head: Tok | None, declared) -> bool:
+    return head is not None and declared is not None and declared in head.meaning[0]
+
+
+def _clause_value(text: str, clause: Clause, seps: bool):
+    """(head symbol, candidate runs, other members, unit) of a clause read as a value."""
+    members = chain(clause.toks)
+    head = _head_symbol(members[0]) if len(members) > 1 else None
+    last, _ = split_inequality(members[-1])
+    runs = math_runs(last, seps)
+    others = []
+    for m in members[:-1]:
+        if m is members[0] and head is not None:
+            continue
+        mr = math_runs(split_inequality(m)[0], seps)
+        if len(mr) == 1:
+            others.append(span(text, mr[0]))
+    end = runs[-1][-1].end if runs else 0
+    unit = next((t.meaning for t in last if t.kind == UNIT and t.start >= end), "")
+    return head, runs, tuple(others), unit
+
+
+def take_value(reading: Reading, declared, seps: bool = False) -> Taken:
+    """A number or a vector: from the clause that names the asked quantity, else from the
+    last main clause that has a value (then working, then the justification or remark)."""
+    text = reading.text
+    read = [(c, *_clause_value(text, c, seps), k) for k, c in enumerate(reading.clauses)]
+    with_value = [r for r in read if r[2]]
+    chosen = None
+    for r in reversed(with_value):
+        if _names_asked(r[1], declared) and r[0].role in ("main", "working"):
+            chosen = r
+            break
+    for role in ("main", "working"):
+        if chosen is None:
+            chosen = next((r for r in reversed(with_value) if r[0].role == role), None)
+    if chosen is None:
+        chosen = next((r for r in reversed(with_value) if _names_asked(r[1], declared)), None)
+    if chosen is None:
+        undef = next((t for c in reading.clauses for t in c.toks if t.kind in (UNDEF, EMPTY_K)), None)
+        if undef is not None:
+            return Taken("không xác định", undef.start, review=_prose_review(reading))
+        raise NoCandidate(_first_unread(reading), "")
+    clause, head, runs, members, unit, index = chosen
+    answer, at = span(text, runs[-1])
+    others = tuple(span(text, r) for r in runs[:-1])
+    names = (head.text,) if head is not None else ()
+    claims = tuple(c for c in reading.claims if c.clause != index and not (declared is not None and declared in c.parts))
+    return Taken(answer, at, members, names, claims, unit, _prose_review(reading), others)
+
+
+def _first_unread(reading: Reading) -> int:
+    starts = [c.toks[0].start for c in reading.clauses if c.toks]
+    return min(starts, default=0)
+
+
+def _prose_review(reading: Reading) -> tuple:
+    if not reading.prose:
+        return ()
+    words = " … ".join(reading.prose[:3])
+    return (("prose", words[:80] + ("…" if len(words) > 80 else "")),)
+
+
+def _segments(toks) -> list[dict]:
+    """Name lists cut at separators: each with its names, verdicts, "the rest" and "none"."""
+    segs, cur = [], {"names": [], "verdicts": [], "rest": False, "empty": False, "toks": []}
+    for t in toks:
+        if t.kind in (SEP, AND_K, STOP, SEQ_K, REL):
+            segs.append(cur)
+            cur = {"names": [], "verdicts": [], "rest": False, "empty": False, "toks": []}
+            continue
+        cur["toks"].append(t)
+        if t.kind == NAME:
+            cur["names"].append(t)
+        elif t.kind == VERDICT:
+            cur["verdicts"].append(t.meaning)
+        elif t.kind == REST_K:
+            cur["rest"] = True
+        elif t.kind in (EMPTY_K, UNDEF):
+            cur["empty"] = True
+    segs.append(cur)
+    return [s for s in segs if s["toks"]]
+
+
+def _inherit(segs: list[dict], postfix: bool) -> None:
+    """A segment without a verdict word takes its neighbour's: the one after it when verdicts
+    are written after the names ("ABE, AED thấy"), else the one before ("thấy ABE, AED")."""
+    order = list(reversed(segs)) if postfix else segs
+    last = None
+    for s in order:
+        if s["verdicts"]:
+            last = s["verdicts"]
+        elif last is not None:
+            s["verdicts"] = last
+    for s in reversed(order):
+        if s["verdicts"]:
+            last = s["verdicts"]
+        elif last is not None:
+            s["verdicts"] = last
+
+
+def _postfix(segs: list[dict]) -> bool:
+    both = [s for s in segs if s["names"] and any(t.kind == VERDICT for t in s["toks"])]
+    return bool(both) and all(s["toks"].index(s["names"][-1]) < max(
+        k for k, t in enumerate(s["toks"]) if t.kind == VERDICT) for s in both)
+
+
+def _grouped_segments(reading: Reading) -> list[dict]:
+    """The segments of the main clauses, a verdict spread within its group (a clause, or a
+    part of it between ";"), then from group to group."""
+    groups = []
+    for c in reading.clauses:
+        if c.role not in ("main", "working"):
+            continue
+        cur = []
+        for t in c.toks:
+            if t.kind == SEP and t.text == ";":
+                groups.append(_segments(cur))
+                cur = []
+            else:
+                cur.append(t)
+        groups.append(_segments(cur))
+    groups = [g for g in groups if g]
+    for g in groups:
+        _inherit(g, _postfix(g))
+    flat = [s for g in groups for s in g]
+    _inherit(flat, _postfix(flat))
+    return flat
+
+
+def _stray(toks) -> None:
+    """A character that is neither a letter, a digit nor a mark of the list, inside a list of names."""
+    for t in toks:
+        if t.kind == OTHER:
+            raise NoCandidate(t.start, "unclosed bracket" if t.meaning == "unclosed"
+                              else f"unexpected character {t.text!r} in a name")
+
+
+def take_set(reading: Reading, about: str, also: dict, everything: tuple) -> tuple[list[Tok], bool]:
+    """A set of names for the verdict ``about`` (``also``: the verdicts that count as another:
+    an edge-on face is visible): (the names, whether the student said "none")."""
+    toks = [t for c in reading.clauses if c.role in ("main", "working") for t in c.toks]
+    _stray(toks)
+    segs = _grouped_segments(reading)
+    said = any(s["verdicts"] for s in segs)
+    ok = {about} | {m for m, also_is in also.items() if about in also_is}
+
+    def counts(s):
+        return not said or not about or bool(set(s["verdicts"]) & ok)
+    picked = [s for s in segs if counts(s)]
+    names = [t for s in picked if not s["rest"] for t in s["names"]]
+    if any(s["rest"] for s in picked):
+        named = {name_key(t.meaning or t.text) for s in segs for t in s["names"]}
+        names += [Tok(NAME, f, 0, 0, f) for f in everything if name_key(f) not in named]
+    empty = not names and any(s["empty"] for s in picked)
+    if not names and not empty:
+        if said and any(s["names"] for s in segs):
+            raise NoCandidate(0, "the faces named are not said to be " + about.replace("_", "-"))
+        raise NoCandidate(_first_unread(reading), "")
+    return names, empty
+
+
+def take_sequence(reading: Reading) -> list[Tok]:
+    """An order: the names, in the order written, of the main clause that lists the most."""
+    best: list[Tok] = []
+    for c in reading.clauses:
+        if c.role not in ("main", "working"):
+            continue
+        _stray(c.toks)
+        names = [t for t in c.toks if t.kind == NAME or (t.kind == VERDICT and t.meaning == "background")]
+        if len(names) >= len(best):
+            best = names
+    if not best:
+        raise NoCandidate(_first_unread(reading), "")
+    return best
+
+
+def take_one_name(reading: Reading) -> tuple[Tok, tuple]:
+    """One name (the surface seen at a pixel): the first of the main clauses; two names
+    listed as alternatives disagree; a word for "none", "not covered" or the background
+    stands for the background."""
+    for role in (("main", "working"), ("remark", "justification")):
+        toks = [t for c in reading.clauses if c.role in role for t in c.toks]
+        _stray(toks)
+        named = [t for t in toks if t.kind == NAME or (t.kind == VERDICT and t.meaning == "background")]
+        if named:
+            first = named[0]
+            key = name_key(first.meaning or first.text)
+            rivals = [t for t in named[1:] if name_key(t.meaning or t.text) != key]
+            if rivals:
+                between = toks[toks.index(first) + 1:toks.index(rivals[0])]
+                if all(t.kind in (SEP, AND_K, FILLER) or t.text.lower() in ("hoặc", "or", "hay") for t in between):
+                    raise NoCandidate(rivals[0].start, f"two different answers: {first.text} and {rivals[0].text}")
+                return first, (("two_readings", f"{first.text} / {rivals[0].text}"),)
+            return first, _prose_review(reading)
+        blank = next((t for t in toks if t.kind in (EMPTY_K, UNDEF)), None)
+        if blank is not None:
+            return Tok(VERDICT, blank.text, blank.start, blank.end, "background"), _prose_review(reading)
+    raise NoCandidate(_first_unread(reading), "")
+
+
+def take_verdict(reading: Reading, also: dict) -> tuple[str, Tok, tuple]:
+    """A verdict word: those of the main clauses (else of the working, the remarks and the
+    justification); two that say different things disagree (edge-on and visible agree)."""
+    for roles in (("main",), ("working", "remark"), ("justification",)):
+        found = [t for c in reading.clauses if c.role in roles for t in c.toks if t.kind == VERDICT
+                 and t.meaning != "background"]
+        if not found:
+            continue
+        meanings = {t.meaning for t in found}
+        for m, also_is in also.items():
+            if m in meanings:
+                meanings -= set(also_is)
+        if len(meanings) > 1:
+            a, b = found[0], next(t for t in found if t.meaning != found[0].meaning)
+            raise NoCandidate(b.start, f"two different verdicts: {a.text} and {b.text}")
+        meaning = meanings.pop()
+        tok = next(t for t in found if t.meaning == meaning)
+        return meaning, tok, _prose_review(reading)
+    raise NoCandidate(_first_unread(reading), "")
