@@ -54,7 +54,7 @@ FILLERS = ("cường độ", "cường độ sáng", "độ sáng", "độ sâu"
            "mặt", "các", "những", "gồm", "gồm có", "face", "faces", "polygon", "polygons", "đa giác", "surface",
            "surfaces", "the", "are", "thứ tự", "vẽ", "order", "plane", "mặt phẳng", "planes", "phẳng", "điểm",
            "tại", "của", "thì", "này", "đó", "ấy", "được", "có", "pixel", "điểm ảnh", "giá trị", "value", "theo",
-           "chỉ", "only", "thứ tự vẽ", "thứ tự là", "at", "of", "for", "là các mặt", "mặt là", "a", "an")
+           "chỉ", "only", "thứ tự vẽ", "thứ tự là", "at", "of", "for", "là các mặt", "mặt là")
 BLANKS = ("bỏ trống", "không biết", "không làm", "chưa làm", "không trả lời", "bỏ qua", "pass", "skip", "n/a",
           "không rõ", "chưa biết", "em không biết", "em chưa làm", "i don't know", "don't know", "no answer")
 _BLANK_MARKS = re.compile(r"[\s\-—–?.…_/x*]*")
@@ -205,7 +205,30 @@ def problem_names(problem) -> dict:
     return names
 
 
+_TOPIC_CACHE: dict = {}
+
+
 def _build(problem) -> Lexicon:
+    """The topic's part of the lexicon (compiled once per topic) with the problem's names."""
+    topic = getattr(problem, "topic", None)
+    shared = _TOPIC_CACHE.get(topic)
+    if shared is None:
+        shared = _TOPIC_CACHE[topic] = _topic_lexicon(problem)
+    pattern, words, symbols, indexed, first = shared
+    names = problem_names(problem)
+    for face, verts in ((problem.given.get("faces") or {}).items() if problem is not None else ()):
+        for ring in (list(verts), list(reversed(verts))):     # a face by any rotation or reversal of its vertices
+            for k in range(len(ring)):
+                names.setdefault(name_key("".join(ring[k:] + ring[:k])), face)
+    odd = sorted((n for n in names.values() if not re.fullmatch(r"\w+", n)), key=len, reverse=True)
+    if odd:        # a name a word does not spell (a face "x=1.5"): matched as a phrase
+        pattern = re.compile("|".join([f"(?P<name>{'|'.join(_phrase_regex(n, False) for n in odd)})", pattern.pattern]))
+        first = first | {n[:1] for n in odd}
+    faces = tuple((problem.given.get("faces") or {}).keys()) if problem is not None else ()
+    return Lexicon(pattern, words, symbols, indexed, names, first, faces)
+
+
+def _topic_lexicon(problem):
     parts, topic_words = _topic_tables(problem)
     words: dict = {}
 
@@ -236,20 +259,14 @@ def _build(problem) -> Lexicon:
                 symbols[symbol_key(s)].append(decl)
             if "*" in decl.pattern and decl not in indexed.setdefault(symbol_key(s), []):
                 indexed[symbol_key(s)].append(decl)
-    names = problem_names(problem)
-    for face, verts in ((problem.given.get("faces") or {}).items() if problem is not None else ()):
-        for ring in (list(verts), list(reversed(verts))):     # a face by any rotation or reversal of its vertices
-            for k in range(len(ring)):
-                names.setdefault(name_key("".join(ring[k:] + ring[:k])), face)
     sym_alts = sorted({s for decl in parts for s in decl.symbols}, key=len, reverse=True)
     sym_re = "|".join(_phrase_regex(s, True, index=symbol_key(s) in indexed) for s in sym_alts)
-    phrases = sorted(set(words) | {n for n in names.values()}, key=len, reverse=True)
+    phrases = sorted(words, key=len, reverse=True)
     word_re = "|".join(_phrase_regex(w, False) for w in phrases)
     alternatives = ([f"(?P<sym>{sym_re})"] if sym_re else []) + ([f"(?P<word>{word_re})"] if word_re else [])
     pattern = re.compile("|".join(alternatives) or r"(?!x)x")
-    faces = tuple((problem.given.get("faces") or {}).keys()) if problem is not None else ()
     first = frozenset(c for p in list(phrases) + sym_alts for c in (p[:1], p[:1].lower(), p[:1].upper()))
-    return Lexicon(pattern, words, symbols, indexed, names, first, faces)
+    return pattern, words, symbols, indexed, first
 
 
 # --- tokens ------------------------------------------------------------------------------
@@ -300,6 +317,8 @@ def _lexicon_token(m: re.Match, lex: Lexicon, text: str) -> Tok | None:
         if base.strip().lower() in FUNCTIONS and rest.startswith("("):
             return None          # cos(…) is the function
         return Tok(SYM, s, a, b, (tuple(decls), index))
+    if m.lastgroup == "name" or (name_key(s) in lex.names and re.fullmatch(r"\w+", s)):
+        return Tok(NAME, s, a, b, lex.names.get(name_key(s)))     # the problem's own names come first
     key = _key(s)
     found = lex.words.get(key)
     if found is not None:
@@ -315,11 +334,11 @@ def _split_index(s: str, lex: Lexicon) -> tuple[str, str]:
     """``cos θ₁`` → ("cos θ", "1"); a symbol declared as written keeps no index (I₄)."""
     if symbol_key(s) in lex.symbols:
         return s, ""
-    m = re.search(r"_?([0-9₀-₉]+|[A-Z][0-9₀-₉]*)$", s)
+    m = re.match(r"(.+?)(?:_([A-Za-z0-9]+)|([0-9₀-₉]+))$", s)
     if not m:
         return s, ""
-    idx = m.group(1).translate(str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789"))
-    return s[:m.start()], idx
+    idx = (m.group(2) or m.group(3)).translate(str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789"))
+    return m.group(1), idx
 
 
 def _plain_token(text: str, i: int, lex) -> Tok:
@@ -710,7 +729,8 @@ def take_value(reading: Reading, declared, seps: bool = False) -> Taken:
     if chosen is None:
         undef = next((t for c in reading.clauses for t in c.toks if t.kind in (UNDEF, EMPTY_K)), None)
         if undef is not None:
-            return Taken("không xác định", undef.start, review=_prose_review(reading))
+            claims = tuple(c for c in reading.claims if not (declared is not None and declared in c.parts))
+            return Taken("không xác định", undef.start, claims=claims, review=_prose_review(reading))
         raise NoCandidate(_first_unread(reading), "")
     clause, head, runs, members, unit, index = chosen
     answer, at = span(text, runs[-1])
