@@ -64,7 +64,8 @@ def test_a_toy_topic_is_graded_without_touching_the_grader(toy):
     assert g.grade_part(toy, "perimeter", "8").verdict == "incorrect"
     assert g.grade_part(toy, "diagonal", "(3; 1,5)").verdict == "correct"
     assert g.grade_part(toy, "diagonal", "3i + 1,5j").verdict == "invalid"        # i/j/k is 3D only
-    assert g.grade_part(toy, "perimeter", "chín").verdict == "invalid"
+    assert g.grade_part(toy, "perimeter", "chín").verdict == "correct"        # a number in words (issue 17)
+    assert g.grade_part(toy, "perimeter", "khá dài").verdict == "invalid"        # prose, no number
 
 
 def test_every_bundled_part_is_declared_by_its_topic():

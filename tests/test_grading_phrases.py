@@ -105,14 +105,15 @@ def bare(p, sol, part: str, wrong: bool) -> str | None:
 
 
 def claim_for(p, sol, part: str, wrong: bool) -> str | None:
-    """A claim of the working for ``part``: a step with a symbol whose name the reader can tell
+    """A claim of the working for ``part``: a step it is computed from, with a symbol whose name the reader can tell
     (the same face or surface as the part, one light by its index, or a step without stars),
     with its right value (``wrong``: a wrong one)."""
     _, asked = kind_of(p, part)
     fields = asked.match(part) if asked else ()
+    steps = GRADER.depends_on(p, part)          # a reason is a step the answer is computed from
     for other, value in sol.answers.items():
         kind, decl = kind_of(p, other)
-        if other == part or decl is None or not decl.symbols or kind.kind not in (Kind.NUMBER, Kind.VECTOR):
+        if other == part or other not in steps or decl is None or not decl.symbols or kind.kind not in (Kind.NUMBER, Kind.VECTOR):
             continue
         if isinstance(value, Undefined) or decl is asked or set(decl.symbols) & set(getattr(asked, "symbols", ())):
             continue          # a symbol the asked part is written with too names the answer, not a step

@@ -180,6 +180,13 @@ def _bracket_span(original: str, t: str, base: int) -> tuple[int, int]:
     start = next((i for i, c in enumerate(t) if c in _BRACKETS), None)
     if start is None:
         _fail(original, base, "a vector is written in brackets, e.g. (1; 2; 3)")
+    first = _group_end(t, start)
+    if first is not None and not re.search(r"[;,]", t[start:first]) and first + 1 < len(t):
+        later = next((i for i in range(first + 1, len(t)) if t[i] in _BRACKETS), None)
+        if later is not None:       # (1/√3)(1; 1; 1): the first bracket is a scale
+            end = _group_end(t, later)
+            if end is not None and re.search(r"[;,]", t[later:end]):
+                return later, end
     close = _BRACKETS[t[start]]
     depth = 0
     for i in range(start, len(t)):
@@ -190,6 +197,18 @@ def _bracket_span(original: str, t: str, base: int) -> tuple[int, int]:
             if depth == 0:
                 return start, i
     return _fail(original, base + start, "unclosed bracket")
+
+
+def _group_end(t: str, start: int) -> int | None:
+    close, depth = _BRACKETS[t[start]], 0
+    for i in range(start, len(t)):
+        if t[i] == t[start]:
+            depth += 1
+        elif t[i] == close:
+            depth -= 1
+            if depth == 0:
+                return i
+    return None
 
 
 def _split_components(original: str, inner: str, dims: int, offset: int) -> list[tuple[str, int]]:
@@ -235,8 +254,11 @@ def _scale(original: str, t: str, start: int, end: int, base: int) -> Number | N
     if prefix.strip():
         p = prefix.rstrip()
         p = p[:-1] if p.endswith(("*", "·", "×")) else p
-        n = _number_at(original, p, base)
-        value, exact = n.value, n.exact_form
+        if p.strip() in ("-", "−", "+"):        # −(0; −3; −4)/5
+            value = -1.0 if p.strip() != "+" else 1.0
+        else:
+            n = _number_at(original, p, base)
+            value, exact = n.value, n.exact_form
     if suffix.strip():
         lead = len(suffix) - len(suffix.lstrip())
         s = suffix.strip()
@@ -274,35 +296,34 @@ def names(text: str) -> Names:
     return Names(t, items)
 
 
-_PLANE_TERM = re.compile(r"[+\-−]?[^+\-−]+")
+_XYZ = re.compile(r"(?<![A-Za-z])[xyz](?![A-Za-z])")
+_PROBES = ((0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1), (2, 3, 5))
 
 
 def plane_equation(text: str, left: tuple[str, int], right: tuple[str, int]) -> Vector:
-    """``2x + y − z + 3 = 0``, ``z = 4 − 2x/3``: the coefficients (A; B; C; D) of
-    Ax + By + Cz + D = 0, each read by :mod:`solver.expr` (the variable stands for 1 in its
-    term: 2x/3 is 2/3). ``left``, ``right``: the two sides with their offsets in ``text``."""
-    coef = {"x": 0.0, "y": 0.0, "z": 0.0, "": 0.0}
-    exact = True
-    for (side, at), sign in ((left, 1.0), (right, -1.0)):
-        if not side.strip():
-            _fail(text, at, "empty side of the equation")
-        for m in _PLANE_TERM.finditer(side):
-            term = m.group()
-            if not term.strip():
-                continue
-            found = [v for v in "xyz" if v in term]
-            if len(found) > 1 or (found and term.count(found[0]) > 1):
-                _fail(text, at + m.start(), "a term of the plane has one of x, y, z at most")
-            var = found[0] if found else ""
-            body = term.replace(var, "(1)") if var else term
-            stripped = body.strip()
-            if stripped in ("+(1)", "(1)", "-(1)", "−(1)"):
-                body = body.replace("(1)", "1")
-            n = _number_at(text, body, at + m.start())
-            coef[var] += sign * n.value
-            exact = exact and n.exact_form
-    comps = tuple(Number(k or "1", coef[k], exact, None) for k in ("x", "y", "z", ""))
-    return Vector(text, comps)
+    """``2x + y − z + 3 = 0``, ``z = (12 − 2x − y)/3``: the coefficients (A; B; C; D) of
+    Ax + By + Cz + D = 0. Each side is read by :mod:`solver.expr` with x, y, z set to a few
+    points (never evaluated as a formula of names): the value at the origin is D, the steps
+    along the axes are A, B, C, and two more points check that the equation is linear."""
+    values = []
+    for point in _PROBES:
+        total = 0.0
+        for (side, at), sign in ((left, 1.0), (right, -1.0)):
+            if not side.strip():
+                _fail(text, at, "empty side of the equation")
+            filled = _XYZ.sub(lambda m: f"({point['xyz'.index(m.group())]})", side)
+            try:
+                total += sign * evaluate(filled).value
+            except ExpressionError as err:
+                raise AnswerParseError(text, at + min(err.offset, len(side) - 1), err.reason) from None
+        values.append(total)
+    d = values[0]
+    a, b, c = (values[k] - d for k in (1, 2, 3))
+    for (x, y, z), v in zip(_PROBES[4:], values[4:]):
+        if abs(a * x + b * y + c * z + d - v) > 1e-9 * max(1.0, abs(v)):
+            _fail(text, left[1], "not the equation of a plane: Ax + By + Cz + D = 0")
+    exact = not re.search(r"\d[.,]\d", left[0] + right[0])
+    return Vector(text, tuple(Number(k, v, exact, None) for k, v in zip("ABCD", (a, b, c, d))))
 
 
 @lru_cache(maxsize=4096)

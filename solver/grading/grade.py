@@ -436,19 +436,23 @@ class Grader:
         its symbol and checked: (the wrong ones with their step, those that could not be
         mapped, the values claimed as {step: value for a re-run} for error carried forward)."""
         wrong, unsure, claimed = [], [], {}
-        for claim in getattr(work, "claims", ()) or ():
+        claims = getattr(work, "claims", ()) or ()
+        deps = self.depends_on(problem, part) if claims and part in exact.answers else frozenset()
+        for claim in claims:
             target = self._claim_part(problem, part, claim, exact)
             if target is None:
                 unsure.append(claim)
                 continue
-            if target == part:
-                continue
+            if target == part or target not in deps:
+                continue      # a step after the answer is no reason for it
             verdict = self._claim_right(problem, claim, target, exact, cfg)
             if verdict is None:
                 unsure.append(claim)
             elif verdict[0] is False:
                 wrong.append((claim, target))
-            if verdict is not None and verdict[1] is not None:
+            if verdict is not None and verdict[1] is not None and claim.role in ("main", "working"):
+                # an intermediate of the working is the student's own value (a reason given after
+                # "vì" is no step of theirs to carry forward)
                 claimed[target] = verdict[1] if verdict[0] is False else ("exact", target)
         return wrong, unsure, claimed
 
@@ -461,7 +465,9 @@ class Grader:
             fields = lambda p: {R.name_key(f) for d in claim.parts for f in (d.match(p) or ())}
             written = {R.name_key(x) for x in ((claim.index,) if claim.index else ()) + claim.names}
             if written:
-                found = [p for p in found if written <= fields(p)] or found
+                # z₂ for P2: an index names the field it ends (when none is written out whole)
+                found = [p for p in found if written <= fields(p)] or \
+                    [p for p in found if all(any(f.endswith(w) for f in fields(p)) for w in written)] or found
             if len(found) > 1:
                 _, asked = kind_of(problem, part)
                 mine = {R.name_key(f) for f in (asked.match(part) or ())} if asked else set()

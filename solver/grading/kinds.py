@@ -141,6 +141,13 @@ class NumberKind(AnswerKind):
 class AngleKind(NumberKind):
     kind, angle = Kind.ANGLE, True
 
+    def parse(self, text, value, problem):
+        # arccos(4/9) written for an angle in degrees is that angle: read it in degrees
+        return A.number(_ARC.sub(lambda m: f"a{m.group(1)}d(", text), angle=True)
+
+
+_ARC = re.compile(r"\ba(?:rc)?(cos|sin|tan)\s*\(")
+
 
 class VectorKind(AnswerKind):
     kind, chain = Kind.VECTOR, True
@@ -152,8 +159,24 @@ class VectorKind(AnswerKind):
         return A.vector(text, len(value) if isinstance(value, tuple) else self.default_dims)
 
     def _take(self, reading, value, problem, declared):
+        dims = len(value) if isinstance(value, tuple) else self.default_dims
+        if any(t.kind == R.ZERO_K for c in reading.clauses if c.role == "main" for t in c.toks):
+            zero = A.Number("0", 0.0, True, None)          # "véc tơ không", "the zero vector"
+            return A.Vector(reading.text, (zero,) * dims), R.Taken("0", 0, review=R._prose_review(reading))
         taken = R.take_value(reading, declared, seps=True)
-        return self._parse_taken(reading.text, taken, value, problem), taken
+        if taken.answer.strip() == "0":
+            zero = A.Number("0", 0.0, True, None)
+            return A.Vector(reading.text, (zero,) * dims), taken
+        try:
+            return self._parse_taken(reading.text, taken, value, problem), taken
+        except AnswerParseError as err:
+            # a plane vector written with its z = 0: (1 − √3; 1; 0)
+            if err.reason != f"expected {dims} components, found {dims + 1}":
+                raise
+            longer = A.vector(taken.answer, dims + 1)
+            if longer.components[-1].value != 0:
+                raise
+            return A.Vector(longer.text, longer.components[:-1]), taken
 
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)
@@ -175,7 +198,13 @@ class PlaneKind(VectorKind):
     expects = "expected a plane: Ax + By + Cz + D = 0 or (A; B; C; D)"
 
     def _take(self, reading, value, problem, declared):
-        """The lecture's equation (any clause with x, y or z and one "=") or its coefficients."""
+        """The lecture's equation (any clause with x, y or z and one "=") or its coefficients
+        (``(A; B; C; D)``, or ``A = 2, B = 1, C = 3, D = −12``)."""
+        named = dict((m.group(1), m) for m in _COEFFICIENT.finditer(reading.text))
+        if set(named) == set("ABCD"):
+            comps = tuple(_at(reading.text, named[k].start(2), lambda k=k: A.number(named[k].group(2).strip()))
+                          for k in "ABCD")
+            return A.Vector(reading.text, comps), R.Taken(reading.text, 0, review=R._prose_review(reading))
         for clause in reversed(reading.clauses):
             if clause.role == "remark" or not any(R.as_variable(t).kind == R.VAR and t.text in ("x", "y", "z") for t in clause.toks):
                 continue
@@ -191,6 +220,9 @@ class PlaneKind(VectorKind):
 
     def substitutable(self, ans):
         return None
+
+
+_COEFFICIENT = re.compile(r"(?<![A-Za-z])([ABCD])\s*=\s*([^,;=]+?)(?=\s*(?:[,;]|$|\s[ABCD]\s*=))")
 
 
 class FacesKind(AnswerKind):

@@ -34,18 +34,29 @@ from ..parts import symbol_key
 # --- the language's own words (vi and en) ----------------------------------------------
 THEN = ("⇒", "=>", "⟹", "nên", "suy ra", "do đó", "vì vậy", "vì thế", "vậy", "vậy nên", "cho nên", "kết luận",
         "hence", "thus", "therefore", "so")
-BECAUSE = ("vì", "bởi vì", "bởi", "do", "tại vì", "vì rằng", "because", "since")
+BECAUSE = ("vì", "bởi vì", "bởi", "do", "tại vì", "vì rằng", "because", "since", "dù", "mặc dù", "although",
+           "though", "even though", "với", "with", "khi", "trong đó", "where", "using", "dùng")
 SEQ = ("→", "->", "⟶", "rồi", "sau đó", "tiếp theo", "tiếp đến", "cuối cùng", "trước", "trước tiên", "đầu tiên",
        "sau cùng", "then", "first", "next", "finally", "đến", "tới", "lần lượt")
-AND = ("và", "and", "với", "cùng", "cùng với", "&")
+AND = ("và", "and", "cùng", "cùng với", "&")
+CONTRAST = ("còn", "nhưng", "but", "while", "whereas")
+EXCEPT = ("trừ", "ngoại trừ", "except", "except for", "but not", "trừ mặt", "trừ các mặt")
+ALL = ("tất cả", "tất cả các mặt", "tất cả mặt", "mọi mặt", "cả", "all", "all faces", "all the faces", "every face",
+       "cả năm mặt", "cả bốn mặt", "cả sáu mặt")
 RELATION_WORDS = {"là": "=", "bằng": "=", "xấp xỉ": "≈", "xấp xỉ bằng": "≈", "khoảng": "≈", "gần bằng": "≈",
-                  "equals": "=", "is": "=", "is about": "≈", "about": "≈", "approximately": "≈"}
+                  "equals": "=", "is": "=", "is about": "≈", "about": "≈", "approximately": "≈",
+                  # a sign said in words: "V·N âm" is V·N < 0
+                  "âm": ("<", "0"), "dương": (">", "0"), "negative": ("<", "0"), "positive": (">", "0"),
+                  "là số âm": ("<", "0"), "là số dương": (">", "0"), "nhỏ hơn 0": ("<", "0"), "lớn hơn 0": (">", "0")}
 REST = ("còn lại", "các mặt còn lại", "mặt còn lại", "những mặt còn lại", "the rest", "the others", "others",
         "the other faces", "all others")
-EMPTY = ("không có", "không mặt nào", "không có mặt nào", "không", "none", "no face", "no faces", "∅", "rỗng",
+EMPTY = ("không có", "khong co", "ko co", "không mặt nào", "không có mặt nào", "không", "none", "no face", "no faces", "∅", "rỗng",
          "tập rỗng", "empty", "{}", "nothing", "chẳng có", "không có gì", "không có đa giác nào", "no surface")
 UNDEFINED = ("không xác định", "khong xac dinh", "undefined", "không tồn tại", "kxđ", "nan", "vô nghĩa",
-             "not defined", "does not exist", "không định nghĩa")
+             "not defined", "does not exist", "không định nghĩa", "suy biến", "degenerate", "không có góc",
+             "no angle", "không tính được", "cannot be computed")
+ZERO_VECTOR = ("véc tơ không", "vec tơ không", "vectơ không", "vectơ 0", "véc tơ 0", "vec tơ 0", "zero vector",
+               "the zero vector", "null vector", "vec to khong")
 UNITS = {"đơn vị": "unit", "đvdd": "unit", "đv": "unit", "units": "unit", "unit": "unit", "đơn vị độ dài": "unit",
          "đơn vị cường độ": "unit", "độ": "deg", "deg": "deg", "degrees": "deg", "degree": "deg", "rad": "rad",
          "radian": "rad", "radians": "rad"}
@@ -66,7 +77,7 @@ NUM, OP, OPEN, CLOSE, REL, SEP, STOP = "num", "op", "open", "close", "rel", "sep
 THEN_K, BECAUSE_K, SEQ_K, AND_K = "then", "because", "seq", "and"
 SYM, NAME, VERDICT, UNIT, EMPTY_K, UNDEF, REST_K, FILLER, FUNC, VAR, WORD, OTHER = (
     "sym", "name", "verdict", "unit", "empty", "undef", "rest", "filler", "func", "var", "word", "other")
-BLANK_K = "blank"
+BLANK_K, CONTRAST_K, ALL_K, ZERO_K, EXCEPT_K = "blank", "contrast", "all", "zero", "except"
 MATH = {NUM, OP, OPEN, CLOSE, FUNC, VAR, OTHER}
 
 
@@ -162,7 +173,11 @@ def _key(text: str) -> str:
 
 
 def name_key(name: str) -> str:
-    return name.lower().replace("_", "").replace(".", "").replace("-", "")
+    """P2, p2, P_2 and P₂ are one name (and P.1, P_1 one piece)."""
+    return name.translate(_SUBSCRIPTS).lower().replace("_", "").replace(".", "").replace("-", "")
+
+
+_SUBSCRIPTS = str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789")
 
 
 _LEX_CACHE: dict = {}
@@ -202,6 +217,9 @@ def problem_names(problem) -> dict:
                     names[name_key(str(n))] = str(n)
     for n in gv.get("names") or ():
         names[name_key(str(n))] = str(n)
+    for key, value in gv.items():      # the given vectors a, b: names, not numbers
+        if isinstance(value, tuple) and len(key) <= 2 and key.isalpha():
+            names.setdefault(name_key(key), key)
     return names
 
 
@@ -245,6 +263,10 @@ def _topic_lexicon(problem):
     add(SEQ, SEQ_K)
     add(AND, AND_K)
     add(REST, REST_K)
+    add(CONTRAST, CONTRAST_K)
+    add(ALL, ALL_K)
+    add(EXCEPT, EXCEPT_K)
+    add(ZERO_VECTOR, ZERO_K)
     add(EMPTY, EMPTY_K)
     add(UNDEFINED, UNDEF, "undefined")
     for w, u in UNITS.items():
@@ -396,7 +418,8 @@ def _plain_token(text: str, i: int, lex) -> Tok:
 
 # --- clauses -----------------------------------------------------------------------------
 
-_REMARKABLE = {WORD, REL, THEN_K, BECAUSE_K, VERDICT, UNIT, SYM, EMPTY_K, UNDEF, REST_K, STOP, FILLER, SEQ_K, AND_K}
+_REMARKABLE = {WORD, REL, THEN_K, BECAUSE_K, VERDICT, UNIT, SYM, EMPTY_K, UNDEF, REST_K, STOP, FILLER, SEQ_K, AND_K,
+               "contrast", "all", "except", "blank"}
 
 
 MAX_DEPTH = 40      # brackets nested deeper are left to the expression parser, which refuses them
@@ -486,7 +509,9 @@ def clauses(toks, names_kind: bool = False) -> tuple[Clause, ...]:
             close("main", promote=True) if role == "main" else close("main")
             if role == "main" and out and out[-1].role == "justification":
                 pass
-        elif t.kind == STOP or (t.kind == SEP and _claim_follows(items, k)):
+        elif t.kind == SEP and _claim_follows(items, k):
+            close(role)
+        elif t.kind == STOP:
             close("main")
         else:
             current.append(t)
@@ -612,8 +637,16 @@ def math_runs(toks, seps: bool = False) -> list[list[Tok]]:
             cur, depth = [], 0
     if cur:
         runs.append(cur)
-    # a lone trailing sign or separator is no value
-    return [r for r in (_trim(r) for r in runs) if r]
+    # a lone trailing sign or separator is no value, nor a piece cut from a bracket (−(b × a))
+    return [r for r in (_trim(r) for r in runs) if r and _balanced(r)]
+
+
+def _balanced(run) -> bool:
+    """No bracket left open (a stray ")" stays: the expression parser points at it)."""
+    depth = 0
+    for t in run:
+        depth += (t.kind == OPEN) - (t.kind == CLOSE)
+    return depth <= 0
 
 
 def _trim(run):
@@ -624,6 +657,126 @@ def _trim(run):
     if len(run) == 1 and run[0].kind == OP and run[0].text not in "√∛":
         return []
     return run
+
+
+# --- printed forms a teacher reads without effort ------------------------------------------
+
+_NUMBER_WORDS = {
+    "một": 1, "hai": 2, "ba": 3, "bốn": 4, "tư": 4, "năm": 5, "lăm": 5, "sáu": 6, "bảy": 7, "tám": 8,
+    "chín": 9, "mười": 10, "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+    "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14, "fifteen": 15,
+    "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20, "mươi": None, "nửa": 0.5, "half": 0.5}
+_NUMBER_PHRASE = re.compile(r"(?<!\w)(?:(?:" + "|".join(sorted((w for w in _NUMBER_WORDS), key=len, reverse=True))
+                            + r")(?:\s+|$))+", re.IGNORECASE)
+_REWRITES = (
+    (re.compile(r"^'(?=\S)"), ""),                                      # a spreadsheet's text mark: '3
+    (re.compile(r"(?<!\w)(?:ko|k|kh|khg|hok|hông|k0)(?=\s+[^\W\d_])", re.IGNORECASE), "không"),
+    (re.compile(r"(?<!\w)(?:đc|dc|đk|dk)(?!\w)", re.IGNORECASE), "được"),
+    (re.compile(r"(?<!\w)(?:căn bậc hai của|căn bậc 2 của|căn bậc hai|căn bậc 2|căn|can)\s*(?=[\d(])", re.IGNORECASE), "√"),
+    (re.compile(r"(?<!\w)sqrt\s*(?=\d)"), "√"),                           # sqrt 3, sqrt27
+    (re.compile(r"(?<=\d)\s*phần\s*(?=\d)"), "/"),                        # 4 phần 9
+    (re.compile(r"(?<=\d):(?=\d)"), "/"),                                  # 4:9
+    (re.compile(r"(?<![\d.,/])(\d+)\s+(\d+)/(\d+)(?![\d.,/])"), r"(\1 + \2/\3)"),   # 1 3/4
+    (re.compile(r"(\d+(?:[.,]\d+)?)\s*(?:°|độ)\s*(\d+(?:[.,]\d+)?)\s*(?:′|'|phút)"), r"(\1 + \2/60)°"),   # 63°36′
+)
+
+
+def _number_words(text: str) -> str:
+    """An answer written in words only: "bốn", "mười bốn", "hai mươi ba", "three"."""
+    def value(m):
+        words = m.group().lower().split()
+        total, cur = 0.0, None
+        for w in words:
+            v = _NUMBER_WORDS.get(w)
+            if w == "mươi":
+                cur = (cur or 1) * 10
+            elif w == "mười":
+                cur = 10 + (cur or 0) * 0 if cur is None else cur * 10
+            elif cur is not None and cur >= 10 and v is not None and v < 10:
+                cur += v
+            elif cur is None:
+                cur = v
+            else:
+                return m.group()          # "hai ba": not one number
+        total = cur if cur is not None else 0
+        out = f"{total:g}".replace(".", ",")
+        return out + (" " if m.group().endswith(" ") else "")
+    return _NUMBER_PHRASE.sub(value, text)
+
+
+def _base(ch: str) -> str:
+    return "d" if ch in "đĐ" else unicodedata.normalize("NFD", ch)[0]
+
+
+def _accentless(text: str) -> str:
+    return "".join(_base(c) for c in text)
+
+
+_TELEX_VOWELS = {"aa": "â", "aw": "ă", "ee": "ê", "oo": "ô", "ow": "ơ", "uw": "ư", "dd": "đ"}
+_TONES = {"s": "\u0301", "f": "\u0300", "r": "\u0309", "x": "\u0303", "j": "\u0323"}
+
+
+def _telex(word: str) -> str | None:
+    """A word typed in Telex with the input method off (khuaats, nhifn, canhj), or None."""
+    w = word.lower()
+    tone = ""
+    for k in range(1, len(w)):
+        if w[k] in _TONES and any(c in "aeiouy" for c in w[:k]) and not (k + 1 < len(w) and w[k + 1] in "aeiouy"):
+            tone, w = _TONES[w[k]], w[:k] + w[k + 1:]
+            break
+    for k, v in _TELEX_VOWELS.items():
+        w = w.replace(k, v)
+    m = re.search(r"[aeiouyâăêôơư]+", w)
+    if tone and m:
+        vowels = m.group()
+        # the tone sits on a vowel with a mark, else on the second of two when a consonant ends the word
+        at = m.start() + (1 if len(vowels) > 1 and (m.end() < len(w) or len(vowels) > 2) else 0)
+        for k, c in enumerate(vowels):
+            if c in "âăêôơư":
+                at = m.start() + k
+        w = unicodedata.normalize("NFC", w[:at + 1] + tone + w[at + 1:])
+    return w if w != word.lower() else None
+
+
+def _vocabulary(lex) -> dict:
+    """Each word of the lexicon's phrases by its form without accents, when that form is no word
+    itself and stands for one word only (nen is nên or nền: left alone)."""
+    vocab = getattr(lex, "_vocab", None)
+    if vocab is None:
+        forms: dict = {}
+        for phrase in lex.words:
+            for w in phrase.split():
+                forms.setdefault(_accentless(w), set()).add(w)
+        vocab = {k: next(iter(v)) for k, v in forms.items() if len(v) == 1 and k not in v and len(k) >= 4}
+        vocab["known"] = {w for v in forms.values() for w in v}
+        lex._vocab = vocab
+    return vocab
+
+
+def normalize(text: str, lex) -> str:
+    """The printed forms of numbers and words a teacher reads without effort, rewritten as the
+    reader knows them: number words, √ written "căn" or "sqrt 3", a mixed number, a ratio, degrees
+    and minutes, "ko"/"đc", and Vietnamese typed without its accents or in Telex. Identity on
+    text that has none of them (so offsets stay those of the text as typed)."""
+    out = text
+    for pattern, rep in _REWRITES:
+        out = pattern.sub(rep, out)
+    if not any(c.isdigit() for c in out):
+        out = _number_words(out)
+    if lex is not None and re.search(r"[A-Za-z]{2,}", out):
+        vocab = _vocabulary(lex)
+        known = vocab["known"]
+
+        def fix(m):
+            w = m.group()
+            if w.lower() in known or w.lower() in FUNCTIONS or name_key(w) in lex.names or _NAME_LIKE.fullmatch(w):
+                return w
+            t = _telex(w)
+            if t is not None and t in known:
+                return t
+            return vocab.get(_accentless(w.lower())) or w
+        out = re.sub(r"[^\W\d_]+", fix, out)
+    return out
 
 
 # --- the whole reading -------------------------------------------------------------------
@@ -641,7 +794,8 @@ def read(text: str, lex: Lexicon | None, names_kind: bool = False) -> Reading:
 def _read(text: str, lex, names_kind: bool) -> Reading:
     if is_blank(text):
         return Reading(text, (), (), blank=True)
-    toks = tokenize(unicodedata.normalize("NFC", text), lex)
+    text = normalize(unicodedata.normalize("NFC", text), lex)
+    toks = tokenize(text, lex)
     cls = clauses(toks, names_kind)
     found = []
     for k, c in enumerate(cls):
@@ -696,10 +850,13 @@ def _clause_value(text: str, clause: Clause, seps: bool):
     """(head symbol, candidate runs, other members, unit) of a clause read as a value."""
     members = chain(clause.toks)
     head = _head_symbol(members[0]) if len(members) > 1 else None
-    last, _ = split_inequality(members[-1])
+    k = len(members) - 1        # the last member with a value: "(6; 2; −5) = b × a" is (6; 2; −5)
+    while k > 0 and not math_runs(split_inequality(members[k])[0], seps):
+        k -= 1
+    last, _ = split_inequality(members[k])
     runs = math_runs(last, seps)
     others = []
-    for m in members[:-1]:
+    for m in members[:k]:
         if m is members[0] and head is not None:
             continue
         mr = math_runs(split_inequality(m)[0], seps)
@@ -721,7 +878,12 @@ def take_value(reading: Reading, declared, seps: bool = False) -> Taken:
         if _names_asked(r[1], declared) and r[0].role in ("main", "working"):
             chosen = r
             break
-    for role in ("main", "working"):
+    if chosen is None and not any(r[0].role == "main" for r in with_value):
+        said = next((t for c in reading.clauses if c.role == "main" for t in c.toks if t.kind in (UNDEF, EMPTY_K)), None)
+        if said is not None:      # "(0; 0; 0) nên mặt suy biến": the conclusion says it does not exist
+            claims = tuple(c for c in reading.claims if not (declared is not None and declared in c.parts))
+            return Taken("không xác định", said.start, claims=claims, review=_prose_review(reading))
+    for role in ("main", "working", "justification", "remark"):
         if chosen is None:
             chosen = next((r for r in reversed(with_value) if r[0].role == role), None)
     if chosen is None:
@@ -734,6 +896,12 @@ def take_value(reading: Reading, declared, seps: bool = False) -> Taken:
         raise NoCandidate(_first_unread(reading), "")
     clause, head, runs, members, unit, index = chosen
     answer, at = span(text, runs[-1])
+    if not unit:       # a unit in brackets right after the value: 1,11 (rad)
+        after = next((c for c in reading.clauses if c.role == "remark" and c.toks
+                      and c.toks[0].start > runs[-1][-1].end
+                      and not text[runs[-1][-1].end:c.toks[0].start].strip(" (")), None)
+        if after is not None and all(t.kind == UNIT for t in after.toks):
+            unit = after.toks[0].meaning
     others = tuple(span(text, r) for r in runs[:-1])
     names = (head.text,) if head is not None else ()
     claims = tuple(c for c in reading.claims if c.clause != index and not (declared is not None and declared in c.parts))
@@ -752,15 +920,23 @@ def _prose_review(reading: Reading) -> tuple:
     return (("prose", words[:80] + ("…" if len(words) > 80 else "")),)
 
 
+def _segment() -> dict:
+    return {"names": [], "verdicts": [], "rest": False, "empty": False, "toks": [], "except": False}
+
+
 def _segments(toks) -> list[dict]:
     """Name lists cut at separators: each with its names, verdicts, "the rest" and "none"."""
-    segs, cur = [], {"names": [], "verdicts": [], "rest": False, "empty": False, "toks": []}
+    segs, cur, excepting = [], _segment(), False
     for t in toks:
-        if t.kind in (SEP, AND_K, STOP, SEQ_K, REL):
+        if t.kind in (SEP, AND_K, STOP, SEQ_K, REL, EXCEPT_K):
             segs.append(cur)
-            cur = {"names": [], "verdicts": [], "rest": False, "empty": False, "toks": []}
+            excepting = excepting or t.kind == EXCEPT_K
+            cur = _segment()
+            cur["except"] = excepting
             continue
         cur["toks"].append(t)
+        if t.kind == ALL_K:
+            cur["rest"] = True
         if t.kind == NAME:
             cur["names"].append(t)
         elif t.kind == VERDICT:
@@ -798,25 +974,45 @@ def _postfix(segs: list[dict]) -> bool:
 
 def _grouped_segments(reading: Reading) -> list[dict]:
     """The segments of the main clauses, a verdict spread within its group (a clause, or a
-    part of it between ";"), then from group to group."""
-    groups = []
+    part of it between ";"), then to the groups after a label ("thấy: …"), then across ";".
+    A contrast (còn, nhưng, " / ") or a new sentence stops a verdict from spreading."""
+    parts = []                              # (segments, hard boundary before, label)
+    hard = True
+    text = reading.text
     for c in reading.clauses:
         if c.role not in ("main", "working"):
             continue
         cur = []
         for t in c.toks:
-            if t.kind == SEP and t.text == ";":
-                groups.append(_segments(cur))
-                cur = []
+            slash = t.kind == OP and t.text == "/" and text[t.start - 1:t.start].isspace()
+            if (t.kind == SEP and t.text == ";") or t.kind == CONTRAST_K or slash:
+                parts.append((_segments(cur), hard, False))
+                cur, hard = [], t.kind != SEP
             else:
                 cur.append(t)
-        groups.append(_segments(cur))
-    groups = [g for g in groups if g]
-    for g in groups:
+        colon = text[c.toks[-1].end:].lstrip().startswith(":") if c.toks else False
+        parts.append((_segments(cur), hard, colon))
+        hard = not colon
+    groups = [p for p in parts if p[0]]
+    label = None
+    for g, h, is_label in groups:
         _inherit(g, _postfix(g))
-    flat = [s for g in groups for s in g]
-    _inherit(flat, _postfix(flat))
-    return flat
+        if h and not is_label:
+            label = None
+        if is_label and all(not s["names"] for s in g) and any(s["verdicts"] for s in g):
+            label = next(s["verdicts"] for s in g if s["verdicts"])
+            continue
+        if label is not None and not any(s["verdicts"] for s in g):
+            for s in g:
+                s["verdicts"] = label
+    soft = []                              # groups joined by ";" share their verdicts
+    for g, h, _ in groups:
+        if h or not soft:
+            soft.append([])
+        soft[-1].extend(g)
+    for run in soft:
+        _inherit(run, _postfix(run))
+    return [s for run in soft for s in run]
 
 
 def _stray(toks) -> None:
@@ -836,12 +1032,19 @@ def take_set(reading: Reading, about: str, also: dict, everything: tuple) -> tup
     said = any(s["verdicts"] for s in segs)
     ok = {about} | {m for m, also_is in also.items() if about in also_is}
 
+    explicit = any(set(s["verdicts"]) & ok for s in segs)
+
     def counts(s):
-        return not said or not about or bool(set(s["verdicts"]) & ok)
+        if not said or not about:
+            return True
+        # said of others only: the faces left without a verdict are the asked ones
+        return bool(set(s["verdicts"]) & ok) or (not explicit and not s["verdicts"] and bool(s["names"]))
     picked = [s for s in segs if counts(s)]
-    names = [t for s in picked if not s["rest"] for t in s["names"]]
+    names = [t for s in picked if not s["rest"] and not s["except"] for t in s["names"]]
     if any(s["rest"] for s in picked):
-        named = {name_key(t.meaning or t.text) for s in segs for t in s["names"]}
+        excluded = [s for s in segs if s["except"]] if any(s["except"] for s in segs) else \
+            [s for s in segs if s not in picked or not s["rest"]]
+        named = {name_key(t.meaning or t.text) for s in excluded for t in s["names"]}
         names += [Tok(NAME, f, 0, 0, f) for f in everything if name_key(f) not in named]
     empty = not names and any(s["empty"] for s in picked)
     if not names and not empty:
@@ -852,18 +1055,28 @@ def take_set(reading: Reading, about: str, also: dict, everything: tuple) -> tup
 
 
 def take_sequence(reading: Reading) -> list[Tok]:
-    """An order: the names, in the order written, of the main clause that lists the most."""
-    best: list[Tok] = []
+    """An order: the names of the main clauses in the order written (each once: a name said
+    again in a later sentence is no new place); written with "<" between them it lists the
+    keys increasing (S < T < G is G, T, S far to near)."""
+    names: list[Tok] = []
+    seen, rels = set(), []
     for c in reading.clauses:
         if c.role not in ("main", "working"):
             continue
         _stray(c.toks)
-        names = [t for t in c.toks if t.kind == NAME or (t.kind == VERDICT and t.meaning == "background")]
-        if len(names) >= len(best):
-            best = names
-    if not best:
+        for t in c.toks:
+            if t.kind == NAME or (t.kind == VERDICT and t.meaning == "background"):
+                key = name_key(t.meaning or t.text)
+                if key not in seen:
+                    seen.add(key)
+                    names.append(t)
+            elif t.kind == REL and names:
+                rels.append(t.meaning)
+    if not names:
         raise NoCandidate(_first_unread(reading), "")
-    return best
+    if rels and all(r in ("<", "≤") for r in rels) and len(rels) >= len(names) - 1:
+        names.reverse()
+    return names
 
 
 def take_one_name(reading: Reading) -> tuple[Tok, tuple]:
@@ -873,7 +1086,10 @@ def take_one_name(reading: Reading) -> tuple[Tok, tuple]:
     for role in (("main", "working"), ("remark", "justification")):
         toks = [t for c in reading.clauses if c.role in role for t in c.toks]
         _stray(toks)
-        named = [t for t in toks if t.kind == NAME or (t.kind == VERDICT and t.meaning == "background")]
+        named = _merged_names([t for t in toks if t.kind in (NAME, NUM) or (t.kind == VERDICT and t.meaning == "background")])
+        if named and role[0] == "main" and any(t.kind == UNDEF for t in toks):
+            blank = next(t for t in toks if t.kind == UNDEF)    # "ngoài cả P và Q": no surface covers it
+            return Tok(VERDICT, blank.text, blank.start, blank.end, "background"), _prose_review(reading)
         if named:
             first = named[0]
             key = name_key(first.meaning or first.text)
@@ -888,6 +1104,18 @@ def take_one_name(reading: Reading) -> tuple[Tok, tuple]:
         if blank is not None:
             return Tok(VERDICT, blank.text, blank.start, blank.end, "background"), _prose_review(reading)
     raise NoCandidate(_first_unread(reading), "")
+
+
+def _merged_names(toks) -> list[Tok]:
+    """Names, a name written apart from its number joined to it (P 2 is P2)."""
+    out = []
+    for t in toks:
+        if t.kind == NUM and out and out[-1].kind == NAME and out[-1].meaning is None and t.start - out[-1].end <= 1:
+            prev = out.pop()
+            out.append(Tok(NAME, prev.text + t.text, prev.start, t.end, None))
+        elif t.kind != NUM:
+            out.append(t)
+    return out
 
 
 def take_verdict(reading: Reading, also: dict) -> tuple[str, Tok, tuple]:

@@ -37,6 +37,10 @@ ANSWER_PARTS = (
     Part("I.*", Kind.NUMBER, "I tại {0}", "I at {0}", range=(0, None)),
 )
 
+# A point outside the polygon has no interpolated intensity.
+WORDS = {"undefined": ("ngoài", "ở ngoài", "nằm ngoài", "ngoài đa giác", "ngoài tứ giác", "ngoài tam giác", "outside",
+                       "is outside", "lies outside", "không nằm trong", "not inside")}
+
 
 def read_given(f) -> dict:
     given: dict = {"normals": None, "intensities": None, "mesh": None}

@@ -59,7 +59,8 @@ ANSWER_PARTS = (
 WORDS = {
     "undefined": ("không phủ", "không phủ tới", "không phủ pixel", "không phủ điểm ảnh", "không che", "không che phủ",
                   "không chứa", "ở ngoài", "nằm ngoài", "ngoài đa giác", "ngoài tam giác", "ngoài mặt", "không thuộc",
-                  "not covered", "outside", "does not cover", "không cắt", "không chiếu tới", "không tới"),
+                  "not covered", "outside", "does not cover", "không cắt", "không chiếu tới", "không tới", "ngoài",
+                  "is outside", "lies outside"),
     "background": ("background", "nền", "phông nền", "màu nền", "nền ảnh"),
 }
 
