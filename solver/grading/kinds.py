@@ -57,6 +57,8 @@ class AnswerKind(ABC):
         """(the answer, what the reader took) from a student's whole text, as the reader
         splits it (see reader.py); AnswerParseError when it holds no candidate of this kind
         (the reason says what the part expects) or two that disagree."""
+        if R.too_deep(text):       # brackets nested past any answer: the parser refuses it, quickly
+            return self.parse(text, value, problem), R.Taken(text, 0)
         reading = R.read(text, R.lexicon(problem), self.names_kind)
         try:
             return self._take(reading, value, problem, declared)
@@ -298,6 +300,10 @@ class OrderKind(AnswerKind):
         return C.order(ans, list(value), acceptable, must_precede, ctx.cfg.order_credit)
 
 
+_TABLE_REMARK = re.compile(r"\s*\((?=[^()]*[^\W\d_]{2})(?:[^()]|\([^()]*\))*\)")
+_ROW_LABEL = re.compile(r"[;\n]?\s*(?:dòng|hàng|row)?\s*y\s*=\s*-?\d+\s*:\s*", re.IGNORECASE)
+
+
 class TableKind(AnswerKind):
     kind = Kind.TABLE
     shares = True
@@ -318,7 +324,18 @@ class TableKind(AnswerKind):
         return ans
 
     def take(self, text, value, problem, declared=None):
-        return self.parse(text, value, problem), None
+        """Rows as written, without their labels (``y=0:``) or a remark in brackets; a row of
+        single digits run together (``1111``) read digit by digit; one row written as a list."""
+        rows = [list(r) for r in value] if isinstance(value, (list, tuple)) else []
+        cols = len(rows[0]) if rows and isinstance(rows[0], (list, tuple)) else 0
+        t = _TABLE_REMARK.sub("", text)
+        t = _ROW_LABEL.sub(lambda m: "\n" if m.start() else "", t).strip()
+        ans = self.parse(t or text, value, problem)
+        fixed = tuple(tuple(r[0]) if len(r) == 1 and r[0].isdigit() and len(r[0]) == cols > 1 else r for r in ans.rows)
+        listed = [c.strip() for c in re.split(r"[;\n|]", t) if c.strip()]
+        if len(rows) == 1 and len(fixed) != 1 and len(listed) == cols > 1:
+            fixed = (tuple(listed),)          # one row written as a list: 5; 4,5; 4; 3,5
+        return A.Table(ans.text, fixed), None
 
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)

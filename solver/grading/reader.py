@@ -77,7 +77,7 @@ NUM, OP, OPEN, CLOSE, REL, SEP, STOP = "num", "op", "open", "close", "rel", "sep
 THEN_K, BECAUSE_K, SEQ_K, AND_K = "then", "because", "seq", "and"
 SYM, NAME, VERDICT, UNIT, EMPTY_K, UNDEF, REST_K, FILLER, FUNC, VAR, WORD, OTHER = (
     "sym", "name", "verdict", "unit", "empty", "undef", "rest", "filler", "func", "var", "word", "other")
-BLANK_K, CONTRAST_K, ALL_K, ZERO_K, EXCEPT_K = "blank", "contrast", "all", "zero", "except"
+BLANK_K, CONTRAST_K, ALL_K, ZERO_K, EXCEPT_K, CUT = "blank", "contrast", "all", "zero", "except", "cut"
 MATH = {NUM, OP, OPEN, CLOSE, FUNC, VAR, OTHER}
 
 
@@ -123,6 +123,7 @@ class Reading:
     claims: tuple[Claim, ...]
     blank: bool = False
     prose: tuple[str, ...] = ()   # words read past that the lexicon does not know
+    names: dict | None = None     # the problem's names (by name key)
 
 
 # --- the lexicon of a problem ------------------------------------------------------------
@@ -463,7 +464,7 @@ def _is_remark(group, names_kind: bool) -> bool:
     """A bracket holding words, a relation, a symbol or a verdict: read as a remark.
     For names, a bracket of numbers after a name (``A (7,5)``) is its key: a remark too."""
     inner = _flat(group)[1:-1]
-    if any(t.kind in _REMARKABLE for t in inner):
+    if any(t.kind not in MATH and t.kind not in (SEP, NAME) for t in inner):
         return True
     if names_kind and not any(t.kind == NAME for t in inner):
         return True
@@ -474,12 +475,15 @@ def clauses(toks, names_kind: bool = False) -> tuple[Clause, ...]:
     """The clauses of a token stream, each with its role."""
     out: list[Clause] = []
     current: list[Tok] = []
+    pending: list[Clause] = []            # remarks, placed after the clause they stand in
     role = "main"
 
     def close(next_role: str, promote: bool = False):
-        nonlocal current, role
+        nonlocal current, role, pending
         if current:
             out.append(Clause(role, tuple(current)))
+        out.extend(pending)
+        pending = []
         if promote:      # a clause before nên/⇒ is working, unless it is a justification
             for k in range(len(out) - 1, -1, -1):
                 if out[k].role == "main":
@@ -496,9 +500,10 @@ def clauses(toks, names_kind: bool = False) -> tuple[Clause, ...]:
                 inner = _flat(item)[1:-1]
                 first = inner[0].kind if inner else None
                 sub_role = "justification" if first == BECAUSE_K else "remark"
-                out.extend(Clause("remark" if c.role == "main" and sub_role == "remark" else
-                                  ("justification" if sub_role == "justification" else c.role), c.toks)
-                           for c in clauses(inner, names_kind))
+                pending.extend(Clause("justification" if sub_role == "justification" or c.role == "justification"
+                                      else "remark", c.toks) for c in clauses(inner, names_kind))
+                if current:          # what was before the remark does not run on into what follows it
+                    current.append(Tok(CUT, "", item[0].start, item[0].start))
             else:
                 current.extend(_flat(item))
             continue
@@ -573,33 +578,52 @@ def span(text: str, toks) -> tuple[str, int]:
 
 
 def claims_of(text: str, clause: Clause, at: int = 0) -> list[Claim]:
-    members = chain(clause.toks)
+    """Every ``symbol = value`` of a clause (the value: the last member of its chain, before an
+    inequality or the next symbol), ``symbol < bound`` and ``symbol âm``: ``z₂ = 2 < z₁ = 3``
+    holds two claims."""
+    toks = clause.toks
     out = []
-    for k, member in enumerate(members):
-        head = _head_symbol(member) if k < len(members) - 1 or any(
-            t.kind == REL and t.meaning in _INEQ for t in member) else None
-        if head is None:
-            head_ineq = _head_symbol(split_inequality(member)[0]) if any(
-                t.kind == REL and t.meaning in _INEQ for t in member) else None
-            if head_ineq is None:
-                continue
-            head = head_ineq
-            _, rel = split_inequality(member)
-            value_toks: list[Tok] = []
-        else:
-            if k == len(members) - 1:
-                left, rel = split_inequality(member)
-                value_toks = [t for t in left if t is not head and t.kind in MATH]
+    k = 0
+    while k < len(toks):
+        head = toks[k]
+        j = k + 1
+        while j < len(toks) and toks[j].kind in (NAME, FILLER, OPEN, CLOSE) and head.kind == SYM:
+            j += 1                  # V·N của ACD =, z(S1) =
+        if head.kind != SYM or j >= len(toks) or toks[j].kind != REL:
+            k += 1
+            continue
+        names = tuple(t.meaning or t.text for t in toks[k + 1:j] if t.kind == NAME)
+        value_toks, rel, m = [], None, j
+        while m < len(toks) and toks[m].kind == REL and toks[m].meaning in _EQ:
+            n = m + 1
+            run = []
+            while n < len(toks) and toks[n].kind not in (REL, SYM) and (toks[n].kind in MATH or toks[n].kind == SEP
+                                                                        and any(t.kind == OPEN for t in run)):
+                run.append(toks[n])
+                n += 1
+            if run:
+                value_toks = run
+            m = n
+        if m < len(toks) and toks[m].kind == REL and toks[m].meaning not in _EQ:
+            r = toks[m]
+            if isinstance(r.meaning, tuple):                  # V·N âm
+                rel, m = r.meaning, m + 1
             else:
-                last, rel = split_inequality(members[-1])
-                value_toks = _math_run(last)
-        decls, index = head.meaning
-        names = tuple(t.meaning or t.text for t in member if t.kind == NAME)
-        value, v_at = span(text, value_toks)
-        whole_end = clause.toks[-1].end
-        out.append(Claim(head.text, decls, index, names, value, v_at, rel, clause.role,
-                         text[head.start:whole_end].strip(), at))
-        break        # one claim per clause: its first symbol (the others are the working of it)
+                n = m + 1
+                bound = []
+                while n < len(toks) and toks[n].kind in MATH:
+                    bound.append(toks[n])
+                    n += 1
+                if bound:
+                    rel = (r.meaning, "".join(t.text for t in bound))
+                m = n if bound else m + 1
+        if value_toks or rel:
+            decls, index = head.meaning
+            value, v_at = span(text, _trim(value_toks)) if value_toks else ("", 0)
+            end = toks[m - 1].end if m > k else head.end
+            out.append(Claim(head.text, decls, index, names, value, v_at, rel, clause.role,
+                             text[head.start:end].strip(), at))
+        k = max(m, k + 1)
     return out
 
 
@@ -654,8 +678,10 @@ def _trim(run):
         run = run[:-1]
     while run and run[0].kind == SEP:
         run = run[1:]
-    if len(run) == 1 and run[0].kind == OP and run[0].text not in "√∛":
-        return []
+    if not any(t.kind in (NUM, FUNC, VAR, OTHER, NAME, WORD) for t in run):
+        return []           # brackets and operators only: what is left of a formula of names
+    if run[0].kind == OP and run[0].text in "/*·×^⋅∙":
+        return []           # a fragment after a remark: "/ 7,8 (Gouraud)"
     return run
 
 
@@ -761,8 +787,9 @@ def normalize(text: str, lex) -> str:
     out = text
     for pattern, rep in _REWRITES:
         out = pattern.sub(rep, out)
-    if not any(c.isdigit() for c in out):
-        out = _number_words(out)
+    if not any(c.isdigit() for c in out) and len([w for w in re.findall(r"[^\W\d_]+", out)
+                                                   if w.lower() not in _NUMBER_WORDS]) <= 2:
+        out = _number_words(out)           # an answer in words: "bốn", "bằng mười bốn"
     if lex is not None and re.search(r"[A-Za-z]{2,}", out):
         vocab = _vocabulary(lex)
         known = vocab["known"]
@@ -771,15 +798,30 @@ def normalize(text: str, lex) -> str:
             w = m.group()
             if w.lower() in known or w.lower() in FUNCTIONS or name_key(w) in lex.names or _NAME_LIKE.fullmatch(w):
                 return w
-            t = _telex(w)
+            t = _telex(w) if w.isascii() else None
             if t is not None and t in known:
                 return t
-            return vocab.get(_accentless(w.lower())) or w
+            plain = _accentless(w.lower())
+            if not w.isascii() and sum(_base(c) != c.lower() for c in w) < 2:
+                return w            # a Vietnamese word as written (chỗ); thâý has its tone misplaced
+            return vocab.get(plain) or (plain if plain in known and plain != w.lower() and len(plain) >= 3 else w)
         out = re.sub(r"[^\W\d_]+", fix, out)
     return out
 
 
 # --- the whole reading -------------------------------------------------------------------
+
+def too_deep(text: str) -> bool:
+    depth = 0
+    for ch in text:
+        if ch in "([{":
+            depth += 1
+            if depth > MAX_DEPTH:
+                return True
+        elif ch in ")]}":
+            depth -= 1
+    return False
+
 
 def is_blank(text: str) -> bool:
     t = _key(text).strip(" .!")
@@ -805,7 +847,7 @@ def _read(text: str, lex, names_kind: bool) -> Reading:
         words = [t for t in c.toks if t.kind == WORD]
         if words:
             prose.append(text[words[0].start:words[-1].end])
-    return Reading(text, cls, tuple(found), prose=tuple(prose))
+    return Reading(text, cls, tuple(found), prose=tuple(prose), names=lex.names if lex is not None else None)
 
 
 # --- candidates: what each answer kind takes ----------------------------------------------
@@ -943,8 +985,8 @@ def _segments(toks) -> list[dict]:
             cur["verdicts"].append(t.meaning)
         elif t.kind == REST_K:
             cur["rest"] = True
-        elif t.kind in (EMPTY_K, UNDEF):
-            cur["empty"] = True
+        elif t.kind in (EMPTY_K, UNDEF) or (t.kind == NUM and t.text == "0"):
+            cur["empty"] = True          # "không mặt nào", "0 mặt"
     segs.append(cur)
     return [s for s in segs if s["toks"]]
 
@@ -1060,11 +1102,15 @@ def take_sequence(reading: Reading) -> list[Tok]:
     keys increasing (S < T < G is G, T, S far to near)."""
     names: list[Tok] = []
     seen, rels = set(), []
-    for c in reading.clauses:
-        if c.role not in ("main", "working"):
-            continue
+    mains = [c for c in reading.clauses if c.role in ("main", "working")]
+    colons = [t.start for c in reading.clauses for t in c.toks if t.kind == NAME]
+    lead_end = max((m.start() for m in re.finditer(":", reading.text) if any(p > m.start() for p in colons)),
+                   default=-1)
+    for c in mains:
         _stray(c.toks)
-        for t in c.toks:
+        if c.toks and c.toks[-1].end <= lead_end:
+            continue            # "chia P bởi mặt phẳng Q: P.1, Q, P.2": what comes before ':' leads in
+        for t in _spelled_out(c.toks, reading):
             if t.kind == NAME or (t.kind == VERDICT and t.meaning == "background"):
                 key = name_key(t.meaning or t.text)
                 if key not in seen:
@@ -1077,6 +1123,19 @@ def take_sequence(reading: Reading) -> list[Tok]:
     if rels and all(r in ("<", "≤") for r in rels) and len(rels) >= len(names) - 1:
         names.reverse()
     return names
+
+
+def _spelled_out(toks, reading: Reading) -> list[Tok]:
+    """Names run together (GTS, for G, T, S) read one by one when each letter is a name."""
+    known = getattr(reading, "names", None) or {}
+    out = []
+    for t in toks:
+        if t.kind == NAME and t.meaning is None and len(t.text) > 1 and known and \
+                all(name_key(c) in known for c in t.text):
+            out.extend(Tok(NAME, c, t.start + k, t.start + k + 1, known[name_key(c)]) for k, c in enumerate(t.text))
+        else:
+            out.append(t)
+    return out
 
 
 def take_one_name(reading: Reading) -> tuple[Tok, tuple]:
