@@ -13,8 +13,10 @@ vectors-slides-operations: a = (1, 2, 2), b = (2, −1, 2): |a| = 3, a + b = (3,
   a × b = (2·2 − 2·(−1), 2·2 − 1·2, 1·(−1) − 2·2) = (6, 2, −5), cos θ = 4/9, θ = acos(4/9) ≈ 63,61°.
 zbuffer-two-planes-pixel: P1: 2x + y + 3z − 12 = 0, P2: −x + y + 2z − 4 = 0; at (1, 1) z(P1) = 9/3
   = 3, z(P2) = 4/2 = 2: P2 is nearer (smaller z); at (4, 2) z(P1) = 2/3, z(P2) = 6/2 = 3: P1.
-zbuffer-two-rectangles: P covers x ≤ 2, Q covers y ≥ 1: pixel (3, 0) is covered by neither, so
-  z of P there does not exist and the pixel shows the background.
+zbuffer-two-rectangles: P (z = 5) covers x, y ≤ 2, Q (plane z = x + y) covers x, y in [1, 3]: pixel
+  (3, 0) is covered by neither, so z of P there does not exist and the pixel shows the background;
+  the depth buffer by rows (y = 0 first), smaller z nearer, max where nothing is drawn:
+  5 5 5 max / 5 2 3 4 / 5 3 4 5 / max 4 5 6.
 depthsort-slides-scene: average z of G = 10, T = (5 + 7 + 6)/3 = 6, S = (6 + 6 + 4 + 4)/4 = 5;
   far to near (decreasing z): G, T, S, drawn in that order (T and S do not overlap in x).
 """
@@ -93,6 +95,29 @@ PHRASINGS = [
     (PLANES, "plane.P2", "P2: x − y − 2z + 4 = 0", "correct"),
     (PLANES, "plane.P1", "(2; 1; 3; −12)", "correct"),
     (PLANES, "plane.P1", "0x + 2y + 3z − 12 = 0", "incorrect"),
+    (PLANES, "plane.P1", "3z = 12 − 2x − y", "correct"),
+    (PLANES, "plane.P2", "A = −1; B = 1; C = 2; D = −4", "correct"),
+    # printed forms a teacher reads without effort
+    (VECTORS, "dot", "bằng bốn", "correct"),
+    (VECTORS, "len_a", "căn(1 + 4 + 4) = 3", "correct"),
+    (LAMBERT, "cos.1", "cos θ = căn 2/9 + 7/9", "correct"),
+    (GOURAUD, "I", "5 3/4", "correct"),
+    (VECTORS, "cos", "4:9", "correct"),
+    (VECTORS, "angle_deg", "63°37′", "correct"),                       # 63 + 37/60 = 63,617 ≈ 63,612
+    (LAMBERT, "I", "'2,1036", "correct"),                               # a spreadsheet's text mark
+    (PYRAMID, "faces.BCE.status", "bij khuaats", "correct"),           # Telex with the input method off
+    (PYRAMID, "faces.AED.status", "nhin thay duoc", "correct"),        # no accents
+    (PYRAMID, "faces.BCE.status", "ko thấy", "correct"),
+    (PYRAMID, "hidden", "tất cả trừ AED, CDE, ABE", "correct"),
+    (PYRAMID, "visible", "nhìn thấy: AED, CDE, ABE; khuất: BCE, ADCB", "correct"),
+    (PYRAMID, "hidden", "nhìn thấy: AED, CDE, ABE; khuất: BCE, ADCB", "correct"),
+    (SCENE, "sorted", "z(S) < z(T) < z(G)", "correct"),               # keys increasing: far to near is G, T, S
+    (SCENE, "draw_order", "G-T-S", "correct"),
+    (VECTORS, "cross", "−(b × a) = (6; 2; −5)", "correct"),
+    (LAMBERT, "n", "(√3/3)(1; 1; 1)", "correct"),
+    (RECTS, "visible.3,0", "nằm ngoài cả P lẫn Q", "correct"),
+    (RECTS, "depth", "hàng y = 0: 5 5 5 max; hàng y = 1: 5 2 3 4; hàng y = 2: 5 3 4 5; hàng y = 3: max 4 5 6",
+     "correct"),
 ]
 
 

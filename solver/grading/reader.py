@@ -1130,9 +1130,10 @@ def _spelled_out(toks, reading: Reading) -> list[Tok]:
     known = getattr(reading, "names", None) or {}
     out = []
     for t in toks:
-        if t.kind == NAME and t.meaning is None and len(t.text) > 1 and known and \
-                all(name_key(c) in known for c in t.text):
-            out.extend(Tok(NAME, c, t.start + k, t.start + k + 1, known[name_key(c)]) for k, c in enumerate(t.text))
+        letters = [(k, c) for k, c in enumerate(t.text) if c not in "-,"]
+        if t.kind == NAME and t.meaning is None and len(letters) > 1 and known and \
+                all(name_key(c) in known for _, c in letters):
+            out.extend(Tok(NAME, c, t.start + k, t.start + k + 1, known[name_key(c)]) for k, c in letters)
         else:
             out.append(t)
     return out
