@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from ..parts import symbol_key
 
@@ -136,8 +136,7 @@ class Lexicon:
     indexed: dict                 # symbol_key of a base symbol of a part with stars -> declarations
     names: dict                   # name key -> the problem's name
     first: frozenset = frozenset()   # the characters a phrase or symbol may start with
-    faces: tuple = ()
-    extra: dict = field(default_factory=dict)
+    vocab: dict | None = None     # its words by their form without accents (built when first needed)
 
 
 def _phrase_regex(phrase: str, case: bool, index: bool = False) -> str:
@@ -243,8 +242,7 @@ def _build(problem) -> Lexicon:
     if odd:        # a name a word does not spell (a face "x=1.5"): matched as a phrase
         pattern = re.compile("|".join([f"(?P<name>{'|'.join(_phrase_regex(n, False) for n in odd)})", pattern.pattern]))
         first = first | {n[:1] for n in odd}
-    faces = tuple((problem.given.get("faces") or {}).keys()) if problem is not None else ()
-    return Lexicon(pattern, words, symbols, indexed, names, first, faces)
+    return Lexicon(pattern, words, symbols, indexed, names, first)
 
 
 def _topic_lexicon(problem):
@@ -627,12 +625,6 @@ def claims_of(text: str, clause: Clause, at: int = 0) -> list[Claim]:
     return out
 
 
-def _math_run(toks) -> list[Tok]:
-    """The last run of math tokens (the value at the end of a member)."""
-    runs = math_runs(toks)
-    return runs[-1] if runs else []
-
-
 def _glued(t: Tok, toks, k: int) -> bool:
     """A name or an unknown word written against a number (``6O°``, ``2.1ÿ``), or a word
     written as a call (``factorial(…)``), is part of the arithmetic: a typo, not prose."""
@@ -767,7 +759,7 @@ def _telex(word: str) -> str | None:
 def _vocabulary(lex) -> dict:
     """Each word of the lexicon's phrases by its form without accents, when that form is no word
     itself and stands for one word only (nen is nên or nền: left alone)."""
-    vocab = getattr(lex, "_vocab", None)
+    vocab = lex.vocab
     if vocab is None:
         forms: dict = {}
         for phrase in lex.words:
@@ -775,7 +767,7 @@ def _vocabulary(lex) -> dict:
                 forms.setdefault(_accentless(w), set()).add(w)
         vocab = {k: next(iter(v)) for k, v in forms.items() if len(v) == 1 and k not in v and len(k) >= 4}
         vocab["known"] = {w for v in forms.values() for w in v}
-        lex._vocab = vocab
+        lex.vocab = vocab
     return vocab
 
 
@@ -829,11 +821,8 @@ def is_blank(text: str) -> bool:
 
 
 def read(text: str, lex: Lexicon | None, names_kind: bool = False) -> Reading:
-    """The reading of a cleaned answer (NFC, no control characters)."""
-    return _read(text, lex, names_kind)
-
-
-def _read(text: str, lex, names_kind: bool) -> Reading:
+    """The reading of a cleaned answer (NFC, no control characters): its printed forms
+    normalised, its tokens, its clauses with their roles, its claims and its prose."""
     if is_blank(text):
         return Reading(text, (), (), blank=True)
     text = normalize(unicodedata.normalize("NFC", text), lex)

@@ -102,7 +102,7 @@ _REASONS_VI = [
     (r"two different answers: (.+) and (.+)", r"hai đáp số khác nhau: \1 và \2"),
     (r"two different verdicts: (.+) and (.+)", r"hai kết luận khác nhau: \1 và \2"),
     (r"the faces named are not said to be (.+)", r"các mặt đã nêu không được nói là \1"),
-    (r"a term of the plane has one of x, y, z at most", "mỗi số hạng của mặt phẳng có nhiều nhất một trong x, y, z"),
+    (r"not the equation of a plane: .+", "không phải phương trình mặt phẳng: Ax + By + Cz + D = 0"),
     (r"empty side of the equation", "một vế của phương trình trống"),
     (r"unknown surface (.+)", r"không có mặt \1"),
     (r"syntax error", "lỗi cú pháp"),
