@@ -245,12 +245,11 @@ class FacesKind(AnswerKind):
         faces = tuple(problem.given.get("faces") or ())
         toks, _ = R.take_set(reading, getattr(declared, "about", ""), getattr(module, "ALSO_MEANS", {}), faces)
         canon = face_canon(problem)
-        for t in toks:
-            if canon(t.meaning or t.text) not in set(faces):
-                raise AnswerParseError(reading.text, t.start, f"unknown face {t.text[:40]!r}")
+        strangers = [t.text for t in toks if canon(t.meaning or t.text) not in set(faces)]
         items = tuple(dict.fromkeys(t.meaning or t.text for t in toks))
-        return A.Names(reading.text, items), R.Taken(", ".join(items), 0, claims=reading.claims,
-                                                     review=R._prose_review(reading))
+        # a name the problem has no face of is a wrong member of the set, not an unreadable answer
+        review = R._prose_review(reading) + ((("unknown_names", ", ".join(strangers)),) if strangers else ())
+        return A.Names(reading.text, items), R.Taken(", ".join(items), 0, claims=reading.claims, review=review)
 
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)

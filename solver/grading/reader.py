@@ -594,6 +594,9 @@ def claims_of(text: str, clause: Clause, at: int = 0) -> list[Claim]:
         value_toks, rel, m = [], None, j
         while m < len(toks) and toks[m].kind == REL and toks[m].meaning in _EQ:
             n = m + 1
+            if n + 1 < len(toks) and toks[n].kind == SYM and toks[n + 1].kind == REL and toks[n + 1].meaning in _EQ:
+                m = n + 1           # I₄ = I_A = 8: the symbol in the middle is one more name for the value
+                continue
             run = []
             while n < len(toks) and toks[n].kind not in (REL, SYM) and (toks[n].kind in MATH or toks[n].kind == SEP
                                                                         and any(t.kind == OPEN for t in run)):

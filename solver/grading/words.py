@@ -77,6 +77,7 @@ FEEDBACK: dict[str, dict[str, str]] = {
                     "vi": "{claim} cũng chưa đúng ({name} là {value})"},
     "review_prose": {"en": "words read past: «{words}»", "vi": "đã đọc bỏ qua: «{words}»"},
     "review_two_readings": {"en": "two readings: {words}", "vi": "hai cách đọc: {words}"},
+    "review_unknown_names": {"en": "not a face of the problem: {words}", "vi": "không phải mặt của bài: {words}"},
     "review_unmapped": {"en": "a claim not matched to any step: «{claim}»",
                         "vi": "khẳng định không ứng với bước nào: «{claim}»"},
     "internal_error": {"en": "this answer could not be graded (internal error {name}); please report it",
