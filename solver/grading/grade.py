@@ -252,7 +252,7 @@ class Grader:
         if wrong_claims and score >= 1.0:   # right verdict, wrong reason
             claim, target = wrong_claims[0]
             score, code, params = cfg.reason_credit, "wrong_reason", self._claim_params(problem, claim, target, exact)
-        reading = self._reading(problem, part, kind, ans, cfg, value, score)
+        reading = self._reading(problem, part, kind, ans, cfg, value, score) if code != "wrong_reason" else None
         if reading is not None:   # another reading of the lecture, right unless the problem fixes it
             score, code, params = reading
         impossible = self._impossible(problem, part, declared, ans, value) if score < 1.0 else ""
@@ -282,9 +282,9 @@ class Grader:
         note = "; ".join(n for n in (note, misnamed, wrong_note) if n)
         base = (score, code, params, note)
         result = self._result(part, max_score, base, expected_text)
-        result = _reviewed(result, self._review(work, unsure))
         if rules:
             result = self._with_rule(part, max_score, base, kind, rules[0], cfg, expected_text, possible=True)
+        result = _reviewed(result, self._review(work, unsure))
         diagnosis = (base, rules, expected_text) if rules or code in ("wrong_value", "component_wrong") else None
         return result, kind.substitutable(ans), diagnosis, ans, kind
 
