@@ -169,6 +169,13 @@ def test_a_wrong_sign_claimed_is_a_wrong_reason():
     assert (r.verdict, r.score) == ("partial", 0.5), r
 
 
+def test_a_claim_said_of_every_face_of_a_set_is_checked_for_each():
+    # visible AED (V·N = 14), CDE (4), ABE (4): "V·N > 0" holds for each, "V·N < 0" for none
+    assert Grader("vi").grade_part(PYRAMID, "visible", "AED, CDE, ABE vì V·N > 0").verdict == "correct"
+    r = Grader("vi").grade_part(PYRAMID, "visible", "AED, CDE, ABE do V·N là số âm")
+    assert (r.verdict, r.score) == ("partial", 0.5) and "V·N" in r.feedback, r
+
+
 def test_the_reason_credit_is_configurable():
     text = (ROOT / "problems" / "backface-pyramid-p555.toml").read_text(encoding="utf-8")
     text = text.replace("[given]", "[grading]\nreason_credit = 0.25\n\n[given]", 1)

@@ -440,6 +440,13 @@ class Grader:
         deps = self.depends_on(problem, part) if claims and part in exact.answers else frozenset()
         for claim in claims:
             target = self._claim_part(problem, part, claim, exact)
+            if target is None and isinstance(getattr(work, "members_of", None), tuple) and work.members_of:
+                found = self._claim_of_members(problem, claim, work.members_of, exact, cfg)
+                if found == "right":
+                    continue
+                if found is not None:        # "AED, CDE, ABE vì V·N âm": false of every face listed
+                    wrong.append((claim, found))
+                    continue
             if target is None:
                 unsure.append(claim)
                 continue
@@ -455,6 +462,24 @@ class Grader:
                 # "vì" is no step of theirs to carry forward)
                 claimed[target] = verdict[1] if verdict[0] is False else ("exact", target)
         return wrong, unsure, claimed
+
+    def _claim_of_members(self, problem, claim, members, exact, cfg):
+        """A claim said of every member of a set (no name written with it): "right" when it holds
+        for each, the first member's step when it holds for none, None otherwise."""
+        targets = []
+        for name in members:
+            key = R.name_key(name)
+            found = [p for p in exact.answers
+                     if any(key in {R.name_key(f) for f in (d.match(p) or ())} for d in claim.parts)]
+            if len(found) != 1:
+                return None
+            targets.append(found[0])
+        verdicts = [self._claim_right(problem, claim, t, exact, cfg) for t in targets]
+        if not verdicts or any(v is None for v in verdicts):
+            return None
+        if all(v[0] for v in verdicts):
+            return "right"
+        return targets[0] if not any(v[0] for v in verdicts) else None
 
     def _claim_part(self, problem, part, claim, exact):
         """The step a claim names: the solution's parts its symbol's declarations match, narrowed

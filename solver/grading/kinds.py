@@ -249,7 +249,8 @@ class FacesKind(AnswerKind):
         items = tuple(dict.fromkeys(t.meaning or t.text for t in toks))
         # a name the problem has no face of is a wrong member of the set, not an unreadable answer
         review = R._prose_review(reading) + ((("unknown_names", ", ".join(strangers)),) if strangers else ())
-        return A.Names(reading.text, items), R.Taken(", ".join(items), 0, claims=reading.claims, review=review)
+        return A.Names(reading.text, items), R.Taken(", ".join(items), 0, claims=reading.claims, review=review,
+                                                     members_of=items)
 
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)

@@ -874,6 +874,7 @@ class Taken:
     unit: str = ""
     review: tuple = ()
     others: tuple = ()            # further candidates of the same clause: (text, offset)
+    members_of: tuple = ()        # the names a set answer lists (a claim without a name is said of each)
 
 
 def _names_asked(head: Tok | None, declared) -> bool:
