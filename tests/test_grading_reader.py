@@ -169,6 +169,13 @@ def test_a_wrong_sign_claimed_is_a_wrong_reason():
     assert (r.verdict, r.score) == ("partial", 0.5), r
 
 
+def test_a_claim_written_with_the_problems_points():
+    # V of BCE is P − B = (5, 5, 6) (B the face's first vertex), not P = (5, 5, 5) itself
+    r = Grader("vi").grade_part(PYRAMID, "faces.BCE.VdotN", "V·N = −6 vì V = P")
+    assert (r.verdict, r.score) == ("partial", 0.5) and "V = P" in r.feedback and "(5; 5; 6)" in r.feedback, r
+    assert Grader("vi").grade_part(PYRAMID, "faces.BCE.VdotN", "V·N = −6 vì V = P − B").verdict == "correct"
+
+
 def test_a_claim_said_of_every_face_of_a_set_is_checked_for_each():
     # visible AED (V·N = 14), CDE (4), ABE (4): "V·N > 0" holds for each, "V·N < 0" for none
     assert Grader("vi").grade_part(PYRAMID, "visible", "AED, CDE, ABE vì V·N > 0").verdict == "correct"

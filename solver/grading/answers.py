@@ -296,6 +296,23 @@ def names(text: str) -> Names:
     return Names(t, items)
 
 
+def named_vector(text: str, points: dict) -> Vector:
+    """``P − B``, ``(A + C)/2``: a vector written with the problem's points, read component by
+    component (each point replaced by its coordinate, the rest by :mod:`solver.expr`)."""
+    names = sorted(points, key=len, reverse=True)
+    if not names or not re.search("|".join(rf"(?<!\w){re.escape(n)}(?!\w)" for n in names), text):
+        _fail(text, 0, "a vector is written in brackets, e.g. (1; 2; 3)")
+    pattern = re.compile("|".join(rf"(?<!\w){re.escape(n)}(?!\w)" for n in names))
+    dims = {len(v) for v in points.values()}
+    if len(dims) != 1:
+        _fail(text, 0, "a vector is written in brackets, e.g. (1; 2; 3)")
+    comps = []
+    for k in range(dims.pop()):
+        filled = pattern.sub(lambda m: f"({float(points[m.group()][k])!r})", text)
+        comps.append(_number_at(text, filled, 0))
+    return Vector(text, tuple(comps))
+
+
 _XYZ = re.compile(r"(?<![A-Za-z])[xyz](?![A-Za-z])")
 _PROBES = ((0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1), (2, 3, 5))
 

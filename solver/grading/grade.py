@@ -514,7 +514,9 @@ class Grader:
             try:
                 ans = kind.parse(claim.value, value, problem)
             except (AnswerParseError, TypeError, ValueError):
-                return None
+                ans = self._named_vector(problem, claim.value) if isinstance(value, tuple) else None
+                if ans is None:
+                    return None
             if isinstance(ans, A.UndefinedAnswer):
                 return None
             right = self._compare(kind, ans, value, problem, cfg, exact, target)[0] > 0
@@ -527,6 +529,19 @@ class Grader:
             f = self._float(exact, target, value)
             right = {"<": f < bound, ">": f > bound, "≤": f <= bound, "≥": f >= bound, "≠": f != bound}[claim.relation[0]]
         return right, sub
+
+    def _named_vector(self, problem, text: str):
+        """A vector claimed with the problem's points (V = P − B), or None; the topic may give
+        its own names of given vectors (``NAMED_VALUES``: the eye P)."""
+        gv = problem.given
+        points = dict(gv.get("points") or {}) if isinstance(gv.get("points"), dict) else {}
+        for name, key in getattr(topic_module(problem.topic), "NAMED_VALUES", {}).items():
+            if isinstance(gv.get(key), tuple) and name not in points:
+                points[name] = gv[key]
+        try:
+            return A.named_vector(text, points)
+        except (AnswerParseError, TypeError, ValueError):
+            return None
 
     def _claim_params(self, problem, claim, target, exact) -> dict:
         value = exact.answers[target]

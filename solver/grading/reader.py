@@ -598,7 +598,8 @@ def claims_of(text: str, clause: Clause, at: int = 0) -> list[Claim]:
                 m = n + 1           # I₄ = I_A = 8: the symbol in the middle is one more name for the value
                 continue
             run = []
-            while n < len(toks) and toks[n].kind not in (REL, SYM) and (toks[n].kind in MATH or toks[n].kind == SEP
+            while n < len(toks) and toks[n].kind not in (REL, SYM) and (toks[n].kind in MATH or toks[n].kind == NAME
+                                                                        or toks[n].kind == SEP
                                                                         and any(t.kind == OPEN for t in run)):
                 run.append(toks[n])
                 n += 1

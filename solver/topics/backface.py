@@ -49,6 +49,9 @@ WORDS = {
     "degenerate": ("degenerate", "suy biến", "suy bien", "thoái hoá"),
     "flipped": ("đảo thứ tự", "đổi thứ tự", "bị đảo", "đã đảo", "đảo", "reversed", "flipped"),
 }
+# The lecture's names of given vectors a claim may use (V = P − v₁: P is the eye).
+NAMED_VALUES = {"P": "eye"}
+
 # A verdict that a part's value accepts besides its own: the edge-on face is visible.
 ALSO_MEANS = {"edge_on": ("visible",)}
 
