@@ -300,7 +300,7 @@ class OrderKind(AnswerKind):
         return C.order(ans, list(value), acceptable, must_precede, ctx.cfg.order_credit)
 
 
-_TABLE_REMARK = re.compile(r"\s*\((?=[^()]*[^\W\d_]{2})(?:[^()]|\([^()]*\))*\)")
+_TABLE_REMARK = re.compile(r"\s*\((?=(?:[^()]|\([^()]*\))*?[^\W\d_]{2})(?:[^()]|\([^()]*\))*\)")
 _ROW_LABEL = re.compile(r"[;\n]?\s*(?:dòng|hàng|row)?\s*y\s*=\s*-?\d+\s*:\s*", re.IGNORECASE)
 
 
@@ -335,7 +335,8 @@ class TableKind(AnswerKind):
         listed = [c.strip() for c in re.split(r"[;\n|]", t) if c.strip()]
         if len(rows) == 1 and len(fixed) != 1 and len(listed) == cols > 1:
             fixed = (tuple(listed),)          # one row written as a list: 5; 4,5; 4; 3,5
-        return A.Table(ans.text, fixed), None
+        said = [m.group().strip(" ()") for m in _TABLE_REMARK.finditer(text)]
+        return A.Table(ans.text, fixed), (R.Taken(ans.text, 0, review=(("prose", " … ".join(said)[:80]),)) if said else None)
 
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)
