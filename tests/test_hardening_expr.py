@@ -123,7 +123,8 @@ def test_a_long_face_name_answer_costs_linear_time():
         return lambda: grader.grade(problem, {"visible": "ABCDE" * (n // 5)})
     # one 2,000-letter name: 110 ms with the quadratic rotation check
     assert cold_seconds(grade(2000)) < 0.03
-    assert grader.grade(problem, {"visible": "ABCDE" * 400})["visible"].verdict == "invalid"
+    # a name the problem has no face of is a wrong member of the set (issue 17), not unreadable
+    assert grader.grade(problem, {"visible": "ABCDE" * 400})["visible"].verdict == "incorrect"
     # a rotation or reversal of a real face still names it: AED = EDA = DEA
     assert grader.grade(problem, {"visible": "EDA, CDE, ABE"})["visible"].verdict == "correct"
 
