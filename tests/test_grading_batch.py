@@ -70,7 +70,7 @@ ROWS = [
     ["Nguyễn Thị Ánh", "lambert-abc", "I", "2,1036", "L01"],                   # correct (decimal comma)
     ["Nguyễn Thị Ánh", "lambert-abc", "N", "(1, 1, 1)", "L01"],                # quoted: commas inside
     ["Nguyễn Thị Ánh", "backface-pyramid-p555", "visible", "ABE, AED", "L01"],  # partial 2/3, CDE missing
-    ["Trần Văn Bình", "lambert-abc", "I", "2.1", "L02"],                       # partial 0.5
+    ["Trần Văn Bình", "lambert-abc", "I", "2.1", "L02"],                       # partial 0.75 (one step too coarse)
     ["Trần Văn Bình", "no-such-problem", "I", "1", "L02"],                     # invalid row
     ["Trần Văn Bình", "lambert-abc", "Q", "1", "L02"],                         # unknown part: invalid
     ["Trần Văn Bình", "gouraud-rectangle", "I", "", "L02"],                    # missing
@@ -80,7 +80,7 @@ ROWS = [
 ]
 EXPECTED = [  # verdict, score, max_score
     ("correct", "1", "1"), ("correct", "1", "1"), ("partial", "0.666667", "1"),
-    ("partial", "0.5", "1"), ("invalid", "0", "1"), ("invalid", "0", "1"), ("missing", "0", "1"),
+    ("partial", "0.75", "1"), ("invalid", "0", "1"), ("invalid", "0", "1"), ("missing", "0", "1"),
     ("correct", "1", "1"), ("invalid", "0", "1"), ("correct", "1", "1"),
 ]
 
@@ -219,7 +219,7 @@ def test_cli_grade_with_the_bundled_problems(tmp_path):
     lines = r.stdout.splitlines()
     # per student: name, score, max
     assert "Nguyễn Thị Ánh,2.66667,3" in lines
-    assert "Trần Văn Bình,1.5,5" in lines
+    assert "Trần Văn Bình,1.75,5" in lines
     assert "Lê C,1,2" in lines
     # per problem and part: correct, partial, incorrect, invalid, missing, error
     assert "lambert-abc,I,1,1,0,0,0,0" in lines

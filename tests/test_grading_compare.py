@@ -187,7 +187,7 @@ PRECISION = [
     ("2.10355", "correct", 1.0),
     ("2.104", "correct", 1.0),        # 2.1035533 rounds to 2.104
     ("2,1036", "correct", 1.0),
-    ("2.1", "partial", 0.5),          # the value rounded to 1 decimal only (exam rounding: 2 decimals)
+    ("2.1", "partial", 0.75),         # rounded to 1 decimal only, one step too coarse (issue 17: 0.75)
     ("2.10", "correct", 1.0),         # rounded to 2 decimals: the exam's rounding (issue 9)
     ("2.1030", "correct", 1.0),       # within 0.1 %: never below the coarser 2.10 (issue 9)
     ("2.103", "correct", 1.0),        # truncated to 3 decimals, and within 0.1 %
@@ -232,7 +232,7 @@ def test_gouraud_seed_example(en):
     ("(14 + 2√2)/8", "correct", 2.0),
     ("2.1036", "partial", 1.0),          # right value, decimal: half of the 2 points
     ("1.75 + sqrt(2)/4", "partial", 1.0),
-    ("2.1", "partial", 1.0),
+    ("2.1", "partial", 1.5),             # one step too coarse: 0.75 of the 2 points (issue 17)
     ("2.2", "incorrect", 0.0),
     ("(7+sqrt(3))/4", "incorrect", 0.0),
 ])
@@ -325,8 +325,8 @@ def test_unit_vector_part(en):
     assert en.grade_part(LAMBERT, "n", "(1,1,1)/sqrt(3)").verdict == "correct"
     r = en.grade_part(LAMBERT, "n", "(0,58; 0,58; 0,58)")       # rounded to 2 decimals: the exam's rounding
     assert (r.verdict, r.score) == ("correct", 1.0)
-    r = en.grade_part(LAMBERT, "n", "(0,6; 0,6; 0,6)")          # 1 decimal only
-    assert (r.verdict, r.score) == ("partial", 0.5)
+    r = en.grade_part(LAMBERT, "n", "(0,6; 0,6; 0,6)")          # 1 decimal only: one step too coarse
+    assert (r.verdict, r.score) == ("partial", 0.75)
 
 
 # --- normals: any positive multiple ----------------------------------------------------------
@@ -428,10 +428,11 @@ polygons = { P = [[0, 0, 1], [10, 0, 6], [10, 2, 6], [0, 2, 1]], Q = [[8, 0, 4],
 
 def test_sorted_by_key_is_not_a_painting_order(en):
     # 'sorted' is the order by average z (far to near: Q 4, P 7/2), not a painting order:
-    # the painting order P, Q is acceptable for draw_order only (half credit: LCS 1 of 2)
+    # the painting order P, Q is acceptable for draw_order only. For 'sorted' it is the order
+    # by the largest z (P 6, Q 4), a wrong key: 0 and the rule named (issue 17; was LCS 1/2)
     r = en.grade_part(DEPTHSORT, "sorted", "P, Q")
-    assert (r.verdict, r.score) == ("partial", 0.5), r
-    assert "Q" in r.feedback
+    assert (r.verdict, r.score, r.rule) == ("incorrect", 0.0, "max_key"), r
+    assert "Q" in r.feedback and "largest z" in r.feedback
     assert en.grade_part(DEPTHSORT, "draw_order", "P, Q").verdict == "correct"
 
 
@@ -481,7 +482,7 @@ def test_ecf_lambert_normal_to_intensity(en):
     assert (res["I"].verdict, res["I"].score) == ("partial", 0.8)
     # a decimal cos to too few places is partial, and I computed from it follows: 9 · 0.25 · 0.9 = 2.025
     res = en.grade(LAMBERT, {"cos.1": "0.9", "I": "2.025"})
-    assert (res["cos.1"].verdict, res["cos.1"].score) == ("partial", 0.5)
+    assert (res["cos.1"].verdict, res["cos.1"].score) == ("partial", 0.75)
     assert (res["I"].verdict, res["I"].score) == ("partial", 0.8)
 
 
@@ -508,7 +509,6 @@ MISCONCEPTIONS = [
     (VECTORS, "angle_deg", "1.1102", "degrees_as_radians"),    # acos(4/9) = 1.110242 rad
     (VECTORS_60, "len_b", "4", "length_squared"),              # 1 + 3
     (VECTORS_60, "cos", "1", "cos_unnormalized"),              # a·b = 1
-    (VECTORS_60, "angle_deg", "pi/3", "degrees_as_radians"),   # 60° = π/3 rad
     (VECTORS_60, "angle_deg", "1.0472", "degrees_as_radians"),
     # back-face, eye P(5, 5, 5)
     (PYRAMID, "faces.AED.N", "(-1, -1, -1)", "reversed_order"),        # AD × AE instead of AE × AD
@@ -541,13 +541,9 @@ MISCONCEPTIONS = [
     (GOURAUD_NORMALS, "I", "5", "unnormalized_normal"),
     (GOURAUD_NORMALS, "vertex_I.D", "-5", "unclamped"),
     (GOURAUD_NORMALS, "I", "2.5", "unclamped"),
-    (GOURAUD_MESH, "vertex_normal.B", "(-3/10; 0; 9/10)", "mean_normal"),
-    (GOURAUD_MESH, "vertex_I.B", "4.5", "mean_normal"),
-    (GOURAUD_MESH, "I", "19/4", "mean_normal"),
     # Phong (phong-quad: M(1,1) in the square of side 4; P = (0,1) on AD, Q = (4,1) on BC;
     # AP/PD = BQ/QC = MP/MQ = 1/3, weights 3/4). The ratio 1/3 as the weight of B:
     # N_Q = (1/3)(0.6, 0, 0.8) + (2/3)(0, 0.6, 0.8) = (0.2, 0.4, 0.8).
-    (PHONG, "N_Q", "(0.2; 0.4; 0.8)", "ratio_as_weight"),
     # N_M = (9/80, 3/80, 19/20) not renormalized: cos = n_M·(0,0,1) = 19/20, I = 0.2 + 8 · 0.95 = 7.8
     (PHONG, "cos", "0.95", "no_renormalize"),
     (PHONG, "I", "7.8", "no_renormalize"),
@@ -629,9 +625,13 @@ def test_the_slides_formula_gets_the_credit_the_problem_gives(en):
     body = (ROOT / "problems" / "gouraud-mesh-two-faces.toml").read_text(encoding="utf-8")
     plain = parse_problem(body, "<mesh>")
     given = parse_problem(body.replace("[given]", "[grading]\nrule_credit = { mean_normal = 0.5 }\n[given]"), "<mesh2>")
+    none = parse_problem(body.replace("[given]", "[grading]\nrule_credit = { mean_normal = 0 }\n[given]"), "<mesh3>")
+    low = parse_problem(body.replace("[given]", "[grading]\nslides_credit = 0.25\n[given]"), "<mesh4>")
+    # the slides' own formula earns 0.5 by default (issue 17: was 0 unless given), named as the slides'
     r0, r1 = en.grade_part(plain, "I", "4.75"), en.grade_part(given, "I", "4.75")
-    assert (r0.verdict, r0.score) == ("incorrect", 0.0) and "renormalize" in r0.feedback
+    assert (r0.verdict, r0.score) == ("partial", 0.5) and "renormalize" in r0.feedback and "slides" in r0.feedback
     assert (r1.verdict, r1.score) == ("partial", 0.5) and "renormalize" in r1.feedback
+    assert (en.grade_part(none, "I", "4.75").score, en.grade_part(low, "I", "4.75").score) == (0.0, 0.25)
 
 
 def test_cross_product_in_the_wrong_order_is_named(en):
@@ -646,5 +646,5 @@ def test_the_ratio_rule_names_the_quantity_of_each_weight(part, ratio):
     # MP/MQ = 1/3 while the weights m = PD/AD, n = QC/BC, x = MQ/PQ are 3/4
     for lang in ("en", "vi"):
         r = Grader(lang).grade_part(PHONG, part, "1/3")
-        assert r.verdict == "incorrect" and ratio in r.feedback
+        assert (r.verdict, r.score) == ("partial", 0.5) and ratio in r.feedback   # the slides' rule: 0.5
         assert all(other not in r.feedback for other in {"AP/PD", "BQ/QC", "MP/MQ"} - {ratio}), r.feedback

@@ -44,12 +44,12 @@ def test_the_issue_cases():
     e = (7 + math.sqrt(2)) / 4          # 2.1035533…
     assert _score("2.103", e) == 1.0     # truncated to 3 decimals (today 0)
     assert _score("2.10", e) == 1.0      # rounded to 2 decimals
-    assert _score("2.1", e) == 0.5       # one decimal: partial, with the reason
+    assert _score("2.1", e) == 0.75      # one decimal: one step too coarse, partial (issue 17: 0.75)
     assert C.number(A.number("2.1"), e, TOL)[1] == "too_few_digits"
     assert _score("2.11", e) == 0.0
     # configurable per problem: 3 decimals demanded
     strict = C.Tolerance(decimals=3, sig_figs=4)
-    assert C.number(A.number("2.10"), e, strict)[0] == 0.5
+    assert C.number(A.number("2.10"), e, strict)[0] == 0.75
 
 
 def test_one_unit_below_an_exact_value_is_no_truncation():
@@ -61,5 +61,5 @@ def test_one_unit_below_an_exact_value_is_no_truncation():
     assert _score("3,76", 3.77) == 0.0
     assert _score("0,74", 0.75) == 0.0
     assert _score("7,4", 7.5) == 0.0
-    assert _score("5,7", 5.75) == TOL.partial
+    assert _score("5,7", 5.75) == TOL.coarse
     assert _score("2,10", (7 + math.sqrt(2)) / 4) == 1.0

@@ -185,15 +185,15 @@ def test_lambert_answers_are_graded_as_the_grader_grades_them():
 
 
 def test_a_coarse_rounding_earns_the_graders_partial_credit():
-    """cos θ = (7 + √2)/9 ≈ 0.93491: 0.93 is the exam rounding, 0.9 one digit short (half
-    credit), 0.94 a wrong rounding."""
+    """cos θ = (7 + √2)/9 ≈ 0.93491: 0.93 is the exam rounding, 0.9 one digit short (0.75 of
+    the credit), 0.94 a wrong rounding."""
     problem = dataclasses.replace(_load("lambert-abc"), ask=("cos",))
     q = question(Grader("en"), problem, "en")
     alts = _numerical_alts(q)
     assert float(alts[0].answer) == pytest.approx((7 + math.sqrt(2)) / 9, abs=1e-12)
     assert numerical_grade(alts, 0.93)[0] == 1.0
     fraction, feedback = numerical_grade(alts, 0.9)
-    assert fraction == 0.5 and "too coarsely" in feedback
+    assert fraction == 0.75 and "too coarsely" in feedback      # issue 17: one step too coarse is 0.75
     assert numerical_grade(alts, 0.94)[0] == 0.0
 
 
@@ -280,7 +280,9 @@ def test_wrong_rules_stay_outside_the_accepted_answers(name):
             if abs(w - exact) <= max(1e-3 * scale, 1e-6):
                 continue        # this component is right (another one differs)
             fraction, feedback = numerical_grade(blank.alts, w)
-            assert fraction == 0.0, (part, m.name, w)
+            # a wrong rule earns what the grader gives it: 0, or the slides' credit for the
+            # slides' own formulas (issue 17: 0.5, the ratio AP/PD read as a weight)
+            assert fraction == GradingConfig.of(problem).credit_of(m), (part, m.name, w)
             wrong_seen += 1
     assert wrong_seen > 0
 

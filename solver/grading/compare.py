@@ -8,6 +8,7 @@ computes a course formula.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 
 from .answers import Names, Number, Table, UndefinedAnswer, Vector
@@ -17,14 +18,25 @@ from .answers import Names, Number, Table, UndefinedAnswer, Vector
 class Tolerance:
     rtol: float = 1e-3          # relative tolerance
     atol: float = 1e-6          # absolute floor, for answers near zero
-    partial: float = 0.5        # credit for a right value in the wrong form / too few digits
+    partial: float = 0.5        # credit for a right value in the wrong form (an exact form asked)
     decimals: int = 2           # exam rounding: 2 decimals …
     sig_figs: int = 3           # … or 3 significant figures is a right answer
+    coarse: float = 0.75        # one rounding step too coarse (2 s.f., 1 decimal, whole degrees)
+    radians: float = 0.75       # a right angle in radians (marked rad or with π) for a part in degrees
 
 
 def close(a: float, e: float, tol: Tolerance, scale: float | None = None) -> bool:
     ref = abs(e) if scale is None else scale
     return abs(a - e) <= max(tol.rtol * ref, tol.atol)
+
+
+def as_written(ans: Number) -> Number:
+    """A whole number as written carries its precision too: 64 for 63,61 is rounded to units
+    (half a unit either way), as a teacher reads it; a decimal keeps its own."""
+    if ans.half_ulp is None and ans.exact_form and ans.value and float(ans.value).is_integer() \
+            and abs(ans.value) < 1e15:
+        return Number(ans.text, ans.value, True, 0.5)
+    return ans
 
 
 def _digits(ans: Number) -> tuple[int, int]:
@@ -44,14 +56,17 @@ def _rounding(ans: Number, expected: float) -> bool:
     return gap <= ans.half_ulp + tiny or (truncated and gap < 2 * ans.half_ulp - tiny)
 
 
-def _precision(ans: Number, expected: float, tol: Tolerance) -> str | None:
-    """For a lone decimal outside the tolerance: "enough" when it is the exam rounding (or
-    truncation) of the value to 2 decimals or 3 significant figures, "coarse" one digit
-    short of that, None otherwise (a wrong value, or not a lone decimal)."""
+def _precision(ans: Number, expected: float, tol: Tolerance, component: bool = False) -> str | None:
+    """For a lone decimal (or whole number) outside the tolerance: "enough" when it is the exam
+    rounding (or truncation) of the value to 2 decimals or 3 significant figures, "coarse" one
+    digit short of that, None otherwise (a wrong value, or not a lone decimal). A vector's
+    ``component`` is right at 2 decimals whatever its size: (0,25; 0,08; 0,67) for
+    (1/4; 1/12; 2/3), the digits a teacher asks of each component."""
+    ans = as_written(ans)
     if ans.half_ulp is None or not _rounding(ans, expected):
         return None
     d, sf = _digits(ans)
-    if sf >= tol.sig_figs or (d >= tol.decimals and sf >= tol.sig_figs - 1):
+    if sf >= tol.sig_figs or (d >= tol.decimals and (component or sf >= tol.sig_figs - 1)):
         return "enough"
     if sf >= tol.sig_figs - 1 or d >= tol.decimals - 1:
         return "coarse"
@@ -61,17 +76,56 @@ def _precision(ans: Number, expected: float, tol: Tolerance) -> str | None:
 def _judge_number(ans: Number, expected: float, tol: Tolerance, exact_ok: bool,
                   scale: float | None = None) -> tuple[float, str, dict]:
     """Within the tolerance, or the exam rounding of the value: right (an answer within the
-    tolerance is never worth less than a coarser one); one digit short: partial, with the
-    reason; else wrong."""
-    if close(ans.value, expected, tol, scale) or (abs(expected) >= tol.atol and _precision(ans, expected, tol) == "enough"):
+    tolerance is never worth less than a coarser one); one digit short: the ``coarse``
+    credit, with the reason; else wrong."""
+    component = scale is not None
+    precision = _precision(ans, expected, tol, component) if abs(expected) >= tol.atol else None
+    if close(ans.value, expected, tol, scale) or precision == "enough":
         return (1.0, "correct", {}) if exact_ok else (tol.partial, "exact_required", {})
-    if abs(expected) >= tol.atol and _precision(ans, expected, tol) == "coarse":
-        return tol.partial, "too_few_digits", {"decimals": tol.decimals, "sig_figs": tol.sig_figs}
+    if precision == "coarse":
+        return tol.coarse, "too_few_digits", {"decimals": tol.decimals, "sig_figs": tol.sig_figs}
     return 0.0, "wrong_value", {}
 
 
 def number(ans: Number, expected: float, tol: Tolerance, exact_required: bool = False) -> tuple[float, str, dict]:
     return _judge_number(ans, expected, tol, ans.exact_form or not exact_required)
+
+
+def angle(ans: Number, expected_deg: float, tol: Tolerance, exact_required: bool = False) -> tuple[float, str, dict]:
+    """An angle asked in degrees. A right angle in radians, marked so (``rad``, or written with
+    π), is the ``radians`` credit: the student knows the angle and did not convert it; an
+    unmarked radian value is the named wrong rule's (misconceptions.py)."""
+    judged = number(ans, expected_deg, tol, exact_required)
+    if judged[0] >= 1.0 or not marked_radians(ans):
+        return judged
+    score = number(_pi_coefficient(ans) or ans, math.radians(expected_deg) / (math.pi if _pi_coefficient(ans) else 1),
+                   tol)[0]
+    if score * tol.radians > judged[0]:
+        return score * tol.radians, "radians_for_degrees", {"degrees": round(expected_deg, 2)}
+    return judged
+
+
+_PI_TIMES = re.compile(r"\s*([+\-−]?\d+(?:[.,]\d+)?)\s*(?:·|\*)?\s*(?:π|pi)\s*(?:rad)?\s*", re.IGNORECASE)
+
+
+def _pi_coefficient(ans: Number) -> Number | None:
+    """``0,353π``: the decimal written before π, with its digits (the rounding is of it)."""
+    m = _PI_TIMES.fullmatch(ans.text)
+    if not m:
+        return None
+    from .answers import number as read_number
+    try:
+        n = read_number(m[1].replace("−", "-"))
+    except Exception:   # noqa: BLE001 - not a lone decimal: judged as the whole value
+        return None
+    return n if isinstance(n, Number) and abs(n.value * math.pi - ans.value) <= 1e-9 * max(1.0, abs(ans.value)) else None
+
+
+def marked_radians(ans: Number) -> bool:
+    """An angle the student marked as radians: a unit the reader kept (``rad``), or π in it."""
+    unit = getattr(ans, "unit", None)
+    text = ans.text.lower()
+    return unit == "rad" or "rad" in text or "π" in text or "pi" in text
 
 
 def vector(ans: Vector, expected: tuple, tol: Tolerance, direction_only: bool = False,

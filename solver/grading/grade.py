@@ -51,7 +51,8 @@ class GradingConfig:
     points: Mapping[str, float] | None = None
     exact_parts: frozenset = frozenset()
     order_credit: str = "picture"      # or "subsequence": partial credit for a wrong painting order
-    rule_credit: Mapping[str, float] = field(default_factory=dict)   # credit for a named rule (the slides' Σ/k …)
+    rule_credit: Mapping[str, float] = field(default_factory=dict)   # credit for a named rule, by its name
+    slides_credit: float = 0.5         # a rule that is the slides' own formula (Σ/k, AP/PD as a weight), unless named
 
     @classmethod
     def of(cls, problem: Problem) -> "GradingConfig":
@@ -59,17 +60,26 @@ class GradingConfig:
         if not isinstance(g, dict):
             return cls()
         tol = C.Tolerance(float(g.get("rtol", 1e-3)), float(g.get("atol", 1e-6)), float(g.get("partial", 0.5)),
-                          int(g.get("decimals", 2)), int(g.get("sig_figs", 3)))
+                          int(g.get("decimals", 2)), int(g.get("sig_figs", 3)),
+                          float(g.get("coarse_credit", 0.75)), float(g.get("radians_credit", 0.75)))
         form = g.get("form", {})
         exact = frozenset(k for k, v in form.items() if v == "exact") if isinstance(form, dict) else frozenset()
         points = g.get("points") if isinstance(g.get("points"), dict) else None
         credit = "subsequence" if g.get("order_credit") == "subsequence" else "picture"
         rules = g.get("rule_credit") if isinstance(g.get("rule_credit"), dict) else {}
         rules = {str(k): min(1.0, max(0.0, _credit(v))) for k, v in rules.items()}
-        return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact, credit, rules)
+        return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact, credit, rules,
+                   float(g.get("slides_credit", 0.5)))
 
     def max_score(self, part: str) -> float:
         return float(self.points.get(part, 1)) if self.points else 1.0
+
+    def credit_of(self, rule) -> float:
+        """What an answer by a named wrong rule earns: ``rule_credit`` for it, else the slides'
+        credit for the slides' own formulas, else nothing."""
+        if rule.name in self.rule_credit:
+            return self.rule_credit[rule.name]
+        return self.slides_credit if getattr(rule, "slides", False) else 0.0
 
 
 def part_kind(part: str, value=None, problem=None) -> str:
@@ -276,11 +286,18 @@ class Grader:
         paper has no other answer it explains, so it is said as a possibility."""
         score, code, params, note = base
         mist = rule.text(self.lang, part)
-        if kind.shares:
+        credit = cfg.credit_of(rule)
+        shares = kind.shares or (kind.rule_decides and cfg.order_credit == "subsequence")
+        if kind.shares or kind.rule_decides:
             mist = f"{mist} ({feedback(code, self.lang, **params)})"
-            score = max(score, cfg.rule_credit.get(rule.name, 0.0))
+        if shares:
+            score = max(score, credit)
+        elif score > credit and not kind.rule_decides:
+            # a named mistake is never preferred to an accepted credit (a rounding one step
+            # too coarse, radians for degrees): the answer is also the right value, read so
+            return self._result(part, max_score, base, expected_text)
         else:
-            score = cfg.rule_credit.get(rule.name, 0.0)
+            score = credit
         return self._result(part, max_score, (score, "misconception_possible" if possible else "misconception",
                                               {"message": mist}, note), expected_text, rule.name)
 

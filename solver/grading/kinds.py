@@ -44,7 +44,8 @@ class Context:
 class AnswerKind(ABC):
     kind: Kind
     chain = False                    # its answers may come as working: "I = 9·0,25·0,93 = 2,1"
-    shares = False                   # partly right earns a share (sets, orders, tables), even by a wrong rule
+    shares = False                   # partly right earns a share (sets, tables), even by a wrong rule
+    rule_decides = False             # a named wrong rule's credit replaces any other (an order by a wrong rule)
 
     @abstractmethod
     def parse(self, text: str, value, problem):
@@ -88,6 +89,8 @@ class NumberKind(AnswerKind):
         f = ctx.floats(value)
         if not math.isfinite(f):
             return 0.0, "wrong", {}
+        if self.angle and isinstance(ans, A.Number):
+            return C.angle(ans, f, ctx.cfg.tolerance, ctx.part in ctx.cfg.exact_parts)
         return C.number(ans, f, ctx.cfg.tolerance, ctx.part in ctx.cfg.exact_parts)
 
     def substitutable(self, ans):
@@ -145,7 +148,7 @@ class FacesKind(AnswerKind):
 
 class OrderKind(AnswerKind):
     kind = Kind.ORDER
-    shares = True
+    rule_decides = True              # sorted the wrong way or by the wrong key: the rule's credit (0), named
 
     def parse(self, text, value, problem):
         ans = A.names(text)

@@ -15,6 +15,7 @@ class Mistake:
     vi: str
     en: str
     per_part: tuple = ()        # (part, vi, en): the wording for a part that has its own quantity
+    slides: bool = False        # the slides' own formula, read as written: worth [grading] slides_credit
 
     def text(self, lang: str, part: str) -> str:
         """The feedback, naming the quantity of ``part`` when the rule words it per part."""
@@ -28,9 +29,9 @@ class Mistake:
         return any(problem.conventions.get(k) != v for k, v in self.conventions)
 
 
-def _m(name, vi, en, per_part=(), **conv):
+def _m(name, vi, en, per_part=(), slides=False, **conv):
     conv = conv or {"mistake": name}
-    return Mistake(name, tuple(conv.items()), vi, en, tuple(per_part))
+    return Mistake(name, tuple(conv.items()), vi, en, tuple(per_part), slides)
 
 
 MISTAKES: dict[str, tuple[Mistake, ...]] = {
@@ -74,7 +75,7 @@ MISTAKES: dict[str, tuple[Mistake, ...]] = {
     "gouraud": (
         _m("mean_normal", "Công thức Σ/k của bài giảng: trung bình các pháp tuyến đơn vị không phải véc tơ đơn vị, cần chuẩn hoá lại.",
            "The slides' formula Σ/k: the average of unit normals is not a unit vector; renormalize it.",
-           vertex_normal="mean"),
+           slides=True, vertex_normal="mean"),
         _m("swapped_weights", "Trọng số bị đảo: đỉnh gần hơn phải có trọng số lớn hơn (I4 = I1 (y4 − y2)/(y1 − y2) + …).",
            "Swapped weights: the nearer vertex gets the larger weight (I4 = I1 (y4 − y2)/(y1 − y2) + …)."),
         _m("unnormalized_normal", "Pháp tuyến chưa chuẩn hoá: cần pháp tuyến đơn vị của các mặt trước khi cộng, và pháp tuyến đỉnh đơn vị khi tính cos θ.",
@@ -84,12 +85,13 @@ MISTAKES: dict[str, tuple[Mistake, ...]] = {
            "The ambient term Ia·ka is missing from the vertex intensities."),
     ),
     "phong": (
-        _m("ratio_as_weight", "Tỉ số AP/PD được dùng làm trọng số: trọng số của A là PD/AD = 1/(1 + AP/PD).",
-           "The ratio AP/PD was used as the weight: the weight of A is PD/AD = 1/(1 + AP/PD).",
-           per_part=(("n", "Tỉ số BQ/QC được dùng làm trọng số: trọng số của B là QC/BC = 1/(1 + BQ/QC).",
-                      "The ratio BQ/QC was used as the weight: the weight of B is QC/BC = 1/(1 + BQ/QC)."),
-                     ("x", "Tỉ số MP/MQ được dùng làm trọng số: trọng số của P là MQ/PQ = 1/(1 + MP/MQ).",
-                      "The ratio MP/MQ was used as the weight: the weight of P is MQ/PQ = 1/(1 + MP/MQ)."))),
+        _m("ratio_as_weight", "Theo cách viết của bài giảng, tỉ số AP/PD được dùng làm trọng số: trọng số của A là PD/AD = 1/(1 + AP/PD).",
+           "As the slides write it, the ratio AP/PD was used as the weight: the weight of A is PD/AD = 1/(1 + AP/PD).",
+           per_part=(("n", "Theo cách viết của bài giảng, tỉ số BQ/QC được dùng làm trọng số: trọng số của B là QC/BC = 1/(1 + BQ/QC).",
+                      "As the slides write it, the ratio BQ/QC was used as the weight: the weight of B is QC/BC = 1/(1 + BQ/QC)."),
+                     ("x", "Theo cách viết của bài giảng, tỉ số MP/MQ được dùng làm trọng số: trọng số của P là MQ/PQ = 1/(1 + MP/MQ).",
+                      "As the slides write it, the ratio MP/MQ was used as the weight: the weight of P is MQ/PQ = 1/(1 + MP/MQ).")),
+           slides=True),
         _m("slides_typo", "Theo lỗi in trong bài giảng (x n N_A): số hạng đầu phải là x m N_A.",
            "You followed the slides' typo (x n N_A): the first term is x m N_A."),
         _m("no_renormalize", "Pháp tuyến nội suy N_M chưa được chuẩn hoá lại trước khi tính cos θ.",

@@ -17,6 +17,8 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "wrong_value": {"en": "incorrect: expected {expected}", "vi": "sai: đáp số là {expected}"},
     "too_few_digits": {"en": "right value, but rounded too coarsely: give {decimals} decimals or {sig_figs} significant figures",
                        "vi": "giá trị đúng nhưng làm tròn quá thô: cần {decimals} chữ số thập phân hoặc {sig_figs} chữ số có nghĩa"},
+    "radians_for_degrees": {"en": "right angle, but in radians: this part asks for degrees ({degrees}°)",
+                            "vi": "góc đúng nhưng tính bằng radian: câu này cần số đo độ ({degrees}°)"},
     "digits_wrong": {"en": "the digits you wrote are not all right: expected {expected}",
                      "vi": "các chữ số đã viết chưa đúng hết: đáp số là {expected}"},
     "exact_required": {"en": "right value, but this part asks for the exact form, e.g. {expected}",
