@@ -375,10 +375,11 @@ def test_not_a_multiple(en, text):
 # --- sets ------------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("text,score,missing,extra", [
-    # visible = {AED, CDE, ABE}; credit = hits / (expected + extras)
+    # visible = {AED, CDE, ABE} of the 5 faces; Moodle's multiple response (issue 17):
+    # +1/3 per right face, −1/2 per wrong one (BCE, ADCB), floored at 0
     ("ABE, AED", 2 / 3, "CDE", "—"),
-    ("ABE, AED, CDE, BCE", 3 / 4, "—", "BCE"),
-    ("ABE, BCE", 1 / 4, "AED, CDE", "BCE"),
+    ("ABE, AED, CDE, BCE", 1 - 1 / 2, "—", "BCE"),      # was 3/4
+    ("ABE, AED, BCE", 2 / 3 - 1 / 2, "CDE", "BCE"),
     ("AED", 1 / 3, "CDE, ABE", "—"),
 ])
 def test_face_set_partial_credit(en, vi, text, score, missing, extra):
@@ -432,7 +433,7 @@ def test_sorted_by_key_is_not_a_painting_order(en):
     # by the largest z (P 6, Q 4), a wrong key: 0 and the rule named (issue 17; was LCS 1/2)
     r = en.grade_part(DEPTHSORT, "sorted", "P, Q")
     assert (r.verdict, r.score, r.rule) == ("incorrect", 0.0, "max_key"), r
-    assert "Q" in r.feedback and "largest z" in r.feedback
+    assert "largest z" in r.feedback
     assert en.grade_part(DEPTHSORT, "draw_order", "P, Q").verdict == "correct"
 
 

@@ -141,3 +141,73 @@ def test_other_wrong_rules_still_earn_nothing(lang):
     # lambert-abc: N = (1, 1, 1) used as n is the unnormalized-normal rule: 0
     r = _grade(lang, "lambert-abc", "n", "(1; 1; 1)")
     assert (r.score, r.rule) == (0.0, "unnormalized_normal"), r
+
+
+# --- sets: Moodle's multiple-response scoring ------------------------------------------------
+# backface-pyramid-p555 (NOTES.md): V·N = 14, 4, 4, −6, −10 for AED, CDE, ABE, BCE, ADCB, so
+# visible = {AED, CDE, ABE} (n = 3; wrong candidates BCE, ADCB: m = 2), hidden = {BCE, ADCB}
+# (n = 2, m = 3). Score = right/n − wrong/m, floored at 0.
+SETS = [
+    ("visible", "AED, CDE, ABE", 1.0),
+    ("visible", "AED, CDE", 2 / 3),                  # 2/3 − 0
+    ("visible", "AED", 1 / 3),
+    ("visible", "AED, CDE, ABE, BCE", 1 / 2),        # 1 − 1/2: one slip, about half
+    ("visible", "AED, CDE, BCE", 1 / 6),             # 2/3 − 1/2
+    ("visible", "AED, CDE, ABE, BCE, ADCB", 0.0),    # every candidate: 1 − 1 = 0
+    ("visible", "AED, BCE, ADCB", 0.0),              # 1/3 − 1 < 0: floored
+    ("hidden", "BCE, ADCB", 1.0),
+    ("hidden", "BCE", 1 / 2),
+    ("hidden", "BCE, ADCB, AED", 2 / 3),             # 1 − 1/3
+    ("hidden", "AED, CDE, ABE, BCE, ADCB", 0.0),     # 1 − 3/3
+]
+
+
+@pytest.mark.parametrize("lang", LANGS)
+@pytest.mark.parametrize("part, answer, score", SETS, ids=[f"{r[0]}={r[1]}" for r in SETS])
+def test_face_sets_score_as_moodle(lang, part, answer, score):
+    r = _grade(lang, "backface-pyramid-p555", part, answer)
+    assert r.score == pytest.approx(score, abs=1e-6), r
+    if 0 < score < 1:
+        assert r.verdict == "partial" and {"vi": "thiếu", "en": "missing"}[lang] in r.feedback
+
+
+def test_face_set_without_candidates_counts_each_slip_as_one():
+    ans = A.names("AED, BCE")
+    assert C.face_set(ans, ["AED", "CDE"], str)[0] == pytest.approx(1 / 2 - 1 / 2)
+    assert C.face_set(ans, ["AED", "CDE"], str, ["AED", "CDE", "BCE", "X", "Y"])[0] == pytest.approx(1 / 2 - 1 / 3)
+
+
+# --- orders ------------------------------------------------------------------------------------
+# depthsort-slides-scene: keys G 10, T (5 + 7 + 6)/3 = 6, S (6 + 6 + 4 + 4)/4 = 5; sorted far to near
+# G, T, S; G is behind both, T and S are apart in x: G, T, S and G, S, T paint it right.
+# depthsort-max-key: by the largest z P 8, Q 6 (this problem's key), by the average z Q 6, P 4.
+# depthsort-piercing: Q (z = 2) cuts P (z from 1 to 5): P.1, Q, P.2.
+ORDERS = [
+    ("depthsort-slides-scene", "sorted", "S, T, G", 0.0, "", ("decreasing z", "z giảm dần")),   # increasing z
+    ("depthsort-slides-scene", "draw_order", "S, T, G", 0.0, "nearest_first", ("far to near", "từ xa đến gần")),
+    ("depthsort-max-key", "sorted", "Q, P", 0.0, "average_key", ("largest z", "z lớn nhất")),   # the wrong key
+    ("depthsort-slides-scene", "sorted", "G, S", 0.5, "", ("leaves out T", "thiếu T")),         # one missing
+    ("depthsort-slides-scene", "draw_order", "G, T", 0.5, "", ("leaves out S", "thiếu S")),
+    ("depthsort-slides-scene", "draw_order", "T, S", 0.5, "", ("leaves out G", "thiếu G")),
+    ("depthsort-piercing", "draw_order", "P.1, Q", 0.5, "", ("leaves out P.2", "thiếu P.2")),
+    ("depthsort-slides-scene", "sorted", "T, G, S", 2 / 3, "", None),   # not a rule: positions (LCS 2 of 3)
+    ("depthsort-slides-scene", "draw_order", "G, S, T", 1.0, "", None),
+]
+
+
+@pytest.mark.parametrize("lang", LANGS)
+@pytest.mark.parametrize("problem, part, answer, score, rule, says", ORDERS,
+                         ids=[f"{r[0]}:{r[1]}={r[2]}" for r in ORDERS])
+def test_orders(lang, problem, part, answer, score, rule, says):
+    r = _grade(lang, problem, part, answer)
+    assert (r.score, r.rule) == (pytest.approx(score), rule), r
+    if says:
+        assert says[("en", "vi").index(lang)] in r.feedback, r.feedback
+
+
+def test_missing_credit_shrinks_with_more_missing():
+    # 5 names, an order missing k of them: 0.5 · (5 − k)/4 (one missing: 0.5)
+    expected = ["A", "B", "C", "D", "E"]
+    assert C.order(A.Names("", ("A", "B", "D", "E")), expected, None)[:2] == (0.5, "order_missing")
+    assert C.order(A.Names("", ("A", "E")), expected, None)[0] == pytest.approx(0.5 * 2 / 4)
+    assert C.order(A.Names("", ("B", "A", "E")), expected, None)[1] != "order_missing"   # not in order

@@ -63,7 +63,8 @@ TABLE = [
     ("backface-pyramid-p555", "visible", "mặt AED, CDE và ABE", C, 1),
     ("backface-pyramid-p555", "visible", "ABE, AED, CDE", C, 1),
     ("backface-pyramid-p555", "visible", "AED, CDE", P, 2 / 3),
-    ("backface-pyramid-p555", "visible", "AED, CDE, ABE, BCE", P, 3 / 4),
+    ("backface-pyramid-p555", "visible", "AED, CDE, ABE, BCE", P, 1 / 2),   # issue 17: Moodle's 1 − 1/2 (was 3/4)
+    ("backface-pyramid-p555", "visible", "AED, CDE, ABE, BCE, ADCB", I, 0),  # every face listed: nothing
     ("backface-pyramid-p555", "hidden", "BCE, ADCB", C, 1),
     ("backface-pyramid-p555", "faces.BCE.status", "khuất (V·N = −6 < 0)", C, 1),
     ("backface-pyramid-p555", "faces.BCE.status", "bị che", C, 1),
@@ -145,7 +146,7 @@ TABLE = [
     ("depthsort-slides-scene", "draw_order", "G, S, T", C, 1),
     ("depthsort-slides-scene", "draw_order", "T, S, G", I, 0),
     ("depthsort-slides-scene", "draw_order", "S, T, G", I, 0),
-    ("depthsort-slides-scene", "draw_order", "G, T", I, 0),
+    ("depthsort-slides-scene", "draw_order", "G, T", P, 0.5),   # issue 17: one polygon missing, about half
     ("depthsort-slides-scene", "draw_order", "G, T, X", V, 0),
     ("depthsort-slides-scene", "key.T", "6", C, 1),
     ("depthsort-slides-scene", "key.S", "(6 + 6 + 4 + 4)/4 = 5", C, 1),

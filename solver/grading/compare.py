@@ -168,44 +168,79 @@ def _direction(a: list[float], e: tuple, tol: Tolerance, allow_negative: bool = 
     return 0.0, "wrong_value", {}
 
 
-def face_set(ans: Names, expected: list[str], canon) -> tuple[float, str, dict]:
-    """A set of faces: partial credit by overlap (hits / (expected + extras))."""
+def face_set(ans: Names, expected: list[str], canon, candidates=None) -> tuple[float, str, dict]:
+    """A set of faces, scored as Moodle's multiple-response question: +1/n for each right member
+    (n right candidates), −1/m for each wrong one (m wrong candidates: the problem's other
+    faces), floored at 0. Listing every candidate earns nothing; one slip about half. Without
+    the candidates, each wrong member costs as much as a right one earns."""
     got = {canon(x) for x in ans.items}
     want = set(expected)
     hits, extra = got & want, got - want
     missing = [f for f in expected if f not in got]
     if not missing and not extra:
         return 1.0, "correct", {}
-    denom = len(want) + len(extra)
-    score = len(hits) / denom if denom else 0.0
-    return score, "set_partial", {"missing": ", ".join(missing) or "—", "extra": ", ".join(sorted(extra)) or "—"}
+    n = len(want)
+    m = len(set(candidates) - want) if candidates is not None else n
+    score = (len(hits) / n if n else 0.0) - (len(extra) / m if m else (1.0 if extra else 0.0))
+    return max(0.0, score), "set_partial", {"missing": ", ".join(missing) or "—",
+                                            "extra": ", ".join(sorted(extra)) or "—"}
 
 
 def order(ans: Names, expected: list[str], acceptable, must_precede=None,
-          credit: str = "picture") -> tuple[float, str, dict]:
-    """An order: right if acceptable. A painting order (``must_precede``: the pairs (a, b), a
-    drawn before b) that is not acceptable draws a wrong picture: 0, naming the first pair
-    drawn the wrong way round, unless ``credit`` is "subsequence"; other orders get credit
-    by the longest correctly ordered subsequence."""
+          credit: str = "picture", missing_credit: float = 0.5) -> tuple[float, str, dict]:
+    """An order: right if acceptable. An order by key read backwards (sorted the wrong way
+    round) scores 0 and says so. A painting order (``must_precede``: the pairs (a, b), a drawn
+    before b) that is not acceptable draws a wrong picture: 0, naming the first pair drawn the
+    wrong way round, unless ``credit`` is "subsequence"; other orders get credit by the longest
+    correctly ordered subsequence. An otherwise right order with names left out earns
+    ``missing_credit`` for one missing, less for more."""
     by_lower = {e.lower(): e for e in expected}
     got = [by_lower.get(x.lower(), x) for x in ans.items]
     if got == list(expected):
         return 1.0, "correct", {}
-    if sorted(got) == sorted(expected) and acceptable is not None and acceptable(got):
+    same_names = sorted(got) == sorted(expected)
+    if same_names and acceptable is not None and acceptable(got):
         return 1.0, "order_acceptable", {}
+    if same_names and len(got) > 1 and credit != "subsequence" and must_precede is None and \
+            (got[::-1] == list(expected) or (acceptable is not None and acceptable(got[::-1]))):
+        return 0.0, "order_reversed", {"expected": ", ".join(expected)}
+    left_out = _left_out(got, expected, acceptable, must_precede)
+    if left_out and credit != "subsequence":
+        n, k = len(expected), len(left_out)
+        return missing_credit * (n - k) / (n - 1), "order_missing", {"missing": ", ".join(left_out)}
     if must_precede is not None and credit != "subsequence":
-        if sorted(got) != sorted(expected):
+        if not same_names:
             return 0.0, "order_items", {"expected": ", ".join(expected)}
         pos = {n: i for i, n in enumerate(got)}
         wrong = [(pos[b], pos[a], a, b) for a, b in must_precede if a in pos and b in pos and pos[b] < pos[a]]
         if wrong:
             _, _, behind, front = min(wrong)
             return 0.0, "order_wrong_pair", {"behind": behind, "front": front}
-    if sorted(got) != sorted(expected):
+    if not same_names:
         lcs = _lcs(got, expected)
         return lcs / max(len(expected), len(got)) * 0.5, "order_items", {"expected": ", ".join(expected)}
     pos = next(i for i, (x, y) in enumerate(zip(got, expected), start=1) if x != y)
     return _lcs(got, expected) / len(expected), "order_partial", {"pos": pos, "expected": expected[pos - 1]}
+
+
+def _left_out(got: list, expected: list, acceptable, must_precede) -> list:
+    """The names an order leaves out when what it lists is in a right order (no name twice,
+    none unknown, at least two listed), else []."""
+    if len(got) < 2 or len(set(got)) != len(got) or not set(got) < set(expected):
+        return []
+    if must_precede is not None:
+        pos = {n: i for i, n in enumerate(got)}
+        if any(a in pos and b in pos and pos[b] < pos[a] for a, b in must_precede):
+            return []
+    elif acceptable is not None:
+        try:
+            if not acceptable(got):
+                return []
+        except (KeyError, ValueError, TypeError):
+            return []
+    elif got != [e for e in expected if e in set(got)]:
+        return []
+    return [e for e in expected if e not in set(got)]
 
 
 def _lcs(a: list, b: list) -> int:

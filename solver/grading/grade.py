@@ -53,6 +53,7 @@ class GradingConfig:
     order_credit: str = "picture"      # or "subsequence": partial credit for a wrong painting order
     rule_credit: Mapping[str, float] = field(default_factory=dict)   # credit for a named rule, by its name
     slides_credit: float = 0.5         # a rule that is the slides' own formula (Σ/k, AP/PD as a weight), unless named
+    order_missing_credit: float = 0.5  # an otherwise right order that leaves one name out
 
     @classmethod
     def of(cls, problem: Problem) -> "GradingConfig":
@@ -69,7 +70,7 @@ class GradingConfig:
         rules = g.get("rule_credit") if isinstance(g.get("rule_credit"), dict) else {}
         rules = {str(k): min(1.0, max(0.0, _credit(v))) for k, v in rules.items()}
         return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact, credit, rules,
-                   float(g.get("slides_credit", 0.5)))
+                   float(g.get("slides_credit", 0.5)), float(g.get("order_missing_credit", 0.5)))
 
     def max_score(self, part: str) -> float:
         return float(self.points.get(part, 1)) if self.points else 1.0
@@ -288,7 +289,7 @@ class Grader:
         mist = rule.text(self.lang, part)
         credit = cfg.credit_of(rule)
         shares = kind.shares or (kind.rule_decides and cfg.order_credit == "subsequence")
-        if kind.shares or kind.rule_decides:
+        if kind.shares or (kind.rule_decides and code != "order_reversed"):   # reversed: the rule says it
             mist = f"{mist} ({feedback(code, self.lang, **params)})"
         if shares:
             score = max(score, credit)

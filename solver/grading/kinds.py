@@ -143,7 +143,7 @@ class FacesKind(AnswerKind):
 
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)
-        return found or C.face_set(ans, list(value), face_canon(ctx.problem))
+        return found or C.face_set(ans, list(value), face_canon(ctx.problem), ctx.problem.given.get("faces"))
 
 
 class OrderKind(AnswerKind):
@@ -161,7 +161,7 @@ class OrderKind(AnswerKind):
         if found:
             return found
         acceptable, must_precede = ctx.grader._order_rules(ctx)
-        return C.order(ans, list(value), acceptable, must_precede, ctx.cfg.order_credit)
+        return C.order(ans, list(value), acceptable, must_precede, ctx.cfg.order_credit, ctx.cfg.order_missing_credit)
 
 
 class TableKind(AnswerKind):

@@ -35,6 +35,10 @@ FEEDBACK: dict[str, dict[str, str]] = {
                                 "where they overlap, so {behind} would cover it; {behind} must be drawn first",
                          "vi": "thứ tự này vẽ sai hình: {front} được vẽ trước {behind}, nhưng {behind} nằm sau {front} ở phần chồng lên nhau, "
                                "nên {behind} sẽ vẽ đè lên {front}; phải vẽ {behind} trước"},
+    "order_reversed": {"en": "sorted the wrong way round, near to far (increasing z): the order goes far to near "
+                              "(decreasing z): {expected}",
+                       "vi": "sắp ngược chiều, từ gần đến xa (z tăng dần): thứ tự phải từ xa đến gần (z giảm dần): {expected}"},
+    "order_missing": {"en": "the order is right but leaves out {missing}", "vi": "thứ tự đúng nhưng thiếu {missing}"},
     "order_items": {"en": "the order must list exactly: {expected}", "vi": "thứ tự phải gồm đúng: {expected}"},
     "table_partial": {"en": "{wrong} of {total} cells wrong; first at x = {x}, y = {y} (expected {expected})",
                       "vi": "{wrong}/{total} ô sai; ô đầu tiên tại x = {x}, y = {y} (đáp số {expected})"},
