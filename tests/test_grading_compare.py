@@ -191,7 +191,9 @@ PRECISION = [
     ("2.10", "correct", 1.0),         # rounded to 2 decimals: the exam's rounding (issue 9)
     ("2.1030", "correct", 1.0),       # within 0.1 %: never below the coarser 2.10 (issue 9)
     ("2.103", "correct", 1.0),        # truncated to 3 decimals, and within 0.1 %
-    ("2.11", "incorrect", 0.0),       # neither rounding nor truncation of 2.1035533, 0.3 % off
+    ("2.11", "partial", 0.85),        # no rounding of 2.1035533, but it follows from n rounded to 2 decimals:
+                                      # 9 · 0.25 · (0.58; 0.58; 0.58)·(√2; 3; 4)/√27 = 2.113 (issue 17: rounded too early)
+    ("2.13", "incorrect", 0.0),       # neither a rounding nor a value from rounded steps, 1.3 % off
     ("2.2", "incorrect", 0.0),
     ("2", "incorrect", 0.0),
     ("-2.1036", "incorrect", 0.0),
@@ -209,7 +211,7 @@ def test_precision_of_the_lambert_intensity(en, text, verdict, score):
 def test_too_few_digits_says_so(en, vi):
     assert "2 decimals or 3 significant figures" in en.grade_part(LAMBERT, "I", "2.1").feedback
     assert "2 chữ số thập phân hoặc 3 chữ số có nghĩa" in vi.grade_part(LAMBERT, "I", "2.1").feedback
-    wrong = en.grade_part(LAMBERT, "I", "2.11")
+    wrong = en.grade_part(LAMBERT, "I", "2.2")
     assert wrong.verdict == "incorrect" and "(7 + √2)/4" in wrong.feedback
 
 

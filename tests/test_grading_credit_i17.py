@@ -211,3 +211,39 @@ def test_missing_credit_shrinks_with_more_missing():
     assert C.order(A.Names("", ("A", "B", "D", "E")), expected, None)[:2] == (0.5, "order_missing")
     assert C.order(A.Names("", ("A", "E")), expected, None)[0] == pytest.approx(0.5 * 2 / 4)
     assert C.order(A.Names("", ("B", "A", "E")), expected, None)[1] != "order_missing"   # not in order
+
+
+# --- early rounding and error carried forward at calculator precision ------------------------
+# lambert-abc: I = 9 · 0,25 · cos θ with cos θ = (7 + √2)/9 = 0,93491, I = 2,10355. A student who
+# rounds cos θ to 0,93 before the last step gets 9 · 0,25 · 0,93 = 2,0925 (2,09 to 2 decimals).
+# vectors-slides-operations: a student with the wrong cos θ ≈ 0,4216 (written 0,42; right 4/9)
+# who keeps the calculator's digits gets θ = arccos(0,4216) ≈ 65,06°; from 0,42 as written,
+# arccos(0,42) = 65,17°. Any value in [0,415; 0,425] written 0,42 gives θ in
+# [arccos 0,425; arccos 0,415] = [64,85°; 65,48°].
+PAPERS = [
+    # (problem, answers, part, score, ecf, code word in en / vi)
+    ("lambert-abc", {"cos.1": "0,93", "I": "2,0925"}, "I", 0.85, False, ("rounded too early", "làm tròn sớm")),
+    ("lambert-abc", {"cos.1": "0,93", "I": "2,09"}, "I", 0.85, False, ("rounded too early", "làm tròn sớm")),
+    ("lambert-abc", {"I": "2,0925"}, "I", 0.85, False, ("rounded too early", "làm tròn sớm")),  # not written: kept 2 decimals
+    ("lambert-abc", {"cos.1": "0,93", "I": "2,1036"}, "I", 1.0, False, None),
+    ("lambert-abc", {"cos.1": "0,93", "I": "2,2"}, "I", 0.0, False, None),
+    ("vectors-slides-operations", {"cos": "0,42", "angle_deg": "65,17°"}, "angle_deg", 0.8, True, None),  # as written
+    ("vectors-slides-operations", {"cos": "0,42", "angle_deg": "65,06°"}, "angle_deg", 0.8, True, None),  # calculator
+    ("vectors-slides-operations", {"cos": "0,42", "angle_deg": "70°"}, "angle_deg", 0.0, False, None),
+]
+
+
+@pytest.mark.parametrize("lang", LANGS)
+@pytest.mark.parametrize("problem, answers, part, score, ecf, says", PAPERS,
+                         ids=[f"{r[0]}:{r[2]}={r[1][r[2]]}" for r in PAPERS])
+def test_early_rounding_and_calculator_precision(lang, problem, answers, part, score, ecf, says):
+    r = Grader(lang).grade(_p(problem), answers)[part]
+    assert (r.score, r.ecf) == (pytest.approx(score), ecf), r
+    if says:
+        assert says[("en", "vi").index(lang)] in r.feedback and "cos θ" in r.feedback, r.feedback
+
+
+def test_early_rounding_credit_is_configurable():
+    body = (ROOT / "problems" / "lambert-abc.toml").read_text(encoding="utf-8")
+    p = parse_problem(body.replace("[given]", "[grading]\nearly_rounding_credit = 0.75\n[given]"), "<early>")
+    assert Grader("vi").grade(p, {"cos.1": "0,93", "I": "2,0925"})["I"].score == pytest.approx(0.75)

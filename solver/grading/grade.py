@@ -53,6 +53,7 @@ class GradingConfig:
     order_credit: str = "picture"      # or "subsequence": partial credit for a wrong painting order
     rule_credit: Mapping[str, float] = field(default_factory=dict)   # credit for a named rule, by its name
     slides_credit: float = 0.5         # a rule that is the slides' own formula (Σ/k, AP/PD as a weight), unless named
+    early_credit: float = 0.85         # a value computed from the student's own rounded intermediates
     order_missing_credit: float = 0.5  # an otherwise right order that leaves one name out
 
     @classmethod
@@ -70,7 +71,8 @@ class GradingConfig:
         rules = g.get("rule_credit") if isinstance(g.get("rule_credit"), dict) else {}
         rules = {str(k): min(1.0, max(0.0, _credit(v))) for k, v in rules.items()}
         return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact, credit, rules,
-                   float(g.get("slides_credit", 0.5)), float(g.get("order_missing_credit", 0.5)))
+                   float(g.get("slides_credit", 0.5)), float(g.get("early_rounding_credit", 0.85)),
+                   float(g.get("order_missing_credit", 0.5)))
 
     def max_score(self, part: str) -> float:
         return float(self.points.get(part, 1)) if self.points else 1.0
@@ -191,12 +193,14 @@ class Grader:
         exact = self.solution(problem)
         graded: dict[str, tuple] = {}
         subs: dict[str, object] = {}
+        written: dict[str, object] = {}     # right answers as written (rounded), for early rounding
         order = [p for p in exact.parts if p in answers] + [p for p in answers if p not in exact.answers]
         for part in order:
-            graded[part] = self._grade_one(problem, part, answers[part], exact, cfg, subs)
+            graded[part] = self._grade_one(problem, part, answers[part], exact, cfg, subs, written)
         return {part: self._on_paper(problem, part, graded, cfg, exact) for part in graded}
 
-    def _grade_one(self, problem, part, text, exact: Solution, cfg: GradingConfig, subs: dict) -> GradeResult:
+    def _grade_one(self, problem, part, text, exact: Solution, cfg: GradingConfig, subs: dict,
+                   written: dict | None = None) -> GradeResult:
         """Grade one answer; the same answer in the same ECF context is graded once (a class
         repeats answers a lot), and a wrong value joins ``subs`` for the parts after it."""
         relevant = ()
@@ -217,10 +221,60 @@ class Grader:
             except Exception as err:  # noqa: BLE001 - an internal fault is this row's verdict, not the class's
                 hit = (self._error_result(part, cfg, err), None, None, None, None)
             self._memo[key] = hit
+        # a wrong value only: a coarse rounding of the right value stays that, never "rounded early"
+        if written is not None and hit[3] is not None and hit[0].verdict == "incorrect" and not hit[0].ecf:
+            hit = self._early_rounding(problem, part, text, exact, cfg, written, relevant, key, hit)
         result, sub = hit[0], hit[1]
         if sub is not None:   # a right value is kept as the solver's own (one memo key for every student)
             wrong = result.score < result.max_score
             subs[part] = (sub if wrong else ("exact", part), wrong)
+            if not wrong and written is not None and _rounded_as_written(hit[3]):
+                written[part] = sub
+        return hit
+
+    def _early_rounding(self, problem, part, text, exact, cfg, written, relevant, key, hit):
+        """A wrong value that follows from the student's own rounded intermediates: the right
+        ones as written (cos θ = 0,93, then I = 9·0,25·0,93), or the parts it is computed from
+        rounded to the decimals a student keeps (2 to 4): ``early_credit``, named "rounded too
+        early". Tried only for a value near the right one; cached like a grade."""
+        deps = self.depends_on(problem, part)
+        mine = tuple(sorted((k, v) for k, v in written.items() if k in deps and k not in dict(relevant)))
+        ekey = (*key, "early", mine)
+        found = self._memo.get(ekey)
+        if found is None:
+            try:
+                found = self._early_fresh(problem, part, exact, cfg, dict(mine), dict(relevant), hit)
+            except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
+                found = hit
+            self._memo[ekey] = found
+        return found
+
+    def _early_fresh(self, problem, part, exact, cfg, mine: dict, relevant: dict, hit):
+        result, sub, _, ans, kind = hit
+        if not kind.chain or not isinstance(ans, (A.Number, A.Vector)) or part not in exact.answers:
+            return hit
+        value = exact.answers[part]
+        if isinstance(value, Undefined) or not _near(ans, self._float(exact, part, value), 0.05):
+            return hit
+        deps = [q for q in exact.parts if q in self.depends_on(problem, part) and q != part and q in exact.answers]
+        numeric = [q for q in deps if kind_of(problem, q)[0].chain and q not in relevant]
+        base = {k: _exact_sub(v) for k, v in mine.items()}
+        base.update({k: (self._right_sub(exact, k) if v[0] == "exact" else _exact_sub(v)) for k, v in relevant.items()})
+        tries = [(base, sorted(mine))] if mine else []
+        others = [q for q in numeric if q not in mine]
+        for d in (4, 3, 2):     # every part it uses rounded, or one of the last few alone
+            for chosen in [others] + [[q] for q in reversed(others)][:4]:
+                rounded = {q: _rounded_value(exact.answers[q], self._float(exact, q, exact.answers[q]), d) for q in chosen}
+                if chosen and all(v is not None for v in rounded.values()):
+                    tries.append(({**base, **rounded}, sorted(mine) + chosen))
+        for substitute, named in tries:
+            rerun = self.solution(problem, substitute=tuple(sorted(substitute.items())), ask=(part,))
+            other = rerun.answers.get(part)
+            if other is not None and self._matches(kind, ans, other, problem, cfg, rerun, part):
+                names = ", ".join(self.part_name(problem, q) for q in named)
+                base_result = (cfg.early_credit, "early_rounding", {"parts": names}, "")
+                res = self._result(part, result.max_score, base_result, result.expected)
+                return res, sub, None, ans, kind
         return hit
 
     def _grade_fresh(self, problem, part, text, exact, cfg, relevant) -> tuple:
@@ -487,7 +541,36 @@ class Grader:
         value = rerun.answers.get(part)
         if value is not None and self._matches(kind, ans, value, problem, cfg, rerun, part):
             return [k for k, _ in relevant]
+        if value is not None and self._between_roundings(problem, part, kind, ans, subs, relevant, value):
+            return [k for k, _ in relevant]
         return None
+
+    def _between_roundings(self, problem, part, kind, ans, subs, relevant, value) -> bool:
+        """Error carried forward at calculator precision: the student kept more digits of their
+        wrong value than they wrote (d ≈ 2,24 written, 2,2360… used). Their unrounded value lies
+        within half a unit of the last written place, so the answer follows when it lies between
+        the values computed from the two ends of that interval (each within the tolerance)."""
+        spread = [(k, v) for k, v in subs.items() if v[0] == "number" and _half_ulp_of(v) is not None]
+        if not spread or not isinstance(ans, A.Number):
+            return False
+        ends = []
+        for sign in (-1, 1):
+            shifted = dict(relevant)
+            for k, v in spread:
+                shifted[k] = parse(v[1]) + sign * sp.Rational(repr(_half_ulp_of(v)))
+            try:
+                rerun = self.solution(problem, substitute=tuple(sorted(shifted.items())), ask=(part,))
+                end = rerun.answers.get(part)
+                ends.append(float(end))
+            except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
+                return False
+        lo, hi = min(ends + [float(value)]), max(ends + [float(value)])
+        slack = self._tolerance_of(ans)
+        return lo - slack <= ans.value <= hi + slack
+
+    @staticmethod
+    def _tolerance_of(ans) -> float:
+        return ans.half_ulp if ans.half_ulp is not None else 1e-3 * abs(ans.value)
 
     def _right_sub(self, exact, part):
         """A right answer, substituted in a re-run as the rational nearest its float (as a
@@ -599,6 +682,45 @@ def _pointer(err: AnswerParseError) -> str:
     start = max(0, err.offset - 10)
     shown = "".join(c if c.isprintable() else "?" for c in err.text[start:err.offset + 10])
     return f"«{shown}»"
+
+
+def _half_ulp_of(desc):
+    """Half a unit of the last written place of a substituted number (None: not a decimal)."""
+    try:
+        n = A.number(desc[1])
+    except AnswerParseError:
+        return None
+    return getattr(n, "half_ulp", None)
+
+
+def _rounded_as_written(ans) -> bool:
+    """A right answer written as a rounded decimal (0,93 for 0,93491…): its digits may have fed
+    the student's later steps."""
+    if isinstance(ans, A.Number):
+        return ans.half_ulp is not None
+    if isinstance(ans, A.Vector):
+        return any(c.half_ulp is not None for c in ans.components)
+    return False
+
+
+def _near(ans, value, rel: float) -> bool:
+    """Is a numeric answer within ``rel`` of the value (by the vector's length for vectors)?"""
+    if isinstance(ans, A.Number) and not isinstance(value, tuple):
+        return abs(ans.value - value) <= rel * max(abs(value), 1e-12)
+    if isinstance(ans, A.Vector) and isinstance(value, tuple) and len(value) == len(ans.components):
+        scale = max(sum(v * v for v in value) ** 0.5, 1e-12)
+        return all(abs(c.value - v) <= rel * scale for c, v in zip(ans.components, value))
+    return False
+
+
+def _rounded_value(value, f, d: int):
+    """The value rounded to ``d`` decimals, as an exact rational (a vector component-wise)."""
+    try:
+        if isinstance(f, tuple):
+            return tuple(sp.Rational(f"{c:.{d}f}") for c in f)
+        return sp.Rational(f"{f:.{d}f}")
+    except (TypeError, ValueError):
+        return None
 
 
 def _exact_sub(desc):

@@ -45,6 +45,10 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "table_shape": {"en": "the table must have {rows} rows of {cols} cells (rows by y)",
                     "vi": "bảng phải có {rows} dòng, mỗi dòng {cols} ô (dòng theo y)"},
     "label_wrong": {"en": "incorrect: expected {expected}", "vi": "sai: đáp số là {expected}"},
+    "early_rounding": {"en": "rounded too early: this value follows from {parts} rounded before the last step; "
+                              "keep more digits until the end",
+                       "vi": "làm tròn sớm: giá trị này tính từ {parts} đã làm tròn trước bước cuối; "
+                             "hãy giữ nhiều chữ số hơn đến cuối"},
     "ecf": {"en": "follows correctly from your earlier answer to {part} (error carried forward)",
             "vi": "đúng theo đáp số trước đó của bạn cho {part} (tính tiếp từ lỗi trước)"},
     "missing": {"en": "no answer", "vi": "chưa trả lời"},
