@@ -247,3 +247,80 @@ def test_early_rounding_credit_is_configurable():
     body = (ROOT / "problems" / "lambert-abc.toml").read_text(encoding="utf-8")
     p = parse_problem(body.replace("[given]", "[grading]\nearly_rounding_credit = 0.75\n[given]"), "<early>")
     assert Grader("vi").grade(p, {"cos.1": "0,93", "I": "2,0925"})["I"].score == pytest.approx(0.75)
+
+
+# --- planes: any nonzero multiple, and carried forward --------------------------------------
+# zbuffer-two-planes-pixel: P1 is 2x + y + 3z − 12 = 0, so z₁ = (12 − 2x − y)/3, −A/C = −2/3,
+# −B/C = −1/3, z₁(1, 1) = 3. A student's wrong plane (2; 1; 2; −12) gives −A/C = −1, −B/C = −1/2,
+# z(1, 1) = (12 − 2 − 1)/2 = 4,5; its multiple (4; 2; 4; −24) gives the same three.
+PLANES = [
+    ({"plane.P1": "(−4; −2; −6; 24)"}, "plane.P1", 1.0, False),          # −2 × the plane
+    ({"plane.P1": "(1; 0,5; 1,5; −6)"}, "plane.P1", 1.0, False),         # 1/2 × the plane
+    ({"plane.P1": "(2; 1; 2; −12)", "dzdx.P1": "−1"}, "dzdx.P1", 0.8, True),
+    ({"plane.P1": "(2; 1; 2; −12)", "dzdy.P1": "−0,5"}, "dzdy.P1", 0.8, True),
+    ({"plane.P1": "(2; 1; 2; −12)", "z.P1.1,1": "4,5"}, "z.P1.1,1", 0.8, True),
+    ({"plane.P1": "(4; 2; 4; −24)", "z.P1.1,1": "4,5"}, "z.P1.1,1", 0.8, True),
+    ({"plane.P1": "(2; 1; 2; −12)", "z.P1.1,1": "5"}, "z.P1.1,1", 0.0, False),
+    ({"plane.P1": "(4; 2; 6; −24)", "dzdx.P1": "−1"}, "dzdx.P1", 0.0, False),   # a right plane: −2/3 expected
+]
+
+
+@pytest.mark.parametrize("lang", LANGS)
+@pytest.mark.parametrize("answers, part, score, ecf", PLANES, ids=[f"{r[1]}={r[0][r[1]]}|{r[0].get('plane.P1')}" for r in PLANES])
+def test_planes_multiples_and_carried_forward(lang, answers, part, score, ecf):
+    r = Grader(lang).grade(_p("zbuffer-two-planes-pixel"), answers)[part]
+    assert (r.score, r.ecf) == (pytest.approx(score), ecf), r
+
+
+# --- depth and frame tables written from the top row -----------------------------------------
+# zbuffer-two-rectangles: P is the square [0, 2]² at z = 5, Q the square [1, 3]² on z = x + y,
+# drawn P then Q. By hand, rows y = 0 … 3 (x = 0 … 3):
+#   depth  y=0: 5 5 5 max | y=1: 5 2 3 4 | y=2: 5 3 4 5 | y=3: max 4 5 6
+#   frame  y=0: P P P nền | y=1: P Q Q Q | y=2: P Q Q Q | y=3: nền Q Q Q
+TABLES = [
+    ("depth", "5 5 5 max; 5 2 3 4; 5 3 4 5; max 4 5 6", 1.0, ""),
+    ("depth", "max 4 5 6; 5 3 4 5; 5 2 3 4; 5 5 5 max", 1.0, ("top row", "dòng trên cùng")),
+    ("depth", "max 4 5 6; 5 3 4 5; 5 2 3 4; 5 5 5 5", 15 / 16, ("top row", "dòng trên cùng")),
+    ("frame", "nền Q Q Q; P Q Q Q; P Q Q Q; P P P nền", 1.0, ("top row", "dòng trên cùng")),
+    ("frame", "P P P nền; P Q Q Q; P Q Q Q; nền Q Q Q", 1.0, ""),
+]
+
+
+@pytest.mark.parametrize("lang", LANGS)
+@pytest.mark.parametrize("part, answer, score, says", TABLES, ids=[f"{r[0]}={r[1]}" for r in TABLES])
+def test_tables_from_the_top_row(lang, part, answer, score, says):
+    r = _grade(lang, "zbuffer-two-rectangles", part, answer)
+    assert r.score == pytest.approx(score), r
+    if says:
+        assert says[("en", "vi").index(lang)] in r.feedback
+    else:
+        assert "top row" not in r.feedback and "dòng trên cùng" not in r.feedback
+
+
+# --- any pixel of the raster ---------------------------------------------------------------
+# zbuffer-two-rectangles lists the pixels (1, 1), (2, 2), (3, 0); its raster is 0…3 × 0…3.
+# (2, 1): z_P = 5, z_Q = 2 + 1 = 3 < 5: Q. (0, 0): only P, z = 5. (0, 3): nothing: background.
+# (1, 0) is outside Q: z_Q is undefined there. (9, 9) is outside the raster.
+PIXELS = [
+    ("z.Q.2,1", "3", 1.0, "correct"),
+    ("z.P.2,1", "5", 1.0, "correct"),
+    ("visible.2,1", "Q", 1.0, "correct"),
+    ("visible.2,1", "P", 0.0, "incorrect"),
+    ("z.P.0,0", "5", 1.0, "correct"),
+    ("visible.0,3", "nền", 1.0, "correct"),
+    ("z.Q.1,0", "2", 0.0, "incorrect"),
+    ("z.P.9,9", "5", 0.0, "invalid"),
+]
+
+
+@pytest.mark.parametrize("lang", LANGS)
+@pytest.mark.parametrize("part, answer, score, verdict", PIXELS, ids=[f"{r[0]}={r[1]}" for r in PIXELS])
+def test_any_pixel_of_the_raster(lang, part, answer, score, verdict):
+    r = _grade(lang, "zbuffer-two-rectangles", part, answer)
+    assert (r.score, r.verdict) == (score, verdict), r
+
+
+def test_any_pixel_on_a_paper_with_listed_ones():
+    answers = {"z.Q.1,1": "2", "z.Q.2,1": "3", "visible.2,1": "Q", "visible.3,3": "Q"}
+    got = Grader("vi").grade(_p("zbuffer-two-rectangles"), answers)
+    assert {k: r.verdict for k, r in got.items()} == dict.fromkeys(answers, "correct")

@@ -254,19 +254,29 @@ def _lcs(a: list, b: list) -> int:
 
 
 def table(ans: Table, expected, cell_equal) -> tuple[float, str, dict]:
-    """Tables by rows (y), cell by cell; ``expected`` is a sequence of rows."""
+    """Tables by rows (y), cell by cell; ``expected`` is a sequence of rows from the lowest y.
+    A table written from the top row (the largest y first, as a screen or the paper draws it)
+    is read in that order when it matches better so, and the feedback says so."""
     rows = [list(r) for r in expected]
     if len(ans.rows) != len(rows) or any(len(a) != len(r) for a, r in zip(ans.rows, rows)):
         return 0.0, "table_shape", {"rows": len(rows), "cols": len(rows[0]) if rows else 0}
-    wrong = [(j, i) for j, (a, r) in enumerate(zip(ans.rows, rows)) for i, (x, y) in enumerate(zip(a, r))
-             if not cell_equal(x, y)]
     total = sum(len(r) for r in rows)
+    upward = _wrong_cells(ans.rows, rows, cell_equal)
+    downward = _wrong_cells(ans.rows[::-1], rows, cell_equal) if len(rows) > 1 and upward else upward
+    top_first = len(downward) < len(upward)
+    wrong = downward if top_first else upward
     if not wrong:
-        return 1.0, "correct", {}
+        return (1.0, "correct_top_first", {}) if top_first else (1.0, "correct", {})
     j, i = wrong[0]
     x0, y0 = getattr(expected, "x0", 0), getattr(expected, "y0", 0)
-    return 1 - len(wrong) / total, "table_partial", {"wrong": len(wrong), "total": total, "x": x0 + i,
-                                                     "y": y0 + j, "expected": rows[j][i]}
+    return 1 - len(wrong) / total, "table_partial_top_first" if top_first else "table_partial", {
+        "wrong": len(wrong), "total": total, "x": x0 + i, "y": y0 + j, "expected": rows[j][i]}
+
+
+def _wrong_cells(got, rows, cell_equal) -> list[tuple[int, int]]:
+    """(row, column) of every cell of ``got`` that differs from ``rows``, row by row."""
+    return [(j, i) for j, (a, r) in enumerate(zip(got, rows)) for i, (x, y) in enumerate(zip(a, r))
+            if not cell_equal(x, y)]
 
 
 def undefined(ans) -> bool:

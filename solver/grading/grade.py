@@ -186,6 +186,7 @@ class Grader:
     def grade(self, problem: Problem, answers: Mapping[str, object], *,
               cfg: GradingConfig | None = None) -> dict[str, GradeResult]:
         """Grade a student's answers to one problem, in solution order, with ECF."""
+        problem = self._asking(problem, answers)
         if cfg is None:
             cfg = self._default_cfg.get((problem.id, id(problem)))
             if cfg is None:
@@ -198,6 +199,23 @@ class Grader:
         for part in order:
             graded[part] = self._grade_one(problem, part, answers[part], exact, cfg, subs, written)
         return {part: self._on_paper(problem, part, graded, cfg, exact) for part in graded}
+
+    def _asking(self, problem: Problem, answers) -> Problem:
+        """The problem, asked also at the parts its topic can answer beyond its own list (a
+        depth buffer at any pixel of its raster: ``with_parts``); cached per set of parts."""
+        extra = tuple(sorted(p for p in answers if isinstance(p, str) and p not in self._part_names(problem)))
+        if not extra:
+            return problem
+        key = (problem.id, id(problem), extra, "asking")
+        found = self._parts.get(key)
+        if found is None:
+            extend = getattr(topic_module(problem.topic), "with_parts", None)
+            try:
+                wider = extend(problem, extra) if extend else problem
+            except Exception:  # noqa: BLE001 - a part no topic can answer stays unknown
+                wider = problem
+            found = self._parts[key] = (wider, problem)    # the original kept: its id stays its own
+        return found[0]
 
     def _grade_one(self, problem, part, text, exact: Solution, cfg: GradingConfig, subs: dict,
                    written: dict | None = None) -> GradeResult:

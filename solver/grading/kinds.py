@@ -124,11 +124,9 @@ class NormalKind(VectorKind):
 
 
 class PlaneKind(VectorKind):
-    """Ax + By + Cz + D = 0 is the same plane for any nonzero multiple of (A, B, C, D)."""
+    """Ax + By + Cz + D = 0 is the same plane for any nonzero multiple of (A, B, C, D); a wrong
+    plane carries forward (−A/C, −B/C and z at a pixel are the same for every multiple)."""
     kind, direction, default_dims, chain = Kind.PLANE, "any_multiple", 4, False
-
-    def substitutable(self, ans):
-        return None
 
 
 class FacesKind(AnswerKind):

@@ -42,6 +42,12 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "order_items": {"en": "the order must list exactly: {expected}", "vi": "thứ tự phải gồm đúng: {expected}"},
     "table_partial": {"en": "{wrong} of {total} cells wrong; first at x = {x}, y = {y} (expected {expected})",
                       "vi": "{wrong}/{total} ô sai; ô đầu tiên tại x = {x}, y = {y} (đáp số {expected})"},
+    "correct_top_first": {"en": "correct (read from the top row, the largest y first)",
+                          "vi": "đúng (đọc từ dòng trên cùng, y lớn nhất trước)"},
+    "table_partial_top_first": {"en": "read from the top row (the largest y first): {wrong} of {total} cells wrong; "
+                                      "first at x = {x}, y = {y} (expected {expected})",
+                                "vi": "đọc từ dòng trên cùng (y lớn nhất trước): {wrong}/{total} ô sai; "
+                                      "ô đầu tiên tại x = {x}, y = {y} (đáp số {expected})"},
     "table_shape": {"en": "the table must have {rows} rows of {cols} cells (rows by y)",
                     "vi": "bảng phải có {rows} dòng, mỗi dòng {cols} ô (dòng theo y)"},
     "label_wrong": {"en": "incorrect: expected {expected}", "vi": "sai: đáp số là {expected}"},

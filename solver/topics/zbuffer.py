@@ -30,7 +30,9 @@ one step (``frame``) and summarized.
 
 from __future__ import annotations
 
+import dataclasses
 import math
+import re
 from fractions import Fraction
 from functools import cmp_to_key
 
@@ -252,6 +254,38 @@ def part_path(problem, part) -> tuple[str, ...]:
             if rest.startswith(S + ".") and rest[len(S) + 1:] in gv["pixels"]:
                 return ("z", S, rest[len(S) + 1:])
     return (head, rest) if rest else (head,)
+
+
+_RASTER_KEY = re.compile(r"(-?\d{1,7}),(-?\d{1,7})")
+
+
+def with_parts(problem, names):
+    """The problem asked also at the raster's pixels that these part names probe beyond its
+    listed ``pixels`` (``z.S.x,y``, ``visible.x,y``: any pixel of the raster can be asked);
+    the problem itself when none does. A grader asks this for a part it does not know."""
+    gv = problem.given
+    if gv["raster"] is None:
+        return problem
+    (x0, x1), (y0, y1) = gv["raster"]
+    extra: dict[str, tuple] = {}
+    for name in names:
+        head, _, rest = name.partition(".")
+        if head == "z":
+            S = next((S for S in gv["surfaces"] if rest.startswith(S + ".")), None)
+            rest = rest[len(S) + 1:] if S is not None else ""
+        elif head != "visible":
+            continue
+        m = _RASTER_KEY.fullmatch(rest)
+        if not m or rest in gv["pixels"]:
+            continue
+        x, y = int(m[1]), int(m[2])
+        if x0 <= x <= x1 and y0 <= y <= y1 and rest == pixel_key(x, y):
+            extra[rest] = (sp.Integer(x), sp.Integer(y))
+    if not extra:
+        return problem
+    given = {**gv, "pixels": {**gv["pixels"], **extra}}
+    asked = problem.ask + tuple(n for n in names if n not in problem.ask) if problem.ask else problem.ask
+    return dataclasses.replace(problem, given=given, ask=asked)
 
 
 # --------------------------------------------------------------------------- exact coverage
