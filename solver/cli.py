@@ -146,15 +146,18 @@ def _load_problem_or_variant(spec: str):
 
 def cmd_grade(args) -> int:
     from .grading.batch import grade_file
+    from .grading.overrides import read_overrides
 
     if (bad := _report_needs(args)) is not None:
         return bad
     rows = [] if args.report else None          # the graded rows, for the class report
     try:
+        decisions = read_overrides(args.overrides, args.encoding) if args.overrides else None
         summary = grade_file(args.answers, args.problems, args.output, args.lang, encoding=args.encoding,
                              bom=not args.no_bom, delimiter=_DELIMITERS.get(args.delimiter),
                              neutralise_formulas=not args.keep_formulas,
-                             on_row=rows.append if rows is not None else None)
+                             on_row=rows.append if rows is not None else None,
+                             overrides=decisions, overrides_file=args.overrides or "")
     except OSError as err:
         print(os_error_message(err), file=sys.stderr)
         return EXIT_USAGE
@@ -422,6 +425,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "stats.csv, gradebook.csv")
     g.add_argument("--report-format", choices=("html", "pdf"), default="html",
                    help="pdf: index.pdf too (needs lualatex); the HTML is always written")
+    g.add_argument("--overrides", metavar="FILE", help="a teacher's decisions (student,problem,part,score[,comment]) "
+                   "applied on every run; a row naming no graded cell is refused before grading")
     g.set_defaults(func=cmd_grade)
 
     v = sub.add_parser("variants", help="write N seeded variants of a problem")

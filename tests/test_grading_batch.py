@@ -24,7 +24,7 @@ from solver.grading import Grader, VERDICTS
 from solver.grading import batch
 
 ROOT = Path(__file__).resolve().parents[1]
-ADDED = ["score", "max_score", "verdict", "feedback", "expected"]
+ADDED = ["score", "max_score", "verdict", "feedback", "expected", "review"]   # review: issue 17
 BUNDLED = ["lambert-abc", "backface-pyramid-p555", "gouraud-rectangle"]
 
 

@@ -101,7 +101,7 @@ def test_excel_exports_are_graded_and_keep_every_cell(tmp_path, problems, form, 
     got = output_rows(out, SEPARATOR[form])        # the input's separator is kept
     # the input's own text, exactly (cp1258: decomposed tones as Excel wrote them)
     as_sent = (lambda c: cp1258_bytes(c).decode("cp1258")) if form == "csv-cp1258-semicolon" else (lambda c: c)
-    assert got[0] == [as_sent(c) for c in HEADER] + ["score", "max_score", "verdict", "feedback", "expected"]
+    assert got[0] == [as_sent(c) for c in HEADER] + ["score", "max_score", "verdict", "feedback", "expected", "review"]
     assert [row[:5] for row in got] == [[as_sent(c) for c in row] for row in [HEADER] + ROWS]
     assert [row[7] for row in got[1:]] == VERDICTS
     assert unicodedata.normalize("NFC", got[1][0]) == ANH            # not Nguy??n

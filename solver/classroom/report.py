@@ -35,7 +35,7 @@ from typing import Iterable
 
 import numpy as np
 
-from ..grading.batch import VERDICT_COLUMNS, BrokenProblem
+from ..grading.batch import VERDICT_COLUMNS, BrokenProblem, review_cell
 from ..grading.classfile import neutralise
 from ..grading.grade import Grader
 from ..grading.kinds import kind_of
@@ -49,6 +49,7 @@ from .files import sheet_name
 from .model import GradedRow
 
 TOP_WRONG = 5
+MAX_REVIEW_ROWS = 2000  # rows shown for the teacher to look at (graded.csv has them all)
 SHOWN_CHARS = 120       # a longer answer or student id is shown cut, with "…" (the CSVs keep ids whole)
 WRONG_VERDICTS = ("incorrect", "partial", "invalid")
 STATS_COLUMNS = ("problem", "part", "n", "mean", "max_score", "facility", "sd", "discrimination", *VERDICT_COLUMNS)
@@ -116,6 +117,19 @@ WORDS = {
     "undefined": {"en": "undefined: {reason}", "vi": "không xác định: {reason}"},
     "undefined_short": {"en": "undefined", "vi": "không xác định"},
     "nth_pixel": {"en": "pixel no. {k}", "vi": "điểm ảnh thứ {k}"},
+    "review": {"en": "Answers for the teacher", "vi": "Các câu trả lời giáo viên cần xem"},
+    "review_note": {"en": "First the readings the grader is unsure of (they keep their score; graded.csv marks them "
+                          "in its review column), then the cells a teacher has decided (grade --overrides).",
+                    "vi": "Trước hết là các cách đọc mà máy chấm chưa chắc chắn (vẫn giữ điểm; cột review của "
+                          "graded.csv đánh dấu chúng), sau đó là các ô giáo viên đã chấm lại (grade --overrides)."},
+    "written": {"en": "Answer as written", "vi": "Câu trả lời như đã viết"},
+    "read": {"en": "What was read", "vi": "Máy đã đọc"},
+    "score": {"en": "Score", "vi": "Điểm"},
+    "decided": {"en": "Decided by", "vi": "Người chấm"},
+    "by_teacher": {"en": "teacher", "vi": "giáo viên"},
+    "by_grader": {"en": "grader (to review)", "vi": "máy chấm (cần xem)"},
+    "review_more": {"en": "… and {n} more rows (graded.csv lists them all).",
+                    "vi": "… và {n} dòng nữa (graded.csv có đủ)."},
 }
 
 REASONS = {   # why a statistic is undefined (stats.Undefined.reason)
@@ -176,6 +190,8 @@ class ClassTally:
         self.first: dict[tuple, float] = {}      # (student, item) → the score of its first row
         self.not_counted: Counter = Counter()
         self._known: dict[str, object] = {}
+        self.review: list[tuple] = []      # (row, what was read): readings to review, decisions of a teacher
+        self.review_more = 0
 
     def __call__(self, row: GradedRow) -> None:
         self.add(row)
@@ -185,6 +201,12 @@ class ClassTally:
         known = self._known.get(row.problem) or self._look_up(row)
         found, exercise, parts, rename = known
         r = row.result
+        flag = review_cell(r)
+        if flag or getattr(r, "teacher", False):
+            if len(self.review) < MAX_REVIEW_ROWS:
+                self.review.append((row, flag))
+            else:
+                self.review_more += 1
         reason = parts if isinstance(parts, str) else self._not_an_item(parts, row.part, r.max_score)
         if reason:
             self.not_counted[reason] += 1
@@ -403,9 +425,32 @@ def build(t: ClassTally, f: ClassFigures, lang: str, pdf: bool = True, sheets: d
     the sheet's path relative to the report (default ``students/<sheet_name>.html``)."""
     sections = [_overview(f, lang, pdf), _parts(f, lang), _flagged(f, lang), _what_went_wrong(f, lang),
                 _students(f, lang, sheets or {}, names or {})]
+    if t.review:
+        sections.insert(0, _review(t, f, lang))
     if t.not_counted:
         sections.append(_not_counted(t, lang))
     return ClassReport(lang, _w("title", lang), tuple(sections), _w("contents", lang))
+
+
+def _review(t: ClassTally, f: ClassFigures, lang: str) -> Section:
+    """The rows a teacher should see first: readings the grader is unsure of, with the answer as
+    written and what was read, then the cells a teacher has decided."""
+    ordered = sorted(t.review, key=lambda rf: getattr(rf[0].result, "teacher", False))   # stable: file order kept
+    head = tuple(_t(_w(k, lang)) for k in ("student", "problem", "part", "written", "read", "score", "decided"))
+    rows = []
+    for row, flag in ordered:
+        r = row.result
+        found = t.problems.get(row.problem) if t.problems is not None else None
+        part = t.grader.part_name(found, row.part) if found is not None and not isinstance(found, BrokenProblem) \
+            else row.part
+        by = "by_teacher" if getattr(r, "teacher", False) else "by_grader"
+        rows.append((_t(cut(row.student)), _t(f.labels.get(row.exercise, cut(row.problem))), _t(cut(part)),
+                     (Verbatim(cut(row.answer.strip())),), _t(cut(flag or r.feedback)),
+                     _t(f"{points(r.score, lang)}/{points(r.max_score, lang)}"), _t(_w(by, lang))))
+    blocks = [Para(_t(_w("review_note", lang))), Table(head, tuple(rows))]
+    if t.review_more:
+        blocks.append(Para(_t(_w("review_more", lang, n=t.review_more))))
+    return Section(_w("review", lang), tuple(blocks))
 
 
 def _overview(f: ClassFigures, lang: str, pdf: bool) -> Section:

@@ -30,12 +30,13 @@ from ..errors import ProblemError, SolverError
 from ..problem import Problem, load_problem
 from .classfile import ClassFile, OutputDialect, neutralise, open_class_file
 from .grade import GradeResult, Grader
+from .overrides import apply as apply_override, cell_key, check as check_overrides
 from .variants import make_variant, split_variant_id
 from .words import feedback
 
 REQUIRED = ("student", "problem", "part", "answer")
 VERDICT_COLUMNS = ("correct", "partial", "incorrect", "invalid", "missing", "error")
-ADDED = ("score", "max_score", "verdict", "feedback", "expected")
+ADDED = ("score", "max_score", "verdict", "feedback", "expected", "review")
 _NUMBER_COLUMNS = 2      # score and max_score: ours, numbers, never neutralised
 
 
@@ -324,22 +325,38 @@ def write_rows_atomic(path: str | Path, header: list[str], rows: list[dict], res
 
 def _out_cells(cells: list[str], r: GradeResult | int, dialect: OutputDialect) -> list[str]:
     """Input cells then the grade, formula-neutralised unless told otherwise."""
-    added = [] if isinstance(r, int) else [f"{r.score:g}", f"{r.max_score:g}", r.verdict, r.feedback, r.expected]
+    added = [] if isinstance(r, int) else [f"{r.score:g}", f"{r.max_score:g}", r.verdict, r.feedback, r.expected,
+                                           review_cell(r)]
     if not dialect.neutralise:
         return cells + added
     return [neutralise(c) for c in cells] + added[:_NUMBER_COLUMNS] + [neutralise(c) for c in added[_NUMBER_COLUMNS:]]
 
 
+def review_cell(r: GradeResult) -> str:
+    """The ``review`` column: why a reading wants a teacher's look (the reader's words, or
+    "review"), empty when the reading is sure or a teacher has decided the cell."""
+    flag = getattr(r, "review", None)
+    if not flag or getattr(r, "teacher", False):
+        return ""
+    return flag if isinstance(flag, str) else "review"
+
+
 def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "vi", show_progress=None,
                *, encoding: str | None = None, bom: bool = True, delimiter: str | None = None,
-               neutralise_formulas: bool = True, on_row=None) -> Summary:
+               neutralise_formulas: bool = True, on_row=None, overrides: dict | None = None,
+               overrides_file: str = "") -> Summary:
     """Grade a class file into ``out_csv`` (streamed; see the module docstring).
 
     ``on_row``, if given, is called with a :class:`solver.classroom.model.GradedRow` for every
     row, in file order, with the student, problem, part and answer cells as written (for the
-    class report and the feedback sheets); without it nothing more is made."""
+    class report and the feedback sheets); without it nothing more is made. ``overrides``: a
+    teacher's decisions by cell (:mod:`.overrides`), each checked against the class file
+    before any grading and applied to its row."""
     problems = ProblemSet(problems_dir)     # a missing or empty folder: an error before any output
     cf = open_class_file(answers_csv, REQUIRED, encoding)
+    if overrides:
+        check_overrides(overrides, {cell_key(cf.cell(c, "student"), cf.cell(c, "problem"), cf.cell(c, "part"))
+                                    for c in cf.rows()}, overrides_file)
     dialect = OutputDialect(delimiter or cf.delimiter, "utf-8-sig" if bom else "utf-8", neutralise_formulas)
     summary = Summary(warnings=list(cf.warnings), problems=problems)
     if on_row is not None:
@@ -351,6 +368,10 @@ def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "v
         with AtomicOutput(out_csv, dialect) as out:
             out.writerow(_out_cells(cf.out_header(ADDED), 0, dialect))
             for cells, r in _graded_in_order(cf, problems, grader, bar):
+                if overrides:
+                    decided = overrides.get(cell_key(cf.cell(cells, "student"), cf.cell(cells, "problem"),
+                                                     cf.cell(cells, "part")))
+                    r = apply_override(decided, r, lang) if decided is not None else r
                 out.writerow(_out_cells(cf.kept_cells(cells, ADDED), r, dialect))
                 summary.add_cells(cf.cell(cells, "student"), cf.cell(cells, "problem"), cf.cell(cells, "part"), r)
                 if name_at is not None and name_at < len(cells) and cells[name_at].strip():

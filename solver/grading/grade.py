@@ -41,6 +41,7 @@ class GradeResult:
     expected: str
     rule: str = ""        # the named wrong rule (misconceptions.Mistake.name) the answer matched, if any
     ecf: bool = False     # credit given because the answer follows from the student's earlier wrong value
+    teacher: bool = False  # the score is a teacher's decision (grade --overrides), not the grader's
 
 
 @dataclass(frozen=True)
