@@ -109,6 +109,7 @@ class Grader:
         self._expected: dict = {}
         self._floats: dict = {}
         self._memo: dict = {}
+        self._early_possible: dict = {}     # memo key → may early rounding explain this answer?
         self._bases: dict = {}
         self._parts: dict = {}
         self._default_cfg: dict = {}
@@ -235,13 +236,17 @@ class Grader:
         if hit is None:
             if len(self._memo) > 500_000:   # bound the memory a huge, varied class can take
                 self._memo.clear()
+                self._early_possible.clear()
             try:
                 hit = self._grade_fresh(problem, part, text, exact, cfg, dict(relevant))
             except Exception as err:  # noqa: BLE001 - an internal fault is this row's verdict, not the class's
                 hit = (self._error_result(part, cfg, err), None, None, None, None)
             self._memo[key] = hit
-        # a wrong value only: a coarse rounding of the right value stays that, never "rounded early"
-        if written is not None and hit[3] is not None and hit[0].verdict == "incorrect" and not hit[0].ecf:
+            # a wrong value only, near the right one: a coarse rounding of the right value stays that,
+            # never "rounded early"; a far one follows from no rounding (known once per answer)
+            self._early_possible[key] = hit[0].verdict == "incorrect" and not hit[0].ecf and \
+                self._near_right(problem, part, exact, hit[3])
+        if written is not None and self._early_possible.get(key):
             hit = self._early_rounding(problem, part, text, exact, cfg, written, relevant, key, hit)
         result, sub = hit[0], hit[1]
         if sub is not None:   # a right value is kept as the solver's own (one memo key for every student)
@@ -250,6 +255,16 @@ class Grader:
             if not wrong and written is not None and _rounded_as_written(hit[3]):
                 written[part] = sub
         return hit
+
+    def _near_right(self, problem, part, exact, ans) -> bool:
+        """A numeric answer within 5 % of the right value (where early rounding may explain it)."""
+        value = exact.answers.get(part)
+        if ans is None or value is None or isinstance(value, Undefined) or not kind_of(problem, part)[0].chain:
+            return False
+        try:
+            return _near(ans, self._float(exact, part, value), 0.05)
+        except (TypeError, ValueError):
+            return False
 
     def _early_rounding(self, problem, part, text, exact, cfg, written, relevant, key, hit):
         """A wrong value that follows from the student's own rounded intermediates: the right
@@ -570,8 +585,8 @@ class Grader:
         within half a unit of the last written place, so the answer follows when it lies between
         the values computed from the two ends of that interval (each within the tolerance)."""
         spread = [(k, v) for k, v in subs.items() if v[0] == "number" and _half_ulp_of(v) is not None]
-        if not spread or not isinstance(ans, A.Number):
-            return False
+        if not spread or not isinstance(ans, A.Number) or not _near(ans, _float_or_none(value), 0.05):
+            return False    # far from the value as written: no rounding of the student's own reaches it
         ends = []
         for sign in (-1, 1):
             shifted = dict(relevant)
@@ -712,6 +727,13 @@ def _half_ulp_of(desc):
     return getattr(n, "half_ulp", None)
 
 
+def _float_or_none(value):
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return None
+
+
 def _rounded_as_written(ans) -> bool:
     """A right answer written as a rounded decimal (0,93 for 0,93491…): its digits may have fed
     the student's later steps."""
@@ -724,6 +746,8 @@ def _rounded_as_written(ans) -> bool:
 
 def _near(ans, value, rel: float) -> bool:
     """Is a numeric answer within ``rel`` of the value (by the vector's length for vectors)?"""
+    if value is None:
+        return False
     if isinstance(ans, A.Number) and not isinstance(value, tuple):
         return abs(ans.value - value) <= rel * max(abs(value), 1e-12)
     if isinstance(ans, A.Vector) and isinstance(value, tuple) and len(value) == len(ans.components):
