@@ -191,8 +191,7 @@ PRECISION = [
     ("2.10", "correct", 1.0),         # rounded to 2 decimals: the exam's rounding (issue 9)
     ("2.1030", "correct", 1.0),       # within 0.1 %: never below the coarser 2.10 (issue 9)
     ("2.103", "correct", 1.0),        # truncated to 3 decimals, and within 0.1 %
-    ("2.11", "partial", 0.85),        # no rounding of 2.1035533, but it follows from n rounded to 2 decimals:
-                                      # 9 · 0.25 · (0.58; 0.58; 0.58)·(√2; 3; 4)/√27 = 2.113 (issue 17: rounded too early)
+    ("2.11", "partial", 0.5),         # no rounding of 2.1035533: its last digit is one off 2.10 (issue 17: a slip)
     ("2.13", "incorrect", 0.0),       # neither a rounding nor a value from rounded steps, 1.3 % off
     ("2.2", "incorrect", 0.0),
     ("2", "incorrect", 0.0),

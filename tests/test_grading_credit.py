@@ -46,7 +46,7 @@ def test_the_issue_cases():
     assert _score("2.10", e) == 1.0      # rounded to 2 decimals
     assert _score("2.1", e) == 0.75      # one decimal: one step too coarse, partial (issue 17: 0.75)
     assert C.number(A.number("2.1"), e, TOL)[1] == "too_few_digits"
-    assert _score("2.11", e) == 0.0
+    assert _score("2.11", e) == 0.5      # issue 17: the last digit one off the rounding 2,10: a slip, 0.5
     # configurable per problem: 3 decimals demanded
     strict = C.Tolerance(decimals=3, sig_figs=4)
     assert C.number(A.number("2.10"), e, strict)[0] == 0.75

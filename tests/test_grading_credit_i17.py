@@ -190,7 +190,8 @@ ORDERS = [
     ("depthsort-slides-scene", "draw_order", "G, T", 0.5, "", ("leaves out S", "thiếu S")),
     ("depthsort-slides-scene", "draw_order", "T, S", 0.5, "", ("leaves out G", "thiếu G")),
     ("depthsort-piercing", "draw_order", "P.1, Q", 0.5, "", ("leaves out P.2", "thiếu P.2")),
-    ("depthsort-slides-scene", "sorted", "T, G, S", 2 / 3, "", None),   # not a rule: positions (LCS 2 of 3)
+    ("depthsort-slides-scene", "sorted", "T, G, S", 0.0, "", None),     # by key: wrong from its first name
+    ("depthsort-slides-scene", "sorted", "G, S, T", 1 / 3, "", None),   # right up to its first mistake: 1 of 3
     ("depthsort-slides-scene", "draw_order", "G, S, T", 1.0, "", None),
 ]
 
@@ -222,9 +223,10 @@ def test_missing_credit_shrinks_with_more_missing():
 # [arccos 0,425; arccos 0,415] = [64,85°; 65,48°].
 PAPERS = [
     # (problem, answers, part, score, ecf, code word in en / vi)
-    ("lambert-abc", {"cos.1": "0,93", "I": "2,0925"}, "I", 0.85, False, ("rounded too early", "làm tròn sớm")),
-    ("lambert-abc", {"cos.1": "0,93", "I": "2,09"}, "I", 0.85, False, ("rounded too early", "làm tròn sớm")),
-    ("lambert-abc", {"I": "2,0925"}, "I", 0.85, False, ("rounded too early", "làm tròn sớm")),  # not written: kept 2 decimals
+    ("lambert-abc", {"cos.1": "0,93", "I": "2,0925"}, "I", 0.8, False, ("rounded too early", "làm tròn sớm")),
+    ("lambert-abc", {"cos.1": "0,93", "I": "2,09"}, "I", 0.8, False, ("rounded too early", "làm tròn sớm")),
+    ("lambert-abc", {"I": "2,0925"}, "I", 0.8, False, ("rounded too early", "làm tròn sớm")),  # not written: kept 2 decimals
+    ("lambert-abc", {"I": "2,03"}, "I", 0.0, False, None),     # cos θ to 1 decimal (2,25 · 0,9): kept too few
     ("lambert-abc", {"cos.1": "0,93", "I": "2,1036"}, "I", 1.0, False, None),
     ("lambert-abc", {"cos.1": "0,93", "I": "2,2"}, "I", 0.0, False, None),
     ("vectors-slides-operations", {"cos": "0,42", "angle_deg": "65,17°"}, "angle_deg", 0.8, True, None),  # as written
@@ -324,3 +326,41 @@ def test_any_pixel_on_a_paper_with_listed_ones():
     answers = {"z.Q.1,1": "2", "z.Q.2,1": "3", "visible.2,1": "Q", "visible.3,3": "Q"}
     got = Grader("vi").grade(_p("zbuffer-two-rectangles"), answers)
     assert {k: r.verdict for k, r in got.items()} == dict.fromkeys(answers, "correct")
+
+
+# --- a slip in the last digit of a rounding ----------------------------------------------------
+# 4/9 = 0,4444…: 0,44 is its rounding, 0,45 and 0,43 one unit off in the last place; √14 = 3,7417:
+# 3,75 one unit off; 23/4 = 5,75 needs no rounding, so 5,74 is just wrong; 0,46 is two units off.
+SLIPS = [
+    ("vectors-slides-operations", "cos", "0,45", 0.5),
+    ("vectors-slides-operations", "cos", "0,43", 0.5),
+    ("vectors-slides-operations", "cos", "0,46", 0.0),
+    ("vectors-slides-operations", "cos", "0,4", 0.75),      # coarse, not a slip
+    ("gouraud-rectangle", "I", "5,74", 0.0),
+    ("gouraud-rectangle", "I", "5,76", 0.0),
+]
+
+
+@pytest.mark.parametrize("lang", LANGS)
+@pytest.mark.parametrize("problem, part, answer, score", SLIPS, ids=[f"{r[0]}:{r[1]}={r[2]}" for r in SLIPS])
+def test_last_digit_slip(lang, problem, part, answer, score):
+    r = _grade(lang, problem, part, answer)
+    assert r.score == pytest.approx(score), r
+    if score == 0.5:
+        assert {"vi": "làm tròn sai ở chữ số cuối", "en": "last digit is wrong"}[lang] in r.feedback
+
+
+def test_zero_normal_of_a_collinear_face():
+    # lambert-collinear-face: A, B, C on a line, AB × AC = (0; 0; 0): the face has no normal
+    for lang in LANGS:
+        r = _grade(lang, "lambert-collinear-face", "N", "(0; 0; 0)")
+        assert (r.verdict, r.score) == ("correct", 1.0), r
+        assert _grade(lang, "lambert-collinear-face", "N", "(0; 0; 1)").score == 0.0
+
+
+@pytest.mark.parametrize("lang", LANGS)
+def test_an_angle_written_as_arccos_is_that_angle(lang):
+    # θ = arccos(4/9) = 63,61°: the exact form is the angle in degrees for a part in degrees
+    assert _grade(lang, "vectors-slides-operations", "angle_deg", "arccos(4/9)").score == 1.0
+    assert _grade(lang, "vectors-slides-operations", "angle_deg", "arccos(4/9) = 63,61°").score == 1.0
+    assert _grade(lang, "vectors-slides-operations", "angle_deg", "arccos(1/2)").score == 0.0    # 60°

@@ -22,6 +22,7 @@ class Tolerance:
     decimals: int = 2           # exam rounding: 2 decimals …
     sig_figs: int = 3           # … or 3 significant figures is a right answer
     coarse: float = 0.75        # one rounding step too coarse (2 s.f., 1 decimal, whole degrees)
+    slip: float = 0.5           # enough digits, the last one off by one (0,45 for 0,444…)
     radians: float = 0.75       # a right angle in radians (marked rad or with π) for a part in degrees
 
 
@@ -84,7 +85,25 @@ def _judge_number(ans: Number, expected: float, tol: Tolerance, exact_ok: bool,
         return (1.0, "correct", {}) if exact_ok else (tol.partial, "exact_required", {})
     if precision == "coarse":
         return tol.coarse, "too_few_digits", {"decimals": tol.decimals, "sig_figs": tol.sig_figs}
+    if not component and abs(expected) >= tol.atol and _last_digit_off(ans, expected, tol):
+        return tol.slip, "last_digit_wrong", {}
     return 0.0, "wrong_value", {}
+
+
+def _last_digit_off(ans: Number, expected: float, tol: Tolerance) -> bool:
+    """A lone decimal with the digits the exam asks whose last digit is one off the value's
+    rounding to those places (0,45 or 0,43 for 0,444…; 3,75 for 3,7417)."""
+    ans = as_written(ans)
+    if ans.half_ulp is None:
+        return False
+    d, sf = _digits(ans)
+    if not (sf >= tol.sig_figs or (d >= tol.decimals and sf >= tol.sig_figs - 1)):
+        return False
+    ulp = 2 * ans.half_ulp
+    nearest = round(expected / ulp) * ulp
+    if abs(expected - nearest) <= 1e-9 * max(1.0, abs(expected)):
+        return False    # nothing to round (5,75 for 23/4): another last digit is just wrong
+    return abs(abs(ans.value - nearest) - ulp) <= 1e-6 * ulp
 
 
 def number(ans: Number, expected: float, tol: Tolerance, exact_required: bool = False) -> tuple[float, str, dict]:
@@ -95,12 +114,12 @@ def angle(ans: Number, expected_deg: float, tol: Tolerance, exact_required: bool
     """An angle asked in degrees. A right angle in radians, marked so (``rad``, or written with
     π), is the ``radians`` credit: the student knows the angle and did not convert it; an
     unmarked radian value is the named wrong rule's (misconceptions.py)."""
-    judged = number(ans, expected_deg, tol, exact_required)
+    judged = number(in_degrees(ans), expected_deg, tol, exact_required)
     if judged[0] >= 1.0 or not marked_radians(ans):
         return judged
     score = number(_pi_coefficient(ans) or ans, math.radians(expected_deg) / (math.pi if _pi_coefficient(ans) else 1),
                    tol)[0]
-    if score * tol.radians > judged[0]:
+    if score >= tol.coarse and score * tol.radians > judged[0]:     # right in radians, or one step coarse
         return score * tol.radians, "radians_for_degrees", {"degrees": round(expected_deg, 2)}
     return judged
 
@@ -119,6 +138,18 @@ def _pi_coefficient(ans: Number) -> Number | None:
     except Exception:   # noqa: BLE001 - not a lone decimal: judged as the whole value
         return None
     return n if isinstance(n, Number) and abs(n.value * math.pi - ans.value) <= 1e-9 * max(1.0, abs(ans.value)) else None
+
+
+_INVERSE_TRIG = re.compile(r"\b(?:arc(?:cos|sin|tan)|a(?:cos|sin|tan))\b|(?:cos|sin|tan)\s*(?:⁻¹|\^\s*\(?\s*-\s*1)",
+                           re.IGNORECASE)
+
+
+def in_degrees(ans: Number) -> Number:
+    """An angle written as an inverse trigonometric function (arccos(4/9), acos 0,58) is that
+    angle: for a part in degrees it is read in degrees (the reader's calculator gives radians)."""
+    if _INVERSE_TRIG.search(ans.text) and "°" not in ans.text and not marked_radians(ans):
+        return Number(ans.text, math.degrees(ans.value), ans.exact_form, None)
+    return ans
 
 
 def marked_radians(ans: Number) -> bool:
@@ -220,6 +251,8 @@ def order(ans: Names, expected: list[str], acceptable, must_precede=None,
         lcs = _lcs(got, expected)
         return lcs / max(len(expected), len(got)) * 0.5, "order_items", {"expected": ", ".join(expected)}
     pos = next(i for i, (x, y) in enumerate(zip(got, expected), start=1) if x != y)
+    if must_precede is None and credit != "subsequence":    # an order by key: right up to its first mistake
+        return (pos - 1) / len(expected), "order_partial", {"pos": pos, "expected": expected[pos - 1]}
     return _lcs(got, expected) / len(expected), "order_partial", {"pos": pos, "expected": expected[pos - 1]}
 
 

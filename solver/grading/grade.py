@@ -31,6 +31,10 @@ from .misconceptions import mistakes_for
 from .words import feedback, reason
 
 VERDICTS = ("correct", "partial", "incorrect", "invalid", "missing", "error")
+# partial credits that read the answer as the right value: a named wrong rule never replaces them
+ACCEPTED_READINGS = ("too_few_digits", "radians_for_degrees", "exact_required")
+# wrong values that a re-run with the student's own rounded steps may explain
+_EARLY_CODES = ("wrong_value", "component_wrong", "last_digit_wrong")
 @dataclass(frozen=True)
 class GradeResult:
     part: str
@@ -54,7 +58,7 @@ class GradingConfig:
     order_credit: str = "picture"      # or "subsequence": partial credit for a wrong painting order
     rule_credit: Mapping[str, float] = field(default_factory=dict)   # credit for a named rule, by its name
     slides_credit: float = 0.5         # a rule that is the slides' own formula (Σ/k, AP/PD as a weight), unless named
-    early_credit: float = 0.85         # a value computed from the student's own rounded intermediates
+    early_credit: float = 0.8          # a value computed from the student's own rounded intermediates
     order_missing_credit: float = 0.5  # an otherwise right order that leaves one name out
 
     @classmethod
@@ -64,7 +68,8 @@ class GradingConfig:
             return cls()
         tol = C.Tolerance(float(g.get("rtol", 1e-3)), float(g.get("atol", 1e-6)), float(g.get("partial", 0.5)),
                           int(g.get("decimals", 2)), int(g.get("sig_figs", 3)),
-                          float(g.get("coarse_credit", 0.75)), float(g.get("radians_credit", 0.75)))
+                          float(g.get("coarse_credit", 0.75)), float(g.get("digit_slip_credit", 0.5)),
+                          float(g.get("radians_credit", 0.75)))
         form = g.get("form", {})
         exact = frozenset(k for k, v in form.items() if v == "exact") if isinstance(form, dict) else frozenset()
         points = g.get("points") if isinstance(g.get("points"), dict) else None
@@ -72,7 +77,7 @@ class GradingConfig:
         rules = g.get("rule_credit") if isinstance(g.get("rule_credit"), dict) else {}
         rules = {str(k): min(1.0, max(0.0, _credit(v))) for k, v in rules.items()}
         return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact, credit, rules,
-                   float(g.get("slides_credit", 0.5)), float(g.get("early_rounding_credit", 0.85)),
+                   float(g.get("slides_credit", 0.5)), float(g.get("early_rounding_credit", 0.8)),
                    float(g.get("order_missing_credit", 0.5)))
 
     def max_score(self, part: str) -> float:
@@ -244,8 +249,8 @@ class Grader:
             self._memo[key] = hit
             # a wrong value only, near the right one: a coarse rounding of the right value stays that,
             # never "rounded early"; a far one follows from no rounding (known once per answer)
-            self._early_possible[key] = hit[0].verdict == "incorrect" and not hit[0].ecf and \
-                self._near_right(problem, part, exact, hit[3])
+            self._early_possible[key] = hit[2] is not None and hit[2][0][1] in _EARLY_CODES and not hit[2][1] \
+                and not hit[0].ecf and self._near_right(problem, part, exact, hit[3])
         if written is not None and self._early_possible.get(key):
             hit = self._early_rounding(problem, part, text, exact, cfg, written, relevant, key, hit)
         result, sub = hit[0], hit[1]
@@ -291,22 +296,26 @@ class Grader:
         if isinstance(value, Undefined) or not _near(ans, self._float(exact, part, value), 0.05):
             return hit
         deps = [q for q in exact.parts if q in self.depends_on(problem, part) and q != part and q in exact.answers]
-        numeric = [q for q in deps if kind_of(problem, q)[0].chain and q not in relevant]
+        # the scalars a student rounds on the way (cos θ, I_B), not the vectors they keep whole
+        scalars = [q for q in deps if kind_of(problem, q)[0].kind in (Kind.NUMBER, Kind.ANGLE) and q not in relevant]
         base = {k: _exact_sub(v) for k, v in mine.items()}
         base.update({k: (self._right_sub(exact, k) if v[0] == "exact" else _exact_sub(v)) for k, v in relevant.items()})
-        tries = [(base, sorted(mine))] if mine else []
-        others = [q for q in numeric if q not in mine]
-        for d in (4, 3, 2):     # every part it uses rounded, or one of the last few alone
+        tries = [(base, sorted(mine), cfg.early_credit)] if mine else []
+        others = [q for q in scalars if q not in mine]
+        credit = cfg.early_credit
+        for d in (4, 3, 2):     # the decimals a student keeps: every scalar it uses rounded, or one of the last few
             for chosen in [others] + [[q] for q in reversed(others)][:4]:
                 rounded = {q: _rounded_value(exact.answers[q], self._float(exact, q, exact.answers[q]), d) for q in chosen}
                 if chosen and all(v is not None for v in rounded.values()):
-                    tries.append(({**base, **rounded}, sorted(mine) + chosen))
-        for substitute, named in tries:
+                    tries.append(({**base, **rounded}, sorted(mine) + chosen, credit))
+        for substitute, named, credit in tries:
             rerun = self.solution(problem, substitute=tuple(sorted(substitute.items())), ask=(part,))
             other = rerun.answers.get(part)
             if other is not None and self._matches(kind, ans, other, problem, cfg, rerun, part):
+                if credit <= result.score / result.max_score:
+                    return hit
                 names = ", ".join(self.part_name(problem, q) for q in named)
-                base_result = (cfg.early_credit, "early_rounding", {"parts": names}, "")
+                base_result = (credit, "early_rounding", {"parts": names}, "")
                 res = self._result(part, result.max_score, base_result, result.expected)
                 return res, sub, None, ans, kind
         return hit
@@ -359,7 +368,7 @@ class Grader:
         result = self._result(part, max_score, base, expected_text)
         if rules:
             result = self._with_rule(part, max_score, base, kind, rules[0], cfg, expected_text, possible=True)
-        diagnosis = (base, rules, expected_text) if rules or code in ("wrong_value", "component_wrong") else None
+        diagnosis = (base, rules, expected_text) if rules or code in _EARLY_CODES else None
         return result, kind.substitutable(ans), diagnosis, ans, kind
 
     def _result(self, part, max_score, base, expected_text, rule: str = "") -> GradeResult:
@@ -381,7 +390,7 @@ class Grader:
             mist = f"{mist} ({feedback(code, self.lang, **params)})"
         if shares:
             score = max(score, credit)
-        elif score > credit and not kind.rule_decides:
+        elif score > credit and not kind.rule_decides and code in ACCEPTED_READINGS:
             # a named mistake is never preferred to an accepted credit (a rounding one step
             # too coarse, radians for degrees): the answer is also the right value, read so
             return self._result(part, max_score, base, expected_text)
@@ -501,7 +510,7 @@ class Grader:
                 continue   # a formula with names (Ia·ka): nothing to check
             if isinstance(m, A.UndefinedAnswer) or isinstance(ans, A.UndefinedAnswer):
                 continue
-            if _agrees(m, ans, cfg.tolerance):
+            if _agrees(kind.comparable(m), kind.comparable(ans), cfg.tolerance):
                 continue
             if score >= 1.0:
                 return cfg.tolerance.partial, "working_slip", {"member": member, "answer": work.answer}

@@ -66,6 +66,10 @@ class AnswerKind(ABC):
         """The student's value for a re-run of later steps (ECF), or None."""
         return None
 
+    def comparable(self, ans):
+        """The answer as its value is compared (an angle written arccos(…) in degrees)."""
+        return ans
+
     def undefined(self, ans, value):
         """Both sides of "this quantity does not exist", or None when neither says so."""
         if isinstance(value, Undefined):
@@ -100,6 +104,13 @@ class NumberKind(AnswerKind):
 class AngleKind(NumberKind):
     kind, angle = Kind.ANGLE, True
 
+    def comparable(self, ans):
+        return C.in_degrees(ans) if isinstance(ans, A.Number) else ans
+
+
+# Undefined codes of a normal that does not exist because its cross product is the zero vector
+ZERO_CROSS_PRODUCT = {"collinear_face"}
+
 
 class VectorKind(AnswerKind):
     kind, chain = Kind.VECTOR, True
@@ -110,6 +121,9 @@ class VectorKind(AnswerKind):
         return A.vector(text, len(value) if isinstance(value, tuple) else self.default_dims)
 
     def compare(self, ans, value, ctx):
+        if isinstance(value, Undefined) and value.code in ZERO_CROSS_PRODUCT and isinstance(ans, A.Vector) \
+                and all(c.value == 0 for c in ans.components):
+            return 1.0, "correct_zero_normal", {}    # N = AB × AC = (0; 0; 0): right, the face has no normal
         found = self.undefined(ans, value)
         if found:
             return found
