@@ -285,6 +285,9 @@ TABLES = [
     ("depth", "max 4 5 6; 5 3 4 5; 5 2 3 4; 5 5 5 5", 15 / 16, ("top row", "dòng trên cùng")),
     ("frame", "nền Q Q Q; P Q Q Q; P Q Q Q; P P P nền", 1.0, ("top row", "dòng trên cùng")),
     ("frame", "P P P nền; P Q Q Q; P Q Q Q; nền Q Q Q", 1.0, ""),
+    ("depth", "5 5 5; 5 2 3 4; 5 3 4 5; max 4 5 6", 15 / 16, ""),          # a cell left out: 1 of 16 wrong
+    ("depth", "5 5 5 max 9; 5 2 3 4; 5 3 4 5; max 4 5 6", 16 / 17, ""),     # one cell too many
+    ("depth", "5 5 5 max; 5 2 3 4", 0.0, ""),                               # rows missing: the shape is wrong
 ]
 
 

@@ -291,9 +291,11 @@ def table(ans: Table, expected, cell_equal) -> tuple[float, str, dict]:
     A table written from the top row (the largest y first, as a screen or the paper draws it)
     is read in that order when it matches better so, and the feedback says so."""
     rows = [list(r) for r in expected]
-    if len(ans.rows) != len(rows) or any(len(a) != len(r) for a, r in zip(ans.rows, rows)):
+    if len(ans.rows) != len(rows):
         return 0.0, "table_shape", {"rows": len(rows), "cols": len(rows[0]) if rows else 0}
-    total = sum(len(r) for r in rows)
+    # a row short of cells (or with extra ones) is compared cell by cell from its start: a
+    # missing or extra cell counts as a wrong one
+    total = sum(max(len(a), len(r)) for a, r in zip(ans.rows, rows))
     upward = _wrong_cells(ans.rows, rows, cell_equal)
     downward = _wrong_cells(ans.rows[::-1], rows, cell_equal) if len(rows) > 1 and upward else upward
     top_first = len(downward) < len(upward)
@@ -302,14 +304,16 @@ def table(ans: Table, expected, cell_equal) -> tuple[float, str, dict]:
         return (1.0, "correct_top_first", {}) if top_first else (1.0, "correct", {})
     j, i = wrong[0]
     x0, y0 = getattr(expected, "x0", 0), getattr(expected, "y0", 0)
+    cell = rows[j][i] if i < len(rows[j]) else "—"
     return 1 - len(wrong) / total, "table_partial_top_first" if top_first else "table_partial", {
-        "wrong": len(wrong), "total": total, "x": x0 + i, "y": y0 + j, "expected": rows[j][i]}
+        "wrong": len(wrong), "total": total, "x": x0 + i, "y": y0 + j, "expected": cell}
 
 
 def _wrong_cells(got, rows, cell_equal) -> list[tuple[int, int]]:
-    """(row, column) of every cell of ``got`` that differs from ``rows``, row by row."""
-    return [(j, i) for j, (a, r) in enumerate(zip(got, rows)) for i, (x, y) in enumerate(zip(a, r))
-            if not cell_equal(x, y)]
+    """(row, column) of every cell of ``got`` that differs from ``rows``, row by row (a cell
+    missing from a row, or beyond its end, is wrong)."""
+    return [(j, i) for j, (a, r) in enumerate(zip(got, rows)) for i in range(max(len(a), len(r)))
+            if i >= len(a) or i >= len(r) or not cell_equal(a[i], r[i])]
 
 
 def undefined(ans) -> bool:
