@@ -27,10 +27,11 @@ STRICT = make_problem(GIVEN, {"edge_on": "hidden"}, topic="backface")
     ("visible", "AED, CDE, ABE, BCE", 1.0),        # the slides' V·N ≥ 0
     ("visible", "AED, CDE", 1.0),                  # the strict test
     ("visible", "mặt AED, CDE, ABE, BCE", 1.0),
-    ("visible", "AED, CDE, ADCB", 2 / 3),          # by the strict reading 2 of 2 and ADCB extra: 2/3
+    # sets score as Moodle's multiple response (issue 17): +1/n per right face, −1/m per wrong one
+    ("visible", "AED, CDE, ADCB", 2 / 3),          # strict reading: 2/2 − 1/3 (ADCB extra); slides': < 0
     ("hidden", "ADCB", 1.0),
     ("hidden", "ABE, BCE, ADCB", 1.0),
-    ("hidden", "BCE, ADCB", 2 / 3),                # strict: ABE missing of 3: 2/3 (slides: BCE extra, 1/2)
+    ("hidden", "BCE, ADCB", 3 / 4),                # slides': 1 − 1/4 (BCE extra); strict: 2/3 (ABE missing)
     ("faces.ABE.status", "nhìn thấy", 1.0),
     ("faces.ABE.status", "khuất", 1.0),
     ("faces.ABE.status", "theo cạnh", 1.0),

@@ -295,11 +295,11 @@ def test_depth_table_one_wrong_cell(en):
     assert "x = 3, y = 3" in r.feedback and "6" in r.feedback
 
 
-def test_depth_table_rows_top_down_is_not_rows_by_y(en):
-    # the same rows listed from y = 3 down to y = 0: only 4 of 16 cells agree
-    # ((2,0): 5 = 5, (0,1): 5 = 5, (0,2): 5 = 5, (2,3): 5 = 5)
+def test_depth_table_rows_top_down_is_read_from_the_top(en):
+    # the same rows listed from y = 3 down to y = 0: read as rows by y only 4 of 16 cells agree,
+    # read from the top row (issue 17: as the paper draws it) all do, and the feedback says so
     r = en.grade_part(ZBUFFER, "depth", "max 4 5 6 / 5 3 4 5 / 5 2 3 4 / 5 5 5 max")
-    assert r.verdict == "partial" and r.score == pytest.approx(4 / 16)
+    assert r.verdict == "correct" and "top row" in r.feedback
 
 
 def test_depth_table_of_the_wrong_shape(en):

@@ -27,6 +27,8 @@ class Tolerance:
 
 
 def close(a: float, e: float, tol: Tolerance, scale: float | None = None) -> bool:
+    if scale is None and a == 0 and e != 0:
+        return False    # 0 for a nonzero value: its sign, what a test like V·N ≥ 0 decides on, is lost
     ref = abs(e) if scale is None else scale
     return abs(a - e) <= max(tol.rtol * ref, tol.atol)
 
