@@ -367,3 +367,11 @@ def test_an_angle_written_as_arccos_is_that_angle(lang):
     assert _grade(lang, "vectors-slides-operations", "angle_deg", "arccos(4/9)").score == 1.0
     assert _grade(lang, "vectors-slides-operations", "angle_deg", "arccos(4/9) = 63,61°").score == 1.0
     assert _grade(lang, "vectors-slides-operations", "angle_deg", "arccos(1/2)").score == 0.0    # 60°
+
+
+def test_zero_for_a_tiny_nonzero_value_is_wrong():
+    # backface-pyramid-tiny-coordinates (the seed pyramid scaled by 10^−20): V·N(AED) = 14·10^−60;
+    # 0 loses the sign the visibility test decides on; 14·10^−60 itself is right
+    for lang in LANGS:
+        assert _grade(lang, "backface-pyramid-tiny-coordinates", "faces.AED.VdotN", "0").score == 0.0
+        assert _grade(lang, "backface-pyramid-tiny-coordinates", "faces.AED.VdotN", "14*10^-60").score == 1.0
