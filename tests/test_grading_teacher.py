@@ -197,6 +197,11 @@ def test_teacher_papers(problem, answers, part, verdict, score):
     assert _agrees(r, verdict, score), r
 
 
+def test_agreement_counts_disagreements():
+    ok, total, bad = agreement()
+    assert ok == total - len(bad) and not bad, bad
+
+
 def test_at_least_ten_answers_per_topic():
     topics = {}
     for row in TABLE:
@@ -206,14 +211,17 @@ def test_at_least_ten_answers_per_topic():
 
 def agreement() -> tuple[int, int, list]:
     """(rows the grader agrees on, rows, the disagreements) over the table and the papers."""
-    ok, bad = 0, []
+    bad = []    # (a disagreement is counted as one: `x or not bad.append(…)` counted it as agreeing)
     for problem, part, answer, verdict, score in TABLE:
         r = Grader("vi").grade_part(_p(problem), part, answer)
-        ok += _agrees(r, verdict, score) or not bad.append((problem, part, answer, verdict, score, r))
+        if not _agrees(r, verdict, score):
+            bad.append((problem, part, answer, verdict, score, r))
     for problem, answers, part, verdict, score in PAPERS:
         r = Grader("vi").grade(_p(problem), answers)[part]
-        ok += _agrees(r, verdict, score) or not bad.append((problem, part, answers, verdict, score, r))
-    return ok, len(TABLE) + len(PAPERS), bad
+        if not _agrees(r, verdict, score):
+            bad.append((problem, part, answers, verdict, score, r))
+    total = len(TABLE) + len(PAPERS)
+    return total - len(bad), total, bad
 
 
 if __name__ == "__main__":
