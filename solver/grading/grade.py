@@ -33,6 +33,9 @@ from .words import feedback, reason
 VERDICTS = ("correct", "partial", "incorrect", "invalid", "missing", "error")
 # partial credits that read the answer as the right value: a named wrong rule never replaces them
 ACCEPTED_READINGS = ("too_few_digits", "radians_for_degrees", "exact_required")
+# sets of extra parts (pixels beyond a depth buffer's list) one problem is solved for, each an exact
+# solve: a class asks the same few; one asking a new set on every row stops being answered
+MAX_ASKINGS = 1000
 # wrong values that a re-run with the student's own rounded steps may explain
 _EARLY_CODES = ("wrong_value", "component_wrong", "last_digit_wrong")
 @dataclass(frozen=True)
@@ -216,6 +219,10 @@ class Grader:
         key = (problem.id, id(problem), extra, "asking")
         found = self._parts.get(key)
         if found is None:
+            count = (problem.id, id(problem), "askings")
+            self._parts[count] = self._parts.get(count, 0) + 1
+            if self._parts[count] > MAX_ASKINGS:    # a hostile class asking new pixels on every row
+                return problem
             extend = getattr(topic_module(problem.topic), "with_parts", None)
             try:
                 wider = extend(problem, extra) if extend else problem
