@@ -375,3 +375,10 @@ def test_zero_for_a_tiny_nonzero_value_is_wrong():
     for lang in LANGS:
         assert _grade(lang, "backface-pyramid-tiny-coordinates", "faces.AED.VdotN", "0").score == 0.0
         assert _grade(lang, "backface-pyramid-tiny-coordinates", "faces.AED.VdotN", "14*10^-60").score == 1.0
+
+
+@pytest.mark.parametrize("answer", ["-", "AED - CDE - ABE", "—"])
+def test_a_dash_in_a_face_set_is_no_internal_error(answer):
+    # today '-' for a face set was "lỗi nội bộ ValueError" (issue 17): no vertex, no face
+    for lang in LANGS:
+        assert _grade(lang, "backface-pyramid-p555", "visible", answer).verdict != "error"

@@ -338,6 +338,8 @@ def face_canon(problem):
 
 
 def _cyclic_key(verts: list[str]) -> tuple:
+    if not verts:
+        return ()       # no vertex read ("-" between names): no face
     rots = [tuple(verts[i:] + verts[:i]) for i in range(len(verts))]
     rev = list(reversed(verts))
     rots += [tuple(rev[i:] + rev[:i]) for i in range(len(rev))]
