@@ -307,7 +307,7 @@ MAX_NESTING = 12               # [given] tables of lists of points: 5 levels in 
 _GRADING_RANGES = {"rtol": (0, 0.5), "atol": (0, 1), "partial": (0, 1), "ecf_credit": (0, 1),
                    "coarse_credit": (0, 1), "radians_credit": (0, 1), "slides_credit": (0, 1),
                    "order_missing_credit": (0, 1), "early_rounding_credit": (0, 1),
-                   "digit_slip_credit": (0, 1)}
+                   "digit_slip_credit": (0, 1), "last_step_credit": (0, 1)}
 _GRADING_WHOLE = {"decimals": (0, 15), "sig_figs": (1, 17)}
 MAX_POINTS = 1000
 

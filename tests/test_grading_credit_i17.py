@@ -382,3 +382,23 @@ def test_a_dash_in_a_face_set_is_no_internal_error(answer):
     # today '-' for a face set was "lỗi nội bộ ValueError" (issue 17): no vertex, no face
     for lang in LANGS:
         assert _grade(lang, "backface-pyramid-p555", "visible", answer).verdict != "error"
+
+
+# --- the working reaches the right value, the value concluded from it is wrong ----------------
+# lambert-abc: 9 · 0,25 · 0,9349 = 2,1035 is I, so concluding 2,2 from it is the last step's slip;
+# vectors: |b| = √(4 + 1 + 4) = √9 = 3, so "= 9" after √9 is the last step, not the rule
+# "forgot the square root" (the working takes it).
+LAST_STEP = [
+    ("lambert-abc", "I", "I = 9·0,25·0,9349 = 2,2", 0.5, ""),
+    ("lambert-abc", "I", "(7 + √2)/4 ≈ 2,5", 0.5, ""),
+    ("vectors-slides-operations", "len_b", "|b| = √(4 + 1 + 4) = √9 = 9", 0.5, ""),
+    ("vectors-slides-operations", "len_b", "9", 0.0, "length_squared"),
+    ("lambert-abc", "I", "I = 9·0,25·0,95 = 2,2", 0.0, ""),     # 2,1375: the working is wrong too
+]
+
+
+@pytest.mark.parametrize("lang", LANGS)
+@pytest.mark.parametrize("problem, part, answer, score, rule", LAST_STEP, ids=[f"{r[1]}={r[2]}" for r in LAST_STEP])
+def test_last_step_wrong(lang, problem, part, answer, score, rule):
+    r = _grade(lang, problem, part, answer)
+    assert (r.score, r.rule) == (pytest.approx(score), rule), r

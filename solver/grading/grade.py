@@ -32,7 +32,8 @@ from .words import feedback, reason
 
 VERDICTS = ("correct", "partial", "incorrect", "invalid", "missing", "error")
 # partial credits that read the answer as the right value: a named wrong rule never replaces them
-ACCEPTED_READINGS = ("too_few_digits", "radians_for_degrees", "exact_required")
+ACCEPTED_READINGS = ("too_few_digits", "radians_for_degrees", "exact_required",
+                     "last_step_wrong")     # the working shows the right value: no wrong rule gave it
 # sets of extra parts (pixels beyond a depth buffer's list) one problem is solved for, each an exact
 # solve: a class asks the same few; one asking a new set on every row stops being answered
 MAX_ASKINGS = 1000
@@ -63,6 +64,7 @@ class GradingConfig:
     slides_credit: float = 0.5         # a rule that is the slides' own formula (Σ/k, AP/PD as a weight), unless named
     early_credit: float = 0.8          # a value computed from the student's own rounded intermediates
     order_missing_credit: float = 0.5  # an otherwise right order that leaves one name out
+    last_step_credit: float = 0.5      # a working that reaches the right value, then a wrong value concluded
 
     @classmethod
     def of(cls, problem: Problem) -> "GradingConfig":
@@ -81,7 +83,7 @@ class GradingConfig:
         rules = {str(k): min(1.0, max(0.0, _credit(v))) for k, v in rules.items()}
         return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact, credit, rules,
                    float(g.get("slides_credit", 0.5)), float(g.get("early_rounding_credit", 0.8)),
-                   float(g.get("order_missing_credit", 0.5)))
+                   float(g.get("order_missing_credit", 0.5)), float(g.get("last_step_credit", 0.5)))
 
     def max_score(self, part: str) -> float:
         return float(self.points.get(part, 1)) if self.points else 1.0
@@ -524,7 +526,9 @@ class Grader:
             if isinstance(value, Undefined):
                 break
             right = self._compare(kind, m, value, None, cfg, sol, part)[0] >= 1.0
-            return 0.0, "last_step_wrong" if right else "working_disagrees", {"member": member, "answer": work.answer}
+            if right:   # the working reaches the right value; only the value concluded from it is wrong
+                return cfg.last_step_credit, "last_step_wrong", {"member": member, "answer": work.answer}
+            return 0.0, "working_disagrees", {"member": member, "answer": work.answer}
         return score, code, params
 
     def _float(self, sol, part, value):
