@@ -385,9 +385,10 @@ def test_a_dash_in_a_face_set_is_no_internal_error(answer):
 
 
 # --- the working reaches the right value, the value concluded from it is wrong ----------------
-# lambert-abc: 9 · 0,25 · 0,9349 = 2,1035 is I, so concluding 2,2 from it is the last step's slip;
+# lambert-abc: 9 · 0,25 · 0,9349 = 2,1035 is I, so concluding 2,2 from it is the last step's slip:
+# 0 by default (a teacher's, on the corpus), last_step_credit when the problem gives it.
 # vectors: |b| = √(4 + 1 + 4) = √9 = 3, so "= 9" after √9 is the last step, not the rule
-# "forgot the square root" (the working takes it).
+# "forgot the square root" (the working takes it) once the step has credit.
 LAST_STEP = [
     ("lambert-abc", "I", "I = 9·0,25·0,9349 = 2,2", 0.5, ""),
     ("lambert-abc", "I", "(7 + √2)/4 ≈ 2,5", 0.5, ""),
@@ -397,8 +398,14 @@ LAST_STEP = [
 ]
 
 
+def _with_grading(name: str, table: str):
+    body = (ROOT / "problems" / f"{name}.toml").read_text(encoding="utf-8")
+    return parse_problem(body.replace("[given]", f"[grading]\n{table}\n[given]", 1), f"<{name}>")
+
+
 @pytest.mark.parametrize("lang", LANGS)
 @pytest.mark.parametrize("problem, part, answer, score, rule", LAST_STEP, ids=[f"{r[1]}={r[2]}" for r in LAST_STEP])
 def test_last_step_wrong(lang, problem, part, answer, score, rule):
-    r = _grade(lang, problem, part, answer)
+    r = Grader(lang).grade_part(_with_grading(problem, "last_step_credit = 0.5"), part, answer)
     assert (r.score, r.rule) == (pytest.approx(score), rule), r
+    assert _grade(lang, problem, part, answer).score == 0.0      # the default: no credit

@@ -82,15 +82,13 @@ def test_a_slip_in_the_working_is_named():
 
 
 def test_a_chain_that_disagrees_is_wrong_and_says_so():
-    # 23/4 is I (5,75): the working is right, the value concluded is not: the last step's credit
-    # (issue 17: 0.5, a teacher's; was 0)
     r = Grader("en").grade_part(GOURAUD, "I", "23/4 = 6,75")
-    assert (r.verdict, r.score) == ("partial", 0.5) and "23/4" in r.feedback
+    assert r.verdict == "incorrect" and "23/4" in r.feedback
 
 
 def test_right_working_wrong_conclusion():
     r = Grader("vi").grade_part(LAMBERT, "I", "I = 9·0,25·0,9349 = 2,5")
-    assert (r.verdict, r.score) == ("partial", 0.5) and "9·0,25·0,9349" in r.feedback   # issue 17: was 0
+    assert r.verdict == "incorrect" and "9·0,25·0,9349" in r.feedback
 
 
 @pytest.mark.parametrize("problem, part, answer, at", [

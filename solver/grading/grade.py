@@ -64,7 +64,7 @@ class GradingConfig:
     slides_credit: float = 0.5         # a rule that is the slides' own formula (Σ/k, AP/PD as a weight), unless named
     early_credit: float = 0.8          # a value computed from the student's own rounded intermediates
     order_missing_credit: float = 0.5  # an otherwise right order that leaves one name out
-    last_step_credit: float = 0.5      # a working that reaches the right value, then a wrong value concluded
+    last_step_credit: float = 0.0      # a working that reaches the right value, then a wrong value concluded
 
     @classmethod
     def of(cls, problem: Problem) -> "GradingConfig":
@@ -83,7 +83,7 @@ class GradingConfig:
         rules = {str(k): min(1.0, max(0.0, _credit(v))) for k, v in rules.items()}
         return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact, credit, rules,
                    float(g.get("slides_credit", 0.5)), float(g.get("early_rounding_credit", 0.8)),
-                   float(g.get("order_missing_credit", 0.5)), float(g.get("last_step_credit", 0.5)))
+                   float(g.get("order_missing_credit", 0.5)), float(g.get("last_step_credit", 0.0)))
 
     def max_score(self, part: str) -> float:
         return float(self.points.get(part, 1)) if self.points else 1.0
