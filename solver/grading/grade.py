@@ -39,6 +39,8 @@ ACCEPTED_READINGS = ("too_few_digits", "radians_for_degrees", "exact_required",
 MAX_ASKINGS = 1000
 # wrong values that a re-run with the student's own rounded steps may explain
 _EARLY_CODES = ("wrong_value", "component_wrong", "last_digit_wrong")
+
+
 @dataclass(frozen=True)
 class GradeResult:
     part: str
