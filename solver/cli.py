@@ -162,6 +162,7 @@ def _jobs_or_cores(args) -> int:
 
 def cmd_grade(args) -> int:
     from .grading.batch import grade_file
+    from .grading.overrides import read_overrides
 
     args.jobs = _jobs_or_cores(args)
 
@@ -169,10 +170,12 @@ def cmd_grade(args) -> int:
         return bad
     rows = [] if args.report else None          # the graded rows, for the class report
     try:
+        decisions = read_overrides(args.overrides, args.encoding) if args.overrides else None
         summary = grade_file(args.answers, args.problems, args.output, args.lang, encoding=args.encoding,
                              bom=not args.no_bom, delimiter=_DELIMITERS.get(args.delimiter),
                              neutralise_formulas=not args.keep_formulas,
-                             on_row=rows.append if rows is not None else None, jobs=args.jobs)
+                             on_row=rows.append if rows is not None else None, jobs=args.jobs,
+                             overrides=decisions, overrides_file=args.overrides or "")
     except OSError as err:
         print(os_error_message(err), file=sys.stderr)
         return EXIT_USAGE
@@ -482,6 +485,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="pdf: index.pdf too (needs lualatex); the HTML is always written")
     g.add_argument("--jobs", type=_jobs, default=None, metavar="N",
                    help="grade the students in N processes (default: the cores); the output is the same")
+    g.add_argument("--overrides", metavar="FILE", help="a teacher's decisions (student,problem,part,score[,comment]) "
+                   "applied on every run; a row naming no graded cell is refused before grading")
     g.set_defaults(func=cmd_grade)
 
     v = sub.add_parser("variants", help="write N seeded variants of a problem")

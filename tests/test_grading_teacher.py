@@ -52,7 +52,7 @@ TABLE = [
     ("vectors-slides-operations", "cross", "(−6; −2; 5)", I, 0),
     ("vectors-slides-operations", "cos", "4/9", C, 1),
     ("vectors-slides-operations", "cos", "0,44", C, 1),
-    ("vectors-slides-operations", "cos", "0,4", P, 0.5),
+    ("vectors-slides-operations", "cos", "0,4", P, 0.75),     # issue 17: one step too coarse is 0.75
     ("vectors-slides-operations", "cos", "4", I, 0),
     ("vectors-slides-operations", "angle_deg", "63,61°", C, 1),
     ("vectors-slides-operations", "angle_deg", "θ ≈ 63,6°", C, 1),
@@ -63,7 +63,8 @@ TABLE = [
     ("backface-pyramid-p555", "visible", "mặt AED, CDE và ABE", C, 1),
     ("backface-pyramid-p555", "visible", "ABE, AED, CDE", C, 1),
     ("backface-pyramid-p555", "visible", "AED, CDE", P, 2 / 3),
-    ("backface-pyramid-p555", "visible", "AED, CDE, ABE, BCE", P, 3 / 4),
+    ("backface-pyramid-p555", "visible", "AED, CDE, ABE, BCE", P, 1 / 2),   # issue 17: Moodle's 1 − 1/2 (was 3/4)
+    ("backface-pyramid-p555", "visible", "AED, CDE, ABE, BCE, ADCB", I, 0),  # every face listed: nothing
     ("backface-pyramid-p555", "hidden", "BCE, ADCB", C, 1),
     ("backface-pyramid-p555", "faces.BCE.status", "khuất (V·N = −6 < 0)", C, 1),
     ("backface-pyramid-p555", "faces.BCE.status", "bị che", C, 1),
@@ -82,7 +83,7 @@ TABLE = [
     ("lambert-abc", "I", "2,1036", C, 1),
     ("lambert-abc", "I", "I = 9·0,25·0,9349 = 2,1036", C, 1),
     ("lambert-abc", "I", "2,10", C, 1),
-    ("lambert-abc", "I", "2,1", P, 0.5),
+    ("lambert-abc", "I", "2,1", P, 0.75),
     ("lambert-abc", "I", "2,103", C, 1),
     ("lambert-abc", "I", "2,2", I, 0),
     ("lambert-abc", "I", "z - 1/2", V, 0),
@@ -102,7 +103,7 @@ TABLE = [
     ("gouraud-rectangle", "I", "5,75", C, 1),
     ("gouraud-rectangle", "I", "23/4 = 5,75", C, 1),
     ("gouraud-rectangle", "I", "I = 0,5·6 + 0,5·5,5 = 5,75", C, 1),
-    ("gouraud-rectangle", "I", "5,8", P, 0.5),
+    ("gouraud-rectangle", "I", "5,8", P, 0.75),
     ("gouraud-rectangle", "I", "5", I, 0),
     ("gouraud-rectangle", "I", "6,5", I, 0),
     ("gouraud-rectangle", "left.I", "I4 = 6", C, 1),
@@ -113,16 +114,16 @@ TABLE = [
     # Phong
     ("phong-quad", "m", "3/4", C, 1),
     ("phong-quad", "m", "0,75", C, 1),
-    ("phong-quad", "m", "1/3", I, 0),
+    ("phong-quad", "m", "1/3", P, 0.5),       # AP/PD = 1/3 read as the weight: the slides' rule, 0.5
     ("phong-quad", "n", "0,75", C, 1),
-    ("phong-quad", "x", "1/3", I, 0),
+    ("phong-quad", "x", "1/3", P, 0.5),
     ("phong-quad", "N_Q", "(0,45; 0,15; 0,8)", C, 1),
     ("phong-quad", "N_M", "N_M = (9/80; 3/80; 19/20)", C, 1),
     ("phong-quad", "cos", "0,99", C, 1),
     ("phong-quad", "cos", "0,95", I, 0),
     ("phong-quad", "I", "8,14", C, 1),
     ("phong-quad", "I", "I ≈ 8,139", C, 1),
-    ("phong-quad", "I", "8,1", P, 0.5),
+    ("phong-quad", "I", "8,1", P, 0.75),
     ("phong-quad", "I", "7,8", I, 0),
     ("phong-quad", "m", "1,25", I, 0),
     # depth buffer
@@ -145,7 +146,7 @@ TABLE = [
     ("depthsort-slides-scene", "draw_order", "G, S, T", C, 1),
     ("depthsort-slides-scene", "draw_order", "T, S, G", I, 0),
     ("depthsort-slides-scene", "draw_order", "S, T, G", I, 0),
-    ("depthsort-slides-scene", "draw_order", "G, T", I, 0),
+    ("depthsort-slides-scene", "draw_order", "G, T", P, 0.5),   # issue 17: one polygon missing, about half
     ("depthsort-slides-scene", "draw_order", "G, T, X", V, 0),
     ("depthsort-slides-scene", "key.T", "6", C, 1),
     ("depthsort-slides-scene", "key.S", "(6 + 6 + 4 + 4)/4 = 5", C, 1),
@@ -196,6 +197,11 @@ def test_teacher_papers(problem, answers, part, verdict, score):
     assert _agrees(r, verdict, score), r
 
 
+def test_agreement_counts_disagreements():
+    ok, total, bad = agreement()
+    assert ok == total - len(bad) and not bad, bad
+
+
 def test_at_least_ten_answers_per_topic():
     topics = {}
     for row in TABLE:
@@ -205,14 +211,17 @@ def test_at_least_ten_answers_per_topic():
 
 def agreement() -> tuple[int, int, list]:
     """(rows the grader agrees on, rows, the disagreements) over the table and the papers."""
-    ok, bad = 0, []
+    bad = []    # (a disagreement is counted as one: `x or not bad.append(…)` counted it as agreeing)
     for problem, part, answer, verdict, score in TABLE:
         r = Grader("vi").grade_part(_p(problem), part, answer)
-        ok += _agrees(r, verdict, score) or not bad.append((problem, part, answer, verdict, score, r))
+        if not _agrees(r, verdict, score):
+            bad.append((problem, part, answer, verdict, score, r))
     for problem, answers, part, verdict, score in PAPERS:
         r = Grader("vi").grade(_p(problem), answers)[part]
-        ok += _agrees(r, verdict, score) or not bad.append((problem, part, answers, verdict, score, r))
-    return ok, len(TABLE) + len(PAPERS), bad
+        if not _agrees(r, verdict, score):
+            bad.append((problem, part, answers, verdict, score, r))
+    total = len(TABLE) + len(PAPERS)
+    return total - len(bad), total, bad
 
 
 if __name__ == "__main__":

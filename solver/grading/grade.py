@@ -31,6 +31,16 @@ from .misconceptions import mistakes_for
 from .words import feedback, reason
 
 VERDICTS = ("correct", "partial", "incorrect", "invalid", "missing", "error")
+# partial credits that read the answer as the right value: a named wrong rule never replaces them
+ACCEPTED_READINGS = ("too_few_digits", "radians_for_degrees", "exact_required",
+                     "last_step_wrong")     # the working shows the right value: no wrong rule gave it
+# sets of extra parts (pixels beyond a depth buffer's list) one problem is solved for, each an exact
+# solve: a class asks the same few; one asking a new set on every row stops being answered
+MAX_ASKINGS = 1000
+# wrong values that a re-run with the student's own rounded steps may explain
+_EARLY_CODES = ("wrong_value", "component_wrong", "last_digit_wrong")
+
+
 @dataclass(frozen=True)
 class GradeResult:
     part: str
@@ -42,6 +52,7 @@ class GradeResult:
     rule: str = ""        # the named wrong rule (misconceptions.Mistake.name) the answer matched, if any
     ecf: bool = False     # credit given because the answer follows from the student's earlier wrong value
     review: str | None = None   # what the reader was unsure of (prose read past, a claim it could not map), for the teacher
+    teacher: bool = False  # the score is a teacher's decision (grade --overrides), not the grader's
 
 
 @dataclass(frozen=True)
@@ -52,7 +63,11 @@ class GradingConfig:
     points: Mapping[str, float] | None = None
     exact_parts: frozenset = frozenset()
     order_credit: str = "picture"      # or "subsequence": partial credit for a wrong painting order
-    rule_credit: Mapping[str, float] = field(default_factory=dict)   # credit for a named rule (the slides' Σ/k …)
+    rule_credit: Mapping[str, float] = field(default_factory=dict)   # credit for a named rule, by its name
+    slides_credit: float = 0.5         # a rule that is the slides' own formula (Σ/k, AP/PD as a weight), unless named
+    early_credit: float = 0.8          # a value computed from the student's own rounded intermediates
+    order_missing_credit: float = 0.5  # an otherwise right order that leaves one name out
+    last_step_credit: float = 0.0      # a working that reaches the right value, then a wrong value concluded
     reason_credit: float = 0.5         # a right conclusion beside a wrong claim of its working or justification
 
     @classmethod
@@ -61,7 +76,9 @@ class GradingConfig:
         if not isinstance(g, dict):
             return cls()
         tol = C.Tolerance(float(g.get("rtol", 1e-3)), float(g.get("atol", 1e-6)), float(g.get("partial", 0.5)),
-                          int(g.get("decimals", 2)), int(g.get("sig_figs", 3)))
+                          int(g.get("decimals", 2)), int(g.get("sig_figs", 3)),
+                          float(g.get("coarse_credit", 0.75)), float(g.get("digit_slip_credit", 0.5)),
+                          float(g.get("radians_credit", 0.75)))
         form = g.get("form", {})
         exact = frozenset(k for k, v in form.items() if v == "exact") if isinstance(form, dict) else frozenset()
         points = g.get("points") if isinstance(g.get("points"), dict) else None
@@ -69,10 +86,20 @@ class GradingConfig:
         rules = g.get("rule_credit") if isinstance(g.get("rule_credit"), dict) else {}
         rules = {str(k): min(1.0, max(0.0, _credit(v))) for k, v in rules.items()}
         reason = min(1.0, max(0.0, _credit(g.get("reason_credit", 0.5))))
-        return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact, credit, rules, reason_credit=reason)
+        return cls(tol, float(g.get("ecf_credit", 0.8)), points, exact, credit, rules,
+                   float(g.get("slides_credit", 0.5)), float(g.get("early_rounding_credit", 0.8)),
+                   float(g.get("order_missing_credit", 0.5)), float(g.get("last_step_credit", 0.0)),
+                   reason_credit=reason)
 
     def max_score(self, part: str) -> float:
         return float(self.points.get(part, 1)) if self.points else 1.0
+
+    def credit_of(self, rule) -> float:
+        """What an answer by a named wrong rule earns: ``rule_credit`` for it, else the slides'
+        credit for the slides' own formulas, else nothing."""
+        if rule.name in self.rule_credit:
+            return self.rule_credit[rule.name]
+        return self.slides_credit if getattr(rule, "slides", False) else 0.0
 
 
 def part_kind(part: str, value=None, problem=None) -> str:
@@ -102,6 +129,7 @@ class Grader:
         self._expected: dict = {}
         self._floats: dict = {}
         self._memo: dict = {}
+        self._early_possible: dict = {}     # memo key → may early rounding explain this answer?
         self._bases: dict = {}
         self._parts: dict = {}
         self._default_cfg: dict = {}
@@ -180,6 +208,7 @@ class Grader:
     def grade(self, problem: Problem, answers: Mapping[str, object], *,
               cfg: GradingConfig | None = None) -> dict[str, GradeResult]:
         """Grade a student's answers to one problem, in solution order, with ECF."""
+        problem = self._asking(problem, answers)
         if cfg is None:
             cfg = self._default_cfg.get((problem.id, id(problem)))
             if cfg is None:
@@ -187,13 +216,36 @@ class Grader:
         exact = self.solution(problem)
         graded: dict[str, tuple] = {}
         subs: dict[str, object] = {}
+        written: dict[str, object] = {}     # right answers as written (rounded), for early rounding
         order = [p for p in exact.parts if p in answers] + [p for p in answers if p not in exact.answers]
         for part in order:
-            graded[part] = self._grade_one(problem, part, answers[part], exact, cfg, subs)
+            graded[part] = self._grade_one(problem, part, answers[part], exact, cfg, subs, written)
         return {part: _reviewed(self._on_paper(problem, part, graded, cfg, exact), graded[part][0].review)
                 for part in graded}
 
-    def _grade_one(self, problem, part, text, exact: Solution, cfg: GradingConfig, subs: dict) -> GradeResult:
+    def _asking(self, problem: Problem, answers) -> Problem:
+        """The problem, asked also at the parts its topic can answer beyond its own list (a
+        depth buffer at any pixel of its raster: ``with_parts``); cached per set of parts."""
+        extra = tuple(sorted(p for p in answers if isinstance(p, str) and p not in self._part_names(problem)))
+        if not extra:
+            return problem
+        key = (problem.id, id(problem), extra, "asking")
+        found = self._parts.get(key)
+        if found is None:
+            count = (problem.id, id(problem), "askings")
+            self._parts[count] = self._parts.get(count, 0) + 1
+            if self._parts[count] > MAX_ASKINGS:    # a hostile class asking new pixels on every row
+                return problem
+            extend = getattr(topic_module(problem.topic), "with_parts", None)
+            try:
+                wider = extend(problem, extra) if extend else problem
+            except Exception:  # noqa: BLE001 - a part no topic can answer stays unknown
+                wider = problem
+            found = self._parts[key] = (wider, problem)    # the original kept: its id stays its own
+        return found[0]
+
+    def _grade_one(self, problem, part, text, exact: Solution, cfg: GradingConfig, subs: dict,
+                   written: dict | None = None) -> GradeResult:
         """Grade one answer; the same answer in the same ECF context is graded once (a class
         repeats answers a lot), and a wrong value joins ``subs`` for the parts after it."""
         relevant = ()
@@ -209,15 +261,83 @@ class Grader:
         if hit is None:
             if len(self._memo) > 500_000:   # bound the memory a huge, varied class can take
                 self._memo.clear()
+                self._early_possible.clear()
             try:
                 hit = self._grade_fresh(problem, part, text, exact, cfg, dict(relevant))
             except Exception as err:  # noqa: BLE001 - an internal fault is this row's verdict, not the class's
                 hit = (self._error_result(part, cfg, err), None, None, None, None)
             self._memo[key] = hit
+            # a wrong value only, near the right one: a coarse rounding of the right value stays that,
+            # never "rounded early"; a far one follows from no rounding (known once per answer)
+            self._early_possible[key] = hit[2] is not None and hit[2][0][1] in _EARLY_CODES and not hit[2][1] \
+                and not hit[0].ecf and self._near_right(problem, part, exact, hit[3])
+        if written is not None and self._early_possible.get(key):
+            hit = self._early_rounding(problem, part, text, exact, cfg, written, relevant, key, hit)
         result, sub = hit[0], hit[1]
         if sub is not None:   # a right value is kept as the solver's own (one memo key for every student)
             wrong = result.score < result.max_score
             subs[part] = (sub if wrong else ("exact", part), wrong)
+            if not wrong and written is not None and _rounded_as_written(hit[3]):
+                written[part] = sub
+        return hit
+
+    def _near_right(self, problem, part, exact, ans) -> bool:
+        """A numeric answer within 5 % of the right value (where early rounding may explain it)."""
+        value = exact.answers.get(part)
+        if ans is None or value is None or isinstance(value, Undefined) or not kind_of(problem, part)[0].chain:
+            return False
+        try:
+            return _near(ans, self._float(exact, part, value), 0.05)
+        except (TypeError, ValueError):
+            return False
+
+    def _early_rounding(self, problem, part, text, exact, cfg, written, relevant, key, hit):
+        """A wrong value that follows from the student's own rounded intermediates: the right
+        ones as written (cos θ = 0,93, then I = 9·0,25·0,93), or the parts it is computed from
+        rounded to the decimals a student keeps (2 to 4): ``early_credit``, named "rounded too
+        early". Tried only for a value near the right one; cached like a grade."""
+        deps = self.depends_on(problem, part)
+        mine = tuple(sorted((k, v) for k, v in written.items() if k in deps and k not in dict(relevant)))
+        ekey = (*key, "early", mine)
+        found = self._memo.get(ekey)
+        if found is None:
+            try:
+                found = self._early_fresh(problem, part, exact, cfg, dict(mine), dict(relevant), hit)
+            except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
+                found = hit
+            self._memo[ekey] = found
+        return found
+
+    def _early_fresh(self, problem, part, exact, cfg, mine: dict, relevant: dict, hit):
+        result, sub, _, ans, kind = hit
+        if not kind.chain or not isinstance(ans, (A.Number, A.Vector)) or part not in exact.answers:
+            return hit
+        value = exact.answers[part]
+        if isinstance(value, Undefined) or not _near(ans, self._float(exact, part, value), 0.05):
+            return hit
+        deps = [q for q in exact.parts if q in self.depends_on(problem, part) and q != part and q in exact.answers]
+        # the scalars a student rounds on the way (cos θ, I_B), not the vectors they keep whole
+        scalars = [q for q in deps if kind_of(problem, q)[0].kind in (Kind.NUMBER, Kind.ANGLE) and q not in relevant]
+        base = {k: _exact_sub(v) for k, v in mine.items()}
+        base.update({k: (self._right_sub(exact, k) if v[0] == "exact" else _exact_sub(v)) for k, v in relevant.items()})
+        tries = [(base, sorted(mine), cfg.early_credit)] if mine else []
+        others = [q for q in scalars if q not in mine]
+        credit = cfg.early_credit
+        for d in (4, 3, 2):     # the decimals a student keeps: every scalar it uses rounded, or one of the last few
+            for chosen in [others] + [[q] for q in reversed(others)][:4]:
+                rounded = {q: _rounded_value(exact.answers[q], self._float(exact, q, exact.answers[q]), d) for q in chosen}
+                if chosen and all(v is not None for v in rounded.values()):
+                    tries.append(({**base, **rounded}, sorted(mine) + chosen, credit))
+        for substitute, named, credit in tries:
+            rerun = self.solution(problem, substitute=tuple(sorted(substitute.items())), ask=(part,))
+            other = rerun.answers.get(part)
+            if other is not None and self._matches(kind, ans, other, problem, cfg, rerun, part):
+                if credit <= result.score / result.max_score:
+                    return hit
+                names = ", ".join(self.part_name(problem, q) for q in named)
+                base_result = (credit, "early_rounding", {"parts": names}, "")
+                res = self._result(part, result.max_score, base_result, result.expected)
+                return res, sub, None, ans, kind
         return hit
 
     def _grade_fresh(self, problem, part, text, exact, cfg, relevant) -> tuple:
@@ -289,7 +409,7 @@ class Grader:
         if rules:
             result = self._with_rule(part, max_score, base, kind, rules[0], cfg, expected_text, possible=True)
         result = _reviewed(result, self._review(work, unsure))
-        diagnosis = (base, rules, expected_text) if rules or code in ("wrong_value", "component_wrong") else None
+        diagnosis = (base, rules, expected_text) if rules or code in _EARLY_CODES else None
         return result, kind.substitutable(ans), diagnosis, ans, kind
 
     def _result(self, part, max_score, base, expected_text, rule: str = "") -> GradeResult:
@@ -305,11 +425,18 @@ class Grader:
         paper has no other answer it explains, so it is said as a possibility."""
         score, code, params, note = base
         mist = rule.text(self.lang, part)
-        if kind.shares:
+        credit = cfg.credit_of(rule)
+        shares = kind.shares or (kind.rule_decides and cfg.order_credit == "subsequence")
+        if kind.shares or (kind.rule_decides and code != "order_reversed"):   # reversed: the rule says it
             mist = f"{mist} ({feedback(code, self.lang, **params)})"
-            score = max(score, cfg.rule_credit.get(rule.name, 0.0))
+        if shares:
+            score = max(score, credit)
+        elif score > credit and not kind.rule_decides and code in ACCEPTED_READINGS:
+            # a named mistake is never preferred to an accepted credit (a rounding one step
+            # too coarse, radians for degrees): the answer is also the right value, read so
+            return self._result(part, max_score, base, expected_text)
         else:
-            score = cfg.rule_credit.get(rule.name, 0.0)
+            score = credit
         return self._result(part, max_score, (score, "misconception_possible" if possible else "misconception",
                                               {"message": mist}, note), expected_text, rule.name)
 
@@ -424,14 +551,16 @@ class Grader:
                 continue   # a formula with names (Ia·ka): nothing to check
             if isinstance(m, A.UndefinedAnswer) or isinstance(ans, A.UndefinedAnswer):
                 continue
-            if _agrees(m, ans, cfg.tolerance):
+            if _agrees(kind.comparable(m), kind.comparable(ans), cfg.tolerance):
                 continue
             if score >= 1.0:
                 return cfg.tolerance.partial, "working_slip", {"member": member, "answer": work.answer}
             if isinstance(value, Undefined):
                 break
             right = self._compare(kind, m, value, None, cfg, sol, part)[0] >= 1.0
-            return 0.0, "last_step_wrong" if right else "working_disagrees", {"member": member, "answer": work.answer}
+            if right:   # the working reaches the right value; only the value concluded from it is wrong
+                return cfg.last_step_credit, "last_step_wrong", {"member": member, "answer": work.answer}
+            return 0.0, "working_disagrees", {"member": member, "answer": work.answer}
         return score, code, params
 
     # claims of the working ---------------------------------------------------------
@@ -625,7 +754,36 @@ class Grader:
         value = rerun.answers.get(part)
         if value is not None and self._matches(kind, ans, value, problem, cfg, rerun, part):
             return [k for k, _ in relevant]
+        if value is not None and self._between_roundings(problem, part, kind, ans, subs, relevant, value):
+            return [k for k, _ in relevant]
         return None
+
+    def _between_roundings(self, problem, part, kind, ans, subs, relevant, value) -> bool:
+        """Error carried forward at calculator precision: the student kept more digits of their
+        wrong value than they wrote (d ≈ 2,24 written, 2,2360… used). Their unrounded value lies
+        within half a unit of the last written place, so the answer follows when it lies between
+        the values computed from the two ends of that interval (each within the tolerance)."""
+        spread = [(k, v) for k, v in subs.items() if v[0] == "number" and _half_ulp_of(v) is not None]
+        if not spread or not isinstance(ans, A.Number) or not _near(ans, _float_or_none(value), 0.05):
+            return False    # far from the value as written: no rounding of the student's own reaches it
+        ends = []
+        for sign in (-1, 1):
+            shifted = dict(relevant)
+            for k, v in spread:
+                shifted[k] = parse(v[1]) + sign * sp.Rational(repr(_half_ulp_of(v)))
+            try:
+                rerun = self.solution(problem, substitute=tuple(sorted(shifted.items())), ask=(part,))
+                end = rerun.answers.get(part)
+                ends.append(float(end))
+            except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
+                return False
+        lo, hi = min(ends + [float(value)]), max(ends + [float(value)])
+        slack = self._tolerance_of(ans)
+        return lo - slack <= ans.value <= hi + slack
+
+    @staticmethod
+    def _tolerance_of(ans) -> float:
+        return ans.half_ulp if ans.half_ulp is not None else 1e-3 * abs(ans.value)
 
     def _right_sub(self, exact, part):
         """A right answer, substituted in a re-run as the rational nearest its float (as a
@@ -742,6 +900,54 @@ def _pointer(err: AnswerParseError) -> str:
     start = max(0, err.offset - 10)
     shown = "".join(c if c.isprintable() else "?" for c in err.text[start:err.offset + 10])
     return f"«{shown}»"
+
+
+def _half_ulp_of(desc):
+    """Half a unit of the last written place of a substituted number (None: not a decimal)."""
+    try:
+        n = A.number(desc[1])
+    except AnswerParseError:
+        return None
+    return getattr(n, "half_ulp", None)
+
+
+def _float_or_none(value):
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return None
+
+
+def _rounded_as_written(ans) -> bool:
+    """A right answer written as a rounded decimal (0,93 for 0,93491…): its digits may have fed
+    the student's later steps."""
+    if isinstance(ans, A.Number):
+        return ans.half_ulp is not None
+    if isinstance(ans, A.Vector):
+        return any(c.half_ulp is not None for c in ans.components)
+    return False
+
+
+def _near(ans, value, rel: float) -> bool:
+    """Is a numeric answer within ``rel`` of the value (by the vector's length for vectors)?"""
+    if value is None:
+        return False
+    if isinstance(ans, A.Number) and not isinstance(value, tuple):
+        return abs(ans.value - value) <= rel * max(abs(value), 1e-12)
+    if isinstance(ans, A.Vector) and isinstance(value, tuple) and len(value) == len(ans.components):
+        scale = max(sum(v * v for v in value) ** 0.5, 1e-12)
+        return all(abs(c.value - v) <= rel * scale for c, v in zip(ans.components, value))
+    return False
+
+
+def _rounded_value(value, f, d: int):
+    """The value rounded to ``d`` decimals, as an exact rational (a vector component-wise)."""
+    try:
+        if isinstance(f, tuple):
+            return tuple(sp.Rational(f"{c:.{d}f}") for c in f)
+        return sp.Rational(f"{f:.{d}f}")
+    except (TypeError, ValueError):
+        return None
 
 
 def _exact_sub(desc):

@@ -45,7 +45,8 @@ class Context:
 class AnswerKind(ABC):
     kind: Kind
     chain = False                    # its answers may come as working: "I = 9·0,25·0,93 = 2,1"
-    shares = False                   # partly right earns a share (sets, orders, tables), even by a wrong rule
+    shares = False                   # partly right earns a share (sets, tables), even by a wrong rule
+    rule_decides = False             # a named wrong rule's credit replaces any other (an order by a wrong rule)
     names_kind = False               # its answer is names: "→", "rồi", "," separate them, a key in brackets is a remark
     expects = "expected a number"    # said when the text holds no candidate of this kind
 
@@ -101,6 +102,10 @@ class AnswerKind(ABC):
         """The student's value for a re-run of later steps (ECF), or None."""
         return None
 
+    def comparable(self, ans):
+        """The answer as its value is compared (an angle written arccos(…) in degrees)."""
+        return ans
+
     def undefined(self, ans, value):
         """Both sides of "this quantity does not exist", or None when neither says so."""
         if isinstance(value, Undefined):
@@ -134,6 +139,8 @@ class NumberKind(AnswerKind):
         f = ctx.floats(value)
         if not math.isfinite(f):
             return 0.0, "wrong", {}
+        if self.angle and isinstance(ans, A.Number):
+            return C.angle(ans, f, ctx.cfg.tolerance, ctx.part in ctx.cfg.exact_parts)
         return C.number(ans, f, ctx.cfg.tolerance, ctx.part in ctx.cfg.exact_parts)
 
     def substitutable(self, ans):
@@ -147,8 +154,14 @@ class AngleKind(NumberKind):
         # arccos(4/9) written for an angle in degrees is that angle: read it in degrees
         return A.number(_ARC.sub(lambda m: f"a{m.group(1)}d(", text), angle=True)
 
+    def comparable(self, ans):
+        return C.in_degrees(ans) if isinstance(ans, A.Number) else ans
+
 
 _ARC = re.compile(r"\ba(?:rc)?(cos|sin|tan)\s*\(")
+
+# Undefined codes of a normal that does not exist because its cross product is the zero vector
+ZERO_CROSS_PRODUCT = {"collinear_face"}
 
 
 class VectorKind(AnswerKind):
@@ -181,6 +194,9 @@ class VectorKind(AnswerKind):
             return A.Vector(longer.text, longer.components[:-1]), taken
 
     def compare(self, ans, value, ctx):
+        if isinstance(value, Undefined) and value.code in ZERO_CROSS_PRODUCT and isinstance(ans, A.Vector) \
+                and all(c.value == 0 for c in ans.components):
+            return 1.0, "correct_zero_normal", {}    # N = AB × AC = (0; 0; 0): right, the face has no normal
         found = self.undefined(ans, value)
         if found:
             return found
@@ -195,7 +211,8 @@ class NormalKind(VectorKind):
 
 
 class PlaneKind(VectorKind):
-    """Ax + By + Cz + D = 0 is the same plane for any nonzero multiple of (A, B, C, D)."""
+    """Ax + By + Cz + D = 0 is the same plane for any nonzero multiple of (A, B, C, D); a wrong
+    plane carries forward (−A/C, −B/C and z at a pixel are the same for every multiple)."""
     kind, direction, default_dims, chain = Kind.PLANE, "any_multiple", 4, False
     expects = "expected a plane: Ax + By + Cz + D = 0 or (A; B; C; D)"
 
@@ -219,9 +236,6 @@ class PlaneKind(VectorKind):
                                        R.span(reading.text, right[0]))
                 return ans, R.Taken(ans.text, left[0][0].start, review=R._prose_review(reading))
         return super()._take(reading, value, problem, declared)
-
-    def substitutable(self, ans):
-        return None
 
 
 _COEFFICIENT = re.compile(r"(?<![A-Za-z])([ABCD])\s*=\s*([^,;=]+?)(?=\s*(?:[,;]|$|\s[ABCD]\s*=))")
@@ -254,12 +268,13 @@ class FacesKind(AnswerKind):
 
     def compare(self, ans, value, ctx):
         found = self.undefined(ans, value)
-        return found or C.face_set(ans, list(value), face_canon(ctx.problem))
+        return found or C.face_set(ans, list(value), face_canon(ctx.problem), ctx.problem.given.get("faces"))
 
 
 class OrderKind(AnswerKind):
     kind = Kind.ORDER
-    shares = names_kind = True
+    names_kind = True
+    rule_decides = True              # sorted the wrong way or by the wrong key: the rule's credit (0), named
     expects = "expected an order of names, e.g. S1, S2, S3"
 
     def parse(self, text, value, problem):
@@ -297,7 +312,7 @@ class OrderKind(AnswerKind):
         if found:
             return found
         acceptable, must_precede = ctx.grader._order_rules(ctx)
-        return C.order(ans, list(value), acceptable, must_precede, ctx.cfg.order_credit)
+        return C.order(ans, list(value), acceptable, must_precede, ctx.cfg.order_credit, ctx.cfg.order_missing_credit)
 
 
 _TABLE_REMARK = re.compile(r"\s*\((?=(?:[^()]|\([^()]*\))*?[^\W\d_]{2})(?:[^()]|\([^()]*\))*\)")
@@ -510,6 +525,8 @@ def face_canon(problem):
 
 
 def _cyclic_key(verts: list[str]) -> tuple:
+    if not verts:
+        return ()       # no vertex read ("-" between names): no face
     rots = [tuple(verts[i:] + verts[:i]) for i in range(len(verts))]
     rev = list(reversed(verts))
     rots += [tuple(rev[i:] + rev[:i]) for i in range(len(rev))]
