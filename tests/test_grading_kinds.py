@@ -120,3 +120,17 @@ def test_vietnamese_grading_output_has_no_english():
                 r = g.grade_part(p, part, a)
                 for text in (r.feedback, r.expected):
                     assert not _ENGLISH.search(text), (f.stem, part, a, text)
+
+
+def test_a_vector_with_every_sign_turned_is_said_as_such():
+    """vectors-slides-operations: a = (1, 2, 2), b = (2, −1, 2), so a + b = (3, 1, 4) by hand.
+    (−3; −1; −4) is a + b with every sign turned: one slip, said once, not "component 1 is wrong";
+    (−3; 1; 4) has only its first component wrong, and says that."""
+    problem = load_problem(ROOT / "problems" / "vectors-slides-operations.toml")
+    said = {lang: Grader(lang).grade(problem, {"sum": "(-3; -1; -4)"})["sum"] for lang in ("vi", "en")}
+    assert said["vi"].score == 0 and said["vi"].feedback == "mọi thành phần đều sai dấu: đáp số là (3; 1; 4)"
+    assert said["en"].feedback == "every component has the wrong sign: expected (3, 1, 4)"
+    one = Grader("vi").grade(problem, {"sum": "(-3; 1; 4)"})["sum"]
+    assert one.feedback == "thành phần thứ 1 sai: đáp số là (3; 1; 4)"
+    # two signs of three turned is no single slip: the first wrong component is named
+    assert Grader("vi").grade(problem, {"sum": "(-3; -1; 4)"})["sum"].feedback.startswith("thành phần thứ 1 sai")

@@ -89,12 +89,23 @@ def vector(ans: Vector, expected: tuple, tol: Tolerance, direction_only: bool = 
     for i, (c, e) in enumerate(zip(ans.components, expected), start=1):
         score, code, params = _judge_number(c, e, tol, True, scale)
         if score == 0.0:                   # a wrong component decides, whatever the others
+            if _every_sign_wrong(a, expected, tol, scale):
+                return 0.0, "signs_wrong", {}
             return 0.0, "component_wrong", {"i": i}
         if score < worst[0]:
             worst = (score, code, params)
     if worst[0] == 1.0 and exact_required and not all(c.exact_form for c in ans.components):
         return tol.partial, "exact_required", {}
     return worst
+
+
+def _every_sign_wrong(a: list[float], expected: tuple, tol: Tolerance, scale: float) -> bool:
+    """Whether the answer is the expected vector with every sign turned (−N for N, b − a for
+    a − b): one slip a student makes once, not "component 1 is wrong". At least two components
+    must be nonzero, else it is one wrong component."""
+    if sum(1 for e in expected if abs(e) > tol.atol) < 2:
+        return False
+    return all(close(-x, e, tol, scale) for x, e in zip(a, expected))
 
 
 def _direction(a: list[float], e: tuple, tol: Tolerance, allow_negative: bool = False) -> tuple[float, str, dict]:

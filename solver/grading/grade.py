@@ -260,7 +260,7 @@ class Grader:
         result = self._result(part, max_score, base, expected_text)
         if rules:
             result = self._with_rule(part, max_score, base, kind, rules[0], cfg, expected_text, possible=True)
-        diagnosis = (base, rules, expected_text) if rules or code in ("wrong_value", "component_wrong") else None
+        diagnosis = (base, rules, expected_text) if rules or code in ("wrong_value", "component_wrong", "signs_wrong") else None
         return result, kind.substitutable(ans), diagnosis, ans, kind
 
     def _result(self, part, max_score, base, expected_text, rule: str = "") -> GradeResult:
