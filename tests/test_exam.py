@@ -179,9 +179,10 @@ def test_answers_csv_is_the_grading_template_in_roster_order(tmp_path):
     code, folder = _exam(tmp_path, _roster(tmp_path, "student,name\nSV02,B\nSV01,A\nSV03,C\n"))
     assert code == 0
     data = (folder / "answers.csv").read_bytes()
-    assert data.startswith(b"\xef\xbb\xbfstudent,problem,part,answer\r\n") and b"\r\n" in data
+    assert data.startswith(b"\xef\xbb\xbfstudent,name,problem,part,answer\r\n") and b"\r\n" in data
     rows = _rows(folder / "answers.csv")
     assert len(rows) == 3 * PARTS_PER_STUDENT and all(r["answer"] == "" for r in rows)
+    assert {(r["student"], r["name"]) for r in rows} == {("SV01", "A"), ("SV02", "B"), ("SV03", "C")}
     order = list(dict.fromkeys(r["student"] for r in rows))
     assert order == ["SV02", "SV01", "SV03"]
     sv01 = [r for r in rows if r["student"] == "SV01"]
@@ -199,10 +200,11 @@ def _key_answers(key_html: Path) -> dict[str, list[str]]:
     from lxml import html
     tree = html.fromstring(key_html.read_bytes())
     out = {}
-    for article in tree.iter("article"):
-        table = article.getnext()
+    for entry in tree.find_class("key-entry"):         # one worked solution for the variants it lists
+        table = entry.find("article").getnext()
         assert table.tag == "table"
-        out[article.get("id")] = [tr.findall("td")[2].text_content() for tr in table.find("tbody")]
+        answers = [tr.findall("td")[2].text_content() for tr in table.find("tbody")]
+        out.update((vid, answers) for vid in entry.get("data-variants").split())
     return out
 
 

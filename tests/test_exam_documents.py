@@ -2,6 +2,8 @@
 no console error, no request, every <math> rendered) and lualatex read back with pdftotext.
 Student ids and names from a hostile roster land inside exam/papers/ and print literally."""
 
+import csv
+import io
 import os
 import shutil
 import subprocess
@@ -67,9 +69,13 @@ def test_papers_and_key_render_offline_and_print_names_literally(browser, tmp_pa
         page.close()
     page, seen = _open(browser, out / "key.html")
     assert seen == {"requests": [], "errors": [], "dialogs": []}
-    cells = page.evaluate("Array.from(document.querySelectorAll('.roster tbody tr')).map(r => r.cells[0].textContent + '|' + r.cells[1].textContent)")
+    cells = page.evaluate("Array.from(document.querySelector('table.boxes').tBodies[0].rows).map(r => r.cells[0].textContent + '|' + r.cells[1].textContent)")
     assert cells == [f"{sid}|{name}" for sid, name in HOSTILE]
-    assert page.evaluate("document.querySelectorAll('article').length") == 2 * len(HOSTILE)
+    # one worked solution per distinct variant: each variant of answers.csv is in exactly one
+    solved = page.evaluate("Array.from(document.querySelectorAll('.key-entry')).map(e => e.dataset.variants)")
+    used = {r["problem"] for r in csv.DictReader(io.StringIO((out / "answers.csv").read_text(encoding="utf-8-sig")))}
+    assert sorted(v for ids in solved for v in ids.split()) == sorted(used)
+    assert page.evaluate("document.querySelectorAll('article').length") == len(solved)
     assert page.evaluate(MATH_BOXES) == 0
     page.close()
 

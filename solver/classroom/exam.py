@@ -46,7 +46,7 @@ MAX_ROSTER_BYTES = 4 * 2**20     # 1000 rows of ids, names and an LMS export's o
 SEED_RANGE = 10**6               # a student's variant is ID@SEED with SEED below this
 MAX_SEED_TRIES = 16              # derived seeds tried before a student's problem is given up
 _FORMULA_START = ("=", "+", "-", "@", "'")     # a spreadsheet would run or change such a cell
-ANSWERS_HEADER = ("student", "problem", "part", "answer")
+ANSWERS_HEADER = ("student", "name", "problem", "part", "answer")   # name: the report and sheets show it
 
 
 @dataclass(frozen=True)
@@ -84,11 +84,12 @@ class Exam:
     variants: dict              # variant id -> Variant, in order of first use
 
     def answer_rows(self):
-        """``answers.csv``'s rows: student × problem × asked part, answer empty, roster order."""
+        """``answers.csv``'s rows: student × problem × asked part, with the roster's name, answer
+        empty, roster order."""
         for s in self.students:
             for vid in self.assigned[s.id]:
                 for a in self.variants[vid].asked:
-                    yield (s.id, vid, a.part, "")
+                    yield (s.id, s.name, vid, a.part, "")
 
 
 # --- 1. the roster ---------------------------------------------------------------------

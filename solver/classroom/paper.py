@@ -4,9 +4,11 @@
 A paper holds, per problem of the student's variant, its title, its statement
 (:func:`solver.report.layout.statement`: no solution, no answer) and an empty
 :class:`~solver.report.document.AnswerBox` per asked part, labelled with the name the
-grader gives the part. The key holds who got which variant, then every variant's worked
-solution (:func:`solver.report.build.build`) followed by the answer the grader expects in
-each box of the paper. Student ids and names are untrusted: every renderer escapes them.
+grader gives the part. The key holds first every student's boxes (the answer the grader takes
+in each, a table per problem), then one worked solution per distinct variant
+(:func:`solver.report.build.build`), headed by the students who have it and followed by the
+answer expected in each box. Seeds whose variants have the same numbers are one variant: the
+key solves it once. Student ids and names are untrusted: every renderer escapes them.
 
 Nodes (beside the report's)::
 
@@ -14,9 +16,9 @@ Nodes (beside the report's)::
       PaperProblem(heading, statement, boxes)
     the key, a stream of nodes (each variant's document is built, rendered and let go, so
     a key of thousands of variants never holds them all):
-      KeyRoster(tables)                         who got which variant
+      KeyBoxes(caption, boxes, rows)            every student's answer in some boxes of a problem
       KeyHeading(text)                          a problem of the exam
-      KeyEntry(document, expected)              a variant's worked solution, its Table of answers
+      KeyEntry(document, expected, label, ids)  a distinct variant's worked solution, its answers
 """
 
 from __future__ import annotations
@@ -36,17 +38,21 @@ from ..report.render_latex import LatexRenderer, _env as _tex_env, compile_pdf
 WORDS = {
     "vi": {"paper": "Bài kiểm tra", "student": "Mã số", "name": "Họ và tên", "problem": "Bài {0}",
            "instructions": "Ghi đáp số của mỗi câu vào ô của nó; có thể ghi kèm các bước tính.",
-           "key": "Đáp án", "roster": "Đề của từng người", "box": "Ô", "quantity": "Đại lượng", "answer": "Đáp số",
+           "key": "Đáp án", "box": "Ô", "quantity": "Đại lượng", "answer": "Đáp số", "seed": "Đề số",
+           "boxes": "Đáp số của từng sinh viên", "boxes_of": "Bài {k}, ô {first}–{last}",
+           "solutions": "Lời giải của từng đề",
            "expected": "Đáp số theo từng ô của đề", "variant": "Đề số {seed} ({id}): {who}"},
     "en": {"paper": "Exam paper", "student": "Student", "name": "Name", "problem": "Problem {0}",
            "instructions": "Write each answer in its box; working may be shown.",
-           "key": "Answer key", "roster": "Each student's variants", "box": "Box", "quantity": "Quantity",
+           "key": "Answer key", "box": "Box", "quantity": "Quantity", "seed": "Variant",
            "answer": "Answer", "expected": "The answer expected in each box of the paper",
+           "boxes": "Each student's answers", "boxes_of": "Problem {k}, boxes {first}–{last}",
+           "solutions": "The worked solution of each variant",
            "variant": "Variant {seed} ({id}): {who}"},
 }
 # room to write, in lines: a name or a list fits on one, a number or a vector with its working on two
 _ROOM = {Kind.FACES: 1, Kind.ORDER: 1, Kind.STATUS: 1, Kind.LABEL: 1}
-ROSTER_ROWS = 40          # rows of one roster table: a LaTeX table does not break across pages
+BOX_COLUMNS = 4           # boxes side by side in the key's table of answers: a printed page holds four
 
 
 @dataclass(frozen=True)
@@ -65,8 +71,13 @@ class Paper:
 
 
 @dataclass(frozen=True)
-class KeyRoster:
-    tables: tuple           # of Table
+class KeyBoxes:
+    """Every student's answer in some boxes of one problem: a row per student (id, name, the
+    variant's seed, then the answer the grader takes in each box)."""
+    lang: str
+    caption: str
+    boxes: tuple            # box numbers "2.1" …, the columns after student, name and seed
+    rows: tuple             # of (student, name, seed, answers), answers one per box
 
 
 @dataclass(frozen=True)
@@ -79,6 +90,7 @@ class KeyEntry:
     document: object        # the report's Document
     expected: Table
     label: str = ""         # the variant and whose it is: its variants can share one title
+    ids: tuple = ()         # the variant ids (ID@SEED) this one solution answers
 
 
 # --- building ---------------------------------------------------------------------------
@@ -107,33 +119,60 @@ def paper_document(exam, student) -> Paper:
 
 
 def key_nodes(exam, figures: bool = True):
-    """The key, node by node: the roster with each student's variants, then per problem every
-    variant used, its worked solution and the answer expected in each box."""
+    """The key, node by node: every student's boxes, then per problem one worked solution per
+    distinct variant, headed by whose it is, and the answer expected in each box."""
     lang, t = exam.lang, WORDS[exam.lang]
-    header = tuple((Text(x),) for x in (t["student"], t["name"], *(t["problem"].format(k) for k in
-                                                                     range(1, len(exam.originals) + 1))))
-    # a variant by its seed (its id is on its entry): five long ids a row shrink the table unreadably
-    rows = [tuple((Verbatim(x),) for x in (s.id, s.name, *(_seed(v) for v in exam.assigned[s.id])))
-            for s in exam.students]
-    yield KeyRoster(tuple(Table(header, tuple(rows[i:i + ROSTER_ROWS]), t["roster"] if i == 0 else None)
-                          for i in range(0, len(rows), ROSTER_ROWS)))
+    for k in range(1, len(exam.originals) + 1):
+        yield from _boxes_tables(exam, k)
     for k, (original, _) in enumerate(exam.originals, 1):
         yield KeyHeading(f"{t['problem'].format(k)}. {original.title[lang]}")
-        for v in exam.variants.values():
-            if v.original == original.id:
-                # no picture cache: each variant is drawn once, and a cache would keep every frame
-                yield KeyEntry(build(v.solution, lang, figures), _expected_table(v, k, lang), _whose(exam, v))
+        for group in distinct_variants(exam, original.id):
+            v = exam.variants[group[0]]
+            # no picture cache: each variant is drawn once, and a cache would keep every frame
+            yield KeyEntry(build(v.solution, lang, figures), _expected_table(v, k, lang), _whose(exam, group),
+                           tuple(group))
+
+
+def distinct_variants(exam, original: str) -> list[list[str]]:
+    """The variants of ``original`` the exam uses, those with the same numbers together (seeds
+    that moved the numbers alike): each list one variant to solve, its ids in order of first use."""
+    groups: dict[str, list[str]] = {}
+    for vid, v in exam.variants.items():
+        if v.original == original:
+            groups.setdefault(_numbers(v.problem), []).append(vid)
+    return list(groups.values())
+
+
+def _numbers(problem) -> str:
+    """What makes two variants one: their data and conventions (not their id or seed)."""
+    return repr((problem.topic, problem.given, problem.conventions, problem.ask, problem.statement))
+
+
+def _boxes_tables(exam, k: int):
+    """Problem ``k``'s boxes for every student, BOX_COLUMNS boxes a table."""
+    t = WORDS[exam.lang]
+    n = max(len(exam.variants[exam.assigned[s.id][k - 1]].asked) for s in exam.students)
+    for first in range(0, n, BOX_COLUMNS):
+        last = min(n, first + BOX_COLUMNS)
+        rows = []
+        for s in exam.students:
+            v = exam.variants[exam.assigned[s.id][k - 1]]
+            answers = tuple(a.expected for a in v.asked[first:last])
+            rows.append((s.id, s.name, _seed(v.problem.id), answers + ("",) * (last - first - len(answers))))
+        caption = t["boxes_of"].format(k=k, first=box_number(k, first + 1), last=box_number(k, last))
+        yield KeyBoxes(exam.lang, caption if first or last < n else t["problem"].format(k),
+                       tuple(box_number(k, j) for j in range(first + 1, last + 1)), tuple(rows))
 
 
 def _seed(variant_id: str) -> str:
     return variant_id.rpartition("@")[2]
 
 
-def _whose(exam, variant) -> str:
-    """"Đề số 494679 (backface-cube-eye-inside@494679): SV04 Phạm Thu Dung"."""
-    vid = variant.problem.id
-    who = ", ".join(f"{s.id} {s.name}".strip() for s in exam.students if vid in exam.assigned[s.id])
-    return WORDS[exam.lang]["variant"].format(seed=_seed(vid), id=vid, who=who)
+def _whose(exam, group: list[str]) -> str:
+    """"Đề số 494679, 120034 (backface-cube-eye-inside@494679): SV04 Phạm Thu Dung, SV09 …"."""
+    ids = set(group)
+    who = ", ".join(f"{s.id} {s.name}".strip() for s in exam.students if ids & set(exam.assigned[s.id]))
+    return WORDS[exam.lang]["variant"].format(seed=", ".join(_seed(v) for v in group), id=group[0], who=who)
 
 
 def _expected_table(variant, k: int, lang: str) -> Table:
@@ -164,15 +203,22 @@ class ExamHtmlRenderer(HtmlRenderer):
     def _render_Verbatim(self, v: Verbatim) -> str:
         return esc(v.text)          # an id or a name as written: no symbol reading (N_A stays N_A)
 
-    def _render_KeyRoster(self, r: KeyRoster) -> str:
-        return '<section class="roster">' + "".join(self.render(x) for x in r.tables) + "</section>"
+    def _render_KeyBoxes(self, b: KeyBoxes) -> str:
+        t = WORDS[b.lang]
+        head = "".join(f"<th>{esc(x)}</th>" for x in (t["student"], t["name"], t["seed"], *b.boxes))
+        body = "".join("<tr>" + "".join(f"<td>{esc(x)}</td>" for x in (sid, name, seed))
+                       + "".join(f"<td>{self.inline((Text(a),))}</td>" for a in answers) + "</tr>"
+                       for sid, name, seed, answers in b.rows)
+        return (f'<table class="boxes"><caption>{esc(b.caption)}</caption><thead><tr>{head}</tr></thead>'
+                f"<tbody>{body}</tbody></table>")
 
     def _render_KeyHeading(self, h: KeyHeading) -> str:
         return f'<h1 class="exercise">{esc(h.text)}</h1>'
 
     def _render_KeyEntry(self, e: KeyEntry) -> str:
         label = f'<p class="variant"><strong>{esc(e.label)}</strong></p>' if e.label else ""
-        return label + self.render(e.document) + self.render(e.expected)
+        return (f'<section class="key-entry" data-variants="{esc(" ".join(e.ids))}">' + label
+                + self.render(e.document) + self.render(e.expected) + "</section>")
 
 
 def _html_page(lang: str, title: str, header: str, body: str) -> str:
@@ -213,11 +259,23 @@ class ExamLatexRenderer(LatexRenderer):
     def _render_Verbatim(self, v: Verbatim) -> str:
         return escape_literal_tex(v.text)     # an id or name as written: no TeX ligature
 
-    def _render_KeyRoster(self, r: KeyRoster) -> str:
-        return "".join(self.render(x) for x in r.tables) + "\\clearpage\n"
+    def _render_KeyBoxes(self, b: KeyBoxes) -> str:
+        """A long table (it breaks across pages, its head repeated) in columns of fixed widths
+        at the text's size: it is never shrunk to fit."""
+        t = WORDS[b.lang]
+        n, left = len(b.boxes), "\\raggedright\\arraybackslash"
+        width = f"\\dimexpr(\\linewidth-6.6cm-{2 * (n + 2)}\\tabcolsep)/{n}\\relax"
+        cols = f">{{{left}}}p{{1.6cm}}>{{{left}}}p{{3.8cm}}p{{1.2cm}}" + f">{{{left}}}p{{{width}}}" * n
+        head = " & ".join(f"\\textbf{{{escape_tex(x)}}}" for x in (t["student"], t["name"], t["seed"], *b.boxes))
+        body = "".join(" & ".join((escape_literal_tex(sid), escape_literal_tex(name), seed,
+                                   *(self.inline((Text(a),)) for a in answers))) + " \\tabularnewline\\hline\n"
+                       for sid, name, seed, answers in b.rows)
+        return (f"{{\\small\\begin{{longtable}}{{@{{}}{cols}@{{}}}}\n"
+                f"\\multicolumn{{{n + 3}}}{{@{{}}l}}{{\\textbf{{{escape_tex(b.caption)}}}}}\\tabularnewline\n"
+                f"{head} \\tabularnewline\\hline\n\\endhead\n{body}\\end{{longtable}}}}\n")
 
     def _render_KeyHeading(self, h: KeyHeading) -> str:
-        return f"\\section{{{escape_tex(h.text)}}}\n"
+        return f"\\clearpage\n\\section{{{escape_tex(h.text)}}}\n"      # the boxes' tables end on a page
 
     def _render_KeyEntry(self, e: KeyEntry) -> str:
         text = self.render(e.document)      # ends with \clearpage: the expected answers come before it
