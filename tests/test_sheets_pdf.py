@@ -5,6 +5,7 @@ student's PDF holds only their sheet, and TeX writes no file of its own."""
 import os
 import re
 import shutil
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -39,12 +40,17 @@ def test_a_sheet_as_pdf_reads_back_as_written(tmp_path):
         os.chdir(cwd)
     pdf = paths["SV01"].with_suffix(".pdf")
     text = " ".join(pdf_text(pdf).split())
-    for words in ("Phiếu nhận xét bài làm", "Mã sinh viên: SV01", "Tổng điểm: 3/9", "Bài làm: (-6; -2; 5)",
-                  "Đáp án: (6; 2; −5)", "chưa trả lời", "Các bước của lời giải", "Tích có hướng", "3,1831"):
+    # a row of the parts' table: quantity, answer as written, verdict, score, expected
+    for words in ("Phiếu nhận xét bài làm", "Mã sinh viên: SV01", "Tổng điểm: 3/9", "Bài làm",
+                  "(-6; -2; 5) sai 0/1 (6; 2; −5)", "chưa trả lời", "Các bước của lời giải", "Tích có hướng",
+                  "3,1831"):
         assert words in text, words
     assert not re.search(r"\d\.\d", text.replace("3,1831", ""))       # decimal commas in the steps too
     hostile = " ".join(pdf_text(paths[HOSTILE].with_suffix(".pdf")).split())
-    assert hostile.count(" ".join(HOSTILE.split())) >= 2                # the id and the answer
+    assert hostile.count(" ".join(HOSTILE.split())) >= 1                # the id, as written
+    # the answer, as written, in its column of the parts' table (wrapped: compared without spaces)
+    answers = "".join(_column(paths[HOSTILE].with_suffix(".pdf"), "Bài làm", "Kết quả").split())
+    assert answers.count("".join(HOSTILE.split())) == 2                  # the rows |a| and a × b
     assert "SV01" not in hostile and "alert" not in text                # one student per file
     assert text.startswith("Phiếu nhận xét bài làm") and hostile.startswith("Phiếu nhận xét bài làm")
     assert not (tmp_path / "x").exists() and not Path("x").exists()
@@ -52,6 +58,16 @@ def test_a_sheet_as_pdf_reads_back_as_written(tmp_path):
     assert files == sorted([Path("report"), Path("report/students"),
                             *(p.relative_to(tmp_path) for p in paths.values()),
                             *(p.with_suffix(".pdf").relative_to(tmp_path) for p in paths.values())])
+
+
+def _column(pdf: Path, head: str, next_head: str) -> str:
+    """The text of one column of a table, read from the PDF's layout: the characters below the
+    head ``head``, up to where ``next_head`` starts, on every line after the head's."""
+    lines = subprocess.run(["pdftotext", "-layout", str(pdf), "-"], capture_output=True, text=True,
+                           check=True).stdout.splitlines()
+    at = next(k for k, line in enumerate(lines) if head in line and next_head in line)
+    start, end = lines[at].index(head), lines[at].index(next_head)
+    return "\n".join(line[start:end] for line in lines[at + 1:])
 
 
 def test_a_sheet_tex_cannot_typeset_costs_only_its_own_pdf(tmp_path, monkeypatch):

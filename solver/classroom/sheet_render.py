@@ -113,19 +113,25 @@ class SheetLatex(_Memo, _Numbered, LatexRenderer):
         return escape_literal_tex(v.text)      # as the student wrote it: no TeX ligature
 
     def _render_PartResults(self, p: PartResults) -> str:
-        return "\\begin{itemize}\n" + "".join(self.render(r) for r in p.rows) + "\\end{itemize}\n"
+        """One row per part (quantity, answer, verdict, score, expected), the feedback under a
+        row that is not fully right: a long table at the text's size, breaking across pages."""
+        t = self.labels
+        head = " & ".join(f"\\textbf{{{escape_tex(t[k])}}}" for k in ("quantity", "answer", "verdict", "score", "expected"))
+        return (f"{{\\small\\begin{{longtable}}{{@{{}}{_PARTS_COLUMNS}@{{}}}}\n\\hline\n{head}\\\\\\hline\n"
+                "\\endhead\n" + "".join(self.render(r) for r in p.rows) + "\\end{longtable}}\n")
 
     def _render_PartResult(self, r: PartResult) -> str:
         t = self.labels
-        answer = escape_literal_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
+        answer = breakable_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
         if r.answer_note:
             answer += f" \\textit{{{escape_tex(r.answer_note)}}}"
-        feedback = f"{escape_tex(t['feedback'])}: {escape_literal_tex(r.feedback)}\\par\n" if r.feedback != r.verdict_text else ""
-        return (f"\\item \\textbf{{{self.render(r.quantity)}}} --- {escape_tex(r.verdict_text)}, "
-                f"{escape_tex(r.score)}\\par\n"
-                f"{escape_tex(t['answer'])}: {answer}\\par\n"
-                + feedback +
-                f"{escape_tex(t['expected'])}: {_expected_tex(r.expected)}\n")
+        row = (f"{self.render(r.quantity)} & {answer} & {escape_tex(r.verdict_text)} & {escape_tex(r.score)} & "
+               f"{_expected_tex(r.expected)}")
+        if r.feedback == r.verdict_text:     # a bare "đúng" says nothing the verdict does not
+            return row + "\\\\\\hline\n"
+        return (row + "\\\\*\n"            # the feedback stays on the page of its row
+                f"\\multicolumn{{5}}{{@{{}}p{{\\linewidth}}@{{}}}}{{\\hspace*{{1em}}\\itshape "
+                f"{escape_tex(t['feedback'])}: {breakable_tex(r.feedback)}}}\\\\\\hline\n")
 
     def _render_Document(self, d: Document) -> str:
         self.labels, self._n, self._doc_id, self._fig_index = d.labels, 0, "sheet", 1
@@ -160,11 +166,28 @@ def _expected_html(text: str) -> str:
     return _esc(text or "—")
 
 
+# quantity, answer, verdict, score, expected: 17.4 cm of text on A4 with 18 mm margins
+_LEFT = ">{\\raggedright\\arraybackslash}"
+_PARTS_COLUMNS = (f"{_LEFT}p{{3.6cm}}{_LEFT}p{{4.0cm}}{_LEFT}p{{2.0cm}}{_LEFT}p{{1.0cm}}"
+                  f"{_LEFT}p{{\\dimexpr\\linewidth-10.6cm-8\\tabcolsep\\relax}}")
+_CHUNK = 10                     # characters of an unbroken word between two places TeX may break it
+
+
+def breakable_tex(text: str) -> str:
+    """Untrusted text as written (:func:`escape_literal_tex`) that TeX may break inside a long
+    word (a 2,000-letter answer, a long formula without spaces) to stay in its column."""
+    words = []
+    for word in text.split(" "):
+        chunks = [word[k:k + _CHUNK] for k in range(0, len(word), _CHUNK)] or [""]
+        words.append("\\allowbreak{}".join(escape_literal_tex(c) for c in chunks))
+    return " ".join(words)
+
+
 def _expected_tex(text: str) -> str:
     if "\n" in text:
         # each row in a box: TeX drops the glue after a line break, which would eat a row's leading spaces
         rows = ("\\mbox{" + escape_tex(line).replace(" ", "~") + "}" for line in text.splitlines())
-        return "\\par{\\ttfamily\\small " + "\\\\\n".join(rows) + "}\\par"
-    return escape_tex(text or "—")
+        return "{\\ttfamily\\small " + "\\newline\n".join(rows) + "}"
+    return breakable_tex(text or "—")
 
 

@@ -30,7 +30,7 @@ from ..grading.words import verdict_word
 from ..problem import Problem
 from ..report import layout
 from ..report.blocks import LABELS, step_block
-from ..report.document import Document, Para, PartResult, PartResults, Section, Text, Verbatim, WorkedSteps
+from ..report.document import Document, Para, PartResult, PartResults, Section, Table, Text, Verbatim, WorkedSteps
 from ..report.publish import write_atomic
 from .files import sheet_name
 from .pdfs import PDF_BATCH, typeset_each
@@ -52,9 +52,9 @@ WORDS = {
            "repeat": "(a repeated answer: only the first one counts)"},
 }
 
-# Topics whose solution page condenses repeated work (a depth buffer shows each surface's first
-# scan line, depth sorting the first pair's tests in full): their layout is kept on a sheet too.
-_CONDENSED = ("zbuffer", "depthsort")
+# Topics whose answers end with a table the condensed steps refer to ("the other faces alike:
+# their values are in the table"): the sheet shows that table after the steps.
+_TABLE_OF_ANSWERS = ("backface",)
 
 # A class file's cells may be of any size (a very long answer is graded invalid): a sheet shows
 # the beginning of such an answer and its length, so a page stays readable and quick to typeset.
@@ -192,7 +192,7 @@ class SheetMaker:
             for part in parts:
                 needed |= self._depends_on(problem, part)
             kept = tuple(s for s in solution.steps if s.name in needed)
-            blocks = self._condensed(solution, kept) if problem.topic in _CONDENSED else None
+            blocks = self._condensed(solution, kept, needed)
             if blocks is None:
                 blocks = tuple(b for s in kept if _printed(s) for b in self._blocks_of(pname, s))
             self._steps[key] = WorkedSteps(self.words["steps"], blocks)
@@ -204,12 +204,18 @@ class SheetMaker:
         except Exception:  # noqa: BLE001 - a sheet still shows the part's own step
             return frozenset({part})
 
-    def _condensed(self, solution, kept: tuple) -> tuple | None:
-        """The topic's own layout of these steps, or None if it cannot lay out this subset."""
+    def _condensed(self, solution, kept: tuple, needed: set) -> tuple | None:
+        """These steps as the book lays them out (a depth buffer's first scan line per surface,
+        the first face of a solid in full and the others in a table, …), or None if the topic
+        cannot lay out this subset."""
         try:
-            subset = dataclasses.replace(solution, steps=kept)
-            return tuple(b for section in layout.sections(subset, self.lang) for b in section.blocks)
-        except Exception:  # noqa: BLE001 - then the steps one by one, as for the other topics
+            answers = {k: v for k, v in solution.answers.items() if k in needed}
+            subset = dataclasses.replace(solution, steps=kept, answers=answers)
+            blocks = tuple(b for section in layout.sections(subset, self.lang) for b in section.blocks)
+            if solution.problem.topic in _TABLE_OF_ANSWERS:
+                blocks += tuple(b for b in layout.answers(subset, self.lang) if isinstance(b, Table))
+            return blocks
+        except Exception:  # noqa: BLE001 - then the steps one by one
             return None
 
     def _blocks_of(self, pname: str, step) -> tuple:
