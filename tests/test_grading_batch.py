@@ -221,13 +221,13 @@ def test_cli_grade_with_the_bundled_problems(tmp_path):
     assert "Nguyễn Thị Ánh,2.66667,3" in lines
     assert "Trần Văn Bình,1.5,5" in lines
     assert "Lê C,1,2" in lines
-    # per problem and part: correct, partial, incorrect, invalid, missing, error
-    assert "lambert-abc,I,1,1,0,0,0,0" in lines
-    assert "lambert-abc,N,1,0,0,1,0,0" in lines
-    assert "lambert-abc,Q,0,0,0,1,0,0" in lines
-    assert "gouraud-rectangle,I,1,0,0,0,1,0" in lines
-    assert "backface-pyramid-p555,visible,0,1,0,0,0,0" in lines
-    assert "no-such-problem,I,0,0,0,1,0,0" in lines
+    # per exercise: answers, points, then correct, partial, incorrect, invalid, missing, error
+    # (lambert-abc: I right, N right, I = 2.1 half, Q unknown, N with ambiguous commas)
+    assert "lambert-abc,5,2.5,5,2,1,0,2,0,0" in lines
+    assert "gouraud-rectangle,2,1,2,1,0,0,0,1,0" in lines
+    assert "backface-pyramid-p555,2,1.66667,2,1,1,0,0,0,0" in lines
+    assert "no-such-problem,1,0,1,0,0,0,1,0,0" in lines
+    assert len(lines) == 1 + 3 + 1 + 1 + 4          # a line per student and per exercise, not per part
 
 
 def test_summary_lines(tmp_path, problems):
@@ -236,7 +236,7 @@ def test_summary_lines(tmp_path, problems):
                                show_progress=False)
     lines = summary.text().splitlines()
     assert lines[0] == "student,score,max_score"
-    assert "problem,part,correct,partial,incorrect,invalid,missing,error" in lines
+    assert "problem,answers,score,max_score,correct,partial,incorrect,invalid,missing,error" in lines
     students = lines[1:lines.index("")]
     assert [line.split(",")[0] for line in students] == ["Nguyễn Thị Ánh", "Trần Văn Bình", "Lê C"]
 

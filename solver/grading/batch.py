@@ -146,24 +146,33 @@ class Summary:
         """Count one graded row (a dict with student, problem and part)."""
         self.add_cells(row.get("student") or "", row.get("problem") or "", row.get("part") or "", r)
 
+    exercises: dict = field(default_factory=lambda: defaultdict(lambda: [0.0, 0.0, Counter()]))
+
     def add_cells(self, student: str, problem: str, part: str, r: GradeResult) -> None:
         s = self.students[student or "?"]
         s[0] += r.score
         s[1] += r.max_score
         self.parts[(problem or "?", part or "?")][r.verdict] += 1
+        # an exercise is a problem without @SEED: a class of variants has one line per problem asked
+        split = split_variant_id(problem or "?")
+        e = self.exercises[split[0] if split else problem or "?"]
+        e[0] += r.score
+        e[1] += r.max_score
+        e[2][r.verdict] += 1
         self.errors += r.verdict == "error"
 
     def text(self) -> str:
-        """Two CSV tables: per student, then per part (names quoted where they need it)."""
+        """Two CSV tables: per student, then per exercise — its points and the count of each
+        verdict over its answers (names quoted where they need it; per part: the report)."""
         verdicts = VERDICT_COLUMNS
         out = io.StringIO()
         w = csv.writer(out, lineterminator="\n")
         w.writerow(["student", "score", "max_score"])
         w.writerows([_on_terminal(name), f"{sc:g}", f"{mx:g}"] for name, (sc, mx) in self.students.items())
         out.write("\n")
-        w.writerow(["problem", "part", *verdicts])
-        w.writerows([_on_terminal(prob), _on_terminal(part), *(c[v] for v in verdicts)]
-                    for (prob, part), c in self.parts.items())
+        w.writerow(["problem", "answers", "score", "max_score", *verdicts])
+        w.writerows([_on_terminal(prob), sum(c.values()), f"{sc:g}", f"{mx:g}", *(c[v] for v in verdicts)]
+                    for prob, (sc, mx, c) in self.exercises.items())
         return out.getvalue().rstrip("\n")
 
 
