@@ -141,14 +141,14 @@ def _tables_after(page, heading: str) -> list:
 
 def test_the_index_counts_the_wrong_rule_and_the_common_wrong_answers(graded):
     page = _page(graded, "en")
-    rules, wrong = _tables_after(page, "Problem 1 — I")
+    rules, wrong = _tables_after(page, "Problem\u00a01 — I")
     # ../../x's 3,6435 is the unnormalized normal's I (the sentence of misconceptions.py)
     assert rules == [["Unnormalized normal: cos θ = N·L / (|N| |L|).", "1"]]
     # I's wrong answers (incorrect, partial or unreadable): 2.5 twice, then 1.8 and 3.6435 once (ties by text)
     assert wrong == [["2.5", "2"], ["1.8", "1"], ["3.6435", "1"]]
-    [cos_wrong] = _tables_after(page, "Problem 1 — cos θ of light 1")
+    [cos_wrong] = _tables_after(page, "Problem\u00a01 — cos θ of light 1")
     assert cos_wrong == [["0.8", "1"]]
-    [diffuse_wrong] = _tables_after(page, "Problem 1 — the diffuse term of light 1")
+    [diffuse_wrong] = _tables_after(page, "Problem\u00a01 — the diffuse term of light 1")
     assert diffuse_wrong == [["1.8", "1"], ["abc", "1"]]          # ECF's 1,8 (partial) and an unreadable answer
 
 
@@ -157,7 +157,7 @@ def test_the_index_overview_and_flags(graded):
     text = page.text_content()
     # totals 3, 1,6, 0, 1, 2: mean 7,6/5 = 1,52, median 1,6; deviations 1,48, 0,08, −1,52, −0,52, 0,48,
     # squares 5,008, /4 = 1,252, SD = 1,1189
-    for shown in ("1.520", "1.600", "1.119"):
+    for shown in ("1.52", "1.60", "1.12"):           # scores to 2 decimals
         assert shown in text
     # α = 4/3 · (1 − (0,3 + 0,268 + 0,248 + 0)/1,252) = 4/3 · 0,436/1,252 = 0,4643
     assert [m.text_content() for m in page.iter("{*}math", "math")] == ["α=0.464"]     # a formula, typeset
@@ -183,7 +183,7 @@ def test_students_link_to_their_sheets_inside_the_folder(graded):
 def test_vietnamese_report_has_decimal_commas_and_no_english(graded):
     page = _page(graded, "vi")
     text = page.text_content()
-    assert "1,520" in text and "độ phân biệt 0,120 < 0,2" in text
+    assert "1,52" in text and "1,520" not in text and "độ phân biệt 0,120 < 0,2" in text
     assert [m.text_content() for m in page.iter("{*}math", "math")] == ["α=0,464"]
     english = [w["en"] for table in (WORDS, REASONS, NOT_COUNTED, VERDICT_WORDS) for w in table.values()
                if w["en"] != w["vi"] and len(w["en"]) > 3]
@@ -343,12 +343,12 @@ def test_problems_are_numbered_in_the_document_with_a_legend_and_kept_as_ids_in_
     page = _page(graded, "vi")
     legend = next(t for t in page.iter("table") if "Tệp đề (mã)" in t.text_content())
     rows = [[td.text_content() for td in tr.findall("td")] for tr in legend.find("tbody")]
-    assert rows == [["Bài 1", "lambert-abc", "Tô bóng Lambert cho tam giác ABC"],
-                    ["Bài 2", "vectors-slides-operations", "Các phép toán véc tơ: a = (1; 2; 2), b = (2; −1; 2) "
+    assert rows == [["Bài\u00a01", "lambert-abc", "Tô bóng Lambert cho tam giác ABC"],
+                    ["Bài\u00a02", "vectors-slides-operations", "Các phép toán véc tơ: a = (1; 2; 2), b = (2; −1; 2) "
                      "(đề gốc; mỗi sinh viên làm một biến thể với số liệu riêng)"]]   # answered as @1 and @2
     heads = [th.text_content() for th in next(t for t in page.iter("table") if "Tổng" in t.find("thead").text_content()
                                                 and "Sinh viên" in t.find("thead").text_content()).find("thead").iter("th")]
-    assert heads[1:3] == ["Bài 1 (3)", "Bài 2 (1)"]
+    assert heads[1:3] == ["Bài\u00a01 (3)", "Bài\u00a02 (1)"]     # "Bài 1" never broken over two lines
     assert read_csv(graded / "report-vi" / "gradebook.csv")[0] == ["student", "lambert-abc", "vectors-slides-operations", "total"]
 
 
@@ -368,3 +368,17 @@ def test_wrong_answers_are_printed_as_written_without_tex_ligatures(tmp_path):
     assert r"-\kern0pt{}-5" in tex and r"O\textquotesingle{}Neil" in tex
     page = HtmlRenderer().render(doc)
     assert '<span class="written">--5</span>' in page and "O&#x27;Neil" in page
+
+
+def test_wrong_answers_are_grouped_by_their_value_not_their_spelling(tmp_path):
+    """lambert-abc's I is (7 + √2)/4 ≈ 2,10355: 0 written four ways (a chain of working whose last
+    member is 0 among them) is one wrong answer of 4, the spelling most written first; 2,5 is another."""
+    rows = [("S1", "lambert-abc", "I", "0"), ("S2", "lambert-abc", "I", "0,00"), ("S3", "lambert-abc", "I", "0.0"),
+            ("S4", "lambert-abc", "I", "I = 9·0,25·0 = 0"), ("S5", "lambert-abc", "I", "0"),
+            ("S6", "lambert-abc", "I", "2.5"), ("S7", "lambert-abc", "I", "(7+sqrt(2))/4")]
+    src = write_class(tmp_path / "a.csv", rows)
+    assert main(["grade", str(src), "--problems", PROBLEMS, "-o", str(tmp_path / "g.csv"), "--lang", "en",
+                 "--report", str(tmp_path / "r")]) == 0
+    page = lxml_html.fromstring((tmp_path / "r" / "index.html").read_bytes())
+    *_, wrong = _tables_after(page, "Problem\u00a01 — I")          # after the named wrong rules, if any
+    assert wrong == [["0 (also written 0,00, 0.0, I = 9·0,25·0 = 0)", "5"], ["2.5", "1"]]

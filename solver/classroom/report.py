@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import csv
 import io
+import math
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -43,6 +44,7 @@ from ..grading.misconceptions import MISTAKES
 from ..grading.variant_topics import PROBLEM_PART_NAMES
 from ..grading.variants import split_variant_id
 from ..grading.words import verdict_word
+from ..parts import Kind
 from ..report.document import Chart, ClassReport, Link, Math, Para, Section, Table, Text, Verbatim
 from . import stats
 from .files import sheet_name
@@ -96,14 +98,28 @@ WORDS = {
                             "cho một câu được tính là chưa trả lời."},
     "flagged": {"en": "Parts to review", "vi": "Các câu cần xem lại"},
     "none_flagged": {"en": "No part is flagged.", "vi": "Không có câu nào cần xem lại."},
-    "low_facility": {"en": "facility {v} < 0.3", "vi": "độ dễ {v} < 0,3"},
-    "low_discrimination": {"en": "discrimination {v} < 0.2", "vi": "độ phân biệt {v} < 0,2"},
+    "flagged_note": {"en": "The parts furthest below a threshold first (facility < 0.3, discrimination < 0.2), "
+                           "at most {n}.",
+                     "vi": "Các câu xa ngưỡng nhất đứng trước (độ dễ < 0,3, độ phân biệt < 0,2), nhiều nhất {n} câu."},
+    "more_flagged": {"en": "{n} more parts are below a threshold, less far: stats.csv has the figures of every part.",
+                     "vi": "Còn {n} câu khác dưới ngưỡng nhưng gần ngưỡng hơn: số liệu của mọi câu có trong stats.csv."},
+    "low_facility": {"en": "facility {v} < 0.3: few students got it right; go over this step in class",
+                     "vi": "độ dễ {v} < 0,3: ít sinh viên làm đúng; nên giảng lại bước này"},
+    "low_discrimination": {"en": "discrimination {v} < 0.2: strong and weak students score alike here; "
+                                 "check the question and its key",
+                           "vi": "độ phân biệt {v} < 0,2: sinh viên giỏi và yếu làm câu này như nhau; "
+                                 "nên kiểm tra lại đề và đáp án"},
     "wrong": {"en": "What went wrong", "vi": "Các lỗi thường gặp"},
     "nothing_wrong": {"en": "No answer was wrong.", "vi": "Không có câu trả lời sai."},
     "rule": {"en": "Wrong rule the answers match", "vi": "Quy tắc sai mà câu trả lời khớp"},
     "answers": {"en": "Answers", "vi": "Số câu trả lời"},
     "wrong_answer": {"en": "Most common wrong answers", "vi": "Câu trả lời sai gặp nhiều nhất"},
+    "also_written": {"en": "also written {0}", "vi": "cũng viết {0}"},
     "count": {"en": "Count", "vi": "Số lần"},
+    "mistake": {"en": "Mistake (each student's own variant)", "vi": "Lỗi (trên biến thể của từng sinh viên)"},
+    "example": {"en": "For example", "vi": "Ví dụ"},
+    "mean_line": {"en": "mean {0}", "vi": "trung bình {0}"},
+    "median_line": {"en": "median {0}", "vi": "trung vị {0}"},
     "students": {"en": "Students", "vi": "Sinh viên"},
     "student": {"en": "Student", "vi": "Sinh viên"},
     "name": {"en": "Name", "vi": "Họ và tên"},
@@ -130,6 +146,34 @@ REASONS = {   # why a statistic is undefined (stats.Undefined.reason)
     "no_points": {"en": "the part is worth no points", "vi": "câu này không có điểm"},
 }
 
+MISTAKES_SAID = {   # the grader's feedback codes (GradeResult.code) as a mistake, without the variant's numbers
+    "wrong_value": {"en": "another value, matching no known mistake", "vi": "giá trị khác, không khớp lỗi nào đã biết"},
+    "wrong": {"en": "another value, matching no known mistake", "vi": "giá trị khác, không khớp lỗi nào đã biết"},
+    "label_wrong": {"en": "another surface", "vi": "mặt khác"},
+    "component_wrong": {"en": "a component of the vector is wrong", "vi": "một thành phần của véc tơ sai"},
+    "signs_wrong": {"en": "every component has the wrong sign", "vi": "mọi thành phần đều sai dấu"},
+    "opposite_orientation": {"en": "the normal points the other way", "vi": "véc tơ pháp tuyến hướng ngược lại"},
+    "too_few_digits": {"en": "the right value, rounded too coarsely", "vi": "giá trị đúng nhưng làm tròn quá thô"},
+    "digits_wrong": {"en": "some digits written are wrong", "vi": "một số chữ số đã viết sai"},
+    "exact_required": {"en": "a decimal where the exact form is asked", "vi": "số thập phân ở câu yêu cầu dạng chính xác"},
+    "undefined_expected": {"en": "a value for a quantity that is undefined",
+                           "vi": "một giá trị cho đại lượng không xác định"},
+    "undefined_given": {"en": "said undefined, but the quantity exists", "vi": "ghi không xác định nhưng đại lượng xác định"},
+    "wrong_dims": {"en": "a vector of another number of components", "vi": "véc tơ có số thành phần khác"},
+    "set_partial": {"en": "some faces missing or extra", "vi": "thiếu hoặc thừa một số mặt"},
+    "order_partial": {"en": "an order wrong from some position", "vi": "thứ tự sai từ một vị trí"},
+    "order_wrong_pair": {"en": "an order that paints a wrong picture", "vi": "thứ tự vẽ ra hình sai"},
+    "order_items": {"en": "an order of other polygons", "vi": "thứ tự gồm các đa giác khác"},
+    "table_partial": {"en": "some cells of the table wrong", "vi": "một số ô của bảng sai"},
+    "table_shape": {"en": "a table of another shape", "vi": "bảng có kích thước khác"},
+    "ecf": {"en": "follows from the student's own earlier wrong value", "vi": "tính đúng từ giá trị sai trước đó"},
+    "working_slip": {"en": "a slip in the working", "vi": "một bước tính trung gian sai"},
+    "last_step_wrong": {"en": "the working is right, its result is not", "vi": "phần tính đúng nhưng kết quả sai"},
+    "working_disagrees": {"en": "members of the chain of equalities disagree", "vi": "các vế của chuỗi bằng nhau không khớp"},
+    "invalid": {"en": "unreadable", "vi": "không đọc được"},
+    "other": {"en": "another mistake", "vi": "lỗi khác"},
+}
+
 NOT_COUNTED = {   # why a row is no item
     "unknown_problem": {"en": "the problem is not in the problem folder", "vi": "bài không có trong thư mục bài tập"},
     "unknown_part": {"en": "the problem has no such part", "vi": "bài không có câu này"},
@@ -140,8 +184,8 @@ NOT_COUNTED = {   # why a row is no item
 }
 
 
-def _w(key: str, lang: str, **params) -> str:
-    return WORDS[key][lang].format(**params)
+def _w(key: str, lang: str, *args, **params) -> str:
+    return WORDS[key][lang].format(*args, **params)
 
 
 # Collecting the graded rows ------------------------------------------------------------------
@@ -158,7 +202,9 @@ class ItemTally:
     ecf_rows: int = 0
     ecf_points: float = 0.0
     rules: Counter = field(default_factory=Counter)     # wrong rule's sentence → answers
-    wrong: Counter = field(default_factory=Counter)     # wrong answer as written → count
+    wrong: dict = field(default_factory=dict)           # a wrong answer's value → Counter of its spellings
+    mistakes: Counter = field(default_factory=Counter)  # on variants: the mistake's words → answers
+    examples: dict = field(default_factory=dict)        # the mistake's words → its first answer as written
 
 
 class ClassTally:
@@ -205,7 +251,14 @@ class ClassTally:
         if r.rule:
             item.rules[self._rule_text(found, r.rule, row.part)] += 1
         if r.verdict in WRONG_VERDICTS:
-            item.wrong[cut(row.answer.strip())] += 1     # cut: a class of huge answers stays small here
+            answer = cut(row.answer.strip())             # cut: a class of huge answers stays small here
+            if row.problem != row.exercise:              # a student's own variant: its values are its own
+                said = self._mistake(found, r, row.part)
+                item.mistakes[said] += 1
+                item.examples.setdefault(said, answer)
+            else:                                        # one problem for all: equal values are one answer
+                key = self._value_key(found, row.part, answer, r.verdict)
+                item.wrong.setdefault(key, Counter())[answer] += 1
 
     def _look_up(self, row: GradedRow) -> tuple:
         """(problem, exercise, its parts or why its rows are no item), once per problem name."""
@@ -234,6 +287,24 @@ class ClassTally:
         name = self.grader.part_name(found, part) if key[1] == part else _place_name(found, key[1], part, self.lang)
         item = self.items[key] = ItemTally(key[0], key[1], name, found.parts().index(part))
         return item
+
+    def _mistake(self, found, r, part: str) -> str:
+        """The mistake a wrong answer on a variant matches, in words shared by every variant:
+        the named wrong rule, else what the grader's feedback says without the variant's numbers."""
+        if r.rule:
+            return self._rule_text(found, r.rule, part)
+        code = "invalid" if r.verdict == "invalid" else r.code
+        return MISTAKES_SAID.get(code, MISTAKES_SAID["other"])[self.lang]
+
+    def _value_key(self, found, part: str, answer: str, verdict: str):
+        """What makes two wrong answers one: their value as the grader reads it (0 and 0,00, or
+        (1; 1; 1) and 1, 1, 1 are one answer), the text when it cannot be read."""
+        if verdict != "invalid":
+            try:
+                return _value_of(read_answer(self.grader, found, part, answer))
+            except Exception:  # noqa: BLE001 - an answer the reader refuses is told apart by its text
+                pass
+        return ("text", answer)
 
     def _rule_text(self, found, rule: str, part: str) -> str:
         for mistake in MISTAKES.get(found.topic, ()):
@@ -268,6 +339,34 @@ def _variant_part_name(problem_id: str, problem):
     return make(problem) if make and split_variant_id(problem_id) else None
 
 
+def read_answer(grader: Grader, problem, part: str, text: str):
+    """The answer as the grader reads it (the final member of a chain of working, parsed by the
+    part's kind); raises AnswerParseError when it cannot be read."""
+    from ..grading import answers as A, working
+    kind = kind_of(problem, part)[0]
+    value = grader.solution(problem).answers[part]
+    if kind.kind is Kind.TABLE:
+        return kind.parse(text, value, problem)
+    work = working.read(A.clean(text), chain=kind.chain)
+    return kind.parse(work.answer, value, problem)
+
+
+def _value_of(ans):
+    """A hashable value: numbers to 9 significant figures, names as a set when their order does
+    not matter (the grader compares sets of faces so), rows of a table as written."""
+    def number(x: float) -> float:
+        return float(f"{x:.9g}")
+    if hasattr(ans, "components"):
+        return ("vector", tuple(number(c.value) for c in ans.components))
+    if hasattr(ans, "value"):
+        return ("number", number(ans.value))
+    if hasattr(ans, "items"):
+        return ("names", tuple(ans.items))
+    if hasattr(ans, "rows"):
+        return ("table", tuple(ans.rows))
+    return ("text", getattr(ans, "text", repr(ans)))
+
+
 def _place_name(problem, item_part: str, part: str, lang: str) -> str:
     """The lecture's name of a part whose pixel is a place (``#0``): "z của P1 tại điểm ảnh thứ 1"."""
     declared = kind_of(problem, part)[1]
@@ -295,8 +394,12 @@ def cut(text: str) -> str:
     return text if len(text) <= SHOWN_CHARS else text[:SHOWN_CHARS - 1] + "…"
 
 
-def shown(x, lang: str, decimals: int = 3) -> str:
-    """A statistic for a reader: 3 decimals, "−", a decimal comma in Vietnamese."""
+SCORE_DECIMALS = 2      # a score, its mean and SD: what a teacher writes in a mark book
+INDEX_DECIMALS = 3      # facility, discrimination, α: compared with thresholds 0.3 and 0.2
+
+
+def shown(x, lang: str, decimals: int = INDEX_DECIMALS) -> str:
+    """A statistic for a reader: 3 decimals (a score's 2), "−", a decimal comma in Vietnamese."""
     if isinstance(x, stats.Undefined):
         return _w("undefined", lang, reason=REASONS[x.reason][lang])
     text = f"{x:.{decimals}f}".replace("-", "−")
@@ -304,8 +407,8 @@ def shown(x, lang: str, decimals: int = 3) -> str:
 
 
 def points(x: float, lang: str) -> str:
-    """A score as a teacher writes it: 2, 2,5, 0,8."""
-    text = f"{round(x, 6):g}".replace("-", "−")
+    """A score as a teacher writes it, to 2 decimals at most: 2, 2,5, 0,67."""
+    text = f"{round(x, SCORE_DECIMALS) + 0.0:g}".replace("-", "−")
     return text.replace(".", ",") if lang == "vi" else text
 
 
@@ -320,24 +423,48 @@ def data(x) -> str:
 
 # The histogram ------------------------------------------------------------------------------------
 
+def bin_width(top: float) -> float:
+    """The width of the histogram's bins: 1 point up to 30 points, else the roundest of 1, 2, 2.5, 5
+    times a power of ten that makes at most 20 bins (edges 0, 5, 10 … a teacher reads at a glance).
+
+    >>> bin_width(12), bin_width(52), bin_width(100), bin_width(1000)
+    (1.0, 5.0, 5.0, 50.0)
+    """
+    if top <= 30:
+        return 1.0
+    power = 10.0 ** math.floor(math.log10(top / 20))
+    return next(step * power for step in (1, 2, 2.5, 5, 10) if top / (step * power) <= 20)
+
+
 def histogram(totals, max_total: float, lang: str, pdf: bool = True) -> Chart:
-    """The students' totals in bins of one point (or 20 bins for a larger test), as SVG (and
-    PDF when asked) with no date or random id in them (the same class gives the same bytes)."""
+    """The students' totals in bins on round edges (:func:`bin_width`), the mean and the median
+    marked, as SVG (and PDF when asked) with no date or random id in them (the same class gives
+    the same bytes)."""
     import matplotlib
     from matplotlib.figure import Figure
     from matplotlib.ticker import FuncFormatter, MaxNLocator
 
-    top = max(float(max_total), max((float(t) for t in totals), default=0.0), 1.0)
-    width = 1.0 if top <= 30 else top / 20
+    totals = [float(t) for t in totals]
+    top = max(float(max_total), max(totals, default=0.0), 1.0)
+    width = bin_width(top)
     edges = [k * width for k in range(int(-(-top // width)) + 1)]
+    if edges[-1] < top or (totals and max(totals) >= edges[-1] and len(edges) < 2):
+        edges.append(edges[-1] + width)
     comma = FuncFormatter(lambda v, _: points(v, lang))
     with matplotlib.rc_context({"svg.hashsalt": "cgsolve", "svg.fonttype": "path", "pdf.fonttype": 42,
                                 "font.family": "DejaVu Sans"}):
         fig = Figure(figsize=(6.4, 3.2))
         ax = fig.add_subplot()
-        ax.hist(list(totals), bins=edges, color="#4a78a8", edgecolor="white")
+        ax.hist(totals, bins=edges, color="#4a78a8", edgecolor="white")
+        if totals:
+            d = stats.describe(totals)
+            ax.axvline(d.mean, color="#c0392b", linewidth=2, label=_w("mean_line", lang, shown(d.mean, lang, SCORE_DECIMALS)))
+            ax.axvline(d.median, color="#222222", linewidth=2, linestyle="--",
+                       label=_w("median_line", lang, shown(d.median, lang, SCORE_DECIMALS)))
+            ax.legend(loc="upper left", frameon=False)
         ax.set_xlabel(_w("total_score", lang))
         ax.set_ylabel(_w("students_n", lang))
+        ax.set_xticks(edges if len(edges) <= 21 else edges[::2])
         ax.xaxis.set_major_formatter(comma)
         ax.yaxis.set_major_locator(MaxNLocator(integer=True))
         ax.yaxis.set_major_formatter(comma)
@@ -378,7 +505,8 @@ def figures(t: ClassTally) -> ClassFigures:
         exercise_max[exercise] += m.max_scores[j]
         for i, s in enumerate(m.students):
             per_student[s][exercise] += float(m.scores[i, j])
-    labels = {e: _w("exercise_n", t.lang, k=k + 1) for k, e in enumerate(exercises)}
+    # "Bài 1" with a no-break space: a narrow column never breaks it over two lines
+    labels = {e: _w("exercise_n", t.lang, k=k + 1).replace(" ", "\u00a0") for k, e in enumerate(exercises)}
     return ClassFigures(m, stats.describe(m.totals()), stats.cronbach_alpha(m), items, exercises,
                         per_student, exercise_max, labels, {e: _exercise_title(t, e) for e in exercises})
 
@@ -412,15 +540,15 @@ def _overview(f: ClassFigures, lang: str, pdf: bool) -> Section:
     d, max_total = f.summary, sum(f.matrix.max_scores)
     rows = [(_t(_w("students_n", lang)), _t(str(d.n))),
             (_t(_w("max_total", lang)), _t(points(max_total, lang))),
-            (_t(_w("mean", lang)), _t(shown(d.mean, lang))),
-            (_t(_w("median", lang)), _t(shown(d.median, lang))),
-            (_t(_w("sd", lang)), _t(shown(d.sd, lang)))]
+            (_t(_w("mean", lang)), _t(shown(d.mean, lang, SCORE_DECIMALS))),
+            (_t(_w("median", lang)), _t(shown(d.median, lang, SCORE_DECIMALS))),
+            (_t(_w("sd", lang)), _t(shown(d.sd, lang, SCORE_DECIMALS)))]
     alpha = f.alpha
     alpha_cell = (Math(f"α = {shown(alpha, lang)}"),) if isinstance(alpha, float) else _t(shown(alpha, lang))
     rows.append((_t(_w("alpha", lang)), alpha_cell))
     table = Table((_t(_w("quantity", lang)), _t(_w("value", lang))), tuple(rows))
     legend = Table((_t(_w("problem", lang)), _t(_w("problem_file", lang)), _t(_w("problem_title", lang))),
-                   tuple((_t(f.labels[e]), _t(cut(e)), _t(cut(f.titles[e]))) for e in f.exercises))
+                   tuple((_t(f.labels[e]), _t(cut(e)), _t(f.titles[e])) for e in f.exercises))   # titles whole
     return Section(_w("overview", lang), (table, legend, histogram(f.matrix.totals(), max_total, lang, pdf)))
 
 
@@ -432,9 +560,9 @@ class _Notes:
     def __init__(self, lang: str):
         self.lang, self.reasons = lang, {}
 
-    def cell(self, x) -> tuple:
+    def cell(self, x, decimals: int = INDEX_DECIMALS) -> tuple:
         if not isinstance(x, stats.Undefined):
-            return _t(shown(x, self.lang))
+            return _t(shown(x, self.lang, decimals))
         mark = self.reasons.setdefault(x.reason, self.MARKS[len(self.reasons) % len(self.MARKS)])
         return _t(WORDS["undefined_short"][self.lang] + mark)
 
@@ -447,8 +575,9 @@ def _parts(f: ClassFigures, lang: str) -> Section:
     head = tuple(_t(_w(k, lang)) for k in ("problem", "part", "max_score", "mean", "facility", "sd",
                                            "discrimination"))
     notes = _Notes(lang)           # the flags have their own section (a narrower table to print)
-    rows = tuple((_t(f.labels[item.exercise]), _t(item.name), _t(points(s.max_score, lang)), notes.cell(s.mean),
-                  notes.cell(s.facility), notes.cell(s.sd), notes.cell(s.discrimination))
+    rows = tuple((_t(f.labels[item.exercise]), _t(item.name), _t(points(s.max_score, lang)),
+                  notes.cell(s.mean, SCORE_DECIMALS), notes.cell(s.facility), notes.cell(s.sd, SCORE_DECIMALS),
+                  notes.cell(s.discrimination))
                  for item, s in f.items)
     verdict_head = (_t(_w("problem", lang)), _t(_w("part", lang)),
                     *(_t(verdict_word(v, lang)) for v in VERDICT_COLUMNS),
@@ -473,29 +602,79 @@ def _flag_text(s: stats.ItemStats, flag: str, lang: str) -> str:
     return _w(flag, lang, v=shown(value, lang))
 
 
+MAX_FLAGGED = 10        # the parts a teacher can look at again after one exam
+
+
+def shortfall(s: stats.ItemStats) -> float:
+    """How far below its thresholds a part is, as a fraction of each threshold's range (facility
+    0 to 0.3, discrimination −1 to 0.2), the larger of the two: 0 for a part above both.
+
+    >>> shortfall(stats.ItemStats(5, 0.0, 1.0, 0.0, 0.0, 0.5))            # facility 0: as far as can be
+    1.0
+    >>> round(shortfall(stats.ItemStats(5, 0.5, 1.0, 0.5, 0.1, -0.4)), 9)  # (0.2 + 0.4)/1.2
+    0.5
+    """
+    out = 0.0
+    if isinstance(s.facility, float) and s.facility < stats.LOW_FACILITY:
+        out = max(out, (stats.LOW_FACILITY - s.facility) / stats.LOW_FACILITY)
+    if isinstance(s.discrimination, float) and s.discrimination < stats.LOW_DISCRIMINATION:
+        out = max(out, (stats.LOW_DISCRIMINATION - s.discrimination) / (stats.LOW_DISCRIMINATION + 1))
+    return out
+
+
 def _flagged(f: ClassFigures, lang: str) -> Section:
-    flagged = [(item, s) for item, s in f.items if s.flags()]
+    """The parts to review, worst first (:func:`shortfall`), at most MAX_FLAGGED, each with why
+    and what a teacher may do; how many more are flagged, less far below."""
+    order = {id(item): k for k, (item, _) in enumerate(f.items)}
+    flagged = sorted(((item, s) for item, s in f.items if s.flags()),
+                     key=lambda pair: (-shortfall(pair[1]), order[id(pair[0])]))
     if not flagged:
         return Section(_w("flagged", lang), (Para(_t(_w("none_flagged", lang))),))
     rows = tuple((_t(f.labels[item.exercise]), _t(item.name), _t("; ".join(_flag_text(s, x, lang) for x in s.flags())))
-                 for item, s in flagged)
-    return Section(_w("flagged", lang), (Table((_t(_w("problem", lang)), _t(_w("part", lang)),
-                                                _t(_w("reason", lang))), rows),))
+                 for item, s in flagged[:MAX_FLAGGED])
+    blocks = [Para(_t(_w("flagged_note", lang, n=MAX_FLAGGED))),
+              Table((_t(_w("problem", lang)), _t(_w("part", lang)), _t(_w("reason", lang))), rows)]
+    if len(flagged) > MAX_FLAGGED:
+        blocks.append(Para(_t(_w("more_flagged", lang, n=len(flagged) - MAX_FLAGGED))))
+    return Section(_w("flagged", lang), tuple(blocks))
 
 
 def _what_went_wrong(f: ClassFigures, lang: str) -> Section:
+    """Per part: the named wrong rules and the commonest wrong values (one problem for all), or the
+    mistakes the answers match (each student's own variant: values differ, mistakes do not)."""
     blocks = []
     for item, _ in f.items:
-        if not (item.rules or item.wrong):
+        if not (item.rules or item.wrong or item.mistakes):
             continue
         blocks.append(Para(_t(f"{f.labels[item.exercise]} — {item.name}")))
-        if item.rules:
+        if item.rules and not item.mistakes:
             rows = tuple((_t(text), _t(str(n))) for text, n in _most_common(item.rules))
             blocks.append(Table((_t(_w("rule", lang)), _t(_w("answers", lang))), rows))
         if item.wrong:
-            rows = tuple(((Verbatim(text),), _t(str(n))) for text, n in _most_common(item.wrong)[:TOP_WRONG])
-            blocks.append(Table((_t(_w("wrong_answer", lang)), _t(_w("count", lang))), rows))
+            blocks.append(Table((_t(_w("wrong_answer", lang)), _t(_w("count", lang))), _wrong_rows(item, lang)))
+        if item.mistakes:
+            rows = tuple((_t(text), _t(str(n)), (Verbatim(_short(item.examples[text])),))
+                         for text, n in _most_common(item.mistakes)[:TOP_WRONG])
+            blocks.append(Table((_t(_w("mistake", lang)), _t(_w("answers", lang)), _t(_w("example", lang))), rows))
     return Section(_w("wrong", lang), tuple(blocks) or (Para(_t(_w("nothing_wrong", lang))),))
+
+
+def _wrong_rows(item: ItemTally, lang: str) -> tuple:
+    """The TOP_WRONG commonest wrong values, each as most often written, with its other spellings."""
+    groups = sorted(((sum(c.values()), _most_common(c)) for c in item.wrong.values()),
+                    key=lambda g: (-g[0], g[1][0][0]))
+    rows = []
+    for n, spellings in groups[:TOP_WRONG]:
+        cells = [Verbatim(spellings[0][0])]
+        if len(spellings) > 1:
+            others = ", ".join(_short(text) for text, _ in spellings[1:4]) + (", …" if len(spellings) > 4 else "")
+            cells.append(Text(f" ({_w('also_written', lang, others)})"))
+        rows.append((tuple(cells), _t(str(n))))
+    return tuple(rows)
+
+
+def _short(text: str, limit: int = 40) -> str:
+    return text if len(text) <= limit else text[:limit - 1] + "…"
 
 
 def _most_common(counter: Counter) -> list:
@@ -560,7 +739,7 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
     ``names``: student → name, shown on the sheets."""
     from ..report.publish import write_atomic
     from ..report.render_html import HtmlRenderer
-    from ..report.render_latex import LatexRenderer, TexFailed, compile_pdf, lualatex
+    from ..report.render_latex import TexFailed, compile_pdf, lualatex
 
     if pdf:
         lualatex()                       # no TeX: said before any work
@@ -586,10 +765,11 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
         write_atomic(folder / name, content)
         written.append(folder / name)
     if pdf:
-        renderer = LatexRenderer("figures")
+        from .report_tex import ReportLatex
+        renderer = ReportLatex("figures")
         tex = renderer.render(doc)
-        try:
-            write_atomic(folder / "index.pdf", compile_pdf(tex, renderer.files))
+        try:       # one run: no contents, and the long tables' columns have fixed widths
+            write_atomic(folder / "index.pdf", compile_pdf(tex, renderer.files, runs=1))
         except TexFailed as err:        # said with the sheets' own failure, which it would hide
             raise TexFailed(f"{sheet_failure}; index.pdf: {err}" if sheet_failure is not None else str(err)) from err
         written.append(folder / "index.pdf")

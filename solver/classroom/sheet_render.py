@@ -14,8 +14,8 @@ from functools import lru_cache
 from markupsafe import Markup
 
 from ..report.document import Document, PartResult, PartResults, StepBlock, Table, Verbatim, WorkedSteps
-from ..report.mathtext import clean, escape_literal_tex, escape_tex
-from ..report.render_html import HtmlRenderer, _env
+from ..report.mathtext import clean, escape_literal_tex, escape_tex, to_mathml
+from ..report.render_html import HtmlRenderer, _env, prose
 from ..report.render_latex import LatexRenderer, _env as _tex_env
 
 # Laid out once per class: a graded row (the same variant, part and answer give the same result,
@@ -72,6 +72,9 @@ class _Numbered:
 
 
 class SheetHtml(_Memo, _Numbered, HtmlRenderer):
+    def _render_StepBlock(self, s: StepBlock) -> str:
+        return wrapped_step(self, s)
+
     def _render_Verbatim(self, v: Verbatim) -> str:
         return f'<span class="written">{_esc(v.text)}</span>'
 
@@ -125,13 +128,19 @@ class SheetLatex(_Memo, _Numbered, LatexRenderer):
         answer = breakable_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
         if r.answer_note:
             answer += f" \\textit{{{escape_tex(r.answer_note)}}}"
-        row = (f"{self.render(r.quantity)} & {answer} & {escape_tex(r.verdict_text)} & {escape_tex(r.score)} & "
-               f"{_expected_tex(r.expected)}")
-        if r.feedback == r.verdict_text:     # a bare "đúng" says nothing the verdict does not
-            return row + "\\\\\\hline\n"
-        return (row + "\\\\*\n"            # the feedback stays on the page of its row
-                f"\\multicolumn{{5}}{{@{{}}p{{\\linewidth}}@{{}}}}{{\\hspace*{{1em}}\\itshape "
-                f"{escape_tex(t['feedback'])}: {breakable_tex(r.feedback)}}}\\\\\\hline\n")
+        grid = "\n" in r.expected           # a buffer's rows: under the row, the width of the page
+        if grid and r.verdict == "correct":
+            grid, expected = False, f"\\textit{{{escape_tex(t['as_written'])}}}"
+        else:
+            expected = f"\\textit{{{escape_tex(t['grid_below'])}}}" if grid else _expected_tex(r.expected)
+        row = f"{self.render(r.quantity)} & {answer} & {escape_tex(r.verdict_text)} & {escape_tex(r.score)} & {expected}"
+        below = []                           # each kept on the page of its row
+        if r.feedback != r.verdict_text:     # a bare "đúng" says nothing the verdict does not
+            below.append(f"\\itshape {escape_tex(t['feedback'])}: {breakable_tex(r.feedback)}")
+        if grid:
+            below.append(f"{escape_tex(t['expected'])}:\\newline {_expected_tex(r.expected)}")
+        return row + "".join("\\\\*\n\\multicolumn{5}{@{}p{\\linewidth}@{}}{\\hspace*{1em}" + b + "}"
+                             for b in below) + "\\\\\\hline\n"
 
     def _render_Document(self, d: Document) -> str:
         self.labels, self._n, self._doc_id, self._fig_index = d.labels, 0, "sheet", 1
@@ -152,6 +161,41 @@ class SheetLatex(_Memo, _Numbered, LatexRenderer):
         lang = docs[0].lang if docs else "en"
         return _tex_env().get_template("sheet.tex.j2").render(
             babel="vietnamese" if lang == "vi" else "english", body=body)
+
+
+def wrapped_step(renderer, s: StepBlock) -> str:
+    """A worked step in HTML as the book lays it out, but a long line of math in pieces cut after
+    its top-level "; " (a convention, a list of cases): a browser does not break a <math>, and a
+    line wider than an A4 page would be cut off in print."""
+    lines = []
+    for x in s.lines:
+        pieces = _top_level_pieces(x.text) if len(x.text) > WRAP_MATH else [x.text]
+        lines.append('<div class="line">' + " ".join(to_mathml(p) for p in pieces) + "</div>")
+    given = f' <span class="given">({html.escape(renderer.labels["substituted"])})</span>' if s.given else ""
+    note = f'<p class="note">{prose(s.note)}</p>' if s.note else ""
+    return f'<li><p class="step-title">{prose(s.title)}{given}</p>{"".join(lines)}{note}</li>'
+
+
+WRAP_MATH = 60          # characters of a line of math beyond which it is cut into pieces
+
+
+_BREAKS = (";", ":", ",", "—")     # where a sentence of the steps may end a line (outside brackets)
+
+
+def _top_level_pieces(text: str) -> list[str]:
+    """``text`` cut after each "; ", ": ", ", " or " — " outside brackets, the sign kept with the
+    piece before it (a vector's "(1; 2)" or a point's "(1, 2)" stays whole).
+
+    >>> _top_level_pieces("a ≥ 0 (rule); a = 0: (1; 2) edge-on")
+    ['a ≥ 0 (rule);', 'a = 0:', '(1; 2) edge-on']
+    """
+    pieces, depth, start = [], 0, 0
+    for k, c in enumerate(text):
+        depth += (c in "([{") - (c in ")]}")
+        if c in _BREAKS and depth == 0 and text[k + 1:k + 2] == " ":
+            pieces.append(text[start:k + 1])
+            start = k + 2
+    return [p for p in pieces + [text[start:]] if p]
 
 
 @lru_cache(maxsize=8)

@@ -43,13 +43,15 @@ WORDS = {
            "score": "Điểm", "feedback": "Nhận xét", "expected": "Đáp án", "blank": "(để trống)",
            "no_id": "(không có mã)", "steps": "Các bước của lời giải cho các câu chưa đúng",
            "unknown": "(không có trong bộ đề)", "broken": "(tệp bài toán bị lỗi)", "cut": "… (đã cắt bớt; bài làm dài {0} ký tự)",
-           "repeat": "(câu trả lời lặp lại: chỉ tính câu trả lời đầu tiên)"},
+           "repeat": "(câu trả lời lặp lại: chỉ tính câu trả lời đầu tiên)", "grid_below": "(bảng ở dưới)",
+           "as_written": "(như bài làm)", "others_below": "Các mặt còn lại tính tương tự; kết quả của mọi mặt ở bảng dưới đây."},
     "en": {"sheet": "Feedback sheet", "student": "Student", "name": "Name",
            "total": "Total", "quantity": "Quantity", "answer": "Your answer", "verdict": "Verdict",
            "score": "Score", "feedback": "Feedback", "expected": "Expected answer", "blank": "(blank)",
            "no_id": "(no id)", "steps": "The steps of the worked solution for the parts not fully right",
            "unknown": "(not in the problem set)", "broken": "(its problem file is broken)", "cut": "… (cut short; the answer is {0} characters long)",
-           "repeat": "(a repeated answer: only the first one counts)"},
+           "repeat": "(a repeated answer: only the first one counts)", "grid_below": "(the table below)",
+           "as_written": "(as your answer)", "others_below": "The other faces are worked alike; every face's results are in the table below."},
 }
 
 # Topics whose answers end with a table the condensed steps refer to ("the other faces alike:
@@ -212,8 +214,11 @@ class SheetMaker:
             answers = {k: v for k, v in solution.answers.items() if k in needed}
             subset = dataclasses.replace(solution, steps=kept, answers=answers)
             blocks = tuple(b for section in layout.sections(subset, self.lang) for b in section.blocks)
-            if solution.problem.topic in _TABLE_OF_ANSWERS:
-                blocks += tuple(b for b in layout.answers(subset, self.lang) if isinstance(b, Table))
+            if solution.problem.topic in _TABLE_OF_ANSWERS:      # the table of every face, right below
+                others = Para((Text(layout.w("other_faces", self.lang)),))
+                blocks = tuple(b for b in blocks if b != others)
+                table = tuple(b for b in layout.answers(solution, self.lang) if isinstance(b, Table))
+                blocks += (Para((Text(self.words["others_below"]),)),) + table if table else ()
             return blocks
         except Exception:  # noqa: BLE001 - then the steps one by one
             return None

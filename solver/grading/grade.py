@@ -41,6 +41,7 @@ class GradeResult:
     expected: str
     rule: str = ""        # the named wrong rule (misconceptions.Mistake.name) the answer matched, if any
     ecf: bool = False     # credit given because the answer follows from the student's earlier wrong value
+    code: str = ""        # what the feedback says (a key of words.FEEDBACK: signs_wrong …): the report groups by it
 
 
 @dataclass(frozen=True)
@@ -268,7 +269,7 @@ class Grader:
         verdict = "correct" if score >= 1.0 else ("partial" if score > 0 else "incorrect")
         text = _joined(feedback(code, self.lang, **params), note)
         return GradeResult(part, round(score * max_score, 6), max_score, verdict, text, expected_text,
-                           rule, code == "ecf")
+                           rule, code == "ecf", code)
 
     def _with_rule(self, part, max_score, base, kind, rule, cfg, expected_text, possible: bool) -> GradeResult:
         """The result when wrong rule ``rule`` explains the answer: what the problem gives that

@@ -218,6 +218,8 @@ def compile_pdf(tex: str, files: dict[str, bytes], runs: int = 3) -> bytes:
             if proc.returncode != 0:
                 log = (work / "book.log").read_text(errors="replace") if (work / "book.log").exists() else ""
                 raise TexFailed("lualatex failed:\n" + "\n".join(log.splitlines()[-25:]))
+        if os.environ.get("CGSOLVE_TEX_LOGS"):     # a folder the tests read the logs from (overfull boxes)
+            shutil.copyfile(work / "book.log", Path(os.environ["CGSOLVE_TEX_LOGS"]) / f"{digest[:20]}.log")
         return (work / "book.pdf").read_bytes()
 
 
