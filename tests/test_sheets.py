@@ -99,9 +99,10 @@ def test_a_wrong_part_brings_the_steps_that_compute_it_and_only_those(vi_sheets)
     # |b|, a × b and a · b are not right; |a| and a + b are, and none of the three uses them
     assert steps == ["Độ dài véc tơ b", "Tích vô hướng", "Tích có hướng (hệ toạ độ bàn tay phải)"]
     lambert = _problem(sections, "Tô bóng Lambert")["steps"]
-    # I needs every step: N (right) still appears, as I depends on it, and each step once
-    assert lambert[0] == "Véc tơ cạnh AB" and lambert[-1] == "Cường độ sáng" and len(lambert) == len(set(lambert))
-    assert "Véc tơ pháp tuyến của mặt ABC (tích có hướng AB × AC)" in lambert
+    # I needs every step, but N is right: N and the edges AB, AC it is made of are not where the
+    # mistake is (the table shows N's value), so the steps start at |N|; each step once
+    assert lambert[0] == "Độ dài véc tơ pháp tuyến" and lambert[-1] == "Cường độ sáng" and len(lambert) == len(set(lambert))
+    assert not {"Véc tơ cạnh AB", "Véc tơ cạnh AC", "Véc tơ pháp tuyến của mặt ABC (tích có hướng AB × AC)"} & set(lambert)
     page = _page(paths["SV01"])
     assert [ol.get("start") for ol in page.xpath("//article/section/section/ol")] == ["1", "1"]   # per problem
 

@@ -131,9 +131,10 @@ class SheetMaker:
         title = problem.title[self.lang] if problem is not None else f"{pname} {self.words[self._missing[pname]]}"
         parts = PartResults(tuple(self._part_result(pname, problem, solution, r, id(r) not in counted) for r in rows))
         blocks: tuple = (parts,)
-        to_explain = frozenset(r.part for r in rows if r.result.score < r.result.max_score
-                               and solution is not None and r.part in solution.answers)
-        steps = self._relevant_steps(pname, problem, solution, to_explain) if to_explain else None
+        solved = [r for r in rows if solution is not None and r.part in solution.answers]
+        to_explain = frozenset(r.part for r in solved if r.result.score < r.result.max_score)
+        right = frozenset(r.part for r in solved if 0 < r.result.max_score <= r.result.score) - to_explain
+        steps = self._relevant_steps(pname, problem, solution, to_explain, right) if to_explain else None
         if steps is not None and steps.blocks:
             blocks += (steps,)
         return Section(f"{title} — {score_text(score, top, self.lang)}", blocks)
@@ -185,14 +186,19 @@ class SheetMaker:
                 self._names[key] = Verbatim(part)
         return self._names[key]
 
-    def _relevant_steps(self, pname: str, problem: Problem, solution, parts: frozenset) -> WorkedSteps:
+    def _relevant_steps(self, pname: str, problem: Problem, solution, parts: frozenset,
+                        right: frozenset = frozenset()) -> WorkedSteps:
         """The steps that compute ``parts`` and the steps they depend on, in the solution's
-        order, each once: one object per variant and set of parts, shared by the sheets."""
-        key = (pname, parts)
+        order, each once, but not those of the parts the student got ``right`` (nor what those
+        depend on: the mistake is not there, and the table of answers shows their values): one
+        object per variant and sets of parts, shared by the sheets."""
+        key = (pname, parts, right)
         if key not in self._steps:
             needed: set = set()
             for part in parts:
                 needed |= self._depends_on(problem, part)
+            for part in right:
+                needed -= self._depends_on(problem, part) - parts
             kept = tuple(s for s in solution.steps if s.name in needed)
             blocks = self._condensed(solution, kept, needed)
             if blocks is None:
