@@ -222,6 +222,7 @@ class ClassTally:
         self.first: dict[tuple, float] = {}      # (student, item) → the score of its first row
         self.not_counted: Counter = Counter()
         self._known: dict[str, object] = {}
+        self._values: dict[tuple, tuple] = {}     # (problem, part, wrong answer, verdict) → its value
 
     def __call__(self, row: GradedRow) -> None:
         self.add(row)
@@ -257,7 +258,10 @@ class ClassTally:
                 item.mistakes[said] += 1
                 item.examples.setdefault(said, answer)
             else:                                        # one problem for all: equal values are one answer
-                key = self._value_key(found, row.part, answer, r.verdict)
+                seen = (row.problem, row.part, answer, r.verdict)     # a class repeats its wrong answers
+                key = self._values.get(seen)
+                if key is None:
+                    key = self._values[seen] = self._value_key(found, row.part, answer, r.verdict)
                 item.wrong.setdefault(key, Counter())[answer] += 1
 
     def _look_up(self, row: GradedRow) -> tuple:
