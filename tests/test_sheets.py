@@ -293,3 +293,15 @@ def test_the_layout_memo_stays_bounded_and_right(vi_class):
         html.page(maker.sheet(f"X{k}", [GradedRow(f"X{k}", VECTORS, "len_a", str(k), own[0].result)]))
         assert html._memo_chars <= 5_000 + 4_000
     assert html.page(maker.sheet("SV01", own)) == first
+
+
+def test_a_right_part_made_of_a_wrong_one_does_not_hide_its_steps():
+    """lambert-abc@3: N wrong (−(1; 1; 1)) but n right: n is made of N, so n being right says
+    nothing for AB and AC, and the steps of N start at the edge AB; I right and cos θ, both
+    made of N too, hide nothing either."""
+    from solver.classroom.sheets import SheetMaker
+    rows, ps, grader = graded("vi", [("S", LAMBERT, "N", "(-1; -1; -1)"), ("S", LAMBERT, "n", "(1; 1; 1)/sqrt(3)")])
+    doc = SheetMaker(ps, "vi", grader).sheet("S", rows)
+    [steps] = [b for b in doc.sections[0].blocks if type(b).__name__ == "WorkedSteps"]
+    titles = [b.title for b in steps.blocks]
+    assert titles == ["Véc tơ cạnh AB", "Véc tơ cạnh AC", "Véc tơ pháp tuyến của mặt ABC (tích có hướng AB × AC)"]

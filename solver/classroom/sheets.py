@@ -189,16 +189,18 @@ class SheetMaker:
     def _relevant_steps(self, pname: str, problem: Problem, solution, parts: frozenset,
                         right: frozenset = frozenset()) -> WorkedSteps:
         """The steps that compute ``parts`` and the steps they depend on, in the solution's
-        order, each once, but not those of the parts the student got ``right`` (nor what those
-        depend on: the mistake is not there, and the table of answers shows their values): one
-        object per variant and sets of parts, shared by the sheets."""
+        order, each once, but not those of a part the student got ``right`` and what it is made of,
+        when no wrong part is among them (the mistake is not there; the table of answers shows
+        their values): one object per variant and sets of parts, shared by the sheets."""
         key = (pname, parts, right)
         if key not in self._steps:
             needed: set = set()
             for part in parts:
                 needed |= self._depends_on(problem, part)
-            for part in right:
-                needed -= self._depends_on(problem, part) - parts
+            for part in right:       # a right part vouches for what it is made of, unless a wrong part is in it
+                made_of = self._depends_on(problem, part)
+                if not made_of & parts:
+                    needed -= made_of
             kept = tuple(s for s in solution.steps if s.name in needed)
             blocks = self._condensed(solution, kept, needed)
             if blocks is None:
