@@ -120,8 +120,8 @@ def test_a_step_at_a_pixel_writes_the_pixel_with_a_semicolon_in_vietnamese():
 def test_the_key_says_whose_each_variant_is_and_its_roster_fits_a_page(tmp_path):
     """Six variants of the cube share one title ("the eye inside the cube"): each worked solution
     in the key is preceded by a line naming the variant (its seed, its id as answers.csv writes
-    it) and the students who have it; the roster gives each student's variant by its seed, so a
-    table of five problems is not shrunk to an unreadable width by five long ids per row."""
+    it) and the students who have it; the tables of boxes give each student's variant by its seed
+    (a long id per row would make them unreadably narrow)."""
     from lxml import html
     from solver.classroom import exam as E
     from solver.classroom.paper import render_key
@@ -133,11 +133,14 @@ def test_the_key_says_whose_each_variant_is_and_its_roster_fits_a_page(tmp_path)
     ex = E.plan_exam(originals, students, 2026, "vi")
     page, tex, _ = render_key(ex, figures=False)
     tree = html.fromstring(page)
-    cells = [[td.text_content() for td in tr.findall("td")] for tr in tree.find_class("roster")[0].iter("tr")
-             if tr.findall("td")]
-    for s, row in zip(students, cells):
-        seeds = [vid.split("@")[1] for vid in ex.assigned[s.id]]
-        assert row == [s.id, s.name, *seeds]
+    first = {}                                       # each problem's first table of boxes ("Bài 2, ô 2.1–2.4")
+    for t in tree.find_class("boxes"):
+        first.setdefault(int(t.find("caption").text_content().split()[1].rstrip(",")), t)
+    assert list(first) == [1, 2]
+    for k, table in enumerate(first.values()):
+        cells = [[td.text_content() for td in tr.findall("td")][:3] for tr in table.find("tbody")]
+        for s, row in zip(students, cells):         # each student's variant of problem k + 1, by its seed
+            assert row == [s.id, s.name, ex.assigned[s.id][k].split("@")[1]]
     for article in tree.iter("article"):
         vid = article.get("id")
         (who,) = [s for s in students if vid in ex.assigned[s.id]]

@@ -34,7 +34,7 @@ from ..report.document import AnswerBox, Table, Text, Verbatim
 from ..report.mathtext import escape_literal_tex, escape_tex
 from ..report.render_html import HtmlRenderer, _env as _html_env, esc
 from ..report.render_latex import LatexRenderer, _env as _tex_env, compile_pdf
-from .sheet_render import wrapped_step
+from .sheet_render import breakable_tex, wrapped_step
 
 WORDS = {
     "vi": {"paper": "Bài kiểm tra", "student": "Mã số", "name": "Họ và tên", "problem": "Bài {0}",
@@ -42,14 +42,14 @@ WORDS = {
            "key": "Đáp án", "box": "Ô", "quantity": "Đại lượng", "answer": "Đáp số", "seed": "Đề số",
            "boxes": "Đáp số của từng sinh viên", "boxes_of": "Bài {k}, ô {first}–{last}",
            "solutions": "Lời giải của từng đề",
-           "expected": "Đáp số theo từng ô của đề", "variant": "Đề số {seed}: {who}"},
+           "expected": "Đáp số theo từng ô của đề", "variant": "Đề số {seed} ({id}): {who}"},
     "en": {"paper": "Exam paper", "student": "Student", "name": "Name", "problem": "Problem {0}",
            "instructions": "Write each answer in its box; working may be shown.",
            "key": "Answer key", "box": "Box", "quantity": "Quantity", "seed": "Variant",
            "answer": "Answer", "expected": "The answer expected in each box of the paper",
            "boxes": "Each student's answers", "boxes_of": "Problem {k}, boxes {first}–{last}",
            "solutions": "The worked solution of each variant",
-           "variant": "Variant {seed}: {who}"},
+           "variant": "Variant {seed} ({id}): {who}"},
 }
 # room to write, in lines: a name or a list fits on one, a number or a vector with its working on two
 _ROOM = {Kind.FACES: 1, Kind.ORDER: 1, Kind.STATUS: 1, Kind.LABEL: 1}
@@ -170,10 +170,12 @@ def _seed(variant_id: str) -> str:
 
 
 def _whose(exam, group: list[str]) -> str:
-    """"Đề số 494679, 120034: SV04 Phạm Thu Dung, SV09 …" (the seeds as the table of boxes shows them)."""
+    """"Đề số 494679, 120034 (backface-cube-eye-inside@494679, …): SV04 Phạm Thu Dung, SV09 …": the
+    seeds as the table of boxes shows them, the first id as answers.csv writes it."""
     ids = set(group)
     who = ", ".join(f"{s.id} {s.name}".strip() for s in exam.students if ids & set(exam.assigned[s.id]))
-    return WORDS[exam.lang]["variant"].format(seed=", ".join(_seed(v) for v in group), who=who)
+    vid = group[0] + (", …" if len(group) > 1 else "")
+    return WORDS[exam.lang]["variant"].format(seed=", ".join(_seed(v) for v in group), id=vid, who=who)
 
 
 def _expected_table(variant, k: int, lang: str) -> Table:
@@ -283,7 +285,8 @@ class ExamLatexRenderer(LatexRenderer):
 
     def _render_KeyEntry(self, e: KeyEntry) -> str:
         text = self.render(e.document)      # ends with \clearpage: the expected answers come before it
-        label = f"\\noindent\\textbf{{{escape_tex(e.label)}}}\\par\n" if e.label else ""
+        # breakable: an id such as zbuffer-two-rectangles@803957 is one long word
+        label = f"\\noindent\\textbf{{{breakable_tex(e.label)}}}\\par\n" if e.label else ""
         return label + text.removesuffix("\\clearpage\n") + self.render(e.expected) + "\\clearpage\n"
 
 
