@@ -33,7 +33,7 @@ from lxml import html as lxml_html
 import class40
 from solver.cli import main
 from solver.grading.batch import ProblemSet
-from test_report_html import _open, browser  # noqa: F401 - the shared offline browser
+from test_report_html import browser  # noqa: F401 - the shared offline browser
 
 TEX = all(shutil.which(t) for t in ("lualatex", "pdftotext", "pdftoppm"))
 SHEET_PAGES = 4
@@ -267,13 +267,32 @@ CLIPPED = """(width) => Array.from(document.querySelectorAll('body *')).filter(e
     + ' ' + Math.round(e.getBoundingClientRect().right)).slice(0, 8)"""
 
 
+def _open_printed(browser, path: Path):  # noqa: F811 - the fixture
+    """The page at A4's width with every request but the file itself aborted (as test_report_html's
+    _open); the key is large (a hundred worked solutions with their figures): loading may take long."""
+    page = browser.new_page(viewport={"width": A4_CONTENT_PX, "height": 1100})
+    page.set_default_timeout(180_000)
+    seen = {"requests": [], "errors": []}
+    url = path.resolve().as_uri()
+
+    def route(r):
+        if r.request.url == url:
+            r.continue_()
+        else:
+            seen["requests"].append(r.request.url)
+            r.abort()
+    page.route("**/*", route)
+    page.on("pageerror", lambda e: seen["errors"].append(str(e)))
+    page.goto(url, wait_until="load")
+    return page, seen
+
+
 def test_printed_on_a4_nothing_is_clipped(browser, cycle):  # noqa: F811 - the fixture
     pages = {"paper": cycle.tmp / "exam" / "papers" / "SV03.html", "key": cycle.key,
              "report": cycle.report, "sheet": cycle.sheets / "SV03.html"}
     for name, path in pages.items():
-        page, seen = _open(browser, path)
-        assert seen["requests"] == [] and seen["errors"] == []
-        page.set_viewport_size({"width": A4_CONTENT_PX, "height": 1100})
+        page, seen = _open_printed(browser, path)
+        assert seen == {"requests": [], "errors": []}
         page.emulate_media(media="print")
         clipped = page.evaluate(CLIPPED, A4_CONTENT_PX)
         page.screenshot(path=str(cycle.shots / f"chromium-{name}.png"), full_page=name != "key",

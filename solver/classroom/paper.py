@@ -286,7 +286,7 @@ class ExamLatexRenderer(LatexRenderer):
     def _render_KeyEntry(self, e: KeyEntry) -> str:
         text = self.render(e.document)      # ends with \clearpage: the expected answers come before it
         # breakable: an id such as zbuffer-two-rectangles@803957 is one long word
-        label = f"\\noindent\\textbf{{{breakable_tex(e.label)}}}\\par\n" if e.label else ""
+        label = f"{{\\raggedright\\noindent\\textbf{{{breakable_tex(e.label)}}}\\par}}\n" if e.label else ""
         return label + text.removesuffix("\\clearpage\n") + self.render(e.expected) + "\\clearpage\n"
 
 
