@@ -299,3 +299,24 @@ def test_printed_on_a4_nothing_is_clipped(browser, cycle):  # noqa: F811 - the f
                         clip=None if name != "key" else {"x": 0, "y": 0, "width": A4_CONTENT_PX, "height": 2400})
         page.close()
         assert clipped == [], (name, clipped)
+
+
+@pytest.mark.skipif(not TEX, reason="lualatex or poppler is not installed")
+def test_a_paper_all_wrong_or_all_blank_still_gets_a_sheet_of_at_most_four_pages(cycle, tmp_path):
+    """Every box of SV01's paper unreadable, of SV02's left blank, of SV03's 0: the whole worked
+    solution of four problems is 8 pages; the sheet keeps, problem by problem (the most steps
+    first), only the steps of its first wrong part, then none, saying where the rest is."""
+    rows = [r for r in _rows(cycle.tmp / "filled.csv") if r["student"] in ("SV01", "SV02", "SV03")]
+    wrong = {"SV01": "(1; 2", "SV02": "", "SV03": "0"}
+    src = tmp_path / "all-wrong.csv"
+    with src.open("w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(["student", "name", "problem", "part", "answer"])
+        w.writerows([r["student"], r["name"], r["problem"], r["part"], wrong[r["student"]]] for r in rows)
+    with contextlib.redirect_stdout(io.StringIO()):
+        assert main(["grade", str(src), "--problems", str(cycle.tmp / "exam" / "problems"), "-o",
+                     str(tmp_path / "g.csv"), "--report", str(tmp_path / "r"), "--report-format", "pdf"]) == 0
+    for student in wrong:
+        assert _pdf_pages(tmp_path / "r" / "students" / f"{student}.pdf") <= SHEET_PAGES, student
+        text = _page(tmp_path / "r" / "students" / f"{student}.html").text_content()
+        assert "sách lời giải" in text                   # where the steps left out are

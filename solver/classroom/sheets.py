@@ -30,7 +30,8 @@ from ..grading.words import verdict_word
 from ..problem import Problem
 from ..report import layout
 from ..report.blocks import LABELS, step_block
-from ..report.document import Document, Para, PartResult, PartResults, Section, Table, Text, Verbatim, WorkedSteps
+from ..report.document import (Document, Para, PartResult, PartResults, Section, StepBlock, Table, Text, Verbatim,
+                               WorkedSteps)
 from ..report.publish import write_atomic
 from .files import sheet_name
 from .pdfs import PDF_BATCH, typeset_each
@@ -44,19 +45,54 @@ WORDS = {
            "no_id": "(không có mã)", "steps": "Các bước của lời giải cho các câu chưa đúng",
            "unknown": "(không có trong bộ đề)", "broken": "(tệp bài toán bị lỗi)", "cut": "… (đã cắt bớt; bài làm dài {0} ký tự)",
            "repeat": "(câu trả lời lặp lại: chỉ tính câu trả lời đầu tiên)", "grid_below": "(bảng ở dưới)",
-           "as_written": "(như bài làm)", "others_below": "Các mặt còn lại tính tương tự; kết quả của mọi mặt ở bảng dưới đây."},
+           "as_written": "(như bài làm)",
+           "first_only": "Ở đây chỉ có các bước của câu chưa đúng đầu tiên: các câu sau tính tiếp từ nó "
+                         "(lời giải đầy đủ của bài có trong sách lời giải).",
+           "in_the_book": "Lời giải đầy đủ của bài này có trong sách lời giải.", "others_below": "Các mặt còn lại tính tương tự; kết quả của mọi mặt ở bảng dưới đây."},
     "en": {"sheet": "Feedback sheet", "student": "Student", "name": "Name",
            "total": "Total", "quantity": "Quantity", "answer": "Your answer", "verdict": "Verdict",
            "score": "Score", "feedback": "Feedback", "expected": "Expected answer", "blank": "(blank)",
            "no_id": "(no id)", "steps": "The steps of the worked solution for the parts not fully right",
            "unknown": "(not in the problem set)", "broken": "(its problem file is broken)", "cut": "… (cut short; the answer is {0} characters long)",
            "repeat": "(a repeated answer: only the first one counts)", "grid_below": "(the table below)",
-           "as_written": "(as your answer)", "others_below": "The other faces are worked alike; every face's results are in the table below."},
+           "as_written": "(as your answer)",
+           "first_only": "Only the steps of the first part not fully right are here: the later parts are computed "
+                         "from it (the problem's full worked solution is in the solution book).",
+           "in_the_book": "The full worked solution of this problem is in the solution book.", "others_below": "The other faces are worked alike; every face's results are in the table below."},
 }
 
 # Topics whose answers end with a table the condensed steps refer to ("the other faces alike:
 # their values are in the table"): the sheet shows that table after the steps.
 _TABLE_OF_ANSWERS = ("backface",)
+
+# A sheet is at most 4 printed pages: about this many lines (measured: an A4 page of a sheet holds
+# about 39 of the lines :func:`_lines` counts); past it, a problem shows the steps of its first part
+# not fully right only (SheetMaker._within_budget).
+SHEET_LINES = 4 * 36
+
+
+def _lines(section, steps: bool = True) -> int:
+    """About how many printed lines a problem's section takes (its heading, its table's rows and
+    their feedback, its steps when ``steps``)."""
+    n = 3
+    for b in section.blocks:
+        if isinstance(b, PartResults):
+            n += 2 + sum(1 + (r.feedback != r.verdict_text) * (1 + len(r.feedback) // 110)
+                         + (r.expected.count("\n") + 2 if "\n" in r.expected and r.verdict != "correct" else 0)
+                         for r in b.rows)
+        elif steps and isinstance(b, WorkedSteps):
+            n += 2 + sum(_block_lines(x) for x in b.blocks)
+        elif steps:
+            n += _block_lines(b)
+    return n
+
+
+def _block_lines(b) -> int:
+    if isinstance(b, StepBlock):
+        return 1 + len(b.lines) + (1 + len(b.note) // 110 if b.note else 0)
+    if isinstance(b, Table):
+        return 2 + len(b.rows)
+    return 1 + len(getattr(b, "parts", ())) // 3 + 1
 
 # A class file's cells may be of any size (a very long answer is graded invalid): a sheet shows
 # the beginning of such an answer and its length, so a page stays readable and quick to typeset.
@@ -104,7 +140,9 @@ class SheetMaker:
             by_problem.setdefault(r.problem, []).append(r)
             first.setdefault((r.exercise, r.part), r)
         counted = {id(r) for r in first.values()}     # as the gradebook: a repeated row counts once, the first
-        sections = tuple(self._problem_section(pname, group, counted, points) for pname, group in by_problem.items())
+        sections = self._within_budget(
+            [lambda full, p=pname, g=group: self._problem_section(p, g, counted, points, full)
+             for pname, group in by_problem.items()])
         score = sum(r.result.score for r in first.values())
         top = sum(r.result.max_score for r in first.values())
         if points is not None:
@@ -120,7 +158,23 @@ class SheetMaker:
             answers=(Para((Text(f"{w['total']}: {score_text(score, top, self.lang)}"),)),),
             labels=self.labels)
 
-    def _problem_section(self, pname: str, rows: list[GradedRow], counted: set, points=None) -> Section:
+    def _within_budget(self, make) -> tuple:
+        """The problems' sections (``make[k](steps)``), each with the steps of every part not fully
+        right ("all") or, while the sheet would be longer than SHEET_LINES, for the problems with
+        the most steps first, the steps of only its first such part, where the later mistakes start
+        ("first"), and past that none ("none"), a line saying where the full solution is."""
+        full = [m("all") for m in make]
+        sections = list(full)
+        order = sorted(range(len(make)), key=lambda k: _lines(full[k], steps=False) - _lines(full[k]))
+        for level in ("first", "none"):
+            for k in order:
+                if sum(map(_lines, sections)) <= SHEET_LINES:
+                    return tuple(sections)
+                sections[k] = make[k](level)
+        return tuple(sections)
+
+    def _problem_section(self, pname: str, rows: list[GradedRow], counted: set, points=None,
+                         steps: str = "all") -> Section:
         problem = self._problem(pname)
         solution = self._solution(pname, problem)
         score = sum(r.result.score for r in rows if id(r) in counted)
@@ -134,9 +188,16 @@ class SheetMaker:
         solved = [r for r in rows if solution is not None and r.part in solution.answers]
         to_explain = frozenset(r.part for r in solved if r.result.score < r.result.max_score)
         right = frozenset(r.part for r in solved if 0 < r.result.max_score <= r.result.score) - to_explain
-        steps = self._relevant_steps(pname, problem, solution, to_explain, right) if to_explain else None
-        if steps is not None and steps.blocks:
-            blocks += (steps,)
+        shown = to_explain
+        if steps == "first" and to_explain:          # the first of them in the solution's order
+            shown = frozenset({next(p for p in solution.parts if p in to_explain)})
+        worked = self._relevant_steps(pname, problem, solution, shown, right) if to_explain else None
+        if steps == "none" and worked is not None and worked.blocks:
+            blocks += (Para((Text(self.words["in_the_book"]),)),)
+        elif worked is not None and worked.blocks:
+            blocks += (worked,)
+            if shown != to_explain:
+                blocks += (Para((Text(self.words["first_only"]),)),)
         return Section(f"{title} — {score_text(score, top, self.lang)}", blocks)
 
     def _part_result(self, pname: str, problem, solution, row: GradedRow, repeated: bool = False) -> PartResult:
