@@ -451,9 +451,7 @@ def histogram(totals, max_total: float, lang: str, pdf: bool = True) -> Chart:
     totals = [float(t) for t in totals]
     top = max(float(max_total), max(totals, default=0.0), 1.0)
     width = bin_width(top)
-    edges = [k * width for k in range(int(-(-top // width)) + 1)]
-    if edges[-1] < top or (totals and max(totals) >= edges[-1] and len(edges) < 2):
-        edges.append(edges[-1] + width)
+    edges = [k * width for k in range(math.ceil(top / width) + 1)]      # the last edge at or past the top
     comma = FuncFormatter(lambda v, _: points(v, lang))
     with matplotlib.rc_context({"svg.hashsalt": "cgsolve", "svg.fonttype": "path", "pdf.fonttype": 42,
                                 "font.family": "DejaVu Sans"}):
