@@ -63,7 +63,7 @@ def fill(plan, wrong: float, rng_seed: int = 1) -> str:
     for s in plan.students:
         for vid in plan.assigned[s.id]:
             for a in plan.variants[vid].asked:
-                w.writerow([s.id, vid, a.part, mistaken(a.expected, rng) if rng.random() < wrong else a.expected])
+                w.writerow([s.id, s.name, vid, a.part, mistaken(a.expected, rng) if rng.random() < wrong else a.expected])
     return buf.getvalue()
 
 

@@ -212,7 +212,7 @@ def _start_exam(tmp_path: Path, students: int) -> tuple[subprocess.Popen, Path, 
     out = tmp_path / "E"
     env = {**os.environ, "TMPDIR": str(temp), "PYTHONPATH": str(ROOT)}
     proc = subprocess.Popen([PYTHON, "-m", "solver", "exam", str(VECTORS), str(LAMBERT), "--roster", str(roster),
-                             "--seed", "5", "-o", str(out)], cwd=ROOT, env=env, start_new_session=True,
+                             "--seed", "5", "-o", str(out), "--jobs", "1"], cwd=ROOT, env=env, start_new_session=True,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     return proc, out, temp
 
@@ -345,9 +345,12 @@ def test_a_long_exam_says_how_far_it_is(tmp_path, capsys):
     roster = _roster(tmp_path / "roster.csv", *(f"SV{k:03d}" for k in range(120)))
     assert _exam(tmp_path / "E", roster, 1, "--no-pdf") == 0
     err = capsys.readouterr().err.splitlines()
-    for stage in ("variants", "papers", "key"):          # 120 students, a variant each: 120 in the key
+    for stage in ("variants", "papers"):
         lines = [line for line in err if f"{stage}:" in line]
         assert lines and lines[-1] == f"{tmp_path / 'E'}: {stage}: 120/120", err
+    # the key solves each distinct variant once: as many as the students, less any two alike
+    key = [line.rsplit(": ", 1)[1].split("/") for line in err if "key:" in line]
+    assert key and key[-1][0] == key[-1][1] and 100 <= int(key[-1][1]) <= 120, err
 
 
 # --- the TeX wall ------------------------------------------------------------------------------------

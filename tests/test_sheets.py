@@ -99,9 +99,10 @@ def test_a_wrong_part_brings_the_steps_that_compute_it_and_only_those(vi_sheets)
     # |b|, a × b and a · b are not right; |a| and a + b are, and none of the three uses them
     assert steps == ["Độ dài véc tơ b", "Tích vô hướng", "Tích có hướng (hệ toạ độ bàn tay phải)"]
     lambert = _problem(sections, "Tô bóng Lambert")["steps"]
-    # I needs every step: N (right) still appears, as I depends on it, and each step once
-    assert lambert[0] == "Véc tơ cạnh AB" and lambert[-1] == "Cường độ sáng" and len(lambert) == len(set(lambert))
-    assert "Véc tơ pháp tuyến của mặt ABC (tích có hướng AB × AC)" in lambert
+    # I needs every step, but N is right: N and the edges AB, AC it is made of are not where the
+    # mistake is (the table shows N's value), so the steps start at |N|; each step once
+    assert lambert[0] == "Độ dài véc tơ pháp tuyến" and lambert[-1] == "Cường độ sáng" and len(lambert) == len(set(lambert))
+    assert not {"Véc tơ cạnh AB", "Véc tơ cạnh AC", "Véc tơ pháp tuyến của mặt ABC (tích có hướng AB × AC)"} & set(lambert)
     page = _page(paths["SV01"])
     assert [ol.get("start") for ol in page.xpath("//article/section/section/ol")] == ["1", "1"]   # per problem
 
@@ -292,3 +293,15 @@ def test_the_layout_memo_stays_bounded_and_right(vi_class):
         html.page(maker.sheet(f"X{k}", [GradedRow(f"X{k}", VECTORS, "len_a", str(k), own[0].result)]))
         assert html._memo_chars <= 5_000 + 4_000
     assert html.page(maker.sheet("SV01", own)) == first
+
+
+def test_a_right_part_made_of_a_wrong_one_does_not_hide_its_steps():
+    """lambert-abc@3: N wrong (−(1; 1; 1)) but n right: n is made of N, so n being right says
+    nothing for AB and AC, and the steps of N start at the edge AB; I right and cos θ, both
+    made of N too, hide nothing either."""
+    from solver.classroom.sheets import SheetMaker
+    rows, ps, grader = graded("vi", [("S", LAMBERT, "N", "(-1; -1; -1)"), ("S", LAMBERT, "n", "(1; 1; 1)/sqrt(3)")])
+    doc = SheetMaker(ps, "vi", grader).sheet("S", rows)
+    [steps] = [b for b in doc.sections[0].blocks if type(b).__name__ == "WorkedSteps"]
+    titles = [b.title for b in steps.blocks]
+    assert titles == ["Véc tơ cạnh AB", "Véc tơ cạnh AC", "Véc tơ pháp tuyến của mặt ABC (tích có hướng AB × AC)"]

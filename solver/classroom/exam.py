@@ -47,7 +47,7 @@ MAX_ROSTER_BYTES = 4 * 2**20     # 1000 rows of ids, names and an LMS export's o
 SEED_RANGE = 10**6               # a student's variant is ID@SEED with SEED below this
 MAX_SEED_TRIES = 16              # derived seeds tried before a student's problem is given up
 _FORMULA_START = ("=", "+", "-", "@", "'")     # a spreadsheet would run or change such a cell
-ANSWERS_HEADER = ("student", "problem", "part", "answer")
+ANSWERS_HEADER = ("student", "name", "problem", "part", "answer")   # name: the report and sheets show it
 
 
 @dataclass(frozen=True)
@@ -85,11 +85,12 @@ class Exam:
     variants: dict              # variant id -> Variant, in order of first use
 
     def answer_rows(self):
-        """``answers.csv``'s rows: student × problem × asked part, answer empty, roster order."""
+        """``answers.csv``'s rows: student × problem × asked part, with the roster's name, answer
+        empty, roster order."""
         for s in self.students:
             for vid in self.assigned[s.id]:
                 for a in self.variants[vid].asked:
-                    yield (s.id, vid, a.part, "")
+                    yield (s.id, s.name, vid, a.part, "")
 
 
 # --- 1. the roster ---------------------------------------------------------------------
@@ -448,7 +449,7 @@ def _write_files(exam: Exam, folder: Path, out: Path, pdf: bool, figures: bool, 
             _enough_space(exam, out, folder, done, pdf, figures)
         tick(done)
     paper.write_key(exam, folder / "key.html", folder / "key.pdf" if pdf else None, figures,
-                    progress("key", len(exam.variants)))
+                    progress("key", sum(len(paper.distinct_variants(exam, p.id)) for p, _ in exam.originals)))
     return failed
 
 

@@ -14,8 +14,8 @@ from functools import lru_cache
 from markupsafe import Markup
 
 from ..report.document import Document, PartResult, PartResults, StepBlock, Table, Verbatim, WorkedSteps
-from ..report.mathtext import clean, escape_literal_tex, escape_tex
-from ..report.render_html import HtmlRenderer, _env
+from ..report.mathtext import clean, escape_literal_tex, escape_tex, to_mathml
+from ..report.render_html import HtmlRenderer, _env, prose
 from ..report.render_latex import LatexRenderer, _env as _tex_env
 
 # Laid out once per class: a graded row (the same variant, part and answer give the same result,
@@ -72,6 +72,9 @@ class _Numbered:
 
 
 class SheetHtml(_Memo, _Numbered, HtmlRenderer):
+    def _render_StepBlock(self, s: StepBlock) -> str:
+        return wrapped_step(self, s)
+
     def _render_Verbatim(self, v: Verbatim) -> str:
         return f'<span class="written">{_esc(v.text)}</span>'
 
@@ -113,19 +116,31 @@ class SheetLatex(_Memo, _Numbered, LatexRenderer):
         return escape_literal_tex(v.text)      # as the student wrote it: no TeX ligature
 
     def _render_PartResults(self, p: PartResults) -> str:
-        return "\\begin{itemize}\n" + "".join(self.render(r) for r in p.rows) + "\\end{itemize}\n"
+        """One row per part (quantity, answer, verdict, score, expected), the feedback under a
+        row that is not fully right: a long table at the text's size, breaking across pages."""
+        t = self.labels
+        head = " & ".join(f"\\textbf{{{escape_tex(t[k])}}}" for k in ("quantity", "answer", "verdict", "score", "expected"))
+        return (f"{{\\small\\begin{{longtable}}{{@{{}}{_PARTS_COLUMNS}@{{}}}}\n\\hline\n{head}\\\\\\hline\n"
+                "\\endhead\n" + "".join(self.render(r) for r in p.rows) + "\\end{longtable}}\n")
 
     def _render_PartResult(self, r: PartResult) -> str:
         t = self.labels
-        answer = escape_literal_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
+        answer = breakable_tex(r.answer) if r.answer.strip() else f"\\textit{{{escape_tex(t['blank'])}}}"
         if r.answer_note:
             answer += f" \\textit{{{escape_tex(r.answer_note)}}}"
-        feedback = f"{escape_tex(t['feedback'])}: {escape_literal_tex(r.feedback)}\\par\n" if r.feedback != r.verdict_text else ""
-        return (f"\\item \\textbf{{{self.render(r.quantity)}}} --- {escape_tex(r.verdict_text)}, "
-                f"{escape_tex(r.score)}\\par\n"
-                f"{escape_tex(t['answer'])}: {answer}\\par\n"
-                + feedback +
-                f"{escape_tex(t['expected'])}: {_expected_tex(r.expected)}\n")
+        grid = "\n" in r.expected           # a buffer's rows: under the row, the width of the page
+        if grid and r.verdict == "correct":
+            grid, expected = False, f"\\textit{{{escape_tex(t['as_written'])}}}"
+        else:
+            expected = f"\\textit{{{escape_tex(t['grid_below'])}}}" if grid else _expected_tex(r.expected)
+        row = f"{self.render(r.quantity)} & {answer} & {escape_tex(r.verdict_text)} & {escape_tex(r.score)} & {expected}"
+        below = []                           # each kept on the page of its row
+        if r.feedback != r.verdict_text:     # a bare "đúng" says nothing the verdict does not
+            below.append(f"\\itshape {escape_tex(t['feedback'])}: {breakable_tex(r.feedback)}")
+        if grid:
+            below.append(f"{escape_tex(t['expected'])}:\\newline {_expected_tex(r.expected)}")
+        return row + "".join("\\\\*\n\\multicolumn{5}{@{}p{\\linewidth}@{}}{\\hspace*{1em}" + b + "}"
+                             for b in below) + "\\\\\\hline\n"
 
     def _render_Document(self, d: Document) -> str:
         self.labels, self._n, self._doc_id, self._fig_index = d.labels, 0, "sheet", 1
@@ -148,6 +163,41 @@ class SheetLatex(_Memo, _Numbered, LatexRenderer):
             babel="vietnamese" if lang == "vi" else "english", body=body)
 
 
+def wrapped_step(renderer, s: StepBlock) -> str:
+    """A worked step in HTML as the book lays it out, but a long line of math in pieces cut after
+    its top-level "; " (a convention, a list of cases): a browser does not break a <math>, and a
+    line wider than an A4 page would be cut off in print."""
+    lines = []
+    for x in s.lines:
+        pieces = _top_level_pieces(x.text) if len(x.text) > WRAP_MATH else [x.text]
+        lines.append('<div class="line">' + " ".join(to_mathml(p) for p in pieces) + "</div>")
+    given = f' <span class="given">({html.escape(renderer.labels["substituted"])})</span>' if s.given else ""
+    note = f'<p class="note">{prose(s.note)}</p>' if s.note else ""
+    return f'<li><p class="step-title">{prose(s.title)}{given}</p>{"".join(lines)}{note}</li>'
+
+
+WRAP_MATH = 60          # characters of a line of math beyond which it is cut into pieces
+
+
+_BREAKS = (";", ":", ",", "—")     # where a sentence of the steps may end a line (outside brackets)
+
+
+def _top_level_pieces(text: str) -> list[str]:
+    """``text`` cut after each "; ", ": ", ", " or " — " outside brackets, the sign kept with the
+    piece before it (a vector's "(1; 2)" or a point's "(1, 2)" stays whole).
+
+    >>> _top_level_pieces("a ≥ 0 (rule); a = 0: (1; 2) edge-on")
+    ['a ≥ 0 (rule);', 'a = 0:', '(1; 2) edge-on']
+    """
+    pieces, depth, start = [], 0, 0
+    for k, c in enumerate(text):
+        depth += (c in "([{") - (c in ")]}")
+        if c in _BREAKS and depth == 0 and text[k + 1:k + 2] == " ":
+            pieces.append(text[start:k + 1])
+            start = k + 2
+    return [p for p in pieces + [text[start:]] if p]
+
+
 @lru_cache(maxsize=8)
 def _table_head(*labels: str) -> str:
     return "".join(f"<th>{_esc(label)}</th>" for label in labels)
@@ -160,11 +210,28 @@ def _expected_html(text: str) -> str:
     return _esc(text or "—")
 
 
+# quantity, answer, verdict, score, expected: 17.4 cm of text on A4 with 18 mm margins
+_LEFT = ">{\\raggedright\\arraybackslash}"
+_PARTS_COLUMNS = (f"{_LEFT}p{{3.6cm}}{_LEFT}p{{4.0cm}}{_LEFT}p{{2.0cm}}{_LEFT}p{{1.0cm}}"
+                  f"{_LEFT}p{{\\dimexpr\\linewidth-10.6cm-8\\tabcolsep\\relax}}")
+_CHUNK = 10                     # characters of an unbroken word between two places TeX may break it
+
+
+def breakable_tex(text: str) -> str:
+    """Untrusted text as written (:func:`escape_literal_tex`) that TeX may break inside a long
+    word (a 2,000-letter answer, a long formula without spaces) to stay in its column."""
+    words = []
+    for word in text.split(" "):
+        chunks = [word[k:k + _CHUNK] for k in range(0, len(word), _CHUNK)] or [""]
+        words.append("\\allowbreak{}".join(escape_literal_tex(c) for c in chunks))
+    return " ".join(words)
+
+
 def _expected_tex(text: str) -> str:
     if "\n" in text:
         # each row in a box: TeX drops the glue after a line break, which would eat a row's leading spaces
         rows = ("\\mbox{" + escape_tex(line).replace(" ", "~") + "}" for line in text.splitlines())
-        return "\\par{\\ttfamily\\small " + "\\\\\n".join(rows) + "}\\par"
-    return escape_tex(text or "—")
+        return "{\\ttfamily\\small " + "\\newline\n".join(rows) + "}"
+    return breakable_tex(text or "—")
 
 

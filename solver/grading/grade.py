@@ -53,6 +53,7 @@ class GradeResult:
     ecf: bool = False     # credit given because the answer follows from the student's earlier wrong value
     review: str | None = None   # what the reader was unsure of (prose read past, a claim it could not map), for the teacher
     teacher: bool = False  # the score is a teacher's decision (grade --overrides), not the grader's
+    code: str = ""        # what the feedback says (a key of words.FEEDBACK: signs_wrong …): the report groups by it
 
 
 @dataclass(frozen=True)
@@ -409,7 +410,7 @@ class Grader:
         if rules:
             result = self._with_rule(part, max_score, base, kind, rules[0], cfg, expected_text, possible=True)
         result = _reviewed(result, self._review(work, unsure))
-        diagnosis = (base, rules, expected_text) if rules or code in _EARLY_CODES else None
+        diagnosis = (base, rules, expected_text) if rules or code in _EARLY_CODES or code == "signs_wrong" else None
         return result, kind.substitutable(ans), diagnosis, ans, kind
 
     def _result(self, part, max_score, base, expected_text, rule: str = "") -> GradeResult:
@@ -417,7 +418,7 @@ class Grader:
         verdict = "correct" if score >= 1.0 else ("partial" if score > 0 else "incorrect")
         text = _joined(feedback(code, self.lang, **params), note)
         return GradeResult(part, round(score * max_score, 6), max_score, verdict, text, expected_text,
-                           rule, code == "ecf")
+                           rule, code == "ecf", code=code)
 
     def _with_rule(self, part, max_score, base, kind, rule, cfg, expected_text, possible: bool) -> GradeResult:
         """The result when wrong rule ``rule`` explains the answer: what the problem gives that
