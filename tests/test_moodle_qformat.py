@@ -248,6 +248,8 @@ def test_a_plane_blank_is_normalised_by_its_d():
     assert re.search(r"with \\\(D = - ?12\\\)", text)
     right = [float(next(a.answer for a in b.alts if a.fraction == 1)) for b in parse_cloze(text)[:4]]
     assert right == [2, 1, 3, -12]
+    # the multiple a student may still write, which cgsolve accepts, is a difference the notes state
+    assert "here only the plane with the coefficient the question gives" in _text(q, "generalfeedback/text")
 
 
 def test_a_plane_through_the_origin_is_normalised_by_its_first_coefficient():

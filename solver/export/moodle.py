@@ -60,6 +60,8 @@ WORDS = {
                   "wrong when one component is wrong.",
         "normal": "cgsolve accepts any positive multiple of a normal vector; here only the components "
                   "of the normal as computed in the solution are accepted.",
+        "plane": "cgsolve accepts any non-zero multiple of a plane (A; B; C; D); here only the plane with "
+                 "the coefficient the question gives.",
         "none": "When no face belongs to a set, the answer is the choice “none”.",
         "positions": "An order asked among other parts is graded position by position here; cgsolve "
                      "grades the whole order.",
@@ -90,6 +92,8 @@ WORDS = {
                   "khi một thành phần sai.",
         "normal": "cgsolve chấp nhận mọi bội dương của véc tơ pháp tuyến; ở đây chỉ chấp nhận các thành "
                   "phần của pháp tuyến như trong lời giải.",
+        "plane": "cgsolve chấp nhận mọi bội khác 0 của mặt phẳng (A; B; C; D); ở đây chỉ chấp nhận mặt phẳng "
+                 "có hệ số mà câu hỏi cho.",
         "none": "Khi không có mặt nào thuộc một tập, đáp án là lựa chọn “không có”.",
         "positions": "Một thứ tự hỏi cùng các ý khác được chấm theo từng vị trí; cgsolve chấm cả thứ tự.",
         "orders": "cgsolve còn chấp nhận mọi thứ tự khác cho cùng một hình (hoặc do các khoá bằng nhau); "
@@ -422,8 +426,8 @@ def _blanks_for(part, kind, value, answers: Answers, problem, lang, out: Exporte
         return [Blank("NUMERICAL", answers.numeric(part, kind, value, None, out), part)]
     if kind in VECTOR_KINDS:
         out.note("vector")
-        if kind == "normal":
-            out.note("normal")
+        if kind in ("normal", "plane"):
+            out.note(kind)
         return [Blank("NUMERICAL", answers.numeric(part, kind, value, i, out), part) for i in range(len(value))]
     if kind == "faces":
         if _other_sets(answers.grader, problem, part, value):
