@@ -417,6 +417,9 @@ class _FloatBuilder(_Walk):
                 if a == 0 and b <= 0:
                     self.fail(node, "0 to a power that is not positive")
                 if a < 0 and not float(b).is_integer():
+                    # tan(pi/4) is 0.999… in floats and 1 exactly: only exact knows whether the
+                    # exponent of a negative base is an integer, so exact decides (or refuses)
+                    self.suspicious = True
                     self.fail(node, "not a real number")
                 if abs(b) > 64 and not float(a).is_integer():
                     self.suspicious = True   # the exact value's size grows with the exponent: bounded there

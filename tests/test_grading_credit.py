@@ -4,8 +4,9 @@ rounding (2 decimals or 3 significant figures, rounded or truncated) is right by
 from __future__ import annotations
 
 import math
+from decimal import ROUND_DOWN, Decimal
 
-from hypothesis import given, settings, strategies as st
+from hypothesis import example, given, settings, strategies as st
 
 from solver.grading import answers as A
 from solver.grading import compare as C
@@ -22,12 +23,15 @@ def _rounded(x: float, d: int) -> str:
 
 
 def _truncated(x: float, d: int) -> str:
-    q = math.trunc(x * 10 ** d) / 10 ** d
+    """Truncate the number as a student reads it, its shortest decimal text: 1.15 to 2 decimals
+    is 1.15 (truncating the float, 1.149999…, would give 1.14, rightly wrong)."""
+    q = Decimal(repr(x)).quantize(Decimal(1).scaleb(-d), rounding=ROUND_DOWN)
     return f"{q:.{d}f}"
 
 
 @settings(max_examples=300, deadline=None)
 @given(st.floats(min_value=0.05, max_value=500, allow_nan=False), st.integers(0, 5))
+@example(1.15, 1)        # found by hypothesis on a fresh clone (issue 19): the test's truncation was wrong
 def test_more_digits_never_score_less(x, d):
     for cut in (_rounded, _truncated):
         assert _score(cut(x, d + 1), x) >= _score(cut(x, d), x), (cut.__name__, x, d)

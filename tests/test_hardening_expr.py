@@ -148,6 +148,7 @@ EXPRESSIONS = st.recursive(ATOMS, lambda inner: st.tuples(inner, st.sampled_from
 @settings(max_examples=300, deadline=None)
 @given(EXPRESSIONS)
 @example("(1)^((10^-300)-(1))")     # a tiny term absorbed by a subtraction: found by hypothesis
+@example("((0)-(1))^(tan(pi/4))")   # −1 exactly; tan(π/4) is 0.999… in floats: found by hypothesis (issue 19)
 def test_float_and_exact_readings_agree(text):
     try:
         exact = parse(text)
