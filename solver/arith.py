@@ -116,6 +116,8 @@ class BoundedFloat:
         e = abs(self.v) * o.e + abs(o.v) * self.e + self.e * o.e + abs(v) * U
         if self.v != 0.0 and o.v != 0.0 and abs(v) < 2.0 ** -1021:
             e += _TINY
+        if e < 2.0 ** -1021 and (self.e or o.e):
+            e += _TINY    # the error terms themselves underflowed (1e-300 · 1e-300 ± 1e-316): a bound of 0 would claim an exact 0
         if abs(v) == math.inf or e == math.inf:
             raise Uncertain("float overflow")
         return BoundedFloat(v, e)
@@ -127,9 +129,16 @@ class BoundedFloat:
         if abs(o.v) <= 2 * o.e or o.v == 0.0:
             raise Uncertain("divisor too close to zero")
         v = self.v / o.v
+        if abs(v) == math.inf:
+            raise Uncertain("float overflow")
         if o.e == 0.0 and self.e == 0.0 and abs(math.frexp(o.v)[0]) == 0.5 and (v == 0.0 or abs(v) > 2.0 ** -1000):
             return BoundedFloat(v, 0.0)   # division by a power of two is exact (no underflow here)
-        e = (abs(self.v) * o.e + abs(o.v) * self.e) / (abs(o.v) * (abs(o.v) - o.e)) + abs(v) * U + _TINY
+        below = abs(o.v) * (abs(o.v) - o.e)
+        if below < 2.0 ** -1000:
+            raise Uncertain("divisor too small for a float error bound")   # d² of a light at 1e-150: |b|² underflows
+        e = (abs(self.v) * o.e + abs(o.v) * self.e) / below + abs(v) * U + _TINY
+        if e == math.inf:
+            raise Uncertain("float overflow")
         return BoundedFloat(v, e * (1 + 4 * U))
 
     def __rtruediv__(self, o):

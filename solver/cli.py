@@ -72,8 +72,9 @@ def _write_document(fmt: str, solutions, lang: str, output: str) -> int:
     from .report.render_latex import TexFailed, TexMissing
 
     write = {"html": publish.write_html, "latex": publish.write_latex, "pdf": publish.write_pdf}[fmt]
+    dropped: list = []
     try:
-        path = write(solutions, lang, Path(output))
+        path = write(solutions, lang, Path(output), **({"dropped": dropped} if fmt == "pdf" else {}))
     except TexMissing as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_USAGE
@@ -84,7 +85,14 @@ def _write_document(fmt: str, solutions, lang: str, output: str) -> int:
         print(f"error: {output}: {err.strerror or err}", file=sys.stderr)
         return EXIT_USAGE
     print(path)
-    return 0
+    return _said_dropped(dropped)
+
+
+def _said_dropped(dropped: list) -> int:
+    """Each problem left out of a PDF, with TeX's error; exit status 1 when there is one."""
+    for err in dropped:
+        print(f"error: {err} (this problem is left out of the PDF; the rest is written)", file=sys.stderr)
+    return 1 if dropped else 0
 
 
 def cmd_book(args) -> int:
@@ -99,8 +107,9 @@ def cmd_book(args) -> int:
         print("error: no problem files found", file=sys.stderr)
         return EXIT_USAGE
     solutions = [solve(load_problem(f)) for f in files]
+    dropped: list = []
     try:
-        written = publish.write_book(solutions, Path(args.output), pdf=not args.no_pdf)
+        written = publish.write_book(solutions, Path(args.output), pdf=not args.no_pdf, dropped=dropped)
     except TexMissing as err:
         print(f"error: {err} (or use --no-pdf)", file=sys.stderr)
         return EXIT_USAGE
@@ -112,7 +121,7 @@ def cmd_book(args) -> int:
         return EXIT_USAGE
     for path in written:
         print(path)
-    return 0
+    return _said_dropped(dropped)
 
 
 def cmd_check(args) -> int:

@@ -81,7 +81,24 @@ def dot(a: Sequence, b: Sequence):
     s = a[0] * b[0]
     for x, y in zip(a[1:], b[1:]):
         s = s + x * y
-    return s
+    return _pythagoras(s) if isinstance(s, sp.Add) else s
+
+
+def _pythagoras(s: sp.Add) -> sp.Expr:
+    """k sin²(t) + k cos²(t) → k in a sum: a direction given as (sind(a), cosd(a)) then has
+    length 1 exactly, and a grazing light's (R · V)²⁰⁰ stays 1²⁰⁰ (sympy keeps sin² + cos²,
+    whose strict decimal it may fail to certify). One pass over the terms: no simplification."""
+    squares: dict[tuple, sp.Expr] = {}
+    for term in s.args:
+        k, rest = term.as_coeff_Mul()
+        if rest.is_Pow and rest.exp == 2 and isinstance(rest.base, (sp.sin, sp.cos)):
+            squares[(type(rest.base), rest.base.args[0], k)] = term
+    pairs = [(key, squares.get((sp.cos, key[1], key[2]))) for key in squares if key[0] is sp.sin]
+    found = [(squares[key], other, key[2]) for key, other in pairs if other is not None]
+    if not found:
+        return s
+    dropped = {t for sin2, cos2, _ in found for t in (sin2, cos2)}
+    return sp.Add(*[t for t in s.args if t not in dropped], *[k for _, _, k in found])
 
 
 def cross(a: Sequence, b: Sequence) -> Vec:

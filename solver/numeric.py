@@ -48,6 +48,8 @@ def to_float(x) -> float:
     if isinstance(x, sp.Rational):
         return int(x.p) / int(x.q)          # correctly rounded, any size
     value = _strict(x, _DIGITS)
+    if value is None and x.is_Add:
+        value = _termwise(x.args)
     if value is None:
         if is_zero_exact(x):
             return 0.0
@@ -58,6 +60,25 @@ def to_float(x) -> float:
     if math.isinf(f):
         raise OverflowError("value beyond the float range")
     return f
+
+
+def _termwise(terms, digits: int = 2 * _DIGITS):
+    """A sum evaluated term by term, for what sympy's strict evalf of the whole gives up on:
+    5 + cos(899999999π/1800000000) fails there (the small cosine gets no working precision of
+    its own) though each term is easy. Each term is certain to ``digits`` significant digits,
+    so the sum's error is at most Σ|tᵢ|·10^(1 − digits); the digits are raised until that is
+    below 10⁻¹⁷ of the sum (the float is then right), or the precision bound is reached."""
+    while digits * 3.33 <= MAX_PRECISION_BITS:
+        parts = [_strict(t, digits) for t in terms]
+        if any(p is None for p in parts):
+            return None
+        exact = [sp.Rational(p) for p in parts]         # a binary Float is a rational exactly
+        total = sum(exact, sp.Integer(0))
+        error = sum((abs(e) for e in exact), sp.Integer(0)) * sp.Rational(10) ** (1 - digits)
+        if total != 0 and error < abs(total) * sp.Rational(1, 10**_DIGITS):
+            return sp.Float(total, _DIGITS + 3)
+        digits *= 2
+    return None
 
 
 def is_zero_exact(x) -> bool:

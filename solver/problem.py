@@ -157,15 +157,26 @@ def number(value, file: str, where: str) -> sp.Expr:
     if isinstance(value, int):
         if abs(value).bit_length() > MAX_BITS:
             raise ProblemError(file, where, f"number too large (more than {MAX_BITS} bits)")
-        return sp.Integer(value)
+        return _within_limits(sp.Integer(value), file, where)
     if isinstance(value, sp.Rational):
-        return value
+        return _within_limits(value, file, where)
     if isinstance(value, str):
         try:
             return parse(value)
         except ExpressionError as err:
             raise ProblemError(file, where, f"cannot read {value!r} as a number: {err}") from None
     raise ProblemError(file, where, f"expected a number, got {_kind(value)}")
+
+
+_LARGEST, _SMALLEST = sp.Integer(10) ** 305, sp.Rational(1, 10 ** 305)
+
+
+def _within_limits(x: sp.Rational, file: str, where: str) -> sp.Rational:
+    """A TOML number obeys the limit a number written as text does (expr: no value beyond
+    10^305): `kd = 1e400` is refused here, not met as an overflow in the float path."""
+    if x != 0 and not _SMALLEST <= abs(x) <= _LARGEST:
+        raise ProblemError(file, where, "number out of range (its size must be between 10^-305 and 10^305)")
+    return x
 
 
 def vector(value, file: str, where: str, dims=(3,)) -> tuple:
@@ -250,7 +261,10 @@ def parse_problem(text: str, file: str = "<string>") -> Problem:
     _check_sizes(given_fields, topic)
     given = module.read_given(given_fields)
     conventions = _conventions(top, topic)
-    problem = Problem(pid, topic, title, given, conventions, top.string("source", ""), tuple(ask), file, raw,
+    source = top.string("source", "")
+    if len(source) > MAX_TITLE_LENGTH:
+        top.fail("source", f"{len(source):,} characters: at most {MAX_TITLE_LENGTH} are allowed (README, Limits)")
+    problem = Problem(pid, topic, title, given, conventions, source, tuple(ask), file, raw,
                       _statement(top))
     parts = module.parts(problem)
     if hasattr(module, "require"):          # inputs needed only by some parts: by the asked ones
@@ -291,6 +305,7 @@ def _check_sizes(f: Fields, topic: str) -> None:
             if isinstance(entry, (list, str)) and len(entry) > most_vertices:
                 where = f"{key}.{name}" if isinstance(value, dict) else f"{key}[{name}]"
                 f.fail(where, f"{len(entry):,} vertices: at most {most_vertices} are allowed (README, Limits)")
+    _check_names(f, f.table, "")
     raster = f.table.get("raster") if topic == "zbuffer" else None
     if isinstance(raster, dict):
         spans = [raster.get(a) for a in ("x", "y")]
@@ -298,6 +313,28 @@ def _check_sizes(f: Fields, topic: str) -> None:
             cells = (abs(spans[0][1] - spans[0][0]) + 1) * (abs(spans[1][1] - spans[1][0]) + 1)
             if cells > MAX_RASTER_CELLS:
                 f.fail("raster", f"{cells:,} pixels: at most {MAX_RASTER_CELLS} are allowed (README, Limits)")
+
+
+MAX_NAME_LENGTH = 64      # a point, face, polygon or surface name: a label on a figure, a column of a table
+MAX_TITLE_LENGTH = 500    # a title or source line, per language
+MAX_STATEMENT_LENGTH = 20_000
+
+
+def _check_names(f: Fields, table: Mapping, where: str) -> None:
+    """Every name in [given] (a key of any of its tables: points, faces, polygons, surfaces,
+    normals) is at most MAX_NAME_LENGTH characters: a 90,000-character name once cost 27 s and
+    3 GB in one figure."""
+    for key, value in table.items():
+        path = f"{where}.{key}" if where else str(key)
+        if len(str(key)) > MAX_NAME_LENGTH:
+            f.fail(where or str(key)[:20] + "…", f"a name of {len(str(key)):,} characters: at most "
+                   f"{MAX_NAME_LENGTH} are allowed (README, Limits)")
+        if isinstance(value, dict):
+            _check_names(f, value, path)
+        elif isinstance(value, list):
+            for item in value:
+                if isinstance(item, dict):
+                    _check_names(f, item, path)
 
 
 MAX_FILE_CHARS = 300_000       # a problem file is a page of numbers, not a data set (200 polygons of 64 vertices fit)
@@ -367,12 +404,21 @@ def _statement(top: Fields) -> dict[str, str] | None:
     if not top.has("statement"):
         return None
     t = top.sub("statement")
-    return {lang: t.string(lang) for lang in ("vi", "en")}
+    return {lang: _bounded(t, lang, MAX_STATEMENT_LENGTH) for lang in ("vi", "en")}
 
 
 def _title(top: Fields) -> dict[str, str]:
     t = top.sub("title")
-    return {lang: t.string(lang) for lang in ("vi", "en")}
+    return {lang: _bounded(t, lang, MAX_TITLE_LENGTH) for lang in ("vi", "en")}
+
+
+def _bounded(fields: Fields, key: str, most: int) -> str:
+    """A text field of at most ``most`` characters (a 200,000-character title is one line
+    longer than TeX can read)."""
+    text = fields.string(key)
+    if len(text) > most:
+        fields.fail(key, f"{len(text):,} characters: at most {most:,} are allowed (README, Limits)")
+    return text
 
 
 def _conventions(top: Fields, topic: str) -> dict:

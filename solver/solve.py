@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
+import sympy as sp
+
 from .arith import Exact, Float
 from .derivation import Derivation, Step
+from .errors import ProblemError
 from .problem import Problem, select_parts
 from .topics import topic_module
 
@@ -84,8 +88,37 @@ def _derive(problem, exact, ask, substitute, conventions, trace, reuse):
         module.solve_parts(problem, d, parts)
         return d
 
-    d = run(Exact) if exact else run(Float, lambda: run(Exact), reuse)
-    return problem, parts, d
+    if exact:
+        return problem, parts, run(Exact)
+    try:
+        return problem, parts, run(Float, lambda: run(Exact), reuse)
+    except OverflowError:
+        # a value beyond floats (10^300 · 10^300): the float path cannot hold it at all
+        raise ProblemError(problem.path, f"given.{_widest_field(problem.given)}",
+                           "numbers beyond the float range (about 10^308) of --float; "
+                           "solve it exactly, without --float") from None
+
+
+def _widest_field(given, prefix: str = "") -> str:
+    """The field of ``given`` holding the number farthest from 1 in size (10^300 or
+    10^-300): the one to name when floats overflow."""
+    best, where = -1.0, ""
+    for path, x in _numbers(given, prefix):
+        size = abs(math.log10(abs(float(sp.Abs(x).evalf(5))))) if x != 0 else 0.0
+        if size > best:
+            best, where = size, path
+    return where
+
+
+def _numbers(value, path: str):
+    if isinstance(value, Mapping):
+        for k, v in value.items():
+            yield from _numbers(v, f"{path}.{k}" if path else str(k))
+    elif isinstance(value, (tuple, list)):
+        for v in value:
+            yield from _numbers(v, path)
+    elif isinstance(value, sp.Basic) and value.is_number:
+        yield path, value
 
 
 def solution_of(problem: Problem, exact: bool, parts, d: Derivation) -> Solution:

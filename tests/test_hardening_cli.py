@@ -134,7 +134,7 @@ def test_render_refuses_a_frame_beyond_its_memory_limit_before_any_work(tmp_path
 def test_render_of_a_problem_with_overflowing_coordinates_names_the_field(tmp_path):
     text = (ROOT / "problems" / "backface-pyramid-p555.toml").read_text(encoding="utf-8")
     bad = tmp_path / "big.toml"
-    bad.write_text(text.replace("eye = [5, 5, 5]", "eye = [1e308, 1e308, 1e308]"), encoding="utf-8")
+    bad.write_text(text.replace("eye = [5, 5, 5]", "eye = [1e200, 1e200, 1e200]"), encoding="utf-8")
     r = run("render", bad, "-o", tmp_path / "x.png")
     assert r.returncode == 2 and "given.eye[0]: too large to draw" in r.stderr
     assert "near/far" not in r.stderr and "Traceback" not in r.stderr

@@ -27,7 +27,7 @@ from solver.report.figures import Figure, Mark, figures, number_label, place_lab
 PROBLEMS = Path(__file__).resolve().parent.parent / "problems"
 SVG = "{http://www.w3.org/2000/svg}"
 HOSTILE = r"<script>alert(1)</script> & \input{secret} \write18{touch pwned} $ % # _ { } ~ ^ \ end"
-NAME = r"<script>alert(1)</script>&\input{secret}\write18{touch_pwned}$%#_{}~^\end"   # a surface name: no space
+NAME = r"<script>alert(1)</script>&\input{secret}\write18{pw}$%#_{}~^\end"   # a surface name: no space, 64 characters
 
 
 def figs_of(name: str, lang: str = "vi"):
@@ -297,7 +297,7 @@ def test_svg_escapes_a_hostile_surface_name():
     assert root.tag == f"{SVG}svg"
     assert not any(el.tag.endswith("script") for el in root.iter())
     texts = ["".join(t.itertext()) for t in root.iter(f"{SVG}text")]
-    assert any(t.startswith(NAME) for t in texts)
+    assert any(t.startswith(NAME[:11] + "…") for t in texts)     # a figure's label is cut to 12 characters
     hrefs = [v for el in root.iter() for k, v in el.attrib.items() if k.endswith("href")]
     assert hrefs and all(h.startswith("data:image/png;base64,") for h in hrefs)
 
@@ -331,6 +331,9 @@ def test_tikz_compiles_every_topic_and_prints_a_hostile_label_literally(tmp_path
     """One LuaLaTeX run (no shell escape) of a figure per topic and of the hostile one: it
     compiles, the labels read back as written, nothing is input or executed."""
     figs = list(figures(solve(hostile_problem()), "en"))
+    pieces = [NAME[i:i + 11] for i in range(0, len(NAME), 11)]     # a label is cut to 12 characters: the name in pieces
+    figs.append(Figure(None, 300, 160, tuple(Mark("label", ((10, 12 + 24 * k),), p) for k, p in enumerate(pieces)),
+                       "", ""))
     for name in ("backface-pyramid-p555", "zbuffer-two-rectangles", "depthsort-slides-scene", "gouraud-rectangle",
                  "phong-quad", "lambert-abc"):
         figs += figs_of(name)
@@ -348,7 +351,7 @@ def test_tikz_compiles_every_topic_and_prints_a_hostile_label_literally(tmp_path
     assert run.returncode == 0, run.stdout[-2000:]
     text = subprocess.run(["pdftotext", "-layout", "t.pdf", "-"], cwd=tmp_path, capture_output=True,
                           text=True, timeout=60).stdout
-    assert NAME in text.replace(" ", "")
+    assert all(p in text.replace(" ", "") for p in pieces) and NAME[:11] + "…" in text.replace(" ", "")
     assert "SECRETCONTENTS" not in text
     assert not (tmp_path / "pwned").exists() and not (tmp_path / "touch_pwned").exists()
     for label in ("y = 0,5", "I4", "I5", "G (1)", "T (2)", "S (3)", "AED", "nền"):
@@ -362,7 +365,8 @@ def test_any_label_is_well_formed_svg_and_prints_as_written(label):
     fig = Figure(None, 100, 50, (Mark("label", ((10, 10),), one_line), Mark("point", ((5, 5),), one_line)),
                  one_line, one_line)
     root = ET.fromstring(to_svg(fig))
-    kept = "".join(ch for ch in one_line if ch == "\t" or 0x20 <= ord(ch) <= 0xD7FF or 0xE000 <= ord(ch) <= 0xFFFD
+    shown = one_line if len(one_line) <= 12 else one_line[:11] + "…"      # a label's line is cut to 12 characters
+    kept = "".join(ch for ch in shown if ch == "\t" or 0x20 <= ord(ch) <= 0xD7FF or 0xE000 <= ord(ch) <= 0xFFFD
                    or ord(ch) >= 0x10000)
     texts = ["".join(t.itertext()) for t in root.iter(f"{SVG}text")]
     assert texts == ([kept, kept] if one_line else [])        # an empty label draws no text

@@ -56,6 +56,16 @@ class Mark:
         if self.kind not in KINDS or self.style not in STYLES or self.anchor not in ANCHORS:
             raise ValueError(f"mark {self.kind!r}, style {self.style!r}, anchor {self.anchor!r}: "
                              f"expected one of {KINDS}, {STYLES}, {ANCHORS}")
+        if any(len(line) > LABEL_CHARS for line in str(self.label).split("\n")):
+            object.__setattr__(self, "label", _elided(str(self.label)))
+
+
+LABEL_CHARS = 12      # a label's line on a figure (names may have 64): the canvas grows by at most 12 characters
+
+
+def _elided(label: str) -> str:
+    """Each line cut to LABEL_CHARS with "…": the figure is a sketch, the worked text names it in full."""
+    return "\n".join(line if len(line) <= LABEL_CHARS else line[:LABEL_CHARS - 1] + "…" for line in label.split("\n"))
 
 
 @dataclass(frozen=True)

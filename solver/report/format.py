@@ -17,7 +17,7 @@ import sympy as sp
 from sympy.printing.str import StrPrinter
 
 from ..derivation import Table, Undefined
-from ..numeric import MAX_PRECISION_BITS, to_float
+from ..numeric import MAX_PRECISION_BITS, is_zero_exact, to_float
 from .wording import reason_text, record_text, status_text
 
 MINUS = "−"
@@ -319,10 +319,21 @@ def decimal(x, lang: str = "en", digits: int = 6) -> str:
     """A number's decimal: 6 significant digits, "−", a decimal comma in Vietnamese; evaluated
     strictly, so that every digit shown is right (radicals that nearly cancel included)."""
     try:
-        return _float_str(to_float(x), digits, lang)
-    except OverflowError:                      # beyond floats: sympy's own digits
-        s = str(sp.Float(x.evalf(digits, strict=True, maxn=MAX_PRECISION_BITS), digits)).replace("-", MINUS)
-        return s.replace(".", ",") if lang == "vi" else s
+        v = to_float(x)
+        if v != 0 or x == 0 or is_zero_exact(x):
+            return _float_str(v, digits, lang)
+    except OverflowError:
+        pass
+    # beyond floats, 10^400 or a nonzero 10^-900 (not "0"): sympy's own digits
+    s = _sci(sp.Float(x.evalf(digits, strict=True, maxn=MAX_PRECISION_BITS), digits)).replace("-", MINUS)
+    return s.replace(".", ",") if lang == "vi" else s
+
+
+def _sci(f: sp.Float) -> str:
+    """1.00000e-900 as 1e-900, like a float's shortest form."""
+    mant, _, exp = str(f).partition("e")
+    mant = mant.rstrip("0").rstrip(".") if "." in mant else mant
+    return f"{mant}e{exp}" if exp else mant
 
 
 GRID_LIMIT = 16   # tables up to 16 x 16 are printed in full

@@ -367,7 +367,12 @@ def _tex_atom(t: Tok) -> str:
         return r"\operatorname{" + t.text + "}"
     if t.kind == "text":
         return r"\text{" + escape_tex(t.text) + "}"
-    return _TEX_OPS.get(t.text, t.text if t.text.isascii() and t.text not in "\\" else t.text)
+    if t.text in _TEX_OPS:
+        return _TEX_OPS[t.text]
+    shown = clean(t.text)
+    if "\ufffd" in shown:      # lualatex stops on a raw U+FFFD (a control character is one too)
+        return r"\text{" + escape_tex(shown) + "}"
+    return shown
 
 
 def to_latex(text: str) -> str:

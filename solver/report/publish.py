@@ -8,12 +8,14 @@ problem ids reduced to safe characters.
 from __future__ import annotations
 
 import os
+import re
 import tempfile
+import unicodedata
 from pathlib import Path
 
 from .build import build_book
 from .render_html import render_html
-from .render_latex import compile_pdf, lualatex, render_latex
+from .render_latex import compile_book, lualatex, render_latex
 
 LANGS = ("vi", "en")
 
@@ -43,21 +45,33 @@ def latex_source(solutions, lang: str, figure_dir: str, figures: bool = True) ->
 def write_latex(solutions, lang: str, out: Path, figures: bool = True) -> Path:
     """``out`` (.tex) and its figures in the folder ``<stem>-figures`` beside it."""
     out = Path(out)
-    tex, files = latex_source(solutions, lang, f"{out.stem}-figures", figures)
+    tex, files = latex_source(solutions, lang, figure_folder(out), figures)
     _write_files(out.parent, files)
     write_atomic(out, tex.encode("utf-8"))
     return out
 
 
-def write_pdf(solutions, lang: str, out: Path, figures: bool = True) -> Path:
+def figure_folder(out: Path) -> str:
+    """``<stem>-figures``, with the stem in the characters a TeX path may hold (the path is
+    written into the document unescaped): "my book.tex" → my_book-figures, "Sách giải.tex" →
+    Sach_giai-figures."""
+    plain = unicodedata.normalize("NFKD", Path(out).stem.replace("đ", "d").replace("Đ", "D"))
+    plain = "".join(c for c in plain if not unicodedata.combining(c))
+    safe = re.sub(r"[^A-Za-z0-9._-]+", "_", plain).strip("._") or "book"
+    return f"{safe}-figures"
+
+
+def write_pdf(solutions, lang: str, out: Path, figures: bool = True, dropped: list | None = None) -> Path:
+    """The PDF book; with a ``dropped`` list, a problem TeX cannot set is left out (its
+    error appended there) instead of failing the whole book."""
     out = Path(out)
     lualatex()                     # no TeX: say so before any work
-    tex, files = latex_source(solutions, lang, "figures", figures)
-    write_atomic(out, compile_pdf(tex, files))
+    write_atomic(out, compile_book(build_book(solutions, lang, figures), "figures", dropped))
     return out
 
 
-def write_book(solutions, folder: Path, figures: bool = True, pdf: bool = True) -> list[Path]:
+def write_book(solutions, folder: Path, figures: bool = True, pdf: bool = True,
+               dropped: list | None = None) -> list[Path]:
     """The book in every language: ``book-<lang>.html``, ``.tex`` (figures in ``figures/``)
     and ``.pdf``, in ``folder``."""
     folder = Path(folder)
@@ -76,7 +90,7 @@ def write_book(solutions, folder: Path, figures: bool = True, pdf: bool = True) 
         written += [html_path, tex_path]
         if pdf:
             pdf_path = folder / f"book-{lang}.pdf"
-            write_atomic(pdf_path, compile_pdf(tex, files))
+            write_atomic(pdf_path, compile_book(book, "figures", dropped))
             written.append(pdf_path)
     return written
 

@@ -10,8 +10,10 @@ with ``-no-shell-escape`` and with file access restricted to its working folder.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import os
+import re
 import shutil
 import subprocess
 import tempfile
@@ -22,7 +24,7 @@ import jinja2
 
 from .build import TOPIC_TITLES
 from .document import Book, Document, Math, Para, Renderer, Section, StepBlock, Table, Text
-from .mathtext import escape_literal_tex, escape_tex, split_symbols, to_latex_inline
+from .mathtext import clean, escape_literal_tex, escape_tex, split_symbols, to_latex_inline
 
 TEX_PACKAGES = ("texlive-luatex", "texlive-latex-recommended", "texlive-fonts-recommended",
                 "texlive-lang-other", "texlive-pictures", "fonts-lmodern")
@@ -34,7 +36,15 @@ class TexMissing(RuntimeError):
 
 
 class TexFailed(RuntimeError):
-    """lualatex ran and failed; the message holds the end of its log."""
+    """lualatex ran and failed; the message holds TeX's error (its ``!`` line and the input
+    line it stopped at), and ``problem`` the id of the problem whose pages hold that line."""
+
+    def __init__(self, message: str, problem: str | None = None):
+        super().__init__(message)
+        self.problem = problem
+
+
+PROBLEM_MARK = "% cgsolve-problem: "    # starts each problem's pages in the source: an error's line names it
 
 
 def prose(text: str) -> str:
@@ -106,7 +116,7 @@ class LatexRenderer(Renderer):
     def _render_Document(self, d: Document) -> str:
         self.labels, self._n, self._doc_id, self._fig_index = d.labels, 0, _safe(d.id), 1
         t = d.labels
-        out = [f"\\subsection{{{escape_tex(d.title)}}}\n"]
+        out = [f"{PROBLEM_MARK}{clean(d.id)}\n\\subsection{{{escape_tex(d.title)}}}\n"]
         if d.source:
             out.append(f"{{\\small\\itshape {escape_tex(t['source'])}: {escape_tex(d.source)}}}\n\n")
         if d.statement:
@@ -217,8 +227,47 @@ def compile_pdf(tex: str, files: dict[str, bytes], runs: int = 3) -> bytes:
                                   capture_output=True, timeout=600)
             if proc.returncode != 0:
                 log = (work / "book.log").read_text(errors="replace") if (work / "book.log").exists() else ""
-                raise TexFailed("lualatex failed:\n" + "\n".join(log.splitlines()[-25:]))
+                raise tex_error(log + "\n" + proc.stdout.decode("utf-8", "replace"), tex)
         return (work / "book.pdf").read_bytes()
+
+
+def tex_error(log: str, tex: str) -> TexFailed:
+    """TeX's own words from its log (and its terminal output, where some errors are only
+    written): the ``!`` line, the ``l.N`` line after it, and the
+    problem whose pages hold line N (the end of the log when there is no ``!`` line)."""
+    lines = log.splitlines()
+    bang = next((i for i, x in enumerate(lines) if re.match(r"(.*\])?! ", x)), None)   # "[1]! Unable to read …" too
+    if bang is None:
+        return TexFailed("lualatex failed:\n" + "\n".join(lines[-25:]))
+    lines[bang] = lines[bang][lines[bang].index("! "):]
+    at = next((i for i in range(bang + 1, min(bang + 30, len(lines))) if re.match(r"l\.\d+", lines[i])), None)
+    shown, problem = [lines[bang][:200]], None
+    if at is not None:                 # TeX's "l.72 <the line up to the error>" and the rest of it below
+        shown += [x[:200] for x in lines[at:at + 2]]
+        number = int(re.match(r"l\.(\d+)", lines[at]).group(1))
+        source = tex.splitlines()[:number]
+        problem = next((x[len(PROBLEM_MARK):] for x in reversed(source) if x.startswith(PROBLEM_MARK)), None)
+    where = f" on problem {problem}" if problem else ""
+    return TexFailed(f"lualatex failed{where}:\n" + "\n".join(shown), problem)
+
+
+MAX_DROPPED = 3      # problems left out of one PDF before the whole book is refused
+
+
+def compile_book(book: Book, figure_dir: str = "figures", dropped: list | None = None) -> bytes:
+    """The book's PDF; a problem TeX cannot set costs only its own pages: it is left out, the
+    rest compiled again (at most MAX_DROPPED times), and its error appended to ``dropped``."""
+    while True:
+        tex, files = render_latex(book, figure_dir)
+        try:
+            return compile_pdf(tex, files)
+        except TexFailed as err:
+            rest = tuple(d for d in book.documents if d.id != err.problem)
+            if err.problem is None or not rest or len(rest) == len(book.documents) or (
+                    dropped is not None and len(dropped) >= MAX_DROPPED) or dropped is None:
+                raise
+            dropped.append(err)
+            book = dataclasses.replace(book, documents=rest)
 
 
 def source_digest(tex: str) -> str:

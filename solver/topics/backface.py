@@ -223,18 +223,21 @@ class _Backface:
         """Warn when the eye is on the inner side of every face (inside a convex solid)."""
         if self.eye is None:
             return
+        faces = 0
         try:
             for F in self.faces:
                 N = self.normal(F)
                 if isinstance(N, Undefined):
                     continue
+                faces += 1
                 outward = N if self.outward_side(F, N) >= 0 else g.scale(-1, N)
                 if not g.dot(g.sub(self.eye, self.verts(F)[0]), outward) < 0:
                     return
         except Uncertain:   # too close to call in floats: the exact run decides
             self.d.warnings_from_exact("eye_inside")
             return
-        self.d.warn("eye_inside")
+        if faces >= 4:      # fewer planes enclose no solid: one degenerate face (no normal) says nothing
+            self.d.warn("eye_inside")
 
 
 def solve_parts(problem, d, wanted) -> None:

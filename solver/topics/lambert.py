@@ -118,7 +118,7 @@ def solve_parts(problem, d, wanted) -> None:
                                    inputs={n: v for n, v in zip(gv["face"], verts)})
     sh = Shader(d, problem.conventions, gv)
     n = sh.unit_normal("n", N)
-    if d.has("n_len") and "n" not in d.substitute:
+    if d.has("n_len") and "n" not in d.substitute and not isinstance(n, Undefined):   # |N| = 0: no ratio to divide
         sh.face_normal = (N, d.value("n_len"))   # a student's own n (grading) is used as given
     for part in wanted:
         kind, _, j = part.partition(".")
