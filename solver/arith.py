@@ -116,8 +116,8 @@ class BoundedFloat:
         e = abs(self.v) * o.e + abs(o.v) * self.e + self.e * o.e + abs(v) * U
         if self.v != 0.0 and o.v != 0.0 and abs(v) < 2.0 ** -1021:
             e += _TINY
-        if e < 2.0 ** -1021 and (self.e or o.e):
-            e += _TINY    # the error terms themselves underflowed (1e-300 · 1e-300 ± 1e-316): a bound of 0 would claim an exact 0
+        if e < 2.0 ** -1021 and ((self.v and o.e) or (o.v and self.e) or (self.e and o.e)):
+            e += _TINY    # a nonzero error term underflowed (1e-300 · (0 ± 2^-1073)): a bound of 0 would claim an exact 0
         if abs(v) == math.inf or e == math.inf:
             raise Uncertain("float overflow")
         return BoundedFloat(v, e)

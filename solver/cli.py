@@ -24,7 +24,7 @@ def _problem_files(paths: list[str]) -> list[Path]:
 def cmd_solve(args) -> int:
     from .problem import load_problem
     from .report.jsonout import to_json, write_json
-    from .report.text import render_text
+    from .report.text import on_terminal, render_text
     from .solve import solve
 
     files = _problem_files(args.paths)
@@ -45,7 +45,7 @@ def cmd_solve(args) -> int:
             if args.format == "json":
                 outputs.append({**to_json(solution, args.lang, for_writing=True), **({"figure": figure} if figure else {})})
             else:
-                sys.stdout.write(render_text(solution, args.lang, figure=figure) + "\n")
+                sys.stdout.write(on_terminal(render_text(solution, args.lang, figure=figure)) + "\n")
         except SolverError as err:
             print(user_message(err), file=sys.stderr)
             status = EXIT_USAGE
@@ -335,6 +335,8 @@ def cmd_exam(args) -> int:
     print(f"{args.output}: {len(students)} papers ({'HTML and PDF' if not args.no_pdf else 'HTML'}) in papers/, "
           f"key.html{'' if args.no_pdf else ' and key.pdf'}, answers.csv ({counts['rows']} rows), "
           f"{counts['problems']} problem files in problems/")
+    for pid, n in plan.distinct_variants().items():    # fewer than students: some students share that problem
+        print(f"  {pid}: {n} distinct variant{'s' if n != 1 else ''} for {len(students)} students")
     return 0
 
 

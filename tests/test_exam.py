@@ -110,7 +110,7 @@ def test_a_students_seed_depends_on_the_exam_seed_and_the_id_only():
 
 def test_a_seed_without_a_usable_variant_gives_way_to_the_next_derived_seed(monkeypatch):
     problem = load_problem(PROBLEMS[1])
-    refused = E.student_seed(SEED, "SV01", 0)
+    refused = E.student_seed(SEED, "SV01", 0, "lambert-abc")
     real = E.make_variant
 
     def make(p, seed):
@@ -119,7 +119,7 @@ def test_a_seed_without_a_usable_variant_gives_way_to_the_next_derived_seed(monk
         return real(p, seed)
     monkeypatch.setattr(E, "make_variant", make)
     v = E.variant_for(problem, SEED, "SV01", {})
-    assert v.id == f"lambert-abc@{E.student_seed(SEED, 'SV01', 1)}"
+    assert v.id == f"lambert-abc@{E.student_seed(SEED, 'SV01', 1, 'lambert-abc')}"
     monkeypatch.setattr(E, "make_variant", lambda p, s: (_ for _ in ()).throw(SolverError("none")))
     with pytest.raises(SolverError, match=f"no usable variant for student 'SV01' in {E.MAX_SEED_TRIES} seeds"):
         E.variant_for(problem, SEED, "SV01", {})
@@ -186,8 +186,9 @@ def test_answers_csv_is_the_grading_template_in_roster_order(tmp_path):
     assert order == ["SV02", "SV01", "SV03"]
     sv01 = [r for r in rows if r["student"] == "SV01"]
     problems = list(dict.fromkeys(r["problem"] for r in sv01))
-    seed = E.student_seed(SEED, "SV01")
-    assert problems == [f"vectors-slides-operations@{seed}", f"lambert-abc@{seed}", f"backface-pyramid-p555@{seed}"]
+    # SV01 comes first by id, so nothing is taken yet: each problem's first derived seed, its own per problem
+    assert problems == [f"{pid}@{E.student_seed(SEED, 'SV01', 0, pid)}"
+                        for pid in ("vectors-slides-operations", "lambert-abc", "backface-pyramid-p555")]
     assert [r["part"] for r in sv01[:7]] == ["len_a", "len_b", "sum", "dot", "cross", "cos", "angle_deg"]
     assert sorted(p.name for p in (folder / "problems").iterdir()) == sorted(f"{p.stem}.toml" for p in PROBLEMS)
     assert (folder / "problems" / "lambert-abc.toml").read_bytes() == PROBLEMS[1].read_bytes()
@@ -330,7 +331,7 @@ def test_a_paper_has_the_statement_and_a_box_per_part_but_no_solution(tmp_path):
     assert page.count('class="answer-box"') == PARTS_PER_STUDENT
     for words in ("Lời giải", "Đáp số", "Quy ước"):          # the worked solution's sections
         assert f"<h3>{words}" not in page
-    seed = E.student_seed(SEED, "SV01")
+    seed = E.student_seed(SEED, "SV01", 0, "lambert-abc")
     v = ProblemSet(folder / "problems").get(f"lambert-abc@{seed}")
     kd = f"{float(v.given['kd']):g}".replace(".", ",")      # the variant's own k_d, in the statement
     assert f"<mn>{kd}</mn>" in page

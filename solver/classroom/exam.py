@@ -28,7 +28,7 @@ from pathlib import Path
 
 from ..derivation import Undefined
 from ..errors import ProblemError, SolverError
-from ..grading.classfile import open_class_file
+from ..grading.classfile import open_class_file, student_id
 from ..grading.grade import Grader
 from ..grading.kinds import kind_of
 from ..grading.variants import NoVariants, make_variant, split_variant_id
@@ -43,7 +43,7 @@ from .files import sheet_name
 MAX_STUDENTS = 1000              # as ``variants --count``: an exam, not a disk filler
 MAX_NAME = 200                   # characters of a name on a paper's header
 MAX_ROSTER_BYTES = 4 * 2**20     # 1000 rows of ids, names and an LMS export's other columns
-SEED_RANGE = 10**6               # a student's variant is ID@SEED with SEED below this
+SEED_RANGE = 10**9               # a student's variant is ID@SEED with SEED below this (9 digits on a paper)
 MAX_SEED_TRIES = 16              # derived seeds tried before a student's problem is given up
 _FORMULA_START = ("=", "+", "-", "@", "'")     # a spreadsheet would run or change such a cell
 ANSWERS_HEADER = ("student", "problem", "part", "answer")
@@ -83,6 +83,14 @@ class Exam:
     assigned: dict              # student id -> variant ids, one per original, in order
     variants: dict              # variant id -> Variant, in order of first use
 
+    def distinct_variants(self) -> dict[str, int]:
+        """Per original problem id, how many different variants (by their numbers) the students got."""
+        seen: dict[str, set] = {problem.id: set() for problem, _ in self.originals}
+        for vid in {v for ids in self.assigned.values() for v in ids}:
+            variant = self.variants[vid]
+            seen[variant.original].add(variant_numbers(variant.problem))
+        return {pid: len(keys) for pid, keys in seen.items()}
+
     def answer_rows(self):
         """``answers.csv``'s rows: student × problem × asked part, answer empty, roster order."""
         for s in self.students:
@@ -105,14 +113,15 @@ def read_roster(path: str | Path, encoding: str | None = None) -> tuple[list[Stu
         raise ProblemError(str(path), "", f"{cf.count:,} students (limit {MAX_STUDENTS:,} per exam)")
     name_at = _name_column(path, cf.header)
     students: list[Student] = []
-    seen: dict[str, int] = {}
+    seen: dict[str, Student] = {}      # by student_id(): NFC and NFD, fullwidth and ASCII digits are one id
     files: dict[str, Student] = {}     # a paper's file name, case-folded → the student who has it
     for line, cells in _rows_with_lines(cf):
         student = _student(path, line, cf.cell(cells, "student"),
                            cells[name_at] if name_at is not None and name_at < len(cells) else "")
-        if student.id in seen:
-            raise ProblemError(str(path), f"line {line}", f"student {_shown(student.id)} is already on line {seen[student.id]}")
-        seen[student.id] = line
+        first = seen.setdefault(student_id(student.id), student)
+        if first is not student:
+            another = "" if first.id == student.id else f" as {_shown(first.id)} (the same letters, written another way)"
+            raise ProblemError(str(path), f"line {line}", f"student {_shown(student.id)} is already on line {first.line}{another}")
         _file_name_free(path, student, files)
         students.append(student)
     if not students:
@@ -153,6 +162,12 @@ def _student(path: Path, line: int, sid: str, name: str) -> Student:
     for what, text in (("student id", sid), ("name", name)):
         if any(unicodedata.category(c) == "Cc" for c in text):
             raise ProblemError(str(path), where, f"{what} {_shown(text)} holds a control character")
+    hidden = next((c for c in sid if unicodedata.category(c) == "Cf"), None)
+    if hidden is not None:
+        # a zero-width space, a BOM inside the file, a direction override: the id would look like
+        # another's on the paper and in the gradebook while being a different text
+        raise ProblemError(str(path), where, f"student id {_shown(sid)} holds an invisible character "
+                           f"(U+{ord(hidden):04X}): retype it")
     if sid.startswith(_FORMULA_START):
         # answers.csv must give the grader back the id exactly: a cell a spreadsheet runs (=, +, -, @)
         # or silently changes (a leading ') cannot be written as it is
@@ -179,24 +194,33 @@ def _shown(text: str) -> str:
 
 # --- 2. the variants -------------------------------------------------------------------
 
-def student_seed(exam_seed: int, student: str, attempt: int = 0) -> int:
-    """The seed of ``student``'s variants: from the exam's seed and the id only (never the
-    roster's order); ``attempt`` 1, 2 … are the next seeds when one has no usable variant.
+def student_seed(exam_seed: int, student: str, attempt: int = 0, problem: str = "") -> int:
+    """The seed of ``student``'s variant of ``problem``: from the exam's seed, the problem and
+    the id only (never the roster's order), so each problem draws its own; ``attempt`` 1, 2 …
+    are the next seeds when one has no usable variant or repeats another student's.
 
     >>> student_seed(7, "SV001") == student_seed(7, "SV001") != student_seed(8, "SV001")
     True
+    >>> student_seed(7, "SV001", problem="a") != student_seed(7, "SV001", problem="b")
+    True
     """
-    text = f"{exam_seed}\n{attempt}\n{student}"          # the id last: no two inputs give one text
+    text = f"{exam_seed}\n{attempt}\n{problem}\n{student}"     # the id last: no two inputs give one text
     digest = hashlib.sha256(text.encode("utf-8", "surrogatepass")).digest()
     return int.from_bytes(digest[:8], "big") % SEED_RANGE
 
 
-def variant_for(problem: Problem, exam_seed: int, student: str, made: dict) -> Problem:
-    """``problem``'s variant for ``student``: the first derived seed with a usable variant
-    (``made`` caches them: students who share a seed share the variant)."""
-    last = None
+def variant_numbers(problem: Problem) -> str:
+    """What makes two variants the same paper: their data, whatever their seeds."""
+    return repr(problem.given)
+
+
+def variant_for(problem: Problem, exam_seed: int, student: str, made: dict, taken: set | None = None) -> Problem:
+    """``problem``'s variant for ``student``: the first derived seed with a usable variant whose
+    numbers no other student has (``taken``); when every seed tried repeats one (a problem with
+    fewer variants than students), the first usable. ``made`` caches the variants by seed."""
+    last, usable = None, None
     for attempt in range(MAX_SEED_TRIES):
-        seed = student_seed(exam_seed, student, attempt)
+        seed = student_seed(exam_seed, student, attempt, problem.id)
         key = (problem.id, seed)
         if key not in made:
             try:
@@ -206,8 +230,13 @@ def variant_for(problem: Problem, exam_seed: int, student: str, made: dict) -> P
             except SolverError as err:
                 made[key] = err
         if isinstance(made[key], Problem):
-            return made[key]
-        last = made[key]
+            usable = usable or made[key]
+            if taken is None or variant_numbers(made[key]) not in taken:
+                return made[key]
+        else:
+            last = made[key]
+    if usable is not None:
+        return usable
     raise SolverError(f"{problem.id}: no usable variant for student {_shown(student)} "
                       f"in {MAX_SEED_TRIES} seeds ({last})")
 
@@ -226,16 +255,20 @@ def plan_exam(originals, students, exam_seed: int, lang: str) -> Exam:
     grader, made = Grader(lang), {}
     assigned: dict[str, tuple] = {}
     variants: dict[str, Variant] = {}
+    taken: dict[str, set] = {problem.id: set() for problem, _ in originals}   # numbers given out, per problem
     _check_variants(originals, exam_seed, students[0].id, made)
-    for s in students:
+    for s in sorted(students, key=lambda s: s.id):     # by id: the roster's order changes nobody's paper
         ids = []
         for problem, _ in originals:
-            v = variant_for(problem, exam_seed, s.id, made)
+            v = variant_for(problem, exam_seed, s.id, made, taken[problem.id])
+            taken[problem.id].add(variant_numbers(v))
             if v.id not in variants:
                 variants[v.id] = _variant(grader, problem.id, v)
             ids.append(v.id)
         assigned[s.id] = tuple(ids)
-    return Exam(exam_seed, lang, tuple(originals), tuple(students), assigned, variants)
+    in_roster_order = {vid: variants[vid] for s in students for vid in assigned[s.id]}
+    return Exam(exam_seed, lang, tuple(originals), tuple(students), {s.id: assigned[s.id] for s in students},
+                in_roster_order)
 
 
 def _check_variants(originals, exam_seed: int, student: str, made: dict) -> None:

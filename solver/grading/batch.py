@@ -28,7 +28,7 @@ from pathlib import Path
 
 from ..errors import ProblemError, SolverError
 from ..problem import Problem, load_problem
-from .classfile import ClassFile, OutputDialect, neutralise, open_class_file
+from .classfile import ClassFile, OutputDialect, neutralise, open_class_file, student_id
 from .grade import GradeResult, Grader
 from .variants import make_variant, split_variant_id
 from .words import feedback
@@ -167,14 +167,11 @@ class Summary:
         return out.getvalue().rstrip("\n")
 
 
-# Printed as they are, control characters (ESC, BEL, C1) in a cell run as terminal commands (clear
-# the screen, retitle the window) and bidirectional overrides reverse the text after them.
-_TERMINAL_UNSAFE = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069]")
-
-
 def _on_terminal(text: str) -> str:
-    """A cell for the summary printed to a terminal: such characters shown escaped (\\x1b)."""
-    return _TERMINAL_UNSAFE.sub(lambda m: m[0].encode("unicode_escape").decode("ascii"), text)
+    """A cell for the summary printed to a terminal: control characters and bidirectional
+    overrides shown escaped (\\x1b), as ``solve`` prints a worked solution."""
+    from ..report.text import on_terminal
+    return on_terminal(text)
 
 
 def grade_group(problem, rows: list[dict], grader: Grader, pname: str = "") -> list[GradeResult]:
@@ -204,7 +201,7 @@ def grade_rows(rows: list[dict], problems: ProblemSet, grader: Grader, progress=
     results: list[GradeResult | None] = [None] * len(rows)
     groups: dict[tuple, list[int]] = defaultdict(list)
     for i, row in enumerate(rows):
-        groups[(row.get("student") or "", row.get("problem") or "")].append(i)
+        groups[(student_id(row.get("student") or ""), row.get("problem") or "")].append(i)
     for (_, pname), idx in groups.items():
         for i, r in zip(idx, grade_group(problems.get(pname), [rows[i] for i in idx], grader, pname)):
             results[i] = r
@@ -352,11 +349,12 @@ def grade_file(answers_csv: str, problems_dir: str, out_csv: str, lang: str = "v
             out.writerow(_out_cells(cf.out_header(ADDED), 0, dialect))
             for cells, r in _graded_in_order(cf, problems, grader, bar):
                 out.writerow(_out_cells(cf.kept_cells(cells, ADDED), r, dialect))
-                summary.add_cells(cf.cell(cells, "student"), cf.cell(cells, "problem"), cf.cell(cells, "part"), r)
+                student = student_id(cf.cell(cells, "student"))    # look-alike ids are one student
+                summary.add_cells(student, cf.cell(cells, "problem"), cf.cell(cells, "part"), r)
                 if name_at is not None and name_at < len(cells) and cells[name_at].strip():
-                    summary.names.setdefault(cf.cell(cells, "student"), cells[name_at].strip())
+                    summary.names.setdefault(student, cells[name_at].strip())
                 if on_row is not None:
-                    on_row(GradedRow(cf.cell(cells, "student"), cf.cell(cells, "problem"), cf.cell(cells, "part"),
+                    on_row(GradedRow(student, cf.cell(cells, "problem"), cf.cell(cells, "part"),
                                      cf.cell(cells, "answer"), r))
     finally:
         if bar is not None:

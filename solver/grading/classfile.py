@@ -21,6 +21,7 @@ import codecs
 import csv
 import itertools
 import sys
+import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -36,6 +37,22 @@ _FORMULA_START = ("=", "+", "-", "@", "\t", "\r", "'")
 def neutralise(cell: str) -> str:
     """The cell as text a spreadsheet will not run as a formula."""
     return "'" + cell if cell.startswith(_FORMULA_START) else cell
+
+
+def student_id(cell: str) -> str:
+    """The student a cell names, whatever look-alike form it was typed or exported in: NFC and
+    NFD of one name, fullwidth digits (ＳＶ０１), and invisible characters — a zero-width space,
+    a BOM inside the file, a direction override (U+202E) — are one student (NFKC, format
+    characters removed). The output keeps the cell as written; summaries, the report and the
+    sheets group by this.
+
+    >>> student_id("\u202eSV\u200b01") == student_id("ＳＶ０１") == "SV01"
+    True
+    """
+    if cell.isascii():
+        return cell
+    visible = "".join(c for c in cell if unicodedata.category(c) != "Cf")
+    return unicodedata.normalize("NFKC", visible).strip()
 
 
 def recover(cell: str) -> str:
@@ -92,7 +109,7 @@ class ClassFile:
     def group_key(self, cells: list[str]) -> tuple[str, str]:
         # a roster (``cgsolve exam``) has no problem column: its groups are its students
         problem = self.cell(cells, "problem") if "problem" in self.index else ""
-        return self.cell(cells, "student"), problem
+        return student_id(self.cell(cells, "student")), problem
 
     def _kept(self, added) -> list[int]:
         return [k for k, name in enumerate(self.header) if name not in added]

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 from ..solve import Solution
 from .build import build
 from .render_text import TextRenderer
@@ -12,4 +14,15 @@ def render_text(solution: Solution, lang: str = "en", figure: str | None = None)
     return TextRenderer(figure).render(build(solution, lang))
 
 
-__all__ = ["render_text"]
+# Printed as they are, control characters (ESC, BEL, C1) from a problem file or a class file run
+# as terminal commands (clear the screen, retitle the window) and bidirectional overrides reverse
+# the text after them.
+_TERMINAL_UNSAFE = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069]")
+
+
+def on_terminal(text: str) -> str:
+    """Text for a terminal: such characters shown escaped (``\\x1b``, ``\\u202e``); lines and tabs kept."""
+    return _TERMINAL_UNSAFE.sub(lambda m: m[0].encode("unicode_escape").decode("ascii"), text)
+
+
+__all__ = ["on_terminal", "render_text"]
