@@ -283,7 +283,8 @@ SIZE_LIMITS = {
     "vectors": {},
     "backface": {"points": (256, None), "faces": (128, 64)},
     "zbuffer": {"points": (256, None), "surfaces": (32, 64), "planes": (32, None), "pixels": (4096, None)},
-    "depthsort": {"points": (256, None), "polygons": (1000, 64)},   # 1000: bench/depthsort_scale.py
+    # 300 polygons solve in about 2 s (1000 took 146 s and 1.4 GB: every pair's depth test is a step): bench/depthsort_scale.py
+    "depthsort": {"points": (256, None), "polygons": (300, 64)},
     "lambert": {"points": (64, None), "lights": (16, None)},
     "gouraud": {"points": (256, None), "faces": (128, 64), "polygon": (64, None), "normals": (256, None),
                 "shade_points": (64, None), "intensities": (64, None), "lights": (16, None)},

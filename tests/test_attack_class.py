@@ -166,12 +166,14 @@ def test_the_summary_printed_to_a_terminal_runs_no_escape_sequence(tmp_path, cap
     assert main(["grade", str(answers), "--problems", str(PROBLEMS), "-o", str(tmp_path / "g.csv")]) == 0
     out = capsys.readouterr().out
     assert not any(c in out for c in "\x1b\x07\u202e\x9b")
-    assert "x\\x1b[2J" in out and "z\\u202eabc" in out                      # still told apart
+    assert "x\\x1b[2J" in out and "\nzabc,1,1" in out                      # still told apart
+    # a direction override is invisible: "z\u202eabc" is the student zabc (look-alike ids are one)
     assert [r["student"] for r in _graded_rows(tmp_path / "g.csv")] == list(ids)  # the CSV keeps every cell
 
 
 # --- a class file naming thousands of variants ------------------------------------------------------
 
+@pytest.mark.allow_error
 def test_a_class_file_cannot_make_the_grader_build_variants_without_end(tmp_path, monkeypatch):
     """Every distinct ID@SEED is a variant search (up to 200 exact solves) kept in memory: 1000
     seeds of depthsort-cycle took 67 s and 300 MB, so a 100,000-row file naming a new seed per row
@@ -237,7 +239,7 @@ def test_a_large_depth_sort_is_searched_for_variants_in_a_few_solves_not_thirty(
     from solver.grading.variant_topics import tries
     assert [tries(_depth_sort(n), 60) for n in (3, 8, 100)] == [200, 100, 30]
     assert tries(_depth_sort(200), 60) == 7          # 300,000 / 200²
-    assert tries(_depth_sort(1000), 60) == 1
+    assert tries(_depth_sort(300), 60) == 3          # 300,000 / 300², the most polygons a file may hold
 
 
 @pytest.mark.parametrize("roster_name", ["answers.csv", "key.html"])

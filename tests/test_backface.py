@@ -415,6 +415,7 @@ def test_tiny_coordinates(exact):
     else:
         assert got == pytest.approx([float(w) for w in want], rel=1e-9)
     assert [val(s, f"faces.{F}.status") for F in PYRAMID_FACES] == [SEED[F]["status"] for F in PYRAMID_FACES]
+    assert s.warnings == ()          # the seed pyramid has none: no face is taken as inward, the eye is outside
 
 
 @pytest.mark.parametrize("exact", [True, False])

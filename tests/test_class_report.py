@@ -296,6 +296,7 @@ _HOSTILE_TEXT = st.one_of(st.sampled_from([HOSTILE_SCRIPT, HOSTILE_TEX, HOSTILE_
                          st.text(max_size=40).filter(lambda x: "nan" not in x.lower()))   # the page is searched for NaN
 
 
+@pytest.mark.allow_error          # its rows are made with every verdict, `error` among them
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.lists(st.tuples(_HOSTILE_TEXT, st.sampled_from(["lambert-abc", "lambert-abc@3", "nope", "../x"]),
                           st.sampled_from(["I", "cos.1", "zzz"]), _HOSTILE_TEXT, st.sampled_from(list(_VERDICT_SCORES)),

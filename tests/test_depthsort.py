@@ -340,13 +340,15 @@ def test_orders_and_cycles_of_thousands_of_names_need_no_recursion():
     assert ds._find_cycle(names, before) == names + ["n0"]
 
 
-def test_a_thousand_polygons_solve_without_recursion_error():
-    # A row of 1000 tilted triangles, T_i over x ∈ [3i, 3i + 2] (no two overlap), z = 1000 − i at
-    # two vertices and 1001 − i at the third: keys decrease with i, so the key order T0, T1, … is
+def test_the_most_polygons_a_file_may_hold_solve_without_recursion_error():
+    # A row of 300 tilted triangles (the limit), T_i over x ∈ [3i, 3i + 2] (no two overlap), z = 300 − i
+    # at two vertices and 301 − i at the third: keys decrease with i, so the key order T0, T1, … is
     # drawn as it is, every pair settled by depth alone, and any order paints correctly (no
     # constraints; the listing of orders once recursed 1000 deep and died after 107 s).
     import time
-    n = 1000
+    from solver.problem import SIZE_LIMITS
+    n = SIZE_LIMITS["depthsort"]["polygons"][0]
+    assert n == 300
     tris = {f"T{i}": [[3 * i, 0, n - i], [3 * i + 2, 0, n - i], [3 * i, 2, n - i + 1]] for i in range(n)}
     t0 = time.perf_counter()
     s = solve(make(tris), exact=False)

@@ -21,6 +21,7 @@ from solver.cli import main
 from solver.errors import ProblemError, SolverError
 from solver.grading import Grader
 from solver.grading.batch import ProblemSet
+from solver.grading.classfile import student_id
 from solver.grading.variants import NoVariants
 from solver.grading.misconceptions import MISTAKES
 from solver.problem import load_problem
@@ -379,9 +380,15 @@ def test_any_bytes_as_a_roster_are_students_or_one_message(tmp_path, data):
     path = tmp_path / "roster.csv"
     path.write_bytes(b"student,name\n" + data)
     try:
-        E.read_roster(path)
+        students, _ = E.read_roster(path)
     except ProblemError:
-        pass
+        return
+    ids = [s.id for s in students]
+    assert students and len({student_id(i) for i in ids}) == len(ids)         # no two alike
+    for s in students:
+        assert s.id and s.id == s.id.strip() and len(s.id) <= 120 and not s.id.startswith(("=", "+", "-", "@", "'"))
+        assert not any(unicodedata.category(c) in ("Cc", "Cf") for c in s.id), s
+        assert s.name == s.name.strip() and len(s.name) <= E.MAX_NAME and s.line >= 2
 
 
 def test_an_output_that_is_a_file_or_a_linked_papers_folder_is_one_message(tmp_path, capsys):

@@ -603,7 +603,8 @@ def test_phong_weight_n_is_a_number(en, text):
 
 def test_phong_weight_n_with_a_vector_answer_does_not_raise(en):
     r = en.grade_part(PHONG, "n", "(1; 2; 3)")
-    assert r.verdict in VERDICTS
+    # a vector where the weight n (a number) is asked: unreadable as a number, said so, no credit
+    assert (r.verdict, r.score) == ("invalid", 0.0) and r.feedback.startswith("cannot read the answer"), r
 
 
 # --- points ----------------------------------------------------------------------------------

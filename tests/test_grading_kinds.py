@@ -118,5 +118,7 @@ def test_vietnamese_grading_output_has_no_english():
             answers = list(tries[kind]) + ([", ".join(reversed(value))] if isinstance(value, list) else [])
             for a in answers:
                 r = g.grade_part(p, part, a)
+                assert r.verdict != "error", (f.stem, part, a, r.feedback)       # a crash reads as no English too
+                assert r.expected or kind == "record", (f.stem, part)            # the key's answer is said
                 for text in (r.feedback, r.expected):
                     assert not _ENGLISH.search(text), (f.stem, part, a, text)

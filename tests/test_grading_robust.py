@@ -63,6 +63,7 @@ class _Broken(Grader):
         return super()._compare(kind, ans, value, problem, cfg, sol, part)
 
 
+@pytest.mark.allow_error
 @pytest.mark.parametrize("lang, words", [("vi", "lỗi nội bộ"), ("en", "internal error")])
 def test_internal_error_is_the_rows_verdict(lang, words):
     problem = load_problem(ROOT / "problems" / "lambert-abc.toml")
@@ -73,6 +74,7 @@ def test_internal_error_is_the_rows_verdict(lang, words):
         assert "cannot" not in results["I"].feedback and "grade" not in results["I"].feedback
 
 
+@pytest.mark.allow_error
 def test_error_rows_are_counted_and_the_batch_goes_on(tmp_path):
     (tmp_path / "p").mkdir()
     (tmp_path / "p" / "lambert-abc.toml").write_bytes((ROOT / "problems" / "lambert-abc.toml").read_bytes())

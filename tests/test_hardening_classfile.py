@@ -220,6 +220,7 @@ def test_a_missing_or_empty_problems_folder_is_an_error_and_the_output_is_untouc
     assert str(folder) in err and ("no such folder" in err or "no problem files" in err)
 
 
+@pytest.mark.allow_error
 def test_one_malformed_problem_file_does_not_block_the_class(tmp_path, problems, capsys):
     (problems / "broken.toml").write_text('id = "broken"\ntopic = "lambert"\ntitle = { vi = "x", en = "x" }\n'
                                           '[given]\nnormal = [0, 0, 1]\nkd = "abc"\nlights = []\n', encoding="utf-8")
@@ -237,6 +238,7 @@ def test_one_malformed_problem_file_does_not_block_the_class(tmp_path, problems,
     assert "could not be graded" in capsys.readouterr().err
 
 
+@pytest.mark.allow_error
 def test_two_files_with_the_same_id_are_an_error_naming_both(tmp_path, problems):
     shutil.copy(problems / "lambert-abc.toml", problems / "copy-of-lambert.toml")
     src = tmp_path / "in.csv"

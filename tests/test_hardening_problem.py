@@ -4,6 +4,7 @@ reason (exit status 2 on the command line), in bounded time."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -35,6 +36,14 @@ def refused(text: str, field: str, reason: str, bound: float = 0.5) -> None:
 def test_deep_nesting_is_a_clear_error(depth):
     text = LAMBERT + "\n[deep]\nx = " + "[" * depth + "]" * depth + "\n"
     refused(text, "", "nested", bound=1.0)
+    with pytest.raises(ProblemError) as err:
+        parse_problem(text, "bad.toml")
+    assert err.value.field == ""               # the whole file: no field to name
+    if depth == MAX_NESTING + 1:        # counted, and said with the limit
+        counted = re.search(r"nested (\d+) deep \(limit (\d+)\)", err.value.reason)
+        assert counted and int(counted[1]) > MAX_NESTING and int(counted[2]) == MAX_NESTING, err.value
+    else:                               # deeper than TOML's own reader goes
+        assert err.value.reason == "bad TOML: tables or lists nested too deeply", err.value
 
 
 def test_deep_nesting_on_the_command_line_is_one_line(tmp_path, capsys):
@@ -85,8 +94,13 @@ def test_a_non_planar_backface_face_is_refused_naming_the_vertex():
 
 
 def test_a_planar_face_and_a_collinear_face_still_load():
-    parse_problem(PYRAMID)
-    parse_problem((ROOT / "problems" / "backface-degenerate-face.toml").read_text(encoding="utf-8"))
+    # the square base ADCB is planar (y = 0); AMC is collinear (on the x-axis) and AMCD lies in y = 0
+    pyramid = parse_problem(PYRAMID)
+    assert pyramid.given["faces"] == {"AED": ["A", "E", "D"], "CDE": ["C", "D", "E"], "ABE": ["A", "B", "E"],
+                                      "BCE": ["B", "C", "E"], "ADCB": ["A", "D", "C", "B"]}
+    degenerate = parse_problem((ROOT / "problems" / "backface-degenerate-face.toml").read_text(encoding="utf-8"))
+    assert degenerate.given["faces"]["AMC"] == ["A", "M", "C"] and degenerate.given["faces"]["AMCD"] == ["A", "M", "C", "D"]
+    assert degenerate.given["points"]["M"] == (0, 0, 0)
 
 
 def polygons(n: int, verts: int = 3) -> str:

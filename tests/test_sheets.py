@@ -251,6 +251,7 @@ def test_a_huge_answer_is_shown_cut_short_with_its_length(tmp_path):
     assert paths["SV"].stat().st_size < 40_000
 
 
+@pytest.mark.allow_error
 def test_a_row_of_a_broken_problem_file_says_so(tmp_path):
     import shutil
     from solver.grading.batch import ProblemSet

@@ -28,10 +28,12 @@ def close(a: float, e: float, tol: Tolerance, scale: float | None = None) -> boo
 
 
 def _digits(ans: Number) -> tuple[int, int]:
-    """(decimals, significant figures) of a lone decimal as written (0,012: 3 and 2)."""
-    d = max(0, round(-math.log10(2 * ans.half_ulp)))
+    """(decimals, significant figures) of a lone decimal as written (0,012: 3 and 2; 1,2e2:
+    0 and 2 — its last written place is the tens, not the units)."""
+    places = round(-math.log10(2 * ans.half_ulp))
+    d = max(0, places)
     lead = math.floor(math.log10(abs(ans.value))) + 1 if ans.value else 1 - d
-    return d, d + lead
+    return d, places + lead
 
 
 def _rounding(ans: Number, expected: float) -> bool:

@@ -52,9 +52,9 @@ TRIES = {"zbuffer": 200, "depthsort": 200}
 # solves the whole scene: beyond a few polygons the tries shrink (32 polygons: 30 tries), so a
 # large scene is refused in a second or two rather than ten.
 FEW_POLYGONS = 4
-# An exact solve grows faster than the square of the polygons (200: 0.4 s, 1000: 21 s), so past
-# 100 polygons the tries fall with that square: 30 at 100, 7 at 200, 1 at 1000 (a seed of the
-# largest scene a file may hold costs two solves, not thirty: about 40 s, not ten minutes).
+# An exact solve grows faster than the square of the polygons (200: 0.6 s, 300: 1.7 s), so past
+# 100 polygons the tries fall with that square: 30 at 100, 7 at 200, 3 at 300, the most a file
+# may hold (a seed of the largest scene costs a few solves, not thirty).
 POLYGON_BUDGET = 30 * 100**2
 
 

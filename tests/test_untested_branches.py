@@ -1,0 +1,127 @@
+"""Issue 19, tests that see a crash: the branches mutation testing found untested, each with a
+value worked out by hand, and the worked solution's step names and inputs guarded by more than
+the snapshot of reports/."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from solver import load_problem, parse_problem, solve
+from solver.classroom import stats as S
+from solver.derivation import Undefined
+from solver.grading import Grader
+from solver.grading import answers as A
+from solver.grading import compare as C
+
+ROOT = Path(__file__).resolve().parents[1]
+LAMBERT = load_problem(ROOT / "problems" / "lambert-abc.toml")
+TOL = C.Tolerance()
+
+
+# --- the class statistics --------------------------------------------------------------------
+
+def test_an_empty_class_has_no_statistics_but_no_nan():
+    m = S.score_matrix([])
+    assert m.students == () and m.items == () and m.totals().shape == (0,)
+    d = S.describe(m.totals())
+    assert d.n == 0 and all(isinstance(v, S.Undefined) and v.reason == "no_students" for v in (d.mean, d.median, d.sd))
+    assert S.cronbach_alpha(m).reason == "no_students"
+
+
+def test_an_item_worth_0_points_has_no_facility():
+    # two students score 0 of 0 on item "x" and 1, 2 of 2 on "y": x's facility is undefined (no points),
+    # y's is (1 + 2)/2 / 2 = 0,75
+    m = S.score_matrix([("s1", "x", 0, 0), ("s1", "y", 1, 2), ("s2", "x", 0, 0), ("s2", "y", 2, 2)])
+    x, y = S.item_stats(m, m.items.index("x")), S.item_stats(m, m.items.index("y"))
+    assert isinstance(x.facility, S.Undefined) and x.facility.reason == "no_points" and x.flags() == ()
+    assert y.facility == 0.75
+
+
+def test_a_facility_of_exactly_0_3_is_not_flagged():
+    # ten students, three with 1 of 1: facility 3/10 = 0,3, which is not below 0,3; two of ten: 0,2 is
+    item = lambda k: [(f"s{i}", "q", 1 if i < k else 0, 1) for i in range(10)] + [(f"s{i}", "r", i % 2, 1) for i in range(10)]  # noqa: E731
+    at = S.score_matrix(item(3))
+    assert S.item_stats(at, 0).facility == pytest.approx(0.3) and "low_facility" not in S.item_stats(at, 0).flags()
+    below = S.score_matrix(item(2))
+    assert "low_facility" in S.item_stats(below, 0).flags()
+
+
+# --- numbers as a student writes them ----------------------------------------------------------
+
+def test_a_value_below_0_1_written_to_2_decimals_is_one_digit_short():
+    # 0,0523 to 2 decimals is 0,05: one significant figure, one short of the two the rule asks
+    # with 2 decimals: partial; 0,052 (3 decimals, 2 figures) is right; 0,06 is no rounding: wrong
+    assert C.number(A.number("0,05"), 0.0523, TOL)[:2] == (0.5, "too_few_digits")
+    assert C.number(A.number("0,052"), 0.0523, TOL)[:2] == (1.0, "correct")
+    assert C.number(A.number("0,06"), 0.0523, TOL)[:2] == (0.0, "wrong_value")
+
+
+def test_a_number_written_to_the_tens_has_two_significant_figures():
+    # 1,2e2 (= 120) is 123,4 to 2 significant figures: one short of 3, partial (it was taken as 3
+    # figures, the units place, and scored right); 1,23e2 is 3 figures: right
+    assert C.number(A.number("1,2e2"), 123.4, TOL)[:2] == (0.5, "too_few_digits")
+    assert C.number(A.number("12e1"), 123.4, TOL)[:2] == (0.5, "too_few_digits")
+    assert C.number(A.number("1,23e2"), 123.4, TOL)[:2] == (1.0, "correct")
+
+
+# --- working and chains ---------------------------------------------------------------------------
+
+def test_nested_brackets_in_working_are_evaluated():
+    # I = 9 · 0,25 · cos θ with cos θ = (7 + √2)/9 ≈ 0,934929: 9·(0,25·(0,934929)) = 2,10359 ≈ (7 + √2)/4
+    r = Grader("en").grade_part(LAMBERT, "I", "I = 9·(0,25·(0,934929)) = 2,1036")
+    assert (r.verdict, r.score) == ("correct", 1.0), r
+    r = Grader("en").grade_part(LAMBERT, "I", "I = 9·(0,25·(0,5)) = 2,1036")      # 1,125: a slip, named
+    assert r.verdict != "correct" and "9·(0,25·(0,5))" in r.feedback, r
+
+
+def test_a_bare_number_inside_a_chain_must_agree():
+    # (7 + √2)/4 = 2,10355…: "2,1036 = 2,10" agrees (both right roundings), the final member graded;
+    # "2,5 = 2,1036": the members disagree and the slip is said
+    assert Grader("en").grade_part(LAMBERT, "I", "I = 2,1036 = 2,10").verdict == "correct"
+    r = Grader("en").grade_part(LAMBERT, "I", "I = 2,5 = 2,1036")
+    assert r.verdict != "correct" and "2,5" in r.feedback, r
+
+
+# --- a depth table that does not start at x = 0 ---------------------------------------------------
+
+SHIFTED = parse_problem('''id = "zb-shifted"
+topic = "zbuffer"
+title = { vi = "t", en = "t" }
+[given]
+planes = { P = { A = 1, B = 0, C = 1, D = -10 } }
+raster = { x = [2, 3], y = [1, 2] }
+''')
+
+
+def test_a_depth_table_from_x_2_is_graded_at_its_own_pixels():
+    # x + z − 10 = 0: z = 10 − x, 8 at x = 2 and 7 at x = 3, on both rows (it is 10 and 9 at x = 0, 1)
+    g = Grader("en")
+    assert g.grade_part(SHIFTED, "depth", "8 7 / 8 7").verdict == "correct"
+    assert g.grade_part(SHIFTED, "depth", "10 9 / 10 9").verdict == "incorrect"
+
+
+# --- the worked solution's steps: names and inputs, worked by hand from the slides' example ----------
+
+def test_lambert_abc_steps_and_their_inputs():
+    # A(0,0,1), B(1,0,0), C(0,1,0): AB = (1, 0, −1), AC = (0, 1, −1), N = AB × AC = (1, 1, 1), |N| = √3;
+    # ℓ = (√2, 3, 4), |ℓ| = √27 = 3√3; N·ℓ = 7 + √2; cos θ = (7 + √2)/(√3 · 3√3) = (7 + √2)/9;
+    # I = 9 · 1/4 · cos θ = (7 + √2)/4
+    sol = solve(LAMBERT)
+    names = [s.name for s in sol.steps if not s.internal]
+    for name in ("N", "n_len", "l_len.1", "Ndotl.1", "cos.1", "diffuse.1", "I"):
+        assert name in names, (name, names)
+    assert names.index("N") < names.index("Ndotl.1") < names.index("cos.1") < names.index("I")
+    r2 = sp.sqrt(2)
+    assert sol.step("N").value == (1, 1, 1) and sol.step("n_len").value == sp.sqrt(3)
+    assert sol.step("l_len.1").value == 3 * sp.sqrt(3)
+    assert sol.step("Ndotl.1").inputs == {"N": (1, 1, 1), "ℓ": (r2, 3, 4)}
+    assert sol.step("cos.1").inputs == {"N·ℓ": 7 + r2, "|N|": sp.sqrt(3), "|ℓ|": 3 * sp.sqrt(3)}
+    assert sp.simplify(sol.step("cos.1").value - (7 + r2) / 9) == 0
+    assert sp.simplify(sol.value("I") - (7 + r2) / 4) == 0
+    assert math.isclose(float(sol.value("I")), (7 + math.sqrt(2)) / 4, rel_tol=1e-15)
+    assert np.isfinite(float(sol.value("I")))
