@@ -125,3 +125,39 @@ def test_lambert_abc_steps_and_their_inputs():
     assert sp.simplify(sol.value("I") - (7 + r2) / 4) == 0
     assert math.isclose(float(sol.value("I")), (7 + math.sqrt(2)) / 4, rel_tol=1e-15)
     assert np.isfinite(float(sol.value("I")))
+
+
+# --- survivors of the sampled mutation run (bench/mutation.py) that could change a result -------------
+
+PYRAMID = load_problem(ROOT / "problems" / "backface-pyramid-p555.toml")
+CUBE_TEXT = (ROOT / "problems" / "backface-cube-eye-inside.toml").read_text(encoding="utf-8")
+
+
+def test_the_from_eye_misconception_takes_v_from_the_eye_to_the_face():
+    # V = v₁ − P = A − P = (1, 0, 0) − (5, 5, 5) = (−4, −5, −5); N(AED) = AE × AD = (1, 1, 1):
+    # V · N = −14, and the test kept as V · N ≥ 0 calls AED hidden (it is visible)
+    sol = solve(PYRAMID, conventions={"mistake": "from_eye_with_ge"})
+    assert sol.value("faces.AED.V") == (-4, -5, -5) and sol.value("faces.AED.VdotN") == -14
+    assert sol.value("faces.AED.status") == "hidden"
+
+
+def test_an_eye_on_a_face_plane_is_not_inside_the_solid():
+    # the unit cube seen from (1, ½, ½), the centre of the face x = 1: on that face's plane
+    # (V · N = 0, edge-on), inside the five others: not "inside the solid" (it is on its surface)
+    on_face = parse_problem(CUBE_TEXT.replace("eye = [0.5, 0.5, 0.5]", "eye = [1, 0.5, 0.5]"))
+    sol = solve(on_face)
+    assert sol.value("faces.x=1.VdotN") == 0 and "eye_inside" not in [c for c, _ in sol.warnings]
+    inside = solve(parse_problem(CUBE_TEXT))
+    assert "eye_inside" in [c for c, _ in inside.warnings]
+
+
+def test_the_tenth_light_is_named_10_not_0():
+    # ten far lights along +z, each 1 with kd 1/10 on the normal (0, 0, 1): I = 10 · 1/10 · 1 = 1;
+    # the terms are named I₁·kd·cos θ₁ … I₉·kd·cos θ₉, then I10·kd·cos θ10 (no subscript digit "10")
+    lights = ", ".join("{ intensity = 1, direction = [0, 0, 1] }" for _ in range(10))
+    p = parse_problem(f'id = "l10"\ntopic = "lambert"\ntitle = {{ vi = "t", en = "t" }}\n[given]\n'
+                      f'normal = [0, 0, 1]\nkd = 0.1\nlights = [{lights}]\n')
+    sol = solve(p)
+    assert sol.value("I") == 1
+    names = list(sol.step("I").inputs)
+    assert names[8] == "I₉·kd·cos θ₉" and names[9] == "I10·kd·cos θ10", names
