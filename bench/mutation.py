@@ -34,7 +34,8 @@ ROOT = Path(__file__).resolve().parents[1]
 MODULES = {
     "topics/backface.py": ["tests/test_backface.py", "tests/test_no_internal_error.py", "tests/test_untested_branches.py"],
     "topics/lambert.py": ["tests/test_lambert.py", "tests/test_untested_branches.py", "tests/test_no_internal_error.py"],
-    "grading/kinds.py": ["tests/test_grading_kinds.py", "tests/test_grading_compare.py", "tests/test_grading_parse.py"],
+    "grading/kinds.py": ["tests/test_grading_kinds.py", "tests/test_grading_compare.py", "tests/test_grading_parse.py",
+                         "tests/test_untested_branches.py"],
     "classroom/stats.py": ["tests/test_class_stats.py", "tests/test_untested_branches.py"],
     "grading/compare.py": ["tests/test_grading_compare.py", "tests/test_grading_credit.py",
                            "tests/test_untested_branches.py"],

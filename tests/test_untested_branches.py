@@ -161,3 +161,32 @@ def test_the_tenth_light_is_named_10_not_0():
     assert sol.value("I") == 1
     names = list(sol.step("I").inputs)
     assert names[8] == "I₉·kd·cos θ₉" and names[9] == "I10·kd·cos θ10", names
+
+
+def test_a_record_part_is_not_graded_and_earns_nothing():
+    # the depth sort's tests are shown in the worked solution, never scored: 0 of 0
+    r = Grader("en").grade_part(load_problem(ROOT / "problems" / "depthsort-slides-scene.toml"), "tests", "x")
+    assert (r.score, r.max_score, r.verdict) == (0.0, 0.0, "invalid") and "not graded" in r.feedback
+
+
+def test_an_unreadable_verdict_points_at_its_first_character():
+    r = Grader("en").grade_part(PYRAMID, "faces.AED.status", "xyz")
+    assert r.verdict == "invalid" and "expected visible, hidden, edge-on or degenerate at character 1:" in r.feedback
+
+
+def test_an_unknown_surface_is_quoted_cut_to_40_characters():
+    r = Grader("en").grade_part(load_problem(ROOT / "problems" / "zbuffer-two-rectangles.toml"), "visible.1,1", "Q" * 50)
+    assert r.verdict == "invalid" and f"unknown surface {'Q' * 40!r} " in r.feedback, r.feedback
+
+
+def test_a_column_named_but_never_answered_is_worth_0():
+    # items fixes the columns: "y" has no entry, so no maximum: 0 points, scores 0
+    m = S.score_matrix([("s1", "x", 1, 2)], items=["x", "y"])
+    assert m.items == ("x", "y") and m.max_scores == (2.0, 0.0) and m.scores.tolist() == [[1.0, 0.0]]
+
+
+def test_a_column_that_varies_only_below_rounding_has_no_discrimination():
+    # 0 and 10⁻²⁰⁰ differ, but their deviations squared (2,5·10⁻⁴⁰¹) are 0 in floats: as good as constant,
+    # and the reason names the side that does not vary
+    assert S.pearson([0.0, 1e-200], [0.0, 1.0]).reason == "constant_item"
+    assert S.pearson([0.0, 1.0], [0.0, 1e-200]).reason == "constant_rest"
