@@ -190,3 +190,24 @@ def test_a_column_that_varies_only_below_rounding_has_no_discrimination():
     # and the reason names the side that does not vary
     assert S.pearson([0.0, 1e-200], [0.0, 1.0]).reason == "constant_item"
     assert S.pearson([0.0, 1.0], [0.0, 1e-200]).reason == "constant_rest"
+
+
+def test_a_depth_table_with_a_row_missing_is_the_wrong_shape():
+    # one row of the two asked, itself right (8 7): not right, and said as the table's shape
+    r = Grader("en").grade_part(SHIFTED, "depth", "8 7")
+    assert (r.verdict, r.score) == ("incorrect", 0.0) and "2 rows of 2 cells" in r.feedback
+
+
+def test_a_normal_asked_exactly_and_written_in_decimals_is_partial():
+    # N(ABC) = (1, 1, 1): "(1,0; 1,0; 1,0)" is that direction in decimals, form = "exact": half credit
+    exact_n = parse_problem((ROOT / "problems" / "lambert-abc.toml").read_text(encoding="utf-8")
+                            + '\n[grading]\nform = { N = "exact" }\n')
+    r = Grader("en").grade_part(exact_n, "N", "(1,0; 1,0; 1,0)")
+    assert (r.verdict, r.score) == ("partial", 0.5) and "exact form" in r.feedback
+    assert Grader("en").grade_part(exact_n, "N", "(2; 2; 2)").verdict == "correct"
+
+
+def test_a_chains_members_keep_their_place_in_the_text():
+    from solver.grading.working import Working, read
+    # "I = " is 4 characters: the member starts at 4; it is 13 long, then " = ": the answer at 20
+    assert read("I = 9·0,25·0,9349 = 2,1036") == Working("2,1036", 20, (("9·0,25·0,9349", 4),), ("I",))
