@@ -25,7 +25,7 @@ def _problem_files(paths: list[str]) -> list[Path]:
 def cmd_solve(args) -> int:
     from .problem import load_problem
     from .report.jsonout import to_json, write_json
-    from .report.text import render_text
+    from .report.text import on_terminal, render_text
     from .solve import solve
 
     files = _problem_files(args.paths)
@@ -46,7 +46,7 @@ def cmd_solve(args) -> int:
             if args.format == "json":
                 outputs.append({**to_json(solution, args.lang, for_writing=True), **({"figure": figure} if figure else {})})
             else:
-                sys.stdout.write(render_text(solution, args.lang, figure=figure) + "\n")
+                sys.stdout.write(on_terminal(render_text(solution, args.lang, figure=figure)) + "\n")
         except SolverError as err:
             print(user_message(err), file=sys.stderr)
             status = EXIT_USAGE
@@ -75,8 +75,9 @@ def _write_document(fmt: str, solutions, lang: str, output: str) -> int:
     from .report.render_latex import TexFailed, TexMissing
 
     write = {"html": publish.write_html, "latex": publish.write_latex, "pdf": publish.write_pdf}[fmt]
+    dropped: list = []
     try:
-        path = write(solutions, lang, Path(output))
+        path = write(solutions, lang, Path(output), **({"dropped": dropped} if fmt == "pdf" else {}))
     except TexMissing as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_USAGE
@@ -87,7 +88,14 @@ def _write_document(fmt: str, solutions, lang: str, output: str) -> int:
         print(f"error: {output}: {err.strerror or err}", file=sys.stderr)
         return EXIT_USAGE
     print(path)
-    return 0
+    return _said_dropped(dropped)
+
+
+def _said_dropped(dropped: list) -> int:
+    """Each problem left out of a PDF, with TeX's error; exit status 1 when there is one."""
+    for err in dropped:
+        print(f"error: {err} (this problem is left out of the PDF; the rest is written)", file=sys.stderr)
+    return 1 if dropped else 0
 
 
 def cmd_book(args) -> int:
@@ -103,8 +111,9 @@ def cmd_book(args) -> int:
         return EXIT_USAGE
     publish.check_book_folder(args.output)          # before any work (OutputRefused: one line)
     solutions = [solve(load_problem(f)) for f in files]
+    dropped: list = []
     try:
-        written = publish.write_book(solutions, Path(args.output), pdf=not args.no_pdf)
+        written = publish.write_book(solutions, Path(args.output), pdf=not args.no_pdf, dropped=dropped)
     except TexMissing as err:
         print(f"error: {err} (or use --no-pdf)", file=sys.stderr)
         return EXIT_USAGE
@@ -116,7 +125,7 @@ def cmd_book(args) -> int:
         return EXIT_USAGE
     for path in written:
         print(path)
-    return 0
+    return _said_dropped(dropped)
 
 
 def cmd_check(args) -> int:
@@ -387,6 +396,8 @@ def cmd_exam(args) -> int:
     print(f"{args.output}: {len(students)} papers ({'HTML and PDF' if not args.no_pdf else 'HTML'}) in papers/, "
           f"key.html{'' if args.no_pdf else ' and key.pdf'}, answers.csv ({counts['rows']} rows), "
           f"{counts['problems']} problem files and {counts['variants']} variants in problems/")
+    for pid, n in plan.distinct_variants().items():    # fewer than students: some students share that problem
+        print(f"  {pid}: {n} distinct variant{'s' if n != 1 else ''} for {len(students)} students")
     return 0
 
 

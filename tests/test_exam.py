@@ -21,6 +21,7 @@ from solver.cli import main
 from solver.errors import ProblemError, SolverError
 from solver.grading import Grader
 from solver.grading.batch import ProblemSet
+from solver.grading.classfile import student_id
 from solver.grading.variants import NoVariants, variant_text
 from solver.grading.misconceptions import MISTAKES
 from solver.problem import load_problem
@@ -110,7 +111,7 @@ def test_a_students_seed_depends_on_the_exam_seed_and_the_id_only():
 
 def test_a_seed_without_a_usable_variant_gives_way_to_the_next_derived_seed(monkeypatch):
     problem = load_problem(PROBLEMS[1])
-    refused = E.student_seed(SEED, "SV01", 0)
+    refused = E.student_seed(SEED, "SV01", 0, "lambert-abc")
     real = E.make_variant
 
     def make(p, seed):
@@ -119,7 +120,7 @@ def test_a_seed_without_a_usable_variant_gives_way_to_the_next_derived_seed(monk
         return real(p, seed)
     monkeypatch.setattr(E, "make_variant", make)
     v = E.variant_for(problem, SEED, "SV01", {})
-    assert v.id == f"lambert-abc@{E.student_seed(SEED, 'SV01', 1)}"
+    assert v.id == f"lambert-abc@{E.student_seed(SEED, 'SV01', 1, 'lambert-abc')}"
     monkeypatch.setattr(E, "make_variant", lambda p, s: (_ for _ in ()).throw(SolverError("none")))
     with pytest.raises(SolverError, match=f"no usable variant for student 'SV01' in {E.MAX_SEED_TRIES} seeds"):
         E.variant_for(problem, SEED, "SV01", {})
@@ -187,8 +188,9 @@ def test_answers_csv_is_the_grading_template_in_roster_order(tmp_path):
     assert order == ["SV02", "SV01", "SV03"]
     sv01 = [r for r in rows if r["student"] == "SV01"]
     problems = list(dict.fromkeys(r["problem"] for r in sv01))
-    seed = E.student_seed(SEED, "SV01")
-    assert problems == [f"vectors-slides-operations@{seed}", f"lambert-abc@{seed}", f"backface-pyramid-p555@{seed}"]
+    # SV01 comes first by id, so nothing is taken yet: each problem's first derived seed, its own per problem
+    assert problems == [f"{pid}@{E.student_seed(SEED, 'SV01', 0, pid)}"
+                        for pid in ("vectors-slides-operations", "lambert-abc", "backface-pyramid-p555")]
     assert [r["part"] for r in sv01[:7]] == ["len_a", "len_b", "sum", "dot", "cross", "cos", "angle_deg"]
     variants = {r["problem"] for r in rows}                       # each student's variant of each problem
     assert len(variants) == 3 * 3
@@ -339,7 +341,7 @@ def test_a_paper_has_the_statement_and_a_box_per_part_but_no_solution(tmp_path):
     assert page.count('class="answer-box"') == PARTS_PER_STUDENT
     for words in ("Lời giải", "Đáp số", "Quy ước"):          # the worked solution's sections
         assert f"<h3>{words}" not in page
-    seed = E.student_seed(SEED, "SV01")
+    seed = E.student_seed(SEED, "SV01", 0, "lambert-abc")
     v = ProblemSet(folder / "problems").get(f"lambert-abc@{seed}")
     kd = f"{float(v.given['kd']):g}".replace(".", ",")      # the variant's own k_d, in the statement
     assert f"<mn>{kd}</mn>" in page
@@ -387,9 +389,15 @@ def test_any_bytes_as_a_roster_are_students_or_one_message(tmp_path, data):
     path = tmp_path / "roster.csv"
     path.write_bytes(b"student,name\n" + data)
     try:
-        E.read_roster(path)
+        students, _ = E.read_roster(path)
     except ProblemError:
-        pass
+        return
+    ids = [s.id for s in students]
+    assert students and len({student_id(i) for i in ids}) == len(ids)         # no two alike
+    for s in students:
+        assert s.id and s.id == s.id.strip() and len(s.id) <= 120 and not s.id.startswith(("=", "+", "-", "@", "'"))
+        assert not any(unicodedata.category(c) in ("Cc", "Cf") for c in s.id), s
+        assert s.name == s.name.strip() and len(s.name) <= E.MAX_NAME and s.line >= 2
 
 
 def test_an_output_that_is_a_file_or_a_linked_papers_folder_is_one_message(tmp_path, capsys):

@@ -35,6 +35,7 @@ from ..report.mathtext import escape_literal_tex, escape_tex
 from ..report.render_html import HtmlRenderer, _env as _html_env, esc
 from ..report.render_latex import LatexRenderer, _env as _tex_env, compile_pdf
 from .sheet_render import breakable_tex, wrapped_step
+from .exam import variant_numbers
 
 WORDS = {
     "vi": {"paper": "Bài kiểm tra", "student": "Mã số", "name": "Họ và tên", "problem": "Bài {0}",
@@ -140,13 +141,8 @@ def distinct_variants(exam, original: str) -> list[list[str]]:
     groups: dict[str, list[str]] = {}
     for vid, v in exam.variants.items():
         if v.original == original:
-            groups.setdefault(_numbers(v.problem), []).append(vid)
+            groups.setdefault(variant_numbers(v.problem), []).append(vid)
     return list(groups.values())
-
-
-def _numbers(problem) -> str:
-    """What makes two variants one: their data and conventions (not their id or seed)."""
-    return repr((problem.topic, problem.given, problem.conventions, problem.ask, problem.statement))
 
 
 def _boxes_tables(exam, k: int):
