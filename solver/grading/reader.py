@@ -137,6 +137,7 @@ class Lexicon:
     names: dict                   # name key -> the problem's name
     first: frozenset = frozenset()   # the characters a phrase or symbol may start with
     vocab: dict | None = None     # its words by their form without accents (built when first needed)
+    odd: re.Pattern | None = None  # the problem's names a word does not spell (a face "x=1.5")
 
 
 def _phrase_regex(phrase: str, case: bool, index: bool = False) -> str:
@@ -239,10 +240,10 @@ def _build(problem) -> Lexicon:
             for k in range(len(ring)):
                 names.setdefault(name_key("".join(ring[k:] + ring[:k])), face)
     odd = sorted((n for n in names.values() if not re.fullmatch(r"\w+", n)), key=len, reverse=True)
-    if odd:        # a name a word does not spell (a face "x=1.5"): matched as a phrase
-        pattern = re.compile("|".join([f"(?P<name>{'|'.join(_phrase_regex(n, False) for n in odd)})", pattern.pattern]))
-        first = first | {n[:1] for n in odd}
-    return Lexicon(pattern, words, symbols, indexed, names, first)
+    # a name a word does not spell (a face "x=1.5"): matched as a phrase of its own (small:
+    # the topic's pattern is compiled once and shared)
+    odd_re = re.compile("|".join(_phrase_regex(n, False) for n in odd)) if odd else None
+    return Lexicon(pattern, words, symbols, indexed, names, first | {n[:1] for n in odd}, odd=odd_re)
 
 
 def _topic_lexicon(problem):
@@ -311,6 +312,12 @@ def tokenize(text: str, lex: Lexicon | None) -> tuple[Tok, ...]:
                 toks.append(Tok(STOP, ch, i, i + 1))
             i += 1
             continue
+        if lex is not None and lex.odd is not None and (i == 0 or not text[i - 1].isalnum()):
+            m = lex.odd.match(text, i)
+            if m and m.end() > i:
+                toks.append(Tok(NAME, m.group(), i, m.end(), lex.names.get(name_key(m.group()))))
+                i = m.end()
+                continue
         if lex is not None and ch in lex.first and (i == 0 or not (text[i - 1].isalpha() or text[i - 1] == "_")):
             m = lex.pattern.match(text, i)
             if m and m.end() > i:
@@ -338,7 +345,7 @@ def _lexicon_token(m: re.Match, lex: Lexicon, text: str) -> Tok | None:
         if base.strip().lower() in FUNCTIONS and rest.startswith("("):
             return None          # cos(…) is the function
         return Tok(SYM, s, a, b, (tuple(decls), index))
-    if m.lastgroup == "name" or (name_key(s) in lex.names and re.fullmatch(r"\w+", s)):
+    if name_key(s) in lex.names and re.fullmatch(r"\w+", s):
         return Tok(NAME, s, a, b, lex.names.get(name_key(s)))     # the problem's own names come first
     key = _key(s)
     found = lex.words.get(key)
