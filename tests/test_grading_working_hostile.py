@@ -6,7 +6,7 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from hypothesis import given, settings, strategies as st
+from hypothesis import example, given, settings, strategies as st
 
 from solver import load_problem
 from solver.grading import Grader
@@ -21,6 +21,7 @@ PIECES = st.sampled_from(["=", "≈", "⇒", "=>", " nên ", " vì ", "(", ")", 
 
 @settings(max_examples=300, deadline=None)
 @given(st.lists(PIECES, max_size=30).map("".join))
+@example("k nên (")          # found by the search: "k" read as "không" made the text longer than typed
 def test_working_reader_never_fails(text):
     w = read(text)
     assert 0 <= w.offset <= len(text)

@@ -241,8 +241,8 @@ class Grader:
             return GradeResult(part, 0.0, max_score, "missing", feedback("missing", lang), expected_text), \
                 None, None, None, None
         except AnswerParseError as err:
-            if err.text != typed:   # place the error in the answer as typed
-                err = AnswerParseError(typed, err.offset + _lead_spaces(typed), err.reason)
+            if err.text != typed:   # place the error in the answer as typed (inside it: "ko" was read "không")
+                err = AnswerParseError(typed, min(err.offset + _lead_spaces(typed), max(0, len(typed) - 1)), err.reason)
             msg = feedback("invalid", lang, reason=reason(err.reason, lang), pos=err.offset + 1, pointer=_pointer(err))
             return GradeResult(part, 0.0, max_score, "invalid", msg, expected_text), None, None, None, None
         score, code, params = self._compare(kind, ans, value, problem, cfg, exact, part)

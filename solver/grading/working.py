@@ -30,4 +30,5 @@ def read(text: str, chain: bool = True) -> Working:
     except R.NoCandidate:
         lead = len(text) - len(text.lstrip())
         return Working(text.strip(), lead)
-    return Working(taken.answer, taken.offset, taken.members, taken.names)
+    # offsets count in the text as the reader normalised it ("k nên" is "không nên"): kept inside the text typed
+    return Working(taken.answer, min(taken.offset, len(text)), taken.members, taken.names)
