@@ -26,6 +26,7 @@ import sympy as sp
 U = 2.0 ** -53                 # unit roundoff of binary64
 _TINY = 2.0 ** -1073            # covers the underflow of one product (half a subnormal step is 2^-1075)
 _EXACT_INT = 2.0 ** 53
+_NORMAL = 2.0 ** -1021          # below it a float's rounding error is not within |v|·u
 
 
 class Uncertain(Exception):
@@ -60,15 +61,18 @@ class BoundedFloat:
         if isinstance(x, sp.Rational):
             p, q = int(x.p), int(x.q)
             v = p / q                 # correctly rounded
-            if q & (q - 1) == 0 and abs(p) < _EXACT_INT:
+            if q & (q - 1) == 0 and abs(p) < _EXACT_INT and abs(v) >= _NORMAL:
                 return cls(v, 0.0)    # dyadic with a short numerator: exact (0.25, 1.5)
-            return cls(v, abs(v) * U)
+            return cls(v, abs(v) * U + (_TINY if abs(v) < _NORMAL else 0.0))   # 14·10^-360 is 0.0 ± 2^-1073
         # an irrational given (√2, sin(π/7)): evaluated strictly (radicals that cancel to
         # 10^-300 too), a zero in disguise found exactly
         from .numeric import to_float
         v = to_float(x)
-        if v == 0.0:
-            return cls(0.0, 0.0)
+        if abs(v) < _NORMAL:
+            from .numeric import is_zero_exact
+            if v == 0.0 and is_zero_exact(x):
+                return cls(0.0, 0.0)
+            return cls(v, abs(v) * U * 2 + _TINY)    # underflowed: not an exact 0
         return cls(v, abs(v) * U * 2)
 
     def __repr__(self) -> str:
@@ -82,13 +86,7 @@ class BoundedFloat:
         if o.__class__ is not BoundedFloat:
             o = _lift(o)
         a, b = self.v, o.v
-        v = a + b
-        e = self.e + o.e
-        if e == 0.0 and (v == 0.0 or (v.is_integer() and abs(v) < _EXACT_INT and a.is_integer() and b.is_integer())):
-            return BoundedFloat(v, 0.0)
-        if abs(v) == math.inf:
-            raise Uncertain("float overflow")
-        return BoundedFloat(v, e + abs(v) * U)
+        return _sum(a, b, a + b, self.e + o.e)
 
     __radd__ = __add__
 
@@ -101,7 +99,8 @@ class BoundedFloat:
     def __sub__(self, o):
         if o.__class__ is not BoundedFloat:
             o = _lift(o)
-        return self + BoundedFloat(-o.v, o.e)
+        a, b = self.v, -o.v
+        return _sum(a, b, a + b, self.e + o.e)
 
     def __rsub__(self, o):
         return _lift(o) + (-self)
@@ -124,6 +123,8 @@ class BoundedFloat:
 
     def __truediv__(self, o):
         o = _lift(o)
+        if self.e == 0.0 and self.v == 0.0 and o.v != 0.0 and abs(o.v) > 2 * o.e:
+            return BoundedFloat(self.v / o.v, 0.0)   # an exact 0 over a nonzero is 0: no underflow slack
         if abs(o.v) <= 2 * o.e or o.v == 0.0:
             raise Uncertain("divisor too close to zero")
         v = self.v / o.v
@@ -155,13 +156,16 @@ class BoundedFloat:
         return BoundedFloat(abs(self.v), self.e)
 
     # comparisons: settled by the bound, or Uncertain --------------------------
+    def sign_known(self) -> bool:
+        """Whether the exact value's sign is the float's: an exact value (bound 0), or a bound
+        clearly short of 0 (the margin every comparison uses)."""
+        return self.e == 0.0 or abs(self.v) > 2 * self.e * (1 + 8 * U)
+
     def _sign_of_diff(self, o) -> int:
         d = self - o
-        if d.v == 0.0 and d.e == 0.0:
-            return 0
-        if abs(d.v) > 2 * d.e * (1 + 8 * U):
-            return 1 if d.v > 0 else -1
-        raise Uncertain("float error bound too wide to decide")
+        if not d.sign_known():
+            raise Uncertain("float error bound too wide to decide")
+        return 0 if d.v == 0.0 else (1 if d.v > 0 else -1)
 
     def __lt__(self, o):
         return self._sign_of_diff(o) < 0
@@ -184,15 +188,31 @@ class BoundedFloat:
     __hash__ = None
 
 
+def _sum(a: float, b: float, v: float, e: float) -> BoundedFloat:
+    """a + b rounded to v, the operands' bounds adding to e. Between exact operands the sum's
+    own rounding error is found exactly (Knuth's TwoSum: a + b = v + r with r a float), so an
+    exact sum (integers, 0.25 + 0.5) keeps the bound 0 with no test of integrality."""
+    if e == 0.0:
+        bb = v - a
+        if (a - (v - bb)) + (b - bb) == 0.0:      # NaN (an overflow to inf) is not 0
+            return BoundedFloat(v, 0.0)
+    if v == math.inf or v == -math.inf:
+        raise Uncertain("float overflow")
+    return BoundedFloat(v, e + abs(v) * U)
+
+
 _DEG_PER_RAD = BoundedFloat(180 / math.pi, 180 / math.pi * U)   # the constant's own rounding
 
 
 def loose(x) -> bool:
-    """A float value whose error bound is not small next to it (cancellation, huge inputs):
-    the derivation then takes that step from the exact run, so float values stay within
-    about 1e-9 relative (absolute below 1) of the exact ones."""
+    """A float value whose error bound is not small next to it (cancellation, huge inputs),
+    or whose bound contains 0 (its sign unknown: V·N = −1e-17 ± 1e-15): the derivation then
+    takes that step from the exact run, as it does a decision too close to call. So float
+    values stay within about 1e-9 relative (absolute below 1) of the exact ones, and none is
+    shown with a sign that contradicts the exact value (and the verdict beside it)."""
     if isinstance(x, BoundedFloat):
-        return x.e > 1e-9 * max(abs(x.v), 1.0)
+        e = x.e
+        return e != 0.0 and (e > 1e-9 * max(abs(x.v), 1.0) or abs(x.v) <= 2 * e * (1 + 8 * U))
     if isinstance(x, tuple):
         return any(loose(c) for c in x)
     return False

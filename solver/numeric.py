@@ -43,6 +43,8 @@ def to_float(x) -> float:
 
     Raises ImpreciseValue for an undecidable value, OverflowError for a value beyond floats.
     """
+    if isinstance(x, sp.Basic) and x.has(sp.acos):
+        x = x.replace(sp.acos, _acos_by_asin)
     if isinstance(x, (int, float)):
         return float(x)
     if isinstance(x, sp.Rational):
@@ -58,6 +60,14 @@ def to_float(x) -> float:
     if math.isinf(f):
         raise OverflowError("value beyond the float range")
     return f
+
+
+def _acos_by_asin(c):
+    """acos c = 2·asin √((1 − c)/2), true on all of [−1, 1]. sympy's evalf of acos is not
+    strict: an argument within 10⁻³⁰ of 1 is rounded to 1 first, and a positive angle comes
+    out as exactly 0 (the angle between nearly parallel vectors). 1 − c is a sum that strict
+    evaluation resolves, and asin of a small argument loses nothing."""
+    return 2 * sp.asin(sp.sqrt((1 - c) / 2))
 
 
 def is_zero_exact(x) -> bool:

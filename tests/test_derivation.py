@@ -59,7 +59,9 @@ def test_undefined_input_makes_the_step_undefined_with_a_reason():
 
 def test_float_decision_too_close_to_call_comes_from_the_exact_run(monkeypatch):
     # eye on the plane of face ABC (x + y + z = 1 through thirds): V·N = 0 exactly, but the
-    # float coordinates 1/3 are inexact, so the float sign cannot be trusted: exact decides.
+    # float coordinates 1/3 are inexact, so the float sign cannot be trusted: exact decides,
+    # already at V·N (a value whose bound contains 0 is taken from the exact run, so the
+    # 0 shown beside "edge-on" is the exact 0, not a float ±1e-17).
     text = """
 id = "t"
 topic = "backface"
@@ -78,8 +80,10 @@ eye = ["1/7", "3/7", "3/7"]
     monkeypatch.setattr(Derivation, "_from_exact_twin", spy)
     p = parse_problem(text)
     assert solve(p).value("faces.ABC.status") == "edge_on"
-    assert solve(p, exact=False).value("faces.ABC.status") == "edge_on"
-    assert "faces.ABC.status" in calls
+    fl = solve(p, exact=False)
+    assert fl.value("faces.ABC.status") == "edge_on"
+    assert "faces.ABC.VdotN" in calls
+    assert fl.value("faces.ABC.VdotN") == 0.0
 
 
 @pytest.mark.parametrize("path", PROBLEMS, ids=lambda p: p.stem)
