@@ -240,6 +240,21 @@ def conclusion1(rows, lang) -> str:
                "những giá trị nằm trong bảo đảm sai số tuyệt đối quanh một đáp số chính xác gần 0 nhưng in ra với dấu ngược "
                "lại, nên lời giải bằng số thực có thể in một con số mâu thuẫn với kết luận (đúng) của nó; các giá trị in cạnh "
                "một quyết định lấy từ lần chạy chính xác cũng nên lấy từ lần chạy đó.")
+    else:
+        en += (f" No value of the bounded path has the wrong sign (plain float64: {flips_f64}): a value whose error bound "
+               "contains 0 is taken from the exact run, as a decision is.")
+        vi += (f" Không giá trị nào của đường có cận bị sai dấu (float64 thuần: {flips_f64}): giá trị nào có cận sai số "
+               "chứa 0 thì được lấy từ lần chạy chính xác, như một quyết định.")
+    # the float attempt's cost on a hard problem: the bounded path's time beyond the exact one, against
+    # the same topic's float attempt on typical problems (no fallback there)
+    attempt = {r["topic"]: r["methods"]["bounded"]["us_per_problem"] for r in typ}
+    excess = [(r["methods"]["bounded"]["us_per_problem"] - r["methods"]["exact"]["us_per_problem"]) / attempt[r["topic"]]
+              for r in adv if r["topic"] in attempt]
+    if excess:
+        en += (f" On the adversarial batches the bounded path's time beyond the exact path's is at most "
+               f"{num(max(excess), 'en')}× the same topic's float attempt on the typical batch.")
+        vi += (f" Ở lô khó, thời gian đường có cận tốn thêm so với đường chính xác nhiều nhất bằng {num(max(excess), 'vi')} "
+               "lần thời gian lần thử bằng số thực của cùng chủ đề ở lô điển hình.")
     if bounded_wrong:
         en = en.replace("Conclusion:", "Conclusion (a defect to fix: the bounded path must never decide wrong):")
         vi = vi.replace("Kết luận:", "Kết luận (một lỗi cần sửa: đường có cận không được quyết định sai):")
