@@ -38,6 +38,14 @@ def _strict(x: sp.Expr, digits: int):
         return None
 
 
+def _acos_by_asin(c):
+    """acos c = 2·asin √((1 − c)/2), true on all of [−1, 1]. sympy's evalf of acos is not
+    strict: an argument within 10⁻³⁰ of 1 is rounded to 1 first, and a positive angle comes
+    out as exactly 0 (the angle between nearly parallel vectors). 1 − c is a sum that strict
+    evaluation resolves, and asin of a small argument loses nothing."""
+    return 2 * sp.asin(sp.sqrt((1 - c) / 2))
+
+
 def to_float(x) -> float:
     """The float nearest the exact value of ``x`` (0.0 for a zero in disguise).
 
@@ -60,14 +68,6 @@ def to_float(x) -> float:
     if math.isinf(f):
         raise OverflowError("value beyond the float range")
     return f
-
-
-def _acos_by_asin(c):
-    """acos c = 2·asin √((1 − c)/2), true on all of [−1, 1]. sympy's evalf of acos is not
-    strict: an argument within 10⁻³⁰ of 1 is rounded to 1 first, and a positive angle comes
-    out as exactly 0 (the angle between nearly parallel vectors). 1 − c is a sum that strict
-    evaluation resolves, and asin of a small argument loses nothing."""
-    return 2 * sp.asin(sp.sqrt((1 - c) / 2))
 
 
 def is_zero_exact(x) -> bool:
