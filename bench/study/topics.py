@@ -555,10 +555,12 @@ def _nan(x) -> bool:
 
 
 def timed(fn):
+    """CPU seconds of this process (the work is single-threaded): on a machine shared with other
+    work, wall time measures the others too (a load average of 12 on 2 cores made it 3–10× CPU)."""
     clear_cache()                            # sympy's cache: each batch starts cold
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     out = fn()
-    return out, time.perf_counter() - t0
+    return out, time.process_time() - t0
 
 
 def timed_plain(topic: Topic, givens, dtype):
@@ -566,9 +568,9 @@ def timed_plain(topic: Topic, givens, dtype):
     a shared machine would dominate a single try)."""
     best, out = math.inf, None
     for _ in range(3):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         out = topic.plain(givens, dtype)
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, time.process_time() - t0)
     return out, best
 
 
