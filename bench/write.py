@@ -84,7 +84,7 @@ def finding1(rows: list, lang: str) -> Section:
         "solver's error-bounded float path (the run grading uses: steps it cannot decide, and values whose bound "
         "is loose, are taken from an exact run), by plain float64 numpy code vectorized over the whole batch "
         "(no bounds), and by the same numpy code in float32. Problems are TOML texts read by the solver's own "
-        "loader; numpy reads the same decimals (nearest floats). Time per problem: the batch's wall time divided "
+        "loader; numpy reads the same decimals (nearest floats). Time per problem: the batch's CPU time (of the process: the machine is shared) divided "
         "by its size (the solver one problem at a time: solve() with every step recorded for the exact run, derive() "
         "for the bounded run, as grading calls it; numpy the whole batch at once, best of 3). Relative error: "
         "|value − exact| / |exact| over every compared value, capped at 1 (a nonzero result for an exact 0 counts "
@@ -98,7 +98,7 @@ def finding1(rows: list, lang: str) -> Section:
         "thực có cận sai số của bộ giải (đường mà việc chấm bài dùng: bước nào không quyết định được, hoặc giá trị "
         "có cận lỏng, thì lấy từ lần chạy chính xác), bằng mã numpy float64 thuần tính cả lô một lượt (không có "
         "cận), và bằng cùng mã numpy đó với float32. Bài toán là văn bản TOML đọc bằng bộ nạp của bộ giải; numpy "
-        "đọc cùng các số thập phân (số thực gần nhất). Thời gian mỗi bài: thời gian cả lô chia cho số bài (bộ "
+        "đọc cùng các số thập phân (số thực gần nhất). Thời gian mỗi bài: thời gian CPU của cả lô (của tiến trình: máy dùng chung) chia cho số bài (bộ "
         "giải từng bài một: solve() ghi mọi bước cho lần chạy chính xác, derive() cho lần chạy có cận, như khi chấm bài; "
         "numpy cả lô một lượt, lấy lần nhanh nhất trong 3 lần). Sai số tương đối: |giá trị − chính xác| / |chính xác| trên mọi "
         "giá trị được so, chặn trên bởi 1 (kết quả khác 0 khi đáp số đúng bằng 0 tính là 1); cột sai số thứ hai "
@@ -240,6 +240,21 @@ def conclusion1(rows, lang) -> str:
                "những giá trị nằm trong bảo đảm sai số tuyệt đối quanh một đáp số chính xác gần 0 nhưng in ra với dấu ngược "
                "lại, nên lời giải bằng số thực có thể in một con số mâu thuẫn với kết luận (đúng) của nó; các giá trị in cạnh "
                "một quyết định lấy từ lần chạy chính xác cũng nên lấy từ lần chạy đó.")
+    else:
+        en += (f" No value of the bounded path has the wrong sign (plain float64: {flips_f64}): a value whose error bound "
+               "contains 0 is taken from the exact run, as a decision is.")
+        vi += (f" Không giá trị nào của đường có cận bị sai dấu (float64 thuần: {flips_f64}): giá trị nào có cận sai số "
+               "chứa 0 thì được lấy từ lần chạy chính xác, như một quyết định.")
+    # the float attempt's cost on a hard problem: the bounded path's time beyond the exact one, against
+    # the same topic's float attempt on typical problems (no fallback there)
+    attempt = {r["topic"]: r["methods"]["bounded"]["us_per_problem"] for r in typ}
+    excess = [(r["methods"]["bounded"]["us_per_problem"] - r["methods"]["exact"]["us_per_problem"]) / attempt[r["topic"]]
+              for r in adv if r["topic"] in attempt]
+    if excess:
+        en += (f" On the adversarial batches the bounded path's time beyond the exact path's is at most "
+               f"{num(max(excess), 'en')}× the same topic's float attempt on the typical batch.")
+        vi += (f" Ở lô khó, thời gian đường có cận tốn thêm so với đường chính xác nhiều nhất bằng {num(max(excess), 'vi')} "
+               "lần thời gian lần thử bằng số thực của cùng chủ đề ở lô điển hình.")
     if bounded_wrong:
         en = en.replace("Conclusion:", "Conclusion (a defect to fix: the bounded path must never decide wrong):")
         vi = vi.replace("Kết luận:", "Kết luận (một lỗi cần sửa: đường có cận không được quyết định sai):")
