@@ -613,7 +613,7 @@ def test_float_solution_near_zero_dot_shows_the_exact_numbers():
     assert s.value("faces.ABC.VdotN") == 1e-20
     assert s.step("faces.ABC.status").inputs["V·N"] == 1e-20
     text = _float_text(p).replace("−", "-")      # the human text prints U+2212 for minus
-    assert "1e-20 > 0" in text and "e-16" not in text
+    assert "1·10⁻²⁰ > 0" in text and "10⁻¹⁶" not in text and "e-16" not in text     # a power of ten as the lecture writes it
 
 
 def test_float_solution_near_zero_normal_shows_the_exact_normal():
@@ -627,7 +627,7 @@ def test_float_solution_near_zero_normal_shows_the_exact_normal():
     assert s.value("faces.ABC.VdotN") == 1e-17
     assert s.step("faces.ABC.VdotN").inputs["N"] == (-1e-17, 0.0, 1e-17)
     text = _float_text(p).replace("−", "-")
-    assert "N = (0, 0, 0)" not in text and "1e-17 > 0" in text
+    assert "N = (0, 0, 0)" not in text and "1·10⁻¹⁷ > 0" in text
 
 
 def test_json_answers_nest_face_names_holding_dots():

@@ -63,7 +63,8 @@ def test_backface_solution_works_one_face_in_full_not_every_face():
 
 
 @pytest.mark.parametrize("name, expected", [
-    ("gouraud-rectangle", {"I₄": "6", "I₅": "11/2", "I_P": "23/4"}),       # NOTES.md seed 3
+    # NOTES.md seed 3; the problem gives decimals of one place (0,5), so 11/2 is written 5,5
+    ("gouraud-rectangle", {"I₄": "6", "I₅": "5,5", "I_P": "23/4"}),
     ("lambert-abc", {"I": "(7 + √2)/4", "N": "(1; 1; 1)"}),                # NOTES.md seed 2
 ])
 def test_answers_use_the_lectures_symbols(name, expected):

@@ -214,7 +214,7 @@ def test_phong_notation_weights_abscissas_and_unit_normals():
 def test_phong_specular_compares_like_with_like_and_shows_the_term():
     views = _views("phong-specular.toml")
     final = _only(views, step="I")
-    assert "k_s I_j (R_j · V)^s" in final["formula"]
+    assert "k_s I_j (R_j · V)ˢ" in final["formula"]    # a superscript, never ^s
     # all normals (0, 0, 1): each vertex gets 4 + 16/5 = 36/5, so Gouraud also gives 36/5
     assert _only(views, step="vertex_I.A")["result"].startswith("36/5 ")
     assert _only(views, step="I_gouraud")["result"].startswith("36/5 ")

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from ..derivation import Table as RasterTable, Undefined
 from . import format as fmt
-from .document import Math, Para, StepBlock, Table, Text
+from .document import ExactForm, Math, Para, StepBlock, Table, Text
 from .steps import step_view
 from .wording import reason_text
 
@@ -13,11 +13,13 @@ LABELS = {
     "en": {"problem": "Problem", "statement": "Statement", "source": "Source",
            "conventions": "Conventions used", "solution": "Worked solution", "warnings": "Warnings",
            "answers": "Answers", "substituted": "value given, not computed", "figure": "Figure",
-           "contents": "Contents", "book": "Worked solutions", "undefined": "undefined"},
+           "contents": "Contents", "book": "Worked solutions", "undefined": "undefined",
+           "exact": "Exact form"},
     "vi": {"problem": "Bài toán", "statement": "Đề bài", "source": "Nguồn",
            "conventions": "Quy ước sử dụng", "solution": "Lời giải", "warnings": "Cảnh báo",
            "answers": "Đáp số", "substituted": "giá trị cho trước, không tính", "figure": "Hình vẽ",
-           "contents": "Mục lục", "book": "Lời giải các bài tập", "undefined": "không xác định"},
+           "contents": "Mục lục", "book": "Lời giải các bài tập", "undefined": "không xác định",
+           "exact": "Dạng chính xác"},
 }
 
 
@@ -41,8 +43,9 @@ def step_block(step, lang: str) -> list:
     elif not lines and isinstance(value, (list, str)):
         title = f"{title}: {view['result']}"          # "Các đa giác đã vẽ: G, T": one line says it
     elif not (lines and view["substitution"] and _states(view["substitution"], view["result"])):
-        lines.append(Math(f"{symbol}= {view['result']}"))   # unless the last line already ends with it
-    return [StepBlock(title, tuple(lines), view["note"], view["substituted"])]
+        lines.append(Math(f"{symbol}{view['relation']} {view['result']}"))   # unless the last line already ends with it
+    exact = (Math(f"{symbol}= {view['exact']}"),) if view["exact"] else ()
+    return [StepBlock(title, tuple(lines), view["note"], view["substituted"], exact)]
 
 
 _OPERATORS = ("·", "×", "+", "−", "-", "*", "/", "(", "√", "^")
@@ -93,10 +96,22 @@ def value_text(value, lang: str) -> str:
     """A value as the answer line shows it: exact, then its decimal when that adds something."""
     if isinstance(value, Undefined):
         return f"{LABELS[lang]['undefined']} ({root_reason(value, lang)})"
-    return fmt.with_decimal(value, lang) if fmt.needs_decimal(value) else fmt.exact(value, lang)
+    relation, shown, exact = fmt.result(value, lang)
+    return shown if relation == "=" else f"≈ {shown}"
 
 
 def answer_line(label: str, value, lang: str) -> Para:
     if isinstance(value, (list, str)) and not isinstance(value, RasterTable):
         return Para((Math(label), Text(": " + fmt.exact(value, lang))))
-    return Para((Math(f"{label} = {value_text(value, lang)}"),))
+    if isinstance(value, Undefined):
+        return Para((Math(f"{label} = {value_text(value, lang)}"),))
+    relation, shown, exact = fmt.result(value, lang)
+    return Para((Math(f"{label} {relation} {shown}"),))
+
+
+def exact_forms(items, lang: str) -> list:
+    """The folded detail under a table or a list of answers: the exact form of each value shown
+    as a decimal, ``items`` being (label, value) pairs; nothing when every exact form is shown."""
+    lines = [Math(f"{label} = {fmt.exact_form(v, lang)}") for label, v in items
+             if not isinstance(v, (Undefined, str, list)) and fmt.needs_decimal(v) and not fmt.readable(v, lang)]
+    return [ExactForm(tuple(lines), LABELS[lang]["exact"])] if lines else []

@@ -9,15 +9,15 @@ lecture uses — lives in :mod:`solver.report.layout`; the blocks every topic's 
 from __future__ import annotations
 
 from ..solve import Solution, used_conventions
-from . import layout
+from . import format as fmt, layout
 from .blocks import LABELS
 from .document import Book, Document
 from .wording import convention_text, warning_text
 
 TOPIC_TITLES = {
     "vectors": {"vi": "Véc tơ", "en": "Vectors"},
-    "backface": {"vi": "Loại bỏ mặt sau (back-face)", "en": "Back-face removal"},
-    "zbuffer": {"vi": "Vùng đệm độ sâu (z-buffer)", "en": "Depth buffer (z-buffer)"},
+    "backface": {"vi": "Loại bỏ mặt sau", "en": "Back-face removal"},
+    "zbuffer": {"vi": "Vùng đệm độ sâu", "en": "Depth buffer (z-buffer)"},
     "depthsort": {"vi": "Sắp xếp theo độ sâu", "en": "Depth sorting"},
     "lambert": {"vi": "Tô bóng Lambert", "en": "Lambert shading"},
     "gouraud": {"vi": "Tô bóng Gouraud", "en": "Gouraud shading"},
@@ -31,6 +31,11 @@ def build(solution: Solution, lang: str = "en", figures: bool = False, cache: di
 
     ``figures`` draws the topic's figures (the raster renderer and its overlay); the text
     format leaves them out. ``cache`` lets the languages of one book share their pictures."""
+    with fmt.given_decimals(solution.problem):   # k_d = 0,25 stays 0,25 in every line, not 1/4
+        return _document(solution, lang, figures, cache)
+
+
+def _document(solution: Solution, lang: str, figures: bool, cache: dict | None) -> Document:
     p = solution.problem
     return Document(
         # a file's source note is written in English: a Vietnamese page leaves it out

@@ -13,7 +13,8 @@ Nodes::
              answers, figures)
       Section(title, blocks)          blocks: Para | StepBlock | Table | Figure (figures.Figure)
       Para(parts)                     parts: Text | Math (inline)
-      StepBlock(title, lines, note, given)   lines: Math, shown one per line
+      ExactForm(parts, label)         a Para: exact forms of values shown as decimals (folded in HTML)
+      StepBlock(title, lines, note, given, exact)   lines, exact: Math, shown one per line
       Table(header, rows, caption)    cells: tuples of Text | Math
 """
 
@@ -45,11 +46,19 @@ class Para:
 
 
 @dataclass(frozen=True)
+class ExactForm(Para):
+    """Exact forms too long for a student to write (the page shows their decimals): a folded
+    detail in HTML, a note in the PDF; a renderer that knows no better prints it as a Para."""
+    label: str = ""         # "Dạng chính xác", "Exact form"
+
+
+@dataclass(frozen=True)
 class StepBlock:
     title: str
     lines: tuple            # of Math
     note: str | None = None
     given: bool = False     # the value was given (error carried forward), not computed
+    exact: tuple = ()       # of Math: the exact form of a result shown as a decimal
 
 
 @dataclass(frozen=True)

@@ -6,11 +6,21 @@ An exact number is printed in the shortest of a few equivalent forms (one fracti
 rational part plus radical terms such as 608/√5866), a vector with its common factor taken
 out ((9; 3; 76)/√5866), an angle in degrees by its arccos. JSON's ``exact`` stays sympy's
 own string (a machine reads it).
+
+An exact form is shown only when a student could write it (:func:`readable`: at most 40
+characters, no radical inside a radical, no fraction with more than 6 digits): otherwise the page
+shows the decimal, and the exact form goes to a folded detail (:func:`exact_form`). Powers
+are superscripts ((3 + √2)², never ``^2``), and a number of few digits times a power of ten is
+written so (1·10⁻²⁰, 1,4·10⁻⁵⁹), never as a 20-digit fraction. Numbers the problem gives as
+decimals (k_d = 0,25) stay decimals wherever they stand (:func:`given_decimals`).
 """
 
 from __future__ import annotations
 
 import math
+import re
+from contextlib import contextmanager
+from contextvars import ContextVar
 from functools import lru_cache, reduce
 
 import sympy as sp
@@ -21,6 +31,88 @@ from ..numeric import MAX_PRECISION_BITS, to_float
 from .wording import reason_text, record_text, status_text
 
 MINUS = "−"
+READABLE_CHARS = 40      # past this an exact form is no longer one a student could write
+FRACTION_DIGITS = 6      # nor a fraction with more digits than this in a number
+_SUPERSCRIPT = str.maketrans("0123456789-−", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁻")
+
+# How many decimal places the problem's own decimals have, while its page is built (build.build
+# sets it): a problem stated in decimals is worked in them. With k_d = 0,25 given, 1/4 is 0,25 in
+# every line, and so is any fraction that ends within as many places (0 − 10,5 = −10,5, not −21/2).
+_GIVEN_DECIMALS: ContextVar[int] = ContextVar("given_decimals", default=0)
+
+
+@contextmanager
+def given_decimals(problem):
+    """Print the fractions that end within the places of ``problem``'s decimals as decimals."""
+    places = max((_places(r) for r in _decimals_in(getattr(problem, "raw", {}).get("given", {}))), default=0)
+    token = _GIVEN_DECIMALS.set(min(places, 4))
+    try:
+        yield
+    finally:
+        _GIVEN_DECIMALS.reset(token)
+
+
+def _places(r) -> int:
+    """The decimal places of a terminating fraction (1/4: 2)."""
+    n = 0
+    while not (r * 10 ** n).is_Integer:
+        n += 1
+    return n
+
+
+def _as_given_decimal(r) -> bool:
+    """A fraction a problem in decimals writes as a decimal (within its places)."""
+    places = _GIVEN_DECIMALS.get()
+    return bool(places) and not r.is_Integer and _terminates(r) and _places(r) <= places
+
+
+def _decimals_in(value):
+    """The non-integer rationals of a problem's raw data: TOML floats, read from their decimal text."""
+    if isinstance(value, dict):
+        for v in value.values():
+            yield from _decimals_in(v)
+    elif isinstance(value, (list, tuple)):
+        for v in value:
+            yield from _decimals_in(v)
+    elif isinstance(value, sp.Rational) and not value.is_Integer and _terminates(value):
+        yield value
+
+
+def _terminates(r) -> bool:
+    q = int(r.q)
+    for p in (2, 5):
+        while q % p == 0:
+            q //= p
+    return q == 1
+
+
+def superscript(n: int) -> str:
+    """An exponent as the lecture prints it: ², ⁻²⁰."""
+    return str(n).translate(_SUPERSCRIPT)
+
+
+def _power_of_ten(r, lang: str) -> str | None:
+    """A rational of few significant digits but many zeros as m·10ᵏ (1·10⁻²⁰, 1,4·10⁻⁵⁹), exactly;
+    None when its plain form is short or it is no such number."""
+    if r == 0 or not _terminates(r) or max(len(str(abs(int(r.p)))), len(str(int(r.q)))) <= FRACTION_DIGITS:
+        return None
+    mag = abs(r)
+    k = math.floor(math.log10(mag.p) - math.log10(mag.q))
+    while mag / sp.Integer(10) ** k >= 10:
+        k += 1
+    while mag / sp.Integer(10) ** k < 1:
+        k -= 1
+    mant = mag / sp.Integer(10) ** k
+    for places in range(FRACTION_DIGITS):
+        if (mant * 10 ** places).is_Integer:
+            break
+    else:
+        return None
+    text = f"{float(mant):.{places}f}"
+    if sp.Rational(text) != mant:
+        return None
+    text = text.replace(".", ",") if lang == "vi" else text
+    return (MINUS if r < 0 else "") + f"{text}·10{superscript(k)}"
 
 
 class _TextPrinter(StrPrinter):
@@ -31,9 +123,15 @@ class _TextPrinter(StrPrinter):
         self.lang = lang
 
     def _print_Integer(self, expr):
+        ten = _power_of_ten(expr, self.lang)
+        if ten:
+            return ten
         return MINUS + str(-expr.p) if expr.p < 0 else str(expr.p)
 
     def _print_Rational(self, expr):
+        ten = _power_of_ten(expr, self.lang)
+        if ten or _as_given_decimal(expr):
+            return ten or given_number(expr, self.lang)
         sign = MINUS if expr.p < 0 else ""
         return f"{sign}{abs(expr.p)}/{expr.q}"
 
@@ -54,6 +152,8 @@ class _TextPrinter(StrPrinter):
             return "1/√" + self._radicand(base)
         if e == -1:
             return "1/" + self._factor(base)
+        if e.is_Integer:
+            return self._factor(base) + superscript(int(e))     # (3 + √2)², never ^2
         return f"{self._factor(base)}^{self._factor(e)}"
 
     def _radicand(self, base):
@@ -127,12 +227,12 @@ def _print(x, lang: str) -> str:
 def _exact_str(x, lang: str = "en") -> str:
     """The shortest clear exact form of a number (ties keep the single fraction)."""
     if isinstance(x, sp.Basic) and not x.is_Rational:
-        return _cached_exact_str(x, lang)      # the same radicals come back in many steps
+        return _cached_exact_str(x, lang, _GIVEN_DECIMALS.get())   # the same radicals come back in many steps
     return _exact_str_uncached(x, lang)
 
 
 @lru_cache(maxsize=4096)
-def _cached_exact_str(x, lang: str) -> str:
+def _cached_exact_str(x, lang: str, decimals: int) -> str:
     return _exact_str_uncached(x, lang)
 
 
@@ -224,18 +324,18 @@ def _is_degrees(x) -> bool:
 def _vector_str(v: tuple, lang: str) -> str:
     """(a; b; c), or with a common radical factor taken out when that is shorter: (9; 3; 76)/√5866."""
     if all(isinstance(c, sp.Basic) for c in v) and not all(c.is_Rational for c in v):
-        return _cached_vector_str(v, lang)
+        return _cached_vector_str(v, lang, _GIVEN_DECIMALS.get())
     return _vector_str_uncached(v, lang)
 
 
 @lru_cache(maxsize=2048)
-def _cached_vector_str(v: tuple, lang: str) -> str:
+def _cached_vector_str(v: tuple, lang: str, decimals: int) -> str:
     return _vector_str_uncached(v, lang)
 
 
 def _vector_str_uncached(v: tuple, lang: str) -> str:
     sep = "; " if lang == "vi" else ", "
-    plain = "(" + sep.join(exact(c, lang) for c in v) + ")"
+    plain = "(" + sep.join(exact_form(c, lang) for c in v) + ")"
     factored = _factored_vector(v, lang, sep)
     return factored if factored and len(factored) < len(plain) else plain
 
@@ -295,8 +395,60 @@ def _factor_suffix(g, root, lang: str) -> str:
 def _float_str(v: float, digits: int = 6, lang: str = "en") -> str:
     if v == 0:
         return "0"
-    s = f"{v:.{digits}g}".replace("-", MINUS)
+    s = f"{v:.{digits}g}"
+    if "e" in s:                                  # 1e-20 as the lecture writes it: 1·10⁻²⁰
+        mant, exp = s.split("e")
+        s = f"{mant}·10{superscript(int(exp))}"
+    s = s.replace("-", MINUS)
     return s.replace(".", ",") if lang == "vi" else s
+
+
+def _is_whole(v) -> bool:
+    return isinstance(v, (int, sp.Integer))
+
+
+def _fixed_str(v: float, places: int, lang: str) -> str:
+    """``v`` with exactly ``places`` decimals (one number of decimals for a whole list)."""
+    if v == 0:
+        return "0"
+    s = f"{v:.{places}f}"
+    if float(s) == 0:
+        s = s.lstrip("-")
+    s = s.replace("-", MINUS)
+    return s.replace(".", ",") if lang == "vi" else s
+
+
+def _list_places(values: list[float], digits: int = 6) -> int | None:
+    """The decimals a list is printed with: enough for ``digits`` significant digits of its
+    largest entry, fewer when every entry ends sooner; None when the list needs powers of ten."""
+    rounded = [abs(v) for v in values if v != int(v)] or [abs(v) for v in values]
+    big = max(rounded, default=0.0)          # whole entries (1 in (0,707107; 1; 0)) are printed whole
+    if big == 0:
+        return 0
+    if big >= 10 ** digits or big < 1e-4:
+        return None
+    places = max(0, digits - 1 - math.floor(math.log10(big)))
+    needed = 0
+    for v in values:
+        text = f"{v:.{places}f}".rstrip("0")
+        needed = max(needed, len(text.partition(".")[2]))
+    return needed
+
+
+_NEUTRAL_MINUS = re.compile(r"(?<![\w.])-(?=[\d(])")
+_DECIMAL_POINT = re.compile(r"(?<=\d)\.(?=\d)")
+_INNER_BRACKETS = re.compile(r"[(\[][^()\[\]]*[)\]]")
+
+
+def localize(text: str, lang: str = "en") -> str:
+    """Text a topic wrote without a language ("(0, -9, 9)", "-1/2", "[0.5, 4]") in the reader's
+    typography: "−" for minus, and in Vietnamese a decimal comma and ";" between the components
+    of a point or an interval ("(0; −9; 9)", "[0,5; 4]")."""
+    text = _NEUTRAL_MINUS.sub(MINUS, text)
+    if lang != "vi":
+        return text
+    text = _DECIMAL_POINT.sub(",", text)
+    return _INNER_BRACKETS.sub(lambda m: m.group().replace(", ", "; "), text)
 
 
 def given_number(x, lang: str = "en") -> str:
@@ -306,9 +458,9 @@ def given_number(x, lang: str = "en") -> str:
         return _float_str(x, lang=lang)
     x = sp.nsimplify(x) if not isinstance(x, sp.Basic) else x
     if x.is_Rational and not x.is_Integer:
-        text = _terminating_decimal(abs(x), lang)
-        return (MINUS if x < 0 else "") + text
-    return _exact_str(x, lang)
+        text = _power_of_ten(x, lang) or _terminating_decimal(abs(x), lang)
+        return text if text.startswith(MINUS) else (MINUS if x < 0 else "") + text
+    return _exact_str(x, lang) if readable(x, lang) else decimal(x, lang)
 
 
 def is_number(x) -> bool:
@@ -343,7 +495,40 @@ def grid(t: Table, lang: str = "en", indent: str = "") -> str:
 
 
 def exact(x, lang: str = "en") -> str:
-    """Exact text of a value: 7/4 + √2/4 as (7 + √2)/4, vectors as (1, 1, 1) or (1, 1, 1)/√3."""
+    """The text a page shows for a value: its exact form when a student could write it
+    (:func:`readable`: 7/4 + √2/4 as (7 + √2)/4, vectors as (1, 1, 1) or (1, 1, 1)/√3), its
+    decimal otherwise (the exact form is then :func:`exact_form`, for a folded detail)."""
+    if not readable(x, lang):
+        return approx(x, lang)
+    return exact_form(x, lang)
+
+
+def readable(x, lang: str = "en") -> bool:
+    """True when the exact form of ``x`` is one a student could write: at most 40 characters
+    (48 for a vector), no radical inside a radical, no power but a square, no fraction with a
+    number of more than 6 digits. Integers, decimals given by the problem and words always are."""
+    if isinstance(x, tuple):      # a vector or a plane as a whole; a row of depths entry by entry
+        return all(readable(c, lang) for c in x) and (len(x) > 4 or len(exact_form(x, lang)) <= READABLE_CHARS + 8)
+    if not isinstance(x, sp.Basic) or not x.is_number or x.is_Integer and len(str(x)) <= READABLE_CHARS:
+        return True
+    if x.is_Rational:          # the common case, decided without printing: 7/4, 1·10⁻²⁰, a given 0,25
+        small = max(len(str(abs(int(x.p)))), len(str(int(x.q)))) <= FRACTION_DIGITS
+        return small or _as_given_decimal(x) or _power_of_ten(x, lang) is not None
+    if _is_degrees(x):
+        return readable(sp.cos(x * sp.pi / 180), lang)
+    if not x.is_Rational and any(abs(p.exp) != sp.Rational(1, 2) and not (p.exp.is_Integer and abs(p.exp) <= 2)
+                                 or p.base.has(sp.Pow) for p in x.atoms(sp.Pow) if p.exp != -1):
+        return False          # a root of a sum of roots, a power beyond the square
+    text = exact_form(x, lang)
+    return len(text) <= READABLE_CHARS and not _LONG_NUMBER.search(_POWERS_OF_TEN.sub("", text))
+
+
+_LONG_NUMBER = re.compile(r"\d{%d,}" % (FRACTION_DIGITS + 1))
+_POWERS_OF_TEN = re.compile(r"·10[⁰¹²³⁴⁵⁶⁷⁸⁹⁻]+")
+
+
+def exact_form(x, lang: str = "en") -> str:
+    """The exact text of a value, however long (the folded detail of an unreadable one)."""
     if isinstance(x, Undefined):
         return reason_text(x, lang)
     if isinstance(x, Table):
@@ -371,20 +556,32 @@ def needs_decimal(x) -> bool:
 
 def with_decimal(x, lang: str = "en") -> str:
     """The exact text followed by its decimal: "= 0,5" when the decimal is the value itself
-    (1/2 = 0,5), "≈ 0,333333" when it is rounded."""
+    (1/2 = 0,5), "≈ 0,333333" when it is rounded; the decimal alone when the exact text is it
+    (a given 0,25) or when no student could write the exact form (see :func:`result`)."""
     dec = approx(x, lang)
-    return f"{exact(x, lang)} {'=' if _decimal_is_exact(x) else '≈'} {dec}"
+    text = exact(x, lang)
+    if text == dec:
+        return text
+    return f"{text} {'=' if decimal_is_exact(x) else '≈'} {dec}"
 
 
-def _decimal_is_exact(x) -> bool:
+def result(x, lang: str = "en") -> tuple[str, str, str | None]:
+    """(relation, text, exact form or None) of a value on a result line: ("=", "3/4 = 0,75", None),
+    or ("≈", "0,683958", "0,14 − 1651√159530/328176 + …") when the exact form is past reading."""
+    if needs_decimal(x) and not readable(x, lang):
+        return ("=" if decimal_is_exact(x) else "≈"), approx(x, lang), exact_form(x, lang)
+    return "=", (with_decimal(x, lang) if needs_decimal(x) else exact(x, lang)), None
+
+
+def decimal_is_exact(x) -> bool:
+    """True when the decimal printed for ``x`` is its value (1/2 = 0,5; not 1/3 ≈ 0,333333)."""
     if isinstance(x, tuple):
-        return all(_decimal_is_exact(c) for c in x)
+        return all(decimal_is_exact(c) for c in x)
     if not isinstance(x, sp.Rational) or _is_degrees(x):
         return False
-    text = decimal(x, "en").replace(MINUS, "-")
     try:
-        return sp.Rational(text) == x
-    except (TypeError, ValueError):
+        return sp.Rational(f"{to_float(x):.6g}") == x
+    except (TypeError, ValueError, OverflowError):
         return False
 
 
@@ -392,13 +589,30 @@ def approx(x, lang: str = "en") -> str:
     """Decimal text of a number or vector; an angle in degrees to two places (63,61°)."""
     if isinstance(x, tuple):
         sep = "; " if lang == "vi" else ", "
-        return "(" + sep.join(approx(c, lang) for c in x) + ")"
+        return "(" + sep.join(decimal_list(x, lang)) + ")"
     if isinstance(x, str):
         return status_text(x, lang)
     if _is_degrees(x):
         text = f"{float(x):.2f}".replace("-", MINUS)
         return (text.replace(".", ",") if lang == "vi" else text) + "°"
     return decimal(x, lang)
+
+
+def decimal_list(values, lang: str = "en") -> list[str]:
+    """The decimals of a list (a vector, a table's column) with one number of decimals:
+    (0,117509; 0,039170; 0,992299), not (0,117509; 0,0391697; 0,992299)."""
+    if not all(is_number(v) and not _is_degrees(v) for v in values):
+        return [approx(v, lang) if is_number(v) else exact(v, lang) for v in values]
+    try:
+        floats = [to_float(v) for v in values]
+    except OverflowError:
+        return [decimal(v, lang) for v in values]
+    if all(decimal_is_exact(v) for v in values):      # (0,45; 0,15; 0,8): nothing rounded, nothing padded
+        return [decimal(v, lang) for v in values]
+    places = _list_places(floats)
+    if places is None:
+        return [decimal(v, lang) for v in values]
+    return [decimal(x, lang) if _is_whole(x) else _fixed_str(f, places, lang) for x, f in zip(values, floats)]
 
 
 def latex(x) -> str:

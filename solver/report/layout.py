@@ -12,7 +12,7 @@ import re
 
 from ..derivation import Table as RasterTable, Undefined
 from . import format as fmt
-from .blocks import LABELS, answer_line, raster_table, root_reason, step_block, value_text
+from .blocks import LABELS, answer_line, exact_forms, raster_table, root_reason, step_block, value_text
 from .document import Math, Para, Section, Table, Text
 
 _WORDS = {
@@ -107,6 +107,12 @@ def coords(v, lang: str) -> str:
     return "(" + sep.join(given_number(c, lang) for c in v) + ")"
 
 
+def _and(lang: str) -> str:
+    """Between the equalities of a statement: "I_A = 0,35; I_B = 0,9" in Vietnamese, where a
+    comma would run into the decimal commas."""
+    return "; " if lang == "vi" else ", "
+
+
 def points_text(points: dict, lang: str) -> str:
     return ", ".join(f"{name}{coords(p, lang)}" for name, p in points.items())
 
@@ -131,11 +137,11 @@ def _shading_data(g: dict, lang: str, conventions=None) -> list[str]:
         parts.append(_m(f"k_d = {given_number(g['kd'], lang)}"))
     if g.get("ambient"):
         Ia, ka = g["ambient"]
-        parts.append(f"{w('ambient', lang)} " + _m(f"I_a = {given_number(Ia, lang)}, k_a = {given_number(ka, lang)}"))
+        parts.append(f"{w('ambient', lang)} " + _m(f"I_a = {given_number(Ia, lang)}{_and(lang)}k_a = {given_number(ka, lang)}"))
     spec = g.get("specular")
     if spec:
         viewer = spec.get("viewer") or spec.get("viewer_position")
-        parts.append(f"{w('specular', lang)} " + _m(f"k_s = {given_number(spec['ks'], lang)}, "
+        parts.append(f"{w('specular', lang)} " + _m(f"k_s = {given_number(spec['ks'], lang)}{_and(lang)}"
                      f"s = {given_number(spec['shininess'], lang)}") + f", {w('viewer', lang)} {coords(viewer, lang)}")
     return parts
 
@@ -230,7 +236,7 @@ def _st_gouraud(p, lang):
     else:
         items.append(f"{w('polygon_screen', lang, ''.join(g['polygon']))} {points_text(g['polygon'], lang)}")
     if g.get("intensities"):
-        items.append(w("intensities", lang) + " " + ", ".join(
+        items.append(w("intensities", lang) + " " + _and(lang).join(
             _m(f"I_{n} = {given_number(v, lang)}") for n, v in g["intensities"].items()))
     if g.get("normals"):
         items.append(w("vertex_normals", lang) + " " + ", ".join(
@@ -247,7 +253,7 @@ def _st_phong(p, lang):
         items.append(f"{w('phong_point', lang)} M{coords(g['point'], lang)}")
     elif g.get("ratios"):
         r = g["ratios"]
-        items.append(w("phong_ratios", lang) + " " + ", ".join(_m(f"{k} = {given_number(r[k], lang)}") for k in ("m", "n", "x")))
+        items.append(w("phong_ratios", lang) + " " + _and(lang).join(_m(f"{k} = {given_number(r[k], lang)}") for k in ("m", "n", "x")))
     return [_sentence(lang, items), w("phong_ask", lang)]
 
 
@@ -581,7 +587,7 @@ def answers(solution, lang: str) -> list:
 def _answers_default(solution, lang):
     p = solution.problem
     n_lights = len(p.given.get("lights") or ()) or 1
-    out = []
+    out, shown = [], []
     undefined = _undefined_groups(solution, lang, n_lights)
     for part in solution.parts:
         if part not in solution.answers or part in _NOT_ANSWERS:
@@ -601,7 +607,8 @@ def _answers_default(solution, lang):
             out.append(Para((Math(f"{label}: {_plane_text(value, lang)}"),)))
         else:
             out.append(answer_line(label, value, lang))
-    return out
+            shown.append((label, value))
+    return out + exact_forms(shown, lang)
 
 
 def _undefined_groups(solution, lang, n_lights) -> dict:
@@ -624,6 +631,8 @@ def _answers_backface(solution, lang):
     table = _backface_table(solution, lang)
     if table is not None:
         out.append(table)
+        out += exact_forms([(f"{name} ({f})", _face_value(solution, f, what)) for f in solution.problem.given["faces"]
+                            for what, name in (("N", "N"), ("V", "V"), ("VdotN", "V · N"))], lang)
     for part, key in (("visible", "visible_faces"), ("hidden", "hidden_faces"),
                       ("edge_on", "edge_on_faces"), ("flipped", "flipped_faces")):
         faces = solution.answers.get(part)

@@ -32,7 +32,7 @@ _TOKEN = re.compile(r"""
   | (?P<word>[^\W\d_""" + SUBSCRIPTS + SUPERSCRIPTS + r"""]+)
   | (?P<sub>[""" + SUBSCRIPTS + r"""]+)
   | (?P<sup>[""" + SUPERSCRIPTS + r"""]+)
-  | (?P<usub>_(?:\{[^{}]*\}|[a-z0-9]+|[^\W_]))
+  | (?P<usub>_(?:\{[^{}]*\}|[a-z0-9]+|[A-Z][a-z]{2,}(?![^\W_])|[A-Z]{2,}(?![^\W_])|[^\W_]))
   | (?P<sqrt>√)
   | (?P<space>\s+)
   | (?P<op>.)
@@ -46,6 +46,7 @@ class Tok:
     sub: str = ""
     sup: str = ""
     hat: bool = False     # a combining circumflex: n̂, the unit normal
+    bar: bool = False     # a combining macron: z̄, the average depth (Latin Modern Math has no glyph for it)
     start: int = -1       # where a number began and a word ended in the text (I4: I indexed by 4)
     end: int = -1
 
@@ -90,6 +91,8 @@ def tokens(text: str) -> list[Tok]:
             out.append(Tok("space", " "))
         elif s == "\u0302" and out and out[-1].kind == "ident":
             out[-1].hat = True
+        elif s == "\u0304" and out and out[-1].kind == "ident":
+            out[-1].bar = True
         else:
             out.append(Tok(kind, s))
     return _merge_words(_index_digits(out))
@@ -213,6 +216,8 @@ def _ml_atom(t: Tok) -> str:
             return f"<mrow>{head}<msup><mn>10</mn><mn>{html.escape(exp)}</mn></msup></mrow>"
         return f"<mn>{e}</mn>"
     if t.kind == "ident":
+        if t.bar:
+            return f'<mover accent="true"><mi>{e}</mi><mo>¯</mo></mover>'
         return f"<mover><mi>{e}</mi><mo>^</mo></mover>" if t.hat else f"<mi>{e}</mi>"
     if t.kind == "func":
         return f'<mi mathvariant="normal">{e}</mi>'
@@ -362,6 +367,8 @@ def _tex_atom(t: Tok) -> str:
         return t.text.replace(",", "{,}").replace("−", "-")
     if t.kind == "ident":
         name = t.text if re.fullmatch(r"[A-Za-z\u0370-\u03ff]+", t.text) else r"\text{" + escape_tex(t.text) + "}"
+        if t.bar:
+            return r"\bar{" + name + "}"
         return r"\hat{" + name + "}" if t.hat else name
     if t.kind == "func":
         return r"\operatorname{" + t.text + "}"

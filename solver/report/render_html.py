@@ -13,7 +13,7 @@ import jinja2
 from markupsafe import Markup
 
 from .build import TOPIC_TITLES
-from .document import Book, Document, Math, Para, Renderer, Section, StepBlock, Table, Text
+from .document import Book, Document, ExactForm, Math, Para, Renderer, Section, StepBlock, Table, Text
 from .mathtext import clean, split_symbols, to_mathml
 
 
@@ -45,7 +45,13 @@ class HtmlRenderer(Renderer):
         lines = "".join(f'<div class="line">{to_mathml(x.text)}</div>' for x in s.lines)
         given = f' <span class="given">({esc(self.labels["substituted"])})</span>' if s.given else ""
         note = f'<p class="note">{prose(s.note)}</p>' if s.note else ""
-        return f'<li><p class="step-title">{prose(s.title)}{given}</p>{lines}{note}</li>'
+        exact = self.render(ExactForm(s.exact, self.labels.get("exact", ""))) if s.exact else ""
+        return f'<li><p class="step-title">{prose(s.title)}{given}</p>{lines}{exact}{note}</li>'
+
+    def _render_ExactForm(self, e: ExactForm) -> str:
+        """Folded: the page shows the decimal, a click shows the exact form (each on its own line)."""
+        lines = "".join(f'<div class="line">{self.render(x)}</div>' for x in e.parts)
+        return f'<details class="exact"><summary>{esc(e.label)}</summary>{lines}</details>'
 
     def _render_Table(self, t: Table) -> str:
         head = "".join(f"<th>{self.inline(c)}</th>" for c in t.header)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
 import shutil
 import subprocess
 import tempfile
@@ -21,7 +22,7 @@ from pathlib import Path
 import jinja2
 
 from .build import TOPIC_TITLES
-from .document import Book, Document, Math, Para, Renderer, Section, StepBlock, Table, Text
+from .document import Book, Document, ExactForm, Math, Para, Renderer, Section, StepBlock, Table, Text
 from .mathtext import escape_literal_tex, escape_tex, split_symbols, to_latex_inline
 
 TEX_PACKAGES = ("texlive-luatex", "texlive-latex-recommended", "texlive-fonts-recommended",
@@ -65,7 +66,13 @@ class LatexRenderer(Renderer):
         given = f" ({escape_tex(self.labels['substituted'])})" if s.given else ""
         lines = "".join(f"\\solline{{{to_latex_inline(x.text)}}}\n" for x in s.lines)
         note = f"\\solnote{{{prose(s.note)}}}\n" if s.note else ""
-        return f"\\item \\soltitle{{{prose(s.title)}{given}}}\n{lines}{note}"
+        exact = self.render(ExactForm(s.exact, self.labels.get("exact", ""))) if s.exact else ""
+        return f"\\item \\soltitle{{{prose(s.title)}{given}}}\n{lines}{exact}{note}"
+
+    def _render_ExactForm(self, e: ExactForm) -> str:
+        """A note in small type under the decimal: the exact form, broken where it must."""
+        lines = "\\\\ ".join(to_latex_inline(x.text) for x in e.parts)
+        return f"\\solexact{{{escape_tex(e.label)}}}{{{lines}}}\n"
 
     def _render_Table(self, t: Table) -> str:
         cols = "|" + "c|" * len(t.header)
@@ -193,8 +200,31 @@ def lualatex() -> str:
     return exe
 
 
+_MISSING = re.compile(r"^Missing character: .*$", re.M)
+_OVERFULL = re.compile(r"^Overfull \\[hv]box \((\d+(?:\.\d+)?)pt too (?:wide|high)\)(.*)$", re.M)
+
+
+def log_problems(log: str, overfull_pt: float = 1.0) -> list[str]:
+    """What a reader would see wrong on the page, from a lualatex log: every character the font
+    has no glyph for (printed as nothing: z for z̄), and every box wider than the text by more
+    than ``overfull_pt`` points (runs off the paper)."""
+    out = [m.group(0) for m in _MISSING.finditer(log)]
+    out += [m.group(0) for m in _OVERFULL.finditer(log) if float(m.group(1)) > overfull_pt]
+    return out
+
+
 def compile_pdf(tex: str, files: dict[str, bytes], runs: int = 3) -> bytes:
-    """Compile ``tex`` (with its figure files) in a private folder; return the PDF's bytes.
+    """The PDF of ``tex``; a missing character (a glyph the fonts lack) fails the build."""
+    pdf, log = compile_pdf_and_log(tex, files, runs)
+    missing = [line for line in log_problems(log, overfull_pt=float("inf"))]
+    if missing:
+        raise TexFailed("characters without a glyph in the fonts:\n" + "\n".join(sorted(set(missing))[:20]))
+    return pdf
+
+
+def compile_pdf_and_log(tex: str, files: dict[str, bytes], runs: int = 3) -> tuple[bytes, str]:
+    """Compile ``tex`` (with its figure files) in a private folder; return the PDF's bytes and
+    the last run's log.
 
     Shell escape is off and TeX may read and write only inside that folder (openin_any and
     openout_any "p"aranoid). Dates are fixed so that the same source gives the same PDF.
@@ -218,7 +248,7 @@ def compile_pdf(tex: str, files: dict[str, bytes], runs: int = 3) -> bytes:
             if proc.returncode != 0:
                 log = (work / "book.log").read_text(errors="replace") if (work / "book.log").exists() else ""
                 raise TexFailed("lualatex failed:\n" + "\n".join(log.splitlines()[-25:]))
-        return (work / "book.pdf").read_bytes()
+        return (work / "book.pdf").read_bytes(), (work / "book.log").read_text(errors="replace")
 
 
 def source_digest(tex: str) -> str:

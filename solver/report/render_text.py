@@ -25,7 +25,11 @@ class TextRenderer(Renderer):
             lines[-1] += f"   ({self.labels['substituted']})"
         if s.note:
             lines.append(f"     ({s.note})")
+        lines += [f"     ({self.labels.get('exact', '')}: {x.text})" for x in s.exact]
         return "\n".join(lines)
+
+    def _render_ExactForm(self, e) -> str:
+        return "\n".join(f"     ({e.label}: {x.text})" for x in e.parts)
 
     def _render_Table(self, t: Table) -> str:
         rows = [[self.inline(c) for c in t.header]] + [[self.inline(c) for c in r] for r in t.rows]

@@ -6,7 +6,7 @@ import re
 
 from ..derivation import Step, Table, Undefined
 from . import format as fmt
-from .wording import RULES, SIDES, formula_text, note_text, param_text, rule_text, status_text
+from .wording import RULES, SIDES, formula_text, note_text, param_text, rule_text, status_text, vi_tuples
 
 
 def _p(x, lang) -> str:
@@ -61,11 +61,13 @@ def substitution(step: Step, lang: str) -> str | None:
                                                       "status": status_text(step.value, lang)})
     template = RULES.get(rule, {}).get("subst")
     if template:
+        template = vi_tuples(template, lang)
         values = {k: fmt.exact(v, lang) for k, v in step.inputs.items()}
         values.update({f"_{i}": fmt.exact(v, lang) for i, v in enumerate(ins)})
         values.update({f"_p{i}": _operand(v, lang) for i, v in enumerate(ins)})
         values.update({k: param_text(v, lang) for k, v in step.params.items() if k not in values})
-        return re.sub(r"\{(p?\d+)\}", r"{_\1}", template).format_map(_Missing(values))
+        text = re.sub(r"\{(p?\d+)\}", r"{_\1}", template).format_map(_Missing(values))
+        return re.sub(r"\^(\d+)", lambda m: fmt.superscript(int(m.group(1))), text)    # (√2/2)², never ^2
     return None
 
 
@@ -78,17 +80,19 @@ class _Missing(dict):
         return "{" + key + "}"
 
 
-def result(step: Step, lang: str) -> str:
+def result(step: Step, lang: str) -> tuple[str, str, str | None]:
+    """(relation, text, exact form) of the step's value: ("=", "3/4 = 0,75", None), or ("≈",
+    "0,683958", the exact form) when no student could write the exact form."""
     v = step.value
     if isinstance(v, Undefined):
-        return ("không xác định: " if lang == "vi" else "undefined: ") + fmt.exact(v, lang)
+        return "=", ("không xác định: " if lang == "vi" else "undefined: ") + fmt.exact(v, lang), None
     if isinstance(v, str):
-        return status_text(v, lang)
+        return "=", status_text(v, lang), None
     if isinstance(v, list):
-        return fmt.exact(v, lang)
+        return "=", fmt.exact(v, lang), None
     if isinstance(v, Table):
-        return "\n" + fmt.grid(v, lang, indent=" " * 7)
-    return fmt.with_decimal(v, lang) if fmt.needs_decimal(v) else fmt.exact(v, lang)
+        return "=", "\n" + fmt.grid(v, lang, indent=" " * 7), None
+    return fmt.result(v, lang)
 
 
 def step_view(step: Step, lang: str) -> dict:
@@ -99,12 +103,15 @@ def step_view(step: Step, lang: str) -> dict:
     if "side" in params:
         params["side"] = SIDES[params["side"]][lang]
     formula = formula_text(step.rule, params, lang)
+    relation, shown, exact_form = result(step, lang)
     return {
         "name": step.name,
         "title": rule_text(step.rule, lang, params),
         "formula": formula,
         "substitution": None if step.substituted else substitution(step, lang),
-        "result": result(step, lang),
+        "result": shown,
+        "relation": relation,       # "=", or "≈" before a decimal shown for an unreadable exact form
+        "exact": exact_form,
         "note": note_text(step.note, lang, step.note_params) if step.note else None,
         "substituted": step.substituted,
         "symbol": _symbol(formula),

@@ -80,16 +80,38 @@ class _Keep(dict):
 
 def param_text(value, lang: str = "en") -> str:
     """A parameter as printed: numbers as the problem gives them (0,5 in Vietnamese, "−"), the rest as is."""
+    from .format import given_number, localize     # format imports this module: imported when needed
     if isinstance(value, float) or getattr(value, "is_number", False) and not isinstance(value, (bool, int)):
-        from .format import given_number      # format imports this module: imported when needed
         return given_number(value, lang)
-    return str(value)
+    return localize(str(value), lang)       # numbers a topic wrote into its text: "(0, -9, 9)" → "(0; −9; 9)"
+
+
+_ITEM = r"(?:[A-Za-z][₀-₉]?|\{\w+\})"
+_LETTER_TUPLE = re.compile(r"(?<![\w)])([(\[])(%s(?:, %s)+)([)\]])" % (_ITEM, _ITEM))
+
+
+def vi_tuples(text: str, lang: str) -> str:
+    """In Vietnamese the components of a tuple or an interval of symbols are separated by ";":
+    (A; B; C; D), [{lo}; {hi}] (a function's arguments, z(x, y), are not a tuple)."""
+    if lang != "vi":
+        return text
+    return _LETTER_TUPLE.sub(lambda m: m.group(1) + m.group(2).replace(", ", "; ") + m.group(3), text)
 
 
 def _fill(template: str, params, lang: str = "en") -> str:
+    template = vi_tuples(template, lang)
+    keys = params.items() if isinstance(params, dict) else enumerate(params)
+    for k, v in keys:
+        if _shown_rounded(v, lang):        # a value shown by its decimal: "|S|/2 ≈ 0,92388", not "="
+            template = template.replace(f"= {{{k}}}", f"≈ {{{k}}}")
     if isinstance(params, dict):
         return template.format_map(_Keep({k: param_text(v, lang) for k, v in params.items()}))
     return template.format(*[param_text(p, lang) for p in params])
+
+
+def _shown_rounded(value, lang: str) -> bool:
+    from .format import readable
+    return getattr(value, "is_number", False) and not getattr(value, "is_Rational", True) and not readable(value, lang)
 
 
 def rule_text(rule: str, lang: str, params) -> str:
@@ -118,7 +140,7 @@ def warning_text(code: str, lang: str, params) -> str:
 
 
 def convention_text(name: str, value, lang: str) -> str:
-    return CONVENTION[(name, value)][lang]
+    return vi_tuples(CONVENTION[(name, value)][lang], lang)
 
 
 def record_text(record: str, lang: str) -> str:

@@ -14,7 +14,8 @@ RULES: dict[str, dict[str, str]] = {
                        "formula": "c = (Σ vᵢ) / k"},
     "orient_outward": {"en": "Orient the normal of face {face} away from the interior",
                        "vi": "Định hướng pháp tuyến của mặt {face} ra phía ngoài vật thể",
-                       "formula": "N := N if N · (v₁ − c) > 0, else −N"},
+                       "formula": "N := N if N · (v₁ − c) > 0, else −N",
+                       "formula_vi": "N := N nếu N · (v₁ − c) > 0, ngược lại N := −N"},
     "view_vector_to_eye": {"en": "View vector of face {face}, from the face toward the eye",
                            "vi": "Véc tơ hướng nhìn của mặt {face}, từ mặt tới điểm nhìn",
                            "formula": "V = P − {v1}", "subst": "{0} − {1}"},
@@ -66,7 +67,7 @@ NOTES: dict[str, dict[str, str]] = {
 
 WARNINGS: dict[str, dict[str, str]] = {
     "normal_inward": {"en": "the normal of face {0} points into the solid: its vertices are listed clockwise seen from outside (use orientation = \"outward\" to re-orient)",
-                      "vi": "pháp tuyến của mặt {0} hướng vào trong vật thể: các đỉnh được liệt kê theo chiều kim đồng hồ nhìn từ ngoài (dùng orientation = \"outward\" để định hướng lại)"},
+                      "vi": "pháp tuyến của mặt {0} hướng vào trong vật thể: các đỉnh được liệt kê theo chiều kim đồng hồ nhìn từ ngoài (muốn dùng mặt này như mặt ngoài thì phải định hướng lại pháp tuyến ra phía ngoài)"},
     "eye_inside": {"en": "the eye is inside the solid: every face is seen from its inner side, so back-face removal does not apply",
                    "vi": "điểm nhìn nằm bên trong vật thể: mọi mặt đều được nhìn từ phía trong, thuật toán loại bỏ mặt sau không áp dụng được"},
     "orientation_unknown": {"en": "the plane of face {0} passes through the interior reference point: its outward side cannot be told",

@@ -60,7 +60,7 @@ NOTES = {
     "mean_not_unit": {"en": "the slides' Σ/k = S/{0} has length |S|/{0} = {1} ≠ 1: it is not a unit vector, hence the division by |S|",
                       "vi": "Σ/k = S/{0} trong bài giảng có độ dài |S|/{0} = {1} ≠ 1: không phải véc tơ đơn vị, nên phải chia cho |S|"},
     "mean_kept_not_unit": {"en": "its length is |S|/{0} = {1} ≠ 1: not a unit vector, used as it is (convention vertex_normal = mean)",
-                           "vi": "độ dài |S|/{0} = {1} ≠ 1: không phải véc tơ đơn vị, vẫn dùng như bài giảng (quy ước vertex_normal = mean)"},
+                           "vi": "độ dài |S|/{0} = {1} ≠ 1: không phải véc tơ đơn vị, vẫn dùng như bài giảng (pháp tuyến đỉnh là trung bình Σ/k)"},
     "on_vertex": {"en": "{0} coincides with vertex {1}", "vi": "{0} trùng với đỉnh {1}"},
     "on_edge": {"en": "{0} lies on an edge: no span is needed", "vi": "{0} nằm trên cạnh: không cần đoạn quét"},
 }

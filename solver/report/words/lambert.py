@@ -64,7 +64,7 @@ RULES = {
     "intensity_sum": {"en": "Intensity", "vi": "Cường độ sáng",
                       "formula": "I = I_a k_a + Σ_j I_j k_d cos θ_j / d_j²"},
     "intensity_sum_specular": {"en": "Intensity, with the specular term", "vi": "Cường độ sáng, có thành phần phản xạ gương",
-                               "formula": "I = I_a k_a + Σ_j (I_j k_d cos θ_j + k_s I_j (R_j · V)^s) / d_j²"},
+                               "formula": "I = I_a k_a + Σ_j (I_j k_d cos θ_j + k_s I_j (R_j · V)ˢ) / d_j²"},
 }
 
 NOTES = {
@@ -73,7 +73,7 @@ NOTES = {
     "light_behind_clamped": {"en": "cos θ < 0: light {0} is behind the surface; clamped to 0 by convention",
                              "vi": "cos θ < 0: nguồn sáng {0} ở phía sau mặt; lấy bằng 0 theo quy ước"},
     "light_behind_unclamped": {"en": "cos θ < 0: light {0} is behind the surface; kept negative (clamp = false)",
-                               "vi": "cos θ < 0: nguồn sáng {0} ở phía sau mặt; giữ giá trị âm (clamp = false)"},
+                               "vi": "cos θ < 0: nguồn sáng {0} ở phía sau mặt; giữ giá trị âm (đề bài không chặn dưới cosin âm)"},
 }
 
 _WITHOUT = {

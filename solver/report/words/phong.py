@@ -32,7 +32,7 @@ RULES = {
                            "vi": "Tích vô hướng của hướng phản xạ của nguồn sáng {j} với V",
                            "formula": "R · V = RₓVₓ + R_yV_y + R_zV_z"},
     "specular_term": {"en": "Specular term of light {j}", "vi": "Thành phần phản xạ gương của nguồn sáng {j}",
-                      "formula": "k_s I_j max(0, R · V)^s", "subst": "{p0} · {p1} · ({2})^{3}"},
+                      "formula": "k_s I_j max(0, R · V)ˢ", "subst": "{p0} · {p1} · ({2})^{3}"},
     "intensity_interp": {"en": "Gouraud intensity at {X}, for comparison (same weights)",
                          "vi": "Cường độ Gouraud tại {X} để so sánh (cùng trọng số)",
                          "formula": "{sym} = {w} I_{U} + (1 − {w}) I_{W}", "subst": "{p0}·{p1} + (1 − {p0})·{p2}"},
