@@ -4,6 +4,7 @@ and every piece of text of a built document with where it stands."""
 
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 from pathlib import Path
 
@@ -12,6 +13,7 @@ from solver.errors import SolverError
 from solver.grading.variants import NoVariants, make_variant
 from solver.report.build import build
 from solver.report.document import ExactForm, Math, StepBlock, Table, Text
+from solver.report.mathtext import SUBSCRIPTS, SUPERSCRIPTS
 
 PROBLEMS = sorted((Path(__file__).resolve().parent.parent / "problems").glob("*.toml"))
 VARIANTS_PER_PROBLEM = 20
@@ -84,3 +86,43 @@ def pages(lang: str):
     """(problem, document) of every bundled problem and variant in ``lang``."""
     for p in bundled_and_variants():
         yield p, build(solved(p), lang)
+
+
+# --- the Vietnamese word list -----------------------------------------------------------
+
+WORDS_FILE = Path(__file__).resolve().parent.parent / "solver" / "report" / "words" / "vi_words.txt"
+_INDEX = re.compile(r"_(\{[^{}]*\}|[a-z0-9]+|[A-Z][a-z]{2,}|[A-Z]+|\w)")
+_SCRIPTS = re.compile("[" + SUBSCRIPTS + SUPERSCRIPTS + "]")
+
+
+@lru_cache(maxsize=1)
+def vi_words() -> frozenset:
+    lines = WORDS_FILE.read_text(encoding="utf-8").splitlines()
+    return frozenset(w.strip() for w in lines if w.strip() and not w.startswith("#"))
+
+
+def problem_names(problem) -> frozenset:
+    """The names a problem gives (points, faces, polygons, surfaces: every key and string of its data)."""
+    out: set = set()
+
+    def walk(v):
+        if isinstance(v, dict):
+            for k, x in v.items():
+                out.update(re.findall(r"[^\W\d_]+", str(k)))
+                walk(x)
+        elif isinstance(v, (list, tuple)):
+            for x in v:
+                walk(x)
+        elif isinstance(v, str):
+            out.update(re.findall(r"[^\W\d_]+", v))
+    walk(problem.raw.get("given", {}))
+    return frozenset(out)
+
+
+def unknown_words(text: str, names=frozenset()) -> list[str]:
+    """The words of ``text`` that are neither in the word list, nor symbols (one letter, an index,
+    names in capitals: AB, AED), nor the problem's own names."""
+    text = _SCRIPTS.sub(" ", _INDEX.sub(" ", text))
+    words = vi_words()
+    return [w for w in re.findall(r"[^\W\d_]+", text)
+            if len(w) > 1 and not w.isupper() and w.lower() not in words and w not in names]

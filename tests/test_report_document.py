@@ -162,4 +162,4 @@ def test_depth_sort_tabulates_extents_and_keys_and_shortens_later_pairs():
                     "C": ["[0;6]", "[0;8]", "[4;8]", "6"]}
     text = TextRenderer().render(d)
     assert len(text.splitlines()) < 260                     # was about 460 with every test in full
-    assert "Cặp (B, C)" in text and "−2x + y + z − 4 = 0" in text   # C's plane: (−2, 1, 1, −4)
+    assert "Cặp (B; C)" in text and "−2x + y + z − 4 = 0" in text   # C's plane: (−2, 1, 1, −4); ";" in Vietnamese

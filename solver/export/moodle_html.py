@@ -43,7 +43,7 @@ class MoodleHtmlRenderer(HtmlRenderer):
         return f"<p>{self.inline(p.parts)}</p>"
 
     def _render_StepBlock(self, s: StepBlock) -> str:
-        lines = "".join(f"<div>{latex(x.text)}</div>" for x in s.lines)
+        lines = "".join(f"<div>{self.render(x)}</div>" for x in s.lines)     # a Math formula or a sentence (Text)
         given = f" <em>({no_blanks(esc(self.labels['substituted']))})</em>" if s.given else ""
         note = f"<p><em>{no_blanks(prose(s.note))}</em></p>" if s.note else ""
         return f"<li><p><strong>{no_blanks(prose(s.title))}</strong>{given}</p>{lines}{note}</li>"

@@ -3,11 +3,13 @@ section words of each language. Shared by :mod:`build` and :mod:`layout`."""
 
 from __future__ import annotations
 
+import re
+
 from ..derivation import Table as RasterTable, Undefined
 from . import format as fmt
 from .document import ExactForm, Math, Para, StepBlock, Table, Text
 from .steps import step_view
-from .wording import reason_text
+from .wording import VERBAL, reason_text
 
 LABELS = {
     "en": {"problem": "Problem", "statement": "Statement", "source": "Source",
@@ -27,12 +29,15 @@ def step_block(step, lang: str) -> list:
     """A step as its block (title, formula, numbers put in, result), and its table if the
     value is a raster table."""
     view = step_view(step, lang)
+    value = step.value
     lines = []
     if view["formula"]:
         lines.append(Math(view["formula"]))
-    if view["substitution"]:
-        lines.append(Math("= " + view["substitution"]))
-    value = step.value
+    if view["substitution"] and not isinstance(value, Undefined):     # no "−1/0" before "không xác định"
+        sub = view["substitution"]
+        # the numbers put in, after "=" when they are a value of the quantity; the data a test
+        # reads ("v₁ = (7; 0; 17), …", "z(A) ∈ [12; 12]", "14 > 0 ⇒ …") as a line of its own
+        lines.append(Math(sub if _RELATION.search(sub) else "= " + sub))
     symbol = f"{view['symbol']} " if view["symbol"] else ""
     if isinstance(value, RasterTable):
         return [StepBlock(view["title"], tuple(lines), view["note"], view["substituted"]),
@@ -40,6 +45,8 @@ def step_block(step, lang: str) -> list:
     title = view["title"]
     if isinstance(value, Undefined):
         lines.append(Math(f"{symbol}{LABELS[lang]['undefined']}: " + root_reason(value, lang)))
+    elif isinstance(value, str) and value in VERBAL:
+        lines.append(Text(_sentence(view["result"])))      # the answer to the step's question: "Không."
     elif not lines and isinstance(value, (list, str)):
         title = f"{title}: {view['result']}"          # "Các đa giác đã vẽ: G, T": one line says it
     elif not (lines and view["substitution"] and _states(view["substitution"], view["result"])):
@@ -49,6 +56,11 @@ def step_block(step, lang: str) -> list:
 
 
 _OPERATORS = ("·", "×", "+", "−", "-", "*", "/", "(", "√", "^")
+_RELATION = re.compile(r" (=|∈|<|>|≤|≥|⇒|≠) ")
+
+
+def _sentence(words: str) -> str:
+    return words[:1].upper() + words[1:] + ("" if words.endswith(".") else ".")
 
 
 def _states(substitution: str, result: str) -> bool:

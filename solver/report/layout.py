@@ -14,6 +14,7 @@ from ..derivation import Table as RasterTable, Undefined
 from . import format as fmt
 from .blocks import LABELS, answer_line, exact_forms, raster_table, root_reason, step_block, value_text
 from .document import Math, Para, Section, Table, Text
+from .wording import vi_tuples
 
 _WORDS = {
     "given": {"vi": "Cho", "en": "Given"},
@@ -94,7 +95,7 @@ _WORDS = {
 
 
 def w(key: str, lang: str, *args, **kw) -> str:
-    return _WORDS[key][lang].format(*args, **kw)
+    return vi_tuples(_WORDS[key][lang], lang).format(*args, **kw)
 
 
 # --- numbers and points as the problem gives them ---------------------------------------

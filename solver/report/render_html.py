@@ -42,7 +42,7 @@ class HtmlRenderer(Renderer):
         return f"<p>{self.inline(p.parts)}</p>"
 
     def _render_StepBlock(self, s: StepBlock) -> str:
-        lines = "".join(f'<div class="line">{to_mathml(x.text)}</div>' for x in s.lines)
+        lines = "".join(f'<div class="line">{self.render(x)}</div>' for x in s.lines)   # a formula, or a sentence
         given = f' <span class="given">({esc(self.labels["substituted"])})</span>' if s.given else ""
         note = f'<p class="note">{prose(s.note)}</p>' if s.note else ""
         exact = self.render(ExactForm(s.exact, self.labels.get("exact", ""))) if s.exact else ""

@@ -64,7 +64,7 @@ class LatexRenderer(Renderer):
 
     def _render_StepBlock(self, s: StepBlock) -> str:
         given = f" ({escape_tex(self.labels['substituted'])})" if s.given else ""
-        lines = "".join(f"\\solline{{{to_latex_inline(x.text)}}}\n" for x in s.lines)
+        lines = "".join(f"\\solline{{{self.render(x)}}}\n" for x in s.lines)     # a formula, or a sentence
         note = f"\\solnote{{{prose(s.note)}}}\n" if s.note else ""
         exact = self.render(ExactForm(s.exact, self.labels.get("exact", ""))) if s.exact else ""
         return f"\\item \\soltitle{{{prose(s.title)}{given}}}\n{lines}{exact}{note}"

@@ -25,6 +25,7 @@ REASONS: dict[str, dict[str, str]] = {}
 WARNINGS: dict[str, dict[str, str]] = {}
 CONVENTION: dict[tuple[str, object], dict[str, str]] = {}
 STATUS: dict[str, dict[str, str]] = {}
+VERBAL: set[str] = set()        # statuses that answer a step's question (yes, no …): said as a sentence
 
 RECORDS: list[tuple[str, dict[str, str]]] = []
 
@@ -38,6 +39,7 @@ for _name in _TOPIC_WORDS:
     for _table in ("RULES", "NOTES", "REASONS", "WARNINGS", "CONVENTION", "STATUS"):
         globals()[_table].update(getattr(_mod, _table, {}))
     RECORDS.extend(getattr(_mod, "RECORDS", []))
+    VERBAL.update(getattr(_mod, "VERBAL", ()))
 _RECORD_PATTERNS = [(re.compile(pattern), words) for pattern, words in RECORDS]
 
 

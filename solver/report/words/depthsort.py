@@ -92,7 +92,7 @@ RULES: dict[str, dict[str, str]] = {
     "ds_draw": {"en": "{P} hides none of the polygons after it in the list: draw {P}. Polygons drawn so far",
                 "vi": "{P} không che đa giác nào đứng sau nó trong danh sách: vẽ {P}. Các đa giác đã vẽ", "formula": ""},
     # answers ----------------------------------------------------------------------
-    "ds_tests": {"en": "Summary: how each pair (P, Q) was settled", "vi": "Tóm tắt: cách phân định từng cặp (P, Q)",
+    "ds_tests": {"en": "Summary: how each pair of polygons was settled", "vi": "Tóm tắt: cách phân định từng cặp đa giác",
                  "formula": ""},
     "ds_splits": {"en": "Summary: polygons split", "vi": "Tóm tắt: các đa giác bị chia cắt", "formula": ""},
     "ds_draw_order": {"en": "Draw order, far to near (after the tests and any splits)",
@@ -179,6 +179,9 @@ WARNINGS: dict[str, dict[str, str]] = {
     "ds_edge_on": {"en": "polygon {0} is seen edge-on (its plane contains the viewing direction): it covers no area on screen",
                    "vi": "mặt phẳng của đa giác {0} chứa hướng nhìn: hình chiếu không có diện tích trên màn hình"},
 }
+
+# the answers to a test's question, each printed as a sentence ("Không.", "Không cần kiểm tra.")
+VERBAL = {"ds.yes", "ds.no", "ds.z_nearer", "ds.z_test"}
 
 STATUS: dict[str, dict[str, str]] = {
     "ds.yes": {"en": "yes", "vi": "có"},
