@@ -75,3 +75,11 @@ def test_formulas_name_the_real_quantities():
     for name in ("depthsort-slides-scene", "depthsort-cycle"):
         titles = [t for _, t, where in texts(_doc(name)) if where == "title"]
         assert not [t for t in titles if "(P, Q)" in t or "(P; Q)" in t], titles
+
+
+def test_no_page_prints_the_problem_files_source_note():
+    # the English book printed "Source: course/NOTES.md edge cases: …" (a note of the file's author)
+    for lang in ("en", "vi"):
+        doc = _doc("backface-pyramid-huge-coordinates", lang)
+        assert not doc.source
+        assert not [t for _, t, _ in texts(doc) if "NOTES.md" in t]

@@ -41,7 +41,7 @@ def step_block(step, lang: str) -> list:
     symbol = f"{view['symbol']} " if view["symbol"] else ""
     if isinstance(value, RasterTable):
         return [StepBlock(view["title"], tuple(lines), view["note"], view["substituted"]),
-                raster_table(value, lang)]
+                *raster_tables(value, lang)]
     title = view["title"]
     if isinstance(value, Undefined):
         lines.append(Math(f"{symbol}{LABELS[lang]['undefined']}: " + root_reason(value, lang)))
@@ -80,13 +80,33 @@ def root_reason(value: Undefined, lang: str) -> str:
     return reason_text(value, lang)
 
 
-def raster_table(t: RasterTable, lang: str, caption: str | None = None) -> Table:
-    """A depth or frame buffer as a table: rows by y, columns by x, as the lecture draws it."""
+TABLE_CHARS = 80      # a buffer row wider than this (cells and rules, in characters) is cut into column blocks
+
+
+def raster_tables(t: RasterTable, lang: str, caption: str | None = None) -> list[Table]:
+    """A depth or frame buffer as a table: rows by y, columns by x, as the lecture draws it; one
+    too wide for an A4 page at a readable size (a 16 × 16 buffer) as blocks of columns, each with
+    its rows' y and captioned with its x range."""
     width = len(t[0]) if len(t) else 0
-    header = ((Math("y \\ x"),),) + tuple((Math(str(t.x0 + i)),) for i in range(width))
-    rows = tuple(((Math(str(t.y0 + j)),),) + tuple((_cell(c, lang),) for c in row)
-                 for j, row in enumerate(t))
-    return Table(header, rows, caption)
+    cells = [[_cell(c, lang) for c in row] for row in t]
+    sizes = [max([len(str(t.x0 + i))] + [len(_cell_text(r[i])) for r in cells]) + 2 for i in range(width)]
+    pieces = -(-(6 + sum(sizes)) // TABLE_CHARS)          # as few blocks as fit, of equal numbers of columns
+    step = -(-width // pieces) if width else 1
+    blocks = [(a, min(a + step, width)) for a in range(0, width, step)] or [(0, 0)]
+    out = []
+    for a, b in blocks:
+        header = ((Math("y \\ x"),),) + tuple((Math(str(t.x0 + i)),) for i in range(a, b))
+        rows = tuple(((Math(str(t.y0 + j)),),) + tuple((c,) for c in row[a:b]) for j, row in enumerate(cells))
+        part = caption
+        if len(blocks) > 1:
+            span = f"x = {t.x0 + a}…{t.x0 + b - 1}"
+            part = f"{caption}, {span}" if caption else span
+        out.append(Table(header, rows, part))
+    return out
+
+
+def _cell_text(c) -> str:
+    return c.text
 
 
 BACKGROUND = {"vi": "nền", "en": "background"}

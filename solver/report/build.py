@@ -38,8 +38,8 @@ def build(solution: Solution, lang: str = "en", figures: bool = False, cache: di
 def _document(solution: Solution, lang: str, figures: bool, cache: dict | None) -> Document:
     p = solution.problem
     return Document(
-        # a file's source note is written in English: a Vietnamese page leaves it out
-        id=p.id, topic=p.topic, lang=lang, title=p.title[lang], source=p.source if lang == "en" else "",
+        # a file's source note is its author's (file paths, convention keys): no page prints it
+        id=p.id, topic=p.topic, lang=lang, title=p.title[lang], source="",
         statement=tuple(layout.statement(p, lang)),
         conventions=tuple(convention_text(k, v, lang) for k, v in used_conventions(p).items()),
         sections=tuple(layout.sections(solution, lang)),

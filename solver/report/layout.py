@@ -12,8 +12,8 @@ import re
 
 from ..derivation import Table as RasterTable, Undefined
 from . import format as fmt
-from .blocks import LABELS, answer_line, exact_forms, raster_table, root_reason, step_block, value_text
-from .document import Math, Para, Section, Table, Text
+from .blocks import LABELS, answer_line, exact_forms, raster_tables, root_reason, step_block, value_text
+from .document import Math, Para, Section, StepBlock, Table, Text
 from .wording import vi_tuples
 
 _WORDS = {
@@ -90,6 +90,7 @@ _WORDS = {
     "first_line": {"vi": "Dòng quét đầu tiên của mỗi mặt được trình bày đầy đủ; các dòng còn lại tính tương tự, kết quả ở bảng cuối.",
                    "en": "The first scan line of each surface is shown in full; the others are computed the same way and their results are in the final tables."},
     "depth_table": {"vi": "Bảng độ sâu Depth(x, y)", "en": "Depth buffer Depth(x, y)"},
+    "table_below": {"vi": "Bảng ở phần Đáp số.", "en": "The table is under Answers."},
     "frame_table": {"vi": "Vùng đệm khung Frame(x, y)", "en": "Frame buffer Frame(x, y)"},
 }
 
@@ -488,7 +489,12 @@ def _sections_zbuffer(solution, lang):
             if first_row.setdefault(surface, row) != row:
                 skipped = True
                 continue
-        blocks.extend(step_block(s, lang))
+        if isinstance(s.value, RasterTable) and s.name in solution.answers:
+            # the final Depth and Frame tables are the answers: printed once, under Answers
+            step = step_block(s, lang)[0]
+            blocks.append(StepBlock(step.title, step.lines + (Text(w("table_below", lang)),), step.note, step.given))
+        else:
+            blocks.extend(step_block(s, lang))
         if m:
             last_scan = len(blocks)
     if skipped:
@@ -603,7 +609,7 @@ def _answers_default(solution, lang):
         if _word_label(part, lang) and isinstance(value, list):
             out.append(Para((Text(f"{_word_label(part, lang)}: {', '.join(value) if value else w('none', lang)}."),)))
         elif isinstance(value, RasterTable):
-            out.append(raster_table(value, lang, caption=w("depth_table" if part == "depth" else "frame_table", lang)))
+            out += raster_tables(value, lang, caption=w("depth_table" if part == "depth" else "frame_table", lang))
         elif p.topic == "zbuffer" and part.startswith("plane.") and isinstance(value, tuple):
             out.append(Para((Math(f"{label}: {_plane_text(value, lang)}"),)))
         else:

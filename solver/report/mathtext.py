@@ -236,6 +236,53 @@ def to_mathml(text: str, display: bool = False) -> str:
     return f"<math{attr}>{_ml(_groups(tokens(text)))}</math>"
 
 
+_BEFORE = (" = ", " ≈ ", " ⇒ ", " + ", " − ", " < ", " > ", " ≤ ", " ≥ ", " ∈ ")
+
+
+def break_points(text: str, in_roots: bool = False) -> list[str]:
+    """``text`` cut where a line may break: after "; " and ", " (inside a tuple too), before a
+    relation or a + or − outside parentheses, and between words; inside a square root (whose bar
+    spans its argument) only when ``in_roots`` (a long exact form, whose root is then written
+    with its parentheses). The pieces joined by spaces are the text again."""
+    pieces, start, depth, root_depth, i = [], 0, 0, None, 0
+    while i < len(text):
+        c = text[i]
+        if c == "(":
+            depth += 1
+            if root_depth is None and i > 0 and text[i - 1] == "√" and not in_roots:
+                root_depth = depth
+        elif c == ")":
+            if root_depth == depth:
+                root_depth = None
+            depth = max(0, depth - 1)
+        elif c == " " and root_depth is None and i > start:
+            before, after = text[i - 1], text[i + 1:i + 2]
+            cut = (before in ";," or (depth == 0 or in_roots) and any(text.startswith(op, i) for op in _BEFORE)
+                   or _words_around(text, i))
+            if cut:
+                pieces.append(text[start:i])
+                start = i + 1
+        i += 1
+    pieces.append(text[start:])
+    return [p for p in pieces if p]
+
+
+def _words_around(text: str, i: int) -> bool:
+    """The space at ``i`` stands between two words (tại mỗi), not beside a symbol (k_a, cos θ)."""
+    left = text[:i].rsplit(" ", 1)[-1].lstrip("(")
+    right = text[i + 1:].split(" ", 1)[0].rstrip("),;:.")
+    return all(w.isalpha() and _is_word(w) for w in (left, right))
+
+
+def to_mathml_inline(text: str, in_roots: bool = False) -> str:
+    """A line of math text as ``<math>`` pieces the browser may wrap between (MathML itself never
+    breaks a line): a long tuple or sum stays inside its column."""
+    pieces = break_points(text, in_roots)
+    if len(pieces) == 1:
+        return to_mathml(text)
+    return '<span class="m">' + " ".join(to_mathml(p) for p in pieces) + "</span>"
+
+
 # --- LaTeX -------------------------------------------------------------------------
 _TEX_OPS = {
     "·": r"\cdot ", "×": r"\times ", "≈": r"\approx ", "⇒": r"\Rightarrow ", "⇔": r"\Leftrightarrow ",

@@ -14,7 +14,7 @@ from markupsafe import Markup
 
 from .build import TOPIC_TITLES
 from .document import Book, Document, ExactForm, Math, Para, Renderer, Section, StepBlock, Table, Text
-from .mathtext import clean, split_symbols, to_mathml
+from .mathtext import clean, split_symbols, to_mathml, to_mathml_inline
 
 
 def esc(text: str) -> str:
@@ -36,7 +36,7 @@ class HtmlRenderer(Renderer):
         return f'<span class="written">{html.escape(clean(v.text))}</span>'
 
     def _render_Math(self, m: Math) -> str:
-        return to_mathml(m.text)
+        return to_mathml_inline(m.text)      # pieces the line may wrap between
 
     def _render_Para(self, p: Para) -> str:
         return f"<p>{self.inline(p.parts)}</p>"
@@ -50,7 +50,7 @@ class HtmlRenderer(Renderer):
 
     def _render_ExactForm(self, e: ExactForm) -> str:
         """Folded: the page shows the decimal, a click shows the exact form (each on its own line)."""
-        lines = "".join(f'<div class="line">{self.render(x)}</div>' for x in e.parts)
+        lines = "".join(f'<div class="line">{to_mathml_inline(x.text, in_roots=True)}</div>' for x in e.parts)
         return f'<details class="exact"><summary>{esc(e.label)}</summary>{lines}</details>'
 
     def _render_Table(self, t: Table) -> str:
@@ -114,6 +114,7 @@ class HtmlRenderer(Renderer):
             toc.append(f'<li><a href="#{esc(d.id)}">{esc(d.title)}</a></li>')
         if current is not None:
             toc.append("</ol></li>")
+        toc = toc if len(b.documents) > 1 else []        # one problem: no contents to read
         return _page(b.lang, b.title, b.labels["contents"], Markup("".join(toc)),
                      Markup("".join(self.render(d) for d in b.documents)))
 

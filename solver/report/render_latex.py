@@ -79,8 +79,10 @@ class LatexRenderer(Renderer):
         head = " & ".join(self.inline(c) for c in t.header) + r" \\ \hline"
         body = "\n".join(" & ".join(self.inline(c) for c in r) + r" \\ \hline" for r in t.rows)
         caption = f"\\textbf{{{escape_tex(t.caption)}}}\\\\[2pt]\n" if t.caption else ""
-        return (f"\\begin{{center}}\\small {caption}\\soltable{{\\begin{{tabular}}{{{cols}}}\\hline\n{head}\n{body}\n"
-                f"\\end{{tabular}}}}\\end{{center}}\n")
+        # a minipage: the caption never stays at the foot of a page without its table
+        return (f"\\begin{{center}}\\begin{{minipage}}{{\\linewidth}}\\centering\\small {caption}"
+                f"\\soltable{{\\begin{{tabular}}{{{cols}}}\\hline\n{head}\n{body}\n"
+                f"\\end{{tabular}}}}\\end{{minipage}}\\end{{center}}\n")
 
     def _render_Section(self, s: Section) -> str:
         out, items = [f"\\solsection{{{escape_tex(s.title)}}}\n"], []
@@ -135,9 +137,9 @@ class LatexRenderer(Renderer):
                 current = d.topic
                 parts.append(f"\\section{{{escape_tex(TOPIC_TITLES.get(d.topic, {}).get(b.lang, d.topic))}}}\n")
             parts.append(self.render(d))
-        return _env().get_template("book.tex.j2").render(
+        return _env().get_template("book.tex.j2").render(   # one problem: no page for a one-line contents
             babel="vietnamese" if b.lang == "vi" else "english", title=escape_tex(b.title),
-            body="".join(parts))
+            body="".join(parts), contents=len(b.documents) > 1)
 
     # the class report -------------------------------------------------------------------
     LONG_TABLE_ROWS = 35     # a tabular does not break across pages: longer tables are cut, header repeated
@@ -164,7 +166,8 @@ class LatexRenderer(Renderer):
                 else:
                     parts.append(self.render(b))
         return _env().get_template("book.tex.j2").render(
-            babel="vietnamese" if r.lang == "vi" else "english", title=escape_tex(r.title), body="".join(parts))
+            babel="vietnamese" if r.lang == "vi" else "english", title=escape_tex(r.title), body="".join(parts),
+            contents=True)
 
     def _render_AnswerBox(self, b) -> str:
         """A framed box the width of the text, the label at its top, room for ``b.lines`` lines
@@ -204,12 +207,20 @@ _MISSING = re.compile(r"^Missing character: .*$", re.M)
 _OVERFULL = re.compile(r"^Overfull \\[hv]box \((\d+(?:\.\d+)?)pt too (?:wide|high)\)(.*)$", re.M)
 
 
+_SCALED = re.compile(r"^cgsolve-table-scaled: (\d+(?:\.\d+)?)pt into (\d+(?:\.\d+)?)pt at (\d+(?:\.\d+)?) ?pt", re.M)
+MIN_TABLE_PT = 8.0
+
+
 def log_problems(log: str, overfull_pt: float = 1.0) -> list[str]:
     """What a reader would see wrong on the page, from a lualatex log: every character the font
-    has no glyph for (printed as nothing: z for z̄), and every box wider than the text by more
-    than ``overfull_pt`` points (runs off the paper)."""
+    has no glyph for (printed as nothing: z for z̄), every box wider than the text by more than
+    ``overfull_pt`` points (runs off the paper), and every table scaled to fit below 8 pt."""
     out = [m.group(0) for m in _MISSING.finditer(log)]
     out += [m.group(0) for m in _OVERFULL.finditer(log) if float(m.group(1)) > overfull_pt]
+    for m in _SCALED.finditer(log):
+        size = float(m.group(3)) * float(m.group(2)) / float(m.group(1))
+        if size < MIN_TABLE_PT:
+            out.append(f"table set at {size:.1f} pt: {m.group(0)}")
     return out
 
 

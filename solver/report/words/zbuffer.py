@@ -67,8 +67,8 @@ NOTES: dict[str, dict[str, str]] = {
                           "vi": "theo công thức gia số: z = z({0}, {1}) + {2} = {3} + {4} = {5}"},
     "zb.pixel_trace": {"en": "{0}  (✓: Depth, Frame updated; ✗: unchanged; —: no depth here)",
                     "vi": "{0}  (✓: cập nhật Depth, Frame; ✗: giữ nguyên; —: mặt không có độ sâu tại đây)"},
-    "zb.row_test": {"en": "{0}  (✓ updated, ✗ unchanged); now Depth(x, {1}) = {2}",
-                 "vi": "{0}  (✓ cập nhật, ✗ giữ nguyên); lúc này Depth(x, {1}) = {3}"},
+    "zb.row_test": {"en": "{0}; now Depth(x, {1}) = {2}",
+                 "vi": "{0}; lúc này Depth(x, {1}) = {3}"},
     "zb.depth_grid": {"en": "the table, rows by y:{0}", "vi": "bảng, theo hàng y:{0}"},
     "zb.frame_grid": {"en": "the table, rows by y (· = {1}):{0}", "vi": "bảng, theo hàng y (· = {1}):{0}"},
     "zb.table_summary": {"en": "{0} × {1} pixels: larger than 16 × 16, not drawn as a grid here",
@@ -99,11 +99,13 @@ _COMMON = {
     "en": ("Plane Ax + By + Cz + D = 0, (A, B, C) = N = (v₂ − v₁) × (v₃ − v₁); depth z = −(Ax + By + D)/C, "
            "z(x + 1, y) = z − A/C, z(x, y + 1) = z − B/C. The viewer looks along +z: smaller z is nearer. "
            "Depth(x, y) starts at max (+∞), Frame(x, y) (the frame buffer; the slides write Fresh) at the background; pixel (x, y) is sampled at the point "
-           "(x, y), and a point on a polygon's edge belongs to it. "),
+           "(x, y), and a point on a polygon's edge belongs to it. In a scan line's comparisons ✓ marks a pixel "
+           "updated, ✗ one left unchanged. "),
     "vi": ("Mặt phẳng Ax + By + Cz + D = 0, (A, B, C) = N = (v₂ − v₁) × (v₃ − v₁); độ sâu z = −(Ax + By + D)/C, "
            "z(x + 1, y) = z − A/C, z(x, y + 1) = z − B/C. Người quan sát nhìn theo hướng +z: z càng nhỏ càng gần. "
            "Depth(x, y) khởi tạo bằng max (+∞), Frame(x, y) — vùng đệm khung (bài giảng ghi Fresh) — bằng màu nền; điểm ảnh (x, y) được lấy "
-           "mẫu tại điểm (x, y), điểm nằm trên cạnh đa giác thuộc về đa giác đó. "),
+           "mẫu tại điểm (x, y), điểm nằm trên cạnh đa giác thuộc về đa giác đó. Khi so sánh trên một dòng quét, ✓ là "
+           "điểm ảnh được cập nhật, ✗ là giữ nguyên. "),
 }
 
 CONVENTION: dict[tuple[str, object], dict[str, str]] = {
