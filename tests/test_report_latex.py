@@ -83,7 +83,9 @@ def test_text_from_a_problem_file_prints_literally_and_nothing_runs(tmp_path):
     finally:
         os.chdir(cwd)
     got = " ".join(pdf_text(pdf).split())
-    assert r"\input{../../secret} \write18{touch x} $ % # _ { } ~ ^ \ " in got
+    # the heading (the only place of the title in a one-problem book, which has no contents page) is
+    # bold at a large size, where pdftotext does not see the narrow spaces between "{ } ~ ^"
+    assert "\\input{../../secret}\\write18{touchx}$%#_{}~^\\" in "".join(got.split())
     assert "<script>alert(1)</script> &" in got
     assert not (tmp_path / "x").exists() and not Path("x").exists()
 

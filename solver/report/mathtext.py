@@ -244,6 +244,8 @@ def break_points(text: str, in_roots: bool = False) -> list[str]:
     relation or a + or − outside parentheses, and between words; inside a square root (whose bar
     spans its argument) only when ``in_roots`` (a long exact form, whose root is then written
     with its parentheses). The pieces joined by spaces are the text again."""
+    if len(text) <= 40:          # fits any column: one piece, spaced as MathML spaces it
+        return [text]
     pieces, start, depth, root_depth, i = [], 0, 0, None, 0
     while i < len(text):
         c = text[i]
@@ -257,8 +259,9 @@ def break_points(text: str, in_roots: bool = False) -> list[str]:
             depth = max(0, depth - 1)
         elif c == " " and root_depth is None and i > start:
             before, after = text[i - 1], text[i + 1:i + 2]
-            cut = (before in ";," or (depth == 0 or in_roots) and any(text.startswith(op, i) for op in _BEFORE)
-                   or _words_around(text, i))
+            cut = (before in ";," or _words_around(text, i)
+                   or (depth == 0 or in_roots) and any(text.startswith(op, i) for op in _BEFORE)
+                   and i - start > 12)           # a short symbol stays with its "=" (N_A = …)
             if cut:
                 pieces.append(text[start:i])
                 start = i + 1
