@@ -335,6 +335,10 @@ def _cached_vector_str(v: tuple, lang: str, decimals: int) -> str:
 
 def _vector_str_uncached(v: tuple, lang: str) -> str:
     sep = "; " if lang == "vi" else ", "
+    if _GIVEN_DECIMALS.get() and all(isinstance(c, (int, sp.Rational)) and _terminates(sp.Rational(c))
+                                     and _places(sp.Rational(c)) <= 4 for c in v):
+        # a problem in decimals: a vector of terminating fractions in decimals alike, (0,45; 0,15; 0,8)
+        return "(" + sep.join(given_number(sp.Rational(c), lang) for c in v) + ")"
     plain = "(" + sep.join(exact_form(c, lang) for c in v) + ")"
     factored = _factored_vector(v, lang, sep)
     return factored if factored and len(factored) < len(plain) else plain

@@ -91,6 +91,8 @@ _WORDS = {
                    "en": "The first scan line of each surface is shown in full; the others are computed the same way and their results are in the final tables."},
     "depth_table": {"vi": "Bảng độ sâu Depth(x, y)", "en": "Depth buffer Depth(x, y)"},
     "table_below": {"vi": "Bảng ở phần Đáp số.", "en": "The table is under Answers."},
+    "unit_normals": {"vi": "Véc tơ pháp tuyến {0} đã là véc tơ đơn vị (độ dài 1): n̂ = N, không cần chuẩn hoá.",
+                     "en": "The normal {0} is already a unit vector (length 1): n̂ = N, nothing to normalize."},
     "frame_table": {"vi": "Vùng đệm khung Frame(x, y)", "en": "Frame buffer Frame(x, y)"},
 }
 
@@ -401,8 +403,19 @@ def sections(solution, lang: str) -> list[Section]:
 
 
 def _blocks(steps, lang) -> list:
+    """The steps' blocks; the normals given already of length 1 are said once, in one sentence,
+    not as two steps each (|N_A| = 1, then "no need to normalize")."""
+    unit = [s for s in steps if s.rule.split("@")[0] == "unit_normal_already"]
+    lengths = {s.name + "_len" for s in unit}
     out: list = []
+    said = False
     for s in steps:
+        if s in unit or s.name in lengths and s.value == 1:
+            if not said:
+                names = ", ".join(u.params.get("of", "").strip() or "N" for u in unit)
+                out.append(Para((Text(w("unit_normals", lang, names)),)))
+                said = True
+            continue
         out.extend(step_block(s, lang))
     return out
 
