@@ -63,7 +63,8 @@ def test_backface_solution_works_one_face_in_full_not_every_face():
 
 
 @pytest.mark.parametrize("name, expected", [
-    ("gouraud-rectangle", {"I₄": "6", "I₅": "11/2", "I_P": "23/4"}),       # NOTES.md seed 3
+    # NOTES.md seed 3; the problem gives decimals of one place (0,5), so 11/2 is written 5,5
+    ("gouraud-rectangle", {"I₄": "6", "I₅": "5,5", "I_P": "23/4"}),
     ("lambert-abc", {"I": "(7 + √2)/4", "N": "(1; 1; 1)"}),                # NOTES.md seed 2
 ])
 def test_answers_use_the_lectures_symbols(name, expected):
@@ -161,4 +162,4 @@ def test_depth_sort_tabulates_extents_and_keys_and_shortens_later_pairs():
                     "C": ["[0;6]", "[0;8]", "[4;8]", "6"]}
     text = TextRenderer().render(d)
     assert len(text.splitlines()) < 260                     # was about 460 with every test in full
-    assert "Cặp (B, C)" in text and "−2x + y + z − 4 = 0" in text   # C's plane: (−2, 1, 1, −4)
+    assert "Cặp (B; C)" in text and "−2x + y + z − 4 = 0" in text   # C's plane: (−2, 1, 1, −4); ";" in Vietnamese

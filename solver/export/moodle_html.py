@@ -86,7 +86,7 @@ class MoodleHtmlRenderer(HtmlRenderer):
         return f"<p>{self.inline(p.parts)}</p>"
 
     def _render_StepBlock(self, s: StepBlock) -> str:
-        lines = "".join(f"<div>{latex(x.text)}</div>" for x in s.lines)
+        lines = "".join(f"<div>{self.render(x)}</div>" for x in s.lines)     # a Math formula or a sentence (Text)
         given = f" <em>({plain_html(self.labels['substituted'])})</em>" if s.given else ""
         note = f"<p><em>{text_html(s.note)}</em></p>" if s.note else ""
         return f"<li><p><strong>{text_html(s.title)}</strong>{given}</p>{lines}{note}</li>"

@@ -12,8 +12,9 @@ import re
 
 from ..derivation import Table as RasterTable, Undefined
 from . import format as fmt
-from .blocks import LABELS, answer_line, raster_table, root_reason, step_block, value_text
-from .document import Math, Para, Section, Table, Text
+from .blocks import LABELS, answer_line, exact_forms, raster_tables, root_reason, step_block, value_text
+from .document import Math, Para, Section, StepBlock, Table, Text
+from .wording import vi_tuples
 
 _WORDS = {
     "given": {"vi": "Cho", "en": "Given"},
@@ -89,12 +90,15 @@ _WORDS = {
     "first_line": {"vi": "Dòng quét đầu tiên của mỗi mặt được trình bày đầy đủ; các dòng còn lại tính tương tự, kết quả ở bảng cuối.",
                    "en": "The first scan line of each surface is shown in full; the others are computed the same way and their results are in the final tables."},
     "depth_table": {"vi": "Bảng độ sâu Depth(x, y)", "en": "Depth buffer Depth(x, y)"},
+    "table_below": {"vi": "Bảng ở phần Đáp số.", "en": "The table is under Answers."},
+    "unit_normals": {"vi": "Véc tơ pháp tuyến {0} đã là véc tơ đơn vị (độ dài 1): n̂ = N, không cần chuẩn hoá.",
+                     "en": "The normal {0} is already a unit vector (length 1): n̂ = N, nothing to normalize."},
     "frame_table": {"vi": "Vùng đệm khung Frame(x, y)", "en": "Frame buffer Frame(x, y)"},
 }
 
 
 def w(key: str, lang: str, *args, **kw) -> str:
-    return _WORDS[key][lang].format(*args, **kw)
+    return vi_tuples(_WORDS[key][lang], lang).format(*args, **kw)
 
 
 # --- numbers and points as the problem gives them ---------------------------------------
@@ -105,6 +109,12 @@ given_number = fmt.given_number      # 0,25 rather than 1/4, as the file gives i
 def coords(v, lang: str) -> str:
     sep = "; " if lang == "vi" else ", "
     return "(" + sep.join(given_number(c, lang) for c in v) + ")"
+
+
+def _and(lang: str) -> str:
+    """Between the equalities of a statement: "I_A = 0,35; I_B = 0,9" in Vietnamese, where a
+    comma would run into the decimal commas."""
+    return "; " if lang == "vi" else ", "
 
 
 def points_text(points: dict, lang: str) -> str:
@@ -131,11 +141,11 @@ def _shading_data(g: dict, lang: str, conventions=None) -> list[str]:
         parts.append(_m(f"k_d = {given_number(g['kd'], lang)}"))
     if g.get("ambient"):
         Ia, ka = g["ambient"]
-        parts.append(f"{w('ambient', lang)} " + _m(f"I_a = {given_number(Ia, lang)}, k_a = {given_number(ka, lang)}"))
+        parts.append(f"{w('ambient', lang)} " + _m(f"I_a = {given_number(Ia, lang)}{_and(lang)}k_a = {given_number(ka, lang)}"))
     spec = g.get("specular")
     if spec:
         viewer = spec.get("viewer") or spec.get("viewer_position")
-        parts.append(f"{w('specular', lang)} " + _m(f"k_s = {given_number(spec['ks'], lang)}, "
+        parts.append(f"{w('specular', lang)} " + _m(f"k_s = {given_number(spec['ks'], lang)}{_and(lang)}"
                      f"s = {given_number(spec['shininess'], lang)}") + f", {w('viewer', lang)} {coords(viewer, lang)}")
     return parts
 
@@ -230,7 +240,7 @@ def _st_gouraud(p, lang):
     else:
         items.append(f"{w('polygon_screen', lang, ''.join(g['polygon']))} {points_text(g['polygon'], lang)}")
     if g.get("intensities"):
-        items.append(w("intensities", lang) + " " + ", ".join(
+        items.append(w("intensities", lang) + " " + _and(lang).join(
             _m(f"I_{n} = {given_number(v, lang)}") for n, v in g["intensities"].items()))
     if g.get("normals"):
         items.append(w("vertex_normals", lang) + " " + ", ".join(
@@ -247,7 +257,7 @@ def _st_phong(p, lang):
         items.append(f"{w('phong_point', lang)} M{coords(g['point'], lang)}")
     elif g.get("ratios"):
         r = g["ratios"]
-        items.append(w("phong_ratios", lang) + " " + ", ".join(_m(f"{k} = {given_number(r[k], lang)}") for k in ("m", "n", "x")))
+        items.append(w("phong_ratios", lang) + " " + _and(lang).join(_m(f"{k} = {given_number(r[k], lang)}") for k in ("m", "n", "x")))
     return [_sentence(lang, items), w("phong_ask", lang)]
 
 
@@ -393,8 +403,19 @@ def sections(solution, lang: str) -> list[Section]:
 
 
 def _blocks(steps, lang) -> list:
+    """The steps' blocks; the normals given already of length 1 are said once, in one sentence,
+    not as two steps each (|N_A| = 1, then "no need to normalize")."""
+    unit = [s for s in steps if s.rule.split("@")[0] == "unit_normal_already"]
+    lengths = {s.name + "_len" for s in unit}
     out: list = []
+    said = False
     for s in steps:
+        if s in unit or s.name in lengths and s.value == 1:
+            if not said:
+                names = ", ".join(u.params.get("of", "").strip() or "N" for u in unit)
+                out.append(Para((Text(w("unit_normals", lang, names)),)))
+                said = True
+            continue
         out.extend(step_block(s, lang))
     return out
 
@@ -481,7 +502,12 @@ def _sections_zbuffer(solution, lang):
             if first_row.setdefault(surface, row) != row:
                 skipped = True
                 continue
-        blocks.extend(step_block(s, lang))
+        if isinstance(s.value, RasterTable) and s.name in solution.answers:
+            # the final Depth and Frame tables are the answers: printed once, under Answers
+            step = step_block(s, lang)[0]
+            blocks.append(StepBlock(step.title, step.lines + (Text(w("table_below", lang)),), step.note, step.given))
+        else:
+            blocks.extend(step_block(s, lang))
         if m:
             last_scan = len(blocks)
     if skipped:
@@ -581,7 +607,7 @@ def answers(solution, lang: str) -> list:
 def _answers_default(solution, lang):
     p = solution.problem
     n_lights = len(p.given.get("lights") or ()) or 1
-    out = []
+    out, shown = [], []
     undefined = _undefined_groups(solution, lang, n_lights)
     for part in solution.parts:
         if part not in solution.answers or part in _NOT_ANSWERS:
@@ -596,12 +622,13 @@ def _answers_default(solution, lang):
         if _word_label(part, lang) and isinstance(value, list):
             out.append(Para((Text(f"{_word_label(part, lang)}: {', '.join(value) if value else w('none', lang)}."),)))
         elif isinstance(value, RasterTable):
-            out.append(raster_table(value, lang, caption=w("depth_table" if part == "depth" else "frame_table", lang)))
+            out += raster_tables(value, lang, caption=w("depth_table" if part == "depth" else "frame_table", lang))
         elif p.topic == "zbuffer" and part.startswith("plane.") and isinstance(value, tuple):
             out.append(Para((Math(f"{label}: {_plane_text(value, lang)}"),)))
         else:
             out.append(answer_line(label, value, lang))
-    return out
+            shown.append((label, value))
+    return out + exact_forms(shown, lang)
 
 
 def _undefined_groups(solution, lang, n_lights) -> dict:
@@ -624,6 +651,8 @@ def _answers_backface(solution, lang):
     table = _backface_table(solution, lang)
     if table is not None:
         out.append(table)
+        out += exact_forms([(f"{name} ({f})", _face_value(solution, f, what)) for f in solution.problem.given["faces"]
+                            for what, name in (("N", "N"), ("V", "V"), ("VdotN", "V · N"))], lang)
     for part, key in (("visible", "visible_faces"), ("hidden", "hidden_faces"),
                       ("edge_on", "edge_on_faces"), ("flipped", "flipped_faces")):
         faces = solution.answers.get(part)

@@ -32,7 +32,7 @@ _TOKEN = re.compile(r"""
   | (?P<word>[^\W\d_""" + SUBSCRIPTS + SUPERSCRIPTS + r"""]+)
   | (?P<sub>[""" + SUBSCRIPTS + r"""]+)
   | (?P<sup>[""" + SUPERSCRIPTS + r"""]+)
-  | (?P<usub>_(?:\{[^{}]*\}|[a-z0-9]+|[^\W_]))
+  | (?P<usub>_(?:\{[^{}]*\}|[a-z0-9]+|[A-Z][a-z]{2,}(?![^\W_])|[A-Z]{2,}(?![^\W_])|[^\W_]))
   | (?P<sqrt>√)
   | (?P<space>\s+)
   | (?P<op>.)
@@ -46,6 +46,7 @@ class Tok:
     sub: str = ""
     sup: str = ""
     hat: bool = False     # a combining circumflex: n̂, the unit normal
+    bar: bool = False     # a combining macron: z̄, the average depth (Latin Modern Math has no glyph for it)
     start: int = -1       # where a number began and a word ended in the text (I4: I indexed by 4)
     end: int = -1
 
@@ -90,6 +91,8 @@ def tokens(text: str) -> list[Tok]:
             out.append(Tok("space", " "))
         elif s == "\u0302" and out and out[-1].kind == "ident":
             out[-1].hat = True
+        elif s == "\u0304" and out and out[-1].kind == "ident":
+            out[-1].bar = True
         else:
             out.append(Tok(kind, s))
     return _merge_words(_index_digits(out))
@@ -213,6 +216,8 @@ def _ml_atom(t: Tok) -> str:
             return f"<mrow>{head}<msup><mn>10</mn><mn>{html.escape(exp)}</mn></msup></mrow>"
         return f"<mn>{e}</mn>"
     if t.kind == "ident":
+        if t.bar:
+            return f'<mover accent="true"><mi>{e}</mi><mo>¯</mo></mover>'
         return f"<mover><mi>{e}</mi><mo>^</mo></mover>" if t.hat else f"<mi>{e}</mi>"
     if t.kind == "func":
         return f'<mi mathvariant="normal">{e}</mi>'
@@ -229,6 +234,56 @@ def to_mathml(text: str, display: bool = False) -> str:
     """One ``<math>`` element for a line of Unicode math text."""
     attr = ' display="block"' if display else ""
     return f"<math{attr}>{_ml(_groups(tokens(text)))}</math>"
+
+
+_BEFORE = (" = ", " ≈ ", " ⇒ ", " + ", " − ", " < ", " > ", " ≤ ", " ≥ ", " ∈ ")
+
+
+def break_points(text: str, in_roots: bool = False) -> list[str]:
+    """``text`` cut where a line may break: after "; " and ", " (inside a tuple too), before a
+    relation or a + or − outside parentheses, and between words; inside a square root (whose bar
+    spans its argument) only when ``in_roots`` (a long exact form, whose root is then written
+    with its parentheses). The pieces joined by spaces are the text again."""
+    if len(text) <= 40:          # fits any column: one piece, spaced as MathML spaces it
+        return [text]
+    pieces, start, depth, root_depth, i = [], 0, 0, None, 0
+    while i < len(text):
+        c = text[i]
+        if c == "(":
+            depth += 1
+            if root_depth is None and i > 0 and text[i - 1] == "√" and not in_roots:
+                root_depth = depth
+        elif c == ")":
+            if root_depth == depth:
+                root_depth = None
+            depth = max(0, depth - 1)
+        elif c == " " and root_depth is None and i > start:
+            before, after = text[i - 1], text[i + 1:i + 2]
+            cut = (before in ";," or _words_around(text, i)
+                   or (depth == 0 or in_roots) and any(text.startswith(op, i) for op in _BEFORE)
+                   and i - start > 12)           # a short symbol stays with its "=" (N_A = …)
+            if cut:
+                pieces.append(text[start:i])
+                start = i + 1
+        i += 1
+    pieces.append(text[start:])
+    return [p for p in pieces if p]
+
+
+def _words_around(text: str, i: int) -> bool:
+    """The space at ``i`` stands between two words (tại mỗi), not beside a symbol (k_a, cos θ)."""
+    left = text[:i].rsplit(" ", 1)[-1].lstrip("(")
+    right = text[i + 1:].split(" ", 1)[0].rstrip("),;:.")
+    return all(w.isalpha() and _is_word(w) for w in (left, right))
+
+
+def to_mathml_inline(text: str, in_roots: bool = False) -> str:
+    """A line of math text as ``<math>`` pieces the browser may wrap between (MathML itself never
+    breaks a line): a long tuple or sum stays inside its column."""
+    pieces = break_points(text, in_roots)
+    if len(pieces) == 1:
+        return to_mathml(text)
+    return '<span class="m">' + " ".join(to_mathml(p) for p in pieces) + "</span>"
 
 
 # --- LaTeX -------------------------------------------------------------------------
@@ -362,6 +417,8 @@ def _tex_atom(t: Tok) -> str:
         return t.text.replace(",", "{,}").replace("−", "-")
     if t.kind == "ident":
         name = t.text if re.fullmatch(r"[A-Za-z\u0370-\u03ff]+", t.text) else r"\text{" + escape_tex(t.text) + "}"
+        if t.bar:
+            return r"\bar{" + name + "}"
         return r"\hat{" + name + "}" if t.hat else name
     if t.kind == "func":
         return r"\operatorname{" + t.text + "}"

@@ -27,7 +27,7 @@ from pathlib import Path
 import jinja2
 
 from .build import TOPIC_TITLES
-from .document import Book, Document, Math, Para, Renderer, Section, StepBlock, Table, Text
+from .document import Book, Document, ExactForm, Math, Para, Renderer, Section, StepBlock, Table, Text
 from .mathtext import clean, escape_literal_tex, escape_tex, split_symbols, to_latex_inline
 
 TEX_PACKAGES = ("texlive-luatex", "texlive-latex-recommended", "texlive-fonts-recommended",
@@ -77,17 +77,25 @@ class LatexRenderer(Renderer):
 
     def _render_StepBlock(self, s: StepBlock) -> str:
         given = f" ({escape_tex(self.labels['substituted'])})" if s.given else ""
-        lines = "".join(f"\\solline{{{to_latex_inline(x.text)}}}\n" for x in s.lines)
+        lines = "".join(f"\\solline{{{self.render(x)}}}\n" for x in s.lines)     # a formula, or a sentence
         note = f"\\solnote{{{prose(s.note)}}}\n" if s.note else ""
-        return f"\\item \\soltitle{{{prose(s.title)}{given}}}\n{lines}{note}"
+        exact = self.render(ExactForm(s.exact, self.labels.get("exact", ""))) if s.exact else ""
+        return f"\\item \\soltitle{{{prose(s.title)}{given}}}\n{lines}{exact}{note}"
+
+    def _render_ExactForm(self, e: ExactForm) -> str:
+        """A note in small type under the decimal: the exact form, broken where it must."""
+        lines = "\\\\ ".join(to_latex_inline(x.text) for x in e.parts)
+        return f"\\solexact{{{escape_tex(e.label)}}}{{{lines}}}\n"
 
     def _render_Table(self, t: Table) -> str:
         cols = "|" + "c|" * len(t.header)
         head = " & ".join(self.inline(c) for c in t.header) + r" \\ \hline"
         body = "\n".join(" & ".join(self.inline(c) for c in r) + r" \\ \hline" for r in t.rows)
         caption = f"\\textbf{{{escape_tex(t.caption)}}}\\\\[2pt]\n" if t.caption else ""
-        return (f"\\begin{{center}}\\small {caption}\\soltable{{\\begin{{tabular}}{{{cols}}}\\hline\n{head}\n{body}\n"
-                f"\\end{{tabular}}}}\\end{{center}}\n")
+        # a minipage: the caption never stays at the foot of a page without its table
+        return (f"\\begin{{center}}\\begin{{minipage}}{{\\linewidth}}\\centering\\small {caption}"
+                f"\\soltable{{\\begin{{tabular}}{{{cols}}}\\hline\n{head}\n{body}\n"
+                f"\\end{{tabular}}}}\\end{{minipage}}\\end{{center}}\n")
 
     def _render_Section(self, s: Section) -> str:
         out, items = [f"\\solsection{{{escape_tex(s.title)}}}\n"], []
@@ -142,9 +150,9 @@ class LatexRenderer(Renderer):
                 current = d.topic
                 parts.append(f"\\section{{{escape_tex(TOPIC_TITLES.get(d.topic, {}).get(b.lang, d.topic))}}}\n")
             parts.append(self.render(d))
-        return _env().get_template("book.tex.j2").render(
+        return _env().get_template("book.tex.j2").render(   # one problem: no page for a one-line contents
             babel="vietnamese" if b.lang == "vi" else "english", title=escape_tex(b.title),
-            body="".join(parts))
+            body="".join(parts), contents=len(b.documents) > 1)
 
     # the class report -------------------------------------------------------------------
     LONG_TABLE_ROWS = 35     # a tabular does not break across pages: longer tables are cut, header repeated
@@ -171,7 +179,8 @@ class LatexRenderer(Renderer):
                 else:
                     parts.append(self.render(b))
         return _env().get_template("book.tex.j2").render(
-            babel="vietnamese" if r.lang == "vi" else "english", title=escape_tex(r.title), body="".join(parts))
+            babel="vietnamese" if r.lang == "vi" else "english", title=escape_tex(r.title), body="".join(parts),
+            contents=True)
 
     def _render_AnswerBox(self, b) -> str:
         """A framed box the width of the text, the label at its top, room for ``b.lines`` lines
@@ -234,8 +243,39 @@ def _font_caches(exe: str) -> tuple[str, Path | None]:
 LUAOTFLOAD_NAMES = ("luatex-cache", "generic", "names")
 
 
+_MISSING = re.compile(r"^Missing character: .*$", re.M)
+_OVERFULL = re.compile(r"^Overfull \\[hv]box \((\d+(?:\.\d+)?)pt too (?:wide|high)\)(.*)$", re.M)
+
+
+_SCALED = re.compile(r"^cgsolve-table-scaled: (\d+(?:\.\d+)?)pt into (\d+(?:\.\d+)?)pt at (\d+(?:\.\d+)?) ?pt", re.M)
+MIN_TABLE_PT = 8.0
+
+
+def log_problems(log: str, overfull_pt: float = 1.0) -> list[str]:
+    """What a reader would see wrong on the page, from a lualatex log: every character the font
+    has no glyph for (printed as nothing: z for z̄), every box wider than the text by more than
+    ``overfull_pt`` points (runs off the paper), and every table scaled to fit below 8 pt."""
+    out = [m.group(0) for m in _MISSING.finditer(log)]
+    out += [m.group(0) for m in _OVERFULL.finditer(log) if float(m.group(1)) > overfull_pt]
+    for m in _SCALED.finditer(log):
+        size = float(m.group(3)) * float(m.group(2)) / float(m.group(1))
+        if size < MIN_TABLE_PT:
+            out.append(f"table set at {size:.1f} pt: {m.group(0)}")
+    return out
+
+
 def compile_pdf(tex: str, files: dict[str, bytes], runs: int = 3) -> bytes:
-    """Compile ``tex`` (with its figure files) in a private folder; return the PDF's bytes.
+    """The PDF of ``tex``; a missing character (a glyph the fonts lack) fails the build."""
+    pdf, log = compile_pdf_and_log(tex, files, runs)
+    missing = [line for line in log_problems(log, overfull_pt=float("inf"))]
+    if missing:
+        raise TexFailed("characters without a glyph in the fonts:\n" + "\n".join(sorted(set(missing))[:20]))
+    return pdf
+
+
+def compile_pdf_and_log(tex: str, files: dict[str, bytes], runs: int = 3) -> tuple[bytes, str]:
+    """Compile ``tex`` (with its figure files) in a private folder; return the PDF's bytes and
+    the last run's log.
 
     Shell escape is off and TeX may read and write only inside that folder (openin_any and
     openout_any "p"aranoid). Dates are fixed so that the same source gives the same PDF.
@@ -268,7 +308,7 @@ def compile_pdf(tex: str, files: dict[str, bytes], runs: int = 3) -> bytes:
                 raise tex_error(log + "\n" + proc.stdout.decode("utf-8", "replace"), tex)
         if os.environ.get("CGSOLVE_TEX_LOGS"):     # a folder the tests read the logs from (overfull boxes)
             shutil.copyfile(work / "book.log", Path(os.environ["CGSOLVE_TEX_LOGS"]) / f"{digest[:20]}.log")
-        return (work / "book.pdf").read_bytes()
+        return (work / "book.pdf").read_bytes(), (work / "book.log").read_text(errors="replace")
 
 
 def tex_error(log: str, tex: str) -> TexFailed:
