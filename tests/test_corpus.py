@@ -110,6 +110,7 @@ def _agreement_tool():
     return tool
 
 
+@pytest.mark.allow_error          # builds an `error` result on purpose: it must not count as agreeing
 def test_agreement_counts_within_a_quarter_and_never_an_error():
     tool = _agreement_tool()
     from solver.grading import GradeResult

@@ -79,6 +79,7 @@ def _copy_exam_problems(exam: Path, to: Path) -> Path:
     return to
 
 
+@pytest.mark.allow_error          # a refused variant file's rows are graded `error`, saying why
 @pytest.mark.parametrize("edit", [
     lambda t: t.replace("\na = [", "\na = [1", 1),                                   # a number changed
     lambda t: t + "\n# checked by hand\n",                                            # even a comment
@@ -100,6 +101,7 @@ def test_a_hand_edited_variant_file_is_refused_on_its_rows_only(exam, tmp_path, 
     assert all(r["verdict"] != "error" for r in others)
 
 
+@pytest.mark.allow_error          # a refused variant file's rows are graded `error`, saying why
 def test_a_variant_file_is_checked_whatever_its_file_name(exam, tmp_path):
     """A variant's id in a file named otherwise is still a variant: checked, not taken as it is."""
     problems = _copy_exam_problems(exam, tmp_path / "problems")
@@ -112,6 +114,7 @@ def test_a_variant_file_is_checked_whatever_its_file_name(exam, tmp_path):
     assert code == 1 and all(r["verdict"] == "error" for r in mine)
 
 
+@pytest.mark.allow_error          # a refused variant file's rows are graded `error`, saying why
 def test_a_variant_file_without_its_original_is_refused(exam, tmp_path):
     problems = _copy_exam_problems(exam, tmp_path / "problems")
     (problems / "lambert-abc.toml").unlink()
@@ -123,6 +126,7 @@ def test_a_variant_file_without_its_original_is_refused(exam, tmp_path):
     assert all(r["verdict"] != "error" for r in rows if r["problem"].startswith("vectors"))
 
 
+@pytest.mark.allow_error          # a refused variant file's rows are graded `error`, saying why
 def test_the_refusal_in_vietnamese_has_no_english(exam, tmp_path):
     problems = _copy_exam_problems(exam, tmp_path / "problems")
     target = next(f for f in _variant_files(problems) if f.stem.startswith("vectors"))

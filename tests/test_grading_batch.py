@@ -222,8 +222,8 @@ def test_cli_grade_with_the_bundled_problems(tmp_path):
     assert "Trần Văn Bình,1.75,5" in lines
     assert "Lê C,1,2" in lines
     # per exercise: answers, points, then correct, partial, incorrect, invalid, missing, error
-    # (lambert-abc: I right, N right, I = 2.1 half, Q unknown, N with ambiguous commas)
-    assert "lambert-abc,5,2.5,5,2,1,0,2,0,0" in lines
+    # (lambert-abc: I right, N right, I = 2.1 three quarters, Q unknown, N with ambiguous commas)
+    assert "lambert-abc,5,2.75,5,2,1,0,2,0,0" in lines
     assert "gouraud-rectangle,2,1,2,1,0,0,0,1,0" in lines
     assert "backface-pyramid-p555,2,1.66667,2,1,1,0,0,0,0" in lines
     assert "no-such-problem,1,0,1,0,0,0,1,0,0" in lines

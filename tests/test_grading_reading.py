@@ -104,12 +104,12 @@ def test_what_is_not_an_answer_stays_invalid(problem, part, answer, at):
 
 def test_vietnamese_tolerance_uses_a_decimal_comma():
     # I = 23/4 = 5,75: 5,751 is within the tolerance (10⁻³ · 5,75 ≈ 0,00575) with its comma read as
-    # the decimal point, 5,76 is not; 5,8 is one decimal short: partial, saying what it needs
+    # the decimal point, 5,76 is not; 5,8 is one decimal short: partial (coarse_credit 0.75), saying what it needs
     g = Grader("vi")
     assert g.grade_part(GOURAUD, "I", "5,751").verdict == "correct"
     assert g.grade_part(GOURAUD, "I", "5,76").verdict == "incorrect"
     r = g.grade_part(GOURAUD, "I", "5,8")
-    assert (r.verdict, r.score) == ("partial", 0.5) and "2 chữ số thập phân hoặc 3 chữ số có nghĩa" in r.feedback
+    assert (r.verdict, r.score) == ("partial", 0.75) and "2 chữ số thập phân hoặc 3 chữ số có nghĩa" in r.feedback
 
 
 def test_working_that_names_another_quantity_is_said():

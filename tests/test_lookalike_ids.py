@@ -104,8 +104,8 @@ def test_two_students_never_share_a_variant_while_the_problem_has_more(tmp_path,
     real = E.make_variant
 
     def few(kinds):
-        def make(problem, seed):
-            return real(problem, seed % kinds + 1)         # seeds fold onto `kinds` real variants
+        def make(problem, seed, *original):
+            return real(problem, seed % kinds + 1, *original)   # seeds fold onto `kinds` real variants
         return make
     monkeypatch.setattr(E, "make_variant", few(3))
     plan = E.plan_exam(originals, students, 7, "vi")

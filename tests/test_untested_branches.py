@@ -55,17 +55,18 @@ def test_a_facility_of_exactly_0_3_is_not_flagged():
 
 def test_a_value_below_0_1_written_to_2_decimals_is_one_digit_short():
     # 0,0523 to 2 decimals is 0,05: one significant figure, one short of the two the rule asks
-    # with 2 decimals: partial; 0,052 (3 decimals, 2 figures) is right; 0,06 is no rounding: wrong
-    assert C.number(A.number("0,05"), 0.0523, TOL)[:2] == (0.5, "too_few_digits")
+    # with 2 decimals: one step too coarse, coarse_credit 0.75 (issue 17); 0,052 (3 decimals, 2
+    # figures) is right; 0,06 is no rounding: wrong
+    assert C.number(A.number("0,05"), 0.0523, TOL)[:2] == (0.75, "too_few_digits")
     assert C.number(A.number("0,052"), 0.0523, TOL)[:2] == (1.0, "correct")
     assert C.number(A.number("0,06"), 0.0523, TOL)[:2] == (0.0, "wrong_value")
 
 
 def test_a_number_written_to_the_tens_has_two_significant_figures():
     # 1,2e2 (= 120) is 123,4 to 2 significant figures: one short of 3, partial (it was taken as 3
-    # figures, the units place, and scored right); 1,23e2 is 3 figures: right
-    assert C.number(A.number("1,2e2"), 123.4, TOL)[:2] == (0.5, "too_few_digits")
-    assert C.number(A.number("12e1"), 123.4, TOL)[:2] == (0.5, "too_few_digits")
+    # figures, the units place, and scored right), one step too coarse: 0.75; 1,23e2 is 3 figures: right
+    assert C.number(A.number("1,2e2"), 123.4, TOL)[:2] == (0.75, "too_few_digits")
+    assert C.number(A.number("12e1"), 123.4, TOL)[:2] == (0.75, "too_few_digits")
     assert C.number(A.number("1,23e2"), 123.4, TOL)[:2] == (1.0, "correct")
 
 
@@ -210,4 +211,5 @@ def test_a_normal_asked_exactly_and_written_in_decimals_is_partial():
 def test_a_chains_members_keep_their_place_in_the_text():
     from solver.grading.working import Working, read
     # "I = " is 4 characters: the member starts at 4; it is 13 long, then " = ": the answer at 20
-    assert read("I = 9·0,25·0,9349 = 2,1036") == Working("2,1036", 20, (("9·0,25·0,9349", 4),), ("I",))
+    # (without a problem the reader knows no symbols: the leading name is not recorded)
+    assert read("I = 9·0,25·0,9349 = 2,1036") == Working("2,1036", 20, (("9·0,25·0,9349", 4),), ())

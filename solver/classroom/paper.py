@@ -267,7 +267,7 @@ class ExamLatexRenderer(LatexRenderer):
         t = WORDS[b.lang]
         n, left = len(b.boxes), "\\raggedright\\arraybackslash"
         width = f"\\dimexpr(\\linewidth-6.6cm-{2 * (n + 2)}\\tabcolsep)/{n}\\relax"
-        cols = f">{{{left}}}p{{1.6cm}}>{{{left}}}p{{3.8cm}}p{{1.2cm}}" + f">{{{left}}}p{{{width}}}" * n
+        cols = f">{{{left}}}p{{1.6cm}}>{{{left}}}p{{3.3cm}}p{{1.7cm}}" + f">{{{left}}}p{{{width}}}" * n   # a seed has 9 digits
         head = " & ".join(f"\\textbf{{{escape_tex(x)}}}" for x in (t["student"], t["name"], t["seed"], *b.boxes))
         body = "".join(" & ".join((escape_literal_tex(sid), escape_literal_tex(name), seed,
                                    *(self.inline((Text(a),)) for a in answers))) + " \\tabularnewline\\hline\n"

@@ -370,6 +370,8 @@ class StatusKind(AnswerKind):
     expects = "not a verdict: expected visible, hidden, edge-on or degenerate"
 
     def parse(self, text, value, problem):
+        if R.too_deep(text):        # take() would hand it back to parse(): refuse it here
+            raise AnswerParseError(text, 0, self.expects)
         return self.take(text, value, problem)[0]
 
     def _take(self, reading, value, problem, declared):
