@@ -54,7 +54,7 @@ def test_the_worked_solution_prints_the_right_decimal():
     from solver.report.text import render_text
     p = make_problem({"normal": [0, 0, 1], "kd": 2, "lights": [{"intensity": CANCELLING, "direction": [0, 0, 1]}]})
     text = render_text(solve(p), "en")
-    assert "2e+300" in text and "8.41e" not in text     # I = kd · I_L = 2·10^300
+    assert "2·10³⁰⁰" in text and "8.41" not in text     # I = kd · I_L = 2·10^300, as the page prints powers
 
 
 @pytest.mark.parametrize("text", [

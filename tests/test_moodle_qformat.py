@@ -194,7 +194,7 @@ def test_formulas_use_only_what_mathjax_typesets():
     q, _ = _one(question(grader, load_problem(ROOT / "problems/depthsort-slides-scene.toml"), "en"))
     assert r"\bar{z}" in _text(q, "generalfeedback/text")
     q, _ = _one(question(grader, load_problem(ROOT / "problems/phong-specular.toml"), "en"))
-    assert "{}^{s}" in _text(q, "generalfeedback/text")
+    assert "}^{s}" in _text(q, "generalfeedback/text")        # {(0, R·V)}^{s}: a real superscript
 
 
 _HOSTILE = '''id = "hostile-tex"

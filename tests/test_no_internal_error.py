@@ -84,7 +84,7 @@ def test_a_point_light_at_1e_150_in_floats_is_solved(tmp_path, capsys):
                  'normal = [0, 0, 1]\nkd = 0.5\nat = [0, 0, 0]\nlights = [ { intensity = 9, position = [0, 0, "1e-150"] } ]')
     assert solve(load_problem(path), exact=False).value("I") == pytest.approx(4.5e300, rel=1e-12)
     status, out, _ = cli(capsys, "solve", path, "--float", "--lang", "en")
-    assert status == 0 and "I = 4.5e+300" in out
+    assert status == 0 and "I = 4.5·10³⁰⁰" in out
 
 
 @pytest.mark.parametrize("kd", ["1e400", "1e-400", "1" + "0" * 400])
@@ -153,7 +153,7 @@ def test_floats_take_the_exact_decision_when_a_product_underflows(tmp_path, caps
         assert sol.value("faces.ABC.status") == "visible" and sol.value("edge_on") == [], exact
     assert solve(load_problem(path)).value("faces.ABC.VdotN") == sp.Rational(1, 10 ** 900)
     status, out, _ = cli(capsys, "solve", path, "--lang", "en")
-    assert status == 0 and "= 1e−900" in out and "≈ 0\n" not in out and "≈ 0 " not in out
+    assert status == 0 and "1·10⁻⁹⁰⁰" in out and "≈ 0\n" not in out and "≈ 0 " not in out
 
 
 # --- TeX: a name it cannot set, its error shown, and only that problem's pages lost -----------

@@ -1075,7 +1075,7 @@ def _svg_label(m: Mark) -> str:
 _TEX_SPECIAL = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "$": r"\$", "&": r"\&", "%": r"\%",
                 "#": r"\#", "_": r"\_", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}",
                 "<": r"\textless{}", ">": r"\textgreater{}", "|": r"\textbar{}", '"': r"\textquotedbl{}",
-                "[": "{[}", "]": "{]}", "\ufffd": r'{\char"FFFD}'}     # lualatex stops on U+FFFD itself
+                "[": "{[}", "]": "{]}", "\ufffd": r'{\fontspec{DejaVu Sans}\char"FFFD}'}     # lualatex stops on U+FFFD itself
 _SUBSCRIPTS = {ch: str(i) for i, ch in enumerate("₀₁₂₃₄₅₆₇₈₉")}
 
 

@@ -480,16 +480,17 @@ def decimal(x, lang: str = "en", digits: int = 6) -> str:
             return _float_str(v, digits, lang)
     except OverflowError:
         pass
-    # beyond floats, 10^400 or a nonzero 10^-900 (not "0"): sympy's own digits
+    # beyond floats, 10^400 or a nonzero 10^-900 (not "0"): sympy's own digits, written as
+    # the floats' are (1·10⁻⁹⁰⁰)
     s = _sci(sp.Float(x.evalf(digits, strict=True, maxn=MAX_PRECISION_BITS), digits)).replace("-", MINUS)
     return s.replace(".", ",") if lang == "vi" else s
 
 
 def _sci(f: sp.Float) -> str:
-    """1.00000e-900 as 1e-900, like a float's shortest form."""
+    """1.00000e-900 as 1·10⁻⁹⁰⁰, like a float's shortest form."""
     mant, _, exp = str(f).partition("e")
     mant = mant.rstrip("0").rstrip(".") if "." in mant else mant
-    return f"{mant}e{exp}" if exp else mant
+    return f"{mant}·10{superscript(int(exp))}" if exp else mant
 
 
 GRID_LIMIT = 16   # tables up to 16 x 16 are printed in full

@@ -301,8 +301,9 @@ _TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "#": r"\#",
                   "%": r"\%", "&": r"\&", "_": r"\_", "~": r"\textasciitilde{}",
                   "^": r"\textasciicircum{}", '"': r"\textquotedbl{}",
                   # lualatex stops on a U+FFFD in its input ("invalid utf-8 sequence"), and clean()
-                  # shows every control character as one: the character by its code instead
-                  "\ufffd": r'{\char"FFFD}'}
+                  # shows every control character as one: the character by its code instead, in
+                  # DejaVu Sans (fonts-dejavu-core), since Latin Modern has no glyph for it
+                  "\ufffd": r'{\fontspec{DejaVu Sans}\char"FFFD}'}
 
 
 SYMBOL_SUB = re.compile(r"(?<![^\W_])([A-Za-zθ])_(\{[^{}]*\}|[A-Za-z0-9]+)")
