@@ -77,11 +77,18 @@ def scale(k, v: Sequence) -> Vec:
 
 
 def dot(a: Sequence, b: Sequence):
-    """a · b = Σ a_i b_i."""
+    """a · b = Σ a_i b_i (for exact values with sin² + cos² taken as 1: :func:`_pythagoras`)."""
+    s = products_sum(a, b)
+    return _pythagoras(s) if isinstance(s, sp.Add) else s
+
+
+def products_sum(a: Sequence, b: Sequence):
+    """Σ a_i b_i as written: the dot product that the renderer's kernels compile (numba),
+    which know no sympy."""
     s = a[0] * b[0]
     for x, y in zip(a[1:], b[1:]):
         s = s + x * y
-    return _pythagoras(s) if isinstance(s, sp.Add) else s
+    return s
 
 
 def _pythagoras(s: sp.Add) -> sp.Expr:

@@ -44,7 +44,7 @@ from .. import formulas, geometry as g
 # The solver's own vector formulas: one source for the slides' cross product and the dot
 # product, in the solver's steps and in these kernels alike (compiled with them).
 _cross = g.cross
-_dot = g.dot
+_dot = g.products_sum         # g.dot is this, plus an exact rewrite numba cannot compile
 
 # … and the slides' scan-line formulas (Gouraud's I4, I5, I6; Phong's N_P, N_Q, N_M)
 _edge_weight = formulas.edge_weight
