@@ -75,7 +75,7 @@ ROWS = [
     ["Trần Văn Bình", "lambert-abc", "Q", "1", "L02"],                         # unknown part: invalid
     ["Trần Văn Bình", "gouraud-rectangle", "I", "", "L02"],                    # missing
     ["Trần Văn Bình", "gouraud-rectangle", "I", "23/4", "L02"],                # duplicate row, kept: correct
-    ["Lê C", "lambert-abc", "N", "(0,58, 0,58, 0,58)", "L03"],                 # invalid: ambiguous commas
+    ["Lê C", "lambert-abc", "N", "(0,58,1,0,58)", "L03"],                      # invalid: ambiguous commas
     ["Lê C", "backface-pyramid-p555", "hidden", "BCE, ADCB", "L03"],           # correct
 ]
 EXPECTED = [  # verdict, score, max_score

@@ -186,7 +186,7 @@ def test_vectors_graded_correct_as_the_lambert_normal(en, text):
 
 @pytest.mark.parametrize("g", ["en", "vi"])
 def test_ambiguous_commas_are_invalid_and_explain_the_semicolon(g):
-    text = "(0,58, 0,58, 0,58)"          # 3 decimals with commas, or 6 numbers?
+    text = "(0,58,1,0,58)"          # (0,58; 1; 0,58), (0; 58,1; 0,58), (0,58; 1,0; 58) …?
     with pytest.raises(AnswerParseError) as err:
         A.vector(text, 3)
     assert "';'" in err.value.reason and "(0,58; 0,58; 0,58)" in err.value.reason
@@ -199,8 +199,34 @@ def test_ambiguous_commas_are_invalid_and_explain_the_semicolon(g):
 
 
 def test_ambiguous_commas_explained_in_vietnamese():
-    r = Grader("vi").grade_part(LAMBERT, "N", "(0,58, 0,58, 0,58)")
+    r = Grader("vi").grade_part(LAMBERT, "N", "(0,58,1,0,58)")
     assert "ambiguous" not in r.feedback and "separate" not in r.feedback
+
+
+@pytest.mark.parametrize("text, comps", [
+    ("(0,577, 0,577, 0,577)", (0.577, 0.577, 0.577)),     # six pieces, three components: pairs only
+    ("(0,577,0,577,0,577)", (0.577, 0.577, 0.577)),
+    ("0,58, 0,58, 0,58", (0.58, 0.58, 0.58)),             # without brackets too
+    ("(3,0, 1,0, 4,0)", (3.0, 1.0, 4.0)),
+    ("(−0,6, 0,8, 0,0)", (-0.6, 0.8, 0.0)),
+])
+def test_decimal_commas_and_comma_separators_read_when_one_split_fits(text, comps):
+    v = A.vector(text, 3)
+    assert tuple(c.value for c in v.components) == comps and v.commas == ""
+
+
+def test_a_comma_split_with_unequal_decimals_is_read_when_it_is_the_only_one_and_said():
+    # "0,58, 1, 0,58": the digits right after a comma are its decimals; " 1" (after a space) is
+    # not, so one grouping only exists: (0,58; 1; 0,58); its decimals differ, so the teacher sees it
+    v = A.vector("(0,58, 1, 0,58)", 3)
+    assert [c.value for c in v.components] == [0.58, 1.0, 0.58] and v.commas == "(0,58; 1; 0,58)"
+    r = Grader("vi").grade_part(LAMBERT, "N", "(0,58, 1, 0,58)")
+    assert r.verdict == "incorrect" and "(0,58; 1; 0,58)" in r.review, r
+    # (1,25,3) has three pieces for three components: read as written, no decimal comma
+    assert [c.value for c in A.vector("(1,25,3)", 3).components] == [1.0, 25.0, 3.0]
+    # two groupings of unequal decimals: (1,25; 3) or (1; 25,3): refused
+    with pytest.raises(AnswerParseError):
+        A.vector("(1,25,3)", 2)
 
 
 def test_vector_of_the_wrong_length_is_invalid(en):

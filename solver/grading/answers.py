@@ -33,6 +33,7 @@ class Number:
 class Vector:
     text: str
     components: tuple[Number, ...]
+    commas: str = ""                   # how its commas were read, when a teacher should check it: (1,5; 2; 3)
 
 
 @dataclass(frozen=True)
@@ -130,12 +131,12 @@ def vector(text: str, dims: int) -> Vector | UndefinedAnswer:
         return _unbracketed(text, t, base, dims)
     start, end = _bracket_span(text, t, base)
     inner = t[start + 1:end]
-    comps = [_number_at(text, piece, base + start + 1 + at)
-             for piece, at in _split_components(text, inner, dims, base + start + 1)]
+    split, commas = _split_components(text, inner, dims, base + start + 1)
+    comps = [_number_at(text, piece, base + start + 1 + at) for piece, at in split]
     scale = _scale(text, t, start, end, base)
     if scale is not None:
         comps = [Number(c.text, c.value * scale.value, c.exact_form and scale.exact_form, None) for c in comps]
-    return Vector(t, tuple(comps))
+    return Vector(t, tuple(comps), commas)
 
 
 _IJK_TERM = re.compile(r"\s*([+\-−]?)\s*([^ijk+\-−]*?)\s*([ijk])\b")
@@ -159,8 +160,11 @@ def _unbracketed(original: str, t: str, base: int, dims: int) -> Vector:
             return Vector(t, tuple(comps[a] or zero for a in "ijk"))
         _fail(original, base + pos, "cannot read the vector: write it as (x; y; z) or xi + yj + zk")
     parts = _split_at(t, ";", top_level=False) if ";" in t else _split_at(t, ",", top_level=True)
-    if len(parts) == dims and all(p.strip() for p, _ in parts) and not (";" not in t and re.search(r"\d,\d", t)):
-        return Vector(t, tuple(_number_at(original, p, base + at) for p, at in parts))
+    commas = ""
+    if ";" not in t and re.search(r"\d,\d", t):       # 0,577, 0,577, 0,577: decimal commas too?
+        parts, commas = _comma_reading(parts, dims) or ([], "")
+    if len(parts) == dims and all(p.strip() for p, _ in parts):
+        return Vector(t, tuple(_number_at(original, p, base + at) for p, at in parts), commas)
     return _fail(original, base, "a vector is written in brackets, e.g. (1; 2; 3)")
 
 
@@ -211,16 +215,19 @@ def _group_end(t: str, start: int) -> int | None:
     return None
 
 
-def _split_components(original: str, inner: str, dims: int, offset: int) -> list[tuple[str, int]]:
-    """The components with their offsets in ``inner``."""
+def _split_components(original: str, inner: str, dims: int, offset: int) -> tuple[list, tuple]:
+    """The components with their offsets in ``inner``, and how its commas were read when a
+    teacher should check it (see :func:`_comma_reading`)."""
+    commas = ""
     if ";" in inner:
         parts = _split_at(inner, ";", top_level=False)
     else:
         parts = _split_at(inner, ",", top_level=True)
         if len(parts) != dims:
             if re.search(r"\d,\d", inner):
-                _fail(original, offset, f"ambiguous commas: cannot tell decimal commas from separators; "
-                      f"separate the {dims} components with ';', e.g. (0,58; 0,58; 0,58)")
+                parts, commas = _comma_reading(parts, dims) or _fail(
+                    original, offset, f"ambiguous commas: cannot tell decimal commas from separators; "
+                    f"separate the {dims} components with ';', e.g. (0,58; 0,58; 0,58)")
             if len(parts) == 1 and len(inner.split()) == dims:
                 parts = [(m.group(), m.start()) for m in re.finditer(r"\S+", inner)]
     if len(parts) != dims:
@@ -228,7 +235,49 @@ def _split_components(original: str, inner: str, dims: int, offset: int) -> list
     for piece, at in parts:
         if not piece.strip():
             _fail(original, offset + at, "empty component")
-    return parts
+    return parts, commas
+
+
+_INTEGER_PART, _DECIMALS = re.compile(r"\s*[+\-−]?\d+"), re.compile(r"\d+")
+
+
+def _comma_reading(pieces: list, dims: int) -> tuple[list, str] | None:
+    """Commas that are both decimal commas and separators (``0,577, 0,577, 0,577``): the pieces
+    between commas grouped into ``dims`` components, a decimal comma joining an integer part to
+    the digits written right after it. Read so when exactly one grouping gives every component
+    the same number of decimals; when one grouping only is possible but its decimals differ
+    (``1,5, 2, 3``), read so too, the reading said for the teacher to check; else None."""
+    if len(pieces) > 2 * dims:
+        return None
+    groupings = list(_groupings(pieces, dims))
+    uniform = [g for g in groupings if len({_decimals(p) for p, _ in g}) == 1]
+    if len(uniform) == 1:
+        return uniform[0], ""
+    if len(groupings) == 1:
+        return groupings[0], "(" + "; ".join(p.strip() for p, _ in groupings[0]) + ")"
+    return None
+
+
+def _groupings(pieces: list, dims: int, k: int = 0):
+    """Every way to read ``pieces[k:]`` as ``dims`` components of one or two pieces each."""
+    left = len(pieces) - k
+    if dims == 0:
+        if left == 0:
+            yield []
+        return
+    if left < dims or left > 2 * dims:
+        return
+    for rest in _groupings(pieces, dims - 1, k + 1):
+        yield [pieces[k]] + rest
+    if k + 1 < len(pieces) and _INTEGER_PART.fullmatch(pieces[k][0]) and _DECIMALS.fullmatch(pieces[k + 1][0]):
+        joined = (pieces[k][0] + "," + pieces[k + 1][0], pieces[k][1])
+        for rest in _groupings(pieces, dims - 1, k + 2):
+            yield [joined] + rest
+
+
+def _decimals(piece: str) -> int:
+    m = re.search(r"[.,](\d+)\s*$", piece)
+    return len(m.group(1)) if m else 0
 
 
 def _split_at(s: str, sep: str, top_level: bool) -> list[tuple[str, int]]:

@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 import re
 from abc import ABC, abstractmethod
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 from ..derivation import Undefined
@@ -48,6 +48,7 @@ class AnswerKind(ABC):
     shares = False                   # partly right earns a share (sets, tables), even by a wrong rule
     rule_decides = False             # a named wrong rule's credit replaces any other (an order by a wrong rule)
     names_kind = False               # its answer is names: "→", "rồi", "," separate them, a key in brackets is a remark
+    verdicts = False                 # it reads the topic's verdict words (a slip in one is guessed at, for review)
     expects = "expected a number"    # said when the text holds no candidate of this kind
 
     @abstractmethod
@@ -60,12 +61,19 @@ class AnswerKind(ABC):
         (the reason says what the part expects) or two that disagree."""
         if R.too_deep(text):       # brackets nested past any answer: the parser refuses it, quickly
             return self.parse(text, value, problem), R.Taken(text, 0)
-        reading = R.read(text, R.lexicon(problem), self.names_kind)
+        lex = R.lexicon(problem)
+        reading = R.read(text, lex, self.names_kind, "verdicts" if self.verdicts else "")
         try:
             return self._take(reading, value, problem, declared)
         except R.NoCandidate as err:
             if any(t.kind == R.BLANK_K for c in reading.clauses for t in c.toks):
                 raise R.Blank() from None       # "không biết làm câu này" and nothing else: no answer
+            loose = R.read(text, lex, self.names_kind, "loose") if self.verdicts else reading
+            if loose.guessed != reading.guessed:     # nothing read: a verdict word with a slip (khuaat)?
+                try:
+                    return self._take(loose, value, problem, declared)
+                except R.NoCandidate:
+                    pass
             raise AnswerParseError(text, err.offset, err.reason or self.expects) from None
 
     def _take(self, reading, value, problem, declared):
@@ -183,7 +191,10 @@ class VectorKind(AnswerKind):
             zero = A.Number("0", 0.0, True, None)
             return A.Vector(reading.text, (zero,) * dims), taken
         try:
-            return self._parse_taken(reading.text, taken, value, problem), taken
+            ans = self._parse_taken(reading.text, taken, value, problem)
+            if isinstance(ans, A.Vector) and ans.commas:     # read by its commas: the teacher checks it
+                taken = replace(taken, review=taken.review + (("commas", ans.commas),))
+            return ans, taken
         except AnswerParseError as err:
             # a plane vector written with its z = 0: (1 − √3; 1; 0)
             if err.reason != f"expected {dims} components, found {dims + 1}":
@@ -229,6 +240,12 @@ class PlaneKind(VectorKind):
                 continue
             members = R.chain(tuple(R.as_variable(t) for t in clause.toks))
             if len(members) < 2:
+                # the left side alone, "= 0" left out: 2x + y + 3z − 12 (a sum of terms in x, y, z)
+                runs = R.math_runs(members[0])
+                if len(runs) == 1 and _LINEAR_TERMS.search(R.span(reading.text, runs[0])[0]):
+                    left = R.span(reading.text, runs[0])
+                    ans = A.plane_equation(reading.text, left, ("0", left[1]))
+                    return ans, R.Taken(ans.text, left[1], review=R._prose_review(reading))
                 continue
             left, right = (R.math_runs(m) for m in members[-2:])
             if len(left) == 1 and len(right) == 1:
@@ -238,12 +255,14 @@ class PlaneKind(VectorKind):
         return super()._take(reading, value, problem, declared)
 
 
+# two terms or more, one of them in x, y or z: an equation's left side (a lone "z" is no plane)
+_LINEAR_TERMS = re.compile(r"(?<![A-Za-z])[xyz](?![A-Za-z]).*[+\-−]|[+\-−].*(?<![A-Za-z])[xyz](?![A-Za-z])")
 _COEFFICIENT = re.compile(r"(?<![A-Za-z])([ABCD])\s*=\s*([^,;=]+?)(?=\s*(?:[,;]|$|\s[ABCD]\s*=))")
 
 
 class FacesKind(AnswerKind):
     kind = Kind.FACES
-    shares = names_kind = True
+    shares = names_kind = verdicts = True
     expects = "expected face names, e.g. ABE, AED"
 
     def parse(self, text, value, problem):
@@ -273,7 +292,7 @@ class FacesKind(AnswerKind):
 
 class OrderKind(AnswerKind):
     kind = Kind.ORDER
-    names_kind = True
+    names_kind = verdicts = True
     rule_decides = True              # sorted the wrong way or by the wrong key: the rule's credit (0), named
     expects = "expected an order of names, e.g. S1, S2, S3"
 
@@ -328,7 +347,7 @@ class TableKind(AnswerKind):
         names = {n.lower() for n in labels(problem, ())}
         for row in ans.rows:
             for cell in row:
-                if cell.lower() not in names and cell.lower() not in INF_WORDS and cell.lower() not in _BACKGROUND_WORDS:
+                if cell.lower() not in names and cell.lower() not in INF_WORDS | _BACKGROUND_WORDS | EMPTY_CELLS:
                     if any(c.isalpha() and c not in "eπ" for c in cell):     # a word, not a number
                         raise AnswerParseError(text, max(0, text.find(cell)),
                                                "expected a table: rows of numbers or surface names")
@@ -345,6 +364,7 @@ class TableKind(AnswerKind):
         cols = len(rows[0]) if rows and isinstance(rows[0], (list, tuple)) else 0
         t = _TABLE_REMARK.sub("", text)
         t = _ROW_LABEL.sub(lambda m: "\n" if m.start() else "", t).strip()
+        t = _empty_cells_marked(t, cols)
         ans = self.parse(t or text, value, problem)
         fixed = tuple(tuple(r[0]) if len(r) == 1 and r[0].isdigit() and len(r[0]) == cols > 1 else r for r in ans.rows)
         listed = [c.strip() for c in re.split(r"[;\n|]", t) if c.strip()]
@@ -364,9 +384,25 @@ class TableKind(AnswerKind):
         return text
 
 
+def _empty_cells_marked(text: str, cols: int) -> str:
+    """A cell left empty between separators (a spreadsheet's tabs ``5\t\tmax``, commas ``P,,Q``)
+    written as "-", so that it keeps its place: a teacher reads it as a pixel nothing covers."""
+    if not cols or not re.search(r"\t|,,|^,|,$", text, re.MULTILINE):
+        return text
+    rows = []
+    for row in text.split("\n"):
+        sep = "\t" if "\t" in row else ("," if "," in row and not re.search(r"\s", row.strip()) else None)
+        cells = row.strip(" ").split(sep) if sep else None
+        if cells is not None and len(cells) == cols and any(not c.strip() for c in cells):
+            row = " ".join(c.strip() or "-" for c in cells)
+        rows.append(row)
+    return "\n".join(rows)
+
+
 class StatusKind(AnswerKind):
     """A verdict: the meaning of the verdict words the topic declares (``WORDS``)."""
     kind = Kind.STATUS
+    verdicts = True
     expects = "not a verdict: expected visible, hidden, edge-on or degenerate"
 
     def parse(self, text, value, problem):
@@ -390,7 +426,7 @@ _BACKGROUND_WORDS = {"background", "nền", "phông nền", "màu nền", "nền
 
 class LabelKind(AnswerKind):
     kind = Kind.LABEL
-    names_kind = True
+    names_kind = verdicts = True
     expects = "expected a surface name"
 
     def _take(self, reading, value, problem, declared):
@@ -536,10 +572,14 @@ def _cyclic_key(verts: list[str]) -> tuple:
 
 
 INF_WORDS = {"max", "inf", "∞", "+inf", "+∞", "infinity", "vô cùng"}
+# a cell of a depth or frame table marked empty: no surface covers the pixel (max, the background)
+EMPTY_CELLS = {"-", "—", "–", "−", "x", "×", "_", "∅", "."}
 
 
 def cell_equal(a: str, e, tol: C.Tolerance) -> bool:
     a_l = a.lower()
+    if a_l in EMPTY_CELLS and not (isinstance(e, str) and a_l == e.lower()):
+        return isinstance(e, str) and (e == "background" or e.lower() in INF_WORDS)
     if isinstance(e, str):
         if e == "background" and a_l in _BACKGROUND_WORDS:
             return True

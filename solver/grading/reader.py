@@ -124,6 +124,7 @@ class Reading:
     blank: bool = False
     prose: tuple[str, ...] = ()   # words read past that the lexicon does not know
     names: dict | None = None     # the problem's names (by name key)
+    guessed: tuple = ()           # (as written, read as): a verdict word read despite a slip
 
 
 # --- the lexicon of a problem ------------------------------------------------------------
@@ -138,6 +139,7 @@ class Lexicon:
     first: frozenset = frozenset()   # the characters a phrase or symbol may start with
     vocab: dict | None = None     # its words by their form without accents (built when first needed)
     odd: re.Pattern | None = None  # the problem's names a word does not spell (a face "x=1.5")
+    verdict_words: frozenset = frozenset()   # the single words of the topic's verdict phrases (khuất, thấy, nền)
 
 
 def _phrase_regex(phrase: str, case: bool, index: bool = False) -> str:
@@ -233,7 +235,7 @@ def _build(problem) -> Lexicon:
     shared = _TOPIC_CACHE.get(topic)
     if shared is None:
         shared = _TOPIC_CACHE[topic] = _topic_lexicon(problem)
-    pattern, words, symbols, indexed, first = shared
+    pattern, words, symbols, indexed, first, verdict_words = shared
     names = problem_names(problem)
     for face, verts in ((problem.given.get("faces") or {}).items() if problem is not None else ()):
         for ring in (list(verts), list(reversed(verts))):     # a face by any rotation or reversal of its vertices
@@ -243,7 +245,8 @@ def _build(problem) -> Lexicon:
     # a name a word does not spell (a face "x=1.5"): matched as a phrase of its own (small:
     # the topic's pattern is compiled once and shared)
     odd_re = re.compile("|".join(_phrase_regex(n, False) for n in odd)) if odd else None
-    return Lexicon(pattern, words, symbols, indexed, names, first | {n[:1] for n in odd}, odd=odd_re)
+    return Lexicon(pattern, words, symbols, indexed, names, first | {n[:1] for n in odd}, odd=odd_re,
+                   verdict_words=verdict_words)
 
 
 def _topic_lexicon(problem):
@@ -288,7 +291,12 @@ def _topic_lexicon(problem):
     alternatives = ([f"(?P<sym>{sym_re})"] if sym_re else []) + ([f"(?P<word>{word_re})"] if word_re else [])
     pattern = re.compile("|".join(alternatives) or r"(?!x)x")
     first = frozenset(c for p in list(phrases) + sym_alts for c in (p[:1], p[:1].lower(), p[:1].upper()))
-    return pattern, words, symbols, indexed, first
+    # a verdict word a student may mistype: a word of the topic's phrases that is no word of the
+    # language (không, mặt, được are not guessed at) and long enough to tell apart
+    verdict_words = frozenset(w for phrases in topic_words.values() for p in phrases for w in _key(p).split()
+                              if len(_accentless(w)) >= 3 and w.isalpha()
+                              and words.get(w, (VERDICT,))[0] in (VERDICT, UNDEF))
+    return pattern, words, symbols, indexed, first, verdict_words
 
 
 # --- tokens ------------------------------------------------------------------------------
@@ -710,6 +718,9 @@ _REWRITES = (
 )
 
 
+_SIGN_WORD = re.compile(r"(?<!\w)(?:âm|minus|negative)\s*(?=[\d√(π]|[.,]\d)", re.IGNORECASE)
+
+
 def _number_words(text: str) -> str:
     """An answer written in words only: "bốn", "mười bốn", "hai mươi ba", "three"."""
     def value(m):
@@ -778,6 +789,7 @@ def _vocabulary(lex) -> dict:
                 forms.setdefault(_accentless(w), set()).add(w)
         vocab = {k: next(iter(v)) for k, v in forms.items() if len(v) == 1 and k not in v and len(k) >= 4}
         vocab["known"] = {w for v in forms.values() for w in v}
+        vocab["forms"] = forms
         lex.vocab = vocab
     return vocab
 
@@ -793,6 +805,7 @@ def normalize(text: str, lex) -> str:
     if not any(c.isdigit() for c in out) and len([w for w in re.findall(r"[^\W\d_]+", out)
                                                    if w.lower() not in _NUMBER_WORDS]) <= 2:
         out = _number_words(out)           # an answer in words: "bốn", "bằng mười bốn"
+    out = _SIGN_WORD.sub("−", out)         # âm 6, minus 6: the sign said in words (V·N âm alone is V·N < 0)
     if lex is not None and re.search(r"[A-Za-z]{2,}", out):
         vocab = _vocabulary(lex)
         known = vocab["known"]
@@ -810,6 +823,74 @@ def normalize(text: str, lex) -> str:
             return vocab.get(plain) or (plain if plain in known and plain != w.lower() and len(plain) >= 3 else w)
         out = re.sub(r"[^\W\d_]+", fix, out)
     return out
+
+
+def _within_one(a: str, b: str) -> bool:
+    """One letter added, dropped, changed, or two neighbours swapped (khuaat, khuta, khuet)."""
+    if a == b:
+        return True
+    if abs(len(a) - len(b)) > 1:
+        return False
+    if len(a) == len(b):
+        diff = [k for k in range(len(a)) if a[k] != b[k]]
+        return len(diff) == 1 or (len(diff) == 2 and diff[1] == diff[0] + 1
+                                  and a[diff[0]] == b[diff[1]] and a[diff[1]] == b[diff[0]])
+    short, long_ = (a, b) if len(a) < len(b) else (b, a)
+    k = next((k for k in range(len(short)) if short[k] != long_[k]), len(short))
+    return short[k:] == long_[k + 1:]
+
+
+def _one_meaning(words: set, lex) -> str | None:
+    """The one word a set of candidates stands for (khuat and khuất are one), written with its
+    marks; None when they mean different things."""
+    if not words or len({lex.words.get(w, (None, _accentless(w)))[1] for w in words}) != 1:
+        return None
+    return max(sorted(words), key=lambda w: sum(_base(c) != c for c in w))
+
+
+def guess_verdicts(text: str, lex, loose: bool) -> tuple[str, tuple]:
+    """A verdict word written with a slip, read as the topic's verdict word a teacher reads in
+    it: (the text with it rewritten, the words guessed as (written, read)). Only the topic's
+    verdict words are guessed at, each word compared without its tone marks:
+
+    - always, a word with a Vietnamese mark whose letters are a verdict word's, and no other
+      word's of the lexicon (``khuât``, ``thây``: a mark slipped);
+    - ``loose`` (when nothing else reads as an answer): a word within one slip of the verdict
+      words of one meaning only, of 4 letters or more (5 unaccented: "than" is English) (``khuaat``,
+      ``visble``), or a word whose letters are a verdict word's and another word's too (``nen`` is
+      nên or nền; where nothing else reads, it is the verdict word nền).
+    A word of the lexicon, a name or a function is never guessed at."""
+    targets = lex.verdict_words if lex is not None else ()
+    if not targets or not re.search(r"[^\W\d_]{3}", text):
+        return text, ()
+    vocab = _vocabulary(lex)
+    known = vocab["known"]
+    plain_targets = {}
+    for w in targets:
+        plain_targets.setdefault(_accentless(w), set()).add(w)
+    guessed = []
+
+    def fix(m):
+        w = m.group()
+        lw = w.lower()
+        if lw in known or lw in FUNCTIONS or name_key(w) in lex.names or _NAME_LIKE.fullmatch(w):
+            return w
+        plain = _accentless(lw)
+        same = plain_targets.get(plain, set())
+        shared = vocab["forms"].get(plain, set()) - same
+        if same and (loose or (not w.isascii() and not shared)):
+            found = _one_meaning(same, lex)
+        elif loose and len(plain) >= (5 if w.isascii() else 4):     # than, that are English, not thay
+            found = _one_meaning({t for p, ts in plain_targets.items() if len(p) >= 4 and _within_one(plain, p)
+                                  for t in ts}, lex)
+        else:
+            return w
+        if found is None:
+            return w
+        guessed.append((w, found))
+        return found
+    out = re.sub(r"[^\W\d_]+", fix, text)
+    return out, tuple(guessed)
 
 
 # --- the whole reading -------------------------------------------------------------------
@@ -831,12 +912,17 @@ def is_blank(text: str) -> bool:
     return bool(_BLANK_MARKS.fullmatch(t)) or t in {_key(b) for b in BLANKS}
 
 
-def read(text: str, lex: Lexicon | None, names_kind: bool = False) -> Reading:
+def read(text: str, lex: Lexicon | None, names_kind: bool = False, guess: str = "") -> Reading:
     """The reading of a cleaned answer (NFC, no control characters): its printed forms
-    normalised, its tokens, its clauses with their roles, its claims and its prose."""
+    normalised, its tokens, its clauses with their roles, its claims and its prose.
+    ``guess``: "verdicts" reads a verdict word with a slipped mark, "loose" one within one
+    slip too (see :func:`guess_verdicts`)."""
     if is_blank(text):
         return Reading(text, (), (), blank=True)
     text = normalize(unicodedata.normalize("NFC", text), lex)
+    guessed = ()
+    if guess:
+        text, guessed = guess_verdicts(text, lex, guess == "loose")
     toks = tokenize(text, lex)
     cls = clauses(toks, names_kind)
     found = []
@@ -847,7 +933,8 @@ def read(text: str, lex: Lexicon | None, names_kind: bool = False) -> Reading:
         words = [t for t in c.toks if t.kind == WORD]
         if words:
             prose.append(text[words[0].start:words[-1].end])
-    return Reading(text, cls, tuple(found), prose=tuple(prose), names=lex.names if lex is not None else None)
+    return Reading(text, cls, tuple(found), prose=tuple(prose), names=lex.names if lex is not None else None,
+                   guessed=guessed)
 
 
 # --- candidates: what each answer kind takes ----------------------------------------------
@@ -957,10 +1044,14 @@ def _first_unread(reading: Reading) -> int:
 
 
 def _prose_review(reading: Reading) -> tuple:
+    """What the teacher should look at: the words read past, the words read as a verdict word."""
+    out = ()
+    if reading.guessed:
+        out = (("guessed", ", ".join(f"{w} → {r}" for w, r in reading.guessed[:3])),)
     if not reading.prose:
-        return ()
+        return out
     words = " … ".join(reading.prose[:3])
-    return (("prose", words[:80] + ("…" if len(words) > 80 else "")),)
+    return (("prose", words[:80] + ("…" if len(words) > 80 else "")),) + out
 
 
 def _segment() -> dict:

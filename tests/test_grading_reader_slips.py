@@ -1,0 +1,150 @@
+"""Issue 17, the reader's general mechanisms for writing the first corpus's holdout showed
+missed: a verdict word with a slip, a sign said in words, a plane without "= 0", an empty cell
+of a table, a working chain's last value as the conclusion. Examples of my own; the values by
+hand (course/NOTES.md and the problem files):
+
+backface-pyramid-p555, eye P(5, 5, 5): AED N = (1, 1, 1), V = P − A = (4, 5, 5), V·N = 14:
+  visible; BCE N = (−1, 1, −1), V = P − B = (5, 5, 6), V·N = −5 + 5 − 6 = −6: hidden; visible
+  AED, CDE, ABE; hidden BCE, ADCB.
+zbuffer-two-planes-pixel: P1 is 2x + y + 3z − 12 = 0, i.e. (2; 1; 3; −12) up to a multiple.
+zbuffer-two-rectangles: P (z = 5) covers x, y ≤ 2, Q (z = x + y) covers x, y in [1, 3]; at pixel
+  (3, 0) neither: the background. The depth buffer by rows (y = 0 first), smaller z nearer, max
+  where nothing is drawn: 5 5 5 max / 5 2 3 4 / 5 3 4 5 / max 4 5 6; the frame:
+  P P P nền / P Q Q Q / P Q Q Q / nền Q Q Q.
+gouraud-rectangle: I₄ = (8 + 4)/2 = 6, I₅ = (9 + 2)/2 = 5,5, I = (6 + 5,5)/2 = 5,75.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from solver import load_problem
+from solver.grading import Grader
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def P(name):
+    return load_problem(ROOT / "problems" / f"{name}.toml")
+
+
+PYRAMID, PLANES, RECTS, GOURAUD = (P("backface-pyramid-p555"), P("zbuffer-two-planes-pixel"),
+                                   P("zbuffer-two-rectangles"), P("gouraud-rectangle"))
+
+
+def grade(problem, part, text, lang="vi"):
+    return Grader(lang).grade_part(problem, part, text)
+
+
+# --- a verdict word with a slip ----------------------------------------------------------
+
+@pytest.mark.parametrize("part, text, read_as", [
+    ("faces.BCE.status", "khuât", "khuất"),            # a mark slipped: the letters are khuất's
+    ("faces.AED.status", "thây", "thấy"),
+    ("faces.AED.status", "nhìn thây", "thấy"),
+    ("faces.BCE.status", "bị khuât vì V·N = −6 < 0", "khuất"),
+    ("faces.BCE.status", "khuaat", "khuất"),           # one letter too many
+    ("faces.BCE.status", "khuta", "khuất"),            # two letters swapped
+])
+def test_a_verdict_word_with_one_slip_is_read_and_marked_for_review(part, text, read_as):
+    for lang in ("vi", "en"):
+        r = grade(PYRAMID, part, text, lang)
+        assert (r.verdict, r.score) == ("correct", 1.0), (lang, r)
+        assert r.review and f"→ {read_as}" in r.review, (lang, r)
+    assert "từ gần nhất" in grade(PYRAMID, part, text, "vi").review
+
+
+def test_an_english_verdict_word_with_a_slip():
+    r = grade(PYRAMID, "faces.AED.status", "visble", "en")
+    assert r.verdict == "correct" and "visble → visible" in r.review, r
+
+
+def test_slips_in_a_set_of_faces():
+    # visible AED, CDE, ABE: "thây" and "khuât" read, each set to its own verdict
+    for part, text in (("visible", "AED, CDE, ABE thây; BCE, ADCB khuât"),
+                       ("hidden", "thây AED, CDE, ABE; khuât BCE, ADCB")):
+        r = grade(PYRAMID, part, text)
+        assert (r.verdict, r.score) == ("correct", 1.0), r
+        assert "thây → thấy" in r.review and "khuât → khuất" in r.review, r
+
+
+def test_only_the_topics_verdict_words_are_guessed_at():
+    # "than" is one letter from "thay", but an English word of 4 letters is never guessed at
+    assert grade(PYRAMID, "faces.BCE.status", "smaller than zero", "en").verdict == "invalid"
+    # "hiden" is one slip from "hidden" and from "hiện" (shown): two meanings, no guess
+    assert grade(PYRAMID, "faces.BCE.status", "hiden", "en").verdict == "invalid"
+    # a right verdict word is read as it is, with nothing to review
+    r = grade(PYRAMID, "faces.BCE.status", "khuất")
+    assert r.verdict == "correct" and r.review is None, r
+
+
+def test_a_word_that_is_two_words_without_its_marks_is_guessed_only_when_nothing_else_reads():
+    # "nen" is nên (so) or nền (the background): alone, for a pixel's owner, it is nền
+    r = grade(RECTS, "visible.3,0", "nen")
+    assert r.verdict == "correct" and "nen → nền" in r.review, r
+    # beside a name, the name is the answer and "nen" is read past
+    assert grade(RECTS, "visible.0,0", "P nen").verdict == "correct"
+
+
+# --- a sign said in words ----------------------------------------------------------------
+
+@pytest.mark.parametrize("text, lang", [("âm 6", "vi"), ("âm sáu", "vi"), ("V·N = âm 6 < 0", "vi"),
+                                        ("minus 6", "en"), ("negative 6", "en")])
+def test_a_sign_said_in_words(text, lang):
+    r = grade(PYRAMID, "faces.BCE.VdotN", text, lang)      # V·N of BCE is −6
+    assert (r.verdict, r.score) == ("correct", 1.0), r
+
+
+def test_a_sign_word_without_a_number_is_still_the_relation():
+    assert grade(PYRAMID, "faces.BCE.status", "khuất vì V·N âm, bằng −6").verdict == "correct"
+    r = grade(PYRAMID, "faces.AED.status", "thấy vì V·N âm")       # AED: V·N = 14, not negative
+    assert (r.verdict, r.score) == ("partial", 0.5), r
+
+
+# --- a plane without "= 0" -----------------------------------------------------------------
+
+@pytest.mark.parametrize("text, verdict", [
+    ("2x + y + 3z − 12", "correct"),
+    ("3z + y + 2x − 12", "correct"),            # terms in any order
+    ("−4x − 2y − 6z + 24", "correct"),          # a multiple (−2)
+    ("P1: 2x + y + 3z − 12", "correct"),
+    ("2x + y + 3z − 10", "incorrect"),
+    ("2x + y + 3z", "incorrect"),               # D = 0 ≠ −12
+    ("x^2 + y − 12", "invalid"),                # not linear
+])
+def test_a_plane_written_without_equals_zero(text, verdict):
+    assert grade(PLANES, "plane.P1", text).verdict == verdict
+
+
+# --- an empty cell of a table ----------------------------------------------------------------
+
+@pytest.mark.parametrize("part, text", [
+    ("depth", "5 5 5 -\n5 2 3 4\n5 3 4 5\n- 4 5 6"),
+    ("depth", "5 5 5 x | 5 2 3 4 | 5 3 4 5 | x 4 5 6"),
+    ("depth", "5 5 5 —\n5 2 3 4\n5 3 4 5\n— 4 5 6"),
+    ("depth", "5\t5\t5\t\n5\t2\t3\t4\n5\t3\t4\t5\n\t4\t5\t6"),       # a spreadsheet's empty cells
+    ("depth", "5,5,5,\n5,2,3,4\n5,3,4,5\n,4,5,6"),
+    ("frame", "P P P -\nP Q Q Q\nP Q Q Q\n- Q Q Q"),
+    ("frame", "P,P,P,\nP,Q,Q,Q\nP,Q,Q,Q\n,Q,Q,Q"),
+])
+def test_an_empty_cell_is_a_pixel_nothing_covers(part, text):
+    r = grade(RECTS, part, text)
+    assert (r.verdict, r.score) == ("correct", 1.0), r
+
+
+def test_an_empty_cell_where_a_surface_is_drawn_is_a_wrong_cell():
+    r = grade(RECTS, "depth", "5 5 5 -\n5 - 3 4\n5 3 4 5\n- 4 5 6")      # (1, 1) holds z = 2
+    assert r.verdict == "partial" and r.score == pytest.approx(15 / 16), r
+
+
+# --- a working chain: its last value is the conclusion --------------------------------------
+
+def test_the_last_value_of_a_chain_is_the_conclusion_and_the_others_are_working():
+    # (6 + 5,5)/2 is 5,75: the working is right, the 5,57 concluded from it is not
+    r = grade(GOURAUD, "I", "I = (6 + 5,5)/2 = 5,57")
+    assert r.verdict == "incorrect" and "5,57" in r.feedback and "(6 + 5,5)/2" in r.feedback, r
+    # a slip in the working before the right value: the value is graded, the slip named
+    r = grade(GOURAUD, "I", "I = (6 + 5)/2 = 5,75")
+    assert (r.verdict, r.score) == ("partial", 0.5) and "(6 + 5)/2" in r.feedback, r
