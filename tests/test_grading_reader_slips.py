@@ -148,3 +148,35 @@ def test_the_last_value_of_a_chain_is_the_conclusion_and_the_others_are_working(
     # a slip in the working before the right value: the value is graded, the slip named
     r = grade(GOURAUD, "I", "I = (6 + 5)/2 = 5,75")
     assert (r.verdict, r.score) == ("partial", 0.5) and "(6 + 5)/2" in r.feedback, r
+
+
+# --- two readings of one answer: the policy's score, both readings for the teacher ------------
+
+VECTORS, LAMBERT = P("vectors-slides-operations"), P("lambert-abc")
+# vectors-slides-operations: cos θ = a·b/(|a||b|) = 4/9 ≈ 0,444, θ = acos(4/9) ≈ 63,61° ≈ 1,1102 rad.
+# lambert-abc: cos θ = (7 + √2)/9 ≈ 0,9349, I = (7 + √2)/4 ≈ 2,1036.
+
+
+def test_an_unmarked_radian_value_keeps_its_score_and_shows_both_readings():
+    for lang, zero, rad in (("vi", "(0)", "(0,75)"), ("en", "(0)", "(0.75)")):
+        r = grade(VECTORS, "angle_deg", "1,11", lang)
+        assert r.score == 0.0, r                                  # unmarked: the policy reads degrees
+        assert f"1,11° {zero}" in r.review and f"1,11 rad {rad}" in r.review, r
+    assert "hai cách đọc" in grade(VECTORS, "angle_deg", "1,11").review
+    assert "two readings" in grade(VECTORS, "angle_deg", "1,11", "en").review
+    # right in degrees: nothing to choose (in radians 63,61 earns nothing)
+    assert grade(VECTORS, "angle_deg", "63,61").review is None
+    # marked rad: one reading only, the radians credit
+    r = grade(VECTORS, "angle_deg", "1,11 rad")
+    assert r.score == 0.75 and r.review is None, r
+
+
+def test_a_bare_number_that_is_another_asked_quantity_is_shown_for_review():
+    r = grade(VECTORS, "angle_deg", "0,444")                       # cos θ written where θ is asked
+    assert r.score == 0.0 and "0,444" in r.review and "cos θ (1)" in r.review, r
+    r = grade(LAMBERT, "I", "0,935", "en")                          # cos θ, not I
+    assert r.score == 0.0 and "cos θ" in r.review and "two readings" in r.review, r
+    # named by the student as the asked quantity: one reading, nothing to review
+    assert grade(LAMBERT, "I", "I = 0,935").review is None
+    # the same quantity of another face is no second reading (V·N of CDE and ABE are 4, BCE's −6)
+    assert grade(PYRAMID, "faces.BCE.VdotN", "4").review is None

@@ -409,7 +409,8 @@ class Grader:
         result = self._result(part, max_score, base, expected_text)
         if rules:
             result = self._with_rule(part, max_score, base, kind, rules[0], cfg, expected_text, possible=True)
-        result = _reviewed(result, self._review(work, unsure))
+        result = _reviewed(result, self._review(work, unsure, self._two_readings(
+            problem, part, kind, ans, work, value, cfg, exact, result.score / max_score if max_score else 0.0)))
         diagnosis = (base, rules, expected_text) if rules or code in _EARLY_CODES or code == "signs_wrong" else None
         return result, kind.substitutable(ans), diagnosis, ans, kind
 
@@ -682,14 +683,64 @@ class Grader:
         return {"claim": claim.text, "name": self.part_name(problem, target),
                 "value": self.expected_text(problem, target, value)}
 
-    def _review(self, work, unsure) -> str | None:
+    def _review(self, work, unsure, readings: tuple = ()) -> str | None:
         """What the reader was unsure of, said for the teacher, or None."""
         said = []
-        for code, detail in getattr(work, "review", ()) or ():
+        for code, detail in tuple(getattr(work, "review", ()) or ()) + tuple(readings):
             said.append(feedback(f"review_{code}", self.lang, words=detail))
         for claim in unsure[:2]:
             said.append(feedback("review_unmapped", self.lang, claim=claim.text))
-        return "; ".join(said) or None
+        return "; ".join(dict.fromkeys(said)) or None
+
+    # two readings of one answer --------------------------------------------------------
+    def _two_readings(self, problem, part, kind, ans, work, value, cfg, exact, score: float) -> tuple:
+        """Another reading of the answer that earns a different credit (and some), for the
+        teacher to choose: the score stays the policy's. An angle in degrees written without a
+        unit that is right read in radians; a bare number that is not this part's value but
+        another asked quantity's (cos θ written where θ is asked)."""
+        if not isinstance(ans, A.Number) or isinstance(value, Undefined):
+            return ()
+        out = []
+        if kind.kind is Kind.ANGLE and not C.marked_radians(ans) and not ans.unit and "°" not in ans.text:
+            alt = A.Number(ans.text, ans.value, ans.exact_form, ans.half_ulp, "rad")
+            other = self._compare(kind, alt, value, problem, cfg, exact, part)[0]
+            if other > 0 and abs(other - score) > 1e-9:
+                out.append(("two_readings", f"{ans.text}° ({self._credit(score)}) / "
+                                            f"{ans.text} rad ({self._credit(other)})"))
+        if score < 1.0 and ans.value != 0 and not (work is not None and work.names):
+            same = self._another_quantity(problem, part, ans, cfg, exact)
+            if same is not None:
+                out.append(("two_readings", f"{ans.text}: {self.part_name(problem, part)} "
+                                            f"({self._credit(score)}) / {self.part_name(problem, same)} (1)"))
+        return tuple(out)
+
+    def _credit(self, score: float) -> str:
+        text = f"{round(score, 4):g}"
+        return text.replace(".", ",") if self.lang == "vi" else text
+
+    def _another_quantity(self, problem, part, ans, cfg, exact):
+        """The one other quantity of the problem (another part's declaration: not the same
+        quantity of another face or pixel) whose value the number is, or None."""
+        _, declared = kind_of(problem, part)
+        key = (id(exact), "numbers")
+        numbers = self._floats.get(key)
+        if numbers is None:
+            numbers = []
+            for q, v in exact.answers.items():
+                k, d = kind_of(problem, q)
+                if k.kind in (Kind.NUMBER, Kind.ANGLE) and not isinstance(v, Undefined):
+                    try:
+                        numbers.append((q, k, d, v, self._float(exact, q, v)))
+                    except (TypeError, ValueError, OverflowError):
+                        continue
+            self._floats[key] = numbers
+        found = []
+        for q, k, d, v, f in numbers:
+            if d is declared or q == part or abs(f - ans.value) > 0.02 * max(1.0, abs(f)):
+                continue
+            if self._compare(k, ans, v, problem, cfg, exact, q)[0] >= 1.0:
+                found.append(q)
+        return found[0] if len(found) == 1 else None
 
     def _float(self, sol, part, value):
         """The solver's value in floats, converted once per solution and part."""
