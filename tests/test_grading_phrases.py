@@ -6,7 +6,10 @@ a right claim, a remark in brackets with prose and a sentence frame (``Vậy …
 answer drops to the configured reason credit and the claim is named.
 
 The key's value comes from the solver: the test compares two readings of one answer, not the
-answer with a value. Tables are read by rows, not by the clause reader, and are left out.
+answer with a value. Name kinds (a set of faces, an order, a pixel's owner) take a leading name
+of their own (``Các mặt nhìn thấy: …``, ``Thứ tự vẽ: …`` with any separator, ``Điểm ảnh này
+thuộc mặt …``); tables, read by rows rather than by the clause reader, take a leading name line,
+row labels (``y = 0:``), any row separator and a remark in brackets.
 """
 
 from __future__ import annotations
@@ -16,7 +19,7 @@ from functools import lru_cache
 from pathlib import Path
 
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, example, given, settings, strategies as st
 
 from solver import load_problem, solve
 from solver.derivation import Undefined
@@ -27,10 +30,19 @@ from solver.parts import Kind
 ROOT = Path(__file__).resolve().parents[1]
 BUNDLED = sorted((ROOT / "problems").glob("*.toml"))
 GRADER = Grader("vi")
-SKIP = {Kind.RECORD, Kind.TABLE}
+SKIP = {Kind.RECORD}
 VERDICT_WORD = {"visible": "nhìn thấy", "hidden": "khuất", "edge_on": "song song với tia nhìn", "degenerate": "suy biến"}
 PROSE = ["em làm theo công thức trong bài giảng", "tính bằng máy tính cầm tay", "làm tròn ở bước cuối"]
 FRAMES = ["{}", "Vậy {}", "Đáp số: {}", "Ta có {}", "Vậy {}."]
+# a leading name for a set of faces, by the verdict the part lists (Part.about)
+SET_LEADS = {"visible": ["Các mặt nhìn thấy: {}", "Mặt nhìn thấy được là {}", "Những mặt thấy được gồm {}"],
+             "hidden": ["Các mặt bị khuất: {}", "Những mặt bị khuất là {}", "Mặt khuất gồm {}"],
+             "edge_on": ["Các mặt song song với tia nhìn: {}"], "degenerate": ["Các mặt suy biến: {}"]}
+ORDER_LEADS = ["Thứ tự vẽ: {}", "Thứ tự: {}", "Vẽ theo thứ tự {}", "Thứ tự vẽ là {}"]
+ORDER_SEPS = [", ", " → ", " rồi ", "; ", " -> "]
+LABEL_LEADS = ["Điểm ảnh này thuộc mặt {}", "Mặt nhìn thấy: {}", "Tại điểm ảnh này thấy {}", "Pixel hiện {}"]
+TABLE_LEADS = ["Bộ đệm độ sâu:\n{}", "Kết quả:\n{}", "Đáp số: {}", "Bảng theo hàng y:\n{}"]
+TABLE_ROWS = ["\n", " | ", "; ", " / "]
 
 
 def number_text(v: float, digits: int = 6) -> str:
@@ -91,6 +103,15 @@ def bare(p, sol, part: str, wrong: bool) -> str | None:
                 return None
             items = items[::-1]
         return ", ".join(items)
+    if k == Kind.TABLE:
+        rows = [[table_cell(c) for c in r] for r in value]
+        if wrong:
+            first = value[0][0]
+            rows[0][0] = number_text(float(first) + 1) if isinstance(first, (int, float)) and not isinstance(first, bool) \
+                else next((table_cell(c) for r in value for c in r if table_cell(c) != rows[0][0]), None)
+            if rows[0][0] is None:
+                return None
+        return "\n".join(" ".join(r) for r in rows)
     if k == Kind.STATUS:
         if wrong:
             return "khuất" if value in ("visible", "edge_on") else "nhìn thấy"
@@ -102,6 +123,12 @@ def bare(p, sol, part: str, wrong: bool) -> str | None:
             return others[0] if others else None
         return "nền" if value == "background" else value
     return None
+
+
+def table_cell(c) -> str:
+    if isinstance(c, str):
+        return "nền" if c == "background" else str(c)
+    return number_text(float(c))
 
 
 def claim_for(p, sol, part: str, wrong: bool) -> str | None:
@@ -137,25 +164,67 @@ def claim_for(p, sol, part: str, wrong: bool) -> str | None:
     return None
 
 
-def wrapped(p, sol, part: str, answer: str, draw, claim: str | None) -> str:
+def wrapped(p, sol, part: str, answer: str, pick, claim: str | None) -> str:
     kind, decl = kind_of(p, part)
     value = sol.answers[part]
+    if kind.kind is Kind.TABLE:
+        return wrapped_table(sol, part, answer, pick)
+    if kind.kind is Kind.ORDER and pick.flag():  # any separator
+        answer = pick.one(ORDER_SEPS).join(answer.split(", "))
+    lead = {Kind.FACES: SET_LEADS.get(getattr(decl, "about", ""), ()), Kind.ORDER: ORDER_LEADS,
+            Kind.LABEL: LABEL_LEADS}.get(kind.kind, ())
+    if lead and pick.flag():  # a leading name
+        answer = pick.one(lead).format(answer)
     numeric = kind.kind in (Kind.NUMBER, Kind.ANGLE, Kind.VECTOR, Kind.NORMAL, Kind.PLANE) and \
         not isinstance(value, Undefined)
     text = answer
-    if numeric and draw(st.booleans()):               # a working chain with a right intermediate
+    if numeric and pick.flag():  # a working chain with a right intermediate
         more = number_text(float(answer_value(answer)), 8) if kind.kind in (Kind.NUMBER, Kind.ANGLE) else None
         if more is not None:
             text = f"{more} = {text}"
-    if numeric and decl is not None and decl.symbols and draw(st.booleans()):   # a leading name
+    if numeric and decl is not None and decl.symbols and pick.flag():  # a leading name
         text = f"{decl.symbols[0]} = {text}"
-    if kind.kind in (Kind.NUMBER,) and numeric and draw(st.booleans()):          # a unit
+    if kind.kind in (Kind.NUMBER,) and numeric and pick.flag():  # a unit
         text = f"{text} đơn vị"
-    if draw(st.booleans()):                                                        # a remark with prose
-        text = f"{text} ({draw(st.sampled_from(PROSE))})"
-    if claim is not None and draw(st.booleans()):                                  # a justification
+    if pick.flag():  # a remark with prose
+        text = f"{text} ({pick.one(PROSE)})"
+    if claim is not None and pick.flag():  # a justification
         text = f"{text} vì {claim}"
-    return draw(st.sampled_from(FRAMES)).format(text)
+    return pick.one(FRAMES).format(text)
+
+
+def wrapped_table(sol, part: str, answer: str, pick) -> str:
+    """A table's rows with labels (``y = 0:``), joined by any row separator, under a leading
+    name line, with a remark in brackets."""
+    rows = answer.split("\n")
+    y0 = getattr(sol.answers[part], "y0", 0)
+    if pick.flag():
+        rows = [f"y = {y0 + j}: {r}" for j, r in enumerate(rows)]
+    text = pick.one(TABLE_ROWS).join(rows)
+    if pick.flag():
+        text = pick.one(TABLE_LEADS).format(text)
+    if pick.flag():
+        text = f"{text} ({pick.one(PROSE)})"
+    return text
+
+
+class Picks:
+    """The composition's choices, drawn by Hypothesis as a list of small integers (so that a
+    composition it finds can be kept as an ``@example``); each part of a problem is wrapped by
+    the same choices, read from the start; past the list's end every choice is the first."""
+
+    def __init__(self, picks):
+        self.picks, self.k = list(picks), 0
+
+    def _next(self) -> int:
+        self.k += 1
+        return self.picks[self.k - 1] if self.k <= len(self.picks) else 0
+
+    def flag(self) -> bool:
+        return self._next() % 2 == 1
+
+    def one(self, options):
+        return options[self._next() % len(options)]
 
 
 def answer_value(text: str) -> float:
@@ -170,8 +239,10 @@ def same(a, b) -> bool:
 @pytest.mark.parametrize("path", BUNDLED, ids=[p.stem for p in BUNDLED])
 @settings(max_examples=4, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture,
                                                                   HealthCheck.too_slow])
-@given(data=st.data())
-def test_wrapped_answers_grade_as_the_bare_answer(path, data):
+@given(picks=st.lists(st.integers(0, 31), max_size=16))
+# found by the search: a table under a leading name line (zbuffer-edge-on's depth and frame)
+@example(picks=[0, 0, 1, 0])
+def test_wrapped_answers_grade_as_the_bare_answer(path, picks):
     p, sol = problem(path)
     for part in parts(path):
         for wrong in (False, True):
@@ -180,7 +251,7 @@ def test_wrapped_answers_grade_as_the_bare_answer(path, data):
                 continue
             plain = GRADER.grade_part(p, part, answer)
             claim = claim_for(p, sol, part, wrong=False)
-            text = wrapped(p, sol, part, answer, data.draw, claim)
+            text = wrapped(p, sol, part, answer, Picks(picks), claim)
             r = GRADER.grade_part(p, part, text)
             assert same(r, plain), (part, answer, text, plain, r)
 

@@ -56,6 +56,18 @@ def test_a_verdict_word_with_one_slip_is_read_and_marked_for_review(part, text, 
     assert "từ gần nhất" in grade(PYRAMID, part, text, "vi").review
 
 
+def test_a_verdict_word_in_telex_or_with_its_tone_misplaced_is_read_and_shown():
+    for part, text, shown in (("faces.BCE.status", "khuaats", "khuaats → khuất"),
+                              ("faces.BCE.status", "bij khuaats", "khuaats → khuất"),
+                              ("faces.AED.status", "thâý", "thâý →")):
+        r = grade(PYRAMID, part, text)
+        assert r.verdict == "correct" and shown in r.review, r
+    # typed without its accents, as listed by the topic: read without a doubt, nothing to review
+    for part, text in (("faces.BCE.status", "bi khuat"), ("faces.AED.status", "nhin thay")):
+        r = grade(PYRAMID, part, text)
+        assert r.verdict == "correct" and r.review is None, r
+
+
 def test_an_english_verdict_word_with_a_slip():
     r = grade(PYRAMID, "faces.AED.status", "visble", "en")
     assert r.verdict == "correct" and "visble → visible" in r.review, r

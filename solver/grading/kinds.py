@@ -362,7 +362,7 @@ class TableKind(AnswerKind):
         single digits run together (``1111``) read digit by digit; one row written as a list."""
         rows = [list(r) for r in value] if isinstance(value, (list, tuple)) else []
         cols = len(rows[0]) if rows and isinstance(rows[0], (list, tuple)) else 0
-        t = _TABLE_REMARK.sub("", text)
+        t = _without_lead(_TABLE_REMARK.sub("", text), problem)
         t = _ROW_LABEL.sub(lambda m: "\n" if m.start() else "", t).strip()
         t = _empty_cells_marked(t, cols)
         ans = self.parse(t or text, value, problem)
@@ -382,6 +382,21 @@ class TableKind(AnswerKind):
         if lang == "vi" and problem.given.get("background", "background") == "background":
             text = re.sub(r"\bbackground\b", "nền", text)    # the default background's name, in Vietnamese
         return text
+
+
+_TABLE_LEAD = re.compile(r"\s*([^\n:]*):[ \t]*")
+
+
+def _without_lead(text: str, problem) -> str:
+    """A table without its leading name (``Bộ đệm độ sâu:``, ``Đáp số:``): what comes before the
+    first line's colon when it holds a word that is no cell (a surface, the background, max)."""
+    m = _TABLE_LEAD.match(text)
+    if not m:
+        return text
+    cells = {n.lower() for n in labels(problem, ())} | INF_WORDS | _BACKGROUND_WORDS | EMPTY_CELLS
+    if any(w.lower() not in cells for w in re.findall(r"[^\W\d_]{2,}", m.group(1))):
+        return text[m.end():]
+    return text
 
 
 def _empty_cells_marked(text: str, cols: int) -> str:

@@ -794,7 +794,7 @@ def _vocabulary(lex) -> dict:
     return vocab
 
 
-def normalize(text: str, lex) -> str:
+def normalize(text: str, lex, changed: list | None = None) -> str:
     """The printed forms of numbers and words a teacher reads without effort, rewritten as the
     reader knows them: number words, √ written "căn" or "sqrt 3", a mixed number, a ratio, degrees
     and minutes, "ko"/"đc", and Vietnamese typed without its accents or in Telex. Identity on
@@ -821,7 +821,13 @@ def normalize(text: str, lex) -> str:
             if not w.isascii() and sum(_base(c) != c.lower() for c in w) < 2:
                 return w            # a Vietnamese word as written (chỗ); thâý has its tone misplaced
             return vocab.get(plain) or (plain if plain in known and plain != w.lower() and len(plain) >= 3 else w)
-        out = re.sub(r"[^\W\d_]+", fix, out)
+
+        def fixed(m):
+            w = fix(m)
+            if changed is not None and w.lower() != m.group().lower():
+                changed.append((m.group(), w))       # (as typed, as read): khuaats → khuất
+            return w
+        out = re.sub(r"[^\W\d_]+", fixed, out)
     return out
 
 
@@ -919,10 +925,14 @@ def read(text: str, lex: Lexicon | None, names_kind: bool = False, guess: str = 
     slip too (see :func:`guess_verdicts`)."""
     if is_blank(text):
         return Reading(text, (), (), blank=True)
-    text = normalize(unicodedata.normalize("NFC", text), lex)
+    changed: list = []
+    text = normalize(unicodedata.normalize("NFC", text), lex, changed)
     guessed = ()
     if guess:
         text, guessed = guess_verdicts(text, lex, guess == "loose")
+        # a verdict word typed in Telex or with its tone misplaced (khuaats, thâý) is read, and shown
+        guessed = tuple((w, r) for w, r in changed if r.lower() in lex.verdict_words
+                        and (not w.isascii() or _accentless(w.lower()) != _accentless(r.lower()))) + guessed
     toks = tokenize(text, lex)
     cls = clauses(toks, names_kind)
     found = []
