@@ -1,8 +1,9 @@
 """The grader's agreement with the teacher-graded corpus (issue 17).
 
-    python bench/agreement.py [--set dev|holdout|all] [--list] [--lang vi|en]
+    python bench/agreement.py [--corpus DIR] [--set dev|holdout|all] [--list] [--lang vi|en]
 
-Each row of ``tests/data/corpus/<set>.csv`` is graded as ``cgsolve grade`` grades a class file
+Each row of ``<corpus>/<set>.csv`` (``--corpus``, default ``tests/data/corpus``; the second
+teacher's corpus is ``tests/data/corpus2``) is graded as ``cgsolve grade`` grades a class file
 (``solver.grading.batch.grade_rows`` over the bundled ``problems/``), each row as its own student,
 so no answer carries forward into another. A row agrees when the tool's score and the teacher's,
 both as fractions of the part's credit, are within 0.25 of each other; an ``error`` verdict never
@@ -58,11 +59,11 @@ class Graded:
         return self.teacher > 0 and self.result.verdict == "invalid"
 
 
-def load(which: str) -> list[dict]:
+def load(which: str, corpus: Path = CORPUS) -> list[dict]:
     names = ("dev", "holdout") if which == "all" else (which,)
     rows = []
     for name in names:
-        with open(CORPUS / f"{name}.csv", encoding="utf-8", newline="") as fh:
+        with open(Path(corpus) / f"{name}.csv", encoding="utf-8", newline="") as fh:
             rows += list(csv.DictReader(fh))
     return rows
 
@@ -125,11 +126,12 @@ def report(graded: list[Graded], which: str, show_list: bool) -> str:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--corpus", type=Path, default=CORPUS, help="the corpus folder (dev.csv, holdout.csv)")
     ap.add_argument("--set", choices=("dev", "holdout", "all"), default="dev")
     ap.add_argument("--list", action="store_true", help="list every disagreement")
     ap.add_argument("--lang", choices=("vi", "en"), default="vi", help="the feedback's language (as cgsolve grade)")
     args = ap.parse_args(argv)
-    print(report(grade_corpus(load(args.set), args.lang), args.set, args.list))
+    print(report(grade_corpus(load(args.set, args.corpus), args.lang), args.set, args.list))
     return 0
 
 

@@ -133,3 +133,64 @@ def test_agreement_tool_grades_rows_it_cannot_read_without_stopping():
     assert len(graded) == len(rows)
     text = tool.report(graded, "dev", True)
     assert "overall" in text and "per answer kind:" in text
+
+
+# The second teacher's corpus (tests/data/corpus2, written blind to the first and to the reader):
+# the same form checks, a quarter of each topic in the holdout; agreement is not asserted here.
+CORPUS2 = ROOT / "tests" / "data" / "corpus2"
+
+
+def _read2(name: str) -> list[dict]:
+    with open(CORPUS2 / f"{name}.csv", encoding="utf-8", newline="") as fh:
+        reader = csv.DictReader(fh)
+        assert reader.fieldnames == COLUMNS, (name, reader.fieldnames)
+        return list(reader)
+
+
+DEV2, HOLDOUT2 = _read2("dev"), _read2("holdout")
+ROWS2 = DEV2 + HOLDOUT2
+
+
+def test_corpus2_ids_are_unique_and_it_has_800_rows():
+    counts = Counter(r["id"] for r in ROWS2)
+    assert not [i for i, n in counts.items() if n > 1]
+    assert len(ROWS2) >= 800, len(ROWS2)
+
+
+def test_corpus2_every_problem_and_part_exists():
+    missing = [(r["id"], r["problem"], r["part"]) for r in ROWS2 if r["part"] not in _graded_parts(r["problem"])]
+    assert not missing, missing[:20]
+
+
+def test_corpus2_scores_are_fractions_and_each_row_has_a_reason():
+    bad = [r["id"] for r in ROWS2 if not 0 <= float(r["teacher_score"]) <= 1 or not r["reason"].strip()]
+    assert not bad, bad[:20]
+
+
+def test_corpus2_covers_every_topic_answer_kind_and_some_variants():
+    topics = Counter(_topic(r["problem"]) for r in ROWS2)
+    kinds = Counter(_graded_parts(r["problem"])[r["part"]] for r in ROWS2)
+    assert set(topics) == set(TOPICS), topics
+    assert set(kinds) == {k.value for k in Kind} - {Kind.RECORD.value}, kinds
+    assert any("@" in r["problem"] for r in ROWS2)
+
+
+def test_corpus2_holdout_is_a_quarter_of_each_topic():
+    assert 0.22 <= len(HOLDOUT2) / len(ROWS2) <= 0.28, (len(HOLDOUT2), len(ROWS2))
+    dev, held = Counter(_topic(r["problem"]) for r in DEV2), Counter(_topic(r["problem"]) for r in HOLDOUT2)
+    for topic in TOPICS:
+        assert 0.2 <= held[topic] / (dev[topic] + held[topic]) <= 0.3, (topic, dev[topic], held[topic])
+
+
+def test_corpus2_csvs_are_built_from_the_sources():
+    spec = importlib.util.spec_from_file_location("corpus2_build", CORPUS2 / "build.py")
+    build = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(build)
+    dev, holdout = build.build()
+    assert dev == DEV2 and holdout == HOLDOUT2, "run python tests/data/corpus2/build.py"
+
+
+def test_agreement_tool_reads_another_corpus_folder():
+    tool = _agreement_tool()
+    assert tool.load("dev", CORPUS2) == DEV2 and tool.load("holdout", CORPUS2) == HOLDOUT2
+    assert tool.load("dev") == DEV              # the default stays tests/data/corpus
