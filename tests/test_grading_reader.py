@@ -49,7 +49,7 @@ PHRASINGS = [
     # numbers: a name, a chain, a unit, a remark, a sentence around them
     (LAMBERT, "I", "Cường độ sáng I xấp xỉ 2,104 (làm tròn 3 chữ số)", "correct"),
     (LAMBERT, "I", "Kết quả cuối cùng: I ≈ 2,1036 đơn vị", "correct"),
-    (LAMBERT, "I", "khoảng hai phẩy một", "invalid"),                  # words only: no number
+    (LAMBERT, "I", "khoảng hai phẩy một", "partial"),                  # 2,1 in words: one decimal, one step coarse
     (LAMBERT, "I", "2,10 hoặc 2,50", "invalid"),                       # two candidates that disagree
     (LAMBERT, "cos.1", "cos θ = (7 + √2)/9", "correct"),
     (VECTORS, "len_a", "|a| = √9 = 3", "correct"),

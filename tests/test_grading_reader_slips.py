@@ -192,3 +192,71 @@ def test_a_bare_number_that_is_another_asked_quantity_is_shown_for_review():
     assert grade(LAMBERT, "I", "I = 0,935").review is None
     # the same quantity of another face is no second reading (V·N of CDE and ABE are 4, BCE's −6)
     assert grade(PYRAMID, "faces.BCE.VdotN", "4").review is None
+
+
+# --- "." as the product dot (Vietnamese writes a.b for a·b) ----------------------------------
+# vectors-slides-operations: a·b = 1·2 + 2·(−1) + 2·2 = 4, |a| = √(1·1 + 2·2 + 2·2) = 3;
+# lambert-abc: I = 9 · 0,25 · cos θ ≈ 9 · 0,25 · 0,9349 ≈ 2,104; n = N/|N| = (1; 1; 1)/√3.
+
+@pytest.mark.parametrize("problem, part, text", [
+    (VECTORS, "dot", "a.b = 1.2 + 2.(−1) + 2.2 = 4"),        # 1.2 as a decimal gives 1,4, not 4
+    (VECTORS, "len_a", "|a| = √(1.1 + 2.2 + 2.2) = 3"),
+    (LAMBERT, "I", "I = 9 . 0,25 . 0,9349 ≈ 2,10"),            # spaced: never a decimal point
+    (LAMBERT, "n", "1/√3.(1; 1; 1)"),                          # before a bracket: never one either
+    (GOURAUD, "I", "I = (6 + 5.5)/2 = 5.75"),                  # a decimal point that agrees stays one
+])
+def test_a_dot_between_numbers_read_as_the_product_where_the_working_says_so(problem, part, text):
+    r = grade(problem, part, text)
+    assert (r.verdict, r.score) == ("correct", 1.0), r
+
+
+def test_a_product_dot_does_not_hide_a_slip():
+    # (6 + 5,5)/2 is 5,75 read either way ((6 + 5·5)/2 = 15,5): 5,57 stays wrong
+    assert grade(GOURAUD, "I", "I = (6 + 5.5)/2 = 5.57").verdict == "incorrect"
+
+
+# --- numbers in words with a decimal comma ---------------------------------------------------
+
+@pytest.mark.parametrize("problem, part, text, verdict", [
+    (GOURAUD, "I", "năm phẩy bảy lăm", "correct"),               # 5,75, digit by digit
+    (GOURAUD, "I", "năm phẩy bảy mươi lăm", "correct"),          # 5,75, the decimals as a number
+    (LAMBERT, "I", "hai phẩy một không", "correct"),              # 2,10
+    (LAMBERT, "I", "two point one zero", "correct"),
+    (GOURAUD, "I", "năm phẩy bảy", "partial"),                   # 5,7: one decimal, wrong in its last
+])
+def test_a_decimal_number_in_words(problem, part, text, verdict):
+    for lang in ("vi", "en"):
+        assert grade(problem, part, text, lang).verdict == verdict, (lang, text)
+
+
+# --- phrases typed without accents, Telex with its tone key anywhere, yes and no --------------
+
+@pytest.mark.parametrize("part, text", [
+    ("faces.BCE.status", "ko thay"),             # read "không thay": the phrase is không thấy
+    ("faces.BCE.status", "khong nhin thay"),
+    ("faces.AED.status", "khong bi khuat"),
+    ("faces.AED.status", "thaasy"),              # Telex, the tone key typed before the last vowel
+    ("faces.BCE.status", "khuat vi V.N = -6 < 0"),
+])
+def test_phrases_without_accents_and_telex(part, text):
+    r = grade(PYRAMID, part, text)
+    assert (r.verdict, r.score) == ("correct", 1.0), r
+
+
+@pytest.mark.parametrize("part, text, verdict", [
+    ("faces.AED.status", "có", "correct"), ("faces.AED.status", "yes", "correct"),
+    ("faces.BCE.status", "✗", "correct"), ("faces.BCE.status", "no", "correct"),
+    ("faces.BCE.status", "có", "incorrect"),
+])
+def test_a_yes_or_no_alone_answers_is_it_visible_and_is_shown(part, text, verdict):
+    r = grade(PYRAMID, part, text)
+    assert r.verdict == verdict and r.review and "có/không" in r.review, r
+
+
+def test_a_yes_inside_a_sentence_is_no_verdict():
+    # "có" (has) in a sentence says nothing: the verdict is the sentence's own
+    assert grade(PYRAMID, "faces.BCE.status", "mặt này có V·N < 0 nên khuất").verdict == "correct"
+
+
+def test_the_background_without_accents_in_a_frame_table():
+    assert grade(RECTS, "frame", "P P P nen\nP Q Q Q\nP Q Q Q\nnen Q Q Q").verdict == "correct"

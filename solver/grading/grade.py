@@ -8,6 +8,7 @@ answered; misconceptions re-run it with one wrong rule (see misconceptions.py).
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field, replace
 from typing import Mapping
 
@@ -550,9 +551,15 @@ class Grader:
             try:
                 m = kind.parse(member, value, None)
             except (AnswerParseError, TypeError, AttributeError):
-                continue   # a formula with names (Ia·ka): nothing to check
+                m = None
             if isinstance(m, A.UndefinedAnswer) or isinstance(ans, A.UndefinedAnswer):
                 continue
+            if m is None or not _agrees(kind.comparable(m), kind.comparable(ans), cfg.tolerance):
+                dotted = _product_dots(kind, member, value, ans, cfg)
+                if dotted is not None:
+                    continue   # 4.0 + 5.(−2): "." read as the product dot, the working agrees
+                if m is None:
+                    continue   # a formula with names (Ia·ka): nothing to check
             if _agrees(kind.comparable(m), kind.comparable(ans), cfg.tolerance):
                 continue
             if score >= 1.0:
@@ -918,6 +925,24 @@ def _distance(ans, value) -> float:
     if isinstance(ans, A.Vector) and isinstance(value, tuple):
         return sum(abs(c.value - v) for c, v in zip(ans.components, value))
     return 0.0
+
+
+_DIGIT_DOT = re.compile(r"(?<=[\d)])\.(?=[\d(])")
+
+
+def _product_dots(kind, member: str, value, ans, cfg):
+    """A working member read with every "." between operands as the product dot (Vietnamese
+    writes 4.0 for 4·0 and 1.2 for 1·2), when so it agrees with the answer; else None. Tried
+    only on a member that does not agree as written, so a decimal point that agrees stays one."""
+    if not _DIGIT_DOT.search(member):
+        return None
+    try:
+        m = kind.parse(_DIGIT_DOT.sub("·", member), value, None)
+    except (AnswerParseError, TypeError, AttributeError):
+        return None
+    if isinstance(m, A.UndefinedAnswer) or not _agrees(kind.comparable(m), kind.comparable(ans), cfg.tolerance):
+        return None
+    return m
 
 
 def _reviewed(result: GradeResult, review: str | None) -> GradeResult:

@@ -426,8 +426,17 @@ class StatusKind(AnswerKind):
         return self.take(text, value, problem)[0]
 
     def _take(self, reading, value, problem, declared):
-        also = getattr(topic_module(problem.topic), "ALSO_MEANS", {}) if problem is not None else {}
-        meaning, tok, review = R.take_verdict(reading, also)
+        module = topic_module(problem.topic) if problem is not None else None
+        also = getattr(module, "ALSO_MEANS", {})
+        try:
+            meaning, tok, review = R.take_verdict(reading, also)
+        except R.NoCandidate:
+            # "có", "no", "✗" as the whole answer: the yes or no the topic declares (ANSWER_ALONE)
+            said = A.word(reading.text).strip(" .!")
+            meaning = next((m for m, words in getattr(module, "ANSWER_ALONE", {}).items() if said in words), None)
+            if meaning is None:
+                raise
+            return meaning, R.Taken(reading.text, 0, review=(("yes_no", f"{said} → {meaning_word(module, meaning)}"),))
         return meaning, R.Taken(tok.text, tok.start, claims=reading.claims, review=review)
 
     def compare(self, ans, value, ctx):
@@ -436,7 +445,13 @@ class StatusKind(AnswerKind):
         return (1.0, "correct", {}) if ok else (0.0, "label_wrong", {})
 
 
-_BACKGROUND_WORDS = {"background", "nền", "phông nền", "màu nền", "nền ảnh"}
+_BACKGROUND_WORDS = {"background", "nền", "phông nền", "màu nền", "nền ảnh", "nen", "phong nen", "mau nen", "nen anh"}
+
+
+def meaning_word(module, meaning: str) -> str:
+    """The first word the topic declares for a verdict (nhìn thấy, khuất), as the review shows it."""
+    words = getattr(module, "WORDS", {}).get(meaning, ())
+    return next((w for w in words if not w.isascii()), meaning)
 
 
 class LabelKind(AnswerKind):

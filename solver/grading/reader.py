@@ -702,7 +702,14 @@ _NUMBER_WORDS = {
     "một": 1, "hai": 2, "ba": 3, "bốn": 4, "tư": 4, "năm": 5, "lăm": 5, "sáu": 6, "bảy": 7, "tám": 8,
     "chín": 9, "mười": 10, "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
     "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14, "fifteen": 15,
-    "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20, "mươi": None, "nửa": 0.5, "half": 0.5}
+    "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20, "mươi": None, "nửa": 0.5, "half": 0.5,
+    # typed without accents, where no other word is spelt so (nam, sau, tam are words too)
+    "mot": 1, "bon": 4, "bay": 7, "chin": 9, "muoi": None}
+_DECIMAL_WORDS = ("phẩy", "phay", "point")
+_DIGIT_WORD = "(?:" + "|".join(sorted(list(_NUMBER_WORDS) + ["không", "khong"], key=len, reverse=True)) + ")"
+# "ba phẩy năm", "năm phẩy bảy lăm", "two point five": the digits after the decimal comma in words
+_DECIMAL_PHRASE = re.compile(rf"(?<!\w)({_DIGIT_WORD}(?:\s+{_DIGIT_WORD})*)\s+(?:{'|'.join(_DECIMAL_WORDS)})\s+"
+                             rf"({_DIGIT_WORD}(?:\s+{_DIGIT_WORD})*)(?!\w)", re.IGNORECASE)
 _NUMBER_PHRASE = re.compile(r"(?<!\w)(?:(?:" + "|".join(sorted((w for w in _NUMBER_WORDS), key=len, reverse=True))
                             + r")(?:\s+|$))+", re.IGNORECASE)
 _REWRITES = (
@@ -715,33 +722,58 @@ _REWRITES = (
     (re.compile(r"(?<=\d):(?=\d)"), "/"),                                  # 4:9
     (re.compile(r"(?<![\d.,/])(\d+)\s+(\d+)/(\d+)(?![\d.,/])"), r"(\1 + \2/\3)"),   # 1 3/4
     (re.compile(r"(\d+(?:[.,]\d+)?)\s*(?:°|độ)\s*(\d+(?:[.,]\d+)?)\s*(?:′|'|phút)"), r"(\1 + \2/60)°"),   # 63°36′
+    # "." as the product dot, as Vietnamese writes a.b for a·b, where it cannot be a decimal
+    # point: spaced between operands (9 . 0,25), before a bracket (5.(−2)), after one ((1; 1; 1).10⁻⁴⁰)
+    (re.compile(r"(?<=[\d)])\s+\.\s+(?=[\d(√−\-])"), " · "),
+    (re.compile(r"(?<=[\d)])\.(?=\()|(?<=\))\.(?=[\d(√])"), "·"),
 )
 
 
 _SIGN_WORD = re.compile(r"(?<!\w)(?:âm|minus|negative)\s*(?=[\d√(π]|[.,]\d)", re.IGNORECASE)
 
 
+def _words_value(words: list[str]):
+    """The number a run of number words says ("hai mươi ba" 23, "mười bốn" 14), or None."""
+    cur = None
+    for w in words:
+        v = 0 if w in ("không", "khong") else _NUMBER_WORDS.get(w)
+        if w in ("mươi", "muoi"):
+            cur = (cur or 1) * 10
+        elif w == "mười":
+            cur = 10 if cur is None else cur * 10
+        elif cur is not None and cur >= 10 and v is not None and v < 10:
+            cur += v
+        elif cur is None:
+            cur = v
+        else:
+            return None          # "hai ba": not one number
+    return cur
+
+
+def _decimal_words(m: re.Match) -> str:
+    """``ba phẩy năm`` 3,5; ``năm phẩy bảy lăm`` 5,75 (digit by digit); ``tám phẩy mười bốn`` 8,14."""
+    whole = _words_value(m.group(1).lower().split())
+    after = m.group(2).lower().split()
+    if any(w in ("mươi", "mười", "muoi") for w in after):
+        decimals = _words_value(after)
+        digits = None if decimals is None else f"{decimals:g}"
+    else:
+        values = [0 if w in ("không", "khong") else _NUMBER_WORDS.get(w) for w in after]
+        digits = "".join(str(v) for v in values) if all(isinstance(v, int) and 0 <= v <= 9 for v in values) else None
+    if whole is None or digits is None or not float(whole).is_integer():
+        return m.group()
+    return f"{int(whole)},{digits}"
+
+
 def _number_words(text: str) -> str:
-    """An answer written in words only: "bốn", "mười bốn", "hai mươi ba", "three"."""
+    """An answer written in words only: "bốn", "mười bốn", "hai mươi ba", "three", "ba phẩy năm"."""
     def value(m):
-        words = m.group().lower().split()
-        total, cur = 0.0, None
-        for w in words:
-            v = _NUMBER_WORDS.get(w)
-            if w == "mươi":
-                cur = (cur or 1) * 10
-            elif w == "mười":
-                cur = 10 + (cur or 0) * 0 if cur is None else cur * 10
-            elif cur is not None and cur >= 10 and v is not None and v < 10:
-                cur += v
-            elif cur is None:
-                cur = v
-            else:
-                return m.group()          # "hai ba": not one number
-        total = cur if cur is not None else 0
+        total = _words_value(m.group().lower().split())
+        if total is None:
+            return m.group()
         out = f"{total:g}".replace(".", ",")
         return out + (" " if m.group().endswith(" ") else "")
-    return _NUMBER_PHRASE.sub(value, text)
+    return _NUMBER_PHRASE.sub(value, _DECIMAL_PHRASE.sub(_decimal_words, text))
 
 
 def _base(ch: str) -> str:
@@ -756,12 +788,14 @@ _TELEX_VOWELS = {"aa": "â", "aw": "ă", "ee": "ê", "oo": "ô", "ow": "ơ", "uw
 _TONES = {"s": "\u0301", "f": "\u0300", "r": "\u0309", "x": "\u0303", "j": "\u0323"}
 
 
-def _telex(word: str) -> str | None:
-    """A word typed in Telex with the input method off (khuaats, nhifn, canhj), or None."""
+def _telex(word: str, anywhere: bool = False) -> str | None:
+    """A word typed in Telex with the input method off (khuaats, nhifn, canhj), or None;
+    ``anywhere``: the tone key typed before the word's last vowel too (thaasy for thấy)."""
     w = word.lower()
     tone = ""
     for k in range(1, len(w)):
-        if w[k] in _TONES and any(c in "aeiouy" for c in w[:k]) and not (k + 1 < len(w) and w[k + 1] in "aeiouy"):
+        if w[k] in _TONES and any(c in "aeiouy" for c in w[:k]) and (
+                anywhere or not (k + 1 < len(w) and w[k + 1] in "aeiouy")):
             tone, w = _TONES[w[k]], w[:k] + w[k + 1:]
             break
     for k, v in _TELEX_VOWELS.items():
@@ -787,9 +821,24 @@ def _vocabulary(lex) -> dict:
         for phrase in lex.words:
             for w in phrase.split():
                 forms.setdefault(_accentless(w), set()).add(w)
-        vocab = {k: next(iter(v)) for k, v in forms.items() if len(v) == 1 and k not in v and len(k) >= 4}
+        # short words too when they are the language's connectives (vi is vì, roi rồi)
+        joins = {w for p in BECAUSE + THEN + SEQ + AND for w in p.split()}
+        vocab = {k: next(iter(v)) for k, v in forms.items() if len(v) == 1 and k not in v
+                 and (len(k) >= 4 or (len(k) >= 2 and next(iter(v)) in joins))}
+        for k, v in forms.items():      # vi: vì, not the vị of "đơn vị" (a word of a phrase only)
+            alone = [w for w in v if w in lex.words]
+            if len(v) > 1 and k not in v and len(alone) == 1 and alone[0] in joins and len(k) >= 2:
+                vocab[k] = alone[0]
         vocab["known"] = {w for v in forms.values() for w in v}
         vocab["forms"] = forms
+        # the lexicon's phrases of several words by their form without accents, when one only has it
+        plain: dict = {}
+        for phrase in lex.words:
+            if " " in phrase:
+                plain.setdefault(_accentless(phrase), set()).add(phrase)
+        plain = {k: next(iter(v)) for k, v in plain.items() if len(v) == 1}
+        vocab["phrases"] = (re.compile(r"(?<!\w)(?:" + "|".join(re.escape(k) for k in sorted(plain, key=len, reverse=True))
+                                       + r")(?!\w)") if plain else None, plain)
         lex.vocab = vocab
     return vocab
 
@@ -803,7 +852,8 @@ def normalize(text: str, lex, changed: list | None = None) -> str:
     for pattern, rep in _REWRITES:
         out = pattern.sub(rep, out)
     if not any(c.isdigit() for c in out) and len([w for w in re.findall(r"[^\W\d_]+", out)
-                                                   if w.lower() not in _NUMBER_WORDS]) <= 2:
+                                                   if w.lower() not in _NUMBER_WORDS
+                                                   and w.lower() not in _DECIMAL_WORDS]) <= 2:
         out = _number_words(out)           # an answer in words: "bốn", "bằng mười bốn"
     out = _SIGN_WORD.sub("−", out)         # âm 6, minus 6: the sign said in words (V·N âm alone is V·N < 0)
     if lex is not None and re.search(r"[A-Za-z]{2,}", out):
@@ -814,9 +864,10 @@ def normalize(text: str, lex, changed: list | None = None) -> str:
             w = m.group()
             if w.lower() in known or w.lower() in FUNCTIONS or name_key(w) in lex.names or _NAME_LIKE.fullmatch(w):
                 return w
-            t = _telex(w) if w.isascii() else None
-            if t is not None and t in known:
-                return t
+            for anywhere in (False, True):
+                t = _telex(w, anywhere) if w.isascii() else None
+                if t is not None and t in known:
+                    return t
             plain = _accentless(w.lower())
             if not w.isascii() and sum(_base(c) != c.lower() for c in w) < 2:
                 return w            # a Vietnamese word as written (chỗ); thâý has its tone misplaced
@@ -828,7 +879,27 @@ def normalize(text: str, lex, changed: list | None = None) -> str:
                 changed.append((m.group(), w))       # (as typed, as read): khuaats → khuất
             return w
         out = re.sub(r"[^\W\d_]+", fixed, out)
+        out = _plain_phrases(out, vocab, changed)
     return out
+
+
+def _plain_phrases(text: str, vocab: dict, changed: list | None) -> str:
+    """A phrase of the lexicon typed without its accents, or partly so (``ko thay``, read
+    ``không thay``, is ``không thấy``; ``ngoai da giac`` is ``ngoài đa giác``)."""
+    pattern, plain = vocab["phrases"]
+    low = text.lower()
+    if pattern is None or len(low) != len(text) or not re.search(r"[^\W\d_]\s+[^\W\d_]", text):
+        return text
+    out, at = [], 0
+    for m in pattern.finditer(_accentless(low)):
+        phrase = plain[m.group()]
+        written = text[m.start():m.end()]
+        if " ".join(written.lower().split()) != phrase and len(written) == len(phrase):
+            out.append(text[at:m.start()] + phrase)
+            at = m.end()
+            if changed is not None:
+                changed.append((written, phrase))
+    return "".join(out) + text[at:] if out else text
 
 
 def _within_one(a: str, b: str) -> bool:

@@ -49,6 +49,12 @@ WORDS = {
     "degenerate": ("degenerate", "suy biến", "suy bien", "thoái hoá"),
     "flipped": ("đảo thứ tự", "đổi thứ tự", "bị đảo", "đã đảo", "đảo", "reversed", "flipped"),
 }
+# A yes or a no written as the whole answer to "is the face visible?" (the slides ask it so):
+# the verdict it says, read for the teacher to confirm (never a word inside a sentence).
+ANSWER_ALONE = {
+    "visible": ("có", "co", "yes", "y", "true", "t", "đúng", "✓", "✔", "☑", "có thấy", "thấy được"),
+    "hidden": ("không", "khong", "ko", "no", "n", "false", "f", "sai", "✗", "✘", "☒"),
+}
 # The lecture's names of given vectors a claim may use (V = P − v₁: P is the eye).
 NAMED_VALUES = {"P": "eye"}
 
