@@ -260,3 +260,70 @@ def test_a_yes_inside_a_sentence_is_no_verdict():
 
 def test_the_background_without_accents_in_a_frame_table():
     assert grade(RECTS, "frame", "P P P nen\nP Q Q Q\nP Q Q Q\nnen Q Q Q").verdict == "correct"
+
+
+# --- sets, orders and chains said another way ------------------------------------------------
+
+def test_a_set_said_as_all_but_some():
+    # visible = every face but the hidden BCE and ADCB
+    for text in ("trừ BCE và ADCB", "tất cả trừ BCE và ADCB", "all except BCE, ADCB"):
+        assert grade(PYRAMID, "visible", text).verdict == "correct", text
+
+
+def test_an_order_said_again_in_full_at_the_end():
+    # depthsort-piercing: P pierces Q (z = 2) along y = 3/2; P split: P.1 (z < 2) far, P.2 near:
+    # drawn P.1, Q, P.2; the lead-in names P and its pieces, the last part the order
+    piercing = P("depthsort-piercing")
+    assert grade(piercing, "draw_order", "tách P thành P.1 và P.2; vẽ P.1, Q, P.2").verdict == "correct"
+    assert grade(piercing, "draw_order", "tách P thành P.1 và P.2; vẽ P.2, Q, P.1").verdict != "correct"
+
+
+def test_a_bare_value_concluded_after_the_named_working_is_the_answer():
+    # lambert-abc: N = AB × AC = (1; 1; 1); AC × AB = (−1; −1; −1) turned round is the answer
+    r = grade(LAMBERT, "N", "N = AC × AB = (−1; −1; −1), đổi hướng ⇒ (1; 1; 1)")
+    assert r.verdict == "correct", r
+    # a later clause naming another quantity does not take the answer's place
+    assert grade(LAMBERT, "N", "N = (1; 1; 1) ⇒ I = 2,10").verdict == "correct"
+
+
+def test_a_claim_after_a_separator_with_a_name_the_topic_does_not_declare():
+    # I₄ = 6, I₅ = 5,5, then "Ip =" (not a declared symbol): three clauses, the last the answer
+    r = grade(GOURAUD, "I", "I4 = 6; I5 = 5,5; Ip = 5,75")
+    assert (r.verdict, r.score) == ("correct", 1.0), r
+
+
+def test_an_ellipsis_in_a_formula_of_names():
+    r = grade(LAMBERT, "I", "I = Id.kd + ... = 2,1036")
+    assert r.verdict == "correct", r
+
+
+def test_zero_in_words_for_a_number_shows_the_other_reading():
+    # vectors-zero-vector: a = (0; 0; 0): |a| = 0, the angle with b does not exist
+    zero = P("vectors-zero-vector")
+    r = grade(zero, "len_a", "không")
+    assert r.verdict == "correct" and "0 (1) / không xác định (0)" in r.review, r
+    r = grade(zero, "angle_deg", "không", "en")
+    assert r.verdict == "incorrect" and "0 (0) / undefined (1)" in r.review, r
+
+
+def test_a_right_verdict_by_another_reading_beside_a_wrong_claim_is_the_reason_credit():
+    # backface-pyramid-parallel-view: V = (0; 0; 1), ADCB lies in y = 0, N = (0; −2; 0), V·N = 0:
+    # edge-on, visible by the slides, hidden by the strict test (both accepted); V·N = −2 is false
+    parallel = P("backface-pyramid-parallel-view")
+    r = grade(parallel, "faces.ADCB.status", "khuất vì V·N = −2")
+    assert (r.verdict, r.score) == ("partial", 0.5) and "V·N = −2" in r.feedback, r
+    assert grade(parallel, "faces.ADCB.status", "khuất vì V·N = 0").verdict == "correct"
+
+
+@pytest.mark.parametrize("problem, part, text, score", [
+    (PYRAMID, "faces.BCE.status", "khuất vì 6 < 0", 0.5),        # false by eye
+    (PYRAMID, "faces.BCE.status", "khuất vì −6 < 0", 1.0),
+    (RECTS, "visible.1,1", "Q vì 2 < 5", 1.0),                    # z(Q) = 1 + 1 = 2 < z(P) = 5
+    (RECTS, "visible.1,1", "Q vì 5 < 2", 0.5),
+    (LAMBERT, "I", "2,1036 (vì 0,93 > 1)", 0.5),
+])
+def test_a_comparison_of_two_numbers_in_the_reason_is_checked(problem, part, text, score):
+    r = grade(problem, part, text)
+    assert r.score == score, r
+    if score < 1:
+        assert "là sai" in r.feedback and r.review is None, r

@@ -378,9 +378,15 @@ class Grader:
         if wrong_claims and score >= 1.0:   # right verdict, wrong reason
             claim, target = wrong_claims[0]
             score, code, params = cfg.reason_credit, "wrong_reason", self._claim_params(problem, claim, target, exact)
+        false = _false_comparison(work)
+        if false and score >= 1.0 and code != "wrong_reason":   # "T1 vì 2 > 3": a reason false by eye
+            score, code, params = cfg.reason_credit, "false_comparison", {"claim": false}
         reading = self._reading(problem, part, kind, ans, cfg, value, score) if code != "wrong_reason" else None
         if reading is not None:   # another reading of the lecture, right unless the problem fixes it
             score, code, params = reading
+            if wrong_claims and score >= 1.0:   # right by that reading, with a wrong reason
+                claim, target = wrong_claims[0]
+                score, code, params = cfg.reason_credit, "wrong_reason", self._claim_params(problem, claim, target, exact)
         impossible = self._impossible(problem, part, declared, ans, value) if score < 1.0 else ""
         carried = dict(relevant)
         if claimed and score < 1.0 and code != "wrong_reason":   # a wrong intermediate written in the working is the student's own value
@@ -705,16 +711,23 @@ class Grader:
         teacher to choose: the score stays the policy's. An angle in degrees written without a
         unit that is right read in radians; a bare number that is not this part's value but
         another asked quantity's (cos θ written where θ is asked)."""
-        if not isinstance(ans, A.Number) or isinstance(value, Undefined):
-            return ()
         out = []
+        for shown, alt, alt_shown in getattr(work, "alternatives", ()) or ():
+            if isinstance(alt, A.UndefinedAnswer):
+                alt_shown = "không xác định" if self.lang == "vi" else "undefined"
+            other = self._compare(kind, alt, value, problem, cfg, exact, part)[0]
+            if abs(other - score) > 1e-9:
+                out.append(("two_readings", f"{shown} ({self._credit(score)}) / {alt_shown} ({self._credit(other)})"))
+        if not isinstance(ans, A.Number) or isinstance(value, Undefined):
+            return tuple(out)
         if kind.kind is Kind.ANGLE and not C.marked_radians(ans) and not ans.unit and "°" not in ans.text:
             alt = A.Number(ans.text, ans.value, ans.exact_form, ans.half_ulp, "rad")
             other = self._compare(kind, alt, value, problem, cfg, exact, part)[0]
             if other > 0 and abs(other - score) > 1e-9:
                 out.append(("two_readings", f"{ans.text}° ({self._credit(score)}) / "
                                             f"{ans.text} rad ({self._credit(other)})"))
-        if score < 1.0 and ans.value != 0 and not (work is not None and work.names):
+        if score < 1.0 and ans.value != 0 and not (work is not None and work.names) \
+                and self._compare(kind, ans, value, problem, cfg, exact, part)[0] < 1.0:   # wrong for this part
             same = self._another_quantity(problem, part, ans, cfg, exact)
             if same is not None:
                 out.append(("two_readings", f"{ans.text}: {self.part_name(problem, part)} "
@@ -925,6 +938,19 @@ def _distance(ans, value) -> float:
     if isinstance(ans, A.Vector) and isinstance(value, tuple):
         return sum(abs(c.value - v) for c, v in zip(ans.components, value))
     return 0.0
+
+
+def _false_comparison(work) -> str:
+    """The first comparison of two bare numbers written in the answer that is false, or ""."""
+    for written, left, rel, right in getattr(work, "comparisons", ()) or ():
+        try:
+            a, b = A.number(left).value, A.number(right).value
+        except AnswerParseError:
+            continue
+        holds = {"<": a < b, ">": a > b, "≤": a <= b, "≥": a >= b, "≠": a != b}.get(rel, True)
+        if not holds:
+            return written
+    return ""
 
 
 _DIGIT_DOT = re.compile(r"(?<=[\d)])\.(?=[\d(])")

@@ -64,14 +64,14 @@ class AnswerKind(ABC):
         lex = R.lexicon(problem)
         reading = R.read(text, lex, self.names_kind, "verdicts" if self.verdicts else "")
         try:
-            return self._take(reading, value, problem, declared)
+            return _compared(reading, self._take(reading, value, problem, declared))
         except R.NoCandidate as err:
             if any(t.kind == R.BLANK_K for c in reading.clauses for t in c.toks):
                 raise R.Blank() from None       # "không biết làm câu này" and nothing else: no answer
             loose = R.read(text, lex, self.names_kind, "loose") if self.verdicts else reading
             if loose.guessed != reading.guessed:     # nothing read: a verdict word with a slip (khuaat)?
                 try:
-                    return self._take(loose, value, problem, declared)
+                    return _compared(loose, self._take(loose, value, problem, declared))
                 except R.NoCandidate:
                     pass
             raise AnswerParseError(text, err.offset, err.reason or self.expects) from None
@@ -131,6 +131,10 @@ class NumberKind(AnswerKind):
         return A.number(text, angle=self.angle)
 
     def _take(self, reading, value, problem, declared):
+        if A.word(reading.text).strip(" .!") in _ZERO_WORDS:
+            # "không" alone: the number word zero, or "there is none": read as zero, both shown
+            zero = A.Number("0", 0.0, True, None)
+            return zero, R.Taken("0", 0, alternatives=(("0", A.UndefinedAnswer(reading.text), "không xác định"),))
         taken = R.take_value(reading, declared)
         ans = self._parse_taken(reading.text, taken, value, problem)
         unit = taken.unit or ("deg" if self.angle and taken.answer.rstrip().endswith("°") else "")
@@ -153,6 +157,9 @@ class NumberKind(AnswerKind):
 
     def substitutable(self, ans):
         return ("number", ans.text) if isinstance(ans, A.Number) else None
+
+
+_ZERO_WORDS = {"không", "khong", "zero"}
 
 
 class AngleKind(NumberKind):
@@ -541,6 +548,15 @@ def labels(problem, extra) -> set[str]:
         if isinstance(gv.get(key), dict):
             names |= set(gv[key])
     return names
+
+
+def _compared(reading, taken: tuple) -> tuple:
+    """(answer, what was read) with the comparisons of bare numbers the text holds (``vì 2 > 3``)."""
+    ans, work = taken
+    found = tuple(R.comparisons(reading)) if any(t.kind == R.REL for c in reading.clauses for t in c.toks) else ()
+    if found and work is not None:
+        work = replace(work, comparisons=found)
+    return ans, work
 
 
 def _at(text: str, offset: int, parse):

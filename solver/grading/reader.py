@@ -398,8 +398,15 @@ def _plain_token(text: str, i: int, lex) -> Tok:
         return Tok(CLOSE, ch, i, i + 1)
     if ch in ",;":
         return Tok(SEP, ch, i, i + 1)
+    if ch == "…" or text.startswith("..", i):           # an ellipsis: "I = Ia·ka + … = 1,75" leaves terms out
+        j = i + 1
+        while j < len(text) and text[j] in ".…":
+            j += 1
+        return Tok(WORD, text[i:j], i, j)
     if ch == "." and (i + 1 >= len(text) or text[i + 1].isspace()):
         return Tok(STOP, ch, i, i + 1)
+    if ch == "." and i and text[i - 1].isalpha() and i + 1 < len(text) and text[i + 1].isalpha():
+        return Tok(OP, ch, i, i + 1)                      # Ia.ka: a product of names
     if ch in ":!?":
         return Tok(STOP, ch, i, i + 1)
     if ch == "π":
@@ -527,7 +534,7 @@ def clauses(toks, names_kind: bool = False) -> tuple[Clause, ...]:
             close("main", promote=True) if role == "main" else close("main")
             if role == "main" and out and out[-1].role == "justification":
                 pass
-        elif t.kind == SEP and _claim_follows(items, k):
+        elif t.kind == SEP and _claim_follows(items, k, names_kind):
             close(role)
         elif t.kind == STOP:
             close("main")
@@ -537,10 +544,13 @@ def clauses(toks, names_kind: bool = False) -> tuple[Clause, ...]:
     return tuple(out)
 
 
-def _claim_follows(items, k: int) -> bool:
-    """``I₄ = 6; I₅ = 5,5``: a separator before ``symbol =`` ends a clause."""
+def _claim_follows(items, k: int, names_kind: bool = False) -> bool:
+    """``I₄ = 6; I₅ = 5,5``: a separator before ``symbol =`` ends a clause; so does one before
+    ``word =`` (``…; Ip = 4,9375``: a name the topic does not declare) where values are asked."""
     nxt = items[k + 1:k + 3]
-    return len(nxt) == 2 and all(isinstance(x, Tok) for x in nxt) and nxt[0].kind == SYM and nxt[1].kind == REL
+    if len(nxt) != 2 or not all(isinstance(x, Tok) for x in nxt) or nxt[1].kind != REL:
+        return False
+    return nxt[0].kind == SYM or (not names_kind and nxt[0].kind in (NAME, WORD, VAR) and nxt[1].meaning in _EQ)
 
 
 # --- claims ------------------------------------------------------------------------------
@@ -694,6 +704,33 @@ def _trim(run):
     if run[0].kind == OP and run[0].text in "/*·×^⋅∙":
         return []           # a fragment after a remark: "/ 7,8 (Gouraud)"
     return run
+
+
+def comparisons(reading: Reading) -> list[tuple[str, str, str, str]]:
+    """Comparisons of two bare numbers (``vì 2 > 3``), each as (as written, left, relation,
+    right): a reason a teacher checks by eye. Only where a clause or its part starts with the
+    first number (after a number, a symbol or "=" it is a claim's bound, checked with the claim)."""
+    out = []
+    for c in reading.clauses:
+        toks = c.toks
+        for k, t in enumerate(toks):
+            if t.kind != REL or t.meaning not in _INEQ or isinstance(t.meaning, tuple):
+                continue
+            left, j = [], k - 1
+            while j >= 0 and toks[j].kind in (NUM, OP) and not (toks[j].kind == OP and toks[j].text in "°'"):
+                left.insert(0, toks[j])
+                j -= 1
+            if not left or (j >= 0 and toks[j].kind not in (BECAUSE_K, SEP, THEN_K, AND_K, CUT)):
+                continue
+            right, j2 = [], k + 1
+            while j2 < len(toks) and toks[j2].kind in (NUM, OP):
+                right.append(toks[j2])
+                j2 += 1
+            if right and any(x.kind == NUM for x in left) and any(x.kind == NUM for x in right):
+                l_text, _ = span(reading.text, left)
+                r_text, _ = span(reading.text, right)
+                out.append((reading.text[left[0].start:right[-1].end], l_text, t.meaning, r_text))
+    return out
 
 
 # --- printed forms a teacher reads without effort ------------------------------------------
@@ -1011,7 +1048,7 @@ def read(text: str, lex: Lexicon | None, names_kind: bool = False, guess: str = 
         found.extend(claims_of(text, c, k))
     prose = []
     for c in cls:       # each clause's prose as written, from its first unknown word to its last
-        words = [t for t in c.toks if t.kind == WORD]
+        words = [t for t in c.toks if t.kind == WORD and t.text.strip(".…")]    # an ellipsis is no prose
         if words:
             prose.append(text[words[0].start:words[-1].end])
     return Reading(text, cls, tuple(found), prose=tuple(prose), names=lex.names if lex is not None else None,
@@ -1051,6 +1088,8 @@ class Taken:
     review: tuple = ()
     others: tuple = ()            # further candidates of the same clause: (text, offset)
     members_of: tuple = ()        # the names a set answer lists (a claim without a name is said of each)
+    alternatives: tuple = ()      # other readings of the answer: (what was read as shown, another, it as shown)
+    comparisons: tuple = ()       # comparisons of bare numbers (as written, left, relation, right): vì 2 > 3
 
 
 def _names_asked(head: Tok | None, declared) -> bool:
@@ -1089,6 +1128,11 @@ def take_value(reading: Reading, declared, seps: bool = False) -> Taken:
         if _names_asked(r[1], declared) and r[0].role in ("main", "working"):
             chosen = r
             break
+    if chosen is not None and chosen[0].role == "working":
+        # "N = AD × AE = (−1; −1; −1), đảo lại ⇒ (1; 1; 1)": the bare value concluded from it is the answer
+        later = [r for r in with_value if r[5] > chosen[5] and r[0].role == "main" and r[1] is None]
+        if later:
+            chosen = later[-1]
     if chosen is None and not any(r[0].role == "main" for r in with_value):
         said = next((t for c in reading.clauses if c.role == "main" for t in c.toks if t.kind in (UNDEF, EMPTY_K)), None)
         if said is not None:      # "(0; 0; 0) nên mặt suy biến": the conclusion says it does not exist
@@ -1256,7 +1300,8 @@ def take_set(reading: Reading, about: str, also: dict, everything: tuple) -> tup
         return bool(set(s["verdicts"]) & ok) or (not explicit and not s["verdicts"] and bool(s["names"]))
     picked = [s for s in segs if counts(s)]
     names = [t for s in picked if not s["rest"] and not s["except"] for t in s["names"]]
-    if any(s["rest"] for s in picked):
+    only_except = any(s["except"] for s in segs) and not names and not any(s["rest"] for s in segs)
+    if any(s["rest"] for s in picked) or only_except:      # "trừ BCE và ADCB" alone: all the others
         excluded = [s for s in segs if s["except"]] if any(s["except"] for s in segs) else \
             [s for s in segs if s not in picked or not s["rest"]]
         named = {name_key(t.meaning or t.text) for s in excluded for t in s["names"]}
@@ -1293,9 +1338,40 @@ def take_sequence(reading: Reading) -> list[Tok]:
                 rels.append(t.meaning)
     if not names:
         raise NoCandidate(_first_unread(reading), "")
+    names = _restated(reading, mains, names)
     if rels and all(r in ("<", "≤") for r in rels) and len(rels) >= len(names) - 1:
         names.reverse()
     return names
+
+
+def _restated(reading: Reading, mains, names: list[Tok]) -> list[Tok]:
+    """The order said again in full at the end (``tách P thành P.1 và P.2; vẽ P.1, Q, P.2``):
+    the last part after a ";" or a sentence's end that lists two names or more, when every name
+    before it is there too or is the polygon its pieces come from (P of P.1)."""
+    parts, cur = [], []
+    for c in mains:
+        for t in c.toks:
+            if (t.kind == SEP and t.text == ";") or t.kind == STOP:
+                parts.append(cur)
+                cur = []
+            elif t.kind == NAME:
+                cur.append(t)
+        parts.append(cur)
+        cur = []
+    parts = [p for p in parts if p]
+    if len(parts) < 2 or len(parts[-1]) < 2:
+        return names
+    last = {name_key(t.meaning or t.text) for t in parts[-1]}
+    pieces = {name_key(t.text.split(".")[0]) for t in parts[-1] if "." in t.text}
+    if not all(name_key(t.meaning or t.text) in last or name_key(t.text) in pieces for p in parts[:-1] for t in p):
+        return names
+    out, seen = [], set()
+    for t in parts[-1]:
+        key = name_key(t.meaning or t.text)
+        if key not in seen:
+            seen.add(key)
+            out.append(t)
+    return out
 
 
 def _spelled_out(toks, reading: Reading) -> list[Tok]:

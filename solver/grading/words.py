@@ -103,6 +103,8 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "reading": {"en": "correct: {message}", "vi": "đúng: {message}"},
     "wrong_reason": {"en": "right conclusion, wrong reason: {claim} is not right ({name} is {value})",
                      "vi": "kết luận đúng nhưng lý do sai: {claim} chưa đúng ({name} là {value})"},
+    "false_comparison": {"en": "right conclusion, wrong reason: {claim} is false",
+                         "vi": "kết luận đúng nhưng lý do sai: {claim} là sai"},
     "claim_wrong": {"en": "{claim} is not right either ({name} is {value})",
                     "vi": "{claim} cũng chưa đúng ({name} là {value})"},
     "review_prose": {"en": "words read past: «{words}»", "vi": "đã đọc bỏ qua: «{words}»"},
