@@ -327,3 +327,17 @@ def test_a_comparison_of_two_numbers_in_the_reason_is_checked(problem, part, tex
     assert r.score == score, r
     if score < 1:
         assert "là sai" in r.feedback and r.review is None, r
+
+
+# --- a value below the absolute tolerance ------------------------------------------------------
+# backface-pyramid-tiny-coordinates: the seed pyramid scaled by 10⁻²⁰: N by 10⁻⁴⁰, V by 10⁻²⁰, so
+# V·N = 14·10⁻⁶⁰ for AED and −6·10⁻⁶⁰ for BCE (p555's 14 and −6).
+
+@pytest.mark.parametrize("part, text, verdict", [
+    ("faces.BCE.VdotN", "−6·10⁻⁶⁰", "correct"),
+    ("faces.BCE.VdotN", "6·10⁻⁶⁰", "incorrect"),          # the sign is what V·N ≥ 0 decides on
+    ("faces.AED.VdotN", "1,4·10⁻⁵⁹", "correct"),
+    ("faces.AED.VdotN", "1,4·10⁻²⁰", "incorrect"),        # within 10⁻⁶ of it, but not its magnitude
+])
+def test_a_value_below_the_absolute_tolerance_is_compared_by_its_magnitude(part, text, verdict):
+    assert grade(P("backface-pyramid-tiny-coordinates"), part, text).verdict == verdict

@@ -27,9 +27,11 @@ class Tolerance:
 
 
 def close(a: float, e: float, tol: Tolerance, scale: float | None = None) -> bool:
-    if scale is None and a == 0 and e != 0:
-        return False    # 0 for a nonzero value: its sign, what a test like V·N ≥ 0 decides on, is lost
+    if scale is None and e != 0 and (a == 0 or (a < 0) != (e < 0)):
+        return False    # 0 or the other sign for a nonzero value: the sign, what V·N ≥ 0 decides on, is lost
     ref = abs(e) if scale is None else scale
+    if scale is None and 0 < abs(e) < tol.atol:
+        return abs(a - e) <= tol.rtol * ref     # a value below atol (6·10⁻⁶⁰): its magnitude is the answer
     return abs(a - e) <= max(tol.rtol * ref, tol.atol)
 
 
