@@ -8,6 +8,8 @@ answered; misconceptions re-run it with one wrong rule (see misconceptions.py).
 
 from __future__ import annotations
 
+import bisect
+import math
 import re
 from dataclasses import dataclass, field, replace
 from typing import Mapping
@@ -372,6 +374,7 @@ class Grader:
             msg = feedback("invalid", lang, reason=reason(err.reason, lang), pos=err.offset + 1, pointer=_pointer(err))
             return GradeResult(part, 0.0, max_score, "invalid", msg, expected_text), None, None, None, None
         score, code, params = self._compare(kind, ans, value, problem, cfg, exact, part)
+        compared = score                 # the answer against this part's value, before any reason
         if work is not None and work.members:
             score, code, params = self._check_working(kind, work, ans, value, (score, code, params), cfg, exact, part)
         wrong_claims, unsure, claimed = self._claims(problem, part, work, exact, cfg)
@@ -417,7 +420,8 @@ class Grader:
         if rules:
             result = self._with_rule(part, max_score, base, kind, rules[0], cfg, expected_text, possible=True)
         result = _reviewed(result, self._review(work, unsure, self._two_readings(
-            problem, part, kind, ans, work, value, cfg, exact, result.score / max_score if max_score else 0.0)))
+            problem, part, kind, ans, work, value, cfg, exact, result.score / max_score if max_score else 0.0,
+            compared)))
         diagnosis = (base, rules, expected_text) if rules or code in _EARLY_CODES or code == "signs_wrong" else None
         return result, kind.substitutable(ans), diagnosis, ans, kind
 
@@ -706,7 +710,8 @@ class Grader:
         return "; ".join(dict.fromkeys(said)) or None
 
     # two readings of one answer --------------------------------------------------------
-    def _two_readings(self, problem, part, kind, ans, work, value, cfg, exact, score: float) -> tuple:
+    def _two_readings(self, problem, part, kind, ans, work, value, cfg, exact, score: float,
+                      compared: float) -> tuple:
         """Another reading of the answer that earns a different credit (and some), for the
         teacher to choose: the score stays the policy's. An angle in degrees written without a
         unit that is right read in radians; a bare number that is not this part's value but
@@ -726,8 +731,7 @@ class Grader:
             if other > 0 and abs(other - score) > 1e-9:
                 out.append(("two_readings", f"{ans.text}° ({self._credit(score)}) / "
                                             f"{ans.text} rad ({self._credit(other)})"))
-        if score < 1.0 and ans.value != 0 and not (work is not None and work.names) \
-                and self._compare(kind, ans, value, problem, cfg, exact, part)[0] < 1.0:   # wrong for this part
+        if compared < 1.0 and score < 1.0 and ans.value != 0 and not (work is not None and work.names):
             same = self._another_quantity(problem, part, ans, cfg, exact)
             if same is not None:
                 out.append(("two_readings", f"{ans.text}: {self.part_name(problem, part)} "
@@ -744,23 +748,30 @@ class Grader:
         _, declared = kind_of(problem, part)
         key = (id(exact), "numbers")
         numbers = self._floats.get(key)
-        if numbers is None:
+        if numbers is None:          # the numbers of the solution, by value (a wrong answer looks one up)
             numbers = []
             for q, v in exact.answers.items():
                 k, d = kind_of(problem, q)
                 if k.kind in (Kind.NUMBER, Kind.ANGLE) and not isinstance(v, Undefined):
                     try:
-                        numbers.append((q, k, d, v, self._float(exact, q, v)))
+                        f = self._float(exact, q, v)
                     except (TypeError, ValueError, OverflowError):
                         continue
-            self._floats[key] = numbers
+                    if math.isfinite(f):
+                        numbers.append((f, q, k, d, v))
+            numbers.sort(key=lambda n: n[0])
+            self._floats[key] = numbers = (numbers, [n[0] for n in numbers])
+        rows, floats = numbers
+        near = 0.02 * max(1.0, abs(ans.value))
         found = []
-        for q, k, d, v, f in numbers:
-            if d is declared or q == part or abs(f - ans.value) > 0.02 * max(1.0, abs(f)):
+        for f, q, k, d, v in rows[bisect.bisect_left(floats, ans.value - near):bisect.bisect_right(floats, ans.value + near)]:
+            if d is declared or q == part:
                 continue
             if self._compare(k, ans, v, problem, cfg, exact, q)[0] >= 1.0:
                 found.append(q)
-        return found[0] if len(found) == 1 else None
+                if len(found) > 1:
+                    return None
+        return found[0] if found else None
 
     def _float(self, sol, part, value):
         """The solver's value in floats, converted once per solution and part."""

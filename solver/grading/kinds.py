@@ -131,7 +131,7 @@ class NumberKind(AnswerKind):
         return A.number(text, angle=self.angle)
 
     def _take(self, reading, value, problem, declared):
-        if A.word(reading.text).strip(" .!") in _ZERO_WORDS:
+        if len(reading.text) <= 6 and reading.text.strip(" .!").lower() in _ZERO_WORDS:
             # "không" alone: the number word zero, or "there is none": read as zero, both shown
             zero = A.Number("0", 0.0, True, None)
             return zero, R.Taken("0", 0, alternatives=(("0", A.UndefinedAnswer(reading.text), "không xác định"),))

@@ -849,11 +849,18 @@ def _telex(word: str, anywhere: bool = False) -> str | None:
     return w if w != word.lower() else None
 
 
+_VOCAB_CACHE: dict = {}
+
+
 def _vocabulary(lex) -> dict:
     """Each word of the lexicon's phrases by its form without accents, when that form is no word
     itself and stands for one word only (nen is nên or nền: left alone)."""
     vocab = lex.vocab
     if vocab is None:
+        vocab = _VOCAB_CACHE.get(id(lex.words))      # a topic's words are shared by its problems
+        if vocab is not None and vocab["of"] is lex.words:
+            lex.vocab = vocab
+            return vocab
         forms: dict = {}
         for phrase in lex.words:
             for w in phrase.split():
@@ -868,16 +875,25 @@ def _vocabulary(lex) -> dict:
                 vocab[k] = alone[0]
         vocab["known"] = {w for v in forms.values() for w in v}
         vocab["forms"] = forms
-        # the lexicon's phrases of several words by their form without accents, when one only has it
+        vocab["of"] = lex.words
+        _VOCAB_CACHE[id(lex.words)] = vocab
+        lex.vocab = vocab
+    return vocab
+
+
+def _phrases(vocab: dict):
+    """(pattern, map) of the lexicon's phrases of several words by their form without accents,
+    when one phrase only has it; built when first needed (most answers have no such phrase)."""
+    found = vocab.get("phrases")
+    if found is None:
         plain: dict = {}
-        for phrase in lex.words:
+        for phrase in vocab["of"]:
             if " " in phrase:
                 plain.setdefault(_accentless(phrase), set()).add(phrase)
         plain = {k: next(iter(v)) for k, v in plain.items() if len(v) == 1}
-        vocab["phrases"] = (re.compile(r"(?<!\w)(?:" + "|".join(re.escape(k) for k in sorted(plain, key=len, reverse=True))
-                                       + r")(?!\w)") if plain else None, plain)
-        lex.vocab = vocab
-    return vocab
+        found = vocab["phrases"] = (re.compile(r"(?<!\w)(?:" + "|".join(
+            re.escape(k) for k in sorted(plain, key=len, reverse=True)) + r")(?!\w)") if plain else None, plain)
+    return found
 
 
 def normalize(text: str, lex, changed: list | None = None) -> str:
@@ -920,12 +936,17 @@ def normalize(text: str, lex, changed: list | None = None) -> str:
     return out
 
 
+_TWO_WORDS = re.compile(r"[^\W\d_]{2}\s+[^\W\d_]{2}")
+
+
 def _plain_phrases(text: str, vocab: dict, changed: list | None) -> str:
     """A phrase of the lexicon typed without its accents, or partly so (``ko thay``, read
     ``không thay``, is ``không thấy``; ``ngoai da giac`` is ``ngoài đa giác``)."""
-    pattern, plain = vocab["phrases"]
+    if not _TWO_WORDS.search(text):
+        return text
+    pattern, plain = _phrases(vocab)
     low = text.lower()
-    if pattern is None or len(low) != len(text) or not re.search(r"[^\W\d_]\s+[^\W\d_]", text):
+    if pattern is None or len(low) != len(text):
         return text
     out, at = [], 0
     for m in pattern.finditer(_accentless(low)):
