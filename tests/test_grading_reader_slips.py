@@ -341,3 +341,16 @@ def test_a_comparison_of_two_numbers_in_the_reason_is_checked(problem, part, tex
 ])
 def test_a_value_below_the_absolute_tolerance_is_compared_by_its_magnitude(part, text, verdict):
     assert grade(P("backface-pyramid-tiny-coordinates"), part, text).verdict == verdict
+
+
+def test_a_value_compared_with_the_answer_is_no_candidate():
+    # phong-quad, M(1, 1) in the square [0, 4]², Ia·ka = 0,2, Il·kd = 8: N_P = (0; 0; 1),
+    # N_Q = (0,45; 0,15; 0,8), N_M = (0,1125; 0,0375; 0,95), |N_M| ≈ 0,95737, cos θ ≈ 0,99230,
+    # I ≈ 0,2 + 8·0,99230 ≈ 8,14; Gouraud: I_A = I_D = 8,2, I_B = I_C = 6,6, I_P = 8,2, I_Q = 6,6,
+    # I = 8,2 − 1,6/4 = 7,8. A value after "than", "hơn", "so với" is the one compared with
+    quad = P("phong-quad")
+    for text, lang in (("about 8.14, higher than Gouraud's 7.8", "en"), ("8,14, lớn hơn 7,8 của Gouraud", "vi"),
+                       ("8,14 so với 7,8", "vi")):
+        r = grade(quad, "I", text, lang)
+        assert r.verdict == "correct", (text, r)
+    assert grade(quad, "I", "8,14 hoặc 7,8").verdict == "invalid"     # two candidates still disagree

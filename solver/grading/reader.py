@@ -48,6 +48,8 @@ RELATION_WORDS = {"là": "=", "bằng": "=", "xấp xỉ": "≈", "xấp xỉ b�
                   # a sign said in words: "V·N âm" is V·N < 0
                   "âm": ("<", "0"), "dương": (">", "0"), "negative": ("<", "0"), "positive": (">", "0"),
                   "là số âm": ("<", "0"), "là số dương": (">", "0"), "nhỏ hơn 0": ("<", "0"), "lớn hơn 0": (">", "0")}
+# a value after these is another quantity compared with the answer ("higher than Gouraud's 7.8")
+COMPARED = ("than", "hơn", "so với", "compared to", "compared with", "so sánh với")
 REST = ("còn lại", "các mặt còn lại", "mặt còn lại", "những mặt còn lại", "the rest", "the others", "others",
         "the other faces", "all others")
 EMPTY = ("không có", "khong co", "ko co", "không mặt nào", "không có mặt nào", "không", "none", "no face", "no faces", "∅", "rỗng",
@@ -78,6 +80,7 @@ THEN_K, BECAUSE_K, SEQ_K, AND_K = "then", "because", "seq", "and"
 SYM, NAME, VERDICT, UNIT, EMPTY_K, UNDEF, REST_K, FILLER, FUNC, VAR, WORD, OTHER = (
     "sym", "name", "verdict", "unit", "empty", "undef", "rest", "filler", "func", "var", "word", "other")
 BLANK_K, CONTRAST_K, ALL_K, ZERO_K, EXCEPT_K, CUT = "blank", "contrast", "all", "zero", "except", "cut"
+COMPARED_K = "compared"
 MATH = {NUM, OP, OPEN, CLOSE, FUNC, VAR, OTHER}
 
 
@@ -270,6 +273,7 @@ def _topic_lexicon(problem):
     add(ALL, ALL_K)
     add(EXCEPT, EXCEPT_K)
     add(ZERO_VECTOR, ZERO_K)
+    add(COMPARED, COMPARED_K)
     add(EMPTY, EMPTY_K)
     add(UNDEFINED, UNDEF, "undefined")
     for w, u in UNITS.items():
@@ -1126,6 +1130,9 @@ def _clause_value(text: str, clause: Clause, seps: bool):
         k -= 1
     last, _ = split_inequality(members[k])
     runs = math_runs(last, seps)
+    if len(runs) > 1 and any(t.kind == COMPARED_K for t in last):
+        kept = [r for r in runs if not _compared_with(last, r)]
+        runs = kept or runs
     others = []
     for m in members[:k]:
         if m is members[0] and head is not None:
@@ -1136,6 +1143,15 @@ def _clause_value(text: str, clause: Clause, seps: bool):
     end = runs[-1][-1].end if runs else 0
     unit = next((t.meaning for t in last if t.kind == UNIT and t.start >= end), "")
     return head, runs, tuple(others), unit
+
+
+def _compared_with(toks, run) -> bool:
+    """A run written after "than", "hơn", "so với" (words or names between): a value compared
+    with the answer, not a candidate ("8,14, higher than Gouraud's 7,8")."""
+    j = next((k for k, t in enumerate(toks) if t is run[0]), 0) - 1
+    while j >= 0 and toks[j].kind in (WORD, NAME, FILLER, OTHER, UNIT, OP) and toks[j].text not in "+-−*/·×":
+        j -= 1
+    return j >= 0 and toks[j].kind == COMPARED_K
 
 
 def take_value(reading: Reading, declared, seps: bool = False) -> Taken:
