@@ -354,3 +354,15 @@ def test_a_value_compared_with_the_answer_is_no_candidate():
         r = grade(quad, "I", text, lang)
         assert r.verdict == "correct", (text, r)
     assert grade(quad, "I", "8,14 hoặc 7,8").verdict == "invalid"     # two candidates still disagree
+
+
+def test_any_order_is_right_only_where_every_order_paints_the_same_picture():
+    # depthsort-nonconvex-notch: T sits in the notch of the L, their projections share no
+    # interior point (test 5 of the slides): either order paints the same picture
+    notch = P("depthsort-nonconvex-notch")
+    for text, lang in (("thứ tự nào cũng được vì hai hình chiếu rời nhau", "vi"), ("any order", "en")):
+        r = grade(notch, "draw_order", text, lang)
+        assert r.verdict == "correct", r
+    # depthsort-slides-scene: the background G is drawn first: not any order
+    scene = P("depthsort-slides-scene")
+    assert grade(scene, "draw_order", "thứ tự nào cũng được").verdict == "incorrect"

@@ -9,6 +9,7 @@ own functions, asked by name through :class:`Context`.
 
 from __future__ import annotations
 
+import itertools
 import math
 import re
 from abc import ABC, abstractmethod
@@ -297,6 +298,17 @@ class FacesKind(AnswerKind):
         return found or C.face_set(ans, list(value), face_canon(ctx.problem), ctx.problem.given.get("faces"))
 
 
+# "any order will do", without accents (the text is compared in that form)
+_ANY_ORDER = re.compile(r"thu tu nao cung (?:duoc|dung)|bat ky thu tu nao|theo thu tu nao cung|(?<!\w)tuy y(?!\w)"
+                        r"|any order|either order|order does not matter|order doesn't matter")
+
+
+@dataclass(frozen=True)
+class AnyOrder:
+    """An order answered as "any order is right"."""
+    text: str
+
+
 class OrderKind(AnswerKind):
     kind = Kind.ORDER
     names_kind = verdicts = True
@@ -313,6 +325,11 @@ class OrderKind(AnswerKind):
         """The names in the order written ("B → A → C", "nền trước, sau đó S1 rồi S2"); the
         background is left out when the order does not hold it (it is drawn first anyway)."""
         expected = value if isinstance(value, list) else ()
+        if _ANY_ORDER.search(R._accentless(reading.text.lower())) and not any(
+                t.kind == R.NAME for c in reading.clauses if c.role in ("main", "working") for t in c.toks):
+            # "thứ tự nào cũng được": every order, right when the problem accepts every one
+            return AnyOrder(reading.text), R.Taken(reading.text, 0, claims=reading.claims,
+                                                   review=R._prose_review(reading))
         names = {name_key(n): n for n in labels(problem, expected)}
         has_background = any(name_key(str(e)) == name_key(str(problem.given.get("background", "background")))
                              for e in expected)
@@ -338,6 +355,11 @@ class OrderKind(AnswerKind):
         if found:
             return found
         acceptable, must_precede = ctx.grader._order_rules(ctx)
+        if isinstance(ans, AnyOrder):
+            every = len(value) <= 6 and not must_precede and acceptable is not None and all(
+                acceptable(list(p)) for p in itertools.permutations(value))
+            return (1.0, "order_any", {}) if every or len(value) <= 1 else \
+                (0.0, "order_items", {"expected": ", ".join(map(str, value))})
         return C.order(ans, list(value), acceptable, must_precede, ctx.cfg.order_credit, ctx.cfg.order_missing_credit)
 
 

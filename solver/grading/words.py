@@ -45,6 +45,7 @@ FEEDBACK: dict[str, dict[str, str]] = {
                               "(decreasing z): {expected}",
                        "vi": "sắp ngược chiều, từ gần đến xa (z tăng dần): thứ tự phải từ xa đến gần (z giảm dần): {expected}"},
     "order_missing": {"en": "the order is right but leaves out {missing}", "vi": "thứ tự đúng nhưng thiếu {missing}"},
+    "order_any": {"en": "correct: every order draws the same picture here", "vi": "đúng: ở đây thứ tự nào cũng vẽ ra cùng một hình"},
     "order_items": {"en": "the order must list exactly: {expected}", "vi": "thứ tự phải gồm đúng: {expected}"},
     "table_partial": {"en": "{wrong} of {total} cells wrong; first at x = {x}, y = {y} (expected {expected})",
                       "vi": "{wrong}/{total} ô sai; ô đầu tiên tại x = {x}, y = {y} (đáp số {expected})"},
