@@ -366,3 +366,12 @@ def test_any_order_is_right_only_where_every_order_paints_the_same_picture():
     # depthsort-slides-scene: the background G is drawn first: not any order
     scene = P("depthsort-slides-scene")
     assert grade(scene, "draw_order", "thứ tự nào cũng được").verdict == "incorrect"
+
+
+def test_a_surface_named_by_its_place_in_the_problem():
+    # zbuffer-two-planes-pixel lists P1 then P2; at (1, 1) z(P1) = 9/3 = 3, z(P2) = 4/2 = 2: P2
+    for text, lang in (("mặt phẳng thứ hai", "vi"), ("the second plane", "en"), ("mặt thứ 2", "vi")):
+        r = grade(PLANES, "visible.1,1", text, lang)
+        assert r.verdict == "correct" and "P2" in r.review, (text, r)
+    assert grade(PLANES, "visible.1,1", "mặt phẳng thứ nhất").verdict == "incorrect"
+    assert grade(PLANES, "visible.1,1", "mặt thứ 7").verdict == "invalid"       # no seventh surface

@@ -474,6 +474,24 @@ class StatusKind(AnswerKind):
         return (1.0, "correct", {}) if ok else (0.0, "label_wrong", {})
 
 
+_ORDINALS = {"nhất": 1, "nhat": 1, "một": 1, "hai": 2, "ba": 3, "tư": 4, "bốn": 4, "năm": 5, "first": 1, "second": 2,
+             "third": 3, "fourth": 4, "fifth": 5}
+_ORDINAL = re.compile(r"(?:thứ|thu)\s+(\w+)|(?<!\w)(first|second|third|fourth|fifth)(?!\w)", re.IGNORECASE)
+
+
+def _ordinal(text: str, problem) -> str | None:
+    """The surface an ordinal names (``mặt phẳng thứ hai``, ``the second plane``, ``mặt thứ 2``):
+    the problem's surfaces in the order it gives them; None when no single ordinal is written."""
+    found = _ORDINAL.findall(text)
+    if len(found) != 1:
+        return None
+    word = (found[0][0] or found[0][1]).lower()
+    k = int(word) if word.isdigit() else _ORDINALS.get(word)
+    gv = problem.given if problem is not None else {}
+    listed = next((list(gv[key]) for key in ("surfaces", "planes", "polygons") if isinstance(gv.get(key), dict)), [])
+    return listed[k - 1] if k and 0 < k <= len(listed) else None
+
+
 _BACKGROUND_WORDS = {"background", "nền", "phông nền", "màu nền", "nền ảnh", "nen", "phong nen", "mau nen", "nen anh"}
 
 
@@ -491,7 +509,13 @@ class LabelKind(AnswerKind):
     def _take(self, reading, value, problem, declared):
         """One surface; a word for the background, "none" or "not covered" is the background."""
         names = {name_key(n): n.lower() for n in labels(problem, (value,) if isinstance(value, str) else ())}
-        tok, review = R.take_one_name(reading)
+        try:
+            tok, review = R.take_one_name(reading)
+        except R.NoCandidate:
+            nth = _ordinal(reading.text, problem)        # "mặt phẳng thứ hai": the problem's second surface
+            if nth is None:
+                raise
+            return nth.lower(), R.Taken(reading.text, 0, review=(("ordinal", f"{reading.text.strip()} → {nth}"),))
         if tok.kind == R.VERDICT:
             if "background" not in names and name_key(str(problem.given.get("background", ""))) not in names:
                 raise AnswerParseError(reading.text, tok.start, self.expects)

@@ -112,6 +112,8 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "review_guessed": {"en": "read as the nearest word of the lecture: {words}",
                        "vi": "đã đọc theo từ gần nhất của bài giảng: {words}"},
     "review_yes_no": {"en": "a yes or no read as the verdict: {words}", "vi": "đã đọc câu trả lời có/không thành kết luận: {words}"},
+    "review_ordinal": {"en": "an ordinal read as the problem's surface: {words}",
+                       "vi": "đã đọc số thứ tự thành mặt của bài: {words}"},
     "review_commas": {"en": "commas read as: {words}", "vi": "đã đọc các dấu phẩy thành: {words}"},
     "review_two_readings": {"en": "two readings: {words}", "vi": "hai cách đọc: {words}"},
     "review_unknown_names": {"en": "not a face of the problem: {words}", "vi": "không phải mặt của bài: {words}"},
