@@ -8,6 +8,9 @@ answered; misconceptions re-run it with one wrong rule (see misconceptions.py).
 
 from __future__ import annotations
 
+import bisect
+import math
+import re
 from dataclasses import dataclass, field, replace
 from typing import Mapping
 
@@ -371,15 +374,22 @@ class Grader:
             msg = feedback("invalid", lang, reason=reason(err.reason, lang), pos=err.offset + 1, pointer=_pointer(err))
             return GradeResult(part, 0.0, max_score, "invalid", msg, expected_text), None, None, None, None
         score, code, params = self._compare(kind, ans, value, problem, cfg, exact, part)
+        compared = score                 # the answer against this part's value, before any reason
         if work is not None and work.members:
             score, code, params = self._check_working(kind, work, ans, value, (score, code, params), cfg, exact, part)
         wrong_claims, unsure, claimed = self._claims(problem, part, work, exact, cfg)
         if wrong_claims and score >= 1.0:   # right verdict, wrong reason
             claim, target = wrong_claims[0]
             score, code, params = cfg.reason_credit, "wrong_reason", self._claim_params(problem, claim, target, exact)
+        false = _false_comparison(work)
+        if false and score >= 1.0 and code != "wrong_reason":   # "T1 vì 2 > 3": a reason false by eye
+            score, code, params = cfg.reason_credit, "false_comparison", {"claim": false}
         reading = self._reading(problem, part, kind, ans, cfg, value, score) if code != "wrong_reason" else None
         if reading is not None:   # another reading of the lecture, right unless the problem fixes it
             score, code, params = reading
+            if wrong_claims and score >= 1.0:   # right by that reading, with a wrong reason
+                claim, target = wrong_claims[0]
+                score, code, params = cfg.reason_credit, "wrong_reason", self._claim_params(problem, claim, target, exact)
         impossible = self._impossible(problem, part, declared, ans, value) if score < 1.0 else ""
         carried = dict(relevant)
         if claimed and score < 1.0 and code != "wrong_reason":   # a wrong intermediate written in the working is the student's own value
@@ -409,7 +419,9 @@ class Grader:
         result = self._result(part, max_score, base, expected_text)
         if rules:
             result = self._with_rule(part, max_score, base, kind, rules[0], cfg, expected_text, possible=True)
-        result = _reviewed(result, self._review(work, unsure))
+        result = _reviewed(result, self._review(work, unsure, self._two_readings(
+            problem, part, kind, ans, work, value, cfg, exact, result.score / max_score if max_score else 0.0,
+            compared)))
         diagnosis = (base, rules, expected_text) if rules or code in _EARLY_CODES or code == "signs_wrong" else None
         return result, kind.substitutable(ans), diagnosis, ans, kind
 
@@ -549,9 +561,15 @@ class Grader:
             try:
                 m = kind.parse(member, value, None)
             except (AnswerParseError, TypeError, AttributeError):
-                continue   # a formula with names (Ia·ka): nothing to check
+                m = None
             if isinstance(m, A.UndefinedAnswer) or isinstance(ans, A.UndefinedAnswer):
                 continue
+            if m is None or not _agrees(kind.comparable(m), kind.comparable(ans), cfg.tolerance):
+                dotted = _product_dots(kind, member, value, ans, cfg)
+                if dotted is not None:
+                    continue   # 4.0 + 5.(−2): "." read as the product dot, the working agrees
+                if m is None:
+                    continue   # a formula with names (Ia·ka): nothing to check
             if _agrees(kind.comparable(m), kind.comparable(ans), cfg.tolerance):
                 continue
             if score >= 1.0:
@@ -682,14 +700,78 @@ class Grader:
         return {"claim": claim.text, "name": self.part_name(problem, target),
                 "value": self.expected_text(problem, target, value)}
 
-    def _review(self, work, unsure) -> str | None:
+    def _review(self, work, unsure, readings: tuple = ()) -> str | None:
         """What the reader was unsure of, said for the teacher, or None."""
         said = []
-        for code, detail in getattr(work, "review", ()) or ():
+        for code, detail in tuple(getattr(work, "review", ()) or ()) + tuple(readings):
             said.append(feedback(f"review_{code}", self.lang, words=detail))
         for claim in unsure[:2]:
             said.append(feedback("review_unmapped", self.lang, claim=claim.text))
-        return "; ".join(said) or None
+        return "; ".join(dict.fromkeys(said)) or None
+
+    # two readings of one answer --------------------------------------------------------
+    def _two_readings(self, problem, part, kind, ans, work, value, cfg, exact, score: float,
+                      compared: float) -> tuple:
+        """Another reading of the answer that earns a different credit (and some), for the
+        teacher to choose: the score stays the policy's. An angle in degrees written without a
+        unit that is right read in radians; a bare number that is not this part's value but
+        another asked quantity's (cos θ written where θ is asked)."""
+        out = []
+        for shown, alt, alt_shown in getattr(work, "alternatives", ()) or ():
+            if isinstance(alt, A.UndefinedAnswer):
+                alt_shown = "không xác định" if self.lang == "vi" else "undefined"
+            other = self._compare(kind, alt, value, problem, cfg, exact, part)[0]
+            if abs(other - score) > 1e-9:
+                out.append(("two_readings", f"{shown} ({self._credit(score)}) / {alt_shown} ({self._credit(other)})"))
+        if not isinstance(ans, A.Number) or isinstance(value, Undefined):
+            return tuple(out)
+        if kind.kind is Kind.ANGLE and not C.marked_radians(ans) and not ans.unit and "°" not in ans.text:
+            alt = A.Number(ans.text, ans.value, ans.exact_form, ans.half_ulp, "rad")
+            other = self._compare(kind, alt, value, problem, cfg, exact, part)[0]
+            if other > 0 and abs(other - score) > 1e-9:
+                out.append(("two_readings", f"{ans.text}° ({self._credit(score)}) / "
+                                            f"{ans.text} rad ({self._credit(other)})"))
+        if compared < 1.0 and score < 1.0 and ans.value != 0 and not (work is not None and work.names):
+            same = self._another_quantity(problem, part, ans, cfg, exact)
+            if same is not None:
+                out.append(("two_readings", f"{ans.text}: {self.part_name(problem, part)} "
+                                            f"({self._credit(score)}) / {self.part_name(problem, same)} (1)"))
+        return tuple(out)
+
+    def _credit(self, score: float) -> str:
+        text = f"{round(score, 4):g}"
+        return text.replace(".", ",") if self.lang == "vi" else text
+
+    def _another_quantity(self, problem, part, ans, cfg, exact):
+        """The one other quantity of the problem (another part's declaration: not the same
+        quantity of another face or pixel) whose value the number is, or None."""
+        _, declared = kind_of(problem, part)
+        key = (id(exact), "numbers")
+        numbers = self._floats.get(key)
+        if numbers is None:          # the numbers of the solution, by value (a wrong answer looks one up)
+            numbers = []
+            for q, v in exact.answers.items():
+                k, d = kind_of(problem, q)
+                if k.kind in (Kind.NUMBER, Kind.ANGLE) and not isinstance(v, Undefined):
+                    try:
+                        f = self._float(exact, q, v)
+                    except (TypeError, ValueError, OverflowError):
+                        continue
+                    if math.isfinite(f):
+                        numbers.append((f, q, k, d, v))
+            numbers.sort(key=lambda n: n[0])
+            self._floats[key] = numbers = (numbers, [n[0] for n in numbers])
+        rows, floats = numbers
+        near = 0.02 * max(1.0, abs(ans.value))
+        found = []
+        for f, q, k, d, v in rows[bisect.bisect_left(floats, ans.value - near):bisect.bisect_right(floats, ans.value + near)]:
+            if d is declared or q == part:
+                continue
+            if self._compare(k, ans, v, problem, cfg, exact, q)[0] >= 1.0:
+                found.append(q)
+                if len(found) > 1:
+                    return None
+        return found[0] if found else None
 
     def _float(self, sol, part, value):
         """The solver's value in floats, converted once per solution and part."""
@@ -867,6 +949,37 @@ def _distance(ans, value) -> float:
     if isinstance(ans, A.Vector) and isinstance(value, tuple):
         return sum(abs(c.value - v) for c, v in zip(ans.components, value))
     return 0.0
+
+
+def _false_comparison(work) -> str:
+    """The first comparison of two bare numbers written in the answer that is false, or ""."""
+    for written, left, rel, right in getattr(work, "comparisons", ()) or ():
+        try:
+            a, b = A.number(left).value, A.number(right).value
+        except AnswerParseError:
+            continue
+        holds = {"<": a < b, ">": a > b, "≤": a <= b, "≥": a >= b, "≠": a != b}.get(rel, True)
+        if not holds:
+            return written
+    return ""
+
+
+_DIGIT_DOT = re.compile(r"(?<=[\d)])\.(?=[\d(])")
+
+
+def _product_dots(kind, member: str, value, ans, cfg):
+    """A working member read with every "." between operands as the product dot (Vietnamese
+    writes 4.0 for 4·0 and 1.2 for 1·2), when so it agrees with the answer; else None. Tried
+    only on a member that does not agree as written, so a decimal point that agrees stays one."""
+    if not _DIGIT_DOT.search(member):
+        return None
+    try:
+        m = kind.parse(_DIGIT_DOT.sub("·", member), value, None)
+    except (AnswerParseError, TypeError, AttributeError):
+        return None
+    if isinstance(m, A.UndefinedAnswer) or not _agrees(kind.comparable(m), kind.comparable(ans), cfg.tolerance):
+        return None
+    return m
 
 
 def _reviewed(result: GradeResult, review: str | None) -> GradeResult:

@@ -9,10 +9,11 @@ own functions, asked by name through :class:`Context`.
 
 from __future__ import annotations
 
+import itertools
 import math
 import re
 from abc import ABC, abstractmethod
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 from ..derivation import Undefined
@@ -48,6 +49,7 @@ class AnswerKind(ABC):
     shares = False                   # partly right earns a share (sets, tables), even by a wrong rule
     rule_decides = False             # a named wrong rule's credit replaces any other (an order by a wrong rule)
     names_kind = False               # its answer is names: "→", "rồi", "," separate them, a key in brackets is a remark
+    verdicts = False                 # it reads the topic's verdict words (a slip in one is guessed at, for review)
     expects = "expected a number"    # said when the text holds no candidate of this kind
 
     @abstractmethod
@@ -60,12 +62,19 @@ class AnswerKind(ABC):
         (the reason says what the part expects) or two that disagree."""
         if R.too_deep(text):       # brackets nested past any answer: the parser refuses it, quickly
             return self.parse(text, value, problem), R.Taken(text, 0)
-        reading = R.read(text, R.lexicon(problem), self.names_kind)
+        lex = R.lexicon(problem)
+        reading = R.read(text, lex, self.names_kind, "verdicts" if self.verdicts else "")
         try:
-            return self._take(reading, value, problem, declared)
+            return _compared(reading, self._take(reading, value, problem, declared))
         except R.NoCandidate as err:
             if any(t.kind == R.BLANK_K for c in reading.clauses for t in c.toks):
                 raise R.Blank() from None       # "không biết làm câu này" and nothing else: no answer
+            loose = R.read(text, lex, self.names_kind, "loose") if self.verdicts else reading
+            if loose.guessed != reading.guessed:     # nothing read: a verdict word with a slip (khuaat)?
+                try:
+                    return _compared(loose, self._take(loose, value, problem, declared))
+                except R.NoCandidate:
+                    pass
             raise AnswerParseError(text, err.offset, err.reason or self.expects) from None
 
     def _take(self, reading, value, problem, declared):
@@ -123,6 +132,10 @@ class NumberKind(AnswerKind):
         return A.number(text, angle=self.angle)
 
     def _take(self, reading, value, problem, declared):
+        if len(reading.text) <= 6 and reading.text.strip(" .!").lower() in _ZERO_WORDS:
+            # "không" alone: the number word zero, or "there is none": read as zero, both shown
+            zero = A.Number("0", 0.0, True, None)
+            return zero, R.Taken("0", 0, alternatives=(("0", A.UndefinedAnswer(reading.text), "không xác định"),))
         taken = R.take_value(reading, declared)
         ans = self._parse_taken(reading.text, taken, value, problem)
         unit = taken.unit or ("deg" if self.angle and taken.answer.rstrip().endswith("°") else "")
@@ -145,6 +158,9 @@ class NumberKind(AnswerKind):
 
     def substitutable(self, ans):
         return ("number", ans.text) if isinstance(ans, A.Number) else None
+
+
+_ZERO_WORDS = {"không", "khong", "zero"}
 
 
 class AngleKind(NumberKind):
@@ -183,7 +199,10 @@ class VectorKind(AnswerKind):
             zero = A.Number("0", 0.0, True, None)
             return A.Vector(reading.text, (zero,) * dims), taken
         try:
-            return self._parse_taken(reading.text, taken, value, problem), taken
+            ans = self._parse_taken(reading.text, taken, value, problem)
+            if isinstance(ans, A.Vector) and ans.commas:     # read by its commas: the teacher checks it
+                taken = replace(taken, review=taken.review + (("commas", ans.commas),))
+            return ans, taken
         except AnswerParseError as err:
             # a plane vector written with its z = 0: (1 − √3; 1; 0)
             if err.reason != f"expected {dims} components, found {dims + 1}":
@@ -229,6 +248,12 @@ class PlaneKind(VectorKind):
                 continue
             members = R.chain(tuple(R.as_variable(t) for t in clause.toks))
             if len(members) < 2:
+                # the left side alone, "= 0" left out: 2x + y + 3z − 12 (a sum of terms in x, y, z)
+                runs = R.math_runs(members[0])
+                if len(runs) == 1 and _LINEAR_TERMS.search(R.span(reading.text, runs[0])[0]):
+                    left = R.span(reading.text, runs[0])
+                    ans = A.plane_equation(reading.text, left, ("0", left[1]))
+                    return ans, R.Taken(ans.text, left[1], review=R._prose_review(reading))
                 continue
             left, right = (R.math_runs(m) for m in members[-2:])
             if len(left) == 1 and len(right) == 1:
@@ -238,12 +263,14 @@ class PlaneKind(VectorKind):
         return super()._take(reading, value, problem, declared)
 
 
+# two terms or more, one of them in x, y or z: an equation's left side (a lone "z" is no plane)
+_LINEAR_TERMS = re.compile(r"(?<![A-Za-z])[xyz](?![A-Za-z]).*[+\-−]|[+\-−].*(?<![A-Za-z])[xyz](?![A-Za-z])")
 _COEFFICIENT = re.compile(r"(?<![A-Za-z])([ABCD])\s*=\s*([^,;=]+?)(?=\s*(?:[,;]|$|\s[ABCD]\s*=))")
 
 
 class FacesKind(AnswerKind):
     kind = Kind.FACES
-    shares = names_kind = True
+    shares = names_kind = verdicts = True
     expects = "expected face names, e.g. ABE, AED"
 
     def parse(self, text, value, problem):
@@ -271,9 +298,20 @@ class FacesKind(AnswerKind):
         return found or C.face_set(ans, list(value), face_canon(ctx.problem), ctx.problem.given.get("faces"))
 
 
+# "any order will do", without accents (the text is compared in that form)
+_ANY_ORDER = re.compile(r"thu tu nao cung (?:duoc|dung)|bat ky thu tu nao|theo thu tu nao cung|(?<!\w)tuy y(?!\w)"
+                        r"|any order|either order|order does not matter|order doesn't matter")
+
+
+@dataclass(frozen=True)
+class AnyOrder:
+    """An order answered as "any order is right"."""
+    text: str
+
+
 class OrderKind(AnswerKind):
     kind = Kind.ORDER
-    names_kind = True
+    names_kind = verdicts = True
     rule_decides = True              # sorted the wrong way or by the wrong key: the rule's credit (0), named
     expects = "expected an order of names, e.g. S1, S2, S3"
 
@@ -287,6 +325,11 @@ class OrderKind(AnswerKind):
         """The names in the order written ("B → A → C", "nền trước, sau đó S1 rồi S2"); the
         background is left out when the order does not hold it (it is drawn first anyway)."""
         expected = value if isinstance(value, list) else ()
+        if _ANY_ORDER.search(R._accentless(reading.text.lower())) and not any(
+                t.kind == R.NAME for c in reading.clauses if c.role in ("main", "working") for t in c.toks):
+            # "thứ tự nào cũng được": every order, right when the problem accepts every one
+            return AnyOrder(reading.text), R.Taken(reading.text, 0, claims=reading.claims,
+                                                   review=R._prose_review(reading))
         names = {name_key(n): n for n in labels(problem, expected)}
         has_background = any(name_key(str(e)) == name_key(str(problem.given.get("background", "background")))
                              for e in expected)
@@ -312,6 +355,11 @@ class OrderKind(AnswerKind):
         if found:
             return found
         acceptable, must_precede = ctx.grader._order_rules(ctx)
+        if isinstance(ans, AnyOrder):
+            every = len(value) <= 6 and not must_precede and acceptable is not None and all(
+                acceptable(list(p)) for p in itertools.permutations(value))
+            return (1.0, "order_any", {}) if every or len(value) <= 1 else \
+                (0.0, "order_items", {"expected": ", ".join(map(str, value))})
         return C.order(ans, list(value), acceptable, must_precede, ctx.cfg.order_credit, ctx.cfg.order_missing_credit)
 
 
@@ -328,7 +376,7 @@ class TableKind(AnswerKind):
         names = {n.lower() for n in labels(problem, ())}
         for row in ans.rows:
             for cell in row:
-                if cell.lower() not in names and cell.lower() not in INF_WORDS and cell.lower() not in _BACKGROUND_WORDS:
+                if cell.lower() not in names and cell.lower() not in INF_WORDS | _BACKGROUND_WORDS | EMPTY_CELLS:
                     if any(c.isalpha() and c not in "eπ" for c in cell):     # a word, not a number
                         raise AnswerParseError(text, max(0, text.find(cell)),
                                                "expected a table: rows of numbers or surface names")
@@ -343,8 +391,9 @@ class TableKind(AnswerKind):
         single digits run together (``1111``) read digit by digit; one row written as a list."""
         rows = [list(r) for r in value] if isinstance(value, (list, tuple)) else []
         cols = len(rows[0]) if rows and isinstance(rows[0], (list, tuple)) else 0
-        t = _TABLE_REMARK.sub("", text)
+        t = _without_lead(_TABLE_REMARK.sub("", text), problem)
         t = _ROW_LABEL.sub(lambda m: "\n" if m.start() else "", t).strip()
+        t = _empty_cells_marked(t, cols)
         ans = self.parse(t or text, value, problem)
         fixed = tuple(tuple(r[0]) if len(r) == 1 and r[0].isdigit() and len(r[0]) == cols > 1 else r for r in ans.rows)
         listed = [c.strip() for c in re.split(r"[;\n|]", t) if c.strip()]
@@ -364,9 +413,40 @@ class TableKind(AnswerKind):
         return text
 
 
+_TABLE_LEAD = re.compile(r"\s*([^\n:]*):[ \t]*")
+
+
+def _without_lead(text: str, problem) -> str:
+    """A table without its leading name (``Bộ đệm độ sâu:``, ``Đáp số:``): what comes before the
+    first line's colon when it holds a word that is no cell (a surface, the background, max)."""
+    m = _TABLE_LEAD.match(text)
+    if not m:
+        return text
+    cells = {n.lower() for n in labels(problem, ())} | INF_WORDS | _BACKGROUND_WORDS | EMPTY_CELLS
+    if any(w.lower() not in cells for w in re.findall(r"[^\W\d_]{2,}", m.group(1))):
+        return text[m.end():]
+    return text
+
+
+def _empty_cells_marked(text: str, cols: int) -> str:
+    """A cell left empty between separators (a spreadsheet's tabs ``5\t\tmax``, commas ``P,,Q``)
+    written as "-", so that it keeps its place: a teacher reads it as a pixel nothing covers."""
+    if not cols or not re.search(r"\t|,,|^,|,$", text, re.MULTILINE):
+        return text
+    rows = []
+    for row in text.split("\n"):
+        sep = "\t" if "\t" in row else ("," if "," in row and not re.search(r"\s", row.strip()) else None)
+        cells = row.strip(" ").split(sep) if sep else None
+        if cells is not None and len(cells) == cols and any(not c.strip() for c in cells):
+            row = " ".join(c.strip() or "-" for c in cells)
+        rows.append(row)
+    return "\n".join(rows)
+
+
 class StatusKind(AnswerKind):
     """A verdict: the meaning of the verdict words the topic declares (``WORDS``)."""
     kind = Kind.STATUS
+    verdicts = True
     expects = "not a verdict: expected visible, hidden, edge-on or degenerate"
 
     def parse(self, text, value, problem):
@@ -375,8 +455,17 @@ class StatusKind(AnswerKind):
         return self.take(text, value, problem)[0]
 
     def _take(self, reading, value, problem, declared):
-        also = getattr(topic_module(problem.topic), "ALSO_MEANS", {}) if problem is not None else {}
-        meaning, tok, review = R.take_verdict(reading, also)
+        module = topic_module(problem.topic) if problem is not None else None
+        also = getattr(module, "ALSO_MEANS", {})
+        try:
+            meaning, tok, review = R.take_verdict(reading, also)
+        except R.NoCandidate:
+            # "có", "no", "✗" as the whole answer: the yes or no the topic declares (ANSWER_ALONE)
+            said = A.word(reading.text).strip(" .!")
+            meaning = next((m for m, words in getattr(module, "ANSWER_ALONE", {}).items() if said in words), None)
+            if meaning is None:
+                raise
+            return meaning, R.Taken(reading.text, 0, review=(("yes_no", f"{said} → {meaning_word(module, meaning)}"),))
         return meaning, R.Taken(tok.text, tok.start, claims=reading.claims, review=review)
 
     def compare(self, ans, value, ctx):
@@ -385,18 +474,48 @@ class StatusKind(AnswerKind):
         return (1.0, "correct", {}) if ok else (0.0, "label_wrong", {})
 
 
-_BACKGROUND_WORDS = {"background", "nền", "phông nền", "màu nền", "nền ảnh"}
+_ORDINALS = {"nhất": 1, "nhat": 1, "một": 1, "hai": 2, "ba": 3, "tư": 4, "bốn": 4, "năm": 5, "first": 1, "second": 2,
+             "third": 3, "fourth": 4, "fifth": 5}
+_ORDINAL = re.compile(r"(?:thứ|thu)\s+(\w+)|(?<!\w)(first|second|third|fourth|fifth)(?!\w)", re.IGNORECASE)
+
+
+def _ordinal(text: str, problem) -> str | None:
+    """The surface an ordinal names (``mặt phẳng thứ hai``, ``the second plane``, ``mặt thứ 2``):
+    the problem's surfaces in the order it gives them; None when no single ordinal is written."""
+    found = _ORDINAL.findall(text)
+    if len(found) != 1:
+        return None
+    word = (found[0][0] or found[0][1]).lower()
+    k = int(word) if word.isdigit() else _ORDINALS.get(word)
+    gv = problem.given if problem is not None else {}
+    listed = next((list(gv[key]) for key in ("surfaces", "planes", "polygons") if isinstance(gv.get(key), dict)), [])
+    return listed[k - 1] if k and 0 < k <= len(listed) else None
+
+
+_BACKGROUND_WORDS = {"background", "nền", "phông nền", "màu nền", "nền ảnh", "nen", "phong nen", "mau nen", "nen anh"}
+
+
+def meaning_word(module, meaning: str) -> str:
+    """The first word the topic declares for a verdict (nhìn thấy, khuất), as the review shows it."""
+    words = getattr(module, "WORDS", {}).get(meaning, ())
+    return next((w for w in words if not w.isascii()), meaning)
 
 
 class LabelKind(AnswerKind):
     kind = Kind.LABEL
-    names_kind = True
+    names_kind = verdicts = True
     expects = "expected a surface name"
 
     def _take(self, reading, value, problem, declared):
         """One surface; a word for the background, "none" or "not covered" is the background."""
         names = {name_key(n): n.lower() for n in labels(problem, (value,) if isinstance(value, str) else ())}
-        tok, review = R.take_one_name(reading)
+        try:
+            tok, review = R.take_one_name(reading)
+        except R.NoCandidate:
+            nth = _ordinal(reading.text, problem)        # "mặt phẳng thứ hai": the problem's second surface
+            if nth is None:
+                raise
+            return nth.lower(), R.Taken(reading.text, 0, review=(("ordinal", f"{reading.text.strip()} → {nth}"),))
         if tok.kind == R.VERDICT:
             if "background" not in names and name_key(str(problem.given.get("background", ""))) not in names:
                 raise AnswerParseError(reading.text, tok.start, self.expects)
@@ -477,6 +596,15 @@ def labels(problem, extra) -> set[str]:
     return names
 
 
+def _compared(reading, taken: tuple) -> tuple:
+    """(answer, what was read) with the comparisons of bare numbers the text holds (``vì 2 > 3``)."""
+    ans, work = taken
+    found = tuple(R.comparisons(reading)) if any(t.kind == R.REL for c in reading.clauses for t in c.toks) else ()
+    if found and work is not None:
+        work = replace(work, comparisons=found)
+    return ans, work
+
+
 def _at(text: str, offset: int, parse):
     """``parse()``, its error placed at ``offset`` in the whole text."""
     try:
@@ -536,10 +664,14 @@ def _cyclic_key(verts: list[str]) -> tuple:
 
 
 INF_WORDS = {"max", "inf", "∞", "+inf", "+∞", "infinity", "vô cùng"}
+# a cell of a depth or frame table marked empty: no surface covers the pixel (max, the background)
+EMPTY_CELLS = {"-", "—", "–", "−", "x", "×", "_", "∅", "."}
 
 
 def cell_equal(a: str, e, tol: C.Tolerance) -> bool:
     a_l = a.lower()
+    if a_l in EMPTY_CELLS and not (isinstance(e, str) and a_l == e.lower()):
+        return isinstance(e, str) and (e == "background" or e.lower() in INF_WORDS)
     if isinstance(e, str):
         if e == "background" and a_l in _BACKGROUND_WORDS:
             return True

@@ -48,6 +48,8 @@ RELATION_WORDS = {"là": "=", "bằng": "=", "xấp xỉ": "≈", "xấp xỉ b�
                   # a sign said in words: "V·N âm" is V·N < 0
                   "âm": ("<", "0"), "dương": (">", "0"), "negative": ("<", "0"), "positive": (">", "0"),
                   "là số âm": ("<", "0"), "là số dương": (">", "0"), "nhỏ hơn 0": ("<", "0"), "lớn hơn 0": (">", "0")}
+# a value after these is another quantity compared with the answer ("higher than Gouraud's 7.8")
+COMPARED = ("than", "hơn", "so với", "compared to", "compared with", "so sánh với")
 REST = ("còn lại", "các mặt còn lại", "mặt còn lại", "những mặt còn lại", "the rest", "the others", "others",
         "the other faces", "all others")
 EMPTY = ("không có", "khong co", "ko co", "không mặt nào", "không có mặt nào", "không", "none", "no face", "no faces", "∅", "rỗng",
@@ -78,6 +80,7 @@ THEN_K, BECAUSE_K, SEQ_K, AND_K = "then", "because", "seq", "and"
 SYM, NAME, VERDICT, UNIT, EMPTY_K, UNDEF, REST_K, FILLER, FUNC, VAR, WORD, OTHER = (
     "sym", "name", "verdict", "unit", "empty", "undef", "rest", "filler", "func", "var", "word", "other")
 BLANK_K, CONTRAST_K, ALL_K, ZERO_K, EXCEPT_K, CUT = "blank", "contrast", "all", "zero", "except", "cut"
+COMPARED_K = "compared"
 MATH = {NUM, OP, OPEN, CLOSE, FUNC, VAR, OTHER}
 
 
@@ -124,6 +127,7 @@ class Reading:
     blank: bool = False
     prose: tuple[str, ...] = ()   # words read past that the lexicon does not know
     names: dict | None = None     # the problem's names (by name key)
+    guessed: tuple = ()           # (as written, read as): a verdict word read despite a slip
 
 
 # --- the lexicon of a problem ------------------------------------------------------------
@@ -138,6 +142,7 @@ class Lexicon:
     first: frozenset = frozenset()   # the characters a phrase or symbol may start with
     vocab: dict | None = None     # its words by their form without accents (built when first needed)
     odd: re.Pattern | None = None  # the problem's names a word does not spell (a face "x=1.5")
+    verdict_words: frozenset = frozenset()   # the single words of the topic's verdict phrases (khuất, thấy, nền)
 
 
 def _phrase_regex(phrase: str, case: bool, index: bool = False) -> str:
@@ -233,7 +238,7 @@ def _build(problem) -> Lexicon:
     shared = _TOPIC_CACHE.get(topic)
     if shared is None:
         shared = _TOPIC_CACHE[topic] = _topic_lexicon(problem)
-    pattern, words, symbols, indexed, first = shared
+    pattern, words, symbols, indexed, first, verdict_words = shared
     names = problem_names(problem)
     for face, verts in ((problem.given.get("faces") or {}).items() if problem is not None else ()):
         for ring in (list(verts), list(reversed(verts))):     # a face by any rotation or reversal of its vertices
@@ -243,7 +248,8 @@ def _build(problem) -> Lexicon:
     # a name a word does not spell (a face "x=1.5"): matched as a phrase of its own (small:
     # the topic's pattern is compiled once and shared)
     odd_re = re.compile("|".join(_phrase_regex(n, False) for n in odd)) if odd else None
-    return Lexicon(pattern, words, symbols, indexed, names, first | {n[:1] for n in odd}, odd=odd_re)
+    return Lexicon(pattern, words, symbols, indexed, names, first | {n[:1] for n in odd}, odd=odd_re,
+                   verdict_words=verdict_words)
 
 
 def _topic_lexicon(problem):
@@ -267,6 +273,7 @@ def _topic_lexicon(problem):
     add(ALL, ALL_K)
     add(EXCEPT, EXCEPT_K)
     add(ZERO_VECTOR, ZERO_K)
+    add(COMPARED, COMPARED_K)
     add(EMPTY, EMPTY_K)
     add(UNDEFINED, UNDEF, "undefined")
     for w, u in UNITS.items():
@@ -288,7 +295,12 @@ def _topic_lexicon(problem):
     alternatives = ([f"(?P<sym>{sym_re})"] if sym_re else []) + ([f"(?P<word>{word_re})"] if word_re else [])
     pattern = re.compile("|".join(alternatives) or r"(?!x)x")
     first = frozenset(c for p in list(phrases) + sym_alts for c in (p[:1], p[:1].lower(), p[:1].upper()))
-    return pattern, words, symbols, indexed, first
+    # a verdict word a student may mistype: a word of the topic's phrases that is no word of the
+    # language (không, mặt, được are not guessed at) and long enough to tell apart
+    verdict_words = frozenset(w for phrases in topic_words.values() for p in phrases for w in _key(p).split()
+                              if len(_accentless(w)) >= 3 and w.isalpha()
+                              and words.get(w, (VERDICT,))[0] in (VERDICT, UNDEF))
+    return pattern, words, symbols, indexed, first, verdict_words
 
 
 # --- tokens ------------------------------------------------------------------------------
@@ -390,8 +402,15 @@ def _plain_token(text: str, i: int, lex) -> Tok:
         return Tok(CLOSE, ch, i, i + 1)
     if ch in ",;":
         return Tok(SEP, ch, i, i + 1)
+    if ch == "…" or text.startswith("..", i):           # an ellipsis: "I = Ia·ka + … = 1,75" leaves terms out
+        j = i + 1
+        while j < len(text) and text[j] in ".…":
+            j += 1
+        return Tok(WORD, text[i:j], i, j)
     if ch == "." and (i + 1 >= len(text) or text[i + 1].isspace()):
         return Tok(STOP, ch, i, i + 1)
+    if ch == "." and i and text[i - 1].isalpha() and i + 1 < len(text) and text[i + 1].isalpha():
+        return Tok(OP, ch, i, i + 1)                      # Ia.ka: a product of names
     if ch in ":!?":
         return Tok(STOP, ch, i, i + 1)
     if ch == "π":
@@ -519,7 +538,7 @@ def clauses(toks, names_kind: bool = False) -> tuple[Clause, ...]:
             close("main", promote=True) if role == "main" else close("main")
             if role == "main" and out and out[-1].role == "justification":
                 pass
-        elif t.kind == SEP and _claim_follows(items, k):
+        elif t.kind == SEP and _claim_follows(items, k, names_kind):
             close(role)
         elif t.kind == STOP:
             close("main")
@@ -529,10 +548,13 @@ def clauses(toks, names_kind: bool = False) -> tuple[Clause, ...]:
     return tuple(out)
 
 
-def _claim_follows(items, k: int) -> bool:
-    """``I₄ = 6; I₅ = 5,5``: a separator before ``symbol =`` ends a clause."""
+def _claim_follows(items, k: int, names_kind: bool = False) -> bool:
+    """``I₄ = 6; I₅ = 5,5``: a separator before ``symbol =`` ends a clause; so does one before
+    ``word =`` (``…; Ip = 4,9375``: a name the topic does not declare) where values are asked."""
     nxt = items[k + 1:k + 3]
-    return len(nxt) == 2 and all(isinstance(x, Tok) for x in nxt) and nxt[0].kind == SYM and nxt[1].kind == REL
+    if len(nxt) != 2 or not all(isinstance(x, Tok) for x in nxt) or nxt[1].kind != REL:
+        return False
+    return nxt[0].kind == SYM or (not names_kind and nxt[0].kind in (NAME, WORD, VAR) and nxt[1].meaning in _EQ)
 
 
 # --- claims ------------------------------------------------------------------------------
@@ -688,13 +710,47 @@ def _trim(run):
     return run
 
 
+def comparisons(reading: Reading) -> list[tuple[str, str, str, str]]:
+    """Comparisons of two bare numbers (``vì 2 > 3``), each as (as written, left, relation,
+    right): a reason a teacher checks by eye. Only where a clause or its part starts with the
+    first number (after a number, a symbol or "=" it is a claim's bound, checked with the claim)."""
+    out = []
+    for c in reading.clauses:
+        toks = c.toks
+        for k, t in enumerate(toks):
+            if t.kind != REL or t.meaning not in _INEQ or isinstance(t.meaning, tuple):
+                continue
+            left, j = [], k - 1
+            while j >= 0 and toks[j].kind in (NUM, OP) and not (toks[j].kind == OP and toks[j].text in "°'"):
+                left.insert(0, toks[j])
+                j -= 1
+            if not left or (j >= 0 and toks[j].kind not in (BECAUSE_K, SEP, THEN_K, AND_K, CUT)):
+                continue
+            right, j2 = [], k + 1
+            while j2 < len(toks) and toks[j2].kind in (NUM, OP):
+                right.append(toks[j2])
+                j2 += 1
+            if right and any(x.kind == NUM for x in left) and any(x.kind == NUM for x in right):
+                l_text, _ = span(reading.text, left)
+                r_text, _ = span(reading.text, right)
+                out.append((reading.text[left[0].start:right[-1].end], l_text, t.meaning, r_text))
+    return out
+
+
 # --- printed forms a teacher reads without effort ------------------------------------------
 
 _NUMBER_WORDS = {
     "một": 1, "hai": 2, "ba": 3, "bốn": 4, "tư": 4, "năm": 5, "lăm": 5, "sáu": 6, "bảy": 7, "tám": 8,
     "chín": 9, "mười": 10, "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
     "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14, "fifteen": 15,
-    "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20, "mươi": None, "nửa": 0.5, "half": 0.5}
+    "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20, "mươi": None, "nửa": 0.5, "half": 0.5,
+    # typed without accents, where no other word is spelt so (nam, sau, tam are words too)
+    "mot": 1, "bon": 4, "bay": 7, "chin": 9, "muoi": None}
+_DECIMAL_WORDS = ("phẩy", "phay", "point")
+_DIGIT_WORD = "(?:" + "|".join(sorted(list(_NUMBER_WORDS) + ["không", "khong"], key=len, reverse=True)) + ")"
+# "ba phẩy năm", "năm phẩy bảy lăm", "two point five": the digits after the decimal comma in words
+_DECIMAL_PHRASE = re.compile(rf"(?<!\w)({_DIGIT_WORD}(?:\s+{_DIGIT_WORD})*)\s+(?:{'|'.join(_DECIMAL_WORDS)})\s+"
+                             rf"({_DIGIT_WORD}(?:\s+{_DIGIT_WORD})*)(?!\w)", re.IGNORECASE)
 _NUMBER_PHRASE = re.compile(r"(?<!\w)(?:(?:" + "|".join(sorted((w for w in _NUMBER_WORDS), key=len, reverse=True))
                             + r")(?:\s+|$))+", re.IGNORECASE)
 _REWRITES = (
@@ -707,30 +763,58 @@ _REWRITES = (
     (re.compile(r"(?<=\d):(?=\d)"), "/"),                                  # 4:9
     (re.compile(r"(?<![\d.,/])(\d+)\s+(\d+)/(\d+)(?![\d.,/])"), r"(\1 + \2/\3)"),   # 1 3/4
     (re.compile(r"(\d+(?:[.,]\d+)?)\s*(?:°|độ)\s*(\d+(?:[.,]\d+)?)\s*(?:′|'|phút)"), r"(\1 + \2/60)°"),   # 63°36′
+    # "." as the product dot, as Vietnamese writes a.b for a·b, where it cannot be a decimal
+    # point: spaced between operands (9 . 0,25), before a bracket (5.(−2)), after one ((1; 1; 1).10⁻⁴⁰)
+    (re.compile(r"(?<=[\d)])\s+\.\s+(?=[\d(√−\-])"), " · "),
+    (re.compile(r"(?<=[\d)])\.(?=\()|(?<=\))\.(?=[\d(√])"), "·"),
 )
 
 
+_SIGN_WORD = re.compile(r"(?<!\w)(?:âm|minus|negative)\s*(?=[\d√(π]|[.,]\d)", re.IGNORECASE)
+
+
+def _words_value(words: list[str]):
+    """The number a run of number words says ("hai mươi ba" 23, "mười bốn" 14), or None."""
+    cur = None
+    for w in words:
+        v = 0 if w in ("không", "khong") else _NUMBER_WORDS.get(w)
+        if w in ("mươi", "muoi"):
+            cur = (cur or 1) * 10
+        elif w == "mười":
+            cur = 10 if cur is None else cur * 10
+        elif cur is not None and cur >= 10 and v is not None and v < 10:
+            cur += v
+        elif cur is None:
+            cur = v
+        else:
+            return None          # "hai ba": not one number
+    return cur
+
+
+def _decimal_words(m: re.Match) -> str:
+    """``ba phẩy năm`` 3,5; ``năm phẩy bảy lăm`` 5,75 (digit by digit); ``tám phẩy mười bốn`` 8,14."""
+    whole = _words_value(m.group(1).lower().split())
+    after = m.group(2).lower().split()
+    if any(w in ("mươi", "mười", "muoi") for w in after):
+        decimals = _words_value(after)
+        digits = None if decimals is None else f"{decimals:g}"
+    else:
+        values = [0 if w in ("không", "khong") else _NUMBER_WORDS.get(w) for w in after]
+        digits = "".join(str(v) for v in values) if all(isinstance(v, int) and 0 <= v <= 9 for v in values) else None
+    if whole is None or digits is None or not float(whole).is_integer():
+        return m.group()
+    return f"{int(whole)},{digits}"
+
+
 def _number_words(text: str) -> str:
-    """An answer written in words only: "bốn", "mười bốn", "hai mươi ba", "three"."""
+    """An answer written in words only: "bốn", "mười bốn", "hai mươi ba", "three", "ba phẩy năm"."""
     def value(m):
-        words = m.group().lower().split()
-        total, cur = 0.0, None
-        for w in words:
-            v = _NUMBER_WORDS.get(w)
-            if w == "mươi":
-                cur = (cur or 1) * 10
-            elif w == "mười":
-                cur = 10 + (cur or 0) * 0 if cur is None else cur * 10
-            elif cur is not None and cur >= 10 and v is not None and v < 10:
-                cur += v
-            elif cur is None:
-                cur = v
-            else:
-                return m.group()          # "hai ba": not one number
-        total = cur if cur is not None else 0
+        total = _words_value(m.group().lower().split())
+        if total is None:
+            return m.group()
         out = f"{total:g}".replace(".", ",")
         return out + (" " if m.group().endswith(" ") else "")
-    return _NUMBER_PHRASE.sub(value, text)
+    return _NUMBER_PHRASE.sub(value, _DECIMAL_PHRASE.sub(_decimal_words, text))
 
 
 def _base(ch: str) -> str:
@@ -745,12 +829,14 @@ _TELEX_VOWELS = {"aa": "â", "aw": "ă", "ee": "ê", "oo": "ô", "ow": "ơ", "uw
 _TONES = {"s": "\u0301", "f": "\u0300", "r": "\u0309", "x": "\u0303", "j": "\u0323"}
 
 
-def _telex(word: str) -> str | None:
-    """A word typed in Telex with the input method off (khuaats, nhifn, canhj), or None."""
+def _telex(word: str, anywhere: bool = False) -> str | None:
+    """A word typed in Telex with the input method off (khuaats, nhifn, canhj), or None;
+    ``anywhere``: the tone key typed before the word's last vowel too (thaasy for thấy)."""
     w = word.lower()
     tone = ""
     for k in range(1, len(w)):
-        if w[k] in _TONES and any(c in "aeiouy" for c in w[:k]) and not (k + 1 < len(w) and w[k + 1] in "aeiouy"):
+        if w[k] in _TONES and any(c in "aeiouy" for c in w[:k]) and (
+                anywhere or not (k + 1 < len(w) and w[k + 1] in "aeiouy")):
             tone, w = _TONES[w[k]], w[:k] + w[k + 1:]
             break
     for k, v in _TELEX_VOWELS.items():
@@ -767,22 +853,54 @@ def _telex(word: str) -> str | None:
     return w if w != word.lower() else None
 
 
+_VOCAB_CACHE: dict = {}
+
+
 def _vocabulary(lex) -> dict:
     """Each word of the lexicon's phrases by its form without accents, when that form is no word
     itself and stands for one word only (nen is nên or nền: left alone)."""
     vocab = lex.vocab
     if vocab is None:
+        vocab = _VOCAB_CACHE.get(id(lex.words))      # a topic's words are shared by its problems
+        if vocab is not None and vocab["of"] is lex.words:
+            lex.vocab = vocab
+            return vocab
         forms: dict = {}
         for phrase in lex.words:
             for w in phrase.split():
                 forms.setdefault(_accentless(w), set()).add(w)
-        vocab = {k: next(iter(v)) for k, v in forms.items() if len(v) == 1 and k not in v and len(k) >= 4}
+        # short words too when they are the language's connectives (vi is vì, roi rồi)
+        joins = {w for p in BECAUSE + THEN + SEQ + AND for w in p.split()}
+        vocab = {k: next(iter(v)) for k, v in forms.items() if len(v) == 1 and k not in v
+                 and (len(k) >= 4 or (len(k) >= 2 and next(iter(v)) in joins))}
+        for k, v in forms.items():      # vi: vì, not the vị of "đơn vị" (a word of a phrase only)
+            alone = [w for w in v if w in lex.words]
+            if len(v) > 1 and k not in v and len(alone) == 1 and alone[0] in joins and len(k) >= 2:
+                vocab[k] = alone[0]
         vocab["known"] = {w for v in forms.values() for w in v}
+        vocab["forms"] = forms
+        vocab["of"] = lex.words
+        _VOCAB_CACHE[id(lex.words)] = vocab
         lex.vocab = vocab
     return vocab
 
 
-def normalize(text: str, lex) -> str:
+def _phrases(vocab: dict):
+    """(pattern, map) of the lexicon's phrases of several words by their form without accents,
+    when one phrase only has it; built when first needed (most answers have no such phrase)."""
+    found = vocab.get("phrases")
+    if found is None:
+        plain: dict = {}
+        for phrase in vocab["of"]:
+            if " " in phrase:
+                plain.setdefault(_accentless(phrase), set()).add(phrase)
+        plain = {k: next(iter(v)) for k, v in plain.items() if len(v) == 1}
+        found = vocab["phrases"] = (re.compile(r"(?<!\w)(?:" + "|".join(
+            re.escape(k) for k in sorted(plain, key=len, reverse=True)) + r")(?!\w)") if plain else None, plain)
+    return found
+
+
+def normalize(text: str, lex, changed: list | None = None) -> str:
     """The printed forms of numbers and words a teacher reads without effort, rewritten as the
     reader knows them: number words, √ written "căn" or "sqrt 3", a mixed number, a ratio, degrees
     and minutes, "ko"/"đc", and Vietnamese typed without its accents or in Telex. Identity on
@@ -791,8 +909,10 @@ def normalize(text: str, lex) -> str:
     for pattern, rep in _REWRITES:
         out = pattern.sub(rep, out)
     if not any(c.isdigit() for c in out) and len([w for w in re.findall(r"[^\W\d_]+", out)
-                                                   if w.lower() not in _NUMBER_WORDS]) <= 2:
+                                                   if w.lower() not in _NUMBER_WORDS
+                                                   and w.lower() not in _DECIMAL_WORDS]) <= 2:
         out = _number_words(out)           # an answer in words: "bốn", "bằng mười bốn"
+    out = _SIGN_WORD.sub("−", out)         # âm 6, minus 6: the sign said in words (V·N âm alone is V·N < 0)
     if lex is not None and re.search(r"[A-Za-z]{2,}", out):
         vocab = _vocabulary(lex)
         known = vocab["known"]
@@ -801,15 +921,115 @@ def normalize(text: str, lex) -> str:
             w = m.group()
             if w.lower() in known or w.lower() in FUNCTIONS or name_key(w) in lex.names or _NAME_LIKE.fullmatch(w):
                 return w
-            t = _telex(w) if w.isascii() else None
-            if t is not None and t in known:
-                return t
+            for anywhere in (False, True):
+                t = _telex(w, anywhere) if w.isascii() else None
+                if t is not None and t in known:
+                    return t
             plain = _accentless(w.lower())
             if not w.isascii() and sum(_base(c) != c.lower() for c in w) < 2:
                 return w            # a Vietnamese word as written (chỗ); thâý has its tone misplaced
             return vocab.get(plain) or (plain if plain in known and plain != w.lower() and len(plain) >= 3 else w)
-        out = re.sub(r"[^\W\d_]+", fix, out)
+
+        def fixed(m):
+            w = fix(m)
+            if changed is not None and w.lower() != m.group().lower():
+                changed.append((m.group(), w))       # (as typed, as read): khuaats → khuất
+            return w
+        out = re.sub(r"[^\W\d_]+", fixed, out)
+        out = _plain_phrases(out, vocab, changed)
     return out
+
+
+_TWO_WORDS = re.compile(r"[^\W\d_]{2}\s+[^\W\d_]{2}")
+
+
+def _plain_phrases(text: str, vocab: dict, changed: list | None) -> str:
+    """A phrase of the lexicon typed without its accents, or partly so (``ko thay``, read
+    ``không thay``, is ``không thấy``; ``ngoai da giac`` is ``ngoài đa giác``)."""
+    if not _TWO_WORDS.search(text):
+        return text
+    pattern, plain = _phrases(vocab)
+    low = text.lower()
+    if pattern is None or len(low) != len(text):
+        return text
+    out, at = [], 0
+    for m in pattern.finditer(_accentless(low)):
+        phrase = plain[m.group()]
+        written = text[m.start():m.end()]
+        if " ".join(written.lower().split()) != phrase and len(written) == len(phrase):
+            out.append(text[at:m.start()] + phrase)
+            at = m.end()
+            if changed is not None:
+                changed.append((written, phrase))
+    return "".join(out) + text[at:] if out else text
+
+
+def _within_one(a: str, b: str) -> bool:
+    """One letter added, dropped, changed, or two neighbours swapped (khuaat, khuta, khuet)."""
+    if a == b:
+        return True
+    if abs(len(a) - len(b)) > 1:
+        return False
+    if len(a) == len(b):
+        diff = [k for k in range(len(a)) if a[k] != b[k]]
+        return len(diff) == 1 or (len(diff) == 2 and diff[1] == diff[0] + 1
+                                  and a[diff[0]] == b[diff[1]] and a[diff[1]] == b[diff[0]])
+    short, long_ = (a, b) if len(a) < len(b) else (b, a)
+    k = next((k for k in range(len(short)) if short[k] != long_[k]), len(short))
+    return short[k:] == long_[k + 1:]
+
+
+def _one_meaning(words: set, lex) -> str | None:
+    """The one word a set of candidates stands for (khuat and khuất are one), written with its
+    marks; None when they mean different things."""
+    if not words or len({lex.words.get(w, (None, _accentless(w)))[1] for w in words}) != 1:
+        return None
+    return max(sorted(words), key=lambda w: sum(_base(c) != c for c in w))
+
+
+def guess_verdicts(text: str, lex, loose: bool) -> tuple[str, tuple]:
+    """A verdict word written with a slip, read as the topic's verdict word a teacher reads in
+    it: (the text with it rewritten, the words guessed as (written, read)). Only the topic's
+    verdict words are guessed at, each word compared without its tone marks:
+
+    - always, a word with a Vietnamese mark whose letters are a verdict word's, and no other
+      word's of the lexicon (``khuât``, ``thây``: a mark slipped);
+    - ``loose`` (when nothing else reads as an answer): a word within one slip of the verdict
+      words of one meaning only, of 4 letters or more (5 unaccented: "than" is English) (``khuaat``,
+      ``visble``), or a word whose letters are a verdict word's and another word's too (``nen`` is
+      nên or nền; where nothing else reads, it is the verdict word nền).
+    A word of the lexicon, a name or a function is never guessed at."""
+    targets = lex.verdict_words if lex is not None else ()
+    if not targets or not re.search(r"[^\W\d_]{3}", text):
+        return text, ()
+    vocab = _vocabulary(lex)
+    known = vocab["known"]
+    plain_targets = {}
+    for w in targets:
+        plain_targets.setdefault(_accentless(w), set()).add(w)
+    guessed = []
+
+    def fix(m):
+        w = m.group()
+        lw = w.lower()
+        if lw in known or lw in FUNCTIONS or name_key(w) in lex.names or _NAME_LIKE.fullmatch(w):
+            return w
+        plain = _accentless(lw)
+        same = plain_targets.get(plain, set())
+        shared = vocab["forms"].get(plain, set()) - same
+        if same and (loose or (not w.isascii() and not shared)):
+            found = _one_meaning(same, lex)
+        elif loose and len(plain) >= (5 if w.isascii() else 4):     # than, that are English, not thay
+            found = _one_meaning({t for p, ts in plain_targets.items() if len(p) >= 4 and _within_one(plain, p)
+                                  for t in ts}, lex)
+        else:
+            return w
+        if found is None:
+            return w
+        guessed.append((w, found))
+        return found
+    out = re.sub(r"[^\W\d_]+", fix, text)
+    return out, tuple(guessed)
 
 
 # --- the whole reading -------------------------------------------------------------------
@@ -831,12 +1051,21 @@ def is_blank(text: str) -> bool:
     return bool(_BLANK_MARKS.fullmatch(t)) or t in {_key(b) for b in BLANKS}
 
 
-def read(text: str, lex: Lexicon | None, names_kind: bool = False) -> Reading:
+def read(text: str, lex: Lexicon | None, names_kind: bool = False, guess: str = "") -> Reading:
     """The reading of a cleaned answer (NFC, no control characters): its printed forms
-    normalised, its tokens, its clauses with their roles, its claims and its prose."""
+    normalised, its tokens, its clauses with their roles, its claims and its prose.
+    ``guess``: "verdicts" reads a verdict word with a slipped mark, "loose" one within one
+    slip too (see :func:`guess_verdicts`)."""
     if is_blank(text):
         return Reading(text, (), (), blank=True)
-    text = normalize(unicodedata.normalize("NFC", text), lex)
+    changed: list = []
+    text = normalize(unicodedata.normalize("NFC", text), lex, changed)
+    guessed = ()
+    if guess:
+        text, guessed = guess_verdicts(text, lex, guess == "loose")
+        # a verdict word typed in Telex or with its tone misplaced (khuaats, thâý) is read, and shown
+        guessed = tuple((w, r) for w, r in changed if r.lower() in lex.verdict_words
+                        and (not w.isascii() or _accentless(w.lower()) != _accentless(r.lower()))) + guessed
     toks = tokenize(text, lex)
     cls = clauses(toks, names_kind)
     found = []
@@ -844,10 +1073,11 @@ def read(text: str, lex: Lexicon | None, names_kind: bool = False) -> Reading:
         found.extend(claims_of(text, c, k))
     prose = []
     for c in cls:       # each clause's prose as written, from its first unknown word to its last
-        words = [t for t in c.toks if t.kind == WORD]
+        words = [t for t in c.toks if t.kind == WORD and t.text.strip(".…")]    # an ellipsis is no prose
         if words:
             prose.append(text[words[0].start:words[-1].end])
-    return Reading(text, cls, tuple(found), prose=tuple(prose), names=lex.names if lex is not None else None)
+    return Reading(text, cls, tuple(found), prose=tuple(prose), names=lex.names if lex is not None else None,
+                   guessed=guessed)
 
 
 # --- candidates: what each answer kind takes ----------------------------------------------
@@ -883,6 +1113,8 @@ class Taken:
     review: tuple = ()
     others: tuple = ()            # further candidates of the same clause: (text, offset)
     members_of: tuple = ()        # the names a set answer lists (a claim without a name is said of each)
+    alternatives: tuple = ()      # other readings of the answer: (what was read as shown, another, it as shown)
+    comparisons: tuple = ()       # comparisons of bare numbers (as written, left, relation, right): vì 2 > 3
 
 
 def _names_asked(head: Tok | None, declared) -> bool:
@@ -898,6 +1130,9 @@ def _clause_value(text: str, clause: Clause, seps: bool):
         k -= 1
     last, _ = split_inequality(members[k])
     runs = math_runs(last, seps)
+    if len(runs) > 1 and any(t.kind == COMPARED_K for t in last):
+        kept = [r for r in runs if not _compared_with(last, r)]
+        runs = kept or runs
     others = []
     for m in members[:k]:
         if m is members[0] and head is not None:
@@ -908,6 +1143,15 @@ def _clause_value(text: str, clause: Clause, seps: bool):
     end = runs[-1][-1].end if runs else 0
     unit = next((t.meaning for t in last if t.kind == UNIT and t.start >= end), "")
     return head, runs, tuple(others), unit
+
+
+def _compared_with(toks, run) -> bool:
+    """A run written after "than", "hơn", "so với" (words or names between): a value compared
+    with the answer, not a candidate ("8,14, higher than Gouraud's 7,8")."""
+    j = next((k for k, t in enumerate(toks) if t is run[0]), 0) - 1
+    while j >= 0 and toks[j].kind in (WORD, NAME, FILLER, OTHER, UNIT, OP) and toks[j].text not in "+-−*/·×":
+        j -= 1
+    return j >= 0 and toks[j].kind == COMPARED_K
 
 
 def take_value(reading: Reading, declared, seps: bool = False) -> Taken:
@@ -921,6 +1165,11 @@ def take_value(reading: Reading, declared, seps: bool = False) -> Taken:
         if _names_asked(r[1], declared) and r[0].role in ("main", "working"):
             chosen = r
             break
+    if chosen is not None and chosen[0].role == "working":
+        # "N = AD × AE = (−1; −1; −1), đảo lại ⇒ (1; 1; 1)": the bare value concluded from it is the answer
+        later = [r for r in with_value if r[5] > chosen[5] and r[0].role == "main" and r[1] is None]
+        if later:
+            chosen = later[-1]
     if chosen is None and not any(r[0].role == "main" for r in with_value):
         said = next((t for c in reading.clauses if c.role == "main" for t in c.toks if t.kind in (UNDEF, EMPTY_K)), None)
         if said is not None:      # "(0; 0; 0) nên mặt suy biến": the conclusion says it does not exist
@@ -957,10 +1206,14 @@ def _first_unread(reading: Reading) -> int:
 
 
 def _prose_review(reading: Reading) -> tuple:
+    """What the teacher should look at: the words read past, the words read as a verdict word."""
+    out = ()
+    if reading.guessed:
+        out = (("guessed", ", ".join(f"{w} → {r}" for w, r in reading.guessed[:3])),)
     if not reading.prose:
-        return ()
+        return out
     words = " … ".join(reading.prose[:3])
-    return (("prose", words[:80] + ("…" if len(words) > 80 else "")),)
+    return (("prose", words[:80] + ("…" if len(words) > 80 else "")),) + out
 
 
 def _segment() -> dict:
@@ -1084,7 +1337,8 @@ def take_set(reading: Reading, about: str, also: dict, everything: tuple) -> tup
         return bool(set(s["verdicts"]) & ok) or (not explicit and not s["verdicts"] and bool(s["names"]))
     picked = [s for s in segs if counts(s)]
     names = [t for s in picked if not s["rest"] and not s["except"] for t in s["names"]]
-    if any(s["rest"] for s in picked):
+    only_except = any(s["except"] for s in segs) and not names and not any(s["rest"] for s in segs)
+    if any(s["rest"] for s in picked) or only_except:      # "trừ BCE và ADCB" alone: all the others
         excluded = [s for s in segs if s["except"]] if any(s["except"] for s in segs) else \
             [s for s in segs if s not in picked or not s["rest"]]
         named = {name_key(t.meaning or t.text) for s in excluded for t in s["names"]}
@@ -1121,9 +1375,40 @@ def take_sequence(reading: Reading) -> list[Tok]:
                 rels.append(t.meaning)
     if not names:
         raise NoCandidate(_first_unread(reading), "")
+    names = _restated(reading, mains, names)
     if rels and all(r in ("<", "≤") for r in rels) and len(rels) >= len(names) - 1:
         names.reverse()
     return names
+
+
+def _restated(reading: Reading, mains, names: list[Tok]) -> list[Tok]:
+    """The order said again in full at the end (``tách P thành P.1 và P.2; vẽ P.1, Q, P.2``):
+    the last part after a ";" or a sentence's end that lists two names or more, when every name
+    before it is there too or is the polygon its pieces come from (P of P.1)."""
+    parts, cur = [], []
+    for c in mains:
+        for t in c.toks:
+            if (t.kind == SEP and t.text == ";") or t.kind == STOP:
+                parts.append(cur)
+                cur = []
+            elif t.kind == NAME:
+                cur.append(t)
+        parts.append(cur)
+        cur = []
+    parts = [p for p in parts if p]
+    if len(parts) < 2 or len(parts[-1]) < 2:
+        return names
+    last = {name_key(t.meaning or t.text) for t in parts[-1]}
+    pieces = {name_key(t.text.split(".")[0]) for t in parts[-1] if "." in t.text}
+    if not all(name_key(t.meaning or t.text) in last or name_key(t.text) in pieces for p in parts[:-1] for t in p):
+        return names
+    out, seen = [], set()
+    for t in parts[-1]:
+        key = name_key(t.meaning or t.text)
+        if key not in seen:
+            seen.add(key)
+            out.append(t)
+    return out
 
 
 def _spelled_out(toks, reading: Reading) -> list[Tok]:
