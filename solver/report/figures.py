@@ -51,6 +51,8 @@ class Mark:
     label: str = ""              # plain Unicode text (vertex name, "N", "L", "P", "y = 0,5" ...)
     style: str = "solid"         # "solid" | "dashed" | "thin" | "bold" | "hidden" (dashed grey)
     anchor: str = "ne"           # where the label sits relative to points[0] (an arrow's: its end)
+    at: tuple[float, float] | None = None   # the label moved off its point (place_labels): its reference
+    room: tuple[float, float, float, float] | None = None   # a box the label must stay in (a z-buffer cell)
 
     def __post_init__(self):
         if self.kind not in KINDS or self.style not in STYLES or self.anchor not in ANCHORS:
@@ -335,7 +337,11 @@ def _window(rgb: np.ndarray, x0: int, y0: int, x1: int, y1: int) -> np.ndarray:
 
 
 def _shift(marks, dx: float, dy: float) -> tuple[Mark, ...]:
-    return tuple(dataclasses.replace(m, points=tuple((x - dx, y - dy) for x, y in m.points)) for m in marks)
+    def moved(m: Mark) -> Mark:
+        at = None if m.at is None else (m.at[0] - dx, m.at[1] - dy)
+        room = None if m.room is None else (m.room[0] - dx, m.room[1] - dy, m.room[2] - dx, m.room[3] - dy)
+        return dataclasses.replace(m, points=tuple((x - dx, y - dy) for x, y in m.points), at=at, room=room)
+    return tuple(moved(m) for m in marks)
 
 
 def _cropped(renders: _Renders, name: str, rgb: np.ndarray, marks, caption: str, alt: str,
@@ -443,7 +449,7 @@ def _zbuffer(solution, lang: str, renders: _Renders):
     problem = solution.problem
     x0, x1, y0, y1 = grid = zbuffer_grid(problem)
     nx, ny = x1 - x0 + 1, y1 - y0 + 1
-    s = max(1, SIZE // (max(nx, ny) + 2))             # one cell of margin each side, as the scene keeps
+    s = _cell_size(solution, nx, ny)
     scene = scene_from_problem(problem, ((nx + 2) * s, (ny + 2) * s))
     s = int(scene.camera.scale)
     frame = renders.frame("grid", scene)
@@ -471,8 +477,9 @@ def _zbuffer(solution, lang: str, renders: _Renders):
             for c in range(nx):
                 owner = names[owners[r, c]] if owners[r, c] >= 0 else None
                 label = _cell_label(owner, depth_table, x0 + c, y1 - r, s, lang)
+                cell = (left + c * s + 2, top + r * s + 2, left + (c + 1) * s - 2, top + (r + 1) * s - 2)
                 marks.append(Mark("label", ((left + c * s + s / 2, top + r * s + s / 2),), label,
-                                  style="solid" if s >= CELL_DEPTH_MIN else "thin", anchor="c"))
+                                  style="solid" if s >= CELL_DEPTH_MIN else "thin", anchor="c", room=cell))
     marks += _shift(_asked_pixels(problem, scene, s) + _zbuffer_outlines(problem, scene), dx, dy)
     marks += _grid_axes(left, top, s, grid)
     if legend:
@@ -480,7 +487,23 @@ def _zbuffer(solution, lang: str, renders: _Renders):
     depth_words = _w(lang, "zbuffer_depth") if s >= CELL_DEPTH_MIN and depth_table is not None else ""
     asked = _w(lang, "zbuffer_asked") if problem.given.get("pixels") else ""
     caption = _w(lang, "zbuffer", x0=x0, x1=x1, y0=y0, y1=y1, depth=depth_words, asked=asked)
-    yield Figure(renders.png("grid", rgb, (0, 0, W, H)), W, H, tuple(marks), caption, _w(lang, "zbuffer_alt"))
+    yield Figure(renders.png("grid", rgb, (0, 0, W, H)), W, H, place_labels(marks, bounds=(0, 0, W, H)), caption,
+                 _w(lang, "zbuffer_alt"))
+
+
+def _cell_size(solution, nx: int, ny: int) -> int:
+    """Pixels per cell: the grid SIZE wide with one cell of margin each side (as the scene keeps);
+    cells that show depths grown (up to twice) until a cell's label fits in half of it, beside an
+    outline through its middle. The same in both languages (their pictures are one render)."""
+    s = max(1, SIZE // (max(nx, ny) + 2))
+    table = solution.answers.get("depth")
+    if s < CELL_DEPTH_MIN or not hasattr(table, "y0"):
+        return s
+    depths = {"∞" if z == "max" else number_label(z, lang) for row in table for z in row for lang in ("vi", "en")}
+    texts = {_elided(str(n)) for n in solution.problem.given["surfaces"]} | {t for t in depths if len(t) <= 7}
+    texts |= {_w(lang, "background") for lang in ("vi", "en")}
+    widest = max(FONT_PX * _em(t) + 2 for t in texts)
+    return int(min(2 * s, max(s, math.ceil(2 * widest + 8))))
 
 
 def _grid_lines(left, top, nx, ny, s) -> list:
@@ -672,7 +695,7 @@ def _depthsort_side(solution, lang: str) -> Figure:
         marks.append(Mark("label", ((left - 34, at(z_lo, a)[1]),), number_label(_exact(a), lang),
                           style="thin", anchor="w"))
     marks.append(Mark("label", ((left - 30, base + 18),), _w(lang, "eye") + " →", style="thin", anchor="s"))
-    return Figure(None, W, H, place_labels(marks), _w(lang, "depthsort_side", axis=axis),
+    return Figure(None, W, H, place_labels(marks, bounds=(0, 0, W, H)), _w(lang, "depthsort_side", axis=axis),
                   _w(lang, "depthsort_side_alt"))
 
 
@@ -935,6 +958,9 @@ def to_svg(fig: Figure) -> str:
         shapes.append(_svg_shape(m))
         if m.label:
             labels.append(_svg_label(m))
+            line = leader(m)
+            if line:
+                shapes.append(_svg_shape(Mark("segment", line, style="thin")))
     out += [s for s in shapes if s] + labels + ["</svg>"]
     return "\n".join(out)
 
@@ -988,75 +1014,220 @@ def _arrow_head(a, b, size: float):
     return (bx, by), b, (bx - uy * w, by + ux * w), (bx + uy * w, by - ux * w)
 
 
+# DejaVu Sans Bold's advance widths of " " … "~" in hundredths of an em (the SVG's font; the bold
+# face is the wider, so the box bounds the regular text too, and TikZ's narrower Latin Modern Sans)
+_ADVANCE = (35, 46, 53, 84, 70, 101, 88, 31, 46, 46, 53, 84, 38, 42, 38, 37, 70, 70, 70, 70, 70, 70, 70, 70, 70,
+            70, 40, 40, 84, 84, 84, 59, 100, 78, 77, 74, 84, 69, 69, 83, 84, 38, 38, 78, 64, 100, 84, 86, 74, 86,
+            78, 73, 69, 82, 78, 111, 78, 73, 73, 46, 37, 46, 84, 50, 50, 68, 72, 60, 72, 68, 44, 72, 72, 35, 35,
+            67, 35, 105, 72, 69, 72, 72, 50, 60, 48, 72, 66, 93, 65, 66, 59, 72, 37, 72, 84)
+GAP = 9               # pixels between a point and its label
+
+
+def _em(line: str) -> float:
+    """The width of a line of text in em: a table, not the font file, so the same on every machine
+    (a letter with a diacritic as wide as its base letter, a subscript digit 0.44, anything else 1)."""
+    import unicodedata
+    total = 0
+    for ch in line:
+        base = unicodedata.normalize("NFD", ch)[0]
+        if 32 <= ord(base) < 127:
+            total += _ADVANCE[ord(base) - 32]
+        else:
+            total += 44 if ch in _SUBSCRIPTS else 100
+    return total / 100
+
+
 def _label_at(m: Mark) -> tuple[float, float]:
+    """Where a mark's label is anchored: the point it names (an arrow's or segment's end)."""
     return m.points[-1] if m.kind in ("arrow", "segment") else m.points[0]
+
+
+def _label_ref(m: Mark) -> tuple[float, float]:
+    """The point the label's anchor is taken from: its own point, or where place_labels moved it."""
+    return m.at if m.at is not None else _label_at(m)
 
 
 def _font_px(m: Mark) -> int:
     return FONT_PX - 2 if m.style == "thin" else (FONT_PX + 2 if m.style == "bold" else FONT_PX)
 
 
+def _gap(m: Mark) -> float:
+    return 0 if m.anchor == "c" else GAP
+
+
 def label_box(m: Mark) -> tuple[float, float, float, float]:
-    """The (x0, y0, x1, y1) a mark's label covers, in figure units (an estimate: a sans-serif
-    glyph is about 0.62 em wide), as :func:`to_svg` places it."""
-    x, y = _label_at(m)
+    """The (x0, y0, x1, y1) a mark's label covers, in figure units, as :func:`to_svg` and
+    :func:`to_tikz` place it (the text's width from DejaVu Sans' advance widths)."""
+    x, y = _label_ref(m)
     dx, dy = _DIR.get(m.anchor, _DIR["ne"])
-    gap = 0 if m.anchor == "c" else 9
-    x, y = x + dx * gap, y + dy * gap
+    x, y = x + dx * _gap(m), y + dy * _gap(m)
     size = _font_px(m)
     lines = str(m.label).split("\n")
-    width = 0.62 * size * max(len(t) for t in lines) + 2
+    width = size * max(_em(t) for t in lines) + 2
     height = size * 1.15 * len(lines)
     left = x if dx > 0.1 else (x - width if dx < -0.1 else x - width / 2)
     top = y - height if dy < -0.1 else (y if dy > 0.1 else y - height / 2)
     return left, top, left + width, top + height
 
 
+def leader(m: Mark):
+    """The thin line from a label's point to its label, when place_labels moved the label away
+    from it (no free place nearby); None when the label sits at its point or in its room."""
+    if m.at is None or m.room is not None:
+        return None
+    p = _label_at(m)
+    box = label_box(m)
+    q = (min(max(p[0], box[0]), box[2]), min(max(p[1], box[1]), box[3]))   # the box's point nearest p
+    return (p, q) if math.dist(p, q) > LEADER_MIN else None
+
+
+LEADER_MIN = 12       # a label farther than this from its point gets a leader line
+
+
 def _overlap(a, b) -> bool:
     return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
 
-_TRY_ANCHORS = ("ne", "nw", "se", "sw", "n", "s", "e", "w")
-
-
-def place_labels(marks) -> tuple[Mark, ...]:
-    """Move labels off each other and off the points: a point's or arrow's label tries the other
-    sides of its point, a free label (kind "label") steps down then up by a line."""
-    placed: list[tuple] = [(p[0] - 4, p[1] - 4, p[0] + 4, p[1] + 4) for m in marks if m.kind == "point"
-                           for p in m.points]
+def outline_segments(marks) -> list:
+    """Every drawn line of ``marks`` as ((x0, y0), (x1, y1)): segments, arrows' shafts, polygons' edges."""
     out = []
     for m in marks:
-        if not m.label:
-            out.append(m)
-            continue
-        own = [(p[0] - 4, p[1] - 4, p[0] + 4, p[1] + 4) for p in m.points] if m.kind == "point" else []
-        others = [b for b in placed if b not in own]
-        for option in _label_options(m):
-            if not any(_overlap(label_box(option), b) for b in others):
-                m = option
-                break
-        placed.append(label_box(m))
+        if m.kind in ("segment", "arrow"):
+            out.append((m.points[0], m.points[-1]))
+        elif m.kind == "polygon":
+            out += list(zip(m.points, m.points[1:] + m.points[:1]))
+    return out
+
+
+def segments_crossing(segments: np.ndarray, box, inset: float = 0.5) -> np.ndarray:
+    """Which of ``segments`` (an (n, 4) array x0, y0, x1, y1) pass through ``box`` shrunk by
+    ``inset`` (a line grazing an edge does not cross the text): Liang–Barsky clipping."""
+    if not len(segments):
+        return np.zeros(0, dtype=bool)
+    x0, y0, x1, y1 = box[0] + inset, box[1] + inset, box[2] - inset, box[3] - inset
+    px, py = segments[:, 0], segments[:, 1]
+    dx, dy = segments[:, 2] - px, segments[:, 3] - py
+    lo, hi = np.zeros(len(segments)), np.ones(len(segments))
+    inside = np.ones(len(segments), dtype=bool)
+    for p, q in ((-dx, px - x0), (dx, x1 - px), (-dy, py - y0), (dy, y1 - py)):
+        parallel = np.abs(p) < 1e-12
+        inside &= ~(parallel & (q < 0))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.where(parallel, 0.0, q / np.where(parallel, 1.0, p))
+        lo = np.where(~parallel & (p < 0), np.maximum(lo, t), lo)
+        hi = np.where(~parallel & (p > 0), np.minimum(hi, t), hi)
+    return inside & (lo <= hi)
+
+
+_TRY_ANCHORS = ("ne", "nw", "se", "sw", "n", "s", "e", "w")
+_FAR = (14, 24, 38, 56)           # distances a label moves away from its point, with a leader line
+
+
+class _Page:
+    """What a label must keep clear of: the drawn lines, the points' dots, the labels placed so
+    far (and their leader lines), the canvas."""
+
+    def __init__(self, marks, bounds):
+        self.lines = np.array([(*a, *b) for a, b in outline_segments(marks)], dtype=float).reshape(-1, 4)
+        self.dots = [(p[0] - 4, p[1] - 4, p[0] + 4, p[1] + 4) for m in marks if m.kind == "point" for p in m.points]
+        self.boxes: list = []
+        self.bounds = bounds
+
+    def clashes(self, m: Mark) -> int:
+        """How many things the label of ``m`` (as placed) runs into; 0: a free place."""
+        box = label_box(m)
+        room = m.room or self.bounds
+        n = 0 if room is None or (room[0] <= box[0] and room[1] <= box[1] and box[2] <= room[2]
+                                  and box[3] <= room[3]) else 100
+        own = (m.points[0][0] - 4, m.points[0][1] - 4, m.points[0][0] + 4, m.points[0][1] + 4) \
+            if m.kind == "point" else None
+        n += int(segments_crossing(self.lines, box).sum())
+        n += sum(_overlap(box, b) for b in self.dots if b != own)
+        n += sum(_overlap(box, b) for b in self.boxes)
+        line = leader(m)
+        if line is not None:           # a leader crossing another label would point at it
+            seg = np.array([[*line[0], *line[1]]])
+            n += sum(bool(segments_crossing(seg, b)[0]) for b in self.boxes)
+        return n
+
+    def take(self, m: Mark) -> None:
+        self.boxes.append(label_box(m))
+        line = leader(m)
+        if line is not None:
+            self.lines = np.vstack([self.lines, [[*line[0], *line[1]]]])
+
+
+def place_labels(marks, bounds=None) -> tuple[Mark, ...]:
+    """Each label put where it crosses no drawn line, no point and no label placed before it:
+    the first free place among its candidates (its own side of the point first, then the other
+    sides, then farther away with a leader line); with none free, the place with the fewest
+    clashes. ``bounds``: the canvas (x0, y0, x1, y1) labels must stay on (None: the figure grows
+    to hold them); a mark's ``room``: the box its label must stay in."""
+    page = _Page(marks, bounds)
+    out = []
+    for m in marks:
+        if m.label:
+            best, fewest = m, None
+            for option in _label_options(m):
+                n = page.clashes(option)
+                if fewest is None or n < fewest:
+                    best, fewest = option, n
+                if n == 0:
+                    break
+            m = best
+            page.take(m)
         out.append(m)
     return tuple(out)
 
 
 def _label_options(m: Mark):
+    """Candidate places of a label, the preferred first."""
     yield m
-    if m.kind == "label":
-        step = _font_px(m) * 1.2
-        for k in (1, -1, 2, -2, 3, -3):
-            yield dataclasses.replace(m, points=((m.points[0][0], m.points[0][1] + k * step),) + m.points[1:])
-    else:
-        for a in _TRY_ANCHORS:
-            if a != m.anchor:
-                yield dataclasses.replace(m, anchor=a)
+    x, y = _label_at(m)
+    if m.room is not None:                   # anywhere in its room, the nearer its middle the better
+        yield from _room_options(m)
+        return
+    if m.anchor == "c" or m.kind == "label":
+        step = _font_px(m) * 0.6
+        shifts = sorted({(i, j) for i in range(-6, 7) for j in range(-6, 7) if (i, j) != (0, 0)},
+                        key=lambda ij: (ij[0] ** 2 + ij[1] ** 2, abs(ij[0]), ij))
+        if m.kind == "label" and m.anchor != "c":          # a tick or an axis name: up and down first
+            shifts = sorted(shifts, key=lambda ij: (ij[0] != 0, ij[0] ** 2 + ij[1] ** 2, ij))
+        for i, j in shifts:
+            yield dataclasses.replace(m, at=(x + i * step, y + j * step))
+        return
+    for a in _TRY_ANCHORS:
+        if a != m.anchor:
+            yield dataclasses.replace(m, anchor=a)
+    for far in _FAR:
+        for k in range(16):
+            t = 2 * math.pi * k / 16
+            ux, uy = math.cos(t), -math.sin(t)
+            yield dataclasses.replace(m, anchor=_anchor_of(ux, uy), at=(x + far * ux, y + far * uy))
+
+
+def _anchor_of(ux: float, uy: float) -> str:
+    angle = math.degrees(math.atan2(-uy, ux)) % 360
+    return ("e", "ne", "n", "nw", "w", "sw", "s", "se")[int(((angle + 22.5) % 360) // 45)]
+
+
+def _room_options(m: Mark):
+    """A label in a box (a z-buffer cell): its middle, then 7 × 7 places across the box."""
+    x0, y0, x1, y1 = m.room
+    bx0, by0, bx1, by1 = label_box(dataclasses.replace(m, at=None))
+    w, h = bx1 - bx0, by1 - by0
+    cx, cy = _label_at(m)
+    spots = [(x0 + w / 2 + (x1 - x0 - w) * i / 6, y0 + h / 2 + (y1 - y0 - h) * j / 6)
+             for i in range(7) for j in range(7)]
+    spots.sort(key=lambda p: (round((p[0] - cx) ** 2 + (p[1] - cy) ** 2, 6), p))
+    for p in spots:
+        yield dataclasses.replace(m, at=p)
 
 
 def _svg_label(m: Mark) -> str:
-    x, y = _label_at(m)
+    x, y = _label_ref(m)
     dx, dy = _DIR.get(m.anchor, _DIR["ne"])
-    gap = 0 if m.anchor == "c" else 9
-    x, y = x + dx * gap, y + dy * gap
+    x, y = x + dx * _gap(m), y + dy * _gap(m)
     text_anchor = "start" if dx > 0.1 else ("end" if dx < -0.1 else "middle")
     size = _font_px(m)
     lines = str(m.label).split("\n")
@@ -1113,7 +1284,7 @@ def to_tikz(fig: Figure, png_path: str, width_cm: float) -> str:
     if fig.png is not None and not _SAFE_PATH.fullmatch(png_path or ""):
         raise ValueError(f"figure path {png_path!r}: use letters, digits and . _ / - only")
     u = width_cm / fig.width
-    lines = [rf"\begin{{tikzpicture}}[x={u:.5f}cm, y=-{u:.5f}cm, font=\sffamily\small]",
+    lines = [rf"\begin{{tikzpicture}}[x={u:.5f}cm, y=-{u:.5f}cm, font=\sffamily]",
              rf"\path[use as bounding box] (0,0) rectangle ({fig.width},{fig.height});"]
     if fig.png is not None:
         w, _ = png_size(fig.png)
@@ -1125,7 +1296,10 @@ def to_tikz(fig: Figure, png_path: str, width_cm: float) -> str:
         if shape:
             lines.append(shape)
         if m.label:
-            labels.append(_tikz_label(m))
+            labels.append(_tikz_label(m, u))
+            line = leader(m)
+            if line:
+                lines.append(_tikz_shape(Mark("segment", line, style="thin")))
     lines += labels + [r"\end{tikzpicture}"]
     return "\n".join(lines)
 
@@ -1148,10 +1322,26 @@ def _tikz_shape(m: Mark) -> str:
     return ""
 
 
-def _tikz_label(m: Mark) -> str:
+def _tikz_label(m: Mark, u: float) -> str:
+    """The label as a node the size of the SVG's (the font in figure units, ``u`` cm each), so the
+    places :func:`place_labels` found hold on the PDF page too."""
     anchor = _TIKZ_ANCHOR.get(m.anchor, "south west")
-    size = r"\footnotesize" if m.style == "thin" else (r"\bfseries" if m.style == "bold" else "")
+    pt = _font_px(m) * u * PT_PER_CM
+    weight = r"\bfseries" if m.style == "bold" else ""
     # the box keeps clear of its point (outer sep), as the SVG label keeps its gap
-    gap = "inner sep=0pt" if m.anchor == "c" else "inner sep=1pt, outer sep=3.5pt"
+    dx, dy = _DIR.get(m.anchor, _DIR["ne"])
+    gap = (f"inner xsep={u * PT_PER_CM:.2f}pt, inner ysep=0pt, outer xsep={abs(dx) * _gap(m) * u * PT_PER_CM:.2f}pt, "
+           f"outer ysep={abs(dy) * _gap(m) * u * PT_PER_CM:.2f}pt")
     return (rf"\node[anchor={anchor}, {gap}, fill=white, fill opacity=0.75, text opacity=1, "
-            rf"align=center, font=\sffamily\small{size}] at {_c(_label_at(m))} {{{tex_escape(m.label)}}};")
+            rf"align=center, font=\sffamily\fontsize{{{pt:.2f}pt}}{{{1.15 * pt:.2f}pt}}\selectfont{weight}] "
+            rf"at {_c(_label_ref(m))} {{{tex_escape(m.label)}}};")
+
+
+PT_PER_CM = 72.27 / 2.54
+CM_PER_PX = 9.0 / FONT_PX / PT_PER_CM     # a label's 15 figure units print at 9 pt
+FIGURE_MAX_CM = 16.0                      # the page's text width, less a little
+
+
+def print_width_cm(fig: Figure) -> float:
+    """How wide the PDF prints ``fig``: labels at 9 pt, a wide figure narrowed to the page."""
+    return round(min(FIGURE_MAX_CM, fig.width * CM_PER_PX), 3)

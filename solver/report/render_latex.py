@@ -32,7 +32,6 @@ from .mathtext import clean, escape_literal_tex, escape_tex, split_symbols, to_l
 
 TEX_PACKAGES = ("texlive-luatex", "texlive-latex-recommended", "texlive-fonts-recommended",
                 "texlive-lang-other", "texlive-pictures", "fonts-lmodern")
-FIGURE_WIDTH_CM = 8.0
 
 
 class TexMissing(RuntimeError):
@@ -116,13 +115,13 @@ class LatexRenderer(Renderer):
         return "".join(out)
 
     def _render_Figure(self, f) -> str:
-        from .figures import to_tikz
+        from .figures import print_width_cm, to_tikz
         name = f"{self._doc_id}-{self._fig_index}.png"
         self._fig_index += 1
         path = f"{self.figure_dir}/{name}"
         if f.png is not None:
             self.files[path] = f.png
-        return ("\\begin{center}\n" + to_tikz(f, path, FIGURE_WIDTH_CM)
+        return ("\\begin{center}\n" + to_tikz(f, path, print_width_cm(f))
                 + f"\n\n{{\\small {escape_tex(f.caption)}}}\n\\end{{center}}\n")
 
     def _render_Document(self, d: Document) -> str:
