@@ -22,7 +22,7 @@ from PIL import Image
 
 from solver import load_problem, solve
 from solver.problem import parse_problem
-from solver.report.figures import Figure, Mark, figures, number_label, place_labels, tex_escape, to_svg, to_tikz
+from solver.report.figures import Figure, Mark, figures, label_box, number_label, place_labels, tex_escape, to_svg, to_tikz
 
 PROBLEMS = Path(__file__).resolve().parent.parent / "problems"
 SVG = "{http://www.w3.org/2000/svg}"
@@ -35,8 +35,13 @@ def figs_of(name: str, lang: str = "vi"):
 
 
 def points(fig: Figure) -> dict:
-    """Label → position of every labelled point mark."""
-    return {m.label: m.points[0] for m in fig.marks if m.kind == "point" and m.label}
+    """Name → position of every labelled point mark (the name: the label's first line, before
+    any " = value")."""
+    return {name(m): m.points[0] for m in fig.marks if m.kind == "point" and m.label}
+
+
+def name(m: Mark) -> str:
+    return m.label.split("\n")[0].split(" = ")[0]
 
 
 def pixel(fig: Figure, xy) -> tuple:
@@ -102,8 +107,8 @@ def test_gouraud_rectangle_scan_line_through_P(lang, text):
 
 def test_gouraud_several_points_one_label_per_shared_end():
     (fig,) = figs_of("gouraud-mesh-mean")        # P and Q on the same scan line y = 1
-    ends = [m for m in fig.marks if m.kind == "point" and m.label in ("I₄", "I₅")]
-    assert sorted(m.label for m in ends) == ["I₄", "I₅"]
+    ends = [m for m in fig.marks if m.kind == "point" and name(m) in ("I₄", "I₅")]
+    assert sorted(name(m) for m in ends) == ["I₄", "I₅"]
 
 
 # --- Phong ------------------------------------------------------------------------------------
@@ -229,7 +234,8 @@ def test_a_cache_renders_each_picture_once_for_both_languages():
     assert all(cache[k] is kept[k] for k in kept)            # the render (and picture) reused
     assert sum(1 for k in cache if len(k) == 3) == 1         # one frame: (id, path, figure)
     assert vi.png == figures(solution, "vi")[0].png
-    assert {m.label for m in en.marks} - {m.label for m in vi.marks} == {"y = 0.5"}
+    # only the labels with a decimal differ (by hand: I₅ = 11/2, I_P = 23/4)
+    assert {m.label for m in en.marks} - {m.label for m in vi.marks} == {"y = 0.5", "I₅ = 5.5", "P\nI = 5.75"}
 
 
 ENGLISH = re.compile(r"\b(the|and|of|with|scan|line|face|faces|edge|edges|pixel|grid|view|eye|polygon|"
@@ -270,7 +276,13 @@ def test_place_labels_moves_a_colliding_label():
     a = Mark("point", ((100.0, 100.0),), "S", anchor="ne")
     b = Mark("point", ((104.0, 100.0),), "C", anchor="ne")
     placed = place_labels([a, b])
-    assert placed[0].anchor == "ne" and placed[1].anchor != "ne"
+    # two points 4 px apart: the labels go to opposite sides (S to the left, C to the right),
+    # each nearer its own point than the other one
+    assert placed[0].anchor != placed[1].anchor
+    boxes = [label_box(m) for m in placed]
+    assert boxes[0][2] <= boxes[1][0] or boxes[1][2] <= boxes[0][0] or boxes[0][3] <= boxes[1][1] \
+        or boxes[1][3] <= boxes[0][1]
+    assert boxes[0][2] <= 100 and boxes[1][0] >= 104
 
 
 # --- escaping: SVG parsed, TikZ compiled -----------------------------------------------------------

@@ -90,11 +90,15 @@ WORDS = {
     "vi": {
         "backface_eye": "Khối đa diện nhìn từ mắt P{eye}: các mặt nhìn thấy được tô màu, "
                         "cạnh của các mặt khuất vẽ nét đứt.",
-        "backface_inside": "Mắt P{eye} nằm trong khối: mọi mặt đều khuất, các cạnh vẽ nét đứt "
-                           "(những cạnh ở sau mắt không vẽ được).",
+        "backface_inside": "Mắt P{eye} nằm trong khối, hình vẽ nhìn từ ngoài: nét đậm là véc tơ pháp "
+                           "tuyến N của từng mặt (kèm kết quả), nét mảnh là V = P − v₁ từ đỉnh đầu của "
+                           "mặt tới mắt; V và N ngược phía nên V·N < 0: mặt bị khuất, cạnh vẽ nét đứt.",
+        "verdicts": {"visible": "nhìn thấy", "hidden": "bị khuất", "edge_on": "V·N = 0", "degenerate": "suy biến"},
         "backface_dir": "Khối đa diện nhìn theo hướng {dir} (phép chiếu song song): "
                         "các mặt nhìn thấy được tô màu, cạnh của các mặt khuất vẽ nét đứt.",
         "backface_alt": "Hình khối đa diện; mặt nhìn thấy: {visible}; mặt khuất: {hidden}.",
+        "backface_covered": " Mặt {faces} hướng về phía mắt nhưng bị các mặt gần hơn che khuất: "
+                            "các cạnh bị che vẽ nét đứt.",
         "zbuffer": "Lưới điểm ảnh x = {x0} … {x1}, y = {y0} … {y1}: mỗi ô mang màu của mặt "
                    "được vẽ tại điểm ảnh đó{depth}{asked}.",
         "zbuffer_asked": "; ô viền đậm là điểm ảnh đề bài hỏi",
@@ -135,11 +139,16 @@ WORDS = {
     "en": {
         "backface_eye": "The solid seen from the eye P{eye}: visible faces shaded, edges of hidden "
                         "faces dashed.",
-        "backface_inside": "The eye P{eye} is inside the solid: every face is hidden, the edges are "
-                           "dashed (those behind the eye cannot be drawn).",
+        "backface_inside": "The eye P{eye} is inside the solid, drawn from outside: the bold arrows are "
+                           "each face's normal N (with its verdict), the thin ones V = P − v₁ from the face's "
+                           "first vertex to the eye; V and N point to opposite sides, so V·N < 0: the face is "
+                           "hidden, its edges dashed.",
+        "verdicts": {"visible": "visible", "hidden": "hidden", "edge_on": "V·N = 0", "degenerate": "degenerate"},
         "backface_dir": "The solid seen along {dir} (parallel projection): visible faces shaded, "
                         "edges of hidden faces dashed.",
         "backface_alt": "Picture of the solid; visible faces: {visible}; hidden faces: {hidden}.",
+        "backface_covered": " Face {faces} is turned to the eye but lies wholly behind nearer faces: "
+                            "its covered edges are dashed.",
         "zbuffer": "Pixel grid x = {x0} … {x1}, y = {y0} … {y1}: each cell has the colour of the surface "
                    "drawn at that pixel{depth}{asked}.",
         "zbuffer_asked": "; the framed cells are the pixels asked about",
@@ -397,12 +406,15 @@ def _backface(solution, lang: str, renders: _Renders):
     problem = solution.problem
     gv = problem.given
     scene = scene_from_problem(problem, (SIZE, SIZE), solution=solution)
-    frame = renders.frame("solid", scene)
-    names = list(gv["points"])
-    window = dict(zip(names, _window_points(scene, scene.mesh.points)))
     wanted = {F: f"faces.{F}.status" for F in gv["faces"]}
     found = _values(solution, list(wanted.values()))
     status = {F: found[name] for F, name in wanted.items()}
+    if any(code == "eye_inside" for code, _ in solution.warnings):
+        yield _backface_outside(solution, lang, scene, status)     # from the eye nothing is seen
+        return
+    frame = renders.frame("solid", scene)
+    names = list(gv["points"])
+    window = dict(zip(names, _window_points(scene, scene.mesh.points)))
     shown = {F for F, s in status.items() if s in ("visible", "edge_on")}
     edges: dict[frozenset, set] = {}
     for F, vs in gv["faces"].items():
@@ -414,26 +426,156 @@ def _backface(solution, lang: str, renders: _Renders):
         if window[a] is None or window[b] is None:
             continue                      # behind the eye (an eye inside the solid)
         style = "solid" if faces & shown else ("hidden" if any(status[F] == "hidden" for F in faces) else "thin")
-        marks.append(Mark("segment", (window[a], window[b]), style=style))
+        if style == "solid":           # a face turned to the eye may still lie behind a nearer one
+            own = {k for k, F in enumerate(gv["faces"]) if F in faces}
+            marks += [Mark("segment", piece, style="solid" if seen else "hidden")
+                      for piece, seen in _edge_pieces(frame.owner, window[a], window[b], own)]
+        else:
+            marks.append(Mark("segment", (window[a], window[b]), style=style))
     marks.sort(key=lambda m: m.style != "hidden")      # dashed lines first, solid ones over them
     centre = _mean(window.values())
     for n in names:
         if window[n] is not None:
             marks.append(Mark("point", (window[n],), n, anchor=_anchor_away(window[n], centre)))
-    for F in gv["faces"]:
-        if status[F] == "visible" and all(window[v] is not None for v in gv["faces"][F]):
-            marks.append(Mark("label", (_mean(window[v] for v in gv["faces"][F]),), F, style="thin", anchor="c"))
-    if any(code == "eye_inside" for code, _ in solution.warnings):
-        caption = _w(lang, "backface_inside", eye=_vector_label(gv["eye"], lang))
-    elif "eye" in gv:
+    seen_at = _owned_middles(frame.owner, len(gv["faces"]))
+    behind = []                        # turned to the eye, yet no pixel of them is drawn: covered
+    for k, F in enumerate(gv["faces"]):
+        if status[F] == "visible":
+            if seen_at[k] is not None:
+                marks.append(Mark("label", (seen_at[k],), F, style="thin", anchor="c"))
+            else:
+                behind.append(F)
+    if "eye" in gv:
         caption = _w(lang, "backface_eye", eye=_vector_label(gv["eye"], lang))
     else:
         caption = _w(lang, "backface_dir", dir=_vector_label(gv["view_direction"], lang))
+    if behind:
+        caption += _w(lang, "backface_covered", faces=", ".join(behind))
     visible = [F for F in gv["faces"] if F in shown]
     hidden = [F for F in gv["faces"] if status[F] == "hidden"]
     alt = _w(lang, "backface_alt", visible=_names(visible, lang), hidden=_names(hidden, lang))
     rgb = renders.rgb("solid", lambda: _rgb(frame, _pale(scene.mesh.colors, 0.75)))
     yield _cropped(renders, "solid", rgb, marks, caption, alt, mask=frame.owner >= 0)
+
+
+OUTSIDE = (0.48, 0.3, 0.82)    # from the solid's middle towards the camera of the outside view: three faces show
+
+
+def _backface_outside(solution, lang: str, scene, status: dict) -> Figure:
+    """An eye inside the solid sees no face: the solid drawn from outside instead (marks only),
+    the eye P in it, each face's normal N (the solver's) from its middle with the face's name
+    and verdict, and each face's V = P − v₁ (the solver's) running from its first vertex to P."""
+    from ..raster.problems import look_from
+    gv = solution.problem.given
+    names = list(gv["points"])
+    pts = {n: np.asarray(p, dtype=np.float64) for n, p in zip(names, scene.mesh.points)}
+    eye = np.asarray(scene.camera.eye, dtype=np.float64)
+    middle = np.mean(list(pts.values()), axis=0)
+    radius = max(float(np.linalg.norm(p - middle)) for p in pts.values()) or 1.0
+    normals = _values(solution, [f"faces.{F}.N" for F in gv["faces"]])
+    tips = {}
+    for F, vs in gv["faces"].items():
+        N = normals[f"faces.{F}.N"]
+        if isinstance(N, tuple) and any(N):
+            c = np.mean([pts[v] for v in vs], axis=0)
+            tips[F] = (c, c + 0.5 * radius * _display_unit(N))
+    seen = np.vstack(list(pts.values()) + [eye] + [t for pair in tips.values() for t in pair])
+    d = np.asarray(OUTSIDE) / np.linalg.norm(OUTSIDE)
+    view = dataclasses.replace(scene, camera=look_from(middle + 4 * radius * d, middle, seen, 1.0))
+    at = lambda p: _window_points(view, [p])[0]          # noqa: E731
+    window = {n: at(p) for n, p in pts.items()}
+    shown = {F for F, s in status.items() if s in ("visible", "edge_on")}
+    marks, drawn = [], set()
+    for F, vs in gv["faces"].items():
+        for a, b in zip(vs, vs[1:] + vs[:1]):
+            if frozenset((a, b)) not in drawn:
+                drawn.add(frozenset((a, b)))
+                faces = {G for G, ws in gv["faces"].items() if a in ws and b in ws}
+                marks.append(Mark("segment", (window[a], window[b]), style="solid" if faces & shown else "hidden"))
+    wp = at(eye)
+    for F, vs in gv["faces"].items():            # V = P − v₁ ends at the eye: one line per first vertex
+        if vs[0] not in drawn:
+            drawn.add(vs[0])
+            marks.append(Mark("arrow", (window[vs[0]], wp), style="thin"))
+    for F, (c, tip) in tips.items():
+        verdict = WORDS["vi" if lang == "vi" else "en"]["verdicts"].get(status[F], "")
+        marks.append(Mark("arrow", (at(c), at(tip)), f"{F}\n{verdict}" if verdict else F, style="bold",
+                          anchor=_anchor_away(at(tip), at(c))))
+    centre = _mean(window.values())
+    marks += [Mark("point", (p,), n, anchor=_anchor_away(p, centre)) for n, p in window.items()]
+    marks.append(Mark("point", (wp,), "P", style="bold", anchor="n"))
+    marks = place_labels(marks)
+    pts2 = [q for m in marks for q in m.points] + [c for m in marks if m.label for c in _corners(label_box(m))]
+    x0, y0 = min(q[0] for q in pts2) - MARGIN, min(q[1] for q in pts2) - MARGIN
+    x1, y1 = max(q[0] for q in pts2) + MARGIN, max(q[1] for q in pts2) + MARGIN
+    x0, y0 = math.floor(x0), math.floor(y0)
+    caption = _w(lang, "backface_inside", eye=_vector_label(gv["eye"], lang))
+    hidden = [F for F in gv["faces"] if status[F] == "hidden"]
+    visible = [F for F in gv["faces"] if F in shown]
+    alt = _w(lang, "backface_alt", visible=_names(visible, lang), hidden=_names(hidden, lang))
+    return Figure(None, math.ceil(x1 - x0), math.ceil(y1 - y0), _shift(marks, x0, y0), caption, alt)
+
+
+def _owned_middles(owner: np.ndarray, n: int) -> list:
+    """Per face, the middle (mean pixel centre) of the pixels the renderer drew it on (its
+    z-buffer kept it nearest there); None for a face with no pixel."""
+    flat = owner.ravel()
+    keep = flat >= 0
+    rows, cols = np.divmod(np.flatnonzero(keep), owner.shape[1])
+    faces = flat[keep]
+    count = np.bincount(faces, minlength=n)
+    sx, sy = np.bincount(faces, cols + 0.5, minlength=n), np.bincount(faces, rows + 0.5, minlength=n)
+    return [(float(sx[k] / count[k]), float(sy[k] / count[k])) if count[k] else None for k in range(n)]
+
+
+EDGE_STEP = 2.0       # pixels between the samples along an edge
+EDGE_REACH = 2        # pixels around a sample where one of the edge's own faces must be drawn
+EDGE_RUN_MIN = 4      # samples: a shorter stretch (a vertex's corner) goes with its neighbours
+
+
+def _edge_pieces(owner: np.ndarray, a, b, own: set) -> list:
+    """The edge a–b cut into stretches seen and covered: seen where one of its own faces (or the
+    background: an outline) is drawn within EDGE_REACH pixels, covered where only other faces
+    are (the renderer's depth buffer put them in front). [((p, q), seen), ...] in order."""
+    H, W = owner.shape
+    n = max(2, int(math.dist(a, b) / EDGE_STEP) + 1)
+    ts = np.linspace(0.0, 1.0, n)
+    seen = []
+    for t in ts:
+        x, y = a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])
+        i, j = int(math.floor(x)), int(math.floor(y))
+        patch = owner[max(0, j - EDGE_REACH):max(0, j + EDGE_REACH + 1), max(0, i - EDGE_REACH):max(0, i + EDGE_REACH + 1)]
+        seen.append(patch.size == 0 or bool(np.isin(patch, list(own) + [-1]).any()))
+    runs = _runs(seen)
+    pieces = []
+    for start, end, flag in runs:
+        t0, t1 = ts[start], ts[min(end, n - 1)]
+        p = (a[0] + t0 * (b[0] - a[0]), a[1] + t0 * (b[1] - a[1]))
+        q = (a[0] + t1 * (b[0] - a[0]), a[1] + t1 * (b[1] - a[1]))
+        pieces.append(((p, q), flag))
+    return pieces
+
+
+def _runs(flags: list) -> list:
+    """(first, one past the last — the next run's first, flag) of each stretch of equal flags,
+    stretches shorter than EDGE_RUN_MIN merged into the one before (or after, at the start)."""
+    runs = []
+    for k, f in enumerate(flags):
+        if runs and runs[-1][2] == f:
+            runs[-1][1] = k + 1
+        else:
+            runs.append([k, k + 1, f])
+    merged = []
+    for r in runs:
+        if merged and (r[1] - r[0] < EDGE_RUN_MIN or merged[-1][2] == r[2]):
+            merged[-1][1] = r[1]
+        else:
+            merged.append(r)
+    if len(merged) > 1 and merged[0][1] - merged[0][0] < EDGE_RUN_MIN:
+        merged[1][0] = merged[0][0]
+        merged.pop(0)
+    # each stretch ends where the next begins (the lines meet)
+    return [(r[0], merged[k + 1][0] if k + 1 < len(merged) else r[1] - 1, r[2]) for k, r in enumerate(merged)]
 
 
 # --- depth buffer --------------------------------------------------------------------------------
@@ -662,12 +804,10 @@ def _pale(colors, amount: float = PALE):
 
 
 def _depthsort_side(solution, lang: str) -> Figure:
-    """z across (the eye on the left, looking towards +z), x or y up: the axis along which the
-    scene is wider, so the polygons spread out."""
+    """z across (the eye on the left, looking towards +z), x or y up (:func:`side_axis`)."""
     polys = solution.problem.given["polygons"]
     pts = [tuple(float(c) for c in v) for vs in polys.values() for v in vs]
-    spread = [max(p[k] for p in pts) - min(p[k] for p in pts) for k in (0, 1)]
-    k = 0 if spread[0] >= spread[1] else 1
+    k = side_axis(polys)
     axis = "xy"[k]
     z_lo, z_hi = min(p[2] for p in pts), max(p[2] for p in pts)
     a_lo, a_hi = min(p[k] for p in pts), max(p[k] for p in pts)
@@ -699,6 +839,49 @@ def _depthsort_side(solution, lang: str) -> Figure:
                   _w(lang, "depthsort_side_alt"))
 
 
+def side_axis(polygons: dict) -> int:
+    """The side view's upward axis, 0 (x) or 1 (y): the one along which the most pairs of
+    polygons swap depth (one nearer at some x, the other nearer at another: they pierce each
+    other or overlap in a cycle), the view where the crossing shows; on a tie, the axis along
+    which the scene is wider, so the polygons spread out."""
+    polys = [[tuple(float(c) for c in v) for v in vs] for vs in polygons.values()]
+    swaps = [sum(_swap(P, Q, k) for i, P in enumerate(polys) for Q in polys[i + 1:]) for k in (0, 1)]
+    if swaps[0] != swaps[1]:
+        return 0 if swaps[0] > swaps[1] else 1
+    pts = [p for P in polys for p in P]
+    spread = [max(p[k] for p in pts) - min(p[k] for p in pts) for k in (0, 1)]
+    return 0 if spread[0] >= spread[1] else 1
+
+
+def _swap(P, Q, k: int) -> bool:
+    """Whether P is wholly nearer than Q (smaller z) across the plane x_k = a for some a and
+    wholly farther for another (the sections' z ranges are piecewise linear in a: the vertices'
+    coordinates and the midpoints between them are enough to see it)."""
+    cuts = sorted({p[k] for p in P + Q})
+    ahead = set()
+    for a in cuts + [(u + v) / 2 for u, v in zip(cuts, cuts[1:])]:
+        p, q = _section(P, k, a), _section(Q, k, a)
+        if p and q:
+            if p[1] < q[0] - 1e-9:
+                ahead.add("P")
+            elif q[1] < p[0] - 1e-9:
+                ahead.add("Q")
+    return len(ahead) == 2
+
+
+def _section(poly, k: int, a: float):
+    """(z min, z max) of the polygon's points on the plane x_k = a; None when it misses it."""
+    zs = []
+    for u, v in zip(poly, poly[1:] + poly[:1]):
+        if min(u[k], v[k]) <= a <= max(u[k], v[k]):
+            if u[k] == v[k]:
+                zs += [u[2], v[2]]
+            else:
+                t = (a - u[k]) / (v[k] - u[k])
+                zs.append(u[2] + t * (v[2] - u[2]))
+    return (min(zs), max(zs)) if zs else None
+
+
 def _exact(f: float):
     import sympy as sp
     return sp.nsimplify(f) if f == round(f, 6) else f
@@ -706,14 +889,33 @@ def _exact(f: float):
 
 # --- Gouraud and Phong --------------------------------------------------------------------------
 
-def _polygon_marks(scene, polygon: dict) -> tuple[list, dict]:
-    """The polygon's outline and its labelled vertices (labels outside, away from its middle)."""
+def _polygon_marks(scene, polygon: dict, values: dict | None = None, lang: str = "en") -> tuple[list, dict]:
+    """The polygon's outline and its labelled vertices (labels outside, away from its middle);
+    ``values``: a vertex's intensity, written under its name ("I = …")."""
     camera = scene.camera
     window = {n: camera.to_window(float(v[0]), float(v[1])) for n, v in polygon.items()}
     centre = _mean(window.values())
     marks = [Mark("polygon", tuple(window.values()), style="solid")]
-    marks += [Mark("point", (p,), n, anchor=_anchor_away(p, centre)) for n, p in window.items()]
+    marks += [Mark("point", (p,), _valued(n, (values or {}).get(n), lang, "\n"), anchor=_anchor_away(p, centre))
+              for n, p in window.items()]
     return marks, window
+
+
+def _valued(name: str, value, lang: str, sep: str) -> str:
+    """"A" and, when the value is a number, "I = 8" after it (a line under it, or on the line)."""
+    from ..derivation import Undefined
+    if value is None or isinstance(value, (Undefined, str, tuple)):
+        return name
+    return f"{name}{sep}I = {number_label(value, lang)}" if sep == "\n" else f"{name} = {number_label(value, lang)}"
+
+
+def _vertex_intensities(solution) -> dict:
+    """The intensity at each vertex of the shaded face: given, or the solver's I at the vertex."""
+    gv = solution.problem.given
+    if gv.get("intensities"):
+        return dict(gv["intensities"])
+    found = _values(solution, [f"vertex_I.{n}" for n in gv["polygon"]])
+    return {n: found[f"vertex_I.{n}"] for n in gv["polygon"]}
 
 
 def _scan_line(scene, window: dict, y, lang: str) -> Mark:
@@ -733,7 +935,7 @@ def _gouraud(solution, lang: str, renders: _Renders):
     scene = scene_from_problem(problem, (SIZE, SIZE))
     frame = renders.frame("shaded", scene)
     shown = gv["all_points"] if gv["mesh"] is not None else gv["polygon"]
-    marks, window = _polygon_marks(scene, {n: shown[n] for n in gv["polygon"]})
+    marks, window = _polygon_marks(scene, {n: shown[n] for n in gv["polygon"]}, _vertex_intensities(solution), lang)
     if gv["mesh"] is not None:
         marks += _mesh_marks(scene, gv, window)
     steps = _steps(solution)
@@ -760,8 +962,11 @@ def _gouraud_point_marks(scene, window, steps, name, p, lines, ends_drawn, lang)
             key = (round(we[0], 6), round(we[1], 6))
             if abs(we[0] - wp[0]) > 1e-6 and key not in ends_drawn:   # two points on one scan line share it
                 ends_drawn.add(key)
-                marks.append(Mark("point", (we,), sub, anchor="nw" if side == "left" else "ne"))
-    marks.append(Mark("point", (wp,), name or "P", style="bold", anchor="n"))
+                value = steps.get(f"{side}.I{s}")
+                marks.append(Mark("point", (we,), _valued(sub, None if value is None else value.value, lang, " = "),
+                                  anchor="nw" if side == "left" else "ne"))
+    value = steps.get(f"I{s}")
+    marks.append(Mark("point", (wp,), _valued(name or "P", None if value is None else value.value, lang, "\n"), style="bold", anchor="n"))
     return marks
 
 
@@ -1084,6 +1289,30 @@ def leader(m: Mark):
 LEADER_MIN = 12       # a label farther than this from its point gets a leader line
 
 
+def _box_distance(box, p) -> float:
+    return math.hypot(max(box[0] - p[0], 0, p[0] - box[2]), max(box[1] - p[1], 0, p[1] - box[3]))
+
+
+def _along(line, lines: np.ndarray) -> int:
+    """1 when a leader runs along a drawn line (its middle within 2 pixels of one: unseen)."""
+    if not len(lines):
+        return 0
+    (x0, y0), (x1, y1) = line
+    px, py = (x0 + x1) / 2, (y0 + y1) / 2
+    ax, ay, dx, dy = lines[:, 0], lines[:, 1], lines[:, 2] - lines[:, 0], lines[:, 3] - lines[:, 1]
+    t = np.clip(((px - ax) * dx + (py - ay) * dy) / np.maximum(dx * dx + dy * dy, 1e-12), 0, 1)
+    return int(np.any(np.hypot(ax + t * dx - px, ay + t * dy - py) < 2))
+
+
+def _cross(s, t) -> bool:
+    """Whether two segments ((x, y), (x, y)) cross (touching ends do not count)."""
+    def side(a, b, c):
+        return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    d1, d2 = side(t[0], t[1], s[0]), side(t[0], t[1], s[1])
+    d3, d4 = side(s[0], s[1], t[0]), side(s[0], s[1], t[1])
+    return d1 * d2 < 0 and d3 * d4 < 0
+
+
 def _overlap(a, b) -> bool:
     return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
@@ -1120,7 +1349,7 @@ def segments_crossing(segments: np.ndarray, box, inset: float = 0.5) -> np.ndarr
 
 
 _TRY_ANCHORS = ("ne", "nw", "se", "sw", "n", "s", "e", "w")
-_FAR = (14, 24, 38, 56)           # distances a label moves away from its point, with a leader line
+_FAR = (14, 24, 38, 56, 80, 110)   # distances a label moves away from its point, with a leader line
 
 
 class _Page:
@@ -1130,7 +1359,8 @@ class _Page:
     def __init__(self, marks, bounds):
         self.lines = np.array([(*a, *b) for a, b in outline_segments(marks)], dtype=float).reshape(-1, 4)
         self.dots = [(p[0] - 4, p[1] - 4, p[0] + 4, p[1] + 4) for m in marks if m.kind == "point" for p in m.points]
-        self.boxes: list = []
+        self.boxes: dict = {}            # index of the mark → its label's box
+        self.leaders: dict = {}          # index of the mark → its leader line (x0, y0, x1, y1)
         self.bounds = bounds
 
     def clashes(self, m: Mark) -> int:
@@ -1141,43 +1371,76 @@ class _Page:
                                   and box[3] <= room[3]) else 100
         own = (m.points[0][0] - 4, m.points[0][1] - 4, m.points[0][0] + 4, m.points[0][1] + 4) \
             if m.kind == "point" else None
-        n += int(segments_crossing(self.lines, box).sum())
+        lines = np.vstack([self.lines] + [np.array([s]) for s in self.leaders.values()])
+        n += int(segments_crossing(lines, box).sum())
         n += sum(_overlap(box, b) for b in self.dots if b != own)
-        n += sum(_overlap(box, b) for b in self.boxes)
+        n += sum(_overlap(box, b) for b in self.boxes.values())
         line = leader(m)
-        if line is not None:           # a leader crossing another label would point at it
+        if line is not None:           # a leader crossing another label or leader would point at it
             seg = np.array([[*line[0], *line[1]]])
-            n += sum(bool(segments_crossing(seg, b)[0]) for b in self.boxes)
+            n += sum(bool(segments_crossing(seg, b)[0]) for b in self.boxes.values())
+            n += sum(_cross(line, (s[:2], s[2:])) for s in self.leaders.values())
+            n += _along(line, self.lines)
+        elif m.kind == "point":        # read with the point nearest it: that must be its own
+            mine = _box_distance(box, _label_at(m))
+            n += sum(_box_distance(box, ((b[0] + b[2]) / 2, (b[1] + b[3]) / 2)) < mine - 1 for b in self.dots if b != own)
         return n
 
-    def take(self, m: Mark) -> None:
-        self.boxes.append(label_box(m))
+    def take(self, k: int, m: Mark) -> None:
+        self.boxes[k] = label_box(m)
         line = leader(m)
         if line is not None:
-            self.lines = np.vstack([self.lines, [[*line[0], *line[1]]]])
+            self.leaders[k] = (*line[0], *line[1])
+
+    def drop(self, k: int) -> None:
+        self.boxes.pop(k, None)
+        self.leaders.pop(k, None)
+
+    def first_free(self, m: Mark):
+        """The first of ``m``'s places that clashes with nothing; None when there is none."""
+        return next((o for o in _label_options(m) if self.clashes(o) == 0), None)
 
 
 def place_labels(marks, bounds=None) -> tuple[Mark, ...]:
     """Each label put where it crosses no drawn line, no point and no label placed before it:
     the first free place among its candidates (its own side of the point first, then the other
-    sides, then farther away with a leader line); with none free, the place with the fewest
-    clashes. ``bounds``: the canvas (x0, y0, x1, y1) labels must stay on (None: the figure grows
-    to hold them); a mark's ``room``: the box its label must stay in."""
+    sides, then farther away with a leader line). A label with no free place may move one label
+    it runs into to another free place; failing that it takes the place with the fewest clashes.
+    ``bounds``: the canvas (x0, y0, x1, y1) labels must stay on (None: the figure grows to hold
+    them); a mark's ``room``: the box its label must stay in."""
     page = _Page(marks, bounds)
-    out = []
-    for m in marks:
+    out = list(marks)
+    stuck = []
+    for k, m in enumerate(out):
         if m.label:
-            best, fewest = m, None
-            for option in _label_options(m):
-                n = page.clashes(option)
-                if fewest is None or n < fewest:
-                    best, fewest = option, n
-                if n == 0:
-                    break
-            m = best
-            page.take(m)
-        out.append(m)
+            free = page.first_free(m)
+            if free is None:
+                stuck.append(k)
+                free = min(_label_options(m), key=page.clashes)      # the first of the fewest
+            out[k] = free
+            page.take(k, free)
+    for k in stuck:
+        _unstick(page, out, marks, k)
     return tuple(out)
+
+
+def _unstick(page: _Page, out: list, marks, k: int) -> None:
+    """Make room for label ``k`` by moving one label its box runs into to another free place."""
+    box = label_box(out[k])
+    for j in [j for j, b in page.boxes.items() if j != k and _overlap(box, b)]:
+        page.drop(k)
+        page.drop(j)
+        for other in _label_options(marks[j]):
+            if page.clashes(other) == 0:
+                page.take(j, other)
+                mine = page.first_free(marks[k])
+                if mine is not None:
+                    out[j], out[k] = other, mine
+                    page.take(k, mine)
+                    return
+                page.drop(j)
+        page.take(j, out[j])
+        page.take(k, out[k])
 
 
 def _label_options(m: Mark):
