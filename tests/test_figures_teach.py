@@ -212,3 +212,48 @@ def test_every_vietnamese_figure_text_keeps_to_the_word_list(path):
         for text in [fig.caption, fig.alt] + [m.label for m in fig.marks if m.label]:
             bad += unknown_words(text, names)
     assert not bad, bad
+
+
+# --- Lambert: the light's arrow points to the light ----------------------------------------------------------
+
+def _light_arrows(fig):
+    return [m for m in fig.marks if m.kind == "arrow" and any(k.strip().startswith("L") for k in m.label.split(","))]
+
+
+def _sun_centres(fig) -> list:
+    """The middles of the small circles (12-point polygons) drawn as the lights' signs."""
+    return [(sum(p[0] for p in m.points) / 12, sum(p[1] for p in m.points) / 12)
+            for m in fig.marks if m.kind == "polygon" and len(m.points) == 12 and m.style == "thin"]
+
+
+@pytest.mark.parametrize("path", sorted(PROBLEMS.glob("lambert-*.toml")), ids=lambda p: p.stem)
+def test_each_light_arrow_runs_from_the_surface_point_to_its_light(path):
+    (fig,) = figures(solve(load_problem(path)), "en")
+    (base,) = [m.points[0] for m in fig.marks if m.kind == "point" and not m.label]
+    suns = _sun_centres(fig)
+    arrows = _light_arrows(fig)
+    assert arrows and suns
+    for m in arrows:
+        assert math.dist(m.points[0], base) < 1e-9                  # from the surface point …
+        tip = m.points[1]
+        ux, uy = (tip[0] - base[0]) / math.dist(tip, base), (tip[1] - base[1]) / math.dist(tip, base)
+        # … to the light's sign just past the tip, or along a longer light arrow of the same direction
+        past = [c for c in suns if abs((c[0] - tip[0]) * uy - (c[1] - tip[1]) * ux) < 1e-6
+                and 0 < (c[0] - tip[0]) * ux + (c[1] - tip[1]) * uy < 30]
+        longer = [o for o in arrows if o is not m and math.dist(o.points[1], base) > math.dist(tip, base)
+                  and abs((o.points[1][0] - base[0]) * uy - (o.points[1][1] - base[1]) * ux) < 1e-6]
+        assert past or longer, (path.stem, m.label)
+
+
+def test_a_point_light_arrow_ends_at_the_light():
+    # by hand: the light S(1, 2, 3) is straight above the point (1, 2, 0) along N = (0, 0, 1), 3 away;
+    # the drawn normal is as long as the face (a square of half-side 1 around the point: √2 < 3):
+    # L₁ runs along N's arrow and past its tip, to the light
+    (fig,) = figs_of("lambert-point-light-ambient", "en")
+    (L1,) = [m for m in fig.marks if m.kind == "arrow" and m.label == "L₁"]
+    (N,) = [m for m in fig.marks if m.kind == "arrow" and m.label.startswith("N")]
+    assert "L₂" in N.label                    # the far light (0, 0, 1) is along N too
+    base = N.points[0]
+    assert L1.points[0] == base
+    cross = (L1.points[1][0] - base[0]) * (N.points[1][1] - base[1]) - (L1.points[1][1] - base[1]) * (N.points[1][0] - base[0])
+    assert abs(cross) < 1e-6 and math.dist(L1.points[1], base) > math.dist(N.points[1], base)

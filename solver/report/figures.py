@@ -1064,7 +1064,11 @@ def _lambert(solution, lang: str, renders: _Renders):
     n_hat = _display_unit(N) if has_normal else np.array([0.0, 0.0, 1.0])
     tips = {"N": at + radius * n_hat} if has_normal else {}
     for j, L in lights:
-        tips["L" if len(gv["lights"]) == 1 else f"L{_subscript(j)}"] = at + radius * _display_unit(L)
+        # toward the light: a point light near enough is reached, a far one shown by its direction
+        S = gv["lights"][j - 1].position
+        S = None if S is None else np.array([float(c) for c in S])
+        near = S is not None and 0 < np.linalg.norm(S - at) <= LAMP_REACH * radius
+        tips["L" if len(gv["lights"]) == 1 else f"L{_subscript(j)}"] = S if near else at + radius * _display_unit(L)
     # look across the plane of N and L (both arrows at their true angle), tilted towards N
     across = np.cross(n_hat, _display_unit(lights[0][1])) if lights else np.zeros(3)
     if not np.linalg.norm(across) > 1e-9:
@@ -1089,6 +1093,11 @@ def _lambert(solution, lang: str, renders: _Renders):
             arrows.setdefault(same, []).append(label)
     for end, labels in arrows.items():
         marks.append(Mark("arrow", (base, end), ", ".join(labels), style="bold", anchor=_anchor_away(end, base)))
+    for end, labels in arrows.items():           # a sun on another arrow's line would read as its light
+        sun = _sun(base, end) if any(k != "N" for k in labels) else []
+        others = np.array([(*base, *e) for e in arrows if e != end]).reshape(-1, 4)
+        if sun and not segments_crossing(others, label_box_of_marks(sun)).any():
+            marks += sun
     if base:
         marks.append(Mark("point", (base,), ""))
     face = "".join(names)
@@ -1099,6 +1108,31 @@ def _lambert(solution, lang: str, renders: _Renders):
     alt = _w(lang, "lambert_alt" if names else "lambert_given_alt", face=face, lights=joined)
     rgb = renders.rgb("oblique", lambda: _rgb(frame, tint=LAMP))
     yield _cropped(renders, "oblique", rgb, marks, caption, alt, mask=frame.owner >= 0)
+
+
+LAMP_REACH = 3.0      # a point light at most this many face radii away: its arrow ends on it
+SUN_GAP, SUN_R = 16.0, 6.0    # the light's sign: a small sun this far past the arrow's tip
+
+
+def _sun(base, tip) -> list:
+    """The light's sign past the arrow's tip (base → tip points toward the light): a small
+    circle and 8 rays."""
+    d = math.dist(base, tip)
+    if d < 1e-9:
+        return []
+    ux, uy = (tip[0] - base[0]) / d, (tip[1] - base[1]) / d
+    cx, cy = tip[0] + SUN_GAP * ux, tip[1] + SUN_GAP * uy
+    ring = tuple((cx + SUN_R * math.cos(k * math.pi / 6), cy + SUN_R * math.sin(k * math.pi / 6)) for k in range(12))
+    rays = [Mark("segment", ((cx + 1.5 * SUN_R * math.cos(t), cy + 1.5 * SUN_R * math.sin(t)),
+                             (cx + 2.2 * SUN_R * math.cos(t), cy + 2.2 * SUN_R * math.sin(t))), style="thin")
+            for t in (k * math.pi / 4 for k in range(8))]
+    return [Mark("polygon", ring, style="thin")] + rays
+
+
+def label_box_of_marks(marks) -> tuple:
+    """The box around the points of ``marks``."""
+    xs, ys = [p[0] for m in marks for p in m.points], [p[1] for m in marks for p in m.points]
+    return min(xs), min(ys), max(xs), max(ys)
 
 
 def _display_unit(v) -> np.ndarray:
