@@ -540,12 +540,15 @@ def _edge_pieces(owner: np.ndarray, a, b, own: set) -> list:
     H, W = owner.shape
     n = max(2, int(math.dist(a, b) / EDGE_STEP) + 1)
     ts = np.linspace(0.0, 1.0, n)
-    seen = []
-    for t in ts:
-        x, y = a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])
-        i, j = int(math.floor(x)), int(math.floor(y))
-        patch = owner[max(0, j - EDGE_REACH):max(0, j + EDGE_REACH + 1), max(0, i - EDGE_REACH):max(0, i + EDGE_REACH + 1)]
-        seen.append(patch.size == 0 or bool(np.isin(patch, list(own) + [-1]).any()))
+    cols = np.floor(a[0] + ts * (b[0] - a[0])).astype(np.int64)
+    rows = np.floor(a[1] + ts * (b[1] - a[1])).astype(np.int64)
+    reach = np.arange(-EDGE_REACH, EDGE_REACH + 1)
+    ii = cols[:, None, None] + reach[None, None, :]          # each sample's square of pixels
+    jj = rows[:, None, None] + reach[None, :, None]
+    ii, jj = np.broadcast_arrays(ii, jj)
+    inside = (ii >= 0) & (ii < W) & (jj >= 0) & (jj < H)
+    values = np.where(inside, owner[np.clip(jj, 0, H - 1), np.clip(ii, 0, W - 1)], -1)   # off the picture: background
+    seen = [bool(v) for v in np.isin(values, list(own) + [-1]).any(axis=(1, 2))]
     runs = _runs(seen)
     pieces = []
     for start, end, flag in runs:
