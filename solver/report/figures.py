@@ -51,6 +51,8 @@ class Mark:
     label: str = ""              # plain Unicode text (vertex name, "N", "L", "P", "y = 0,5" ...)
     style: str = "solid"         # "solid" | "dashed" | "thin" | "bold" | "hidden" (dashed grey)
     anchor: str = "ne"           # where the label sits relative to points[0] (an arrow's: its end)
+    at: tuple[float, float] | None = None   # the label moved off its point (place_labels): its reference
+    room: tuple[float, float, float, float] | None = None   # a box the label must stay in (a z-buffer cell)
 
     def __post_init__(self):
         if self.kind not in KINDS or self.style not in STYLES or self.anchor not in ANCHORS:
@@ -88,11 +90,15 @@ WORDS = {
     "vi": {
         "backface_eye": "Khối đa diện nhìn từ mắt P{eye}: các mặt nhìn thấy được tô màu, "
                         "cạnh của các mặt khuất vẽ nét đứt.",
-        "backface_inside": "Mắt P{eye} nằm trong khối: mọi mặt đều khuất, các cạnh vẽ nét đứt "
-                           "(những cạnh ở sau mắt không vẽ được).",
+        "backface_inside": "Mắt P{eye} nằm trong khối, hình vẽ nhìn từ ngoài: nét đậm là véc tơ pháp "
+                           "tuyến N của từng mặt (kèm kết quả), nét mảnh là V = P − v₁ từ đỉnh đầu của "
+                           "mặt tới mắt; V và N ngược phía nên V·N < 0: mặt bị khuất, cạnh vẽ nét đứt.",
+        "verdicts": {"visible": "nhìn thấy", "hidden": "bị khuất", "edge_on": "V·N = 0", "degenerate": "suy biến"},
         "backface_dir": "Khối đa diện nhìn theo hướng {dir} (phép chiếu song song): "
                         "các mặt nhìn thấy được tô màu, cạnh của các mặt khuất vẽ nét đứt.",
         "backface_alt": "Hình khối đa diện; mặt nhìn thấy: {visible}; mặt khuất: {hidden}.",
+        "backface_covered": " Mặt {faces} hướng về phía mắt nhưng bị các mặt gần hơn che khuất: "
+                            "các cạnh bị che vẽ nét đứt.",
         "zbuffer": "Lưới điểm ảnh x = {x0} … {x1}, y = {y0} … {y1}: mỗi ô mang màu của mặt "
                    "được vẽ tại điểm ảnh đó{depth}{asked}.",
         "zbuffer_asked": "; ô viền đậm là điểm ảnh đề bài hỏi",
@@ -133,11 +139,16 @@ WORDS = {
     "en": {
         "backface_eye": "The solid seen from the eye P{eye}: visible faces shaded, edges of hidden "
                         "faces dashed.",
-        "backface_inside": "The eye P{eye} is inside the solid: every face is hidden, the edges are "
-                           "dashed (those behind the eye cannot be drawn).",
+        "backface_inside": "The eye P{eye} is inside the solid, drawn from outside: the bold arrows are "
+                           "each face's normal N (with its verdict), the thin ones V = P − v₁ from the face's "
+                           "first vertex to the eye; V and N point to opposite sides, so V·N < 0: the face is "
+                           "hidden, its edges dashed.",
+        "verdicts": {"visible": "visible", "hidden": "hidden", "edge_on": "V·N = 0", "degenerate": "degenerate"},
         "backface_dir": "The solid seen along {dir} (parallel projection): visible faces shaded, "
                         "edges of hidden faces dashed.",
         "backface_alt": "Picture of the solid; visible faces: {visible}; hidden faces: {hidden}.",
+        "backface_covered": " Face {faces} is turned to the eye but lies wholly behind nearer faces: "
+                            "its covered edges are dashed.",
         "zbuffer": "Pixel grid x = {x0} … {x1}, y = {y0} … {y1}: each cell has the colour of the surface "
                    "drawn at that pixel{depth}{asked}.",
         "zbuffer_asked": "; the framed cells are the pixels asked about",
@@ -335,7 +346,11 @@ def _window(rgb: np.ndarray, x0: int, y0: int, x1: int, y1: int) -> np.ndarray:
 
 
 def _shift(marks, dx: float, dy: float) -> tuple[Mark, ...]:
-    return tuple(dataclasses.replace(m, points=tuple((x - dx, y - dy) for x, y in m.points)) for m in marks)
+    def moved(m: Mark) -> Mark:
+        at = None if m.at is None else (m.at[0] - dx, m.at[1] - dy)
+        room = None if m.room is None else (m.room[0] - dx, m.room[1] - dy, m.room[2] - dx, m.room[3] - dy)
+        return dataclasses.replace(m, points=tuple((x - dx, y - dy) for x, y in m.points), at=at, room=room)
+    return tuple(moved(m) for m in marks)
 
 
 def _cropped(renders: _Renders, name: str, rgb: np.ndarray, marks, caption: str, alt: str,
@@ -391,12 +406,15 @@ def _backface(solution, lang: str, renders: _Renders):
     problem = solution.problem
     gv = problem.given
     scene = scene_from_problem(problem, (SIZE, SIZE), solution=solution)
-    frame = renders.frame("solid", scene)
-    names = list(gv["points"])
-    window = dict(zip(names, _window_points(scene, scene.mesh.points)))
     wanted = {F: f"faces.{F}.status" for F in gv["faces"]}
     found = _values(solution, list(wanted.values()))
     status = {F: found[name] for F, name in wanted.items()}
+    if any(code == "eye_inside" for code, _ in solution.warnings):
+        yield _backface_outside(solution, lang, scene, status)     # from the eye nothing is seen
+        return
+    frame = renders.frame("solid", scene)
+    names = list(gv["points"])
+    window = dict(zip(names, _window_points(scene, scene.mesh.points)))
     shown = {F for F, s in status.items() if s in ("visible", "edge_on")}
     edges: dict[frozenset, set] = {}
     for F, vs in gv["faces"].items():
@@ -408,26 +426,159 @@ def _backface(solution, lang: str, renders: _Renders):
         if window[a] is None or window[b] is None:
             continue                      # behind the eye (an eye inside the solid)
         style = "solid" if faces & shown else ("hidden" if any(status[F] == "hidden" for F in faces) else "thin")
-        marks.append(Mark("segment", (window[a], window[b]), style=style))
+        if style == "solid":           # a face turned to the eye may still lie behind a nearer one
+            own = {k for k, F in enumerate(gv["faces"]) if F in faces}
+            marks += [Mark("segment", piece, style="solid" if seen else "hidden")
+                      for piece, seen in _edge_pieces(frame.owner, window[a], window[b], own)]
+        else:
+            marks.append(Mark("segment", (window[a], window[b]), style=style))
     marks.sort(key=lambda m: m.style != "hidden")      # dashed lines first, solid ones over them
     centre = _mean(window.values())
     for n in names:
         if window[n] is not None:
             marks.append(Mark("point", (window[n],), n, anchor=_anchor_away(window[n], centre)))
-    for F in gv["faces"]:
-        if status[F] == "visible" and all(window[v] is not None for v in gv["faces"][F]):
-            marks.append(Mark("label", (_mean(window[v] for v in gv["faces"][F]),), F, style="thin", anchor="c"))
-    if any(code == "eye_inside" for code, _ in solution.warnings):
-        caption = _w(lang, "backface_inside", eye=_vector_label(gv["eye"], lang))
-    elif "eye" in gv:
+    seen_at = _owned_middles(frame.owner, len(gv["faces"]))
+    behind = []                        # turned to the eye, yet no pixel of them is drawn: covered
+    for k, F in enumerate(gv["faces"]):
+        if status[F] == "visible":
+            if seen_at[k] is not None:
+                marks.append(Mark("label", (seen_at[k],), F, style="thin", anchor="c"))
+            else:
+                behind.append(F)
+    if "eye" in gv:
         caption = _w(lang, "backface_eye", eye=_vector_label(gv["eye"], lang))
     else:
         caption = _w(lang, "backface_dir", dir=_vector_label(gv["view_direction"], lang))
+    if behind:
+        caption += _w(lang, "backface_covered", faces=", ".join(behind))
     visible = [F for F in gv["faces"] if F in shown]
     hidden = [F for F in gv["faces"] if status[F] == "hidden"]
     alt = _w(lang, "backface_alt", visible=_names(visible, lang), hidden=_names(hidden, lang))
     rgb = renders.rgb("solid", lambda: _rgb(frame, _pale(scene.mesh.colors, 0.75)))
     yield _cropped(renders, "solid", rgb, marks, caption, alt, mask=frame.owner >= 0)
+
+
+OUTSIDE = (0.48, 0.3, 0.82)    # from the solid's middle towards the camera of the outside view: three faces show
+
+
+def _backface_outside(solution, lang: str, scene, status: dict) -> Figure:
+    """An eye inside the solid sees no face: the solid drawn from outside instead (marks only),
+    the eye P in it, each face's normal N (the solver's) from its middle with the face's name
+    and verdict, and each face's V = P − v₁ (the solver's) running from its first vertex to P."""
+    from ..raster.problems import look_from
+    gv = solution.problem.given
+    names = list(gv["points"])
+    pts = {n: np.asarray(p, dtype=np.float64) for n, p in zip(names, scene.mesh.points)}
+    eye = np.asarray(scene.camera.eye, dtype=np.float64)
+    middle = np.mean(list(pts.values()), axis=0)
+    radius = max(float(np.linalg.norm(p - middle)) for p in pts.values()) or 1.0
+    normals = _values(solution, [f"faces.{F}.N" for F in gv["faces"]])
+    tips = {}
+    for F, vs in gv["faces"].items():
+        N = normals[f"faces.{F}.N"]
+        if isinstance(N, tuple) and any(N):
+            c = np.mean([pts[v] for v in vs], axis=0)
+            tips[F] = (c, c + 0.5 * radius * _display_unit(N))
+    seen = np.vstack(list(pts.values()) + [eye] + [t for pair in tips.values() for t in pair])
+    d = np.asarray(OUTSIDE) / np.linalg.norm(OUTSIDE)
+    view = dataclasses.replace(scene, camera=look_from(middle + 4 * radius * d, middle, seen, 1.0))
+    at = lambda p: _window_points(view, [p])[0]          # noqa: E731
+    window = {n: at(p) for n, p in pts.items()}
+    shown = {F for F, s in status.items() if s in ("visible", "edge_on")}
+    marks, drawn = [], set()
+    for F, vs in gv["faces"].items():
+        for a, b in zip(vs, vs[1:] + vs[:1]):
+            if frozenset((a, b)) not in drawn:
+                drawn.add(frozenset((a, b)))
+                faces = {G for G, ws in gv["faces"].items() if a in ws and b in ws}
+                marks.append(Mark("segment", (window[a], window[b]), style="solid" if faces & shown else "hidden"))
+    wp = at(eye)
+    for F, vs in gv["faces"].items():            # V = P − v₁ ends at the eye: one line per first vertex
+        if vs[0] not in drawn:
+            drawn.add(vs[0])
+            marks.append(Mark("arrow", (window[vs[0]], wp), style="thin"))
+    for F, (c, tip) in tips.items():
+        verdict = WORDS["vi" if lang == "vi" else "en"]["verdicts"].get(status[F], "")
+        marks.append(Mark("arrow", (at(c), at(tip)), f"{F}\n{verdict}" if verdict else F, style="bold",
+                          anchor=_anchor_away(at(tip), at(c))))
+    centre = _mean(window.values())
+    marks += [Mark("point", (p,), n, anchor=_anchor_away(p, centre)) for n, p in window.items()]
+    marks.append(Mark("point", (wp,), "P", style="bold", anchor="n"))
+    marks = place_labels(marks)
+    pts2 = [q for m in marks for q in m.points] + [c for m in marks if m.label for c in _corners(label_box(m))]
+    x0, y0 = min(q[0] for q in pts2) - MARGIN, min(q[1] for q in pts2) - MARGIN
+    x1, y1 = max(q[0] for q in pts2) + MARGIN, max(q[1] for q in pts2) + MARGIN
+    x0, y0 = math.floor(x0), math.floor(y0)
+    caption = _w(lang, "backface_inside", eye=_vector_label(gv["eye"], lang))
+    hidden = [F for F in gv["faces"] if status[F] == "hidden"]
+    visible = [F for F in gv["faces"] if F in shown]
+    alt = _w(lang, "backface_alt", visible=_names(visible, lang), hidden=_names(hidden, lang))
+    return Figure(None, math.ceil(x1 - x0), math.ceil(y1 - y0), _shift(marks, x0, y0), caption, alt)
+
+
+def _owned_middles(owner: np.ndarray, n: int) -> list:
+    """Per face, the middle (mean pixel centre) of the pixels the renderer drew it on (its
+    z-buffer kept it nearest there); None for a face with no pixel."""
+    flat = owner.ravel()
+    keep = flat >= 0
+    rows, cols = np.divmod(np.flatnonzero(keep), owner.shape[1])
+    faces = flat[keep]
+    count = np.bincount(faces, minlength=n)
+    sx, sy = np.bincount(faces, cols + 0.5, minlength=n), np.bincount(faces, rows + 0.5, minlength=n)
+    return [(float(sx[k] / count[k]), float(sy[k] / count[k])) if count[k] else None for k in range(n)]
+
+
+EDGE_STEP = 2.0       # pixels between the samples along an edge
+EDGE_REACH = 2        # pixels around a sample where one of the edge's own faces must be drawn
+EDGE_RUN_MIN = 4      # samples: a shorter stretch (a vertex's corner) goes with its neighbours
+
+
+def _edge_pieces(owner: np.ndarray, a, b, own: set) -> list:
+    """The edge a–b cut into stretches seen and covered: seen where one of its own faces (or the
+    background: an outline) is drawn within EDGE_REACH pixels, covered where only other faces
+    are (the renderer's depth buffer put them in front). [((p, q), seen), ...] in order."""
+    H, W = owner.shape
+    n = max(2, int(math.dist(a, b) / EDGE_STEP) + 1)
+    ts = np.linspace(0.0, 1.0, n)
+    cols = np.floor(a[0] + ts * (b[0] - a[0])).astype(np.int64)
+    rows = np.floor(a[1] + ts * (b[1] - a[1])).astype(np.int64)
+    reach = np.arange(-EDGE_REACH, EDGE_REACH + 1)
+    ii = cols[:, None, None] + reach[None, None, :]          # each sample's square of pixels
+    jj = rows[:, None, None] + reach[None, :, None]
+    ii, jj = np.broadcast_arrays(ii, jj)
+    inside = (ii >= 0) & (ii < W) & (jj >= 0) & (jj < H)
+    values = np.where(inside, owner[np.clip(jj, 0, H - 1), np.clip(ii, 0, W - 1)], -1)   # off the picture: background
+    seen = [bool(v) for v in np.isin(values, list(own) + [-1]).any(axis=(1, 2))]
+    runs = _runs(seen)
+    pieces = []
+    for start, end, flag in runs:
+        t0, t1 = ts[start], ts[min(end, n - 1)]
+        p = (a[0] + t0 * (b[0] - a[0]), a[1] + t0 * (b[1] - a[1]))
+        q = (a[0] + t1 * (b[0] - a[0]), a[1] + t1 * (b[1] - a[1]))
+        pieces.append(((p, q), flag))
+    return pieces
+
+
+def _runs(flags: list) -> list:
+    """(first, one past the last — the next run's first, flag) of each stretch of equal flags,
+    stretches shorter than EDGE_RUN_MIN merged into the one before (or after, at the start)."""
+    runs = []
+    for k, f in enumerate(flags):
+        if runs and runs[-1][2] == f:
+            runs[-1][1] = k + 1
+        else:
+            runs.append([k, k + 1, f])
+    merged = []
+    for r in runs:
+        if merged and (r[1] - r[0] < EDGE_RUN_MIN or merged[-1][2] == r[2]):
+            merged[-1][1] = r[1]
+        else:
+            merged.append(r)
+    if len(merged) > 1 and merged[0][1] - merged[0][0] < EDGE_RUN_MIN:
+        merged[1][0] = merged[0][0]
+        merged.pop(0)
+    # each stretch ends where the next begins (the lines meet)
+    return [(r[0], merged[k + 1][0] if k + 1 < len(merged) else r[1] - 1, r[2]) for k, r in enumerate(merged)]
 
 
 # --- depth buffer --------------------------------------------------------------------------------
@@ -443,7 +594,7 @@ def _zbuffer(solution, lang: str, renders: _Renders):
     problem = solution.problem
     x0, x1, y0, y1 = grid = zbuffer_grid(problem)
     nx, ny = x1 - x0 + 1, y1 - y0 + 1
-    s = max(1, SIZE // (max(nx, ny) + 2))             # one cell of margin each side, as the scene keeps
+    s = _cell_size(solution, nx, ny)
     scene = scene_from_problem(problem, ((nx + 2) * s, (ny + 2) * s))
     s = int(scene.camera.scale)
     frame = renders.frame("grid", scene)
@@ -471,8 +622,9 @@ def _zbuffer(solution, lang: str, renders: _Renders):
             for c in range(nx):
                 owner = names[owners[r, c]] if owners[r, c] >= 0 else None
                 label = _cell_label(owner, depth_table, x0 + c, y1 - r, s, lang)
+                cell = (left + c * s + 2, top + r * s + 2, left + (c + 1) * s - 2, top + (r + 1) * s - 2)
                 marks.append(Mark("label", ((left + c * s + s / 2, top + r * s + s / 2),), label,
-                                  style="solid" if s >= CELL_DEPTH_MIN else "thin", anchor="c"))
+                                  style="solid" if s >= CELL_DEPTH_MIN else "thin", anchor="c", room=cell))
     marks += _shift(_asked_pixels(problem, scene, s) + _zbuffer_outlines(problem, scene), dx, dy)
     marks += _grid_axes(left, top, s, grid)
     if legend:
@@ -480,7 +632,23 @@ def _zbuffer(solution, lang: str, renders: _Renders):
     depth_words = _w(lang, "zbuffer_depth") if s >= CELL_DEPTH_MIN and depth_table is not None else ""
     asked = _w(lang, "zbuffer_asked") if problem.given.get("pixels") else ""
     caption = _w(lang, "zbuffer", x0=x0, x1=x1, y0=y0, y1=y1, depth=depth_words, asked=asked)
-    yield Figure(renders.png("grid", rgb, (0, 0, W, H)), W, H, tuple(marks), caption, _w(lang, "zbuffer_alt"))
+    yield Figure(renders.png("grid", rgb, (0, 0, W, H)), W, H, place_labels(marks, bounds=(0, 0, W, H)), caption,
+                 _w(lang, "zbuffer_alt"))
+
+
+def _cell_size(solution, nx: int, ny: int) -> int:
+    """Pixels per cell: the grid SIZE wide with one cell of margin each side (as the scene keeps);
+    cells that show depths grown (up to twice) until a cell's label fits in half of it, beside an
+    outline through its middle. The same in both languages (their pictures are one render)."""
+    s = max(1, SIZE // (max(nx, ny) + 2))
+    table = solution.answers.get("depth")
+    if s < CELL_DEPTH_MIN or not hasattr(table, "y0"):
+        return s
+    depths = {"∞" if z == "max" else number_label(z, lang) for row in table for z in row for lang in ("vi", "en")}
+    texts = {_elided(str(n)) for n in solution.problem.given["surfaces"]} | {t for t in depths if len(t) <= 7}
+    texts |= {_w(lang, "background") for lang in ("vi", "en")}
+    widest = max(FONT_PX * _em(t) + 2 for t in texts)
+    return int(min(2 * s, max(s, math.ceil(2 * widest + 8))))
 
 
 def _grid_lines(left, top, nx, ny, s) -> list:
@@ -639,12 +807,10 @@ def _pale(colors, amount: float = PALE):
 
 
 def _depthsort_side(solution, lang: str) -> Figure:
-    """z across (the eye on the left, looking towards +z), x or y up: the axis along which the
-    scene is wider, so the polygons spread out."""
+    """z across (the eye on the left, looking towards +z), x or y up (:func:`side_axis`)."""
     polys = solution.problem.given["polygons"]
     pts = [tuple(float(c) for c in v) for vs in polys.values() for v in vs]
-    spread = [max(p[k] for p in pts) - min(p[k] for p in pts) for k in (0, 1)]
-    k = 0 if spread[0] >= spread[1] else 1
+    k = side_axis(polys)
     axis = "xy"[k]
     z_lo, z_hi = min(p[2] for p in pts), max(p[2] for p in pts)
     a_lo, a_hi = min(p[k] for p in pts), max(p[k] for p in pts)
@@ -672,8 +838,51 @@ def _depthsort_side(solution, lang: str) -> Figure:
         marks.append(Mark("label", ((left - 34, at(z_lo, a)[1]),), number_label(_exact(a), lang),
                           style="thin", anchor="w"))
     marks.append(Mark("label", ((left - 30, base + 18),), _w(lang, "eye") + " →", style="thin", anchor="s"))
-    return Figure(None, W, H, place_labels(marks), _w(lang, "depthsort_side", axis=axis),
+    return Figure(None, W, H, place_labels(marks, bounds=(0, 0, W, H)), _w(lang, "depthsort_side", axis=axis),
                   _w(lang, "depthsort_side_alt"))
+
+
+def side_axis(polygons: dict) -> int:
+    """The side view's upward axis, 0 (x) or 1 (y): the one along which the most pairs of
+    polygons swap depth (one nearer at some x, the other nearer at another: they pierce each
+    other or overlap in a cycle), the view where the crossing shows; on a tie, the axis along
+    which the scene is wider, so the polygons spread out."""
+    polys = [[tuple(float(c) for c in v) for v in vs] for vs in polygons.values()]
+    swaps = [sum(_swap(P, Q, k) for i, P in enumerate(polys) for Q in polys[i + 1:]) for k in (0, 1)]
+    if swaps[0] != swaps[1]:
+        return 0 if swaps[0] > swaps[1] else 1
+    pts = [p for P in polys for p in P]
+    spread = [max(p[k] for p in pts) - min(p[k] for p in pts) for k in (0, 1)]
+    return 0 if spread[0] >= spread[1] else 1
+
+
+def _swap(P, Q, k: int) -> bool:
+    """Whether P is wholly nearer than Q (smaller z) across the plane x_k = a for some a and
+    wholly farther for another (the sections' z ranges are piecewise linear in a: the vertices'
+    coordinates and the midpoints between them are enough to see it)."""
+    cuts = sorted({p[k] for p in P + Q})
+    ahead = set()
+    for a in cuts + [(u + v) / 2 for u, v in zip(cuts, cuts[1:])]:
+        p, q = _section(P, k, a), _section(Q, k, a)
+        if p and q:
+            if p[1] < q[0] - 1e-9:
+                ahead.add("P")
+            elif q[1] < p[0] - 1e-9:
+                ahead.add("Q")
+    return len(ahead) == 2
+
+
+def _section(poly, k: int, a: float):
+    """(z min, z max) of the polygon's points on the plane x_k = a; None when it misses it."""
+    zs = []
+    for u, v in zip(poly, poly[1:] + poly[:1]):
+        if min(u[k], v[k]) <= a <= max(u[k], v[k]):
+            if u[k] == v[k]:
+                zs += [u[2], v[2]]
+            else:
+                t = (a - u[k]) / (v[k] - u[k])
+                zs.append(u[2] + t * (v[2] - u[2]))
+    return (min(zs), max(zs)) if zs else None
 
 
 def _exact(f: float):
@@ -683,14 +892,33 @@ def _exact(f: float):
 
 # --- Gouraud and Phong --------------------------------------------------------------------------
 
-def _polygon_marks(scene, polygon: dict) -> tuple[list, dict]:
-    """The polygon's outline and its labelled vertices (labels outside, away from its middle)."""
+def _polygon_marks(scene, polygon: dict, values: dict | None = None, lang: str = "en") -> tuple[list, dict]:
+    """The polygon's outline and its labelled vertices (labels outside, away from its middle);
+    ``values``: a vertex's intensity, written under its name ("I = …")."""
     camera = scene.camera
     window = {n: camera.to_window(float(v[0]), float(v[1])) for n, v in polygon.items()}
     centre = _mean(window.values())
     marks = [Mark("polygon", tuple(window.values()), style="solid")]
-    marks += [Mark("point", (p,), n, anchor=_anchor_away(p, centre)) for n, p in window.items()]
+    marks += [Mark("point", (p,), _valued(n, (values or {}).get(n), lang, "\n"), anchor=_anchor_away(p, centre))
+              for n, p in window.items()]
     return marks, window
+
+
+def _valued(name: str, value, lang: str, sep: str) -> str:
+    """"A" and, when the value is a number, "I = 8" after it (a line under it, or on the line)."""
+    from ..derivation import Undefined
+    if value is None or isinstance(value, (Undefined, str, tuple)):
+        return name
+    return f"{name}{sep}I = {number_label(value, lang)}" if sep == "\n" else f"{name} = {number_label(value, lang)}"
+
+
+def _vertex_intensities(solution) -> dict:
+    """The intensity at each vertex of the shaded face: given, or the solver's I at the vertex."""
+    gv = solution.problem.given
+    if gv.get("intensities"):
+        return dict(gv["intensities"])
+    found = _values(solution, [f"vertex_I.{n}" for n in gv["polygon"]])
+    return {n: found[f"vertex_I.{n}"] for n in gv["polygon"]}
 
 
 def _scan_line(scene, window: dict, y, lang: str) -> Mark:
@@ -710,7 +938,7 @@ def _gouraud(solution, lang: str, renders: _Renders):
     scene = scene_from_problem(problem, (SIZE, SIZE))
     frame = renders.frame("shaded", scene)
     shown = gv["all_points"] if gv["mesh"] is not None else gv["polygon"]
-    marks, window = _polygon_marks(scene, {n: shown[n] for n in gv["polygon"]})
+    marks, window = _polygon_marks(scene, {n: shown[n] for n in gv["polygon"]}, _vertex_intensities(solution), lang)
     if gv["mesh"] is not None:
         marks += _mesh_marks(scene, gv, window)
     steps = _steps(solution)
@@ -737,8 +965,11 @@ def _gouraud_point_marks(scene, window, steps, name, p, lines, ends_drawn, lang)
             key = (round(we[0], 6), round(we[1], 6))
             if abs(we[0] - wp[0]) > 1e-6 and key not in ends_drawn:   # two points on one scan line share it
                 ends_drawn.add(key)
-                marks.append(Mark("point", (we,), sub, anchor="nw" if side == "left" else "ne"))
-    marks.append(Mark("point", (wp,), name or "P", style="bold", anchor="n"))
+                value = steps.get(f"{side}.I{s}")
+                marks.append(Mark("point", (we,), _valued(sub, None if value is None else value.value, lang, " = "),
+                                  anchor="nw" if side == "left" else "ne"))
+    value = steps.get(f"I{s}")
+    marks.append(Mark("point", (wp,), _valued(name or "P", None if value is None else value.value, lang, "\n"), style="bold", anchor="n"))
     return marks
 
 
@@ -836,7 +1067,11 @@ def _lambert(solution, lang: str, renders: _Renders):
     n_hat = _display_unit(N) if has_normal else np.array([0.0, 0.0, 1.0])
     tips = {"N": at + radius * n_hat} if has_normal else {}
     for j, L in lights:
-        tips["L" if len(gv["lights"]) == 1 else f"L{_subscript(j)}"] = at + radius * _display_unit(L)
+        # toward the light: a point light near enough is reached, a far one shown by its direction
+        S = gv["lights"][j - 1].position
+        S = None if S is None else np.array([float(c) for c in S])
+        near = S is not None and 0 < np.linalg.norm(S - at) <= LAMP_REACH * radius
+        tips["L" if len(gv["lights"]) == 1 else f"L{_subscript(j)}"] = S if near else at + radius * _display_unit(L)
     # look across the plane of N and L (both arrows at their true angle), tilted towards N
     across = np.cross(n_hat, _display_unit(lights[0][1])) if lights else np.zeros(3)
     if not np.linalg.norm(across) > 1e-9:
@@ -861,6 +1096,11 @@ def _lambert(solution, lang: str, renders: _Renders):
             arrows.setdefault(same, []).append(label)
     for end, labels in arrows.items():
         marks.append(Mark("arrow", (base, end), ", ".join(labels), style="bold", anchor=_anchor_away(end, base)))
+    for end, labels in arrows.items():           # a sun on another arrow's line would read as its light
+        sun = _sun(base, end) if any(k != "N" for k in labels) else []
+        others = np.array([(*base, *e) for e in arrows if e != end]).reshape(-1, 4)
+        if sun and not segments_crossing(others, label_box_of_marks(sun)).any():
+            marks += sun
     if base:
         marks.append(Mark("point", (base,), ""))
     face = "".join(names)
@@ -871,6 +1111,31 @@ def _lambert(solution, lang: str, renders: _Renders):
     alt = _w(lang, "lambert_alt" if names else "lambert_given_alt", face=face, lights=joined)
     rgb = renders.rgb("oblique", lambda: _rgb(frame, tint=LAMP))
     yield _cropped(renders, "oblique", rgb, marks, caption, alt, mask=frame.owner >= 0)
+
+
+LAMP_REACH = 3.0      # a point light at most this many face radii away: its arrow ends on it
+SUN_GAP, SUN_R = 16.0, 6.0    # the light's sign: a small sun this far past the arrow's tip
+
+
+def _sun(base, tip) -> list:
+    """The light's sign past the arrow's tip (base → tip points toward the light): a small
+    circle and 8 rays."""
+    d = math.dist(base, tip)
+    if d < 1e-9:
+        return []
+    ux, uy = (tip[0] - base[0]) / d, (tip[1] - base[1]) / d
+    cx, cy = tip[0] + SUN_GAP * ux, tip[1] + SUN_GAP * uy
+    ring = tuple((cx + SUN_R * math.cos(k * math.pi / 6), cy + SUN_R * math.sin(k * math.pi / 6)) for k in range(12))
+    rays = [Mark("segment", ((cx + 1.5 * SUN_R * math.cos(t), cy + 1.5 * SUN_R * math.sin(t)),
+                             (cx + 2.2 * SUN_R * math.cos(t), cy + 2.2 * SUN_R * math.sin(t))), style="thin")
+            for t in (k * math.pi / 4 for k in range(8))]
+    return [Mark("polygon", ring, style="thin")] + rays
+
+
+def label_box_of_marks(marks) -> tuple:
+    """The box around the points of ``marks``."""
+    xs, ys = [p[0] for m in marks for p in m.points], [p[1] for m in marks for p in m.points]
+    return min(xs), min(ys), max(xs), max(ys)
 
 
 def _display_unit(v) -> np.ndarray:
@@ -935,6 +1200,9 @@ def to_svg(fig: Figure) -> str:
         shapes.append(_svg_shape(m))
         if m.label:
             labels.append(_svg_label(m))
+            line = leader(m)
+            if line:
+                shapes.append(_svg_shape(Mark("segment", line, style="thin")))
     out += [s for s in shapes if s] + labels + ["</svg>"]
     return "\n".join(out)
 
@@ -988,75 +1256,278 @@ def _arrow_head(a, b, size: float):
     return (bx, by), b, (bx - uy * w, by + ux * w), (bx + uy * w, by - ux * w)
 
 
+# DejaVu Sans Bold's advance widths of " " … "~" in hundredths of an em (the SVG's font; the bold
+# face is the wider, so the box bounds the regular text too, and TikZ's narrower Latin Modern Sans)
+_ADVANCE = (35, 46, 53, 84, 70, 101, 88, 31, 46, 46, 53, 84, 38, 42, 38, 37, 70, 70, 70, 70, 70, 70, 70, 70, 70,
+            70, 40, 40, 84, 84, 84, 59, 100, 78, 77, 74, 84, 69, 69, 83, 84, 38, 38, 78, 64, 100, 84, 86, 74, 86,
+            78, 73, 69, 82, 78, 111, 78, 73, 73, 46, 37, 46, 84, 50, 50, 68, 72, 60, 72, 68, 44, 72, 72, 35, 35,
+            67, 35, 105, 72, 69, 72, 72, 50, 60, 48, 72, 66, 93, 65, 66, 59, 72, 37, 72, 84)
+GAP = 9               # pixels between a point and its label
+
+
+def _em(line: str) -> float:
+    """The width of a line of text in em: a table, not the font file, so the same on every machine
+    (a letter with a diacritic as wide as its base letter, a subscript digit 0.44, anything else 1)."""
+    import unicodedata
+    total = 0
+    for ch in line:
+        base = unicodedata.normalize("NFD", ch)[0]
+        if 32 <= ord(base) < 127:
+            total += _ADVANCE[ord(base) - 32]
+        else:
+            total += 44 if ch in _SUBSCRIPTS else 100
+    return total / 100
+
+
 def _label_at(m: Mark) -> tuple[float, float]:
+    """Where a mark's label is anchored: the point it names (an arrow's or segment's end)."""
     return m.points[-1] if m.kind in ("arrow", "segment") else m.points[0]
+
+
+def _label_ref(m: Mark) -> tuple[float, float]:
+    """The point the label's anchor is taken from: its own point, or where place_labels moved it."""
+    return m.at if m.at is not None else _label_at(m)
 
 
 def _font_px(m: Mark) -> int:
     return FONT_PX - 2 if m.style == "thin" else (FONT_PX + 2 if m.style == "bold" else FONT_PX)
 
 
+def _gap(m: Mark) -> float:
+    return 0 if m.anchor == "c" else GAP
+
+
 def label_box(m: Mark) -> tuple[float, float, float, float]:
-    """The (x0, y0, x1, y1) a mark's label covers, in figure units (an estimate: a sans-serif
-    glyph is about 0.62 em wide), as :func:`to_svg` places it."""
-    x, y = _label_at(m)
+    """The (x0, y0, x1, y1) a mark's label covers, in figure units, as :func:`to_svg` and
+    :func:`to_tikz` place it (the text's width from DejaVu Sans' advance widths)."""
+    x, y = _label_ref(m)
     dx, dy = _DIR.get(m.anchor, _DIR["ne"])
-    gap = 0 if m.anchor == "c" else 9
-    x, y = x + dx * gap, y + dy * gap
+    x, y = x + dx * _gap(m), y + dy * _gap(m)
     size = _font_px(m)
     lines = str(m.label).split("\n")
-    width = 0.62 * size * max(len(t) for t in lines) + 2
+    width = size * max(_em(t) for t in lines) + 2
     height = size * 1.15 * len(lines)
     left = x if dx > 0.1 else (x - width if dx < -0.1 else x - width / 2)
     top = y - height if dy < -0.1 else (y if dy > 0.1 else y - height / 2)
     return left, top, left + width, top + height
 
 
+def leader(m: Mark):
+    """The thin line from a label's point to its label, when place_labels moved the label away
+    from it (no free place nearby); None when the label sits at its point or in its room."""
+    if m.at is None or m.room is not None:
+        return None
+    p = _label_at(m)
+    box = label_box(m)
+    q = (min(max(p[0], box[0]), box[2]), min(max(p[1], box[1]), box[3]))   # the box's point nearest p
+    return (p, q) if math.dist(p, q) > LEADER_MIN else None
+
+
+LEADER_MIN = 12       # a label farther than this from its point gets a leader line
+
+
+def _box_distance(box, p) -> float:
+    return math.hypot(max(box[0] - p[0], 0, p[0] - box[2]), max(box[1] - p[1], 0, p[1] - box[3]))
+
+
+def _along(line, lines: np.ndarray) -> int:
+    """1 when a leader runs along a drawn line (its middle within 2 pixels of one: unseen)."""
+    if not len(lines):
+        return 0
+    (x0, y0), (x1, y1) = line
+    px, py = (x0 + x1) / 2, (y0 + y1) / 2
+    ax, ay, dx, dy = lines[:, 0], lines[:, 1], lines[:, 2] - lines[:, 0], lines[:, 3] - lines[:, 1]
+    t = np.clip(((px - ax) * dx + (py - ay) * dy) / np.maximum(dx * dx + dy * dy, 1e-12), 0, 1)
+    return int(np.any(np.hypot(ax + t * dx - px, ay + t * dy - py) < 2))
+
+
+def _cross(s, t) -> bool:
+    """Whether two segments ((x, y), (x, y)) cross (touching ends do not count)."""
+    def side(a, b, c):
+        return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    d1, d2 = side(t[0], t[1], s[0]), side(t[0], t[1], s[1])
+    d3, d4 = side(s[0], s[1], t[0]), side(s[0], s[1], t[1])
+    return d1 * d2 < 0 and d3 * d4 < 0
+
+
 def _overlap(a, b) -> bool:
     return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
 
-_TRY_ANCHORS = ("ne", "nw", "se", "sw", "n", "s", "e", "w")
-
-
-def place_labels(marks) -> tuple[Mark, ...]:
-    """Move labels off each other and off the points: a point's or arrow's label tries the other
-    sides of its point, a free label (kind "label") steps down then up by a line."""
-    placed: list[tuple] = [(p[0] - 4, p[1] - 4, p[0] + 4, p[1] + 4) for m in marks if m.kind == "point"
-                           for p in m.points]
+def outline_segments(marks) -> list:
+    """Every drawn line of ``marks`` as ((x0, y0), (x1, y1)): segments, arrows' shafts, polygons' edges."""
     out = []
     for m in marks:
-        if not m.label:
-            out.append(m)
-            continue
-        own = [(p[0] - 4, p[1] - 4, p[0] + 4, p[1] + 4) for p in m.points] if m.kind == "point" else []
-        others = [b for b in placed if b not in own]
-        for option in _label_options(m):
-            if not any(_overlap(label_box(option), b) for b in others):
-                m = option
-                break
-        placed.append(label_box(m))
-        out.append(m)
+        if m.kind in ("segment", "arrow"):
+            out.append((m.points[0], m.points[-1]))
+        elif m.kind == "polygon":
+            out += list(zip(m.points, m.points[1:] + m.points[:1]))
+    return out
+
+
+def segments_crossing(segments: np.ndarray, box, inset: float = 0.5) -> np.ndarray:
+    """Which of ``segments`` (an (n, 4) array x0, y0, x1, y1) pass through ``box`` shrunk by
+    ``inset`` (a line grazing an edge does not cross the text): Liang–Barsky clipping."""
+    if not len(segments):
+        return np.zeros(0, dtype=bool)
+    x0, y0, x1, y1 = box[0] + inset, box[1] + inset, box[2] - inset, box[3] - inset
+    px, py = segments[:, 0], segments[:, 1]
+    dx, dy = segments[:, 2] - px, segments[:, 3] - py
+    lo, hi = np.zeros(len(segments)), np.ones(len(segments))
+    inside = np.ones(len(segments), dtype=bool)
+    for p, q in ((-dx, px - x0), (dx, x1 - px), (-dy, py - y0), (dy, y1 - py)):
+        parallel = np.abs(p) < 1e-12
+        inside &= ~(parallel & (q < 0))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.where(parallel, 0.0, q / np.where(parallel, 1.0, p))
+        lo = np.where(~parallel & (p < 0), np.maximum(lo, t), lo)
+        hi = np.where(~parallel & (p > 0), np.minimum(hi, t), hi)
+    return inside & (lo <= hi)
+
+
+_TRY_ANCHORS = ("ne", "nw", "se", "sw", "n", "s", "e", "w")
+_FAR = (14, 24, 38, 56, 80, 110)   # distances a label moves away from its point, with a leader line
+
+
+class _Page:
+    """What a label must keep clear of: the drawn lines, the points' dots, the labels placed so
+    far (and their leader lines), the canvas."""
+
+    def __init__(self, marks, bounds):
+        self.lines = np.array([(*a, *b) for a, b in outline_segments(marks)], dtype=float).reshape(-1, 4)
+        self.dots = [(p[0] - 4, p[1] - 4, p[0] + 4, p[1] + 4) for m in marks if m.kind == "point" for p in m.points]
+        self.boxes: dict = {}            # index of the mark → its label's box
+        self.leaders: dict = {}          # index of the mark → its leader line (x0, y0, x1, y1)
+        self.bounds = bounds
+
+    def clashes(self, m: Mark) -> int:
+        """How many things the label of ``m`` (as placed) runs into; 0: a free place."""
+        box = label_box(m)
+        room = m.room or self.bounds
+        n = 0 if room is None or (room[0] <= box[0] and room[1] <= box[1] and box[2] <= room[2]
+                                  and box[3] <= room[3]) else 100
+        own = (m.points[0][0] - 4, m.points[0][1] - 4, m.points[0][0] + 4, m.points[0][1] + 4) \
+            if m.kind == "point" else None
+        lines = np.vstack([self.lines] + [np.array([s]) for s in self.leaders.values()])
+        n += int(segments_crossing(lines, box).sum())
+        n += sum(_overlap(box, b) for b in self.dots if b != own)
+        n += sum(_overlap(box, b) for b in self.boxes.values())
+        line = leader(m)
+        if line is not None:           # a leader crossing another label or leader would point at it
+            seg = np.array([[*line[0], *line[1]]])
+            n += sum(bool(segments_crossing(seg, b)[0]) for b in self.boxes.values())
+            n += sum(_cross(line, (s[:2], s[2:])) for s in self.leaders.values())
+            n += _along(line, self.lines)
+        elif m.kind == "point":        # read with the point nearest it: that must be its own
+            mine = _box_distance(box, _label_at(m))
+            n += sum(_box_distance(box, ((b[0] + b[2]) / 2, (b[1] + b[3]) / 2)) < mine - 1 for b in self.dots if b != own)
+        return n
+
+    def take(self, k: int, m: Mark) -> None:
+        self.boxes[k] = label_box(m)
+        line = leader(m)
+        if line is not None:
+            self.leaders[k] = (*line[0], *line[1])
+
+    def drop(self, k: int) -> None:
+        self.boxes.pop(k, None)
+        self.leaders.pop(k, None)
+
+    def first_free(self, m: Mark):
+        """The first of ``m``'s places that clashes with nothing; None when there is none."""
+        return next((o for o in _label_options(m) if self.clashes(o) == 0), None)
+
+
+def place_labels(marks, bounds=None) -> tuple[Mark, ...]:
+    """Each label put where it crosses no drawn line, no point and no label placed before it:
+    the first free place among its candidates (its own side of the point first, then the other
+    sides, then farther away with a leader line). A label with no free place may move one label
+    it runs into to another free place; failing that it takes the place with the fewest clashes.
+    ``bounds``: the canvas (x0, y0, x1, y1) labels must stay on (None: the figure grows to hold
+    them); a mark's ``room``: the box its label must stay in."""
+    page = _Page(marks, bounds)
+    out = list(marks)
+    stuck = []
+    for k, m in enumerate(out):
+        if m.label:
+            free = page.first_free(m)
+            if free is None:
+                stuck.append(k)
+                free = min(_label_options(m), key=page.clashes)      # the first of the fewest
+            out[k] = free
+            page.take(k, free)
+    for k in stuck:
+        _unstick(page, out, marks, k)
     return tuple(out)
 
 
+def _unstick(page: _Page, out: list, marks, k: int) -> None:
+    """Make room for label ``k`` by moving one label its box runs into to another free place."""
+    box = label_box(out[k])
+    for j in [j for j, b in page.boxes.items() if j != k and _overlap(box, b)]:
+        page.drop(k)
+        page.drop(j)
+        for other in _label_options(marks[j]):
+            if page.clashes(other) == 0:
+                page.take(j, other)
+                mine = page.first_free(marks[k])
+                if mine is not None:
+                    out[j], out[k] = other, mine
+                    page.take(k, mine)
+                    return
+                page.drop(j)
+        page.take(j, out[j])
+        page.take(k, out[k])
+
+
 def _label_options(m: Mark):
+    """Candidate places of a label, the preferred first."""
     yield m
-    if m.kind == "label":
-        step = _font_px(m) * 1.2
-        for k in (1, -1, 2, -2, 3, -3):
-            yield dataclasses.replace(m, points=((m.points[0][0], m.points[0][1] + k * step),) + m.points[1:])
-    else:
-        for a in _TRY_ANCHORS:
-            if a != m.anchor:
-                yield dataclasses.replace(m, anchor=a)
+    x, y = _label_at(m)
+    if m.room is not None:                   # anywhere in its room, the nearer its middle the better
+        yield from _room_options(m)
+        return
+    if m.anchor == "c" or m.kind == "label":
+        step = _font_px(m) * 0.6
+        shifts = sorted({(i, j) for i in range(-6, 7) for j in range(-6, 7) if (i, j) != (0, 0)},
+                        key=lambda ij: (ij[0] ** 2 + ij[1] ** 2, abs(ij[0]), ij))
+        if m.kind == "label" and m.anchor != "c":          # a tick or an axis name: up and down first
+            shifts = sorted(shifts, key=lambda ij: (ij[0] != 0, ij[0] ** 2 + ij[1] ** 2, ij))
+        for i, j in shifts:
+            yield dataclasses.replace(m, at=(x + i * step, y + j * step))
+        return
+    for a in _TRY_ANCHORS:
+        if a != m.anchor:
+            yield dataclasses.replace(m, anchor=a)
+    for far in _FAR:
+        for k in range(16):
+            t = 2 * math.pi * k / 16
+            ux, uy = math.cos(t), -math.sin(t)
+            yield dataclasses.replace(m, anchor=_anchor_of(ux, uy), at=(x + far * ux, y + far * uy))
+
+
+def _anchor_of(ux: float, uy: float) -> str:
+    angle = math.degrees(math.atan2(-uy, ux)) % 360
+    return ("e", "ne", "n", "nw", "w", "sw", "s", "se")[int(((angle + 22.5) % 360) // 45)]
+
+
+def _room_options(m: Mark):
+    """A label in a box (a z-buffer cell): its middle, then 7 × 7 places across the box."""
+    x0, y0, x1, y1 = m.room
+    bx0, by0, bx1, by1 = label_box(dataclasses.replace(m, at=None))
+    w, h = bx1 - bx0, by1 - by0
+    cx, cy = _label_at(m)
+    spots = [(x0 + w / 2 + (x1 - x0 - w) * i / 6, y0 + h / 2 + (y1 - y0 - h) * j / 6)
+             for i in range(7) for j in range(7)]
+    spots.sort(key=lambda p: (round((p[0] - cx) ** 2 + (p[1] - cy) ** 2, 6), p))
+    for p in spots:
+        yield dataclasses.replace(m, at=p)
 
 
 def _svg_label(m: Mark) -> str:
-    x, y = _label_at(m)
+    x, y = _label_ref(m)
     dx, dy = _DIR.get(m.anchor, _DIR["ne"])
-    gap = 0 if m.anchor == "c" else 9
-    x, y = x + dx * gap, y + dy * gap
+    x, y = x + dx * _gap(m), y + dy * _gap(m)
     text_anchor = "start" if dx > 0.1 else ("end" if dx < -0.1 else "middle")
     size = _font_px(m)
     lines = str(m.label).split("\n")
@@ -1113,7 +1584,7 @@ def to_tikz(fig: Figure, png_path: str, width_cm: float) -> str:
     if fig.png is not None and not _SAFE_PATH.fullmatch(png_path or ""):
         raise ValueError(f"figure path {png_path!r}: use letters, digits and . _ / - only")
     u = width_cm / fig.width
-    lines = [rf"\begin{{tikzpicture}}[x={u:.5f}cm, y=-{u:.5f}cm, font=\sffamily\small]",
+    lines = [rf"\begin{{tikzpicture}}[x={u:.5f}cm, y=-{u:.5f}cm, font=\sffamily]",
              rf"\path[use as bounding box] (0,0) rectangle ({fig.width},{fig.height});"]
     if fig.png is not None:
         w, _ = png_size(fig.png)
@@ -1125,7 +1596,10 @@ def to_tikz(fig: Figure, png_path: str, width_cm: float) -> str:
         if shape:
             lines.append(shape)
         if m.label:
-            labels.append(_tikz_label(m))
+            labels.append(_tikz_label(m, u))
+            line = leader(m)
+            if line:
+                lines.append(_tikz_shape(Mark("segment", line, style="thin")))
     lines += labels + [r"\end{tikzpicture}"]
     return "\n".join(lines)
 
@@ -1148,10 +1622,26 @@ def _tikz_shape(m: Mark) -> str:
     return ""
 
 
-def _tikz_label(m: Mark) -> str:
+def _tikz_label(m: Mark, u: float) -> str:
+    """The label as a node the size of the SVG's (the font in figure units, ``u`` cm each), so the
+    places :func:`place_labels` found hold on the PDF page too."""
     anchor = _TIKZ_ANCHOR.get(m.anchor, "south west")
-    size = r"\footnotesize" if m.style == "thin" else (r"\bfseries" if m.style == "bold" else "")
+    pt = _font_px(m) * u * PT_PER_CM
+    weight = r"\bfseries" if m.style == "bold" else ""
     # the box keeps clear of its point (outer sep), as the SVG label keeps its gap
-    gap = "inner sep=0pt" if m.anchor == "c" else "inner sep=1pt, outer sep=3.5pt"
+    dx, dy = _DIR.get(m.anchor, _DIR["ne"])
+    gap = (f"inner xsep={u * PT_PER_CM:.2f}pt, inner ysep=0pt, outer xsep={abs(dx) * _gap(m) * u * PT_PER_CM:.2f}pt, "
+           f"outer ysep={abs(dy) * _gap(m) * u * PT_PER_CM:.2f}pt")
     return (rf"\node[anchor={anchor}, {gap}, fill=white, fill opacity=0.75, text opacity=1, "
-            rf"align=center, font=\sffamily\small{size}] at {_c(_label_at(m))} {{{tex_escape(m.label)}}};")
+            rf"align=center, font=\sffamily\fontsize{{{pt:.2f}pt}}{{{1.15 * pt:.2f}pt}}\selectfont{weight}] "
+            rf"at {_c(_label_ref(m))} {{{tex_escape(m.label)}}};")
+
+
+PT_PER_CM = 72.27 / 2.54
+CM_PER_PX = 9.0 / FONT_PX / PT_PER_CM     # a label's 15 figure units print at 9 pt
+FIGURE_MAX_CM = 16.0                      # the page's text width, less a little
+
+
+def print_width_cm(fig: Figure) -> float:
+    """How wide the PDF prints ``fig``: labels at 9 pt, a wide figure narrowed to the page."""
+    return round(min(FIGURE_MAX_CM, fig.width * CM_PER_PX), 3)
