@@ -81,6 +81,10 @@ class BoundedFloat:
     def __float__(self) -> float:
         return self.v
 
+    def _clone(self) -> "BoundedFloat":
+        """An equal, distinct object (a traced float of solver.floatbatch keeps its tape)."""
+        return BoundedFloat(self.v, self.e)
+
     # arithmetic ---------------------------------------------------------------
     def __add__(self, o):
         if o.__class__ is not BoundedFloat:
@@ -220,6 +224,8 @@ def loose(x) -> bool:
     values stay within about 1e-9 relative (absolute below 1) of the exact ones, and none is
     shown with a sign that contradicts the exact value (and the verdict beside it)."""
     if isinstance(x, BoundedFloat):
+        if x.__class__ is not BoundedFloat:
+            return x._loose()            # a traced float (solver.floatbatch) records the test
         e = x.e
         return e != 0.0 and (e > 1e-9 * max(abs(x.v), 1.0) or abs(x.v) <= 2 * e * (1 + 8 * U))
     if isinstance(x, tuple):
@@ -288,7 +294,7 @@ class Float:
 def to_plain(x):
     """A step value with BoundedFloats replaced by plain floats (for output)."""
     if isinstance(x, BoundedFloat):
-        return x.v
+        return x.v if x.__class__ is BoundedFloat else x._plain()
     if isinstance(x, tuple):
         plain = tuple(to_plain(c) for c in x)
         if hasattr(x, "x0"):          # a Table keeps its origin

@@ -116,7 +116,7 @@ class _FromExact:
 def _copy(value):
     """A new object equal to ``value`` (a tuple, a Table or a BoundedFloat)."""
     if isinstance(value, BoundedFloat):
-        return BoundedFloat(value.v, value.e)
+        return value._clone()
     if isinstance(value, Table):
         return Table(value, value.x0, value.y0)
     return tuple(list(value))

@@ -124,3 +124,10 @@ def _numbers(value, path: str):
 def solution_of(problem: Problem, exact: bool, parts, d: Derivation) -> Solution:
     answers = {p: d.steps[p].value for p in parts if p in d.steps}
     return Solution(problem, exact, tuple(parts), tuple(d.steps.values()), answers, tuple(d.warnings))
+
+
+def derive_many(problems, *, ask=None) -> list[Derivation]:
+    """``[derive(p, ask=ask) for p in problems]``, the same derivations bit for bit, with the
+    variants of one exercise run as one batch over numpy arrays (see solver.floatbatch)."""
+    from .floatbatch import derive_many as batched
+    return batched(problems, ask=ask)
