@@ -163,6 +163,8 @@ class BoundedFloat:
         if self.v <= 2 * self.e:
             raise Uncertain("square root of a value too close to zero")
         v = math.sqrt(self.v)
+        if self.e == 0.0 and _exact_square(v, self.v):
+            return BoundedFloat(v, 0.0)    # |(0, 0, 1)| = 1, |(1, 2, 2)| = 3: no bound, so "|N| = 1" is decided
         return BoundedFloat(v, self.e / v + abs(v) * U * 2)
 
     def __abs__(self):
@@ -212,6 +214,21 @@ def _sum(a: float, b: float, v: float, e: float) -> BoundedFloat:
     if v == math.inf or v == -math.inf:
         raise Uncertain("float overflow")
     return BoundedFloat(v, e + abs(v) * U)
+
+
+_SPLIT = 134217729.0            # 2^27 + 1: Veltkamp's split of a double into two halves
+
+
+def _exact_square(r, x):
+    """Whether r·r = x exactly (r = √x rounded): Dekker's product r·r = p + err, both floats,
+    err found exactly; within 2^±500 nothing over- or underflows. Written for floats and for
+    numpy arrays alike (solver.floatbatch runs the same test over a batch)."""
+    c = _SPLIT * r
+    hi = c - (c - r)
+    lo = r - hi
+    p = r * r
+    err = ((hi * hi - p) + 2 * hi * lo) + lo * lo
+    return (x > 2.0 ** -500) & (x < 2.0 ** 500) & (p == x) & (err == 0.0)
 
 
 _DEG_PER_RAD = BoundedFloat(180 / math.pi, 180 / math.pi * U)   # the constant's own rounding

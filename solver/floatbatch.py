@@ -30,7 +30,7 @@ from typing import Any, Iterable, Mapping
 import numpy as np
 import sympy as sp
 
-from .arith import U, _TINY, BoundedFloat, Float, Uncertain, _lift
+from .arith import U, _TINY, BoundedFloat, Float, Uncertain, _exact_square, _lift
 from .derivation import Derivation, Step, Table
 
 # Below this many variants of one structure the fixed cost of a tape (one traced run and a
@@ -412,7 +412,8 @@ def _v_sqrt(a, ea):
     zero = (a == 0.0) & (ea == 0.0)
     failed = ~zero & (a <= 2 * ea)
     r = np.sqrt(np.where(failed | zero, 1.0, a))
-    return np.where(zero, 0.0, r), np.where(zero, 0.0, ea / r + np.abs(r) * U * 2), failed
+    exact = zero | ((ea == 0.0) & _exact_square(r, a))
+    return np.where(zero, 0.0, r), np.where(exact, 0.0, ea / r + np.abs(r) * U * 2), failed
 
 
 def _v_acos(a, ea):
@@ -523,15 +524,25 @@ def _check(guards, g: int, upto: int, V, E, Z, off) -> int:
 # --- filling one derivation per variant --------------------------------------------------------
 
 _STEP_FIELDS = tuple(f.name for f in dataclasses.fields(Step))
-_STEP_SET = tuple(Step.__dict__[f].__set__ for f in _STEP_FIELDS)
+assert _STEP_FIELDS == ("name", "rule", "inputs", "value", "params", "note", "note_params", "substituted", "internal")
+(_S_NAME, _S_RULE, _S_INPUTS, _S_VALUE, _S_PARAMS, _S_NOTE, _S_NOTE_PARAMS, _S_SUBST,
+ _S_INTERNAL) = (Step.__dict__[f].__set__ for f in _STEP_FIELDS)
+_new = object.__new__
 
 
-def _step_with(template: Step, value) -> Step:
-    """``template`` with another value (its slots set directly: a frozen dataclass's
-    __init__ costs more than the rest of a variant's step)."""
-    s = object.__new__(Step)
-    for name, put in zip(_STEP_FIELDS, _STEP_SET):
-        put(s, value if name == "value" else getattr(template, name))
+def _step_with(t: Step, value) -> Step:
+    """Step ``t`` with another value, its slots set directly (a frozen dataclass's __init__
+    costs twice as much, and a variant's derivation is mostly its steps)."""
+    s = _new(Step)
+    _S_NAME(s, t.name)
+    _S_RULE(s, t.rule)
+    _S_INPUTS(s, t.inputs)
+    _S_VALUE(s, value)
+    _S_PARAMS(s, t.params)
+    _S_NOTE(s, t.note)
+    _S_NOTE_PARAMS(s, t.note_params)
+    _S_SUBST(s, t.substituted)
+    _S_INTERNAL(s, t.internal)
     return s
 
 
@@ -646,9 +657,20 @@ def _build(plan: _Plan, V, E, j: int, exact_run) -> Derivation:
     for name, step, t, const, raw in plan.items:
         if t is None:
             steps[name], live[name] = step, const
+            continue
+        kind = t[0]
+        if kind == "node":                       # a number
+            k = t[1]
+            x = V[k][j]
+            live[name] = BoundedFloat(x, E[k][j])
+            steps[name] = _step_with(step, live[name] if raw else x)
+        elif kind == "tuple" and all(c[0] == "node" for c in t[1]):   # a vector
+            ks = [c[1] for c in t[1]]
+            xs = tuple([V[k][j] for k in ks])
+            value = live[name] = tuple([BoundedFloat(x, E[k][j]) for x, k in zip(xs, ks)])
+            steps[name] = _step_with(step, value if raw else xs)
         else:
-            value = _fill(t, V, E, j)
-            live[name] = value
+            value = live[name] = _fill(t, V, E, j)
             steps[name] = _step_with(step, value if raw else _plain(value))
     for code, params in plan.warnings:
         d.warn(code, *params)

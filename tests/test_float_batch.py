@@ -103,3 +103,21 @@ def test_a_number_used_as_a_name_is_structure():
     # z = −(A·x + B·y + D)/C: P1 at (1, 1) for i = 1 is −(1 + 2 − 11)/4 = 2
     assert many[1].steps["z.P1.1,1"].value == 2.0
     assert [_record(d) for d in many] == [_record(derive(p)) for p in problems]
+
+
+def test_an_exact_square_root_has_no_bound():
+    # |(0, 0, 1)| = 1 and |(1, 2, 2)| = √9 = 3 exactly; √2 is irrational, √(1/4) = 1/2 exactly
+    from solver import geometry as g
+    one = g.norm(tuple(BoundedFloat(float(c), 0.0) for c in (0, 0, 1)))
+    three = g.norm(tuple(BoundedFloat(float(c), 0.0) for c in (1, 2, 2)))
+    assert (one.v, one.e, three.v, three.e) == (1.0, 0.0, 3.0, 0.0)
+    assert BoundedFloat(0.25, 0.0).sqrt().e == 0.0
+    r2 = BoundedFloat(2.0, 0.0).sqrt()
+    assert r2.e > 0 and abs(r2.v - math.sqrt(2)) <= r2.e
+    # so "N_B = (0, 0, 1) is already of length 1" is decided in floats, without an exact run
+    problem = parse_problem('id = "ph"\ntopic = "phong"\ntitle = {vi = "t", en = "t"}\n'
+                            '[given]\npolygon = { A = [0, 0], B = [4, 0], C = [4, 4], D = [0, 4] }\n'
+                            'normals = { A = [-1, 3, 1], B = [0, 0, 1], C = [-2, 0, 6], D = [-2, 1, 9] }\n'
+                            'kd = 0.5\nlights = [ { intensity = 10, direction = [6, 1, 4] } ]\n'
+                            'ratios = { m = 0.54, n = 0.13, x = 0.43 }\n')
+    assert not derive(problem).used_exact_run
