@@ -85,8 +85,11 @@ def finding1(rows: list, lang: str) -> Section:
         "is loose, are taken from an exact run), by plain float64 numpy code vectorized over the whole batch "
         "(no bounds), and by the same numpy code in float32. Problems are TOML texts read by the solver's own "
         "loader; numpy reads the same decimals (nearest floats). Time per problem: the batch's CPU time (of the process: the machine is shared) divided "
-        "by its size (the solver one problem at a time: solve() with every step recorded for the exact run, derive() "
-        "for the bounded run, as grading calls it; numpy the whole batch at once, best of 3). Relative error: "
+        "by its size (the exact run one problem at a time: solve() with every step recorded; the bounded run as one "
+        "batch, derive_many(): problems of one structure go through one traced float run whose operations are then "
+        "run over numpy arrays of every problem's numbers, with the same roundings and bounds, and a problem whose "
+        "decisions differ from the traced one's is solved apart; it gives the same derivations as derive() one problem "
+        "at a time, timed too; numpy the whole batch at once, best of 3). Relative error: "
         "|value − exact| / |exact| over every compared value, capped at 1 (a nonzero result for an exact 0 counts "
         "1); the second error column divides by max(|exact|, 1), the bounded path's stated guarantee (relative "
         "above 1, absolute below). A wrong decision: a face's status, the surface seen at a pixel, the depth-sort "
@@ -99,8 +102,10 @@ def finding1(rows: list, lang: str) -> Section:
         "có cận lỏng, thì lấy từ lần chạy chính xác), bằng mã numpy float64 thuần tính cả lô một lượt (không có "
         "cận), và bằng cùng mã numpy đó với float32. Bài toán là văn bản TOML đọc bằng bộ nạp của bộ giải; numpy "
         "đọc cùng các số thập phân (số thực gần nhất). Thời gian mỗi bài: thời gian CPU của cả lô (của tiến trình: máy dùng chung) chia cho số bài (bộ "
-        "giải từng bài một: solve() ghi mọi bước cho lần chạy chính xác, derive() cho lần chạy có cận, như khi chấm bài; "
-        "numpy cả lô một lượt, lấy lần nhanh nhất trong 3 lần). Sai số tương đối: |giá trị − chính xác| / |chính xác| trên mọi "
+        "giải chạy chính xác từng bài một: solve() ghi mọi bước; lần chạy có cận chạy cả lô, derive_many(): các bài cùng "
+        "cấu trúc đi qua một lần chạy số thực được ghi lại, rồi các phép tính của nó được chạy trên mảng numpy chứa số "
+        "của mọi bài, cùng cách làm tròn và cùng cận, bài nào có quyết định khác với bài được ghi thì được giải riêng; "
+        "kết quả giống hệt derive() từng bài một, cũng được đo; numpy cả lô một lượt, lấy lần nhanh nhất trong 3 lần). Sai số tương đối: |giá trị − chính xác| / |chính xác| trên mọi "
         "giá trị được so, chặn trên bởi 1 (kết quả khác 0 khi đáp số đúng bằng 0 tính là 1); cột sai số thứ hai "
         "chia cho max(|chính xác|; 1), đúng bảo đảm mà đường có cận nêu ra (tương đối khi lớn hơn 1, tuyệt đối "
         "khi nhỏ hơn). Quyết định sai: trạng thái của một mặt, mặt nhìn thấy tại một điểm ảnh, thứ tự sắp xếp độ "
@@ -114,12 +119,15 @@ def finding1(rows: list, lang: str) -> Section:
     s.blocks.append(Table([L("topic", "chủ đề", lang), L("adversarial kinds", "các loại bài khó", lang)],
                           [[TOPIC[k][lang], "; ".join(kind(x, lang) for x in v)] for k, v in kinds.items()]))
     head = [L("topic", "chủ đề", lang), L("batch", "lô", lang)] + [t(m, lang) for m in METHOD_KEYS] + [
+        L("bounded, one problem at a time", "có cận, từng bài một", lang),
+        L("bounded: from one tape", "có cận: lấy từ một lần ghi", lang),
         L("bounded: exact fallback", "có cận: phải tính chính xác", lang)]
     body = []
     for r in rows:
         m = r["methods"]
         body.append([TOPIC[r["topic"]][lang], t(r["batch"], lang)] + [num(m[k]["us_per_problem"], lang) for k in METHOD_KEYS]
-                    + [pct(m["bounded"]["fallback_rate"], lang)])
+                    + [num(m["bounded"].get("us_one_at_a_time", m["bounded"]["us_per_problem"]), lang),
+                       pct(m["bounded"].get("from_tape", 0.0), lang), pct(m["bounded"]["fallback_rate"], lang)])
     s.blocks.append(Table(head, body, L("Time per problem (µs)", "Thời gian mỗi bài (µs)", lang)))
     head = [L("topic", "chủ đề", lang), L("batch", "lô", lang)]
     head += [L(f"max rel. error: {t(k, lang)}", f"sai số tương đối lớn nhất: {t(k, lang)}", lang) for k in METHOD_KEYS[1:]]
@@ -205,13 +213,21 @@ def conclusion1(rows, lang) -> str:
     speed_vs_exact = [r["methods"]["exact"]["us_per_problem"] / r["methods"]["bounded"]["us_per_problem"] for r in typ]
     cost_vs_f64 = [r["methods"]["bounded"]["us_per_problem"] / r["methods"]["float64"]["us_per_problem"] for r in typ]
     slow_adv = [r["methods"]["bounded"]["us_per_problem"] / r["methods"]["exact"]["us_per_problem"] for r in adv]
+    one_vs_exact = [r["methods"]["exact"]["us_per_problem"] / r["methods"]["bounded"].get("us_one_at_a_time", r["methods"]["bounded"]["us_per_problem"])
+                    for r in typ]
+    batched = {TOPIC[r["topic"]]["en"]: r["methods"]["exact"]["us_per_problem"] / r["methods"]["bounded"]["us_per_problem"] for r in typ}
+    batched_vi = {TOPIC[r["topic"]]["vi"]: v for r, v in zip(typ, batched.values())}
+    per_topic_en = "; ".join(f"{k} {num(v, 'en')}×" for k, v in batched.items())
+    per_topic_vi = "; ".join(f"{k} {num(v, 'vi')} lần" for k, v in batched_vi.items())
     med = lambda xs: float(np.median(xs))  # noqa: E731
     en = (f"Conclusion: the bounded float path took {bounded_wrong} wrong decisions in all batches; plain float64 took "
           f"{f64_wrong} of {decisions_adv} on the adversarial batch ({f64_typ_wrong} on the typical one) and float32 "
           f"{f32_wrong} ({f32_typ_wrong} typical). The largest error of plain float64 on the adversarial batch is "
           f"{num(worst_f64, 'en')} relative; the bounded path's values stay within {num(worst_bounded, 'en')} of the exact "
           f"ones (relative above 1, absolute below). On typical problems the bounded path fell back to exact for at "
-          f"most {pct(fb_typ, 'en')} of a batch and is a median {num(med(speed_vs_exact), 'en')}× faster than exact; "
+          f"most {pct(fb_typ, 'en')} of a batch and is a median {num(med(speed_vs_exact), 'en')}× faster than exact as a batch "
+          f"({per_topic_en}), {num(med(one_vs_exact), 'en')}× one problem at a "
+          "time; "
           f"it costs a median {num(med(cost_vs_f64), 'en')}× the time of vectorized plain float64 (one problem at a "
           f"time in Python against a whole batch in numpy). On adversarial batches it fell back for "
           f"{pct(min(fb_adv), 'en')} to {pct(max(fb_adv), 'en')} of problems and its time is then "
@@ -222,7 +238,9 @@ def conclusion1(rows, lang) -> str:
           f"({f32_typ_wrong} ở lô điển hình). Sai số tương đối lớn nhất của float64 thuần ở lô khó là {num(worst_f64, 'vi')}; "
           f"giá trị của đường có cận cách đáp số chính xác không quá {num(worst_bounded, 'vi')} (tương đối khi lớn hơn 1, "
           f"tuyệt đối khi nhỏ hơn). Với bài điển hình, đường có cận phải tính chính xác cho nhiều nhất {pct(fb_typ, 'vi')} số "
-          f"bài của một lô và nhanh hơn đường chính xác {num(med(speed_vs_exact), 'vi')} lần (trung vị); nó tốn gấp "
+          f"bài của một lô và nhanh hơn đường chính xác {num(med(speed_vs_exact), 'vi')} lần (trung vị) khi chạy cả lô "
+          f"({per_topic_vi}), {num(med(one_vs_exact), 'vi')} lần khi "
+          "chạy từng bài một; nó tốn gấp "
           f"{num(med(cost_vs_f64), 'vi')} lần (trung vị) thời gian của float64 thuần tính cả lô (từng bài bằng Python so với "
           f"cả lô bằng numpy). Ở lô khó, nó phải tính chính xác cho {pct(min(fb_adv), 'vi')} đến {pct(max(fb_adv), 'vi')} số "
           f"bài và khi đó tốn {num(min(slow_adv), 'vi')} đến {num(max(slow_adv), 'vi')} lần thời gian của đường chính xác "

@@ -328,15 +328,21 @@ _FIELDS: dict = {}
 
 def _skeleton(x):
     """The given with its numbers left out: variants with equal skeletons share a structure
-    unless a number is used as structure (then it joins the key, see :func:`_key`)."""
-    if _is_number(x):
-        return "#"
-    if isinstance(x, Mapping):
-        return ("{", tuple((k, _skeleton(v)) for k, v in x.items()))
-    if type(x) in (list, tuple):
-        return ("[" if isinstance(x, list) else "(", tuple(_skeleton(v) for v in x))
+    unless a number is used as structure (then it joins the key, see :func:`_solve_group`).
+    Plain types are tested first, as in :func:`_numbers`."""
+    t = type(x)
+    if t is dict:
+        return ("{", tuple([(k, _skeleton(v)) for k, v in x.items()]))
+    if t is list or t is tuple:
+        return ("[" if t is list else "(", tuple([_skeleton(v) for v in x]))
+    if t is str or x is None or t is bool or t is int:
+        return x
+    if isinstance(x, sp.Basic):
+        return "#" if x.is_number else x
     if _record(x):
-        return (type(x).__qualname__, tuple(_skeleton(getattr(x, f)) for f in _fields(x)))
+        return (t.__qualname__, tuple([_skeleton(getattr(x, f)) for f in _fields(x)]))
+    if isinstance(x, Mapping):
+        return ("{", tuple([(k, _skeleton(v)) for k, v in x.items()]))
     try:
         hash(x)
         return x
@@ -358,6 +364,9 @@ def _slotted(x, counter: list, structural: frozenset):
     return x
 
 
+# The last call's counts (read by the benchmark): problems, filled from a tape, traced runs.
+STATS = {"problems": 0, "from_tape": 0, "traces": 0}
+
 # What was learnt about a skeleton, kept across calls (grading meets the same exercise again):
 # which of its numbers are structure, and whether the trace cannot follow it at all.
 _STRUCTURAL: dict[Any, frozenset] = {}
@@ -365,7 +374,11 @@ _UNTRACEABLE: set = set()
 
 
 def _base_key(problem, ask):
-    conv = tuple(sorted((k, repr(v)) for k, v in problem.conventions.items()))
+    conv = tuple(problem.conventions.items())
+    try:
+        hash(conv)
+    except TypeError:
+        conv = tuple((k, repr(v)) for k, v in conv)
     asked = tuple(ask) if ask is not None else tuple(problem.ask)
     return (problem.topic, asked, conv, _skeleton(problem.given))
 
@@ -690,6 +703,7 @@ def derive_many(problems: Iterable, *, ask=None) -> list[Derivation]:
     from .solve import derive
     problems = list(problems)
     out: list = [None] * len(problems)
+    STATS.update(problems=len(problems), from_tape=0, traces=0)
     groups: dict = {}
     for i, p in enumerate(problems):
         groups.setdefault(_base_key(p, ask), []).append(i)
@@ -723,7 +737,7 @@ def _solve_group(problems, todo, base, ask, out, derive) -> None:
             tape, d = _trace(problems[rep], ask, structural)
             plan = None if tape.tainted else _Plan(d)
         except _SlotUsed as used:
-            _remember(base, used.index)
+            _remember(base, _same_field(problems[rep].given, used.index))
             continue
         except _ProblemFailed:
             out[rep], todo, idle = derive(problems[rep], ask=ask), todo[1:], idle + 1
@@ -739,10 +753,24 @@ def _solve_group(problems, todo, base, ask, out, derive) -> None:
         todo = rest
 
 
-def _remember(base, index: int) -> None:
+def _same_field(given, index: int) -> set:
+    """The numbers of the given field (top-level key) that holds number ``index``: a topic
+    reads a field's numbers alike (all of a polygon's coordinates as exact fractions), so one
+    stopped trace learns them all."""
+    start = 0
+    for value in given.values():
+        nums: list = []
+        _numbers(value, nums)
+        if start <= index < start + len(nums):
+            return set(range(start, start + len(nums)))
+        start += len(nums)
+    return {index}
+
+
+def _remember(base, indices: set) -> None:
     if len(_STRUCTURAL) > _MAX_KEYS:
         _STRUCTURAL.clear()
-    _STRUCTURAL[base] = _STRUCTURAL.get(base, frozenset()) | {index}
+    _STRUCTURAL[base] = _STRUCTURAL.get(base, frozenset()) | frozenset(indices)
 
 
 def _exact_runner(problem, ask):
@@ -761,6 +789,7 @@ def _trace(problem, ask, structural: frozenset):
     _numbers(problem.given, rep_values)
     slotted = dataclasses.replace(problem, given=_slotted(problem.given, [0], structural))
     tape = _TAPE = _Tape(rep_values)
+    STATS["traces"] += 1
     try:
         d = _TracingDerivation(_TracingFloat, None, _exact_runner(problem, ask), False)
         module.solve_parts(slotted, d, parts)
@@ -802,6 +831,7 @@ def _run_tape(problems, todo, tape, plan, ask, out) -> list:
             rest.append(i)
         else:
             out[i] = _build(plan, Vl, El, j, _exact_runner(problems[i], ask))
+            STATS["from_tape"] += 1
     if offl[0]:                        # the traced variant must follow its own tape
         raise AssertionError("a variant left the tape it was traced on")
     return rest

@@ -28,7 +28,8 @@ import tomli_w
 from sympy.core.cache import clear_cache
 
 from solver import parse_problem, solve
-from solver.solve import derive
+from solver import floatbatch
+from solver.solve import derive, derive_many
 
 METHODS = ("exact", "bounded", "float64", "float32")
 
@@ -595,7 +596,11 @@ def score(topic: Topic, givens, labels, exact, answers) -> dict:
 def run_batch(topic: Topic, kind: str, n: int, seed: int = 1) -> dict:
     givens, labels, problems = batch(topic, kind, n, seed)
     exact, t_exact = timed(lambda: [solver_answers(solve(p).steps, topic) for p in problems])
-    runs, t_bounded = timed(lambda: [derive(p) for p in problems])
+    # the bounded path as grading runs a batch (variants of one structure through one tape), and
+    # one problem at a time (derive), for the ratio between them; the two are the same derivations
+    runs, t_bounded = timed(lambda: derive_many(problems))
+    from_tape = floatbatch.STATS["from_tape"] / n
+    _, t_one = timed(lambda: [derive(p) for p in problems])
     results = {"exact": (exact, t_exact), "bounded": ([solver_answers(d.steps, topic) for d in runs], t_bounded)}
     for name, dtype in (("float64", np.float64), ("float32", np.float32)):
         results[name] = timed_plain(topic, givens, dtype)
@@ -604,6 +609,7 @@ def run_batch(topic: Topic, kind: str, n: int, seed: int = 1) -> dict:
     for method, (answers, seconds) in results.items():
         row["methods"][method] = {"us_per_problem": seconds / n * 1e6, **score(topic, givens, labels, exact, answers),
                                   "fallback_rate": sum(fell_back) / n if method == "bounded" else None}
+    row["methods"]["bounded"].update(us_one_at_a_time=t_one / n * 1e6, from_tape=from_tape)
     for label in row["kinds"]:                # the same scores, one adversarial kind at a time
         pick = [i for i, lab in enumerate(labels) if lab == label]
         sub = lambda xs: [xs[i] for i in pick]  # noqa: E731
