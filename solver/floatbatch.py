@@ -753,6 +753,12 @@ def _solve_group(problems, todo, base, ask, out, derive) -> None:
         todo = rest
 
 
+def forget() -> None:
+    """Drop what was learnt about skeletons (a benchmark's cold start)."""
+    _STRUCTURAL.clear()
+    _UNTRACEABLE.clear()
+
+
 def _same_field(given, index: int) -> set:
     """The numbers of the given field (top-level key) that holds number ``index``: a topic
     reads a field's numbers alike (all of a polygon's coordinates as exact fractions), so one

@@ -598,9 +598,15 @@ def run_batch(topic: Topic, kind: str, n: int, seed: int = 1) -> dict:
     exact, t_exact = timed(lambda: [solver_answers(solve(p).steps, topic) for p in problems])
     # the bounded path as grading runs a batch (variants of one structure through one tape), and
     # one problem at a time (derive), for the ratio between them; the two are the same derivations
-    runs, t_bounded = timed(lambda: derive_many(problems))
-    from_tape = floatbatch.STATS["from_tape"] / n
-    _, t_one = timed(lambda: [derive(p) for p in problems])
+    # best of 3 each, taken in turn (at a load average of 9 one batch's CPU time varied 2-3x),
+    # each batch cold: nothing learnt about a structure by an earlier run is kept
+    t_bounded = t_one = math.inf
+    for _ in range(3):
+        floatbatch.forget()
+        runs, t = timed(lambda: derive_many(problems))
+        t_bounded, from_tape = min(t_bounded, t), floatbatch.STATS["from_tape"] / n
+        _, t = timed(lambda: [derive(p) for p in problems])
+        t_one = min(t_one, t)
     results = {"exact": (exact, t_exact), "bounded": ([solver_answers(d.steps, topic) for d in runs], t_bounded)}
     for name, dtype in (("float64", np.float64), ("float32", np.float32)):
         results[name] = timed_plain(topic, givens, dtype)
