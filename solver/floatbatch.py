@@ -24,7 +24,6 @@ step's remark or a warning.
 from __future__ import annotations
 
 import dataclasses
-import math
 from typing import Any, Iterable, Mapping
 
 import numpy as np
