@@ -8,7 +8,8 @@ solved three ways, CPU time of this process (the machine is shared): exactly (``
 the first ``--exact-sample`` variants, per variant), by the float path one variant at a time
 (``derive``), and by the batched float path (``derive_many``: one traced run per structure,
 its tape over numpy arrays). The two float results are asserted equal step for step. Prints
-µs per variant and the ratios, measured in the same run; making the variants is not timed.
+µs per variant and the ratios, measured in the same run (tape: the share of variants filled
+from a tape); making the variants is not timed.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ sys.path.insert(0, str(ROOT))
 
 from sympy.core.cache import clear_cache  # noqa: E402
 
-from solver import load_problem, solve  # noqa: E402
+from solver import floatbatch, load_problem, solve  # noqa: E402
 from solver.grading.variants import make_variant  # noqa: E402
 from solver.solve import derive, derive_many  # noqa: E402
 
@@ -51,7 +52,7 @@ def main() -> None:
     ap.add_argument("--exact-sample", type=int, default=20)
     args = ap.parse_args()
     print(f"{'problem':34s} {'variants':>8s} {'exact µs':>10s} {'derive µs':>10s} {'batch µs':>10s}"
-          f" {'batch/exact':>11s} {'batch/derive':>12s} {'tape':>5s}")
+          f" {'batch/exact':>11s} {'batch/derive':>12s} {'tape':>5s}")  # tape: share filled from a tape
     for pid in args.ids:
         problem = load_problem(ROOT / "problems" / f"{pid}.toml")
         original = solve(problem)
@@ -60,13 +61,13 @@ def main() -> None:
         k = min(args.exact_sample, len(variants))
         _, t_exact = cpu(lambda: [solve(v) for v in variants[:k]])
         one, t_one = cpu(lambda: [derive(v) for v in variants])
+        floatbatch.forget()                  # cold: nothing learnt about this exercise yet
         many, t_many = cpu(lambda: derive_many(variants))
         assert all(same(a, b) for a, b in zip(one, many)), pid
         n = len(variants)
         e, o, m = t_exact / k * 1e6, t_one / n * 1e6, t_many / n * 1e6
-        from solver import floatbatch
-        traced = "no" if any(key[3] == floatbatch._skeleton(problem.given) for key in floatbatch._UNTRACEABLE) else "yes"
-        print(f"{pid:34s} {n:8d} {e:10.0f} {o:10.1f} {m:10.1f} {e / m:10.1f}× {o / m:11.1f}× {traced:>5s}")
+        tape = floatbatch.STATS["from_tape"] / n
+        print(f"{pid:34s} {n:8d} {e:10.0f} {o:10.1f} {m:10.1f} {e / m:10.1f}× {o / m:11.1f}× {tape:5.0%}")
 
 
 if __name__ == "__main__":

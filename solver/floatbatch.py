@@ -325,23 +325,26 @@ def _fields(x) -> tuple[str, ...]:
 _FIELDS: dict = {}
 
 
-def _skeleton(x):
-    """The given with its numbers left out: variants with equal skeletons share a structure
-    unless a number is used as structure (then it joins the key, see :func:`_solve_group`).
-    Plain types are tested first, as in :func:`_numbers`."""
+def _skeleton(x, out: list):
+    """The given with its numbers left out (they are appended to ``out``, in :func:`_numbers`'
+    order): variants with equal skeletons share a structure unless a number is used as
+    structure (then it joins the key, see :func:`_solve_group`). Plain types first."""
     t = type(x)
     if t is dict:
-        return ("{", tuple([(k, _skeleton(v)) for k, v in x.items()]))
+        return ("{", tuple([(k, _skeleton(v, out)) for k, v in x.items()]))
     if t is list or t is tuple:
-        return ("[" if t is list else "(", tuple([_skeleton(v) for v in x]))
+        return ("[" if t is list else "(", tuple([_skeleton(v, out) for v in x]))
     if t is str or x is None or t is bool or t is int:
         return x
     if isinstance(x, sp.Basic):
-        return "#" if x.is_number else x
+        if x.is_number:
+            out.append(x)
+            return "#"
+        return x
     if _record(x):
-        return (t.__qualname__, tuple([_skeleton(getattr(x, f)) for f in _fields(x)]))
+        return (t.__qualname__, tuple([_skeleton(getattr(x, f), out) for f in _fields(x)]))
     if isinstance(x, Mapping):
-        return ("{", tuple([(k, _skeleton(v)) for k, v in x.items()]))
+        return ("{", tuple([(k, _skeleton(v, out)) for k, v in x.items()]))
     try:
         hash(x)
         return x
@@ -372,14 +375,14 @@ _STRUCTURAL: dict[Any, frozenset] = {}
 _UNTRACEABLE: set = set()
 
 
-def _base_key(problem, ask):
+def _base_key(problem, ask, numbers: list):
     conv = tuple(problem.conventions.items())
     try:
         hash(conv)
     except TypeError:
         conv = tuple((k, repr(v)) for k, v in conv)
     asked = tuple(ask) if ask is not None else tuple(problem.ask)
-    return (problem.topic, asked, conv, _skeleton(problem.given))
+    return (problem.topic, asked, conv, _skeleton(problem.given, numbers))
 
 
 # --- running a tape over arrays -------------------------------------------------------------
@@ -621,6 +624,7 @@ class _Plan:
         self.deps = dict(d._deps)
         self.items = []           # (name, step template, live template or None, live constant, raw)
         self.nodes = set()
+        self.item_nodes: list[set] = []   # the nodes each item's value is filled from
         for name, step in d.steps.items():
             if _has_traced(step.params) or _has_traced(step.note_params):
                 raise _Abort("a number in a step's remark")
@@ -629,7 +633,10 @@ class _Plan:
             if t is None and _has_traced(live):
                 raise _Abort("a number inside a value the tape cannot fill")
             raw = step.internal and step.rule == "decision"
-            _nodes_of(t, self.nodes)
+            mine: set = set()
+            _nodes_of(t, mine)
+            self.nodes |= mine
+            self.item_nodes.append(mine)
             self.items.append((name, step if t is not None else _step_with(step, _untraced(step.value)), t, _untraced(live), raw))
 
 
@@ -663,10 +670,10 @@ def _plain(x):
     return x
 
 
-def _build(plan: _Plan, V, E, j: int, exact_run) -> Derivation:
+def _build(items, plan: _Plan, V, E, j: int, exact_run) -> Derivation:
     d = Derivation(Float, None, exact_run, False)
     steps, live = d.steps, d._live
-    for name, step, t, const, raw in plan.items:
+    for name, step, t, const, raw in items:
         if t is None:
             steps[name], live[name] = step, const
             continue
@@ -702,16 +709,19 @@ def derive_many(problems: Iterable, *, ask=None) -> list[Derivation]:
     from .solve import derive
     problems = list(problems)
     out: list = [None] * len(problems)
+    nums_of: list = []             # each problem's given numbers, in slot order
     STATS.update(problems=len(problems), from_tape=0, traces=0)
     groups: dict = {}
     for i, p in enumerate(problems):
-        groups.setdefault(_base_key(p, ask), []).append(i)
+        nums: list = []
+        groups.setdefault(_base_key(p, ask, nums), []).append(i)
+        nums_of.append(nums)
     for base, members in groups.items():
-        _solve_group(problems, members, base, ask, out, derive)
+        _solve_group(problems, nums_of, members, base, ask, out, derive)
     return out
 
 
-def _solve_group(problems, todo, base, ask, out, derive) -> None:
+def _solve_group(problems, nums_of, todo, base, ask, out, derive) -> None:
     """Solve the variants ``todo`` of one skeleton: trace the first, run its tape over all,
     and go round again with those whose decisions differed."""
     idle = 0                      # rounds in a row that solved nothing but the traced variant
@@ -724,12 +734,10 @@ def _solve_group(problems, todo, base, ask, out, derive) -> None:
         if structural:            # numbers used as structure: one batch per value of them
             by_value: dict = {}
             for i in todo:
-                nums: list = []
-                _numbers(problems[i].given, nums)
-                by_value.setdefault(tuple(nums[k] for k in sorted(structural)), []).append(i)
+                by_value.setdefault(tuple(nums_of[i][k] for k in sorted(structural)), []).append(i)
             if len(by_value) > 1:
                 for sub in by_value.values():
-                    _solve_group(problems, sub, base, ask, out, derive)
+                    _solve_group(problems, nums_of, sub, base, ask, out, derive)
                 return
         rep = todo[0]
         try:
@@ -747,7 +755,7 @@ def _solve_group(problems, todo, base, ask, out, derive) -> None:
         if tape.tainted:          # the traced run itself took steps from exact: it is the answer
             out[rep], todo, idle = _untraced_derivation(d), todo[1:], idle + 1
             continue
-        rest = _run_tape(problems, todo, tape, plan, ask, out)
+        rest = _run_tape(problems, nums_of, todo, tape, plan, ask, out)
         idle = idle + 1 if len(todo) - len(rest) <= 1 else 0
         todo = rest
 
@@ -814,14 +822,36 @@ def _untraced_derivation(d: Derivation) -> Derivation:
     return d
 
 
-def _run_tape(problems, todo, tape, plan, ask, out) -> list:
+def _same_bits(x, n: int) -> bool:
+    """Every variant's float is the same, bit for bit (0.0 and −0.0 print differently)."""
+    if np.ndim(x) == 0:
+        return True
+    bits = np.ascontiguousarray(x, dtype=np.float64).view(np.int64)
+    return bool((bits == bits[0]).all())
+
+
+def _shared_items(plan: _Plan, V, E, Vl, El, n: int) -> list:
+    """The plan's items, with each step whose numbers are the same in every variant (the
+    exam moved the eye, not the cube: every edge vector and normal) built once and shared:
+    a Step is immutable, and building them is most of a variant's cost."""
+    same = {k for k in plan.nodes if _same_bits(V[k], n) and _same_bits(E[k], n)}
+    items = []
+    for item, nodes in zip(plan.items, plan.item_nodes):
+        name, step, t, _, raw = item
+        if t is not None and nodes <= same:
+            value = _fill(t, Vl, El, 0)
+            item = (name, _step_with(step, value if raw else _plain(value)), None, value, raw)
+        items.append(item)
+    return items
+
+
+def _run_tape(problems, nums_of, todo, tape, plan, ask, out) -> list:
     n = len(todo)
     slots = len(tape.rep_values)
     inputs = np.empty((2, n, slots))
     used = sorted(set(tape.inputs.values()))
     for j, i in enumerate(todo):
-        nums: list = []
-        _numbers(problems[i].given, nums)
+        nums = nums_of[i]
         for k in used:
             b = Float.num(nums[k])
             inputs[0, j, k], inputs[1, j, k] = b.v, b.e
@@ -830,12 +860,13 @@ def _run_tape(problems, todo, tape, plan, ask, out) -> list:
     for k in plan.nodes:                   # Python floats of the nodes a step shows
         Vl[k], El[k] = np.broadcast_to(V[k], (n,)).tolist(), np.broadcast_to(E[k], (n,)).tolist()
     offl = off.tolist()
+    items = _shared_items(plan, V, E, Vl, El, n)
     rest = []
     for j, i in enumerate(todo):
         if offl[j]:
             rest.append(i)
         else:
-            out[i] = _build(plan, Vl, El, j, _exact_runner(problems[i], ask))
+            out[i] = _build(items, plan, Vl, El, j, _exact_runner(problems[i], ask))
             STATS["from_tape"] += 1
     if offl[0]:                        # the traced variant must follow its own tape
         raise AssertionError("a variant left the tape it was traced on")

@@ -121,3 +121,18 @@ def test_an_exact_square_root_has_no_bound():
                             'kd = 0.5\nlights = [ { intensity = 10, direction = [6, 1, 4] } ]\n'
                             'ratios = { m = 0.54, n = 0.13, x = 0.43 }\n')
     assert not derive(problem).used_exact_run
+
+
+@pytest.mark.parametrize("pid", ["backface-cube-face-table", "lambert-abc", "vectors-slides-operations"])
+def test_an_exams_variants_batch_as_they_derive(pid):
+    # an exam moves some numbers and keeps others (the cube, not the eye): the steps whose
+    # numbers every variant shares are built once; every variant still equals its own derive()
+    from solver import load_problem, solve
+    from solver.grading.variants import make_variant
+    problem = load_problem(ROOT / "problems" / f"{pid}.toml")
+    original = solve(problem)
+    variants = [make_variant(problem, seed, original) for seed in range(1, 11)]
+    floatbatch.forget()
+    many = derive_many(variants)
+    assert floatbatch.STATS["from_tape"] >= 8
+    assert [_record(d) for d in many] == [_record(derive(v)) for v in variants]
