@@ -81,6 +81,10 @@ class BoundedFloat:
     def __float__(self) -> float:
         return self.v
 
+    def _clone(self) -> "BoundedFloat":
+        """An equal, distinct object (a traced float of solver.floatbatch keeps its tape)."""
+        return BoundedFloat(self.v, self.e)
+
     # arithmetic ---------------------------------------------------------------
     def __add__(self, o):
         if o.__class__ is not BoundedFloat:
@@ -159,6 +163,8 @@ class BoundedFloat:
         if self.v <= 2 * self.e:
             raise Uncertain("square root of a value too close to zero")
         v = math.sqrt(self.v)
+        if self.e == 0.0 and _exact_square(v, self.v):
+            return BoundedFloat(v, 0.0)    # |(0, 0, 1)| = 1, |(1, 2, 2)| = 3: no bound, so "|N| = 1" is decided
         return BoundedFloat(v, self.e / v + abs(v) * U * 2)
 
     def __abs__(self):
@@ -210,6 +216,21 @@ def _sum(a: float, b: float, v: float, e: float) -> BoundedFloat:
     return BoundedFloat(v, e + abs(v) * U)
 
 
+_SPLIT = 134217729.0            # 2^27 + 1: Veltkamp's split of a double into two halves
+
+
+def _exact_square(r, x):
+    """Whether r·r = x exactly (r = √x rounded): Dekker's product r·r = p + err, both floats,
+    err found exactly; within 2^±500 nothing over- or underflows. Written for floats and for
+    numpy arrays alike (solver.floatbatch runs the same test over a batch)."""
+    c = _SPLIT * r
+    hi = c - (c - r)
+    lo = r - hi
+    p = r * r
+    err = ((hi * hi - p) + 2 * hi * lo) + lo * lo
+    return (x > 2.0 ** -500) & (x < 2.0 ** 500) & (p == x) & (err == 0.0)
+
+
 _DEG_PER_RAD = BoundedFloat(180 / math.pi, 180 / math.pi * U)   # the constant's own rounding
 
 
@@ -220,6 +241,8 @@ def loose(x) -> bool:
     values stay within about 1e-9 relative (absolute below 1) of the exact ones, and none is
     shown with a sign that contradicts the exact value (and the verdict beside it)."""
     if isinstance(x, BoundedFloat):
+        if x.__class__ is not BoundedFloat:
+            return x._loose()            # a traced float (solver.floatbatch) records the test
         e = x.e
         return e != 0.0 and (e > 1e-9 * max(abs(x.v), 1.0) or abs(x.v) <= 2 * e * (1 + 8 * U))
     if isinstance(x, tuple):
@@ -288,7 +311,7 @@ class Float:
 def to_plain(x):
     """A step value with BoundedFloats replaced by plain floats (for output)."""
     if isinstance(x, BoundedFloat):
-        return x.v
+        return x.v if x.__class__ is BoundedFloat else x._plain()
     if isinstance(x, tuple):
         plain = tuple(to_plain(c) for c in x)
         if hasattr(x, "x0"):          # a Table keeps its origin
