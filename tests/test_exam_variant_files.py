@@ -145,3 +145,41 @@ def test_a_try_of_the_generator_is_told_from_any_other_text():
     assert not is_variant_text(problem, 12, text)                   # another seed's generator
     assert not is_variant_text(problem, 11, text.replace("kd = ", "kd = 1", 1) if "kd = " in text else text + " ")
     assert not is_variant_text(problem, 11, text.replace("\n", "\r\n"))
+
+
+def test_a_file_the_exam_wrote_is_known_by_its_digest_without_replaying_its_seed(exam, monkeypatch):
+    """The digest line an exam writes lets grade skip the replay of the seed's tries (about 2 ms a
+    file); the hand edits above change the text under it, so they are replayed and refused."""
+    from solver.grading import variants
+    code_before, before = _grade(exam, exam / "exam" / "problems", "read-first.csv")
+    monkeypatch.setattr(variants, "_tries", lambda *a: pytest.fail("a file with its digest was replayed"))
+    code, by_digest = _grade(exam, exam / "exam" / "problems", "by-digest.csv")
+    assert code == code_before == 0 and by_digest == before
+
+
+def test_a_variant_file_without_its_digest_line_is_replayed_and_read(exam, tmp_path):
+    """A file written before the digest line (or with that line cut off) is checked as before."""
+    problems = _copy_exam_problems(exam, tmp_path / "problems")
+    for f in _variant_files(problems):
+        text = f.read_text(encoding="utf-8")
+        cut = text[:text.rindex("# sha256: ")]
+        assert cut != text and "sha256" not in cut
+        f.write_text(cut, encoding="utf-8")
+    code, by_replay = _grade(exam, problems, "no-digest.csv")
+    _, by_digest = _grade(exam, exam / "exam" / "problems", "with-digest.csv")
+    assert code == 0 and by_replay == by_digest
+
+
+def test_a_digest_is_of_the_text_its_seed_and_its_original():
+    problem = load_problem(PROBLEMS[1])
+    text = variant_text(problem, 11)
+    body, line = text[:text.rindex("# sha256: ")], text[text.rindex("# sha256: "):]
+    assert is_variant_text(problem, 11, text) and is_variant_text(problem, 11, body)
+    other = load_problem(PROBLEMS[0])
+    from solver.grading.variants import _unsigned
+    assert _unsigned(problem, 11, text) == (body, True)
+    assert _unsigned(problem, 12, text)[1] is False                 # another seed
+    assert _unsigned(other, 11, text)[1] is False                   # another original
+    edited = body.replace("kd = ", "kd = 1", 1) if "kd = " in body else body + "#\n"
+    assert _unsigned(problem, 11, edited + line) == (edited, False)
+    assert not is_variant_text(problem, 11, edited + line)          # replayed: not a try's text

@@ -518,7 +518,9 @@ def test_variant_files_are_compact(name):
     except SolverError:
         return
     data = tomllib.loads(text)
-    assert variant_toml.dumps(data) == text                     # what was read is what is written
+    body = text[:text.rindex("# sha256: ")]                     # the digest line ends the file (grade's check)
+    assert re.fullmatch(r"# sha256: [0-9a-f]{64}\n", text[len(body):])
+    assert variant_toml.dumps(data) == body                     # what was read is what is written
     lines = text.splitlines()
     assert not any(re.fullmatch(r"\s*[-+]?[\d.e]+,?\s*|\s*\[?\s*|\s*\]\s*,?", line) for line in lines if line), text
     assert [line for line in lines if line.startswith("[")] == \

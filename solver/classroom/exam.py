@@ -466,8 +466,9 @@ def _write_files(exam: Exam, folder: Path, out: Path, pdf: bool, figures: bool, 
     problems.mkdir()
     for problem, path in exam.originals:        # what the grader checks each ID@SEED file against
         write_atomic(child_path(problems, f"{problem.id}.toml"), Path(path).read_bytes())
+    by_id = {problem.id: problem for problem, _ in exam.originals}
     for vid, v in exam.variants.items():         # read by the grader instead of searching again
-        write_atomic(child_path(problems, f"{vid}.toml"), file_text(v.problem).encode("utf-8"))
+        write_atomic(child_path(problems, f"{vid}.toml"), file_text(v.problem, by_id[v.original]).encode("utf-8"))
     write_atomic(folder / "answers.csv", answers_csv(exam))
     batch, failed, n = [], [], len(exam.students)
     tick = progress("papers", n)

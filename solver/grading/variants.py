@@ -18,6 +18,7 @@ rebuilt from here.
 
 from __future__ import annotations
 
+import hashlib
 import random
 import re
 from fractions import Fraction
@@ -206,7 +207,7 @@ def variant_text(problem: Problem, seed: int, original=None) -> str:
         except SolverError:
             continue
         if _acceptable(candidate, original):
-            return _titled_for_what_it_keeps(text, raw, candidate, original)
+            return _signed(problem, seed, _titled_for_what_it_keeps(text, raw, candidate, original))
     if not moved:
         raise NoVariants(f"{problem.id}: no number of it can move (number strings such as sqrt(2) or 1e-20 "
                           f"are kept, and values in [0, 1] stay there): it has no variants")
@@ -227,6 +228,9 @@ def is_variant_text(problem: Problem, seed: int, text: str, original=None, parse
     already (its data is not read again)."""
     if not PERTURBED.get(problem.topic) and problem.topic not in MOVERS:
         return False
+    text, signed = _unsigned(problem, seed, text)
+    if signed:
+        return True
     try:
         wanted = _plain((parsed.raw if parsed is not None else read_toml(text)).get("given"))
     except SolverError:
@@ -278,7 +282,45 @@ def make_variant(problem: Problem, seed: int, original=None) -> Problem:
     return parse_problem(variant_text(problem, seed, original), f"{problem.id}@{seed}")
 
 
-def file_text(variant: Problem) -> str:
-    """The TOML text of a variant made by :func:`make_variant`, as :func:`variant_text` wrote it
-    (its data read back and written again the same way), for an exam's ``problems/ID@S.toml``."""
-    return variant_toml.dumps(_plain(dict(variant.raw)))
+def file_text(variant: Problem, original: Problem) -> str:
+    """The TOML text of a variant of ``original`` made by :func:`make_variant`, as
+    :func:`variant_text` wrote it (its data read back and written again the same way, its digest
+    line after it), for an exam's ``problems/ID@S.toml``."""
+    return _signed(original, split_variant_id(variant.id)[1], variant_toml.dumps(_plain(dict(variant.raw))))
+
+
+# A variant's text ends with a digest of its original's data, its seed and its own text, so that
+# the grader knows a file the generator wrote without replaying the seed's tries (about 2 ms a
+# file, 6000 files for a 1000-student exam). It is no signature: the threat is a hand edit, which
+# leaves the digest wrong; a file whose digest does not match is replayed (is_variant_text), and
+# the replay refuses an edited number, name or title.
+_DIGEST_LINE = re.compile(r"# sha256: ([0-9a-f]{64})\n\Z")
+_originals_digest: dict = {}      # id(original problem) -> (the problem, the digest of its data)
+
+
+def _digest(original: Problem, seed: int, body: str) -> str:
+    kept = _originals_digest.get(id(original))
+    if kept is None or kept[0] is not original:
+        if len(_originals_digest) > 1000:
+            _originals_digest.clear()
+        data = hashlib.sha256(repr(_plain(original.raw)).encode("utf-8")).digest()
+        kept = _originals_digest[id(original)] = (original, data)
+    h = hashlib.sha256(kept[1])
+    h.update(f"\0{original.id}@{seed}\0".encode("utf-8"))
+    h.update(body.encode("utf-8"))
+    return h.hexdigest()
+
+
+def _signed(original: Problem, seed: int, body: str) -> str:
+    """A variant's text as written: its TOML, then the digest line."""
+    return f"{body}# sha256: {_digest(original, seed, body)}\n"
+
+
+def _unsigned(original: Problem, seed: int, text: str) -> tuple[str, bool]:
+    """(the text without its digest line, whether that line is the digest of the rest)."""
+    start = text.rfind("\n", 0, len(text) - 1) + 1
+    m = _DIGEST_LINE.match(text, start)
+    if m is None:
+        return text, False
+    body = text[:start]
+    return body, m[1] == _digest(original, seed, body)
