@@ -82,3 +82,31 @@ def test_a_variant_exam_grades_to_the_same_bytes_on_both_paths(variant_exam, tmp
     assert full[1] == fast[1] and len(full[1]) == 3 + 4 + 1     # index, stats, gradebook, 4 sheets, the record
     verdicts = {row["verdict"] for row in csv.DictReader((tmp_path / "fast" / "graded.csv").open(encoding="utf-8-sig"))}
     assert {"correct", "incorrect"} <= verdicts
+
+
+# one problem per topic with variants, and the special cases a variant keeps (a light behind the
+# face, a point on an edge, a zero normal)
+_SHARED = ("lambert-abc", "lambert-behind-unclamped", "phong-quad", "phong-segment-ratios", "gouraud-rectangle",
+           "gouraud-triangle-scanline-vertex", "backface-pyramid-p555", "vectors-slides-operations",
+           "zbuffer-two-planes-pixel", "zbuffer-shared-edge")
+
+
+@pytest.mark.parametrize("name", _SHARED)
+def test_variants_of_one_structure_share_what_each_part_is_computed_from(name):
+    """The fast path computes a part's steps (``depends_on``) once per structure of an exercise's
+    variants; every variant's own lazy run (the full path's) records the same steps."""
+    from solver.grading.variants import make_variant
+    original = load_problem(ROOT / "problems" / f"{name}.toml")
+    fast, full = Grader("vi"), Grader("vi", full=True)
+    variants = []
+    for seed in range(1, 7):
+        try:
+            variants.append(make_variant(original, seed))
+        except Exception:  # noqa: BLE001 - a seed without a variant is no variant to compare
+            continue
+    assert len(variants) >= 4
+    structures = {fast._structure(v) for v in variants}
+    for v in variants:
+        for part in v.parts():
+            assert fast.depends_on(v, part) == full.depends_on(v, part), (v.id, part)
+    assert len(structures) < len(variants) or name.startswith("zbuffer")      # shared, so computed fewer times

@@ -28,6 +28,7 @@ from . import kinds as K
 from . import reader as R
 from .kinds import kind_of
 from .misconceptions import mistakes_for
+from .variants import split_variant_id
 from .words import feedback, reason
 
 VERDICTS = ("correct", "partial", "incorrect", "invalid", "missing", "error")
@@ -190,10 +191,32 @@ class Grader:
         key = (problem.id, id(problem), part)
         deps = self._deps.get(key)
         if deps is None:
-            names = [s.name for s in solve(problem, exact=False, ask=[part], trace=False).steps]
-            deps = frozenset(names[:names.index(part) + 1] if part in names else names)
+            shared = None if self.full else (*self._structure(problem), part)
+            deps = self._deps.get(shared) if shared is not None else None
+            if deps is None:
+                names = [s.name for s in solve(problem, exact=False, ask=[part], trace=False).steps]
+                deps = frozenset(names[:names.index(part) + 1] if part in names else names)
+                if shared is not None:
+                    self._deps[shared] = deps
             self._deps[key] = deps
         return deps
+
+    def _structure(self, problem: Problem) -> tuple:
+        """What a lazy run's recording of the steps depends on, for the variants of one exercise:
+        its exact solution's steps in order, each with its rule, its note and what of its value is
+        not a number (a verdict, a name, an undefined value, a decision), and its warnings. Two
+        variants of one exercise with the same structure record the same steps for a part (their
+        numbers differ, their derivation does not): ``depends_on`` is computed once for them. The
+        full path (``full``) computes it for every variant."""
+        key = (problem.id, id(problem), "structure")
+        found = self._parts.get(key)
+        if found is None:
+            exact = self.solution(problem)
+            split = split_variant_id(problem.id)
+            steps = tuple((s.name, s.rule, s.note, s.note_params if s.note else (), _shape(s.value)) for s in exact.steps)
+            found = self._parts[key] = (split[0] if split else problem.id, problem.topic, exact.parts, steps,
+                                        tuple(code for code, _ in exact.warnings))
+        return found
 
     def expected_text(self, problem: Problem, part: str, value) -> str:
         key = (problem.id, id(problem), part)
@@ -842,6 +865,19 @@ class Grader:
             if self._matches(kind, ans, value, problem, cfg, wrong, part):
                 found.append((_distance(ans, self._float(wrong, part, value) if kind.chain else None), len(found), m))
         return tuple(m for _, _, m in sorted(found, key=lambda t: t[:2]))
+
+
+def _shape(value):
+    """A step's value with its numbers left out (a structure: see ``Grader._structure``)."""
+    if isinstance(value, (str, bool)) or value is None:
+        return value
+    if isinstance(value, Undefined):
+        return ("undefined", value.code)
+    if isinstance(value, (tuple, list)):
+        return (type(value).__name__, tuple(_shape(v) for v in value))
+    if isinstance(value, (int, float, sp.Basic)):
+        return "number"
+    return type(value).__name__
 
 
 def _bound(x, lang: str) -> str:
