@@ -14,6 +14,7 @@ from __future__ import annotations
 import contextlib
 import multiprocessing
 import os
+import threading
 from concurrent.futures import ProcessPoolExecutor
 
 MIN_GROUPS_PER_JOB = 4      # fewer: a process costs more to start than it saves
@@ -98,12 +99,18 @@ def _pool(jobs: int, problems_dir: str, lang: str) -> ProcessPoolExecutor:
 
 
 def pool(jobs: int, initializer=None, initargs=()) -> ProcessPoolExecutor:
-    """``jobs`` worker processes. Not forked from this one (it may run threads: a progress
-    bar's): a fork server starts them from a clean process with the grader imported already."""
+    """``jobs`` worker processes, forked from this one when it runs no other thread (they start
+    in milliseconds with everything it has imported and loaded); otherwise (a progress bar's
+    thread: a fork would copy its locks held) a fork server starts them from a clean process
+    with the grader imported already, which costs a second start of Python and sympy (about
+    0.7 s, as much as a 40-student exam's grading on one core)."""
     methods = multiprocessing.get_all_start_methods()
-    context = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
-    if "forkserver" in methods:
-        context.set_forkserver_preload(["solver.grading.batch"])
+    if "fork" in methods and threading.active_count() == 1:
+        context = multiprocessing.get_context("fork")
+    else:
+        context = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+        if "forkserver" in methods:
+            context.set_forkserver_preload(["solver.grading.batch"])
     return ProcessPoolExecutor(jobs, mp_context=context, initializer=_worker_start, initargs=(initializer, initargs))
 
 
@@ -127,6 +134,7 @@ def _worker_start(initializer, initargs) -> None:
     output's temporary file); a worker prints no traceback of its own."""
     import signal
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)    # a forked worker has the parent's handler: stop, clean nothing
     if initializer is not None:
         initializer(*initargs)
 
