@@ -19,7 +19,6 @@ import re
 
 import sympy as sp
 
-from ..report.build import TOPIC_TITLES
 from ..report.format import given_number
 
 MINUS = "−"
@@ -119,6 +118,7 @@ def _names(names, lang: str) -> str:
 
 def generated_title(topic: str, given: dict, lang: str) -> str:
     """A title from the topic's name and the variant's own data (only given numbers in it)."""
+    from ..report.build import TOPIC_TITLES    # the book's builder: imported by the searches, not by grade
     head = TOPIC_TITLES.get(topic, {}).get(lang, topic)
     detail = _DETAILS.get(topic, lambda g, lang: None)(given, lang)
     return f"{head}: {detail}" if detail else head

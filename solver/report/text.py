@@ -5,12 +5,12 @@ from __future__ import annotations
 import re
 
 from ..solve import Solution
-from .build import build
-from .render_text import TextRenderer
 
 
 def render_text(solution: Solution, lang: str = "en", figure: str | None = None) -> str:
     """The worked solution as text; ``figure`` names a figure file written beside it."""
+    from .build import build           # the document's builder: not imported by ``grade``'s summary (on_terminal)
+    from .render_text import TextRenderer
     return TextRenderer(figure).render(build(solution, lang))
 
 
