@@ -21,8 +21,9 @@ the grader's full path (``grade_file(full=True)``): every variant searched again
 (its file unread), every named mistake a whole re-run, one process; it grades the same rows,
 and its graded.csv (and report) must be the same bytes as ours, or the benchmark stops. Caches
 (ours, and sympy's) are cleared before every timed run; each run is repeated ``--repeat``
-times and the fastest kept. Times are wall seconds (the machine may be shared: the load
-average is printed with them); cells are answer rows.
+times and the fastest kept. Times are wall seconds and CPU seconds (this process's and its
+worker processes'; the machine may be shared: the load average is printed with them, and
+the CPU columns are the ones to compare); cells are answer rows. The table is Markdown.
 """
 
 from __future__ import annotations
@@ -111,18 +112,26 @@ def clear_caches() -> None:
                     obj.cache_clear()
 
 
+def _cpu() -> float:
+    """CPU seconds of this process and of its finished children (the --jobs workers)."""
+    import resource
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.process_time() + children.ru_utime + children.ru_stime
+
+
 def grade_once(src: Path, problems: str, out: Path, *, jobs: int = 1, full: bool = False,
-               report: Path | None = None) -> float:
-    """Wall seconds of one ``cgsolve grade`` run (with the report when ``report``), caches cold."""
+               report: Path | None = None) -> tuple[float, float]:
+    """(wall, CPU) seconds of one ``cgsolve grade`` run (with the report when ``report``), caches
+    cold; the CPU time counts the worker processes (a pool's are finished when it returns)."""
     from solver.classroom.report import write_report
     clear_caches()
     rows = [] if report is not None else None
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), _cpu()
     summary = grade_file(str(src), problems, str(out), "vi", show_progress=False, jobs=jobs, full=full,
                          on_row=rows.append if rows is not None else None)
     if report is not None:
         write_report(rows, summary.problems, "vi", report, grader=summary.grader, names=summary.names)
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, _cpu() - c0
 
 
 def _files(folder: Path) -> dict:
@@ -138,9 +147,10 @@ def measure(name: str, src: Path, problems: str, tmp: Path, repeat: int) -> dict
         for with_report in (False, True):
             key = f"{label}{'_report' if with_report else ''}"
             out, rep = tmp / f"{name}.{key}.csv", (tmp / f"{name}.{key}.report" if with_report else None)
-            seconds = min(grade_once(src, problems, out, report=rep, **kwargs) for _ in range(repeat))
+            seconds, cpu = min(grade_once(src, problems, out, report=rep, **kwargs) for _ in range(repeat))
             outputs[key] = (out.read_bytes(), _files(rep) if rep else None)
-            runs[key] = {"seconds": seconds, "cells_per_s": cells / seconds, "ms_per_cell": 1000 * seconds / cells}
+            runs[key] = {"seconds": seconds, "cells_per_s": cells / seconds, "ms_per_cell": 1000 * seconds / cells,
+                         "cpu_seconds": cpu, "cpu_ms_per_cell": 1000 * cpu / cells}
     for key, (graded, report) in outputs.items():       # the same bytes, or the numbers mean nothing
         base = outputs["baseline_report" if report is not None else "baseline"]
         assert graded == base[0], f"{name}: {key}'s graded.csv differs from the baseline's"
@@ -149,7 +159,9 @@ def measure(name: str, src: Path, problems: str, tmp: Path, repeat: int) -> dict
         verdicts = Counter(row["verdict"] for row in csv.DictReader(fh))
     speedup = {f"{k}{s}": runs[f"baseline{s}"]["seconds"] / runs[f"{k}{s}"]["seconds"]
                for s in ("", "_report") for k in ("jobs1", "jobs2")}
-    return {"cells": cells, "verdicts": dict(verdicts), "runs": runs, "speedup": speedup}
+    cpu_speedup = {f"{k}{s}": runs[f"baseline{s}"]["cpu_seconds"] / runs[f"{k}{s}"]["cpu_seconds"]
+                   for s in ("", "_report") for k in ("jobs1", "jobs2")}
+    return {"cells": cells, "verdicts": dict(verdicts), "runs": runs, "speedup": speedup, "cpu_speedup": cpu_speedup}
 
 
 def run(sample: int = 2000, students: int = 40, problems: str = "problems", repeat: int = 1) -> dict:
@@ -178,17 +190,21 @@ RUNS = (("baseline", "baseline (full path, 1 process)"), ("jobs1", "ours --jobs 
 
 
 def report(r: dict) -> str:
+    """A Markdown table per class file: wall and CPU (the workers' included) side by side."""
     lines = [f"load average {r['load_before']:.1f} before, {r['load_after']:.1f} after (2 cores: above 2, "
-             f"wall times are shared); best of {r['repeat']}; graded.csv and the report equal to the baseline's"]
+             f"wall times are shared, read the CPU columns); best of {r['repeat']} (by wall); graded.csv and "
+             "the report equal to the baseline's"]
     for name, label in LABELS.items():
         c = r[name]
-        lines.append(f"{label}: {c['cells']} cells, verdicts {c['verdicts']}")
+        lines += ["", f"{label}: {c['cells']} cells, verdicts {c['verdicts']}", "",
+                  "| run | output | wall s | cells/s | ms/cell | CPU s | CPU ms/cell | × baseline (CPU) |",
+                  "|---|---|---:|---:|---:|---:|---:|---:|"]
         for key, what in RUNS:
             for s, rep in (("", "grade"), ("_report", "grade + report")):
                 run_ = c["runs"][key + s]
-                ratio = f"  ({c['speedup'][key + s]:.1f}x the baseline)" if key != "baseline" else ""
-                lines.append(f"  {what:32s} {rep:15s} {run_['seconds']:7.2f} s  {run_['cells_per_s']:8,.0f} cells/s  "
-                             f"{run_['ms_per_cell']:6.2f} ms/cell{ratio}")
+                ratio = f"{c['cpu_speedup'][key + s]:.1f}×" if key != "baseline" else ""
+                lines.append(f"| {what} | {rep} | {run_['seconds']:.2f} | {run_['cells_per_s']:,.0f} | "
+                             f"{run_['ms_per_cell']:.2f} | {run_['cpu_seconds']:.2f} | {run_['cpu_ms_per_cell']:.2f} | {ratio} |")
     return "\n".join(lines)
 
 

@@ -91,7 +91,7 @@ def test_grade_benchmark_times_both_paths_on_the_same_rows(tmp_path):
     assert r["cells"] == 6
     assert r["verdicts"] == {"correct": 3, "incorrect": 1, "invalid": 1, "missing": 1}
     assert set(r["runs"]) == {f"{k}{s}" for k in ("baseline", "jobs1", "jobs2") for s in ("", "_report")}
-    assert all(v["ms_per_cell"] > 0 for v in r["runs"].values())
+    assert all(v["ms_per_cell"] > 0 and v["cpu_ms_per_cell"] > 0 for v in r["runs"].values())
 
 
 def test_html_is_self_contained():
