@@ -68,7 +68,8 @@ class ProblemSet:
     A file whose id is a variant ``ID@S`` (``cgsolve exam`` writes one per variant it chose,
     ``cgsolve variants`` writes them too) is used instead of searching again from the seed, once
     it is checked to be what the generator of ``ID@S`` writes (:func:`variants.is_variant_text`:
-    byte for byte one of its tries' texts, no solve): a hand-edited variant cannot slip in, and
+    its digest line matches, else byte for byte one of its tries' texts, no solve): a hand-edited
+    variant cannot slip in, and
     its rows are *error* saying so; so are a variant file's rows when its original ``ID`` is not
     in the folder to check it against. A variant named without a file is searched for as before.
     """

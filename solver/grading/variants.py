@@ -218,7 +218,8 @@ def variant_text(problem: Problem, seed: int, original=None) -> str:
 def is_variant_text(problem: Problem, seed: int, text: str, original=None, parsed: Problem | None = None) -> bool:
     """Whether ``text`` is, byte for byte, what the generator of ``problem.id@seed`` writes for
     one of its tries: a variant file an exam (or ``cgsolve variants``) wrote, not one edited by
-    hand. The tries' random numbers are replayed until one gives the file's [given]; that try's
+    hand. A text whose last line is the digest of the rest (:func:`_signed`) is; any other is
+    checked without that line (a file written before it). The tries' random numbers are replayed until one gives the file's [given]; that try's
     text must then be the file's, title and all (a changed number, name, title or comment is
     refused). No try is solved exactly (the search's cost is its exact solves); which try the
     search accepted is not re-checked (that would be the search again): a try's numbers are the
