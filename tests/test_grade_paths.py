@@ -110,3 +110,29 @@ def test_variants_of_one_structure_share_what_each_part_is_computed_from(name):
         for part in v.parts():
             assert fast.depends_on(v, part) == full.depends_on(v, part), (v.id, part)
     assert len(structures) < len(variants) or name.startswith("zbuffer")      # shared, so computed fewer times
+
+
+@pytest.mark.parametrize("name", _SHARED + ("depthsort-slides-scene", "lambert-point-light-ambient", "phong-specular"))
+def test_a_rule_whose_conventions_a_part_never_reads_is_the_plain_run_there(name):
+    """The fast path takes a part's plain float run for a named rule whose conventions that run
+    never reads (nor compares its ``mistake`` with the rule's name); the rule's own re-run (the
+    full path's) gives the same value there, and a rule the run does read is re-run."""
+    from solver.grading.grade import _unread
+    from solver.grading.misconceptions import mistakes_for
+    problem = load_problem(ROOT / "problems" / f"{name}.toml")
+    grader = Grader("vi")
+    taken = rerun = 0
+    for part in problem.parts():
+        reads = grader._lazy(problem, part)[1]
+        plain = solve(problem, exact=False, ask=[part], trace=False).answers.get(part)
+        for rule in mistakes_for(problem):
+            if not _unread(rule, problem, reads):
+                rerun += 1
+                continue
+            taken += 1
+            try:
+                own = solve(problem, exact=False, ask=[part], trace=False, conventions=dict(rule.conventions))
+            except Exception:  # noqa: BLE001 - the plain run succeeded: the rule's must too
+                pytest.fail(f"{rule.name} fails on {part} where the plain run does not")
+            assert repr(own.answers.get(part)) == repr(plain), (part, rule.name)
+    assert taken and rerun

@@ -188,18 +188,27 @@ class Grader:
         """The steps ``part`` is computed from: those a lazy run for it records, up to its own
         step (a step's inputs are computed before it, so a step recorded after it is none of
         them, even where a topic computes a whole scan line at once)."""
+        return self._lazy(problem, part)[0]
+
+    def _lazy(self, problem: Problem, part: str) -> tuple[frozenset, frozenset]:
+        """(the steps ``part`` is computed from, the conventions its lazy run reads). The fast path
+        records both once per structure of an exercise's variants (:meth:`_structure`); the full
+        path runs it for every variant, reading no conventions."""
         key = (problem.id, id(problem), part)
-        deps = self._deps.get(key)
-        if deps is None:
+        found = self._deps.get(key)
+        if found is None:
             shared = None if self.full else (*self._structure(problem), part)
-            deps = self._deps.get(shared) if shared is not None else None
-            if deps is None:
-                names = [s.name for s in solve(problem, exact=False, ask=[part], trace=False).steps]
-                deps = frozenset(names[:names.index(part) + 1] if part in names else names)
+            found = self._deps.get(shared) if shared is not None else None
+            if found is None:
+                reads = None if self.full else _Reads(problem.conventions)
+                run = problem if reads is None else replace(problem, conventions=reads)
+                names = [s.name for s in solve(run, exact=False, ask=[part], trace=False).steps]
+                found = (frozenset(names[:names.index(part) + 1] if part in names else names),
+                         frozenset(reads.read) if reads is not None else frozenset())
                 if shared is not None:
-                    self._deps[shared] = deps
-            self._deps[key] = deps
-        return deps
+                    self._deps[shared] = found
+            self._deps[key] = found
+        return found
 
     def _structure(self, problem: Problem) -> tuple:
         """What a lazy run's recording of the steps depends on, for the variants of one exercise:
@@ -217,6 +226,14 @@ class Grader:
             found = self._parts[key] = (split[0] if split else problem.id, problem.topic, exact.parts, steps,
                                         tuple(code for code, _ in exact.warnings))
         return found
+
+    def _plain_lazy(self, problem: Problem, part: str) -> Solution:
+        """A float run for ``part`` alone, as a named mistake's re-run is made but with no rule."""
+        key = (problem.id, id(problem), (), "plain", (part,))
+        sol = self._solutions.get(key)
+        if sol is None:
+            sol = self._solutions[key] = solve(problem, exact=False, ask=[part], trace=False)
+        return sol
 
     def expected_text(self, problem: Problem, part: str, value) -> str:
         key = (problem.id, id(problem), part)
@@ -854,9 +871,15 @@ class Grader:
         """The wrong rules whose value the answer matches, the nearest value first."""
         found = []
         ask = () if self.full else (part,)      # the rule's value of this part only: what it is compared with
+        reads = () if self.full else self._lazy(problem, part)[1]
         for m in mistakes_for(problem):
             try:
-                wrong = self.solution(problem, mistake=m.conventions, ask=ask)
+                if not self.full and _unread(m, problem, reads):
+                    # the part's run reads none of the conventions the rule changes: the rule's run is
+                    # the plain one, step for step (computed once for every such rule)
+                    wrong = self._plain_lazy(problem, part)
+                else:
+                    wrong = self.solution(problem, mistake=m.conventions, ask=ask)
             except (DegenerateGeometry, ArithmeticError, ValueError, TypeError, SolverError, Uncertain):
                 continue
             value = wrong.answers.get(part)
@@ -865,6 +888,80 @@ class Grader:
             if self._matches(kind, ans, value, problem, cfg, wrong, part):
                 found.append((_distance(ans, self._float(wrong, part, value) if kind.chain else None), len(found), m))
         return tuple(m for _, _, m in sorted(found, key=lambda t: t[:2]))
+
+
+_UNSET = object()      # a convention the problem does not set (a rule's "mistake")
+
+
+class _Reads(Mapping):
+    """A problem's conventions that note which of them a run reads (every one, when it
+    iterates over them): a named mistake changing none of those leaves that run as it is.
+
+    A rule's ``mistake``, which a problem never sets, is read as ``conventions.get("mistake")``
+    and compared with a rule's name (``== "no_ambient"``): the run gets a stand-in for None that
+    notes each name it is compared with (``("mistake", name)`` in ``read``), so a rule of another
+    name leaves the run as it is; anything else done with it (its truth, its hash) notes the key
+    itself, as any rule may change that."""
+
+    def __init__(self, data: Mapping):
+        self._data, self.read = data, set()
+
+    def __getitem__(self, key):
+        self.read.add(key)
+        return self._data[key]
+
+    def get(self, key, default=None):
+        if key == "mistake" and key not in self._data and default is None:
+            return _NoMistake(self.read)
+        return super().get(key, default)
+
+    def __contains__(self, key):
+        self.read.add(key)
+        return key in self._data
+
+    def __iter__(self):
+        self.read.update(self._data)
+        return iter(self._data)
+
+    def __len__(self):
+        return len(self._data)
+
+
+class _NoMistake:
+    """None, as ``conventions.get("mistake")`` gives it, noting what the run compares it with."""
+
+    __slots__ = ("_read",)
+
+    def __init__(self, read: set):
+        self._read = read
+
+    def __eq__(self, other):
+        if isinstance(other, str):
+            self._read.add(("mistake", other))
+        else:
+            self._read.add("mistake")
+        return other is None
+
+    def __ne__(self, other):
+        return not self.__eq__(other)
+
+    def __bool__(self):
+        self._read.add("mistake")
+        return False
+
+    def __hash__(self):
+        self._read.add("mistake")
+        return hash(None)
+
+
+def _unread(rule, problem: Problem, reads) -> bool:
+    """Whether a part's plain run reads nothing a named rule changes (then it is the rule's run)."""
+    for k, v in rule.conventions:
+        if problem.conventions.get(k, _UNSET) == v:
+            continue
+        if k in reads or (k == "mistake" and ("mistake", v) in reads):
+            return False
+    return True
 
 
 def _shape(value):
