@@ -42,21 +42,35 @@ def graded_in_order(cf, problems, grader, bar, problems_dir: str, lang: str, job
         yield from _graded_in_order(cf, problems, grader, bar)
         return
     keys = list(groups)
+    # the first student's groups are graded here first: what every worker would do once (compile the
+    # reader's patterns, fill sympy's and the grader's caches for each exercise) is done once, and
+    # workers forked from this process start with it
+    first = [key for key in keys if key[0] == keys[0][0]]
+    chunks = [first] + _chunks([key for key in keys if key[0] != keys[0][0]], jobs)
     tasks = [[(key[1], [{"part": cf.cell(rows[i], "part"), "answer": cf.cell(rows[i], "answer")} for i in groups[key]])
-              for key in chunk] for chunk in _chunks(keys, jobs)]
+              for key in chunk] for chunk in chunks]
     results: list = [None] * len(rows)
-    with running(_pool(jobs, problems_dir, lang)) as pool:
-        done = 0
-        for chunk, (graded, built) in zip(_chunks(keys, jobs), pool.map(_grade_chunk, tasks)):
-            problems.adopt(built)             # the report reads them here: not searched or checked again
-            for key, group_results in zip(chunk, graded):
-                for i, r in zip(groups[key], group_results):
-                    results[i] = r
-                if bar is not None:
-                    bar.update(len(groups[key]))
-            while done < len(rows) and results[done] is not None:     # rows out as soon as they are in order
-                yield rows[done], results[done]
-                done += 1
+    done = 0
+
+    def place(chunk, graded):
+        for key, group_results in zip(chunk, graded):
+            for i, r in zip(groups[key], group_results):
+                results[i] = r
+            if bar is not None:
+                bar.update(len(groups[key]))
+
+    place(first, _graded_chunk(problems, grader, tasks[0]))
+    _inherited[:] = [problems, grader]
+    try:
+        with running(_pool(jobs, problems_dir, lang)) as pool:
+            for chunk, (graded, built) in zip(chunks[1:], pool.map(_grade_chunk, tasks[1:])):
+                problems.adopt(built)             # the report reads them here: not searched or checked again
+                place(chunk, graded)
+                while done < len(rows) and results[done] is not None:     # rows out as soon as they are in order
+                    yield rows[done], results[done]
+                    done += 1
+    finally:
+        _inherited.clear()
     for i in range(done, len(rows)):
         yield rows[i], results[i]
 
@@ -92,6 +106,7 @@ def _chunks(keys: list, jobs: int) -> list[list]:
 # --- the workers ---------------------------------------------------------------------------
 
 _state: dict = {}       # a worker's problems and grader (one per process)
+_inherited: list = []   # the parent's problems and grader while its pool runs: a forked worker grades with them
 
 
 def _pool(jobs: int, problems_dir: str, lang: str) -> ProcessPoolExecutor:
@@ -140,6 +155,11 @@ def _worker_start(initializer, initargs) -> None:
 
 
 def _start(problems_dir: str, lang: str) -> None:
+    """A worker's problems and grader: the parent's, warm, when it was forked from it (its
+    caches only save work: the results are the same), else read afresh."""
+    if _inherited:
+        _state["problems"], _state["grader"] = _inherited
+        return
     from .batch import ProblemSet
     from .grade import Grader
     _state["problems"], _state["grader"] = ProblemSet(problems_dir), Grader(lang)
@@ -148,7 +168,10 @@ def _start(problems_dir: str, lang: str) -> None:
 def _grade_chunk(groups: list) -> tuple[list, dict]:
     """Each group's results: (problem name, [{part, answer}]) → [GradeResult]; and the variants
     this chunk named, as the worker's problems have them (for the parent's)."""
+    problems = _state["problems"]
+    return _graded_chunk(problems, _state["grader"], groups), problems.variants_of({name for name, _ in groups})
+
+
+def _graded_chunk(problems, grader, groups: list) -> list:
     from .batch import grade_group
-    problems, grader = _state["problems"], _state["grader"]
-    results = [grade_group(problems.get(name), dicts, grader, name) for name, dicts in groups]
-    return results, problems.variants_of({name for name, _ in groups})
+    return [grade_group(problems.get(name), dicts, grader, name) for name, dicts in groups]
