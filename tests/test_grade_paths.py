@@ -136,3 +136,21 @@ def test_a_rule_whose_conventions_a_part_never_reads_is_the_plain_run_there(name
                 pytest.fail(f"{rule.name} fails on {part} where the plain run does not")
             assert repr(own.answers.get(part)) == repr(plain), (part, rule.name)
     assert taken and rerun
+
+
+def test_a_topic_that_cannot_use_the_stand_in_for_no_mistake_is_run_as_it_is(monkeypatch):
+    """Should a topic do with ``conventions.get("mistake")`` what None allows and the stand-in
+    does not, its part is run untracked, every rule is re-run, and the grade is the full path's."""
+    from solver.grading import grade as G
+
+    def refuse(self, other):
+        raise TypeError("not None")
+    monkeypatch.setattr(G._NoMistake, "__eq__", refuse)
+    problem = load_problem(ROOT / "problems" / "lambert-abc.toml")
+    fast, full = Grader("en"), Grader("en", full=True)
+    assert {"mistake", "clamp"} <= fast._lazy(problem, "I")[1]
+    # right; wrong; |N| left in (N = (1; 1; 1), no ambient: I·√3 = 3,6435); N reversed (cos θ < 0, clamped: 0)
+    for answer, rule in (("(7 + sqrt(2))/4", ""), ("2,2", ""), ("3,6435", "unnormalized_normal"),
+                         ("0", "reversed_order")):
+        graded = fast.grade_part(problem, "I", answer)
+        assert graded == full.grade_part(problem, "I", answer) and graded.rule == rule

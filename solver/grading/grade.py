@@ -201,8 +201,15 @@ class Grader:
             found = self._deps.get(shared) if shared is not None else None
             if found is None:
                 reads = None if self.full else _Reads(problem.conventions)
-                run = problem if reads is None else replace(problem, conventions=reads)
-                names = [s.name for s in solve(run, exact=False, ask=[part], trace=False).steps]
+                try:
+                    run = problem if reads is None else replace(problem, conventions=reads)
+                    steps = solve(run, exact=False, ask=[part], trace=False).steps
+                except Exception:  # noqa: BLE001 - a topic that used the stand-in otherwise: run as it is
+                    if reads is None:
+                        raise
+                    steps = solve(problem, exact=False, ask=[part], trace=False).steps
+                    reads.read.update([*problem.conventions, "mistake"])     # every rule re-run
+                names = [s.name for s in steps]
                 found = (frozenset(names[:names.index(part) + 1] if part in names else names),
                          frozenset(reads.read) if reads is not None else frozenset())
                 if shared is not None:
