@@ -268,11 +268,12 @@ def _write_class_report(args, rows, summary) -> int | None:
     from .classroom.report import write_report
     from .report.render_latex import TexFailed
 
-    from .outfolder import progress
+    from .progress import start
     try:
-        written = write_report(rows, summary.problems, args.lang, Path(args.report), pdf=args.report_format == "pdf",
-                               grader=summary.grader, names=summary.names,
-                               progress=progress(f"{args.report}: sheets", _students(rows)))
+        with start(_students(rows), f"{args.report}: sheets", "sheet") as progress:
+            written = write_report(rows, summary.problems, args.lang, Path(args.report),
+                                   pdf=args.report_format == "pdf", grader=summary.grader, names=summary.names,
+                                   progress=progress, jobs=args.jobs)
     except TexFailed as err:
         print(f"error: {args.report}: {err}", file=sys.stderr)
         return 1
@@ -342,6 +343,9 @@ def cmd_moodle(args) -> int:
     return 0 if written else EXIT_USAGE
 
 
+_UNITS = {"variants": "student", "papers": "paper", "papers PDF": "paper", "key": "variant"}
+
+
 def cmd_exam(args) -> int:
     """A paper per student from seeded variants, the answer key and answers.csv, into -o DIR.
     Every check (seed, problem files, roster, TeX, each student's variants) comes before any file."""
@@ -374,15 +378,16 @@ def cmd_exam(args) -> int:
         print(f"error: {args.roster}: the exam in {args.output} would write over it (--roster: keep the roster "
               f"outside the exam's files, or choose another -o)", file=sys.stderr)
         return EXIT_USAGE
-    from .outfolder import progress
+    from .progress import start
+    jobs = _jobs_or_cores(args)
     try:
         exam.check_folder(args.output)
         if not args.no_pdf:
             lualatex()
-        def stage(what: str, total: int):        # "exam/: papers 250/1000" on stderr
-            return progress(f"{args.output}: {what}", total)
-        plan = exam.plan_exam(originals, students, args.seed, args.lang, jobs=_jobs_or_cores(args), progress=stage)
-        counts = exam.write_exam(plan, args.output, pdf=not args.no_pdf, progress=stage)
+        def stage(what: str, total: int):        # "exam/: papers: 250/1000" on stderr
+            return start(total, f"{args.output}: {what}", _UNITS.get(what, ""))
+        plan = exam.plan_exam(originals, students, args.seed, args.lang, jobs=jobs, progress=stage)
+        counts = exam.write_exam(plan, args.output, pdf=not args.no_pdf, progress=stage, jobs=jobs)
     except TexMissing as err:
         print(f"error: {err} (or use --no-pdf)", file=sys.stderr)
         return EXIT_USAGE

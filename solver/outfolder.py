@@ -30,9 +30,7 @@ import os
 import re
 import shutil
 import signal
-import sys
 import tempfile
-import time
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -281,18 +279,3 @@ def _size(n: int) -> str:
         if n >= scale:
             return f"{n / scale:.1f} {unit}"
     return f"{n} bytes"
-
-
-def progress(label: str, total: int, stream=None, every: float = 2.0, least: int = 100):
-    """A callable ``(done)`` that prints ``label: done/total`` on stderr at most every ``every``
-    seconds, and at the end; silent for fewer than ``least`` items (a small run is quick)."""
-    stream = stream if stream is not None else sys.stderr
-    last = [0.0]
-
-    def tick(done: int) -> None:
-        now = time.monotonic()
-        if total < least or (done < total and now - last[0] < every):
-            return
-        last[0] = now
-        print(f"{label}: {done}/{total}", file=stream, flush=True)
-    return tick

@@ -305,10 +305,10 @@ def test_any_class_gets_one_sheet_file_per_student_on_any_disk(students):
 
 def test_when_the_index_pdf_fails_too_the_sheets_that_failed_are_still_named(tmp_path, monkeypatch, capsys):
     """A failed index.pdf raised over the sheets' own failure, which was then never said."""
-    from solver.classroom import sheets
+    from solver.classroom import pdfs
     from solver.report import render_latex
     _need_tex()
-    monkeypatch.setattr(sheets, "_write_pdfs", lambda latex, batch: [doc.id for _, doc in batch])
+    monkeypatch.setattr(pdfs, "typeset_each", lambda pages, batch, name: [name(doc) for _, doc in batch])
 
     def no_pdf(tex, files, runs=3):
         raise render_latex.TexFailed("lualatex failed: index")

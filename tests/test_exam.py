@@ -114,20 +114,20 @@ def test_a_seed_without_a_usable_variant_gives_way_to_the_next_derived_seed(monk
     refused = E.student_seed(SEED, "SV01", 0, "lambert-abc")
     real = E.make_variant
 
-    def make(p, seed):
+    def make(p, seed, *searched):
         if seed == refused:
             raise SolverError(f"{p.id}: no non-degenerate variant found for seed {seed}")
         return real(p, seed)
     monkeypatch.setattr(E, "make_variant", make)
     v = E.variant_for(problem, SEED, "SV01", {})
     assert v.id == f"lambert-abc@{E.student_seed(SEED, 'SV01', 1, 'lambert-abc')}"
-    monkeypatch.setattr(E, "make_variant", lambda p, s: (_ for _ in ()).throw(SolverError("none")))
+    monkeypatch.setattr(E, "make_variant", lambda p, s, *searched: (_ for _ in ()).throw(SolverError("none")))
     with pytest.raises(SolverError, match=f"no usable variant for student 'SV01' in {E.MAX_SEED_TRIES} seeds"):
         E.variant_for(problem, SEED, "SV01", {})
 
 
 def test_a_topic_without_variants_is_one_message_and_no_files(tmp_path, capsys, monkeypatch):
-    def none(p, seed):
+    def none(p, seed, *searched):
         raise NoVariants(f"{p.id}: variants are not made for topic {p.topic}")
     monkeypatch.setattr(E, "make_variant", none)
     code, folder = _exam(tmp_path, _roster(tmp_path, "student\nA\nB\n"))

@@ -92,5 +92,5 @@ def test_an_exam_searched_in_two_processes_is_the_exam_of_one(exam, tmp_path, mo
         assert main(["exam", *map(str, PROBLEMS), "--roster", str(exam / "roster.csv"), "--seed", "3", "-o",
                      str(tmp_path / f"exam{jobs}"), "--no-pdf", "--jobs", str(jobs)]) == 0
         out[jobs] = _files(tmp_path / f"exam{jobs}")
-    assert pools == [2]                         # 15 searches after the first student: two processes for --jobs 2
+    assert pools == [2, 2]                      # 15 searches after the first student, then 18 worked solutions of the key: two processes each for --jobs 2
     assert out[1] == out[2] and len(out[1]) == 6 + 1 + 1 + 3 + 18 + 1   # papers, key, answers, problems, variants, the record

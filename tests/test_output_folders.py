@@ -341,7 +341,9 @@ def test_the_space_an_exam_needs_is_what_it_writes(tmp_path, monkeypatch):
     assert len(asked) == 1 and written <= asked[0] + first < 2 * written
 
 
-def test_a_long_exam_says_how_far_it_is(tmp_path, capsys):
+def test_a_long_exam_says_how_far_it_is(tmp_path, capsys, monkeypatch):
+    from solver import progress
+    monkeypatch.setattr(progress, "DELAY", 0.0)      # every step as if past its first 2 s
     roster = _roster(tmp_path / "roster.csv", *(f"SV{k:03d}" for k in range(120)))
     assert _exam(tmp_path / "E", roster, 1, "--no-pdf") == 0
     err = capsys.readouterr().err.splitlines()

@@ -65,13 +65,15 @@ class Asked:
     label: str
     expected: str
     kind: Kind
+    rows: int = 0               # a table's rows (a depth or frame buffer): the room its box needs
 
 
 @dataclass(frozen=True)
 class Variant:
     original: str               # the id of the problem it varies
     problem: Problem            # id ``ID@SEED``
-    solution: Solution          # exact: the key's worked solution and expected answers
+    solution: Solution | None   # exact: the key's worked solution and expected answers; None when
+                                # its boxes were made in a search process (the key solves it again)
     asked: tuple                # of Asked, in solution order
 
 
@@ -217,19 +219,20 @@ def variant_numbers(problem: Problem) -> str:
 
 
 def variant_for(problem: Problem, exam_seed: int, student: str, made: dict, taken: set | None = None,
-                original=None) -> Problem:
+                original=None, judged: dict | None = None) -> Problem:
     """``problem``'s variant for ``student``: the first derived seed with a usable variant whose
     numbers no other student has (``taken``); when every seed tried repeats one (a problem with
     fewer variants than students), the first usable. ``made`` caches the variants by seed.
     ``original``: the problem's exact solution, which every search of it compares with (solved
-    once per exam)."""
+    once per exam); ``judged``: the tries of this problem judged so far (see
+    :func:`~solver.grading.variants.variant_text`)."""
     last, usable = None, None
     for attempt in range(MAX_SEED_TRIES):
         seed = student_seed(exam_seed, student, attempt, problem.id)
         key = (problem.id, seed)
         if key not in made:
             try:
-                made[key] = make_variant(problem, seed, *([original] if original is not None else []))
+                made[key] = make_variant(problem, seed, original, judged)
             except NoVariants:          # none of its numbers can move: no seed will do, say it once
                 raise
             except SolverError as err:
@@ -259,68 +262,86 @@ def plan_exam(originals, students, exam_seed: int, lang: str, jobs: int = 1, pro
     Problems that have no variants at all are named together, one line each (NoVariants).
     ``jobs`` > 1: the students' first seeds are searched in that many processes (the same
     variants: a search depends on its ID and seed only). ``progress(stage, total)``, if given,
-    makes the callable told each student done."""
-    tick = (progress or _silent)("variants", len(students))
+    makes the step (:mod:`solver.progress`) told each student done."""
     grader, made = Grader(lang), {}
     assigned: dict[str, tuple] = {}
     variants: dict[str, Variant] = {}
     taken: dict[str, set] = {problem.id: set() for problem, _ in originals}   # numbers given out, per problem
     _check_variants(originals, exam_seed, students[0].id, made)
     solved = {problem.id: solve(problem) for problem, _ in originals}    # once, not once per search
+    judged: dict[str, dict] = {problem.id: {} for problem, _ in originals}   # tries met again are not solved again
+    boxes: dict = {}            # variant id -> its Asked boxes, made where it was searched
     if jobs > 1:
-        _search_in_processes(originals, students, exam_seed, made, jobs)
-    for done, s in enumerate(sorted(students, key=lambda s: s.id), 1):   # by id: the roster's order changes nobody's paper
-        ids = []
-        for problem, _ in originals:
-            v = variant_for(problem, exam_seed, s.id, made, taken[problem.id], solved[problem.id])
-            taken[problem.id].add(variant_numbers(v))
-            if v.id not in variants:
-                variants[v.id] = _variant(grader, problem.id, v)
-            ids.append(v.id)
-        assigned[s.id] = tuple(ids)
-        tick(done)
+        _search_in_processes(originals, students, exam_seed, lang, made, boxes, jobs)
+    with (progress or _silent)("variants", len(students)) as tick:
+        for done, s in enumerate(sorted(students, key=lambda s: s.id), 1):   # by id: the roster's order changes nobody's paper
+            ids = []
+            for problem, _ in originals:
+                v = variant_for(problem, exam_seed, s.id, made, taken[problem.id], solved[problem.id],
+                                judged[problem.id])
+                taken[problem.id].add(variant_numbers(v))
+                if v.id in boxes:       # its exact solution is made again where the key needs it
+                    variants.setdefault(v.id, Variant(problem.id, v, None, boxes[v.id]))
+                elif v.id not in variants:
+                    variants[v.id] = _variant(grader, problem.id, v)
+                ids.append(v.id)
+            assigned[s.id] = tuple(ids)
+            tick(done)
     in_roster_order = {vid: variants[vid] for s in students for vid in assigned[s.id]}
     return Exam(exam_seed, lang, tuple(originals), tuple(students), {s.id: assigned[s.id] for s in students},
                 in_roster_order)
 
 
 def _silent(stage: str, total: int):
-    return lambda done: None
+    from ..progress import silent
+    return silent(total)
 
 
 MIN_SEARCHES_PER_JOB = 6        # fewer: a process costs more to start than it saves
 
 
-def _search_in_processes(originals, students, exam_seed: int, made: dict, jobs: int) -> None:
+def _search_in_processes(originals, students, exam_seed: int, lang: str, made: dict, boxes: dict, jobs: int) -> None:
     """Each student's first seed of each problem searched in ``jobs`` processes, into ``made``
     as :func:`variant_for` would put it (a seed with no variant gives way to the next in
-    :func:`variant_for`, here, as without processes)."""
+    :func:`variant_for`, here, as without processes), and the boxes of each variant found into
+    ``boxes`` (its exact solution, which cannot be sent back, is left to the key)."""
     from ..grading import parallel
     from ..problem import parse_problem
-    wanted = list(dict.fromkeys((p.id, student_seed(exam_seed, s.id, 0, p.id)) for s in students for p, _ in originals))
+    # by problem: a process's chunk is of one problem, whose tries it judged already
+    wanted = list(dict.fromkeys((p.id, student_seed(exam_seed, s.id, 0, p.id)) for p, _ in originals for s in students))
     wanted = [key for key in wanted if key not in made]
     if len(wanted) < MIN_SEARCHES_PER_JOB * 2:
         return
     by_id = {p.id: p for p, _ in originals}
-    tasks = [(by_id[pid], seed) for pid, seed in wanted]
+    tasks = [(by_id[pid], seed, lang) for pid, seed in wanted]
     with parallel.running(parallel.pool(min(jobs, len(wanted) // MIN_SEARCHES_PER_JOB))) as pool:
-        for (pid, seed), (text, error) in zip(wanted, pool.map(_search, tasks, chunksize=max(1, len(tasks) // (jobs * 8)))):
+        for (pid, seed), (text, error, asked) in zip(wanted, pool.map(_search, tasks,
+                                                                      chunksize=max(1, len(tasks) // (jobs * 8)))):
             made[(pid, seed)] = parse_problem(text, f"{pid}@{seed}") if error is None else SolverError(error)
+            if error is None:
+                boxes[f"{pid}@{seed}"] = asked
 
 
 _solved: dict = {}      # a search process's exact solutions of the originals, by id
+_judged: dict = {}      # and the tries it judged, by id (variants.variant_text)
+_graders: dict = {}     # its grader, by language
 
 
 def _search(task) -> tuple:
-    """(variant text, None) or (None, why there is none), in a search process."""
+    """(variant text, None, its boxes) or (None, why there is none, None), in a search process."""
     from ..grading.variants import variant_text
-    problem, seed = task
+    from ..problem import parse_problem
+    problem, seed, lang = task
     try:
         if problem.id not in _solved:
             _solved[problem.id] = solve(problem)
-        return variant_text(problem, seed, _solved[problem.id]), None
+        text = variant_text(problem, seed, _solved[problem.id], _judged.setdefault(problem.id, {}))
     except SolverError as err:
-        return None, str(err)
+        return None, str(err), None
+    if lang not in _graders:
+        _graders[lang] = Grader(lang)
+    variant = parse_problem(text, f"{problem.id}@{seed}")
+    return text, None, _asked(_graders[lang], variant, _graders[lang].solution(variant))
 
 
 def _check_variants(originals, exam_seed: int, student: str, made: dict) -> None:
@@ -338,11 +359,16 @@ def _check_variants(originals, exam_seed: int, student: str, made: dict) -> None
 
 def _variant(grader: Grader, original: str, problem: Problem) -> Variant:
     solution = grader.solution(problem)        # exact, every step traced: the key's solution too
+    return Variant(original, problem, solution, _asked(grader, problem, solution))
+
+
+def _asked(grader: Grader, problem: Problem, solution: Solution) -> tuple:
     asked = []
     for part in asked_parts(solution):
         kind, value = kind_of(problem, part)[0].kind, solution.answers[part]
-        asked.append(Asked(part, grader.part_name(problem, part), _key_answer(grader, problem, part, kind, value), kind))
-    return Variant(original, problem, solution, tuple(asked))
+        asked.append(Asked(part, grader.part_name(problem, part), _key_answer(grader, problem, part, kind, value), kind,
+                           len(value) if kind is Kind.TABLE else 0))
+    return tuple(asked)
 
 
 def _key_answer(grader: Grader, problem: Problem, part: str, kind: Kind, value) -> str:
@@ -431,19 +457,21 @@ def check_folder(out: str | Path) -> None:
 
 
 def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = True,
-               progress=None) -> dict[str, int]:
+               progress=None, jobs: int = 1) -> dict[str, int]:
     """Everything into ``out``: ``papers/<student>.html`` (and ``.pdf``), ``key.html`` (and
     ``.pdf``), ``answers.csv``, ``problems/<id>.toml`` and each variant chosen as
     ``problems/<id>@<seed>.toml``; how many files of each were written.
     The files are made beside ``out`` and replace the exam's earlier ones at the end
-    (:mod:`solver.outfolder`); ``progress(stage, total)``, if given, makes the callable told
-    each paper (stage "papers"), then each variant's worked solution in the key ("key"), done."""
+    (:mod:`solver.outfolder`); ``progress(stage, total)``, if given, makes the step
+    (:mod:`solver.progress`) told each paper (stage "papers"), each paper typeset ("PDF"),
+    then each variant's worked solution in the key ("key"), done. ``jobs``: TeX runs at once
+    and processes for the key's worked solutions (the same bytes as one)."""
     from ..outfolder import building
 
     out = Path(out)
     _not_beside_originals(exam, out / "problems")
     with building(out, "exam", EXAM_NAMES) as folder:
-        failed = _write_files(exam, folder, out, pdf, figures, progress or _silent)
+        failed = _write_files(exam, folder, out, pdf, figures, progress or _silent, jobs)
     if failed:
         from ..report.render_latex import TexFailed
         raise TexFailed(f"lualatex could not typeset the papers of {', '.join(repr(s[:40]) for s in failed[:5])}"
@@ -453,13 +481,10 @@ def write_exam(exam: Exam, out: str | Path, pdf: bool = True, figures: bool = Tr
             "problems": len(exam.originals), "variants": len(exam.variants)}
 
 
-def _write_files(exam: Exam, folder: Path, out: Path, pdf: bool, figures: bool, progress) -> list[str]:
+def _write_files(exam: Exam, folder: Path, out: Path, pdf: bool, figures: bool, progress, jobs: int) -> list[str]:
     """The exam's files into the fresh ``folder``; the students whose PDF paper TeX could not
-    typeset. The free space is checked once the first papers are written (their size times
-    the students), before the long part."""
+    typeset."""
     from ..report.publish import write_atomic
-    from . import paper
-    from .pdfs import PDF_BATCH
 
     papers, problems = folder / "papers", folder / "problems"
     papers.mkdir()
@@ -469,23 +494,41 @@ def _write_files(exam: Exam, folder: Path, out: Path, pdf: bool, figures: bool, 
     for vid, v in exam.variants.items():         # read by the grader instead of searching again
         write_atomic(child_path(problems, f"{vid}.toml"), file_text(v.problem).encode("utf-8"))
     write_atomic(folder / "answers.csv", answers_csv(exam))
-    batch, failed, n = [], [], len(exam.students)
-    tick = progress("papers", n)
-    for done, student in enumerate(exam.students, 1):
-        doc = paper.paper_document(exam, student)
-        stem = sheet_name(student.id)
-        write_atomic(child_path(papers, f"{stem}.html"), paper.paper_html(doc).encode("utf-8"))
-        if pdf:
-            batch.append((child_path(papers, f"{stem}.pdf"), doc))
-        if len(batch) == PDF_BATCH or done == n:
-            failed += paper.write_paper_pdfs(batch)       # PDF_BATCH papers to a TeX run
-            batch = []
-        if done == min(n, PDF_BATCH):
-            _enough_space(exam, out, folder, done, pdf, figures)
-        tick(done)
-    paper.write_key(exam, folder / "key.html", folder / "key.pdf" if pdf else None, figures,
-                    progress("key", sum(len(paper.distinct_variants(exam, p.id)) for p, _ in exam.originals)))
+    failed = _write_papers(exam, papers, out, folder, pdf, figures, progress, jobs)
+    from . import paper
+    with progress("key", sum(len(paper.distinct_variants(exam, p.id)) for p, _ in exam.originals)) as tick:
+        paper.write_key(exam, folder / "key.html", folder / "key.pdf" if pdf else None, figures, tick, jobs=jobs)
     return failed
+
+
+def _write_papers(exam: Exam, papers: Path, out: Path, folder: Path, pdf: bool, figures: bool, progress,
+                  jobs: int) -> list[str]:
+    """Each student's paper as HTML and, PDF_BATCH papers a TeX run and ``jobs`` runs at once
+    while the next papers are made, as PDF. The free space is checked once the first papers are
+    written (their size times the students), before the long part."""
+    from ..report.publish import write_atomic
+    from . import paper
+    from .pdfs import PDF_BATCH, Typesetter, per_thread
+
+    n = len(exam.students)
+    with Typesetter(per_thread(paper.ExamLatexRenderer), _student_of, jobs) as tex:
+        with progress("papers", n) as tick:
+            for done, student in enumerate(exam.students, 1):
+                doc = paper.paper_document(exam, student)
+                stem = sheet_name(student.id)
+                write_atomic(child_path(papers, f"{stem}.html"), paper.paper_html(doc).encode("utf-8"))
+                if pdf:
+                    tex.add(child_path(papers, f"{stem}.pdf"), doc)
+                if done == min(n, PDF_BATCH):
+                    tex.wait_first()             # the first PDFs written: their size tells the rest's
+                    _enough_space(exam, out, folder, done, pdf, figures)
+                tick(done)
+        with progress("papers PDF", n if pdf else 0) as tick:     # the TeX runs still going
+            return tex.finish(tick)
+
+
+def _student_of(document) -> str:
+    return document.student
 
 
 def _enough_space(exam: Exam, out: Path, folder: Path, done: int, pdf: bool, figures: bool) -> None:

@@ -23,6 +23,7 @@ Nodes (beside the report's)::
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 from markupsafe import Markup
@@ -101,9 +102,9 @@ def box_number(problem_number: int, box: int) -> str:
     return f"{problem_number}.{box}"
 
 
-def _room(asked, solution) -> int:
+def _room(asked) -> int:
     if asked.kind is Kind.TABLE:                       # a depth or frame buffer: a row per y, and a header
-        return len(solution.answers[asked.part]) + 2
+        return asked.rows + 2
     return _ROOM.get(asked.kind, 2)
 
 
@@ -113,7 +114,7 @@ def paper_document(exam, student) -> Paper:
     problems = []
     for k, vid in enumerate(exam.assigned[student.id], 1):
         v = exam.variants[vid]
-        boxes = tuple(AnswerBox((Text(f"{box_number(k, j)}  {a.label}"),), _room(a, v.solution))
+        boxes = tuple(AnswerBox((Text(f"{box_number(k, j)}  {a.label}"),), _room(a))
                       for j, a in enumerate(v.asked, 1))
         problems.append(PaperProblem(f"{t['problem'].format(k)}. {v.problem.title[exam.lang]}",
                                      tuple(layout.statement(v.problem, exam.lang)), boxes))
@@ -123,6 +124,27 @@ def paper_document(exam, student) -> Paper:
 def key_nodes(exam, figures: bool = True):
     """The key, node by node: every student's boxes, then per problem one worked solution per
     distinct variant, headed by whose it is, and the answer expected in each box."""
+    for item in _key_items(exam, figures):
+        yield _entry(item.variant, item) if isinstance(item, EntryTask) else item
+
+
+@dataclass(frozen=True)
+class EntryTask:
+    """A distinct variant's worked solution in the key, to be built (here or in a process):
+    what :class:`KeyEntry` needs, the variant's problem instead of its solution (a solution
+    holds functions, which a process cannot be sent)."""
+    lang: str
+    figures: bool
+    original: str           # the id of the problem it varies
+    problem: object         # the variant's Problem
+    number: int             # the exam's problem number k
+    label: str
+    ids: tuple
+    variant: object = None  # the exam's Variant, in this process only (not sent)
+
+
+def _key_items(exam, figures: bool):
+    """The key's nodes, each worked solution as an :class:`EntryTask`."""
     lang, t = exam.lang, WORDS[exam.lang]
     for k in range(1, len(exam.originals) + 1):
         yield from _boxes_tables(exam, k)
@@ -130,9 +152,15 @@ def key_nodes(exam, figures: bool = True):
         yield KeyHeading(f"{t['problem'].format(k)}. {original.title[lang]}")
         for group in distinct_variants(exam, original.id):
             v = exam.variants[group[0]]
-            # no picture cache: each variant is drawn once, and a cache would keep every frame
-            yield KeyEntry(build(v.solution, lang, figures), _expected_table(v, k, lang), _whose(exam, group),
-                           tuple(group))
+            yield EntryTask(lang, figures, v.original, v.problem, k, _whose(exam, group), tuple(group), v)
+
+
+def _entry(variant, task: EntryTask) -> KeyEntry:
+    if variant.solution is None:            # its boxes were made in a search process
+        variant = _solved_variant(task)
+    # no picture cache: each variant is drawn once, and a cache would keep every frame
+    return KeyEntry(build(variant.solution, task.lang, task.figures), _expected_table(variant, task.number, task.lang),
+                    task.label, task.ids)
 
 
 def distinct_variants(exam, original: str) -> list[list[str]]:
@@ -300,42 +328,103 @@ def paper_pdf(p: Paper) -> bytes:
     return compile_pdf(paper_latex(p), {}, runs=1)
 
 
-def write_paper_pdfs(batch: list) -> list[str]:
-    """The PDF of each paper of ``batch`` ((PDF path, paper) pairs), PDF_BATCH to a TeX run
-    (:mod:`solver.classroom.pdfs`); the students whose paper TeX could not typeset."""
-    from .pdfs import PDF_BATCH, typeset_each
-    latex, failed = ExamLatexRenderer(), []
-    for k in range(0, len(batch), PDF_BATCH):
-        failed += typeset_each(latex.pages, batch[k:k + PDF_BATCH], lambda p: p.student)
-    return failed
+def write_paper_pdfs(batch: list, jobs: int = 1) -> list[str]:
+    """The PDF of each paper of ``batch`` ((PDF path, paper) pairs), PDF_BATCH to a TeX run and
+    ``jobs`` runs at once (:mod:`solver.classroom.pdfs`); the students whose paper TeX could not
+    typeset."""
+    from .pdfs import Typesetter, per_thread
+    with Typesetter(per_thread(ExamLatexRenderer), lambda p: p.student, jobs) as tex:
+        for path, doc in batch:
+            tex.add(path, doc)
+        return tex.finish()
 
 
-def render_key(exam, figures: bool = True, latex: bool = True, progress=None) -> tuple[str, str | None, dict]:
+def render_key(exam, figures: bool = True, latex: bool = True, progress=None, jobs: int = 1
+               ) -> tuple[str, str | None, dict]:
     """The key's HTML page, its LaTeX source (None unless ``latex``) and the figure files the
-    source includes: one pass over the key's nodes renders each in both formats."""
+    source includes: one pass over the key's nodes renders each in both formats;
+    ``progress(done)`` is told each variant's worked solution rendered. ``jobs`` > 1: the
+    worked solutions are built and rendered in that many processes (the same text)."""
     t = WORDS[exam.lang]
-    html_r, tex_r = ExamHtmlRenderer(), ExamLatexRenderer("figures")
-    html_parts, tex_parts = [], []
+    html_parts, tex_parts, files = [], [], {}
     done = 0
-    for node in key_nodes(exam, figures):
-        html_parts.append(html_r.render(node))
-        if progress is not None and isinstance(node, KeyEntry):
+    for entry, (html, tex, figure_files) in _key_rendered(exam, figures, latex, jobs):
+        html_parts.append(html)
+        if latex:
+            tex_parts.append(tex)
+            files.update(figure_files)
+        if entry and progress is not None:
             done += 1
             progress(done)
-        if latex:
-            tex_parts.append(tex_r.render(node))
     page = _html_page(exam.lang, t["key"], f"<h1>{esc(t['key'])}</h1>", "".join(html_parts))
     if not latex:
         return page, None, {}
     header = f"\\begin{{center}}{{\\LARGE\\bfseries {escape_tex(t['key'])}}}\\end{{center}}\n"
-    return page, _tex_page(exam.lang, header, "".join(tex_parts)), tex_r.files
+    return page, _tex_page(exam.lang, header, "".join(tex_parts)), files
 
 
-def write_key(exam, html_path, pdf_path=None, figures: bool = True, progress=None) -> None:
+MIN_ENTRIES_PER_JOB = 8       # fewer: a process costs more to start than it saves
+
+
+def _key_rendered(exam, figures: bool, latex: bool, jobs: int):
+    """(whether a worked solution, (HTML, LaTeX or None, figure files)) of each node of the key,
+    in order; the worked solutions in ``jobs`` processes when there are enough of them."""
+    items = list(_key_items(exam, figures))
+    tasks = [dataclasses.replace(i, variant=None) for i in items if isinstance(i, EntryTask)]
+    jobs = min(jobs, len(tasks) // MIN_ENTRIES_PER_JOB)
+    html_r, tex_r = ExamHtmlRenderer(), ExamLatexRenderer("figures")
+    if jobs <= 1:
+        for item in items:
+            if isinstance(item, EntryTask):
+                yield True, _render_entry(_entry(item.variant, item), latex)
+            else:
+                yield False, (html_r.render(item), tex_r.render(item) if latex else None, {})
+        return
+    from ..grading import parallel
+    with parallel.running(parallel.pool(jobs)) as pool:
+        rendered = pool.map(_entry_in_process, tasks, [latex] * len(tasks),
+                            chunksize=max(1, len(tasks) // (jobs * 8)))
+        for item in items:
+            if isinstance(item, EntryTask):
+                yield True, next(rendered)
+            else:
+                yield False, (html_r.render(item), tex_r.render(item) if latex else None, {})
+
+
+def _render_entry(entry: KeyEntry, latex: bool) -> tuple[str, str | None, dict]:
+    """A worked solution's HTML and LaTeX, with renderers of its own (as in a process)."""
+    tex_r = ExamLatexRenderer("figures")
+    return ExamHtmlRenderer().render(entry), tex_r.render(entry) if latex else None, tex_r.files
+
+
+_graders: dict = {}       # a process's grader for the key's solutions, by language
+
+
+def _solved_variant(task: EntryTask):
+    """The variant solved as :func:`~solver.classroom.exam.plan_exam` solves it."""
+    from ..grading.grade import Grader
+    from .exam import _variant
+    if task.lang not in _graders:
+        _graders[task.lang] = Grader(task.lang)
+    return _variant(_graders[task.lang], task.original, task.problem)
+
+
+def _entry_in_process(task: EntryTask, latex: bool) -> tuple[str, str | None, dict]:
+    """In a process: the variant solved and its key entry rendered, as :func:`plan_exam` and
+    :func:`_render_entry` do in the exam's own process."""
+    return _render_entry(_entry(_solved_variant(task), task), latex)
+
+
+def write_key(exam, html_path, pdf_path=None, figures: bool = True, progress=None, jobs: int = 1) -> None:
     """``key.html`` (and ``key.pdf``: one TeX run, the key has no contents); ``progress(done)``
     is told each variant's worked solution rendered."""
     from ..report.publish import write_atomic
-    page, tex, files = render_key(exam, figures, latex=pdf_path is not None, progress=progress)
+    page, tex, files = render_key(exam, figures, latex=pdf_path is not None, progress=progress, jobs=jobs)
     write_atomic(html_path, page.encode("utf-8"))
     if pdf_path is not None:
-        write_atomic(pdf_path, compile_pdf(tex, files, runs=1))
+        write_atomic(pdf_path, key_pdf(tex, files, jobs))
+
+
+def key_pdf(tex: str, files: dict, jobs: int = 1) -> bytes:
+    """The key's PDF: one TeX run (no contents, no cross-reference to settle)."""
+    return compile_pdf(tex, files, runs=1)

@@ -779,12 +779,12 @@ def gradebook_csv(f: ClassFigures) -> bytes:
 # Writing ---------------------------------------------------------------------------------------------
 
 def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, folder, pdf: bool = False,
-                 *, grader=None, names: dict | None = None, progress=None) -> list[Path]:
+                 *, grader=None, names: dict | None = None, progress=None, jobs: int = 1) -> list[Path]:
     """The class report into ``folder`` (see the module docstring), with every student's
     feedback sheet in ``folder/students/`` when given the rows (not only their tally); the
     paths written. ``grader``, the one that graded the class, lends the sheets its solutions;
     ``names``: student → name, shown on the sheets; ``progress(done)`` is told each sheet
-    written. The files are made beside ``folder`` and replace the report's earlier ones at the
+    written; ``jobs``: the sheets' TeX runs at once. The files are made beside ``folder`` and replace the report's earlier ones at the
     end (:mod:`solver.outfolder`): an HTML report leaves no PDF of an earlier one."""
     from ..outfolder import building, final_path
     from ..report.render_latex import lualatex
@@ -796,14 +796,14 @@ def write_report(rows: Iterable[GradedRow] | ClassTally, problems, lang: str, fo
     t = rows if isinstance(rows, ClassTally) else tally(rows, problems, lang, grader)
     f = figures(t)
     with building(folder, "report", REPORT_NAMES) as fresh:
-        written, sheet_failure = _write_files(rows, problems, lang, fresh, pdf, t, f, grader, names, progress)
+        written, sheet_failure = _write_files(rows, problems, lang, fresh, pdf, t, f, grader, names, progress, jobs)
     written = [final_path(p, fresh, folder) for p in written]
     if sheet_failure is not None:
         raise sheet_failure
     return written
 
 
-def _write_files(rows, problems, lang: str, folder: Path, pdf: bool, t, f, grader, names, progress):
+def _write_files(rows, problems, lang: str, folder: Path, pdf: bool, t, f, grader, names, progress, jobs: int = 1):
     """The report's files into the fresh ``folder``: the paths written, and what TeX could not
     typeset (sheets, index.pdf: everything else is written, and that is said after the swap)."""
     from ..report.publish import write_atomic
@@ -815,7 +815,7 @@ def _write_files(rows, problems, lang: str, folder: Path, pdf: bool, t, f, grade
         from .sheets import write_sheets
         try:
             paths = write_sheets(rows, problems, lang, folder, pdf, names=names, grader=grader,
-                                 points=(f.exercise_totals, f.exercise_max), progress=progress)
+                                 points=(f.exercise_totals, f.exercise_max), progress=progress, jobs=jobs)
         except TexFailed as err:         # some PDF sheets: every HTML sheet and the rest are written
             paths, sheet_failure = {}, err
         sheets = {s: p.relative_to(folder).as_posix() for s, p in paths.items()}

@@ -34,7 +34,7 @@ from ..report.document import (Document, Para, PartResult, PartResults, Section,
                                WorkedSteps)
 from ..report.publish import write_atomic
 from .files import sheet_name
-from .pdfs import PDF_BATCH, typeset_each
+from .pdfs import PDF_BATCH, Typesetter, per_thread
 from .model import GradedRow
 from .report import cut
 
@@ -314,13 +314,14 @@ def sheet(student: str, rows: Iterable[GradedRow], problems: ProblemSet, lang: s
 
 def write_sheets(rows: Iterable[GradedRow], problems: ProblemSet, lang: str, folder: Path, pdf: bool = False,
                  *, names: Mapping[str, str] | None = None, grader: Grader | None = None,
-                 points: tuple[Mapping, Mapping] | None = None, progress=None) -> dict[str, Path]:
+                 points: tuple[Mapping, Mapping] | None = None, progress=None, jobs: int = 1) -> dict[str, Path]:
     """Every student's sheet as ``folder/students/<sheet_name(student)>.html`` (and ``.pdf``
     beside it when ``pdf``); returns student → HTML path. Each file is written whole or not at
     all, and nothing is written outside ``folder/students/``. ``names`` (student → name) adds
     the names a roster knows; ``grader`` (the one that graded the class) shares its solutions;
     ``points`` (student → exercise → points, exercise → points): the report's totals;
-    ``progress(done)`` is told each sheet written. Once the first sheets are written, their
+    ``progress(done)`` is told each sheet written; ``jobs``: TeX runs at once (PDF_BATCH sheets
+    a run, the same bytes as one at a time). Once the first sheets are written, their
     size times the students must fit on the disk, or nothing more is written (OutputRefused)."""
     from . import sheet_render
 
@@ -332,27 +333,25 @@ def write_sheets(rows: Iterable[GradedRow], problems: ProblemSet, lang: str, fol
     for r in rows:
         by_student.setdefault(r.student, []).append(r)
     maker = SheetMaker(problems, lang, grader)
-    html, latex = sheet_render.SheetHtml(), sheet_render.SheetLatex() if pdf else None
+    html = sheet_render.SheetHtml()
     written: dict[str, Path] = {}
     stems: dict[str, str] = {}
-    batch: list[tuple[Path, Document]] = []
-    failed: list[str] = []
     n = len(by_student)
-    for done, (student, own) in enumerate(by_student.items(), 1):
-        doc = maker.sheet(student, own, (names or {}).get(student),
-                          None if points is None else (points[0].get(student, {}), points[1]))
-        path = students_dir / f"{_unique_stem(student, stems)}.html"
-        write_atomic(path, html.page(doc).encode("utf-8"))
-        written[student] = path
-        if latex is not None:
-            batch.append((path.with_suffix(".pdf"), doc))
-            if len(batch) == PDF_BATCH or done == n:
-                failed += _write_pdfs(latex, batch)
-                batch = []
-        if done == min(n, PDF_BATCH):
-            _enough_space(students_dir, done, n)
-        if progress is not None:
-            progress(done)
+    with Typesetter(per_thread(sheet_render.SheetLatex), _sheet_id, jobs) as tex:
+        for done, (student, own) in enumerate(by_student.items(), 1):
+            doc = maker.sheet(student, own, (names or {}).get(student),
+                              None if points is None else (points[0].get(student, {}), points[1]))
+            path = students_dir / f"{_unique_stem(student, stems)}.html"
+            write_atomic(path, html.page(doc).encode("utf-8"))
+            written[student] = path
+            if pdf:
+                tex.add(path.with_suffix(".pdf"), doc)
+            if done == min(n, PDF_BATCH):
+                tex.wait_first()             # the first PDFs written: their size tells the rest's
+                _enough_space(students_dir, done, n)
+            if progress is not None:
+                progress(done)
+        failed = tex.finish()
     if failed:
         from ..report.render_latex import TexFailed
         shown = ", ".join(repr(s[:40]) for s in failed[:5]) + (f" and {len(failed) - 5} more" if len(failed) > 5 else "")
@@ -360,17 +359,15 @@ def write_sheets(rows: Iterable[GradedRow], problems: ProblemSet, lang: str, fol
     return written
 
 
+def _sheet_id(doc) -> str:
+    return doc.id
+
+
 def _enough_space(students_dir: Path, done: int, n: int) -> None:
     """The other sheets fit on the disk: the ``done`` written so far tell their size."""
     from ..outfolder import check_free_space
     written = sum(p.stat().st_size for p in students_dir.iterdir())
     check_free_space(students_dir, written * (n - done) // done, f"the sheets of {n:,} students")
-
-
-def _write_pdfs(latex, batch: list[tuple[Path, Document]]) -> list[str]:
-    """The PDF of each sheet of ``batch`` (PDF path, sheet), PDF_BATCH to a TeX run; the
-    students whose sheet could not be typeset."""
-    return typeset_each(latex.pages, batch, lambda doc: doc.id)
 
 
 def _students_folder(folder: Path) -> Path:

@@ -190,9 +190,12 @@ def _candidate(problem: Problem, seed: int, given: dict) -> tuple[dict, str]:
     return raw, variant_toml.dumps(_plain(raw))
 
 
-def variant_text(problem: Problem, seed: int, original=None) -> str:
+def variant_text(problem: Problem, seed: int, original=None, judged: dict | None = None) -> str:
     """The TOML text of variant ``problem.id@seed`` (deterministic). ``original``: the problem's
-    exact solution when the caller has it (an exam searches many seeds of one problem)."""
+    exact solution when the caller has it (an exam searches many seeds of one problem).
+    ``judged``: the caller's record of the tries of this problem already judged (one dict per
+    problem): seeds of a problem with few variants move its numbers alike, and what a try's
+    numbers give does not depend on its seed, so a try met again is not solved again."""
     _can_vary(problem)
     original = original if original is not None else solve(problem)
     moved = False
@@ -200,18 +203,42 @@ def variant_text(problem: Problem, seed: int, original=None) -> str:
         if given is None:
             continue
         moved = True
-        raw, text = _candidate(problem, seed, given)
-        try:
-            candidate = parse_problem(text, f"{problem.id}@{seed}")
-        except SolverError:
-            continue
-        if _acceptable(candidate, original):
-            return _titled_for_what_it_keeps(text, raw, candidate, original)
+        key = repr(_plain(given)) if judged is not None else None
+        verdict = judged.get(key) if judged is not None else None
+        if verdict is None:
+            verdict, text = _judge(problem, seed, given, original)
+            if judged is not None:
+                judged[key] = verdict
+        elif verdict != "no":
+            text = _text_for(problem, seed, given, verdict)
+        if verdict != "no":
+            return text
     if not moved:
         raise NoVariants(f"{problem.id}: no number of it can move (number strings such as sqrt(2) or 1e-20 "
                           f"are kept, and values in [0, 1] stay there): it has no variants")
     raise SolverError(f"{problem.id}: no variant of the same kind found for seed {seed} in "
                       f"{tries_for(problem, MAX_TRIES)} tries")
+
+
+def _judge(problem: Problem, seed: int, given: dict, original) -> tuple[str, str]:
+    """What a try gives: "no" (it does not parse, or is not of the original's kind), "kept" (its
+    text with the title quoting its numbers) or "generated" (a title generated from its data:
+    it lost a special case of the original); and that text."""
+    raw, text = _candidate(problem, seed, given)
+    try:
+        candidate = parse_problem(text, f"{problem.id}@{seed}")
+    except SolverError:
+        return "no", ""
+    if not _acceptable(candidate, original):
+        return "no", ""
+    titled = _titled_for_what_it_keeps(text, raw, candidate, original)
+    return ("kept" if titled == text else "generated"), titled
+
+
+def _text_for(problem: Problem, seed: int, given: dict, verdict: str) -> str:
+    """The text :func:`_judge` gives a try of ``verdict`` (for another seed with its numbers)."""
+    raw, text = _candidate(problem, seed, given)
+    return text if verdict == "kept" else variant_toml.dumps(_plain({**raw, "title": generated_titles(problem, raw)}))
 
 
 def is_variant_text(problem: Problem, seed: int, text: str, original=None, parsed: Problem | None = None) -> bool:
@@ -274,8 +301,8 @@ def _titled_for_what_it_keeps(text: str, raw: dict, candidate: Problem, original
     return text if raw["title"] == generated else variant_toml.dumps(_plain({**raw, "title": generated}))
 
 
-def make_variant(problem: Problem, seed: int, original=None) -> Problem:
-    return parse_problem(variant_text(problem, seed, original), f"{problem.id}@{seed}")
+def make_variant(problem: Problem, seed: int, original=None, judged: dict | None = None) -> Problem:
+    return parse_problem(variant_text(problem, seed, original, judged), f"{problem.id}@{seed}")
 
 
 def file_text(variant: Problem) -> str:
