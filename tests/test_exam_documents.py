@@ -121,6 +121,40 @@ def test_pdf_papers_and_key_print_the_roster_literally_and_tex_writes_nothing(tm
     assert "Đáp án" in key and "Lời giải" in key and students[0][0] in key and "root:" not in key
 
 
+def _text(path: Path) -> bytes:
+    return subprocess.run(["pdftotext", str(path), "-"], capture_output=True, check=True).stdout
+
+
+def test_pdfs_typeset_many_a_run_read_as_one_a_run_and_the_same_bytes_with_two_jobs(tmp_path, monkeypatch):
+    """Issue 20: papers typeset PDF_BATCH a TeX run (here 2) and cut per student, the key's worked
+    solutions KEY_CHUNK a run (here 2) and joined, two runs at once: each paper's text is what a
+    run of that paper alone prints, the key's what one run of the whole key prints, and --jobs 2
+    writes the bytes of --jobs 1."""
+    for tool in ("lualatex", "pdftotext"):
+        _need(tool)
+    from solver.classroom import exam as E, paper, pdfs
+    from solver.report.render_latex import compile_pdf
+    monkeypatch.setattr(pdfs, "PDF_BATCH", 2)
+    monkeypatch.setattr(paper, "KEY_CHUNK", 2)
+    roster = _roster(tmp_path, [("SV01", "An"), ("SV02", "Nguyễn Thị Ánh Tuyết"), ("SV03", "Chi")])
+    out = {}
+    for jobs in (1, 2):
+        assert main(["exam", str(PROBLEMS[0]), "--roster", str(roster), "--seed", "11", "-o",
+                     str(tmp_path / f"exam{jobs}"), "--jobs", str(jobs)]) == 0
+        out[jobs] = {p.relative_to(tmp_path / f"exam{jobs}").as_posix(): p.read_bytes()
+                     for p in sorted((tmp_path / f"exam{jobs}").rglob("*.pdf"))}
+    assert list(out[1]) == ["key.pdf", "papers/SV01.pdf", "papers/SV02.pdf", "papers/SV03.pdf"] and out[1] == out[2]
+    plan = E.plan_exam(E.load_originals(PROBLEMS[:1])[0], E.read_roster(roster)[0], 11, "vi")
+    for student in plan.students:
+        alone = tmp_path / f"alone-{student.id}.pdf"
+        alone.write_bytes(paper.paper_pdf(paper.paper_document(plan, student)))
+        assert _text(tmp_path / "exam1" / "papers" / f"{student.id}.pdf") == _text(alone)
+    _, tex, files = paper.render_key(plan)                  # the whole key, one TeX run
+    (tmp_path / "key-one-run.pdf").write_bytes(compile_pdf(tex, files, runs=1))
+    whole, parts = _text(tmp_path / "key-one-run.pdf"), _text(tmp_path / "exam1" / "key.pdf")
+    assert whole == parts and "Bài 1 · đề số" in parts.decode() and "trang 2" in parts.decode()
+
+
 def test_a_paper_tex_cannot_typeset_costs_only_its_own_pdf(tmp_path, monkeypatch, capsys):
     """Papers are typeset many to a TeX run; a run that fails is retried paper by paper, so the
     other students' papers and the key are still written, and the one that failed is named."""

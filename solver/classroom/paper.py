@@ -44,14 +44,16 @@ WORDS = {
            "key": "Đáp án", "box": "Ô", "quantity": "Đại lượng", "answer": "Đáp số", "seed": "Đề số",
            "boxes": "Đáp số của từng sinh viên", "boxes_of": "Bài {k}, ô {first}–{last}",
            "solutions": "Lời giải của từng đề",
-           "expected": "Đáp số theo từng ô của đề", "variant": "Đề số {seed} ({id}): {who}"},
+           "expected": "Đáp số theo từng ô của đề", "variant": "Đề số {seed} ({id}): {who}",
+           "page": "trang {page}", "foot": "Bài {k} · đề số {seed}"},
     "en": {"paper": "Exam paper", "student": "Student", "name": "Name", "problem": "Problem {0}",
            "instructions": "Write each answer in its box; working may be shown.",
            "key": "Answer key", "box": "Box", "quantity": "Quantity", "seed": "Variant",
            "answer": "Answer", "expected": "The answer expected in each box of the paper",
            "boxes": "Each student's answers", "boxes_of": "Problem {k}, boxes {first}–{last}",
            "solutions": "The worked solution of each variant",
-           "variant": "Variant {seed} ({id}): {who}"},
+           "variant": "Variant {seed} ({id}): {who}",
+           "page": "page {page}", "foot": "Problem {k} · variant {seed}"},
 }
 # room to write, in lines: a name or a list fits on one, a number or a vector with its working on two
 _ROOM = {Kind.FACES: 1, Kind.ORDER: 1, Kind.STATUS: 1, Kind.LABEL: 1}
@@ -94,6 +96,9 @@ class KeyEntry:
     expected: Table
     label: str = ""         # the variant and whose it is: its variants can share one title
     ids: tuple = ()         # the variant ids (ID@SEED) this one solution answers
+    number: int = 0         # the exam's problem number k (the PDF's section k)
+    index: int = 1          # its place among the problem's worked solutions (subsection k.index)
+    heading: str = ""       # the problem's heading, which the PDF prints on its first solution's page
 
 
 # --- building ---------------------------------------------------------------------------
@@ -140,6 +145,8 @@ class EntryTask:
     number: int             # the exam's problem number k
     label: str
     ids: tuple
+    index: int = 1          # its place among the problem's worked solutions
+    heading: str = ""       # the problem's heading, before its first worked solution
     variant: object = None  # the exam's Variant, in this process only (not sent)
 
 
@@ -149,10 +156,12 @@ def _key_items(exam, figures: bool):
     for k in range(1, len(exam.originals) + 1):
         yield from _boxes_tables(exam, k)
     for k, (original, _) in enumerate(exam.originals, 1):
-        yield KeyHeading(f"{t['problem'].format(k)}. {original.title[lang]}")
-        for group in distinct_variants(exam, original.id):
+        heading = f"{t['problem'].format(k)}. {original.title[lang]}"
+        yield KeyHeading(heading)
+        for j, group in enumerate(distinct_variants(exam, original.id), 1):
             v = exam.variants[group[0]]
-            yield EntryTask(lang, figures, v.original, v.problem, k, _whose(exam, group), tuple(group), v)
+            yield EntryTask(lang, figures, v.original, v.problem, k, _whose(exam, group), tuple(group), j,
+                            heading if j == 1 else "", v)
 
 
 def _entry(variant, task: EntryTask) -> KeyEntry:
@@ -160,7 +169,7 @@ def _entry(variant, task: EntryTask) -> KeyEntry:
         variant = _solved_variant(task)
     # no picture cache: each variant is drawn once, and a cache would keep every frame
     return KeyEntry(build(variant.solution, task.lang, task.figures), _expected_table(variant, task.number, task.lang),
-                    task.label, task.ids)
+                    task.label, task.ids, task.number, task.index, task.heading)
 
 
 def distinct_variants(exam, original: str) -> list[list[str]]:
@@ -305,13 +314,22 @@ class ExamLatexRenderer(LatexRenderer):
                 f"{head} \\tabularnewline\\hline\n\\endhead\n{body}\\end{{longtable}}}}\n")
 
     def _render_KeyHeading(self, h: KeyHeading) -> str:
-        return f"\\clearpage\n\\section{{{escape_tex(h.text)}}}\n"      # the boxes' tables end on a page
+        return ""             # printed on the page of the problem's first worked solution (KeyEntry)
 
     def _render_KeyEntry(self, e: KeyEntry) -> str:
+        """A worked solution from a new page numbered 1, its footer naming the problem and the
+        variant, its section numbers set: the PDF can be typeset in parts (:func:`key_pdf`) and
+        reads the same as typeset whole."""
         text = self.render(e.document)      # ends with \clearpage: the expected answers come before it
+        t = WORDS[e.document.lang]
+        foot = escape_tex(t["foot"].format(k=e.number, seed=e.ids[0].rpartition("@")[2] if e.ids else ""))
+        start = (f"\\cgkeyentry{{{foot} · {escape_tex(t['page'].format(page='@@'))}}}{{{e.number}}}{{{e.index - 1}}}\n"
+                 .replace("@@", "\\thepage"))
+        if e.heading:
+            start += f"\\setcounter{{section}}{{{e.number - 1}}}\\section{{{escape_tex(e.heading)}}}\n"
         # breakable: an id such as zbuffer-two-rectangles@803957 is one long word
         label = f"{{\\raggedright\\noindent\\textbf{{{breakable_tex(e.label)}}}\\par}}\n" if e.label else ""
-        return label + text.removesuffix("\\clearpage\n") + self.render(e.expected) + "\\clearpage\n"
+        return start + label + text.removesuffix("\\clearpage\n") + self.render(e.expected) + "\\clearpage\n"
 
 
 def _tex_page(lang: str, header: str, body: str) -> str:
@@ -341,26 +359,56 @@ def write_paper_pdfs(batch: list, jobs: int = 1) -> list[str]:
 
 def render_key(exam, figures: bool = True, latex: bool = True, progress=None, jobs: int = 1
                ) -> tuple[str, str | None, dict]:
-    """The key's HTML page, its LaTeX source (None unless ``latex``) and the figure files the
-    source includes: one pass over the key's nodes renders each in both formats;
-    ``progress(done)`` is told each variant's worked solution rendered. ``jobs`` > 1: the
-    worked solutions are built and rendered in that many processes (the same text)."""
+    """The key's HTML page, its LaTeX source as one file (None unless ``latex``) and the figure
+    files the source includes (see :func:`render_key_parts`)."""
+    page, parts, files = render_key_parts(exam, figures, latex, progress, jobs)
+    if not latex:
+        return page, None, {}
+    return page, key_source(exam.lang, parts), {k: v for f in files for k, v in f.items()}
+
+
+def render_key_parts(exam, figures: bool = True, latex: bool = True, progress=None, jobs: int = 1
+                     ) -> tuple[str, list[str], list[dict]]:
+    """The key's HTML page, and its LaTeX in parts with the figure files of each: the title and
+    every student's boxes, then one part per worked solution (empty lists unless ``latex``).
+    One pass over the key's nodes renders each in both formats; ``progress(done)`` is told each
+    variant's worked solution rendered. ``jobs`` > 1: the worked solutions are built and rendered
+    in that many processes (the same text)."""
     t = WORDS[exam.lang]
-    html_parts, tex_parts, files = [], [], {}
+    html_parts, parts, files = [], [], []
+    if latex:
+        boxes = escape_tex(t["boxes"]) + " · " + escape_tex(t["page"].format(page="@@")).replace("@@", "\\thepage")
+        parts.append(f"\\begin{{center}}{{\\LARGE\\bfseries {escape_tex(t['key'])}}}\\end{{center}}\n"
+                     f"\\gdef\\cgfoot{{{boxes}}}\n")
+        files.append({})
     done = 0
     for entry, (html, tex, figure_files) in _key_rendered(exam, figures, latex, jobs):
         html_parts.append(html)
-        if latex:
-            tex_parts.append(tex)
-            files.update(figure_files)
+        if latex and entry:
+            parts.append(tex)
+            files.append(figure_files)
+        elif latex:
+            parts[0] += tex                   # the boxes' tables (a problem's heading renders as nothing)
         if entry and progress is not None:
             done += 1
             progress(done)
     page = _html_page(exam.lang, t["key"], f"<h1>{esc(t['key'])}</h1>", "".join(html_parts))
-    if not latex:
-        return page, None, {}
-    header = f"\\begin{{center}}{{\\LARGE\\bfseries {escape_tex(t['key'])}}}\\end{{center}}\n"
-    return page, _tex_page(exam.lang, header, "".join(tex_parts)), files
+    return page, parts, files
+
+
+# A page's footer is \cgfoot; \cgkeyentry{footer}{section}{subsection} starts a worked solution
+# on a new page numbered 1 with its section numbers, so that no page depends on the pages before.
+KEY_MACROS = r"""\makeatletter
+\def\@oddfoot{\hfil{\small\cgfoot}\hfil}\let\@evenfoot\@oddfoot
+\makeatother
+\newcommand{\cgkeyentry}[3]{\clearpage\setcounter{page}{1}\gdef\cgfoot{#1}%
+  \setcounter{section}{#2}\setcounter{subsection}{#3}}
+"""
+
+
+def key_source(lang: str, parts: list[str]) -> str:
+    """The LaTeX file of some of the key's parts (all of them: the key as one file)."""
+    return _tex_page(lang, "", KEY_MACROS + "".join(parts))
 
 
 MIN_ENTRIES_PER_JOB = 8       # fewer: a process costs more to start than it saves
@@ -416,15 +464,46 @@ def _entry_in_process(task: EntryTask, latex: bool) -> tuple[str, str | None, di
 
 
 def write_key(exam, html_path, pdf_path=None, figures: bool = True, progress=None, jobs: int = 1) -> None:
-    """``key.html`` (and ``key.pdf``: one TeX run, the key has no contents); ``progress(done)``
-    is told each variant's worked solution rendered."""
+    """``key.html`` and ``key.pdf`` (:func:`key_pdf`); ``progress(done)`` is told each
+    variant's worked solution rendered."""
     from ..report.publish import write_atomic
-    page, tex, files = render_key(exam, figures, latex=pdf_path is not None, progress=progress, jobs=jobs)
+    page, parts, files = render_key_parts(exam, figures, latex=pdf_path is not None, progress=progress, jobs=jobs)
     write_atomic(html_path, page.encode("utf-8"))
     if pdf_path is not None:
-        write_atomic(pdf_path, key_pdf(tex, files, jobs))
+        write_atomic(pdf_path, key_pdf(exam.lang, parts, files, jobs))
 
 
-def key_pdf(tex: str, files: dict, jobs: int = 1) -> bytes:
-    """The key's PDF: one TeX run (no contents, no cross-reference to settle)."""
-    return compile_pdf(tex, files, runs=1)
+KEY_CHUNK = 400     # worked solutions a TeX run: 1.75 s to start against some 0.09 s each (3.7 pages)
+
+
+def key_pdf(lang: str, parts: list[str], files: list[dict], jobs: int = 1) -> bytes:
+    """The key's PDF, typeset in parts: its boxes in one TeX run, its worked solutions KEY_CHUNK
+    a run, ``jobs`` runs at once, the PDFs then joined (pypdf). The parts are cut the same way
+    whatever ``jobs`` is, and each worked solution's pages depend on nothing before them
+    (:data:`KEY_MACROS`): the same bytes with one job or many, the text of one run."""
+    from concurrent.futures import ThreadPoolExecutor
+    chunks = [(0, 1)] + [(k, min(k + KEY_CHUNK, len(parts))) for k in range(1, len(parts), KEY_CHUNK)]
+
+    def typeset(chunk) -> bytes:
+        first, end = chunk
+        return compile_pdf(key_source(lang, parts[first:end]), {k: v for f in files[first:end] for k, v in f.items()},
+                           runs=1)
+    with ThreadPoolExecutor(max(1, jobs), thread_name_prefix="cgsolve-key") as pool:
+        pdfs = list(pool.map(typeset, chunks))
+    return _joined(pdfs, key_source(lang, parts))
+
+
+def _joined(pdfs: list[bytes], source: str) -> bytes:
+    """One PDF of ``pdfs``' pages in order, its info entry as TeX writes one (the source's digest)."""
+    import io
+
+    from pypdf import PdfReader, PdfWriter
+
+    from ..report.render_latex import source_digest
+    writer = PdfWriter()
+    for pdf in pdfs:
+        writer.append(PdfReader(io.BytesIO(pdf)))
+    writer.add_metadata({"/Title": "cgsolve", "/Subject": f"source {source_digest(source)}"})
+    out = io.BytesIO()
+    writer.write(out)
+    return out.getvalue()

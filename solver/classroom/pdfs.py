@@ -20,7 +20,7 @@ import threading
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-PDF_BATCH = 25
+PDF_BATCH = 100      # a run: 1.75 s CPU to start, 0.046 s a paper (measured: 100 papers 6.3 s, 25 papers 2.9 s)
 
 
 def split_pages(pdf: bytes, count: int) -> list[bytes]:
@@ -79,8 +79,8 @@ class Typesetter:
     the names of the documents TeX could not typeset, in order; ``wait_first()`` waits for the
     first batch (whose files tell the size of the rest)."""
 
-    def __init__(self, pages, name, jobs: int = 1, batch: int = PDF_BATCH):
-        self._pages, self._name, self._size = pages, name, batch
+    def __init__(self, pages, name, jobs: int = 1, batch: int | None = None):
+        self._pages, self._name, self._size = pages, name, batch or PDF_BATCH
         self._pool = ThreadPoolExecutor(max(1, jobs), thread_name_prefix="cgsolve-tex")
         self._batch: list = []
         self._runs: list = []
