@@ -414,3 +414,23 @@ def test_an_output_that_is_a_file_or_a_linked_papers_folder_is_one_message(tmp_p
     lines = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and len(lines) == 1 and "symbolic link" in lines[0]
     assert list(elsewhere.iterdir()) == []
+
+
+# --- issue 20: a search remembers the tries it judged ---------------------------------------------
+
+@pytest.mark.parametrize("name", ["backface-pyramid-p555", "phong-quad", "zbuffer-two-planes-pixel",
+                                  "depthsort-slides-scene"])
+def test_a_search_that_remembers_its_tries_writes_the_texts_of_one_that_does_not(name):
+    """Seeds of a problem with few variants move its numbers alike; the exam's searches share
+    what each try's numbers gave (solved once), and must write, seed for seed, the text a fresh
+    search writes: the seed in the id and source, the title kept or generated as the search
+    decides."""
+    problem = load_problem(Path(__file__).resolve().parents[1] / "problems" / f"{name}.toml")
+    original, judged = solve(problem), {}
+    fresh = [variant_text(problem, seed, original) for seed in range(40)]
+    shared = [variant_text(problem, seed, original, judged) for seed in range(40)]
+    again = [variant_text(problem, seed, original, judged) for seed in range(40)]     # every try met before
+    assert fresh == shared == again
+    assert all(f"@{seed}\"" in text for seed, text in enumerate(fresh))
+    tries = len(judged)
+    assert set(judged.values()) <= {"no", "kept", "generated"} and tries < 40 * 60
