@@ -329,8 +329,10 @@ def test_sheets_the_disk_cannot_hold_are_refused_in_one_line(tmp_path, capsys, m
 
 
 def test_the_space_an_exam_needs_is_what_it_writes(tmp_path, monkeypatch):
-    """The estimate from the first 25 papers is at least what 30 students' exam takes, and not
-    ten times more."""
+    """The estimate from the first 25 papers (a TeX run's worth) is at least what 30 students'
+    exam takes, and not ten times more."""
+    from solver.classroom import pdfs
+    monkeypatch.setattr(pdfs, "PDF_BATCH", 25)
     asked = []
     monkeypatch.setattr(outfolder, "check_free_space", lambda target, needed, what: asked.append(needed))
     roster = _roster(tmp_path / "roster.csv", *(f"SV{k:02d}" for k in range(30)))
