@@ -114,20 +114,20 @@ def test_a_seed_without_a_usable_variant_gives_way_to_the_next_derived_seed(monk
     refused = E.student_seed(SEED, "SV01", 0, "lambert-abc")
     real = E.make_variant
 
-    def make(p, seed):
+    def make(p, seed, *searched):
         if seed == refused:
             raise SolverError(f"{p.id}: no non-degenerate variant found for seed {seed}")
         return real(p, seed)
     monkeypatch.setattr(E, "make_variant", make)
     v = E.variant_for(problem, SEED, "SV01", {})
     assert v.id == f"lambert-abc@{E.student_seed(SEED, 'SV01', 1, 'lambert-abc')}"
-    monkeypatch.setattr(E, "make_variant", lambda p, s: (_ for _ in ()).throw(SolverError("none")))
+    monkeypatch.setattr(E, "make_variant", lambda p, s, *searched: (_ for _ in ()).throw(SolverError("none")))
     with pytest.raises(SolverError, match=f"no usable variant for student 'SV01' in {E.MAX_SEED_TRIES} seeds"):
         E.variant_for(problem, SEED, "SV01", {})
 
 
 def test_a_topic_without_variants_is_one_message_and_no_files(tmp_path, capsys, monkeypatch):
-    def none(p, seed):
+    def none(p, seed, *searched):
         raise NoVariants(f"{p.id}: variants are not made for topic {p.topic}")
     monkeypatch.setattr(E, "make_variant", none)
     code, folder = _exam(tmp_path, _roster(tmp_path, "student\nA\nB\n"))
@@ -414,3 +414,23 @@ def test_an_output_that_is_a_file_or_a_linked_papers_folder_is_one_message(tmp_p
     lines = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and len(lines) == 1 and "symbolic link" in lines[0]
     assert list(elsewhere.iterdir()) == []
+
+
+# --- issue 20: a search remembers the tries it judged ---------------------------------------------
+
+@pytest.mark.parametrize("name", ["backface-pyramid-p555", "phong-quad", "zbuffer-two-planes-pixel",
+                                  "depthsort-slides-scene"])
+def test_a_search_that_remembers_its_tries_writes_the_texts_of_one_that_does_not(name):
+    """Seeds of a problem with few variants move its numbers alike; the exam's searches share
+    what each try's numbers gave (solved once), and must write, seed for seed, the text a fresh
+    search writes: the seed in the id and source, the title kept or generated as the search
+    decides."""
+    problem = load_problem(Path(__file__).resolve().parents[1] / "problems" / f"{name}.toml")
+    original, judged = solve(problem), {}
+    fresh = [variant_text(problem, seed, original) for seed in range(40)]
+    shared = [variant_text(problem, seed, original, judged) for seed in range(40)]
+    again = [variant_text(problem, seed, original, judged) for seed in range(40)]     # every try met before
+    assert fresh == shared == again
+    assert all(f"@{seed}\"" in text for seed, text in enumerate(fresh))
+    tries = len(judged)
+    assert set(judged.values()) <= {"no", "kept", "generated"} and tries < 40 * 60

@@ -23,6 +23,7 @@ Nodes (beside the report's)::
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 from markupsafe import Markup
@@ -43,14 +44,16 @@ WORDS = {
            "key": "Đáp án", "box": "Ô", "quantity": "Đại lượng", "answer": "Đáp số", "seed": "Đề số",
            "boxes": "Đáp số của từng sinh viên", "boxes_of": "Bài {k}, ô {first}–{last}",
            "solutions": "Lời giải của từng đề",
-           "expected": "Đáp số theo từng ô của đề", "variant": "Đề số {seed} ({id}): {who}"},
+           "expected": "Đáp số theo từng ô của đề", "variant": "Đề số {seed} ({id}): {who}",
+           "page": "trang {page}", "foot": "Bài {k} · đề số {seed}"},
     "en": {"paper": "Exam paper", "student": "Student", "name": "Name", "problem": "Problem {0}",
            "instructions": "Write each answer in its box; working may be shown.",
            "key": "Answer key", "box": "Box", "quantity": "Quantity", "seed": "Variant",
            "answer": "Answer", "expected": "The answer expected in each box of the paper",
            "boxes": "Each student's answers", "boxes_of": "Problem {k}, boxes {first}–{last}",
            "solutions": "The worked solution of each variant",
-           "variant": "Variant {seed} ({id}): {who}"},
+           "variant": "Variant {seed} ({id}): {who}",
+           "page": "page {page}", "foot": "Problem {k} · variant {seed}"},
 }
 # room to write, in lines: a name or a list fits on one, a number or a vector with its working on two
 _ROOM = {Kind.FACES: 1, Kind.ORDER: 1, Kind.STATUS: 1, Kind.LABEL: 1}
@@ -93,6 +96,9 @@ class KeyEntry:
     expected: Table
     label: str = ""         # the variant and whose it is: its variants can share one title
     ids: tuple = ()         # the variant ids (ID@SEED) this one solution answers
+    number: int = 0         # the exam's problem number k (the PDF's section k)
+    index: int = 1          # its place among the problem's worked solutions (subsection k.index)
+    heading: str = ""       # the problem's heading, which the PDF prints on its first solution's page
 
 
 # --- building ---------------------------------------------------------------------------
@@ -101,9 +107,9 @@ def box_number(problem_number: int, box: int) -> str:
     return f"{problem_number}.{box}"
 
 
-def _room(asked, solution) -> int:
+def _room(asked) -> int:
     if asked.kind is Kind.TABLE:                       # a depth or frame buffer: a row per y, and a header
-        return len(solution.answers[asked.part]) + 2
+        return asked.rows + 2
     return _ROOM.get(asked.kind, 2)
 
 
@@ -113,7 +119,7 @@ def paper_document(exam, student) -> Paper:
     problems = []
     for k, vid in enumerate(exam.assigned[student.id], 1):
         v = exam.variants[vid]
-        boxes = tuple(AnswerBox((Text(f"{box_number(k, j)}  {a.label}"),), _room(a, v.solution))
+        boxes = tuple(AnswerBox((Text(f"{box_number(k, j)}  {a.label}"),), _room(a))
                       for j, a in enumerate(v.asked, 1))
         problems.append(PaperProblem(f"{t['problem'].format(k)}. {v.problem.title[exam.lang]}",
                                      tuple(layout.statement(v.problem, exam.lang)), boxes))
@@ -123,16 +129,47 @@ def paper_document(exam, student) -> Paper:
 def key_nodes(exam, figures: bool = True):
     """The key, node by node: every student's boxes, then per problem one worked solution per
     distinct variant, headed by whose it is, and the answer expected in each box."""
+    for item in _key_items(exam, figures):
+        yield _entry(item.variant, item) if isinstance(item, EntryTask) else item
+
+
+@dataclass(frozen=True)
+class EntryTask:
+    """A distinct variant's worked solution in the key, to be built (here or in a process):
+    what :class:`KeyEntry` needs, the variant's problem instead of its solution (a solution
+    holds functions, which a process cannot be sent)."""
+    lang: str
+    figures: bool
+    original: str           # the id of the problem it varies
+    problem: object         # the variant's Problem
+    number: int             # the exam's problem number k
+    label: str
+    ids: tuple
+    index: int = 1          # its place among the problem's worked solutions
+    heading: str = ""       # the problem's heading, before its first worked solution
+    variant: object = None  # the exam's Variant, in this process only (not sent)
+
+
+def _key_items(exam, figures: bool):
+    """The key's nodes, each worked solution as an :class:`EntryTask`."""
     lang, t = exam.lang, WORDS[exam.lang]
     for k in range(1, len(exam.originals) + 1):
         yield from _boxes_tables(exam, k)
     for k, (original, _) in enumerate(exam.originals, 1):
-        yield KeyHeading(f"{t['problem'].format(k)}. {original.title[lang]}")
-        for group in distinct_variants(exam, original.id):
+        heading = f"{t['problem'].format(k)}. {original.title[lang]}"
+        yield KeyHeading(heading)
+        for j, group in enumerate(distinct_variants(exam, original.id), 1):
             v = exam.variants[group[0]]
-            # no picture cache: each variant is drawn once, and a cache would keep every frame
-            yield KeyEntry(build(v.solution, lang, figures), _expected_table(v, k, lang), _whose(exam, group),
-                           tuple(group))
+            yield EntryTask(lang, figures, v.original, v.problem, k, _whose(exam, group), tuple(group), j,
+                            heading if j == 1 else "", v)
+
+
+def _entry(variant, task: EntryTask) -> KeyEntry:
+    if variant.solution is None:            # its boxes were made in a search process
+        variant = _solved_variant(task)
+    # no picture cache: each variant is drawn once, and a cache would keep every frame
+    return KeyEntry(build(variant.solution, task.lang, task.figures), _expected_table(variant, task.number, task.lang),
+                    task.label, task.ids, task.number, task.index, task.heading)
 
 
 def distinct_variants(exam, original: str) -> list[list[str]]:
@@ -277,13 +314,22 @@ class ExamLatexRenderer(LatexRenderer):
                 f"{head} \\tabularnewline\\hline\n\\endhead\n{body}\\end{{longtable}}}}\n")
 
     def _render_KeyHeading(self, h: KeyHeading) -> str:
-        return f"\\clearpage\n\\section{{{escape_tex(h.text)}}}\n"      # the boxes' tables end on a page
+        return ""             # printed on the page of the problem's first worked solution (KeyEntry)
 
     def _render_KeyEntry(self, e: KeyEntry) -> str:
+        """A worked solution from a new page numbered 1, its footer naming the problem and the
+        variant, its section numbers set: the PDF can be typeset in parts (:func:`key_pdf`) and
+        reads the same as typeset whole."""
         text = self.render(e.document)      # ends with \clearpage: the expected answers come before it
+        t = WORDS[e.document.lang]
+        foot = escape_tex(t["foot"].format(k=e.number, seed=e.ids[0].rpartition("@")[2] if e.ids else ""))
+        start = (f"\\cgkeyentry{{{foot} · {escape_tex(t['page'].format(page='@@'))}}}{{{e.number}}}{{{e.index - 1}}}\n"
+                 .replace("@@", "\\thepage"))
+        if e.heading:
+            start += f"\\setcounter{{section}}{{{e.number - 1}}}\\section{{{escape_tex(e.heading)}}}\n"
         # breakable: an id such as zbuffer-two-rectangles@803957 is one long word
         label = f"{{\\raggedright\\noindent\\textbf{{{breakable_tex(e.label)}}}\\par}}\n" if e.label else ""
-        return label + text.removesuffix("\\clearpage\n") + self.render(e.expected) + "\\clearpage\n"
+        return start + label + text.removesuffix("\\clearpage\n") + self.render(e.expected) + "\\clearpage\n"
 
 
 def _tex_page(lang: str, header: str, body: str) -> str:
@@ -300,42 +346,164 @@ def paper_pdf(p: Paper) -> bytes:
     return compile_pdf(paper_latex(p), {}, runs=1)
 
 
-def write_paper_pdfs(batch: list) -> list[str]:
-    """The PDF of each paper of ``batch`` ((PDF path, paper) pairs), PDF_BATCH to a TeX run
-    (:mod:`solver.classroom.pdfs`); the students whose paper TeX could not typeset."""
-    from .pdfs import PDF_BATCH, typeset_each
-    latex, failed = ExamLatexRenderer(), []
-    for k in range(0, len(batch), PDF_BATCH):
-        failed += typeset_each(latex.pages, batch[k:k + PDF_BATCH], lambda p: p.student)
-    return failed
+def write_paper_pdfs(batch: list, jobs: int = 1) -> list[str]:
+    """The PDF of each paper of ``batch`` ((PDF path, paper) pairs), PDF_BATCH to a TeX run and
+    ``jobs`` runs at once (:mod:`solver.classroom.pdfs`); the students whose paper TeX could not
+    typeset."""
+    from .pdfs import Typesetter, per_thread
+    with Typesetter(per_thread(ExamLatexRenderer), lambda p: p.student, jobs) as tex:
+        for path, doc in batch:
+            tex.add(path, doc)
+        return tex.finish()
 
 
-def render_key(exam, figures: bool = True, latex: bool = True, progress=None) -> tuple[str, str | None, dict]:
-    """The key's HTML page, its LaTeX source (None unless ``latex``) and the figure files the
-    source includes: one pass over the key's nodes renders each in both formats."""
-    t = WORDS[exam.lang]
-    html_r, tex_r = ExamHtmlRenderer(), ExamLatexRenderer("figures")
-    html_parts, tex_parts = [], []
-    done = 0
-    for node in key_nodes(exam, figures):
-        html_parts.append(html_r.render(node))
-        if progress is not None and isinstance(node, KeyEntry):
-            done += 1
-            progress(done)
-        if latex:
-            tex_parts.append(tex_r.render(node))
-    page = _html_page(exam.lang, t["key"], f"<h1>{esc(t['key'])}</h1>", "".join(html_parts))
+def render_key(exam, figures: bool = True, latex: bool = True, progress=None, jobs: int = 1
+               ) -> tuple[str, str | None, dict]:
+    """The key's HTML page, its LaTeX source as one file (None unless ``latex``) and the figure
+    files the source includes (see :func:`render_key_parts`)."""
+    page, parts, files = render_key_parts(exam, figures, latex, progress, jobs)
     if not latex:
         return page, None, {}
-    header = f"\\begin{{center}}{{\\LARGE\\bfseries {escape_tex(t['key'])}}}\\end{{center}}\n"
-    return page, _tex_page(exam.lang, header, "".join(tex_parts)), tex_r.files
+    return page, key_source(exam.lang, parts), {k: v for f in files for k, v in f.items()}
 
 
-def write_key(exam, html_path, pdf_path=None, figures: bool = True, progress=None) -> None:
-    """``key.html`` (and ``key.pdf``: one TeX run, the key has no contents); ``progress(done)``
-    is told each variant's worked solution rendered."""
+def render_key_parts(exam, figures: bool = True, latex: bool = True, progress=None, jobs: int = 1
+                     ) -> tuple[str, list[str], list[dict]]:
+    """The key's HTML page, and its LaTeX in parts with the figure files of each: the title and
+    every student's boxes, then one part per worked solution (empty lists unless ``latex``).
+    One pass over the key's nodes renders each in both formats; ``progress(done)`` is told each
+    variant's worked solution rendered. ``jobs`` > 1: the worked solutions are built and rendered
+    in that many processes (the same text)."""
+    t = WORDS[exam.lang]
+    html_parts, parts, files = [], [], []
+    if latex:
+        boxes = escape_tex(t["boxes"]) + " · " + escape_tex(t["page"].format(page="@@")).replace("@@", "\\thepage")
+        parts.append(f"\\begin{{center}}{{\\LARGE\\bfseries {escape_tex(t['key'])}}}\\end{{center}}\n"
+                     f"\\gdef\\cgfoot{{{boxes}}}\n")
+        files.append({})
+    done = 0
+    for entry, (html, tex, figure_files) in _key_rendered(exam, figures, latex, jobs):
+        html_parts.append(html)
+        if latex and entry:
+            parts.append(tex)
+            files.append(figure_files)
+        elif latex:
+            parts[0] += tex                   # the boxes' tables (a problem's heading renders as nothing)
+        if entry and progress is not None:
+            done += 1
+            progress(done)
+    page = _html_page(exam.lang, t["key"], f"<h1>{esc(t['key'])}</h1>", "".join(html_parts))
+    return page, parts, files
+
+
+# A page's footer is \cgfoot; \cgkeyentry{footer}{section}{subsection} starts a worked solution
+# on a new page numbered 1 with its section numbers, so that no page depends on the pages before.
+KEY_MACROS = r"""\makeatletter
+\def\@oddfoot{\hfil{\small\cgfoot}\hfil}\let\@evenfoot\@oddfoot
+\makeatother
+\newcommand{\cgkeyentry}[3]{\clearpage\setcounter{page}{1}\gdef\cgfoot{#1}%
+  \setcounter{section}{#2}\setcounter{subsection}{#3}}
+"""
+
+
+def key_source(lang: str, parts: list[str]) -> str:
+    """The LaTeX file of some of the key's parts (all of them: the key as one file)."""
+    return _tex_page(lang, "", KEY_MACROS + "".join(parts))
+
+
+MIN_ENTRIES_PER_JOB = 8       # fewer: a process costs more to start than it saves
+
+
+def _key_rendered(exam, figures: bool, latex: bool, jobs: int):
+    """(whether a worked solution, (HTML, LaTeX or None, figure files)) of each node of the key,
+    in order; the worked solutions in ``jobs`` processes when there are enough of them."""
+    items = list(_key_items(exam, figures))
+    tasks = [dataclasses.replace(i, variant=None) for i in items if isinstance(i, EntryTask)]
+    jobs = min(jobs, len(tasks) // MIN_ENTRIES_PER_JOB)
+    html_r, tex_r = ExamHtmlRenderer(), ExamLatexRenderer("figures")
+    if jobs <= 1:
+        for item in items:
+            if isinstance(item, EntryTask):
+                yield True, _render_entry(_entry(item.variant, item), latex)
+            else:
+                yield False, (html_r.render(item), tex_r.render(item) if latex else None, {})
+        return
+    from ..grading import parallel
+    with parallel.running(parallel.pool(jobs)) as pool:
+        rendered = pool.map(_entry_in_process, tasks, [latex] * len(tasks),
+                            chunksize=max(1, len(tasks) // (jobs * 8)))
+        for item in items:
+            if isinstance(item, EntryTask):
+                yield True, next(rendered)
+            else:
+                yield False, (html_r.render(item), tex_r.render(item) if latex else None, {})
+
+
+def _render_entry(entry: KeyEntry, latex: bool) -> tuple[str, str | None, dict]:
+    """A worked solution's HTML and LaTeX, with renderers of its own (as in a process)."""
+    tex_r = ExamLatexRenderer("figures")
+    return ExamHtmlRenderer().render(entry), tex_r.render(entry) if latex else None, tex_r.files
+
+
+_graders: dict = {}       # a process's grader for the key's solutions, by language
+
+
+def _solved_variant(task: EntryTask):
+    """The variant solved as :func:`~solver.classroom.exam.plan_exam` solves it."""
+    from ..grading.grade import Grader
+    from .exam import _variant
+    if task.lang not in _graders:
+        _graders[task.lang] = Grader(task.lang)
+    return _variant(_graders[task.lang], task.original, task.problem)
+
+
+def _entry_in_process(task: EntryTask, latex: bool) -> tuple[str, str | None, dict]:
+    """In a process: the variant solved and its key entry rendered, as :func:`plan_exam` and
+    :func:`_render_entry` do in the exam's own process."""
+    return _render_entry(_entry(_solved_variant(task), task), latex)
+
+
+def write_key(exam, html_path, pdf_path=None, figures: bool = True, progress=None, jobs: int = 1) -> None:
+    """``key.html`` and ``key.pdf`` (:func:`key_pdf`); ``progress(done)`` is told each
+    variant's worked solution rendered."""
     from ..report.publish import write_atomic
-    page, tex, files = render_key(exam, figures, latex=pdf_path is not None, progress=progress)
+    page, parts, files = render_key_parts(exam, figures, latex=pdf_path is not None, progress=progress, jobs=jobs)
     write_atomic(html_path, page.encode("utf-8"))
     if pdf_path is not None:
-        write_atomic(pdf_path, compile_pdf(tex, files, runs=1))
+        write_atomic(pdf_path, key_pdf(exam.lang, parts, files, jobs))
+
+
+KEY_CHUNK = 400     # worked solutions a TeX run: 1.75 s to start against some 0.09 s each (3.7 pages)
+
+
+def key_pdf(lang: str, parts: list[str], files: list[dict], jobs: int = 1) -> bytes:
+    """The key's PDF, typeset in parts: its boxes in one TeX run, its worked solutions KEY_CHUNK
+    a run, ``jobs`` runs at once, the PDFs then joined (pypdf). The parts are cut the same way
+    whatever ``jobs`` is, and each worked solution's pages depend on nothing before them
+    (:data:`KEY_MACROS`): the same bytes with one job or many, the text of one run."""
+    from concurrent.futures import ThreadPoolExecutor
+    chunks = [(0, 1)] + [(k, min(k + KEY_CHUNK, len(parts))) for k in range(1, len(parts), KEY_CHUNK)]
+
+    def typeset(chunk) -> bytes:
+        first, end = chunk
+        return compile_pdf(key_source(lang, parts[first:end]), {k: v for f in files[first:end] for k, v in f.items()},
+                           runs=1)
+    with ThreadPoolExecutor(max(1, jobs), thread_name_prefix="cgsolve-key") as pool:
+        pdfs = list(pool.map(typeset, chunks))
+    return _joined(pdfs, key_source(lang, parts))
+
+
+def _joined(pdfs: list[bytes], source: str) -> bytes:
+    """One PDF of ``pdfs``' pages in order, its info entry as TeX writes one (the source's digest)."""
+    import io
+
+    from pypdf import PdfReader, PdfWriter
+
+    from ..report.render_latex import source_digest
+    writer = PdfWriter()
+    for pdf in pdfs:
+        writer.append(PdfReader(io.BytesIO(pdf)))
+    writer.add_metadata({"/Title": "cgsolve", "/Subject": f"source {source_digest(source)}"})
+    out = io.BytesIO()
+    writer.write(out)
+    return out.getvalue()
