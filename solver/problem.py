@@ -36,6 +36,8 @@ class Problem:
     path: str = "<string>"
     raw: Mapping[str, Any] = field(default_factory=dict, repr=False, compare=False)
     statement: Mapping[str, str] | None = None   # the file's own wording of the question
+    group: str = "exercise"     # where the book puts it: the lecture's examples, exercises, edge cases
+    order: int | None = None    # its place in its group and topic (those without one follow, in file order)
 
     def parts(self) -> list[str]:
         """Every answer part of this problem, in the order a solution gives them."""
@@ -275,8 +277,9 @@ def parse_problem(text: str, file: str = "<string>") -> Problem:
     source = top.string("source", "")
     if len(source) > MAX_TITLE_LENGTH:
         top.fail("source", f"{len(source):,} characters: at most {MAX_TITLE_LENGTH} are allowed (README, Limits)")
+    group, order = _book_place(top)
     problem = Problem(pid, topic, title, given, conventions, source, tuple(ask), file, raw,
-                      _statement(top))
+                      _statement(top), group, order)
     parts = module.parts(problem)
     if hasattr(module, "require"):          # inputs needed only by some parts: by the asked ones
         module.require(problem, select_parts(parts, ask) if ask else parts, top.sub("given").fail)
@@ -412,6 +415,23 @@ def _in_range(fields: Fields, key: str, value, low, high) -> None:
     if not low <= value <= high:
         shown = sp.sstr(value) if len(sp.sstr(value)) <= 20 else f"{sp.Float(value, 3)}"
         fields.fail(key, f"{shown} is out of range: expected a number from {low} to {high}")
+
+
+# The book's parts, in its order (solver.report.build): the slides' own worked examples ("Ví dụ"),
+# the exercises, then the special and edge cases (degenerate data, ties, huge numbers).
+GROUPS = ("lecture", "exercise", "edge")
+MAX_ORDER = 1000
+
+
+def _book_place(top: Fields) -> tuple[str, int | None]:
+    """``group`` and ``order``: where the solution book puts the problem."""
+    group = top.string("group", "exercise")
+    if group not in GROUPS:
+        top.fail("group", f"unknown group {group!r}; expected one of {', '.join(GROUPS)}")
+    order = top.raw("order", None)
+    if order is not None and (isinstance(order, bool) or not isinstance(order, int) or not 1 <= order <= MAX_ORDER):
+        top.fail("order", f"expected a whole number from 1 to {MAX_ORDER}")
+    return group, order
 
 
 def _statement(top: Fields) -> dict[str, str] | None:

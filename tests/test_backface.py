@@ -241,10 +241,14 @@ def test_first_three_collinear_uses_next_vertex():
 def test_degenerate_problem_file():
     s = solve(load_problem(ROOT / "problems/backface-degenerate-face.toml"))
     assert isinstance(val(s, "faces.AMC.N"), Undefined)
-    assert val(s, "faces.AMCD.N") == vec(0, 1, 0)
+    # CMAD, the base's triangle listed from C through M (counter-clockwise seen from below, outside):
+    # C, M, A collinear, so N = CM × CD = (1,0,0) × (1,0,1) = (0·1 − 0·0, −(1·1 − 0·1), 1·0 − 0·1) = (0, −1, 0);
+    # V = P − C = (6, 5, 5), V·N = −5 < 0: hidden, as the base of a solid seen from above is
+    assert val(s, "faces.CMAD.N") == vec(0, -1, 0) and val(s, "faces.CMAD.VdotN") == -5
     assert val(s, "degenerate") == ["AMC"]
-    # the centroid of A..E, M is (0, 1/6, 0); (A − c)·(0,1,0) = −1/6 < 0: AMCD's normal points inward
-    assert ("normal_inward", ("AMCD",)) in s.warnings
+    assert val(s, "visible") == ["AED", "CDE"] and val(s, "hidden") == ["CMAD"]
+    # every face is listed outward: the centroid of A, C, D, E, M is (0, 1/5, 1/5); (C − c)·(0,−1,0) = 1/5 > 0
+    assert not [w for w in s.warnings if w[0] == "normal_inward"]
 
 
 # --------------------------------------------------------------------------- wrong vertex order

@@ -94,12 +94,12 @@ def test_a_non_planar_backface_face_is_refused_naming_the_vertex():
 
 
 def test_a_planar_face_and_a_collinear_face_still_load():
-    # the square base ADCB is planar (y = 0); AMC is collinear (on the x-axis) and AMCD lies in y = 0
+    # the square base ADCB is planar (y = 0); AMC is collinear (on the x-axis) and CMAD lies in y = 0
     pyramid = parse_problem(PYRAMID)
     assert pyramid.given["faces"] == {"AED": ["A", "E", "D"], "CDE": ["C", "D", "E"], "ABE": ["A", "B", "E"],
                                       "BCE": ["B", "C", "E"], "ADCB": ["A", "D", "C", "B"]}
     degenerate = parse_problem((ROOT / "problems" / "backface-degenerate-face.toml").read_text(encoding="utf-8"))
-    assert degenerate.given["faces"]["AMC"] == ["A", "M", "C"] and degenerate.given["faces"]["AMCD"] == ["A", "M", "C", "D"]
+    assert degenerate.given["faces"]["AMC"] == ["A", "M", "C"] and degenerate.given["faces"]["CMAD"] == ["C", "M", "A", "D"]
     assert degenerate.given["points"]["M"] == (0, 0, 0)
 
 

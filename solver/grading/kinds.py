@@ -157,6 +157,12 @@ class AngleKind(NumberKind):
     def comparable(self, ans):
         return C.in_degrees(ans) if isinstance(ans, A.Number) else ans
 
+    def expected(self, value, lang, problem):
+        """The angle with its degree sign: 150°, arccos(4/9) ≈ 63,61°."""
+        if isinstance(value, Undefined):
+            return super().expected(value, lang, problem)
+        return fmt.angle_result(value, lang)[1]
+
 
 _ARC = re.compile(r"\ba(?:rc)?(cos|sin|tan)\s*\(")
 

@@ -132,12 +132,13 @@ def value_text(value, lang: str) -> str:
     return shown if relation == "=" else f"≈ {shown}"
 
 
-def answer_line(label: str, value, lang: str) -> Para:
+def answer_line(label: str, value, lang: str, angle: bool = False) -> Para:
+    """``label = value``; an ``angle`` in degrees carries its sign (θ = 150°)."""
     if isinstance(value, (list, str)) and not isinstance(value, RasterTable):
         return Para((Math(label), Text(": " + fmt.exact(value, lang))))
     if isinstance(value, Undefined):
         return Para((Math(f"{label} = {value_text(value, lang)}"),))
-    relation, shown, exact = fmt.result(value, lang)
+    relation, shown, exact = (fmt.angle_result if angle else fmt.result)(value, lang)
     return Para((Math(f"{label} {relation} {shown}"),))
 
 

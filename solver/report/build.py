@@ -24,6 +24,14 @@ TOPIC_TITLES = {
     "phong": {"vi": "Tô bóng Phong", "en": "Phong shading"},
 }
 TOPIC_ORDER = tuple(TOPIC_TITLES)
+# The book's parts (a problem file's ``group``, solver.problem.GROUPS), in the book's order: the
+# slides' own worked examples first, in the lecture's order, then the exercises by topic, then
+# the special cases (degenerate data, ties, huge and tiny numbers) in a part of their own.
+GROUP_TITLES = {
+    "lecture": {"vi": "Ví dụ trong bài giảng", "en": "The lecture's examples"},
+    "exercise": {"vi": "Bài tập", "en": "Exercises"},
+    "edge": {"vi": "Trường hợp đặc biệt và trường hợp biên", "en": "Edge and stress cases"},
+}
 
 
 def build(solution: Solution, lang: str = "en", figures: bool = False, cache: dict | None = None) -> Document:
@@ -47,15 +55,39 @@ def _document(solution: Solution, lang: str, figures: bool, cache: dict | None) 
         answers=tuple(layout.answers(solution, lang)),
         figures=_figures(solution, lang, cache) if figures else (),
         labels=LABELS[lang],
+        group=p.group,
     )
 
 
 def build_book(solutions, lang: str = "en", figures: bool = True, cache: dict | None = None) -> Book:
-    """The solution book: documents ordered by the lecture's topics, then by file order."""
-    rank = {t: i for i, t in enumerate(TOPIC_ORDER)}
-    docs = [build(s, lang, figures, cache) for s in solutions]
-    docs.sort(key=lambda d: rank.get(d.topic, len(rank)))
+    """The solution book in the lecture's order: by part (the lecture's examples, exercises, edge
+    cases), then by the lecture's topics, then by each file's ``order``, then file order."""
+    docs = [build(s, lang, figures, cache) for s in sorted(solutions, key=book_order)]
     return Book(lang, LABELS[lang]["book"], tuple(docs), LABELS[lang])
+
+
+def book_order(solution: Solution) -> tuple:
+    """The sort key of a solution in the book (Python's sort is stable: file order breaks ties)."""
+    p = solution.problem
+    group = tuple(GROUP_TITLES).index(p.group) if p.group in GROUP_TITLES else len(GROUP_TITLES)
+    topic = TOPIC_ORDER.index(p.topic) if p.topic in TOPIC_ORDER else len(TOPIC_ORDER)
+    return group, topic, p.order is None, p.order or 0
+
+
+def outline(book: Book) -> list[tuple[str | None, list[tuple[str, list]]]]:
+    """The book's headings: [(part title, [(topic title, [documents])])], the part title None
+    when the book holds one part only (a heading over everything says nothing)."""
+    out: list = []
+    for d in book.documents:
+        if not out or out[-1][0] != d.group:
+            out.append((d.group, []))
+        topics = out[-1][1]
+        if not topics or topics[-1][0] != d.topic:
+            topics.append((d.topic, []))
+        topics[-1][1].append(d)
+    one_part = len(out) == 1
+    return [(None if one_part else GROUP_TITLES.get(g, {}).get(book.lang, g),
+             [(TOPIC_TITLES.get(t, {}).get(book.lang, t), docs) for t, docs in topics]) for g, topics in out]
 
 
 def _sentence_case(text: str) -> str:

@@ -10,7 +10,7 @@ Nodes::
 
     Book(lang, title, documents)
     Document(id, topic, lang, title, source, statement, conventions, sections, warnings,
-             answers, figures)
+             answers, figures, labels, group)
       Section(title, blocks)          blocks: Para | StepBlock | Table | Figure (figures.Figure)
       Para(parts)                     parts: Text | Math (inline)
       ExactForm(parts, label)         a Para: exact forms of values shown as decimals (folded in HTML)
@@ -88,6 +88,7 @@ class Document:
     answers: tuple          # of blocks
     figures: tuple = ()     # of figures.Figure
     labels: Any = None      # the section words of the language (Problem, Answers …)
+    group: str = "exercise"  # the book's part it is in (build.GROUP_TITLES)
 
 
 @dataclass(frozen=True)

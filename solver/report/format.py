@@ -589,6 +589,13 @@ def result(x, lang: str = "en") -> tuple[str, str, str | None]:
     return "=", (with_decimal(x, lang) if needs_decimal(x) else exact(x, lang)), None
 
 
+def angle_result(x, lang: str = "en") -> tuple[str, str, str | None]:
+    """:func:`result` of an angle in degrees, always with its sign: θ = 150°, as for
+    θ = arccos(4/9) ≈ 63,61° (an angle sympy works out exactly is a plain number by then)."""
+    relation, text, exact_text = result(x, lang)
+    return relation, (text if text.endswith("°") else text + "°"), exact_text
+
+
 def decimal_is_exact(x) -> bool:
     """True when the decimal printed for ``x`` is its value (1/2 = 0,5; not 1/3 ≈ 0,333333)."""
     if isinstance(x, tuple):

@@ -443,17 +443,37 @@ def _face_of(step) -> str | None:
 def _sections_backface(solution, lang):
     steps = _visible(solution)
     faces = list(solution.problem.given["faces"])
-    first = next((f for f in faces if f"faces.{f}.N" in solution.answers or any(_face_of(s) == f for s in steps)), None)
+    shown = [f for f in faces if f"faces.{f}.N" in solution.answers or any(_face_of(s) == f for s in steps)]
     shared = [s for s in steps if _face_of(s) is None and not s.rule.startswith("collect")]
     out = []
     if shared:
         out.append(Section(LABELS[lang]["solution"], tuple(_blocks(shared, lang))))
-    if first is not None:
-        out.append(Section(w("first_face", lang, first), tuple(_blocks([s for s in steps if _face_of(s) == first], lang))))
+    for face in _worked_faces(solution, shown):
+        out.append(Section(w("first_face", lang, face), tuple(_blocks([s for s in steps if _face_of(s) == face], lang))))
     if len(faces) > 1 and out:
         blocks = out[-1].blocks + (Para((Text(w("other_faces", lang)),)),)
         out[-1] = Section(out[-1].title, blocks)
     return out
+
+
+def _worked_faces(solution, faces: list) -> list:
+    """The faces worked in full: the first, and the first whose normal is a lesson of its own —
+    a degenerate face (collinear vertices: no normal, its own verdict) and a face whose first
+    three vertices are collinear (the normal from the next triple); the table gives the rest."""
+    out = faces[:1]
+    for special in (lambda f: _face_value(solution, f, "status") == "degenerate",
+                    lambda f: _face_note(solution, f) == "skipped_collinear"):
+        face = next((f for f in faces if special(f)), None)
+        if face is not None and face not in out:
+            out.append(face)
+    return out
+
+
+def _face_note(solution, face: str):
+    try:
+        return solution.step(f"faces.{face}.N").note
+    except StopIteration:
+        return None
 
 
 def _face_value(solution, face: str, what: str):
@@ -626,9 +646,17 @@ def _answers_default(solution, lang):
         elif p.topic == "zbuffer" and part.startswith("plane.") and isinstance(value, tuple):
             out.append(Para((Math(f"{label}: {_plane_text(value, lang)}"),)))
         else:
-            out.append(answer_line(label, value, lang))
+            out.append(answer_line(label, value, lang, angle=_is_angle(p, part)))
             shown.append((label, value))
     return out + exact_forms(shown, lang)
+
+
+def _is_angle(problem, part: str) -> bool:
+    """True for a part the topic declares an angle in degrees (printed with its °)."""
+    from ..parts import Kind, find_part
+    from ..topics import topic_module
+    declared = find_part(getattr(topic_module(problem.topic), "ANSWER_PARTS", ()), part)
+    return declared is not None and declared.kind is Kind.ANGLE
 
 
 def _undefined_groups(solution, lang, n_lights) -> dict:

@@ -290,7 +290,7 @@ def to_mathml_inline(text: str, in_roots: bool = False) -> str:
 _TEX_OPS = {
     "·": r"\cdot ", "×": r"\times ", "≈": r"\approx ", "⇒": r"\Rightarrow ", "⇔": r"\Leftrightarrow ",
     "→": r"\to ", "−": "-", "≥": r"\geq ", "≤": r"\leq ", "≠": r"\neq ", "∅": r"\emptyset ",
-    "Σ": r"\Sigma ", "∞": r"\infty ", "°": r"{}^{\circ}", "|": r"\vert ", "∈": r"\in ", "…": r"\ldots ",
+    "Σ": r"\Sigma ", "∞": r"\infty ", "°": r"\text{°}", "|": r"\vert ", "∈": r"\in ", "…": r"\ldots ",
     "{": r"\{", "}": r"\}", "#": r"\#", "$": r"\$", "%": r"\%", "&": r"\&", "_": r"\_",
     "~": r"\text{\textasciitilde}", "^": r"\text{\textasciicircum}", "\\": r"\text{\textbackslash}",
     '"': r"\text{\textquotedbl}", "'": r"\text{'}",

@@ -12,7 +12,7 @@ from functools import lru_cache
 import jinja2
 from markupsafe import Markup
 
-from .build import TOPIC_TITLES
+from .build import outline
 from .document import Book, Document, ExactForm, Math, Para, Renderer, Section, StepBlock, Table, Text
 from .mathtext import clean, split_symbols, to_mathml, to_mathml_inline
 
@@ -104,19 +104,20 @@ class HtmlRenderer(Renderer):
         return "".join(out)
 
     def _render_Book(self, b: Book) -> str:
-        toc, current = [], None
-        for d in b.documents:
-            if d.topic != current:
-                if current is not None:
-                    toc.append("</ol></li>")
-                current = d.topic
-                toc.append(f"<li>{esc(TOPIC_TITLES.get(d.topic, {}).get(b.lang, d.topic))}<ol>")
-            toc.append(f'<li><a href="#{esc(d.id)}">{esc(d.title)}</a></li>')
-        if current is not None:
-            toc.append("</ol></li>")
+        toc, body = [], []
+        for k, (part, topics) in enumerate(outline(b), 1):
+            entries = "".join(f"<li>{esc(topic)}<ol>"
+                              + "".join(f'<li><a href="#{esc(d.id)}">{esc(d.title)}</a></li>' for d in docs)
+                              + "</ol></li>" for topic, docs in topics)
+            docs = "".join(self.render(d) for _, ds in topics for d in ds)
+            if part is None:
+                toc.append(entries)
+                body.append(docs)
+            else:      # a part of the book (the lecture's examples, exercises, edge cases): its own heading
+                toc.append(f'<li class="part">{esc(part)}<ol>{entries}</ol></li>')
+                body.append(f'<section class="part" id="part-{k}"><h1 class="part">{esc(part)}</h1>{docs}</section>')
         toc = toc if len(b.documents) > 1 else []        # one problem: no contents to read
-        return _page(b.lang, b.title, b.labels["contents"], Markup("".join(toc)),
-                     Markup("".join(self.render(d) for d in b.documents)))
+        return _page(b.lang, b.title, b.labels["contents"], Markup("".join(toc)), Markup("".join(body)))
 
     # the class report -------------------------------------------------------------------
     def _render_Link(self, link) -> str:

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import jinja2
 
-from .build import TOPIC_TITLES
+from .build import outline
 from .document import Book, Document, ExactForm, Math, Para, Renderer, Section, StepBlock, Table, Text
 from .mathtext import clean, escape_literal_tex, escape_tex, split_symbols, to_latex_inline
 
@@ -144,12 +144,13 @@ class LatexRenderer(Renderer):
         return "".join(out) + "\\clearpage\n"
 
     def _render_Book(self, b: Book) -> str:
-        parts, current = [], None
-        for d in b.documents:
-            if d.topic != current:
-                current = d.topic
-                parts.append(f"\\section{{{escape_tex(TOPIC_TITLES.get(d.topic, {}).get(b.lang, d.topic))}}}\n")
-            parts.append(self.render(d))
+        parts = []
+        for part, topics in outline(b):
+            if part is not None:       # the lecture's examples, exercises, edge cases: Phần I, II, III
+                parts.append(f"\\part{{{escape_tex(part)}}}\n")
+            for topic, docs in topics:
+                parts.append(f"\\section{{{escape_tex(topic)}}}\n")
+                parts += [self.render(d) for d in docs]
         return _env().get_template("book.tex.j2").render(   # one problem: no page for a one-line contents
             babel="vietnamese" if b.lang == "vi" else "english", title=escape_tex(b.title),
             body="".join(parts), contents=len(b.documents) > 1)

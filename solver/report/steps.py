@@ -41,9 +41,13 @@ def _cross_expansion(a, b, lang) -> str:
 def substitution(step: Step, lang: str) -> str | None:
     """The formula with the step's numbers put in, or None when nothing is worth showing."""
     ins = list(step.inputs.values())
+    rule = step.rule.split("@")[0]        # rule@vertex: the same formula, titled with its point
+    if rule.startswith("backface_test") and step.value == "degenerate":
+        # no V · N to compare: the verdict is said as the decision, "không có N ⇒ mặt AMC suy biến"
+        return rule_text("backface_decision", lang, {"vn": _NO_NORMAL[lang], "face": step.params.get("face", ""),
+                                                      "status": status_text(step.value, lang)})
     if any(isinstance(v, Undefined) for v in ins):
         return None   # nothing to put in: the result line says why the step is undefined
-    rule = step.rule.split("@")[0]        # rule@vertex: the same formula, titled with its point
     if rule in ("dot", "view_dot_normal", "cos_incidence", "normal_dot_light", "normal_dot_light_along_rays",
                 "normal_dot_point_light", "reflect_dot_viewer") and len(ins) == 2:
         return _dot_expansion(ins[0], ins[1], lang)
@@ -71,6 +75,9 @@ def substitution(step: Step, lang: str) -> str | None:
     return None
 
 
+_NO_NORMAL = {"vi": "không có N", "en": "no N"}
+
+
 def _sign_symbol(x) -> str:
     return ">" if x > 0 else ("<" if x < 0 else "=")
 
@@ -92,6 +99,8 @@ def result(step: Step, lang: str) -> tuple[str, str, str | None]:
         return "=", fmt.exact(v, lang), None
     if isinstance(v, Table):
         return "=", "\n" + fmt.grid(v, lang, indent=" " * 7), None
+    if RULES.get(step.rule.split("@")[0], {}).get("unit") == "°":
+        return fmt.angle_result(v, lang)
     return fmt.result(v, lang)
 
 

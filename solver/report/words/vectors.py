@@ -16,5 +16,6 @@ RULES = {
               "formula": "a × b = (a₂b₃ − a₃b₂, −(a₁b₃ − a₃b₁), a₁b₂ − a₂b₁)"},
     "cos_angle": {"en": "Cosine of the angle between a and b", "vi": "Cosin góc giữa a và b",
                   "formula": "cos θ = a · b / (|a| |b|)"},
-    "angle_from_cos": {"en": "Angle in degrees", "vi": "Góc (độ)", "formula": "θ = arccos(cos(a, b)) · 180/π"},
+    "angle_from_cos": {"en": "Angle in degrees", "vi": "Góc (độ)", "formula": "θ = arccos(cos(a, b)) · 180/π",
+                       "unit": "°"},
 }
