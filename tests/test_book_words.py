@@ -7,7 +7,7 @@ import pytest
 
 from pages import pages, problem_names, texts, unknown_words, vi_words
 from solver.report.blocks import LABELS
-from solver.report.build import TOPIC_TITLES, build
+from solver.report.build import GROUP_TITLES, TOPIC_TITLES, build
 from solver import load_problem, solve
 
 
@@ -22,7 +22,7 @@ def test_the_word_list_rejects_english_and_program_keys():
 
 
 def test_the_words_of_the_book_are_vietnamese():
-    chrome = list(LABELS["vi"].values()) + [t["vi"] for t in TOPIC_TITLES.values()]
+    chrome = list(LABELS["vi"].values()) + [t["vi"] for t in (*TOPIC_TITLES.values(), *GROUP_TITLES.values())]
     bad = [(text, unknown_words(text)) for text in chrome if unknown_words(text)]
     assert not bad, bad
 

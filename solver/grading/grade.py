@@ -19,6 +19,7 @@ from ..errors import AnswerParseError, DegenerateGeometry, SolverError
 from ..parts import Kind, find_part
 from ..expr import parse
 from ..problem import Problem
+from ..report.mathtext import plain_symbols
 from ..report.wording import reason_text
 from ..solve import Solution, derive, solve
 from ..topics import topic_module
@@ -335,7 +336,7 @@ class Grader:
             if other is not None and self._matches(kind, ans, other, problem, cfg, rerun, part):
                 if credit <= result.score / result.max_score:
                     return hit
-                names = ", ".join(self.part_name(problem, q) for q in named)
+                names = ", ".join(self.said_name(problem, q) for q in named)
                 base_result = (credit, "early_rounding", {"parts": names}, "")
                 res = self._result(part, result.max_score, base_result, result.expected)
                 return res, sub, None, ans, kind
@@ -390,7 +391,7 @@ class Grader:
         if score < 1.0 and carried and not impossible and code != "wrong_reason":    # a cos θ above 1 earns nothing carried forward
             ecf = self._ecf(problem, part, kind, ans, cfg, carried)
             if ecf is not None:
-                names = ", ".join(self.part_name(problem, k) for k in ecf if carried[k][0] != "exact")
+                names = ", ".join(self.said_name(problem, k) for k in ecf if carried[k][0] != "exact")
                 score, code, params = max(score, cfg.ecf_credit), "ecf", {"part": names}
         rules = ()
         if score < 1.0 and code not in ("ecf", "working_slip", "wrong_reason"):
@@ -492,13 +493,18 @@ class Grader:
             return ""
         wrong = [q for q in before if graded[q][0].verdict != "correct"]
         if wrong:
-            return feedback("first_wrong_step", self.lang, part=self.part_name(problem, wrong[0]))
-        return feedback("steps_before_right", self.lang, parts=", ".join(self.part_name(problem, q) for q in before))
+            return feedback("first_wrong_step", self.lang, part=self.said_name(problem, wrong[0]))
+        return feedback("steps_before_right", self.lang, parts=", ".join(self.said_name(problem, q) for q in before))
 
     def part_name(self, problem, part: str) -> str:
         """The part as the lecture names it (N of face BCE, cos θ of light 1), never its path."""
         _, declared = kind_of(problem, part)
         return declared.name(part, self.lang) if declared else part
+
+    def said_name(self, problem, part: str) -> str:
+        """The part's name as feedback (plain text: a CSV cell, a terminal) says it: the lecture's
+        symbols without an underscore (N_P → "N tại P", θ₁), see :func:`mathtext.plain_symbols`."""
+        return plain_symbols(self.part_name(problem, part), self.lang)
 
     def _misnamed(self, problem, part, declared, work) -> str:
         """When the working names another quantity of the topic (``cos θ = …`` for I), say so."""
@@ -510,7 +516,7 @@ class Grader:
         table = getattr(topic_module(problem.topic), "ANSWER_PARTS", ())
         if not any(p is not declared and p.written_as(written) for p in table):
             return ""
-        return feedback("misnamed", self.lang, written=written.strip(), part=declared.name(part, self.lang))
+        return feedback("misnamed", self.lang, written=written.strip(), part=plain_symbols(declared.name(part, self.lang), self.lang))
 
     def _impossible(self, problem, part, declared, ans, value) -> str:
         """Why a value cannot be (I < 0, cos θ > 1, a weight outside [0, 1]), or ""."""
@@ -679,7 +685,7 @@ class Grader:
 
     def _claim_params(self, problem, claim, target, exact) -> dict:
         value = exact.answers[target]
-        return {"claim": claim.text, "name": self.part_name(problem, target),
+        return {"claim": claim.text, "name": self.said_name(problem, target),
                 "value": self.expected_text(problem, target, value)}
 
     def _review(self, work, unsure) -> str | None:

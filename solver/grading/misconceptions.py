@@ -19,10 +19,11 @@ class Mistake:
 
     def text(self, lang: str, part: str) -> str:
         """The feedback, naming the quantity of ``part`` when the rule words it per part."""
+        from ..report.mathtext import plain_symbols      # feedback is plain text: N tại M, not N_M
         for name, vi, en in self.per_part:
             if name == part:
-                return vi if lang == "vi" else en
-        return self.vi if lang == "vi" else self.en
+                return plain_symbols(vi if lang == "vi" else en, lang)
+        return plain_symbols(self.vi if lang == "vi" else self.en, lang)
 
     def applies_to(self, problem) -> bool:
         """A convention-flip mistake is no mistake when the problem already uses that convention."""
@@ -92,10 +93,10 @@ MISTAKES: dict[str, tuple[Mistake, ...]] = {
                      ("x", "Theo cách viết của bài giảng, tỉ số MP/MQ được dùng làm trọng số: trọng số của P là MQ/PQ = 1/(1 + MP/MQ).",
                       "As the slides write it, the ratio MP/MQ was used as the weight: the weight of P is MQ/PQ = 1/(1 + MP/MQ).")),
            slides=True),
-        _m("slides_typo", "Theo lỗi in trong bài giảng (x n N_A): số hạng đầu phải là x m N_A.",
-           "You followed the slides' typo (x n N_A): the first term is x m N_A."),
-        _m("no_renormalize", "Pháp tuyến nội suy N_M chưa được chuẩn hoá lại trước khi tính cos θ.",
-           "The interpolated normal N_M was not renormalized before computing cos θ."),
+        _m("slides_typo", "Theo lỗi in trong bài giảng (x n N tại A): số hạng đầu phải là x m N tại A.",
+           "You followed the slides' typo (x n N at A): the first term is x m N at A."),
+        _m("no_renormalize", "Pháp tuyến nội suy tại M chưa được chuẩn hoá lại trước khi tính cos θ.",
+           "The normal interpolated at M was not renormalized before computing cos θ."),
         _m("unnormalized_normal", "Pháp tuyến đỉnh chưa chuẩn hoá trước khi nội suy.",
            "The vertex normals were not normalized before interpolating."),
         _m("gouraud_for_phong", "Đây là giá trị của phương pháp Gouraud (nội suy cường độ); Phong nội suy pháp tuyến rồi mới tính I.",

@@ -530,8 +530,9 @@ def readable(x, lang: str = "en") -> bool:
     if x.is_Rational:          # the common case, decided without printing: 7/4, 1·10⁻²⁰, a given 0,25
         small = max(len(str(abs(int(x.p)))), len(str(int(x.q)))) <= FRACTION_DIGITS
         return small or _as_given_decimal(x) or _power_of_ten(x, lang) is not None
-    if _is_degrees(x):
-        return readable(sp.cos(x * sp.pi / 180), lang)
+    if _is_degrees(x):          # arccos(c)·180/π reads as c does; anything else (2θ + 1) is past reading
+        c = sp.cos(x * sp.pi / 180)
+        return not _is_degrees(c) and readable(c, lang)
     if not x.is_Rational and any(abs(p.exp) != sp.Rational(1, 2) and not (p.exp.is_Integer and abs(p.exp) <= 2)
                                  or p.base.has(sp.Pow) for p in x.atoms(sp.Pow) if p.exp != -1):
         return False          # a root of a sum of roots, a power beyond the square

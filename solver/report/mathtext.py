@@ -306,7 +306,28 @@ _TEXT_SPECIALS = {"\\": r"\textbackslash{}", "{": r"\{", "}": r"\}", "#": r"\#",
                   "\ufffd": r'{\fontspec{DejaVu Sans}\char"FFFD}'}
 
 
-SYMBOL_SUB = re.compile(r"(?<![^\W_])([A-Za-zθ])_(\{[^{}]*\}|[A-Za-z0-9]+)")
+SYMBOL_SUB = re.compile(r"(?<![^\W_])([A-Za-zθ]\u0302?)_(\{[^{}]*\}|[A-Za-z0-9]+)")
+_PLAIN_SUB = dict(zip("0123456789aehijklmnoprstuvx", "₀₁₂₃₄₅₆₇₈₉ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓ"))
+_AT = {"vi": "{0} tại {1}", "en": "{0} at {1}"}          # N_P: the normal at the point P
+_OF = {"vi": "{0} của {1}", "en": "{0} of {1}"}          # N_ABCD: the normal of the face ABCD
+
+
+def plain_symbols(text: str, lang: str = "en") -> str:
+    """The lecture's indexed symbols in plain text, without an underscore a reader would take for
+    the program's (a feedback cell, a terminal): an index Unicode can write as a subscript is one
+    (θ₁, k_a → kₐ), a point's name is said as the lecture says it ("pháp tuyến tại P": N_P → N tại P,
+    n̂_M → n̂ tại M), a face's the same way (N_ABCD → N của ABCD), any other index in brackets
+    k_d as typed (kd), any other index in brackets (I_Gouraud → I (Gouraud))."""
+    def plain(m: re.Match) -> str:
+        base, index = m.group(1), m.group(2).strip("{}")
+        if all(c in _PLAIN_SUB for c in index):
+            return base + "".join(_PLAIN_SUB[c] for c in index)
+        if index.isupper() and index.isalpha():
+            return (_AT if len(index) == 1 else _OF).get(lang, _AT["en"]).format(base, index)
+        if len(index) == 1 and index.islower():
+            return base + index          # k_d, which Unicode has no subscript for: kd, as typed
+        return f"{base} ({index})"
+    return SYMBOL_SUB.sub(plain, text)
 
 
 def split_symbols(text: str) -> list[tuple[str, str]]:

@@ -52,9 +52,14 @@ PROBLEM_MARK = "% cgsolve-problem: "    # starts each problem's pages in the sou
 
 
 def prose(text: str) -> str:
-    """Words with the lecture's indexed symbols (N_A) as math."""
-    return "".join(escape_tex(p[1]) if p[0] == "text" else f"${escape_tex(p[1])}_{{{escape_tex(p[2])}}}$"
+    """Words with the lecture's indexed symbols (N_A, the unit normal n̂_M) as math."""
+    return "".join(escape_tex(p[1]) if p[0] == "text" else f"${_tex_base(p[1])}_{{{escape_tex(p[2])}}}$"
                    for p in split_symbols(text))
+
+
+def _tex_base(base: str) -> str:
+    """n̂ (a combining circumflex) as \\hat{n}: the math font has no precomposed glyph for it."""
+    return f"\\hat{{{escape_tex(base[0])}}}" if base.endswith("\u0302") else escape_tex(base)
 
 
 class LatexRenderer(Renderer):

@@ -26,7 +26,7 @@ ANSWER_PARTS = (
     Part("N_P", Kind.VECTOR, "N_P", "N_P", symbols=("N_P",)),
     Part("N_Q", Kind.VECTOR, "N_Q", "N_Q", symbols=("N_Q",)),
     Part("N_M", Kind.VECTOR, "N_M", "N_M", symbols=("N_M",)),
-    Part("n_M", Kind.VECTOR, "n_M (N_M chuẩn hoá)", "n_M (N_M normalized)", symbols=("n_M", "n̂_M", "n̂", "nM")),
+    Part("n_M", Kind.VECTOR, "n̂_M (N_M chuẩn hoá)", "n̂_M (N_M normalized)", symbols=("n_M", "n̂_M", "n̂", "nM")),
     Part("cos", Kind.NUMBER, "cos θ", "cos θ", range=(-1, 1), symbols=("cos θ", "cos")),
     Part("cos.*", Kind.NUMBER, "cos θ của nguồn sáng {0}", "cos θ of light {0}", range=(-1, 1), symbols=("cos θ", "cos")),
     Part("specular.*", Kind.NUMBER, "phần phản xạ gương của nguồn sáng {0}", "the specular term of light {0}", range=(0, None)),
