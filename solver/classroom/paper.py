@@ -30,7 +30,7 @@ from markupsafe import Markup
 from ..parts import Kind
 from ..report import layout
 from ..report.build import build
-from ..report.document import AnswerBox, Table, Text, Verbatim
+from ..report.document import AnswerBox, Code, Table, Text, Verbatim
 from ..report.mathtext import escape_literal_tex, escape_tex
 from ..report.render_html import HtmlRenderer, _env as _html_env, esc
 from ..report.render_latex import LatexRenderer, _env as _tex_env, compile_pdf
@@ -91,7 +91,7 @@ class KeyHeading:
 class KeyEntry:
     document: object        # the report's Document
     expected: Table
-    label: str = ""         # the variant and whose it is: its variants can share one title
+    label: tuple = ()       # the variant and whose it is (Text, Code, Verbatim): its variants can share one title
     ids: tuple = ()         # the variant ids (ID@SEED) this one solution answers
 
 
@@ -165,13 +165,17 @@ def _seed(variant_id: str) -> str:
     return variant_id.rpartition("@")[2]
 
 
-def _whose(exam, group: list[str]) -> str:
+def _whose(exam, group: list[str]) -> tuple:
     """"Đề số 494679, 120034 (backface-cube-eye-inside@494679, …): SV04 Phạm Thu Dung, SV09 …": the
-    seeds as the table of boxes shows them, the first id as answers.csv writes it."""
+    seeds as the table of boxes shows them, the first id as answers.csv writes it (in a code font:
+    the name the teacher finds in that file), the students as they are written."""
     ids = set(group)
     who = ", ".join(f"{s.id} {s.name}".strip() for s in exam.students if ids & set(exam.assigned[s.id]))
-    vid = group[0] + (", …" if len(group) > 1 else "")
-    return WORDS[exam.lang]["variant"].format(seed=", ".join(_seed(v) for v in group), id=vid, who=who)
+    more = ", …" if len(group) > 1 else ""
+    before, _, rest = WORDS[exam.lang]["variant"].partition("{id}")
+    middle, _, after = rest.partition("{who}")
+    return (Text(before.format(seed=", ".join(_seed(v) for v in group))), Code(group[0]), Text(more + middle),
+            Verbatim(who), Text(after))
 
 
 def _expected_table(variant, k: int, lang: str) -> Table:
@@ -218,7 +222,7 @@ class ExamHtmlRenderer(HtmlRenderer):
         return f'<h1 class="exercise">{esc(h.text)}</h1>'
 
     def _render_KeyEntry(self, e: KeyEntry) -> str:
-        label = f'<p class="variant"><strong>{esc(e.label)}</strong></p>' if e.label else ""
+        label = f'<p class="variant"><strong>{self.inline(e.label)}</strong></p>' if e.label else ""
         return (f'<section class="key-entry" data-variants="{esc(" ".join(e.ids))}">' + label
                 + self.render(e.document) + self.render(e.expected) + "</section>")
 
@@ -259,7 +263,10 @@ class ExamLatexRenderer(LatexRenderer):
                 + "".join(self.render(b) for b in q.boxes))
 
     def _render_Verbatim(self, v: Verbatim) -> str:
-        return escape_literal_tex(v.text)     # an id or name as written: no TeX ligature
+        return breakable_tex(v.text)     # an id or name as written: no TeX ligature, broken where it must
+
+    def _render_Code(self, c) -> str:
+        return f"\\texttt{{{breakable_tex(c.text)}}}"   # zbuffer-two-rectangles@803957 is one long word
 
     def _render_KeyBoxes(self, b: KeyBoxes) -> str:
         """A long table (it breaks across pages, its head repeated) in columns of fixed widths
@@ -282,7 +289,7 @@ class ExamLatexRenderer(LatexRenderer):
     def _render_KeyEntry(self, e: KeyEntry) -> str:
         text = self.render(e.document)      # ends with \clearpage: the expected answers come before it
         # breakable: an id such as zbuffer-two-rectangles@803957 is one long word
-        label = f"{{\\raggedright\\noindent\\textbf{{{breakable_tex(e.label)}}}\\par}}\n" if e.label else ""
+        label = f"{{\\raggedright\\noindent\\textbf{{{self.inline(e.label)}}}\\par}}\n" if e.label else ""
         return label + text.removesuffix("\\clearpage\n") + self.render(e.expected) + "\\clearpage\n"
 
 

@@ -45,7 +45,7 @@ from ..grading.variant_topics import PROBLEM_PART_NAMES
 from ..grading.variants import split_variant_id
 from ..grading.words import verdict_word
 from ..parts import Kind
-from ..report.document import Chart, ClassReport, Link, Math, Para, Section, Table, Text, Verbatim
+from ..report.document import Chart, ClassReport, Code, Link, Math, Para, Section, Table, Text, Verbatim
 from . import stats
 from .files import sheet_name
 from .model import GradedRow
@@ -102,8 +102,8 @@ WORDS = {
     "flagged_note": {"en": "The parts furthest below a threshold first (facility < 0.3, discrimination < 0.2), "
                            "at most {n}.",
                      "vi": "Các câu xa ngưỡng nhất đứng trước (độ dễ < 0,3, độ phân biệt < 0,2), nhiều nhất {n} câu."},
-    "more_flagged": {"en": "{n} more parts are below a threshold, less far: stats.csv has the figures of every part.",
-                     "vi": "Còn {n} câu khác dưới ngưỡng nhưng gần ngưỡng hơn: số liệu của mọi câu có trong stats.csv."},
+    "more_flagged": {"en": "{n} more parts are below a threshold, less far: `stats.csv` has the figures of every part.",
+                     "vi": "Còn {n} câu khác dưới ngưỡng nhưng gần ngưỡng hơn: số liệu của mọi câu có trong tệp `stats.csv`."},
     "low_facility": {"en": "facility {v} < 0.3: few students got it right; go over this step in class",
                      "vi": "độ dễ {v} < 0,3: ít sinh viên làm đúng; nên giảng lại bước này"},
     "low_discrimination": {"en": "discrimination {v} < 0.2: strong and weak students score alike here; "
@@ -134,18 +134,19 @@ WORDS = {
     "undefined_short": {"en": "undefined", "vi": "không xác định"},
     "nth_pixel": {"en": "pixel no. {k}", "vi": "điểm ảnh thứ {k}"},
     "review": {"en": "Answers for the teacher", "vi": "Các câu trả lời giáo viên cần xem"},
-    "review_note": {"en": "First the readings the grader is unsure of (they keep their score; graded.csv marks them "
-                          "in its review column), then the cells a teacher has decided (grade --overrides).",
-                    "vi": "Trước hết là các cách đọc mà máy chấm chưa chắc chắn (vẫn giữ điểm; cột review của "
-                          "graded.csv đánh dấu chúng), sau đó là các ô giáo viên đã chấm lại (grade --overrides)."},
+    "review_note": {"en": "First the readings the grader is unsure of (they keep their score; `graded.csv` marks them "
+                          "in its `review` column), then the cells a teacher has decided (`cgsolve grade --overrides`).",
+                    "vi": "Trước hết là các cách đọc mà máy chấm chưa chắc chắn (vẫn giữ điểm; cột `review` của tệp "
+                          "`graded.csv` đánh dấu chúng), sau đó là các ô giáo viên đã chấm lại (lệnh "
+                          "`cgsolve grade --overrides`)."},
     "written": {"en": "Answer as written", "vi": "Câu trả lời như đã viết"},
     "read": {"en": "What was read", "vi": "Máy đã đọc"},
     "score": {"en": "Score", "vi": "Điểm"},
     "decided": {"en": "Decided by", "vi": "Người chấm"},
     "by_teacher": {"en": "teacher", "vi": "giáo viên"},
     "by_grader": {"en": "grader (to review)", "vi": "máy chấm (cần xem)"},
-    "review_more": {"en": "… and {n} more rows (graded.csv lists them all).",
-                    "vi": "… và {n} dòng nữa (graded.csv có đủ)."},
+    "review_more": {"en": "… and {n} more rows (`graded.csv` lists them all).",
+                    "vi": "… và {n} dòng nữa (tệp `graded.csv` có đủ)."},
 }
 
 REASONS = {   # why a statistic is undefined (stats.Undefined.reason)
@@ -546,7 +547,10 @@ def _exercise_title(t: ClassTally, exercise: str) -> str:
 
 
 def _t(text: str) -> tuple:
-    return (Text(text),)
+    """Words, with what is between backticks a name the teacher types (`graded.csv`, a column, a
+    command) in a code font: a Vietnamese page quotes the program only so."""
+    pieces = text.split("`")
+    return tuple((Code if k % 2 else Text)(piece) for k, piece in enumerate(pieces) if piece) or (Text(""),)
 
 
 def build(t: ClassTally, f: ClassFigures, lang: str, pdf: bool = True, sheets: dict | None = None,
@@ -595,7 +599,7 @@ def _overview(f: ClassFigures, lang: str, pdf: bool) -> Section:
     rows.append((_t(_w("alpha", lang)), alpha_cell))
     table = Table((_t(_w("quantity", lang)), _t(_w("value", lang))), tuple(rows))
     legend = Table((_t(_w("problem", lang)), _t(_w("problem_file", lang)), _t(_w("problem_title", lang))),
-                   tuple((_t(f.labels[e]), _t(cut(e)), _t(f.titles[e])) for e in f.exercises))   # titles whole
+                   tuple((_t(f.labels[e]), (Code(cut(e)),), _t(f.titles[e])) for e in f.exercises))   # titles whole
     return Section(_w("overview", lang), (table, legend, histogram(f.matrix.totals(), max_total, lang, pdf)))
 
 

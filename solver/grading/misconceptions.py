@@ -93,7 +93,7 @@ MISTAKES: dict[str, tuple[Mistake, ...]] = {
                      ("x", "Theo cách viết của bài giảng, tỉ số MP/MQ được dùng làm trọng số: trọng số của P là MQ/PQ = 1/(1 + MP/MQ).",
                       "As the slides write it, the ratio MP/MQ was used as the weight: the weight of P is MQ/PQ = 1/(1 + MP/MQ).")),
            slides=True),
-        _m("slides_typo", "Theo lỗi in trong bài giảng (x n N tại A): số hạng đầu phải là x m N tại A.",
+        _m("slides_typo", "Theo lỗi đánh máy trong bài giảng (x n N tại A): số hạng đầu phải là x m N tại A.",
            "You followed the slides' typo (x n N at A): the first term is x m N at A."),
         _m("no_renormalize", "Pháp tuyến nội suy tại M chưa được chuẩn hoá lại trước khi tính cos θ.",
            "The normal interpolated at M was not renormalized before computing cos θ."),

@@ -12,7 +12,7 @@ Nodes::
     Document(id, topic, lang, title, source, statement, conventions, sections, warnings,
              answers, figures, labels, group)
       Section(title, blocks)          blocks: Para | StepBlock | Table | Figure (figures.Figure)
-      Para(parts)                     parts: Text | Math (inline)
+      Para(parts)                     parts: Text | Code | Math (inline)
       ExactForm(parts, label)         a Para: exact forms of values shown as decimals (folded in HTML)
       StepBlock(title, lines, note, given, exact)   lines, exact: Math, shown one per line
       Table(header, rows, caption)    cells: tuples of Text | Math
@@ -28,6 +28,12 @@ from typing import Any, Union
 class Text:
     """Plain words: escaped for the format, never interpreted."""
     text: str
+
+
+@dataclass(frozen=True)
+class Code(Text):
+    """A name the reader types as it is (a file, a column, a command: ``graded.csv``,
+    ``grade --overrides``): in a code font, never read as words of the page's language."""
 
 
 @dataclass(frozen=True)

@@ -31,6 +31,9 @@ class HtmlRenderer(Renderer):
     def _render_Text(self, t: Text) -> str:
         return prose(t.text)
 
+    def _render_Code(self, c) -> str:
+        return f"<code>{html.escape(clean(c.text))}</code>"
+
     def _render_Verbatim(self, v) -> str:
         """Untrusted text as written (an answer, an id): escaped, no symbol reading."""
         return f'<span class="written">{html.escape(clean(v.text))}</span>'

@@ -70,6 +70,9 @@ class LatexRenderer(Renderer):
     def _render_Text(self, t: Text) -> str:
         return prose(t.text)
 
+    def _render_Code(self, c) -> str:
+        return f"\\texttt{{{escape_literal_tex(c.text)}}}"
+
     def _render_Verbatim(self, v) -> str:
         """Untrusted text as written (an answer, an id): escaped, without TeX's ligatures."""
         return escape_literal_tex(v.text)
