@@ -153,9 +153,10 @@ def test_the_keys_pdf_is_a_solution_per_distinct_variant_long(cycle):
     solutions = len(_page(cycle.key).find_class("key-entry"))
     pages = _pdf_pages(cycle.tmp / "exam" / "key.pdf")
     print(f"key.pdf: {pages} pages, {solutions} worked solutions for {len(cycle.exam.variants)} variants")
-    # 16 pages of boxes (40 rows, four boxes a table) and at most 4 pages a worked solution
-    # (561 pages before: a solution per student and problem)
-    assert pages <= 20 + 4 * solutions < 561
+    # 16 pages of boxes (40 rows, four boxes a table) and at most 2 pages a worked solution in the
+    # book's compact form, one after another (228 pages for 129 solutions; 425 with a page per
+    # variant and its answers twice, 561 with a solution per student and problem)
+    assert pages <= 20 + 2 * solutions < 425
 
 
 # --- the sheets ---------------------------------------------------------------------------------------

@@ -128,11 +128,21 @@ def key_nodes(exam, figures: bool = True):
         yield from _boxes_tables(exam, k)
     for k, (original, _) in enumerate(exam.originals, 1):
         yield KeyHeading(f"{t['problem'].format(k)}. {original.title[lang]}")
-        for group in distinct_variants(exam, original.id):
+        for n, group in enumerate(distinct_variants(exam, original.id)):
             v = exam.variants[group[0]]
             # no picture cache: each variant is drawn once, and a cache would keep every frame
-            yield KeyEntry(build(v.solution, lang, figures), _expected_table(v, k, lang), _whose(exam, group),
-                           tuple(group))
+            document = compact(build(v.solution, lang, figures and n == 0), first=n == 0)
+            yield KeyEntry(document, _expected_table(v, k, lang), _whose(exam, group), tuple(group))
+
+
+def compact(document, first: bool):
+    """A variant's worked solution as the key prints it, the book's steps without what the key says
+    elsewhere: its answers are the table of boxes under it (the same values, box by box), and its
+    conventions and figure are the first variant's (the variants of a problem share the conventions,
+    and their pictures differ only by the numbers the steps give)."""
+    from dataclasses import replace
+    return replace(document, answers=(), conventions=document.conventions if first else (),
+                   figures=document.figures if first else ())
 
 
 def distinct_variants(exam, original: str) -> list[list[str]]:
@@ -290,7 +300,18 @@ class ExamLatexRenderer(LatexRenderer):
         text = self.render(e.document)      # ends with \clearpage: the expected answers come before it
         # breakable: an id such as zbuffer-two-rectangles@803957 is one long word
         label = f"{{\\raggedright\\noindent\\textbf{{{self.inline(e.label)}}}\\par}}\n" if e.label else ""
-        return label + text.removesuffix("\\clearpage\n") + self.render(e.expected) + "\\clearpage\n"
+        # the variants follow one another on the page (a new one only when little room is left): a
+        # solution on a new page each was 3 pages, the third often its table of boxes alone
+        text = text.removesuffix("\\clearpage\n")
+        title = text.find("\n", text.find("\\subsection{")) + 1        # whose it is, under its title
+        return (_CONDITIONAL_BREAK + text[:title] + label + text[title:] + self.render(e.expected)
+                + "\\par\\medskip\\hrule\\bigskip\n")
+
+
+# A new page only when fewer than about 8 lines are left on this one (a heading and a statement
+# without their steps): glue that stretches that far before the break and shrinks back after it.
+_CONDITIONAL_BREAK = ("\\par\\vspace{0pt plus 8\\baselineskip}\\penalty-100"
+                      "\\vspace{0pt plus -8\\baselineskip}\n")
 
 
 def _tex_page(lang: str, header: str, body: str) -> str:

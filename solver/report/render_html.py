@@ -96,15 +96,17 @@ class HtmlRenderer(Renderer):
                        + "".join(self.render(b) for b in d.statement) + "</section>")
         if d.figures:
             out.append('<div class="figures">' + "".join(self.render(f) for f in d.figures) + "</div>")
-        out.append(f'<section class="conventions"><h3>{esc(t["conventions"])}</h3><ul>'
-                   + "".join(f"<li>{prose(c)}</li>" for c in d.conventions) + "</ul></section>")
+        if d.conventions:          # (a key's later variants say them once, with the first)
+            out.append(f'<section class="conventions"><h3>{esc(t["conventions"])}</h3><ul>'
+                       + "".join(f"<li>{prose(c)}</li>" for c in d.conventions) + "</ul></section>")
         out += [self.render(s) for s in d.sections]
         if d.warnings:
             out.append(f'<section class="warnings"><h3>{esc(t["warnings"])}</h3><ul>'
                        + "".join(f"<li>{prose(x)}</li>" for x in d.warnings) + "</ul></section>")
-        out.append(f'<section class="answers"><h3>{esc(t["answers"])}</h3>'
-                   + "".join(self.render(b) for b in d.answers) + "</section></article>")
-        return "".join(out)
+        if d.answers:              # (a key's answers are its table of boxes)
+            out.append(f'<section class="answers"><h3>{esc(t["answers"])}</h3>'
+                       + "".join(self.render(b) for b in d.answers) + "</section>")
+        return "".join(out) + "</article>"
 
     def _render_Book(self, b: Book) -> str:
         toc, body = [], []

@@ -142,13 +142,15 @@ class LatexRenderer(Renderer):
         if d.statement:
             out.append(f"\\solsection{{{escape_tex(t['statement'])}}}\n" + "".join(self.render(b) for b in d.statement))
         out += [self.render(f) for f in d.figures]
-        out.append(f"\\solsection{{{escape_tex(t['conventions'])}}}\n\\begin{{itemize}}\n"
-                   + "".join(f"\\item {prose(c)}\n" for c in d.conventions) + "\\end{itemize}\n")
+        if d.conventions:          # (a key's later variants say them once, with the first)
+            out.append(f"\\solsection{{{escape_tex(t['conventions'])}}}\n\\begin{{itemize}}\n"
+                       + "".join(f"\\item {prose(c)}\n" for c in d.conventions) + "\\end{itemize}\n")
         out += [self.render(s) for s in d.sections]
         if d.warnings:
             out.append(f"\\solsection{{{escape_tex(t['warnings'])}}}\n\\begin{{itemize}}\n"
                        + "".join(f"\\item {prose(x)}\n" for x in d.warnings) + "\\end{itemize}\n")
-        out.append(f"\\solsection{{{escape_tex(t['answers'])}}}\n" + "".join(self.render(b) for b in d.answers))
+        if d.answers:              # (a key's answers are its table of boxes)
+            out.append(f"\\solsection{{{escape_tex(t['answers'])}}}\n" + "".join(self.render(b) for b in d.answers))
         return "".join(out) + "\\clearpage\n"
 
     def _render_Book(self, b: Book) -> str:
