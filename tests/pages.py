@@ -78,7 +78,7 @@ def _walk(node, out, where):
             out.append(("Text", node.caption, "caption"))
     elif hasattr(node, "__dataclass_fields__"):
         for name in node.__dataclass_fields__:
-            if name not in ("labels", "figures", "id", "topic", "lang"):
+            if name not in ("labels", "figures", "id", "topic", "lang", "group"):     # keys, not words
                 _walk(getattr(node, name), out, where or name)
 
 
