@@ -152,7 +152,7 @@ def test_pdfs_typeset_many_a_run_read_as_one_a_run_and_the_same_bytes_with_two_j
     _, tex, files = paper.render_key(plan)                  # the whole key, one TeX run
     (tmp_path / "key-one-run.pdf").write_bytes(compile_pdf(tex, files, runs=1))
     whole, parts = _text(tmp_path / "key-one-run.pdf"), _text(tmp_path / "exam1" / "key.pdf")
-    assert whole == parts and "Bài 1 · đề số" in parts.decode() and "trang 2" in parts.decode()
+    assert whole == parts and "Bài 1 · đề số" in parts.decode()
 
 
 def test_a_paper_tex_cannot_typeset_costs_only_its_own_pdf(tmp_path, monkeypatch, capsys):

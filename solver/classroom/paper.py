@@ -31,7 +31,7 @@ from markupsafe import Markup
 from ..parts import Kind
 from ..report import layout
 from ..report.build import build
-from ..report.document import AnswerBox, Table, Text, Verbatim
+from ..report.document import AnswerBox, Code, Table, Text, Verbatim
 from ..report.mathtext import escape_literal_tex, escape_tex
 from ..report.render_html import HtmlRenderer, _env as _html_env, esc
 from ..report.render_latex import LatexRenderer, _env as _tex_env, compile_pdf
@@ -94,7 +94,7 @@ class KeyHeading:
 class KeyEntry:
     document: object        # the report's Document
     expected: Table
-    label: str = ""         # the variant and whose it is: its variants can share one title
+    label: tuple = ()       # the variant and whose it is (Text, Code, Verbatim): its variants can share one title
     ids: tuple = ()         # the variant ids (ID@SEED) this one solution answers
     number: int = 0         # the exam's problem number k (the PDF's section k)
     index: int = 1          # its place among the problem's worked solutions (subsection k.index)
@@ -167,9 +167,21 @@ def _key_items(exam, figures: bool):
 def _entry(variant, task: EntryTask) -> KeyEntry:
     if variant.solution is None:            # its boxes were made in a search process
         variant = _solved_variant(task)
+    first = task.index == 1
     # no picture cache: each variant is drawn once, and a cache would keep every frame
-    return KeyEntry(build(variant.solution, task.lang, task.figures), _expected_table(variant, task.number, task.lang),
+    document = compact(build(variant.solution, task.lang, task.figures and first), first)
+    return KeyEntry(document, _expected_table(variant, task.number, task.lang),
                     task.label, task.ids, task.number, task.index, task.heading)
+
+
+def compact(document, first: bool):
+    """A variant's worked solution as the key prints it, the book's steps without what the key says
+    elsewhere: its answers are the table of boxes under it (the same values, box by box), and its
+    conventions and figure are the first variant's (the variants of a problem share the conventions,
+    and their pictures differ only by the numbers the steps give)."""
+    from dataclasses import replace
+    return replace(document, answers=(), conventions=document.conventions if first else (),
+                   figures=document.figures if first else ())
 
 
 def distinct_variants(exam, original: str) -> list[list[str]]:
@@ -202,13 +214,17 @@ def _seed(variant_id: str) -> str:
     return variant_id.rpartition("@")[2]
 
 
-def _whose(exam, group: list[str]) -> str:
+def _whose(exam, group: list[str]) -> tuple:
     """"Đề số 494679, 120034 (backface-cube-eye-inside@494679, …): SV04 Phạm Thu Dung, SV09 …": the
-    seeds as the table of boxes shows them, the first id as answers.csv writes it."""
+    seeds as the table of boxes shows them, the first id as answers.csv writes it (in a code font:
+    the name the teacher finds in that file), the students as they are written."""
     ids = set(group)
     who = ", ".join(f"{s.id} {s.name}".strip() for s in exam.students if ids & set(exam.assigned[s.id]))
-    vid = group[0] + (", …" if len(group) > 1 else "")
-    return WORDS[exam.lang]["variant"].format(seed=", ".join(_seed(v) for v in group), id=vid, who=who)
+    more = ", …" if len(group) > 1 else ""
+    before, _, rest = WORDS[exam.lang]["variant"].partition("{id}")
+    middle, _, after = rest.partition("{who}")
+    return (Text(before.format(seed=", ".join(_seed(v) for v in group))), Code(group[0]), Text(more + middle),
+            Verbatim(who), Text(after))
 
 
 def _expected_table(variant, k: int, lang: str) -> Table:
@@ -255,7 +271,7 @@ class ExamHtmlRenderer(HtmlRenderer):
         return f'<h1 class="exercise">{esc(h.text)}</h1>'
 
     def _render_KeyEntry(self, e: KeyEntry) -> str:
-        label = f'<p class="variant"><strong>{esc(e.label)}</strong></p>' if e.label else ""
+        label = f'<p class="variant"><strong>{self.inline(e.label)}</strong></p>' if e.label else ""
         return (f'<section class="key-entry" data-variants="{esc(" ".join(e.ids))}">' + label
                 + self.render(e.document) + self.render(e.expected) + "</section>")
 
@@ -296,7 +312,10 @@ class ExamLatexRenderer(LatexRenderer):
                 + "".join(self.render(b) for b in q.boxes))
 
     def _render_Verbatim(self, v: Verbatim) -> str:
-        return escape_literal_tex(v.text)     # an id or name as written: no TeX ligature
+        return breakable_tex(v.text)     # an id or name as written: no TeX ligature, broken where it must
+
+    def _render_Code(self, c) -> str:
+        return f"\\texttt{{{breakable_tex(c.text)}}}"   # zbuffer-two-rectangles@803957 is one long word
 
     def _render_KeyBoxes(self, b: KeyBoxes) -> str:
         """A long table (it breaks across pages, its head repeated) in columns of fixed widths
@@ -317,19 +336,30 @@ class ExamLatexRenderer(LatexRenderer):
         return ""             # printed on the page of the problem's first worked solution (KeyEntry)
 
     def _render_KeyEntry(self, e: KeyEntry) -> str:
-        """A worked solution from a new page numbered 1, its footer naming the problem and the
-        variant, its section numbers set: the PDF can be typeset in parts (:func:`key_pdf`) and
-        reads the same as typeset whole."""
+        """A worked solution, its section numbers set and its footer naming the problem and the
+        variant (a mark: a page's footer names the first solution on it). The variants follow one
+        another (a solution on a new page each was 3 pages, the third often its table of boxes
+        alone); a problem starts a new page, and so does each part :func:`key_pdf` typesets alone,
+        in the whole key as in its parts (:func:`key_source`), which therefore read the same."""
         text = self.render(e.document)      # ends with \clearpage: the expected answers come before it
         t = WORDS[e.document.lang]
         foot = escape_tex(t["foot"].format(k=e.number, seed=e.ids[0].rpartition("@")[2] if e.ids else ""))
-        start = (f"\\cgkeyentry{{{foot} · {escape_tex(t['page'].format(page='@@'))}}}{{{e.number}}}{{{e.index - 1}}}\n"
-                 .replace("@@", "\\thepage"))
+        start = (("\\clearpage\n" if e.heading else _CONDITIONAL_BREAK)
+                 + f"\\cgkeyentry{{{foot}}}{{{e.number}}}{{{e.index - 1}}}\n")
         if e.heading:
             start += f"\\setcounter{{section}}{{{e.number - 1}}}\\section{{{escape_tex(e.heading)}}}\n"
         # breakable: an id such as zbuffer-two-rectangles@803957 is one long word
-        label = f"{{\\raggedright\\noindent\\textbf{{{breakable_tex(e.label)}}}\\par}}\n" if e.label else ""
-        return start + label + text.removesuffix("\\clearpage\n") + self.render(e.expected) + "\\clearpage\n"
+        label = f"{{\\raggedright\\noindent\\textbf{{{self.inline(e.label)}}}\\par}}\n" if e.label else ""
+        text = text.removesuffix("\\clearpage\n")
+        title = text.find("\n", text.find("\\subsection{")) + 1        # whose it is, under its title
+        return (start + text[:title] + label + text[title:] + self.render(e.expected)
+                + "\\par\\medskip\\hrule\\bigskip\n")
+
+
+# A new page only when fewer than about 8 lines are left on this one (a heading and a statement
+# without their steps): glue that stretches that far before the break and shrinks back after it.
+_CONDITIONAL_BREAK = ("\\par\\vspace{0pt plus 8\\baselineskip}\\penalty-100"
+                      "\\vspace{0pt plus -8\\baselineskip}\n")
 
 
 def _tex_page(lang: str, header: str, body: str) -> str:
@@ -364,7 +394,7 @@ def render_key(exam, figures: bool = True, latex: bool = True, progress=None, jo
     page, parts, files = render_key_parts(exam, figures, latex, progress, jobs)
     if not latex:
         return page, None, {}
-    return page, key_source(exam.lang, parts), {k: v for f in files for k, v in f.items()}
+    return page, key_source(exam.lang, parts, whole=True), {k: v for f in files for k, v in f.items()}
 
 
 def render_key_parts(exam, figures: bool = True, latex: bool = True, progress=None, jobs: int = 1
@@ -396,18 +426,23 @@ def render_key_parts(exam, figures: bool = True, latex: bool = True, progress=No
     return page, parts, files
 
 
-# A page's footer is \cgfoot; \cgkeyentry{footer}{section}{subsection} starts a worked solution
-# on a new page numbered 1 with its section numbers, so that no page depends on the pages before.
+# A page's footer is \cgfoot; \cgkeyentry{footer}{section}{subsection} starts a worked solution:
+# its footer a mark (the first solution on a page names the page), its section numbers set, so
+# that a part typeset alone numbers its solutions as the whole key does.
 KEY_MACROS = r"""\makeatletter
 \def\@oddfoot{\hfil{\small\cgfoot}\hfil}\let\@evenfoot\@oddfoot
 \makeatother
-\newcommand{\cgkeyentry}[3]{\clearpage\setcounter{page}{1}\gdef\cgfoot{#1}%
+\newcommand{\cgkeyentry}[3]{\markright{#1}\gdef\cgfoot{\rightmark}%
   \setcounter{section}{#2}\setcounter{subsection}{#3}}
 """
 
 
-def key_source(lang: str, parts: list[str]) -> str:
-    """The LaTeX file of some of the key's parts (all of them: the key as one file)."""
+def key_source(lang: str, parts: list[str], whole: bool = False) -> str:
+    """The LaTeX file of some of the key's parts; ``whole``: all of them, the key as one file,
+    a new page where :func:`key_pdf` starts a TeX run (so both read the same)."""
+    if whole:
+        parts = [("\\clearpage\n" if i > 1 and (i - 1) % KEY_CHUNK == 0 else "") + part
+                 for i, part in enumerate(parts)]
     return _tex_page(lang, "", KEY_MACROS + "".join(parts))
 
 
@@ -490,7 +525,7 @@ def key_pdf(lang: str, parts: list[str], files: list[dict], jobs: int = 1) -> by
                            runs=1)
     with ThreadPoolExecutor(max(1, jobs), thread_name_prefix="cgsolve-key") as pool:
         pdfs = list(pool.map(typeset, chunks))
-    return _joined(pdfs, key_source(lang, parts))
+    return _joined(pdfs, key_source(lang, parts, whole=True))
 
 
 def _joined(pdfs: list[bytes], source: str) -> bytes:

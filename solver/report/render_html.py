@@ -12,7 +12,7 @@ from functools import lru_cache
 import jinja2
 from markupsafe import Markup
 
-from .build import TOPIC_TITLES
+from .build import outline
 from .document import Book, Document, ExactForm, Math, Para, Renderer, Section, StepBlock, Table, Text
 from .mathtext import clean, split_symbols, to_mathml, to_mathml_inline
 
@@ -30,6 +30,9 @@ def prose(text: str) -> str:
 class HtmlRenderer(Renderer):
     def _render_Text(self, t: Text) -> str:
         return prose(t.text)
+
+    def _render_Code(self, c) -> str:
+        return f"<code>{html.escape(clean(c.text))}</code>"
 
     def _render_Verbatim(self, v) -> str:
         """Untrusted text as written (an answer, an id): escaped, no symbol reading."""
@@ -93,30 +96,33 @@ class HtmlRenderer(Renderer):
                        + "".join(self.render(b) for b in d.statement) + "</section>")
         if d.figures:
             out.append('<div class="figures">' + "".join(self.render(f) for f in d.figures) + "</div>")
-        out.append(f'<section class="conventions"><h3>{esc(t["conventions"])}</h3><ul>'
-                   + "".join(f"<li>{prose(c)}</li>" for c in d.conventions) + "</ul></section>")
+        if d.conventions:          # (a key's later variants say them once, with the first)
+            out.append(f'<section class="conventions"><h3>{esc(t["conventions"])}</h3><ul>'
+                       + "".join(f"<li>{prose(c)}</li>" for c in d.conventions) + "</ul></section>")
         out += [self.render(s) for s in d.sections]
         if d.warnings:
             out.append(f'<section class="warnings"><h3>{esc(t["warnings"])}</h3><ul>'
                        + "".join(f"<li>{prose(x)}</li>" for x in d.warnings) + "</ul></section>")
-        out.append(f'<section class="answers"><h3>{esc(t["answers"])}</h3>'
-                   + "".join(self.render(b) for b in d.answers) + "</section></article>")
-        return "".join(out)
+        if d.answers:              # (a key's answers are its table of boxes)
+            out.append(f'<section class="answers"><h3>{esc(t["answers"])}</h3>'
+                       + "".join(self.render(b) for b in d.answers) + "</section>")
+        return "".join(out) + "</article>"
 
     def _render_Book(self, b: Book) -> str:
-        toc, current = [], None
-        for d in b.documents:
-            if d.topic != current:
-                if current is not None:
-                    toc.append("</ol></li>")
-                current = d.topic
-                toc.append(f"<li>{esc(TOPIC_TITLES.get(d.topic, {}).get(b.lang, d.topic))}<ol>")
-            toc.append(f'<li><a href="#{esc(d.id)}">{esc(d.title)}</a></li>')
-        if current is not None:
-            toc.append("</ol></li>")
+        toc, body = [], []
+        for k, (part, topics) in enumerate(outline(b), 1):
+            entries = "".join(f"<li>{esc(topic)}<ol>"
+                              + "".join(f'<li><a href="#{esc(d.id)}">{esc(d.title)}</a></li>' for d in docs)
+                              + "</ol></li>" for topic, docs in topics)
+            docs = "".join(self.render(d) for _, ds in topics for d in ds)
+            if part is None:
+                toc.append(entries)
+                body.append(docs)
+            else:      # a part of the book (the lecture's examples, exercises, edge cases): its own heading
+                toc.append(f'<li class="part">{esc(part)}<ol>{entries}</ol></li>')
+                body.append(f'<section class="part" id="part-{k}"><h1 class="part">{esc(part)}</h1>{docs}</section>')
         toc = toc if len(b.documents) > 1 else []        # one problem: no contents to read
-        return _page(b.lang, b.title, b.labels["contents"], Markup("".join(toc)),
-                     Markup("".join(self.render(d) for d in b.documents)))
+        return _page(b.lang, b.title, b.labels["contents"], Markup("".join(toc)), Markup("".join(body)))
 
     # the class report -------------------------------------------------------------------
     def _render_Link(self, link) -> str:

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import jinja2
 
-from .build import TOPIC_TITLES
+from .build import outline
 from .document import Book, Document, ExactForm, Math, Para, Renderer, Section, StepBlock, Table, Text
 from .mathtext import clean, escape_literal_tex, escape_tex, split_symbols, to_latex_inline
 
@@ -51,9 +51,14 @@ PROBLEM_MARK = "% cgsolve-problem: "    # starts each problem's pages in the sou
 
 
 def prose(text: str) -> str:
-    """Words with the lecture's indexed symbols (N_A) as math."""
-    return "".join(escape_tex(p[1]) if p[0] == "text" else f"${escape_tex(p[1])}_{{{escape_tex(p[2])}}}$"
+    """Words with the lecture's indexed symbols (N_A, the unit normal n̂_M) as math."""
+    return "".join(escape_tex(p[1]) if p[0] == "text" else f"${_tex_base(p[1])}_{{{escape_tex(p[2])}}}$"
                    for p in split_symbols(text))
+
+
+def _tex_base(base: str) -> str:
+    """n̂ (a combining circumflex) as \\hat{n}: the math font has no precomposed glyph for it."""
+    return f"\\hat{{{escape_tex(base[0])}}}" if base.endswith("\u0302") else escape_tex(base)
 
 
 class LatexRenderer(Renderer):
@@ -63,6 +68,9 @@ class LatexRenderer(Renderer):
 
     def _render_Text(self, t: Text) -> str:
         return prose(t.text)
+
+    def _render_Code(self, c) -> str:
+        return f"\\texttt{{{escape_literal_tex(c.text)}}}"
 
     def _render_Verbatim(self, v) -> str:
         """Untrusted text as written (an answer, an id): escaped, without TeX's ligatures."""
@@ -133,22 +141,25 @@ class LatexRenderer(Renderer):
         if d.statement:
             out.append(f"\\solsection{{{escape_tex(t['statement'])}}}\n" + "".join(self.render(b) for b in d.statement))
         out += [self.render(f) for f in d.figures]
-        out.append(f"\\solsection{{{escape_tex(t['conventions'])}}}\n\\begin{{itemize}}\n"
-                   + "".join(f"\\item {prose(c)}\n" for c in d.conventions) + "\\end{itemize}\n")
+        if d.conventions:          # (a key's later variants say them once, with the first)
+            out.append(f"\\solsection{{{escape_tex(t['conventions'])}}}\n\\begin{{itemize}}\n"
+                       + "".join(f"\\item {prose(c)}\n" for c in d.conventions) + "\\end{itemize}\n")
         out += [self.render(s) for s in d.sections]
         if d.warnings:
             out.append(f"\\solsection{{{escape_tex(t['warnings'])}}}\n\\begin{{itemize}}\n"
                        + "".join(f"\\item {prose(x)}\n" for x in d.warnings) + "\\end{itemize}\n")
-        out.append(f"\\solsection{{{escape_tex(t['answers'])}}}\n" + "".join(self.render(b) for b in d.answers))
+        if d.answers:              # (a key's answers are its table of boxes)
+            out.append(f"\\solsection{{{escape_tex(t['answers'])}}}\n" + "".join(self.render(b) for b in d.answers))
         return "".join(out) + "\\clearpage\n"
 
     def _render_Book(self, b: Book) -> str:
-        parts, current = [], None
-        for d in b.documents:
-            if d.topic != current:
-                current = d.topic
-                parts.append(f"\\section{{{escape_tex(TOPIC_TITLES.get(d.topic, {}).get(b.lang, d.topic))}}}\n")
-            parts.append(self.render(d))
+        parts = []
+        for part, topics in outline(b):
+            if part is not None:       # the lecture's examples, exercises, edge cases: Phần I, II, III
+                parts.append(f"\\part{{{escape_tex(part)}}}\n")
+            for topic, docs in topics:
+                parts.append(f"\\section{{{escape_tex(topic)}}}\n")
+                parts += [self.render(d) for d in docs]
         return _env().get_template("book.tex.j2").render(   # one problem: no page for a one-line contents
             babel="vietnamese" if b.lang == "vi" else "english", title=escape_tex(b.title),
             body="".join(parts), contents=len(b.documents) > 1)
