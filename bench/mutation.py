@@ -20,6 +20,7 @@ import argparse
 import ast
 import os
 import random
+import resource
 import shutil
 import subprocess
 import sys
@@ -27,6 +28,8 @@ import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
+
+from bench.mutation_plugin import CONTEXT_ENV, SELECT_ENV
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -41,6 +44,9 @@ MODULES = {
                            "tests/test_untested_branches.py"],
     "grading/working.py": ["tests/test_grading_reading.py", "tests/test_grading_working_hostile.py",
                            "tests/test_untested_branches.py"],
+    # the reader that working.py is now a view of
+    "grading/reader.py": ["tests/test_grading_reader.py", "tests/test_grading_reading.py",
+                          "tests/test_grading_working_hostile.py", "tests/test_untested_branches.py"],
 }
 
 _SWAP_CMP = {ast.Lt: ast.LtE, ast.LtE: ast.Lt, ast.Gt: ast.GtE, ast.GtE: ast.Gt, ast.Eq: ast.NotEq,
@@ -54,6 +60,8 @@ class Site:
     index: int          # the node's place in ast.walk order
     line: int
     what: str           # the change, as a reader reads it
+    lines: tuple[int, int] = (0, 0)   # the lines of the statement (or compound header) that runs the node
+    at_import: bool = True            # outside any function body: evaluated when the module is imported
 
 
 def _is_docstring(node, parents) -> bool:
@@ -61,26 +69,56 @@ def _is_docstring(node, parents) -> bool:
     return isinstance(parent, ast.Expr) and isinstance(node, ast.Constant) and isinstance(node.value, str)
 
 
+def _where(tree: ast.AST) -> dict[ast.AST, tuple[tuple[int, int], bool]]:
+    """For every node: the lines whose execution runs it, and whether it runs at import.
+
+    A node runs when its innermost statement runs: all of a simple statement, or a compound
+    statement's header up to the node (an ``if``'s test, not its body). It runs at import unless
+    it sits in a function's (or lambda's) body: a default value, a decorator or a module constant
+    is evaluated once, at import, and then seen by every test, whichever lines they execute."""
+    out: dict[ast.AST, tuple[tuple[int, int], bool]] = {}
+
+    def visit(node, stmt, at_import):
+        if isinstance(node, ast.stmt):
+            stmt = node
+        if stmt is not None:
+            compound = any(isinstance(v, list) and v and isinstance(v[0], ast.stmt)
+                           for v in (getattr(stmt, f, None) for f in stmt._fields))
+            end = getattr(node, "end_lineno", None) if compound and node is not stmt else stmt.end_lineno
+            out[node] = ((stmt.lineno, max(end or stmt.lineno, stmt.lineno)), at_import)
+        for field, value in ast.iter_fields(node):
+            body = field == "body" and isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda))
+            for child in value if isinstance(value, list) else [value]:
+                if isinstance(child, ast.AST):
+                    visit(child, stmt, at_import and not body)
+
+    visit(tree, None, True)
+    return out
+
+
 def sites(tree: ast.AST) -> list[Site]:
     """Every place one mutation can be made."""
     parents = {child: node for node in ast.walk(tree) for child in ast.iter_child_nodes(node)}
+    where = _where(tree)
     out = []
     for i, node in enumerate(ast.walk(tree)):
         line = getattr(node, "lineno", 0)
+        lines, at_import = where.get(node, ((line, line), True))
+        site = lambda what: Site(i, line, what, lines, at_import)  # noqa: E731
         if isinstance(node, ast.Compare) and type(node.ops[0]) in _SWAP_CMP:
-            out.append(Site(i, line, f"{type(node.ops[0]).__name__} → {_SWAP_CMP[type(node.ops[0])].__name__}"))
+            out.append(site(f"{type(node.ops[0]).__name__} → {_SWAP_CMP[type(node.ops[0])].__name__}"))
         elif isinstance(node, ast.BinOp) and type(node.op) in _SWAP_BIN:
-            out.append(Site(i, line, f"{type(node.op).__name__} → {_SWAP_BIN[type(node.op)].__name__}"))
+            out.append(site(f"{type(node.op).__name__} → {_SWAP_BIN[type(node.op)].__name__}"))
         elif isinstance(node, ast.BoolOp):
-            out.append(Site(i, line, "and ↔ or"))
+            out.append(site("and ↔ or"))
         elif isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.Not):
-            out.append(Site(i, line, "not dropped"))
+            out.append(site("not dropped"))
         elif isinstance(node, ast.Constant) and isinstance(node.value, bool):
-            out.append(Site(i, line, f"{node.value} → {not node.value}"))
+            out.append(site(f"{node.value} → {not node.value}"))
         elif isinstance(node, ast.Constant) and type(node.value) in (int, float) and not _is_docstring(node, parents):
-            out.append(Site(i, line, f"{node.value!r} → {node.value + 1!r}"))
+            out.append(site(f"{node.value!r} → {node.value + 1!r}"))
         elif isinstance(node, ast.Return) and node.value is not None:
-            out.append(Site(i, line, "return value → None"))
+            out.append(site("return value → None"))
     return out
 
 
@@ -107,58 +145,152 @@ def mutate(tree: ast.AST, site: Site) -> str:
             setattr(node, k, v)
 
 
-def run_tests(work: Path, tests: list[str], timeout: float) -> str:
-    """killed, survived or timeout (counted as killed: a mutant that hangs is seen)."""
-    env = {**os.environ, "CI": "1", "PYTHONDONTWRITEBYTECODE": "1"}
-    cmd = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-o", "addopts=--import-mode=importlib",
-           *tests]
+def _pytest(tests: list[str], stop: bool = True) -> list[str]:
+    """pytest on ``tests`` in the copy, under CI's derandomized profile; ``-x``: a mutant is killed
+    at the first failure."""
+    return [sys.executable, "-m", "pytest", *(["-x"] if stop else []), "-q", "-p", "no:cacheprovider",
+            "-p", "bench.mutation_plugin", "-o", "addopts=--import-mode=importlib", *tests]
+
+
+_SITECUSTOMIZE = f"""import os
+# a command run by a test records its lines under that test (bench/mutation_plugin.py sets the name)
+if os.environ.get("COVERAGE_PROCESS_START") and os.environ.get("{CONTEXT_ENV}"):
     try:
-        proc = subprocess.run(cmd, cwd=work, env=env, capture_output=True, timeout=timeout)
+        import coverage
+        cov = coverage.Coverage.current()
+        if cov is not None:
+            cov.switch_context(os.environ["{CONTEXT_ENV}"])
+    except Exception:
+        pass
+"""
+
+
+def coverage_map(work: Path, tests: list[str]) -> tuple[dict[str, dict[int, set[str]]], float]:
+    """Run ``tests`` once under coverage, each test a context: for each file under solver/, the
+    node ids of the tests that execute each line ("" for lines run outside any test: at import,
+    at collection). Returns the map and the run's seconds."""
+    site_dir = work / "_mutation_site"
+    site_dir.mkdir(exist_ok=True)
+    (site_dir / "sitecustomize.py").write_text(_SITECUSTOMIZE, encoding="utf-8")
+    rc = work / ".coveragerc-mutation"
+    rc.write_text(f"[run]\ndata_file = {work / '.coverage'}\nparallel = true\nsource = {work / 'solver'}\n",
+                  encoding="utf-8")
+    env = {**os.environ, "CI": "1", "PYTHONDONTWRITEBYTECODE": "1", "COVERAGE_PROCESS_START": str(rc),
+           "PYTHONPATH": os.pathsep.join([str(site_dir), str(work), *filter(None, [os.environ.get("PYTHONPATH")])])}
+    t0 = time.perf_counter()
+    proc = subprocess.run(_pytest(tests, stop=False), cwd=work, env=env, capture_output=True, text=True)
+    seconds = time.perf_counter() - t0
+    if proc.returncode != 0:
+        raise SystemExit(f"the unmutated tests fail, nothing to measure:\n{proc.stdout[-3000:]}{proc.stderr[-2000:]}")
+    import coverage
+    cov = coverage.Coverage(config_file=str(rc))
+    cov.combine(data_paths=[str(work)], keep=False)
+    data = cov.get_data()
+    root = str((work / "solver").resolve())
+    out = {}
+    for f in data.measured_files():
+        if f.startswith(root):
+            out[str(Path(f).resolve().relative_to(root))] = {n: set(c) for n, c in data.contexts_by_lineno(f).items()}
+    return out, seconds
+
+
+def covering_tests(site: Site, lines: dict[int, set[str]], files: list[str]) -> set[str] | None:
+    """The node ids of ``files``' tests that execute the site, or None for "every test": the site
+    is evaluated at import, or a line of it ran outside a test (its effect reaches all of them)."""
+    if site.at_import:
+        return None
+    ids = set().union(*(lines.get(n, set()) for n in range(site.lines[0], site.lines[1] + 1)))
+    if "" in ids:
+        return None
+    return {t for t in ids if t.split("::", 1)[0] in files}
+
+
+def run_tests(work: Path, tests: list[str], timeout: float, only: set[str] | None = None) -> str:
+    """killed, survived or timeout (counted as killed: a mutant that hangs is seen). ``only``: the
+    node ids to run, of ``tests``' files (None: all of them)."""
+    env = {**os.environ, "CI": "1", "PYTHONDONTWRITEBYTECODE": "1"}
+    env.pop("COVERAGE_PROCESS_START", None)
+    with tempfile.NamedTemporaryFile("w", suffix=".txt", dir=work, delete=False, encoding="utf-8") as f:
+        f.write("\n".join(sorted(only or ())))
+    if only is not None:
+        env[SELECT_ENV] = f.name
+    files = sorted({t.split("::", 1)[0] for t in only}) if only is not None else tests
+    try:
+        proc = subprocess.run(_pytest(files), cwd=work, env=env, capture_output=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         return "timeout"
+    finally:
+        os.unlink(f.name)
     return "survived" if proc.returncode == 0 else "killed"
+
+
+def run_module(work: Path, module: str, lines: dict[int, set[str]] | None, args) -> tuple[int, int, int]:
+    """Mutate ``module`` ``args.sample`` times; print its counts and survivors. ``lines``: its
+    coverage map (None: every mutant runs all its test files). Returns killed, sampled, not covered."""
+    path = work / "solver" / module
+    original = path.read_text(encoding="utf-8")
+    tree = ast.parse(original)
+    every = sites(tree)
+    chosen = sorted(random.Random(f"{args.seed}:{module}").sample(every, min(args.sample, len(every))),
+                    key=lambda s: s.index)
+    killed, survivors, uncovered, runs, t0 = 0, [], [], 0, time.perf_counter()
+    try:
+        for site in chosen:
+            only = None if lines is None else covering_tests(site, lines, MODULES[module])
+            if only is not None and not only:
+                uncovered.append(site)      # no test executes it: it survives without a run
+                continue
+            path.write_text(mutate(tree, site), encoding="utf-8")
+            verdict = run_tests(work, MODULES[module], args.timeout, only)
+            runs += 1
+            killed += verdict != "survived"
+            if verdict == "survived":
+                survivors.append(site)
+    finally:
+        path.write_text(original, encoding="utf-8")
+    n = len(chosen)
+    print(f"solver/{module}: {killed}/{n} killed ({100 * killed / max(n, 1):.0f} %), {len(survivors)} survived, "
+          f"{len(uncovered)} not covered; {len(every)} sites, {runs} test runs, {time.perf_counter() - t0:.0f} s",
+          flush=True)
+    source = original.splitlines()
+    for s in sorted(survivors + uncovered, key=lambda s: (s.line, s.index)):
+        text = source[s.line - 1].strip() if s.line else ""
+        how = "not covered" if s in uncovered else "survived"
+        print(f"    {how}: line {s.line}: {s.what}: {text[:100]}", flush=True)
+    return killed, n, len(uncovered)
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sample", type=int, default=60, help="mutants per module (default 60)")
     ap.add_argument("--seed", type=int, default=19)
-    ap.add_argument("--module", action="append", choices=sorted(MODULES), help="default: all six")
+    ap.add_argument("--module", action="append", choices=sorted(MODULES), help="default: all of them")
     ap.add_argument("--timeout", type=float, default=300.0, help="seconds per mutant's tests")
+    ap.add_argument("--no-select", action="store_true",
+                    help="run every test file of the module for each mutant (no coverage map; slow)")
     args = ap.parse_args(argv)
+    t0, c0 = time.perf_counter(), _cpu()
+    modules = args.module or list(MODULES)
     with tempfile.TemporaryDirectory(prefix="cgsolve-mutation-") as tmp:
         work = Path(tmp)
         for part in ("solver", "tests", "problems", "reports", "bench", "pyproject.toml"):
             src = ROOT / part
             (shutil.copytree if src.is_dir() else shutil.copy2)(src, work / part)
-        totals = []
-        for module in args.module or list(MODULES):
-            path = work / "solver" / module
-            original = path.read_text(encoding="utf-8")
-            tree = ast.parse(original)
-            every = sites(tree)
-            chosen = sorted(random.Random(f"{args.seed}:{module}").sample(every, min(args.sample, len(every))),
-                            key=lambda s: s.index)
-            killed, survivors, t0 = 0, [], time.perf_counter()
-            try:
-                for site in chosen:
-                    path.write_text(mutate(tree, site), encoding="utf-8")
-                    verdict = run_tests(work, MODULES[module], args.timeout)
-                    killed += verdict != "survived"
-                    if verdict == "survived":
-                        survivors.append(site)
-            finally:
-                path.write_text(original, encoding="utf-8")
-            n = len(chosen)
-            totals.append((module, killed, n))
-            print(f"solver/{module}: {killed}/{n} killed ({100 * killed / max(n, 1):.0f} %), "
-                  f"{n - killed} survived, {len(every)} sites, {time.perf_counter() - t0:.0f} s", flush=True)
-            for s in survivors:
-                line = original.splitlines()[s.line - 1].strip() if s.line else ""
-                print(f"    survived: line {s.line}: {s.what}: {line[:100]}", flush=True)
-        k, n = sum(t[1] for t in totals), sum(t[2] for t in totals)
-        print(f"all: {k}/{n} killed ({100 * k / max(n, 1):.0f} %)")
+        maps: dict[str, dict[int, set[str]]] = {}
+        if not args.no_select:
+            files = sorted({t for m in modules for t in MODULES[m]})
+            maps, seconds = coverage_map(work, files)
+            print(f"coverage map: {len(files)} test files run once, {seconds:.0f} s", flush=True)
+        totals = [run_module(work, m, None if args.no_select else maps.get(m, {}), args) for m in modules]
+        k, n, u = (sum(t[i] for t in totals) for i in range(3))
+        print(f"all: {k}/{n} killed ({100 * k / max(n, 1):.0f} %), {u} not covered; "
+              f"{time.perf_counter() - t0:.0f} s wall, {_cpu() - c0:.0f} s CPU (this process and its children)")
     return 0
+
+
+def _cpu() -> float:
+    own, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
 
 
 if __name__ == "__main__":

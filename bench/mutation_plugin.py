@@ -1,0 +1,56 @@
+"""pytest plugin of bench/mutation.py (loaded with ``-p bench.mutation_plugin``), two jobs:
+
+- under coverage (``COVERAGE_PROCESS_START`` set), each test's lines are recorded under its node id:
+  the coverage context is switched around every test, and the node id is put in the environment
+  so that a command the test runs (``python -m solver …``, measured through coverage's .pth hook
+  and the ``sitecustomize`` bench/mutation.py writes) records its lines under the same test;
+- with ``CGSOLVE_MUTATION_SELECT`` naming a file of node ids, one a line, only those tests run
+  (in collection order), so a mutant costs the tests that execute its line, not the whole files.
+"""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+
+CONTEXT_ENV = "CGSOLVE_MUTATION_CONTEXT"
+SELECT_ENV = "CGSOLVE_MUTATION_SELECT"
+
+
+def _coverage():
+    if not os.environ.get("COVERAGE_PROCESS_START"):
+        return None
+    try:
+        import coverage
+    except ImportError:
+        return None
+    return coverage.Coverage.current()
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    cov = _coverage()
+    if cov is None:
+        yield
+        return
+    cov.switch_context(item.nodeid)
+    os.environ[CONTEXT_ENV] = item.nodeid
+    try:
+        yield
+    finally:
+        os.environ.pop(CONTEXT_ENV, None)
+        cov.switch_context("")      # what runs between tests (collection, module imports) is context ""
+
+
+def pytest_collection_modifyitems(config, items):
+    listed = os.environ.get(SELECT_ENV)
+    if not listed:
+        return
+    with open(listed, encoding="utf-8") as f:
+        wanted = set(f.read().splitlines())
+    keep = [it for it in items if it.nodeid in wanted]
+    dropped = [it for it in items if it.nodeid not in wanted]
+    if dropped:
+        config.hook.pytest_deselected(items=dropped)
+    items[:] = keep
