@@ -210,6 +210,64 @@ def test_a_problem_tex_cannot_set_costs_only_its_own_pages(tmp_path, monkeypatch
     assert "Faces visible from P(5, 5, 5)" in text and "Lambert shading of triangle ABC" not in text
 
 
+def test_a_tex_error_with_no_line_costs_only_its_own_problem(tmp_path, monkeypatch, capsys):
+    # A PNG cut in half is read at shipout: lualatex stops with "! error: (writepng): reading
+    # chunk type failed" and "!  ==> Fatal error occurred", and no "l.N" line to find the problem
+    # by: the last problem the log says was started (each ends in \clearpage, so its pages are out
+    # before the next starts) is left out, the rest compiled. Here the back-face problem's figures.
+    import subprocess
+    _need_tex()
+    plain = RL.render_latex
+    cut = []
+
+    def broken(book, figure_dir="figures"):
+        tex, files = plain(book, figure_dir)
+        for path in [p for p in files if p.startswith(f"{figure_dir}/backface-pyramid-p555-")]:
+            files[path] = files[path][:len(files[path]) // 2]
+            cut.append(path)
+        return tex, files
+    monkeypatch.setattr(RL, "render_latex", broken)
+    out = tmp_path / "book.pdf"
+    status, _, err = cli(capsys, "solve", ROOT / "problems" / "lambert-abc.toml",
+                         ROOT / "problems" / "backface-pyramid-p555.toml", "--format", "pdf", "-o", out, "--lang", "en")
+    assert cut, "the back-face problem has a figure to cut"
+    assert status == 1 and out.exists(), err
+    assert "on problem backface-pyramid-p555" in err and "(writepng): reading chunk type failed" in err, err
+    text = subprocess.run(["pdftotext", "-enc", "UTF-8", str(out), "-"], capture_output=True, text=True, check=True).stdout
+    assert "Lambert shading of triangle ABC" in text and "Faces visible from P(5, 5, 5)" not in text
+
+
+def test_a_character_without_a_glyph_costs_only_its_own_problem(tmp_path, capsys):
+    # U+E000 (private use) is in no font of the book: the log's "Missing character" lines come
+    # after the back-face problem's mark (and in the contents, before any mark): that problem is
+    # left out, Lambert's pages are written
+    import re
+    import subprocess
+    _need_tex()
+    source = (ROOT / "problems" / "backface-pyramid-p555.toml").read_text(encoding="utf-8")
+    bad = tmp_path / "backface-pyramid-p555.toml"
+    bad.write_text(re.sub(r"(?m)^title = .*$", lambda m: 'title = { vi = "Mặt \\uE000", en = "Faces \\uE000 seen" }', source),
+                   encoding="utf-8")
+    out = tmp_path / "book.pdf"
+    status, _, err = cli(capsys, "solve", ROOT / "problems" / "lambert-abc.toml", bad, "--format", "pdf", "-o", out,
+                         "--lang", "en")
+    assert status == 1 and out.exists(), err
+    assert "characters without a glyph in the fonts on problem backface-pyramid-p555" in err and "U+E000" in err
+    text = subprocess.run(["pdftotext", "-enc", "UTF-8", str(out), "-"], capture_output=True, text=True, check=True).stdout
+    assert "Lambert shading of triangle ABC" in text and "Faces" not in text and "seen" not in text
+
+
+def test_the_log_names_the_problem_an_error_with_no_line_came_from():
+    # the k-th mark in the log is the k-th problem of the source; before the first, none
+    tex = ("\\begin{document}\n\\typeout{cgsolve-problem-start: 0}\n% cgsolve-problem: first\nok\n"
+           "\\typeout{cgsolve-problem-start: 1}\n% cgsolve-problem: second\n\\includegraphics{x.png}\n")
+    log = "(./book.aux)\ncgsolve-problem-start: 0\n[1]\ncgsolve-problem-start: 1\n! error:  (file x.png) (readpng): internal error\n!  ==> Fatal error occurred, no output PDF file produced!\n"
+    err = RL.tex_error(log, tex)
+    assert err.problem == "second" and str(err).splitlines()[1:] == [
+        "! error:  (file x.png) (readpng): internal error", "!  ==> Fatal error occurred, no output PDF file produced!"]
+    assert RL.tex_error("(./book.aux)\n! error: (file x.png) (readpng): internal error\n", tex).problem is None
+
+
 def test_names_in_a_pdf_with_a_replacement_and_a_control_character(tmp_path, capsys):
     import subprocess
     _need_tex()

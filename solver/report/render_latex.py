@@ -49,6 +49,10 @@ class TexFailed(RuntimeError):
 
 
 PROBLEM_MARK = "% cgsolve-problem: "    # starts each problem's pages in the source: an error's line names it
+# ... and written to the log as the k-th problem starts, for an error with no line (an image TeX
+# cannot read, a fault at shipout): the last one before the "!" names it, since every problem
+# ends in \clearpage (its pages are shipped before the next one's mark)
+LOG_MARK = "cgsolve-problem-start: "
 
 
 def prose(text: str) -> str:
@@ -145,7 +149,8 @@ class LatexRenderer(Renderer):
 
     def _render_Book(self, b: Book) -> str:
         parts, current = [], None
-        for d in b.documents:
+        for k, d in enumerate(b.documents):
+            parts.append(f"\\typeout{{{LOG_MARK}{k}}}\n")
             if d.topic != current:
                 current = d.topic
                 parts.append(f"\\section{{{escape_tex(TOPIC_TITLES.get(d.topic, {}).get(b.lang, d.topic))}}}\n")
@@ -265,11 +270,16 @@ def log_problems(log: str, overfull_pt: float = 1.0) -> list[str]:
 
 
 def compile_pdf(tex: str, files: dict[str, bytes], runs: int = 3) -> bytes:
-    """The PDF of ``tex``; a missing character (a glyph the fonts lack) fails the build."""
+    """The PDF of ``tex``; a missing character (a glyph the fonts lack) fails the build, naming
+    the problem the first one is in."""
     pdf, log = compile_pdf_and_log(tex, files, runs)
     missing = [line for line in log_problems(log, overfull_pt=float("inf"))]
     if missing:
-        raise TexFailed("characters without a glyph in the fonts:\n" + "\n".join(sorted(set(missing))[:20]))
+        lines = log.splitlines()       # the first problem with one (the contents repeat its title: none there)
+        problem = next((p for i, x in enumerate(lines) if _MISSING.match(x)
+                        and (p := problem_in_log(lines[:i], tex)) is not None), None)
+        raise TexFailed(f"characters without a glyph in the fonts{f' on problem {problem}' if problem else ''}:\n"
+                        + "\n".join(sorted(set(missing))[:20]), problem)
     return pdf
 
 
@@ -313,22 +323,33 @@ def compile_pdf_and_log(tex: str, files: dict[str, bytes], runs: int = 3) -> tup
 
 def tex_error(log: str, tex: str) -> TexFailed:
     """TeX's own words from its log (and its terminal output, where some errors are only
-    written): the ``!`` line, the ``l.N`` line after it, and the
-    problem whose pages hold line N (the end of the log when there is no ``!`` line)."""
+    written): the ``!`` line, the ``l.N`` line after it, and the problem whose pages hold line N
+    (with no ``l.N`` line, the last problem started in the log before the ``!``; the end of the
+    log when there is no ``!`` line)."""
     lines = log.splitlines()
     bang = next((i for i, x in enumerate(lines) if re.match(r"(.*\])?! ", x)), None)   # "[1]! Unable to read …" too
     if bang is None:
         return TexFailed("lualatex failed:\n" + "\n".join(lines[-25:]))
     lines[bang] = lines[bang][lines[bang].index("! "):]
     at = next((i for i in range(bang + 1, min(bang + 30, len(lines))) if re.match(r"l\.\d+", lines[i])), None)
-    shown, problem = [lines[bang][:200]], None
+    shown = [lines[bang][:200]]
     if at is not None:                 # TeX's "l.72 <the line up to the error>" and the rest of it below
         shown += [x[:200] for x in lines[at:at + 2]]
         number = int(re.match(r"l\.(\d+)", lines[at]).group(1))
         source = tex.splitlines()[:number]
         problem = next((x[len(PROBLEM_MARK):] for x in reversed(source) if x.startswith(PROBLEM_MARK)), None)
+    else:
+        shown += [x[:200] for x in lines[bang + 1:bang + 2] if x.startswith("! ")]   # "!  ==> Fatal error …"
+        problem = problem_in_log(lines[:bang], tex)
     where = f" on problem {problem}" if problem else ""
     return TexFailed(f"lualatex failed{where}:\n" + "\n".join(shown), problem)
+
+
+def problem_in_log(lines: list[str], tex: str) -> str | None:
+    """The id of the last problem the log ``lines`` say was started (None: before the first)."""
+    k = next((int(m.group(1)) for x in reversed(lines) if (m := re.search(re.escape(LOG_MARK) + r"(\d+)", x))), None)
+    ids = [x[len(PROBLEM_MARK):] for x in tex.splitlines() if x.startswith(PROBLEM_MARK)]
+    return ids[k] if k is not None and k < len(ids) else None
 
 
 MAX_DROPPED = 3      # problems left out of one PDF before the whole book is refused
