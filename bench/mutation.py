@@ -29,7 +29,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from bench.mutation_plugin import CONTEXT_ENV, SELECT_ENV
+from bench.mutation_plugin import CONTEXT_ENV, SELECT_ENV, TIMES_ENV
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -176,6 +176,7 @@ def coverage_map(work: Path, tests: list[str]) -> tuple[dict[str, dict[int, set[
     rc.write_text(f"[run]\ndata_file = {work / '.coverage'}\nparallel = true\nsource = {work / 'solver'}\n",
                   encoding="utf-8")
     env = {**os.environ, "CI": "1", "PYTHONDONTWRITEBYTECODE": "1", "COVERAGE_PROCESS_START": str(rc),
+           TIMES_ENV: str(work / ".mutation-times.json"),
            "PYTHONPATH": os.pathsep.join([str(site_dir), str(work), *filter(None, [os.environ.get("PYTHONPATH")])])}
     t0 = time.perf_counter()
     proc = subprocess.run(_pytest(tests, stop=False), cwd=work, env=env, capture_output=True, text=True)
@@ -213,7 +214,7 @@ def run_tests(work: Path, tests: list[str], timeout: float, only: set[str] | Non
     with tempfile.NamedTemporaryFile("w", suffix=".txt", dir=work, delete=False, encoding="utf-8") as f:
         f.write("\n".join(sorted(only or ())))
     if only is not None:
-        env[SELECT_ENV] = f.name
+        env[SELECT_ENV], env[TIMES_ENV] = f.name, str(work / ".mutation-times.json")
     files = sorted({t.split("::", 1)[0] for t in only}) if only is not None else tests
     try:
         proc = subprocess.run(_pytest(files), cwd=work, env=env, capture_output=True, timeout=timeout)
@@ -241,8 +242,11 @@ def run_module(work: Path, module: str, lines: dict[int, set[str]] | None, args)
                 uncovered.append(site)      # no test executes it: it survives without a run
                 continue
             path.write_text(mutate(tree, site), encoding="utf-8")
+            t1 = time.perf_counter()
             verdict = run_tests(work, MODULES[module], args.timeout, only)
             runs += 1
+            print(f"  [{runs + len(uncovered)}/{len(chosen)}] line {site.line}: {site.what}: {verdict}, "
+                  f"{'all' if only is None else len(only)} tests, {time.perf_counter() - t1:.0f} s", file=sys.stderr, flush=True)
             killed += verdict != "survived"
             if verdict == "survived":
                 survivors.append(site)
