@@ -18,9 +18,11 @@ from __future__ import annotations
 
 import argparse
 import ast
+import json
 import os
 import random
 import resource
+import signal
 import shutil
 import subprocess
 import sys
@@ -195,34 +197,67 @@ def coverage_map(work: Path, tests: list[str]) -> tuple[dict[str, dict[int, set[
     return out, seconds
 
 
-def covering_tests(site: Site, lines: dict[int, set[str]], files: list[str]) -> set[str] | None:
+def covering_tests(site: Site, lines: dict[int, set[str]], files: list[str], slow: set[str] = frozenset()) -> set[str] | None:
     """The node ids of ``files``' tests that execute the site, or None for "every test": the site
-    is evaluated at import, or a line of it ran outside a test (its effect reaches all of them)."""
+    is evaluated at import, or a line of it ran outside a test (its effect reaches all of them).
+    ``slow``: tests left out (a kill they alone would make is not counted)."""
     if site.at_import:
         return None
     ids = set().union(*(lines.get(n, set()) for n in range(site.lines[0], site.lines[1] + 1)))
     if "" in ids:
         return None
-    return {t for t in ids if t.split("::", 1)[0] in files}
+    return {t for t in ids if t.split("::", 1)[0] in files and t not in slow}
+
+
+def preload() -> None:
+    """Import what every test run imports, but none of solver/: each mutant's run is a fork of
+    this process, so it pays for its own module and the tests, not for sympy, numpy and pytest."""
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    import hypothesis  # noqa: F401
+    import numpy  # noqa: F401
+    import pytest  # noqa: F401
+    import sympy  # noqa: F401
 
 
 def run_tests(work: Path, tests: list[str], timeout: float, only: set[str] | None = None) -> str:
     """killed, survived or timeout (counted as killed: a mutant that hangs is seen). ``only``: the
-    node ids to run, of ``tests``' files (None: all of them)."""
-    env = {**os.environ, "CI": "1", "PYTHONDONTWRITEBYTECODE": "1"}
-    env.pop("COVERAGE_PROCESS_START", None)
-    with tempfile.NamedTemporaryFile("w", suffix=".txt", dir=work, delete=False, encoding="utf-8") as f:
-        f.write("\n".join(sorted(only or ())))
-    if only is not None:
-        env[SELECT_ENV], env[TIMES_ENV] = f.name, str(work / ".mutation-times.json")
+    node ids to run, of ``tests``' files (None: all of them). pytest runs in a fork of this process
+    (see preload), in its own process group, so a timeout ends the commands the tests started."""
+    listed = work / f".mutation-select-{os.getpid()}.txt"
+    listed.write_text("\n".join(sorted(only or ())), encoding="utf-8")
     files = sorted({t.split("::", 1)[0] for t in only}) if only is not None else tests
+    pid = os.fork()
+    if pid == 0:                                        # the child: pytest on the mutant, then exit
+        code = 3
+        try:
+            os.setpgid(0, 0)
+            null = os.open(os.devnull, os.O_RDWR)
+            for fd in (0, 1, 2):
+                os.dup2(null, fd)
+            os.chdir(work)
+            os.environ.update({"CI": "1", "PYTHONDONTWRITEBYTECODE": "1"})
+            os.environ.pop("COVERAGE_PROCESS_START", None)
+            if only is not None:
+                os.environ.update({SELECT_ENV: str(listed), TIMES_ENV: str(work / ".mutation-times.json")})
+            sys.path.insert(0, str(work))
+            sys.dont_write_bytecode = True
+            import pytest
+            code = int(pytest.main(_pytest(files)[3:]))
+        finally:
+            os._exit(code)
+    deadline = time.monotonic() + timeout
     try:
-        proc = subprocess.run(_pytest(files), cwd=work, env=env, capture_output=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return "timeout"
+        while True:
+            done, status = os.waitpid(pid, os.WNOHANG)
+            if done:
+                return "survived" if os.waitstatus_to_exitcode(status) == 0 else "killed"
+            if time.monotonic() > deadline:
+                os.killpg(pid, 9)
+                os.waitpid(pid, 0)
+                return "timeout"
+            time.sleep(0.05)
     finally:
-        os.unlink(f.name)
-    return "survived" if proc.returncode == 0 else "killed"
+        listed.unlink(missing_ok=True)
 
 
 def run_module(work: Path, module: str, lines: dict[int, set[str]] | None, args) -> tuple[int, int, int]:
@@ -237,7 +272,7 @@ def run_module(work: Path, module: str, lines: dict[int, set[str]] | None, args)
     killed, survivors, uncovered, runs, t0 = 0, [], [], 0, time.perf_counter()
     try:
         for site in chosen:
-            only = None if lines is None else covering_tests(site, lines, MODULES[module])
+            only = None if lines is None else covering_tests(site, lines, MODULES[module], args.slow_tests)
             if only is not None and not only:
                 uncovered.append(site)      # no test executes it: it survives without a run
                 continue
@@ -270,9 +305,15 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=19)
     ap.add_argument("--module", action="append", choices=sorted(MODULES), help="default: all of them")
     ap.add_argument("--timeout", type=float, default=300.0, help="seconds per mutant's tests")
+    ap.add_argument("--slow", type=float, default=None, metavar="S",
+                    help="leave out of the mutants' runs the tests that took over S seconds in the coverage run "
+                         "(a lower bound on the kills: lualatex tests cost a minute each)")
     ap.add_argument("--no-select", action="store_true",
                     help="run every test file of the module for each mutant (no coverage map; slow)")
     args = ap.parse_args(argv)
+    args.slow_tests = set()
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))     # stopped: the copy is still removed
+    preload()
     t0, c0 = time.perf_counter(), _cpu()
     modules = args.module or list(MODULES)
     with tempfile.TemporaryDirectory(prefix="cgsolve-mutation-") as tmp:
@@ -285,6 +326,10 @@ def main(argv=None) -> int:
             files = sorted({t for m in modules for t in MODULES[m]})
             maps, seconds = coverage_map(work, files)
             print(f"coverage map: {len(files)} test files run once, {seconds:.0f} s", flush=True)
+            if args.slow is not None:
+                times = json.loads((work / ".mutation-times.json").read_text(encoding="utf-8"))
+                args.slow_tests = {t for t, sec in times.items() if sec > args.slow}
+                print(f"left out, over {args.slow:g} s: {', '.join(sorted(args.slow_tests)) or 'none'}", flush=True)
         totals = [run_module(work, m, None if args.no_select else maps.get(m, {}), args) for m in modules]
         k, n, u = (sum(t[i] for t in totals) for i in range(3))
         print(f"all: {k}/{n} killed ({100 * k / max(n, 1):.0f} %), {u} not covered; "
