@@ -21,6 +21,7 @@ import ast
 import json
 import os
 import random
+import re
 import resource
 import signal
 import shutil
@@ -270,8 +271,12 @@ def run_module(work: Path, module: str, lines: dict[int, set[str]] | None, args)
     chosen = sorted(random.Random(f"{args.seed}:{module}").sample(every, min(args.sample, len(every))),
                     key=lambda s: s.index)
     killed, survivors, uncovered, runs, t0 = 0, [], [], 0, time.perf_counter()
+    before = args.rerun.get(module)
     try:
         for site in chosen:
+            if before is not None and (site.line, site.what) not in before:
+                killed += 1                 # killed in the earlier run: tests only added since
+                continue
             only = None if lines is None else covering_tests(site, lines, MODULES[module], args.slow_tests)
             if only is not None and not only:
                 uncovered.append(site)      # no test executes it: it survives without a run
@@ -299,6 +304,19 @@ def run_module(work: Path, module: str, lines: dict[int, set[str]] | None, args)
     return killed, n, len(uncovered)
 
 
+def survivors_of(report: str) -> dict[str, set[tuple[int, str]]]:
+    """From an earlier run's printout: per module, the (line, change) of its survivors."""
+    out: dict[str, set[tuple[int, str]]] = {}
+    module = None
+    for line in report.splitlines():
+        if m := re.match(r"solver/(\S+): \d+/\d+ killed", line):
+            module = m.group(1)
+            out[module] = set()
+        elif module and (m := re.match(r"\s+(?:survived|not covered): line (\d+): (.+?): ", line)):
+            out[module].add((int(m.group(1)), m.group(2)))
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sample", type=int, default=60, help="mutants per module (default 60)")
@@ -308,10 +326,14 @@ def main(argv=None) -> int:
     ap.add_argument("--slow", type=float, default=None, metavar="S",
                     help="leave out of the mutants' runs the tests that took over S seconds in the coverage run "
                          "(a lower bound on the kills: lualatex tests cost a minute each)")
+    ap.add_argument("--rerun", type=Path, metavar="REPORT",
+                    help="an earlier run's printout (same seed and sample, same module sources): run only the "
+                         "mutants it lists as survivors, count its kills as kills (valid when tests were only added)")
     ap.add_argument("--no-select", action="store_true",
                     help="run every test file of the module for each mutant (no coverage map; slow)")
     args = ap.parse_args(argv)
     args.slow_tests = set()
+    args.rerun = survivors_of(args.rerun.read_text(encoding="utf-8")) if args.rerun else {}
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))     # stopped: the copy is still removed
     preload()
     t0, c0 = time.perf_counter(), _cpu()
