@@ -38,18 +38,21 @@ ROOT = Path(__file__).resolve().parents[1]
 
 # module (under solver/) → the test files that exercise it
 MODULES = {
-    "topics/backface.py": ["tests/test_backface.py", "tests/test_no_internal_error.py", "tests/test_untested_branches.py"],
-    "topics/lambert.py": ["tests/test_lambert.py", "tests/test_untested_branches.py", "tests/test_no_internal_error.py"],
+    "topics/backface.py": ["tests/test_backface.py", "tests/test_no_internal_error.py", "tests/test_untested_branches.py",
+                           "tests/test_mutation_survivors.py"],
+    "topics/lambert.py": ["tests/test_lambert.py", "tests/test_untested_branches.py", "tests/test_no_internal_error.py",
+                          "tests/test_mutation_survivors.py"],
     "grading/kinds.py": ["tests/test_grading_kinds.py", "tests/test_grading_compare.py", "tests/test_grading_parse.py",
-                         "tests/test_untested_branches.py"],
-    "classroom/stats.py": ["tests/test_class_stats.py", "tests/test_untested_branches.py"],
+                         "tests/test_untested_branches.py", "tests/test_mutation_survivors.py"],
+    "classroom/stats.py": ["tests/test_class_stats.py", "tests/test_untested_branches.py", "tests/test_mutation_survivors.py"],
     "grading/compare.py": ["tests/test_grading_compare.py", "tests/test_grading_credit.py",
-                           "tests/test_untested_branches.py"],
+                           "tests/test_untested_branches.py", "tests/test_mutation_survivors.py"],
     "grading/working.py": ["tests/test_grading_reading.py", "tests/test_grading_working_hostile.py",
-                           "tests/test_untested_branches.py"],
+                           "tests/test_untested_branches.py", "tests/test_mutation_survivors.py"],
     # the reader that working.py is now a view of
     "grading/reader.py": ["tests/test_grading_reader.py", "tests/test_grading_reading.py",
-                          "tests/test_grading_working_hostile.py", "tests/test_untested_branches.py"],
+                          "tests/test_grading_working_hostile.py", "tests/test_untested_branches.py",
+                          "tests/test_mutation_survivors.py"],
 }
 
 _SWAP_CMP = {ast.Lt: ast.LtE, ast.LtE: ast.Lt, ast.Gt: ast.GtE, ast.GtE: ast.Gt, ast.Eq: ast.NotEq,
@@ -198,15 +201,14 @@ def coverage_map(work: Path, tests: list[str]) -> tuple[dict[str, dict[int, set[
     return out, seconds
 
 
-def covering_tests(site: Site, lines: dict[int, set[str]], files: list[str], slow: set[str] = frozenset()) -> set[str] | None:
-    """The node ids of ``files``' tests that execute the site, or None for "every test": the site
-    is evaluated at import, or a line of it ran outside a test (its effect reaches all of them).
-    ``slow``: tests left out (a kill they alone would make is not counted)."""
-    if site.at_import:
-        return None
+def covering_tests(site: Site, lines: dict[int, set[str]], files: list[str], every: set[str],
+                   slow: set[str] = frozenset()) -> set[str]:
+    """The node ids of ``files``' tests that execute the site; all of them (``every``: the node ids
+    the coverage run ran) when the site is evaluated at import or a line of it ran outside a test
+    (its effect reaches every test). ``slow``: tests left out (a kill only they make is not counted)."""
     ids = set().union(*(lines.get(n, set()) for n in range(site.lines[0], site.lines[1] + 1)))
-    if "" in ids:
-        return None
+    if site.at_import or "" in ids:
+        ids = every
     return {t for t in ids if t.split("::", 1)[0] in files and t not in slow}
 
 
@@ -277,7 +279,7 @@ def run_module(work: Path, module: str, lines: dict[int, set[str]] | None, args)
             if before is not None and (site.line, site.what) not in before:
                 killed += 1                 # killed in the earlier run: tests only added since
                 continue
-            only = None if lines is None else covering_tests(site, lines, MODULES[module], args.slow_tests)
+            only = None if lines is None else covering_tests(site, lines, MODULES[module], args.every, args.slow_tests)
             if only is not None and not only:
                 uncovered.append(site)      # no test executes it: it survives without a run
                 continue
@@ -348,8 +350,9 @@ def main(argv=None) -> int:
             files = sorted({t for m in modules for t in MODULES[m]})
             maps, seconds = coverage_map(work, files)
             print(f"coverage map: {len(files)} test files run once, {seconds:.0f} s", flush=True)
+            times = json.loads((work / ".mutation-times.json").read_text(encoding="utf-8"))
+            args.every = set(times)
             if args.slow is not None:
-                times = json.loads((work / ".mutation-times.json").read_text(encoding="utf-8"))
                 args.slow_tests = {t for t, sec in times.items() if sec > args.slow}
                 print(f"left out, over {args.slow:g} s: {', '.join(sorted(args.slow_tests)) or 'none'}", flush=True)
         totals = [run_module(work, m, None if args.no_select else maps.get(m, {}), args) for m in modules]

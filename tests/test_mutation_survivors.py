@@ -1,0 +1,107 @@
+"""Issue 19: the survivors of `python -m bench.mutation --sample 60` (seed 19) that could change a
+result, each killed by a value worked out by hand (the README's mutation section lists the
+equivalent ones, which cannot)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+from solver import load_problem, parse_problem, solve
+from solver.errors import ProblemError
+
+ROOT = Path(__file__).resolve().parents[1]
+PYRAMID = load_problem(ROOT / "problems" / "backface-pyramid-p555.toml")
+
+
+def backface(points: str, faces: str, eye: str = "[5, 5, 5]"):
+    return parse_problem(f'id = "b"\ntopic = "backface"\ntitle = {{ vi = "t", en = "t" }}\n[given]\n'
+                         f"points = {{ {points} }}\nfaces = {faces}\neye = {eye}\n")
+
+
+def codes(sol) -> list[str]:
+    return [c for c, _ in sol.warnings]
+
+
+TETRA = "O = [0, 0, 0], X = [1, 0, 0], Y = [0, 1, 0], Z = [0, 0, 1]"
+
+
+# --- back-face removal -------------------------------------------------------------------------
+
+def test_a_face_of_four_collinear_vertices_loads_as_degenerate():
+    # A, B, C, D on the x axis: no normal, the face is degenerate (not a load error)
+    p = backface("A = [0, 0, 0], B = [1, 0, 0], C = [2, 0, 0], D = [3, 0, 0], E = [0, 1, 0]", '["ABCD", "ABE"]')
+    assert solve(p).value("faces.ABCD.status") == "degenerate"
+
+
+def test_a_quad_off_its_plane_is_refused():
+    # A, B, C span z = 0; D = (0, 1, 1) has z = 1
+    with pytest.raises(ProblemError, match="face ABCD is not planar: vertex D is off the plane through A, B, C"):
+        backface("A = [0, 0, 0], B = [1, 0, 0], C = [1, 1, 0], D = [0, 1, 1]", '["ABCD"]')
+
+
+def test_outward_normals_look_from_the_solid_not_from_a_point_no_face_uses():
+    # the tetrahedron OXYZ and a point F = (100, 100, 100) of no face: the interior point is the
+    # centroid of O, X, Y, Z = (¼, ¼, ¼). N(XYZ) = (Y − X) × (Z − X) = (−1, 1, 0) × (−1, 0, 1) = (1, 1, 1),
+    # and N · (X − c) = (1, 1, 1) · (¾, −¼, −¼) = ¼ > 0: outward already, not flipped (from the centroid
+    # of all five points, (20.2, 20.2, 20.2), it would look inward)
+    p = backface(TETRA + ", F = [100, 100, 100]", '["XYZ", "OYX", "OXZ", "OZY"]')
+    sol = solve(p, conventions={"orientation": "outward"})
+    assert sol.value("faces.XYZ.N") == (1, 1, 1) and "XYZ" not in sol.value("flipped")
+    assert sol.step("interior").value == (sp.Rational(1, 4),) * 3
+
+
+def test_the_listed_normals_make_no_interior_step():
+    # with the normals as listed, the interior point is for a warning only: not a step of the solution
+    sol = solve(PYRAMID)
+    assert "interior" not in [s.name for s in sol.steps]
+
+
+def test_only_the_visible_set_asked():
+    # P = (5, 5, 5), V = P − v₁: AED (1, 1, 1)·(4, 5, 5) = 14, CDE (−1, 1, 1)·(6, 5, 5) = 4,
+    # ABE (1, 1, −1)·(4, 5, 5) = 4 visible; BCE (−1, 1, −1)·(5, 5, 6) = −6, ADCB (0, −2, 0)·(4, 5, 5) = −10 hidden
+    sol = solve(PYRAMID, ask=["visible"])
+    assert sol.value("visible") == ["AED", "CDE", "ABE"]
+    assert solve(PYRAMID, ask=["hidden"]).value("hidden") == ["BCE", "ADCB"]
+
+
+def test_a_single_face_is_not_called_inward():
+    # one triangle: the centroid of its points lies in its plane, so no side is inward;
+    # N = (1, 0, 0) × (0, 1, 0) = (0, 0, 1), V = (0, 0, 5): V · N = 5, visible
+    sol = solve(backface("A = [0, 0, 0], B = [1, 0, 0], C = [0, 1, 0]", '["ABC"]', "[0, 0, 5]"))
+    assert sol.value("faces.ABC.VdotN") == 5 and sol.value("faces.ABC.status") == "visible"
+    assert "normal_inward" not in codes(sol)
+
+
+def test_three_faces_do_not_enclose_the_eye():
+    # the eye (0.1, 0.1, 0.1) is on the inner side of the three faces through O (planes x, y, z = 0,
+    # outward −x, −y, −z: e.g. (P − O)·(0, 0, −1) = −0.1 < 0), but three planes enclose no solid;
+    # with XYZ too ((P − X)·(1, 1, 1) = −0.9 + 0.1 + 0.1 = −0.7 < 0) the eye is inside
+    three = solve(backface(TETRA, '["OYX", "OXZ", "OZY"]', "[0.1, 0.1, 0.1]"))
+    assert "eye_inside" not in codes(three)
+    four = solve(backface(TETRA, '["OYX", "OXZ", "OZY", "XYZ"]', "[0.1, 0.1, 0.1]"))
+    assert "eye_inside" in codes(four)
+
+
+def test_one_face_asked_says_nothing_of_the_whole_solid():
+    # the eye inside the tetrahedron, but only N(XYZ) = (1, 1, 1) asked: no whole-solid warning
+    p = backface(TETRA, '["OYX", "OXZ", "OZY", "XYZ"]', "[0.1, 0.1, 0.1]")
+    sol = solve(p, ask=["faces.XYZ.N"])
+    assert sol.value("faces.XYZ.N") == (1, 1, 1) and "eye_inside" not in codes(sol)
+
+
+def test_the_eye_as_view_misconception_takes_v_as_the_eye():
+    # V = P = (5, 5, 5) (the eye's coordinates for the view vector): V · N(AED) = 5 + 5 + 5 = 15
+    sol = solve(PYRAMID, conventions={"mistake": "eye_as_view"})
+    assert sol.value("faces.AED.V") == (5, 5, 5) and sol.value("faces.AED.VdotN") == 15
+
+
+def test_a_face_whose_plane_holds_the_reference_point_keeps_its_listed_normal():
+    # W = (0, 0, −1) is in no face but moves the centroid of all points (the listed normals' reference)
+    # to (⅕, ⅕, 0), on the plane of OYX: N(OYX) = (0, 1, 0) × (1, 0, 0) = (0, 0, −1) is taken as
+    # outward. The eye (0.1, 0.1, 0.1) is on the inner side of OYX ((P − O)·(0, 0, −1) = −0.1), of OXZ
+    # (N = (0, −1, 0)), OZY (N = (−1, 0, 0)) and XYZ ((P − X)·(1, 1, 1) = −0.7): inside the tetrahedron
+    sol = solve(backface(TETRA + ", W = [0, 0, -1]", '["OYX", "OXZ", "OZY", "XYZ"]', "[0.1, 0.1, 0.1]"))
+    assert sol.value("faces.OYX.N") == (0, 0, -1) and "eye_inside" in codes(sol)
