@@ -50,6 +50,7 @@ def test_outward_normals_look_from_the_solid_not_from_a_point_no_face_uses():
     p = backface(TETRA + ", F = [100, 100, 100]", '["XYZ", "OYX", "OXZ", "OZY"]')
     sol = solve(p, conventions={"orientation": "outward"})
     assert sol.value("faces.XYZ.N") == (1, 1, 1) and "XYZ" not in sol.value("flipped")
+    assert "orientation_unknown" not in codes(sol)          # ¼ > 0 is a side, small as it is
     assert sol.step("interior").value == (sp.Rational(1, 4),) * 3
 
 
@@ -96,6 +97,22 @@ def test_the_eye_as_view_misconception_takes_v_as_the_eye():
     # V = P = (5, 5, 5) (the eye's coordinates for the view vector): V · N(AED) = 5 + 5 + 5 = 15
     sol = solve(PYRAMID, conventions={"mistake": "eye_as_view"})
     assert sol.value("faces.AED.V") == (5, 5, 5) and sol.value("faces.AED.VdotN") == 15
+    assert sol.step("faces.CDE.V").params == {"face": "CDE", "v1": "C"}
+
+
+def test_the_worked_view_vector_names_the_faces_first_vertex(capsys):
+    # the worked face is AED, whose first vertex is A: "V = P − A", (5, 5, 5) − (1, 0, 0) = (4, 5, 5)
+    from solver.cli import main
+    assert main(["solve", str(ROOT / "problems" / "backface-pyramid-p555.toml"), "--lang", "en"]) == 0
+    out = capsys.readouterr().out
+    assert "V = P − A\n" in out and "V = (4, 5, 5)" in out and "V = P − E" not in out
+
+
+def test_a_single_face_has_no_outward_side():
+    # outward normals of one triangle: its own centroid is in its plane, N · (A − c) = 0: unknown
+    sol = solve(backface("A = [0, 0, 0], B = [1, 0, 0], C = [0, 1, 0]", '["ABC"]', "[0, 0, 5]"),
+                conventions={"orientation": "outward"})
+    assert sol.value("faces.ABC.N") == (0, 0, 1) and "orientation_unknown" in codes(sol)
 
 
 def test_a_face_whose_plane_holds_the_reference_point_keeps_its_listed_normal():
