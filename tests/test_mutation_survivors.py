@@ -122,3 +122,34 @@ def test_a_face_whose_plane_holds_the_reference_point_keeps_its_listed_normal():
     # (N = (0, −1, 0)), OZY (N = (−1, 0, 0)) and XYZ ((P − X)·(1, 1, 1) = −0.7): inside the tetrahedron
     sol = solve(backface(TETRA + ", W = [0, 0, -1]", '["OYX", "OXZ", "OZY", "XYZ"]', "[0.1, 0.1, 0.1]"))
     assert sol.value("faces.OYX.N") == (0, 0, -1) and "eye_inside" in codes(sol)
+
+
+# --- Lambert -----------------------------------------------------------------------------------
+
+def lambert(given: str):
+    return parse_problem(f'id = "l"\ntopic = "lambert"\ntitle = {{ vi = "t", en = "t" }}\n[given]\n{given}\n')
+
+
+def test_a_zero_normal_is_not_divided_by_zero(capsys):
+    # N = (0, 0, 0): |N| = √(0 + 0 + 0) = 0, and n̂ has no direction; the step says so without
+    # writing N / |N| = (0, 0, 0) / 0
+    p = lambert('normal = [0, 0, 0]\nkd = 1\nlights = [ { intensity = 1, direction = [0, 0, 1] } ]')
+    sol = solve(p)
+    assert sol.step("n_len").value == 0
+    step = sol.step("n")
+    assert step.rule == "unit_normal_of_zero" and list(step.inputs) == ["N"] and step.value.code == "zero_normal"
+
+
+def test_the_final_intensity_says_which_terms_its_formula_lacks():
+    # far light: ℓ = (0, 3, 4), |ℓ| = 5, cos θ = (0, 0, 1)·(0, ⅗, ⅘) = ⅘, I = 2 · 0,5 · ⅘ = ⅘, with no
+    # ambient term and no 1/d² (a far light)
+    far = solve(lambert("normal = [0, 0, 1]\nkd = 0.5\nlights = [ { intensity = 2, direction = [0, 3, 4] } ]"))
+    assert far.value("I") == sp.Rational(4, 5) and far.step("I").note == "I_without.no_ambient+no_d2_far"
+    # the same light as a point S = (0, 3, 4) seen from P = O: d = 5, I = 1 · 0,5 + 2 · 0,5 · ⅘ / 25
+    # = 0,5 + 0,032 = 133/250, every term there; without attenuation 0,5 + 0,8 = 13/10, no 1/d²
+    point = lambert("normal = [0, 0, 1]\nat = [0, 0, 0]\nkd = 0.5\nambient = { Ia = 1, ka = 0.5 }\n"
+                    "lights = [ { intensity = 2, position = [0, 3, 4] } ]")
+    sol = solve(point)
+    assert sol.value("I") == sp.Rational(133, 250) and sol.step("I").note is None
+    flat = solve(point, conventions={"attenuation": "none"})
+    assert flat.value("I") == sp.Rational(13, 10) and flat.step("I").note == "I_without.no_d2_none"
