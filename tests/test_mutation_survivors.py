@@ -153,3 +153,28 @@ def test_the_final_intensity_says_which_terms_its_formula_lacks():
     assert sol.value("I") == sp.Rational(133, 250) and sol.step("I").note is None
     flat = solve(point, conventions={"attenuation": "none"})
     assert flat.value("I") == sp.Rational(13, 10) and flat.step("I").note == "I_without.no_d2_none"
+
+
+LIGHT = "lights = [ { intensity = 2, direction = [0, 3, 4] } ]"
+
+
+def test_one_term_asked_alone():
+    # diffuse: 2 · 0,5 · ⅘ = ⅘ (cos θ = ⅘ as above); ambient: Ia · ka = 1 · 0,5 = ½
+    p = lambert(f"normal = [0, 0, 1]\nkd = 0.5\nambient = {{ Ia = 1, ka = 0.5 }}\n{LIGHT}")
+    assert solve(p, ask=["diffuse.1"]).value("diffuse.1") == sp.Rational(4, 5)
+    assert solve(p, ask=["ambient"]).value("ambient") == sp.Rational(1, 2)
+
+
+def test_a_unit_normal_is_not_divided_by_its_length_1():
+    # |(0, 0, 1)| = 1: already a unit vector; |(0, 0, 2)| = 2: n̂ = (0, 0, 2)/2 = (0, 0, 1)
+    unit = solve(lambert(f"normal = [0, 0, 1]\nkd = 0.5\n{LIGHT}"))
+    assert unit.step("n").rule == "unit_normal_already" and unit.value("n") == (0, 0, 1)
+    two = solve(lambert(f"normal = [0, 0, 2]\nkd = 0.5\n{LIGHT}"))
+    assert two.step("n").rule == "unit_normal" and two.value("n") == (0, 0, 1) and two.step("n_len").value == 2
+
+
+def test_a_vertex_normal_is_written_with_its_vertex_as_subscript():
+    # phong-quad's vertex B: N_B = (3/5, 0, 4/5), |N_B| = √(9/25 + 16/25) = 1: "|N_B| = …", "n̂_B"
+    sol = solve(load_problem(ROOT / "problems" / "phong-quad.toml"))
+    assert sol.step("vertex.B.n_len").params == {"of": " N_B", "sub": "_B"} and sol.step("vertex.B.n_len").value == 1
+    assert sol.step("vertex.B.n").value == (sp.Rational(3, 5), 0, sp.Rational(4, 5))
