@@ -178,3 +178,23 @@ def test_a_vertex_normal_is_written_with_its_vertex_as_subscript():
     sol = solve(load_problem(ROOT / "problems" / "phong-quad.toml"))
     assert sol.step("vertex.B.n_len").params == {"of": " N_B", "sub": "_B"} and sol.step("vertex.B.n_len").value == 1
     assert sol.step("vertex.B.n").value == (sp.Rational(3, 5), 0, sp.Rational(4, 5))
+
+
+@pytest.mark.parametrize("lights, where, why", [
+    ("[]", "lights", "expected a list of lights"),
+    ("5", "lights", "expected a list of lights"),
+    ("[5]", "lights[0]", "expected a table { intensity, direction } or { intensity, position }"),
+    ("[{ intensity = 1, direction = [0, 0, 1], position = [0, 0, 5] }]", "lights[0].direction",
+     "give exactly one of direction (far light) or position (point light)"),
+    ("[{ intensity = 1, direction = [0, 0, 1] }, { intensity = 1 }]", "lights[1].direction", "give exactly one of"),
+])
+def test_a_light_that_is_not_one_is_named_by_its_place(lights, where, why):
+    with pytest.raises(ProblemError) as err:
+        lambert(f"normal = [0, 0, 1]\nkd = 0.5\nlights = {lights}")
+    assert err.value.field == f"given.{where}" and why in str(err.value)
+
+
+def test_the_unnormalized_normal_misconception_keeps_n_as_given():
+    # N = (0, 0, 2) used as n̂: cos θ = (0, 0, 2)·(0, ⅗, ⅘) = 8/5, I = 2 · 0,5 · 8/5 = 8/5 (twice the right ⅘)
+    sol = solve(lambert(f"normal = [0, 0, 2]\nkd = 0.5\n{LIGHT}"), conventions={"mistake": "unnormalized_normal"})
+    assert sol.value("n") == (0, 0, 2) and sol.value("cos.1") == sp.Rational(8, 5) and sol.value("I") == sp.Rational(8, 5)
