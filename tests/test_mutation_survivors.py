@@ -198,3 +198,35 @@ def test_the_unnormalized_normal_misconception_keeps_n_as_given():
     # N = (0, 0, 2) used as n̂: cos θ = (0, 0, 2)·(0, ⅗, ⅘) = 8/5, I = 2 · 0,5 · 8/5 = 8/5 (twice the right ⅘)
     sol = solve(lambert(f"normal = [0, 0, 2]\nkd = 0.5\n{LIGHT}"), conventions={"mistake": "unnormalized_normal"})
     assert sol.value("n") == (0, 0, 2) and sol.value("cos.1") == sp.Rational(8, 5) and sol.value("I") == sp.Rational(8, 5)
+
+
+# --- answer kinds ------------------------------------------------------------------------------
+
+def _ctx(part="x"):
+    import types
+
+    from solver.grading import compare as C
+    from solver.grading import kinds as K
+
+    class Floats:
+        def _float(self, sol, part, value):
+            return float(value)
+    return K.Context(None, None, part, types.SimpleNamespace(tolerance=C.Tolerance(), exact_parts=()), Floats())
+
+
+def test_a_number_part_does_not_read_an_inverse_cosine_in_degrees():
+    # acos(0,5) = π/3 = 1,0472 (radians, as a calculator gives it): right for a number part whose
+    # value is π/3; for an angle part in degrees the same text is 60°
+    from solver.grading import answers as A
+    from solver.grading import kinds as K
+    assert K.NumberKind().compare(A.number("acos(0,5)"), sp.pi / 3, _ctx())[:2] == (1.0, "correct")
+    assert K.AngleKind().compare(A.number("acos(0,5)", angle=True), sp.Integer(60), _ctx())[:2] == (1.0, "correct")
+    assert K.NumberKind().compare(A.number("acos(0,5)"), sp.Integer(60), _ctx())[0] == 0.0
+
+
+def test_the_background_is_nen_in_vietnamese_and_a_surface_keeps_its_name():
+    from solver.grading import kinds as K
+    label = K.LabelKind()
+    assert label.expected("background", "vi", None) == "nền"
+    assert label.expected("background", "en", None) == "background"
+    assert label.expected("P1", "vi", None) == "P1" and label.expected("P1", "en", None) == "P1"
