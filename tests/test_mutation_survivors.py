@@ -230,3 +230,14 @@ def test_the_background_is_nen_in_vietnamese_and_a_surface_keeps_its_name():
     assert label.expected("background", "vi", None) == "nền"
     assert label.expected("background", "en", None) == "background"
     assert label.expected("P1", "vi", None) == "P1" and label.expected("P1", "en", None) == "P1"
+
+
+def test_one_row_of_two_cells_written_on_two_lines_is_that_row():
+    # a 1 × 2 buffer (5; 4,5) written one value a line is still its one row
+    import types
+
+    from solver.grading import kinds as K
+    table, _ = K.TableKind().take("5\n4,5", [[5, 4.5]], types.SimpleNamespace(given={}))
+    assert table.rows == (("5", "4,5"),)
+    three, _ = K.TableKind().take("5\n4,5\n4", [[5, 4.5, 4]], types.SimpleNamespace(given={}))
+    assert three.rows == (("5", "4,5", "4"),)
