@@ -241,3 +241,20 @@ def test_one_row_of_two_cells_written_on_two_lines_is_that_row():
     assert table.rows == (("5", "4,5"),)
     three, _ = K.TableKind().take("5\n4,5\n4", [[5, 4.5, 4]], types.SimpleNamespace(given={}))
     assert three.rows == (("5", "4,5", "4"),)
+
+
+def test_a_wrong_surface_earns_nothing():
+    # zbuffer-two-rectangles: Q is seen at (1, 1), P is behind it there
+    from solver.grading import Grader
+    z = load_problem(ROOT / "problems" / "zbuffer-two-rectangles.toml")
+    right, wrong = (Grader("vi").grade_part(z, "visible.1,1", t) for t in ("Q", "P"))
+    assert (right.score, right.verdict) == (1.0, "correct") and (wrong.score, wrong.verdict) == (0.0, "incorrect")
+
+
+def test_the_same_value_written_twice_is_one_answer():
+    # lambert-abc: I = (7 + √2)/4 = 2,10355…; "2,1036; 2,1036" says it twice, "2,1036 hoặc 2,10355" two values
+    from solver.grading import Grader
+    p = load_problem(ROOT / "problems" / "lambert-abc.toml")
+    assert Grader("vi").grade_part(p, "I", "2,1036; 2,1036").verdict == "correct"
+    other = Grader("en").grade_part(p, "I", "2,1036 hoặc 2,10355")
+    assert other.verdict == "invalid" and "two different answers" in other.feedback
