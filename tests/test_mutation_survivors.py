@@ -258,3 +258,21 @@ def test_the_same_value_written_twice_is_one_answer():
     assert Grader("vi").grade_part(p, "I", "2,1036; 2,1036").verdict == "correct"
     other = Grader("en").grade_part(p, "I", "2,1036 hoặc 2,10355")
     assert other.verdict == "invalid" and "two different answers" in other.feedback
+
+
+def test_the_zero_normal_of_a_collinear_face_is_right():
+    # A, B, C on the x axis: AB × AC = (1, 0, 0) × (2, 0, 0) = (0, 0, 0), no normal; (1; 1; 1) is wrong
+    from solver.grading import Grader
+    p = backface("A = [0, 0, 0], B = [1, 0, 0], C = [2, 0, 0], E = [0, 1, 0]", '["ABC", "ABE"]')
+    zero = Grader("en").grade_part(p, "faces.ABC.N", "(0; 0; 0)")
+    assert (zero.score, zero.verdict) == (1.0, "correct") and "cross product is the zero vector" in zero.feedback
+    assert Grader("en").grade_part(p, "faces.ABC.N", "(1; 1; 1)").score == 0.0
+
+
+# --- class statistics --------------------------------------------------------------------------
+
+def test_two_students_have_a_standard_deviation():
+    # totals 1 and 3: mean 2, s² = ((1 − 2)² + (3 − 2)²)/(2 − 1) = 2, s = √2 = 1,41421
+    from solver.classroom import stats as S
+    assert S.sample_variance([1, 3]) == 2.0 and S.sample_sd([1, 3]) == pytest.approx(2 ** 0.5, rel=1e-15)
+    assert S.describe([1, 3]).sd == pytest.approx(1.4142135623730951)
