@@ -276,3 +276,26 @@ def test_two_students_have_a_standard_deviation():
     from solver.classroom import stats as S
     assert S.sample_variance([1, 3]) == 2.0 and S.sample_sd([1, 3]) == pytest.approx(2 ** 0.5, rel=1e-15)
     assert S.describe([1, 3]).sd == pytest.approx(1.4142135623730951)
+
+
+def test_statistics_results_cannot_be_changed_after_the_fact():
+    # a report holds these: an Undefined is a value (hashable, equal by its reason), a matrix is fixed
+    import dataclasses
+
+    from solver.classroom import stats as S
+    assert {S.Undefined("one_student"), S.Undefined("one_student")} == {S.Undefined("one_student")}
+    m = S.score_matrix([("s1", "q", 1, 2)])
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        m.students = ("s2",)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        S.Undefined("x").reason = "y"
+
+
+def test_a_row_of_digits_run_together_and_a_single_column():
+    # "1111" for a 1 × 4 frame buffer is four cells; a 4 × 1 column written one a line is four rows
+    import types
+
+    from solver.grading import kinds as K
+    ns = types.SimpleNamespace(given={})
+    assert K.TableKind().take("1111", [[1, 1, 1, 1]], ns)[0].rows == (("1", "1", "1", "1"),)
+    assert K.TableKind().take("5\n4\n3\n2", [[5], [4], [3], [2]], ns)[0].rows == (("5",), ("4",), ("3",), ("2",))
