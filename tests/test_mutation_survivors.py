@@ -289,6 +289,15 @@ def test_statistics_results_cannot_be_changed_after_the_fact():
         m.students = ("s2",)
     with pytest.raises(dataclasses.FrozenInstanceError):
         S.Undefined("x").reason = "y"
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        S.item_stats(m, 0).facility = 1.0
+
+
+def test_a_correlation_is_at_most_1_where_floats_step_past_it():
+    # y = 0,3 · x exactly correlates (r = 1); in floats Σ dx·dy / √(Σdx² Σdy²) is 1,0000000000000002 here
+    from solver.classroom import stats as S
+    x = [0, 1.5, 0, 0.75]
+    assert S.pearson(x, [v * 0.3 for v in x]) == 1.0
 
 
 def test_a_row_of_digits_run_together_and_a_single_column():
