@@ -294,10 +294,11 @@ def test_statistics_results_cannot_be_changed_after_the_fact():
 
 
 def test_a_correlation_is_at_most_1_where_floats_step_past_it():
-    # y = 0,3 · x exactly correlates (r = 1); in floats Σ dx·dy / √(Σdx² Σdy²) is 1,0000000000000002 here
+    # y = ±0,3 · x exactly correlates (r = ±1); in floats Σ dx·dy / √(Σdx² Σdy²) is 1,0000000000000002 here
     from solver.classroom import stats as S
     x = [0, 1.5, 0, 0.75]
     assert S.pearson(x, [v * 0.3 for v in x]) == 1.0
+    assert S.pearson(x, [-v * 0.3 for v in x]) == -1.0      # and −1,0000000000000002: at least −1
 
 
 def test_a_row_of_digits_run_together_and_a_single_column():
