@@ -309,3 +309,13 @@ def test_a_row_of_digits_run_together_and_a_single_column():
     ns = types.SimpleNamespace(given={})
     assert K.TableKind().take("1111", [[1, 1, 1, 1]], ns)[0].rows == (("1", "1", "1", "1"),)
     assert K.TableKind().take("5\n4\n3\n2", [[5], [4], [3], [2]], ns)[0].rows == (("5",), ("4",), ("3",), ("2",))
+
+
+def test_a_discrimination_of_exactly_0_2_is_not_flagged():
+    # item q scores 2, 0, 1, 0, 0, 1 (of 2), the rest 4, 4, 2, 2, 2, 1: means ⅔ and 5/2,
+    # Σ dx·dy = 1, Σ dx² = 10/3, Σ dy² = 15/2, r = 1/√25 = 0,2, not below 0,2; facility ⅔/2 = ⅓ ≥ 0,3
+    from solver.classroom import stats as S
+    q, rest = [2, 0, 1, 0, 0, 1], [4, 4, 2, 2, 2, 1]
+    m = S.score_matrix([(f"s{i}", "q", a, 2) for i, a in enumerate(q)] + [(f"s{i}", "r", b, 4) for i, b in enumerate(rest)])
+    st = S.item_stats(m, m.items.index("q"))
+    assert st.discrimination == 0.2 and st.facility == pytest.approx(1 / 3) and st.flags() == ()
