@@ -319,3 +319,11 @@ def test_a_discrimination_of_exactly_0_2_is_not_flagged():
     m = S.score_matrix([(f"s{i}", "q", a, 2) for i, a in enumerate(q)] + [(f"s{i}", "r", b, 4) for i, b in enumerate(rest)])
     st = S.item_stats(m, m.items.index("q"))
     assert st.discrimination == 0.2 and st.facility == pytest.approx(1 / 3) and st.flags() == ()
+
+
+def test_an_item_of_a_class_with_no_students():
+    # the columns fixed by the exam, no student yet: n = 0 and every statistic says why it is missing
+    from solver.classroom import stats as S
+    st = S.item_stats(S.score_matrix([], items=["q"]), 0)
+    assert st.n == 0 and st.max_score == 0.0
+    assert all(isinstance(v, S.Undefined) and v.reason == "no_students" for v in (st.mean, st.facility, st.sd, st.discrimination))
