@@ -42,8 +42,11 @@ MODULES = {
                            "tests/test_mutation_survivors.py"],
     "topics/lambert.py": ["tests/test_lambert.py", "tests/test_untested_branches.py", "tests/test_no_internal_error.py",
                           "tests/test_mutation_survivors.py"],
+    # kinds: every grading test file that grades a kind (with the coverage map a file costs only the one run)
     "grading/kinds.py": ["tests/test_grading_kinds.py", "tests/test_grading_compare.py", "tests/test_grading_parse.py",
-                         "tests/test_untested_branches.py", "tests/test_mutation_survivors.py"],
+                         "tests/test_untested_branches.py", "tests/test_mutation_survivors.py",
+                         "tests/test_grading_credit_i17.py", "tests/test_grading_edge_on.py", "tests/test_grading_hostile.py",
+                         "tests/test_grading_paper.py", "tests/test_grading_teacher.py"],
     "classroom/stats.py": ["tests/test_class_stats.py", "tests/test_untested_branches.py", "tests/test_mutation_survivors.py"],
     "grading/compare.py": ["tests/test_grading_compare.py", "tests/test_grading_credit.py",
                            "tests/test_untested_branches.py", "tests/test_mutation_survivors.py"],
