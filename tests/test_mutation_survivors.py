@@ -327,3 +327,22 @@ def test_an_item_of_a_class_with_no_students():
     st = S.item_stats(S.score_matrix([], items=["q"]), 0)
     assert st.n == 0 and st.max_score == 0.0
     assert all(isinstance(v, S.Undefined) and v.reason == "no_students" for v in (st.mean, st.facility, st.sd, st.discrimination))
+
+
+# --- comparisons -------------------------------------------------------------------------------
+
+def test_a_right_table_from_its_lowest_row_is_not_called_top_first():
+    # rows from y = 0: (P, Q), (Q, Q); the same rows from the top are right too, and said so
+    from solver.grading import answers as A
+    from solver.grading import compare as C
+    same = lambda a, e: a.lower() == e.lower()  # noqa: E731
+    assert C.table(A.table("P Q\nQ Q"), [["P", "Q"], ["Q", "Q"]], same) == (1.0, "correct", {})
+    assert C.table(A.table("Q Q\nP Q"), [["P", "Q"], ["Q", "Q"]], same) == (1.0, "correct_top_first", {})
+
+
+def test_an_angle_written_with_pi_is_marked_radians():
+    # π/6 for 30°: the angle in radians, not converted: the radians credit 0,75
+    from solver.grading import answers as A
+    from solver.grading import compare as C
+    assert C.angle(A.number("π/6", angle=True), 30.0, C.Tolerance()) == (0.75, "radians_for_degrees", {"degrees": 30.0})
+    assert C.marked_radians(A.number("pi/6", angle=True)) and not C.marked_radians(A.number("0,5236", angle=True))
