@@ -346,3 +346,10 @@ def test_an_angle_written_with_pi_is_marked_radians():
     from solver.grading import compare as C
     assert C.angle(A.number("π/6", angle=True), 30.0, C.Tolerance()) == (0.75, "radians_for_degrees", {"degrees": 30.0})
     assert C.marked_radians(A.number("pi/6", angle=True)) and not C.marked_radians(A.number("0,5236", angle=True))
+
+
+def test_an_order_that_leaves_a_name_out():
+    # S1, S3 for S1, S2, S3: right as far as it goes, S2 missing: 0,5 · (3 − 1)/(3 − 1) = 0,5
+    from solver.grading import answers as A
+    from solver.grading import compare as C
+    assert C.order(A.names("S1, S3"), ["S1", "S2", "S3"], None, None, "prefix", 0.5) == (0.5, "order_missing", {"missing": "S2"})
