@@ -353,3 +353,14 @@ def test_an_order_that_leaves_a_name_out():
     from solver.grading import answers as A
     from solver.grading import compare as C
     assert C.order(A.names("S1, S3"), ["S1", "S2", "S3"], None, None, "prefix", 0.5) == (0.5, "order_missing", {"missing": "S2"})
+
+
+def test_a_row_short_of_a_cell_or_with_one_more():
+    # row y = 0 written "P" for (P, Q): 1 wrong cell of 4, 3/4; "P Q Q": the extra cell is wrong, 4/5
+    from solver.grading import answers as A
+    from solver.grading import compare as C
+    same = lambda a, e: a.lower() == e.lower()  # noqa: E731
+    short = C.table(A.table("P\nQ Q"), [["P", "Q"], ["Q", "Q"]], same)
+    assert short == (0.75, "table_partial", {"wrong": 1, "total": 4, "x": 1, "y": 0, "expected": "Q"})
+    long = C.table(A.table("P Q Q\nQ Q"), [["P", "Q"], ["Q", "Q"]], same)
+    assert long[:2] == (0.8, "table_partial") and (long[2]["x"], long[2]["wrong"], long[2]["total"]) == (2, 1, 5)
