@@ -364,3 +364,18 @@ def test_a_row_short_of_a_cell_or_with_one_more():
     assert short == (0.75, "table_partial", {"wrong": 1, "total": 4, "x": 1, "y": 0, "expected": "Q"})
     long = C.table(A.table("P Q Q\nQ Q"), [["P", "Q"], ["Q", "Q"]], same)
     assert long[:2] == (0.8, "table_partial") and (long[2]["x"], long[2]["wrong"], long[2]["total"]) == (2, 1, 5)
+
+
+# --- working (the reader's view) ---------------------------------------------------------------
+
+def test_the_working_view_reads_a_chain_by_default_and_keeps_separators():
+    import dataclasses
+
+    from solver.grading import working as W
+    # "N = (1; 1; 1)": the vector with its brackets by default (a value part); as a names part the brackets go
+    assert W.read("N = (1; 1; 1)") == W.Working("(1; 1; 1)", 4)
+    assert W.read("N = (1; 1; 1)", chain=False) == W.Working("1; 1; 1", 5)
+    # "x = 1, 2": the separators belong to the answer (a list), not two candidates of which 2 is the last
+    assert W.read("x = 1, 2").answer == "1, 2" and W.read("2,1; 2,10").answer == "2,1; 2,10"
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        W.read("2,1").answer = "3"
