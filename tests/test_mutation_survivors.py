@@ -379,3 +379,22 @@ def test_the_working_view_reads_a_chain_by_default_and_keeps_separators():
     assert W.read("x = 1, 2").answer == "1, 2" and W.read("2,1; 2,10").answer == "2,1; 2,10"
     with pytest.raises(dataclasses.FrozenInstanceError):
         W.read("2,1").answer = "3"
+
+
+def test_orders_acceptable_reversed_and_right_up_to_a_first_mistake():
+    from solver.grading import answers as A
+    from solver.grading import compare as C
+    order = ["S1", "S2", "S3"]
+    # another order the rule accepts (here: S3 last): right
+    assert C.order(A.names("S2, S1, S3"), order, lambda g: g[2] == "S3", None) == (1.0, "order_acceptable", {})
+    # sorted the wrong way round: 0, said so
+    assert C.order(A.names("S3, S2, S1"), order, None, None, "prefix") == (0.0, "order_reversed", {"expected": "S1, S2, S3"})
+    # by key, right up to its first mistake at place 2: (2 − 1)/3
+    assert C.order(A.names("S1, S3, S2"), order, None, None, "prefix") == (1 / 3, "order_partial", {"pos": 2, "expected": "S2"})
+
+
+def test_an_angle_as_a_multiple_of_pi():
+    # 0,1667π for 30°: the coefficient 0,1667 is 1/6 = 30°/180° to 4 figures: right in radians, credit 0,75
+    from solver.grading import answers as A
+    from solver.grading import compare as C
+    assert C.angle(A.number("0,1667π", angle=True), 30.0, C.Tolerance()) == (0.75, "radians_for_degrees", {"degrees": 30.0})
