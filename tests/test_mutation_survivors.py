@@ -398,3 +398,11 @@ def test_an_angle_as_a_multiple_of_pi():
     from solver.grading import answers as A
     from solver.grading import compare as C
     assert C.angle(A.number("0,1667π", angle=True), 30.0, C.Tolerance()) == (0.75, "radians_for_degrees", {"degrees": 30.0})
+
+
+def test_a_verdict_nested_past_any_answer_points_at_its_start():
+    from solver.errors import AnswerParseError
+    from solver.grading import kinds as K
+    with pytest.raises(AnswerParseError) as err:
+        K.StatusKind().parse("(" * 300 + "x" + ")" * 300, None, None)
+    assert err.value.offset == 0 and err.value.reason == "not a verdict: expected visible, hidden, edge-on or degenerate"
