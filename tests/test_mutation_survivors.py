@@ -406,3 +406,16 @@ def test_a_verdict_nested_past_any_answer_points_at_its_start():
     with pytest.raises(AnswerParseError) as err:
         K.StatusKind().parse("(" * 300 + "x" + ")" * 300, None, None)
     assert err.value.offset == 0 and err.value.reason == "not a verdict: expected visible, hidden, edge-on or degenerate"
+
+
+def test_normals_the_same_a_multiple_and_a_table_of_no_rows():
+    from solver.grading import answers as A
+    from solver.grading import compare as C
+    tol = C.Tolerance()
+    # N = (1, 1, 1): (1; 1; 1) is it (k = 1), (2; 2; 2) a positive multiple (k = 2); N = (0, 0, 2): (0; 0; 4), k = 2
+    assert C.vector(A.vector("(1; 1; 1)", 3), (1.0, 1.0, 1.0), tol, True) == (1.0, "correct", {})
+    assert C.vector(A.vector("(2; 2; 2)", 3), (1.0, 1.0, 1.0), tol, True) == (1.0, "correct_multiple", {})
+    assert C.vector(A.vector("(0; 0; 4)", 3), (0.0, 0.0, 2.0), tol, True) == (1.0, "correct_multiple", {})
+    # the longest common subsequence of S1, S3, S2 and S1, S2, S3 is S1, S2 (or S1, S3): 2
+    assert C._lcs(["S1", "S3", "S2"], ["S1", "S2", "S3"]) == 2
+    assert C.table(A.table("1"), [], lambda a, e: a == e) == (0.0, "table_shape", {"rows": 0, "cols": 0})
