@@ -416,6 +416,10 @@ def test_normals_the_same_a_multiple_and_a_table_of_no_rows():
     assert C.vector(A.vector("(1; 1; 1)", 3), (1.0, 1.0, 1.0), tol, True) == (1.0, "correct", {})
     assert C.vector(A.vector("(2; 2; 2)", 3), (1.0, 1.0, 1.0), tol, True) == (1.0, "correct_multiple", {})
     assert C.vector(A.vector("(0; 0; 4)", 3), (0.0, 0.0, 2.0), tol, True) == (1.0, "correct_multiple", {})
-    # the longest common subsequence of S1, S3, S2 and S1, S2, S3 is S1, S2 (or S1, S3): 2
-    assert C._lcs(["S1", "S3", "S2"], ["S1", "S2", "S3"]) == 2
-    assert C.table(A.table("1"), [], lambda a, e: a == e) == (0.0, "table_shape", {"rows": 0, "cols": 0})
+    # within 10⁻³ of |a| = 4: (0,003; 0; 4) is still 2 × (0, 0, 2)
+    assert C.vector(A.vector("(0,003; 0; 4)", 3), (0.0, 0.0, 2.0), tol, True) == (1.0, "correct_multiple", {})
+    # the longest common subsequence of S1, S3, S2 and S1, S2, S3 is S1, S2 (or S1, S3): 2; of an order and itself, 3
+    assert C._lcs(["S1", "S3", "S2"], ["S1", "S2", "S3"]) == 2 and C._lcs(["S1", "S2", "S3"], ["S1", "S2", "S3"]) == 3
+    same = lambda a, e: a == e  # noqa: E731
+    assert C.table(A.table("1"), [], same) == (0.0, "table_shape", {"rows": 0, "cols": 0})
+    assert C.table(A.table("1\n2"), [["1", "2"]], same) == (0.0, "table_shape", {"rows": 1, "cols": 2})
