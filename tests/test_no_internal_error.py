@@ -310,3 +310,18 @@ def test_one_degenerate_face_is_not_the_eye_inside_the_solid(tmp_path, exact):
                    'points = { A = [1, 0, 0], B = [0, 1, 0], C = [0, 0, 1] }\nfaces = ["ABC"]\neye = [0, 0, 0]')
     s = solve(load_problem(behind), exact=exact)
     assert s.value("hidden") == ["ABC"] and "eye_inside" not in [c for c, _ in s.warnings]
+
+
+def test_a_tex_run_past_its_time_is_one_line_not_an_internal_error(tmp_path, monkeypatch, capsys):
+    """A lualatex run that outlasts its limit (a loaded machine, a very long document) is a clear
+    message and exit 1, as a TeX error is; before, `subprocess.TimeoutExpired` was "internal error"."""
+    import shutil
+    if not shutil.which("lualatex"):
+        pytest.skip("lualatex is not installed")
+    from solver.report import render_latex
+    monkeypatch.setattr(render_latex, "TEX_TIMEOUT", 0.001)
+    problem = Path(__file__).resolve().parents[1] / "problems" / "vectors-slides-operations.toml"
+    code = main(["solve", str(problem), "--format", "pdf", "-o", str(tmp_path / "b.pdf")])
+    err = capsys.readouterr().err
+    assert code == 1 and "did not finish one run in 0.001 s" in err and "internal error" not in err
+    assert len(err.strip().splitlines()) == 1 and not (tmp_path / "b.pdf").exists()

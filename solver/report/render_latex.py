@@ -38,6 +38,9 @@ class TexMissing(RuntimeError):
     """No lualatex on this machine."""
 
 
+TEX_TIMEOUT = 1800     # seconds of one lualatex run: the whole book takes about 1 min on a free core
+
+
 class TexFailed(RuntimeError):
     """lualatex ran and failed; the message holds TeX's error (its ``!`` line and the input
     line it stopped at), and ``problem`` the id of the problem whose pages hold that line."""
@@ -320,10 +323,14 @@ def compile_pdf_and_log(tex: str, files: dict[str, bytes], runs: int = 3) -> tup
                "SOURCE_DATE_EPOCH": "0", "FORCE_SOURCE_DATE": "1", "TEXMFOUTPUT": str(work),
                "TEXMFCACHE": os.pathsep.join((str(work), caches))}
         for _ in range(runs):
-            proc = subprocess.run([exe, f"--lua={TEX_WALL}", "--nosocket", "-no-shell-escape",
-                                   "-interaction=nonstopmode", "-halt-on-error",
-                                   "book.tex"], cwd=work, env=env, stdin=subprocess.DEVNULL,
-                                  capture_output=True, timeout=600)
+            try:
+                proc = subprocess.run([exe, f"--lua={TEX_WALL}", "--nosocket", "-no-shell-escape",
+                                       "-interaction=nonstopmode", "-halt-on-error",
+                                       "book.tex"], cwd=work, env=env, stdin=subprocess.DEVNULL,
+                                      capture_output=True, timeout=TEX_TIMEOUT)
+            except subprocess.TimeoutExpired:
+                raise TexFailed(f"lualatex did not finish one run in {TEX_TIMEOUT} s (a loaded machine, or a "
+                                f"document too long for one PDF: --no-pdf, or fewer problems)") from None
             if proc.returncode != 0:
                 log = (work / "book.log").read_text(errors="replace") if (work / "book.log").exists() else ""
                 raise tex_error(log + "\n" + proc.stdout.decode("utf-8", "replace"), tex)
