@@ -178,11 +178,11 @@ def _in_triangle(p, a, b, c) -> bool:
 
 
 @pytest.mark.parametrize("lang", ["vi", "en"])
-def test_the_base_listed_inward_is_not_drawn_over_AED(lang):
-    # by hand: the eye (5, 5, 5) is above the base plane y = 0 and in front of AED (V·N > 0 for
-    # AED); the base AMCD is "visible" by V·N = 5 > 0 only because it is listed inward, and lies
-    # below AED as the eye sees it: no solid line and no base label inside AED's triangle, the
-    # base's edge C–M–A dashed where it runs behind AED
+def test_the_hidden_base_is_not_drawn_over_AED(lang):
+    # by hand (the file): the eye (5, 5, 5) is above the base plane y = 0; the base CMAD, listed
+    # outward, has N = CM × CD = (0, −1, 0) and V·N = (6, 5, 5)·(0, −1, 0) = −5 < 0: hidden, and it
+    # lies below AED as the eye sees it (AED: V·N = 14, visible): no solid line and no base label
+    # inside AED's triangle, the base's edge C–M–A dashed where it runs behind AED
     (fig,) = figs_of("backface-degenerate-face", lang)
     w = {n: m.points[0] for n, m in named(fig).items()}
     A, E, D = w["A"], w["E"], w["D"]
@@ -191,8 +191,9 @@ def test_the_base_listed_inward_is_not_drawn_over_AED(lang):
             for t in (0.25, 0.5, 0.75):
                 p = tuple(m.points[0][k] + t * (m.points[1][k] - m.points[0][k]) for k in (0, 1))
                 assert not _in_triangle(p, A, E, D), m
-    assert not [m for m in fig.marks if m.label == "AMCD"]
-    assert "AMCD" in fig.caption
+    assert not [m for m in fig.marks if m.label == "CMAD" and _in_triangle(m.points[0], A, E, D)]
+    hidden_words = {"vi": "mặt khuất: CMAD", "en": "hidden faces: CMAD"}[lang]
+    assert hidden_words in fig.alt, fig.alt
     behind = [m for m in fig.marks if m.kind == "segment" and m.style == "hidden"]
     assert any(_in_triangle(((m.points[0][0] + m.points[1][0]) / 2, (m.points[0][1] + m.points[1][1]) / 2), A, E, D)
                for m in behind)
