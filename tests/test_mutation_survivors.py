@@ -423,3 +423,65 @@ def test_normals_the_same_a_multiple_and_a_table_of_no_rows():
     same = lambda a, e: a == e  # noqa: E731
     assert C.table(A.table("1"), [], same) == (0.0, "table_shape", {"rows": 0, "cols": 0})
     assert C.table(A.table("1\n2"), [["1", "2"]], same) == (0.0, "table_shape", {"rows": 1, "cols": 2})
+
+
+# --- answer kinds through the grader (issue 19: the lines no grading test reached) --------------
+
+TWO_PLANES = load_problem(ROOT / "problems" / "zbuffer-two-planes-pixel.toml")
+ZERO_VECTOR = load_problem(ROOT / "problems" / "vectors-zero-vector.toml")
+
+
+def grade(problem, part, text, lang="en"):
+    from solver.grading import Grader
+    return Grader(lang).grade_part(problem, part, text)
+
+
+@pytest.mark.parametrize("text", ["2x + y + 3z − 12 = 0", "4x + 2y + 6z = 24", "2x + y + 3z − 12",
+                                  "A = 2, B = 1, C = 3, D = −12", "(2; 1; 3; −12)"])
+def test_the_plane_of_p1_in_each_of_its_written_forms(text):
+    # P1: A = 2, B = 1, C = 3, D = −12: 2x + y + 3z − 12 = 0; 4x + 2y + 6z = 24 is it times 2
+    # (4, 2, 6, −24); the left side alone means "= 0"; the coefficients by name or as a tuple
+    got = grade(TWO_PLANES, "plane.P1", text)
+    assert (got.score, got.verdict) == (1.0, "correct")
+
+
+def test_a_plane_through_the_origin_is_not_p1():
+    # 2x + y + 3z = 0 is (2, 1, 3, 0): no multiple of (2, 1, 3, −12)
+    got = grade(TWO_PLANES, "plane.P1", "2x + y + 3z = 0")
+    assert (got.score, got.verdict) == (0.0, "incorrect") and "(2, 1, 3, −12)" in got.feedback
+
+
+def test_a_surface_by_name_and_one_the_problem_lacks():
+    # at (1, 1): z(P1) = (12 − 2 − 1)/3 = 3, z(P2) = (4 + 1 − 1)/2 = 2: P2 is nearer (smaller z)
+    assert grade(TWO_PLANES, "visible.1,1", "mặt P2", "vi").score == 1.0
+    assert grade(TWO_PLANES, "visible.1,1", "P1", "vi").score == 0.0
+    none = grade(TWO_PLANES, "visible.1,1", "P3", "vi")
+    assert (none.score, none.verdict) == (0.0, "invalid") and "P3" in none.feedback
+
+
+@pytest.mark.parametrize("lang, word", [("vi", "nền"), ("en", "background")])
+def test_the_background_where_a_plane_is_seen_is_wrong(lang, word):
+    # both planes cover (1, 1): the background is read as the background, and it is not P2
+    got = grade(TWO_PLANES, "visible.1,1", word, lang)
+    assert (got.score, got.verdict) == (0.0, "incorrect") and "P2" in got.feedback
+
+
+@pytest.mark.parametrize("lang, text", [("vi", "véc tơ không"), ("en", "the zero vector"), ("en", "0")])
+def test_the_zero_vector_in_words_is_a_cross_product_of_zero(lang, text):
+    # a = (0, 0, 0): a × b = (0, 0, 0); in words, or as a lone 0
+    got = grade(ZERO_VECTOR, "cross", text, lang)
+    assert (got.score, got.verdict) == (1.0, "correct")
+
+
+def test_the_zero_vector_in_words_is_not_a_plus_b():
+    # a + b = (0 + 1, 0 + 2, 0 + 3) = (1, 2, 3), not zero: its first component is wrong
+    got = grade(ZERO_VECTOR, "sum", "the zero vector")
+    assert (got.score, got.verdict) == (0.0, "incorrect") and "(1, 2, 3)" in got.feedback
+    assert grade(ZERO_VECTOR, "sum", "(1; 2; 3)").score == 1.0
+
+
+def test_the_angle_to_the_zero_vector_is_undefined_not_0():
+    # |a| = 0: cos θ = a·b / (|a| |b|) = 0/0 has no value
+    assert grade(ZERO_VECTOR, "cos", "undefined").score == 1.0
+    zero = grade(ZERO_VECTOR, "cos", "0")
+    assert zero.score == 0.0 and "undefined" in zero.feedback
