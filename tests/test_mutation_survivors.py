@@ -485,3 +485,32 @@ def test_the_angle_to_the_zero_vector_is_undefined_not_0():
     assert grade(ZERO_VECTOR, "cos", "undefined").score == 1.0
     zero = grade(ZERO_VECTOR, "cos", "0")
     assert zero.score == 0.0 and "undefined" in zero.feedback
+
+
+def test_a_normal_from_a_weight_rounded_early_earns_the_early_credit():
+    # phong-segment-ratios: N_M = x·N_P + (1 − x)·N_Q with N_P = (0, 0, 1), N_Q = (3/20, 9/20, 4/5),
+    # x = 1/3: (1/10, 3/10, 13/15). From x written 0,33: (0,67 · 0,15; 0,67 · 0,45; 0,33 + 0,67 · 0,8)
+    # = (0,1005; 0,3015; 0,866): wrong as a value (0,3015 − 0,3 = 0,0015 > 10⁻³ · |N_M|), rounded early
+    from solver.grading import Grader
+    p = load_problem(ROOT / "problems" / "phong-segment-ratios.toml")
+    got = Grader("en").grade(p, {"x": "0,33", "N_M": "(0,1005; 0,3015; 0,866)"})["N_M"]
+    assert (got.score, got.verdict) == (0.8, "partial") and "rounded too early" in got.feedback
+    assert Grader("en").grade(p, {"x": "0,33", "N_M": "(0,1; 0,3; 0,867)"})["N_M"].score == 1.0
+
+
+@pytest.mark.parametrize("lang, says", [("en", "last digit is wrong"), ("vi", "chữ số cuối")])
+@pytest.mark.parametrize("text", ["0,45", "0,43"])
+def test_two_decimals_with_the_last_one_off_is_a_slip(lang, says, text):
+    # vectors-slides-operations: cos θ = a·b / (|a| |b|) = 4/(3 · 3) = 4/9 = 0,444…, 0,44 to 2 decimals;
+    # 0,45 and 0,43 have the exam's 2 decimals (2 significant figures), the last one off by 1: the slip 0,5
+    p = load_problem(ROOT / "problems" / "vectors-slides-operations.toml")
+    got = grade(p, "cos", text, lang)
+    assert (got.score, got.verdict) == (0.5, "partial") and says in got.feedback
+    assert grade(p, "cos", "0,44", lang).score == 1.0 and grade(p, "cos", "0,46", lang).score == 0.0
+
+
+def test_a_tiny_plane_at_right_angles_to_p1_is_not_p1():
+    # (0,0000005; −0,000001; 0; 0) · (2, 1, 3, −12) = 0,000001 − 0,000001 = 0: no multiple of P1,
+    # however small each coefficient is next to the absolute floor 10⁻⁶
+    got = grade(TWO_PLANES, "plane.P1", "(0,0000005; −0,000001; 0; 0)")
+    assert (got.score, got.verdict) == (0.0, "incorrect") and "(2, 1, 3, −12)" in got.feedback
