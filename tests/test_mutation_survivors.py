@@ -514,3 +514,13 @@ def test_a_tiny_plane_at_right_angles_to_p1_is_not_p1():
     # however small each coefficient is next to the absolute floor 10⁻⁶
     got = grade(TWO_PLANES, "plane.P1", "(0,0000005; −0,000001; 0; 0)")
     assert (got.score, got.verdict) == (0.0, "incorrect") and "(2, 1, 3, −12)" in got.feedback
+
+
+@pytest.mark.parametrize("lang, says", [("en", "two different answers"), ("vi", "hai đáp số khác nhau")])
+def test_a_vector_written_twice_is_one_answer_and_two_vectors_are_two(lang, says):
+    # lambert-abc: N = AB × AC = (1, 0, −1) × (0, 1, −1) = (0·(−1) − (−1)·1, (−1)·0 − 1·(−1), 1·1 − 0·0) = (1, 1, 1)
+    p = load_problem(ROOT / "problems" / "lambert-abc.toml")
+    assert grade(p, "N", "(1; 1; 1) hoặc (1; 1; 1)", lang).verdict == "correct"
+    assert grade(p, "N", "(1; 1; 1) hoặc (1; 1; 1,0000000001)", lang).verdict == "correct"   # 10⁻¹⁰ apart: one reading
+    two = grade(p, "N", "(1; 1; 1) hoặc (1; 1; 1,5)", lang)
+    assert (two.score, two.verdict) == (0.0, "invalid") and says in two.feedback
