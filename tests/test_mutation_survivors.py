@@ -524,3 +524,51 @@ def test_a_vector_written_twice_is_one_answer_and_two_vectors_are_two(lang, says
     assert grade(p, "N", "(1; 1; 1) hoặc (1; 1; 1,0000000001)", lang).verdict == "correct"   # 10⁻¹⁰ apart: one reading
     two = grade(p, "N", "(1; 1; 1) hoặc (1; 1; 1,5)", lang)
     assert (two.score, two.verdict) == (0.0, "invalid") and says in two.feedback
+
+
+@pytest.mark.parametrize("lang, text", [("vi", "mặt phẳng thứ hai"), ("vi", "mặt thứ 2"), ("en", "the second plane")])
+def test_a_surface_by_its_place_in_the_problem(lang, text):
+    # the problem lists P1 then P2; P2 is seen at (1, 1) (z = 2 < 3): "the second plane" is P2
+    got = grade(TWO_PLANES, "visible.1,1", text, lang)
+    assert (got.score, got.verdict) == (1.0, "correct")
+
+
+def test_the_first_plane_is_p1_and_there_is_no_third():
+    assert grade(TWO_PLANES, "visible.1,1", "the first plane").score == 0.0        # P1: z = 3, behind P2
+    third = grade(TWO_PLANES, "visible.1,1", "mặt phẳng thứ ba", "vi")            # two planes only
+    assert (third.score, third.verdict) == (0.0, "invalid") and "tên một mặt" in third.feedback
+
+
+SLIDES_SCENE = load_problem(ROOT / "problems" / "depthsort-slides-scene.toml")
+
+
+@pytest.mark.parametrize("lang, text, says", [("en", "any order", "must list exactly: G, T, S"),
+                                              ("vi", "thứ tự nào cũng được", "phải gồm đúng: G, T, S")])
+def test_any_order_is_wrong_when_the_background_must_come_first(lang, text, says):
+    # keys (average z): G 10, T (5 + 7 + 6)/3 = 6, S (6 + 6 + 4 + 4)/4 = 5; G is behind both, so G
+    # is drawn before T and S; T, S can swap (x-extents apart) but not every order is right
+    got = grade(SLIDES_SCENE, "draw_order", text, lang)
+    assert (got.score, got.verdict) == (0.0, "incorrect") and says in got.feedback
+    assert grade(SLIDES_SCENE, "draw_order", "G, S, T", lang).score == 1.0
+
+
+def test_an_order_of_no_names_or_of_a_name_the_scene_lacks():
+    empty = grade(SLIDES_SCENE, "draw_order", "nền", "vi")      # the default background, not in this order
+    assert (empty.score, empty.verdict) == (0.0, "invalid") and "thứ tự tên" in empty.feedback
+    stranger = grade(SLIDES_SCENE, "draw_order", "G, X, S")
+    assert (stranger.score, stranger.verdict) == (0.0, "invalid") and "unknown name in the order 'X'" in stranger.feedback
+
+
+@pytest.mark.parametrize("lang, text, score", [("vi", "không", 1.0), ("en", "0", 1.0)])
+def test_zero_as_a_word_for_a_length_of_0(lang, text, score):
+    # |a| = √(0² + 0² + 0²) = 0, |b| = √(1 + 4 + 9) = √14: "không" (zero) is right for |a| only
+    assert grade(ZERO_VECTOR, "len_a", text, lang).score == score
+    assert grade(ZERO_VECTOR, "len_b", text, lang).score == 0.0
+
+
+def test_a_plane_vector_written_with_its_z_0():
+    # vectors-irrational-2d: a + b = (1 − √3, 1); (1 − √3; 1; 0) is it in space, (…; 2) is not
+    p = load_problem(ROOT / "problems" / "vectors-irrational-2d.toml")
+    assert grade(p, "sum", "(1 − √3; 1; 0)", "vi").score == 1.0
+    off = grade(p, "sum", "(1 − √3; 1; 2)", "vi")
+    assert (off.score, off.verdict) == (0.0, "invalid") and "cần 2 thành phần, có 3" in off.feedback
