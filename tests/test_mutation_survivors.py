@@ -567,8 +567,33 @@ def test_zero_as_a_word_for_a_length_of_0(lang, text, score):
 
 
 def test_a_plane_vector_written_with_its_z_0():
-    # vectors-irrational-2d: a + b = (1 − √3, 1); (1 − √3; 1; 0) is it in space, (…; 2) is not
+    # vectors-irrational-2d: a = (1, 0), b = (−√3, 1), a + b = (1 − √3, 1); (1 − √3; 1; 0) is it in space, (…; 2) is not
     p = load_problem(ROOT / "problems" / "vectors-irrational-2d.toml")
     assert grade(p, "sum", "(1 − √3; 1; 0)", "vi").score == 1.0
     off = grade(p, "sum", "(1 − √3; 1; 2)", "vi")
     assert (off.score, off.verdict) == (0.0, "invalid") and "cần 2 thành phần, có 3" in off.feedback
+
+
+VECTOR_OPS = load_problem(ROOT / "problems" / "vectors-slides-operations.toml")
+
+
+def test_an_angle_in_whole_degrees_is_one_step_coarse():
+    # θ = arccos(4/9) = 63,612…°: 64° is its rounding to 2 significant figures, one short of 3: 0,75
+    got = grade(VECTOR_OPS, "angle_deg", "64°")
+    assert (got.score, got.verdict) == (0.75, "partial") and "rounded too coarsely" in got.feedback
+
+
+@pytest.mark.parametrize("lang, says", [("en", "last digit is wrong"), ("vi", "chữ số cuối")])
+def test_an_angle_with_three_figures_and_the_last_one_off_is_a_slip(lang, says):
+    # θ = 63,612…° is 63,6° to 3 significant figures (1 decimal); 63,5° has them, its last digit one off
+    got = grade(VECTOR_OPS, "angle_deg", "63,5°", lang)
+    assert (got.score, got.verdict) == (0.5, "partial") and says in got.feedback
+    assert grade(VECTOR_OPS, "angle_deg", "63,6°", lang).score == 1.0
+
+
+def test_a_sorted_list_missing_a_name_and_out_of_order_earns_half_its_common_run():
+    # sorted by average z, farthest first: G 10, T 6, S 5 → G, T, S. "S, T" leaves G out and swaps the
+    # other two: the longest run in the right order is 1 name of max(3, 2) = 3, half credit: 1/3 · 0,5 = 1/6
+    got = grade(SLIDES_SCENE, "sorted", "S, T")
+    assert got.score == pytest.approx(1 / 6, abs=1e-6) and "must list exactly: G, T, S" in got.feedback
+    assert grade(SLIDES_SCENE, "sorted", "T, S").score == 0.5      # in order, G left out: 0,5 · (3 − 1)/(3 − 1)
