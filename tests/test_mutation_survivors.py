@@ -597,3 +597,20 @@ def test_a_sorted_list_missing_a_name_and_out_of_order_earns_half_its_common_run
     got = grade(SLIDES_SCENE, "sorted", "S, T")
     assert got.score == pytest.approx(1 / 6, abs=1e-6) and "must list exactly: G, T, S" in got.feedback
     assert grade(SLIDES_SCENE, "sorted", "T, S").score == 0.5      # in order, G left out: 0,5 · (3 − 1)/(3 − 1)
+
+
+def test_the_class_report_reads_a_surface_and_an_order_as_the_grader_does():
+    # the report groups a class's answers by value (read_answer): a surface by its name, the
+    # background by its word, an order by the scene's names whatever their case
+    from solver.classroom.report import read_answer
+    from solver.errors import AnswerParseError
+    from solver.grading import Grader
+    g = Grader("vi")
+    assert read_answer(g, TWO_PLANES, "visible.1,1", "mặt P2") == "p2"
+    assert read_answer(g, TWO_PLANES, "visible.1,1", "nền") == "background"
+    for text in ("P3", "P1, P2"):               # no such plane; two planes for one pixel
+        with pytest.raises(AnswerParseError, match="unknown surface"):
+            read_answer(g, TWO_PLANES, "visible.1,1", text)
+    assert read_answer(g, SLIDES_SCENE, "draw_order", "g, t, s").items == ("G", "T", "S")
+    with pytest.raises(AnswerParseError, match="unknown name in the order 'X'"):
+        read_answer(g, SLIDES_SCENE, "draw_order", "G, X")
