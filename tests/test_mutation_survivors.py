@@ -608,8 +608,8 @@ def test_the_class_report_reads_a_surface_and_an_order_as_the_grader_does():
     g = Grader("vi")
     assert read_answer(g, TWO_PLANES, "visible.1,1", "mặt P2") == "p2"
     assert read_answer(g, TWO_PLANES, "visible.1,1", "nền") == "background"
-    for text in ("P3", "P1, P2"):               # no such plane; two planes for one pixel
-        with pytest.raises(AnswerParseError, match="unknown surface"):
+    for text in ("P3", "P1, P2"):               # no such plane; two planes for one pixel: from its first character
+        with pytest.raises(AnswerParseError, match=rf"unknown surface '{text}' \(at character 1\)"):
             read_answer(g, TWO_PLANES, "visible.1,1", text)
     assert read_answer(g, SLIDES_SCENE, "draw_order", "g, t, s").items == ("G", "T", "S")
     with pytest.raises(AnswerParseError, match="unknown name in the order 'X'"):
