@@ -423,3 +423,194 @@ def test_normals_the_same_a_multiple_and_a_table_of_no_rows():
     same = lambda a, e: a == e  # noqa: E731
     assert C.table(A.table("1"), [], same) == (0.0, "table_shape", {"rows": 0, "cols": 0})
     assert C.table(A.table("1\n2"), [["1", "2"]], same) == (0.0, "table_shape", {"rows": 1, "cols": 2})
+
+
+# --- answer kinds through the grader (issue 19: the lines no grading test reached) --------------
+
+TWO_PLANES = load_problem(ROOT / "problems" / "zbuffer-two-planes-pixel.toml")
+ZERO_VECTOR = load_problem(ROOT / "problems" / "vectors-zero-vector.toml")
+
+
+def grade(problem, part, text, lang="en"):
+    from solver.grading import Grader
+    return Grader(lang).grade_part(problem, part, text)
+
+
+@pytest.mark.parametrize("text", ["2x + y + 3z − 12 = 0", "4x + 2y + 6z = 24", "2x + y + 3z − 12",
+                                  "A = 2, B = 1, C = 3, D = −12", "(2; 1; 3; −12)"])
+def test_the_plane_of_p1_in_each_of_its_written_forms(text):
+    # P1: A = 2, B = 1, C = 3, D = −12: 2x + y + 3z − 12 = 0; 4x + 2y + 6z = 24 is it times 2
+    # (4, 2, 6, −24); the left side alone means "= 0"; the coefficients by name or as a tuple
+    got = grade(TWO_PLANES, "plane.P1", text)
+    assert (got.score, got.verdict) == (1.0, "correct")
+
+
+def test_a_plane_through_the_origin_is_not_p1():
+    # 2x + y + 3z = 0 is (2, 1, 3, 0): no multiple of (2, 1, 3, −12)
+    got = grade(TWO_PLANES, "plane.P1", "2x + y + 3z = 0")
+    assert (got.score, got.verdict) == (0.0, "incorrect") and "(2, 1, 3, −12)" in got.feedback
+
+
+def test_a_surface_by_name_and_one_the_problem_lacks():
+    # at (1, 1): z(P1) = (12 − 2 − 1)/3 = 3, z(P2) = (4 + 1 − 1)/2 = 2: P2 is nearer (smaller z)
+    assert grade(TWO_PLANES, "visible.1,1", "mặt P2", "vi").score == 1.0
+    assert grade(TWO_PLANES, "visible.1,1", "P1", "vi").score == 0.0
+    none = grade(TWO_PLANES, "visible.1,1", "P3", "vi")
+    assert (none.score, none.verdict) == (0.0, "invalid") and "P3" in none.feedback
+
+
+@pytest.mark.parametrize("lang, word", [("vi", "nền"), ("en", "background")])
+def test_the_background_where_a_plane_is_seen_is_wrong(lang, word):
+    # both planes cover (1, 1): the background is read as the background, and it is not P2
+    got = grade(TWO_PLANES, "visible.1,1", word, lang)
+    assert (got.score, got.verdict) == (0.0, "incorrect") and "P2" in got.feedback
+
+
+@pytest.mark.parametrize("lang, text", [("vi", "véc tơ không"), ("en", "the zero vector"), ("en", "0")])
+def test_the_zero_vector_in_words_is_a_cross_product_of_zero(lang, text):
+    # a = (0, 0, 0): a × b = (0, 0, 0); in words, or as a lone 0
+    got = grade(ZERO_VECTOR, "cross", text, lang)
+    assert (got.score, got.verdict) == (1.0, "correct")
+
+
+def test_the_zero_vector_in_words_is_not_a_plus_b():
+    # a + b = (0 + 1, 0 + 2, 0 + 3) = (1, 2, 3), not zero: its first component is wrong
+    got = grade(ZERO_VECTOR, "sum", "the zero vector")
+    assert (got.score, got.verdict) == (0.0, "incorrect") and "(1, 2, 3)" in got.feedback
+    assert grade(ZERO_VECTOR, "sum", "(1; 2; 3)").score == 1.0
+
+
+def test_the_angle_to_the_zero_vector_is_undefined_not_0():
+    # |a| = 0: cos θ = a·b / (|a| |b|) = 0/0 has no value
+    assert grade(ZERO_VECTOR, "cos", "undefined").score == 1.0
+    zero = grade(ZERO_VECTOR, "cos", "0")
+    assert zero.score == 0.0 and "undefined" in zero.feedback
+
+
+def test_a_normal_from_a_weight_rounded_early_earns_the_early_credit():
+    # phong-segment-ratios: N_M = x·N_P + (1 − x)·N_Q with N_P = (0, 0, 1), N_Q = (3/20, 9/20, 4/5),
+    # x = 1/3: (1/10, 3/10, 13/15). From x written 0,33: (0,67 · 0,15; 0,67 · 0,45; 0,33 + 0,67 · 0,8)
+    # = (0,1005; 0,3015; 0,866): wrong as a value (0,3015 − 0,3 = 0,0015 > 10⁻³ · |N_M|), rounded early
+    from solver.grading import Grader
+    p = load_problem(ROOT / "problems" / "phong-segment-ratios.toml")
+    got = Grader("en").grade(p, {"x": "0,33", "N_M": "(0,1005; 0,3015; 0,866)"})["N_M"]
+    assert (got.score, got.verdict) == (0.8, "partial") and "rounded too early" in got.feedback
+    assert Grader("en").grade(p, {"x": "0,33", "N_M": "(0,1; 0,3; 0,867)"})["N_M"].score == 1.0
+
+
+@pytest.mark.parametrize("lang, says", [("en", "last digit is wrong"), ("vi", "chữ số cuối")])
+@pytest.mark.parametrize("text", ["0,45", "0,43"])
+def test_two_decimals_with_the_last_one_off_is_a_slip(lang, says, text):
+    # vectors-slides-operations: cos θ = a·b / (|a| |b|) = 4/(3 · 3) = 4/9 = 0,444…, 0,44 to 2 decimals;
+    # 0,45 and 0,43 have the exam's 2 decimals (2 significant figures), the last one off by 1: the slip 0,5
+    p = load_problem(ROOT / "problems" / "vectors-slides-operations.toml")
+    got = grade(p, "cos", text, lang)
+    assert (got.score, got.verdict) == (0.5, "partial") and says in got.feedback
+    assert grade(p, "cos", "0,44", lang).score == 1.0 and grade(p, "cos", "0,46", lang).score == 0.0
+
+
+def test_a_tiny_plane_at_right_angles_to_p1_is_not_p1():
+    # (0,0000005; −0,000001; 0; 0) · (2, 1, 3, −12) = 0,000001 − 0,000001 = 0: no multiple of P1,
+    # however small each coefficient is next to the absolute floor 10⁻⁶
+    got = grade(TWO_PLANES, "plane.P1", "(0,0000005; −0,000001; 0; 0)")
+    assert (got.score, got.verdict) == (0.0, "incorrect") and "(2, 1, 3, −12)" in got.feedback
+
+
+@pytest.mark.parametrize("lang, says", [("en", "two different answers"), ("vi", "hai đáp số khác nhau")])
+def test_a_vector_written_twice_is_one_answer_and_two_vectors_are_two(lang, says):
+    # lambert-abc: N = AB × AC = (1, 0, −1) × (0, 1, −1) = (0·(−1) − (−1)·1, (−1)·0 − 1·(−1), 1·1 − 0·0) = (1, 1, 1)
+    p = load_problem(ROOT / "problems" / "lambert-abc.toml")
+    assert grade(p, "N", "(1; 1; 1) hoặc (1; 1; 1)", lang).verdict == "correct"
+    assert grade(p, "N", "(1; 1; 1) hoặc (1; 1; 1,0000000001)", lang).verdict == "correct"   # 10⁻¹⁰ apart: one reading
+    two = grade(p, "N", "(1; 1; 1) hoặc (1; 1; 1,5)", lang)
+    assert (two.score, two.verdict) == (0.0, "invalid") and says in two.feedback
+
+
+@pytest.mark.parametrize("lang, text", [("vi", "mặt phẳng thứ hai"), ("vi", "mặt thứ 2"), ("en", "the second plane")])
+def test_a_surface_by_its_place_in_the_problem(lang, text):
+    # the problem lists P1 then P2; P2 is seen at (1, 1) (z = 2 < 3): "the second plane" is P2
+    got = grade(TWO_PLANES, "visible.1,1", text, lang)
+    assert (got.score, got.verdict) == (1.0, "correct")
+
+
+def test_the_first_plane_is_p1_and_there_is_no_third():
+    assert grade(TWO_PLANES, "visible.1,1", "the first plane").score == 0.0        # P1: z = 3, behind P2
+    third = grade(TWO_PLANES, "visible.1,1", "mặt phẳng thứ ba", "vi")            # two planes only
+    assert (third.score, third.verdict) == (0.0, "invalid") and "tên một mặt" in third.feedback
+
+
+SLIDES_SCENE = load_problem(ROOT / "problems" / "depthsort-slides-scene.toml")
+
+
+@pytest.mark.parametrize("lang, text, says", [("en", "any order", "must list exactly: G, T, S"),
+                                              ("vi", "thứ tự nào cũng được", "phải gồm đúng: G, T, S")])
+def test_any_order_is_wrong_when_the_background_must_come_first(lang, text, says):
+    # keys (average z): G 10, T (5 + 7 + 6)/3 = 6, S (6 + 6 + 4 + 4)/4 = 5; G is behind both, so G
+    # is drawn before T and S; T, S can swap (x-extents apart) but not every order is right
+    got = grade(SLIDES_SCENE, "draw_order", text, lang)
+    assert (got.score, got.verdict) == (0.0, "incorrect") and says in got.feedback
+    assert grade(SLIDES_SCENE, "draw_order", "G, S, T", lang).score == 1.0
+
+
+def test_an_order_of_no_names_or_of_a_name_the_scene_lacks():
+    empty = grade(SLIDES_SCENE, "draw_order", "nền", "vi")      # the default background, not in this order
+    assert (empty.score, empty.verdict) == (0.0, "invalid") and "thứ tự tên" in empty.feedback
+    stranger = grade(SLIDES_SCENE, "draw_order", "G, X, S")
+    assert (stranger.score, stranger.verdict) == (0.0, "invalid") and "unknown name in the order 'X'" in stranger.feedback
+
+
+@pytest.mark.parametrize("lang, text, score", [("vi", "không", 1.0), ("en", "0", 1.0)])
+def test_zero_as_a_word_for_a_length_of_0(lang, text, score):
+    # |a| = √(0² + 0² + 0²) = 0, |b| = √(1 + 4 + 9) = √14: "không" (zero) is right for |a| only
+    assert grade(ZERO_VECTOR, "len_a", text, lang).score == score
+    assert grade(ZERO_VECTOR, "len_b", text, lang).score == 0.0
+
+
+def test_a_plane_vector_written_with_its_z_0():
+    # vectors-irrational-2d: a = (1, 0), b = (−√3, 1), a + b = (1 − √3, 1); (1 − √3; 1; 0) is it in space, (…; 2) is not
+    p = load_problem(ROOT / "problems" / "vectors-irrational-2d.toml")
+    assert grade(p, "sum", "(1 − √3; 1; 0)", "vi").score == 1.0
+    off = grade(p, "sum", "(1 − √3; 1; 2)", "vi")
+    assert (off.score, off.verdict) == (0.0, "invalid") and "cần 2 thành phần, có 3" in off.feedback
+
+
+VECTOR_OPS = load_problem(ROOT / "problems" / "vectors-slides-operations.toml")
+
+
+def test_an_angle_in_whole_degrees_is_one_step_coarse():
+    # θ = arccos(4/9) = 63,612…°: 64° is its rounding to 2 significant figures, one short of 3: 0,75
+    got = grade(VECTOR_OPS, "angle_deg", "64°")
+    assert (got.score, got.verdict) == (0.75, "partial") and "rounded too coarsely" in got.feedback
+
+
+@pytest.mark.parametrize("lang, says", [("en", "last digit is wrong"), ("vi", "chữ số cuối")])
+def test_an_angle_with_three_figures_and_the_last_one_off_is_a_slip(lang, says):
+    # θ = 63,612…° is 63,6° to 3 significant figures (1 decimal); 63,5° has them, its last digit one off
+    got = grade(VECTOR_OPS, "angle_deg", "63,5°", lang)
+    assert (got.score, got.verdict) == (0.5, "partial") and says in got.feedback
+    assert grade(VECTOR_OPS, "angle_deg", "63,6°", lang).score == 1.0
+
+
+def test_a_sorted_list_missing_a_name_and_out_of_order_earns_half_its_common_run():
+    # sorted by average z, farthest first: G 10, T 6, S 5 → G, T, S. "S, T" leaves G out and swaps the
+    # other two: the longest run in the right order is 1 name of max(3, 2) = 3, half credit: 1/3 · 0,5 = 1/6
+    got = grade(SLIDES_SCENE, "sorted", "S, T")
+    assert got.score == pytest.approx(1 / 6, abs=1e-6) and "must list exactly: G, T, S" in got.feedback
+    assert grade(SLIDES_SCENE, "sorted", "T, S").score == 0.5      # in order, G left out: 0,5 · (3 − 1)/(3 − 1)
+
+
+def test_the_class_report_reads_a_surface_and_an_order_as_the_grader_does():
+    # the report groups a class's answers by value (read_answer): a surface by its name, the
+    # background by its word, an order by the scene's names whatever their case
+    from solver.classroom.report import read_answer
+    from solver.errors import AnswerParseError
+    from solver.grading import Grader
+    g = Grader("vi")
+    assert read_answer(g, TWO_PLANES, "visible.1,1", "mặt P2") == "p2"
+    assert read_answer(g, TWO_PLANES, "visible.1,1", "nền") == "background"
+    for text in ("P3", "P1, P2"):               # no such plane; two planes for one pixel: from its first character
+        with pytest.raises(AnswerParseError, match=rf"unknown surface '{text}' \(at character 1\)"):
+            read_answer(g, TWO_PLANES, "visible.1,1", text)
+    assert read_answer(g, SLIDES_SCENE, "draw_order", "g, t, s").items == ("G", "T", "S")
+    with pytest.raises(AnswerParseError, match="unknown name in the order 'X'"):
+        read_answer(g, SLIDES_SCENE, "draw_order", "G, X")
