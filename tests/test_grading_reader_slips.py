@@ -375,3 +375,18 @@ def test_a_surface_named_by_its_place_in_the_problem():
         assert r.verdict == "correct" and "P2" in r.review, (text, r)
     assert grade(PLANES, "visible.1,1", "mặt phẳng thứ nhất").verdict == "incorrect"
     assert grade(PLANES, "visible.1,1", "mặt thứ 7").verdict == "invalid"       # no seventh surface
+
+
+# vectors-slides-operations: a = (1; 2; 2), b = (2; −1; 2): a·b = 2 − 2 + 4 = 4, |a| = |b| = 3,
+# cos θ = 4/9. A value offered with "undefined" as its alternative is two answers; the same words
+# in a remark about another case are not.
+@pytest.mark.parametrize("text", ["4/9 hoặc không xác định", "không xác định hoặc 4/9",
+                                  "cos θ = 4/9, hay không xác định"])
+def test_a_value_hedged_with_undefined_is_two_answers(text):
+    r = grade(P("vectors-slides-operations"), "cos", text)
+    assert r.verdict == "invalid" and r.score == 0 and "hai đáp số khác nhau" in r.feedback
+
+
+def test_undefined_in_a_remark_about_another_case_is_read_past():
+    r = grade(P("vectors-slides-operations"), "cos", "4/9 (không xác định nếu a = 0)")
+    assert r.verdict == "correct" and r.score == 1

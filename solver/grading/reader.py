@@ -1154,6 +1154,18 @@ def _compared_with(toks, run) -> bool:
     return j >= 0 and toks[j].kind == COMPARED_K
 
 
+_ALTERNATIVE = ("hoặc", "hay", "or")
+
+
+def _not_hedged(clause, answer: str) -> None:
+    """"4/9 hoặc không xác định": a value offered with "undefined" as its alternative, in the
+    conclusion, is two answers (a remark "(không xác định nếu a = 0)" is not)."""
+    if any(t.text.lower() in _ALTERNATIVE for t in clause.toks):
+        undef = next((t for t in clause.toks if t.kind == UNDEF), None)
+        if undef is not None:
+            raise NoCandidate(undef.start, f"two different answers: {answer} and {undef.text}")
+
+
 def take_value(reading: Reading, declared, seps: bool = False) -> Taken:
     """A number or a vector: from the clause that names the asked quantity, else from the
     last main clause that has a value (then working, then the justification or remark)."""
@@ -1188,6 +1200,8 @@ def take_value(reading: Reading, declared, seps: bool = False) -> Taken:
         raise NoCandidate(_first_unread(reading), "")
     clause, head, runs, members, unit, index = chosen
     answer, at = span(text, runs[-1])
+    if clause.role == "main":
+        _not_hedged(clause, answer)
     if not unit:       # a unit in brackets right after the value: 1,11 (rad)
         after = next((c for c in reading.clauses if c.role == "remark" and c.toks
                       and c.toks[0].start > runs[-1][-1].end
