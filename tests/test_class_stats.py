@@ -1,6 +1,7 @@
 """The class statistics (solver/classroom/stats.py): a small class worked out by hand, a
 generated class of 500 against numpy, and random small matrices (hypothesis)."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -151,3 +152,17 @@ def test_random_small_matrices_give_numbers_in_range_or_a_reason(rows):
         assert isinstance(r, Undefined) or -1.0 <= r <= 1.0
     alpha = cronbach_alpha(m)
     assert isinstance(alpha, Undefined) or (math.isfinite(alpha) and alpha <= 1.0)
+
+
+def test_a_negative_discrimination_says_the_weaker_students_did_better():
+    # q1: 1, 0, 1, 0 against the rest 0, 1, 0, 1: r = −1, the students who lost the rest got q1;
+    # and a part at r = 0,1 (between 0 and 0,2) is still "alike"
+    from solver.classroom.report import _flag_text
+    m = score_matrix([(s, q, v, 1) for s, v1, v2 in (("A", 1, 0), ("B", 0, 1), ("C", 1, 0), ("D", 0, 1))
+                      for q, v in (("q1", v1), ("q2", v2))])
+    q1 = item_stats(m, 0)
+    vi, en = _flag_text(q1, "low_discrimination", "vi"), _flag_text(q1, "low_discrimination", "en")
+    assert vi.startswith("độ phân biệt −1") and "sinh viên yếu làm câu này tốt hơn sinh viên giỏi" in vi
+    assert "weaker students did better" in en and "alike" not in en
+    weak = dataclasses.replace(q1, discrimination=0.1)
+    assert "như nhau" in _flag_text(weak, "low_discrimination", "vi")

@@ -110,6 +110,10 @@ WORDS = {
                                  "check the question and its key",
                            "vi": "độ phân biệt {v} < 0,2: sinh viên giỏi và yếu làm câu này như nhau; "
                                  "nên kiểm tra lại đề và đáp án"},
+    "negative_discrimination": {"en": "discrimination {v} < 0: weaker students did better here than stronger ones; "
+                                      "check the key first (a wrong key does this)",
+                                "vi": "độ phân biệt {v} < 0: sinh viên yếu làm câu này tốt hơn sinh viên giỏi; "
+                                      "nên kiểm tra đáp án trước (đáp án sai thường gây ra điều này)"},
     "wrong": {"en": "What went wrong", "vi": "Các lỗi thường gặp"},
     "nothing_wrong": {"en": "No answer was wrong.", "vi": "Không có câu trả lời sai."},
     "rule": {"en": "Wrong rule the answers match", "vi": "Quy tắc sai mà câu trả lời khớp"},
@@ -650,6 +654,8 @@ def _count(f: ClassFigures, item: ItemTally, verdict: str) -> int:
 
 def _flag_text(s: stats.ItemStats, flag: str, lang: str) -> str:
     value = s.facility if flag == "low_facility" else s.discrimination
+    if flag == "low_discrimination" and value < 0:     # not "alike": the weaker students did better
+        flag = "negative_discrimination"
     return _w(flag, lang, v=shown(value, lang))
 
 
