@@ -119,3 +119,21 @@ def test_an_impossible_value_earns_nothing_carried_forward():
     r = Grader("en").grade(LAMBERT, {"n": "(1,1,1)/sqrt(3)", "L.1": "(sqrt(2),3,4)", "cos.1": "4.8580"})
     assert r["cos.1"].score == 0.0 and not r["cos.1"].ecf
     assert "|ℓ|)). Impossible: cos θ of light 1 cannot exceed 1" in r["cos.1"].feedback
+
+
+def test_a_wrong_step_behind_a_right_one_is_not_blamed():
+    # lambert-abc (module docstring): N = (1, 1, 1), ℓ = (√2, 3, 4), cos θ₁ = (7 + √2)/(√3·√27)
+    # = (7 + √2)/9 ≈ 0,9349. N written (1; 1; 2), wrong, cos θ₁ right: whatever went wrong in I came
+    # after cos θ₁, so N is not "the first wrong step"; the steps before I that are right are said
+    res = Grader("vi").grade(LAMBERT, {"N": "(1; 1; 2)", "cos.1": "0,9349", "I": "3"})
+    assert res["N"].verdict == "incorrect" and res["cos.1"].verdict == "correct"
+    fb = res["I"].feedback
+    assert "bước sai đầu tiên" not in fb and "cos θ" in fb and "lỗi nằm ở bước này" in fb, fb
+
+
+def test_a_step_only_rounded_coarsely_is_not_blamed():
+    # cos θ₁ ≈ 0,9349 written 0,9 (one step too coarse: partial, the value is right), I = 3 wrong:
+    # the rounding is no cause of a wrong I, and nothing before I is both right and its source
+    res = Grader("vi").grade(LAMBERT, {"cos.1": "0,9", "I": "3"})
+    assert res["cos.1"].verdict == "partial"
+    assert "bước sai đầu tiên" not in res["I"].feedback, res["I"].feedback

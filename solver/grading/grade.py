@@ -545,15 +545,20 @@ class Grader:
 
     def _first_wrong_step(self, problem, part, graded) -> str:
         """For a wrong value: the first step before it the student got wrong, or that the
-        steps before it are right (then the slip is in this one)."""
+        steps before it are right (then the slip is in this one). A wrong step is named only
+        when the paper lets it be the cause: no right answer computed from it stands between
+        it and this part (N wrong but cos θ right: the slip is after cos θ, not in N)."""
         deps = self.depends_on(problem, part)
         before = [q for q in graded if q != part and q in deps and graded[q][0].verdict not in ("missing", "invalid", "error")]
-        if not before:
-            return ""
-        wrong = [q for q in before if graded[q][0].verdict != "correct"]
+        right = [q for q in before if graded[q][0].verdict == "correct"]
+        wrong = [q for q in before if graded[q][0].verdict == "incorrect"
+                 and not any(q in self.depends_on(problem, r) for r in right)]
         if wrong:
             return feedback("first_wrong_step", self.lang, part=self.said_name(problem, wrong[0]))
-        return feedback("steps_before_right", self.lang, parts=", ".join(self.said_name(problem, q) for q in before))
+        screened = all(any(q in self.depends_on(problem, r) for r in right) for q in before if q not in right)
+        if right and screened:      # every step the slip could come from is right, or is behind a right one
+            return feedback("steps_before_right", self.lang, parts=", ".join(self.said_name(problem, q) for q in right))
+        return ""
 
     def part_name(self, problem, part: str) -> str:
         """The part as the lecture names it (N of face BCE, cos θ of light 1), never its path."""
