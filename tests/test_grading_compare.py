@@ -302,7 +302,7 @@ def test_undefined_quantities(en, vi):
     ("cross", "(6, 2, -5)", "correct", None),
     ("cross", "(6; 2; −5)", "correct", None),
     ("cross", "(-6, -2, 5)", "incorrect", None),    # not a normal part: the sign matters (b × a, named)
-    ("cross", "(12, 4, -10)", "incorrect", 1),      # nor is a multiple right
+    ("cross", "(12, 4, -10)", "incorrect", None),      # nor is a multiple right (said: right direction, wrong length)
     ("cross", "(6, 2, -5.01)", "incorrect", 3),
 ])
 def test_vector_parts_component_wise(en, part, text, verdict, component):

@@ -409,3 +409,16 @@ def test_last_step_wrong(lang, problem, part, answer, score, rule):
     r = Grader(lang).grade_part(_with_grading(problem, "last_step_credit = 0.5"), part, answer)
     assert (r.score, r.rule) == (pytest.approx(score), rule), r
     assert _grade(lang, problem, part, answer).score == 0.0      # the default: no credit
+
+
+def test_a_vector_of_the_right_direction_and_another_length_is_said_so():
+    # n̂ = (1; 1; 1)/√3 ≈ (0,5774; 0,5774; 0,5774): (1; 1; 1) and (2; 2; 2) point the same way, each
+    # component 1,73 or 3,46 times too long; (1; 1; 2) does not point that way (its first component
+    # is the first that differs); (−1; −1; −1)/√3 is every sign wrong, not a length
+    e, tol = (1 / math.sqrt(3),) * 3, C.Tolerance()
+    for text in ("(1; 1; 1)", "(2; 2; 2)"):
+        assert C.vector(A.vector(text, 3), e, tol)[:2] == (0.0, "length_wrong")
+    assert C.vector(A.vector("(1; 1; 2)", 3), e, tol)[:2] == (0.0, "component_wrong")
+    assert C.vector(A.vector("(−0,577; −0,577; −0,577)", 3), e, tol)[:2] == (0.0, "signs_wrong")
+    r = Grader("vi").grade_part(load_problem(ROOT / "problems" / "lambert-abc.toml"), "n", "(2; 2; 2)")
+    assert r.score == 0 and "đúng hướng nhưng sai độ dài" in r.feedback, r.feedback

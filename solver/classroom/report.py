@@ -171,6 +171,7 @@ MISTAKES_SAID = {   # the grader's feedback codes (GradeResult.code) as a mistak
     "label_wrong": {"en": "another surface", "vi": "mặt khác"},
     "component_wrong": {"en": "a component of the vector is wrong", "vi": "một thành phần của véc tơ sai"},
     "signs_wrong": {"en": "every component has the wrong sign", "vi": "mọi thành phần đều sai dấu"},
+    "length_wrong": {"en": "the right direction, the wrong length", "vi": "đúng hướng nhưng sai độ dài"},
     "opposite_orientation": {"en": "the normal points the other way", "vi": "véc tơ pháp tuyến hướng ngược lại"},
     "too_few_digits": {"en": "the right value, rounded too coarsely", "vi": "giá trị đúng nhưng làm tròn quá thô"},
     "digits_wrong": {"en": "some digits written are wrong", "vi": "một số chữ số đã viết sai"},

@@ -182,6 +182,8 @@ def vector(ans: Vector, expected: tuple, tol: Tolerance, direction_only: bool = 
         if score == 0.0:                   # a wrong component decides, whatever the others
             if _every_sign_wrong(a, expected, tol, scale):
                 return 0.0, "signs_wrong", {}
+            if _direction(a, expected, tol)[1] == "correct_multiple":   # (1; 1; 1) for (1; 1; 1)/√3
+                return 0.0, "length_wrong", {}
             return 0.0, "component_wrong", {"i": i}
         if score < worst[0]:
             worst = (score, code, params)

@@ -43,7 +43,7 @@ ACCEPTED_READINGS = ("too_few_digits", "radians_for_degrees", "exact_required",
 # solve: a class asks the same few; one asking a new set on every row stops being answered
 MAX_ASKINGS = 1000
 # wrong values that a re-run with the student's own rounded steps may explain
-_EARLY_CODES = ("wrong_value", "component_wrong", "last_digit_wrong")
+_EARLY_CODES = ("wrong_value", "component_wrong", "length_wrong", "last_digit_wrong")
 
 
 @dataclass(frozen=True)

@@ -31,6 +31,8 @@ FEEDBACK: dict[str, dict[str, str]] = {
     "undefined_given": {"en": "this quantity exists: expected {expected}", "vi": "đại lượng này xác định: đáp số là {expected}"},
     "wrong_dims": {"en": "expected a vector of {n} components", "vi": "cần véc tơ có {n} thành phần"},
     "component_wrong": {"en": "component {i} is wrong: expected {expected}", "vi": "thành phần thứ {i} sai: đáp số là {expected}"},
+    "length_wrong": {"en": "the right direction but not the right length: expected {expected}",
+                     "vi": "đúng hướng nhưng sai độ dài: đáp số là {expected}"},
     "signs_wrong": {"en": "every component has the wrong sign: expected {expected}",
                     "vi": "mọi thành phần đều sai dấu: đáp số là {expected}"},
     "set_partial": {"en": "missing: {missing}; extra: {extra}", "vi": "thiếu: {missing}; thừa: {extra}"},
